@@ -1,0 +1,55 @@
+#include "umParallel.h"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <stdexcept>
+
+TEST(Parallel, ChunkedSumIsIdenticalForAnyThreadCount)
+{
+  const std::size_t n = 100003;
+  std::vector<double> values(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    values[i] = 1.0 / (1.0 + static_cast<double>(i));
+  }
+  auto sum = [&](int threads) {
+    const std::size_t grain = 1000;
+    std::vector<double> partial(um::chunkCount(n, grain), 0.0);
+    um::parallelChunks(
+      n, grain,
+      [&](std::size_t c, std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i)
+        {
+          partial[c] += values[i];
+        }
+      },
+      threads);
+    return std::accumulate(partial.begin(), partial.end(), 0.0);
+  };
+  const double s1 = sum(1);
+  EXPECT_EQ(s1, sum(2));
+  EXPECT_EQ(s1, sum(7));
+  EXPECT_NEAR(s1, 12.0901, 1e-3); // harmonic number H_100003
+}
+
+TEST(Parallel, ExceptionsReachTheCaller)
+{
+  EXPECT_THROW(um::parallelFor(
+                 5000,
+                 [](std::size_t i) {
+                   if (i == 4321)
+                   {
+                     throw std::runtime_error("boom");
+                   }
+                 },
+                 2, 100),
+    std::runtime_error);
+}
+
+TEST(Parallel, EmptyRangeCallsNothing)
+{
+  int calls = 0;
+  um::parallelFor(0, [&](std::size_t) { ++calls; }, 2);
+  EXPECT_EQ(calls, 0);
+}
