@@ -1,0 +1,148 @@
+// um_features_bench [file.ply ...] [--threads N]: time, peak RSS (VmHWM) and class counts of
+// um::computeStructureTensorFeatures on binary little-endian PLY vertices (float x y z first;
+// further vertex properties and faces are skipped). Default files: the shared seed-scale mesh
+// ahn3_02533_poisson_d11.ply and the point cloud city3d/ahn3_02533.ply. Not a test.
+#include "umStructureTensorFeatures.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+std::size_t propertySize(const std::string& t)
+{
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
+    return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
+    return 2;
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
+    t == "float32")
+    return 4;
+  if (t == "double" || t == "float64")
+    return 8;
+  return 0;
+}
+
+/// Reads the vertex positions of a binary little-endian PLY whose vertex element comes first
+/// and starts with float x, y, z.
+bool readPlyVertices(const std::string& path, std::vector<um::Vec3>& pts)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return false;
+  std::string line;
+  std::size_t nv = 0, stride = 0;
+  bool inVertex = false, binaryLE = false;
+  std::vector<std::string> props;
+  while (std::getline(in, line))
+  {
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
+    std::istringstream ls(line);
+    std::string w;
+    ls >> w;
+    if (w == "format")
+    {
+      std::string f;
+      ls >> f;
+      binaryLE = f == "binary_little_endian";
+    }
+    else if (w == "element")
+    {
+      std::string name;
+      ls >> name;
+      inVertex = name == "vertex";
+      if (inVertex)
+        ls >> nv;
+    }
+    else if (w == "property" && inVertex)
+    {
+      std::string t, name;
+      ls >> t >> name;
+      if (t == "list")
+        return false;
+      stride += propertySize(t);
+      props.push_back(t + " " + name);
+    }
+    else if (w == "end_header")
+      break;
+  }
+  if (!binaryLE || props.size() < 3 || props[0] != "float x" || props[1] != "float y" ||
+    props[2] != "float z")
+    return false;
+  std::vector<char> buf(nv * stride);
+  in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+  if (static_cast<std::size_t>(in.gcount()) != buf.size())
+    return false;
+  pts.resize(nv);
+  for (std::size_t i = 0; i < nv; ++i)
+  {
+    float xyz[3];
+    std::memcpy(xyz, buf.data() + i * stride, sizeof xyz);
+    pts[i] = um::Vec3(xyz[0], xyz[1], xyz[2]);
+  }
+  return true;
+}
+
+long peakRssKb()
+{
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmHWM:", 0) == 0)
+      return std::atol(line.c_str() + 6);
+  return -1;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> files;
+  int threads = 0;
+  for (int a = 1; a < argc; ++a)
+  {
+    if (std::strcmp(argv[a], "--threads") == 0 && a + 1 < argc)
+      threads = std::atoi(argv[++a]);
+    else
+      files.push_back(argv[a]);
+  }
+  if (files.empty())
+  {
+    files = { std::string(UM_SHARED_DIR) + "/data/meshes/ahn3_02533_poisson_d11.ply",
+      std::string(UM_SHARED_DIR) + "/data/city3d/ahn3_02533.ply" };
+  }
+  int rc = 0;
+  for (const std::string& f : files)
+  {
+    std::vector<um::Vec3> pts;
+    if (!readPlyVertices(f, pts))
+    {
+      std::fprintf(stderr, "cannot read %s\n", f.c_str());
+      rc = 1;
+      continue;
+    }
+    const long rssBefore = peakRssKb();
+    um::FeatureOptions o;
+    o.threads = threads;
+    const auto t0 = std::chrono::steady_clock::now();
+    um::FeatureResult r = um::computeStructureTensorFeatures(pts, o);
+    const double sec =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::size_t c[4] = { 0, 0, 0, 0 };
+    for (auto v : r.featureClass)
+      ++c[v];
+    std::printf("%s\n  points %zu  meanSpacing %.4g  time %.3f s  VmHWM %ld kB (%ld kB after "
+                "reading; %.0f bytes/point)\n  none %zu  boundary %zu  edge %zu  corner %zu  "
+                "(features %.2f%%)\n",
+      f.c_str(), pts.size(), r.meanSpacing, sec, peakRssKb(), rssBefore,
+      1024.0 * double(peakRssKb()) / double(pts.size()), c[0], c[1], c[2], c[3],
+      100.0 * double(c[1] + c[2] + c[3]) / double(pts.size()));
+  }
+  return rc;
+}

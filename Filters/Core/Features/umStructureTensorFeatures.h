@@ -1,0 +1,150 @@
+// Critical feature points (corner / edge / boundary) of a point set from the gradient structure
+// tensor of a per-point confidence field: thesis section 4.3, after Chen et al. 2021, "Critical
+// Points Extraction from Building Facades by Analyzing Gradient Structure Tensor".
+// Plain C++17 + Eigen, no VTK (the VTK adapter is vtkStructureTensorFeatures).
+//
+// What is implemented, equation by equation (h = mean spacing, p_i recentred coordinates):
+//
+//  0. Units. Coordinates are recentred on the bounding-box centre (in double) before any other
+//     arithmetic; every length below is measured in units of h. In Relative mode all outputs are
+//     therefore dimensionless and the classes do not depend on the unit or the placement of the
+//     input. Absolute mode converts the same quantities back to the input's length unit.
+//  1. Mean spacing h: mean distance to the `spacingNeighbours` nearest neighbours (zero distances,
+//     i.e. duplicates, skipped), averaged over at most 100k points taken with a fixed stride.
+//  2. Confidence (eq. 4.2). For each scale s, N_s(i) = points strictly within s*h of p_i (p_i and
+//     its duplicates included); covariance eigenvalues l0 <= l1 <= l2;
+//     Cf = l0/(l0+l1+l2), Cs = l1/l2, Conf_i = 1 - (1/n) sum_s (1 - 3 Cf) Cs, clamped to [0,1].
+//     A scale whose sphere holds fewer than 4 points, or whose covariance has zero trace (all
+//     duplicates), is skipped (n counts only the usable scales); Cs = 0 when l2 = 0. When no
+//     scale is usable the point is isolated and Conf = 1.
+//  3. Gradient, scalar (thesis): G_i = max_{j in N_g(i), d_ij > 0} (C_i - C_j) / d_ij, with
+//     N_g = sphere of radius gradientScale*h; G_i = 0 when there is no neighbour at d > 0.
+//     Reported in units of 1/h (Relative) or 1/length (Absolute). Can be negative (local minima).
+//  4. Gradient, vector g_i (input of the tensor; the thesis does not define it):
+//     GradientVector::LeastSquares (default): the weighted least-squares gradient of the
+//     confidence field, g = argmin sum_j w_ij ((C_j - C_i) - g.(p_j - p_i))^2 + eps |g|^2, with
+//     Gaussian w_ij = exp(-d^2 / (2 sigma^2)), sigma = gradientScale*h/2, eps = 1e-3 trace(A)/3
+//     (ridge term: on a surface the normal direction is unconstrained). It uses every neighbour,
+//     so it is less noisy than a single difference and its direction is the direction of
+//     steepest ascent, which is what the tensor analyses.
+//     GradientVector::MaxDifference: the thesis' maximising neighbour j*: g = G_i (p_i - p_j*)/d.
+//  5. Structure tensor: M_i = sum_j w_ij g_j g_j^T over N_g(i) (same Gaussian, w_ii = 1);
+//     Relative mode uses the weighted mean (divided by sum_j w_ij) so that M does not grow with
+//     the local density; Absolute mode the plain weighted sum (thesis). Eigenvalues
+//     e0 <= e1 <= e2 (negative round-off clamped to 0).
+//  6. Response: R = e0 e1 e2 - k (e0 + e1 + e2)^3.
+//     NOTE: by AM-GM e0 e1 e2 <= (tr/3)^3, so R <= (1/27 - k) tr^3: with the thesis' k = 0.04 >
+//     1/27, R is never positive, and the thesis' test R >= T_M = 25 can never hold. Even for
+//     k < 1/27, R > 0 only where the tensor is nearly isotropic (corners): edges (rank 2) and
+//     boundaries (rank 1) have R = -k tr^3 + (small) < 0. In the Harris sense |R| small = flat,
+//     R << 0 = edge-like, R > 0 = corner-like.
+//  7. Dual threshold.
+//     Absolute: feature <=> G >= gradientThreshold and R >= responseThreshold, the thesis' raw
+//       values (2.25, 25), G in 1/length and M in 1/length^2 of the input unit. With k > 1/27 this
+//       selects nothing (see 6); it is kept verbatim for comparison with the thesis.
+//     Relative (default): feature <=> G*h >= relativeGradientThreshold and
+//       |R(M~)| >= relativeResponseThreshold, M~ = h^2 M the dimensionless weighted-mean tensor.
+//       |R| grows like tr(M~)^3 for every tensor shape when k > 1/27 (it lies in
+//       [(k - 1/27) tr^3, k tr^3]), so it measures how strong and coherent the gradient field is
+//       around the point, whatever its rank; the shape is decided by step 8.
+//  8. Class of a feature point: the number of "large" eigenvalues, e_m >= eigenRatio * e2:
+//       3 -> Corner, 2 -> Edge, 1 -> Boundary. Non-feature points get None. "Large" is relative
+//     to the point's own e2 (shape), the strength being already decided by the threshold in 7.
+//
+// Cost: three radius searches per point (confidence, gradient, tensor), no neighbour list is
+// kept; memory ~ 90 bytes per point besides the input (recentred copy, kd-tree, C, g, outputs).
+// Results are bit-identical for any thread count (per-point outputs from const data).
+#pragma once
+
+#include "umTypes.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace um
+{
+enum class ThresholdMode
+{
+  Relative, ///< unit-free thresholds (default), see relativeGradientThreshold
+  Absolute  ///< the thesis' raw thresholds in the input's length unit
+};
+
+enum class GradientVector
+{
+  LeastSquares, ///< weighted least-squares gradient of the confidence (default)
+  MaxDifference ///< direction and size of the thesis' maximising difference quotient
+};
+
+enum FeatureClass : std::uint8_t
+{
+  None = 0,
+  Boundary = 1,
+  Edge = 2,
+  Corner = 3
+};
+
+struct FeatureOptions
+{
+  /// Neighbourhood radii for the confidence (eq. 4.2), in units of the mean spacing.
+  std::vector<double> scales{ 1.0, 1.5, 2.0 };
+  /// Radius of the gradient / tensor neighbourhood in units of the mean spacing;
+  /// 0: the largest of `scales`.
+  double gradientScale = 0;
+  /// Mean spacing in the input unit; 0: measured (mean distance to spacingNeighbours nearest).
+  double meanSpacing = 0;
+  int spacingNeighbours = 6;
+  /// R = e0 e1 e2 - k (e0+e1+e2)^3.
+  double k = 0.04;
+  ThresholdMode mode = ThresholdMode::Relative;
+  /// Absolute mode (thesis values): G >= gradientThreshold [1/length], R >= responseThreshold.
+  double gradientThreshold = 2.25, responseThreshold = 25;
+  /// Relative mode: G*h >= relativeGradientThreshold (confidence change per mean spacing) and
+  /// |R(h^2 M)| >= relativeResponseThreshold (M the Gaussian-weighted mean tensor).
+  double relativeGradientThreshold = 0.1, relativeResponseThreshold = 1e-4;
+  /// An eigenvalue e_m of the tensor is "large" when e_m >= eigenRatio * e2 (class, step 8).
+  double eigenRatio = 0.15;
+  GradientVector gradientVector = GradientVector::LeastSquares;
+  int threads = 0; ///< 0: um::defaultThreadCount() / hardware
+  ProgressCallback progress;
+};
+
+struct FeatureResult
+{
+  /// Conf (eq. 4.2) in [0,1] and G = max_j (C_i - C_j)/d_ij (1/h in Relative mode, 1/length in
+  /// Absolute mode).
+  std::vector<float> confidence, gradient;
+  /// Eigenvalues of the smoothed structure tensor, ascending (Relative: of h^2 * weighted mean;
+  /// Absolute: of the weighted sum, in 1/length^2).
+  std::vector<std::array<float, 3>> eigenvalues;
+  /// R = e0 e1 e2 - k (e0+e1+e2)^3 of those eigenvalues (signed).
+  std::vector<float> response;
+  /// FeatureClass of feature points (None elsewhere); isFeature 1 where the dual threshold holds.
+  std::vector<std::uint8_t> featureClass, isFeature;
+  double meanSpacing = 0; ///< used h, input unit
+  /// Thresholds actually applied, in the units of `gradient` and |response|.
+  double usedGradientThreshold = 0, usedResponseThreshold = 0;
+};
+
+/// Smallest accepted point count.
+constexpr std::size_t kMinFeaturePoints = 10;
+
+/// Detects corner, edge and boundary points of a point set (e.g. mesh vertices) by the dual
+/// threshold on the gradient of a multi-scale confidence and on its structure tensor.
+///
+/// @param points   input points (any unit and placement; duplicates allowed)
+/// @param options  see FeatureOptions
+/// @return per-point confidence, gradient, tensor eigenvalues, response and classes
+/// @throws um::Error  fewer than kMinFeaturePoints points, a NaN/Inf coordinate, an empty or
+///                    non-positive scale, all points coincident, non-positive meanSpacing option
+/// @throws um::Aborted when options.progress returns false
+///
+/// \bug Absolute mode with the thesis' k = 0.04 and T_M = 25 detects no point at all: R <= 0
+///      for every tensor when k > 1/27 (see step 6 above). The Relative thresholds are
+///      calibrated on densely, evenly sampled synthetic buildings (see Testing/); on uneven
+///      sampling (adaptive Poisson vertices) the confidence at the smallest scale is noisy and
+///      flat areas can produce scattered false features. Classes near a sharp edge form a band:
+///      its centre is Edge, its rim (where the tensor sphere sees only one face) is Boundary.
+FeatureResult computeStructureTensorFeatures(
+  const std::vector<Vec3>& points, const FeatureOptions& options = FeatureOptions());
+} // namespace um
