@@ -1,0 +1,11 @@
+add_library(um_decimate STATIC umDecimate.cxx umDecimate.h)
+target_include_directories(um_decimate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(um_decimate PUBLIC um_common)
+
+um_add_gtest(um_decimate_tests SOURCES Testing/TestDecimate.cxx LIBS um_decimate)
+
+# Benchmark (not a test): um_decimate_bench [mesh.ply] [fraction ...]
+add_executable(um_decimate_bench Testing/DecimateBench.cxx)
+target_link_libraries(um_decimate_bench PRIVATE um_decimate)
+target_compile_definitions(um_decimate_bench PRIVATE
+  URBANMESH_SHARED_DEFAULT="${URBANMESH_SHARED_DIR}")

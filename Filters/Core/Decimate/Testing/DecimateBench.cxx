@@ -1,0 +1,91 @@
+// um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix]
+// Decimates a mesh to the given fractions of its faces (default 0.10 and 0.03) and prints time,
+// peak RSS (VmHWM), face counts, non-manifold edges and orientation conflicts.
+#include "umDecimate.h"
+#include "umDecimateTestUtil.h"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+namespace
+{
+long vmHWMkB()
+{
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+  {
+    if (line.rfind("VmHWM:", 0) == 0)
+    {
+      return std::stol(line.substr(6));
+    }
+  }
+  return -1;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string path = std::string(URBANMESH_SHARED_DEFAULT) + "/data/meshes/ahn3_02533_poisson_d11.ply";
+  std::vector<double> keep;
+  int threads = 0;
+  std::string outPrefix;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "--threads" && i + 1 < argc)
+      threads = std::stoi(argv[++i]);
+    else if (a == "--out" && i + 1 < argc)
+      outPrefix = argv[++i];
+    else if (a.size() > 4 && a.substr(a.size() - 4) == ".ply")
+      path = a;
+    else
+      keep.push_back(std::stod(a));
+  }
+  if (keep.empty())
+    keep = { 0.10, 0.03 };
+  try
+  {
+    auto t0 = std::chrono::steady_clock::now();
+    um::TriangleMesh mesh = umtest::readPly(path);
+    auto t1 = std::chrono::steady_clock::now();
+    const long rssRead = vmHWMkB();
+    std::printf("input %s: %zu points, %zu faces, read %.2f s, VmHWM after read %.1f MB\n",
+      path.c_str(), mesh.points.size(), mesh.triangles.size(),
+      std::chrono::duration<double>(t1 - t0).count(), rssRead / 1024.0);
+    const auto in = umtest::edgeStats(mesh);
+    std::printf("input edges %zu, boundary %zu, non-manifold %zu\n", in.edges, in.boundary,
+      in.nonManifold);
+    for (double k : keep)
+    {
+      um::DecimateOptions opt;
+      opt.targetReduction = 1.0 - k;
+      opt.threads = threads;
+      auto s = std::chrono::steady_clock::now();
+      um::DecimateResult r = um::decimate(mesh, opt);
+      auto e = std::chrono::steady_clock::now();
+      const auto st = umtest::edgeStats(r.mesh);
+      std::printf("keep %.3f: %.3f s, faces %zu -> %zu (target %.0f), points %zu, collapses %zu, "
+                  "VmHWM %.1f MB (%.1f B/input face over the input's read peak)\n",
+        k, std::chrono::duration<double>(e - s).count(), mesh.triangles.size(),
+        r.mesh.triangles.size(), std::ceil(mesh.triangles.size() * k), r.mesh.points.size(),
+        r.collapses, vmHWMkB() / 1024.0,
+        (vmHWMkB() - rssRead) * 1024.0 / double(mesh.triangles.size()));
+      std::printf("  non-manifold edges %zu, boundary edges %zu, orientation conflicts %zu, "
+                  "rejected link %zu topo %zu normal %zu quality %zu, meanVertexCost %.3g\n",
+        st.nonManifold, st.boundary, umtest::orientationConflicts(r.mesh), r.rejectedLink,
+        r.rejectedTopology, r.rejectedNormal, r.rejectedQuality, r.meanVertexCost);
+      if (!outPrefix.empty())
+        umtest::writePlyAscii(outPrefix + std::to_string(k) + ".ply", r.mesh);
+    }
+  }
+  catch (const std::exception& ex)
+  {
+    std::fprintf(stderr, "error: %s\n", ex.what());
+    return 1;
+  }
+  return 0;
+}

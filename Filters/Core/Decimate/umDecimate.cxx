@@ -1,0 +1,1278 @@
+// Garland-Heckbert quadric edge-collapse decimation with a feature penalty. See umDecimate.h.
+//
+// Data layout (all linear, no per-vertex containers):
+//   corners[3f+k]   vertex of corner k of face f (relabelled on collapse)
+//   nextCorner[c]   singly linked list of the corners of each vertex (head[v]); dead faces are
+//                   unlinked lazily while walking; a collapse splices the list of the removed
+//                   vertex onto the survivor's.
+//   quadric[v]      10 doubles
+//   heap            indexed binary heap of vertices keyed by (cheapest pair key, vertex id),
+//                   partner[v] is the other end of that pair.
+#include "umDecimate.h"
+
+#include "umParallel.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace um
+{
+namespace
+{
+constexpr std::uint8_t kLocked = 1;
+constexpr std::uint8_t kFeature = 2;
+constexpr std::uint8_t kDead = 4;
+constexpr std::uint8_t kBoundary = 8;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Quadric
+{
+  // xx xy xz xw yy yz yw zz zw ww
+  double q[10];
+
+  void setZero()
+  {
+    for (double& v : q)
+    {
+      v = 0;
+    }
+  }
+  void addPlane(const Vec3& n, double d, double w)
+  {
+    const double a = n.x(), b = n.y(), c = n.z();
+    q[0] += w * a * a;
+    q[1] += w * a * b;
+    q[2] += w * a * c;
+    q[3] += w * a * d;
+    q[4] += w * b * b;
+    q[5] += w * b * c;
+    q[6] += w * b * d;
+    q[7] += w * c * c;
+    q[8] += w * c * d;
+    q[9] += w * d * d;
+  }
+  void add(const Quadric& o)
+  {
+    for (int i = 0; i < 10; ++i)
+    {
+      q[i] += o.q[i];
+    }
+  }
+  double eval(const Vec3& p) const
+  {
+    const double x = p.x(), y = p.y(), z = p.z();
+    return x * (q[0] * x + 2 * (q[1] * y + q[2] * z + q[3])) +
+      y * (q[4] * y + 2 * (q[5] * z + q[6])) + z * (q[7] * z + 2 * q[8]) + q[9];
+  }
+};
+
+inline Quadric sum(const Quadric& a, const Quadric& b)
+{
+  Quadric r;
+  for (int i = 0; i < 10; ++i)
+  {
+    r.q[i] = a.q[i] + b.q[i];
+  }
+  return r;
+}
+
+// Optimal placement of a pair with summed quadric Q and endpoint positions pa, pb.
+// Returns the cost (>= 0) and writes the placement.
+double optimalPlacement(const Quadric& Q, const Vec3& pa, const Vec3& pb, Vec3& out)
+{
+  const double* q = Q.q;
+  const double ca = std::max(0.0, Q.eval(pa));
+  const double cb = std::max(0.0, Q.eval(pb));
+  const Vec3 d = pb - pa;
+  const double len2 = d.squaredNorm();
+  const double tr = q[0] + q[4] + q[7];
+  const double tol = 1e-12 * tr * len2;
+  // Endpoint candidate (lower cost, ties -> a).
+  const bool preferA = ca <= cb;
+  const double cEnd = preferA ? ca : cb;
+
+  // 3x3 solve by cofactors: A p = -b.
+  const double a00 = q[0], a01 = q[1], a02 = q[2], a11 = q[4], a12 = q[5], a22 = q[7];
+  const double c00 = a11 * a22 - a12 * a12;
+  const double c01 = a02 * a12 - a01 * a22;
+  const double c02 = a01 * a12 - a02 * a11;
+  const double det = a00 * c00 + a01 * c01 + a02 * c02;
+  bool haveOpt = false;
+  Vec3 p;
+  double cOpt = kInf;
+  if (tr > 0 && std::abs(det) > 1e-10 * tr * tr * tr)
+  {
+    const double c11 = a00 * a22 - a02 * a02;
+    const double c12 = a01 * a02 - a00 * a12;
+    const double c22 = a00 * a11 - a01 * a01;
+    const double bx = -q[3], by = -q[6], bz = -q[8];
+    const double inv = 1.0 / det;
+    p = Vec3((c00 * bx + c01 * by + c02 * bz) * inv, (c01 * bx + c11 * by + c12 * bz) * inv,
+      (c02 * bx + c12 * by + c22 * bz) * inv);
+    const Vec3 mid = 0.5 * (pa + pb);
+    if (p.allFinite() && (p - mid).squaredNorm() <= 16.0 * len2)
+    {
+      haveOpt = true;
+      cOpt = std::max(0.0, Q.eval(p));
+    }
+  }
+  if (!haveOpt)
+  {
+    // Minimum along the segment.
+    const Vec3 Aa(a00 * pa.x() + a01 * pa.y() + a02 * pa.z() + q[3],
+      a01 * pa.x() + a11 * pa.y() + a12 * pa.z() + q[6],
+      a02 * pa.x() + a12 * pa.y() + a22 * pa.z() + q[8]);
+    const Vec3 Ad(a00 * d.x() + a01 * d.y() + a02 * d.z(), a01 * d.x() + a11 * d.y() + a12 * d.z(),
+      a02 * d.x() + a12 * d.y() + a22 * d.z());
+    const double dAd = d.dot(Ad);
+    if (dAd > 1e-14 * tr * len2)
+    {
+      const double t = -d.dot(Aa) / dAd;
+      if (t > 0 && t < 1)
+      {
+        p = pa + t * d;
+        cOpt = std::max(0.0, Q.eval(p));
+        haveOpt = true;
+      }
+    }
+  }
+  if (!haveOpt || cEnd <= cOpt + tol)
+  {
+    out = preferA ? pa : pb;
+    return cEnd;
+  }
+  out = p;
+  return cOpt;
+}
+
+inline double triQuality(const Vec3& a, const Vec3& b, const Vec3& c, double area2)
+{
+  const double s = (b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm();
+  return s > 0 ? 2.0 * std::sqrt(3.0) * area2 / s : 0.0; // area2 = 2*area
+}
+
+struct HeapEntry
+{
+  float key;
+  std::int32_t v;
+};
+inline bool heapLess(const HeapEntry& a, const HeapEntry& b)
+{
+  return a.key < b.key || (a.key == b.key && a.v < b.v);
+}
+
+class Decimator
+{
+public:
+  Decimator(const TriangleMesh& in, const DecimateOptions& opt)
+    : In(in)
+    , Opt(opt)
+  {
+  }
+  DecimateResult run();
+
+private:
+  struct RingFace
+  {
+    std::int32_t f;
+    std::int32_t k; // corner slot of the centre vertex
+  };
+  enum Reason
+  {
+    Ok = 0,
+    Link,
+    Topology,
+    Normal,
+    Quality
+  };
+
+  // ---- topology helpers
+  template <class Fn>
+  void walk(std::int32_t v, Fn&& fn)
+  {
+    std::int32_t prev = -1;
+    std::int32_t c = Head[v];
+    while (c >= 0)
+    {
+      const std::int32_t n = Next[c];
+      const std::int32_t f = c / 3;
+      if (FaceDead[f])
+      {
+        if (prev < 0)
+        {
+          Head[v] = n;
+        }
+        else
+        {
+          Next[prev] = n;
+        }
+      }
+      else
+      {
+        fn(c, f, c - 3 * f);
+        prev = c;
+      }
+      c = n;
+    }
+  }
+  // Read-only walk (parallel init, no dead faces yet).
+  template <class Fn>
+  void walkConst(std::int32_t v, Fn&& fn) const
+  {
+    for (std::int32_t c = Head[v]; c >= 0; c = Next[c])
+    {
+      const std::int32_t f = c / 3;
+      fn(c, f, c - 3 * f);
+    }
+  }
+
+  // ---- pair evaluation: cost (unpenalised) and key; symmetric in (a,b).
+  double evalPair(std::int32_t a, std::int32_t b, Vec3& p, double* rawOut = nullptr) const
+  {
+    if (a > b)
+    {
+      std::swap(a, b);
+    }
+    const std::uint8_t fa = Flags[a], fb = Flags[b];
+    const Quadric Q = sum(Quad[a], Quad[b]);
+    double raw;
+    if ((fa & kLocked) && (fb & kLocked))
+    {
+      if (rawOut)
+      {
+        *rawOut = kInf;
+      }
+      return kInf;
+    }
+    if (fa & kLocked)
+    {
+      p = Pos[a];
+      raw = std::max(0.0, Q.eval(p));
+    }
+    else if (fb & kLocked)
+    {
+      p = Pos[b];
+      raw = std::max(0.0, Q.eval(p));
+    }
+    else if (Opt.featureSnap && ((fa ^ fb) & kFeature))
+    {
+      p = (fa & kFeature) ? Pos[a] : Pos[b];
+      raw = std::max(0.0, Q.eval(p));
+    }
+    else
+    {
+      raw = optimalPlacement(Q, Pos[a], Pos[b], p);
+    }
+    if (rawOut)
+    {
+      *rawOut = raw;
+    }
+    if ((fa | fb) & kFeature)
+    {
+      return penalise(raw);
+    }
+    return raw;
+  }
+  double penalise(double raw) const
+  {
+    if (Opt.penalty == FeaturePenalty::Multiplicative)
+    {
+      return raw * Opt.featureWeight;
+    }
+    return raw + Penalty;
+  }
+
+  // ---- heap
+  void heapSet(std::int32_t v, float key);
+  void heapRemove(std::int32_t v);
+  void siftUp(std::size_t i);
+  void siftDown(std::size_t i);
+  void place(std::size_t i, const HeapEntry& e)
+  {
+    H[i] = e;
+    HPos[e.v] = static_cast<std::int32_t>(i);
+  }
+
+  // ---- steps
+  void validateInput();
+  void buildTopology();
+  void computeQuadrics();
+  void initialCosts();
+  void recompute(std::int32_t v);
+  bool revalidate(std::int32_t v);
+  Reason check(std::int32_t u, std::int32_t w, const Vec3& p);
+  void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
+  void countReject(Reason r)
+  {
+    switch (r)
+    {
+      case Link:
+        ++Res.rejectedLink;
+        break;
+      case Topology:
+        ++Res.rejectedTopology;
+        break;
+      case Normal:
+        ++Res.rejectedNormal;
+        break;
+      case Quality:
+        ++Res.rejectedQuality;
+        break;
+      default:
+        break;
+    }
+  }
+  void buildOutput();
+
+  const TriangleMesh& In;
+  const DecimateOptions& Opt;
+  DecimateResult Res;
+
+  std::size_t NV = 0, NF = 0;
+  Vec3 Center = Vec3::Zero();
+  std::vector<Vec3> Pos;
+  std::vector<Quadric> Quad;
+  std::vector<std::int32_t> Corners, Next, Head;
+  std::vector<std::uint8_t> FaceDead, Flags;
+  std::vector<std::int32_t> Partner, HPos;
+  std::vector<HeapEntry> H;
+  std::vector<std::int32_t> SrcA, SrcB;
+  std::vector<float> SrcT;
+  std::vector<std::uint32_t> Mark;
+  std::uint32_t Stamp = 0;
+  double Penalty = 0;
+  double CosMax = -2;
+  std::size_t LiveFaces = 0;
+
+  // scratch of check() reused by collapse()
+  std::vector<RingFace> RU, RW;
+  std::vector<std::int32_t> Nbrs;
+  std::vector<std::pair<double, std::int32_t>> Cand;
+
+  std::uint32_t newStamp(std::uint32_t step)
+  {
+    if (Stamp > 0xF0000000u)
+    {
+      std::fill(Mark.begin(), Mark.end(), 0u);
+      Stamp = 0;
+    }
+    Stamp += step;
+    return Stamp;
+  }
+};
+
+void Decimator::validateInput()
+{
+  if (In.points.empty() || In.triangles.empty())
+  {
+    throw Error("decimate: empty input mesh (" + std::to_string(In.points.size()) + " points, " +
+      std::to_string(In.triangles.size()) + " triangles)");
+  }
+  if (In.points.size() >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) ||
+    In.triangles.size() * 3 >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+  {
+    throw Error("decimate: mesh too large for 32-bit indices");
+  }
+  if (!allFinite(In.points))
+  {
+    throw Error("decimate: input has NaN or infinite coordinates");
+  }
+  const auto n = static_cast<std::int64_t>(In.points.size());
+  for (std::size_t f = 0; f < In.triangles.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int64_t v = In.triangles[f][k];
+      if (v < 0 || v >= n)
+      {
+        std::ostringstream s;
+        s << "decimate: triangle " << f << " has point index " << v << " out of range [0," << n
+          << ")";
+        throw Error(s.str());
+      }
+    }
+  }
+  if (!Opt.featureMask.empty() && Opt.featureMask.size() != In.points.size())
+  {
+    throw Error("decimate: featureMask has " + std::to_string(Opt.featureMask.size()) +
+      " entries, expected one per point (" + std::to_string(In.points.size()) + ")");
+  }
+  if (!Opt.lockedMask.empty() && Opt.lockedMask.size() != In.points.size())
+  {
+    throw Error("decimate: lockedMask has " + std::to_string(Opt.lockedMask.size()) +
+      " entries, expected one per point (" + std::to_string(In.points.size()) + ")");
+  }
+  if (!(Opt.targetReduction >= 0 && Opt.targetReduction < 1))
+  {
+    throw Error("decimate: targetReduction must be in [0,1)");
+  }
+  if (Opt.virtualPairDistance > 0)
+  {
+    throw Error("decimate: virtual pairs (virtualPairDistance > 0) are not implemented");
+  }
+  if (!std::isfinite(Opt.penaltyScale) || !std::isfinite(Opt.featureWeight) ||
+    !std::isfinite(Opt.boundaryWeight) || Opt.boundaryWeight < 0 || Opt.featureWeight < 0)
+  {
+    throw Error("decimate: penaltyScale, featureWeight, boundaryWeight must be finite (weights >= 0)");
+  }
+}
+
+void Decimator::buildTopology()
+{
+  NV = In.points.size();
+  // Faces with a repeated index are dropped (they carry no surface).
+  Corners.reserve(In.triangles.size() * 3);
+  for (const Tri& t : In.triangles)
+  {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+    {
+      continue;
+    }
+    Corners.push_back(t[0]);
+    Corners.push_back(t[1]);
+    Corners.push_back(t[2]);
+  }
+  NF = Corners.size() / 3;
+  if (NF == 0)
+  {
+    throw Error("decimate: input has no non-degenerate triangle");
+  }
+  LiveFaces = NF;
+  FaceDead.assign(NF, 0);
+  Head.assign(NV, -1);
+  Next.resize(Corners.size());
+  // Insert in reverse so every list is in increasing corner order.
+  for (std::size_t c = Corners.size(); c-- > 0;)
+  {
+    const std::int32_t v = Corners[c];
+    Next[c] = Head[v];
+    Head[v] = static_cast<std::int32_t>(c);
+  }
+
+  // Centre the coordinates (precision of the quadrics far from the origin).
+  Eigen::Vector3d lo = In.points[0], hi = In.points[0];
+  for (const Vec3& p : In.points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  Center = 0.5 * (lo + hi);
+  Pos.resize(NV);
+  Flags.assign(NV, 0);
+  const bool lockFeatures = Opt.penalty == FeaturePenalty::Lock;
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    Pos[v] = In.points[v] - Center;
+    std::uint8_t fl = 0;
+    if (!Opt.lockedMask.empty() && Opt.lockedMask[v])
+    {
+      fl |= kLocked;
+    }
+    if (!Opt.featureMask.empty() && Opt.featureMask[v])
+    {
+      fl |= lockFeatures ? kLocked : kFeature;
+    }
+    if (Head[v] < 0)
+    {
+      fl |= kDead; // unreferenced
+    }
+    Flags[v] = fl;
+  }
+  SrcA.resize(NV);
+  SrcB.resize(NV);
+  SrcT.assign(NV, 0.f);
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    SrcA[v] = SrcB[v] = static_cast<std::int32_t>(v);
+  }
+  Mark.assign(NV, 0u);
+  Partner.assign(NV, -1);
+  HPos.assign(NV, -1);
+}
+
+void Decimator::computeQuadrics()
+{
+  Quad.resize(NV);
+  const bool area = Opt.areaWeightedQuadrics;
+  const bool boundary = Opt.boundaryConstraints && Opt.boundaryWeight > 0;
+  const bool lockB = Opt.lockBoundary;
+  parallelChunks(
+    NV, 4096,
+    [&](std::size_t, std::size_t b, std::size_t e) {
+      std::vector<std::pair<std::int32_t, std::int32_t>> cnt; // (neighbour, face or -1 if >1)
+      std::vector<std::int32_t> cntN;
+      for (std::size_t vi = b; vi < e; ++vi)
+      {
+        const auto v = static_cast<std::int32_t>(vi);
+        Quadric& Q = Quad[v];
+        Q.setZero();
+        cnt.clear();
+        cntN.clear();
+        walkConst(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
+          const Vec3& p0 = Pos[Corners[3 * f]];
+          const Vec3& p1 = Pos[Corners[3 * f + 1]];
+          const Vec3& p2 = Pos[Corners[3 * f + 2]];
+          const Vec3 c = (p1 - p0).cross(p2 - p0);
+          const double len = c.norm();
+          if (len > 0)
+          {
+            const Vec3 n = c / len;
+            Q.addPlane(n, -n.dot(p0), area ? 0.5 * len : 1.0);
+          }
+          if (boundary || lockB)
+          {
+            for (int j = 1; j <= 2; ++j)
+            {
+              const std::int32_t x = Corners[3 * f + (k + j) % 3];
+              std::size_t i = 0;
+              for (; i < cnt.size(); ++i)
+              {
+                if (cnt[i].first == x)
+                {
+                  break;
+                }
+              }
+              if (i == cnt.size())
+              {
+                cnt.emplace_back(x, f);
+                cntN.push_back(1);
+              }
+              else
+              {
+                ++cntN[i];
+              }
+            }
+          }
+        });
+        bool isBoundary = false;
+        for (std::size_t i = 0; i < cnt.size(); ++i)
+        {
+          if (cntN[i] != 1)
+          {
+            continue;
+          }
+          isBoundary = true;
+          if (!boundary)
+          {
+            continue;
+          }
+          const std::int32_t f = cnt[i].second;
+          const Vec3& p0 = Pos[Corners[3 * f]];
+          const Vec3& p1 = Pos[Corners[3 * f + 1]];
+          const Vec3& p2 = Pos[Corners[3 * f + 2]];
+          const Vec3 fn = (p1 - p0).cross(p2 - p0);
+          const Vec3 ed = Pos[cnt[i].first] - Pos[v];
+          Vec3 bn = ed.cross(fn);
+          const double bl = bn.norm();
+          if (bl > 0)
+          {
+            bn /= bl;
+            Q.addPlane(bn, -bn.dot(Pos[v]),
+              Opt.boundaryWeight * (area ? ed.squaredNorm() : 1.0));
+          }
+        }
+        if (isBoundary)
+        {
+          Flags[v] |= kBoundary | (lockB ? kLocked : 0);
+        }
+      }
+    },
+    Opt.threads);
+}
+
+void Decimator::initialCosts()
+{
+  // Per vertex: cheapest unpenalised pair among non-feature pairs (key0) and cheapest raw cost
+  // among feature pairs (raw1); the penalty is monotone so the best key follows.
+  std::vector<double> rawMin(NV, kInf);
+  std::vector<double> key0(NV, kInf), raw1(NV, kInf);
+  std::vector<std::int32_t> part1(NV, -1);
+  parallelChunks(
+    NV, 2048,
+    [&](std::size_t, std::size_t b, std::size_t e) {
+      std::vector<std::int32_t> nb;
+      for (std::size_t vi = b; vi < e; ++vi)
+      {
+        const auto v = static_cast<std::int32_t>(vi);
+        if (Flags[v] & kDead)
+        {
+          continue;
+        }
+        nb.clear();
+        walkConst(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
+          for (int j = 1; j <= 2; ++j)
+          {
+            const std::int32_t x = Corners[3 * f + (k + j) % 3];
+            if (std::find(nb.begin(), nb.end(), x) == nb.end())
+            {
+              nb.push_back(x);
+            }
+          }
+        });
+        double best0 = kInf, best1 = kInf, bestRaw = kInf;
+        std::int32_t p0 = -1, p1 = -1;
+        for (std::int32_t x : nb)
+        {
+          Vec3 p;
+          double raw;
+          evalPair(v, x, p, &raw);
+          if (raw == kInf)
+          {
+            continue;
+          }
+          const bool pen = ((Flags[v] | Flags[x]) & kFeature) != 0;
+          bestRaw = std::min(bestRaw, raw);
+          if (pen)
+          {
+            if (raw < best1 || (raw == best1 && x < p1))
+            {
+              best1 = raw;
+              p1 = x;
+            }
+          }
+          else if (raw < best0 || (raw == best0 && x < p0))
+          {
+            best0 = raw;
+            p0 = x;
+          }
+        }
+        rawMin[v] = bestRaw;
+        key0[v] = best0;
+        Partner[v] = p0;
+        raw1[v] = best1;
+        part1[v] = p1;
+      }
+    },
+    Opt.threads);
+
+  double s = 0;
+  std::size_t n = 0;
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    if (rawMin[v] < kInf)
+    {
+      s += rawMin[v];
+      ++n;
+    }
+  }
+  Res.meanVertexCost = n ? s / static_cast<double>(n) : 0.0;
+  Penalty = Opt.penalty == FeaturePenalty::Additive ? Opt.penaltyScale * Res.meanVertexCost : 0.0;
+  Res.additivePenalty = Penalty;
+
+  H.clear();
+  H.reserve(NV);
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    double k = key0[v];
+    if (part1[v] >= 0)
+    {
+      const double k1 = penalise(raw1[v]);
+      if (k1 < k || (k1 == k && part1[v] < Partner[v]))
+      {
+        k = k1;
+        Partner[v] = part1[v];
+      }
+    }
+    if (k < kInf && Partner[v] >= 0)
+    {
+      H.push_back({ static_cast<float>(k), static_cast<std::int32_t>(v) });
+    }
+    else
+    {
+      Partner[v] = -1;
+    }
+  }
+  for (std::size_t i = 0; i < H.size(); ++i)
+  {
+    HPos[H[i].v] = static_cast<std::int32_t>(i);
+  }
+  for (std::size_t i = H.size() / 2; i-- > 0;)
+  {
+    siftDown(i);
+  }
+}
+
+void Decimator::siftUp(std::size_t i)
+{
+  const HeapEntry e = H[i];
+  while (i > 0)
+  {
+    const std::size_t p = (i - 1) / 2;
+    if (!heapLess(e, H[p]))
+    {
+      break;
+    }
+    place(i, H[p]);
+    i = p;
+  }
+  place(i, e);
+}
+
+void Decimator::siftDown(std::size_t i)
+{
+  const HeapEntry e = H[i];
+  const std::size_t n = H.size();
+  for (;;)
+  {
+    std::size_t c = 2 * i + 1;
+    if (c >= n)
+    {
+      break;
+    }
+    if (c + 1 < n && heapLess(H[c + 1], H[c]))
+    {
+      ++c;
+    }
+    if (!heapLess(H[c], e))
+    {
+      break;
+    }
+    place(i, H[c]);
+    i = c;
+  }
+  place(i, e);
+}
+
+void Decimator::heapSet(std::int32_t v, float key)
+{
+  const std::int32_t i = HPos[v];
+  if (i < 0)
+  {
+    H.push_back({ key, v });
+    HPos[v] = static_cast<std::int32_t>(H.size() - 1);
+    siftUp(H.size() - 1);
+    return;
+  }
+  const float old = H[i].key;
+  H[i].key = key;
+  if (key < old)
+  {
+    siftUp(static_cast<std::size_t>(i));
+  }
+  else
+  {
+    siftDown(static_cast<std::size_t>(i));
+  }
+}
+
+void Decimator::heapRemove(std::int32_t v)
+{
+  const std::int32_t i = HPos[v];
+  if (i < 0)
+  {
+    return;
+  }
+  HPos[v] = -1;
+  const HeapEntry last = H.back();
+  H.pop_back();
+  if (static_cast<std::size_t>(i) < H.size())
+  {
+    const HeapEntry old = H[i];
+    place(static_cast<std::size_t>(i), last);
+    if (heapLess(last, old))
+    {
+      siftUp(static_cast<std::size_t>(i));
+    }
+    else
+    {
+      siftDown(static_cast<std::size_t>(i));
+    }
+  }
+}
+
+// Full re-evaluation of the cheapest pair of v.
+void Decimator::recompute(std::int32_t v)
+{
+  const std::uint32_t s = newStamp(1);
+  double best = kInf;
+  std::int32_t bp = -1;
+  walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
+    for (int j = 1; j <= 2; ++j)
+    {
+      const std::int32_t x = Corners[3 * f + (k + j) % 3];
+      if (Mark[x] == s)
+      {
+        continue;
+      }
+      Mark[x] = s;
+      Vec3 p;
+      const double key = evalPair(v, x, p);
+      if (key < best || (key == best && x < bp))
+      {
+        best = key;
+        bp = x;
+      }
+    }
+  });
+  Partner[v] = bp;
+  if (bp >= 0 && best < kInf)
+  {
+    heapSet(v, static_cast<float>(best));
+  }
+  else
+  {
+    Partner[v] = -1;
+    heapRemove(v);
+  }
+}
+
+// After the pair of v was rejected: the cheapest pair of v that passes the checks, or remove v
+// from the queue (it is re-evaluated when its neighbourhood changes). Returns true if found.
+bool Decimator::revalidate(std::int32_t v)
+{
+  const std::uint32_t s = newStamp(1);
+  Cand.clear();
+  walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
+    for (int j = 1; j <= 2; ++j)
+    {
+      const std::int32_t x = Corners[3 * f + (k + j) % 3];
+      if (Mark[x] != s)
+      {
+        Mark[x] = s;
+        Cand.emplace_back(0.0, x);
+      }
+    }
+  });
+  for (auto& c : Cand)
+  {
+    Vec3 p;
+    c.first = evalPair(v, c.second, p);
+  }
+  std::sort(Cand.begin(), Cand.end());
+  const std::vector<std::pair<double, std::int32_t>> cand = Cand; // check() reuses scratch
+  for (const auto& c : cand)
+  {
+    if (c.first == kInf || c.second == Partner[v])
+    {
+      continue;
+    }
+    Vec3 p;
+    evalPair(v, c.second, p);
+    if (check(v, c.second, p) == Ok)
+    {
+      Partner[v] = c.second;
+      heapSet(v, static_cast<float>(c.first));
+      return true;
+    }
+  }
+  Partner[v] = -1;
+  heapRemove(v);
+  return false;
+}
+
+// Safety checks of collapsing u and w into a vertex at p. Fills RU, RW, Nbrs.
+Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p)
+{
+  RU.clear();
+  RW.clear();
+  Nbrs.clear();
+  walk(u, [&](std::int32_t, std::int32_t f, std::int32_t k) { RU.push_back({ f, k }); });
+  walk(w, [&](std::int32_t, std::int32_t f, std::int32_t k) { RW.push_back({ f, k }); });
+  const std::uint32_t s = newStamp(3); // s: N(u) only, s+1: both, s+2: N(w) only
+  std::size_t nu = 0, nw = 0, common = 0, shared = 0;
+  std::int32_t opp[2] = { -1, -1 };
+  std::size_t nOpp = 0;
+  bool oppDistinct = true;
+  for (const RingFace& r : RU)
+  {
+    const std::int32_t a = Corners[3 * r.f + (r.k + 1) % 3];
+    const std::int32_t b = Corners[3 * r.f + (r.k + 2) % 3];
+    if (a == w || b == w)
+    {
+      const std::int32_t o = a == w ? b : a;
+      if (nOpp < 2)
+      {
+        opp[nOpp] = o;
+      }
+      if (nOpp == 1 && opp[0] == o)
+      {
+        oppDistinct = false;
+      }
+      ++nOpp;
+      ++shared;
+    }
+    for (std::int32_t x : { a, b })
+    {
+      if (Mark[x] != s)
+      {
+        Mark[x] = s;
+        ++nu;
+        if (x != w)
+        {
+          Nbrs.push_back(x);
+        }
+      }
+    }
+  }
+  for (const RingFace& r : RW)
+  {
+    for (int j = 1; j <= 2; ++j)
+    {
+      const std::int32_t x = Corners[3 * r.f + (r.k + j) % 3];
+      if (Mark[x] == s)
+      {
+        if (x != w)
+        {
+          Mark[x] = s + 1;
+          ++nw;
+          ++common;
+        }
+      }
+      else if (Mark[x] != s + 1 && Mark[x] != s + 2)
+      {
+        Mark[x] = s + 2;
+        ++nw;
+        if (x != u)
+        {
+          Nbrs.push_back(x);
+        }
+      }
+    }
+  }
+  if (shared == 0)
+  {
+    return Link; // not an edge any more (cannot happen with consistent bookkeeping)
+  }
+  const bool uBoundary = nu != RU.size();
+  const bool wBoundary = nw != RW.size();
+  if (Opt.preventNonManifold)
+  {
+    if (shared > 2 || !oppDistinct)
+    {
+      return Link;
+    }
+    if (common != shared)
+    {
+      return Link;
+    }
+    if (uBoundary && wBoundary && shared != 1)
+    {
+      return Link;
+    }
+  }
+  if (Opt.preserveTopology)
+  {
+    const std::size_t remaining = RU.size() + RW.size() - 2 * shared;
+    if (remaining == 0)
+    {
+      return Topology;
+    }
+    if (!uBoundary && !wBoundary && remaining < 3)
+    {
+      return Topology;
+    }
+    if (shared == 1)
+    {
+      // Opposite vertex whose only face is the one removed: a triangle loop would vanish.
+      std::size_t faces = 0;
+      walk(opp[0], [&](std::int32_t, std::int32_t, std::int32_t) { ++faces; });
+      if (faces <= 1)
+      {
+        return Topology;
+      }
+    }
+  }
+  const bool normals = Opt.maxNormalDeviationDeg > 0;
+  const bool quality = Opt.minTriangleQuality > 0;
+  if (normals || quality)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      const std::vector<RingFace>& R = side == 0 ? RU : RW;
+      const std::int32_t other = side == 0 ? w : u;
+      for (const RingFace& r : R)
+      {
+        const std::int32_t a = Corners[3 * r.f + (r.k + 1) % 3];
+        const std::int32_t b = Corners[3 * r.f + (r.k + 2) % 3];
+        if (a == other || b == other)
+        {
+          continue;
+        }
+        const Vec3& pc = Pos[Corners[3 * r.f + r.k]];
+        const Vec3& pa = Pos[a];
+        const Vec3& pb = Pos[b];
+        const Vec3 nOld = (pa - pc).cross(pb - pc);
+        const Vec3 nNew = (pa - p).cross(pb - p);
+        const double lNew2 = nNew.squaredNorm();
+        if (normals)
+        {
+          const double lOld2 = nOld.squaredNorm();
+          const double dot = nOld.dot(nNew);
+          if (lNew2 <= 1e-24 * lOld2 || dot <= 0 ||
+            dot * dot < CosMax * CosMax * lOld2 * lNew2)
+          {
+            return Normal;
+          }
+        }
+        if (quality)
+        {
+          const double qNew = triQuality(p, pa, pb, std::sqrt(lNew2));
+          if (qNew < Opt.minTriangleQuality)
+          {
+            const double qOld = triQuality(pc, pa, pb, nOld.norm());
+            if (qNew < qOld)
+            {
+              return Quality;
+            }
+          }
+        }
+      }
+    }
+  }
+  return Ok;
+}
+
+void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
+{
+  // Kill the shared faces.
+  for (const RingFace& r : RU)
+  {
+    const std::int32_t a = Corners[3 * r.f + (r.k + 1) % 3];
+    const std::int32_t b = Corners[3 * r.f + (r.k + 2) % 3];
+    if (a == w || b == w)
+    {
+      FaceDead[r.f] = 1;
+      --LiveFaces;
+    }
+  }
+  // Relabel w's corners and splice its list onto u's.
+  std::int32_t tail = -1;
+  walk(w, [&](std::int32_t c, std::int32_t, std::int32_t) {
+    Corners[c] = u;
+    tail = c;
+  });
+  if (tail >= 0)
+  {
+    Next[tail] = Head[u];
+    Head[u] = Head[w];
+  }
+  Head[w] = -1;
+
+  // Point-data source of the merged vertex.
+  if (p == Pos[u])
+  {
+    // u keeps its source
+  }
+  else if (p == Pos[w])
+  {
+    SrcA[u] = SrcA[w];
+    SrcB[u] = SrcB[w];
+    SrcT[u] = SrcT[w];
+  }
+  else
+  {
+    const std::int32_t a = SrcT[u] < 0.5f ? SrcA[u] : SrcB[u];
+    const std::int32_t b = SrcT[w] < 0.5f ? SrcA[w] : SrcB[w];
+    const Vec3 pa = In.points[a] - Center;
+    const Vec3 d = (In.points[b] - Center) - pa;
+    const double l2 = d.squaredNorm();
+    double t = l2 > 0 ? d.dot(p - pa) / l2 : 0.0;
+    t = std::min(1.0, std::max(0.0, t));
+    SrcA[u] = a;
+    SrcB[u] = b;
+    SrcT[u] = static_cast<float>(t);
+    if (a == b)
+    {
+      SrcT[u] = 0.f;
+    }
+  }
+  Pos[u] = p;
+  Quad[u].add(Quad[w]);
+  Flags[u] |= Flags[w] & (kFeature | kBoundary);
+  Flags[w] |= kDead;
+  heapRemove(w);
+  Partner[w] = -1;
+  ++Res.collapses;
+
+  // Re-evaluate the pairs of u; neighbours take the new pair if cheaper, or re-evaluate fully
+  // when their cheapest pair involved u or w.
+  double best = kInf;
+  std::int32_t bp = -1;
+  for (std::int32_t x : Nbrs)
+  {
+    Vec3 q;
+    const double key = evalPair(u, x, q);
+    if (key < best || (key == best && x < bp))
+    {
+      best = key;
+      bp = x;
+    }
+    if (Flags[x] & kDead)
+    {
+      continue;
+    }
+    const std::int32_t px = Partner[x];
+    if (px == u || px == w || px < 0 || HPos[x] < 0)
+    {
+      Cand.emplace_back(0.0, x); // recompute after (needs the walk scratch)
+      continue;
+    }
+    const float fk = static_cast<float>(key);
+    const HeapEntry& cur = H[HPos[x]];
+    if (fk < cur.key || (fk == cur.key && u < px))
+    {
+      Partner[x] = u;
+      heapSet(x, fk);
+    }
+  }
+  Partner[u] = bp;
+  if (bp >= 0 && best < kInf)
+  {
+    heapSet(u, static_cast<float>(best));
+  }
+  else
+  {
+    Partner[u] = -1;
+    heapRemove(u);
+  }
+}
+
+void Decimator::buildOutput()
+{
+  std::vector<std::int32_t> map(NV, -1);
+  for (std::size_t f = 0; f < NF; ++f)
+  {
+    if (FaceDead[f])
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      map[Corners[3 * f + k]] = 0;
+    }
+  }
+  std::int32_t n = 0;
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    if (map[v] == 0)
+    {
+      map[v] = n++;
+    }
+  }
+  TriangleMesh& out = Res.mesh;
+  out.points.resize(n);
+  Res.sourceA.resize(n);
+  Res.sourceB.resize(n);
+  Res.sourceT.resize(n);
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    const std::int32_t i = map[v];
+    if (i < 0)
+    {
+      continue;
+    }
+    const bool original = SrcA[v] == SrcB[v] && SrcT[v] == 0.f;
+    out.points[i] = original ? In.points[SrcA[v]] : Vec3(Pos[v] + Center);
+    Res.sourceA[i] = SrcA[v];
+    Res.sourceB[i] = SrcB[v];
+    Res.sourceT[i] = SrcT[v];
+  }
+  out.triangles.clear();
+  out.triangles.reserve(LiveFaces);
+  for (std::size_t f = 0; f < NF; ++f)
+  {
+    if (FaceDead[f])
+    {
+      continue;
+    }
+    const Tri t{ map[Corners[3 * f]], map[Corners[3 * f + 1]], map[Corners[3 * f + 2]] };
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+    {
+      continue;
+    }
+    out.triangles.push_back(t);
+  }
+}
+
+DecimateResult Decimator::run()
+{
+  validateInput();
+  reportProgress(Opt.progress, 0.0);
+  buildTopology();
+  if (Opt.maxNormalDeviationDeg > 0)
+  {
+    CosMax = std::cos(std::min(180.0, Opt.maxNormalDeviationDeg) * M_PI / 180.0);
+  }
+  computeQuadrics();
+  reportProgress(Opt.progress, 0.05);
+  initialCosts();
+  reportProgress(Opt.progress, 0.1);
+
+  std::size_t target;
+  if (Opt.targetFaces >= 0)
+  {
+    target = static_cast<std::size_t>(Opt.targetFaces);
+  }
+  else
+  {
+    target = static_cast<std::size_t>(
+      std::ceil(static_cast<double>(In.triangles.size()) * (1.0 - Opt.targetReduction)));
+  }
+  const std::size_t toRemove = LiveFaces > target ? LiveFaces - target : 0;
+  const std::size_t startFaces = LiveFaces;
+  std::size_t iter = 0;
+  while (LiveFaces > target && !H.empty())
+  {
+    if ((++iter & 0x3FFF) == 0 && Opt.progress)
+    {
+      const double done = toRemove ? double(startFaces - LiveFaces) / double(toRemove) : 1.0;
+      reportProgress(Opt.progress, 0.1 + 0.85 * std::min(1.0, done));
+    }
+    const HeapEntry top = H[0];
+    if (Opt.maxError >= 0 && top.key > Opt.maxError)
+    {
+      break;
+    }
+    const std::int32_t u = top.v;
+    const std::int32_t w = Partner[u];
+    if (w < 0 || (Flags[w] & kDead))
+    {
+      recompute(u);
+      continue;
+    }
+    Vec3 p;
+    const double key = evalPair(u, w, p);
+    if (key == kInf)
+    {
+      recompute(u);
+      continue;
+    }
+    const Reason r = check(u, w, p);
+    if (r != Ok)
+    {
+      countReject(r);
+      revalidate(u);
+      continue;
+    }
+    // Survivor: a locked/snapped endpoint keeps its index (placement equals its position).
+    std::int32_t keep = u, gone = w;
+    if (p == Pos[w] && p != Pos[u])
+    {
+      std::swap(keep, gone);
+      std::swap(RU, RW);
+    }
+    Cand.clear();
+    collapse(keep, gone, p);
+    const std::vector<std::pair<double, std::int32_t>> redo = Cand;
+    for (const auto& c : redo)
+    {
+      recompute(c.second);
+    }
+  }
+  Res.targetNotReached = LiveFaces > target;
+  buildOutput();
+  reportProgress(Opt.progress, 1.0);
+  return std::move(Res);
+}
+} // namespace
+
+DecimateResult decimate(const TriangleMesh& input, const DecimateOptions& options)
+{
+  Decimator d(input, options);
+  return d.run();
+}
+} // namespace um

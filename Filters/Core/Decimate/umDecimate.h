@@ -1,0 +1,166 @@
+// Garland-Heckbert quadric edge-collapse decimation with a feature penalty (thesis eq. 4.5).
+// VTK-free core of vtkFeaturePreservingDecimate: plain C++17 + Eigen.
+#pragma once
+
+#include "umTypes.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace um
+{
+/// How feature vertices (DecimateOptions::featureMask) are protected.
+enum class FeaturePenalty
+{
+  /// Thesis eq. 4.5: cost(pair) + penaltyScale * meanVertexCost.
+  Additive,
+  /// cost(pair) * featureWeight. Note: a pair whose QEM cost is 0 (flat region) stays at 0.
+  Multiplicative,
+  /// Feature vertices are treated like locked vertices: they never move or disappear.
+  Lock
+};
+
+/// Options of decimate(). Defaults are those of vtkFeaturePreservingDecimate.
+struct DecimateOptions
+{
+  /// Fraction of the input faces to remove, in [0,1).
+  double targetReduction = 0.9;
+  /// >= 0: stop at this many faces instead (overrides targetReduction).
+  std::int64_t targetFaces = -1;
+  /// >= 0: also stop as soon as the cheapest remaining collapse has a queue key (the penalised
+  /// cost, same units as DecimateResult::meanVertexCost) larger than this.
+  double maxError = -1;
+
+  /// Empty, or one entry per input point; non-zero marks a feature vertex.
+  std::vector<std::uint8_t> featureMask;
+  /// How a pair with a feature endpoint is penalised. A pair (v1,v2) is penalised once (not
+  /// twice) when v1 OR v2 is a feature vertex. After a collapse the merged vertex is a feature
+  /// vertex when either endpoint was one.
+  FeaturePenalty penalty = FeaturePenalty::Additive;
+  /// Additive: penalty = penaltyScale * meanVertexCost (1.0 = thesis eq. 4.5).
+  double penaltyScale = 1.0;
+  /// Multiplicative: cost factor for penalised pairs.
+  double featureWeight = 10.0;
+  /// Placement of a penalised pair with exactly one feature endpoint.
+  /// true (default): the feature vertex keeps its position and the other endpoint moves onto it
+  /// (the feature point is preserved exactly; its cost is v_f^T (Q1+Q2) v_f + penalty).
+  /// false: thesis-literal reading "the placement is not changed": the usual optimal QEM
+  /// placement, only the cost is penalised.
+  /// Pairs of two feature vertices always use the optimal QEM placement.
+  bool featureSnap = true;
+
+  /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
+  /// with one locked endpoint collapses onto it; a pair of two locked vertices never collapses.
+  std::vector<std::uint8_t> lockedMask;
+
+  /// > 0: also consider non-edge pairs closer than this (Garland-Heckbert virtual pairs).
+  /// \bug Not implemented yet: a value > 0 throws um::Error.
+  double virtualPairDistance = 0;
+
+  /// true: the quadric of each face plane is weighted by the face area, so costs are
+  /// area * squared distance (resolution-independent); false: weight 1 per face (costs are sums
+  /// of squared distances).
+  bool areaWeightedQuadrics = true;
+  /// Link condition: reject a collapse (a,b) unless the vertices adjacent to both a and b are
+  /// exactly the third vertices of the faces containing edge ab; also reject joining two
+  /// boundary vertices through an interior edge. A manifold input then stays manifold.
+  bool preventNonManifold = true;
+  /// Reject collapses that rotate the normal of any surviving incident face by more than this
+  /// (degrees), which includes flipping it; also rejects faces that become zero-area.
+  /// <= 0 turns the check off (then faces may flip).
+  double maxNormalDeviationDeg = 60;
+  /// Reject collapses creating a triangle whose quality q = 4*sqrt(3)*area / (l0^2+l1^2+l2^2)
+  /// (1 = equilateral, 0 = degenerate) is below this AND below the quality that face had before
+  /// (so slivers of the input can still be improved). <= 0 turns it off.
+  double minTriangleQuality = 0.05;
+  /// Add, for every boundary edge, the quadric of the plane through the edge perpendicular to
+  /// its face, weighted by boundaryWeight (times the squared edge length when
+  /// areaWeightedQuadrics), so boundaries stay in place.
+  bool boundaryConstraints = true;
+  double boundaryWeight = 1000;
+  /// true: boundary vertices of the input are locked.
+  bool lockBoundary = false;
+  /// true: a mesh component never degenerates: reject collapses that would turn a closed
+  /// component of 4 faces (tetrahedron) or an open component into a flat/double-sided sheet or
+  /// make it vanish (an opposite vertex of valence 3, or a merged vertex left with no face).
+  /// Together with preventNonManifold (both default) on an edge-manifold input this keeps the
+  /// number of components, the number of boundary loops and the Euler characteristic of every
+  /// component (hence the genus): the output has no new holes and no closed hole.
+  /// It does not prevent geometric self-intersections.
+  bool preserveTopology = true;
+
+  /// Worker threads for the initial quadric/cost computation (0: um::defaultThreadCount()).
+  /// The output is bit-identical for any value.
+  int threads = 0;
+  /// Called with a fraction in [0,1]; returning false aborts (decimate throws um::Aborted).
+  ProgressCallback progress;
+};
+
+/// Result of decimate().
+struct DecimateResult
+{
+  /// Clean output: only used points (in increasing order of their surviving working vertex),
+  /// no face with repeated indices.
+  TriangleMesh mesh;
+  /// For carrying point data: output vertex i is the interpolation of input vertices
+  /// sourceA[i] and sourceB[i] with weight sourceT[i] (0 -> A, 1 -> B). An output vertex that
+  /// kept an input position exactly has sourceA == sourceB and sourceT == 0. Otherwise A and B are
+  /// input vertices representing the two endpoints of the last collapse that moved it and T is
+  /// the position of the new point projected onto the segment between them (clamped to [0,1]).
+  std::vector<std::int32_t> sourceA, sourceB;
+  std::vector<float> sourceT;
+
+  std::size_t collapses = 0;
+  /// The mean QEM vertex cost of eq. 4.5, see decimate().
+  double meanVertexCost = 0;
+  /// The penalty added by FeaturePenalty::Additive (penaltyScale * meanVertexCost).
+  double additivePenalty = 0;
+  /// Collapses rejected (a rejected candidate may be retried later), by reason.
+  std::size_t rejectedLink = 0;      ///< preventNonManifold
+  std::size_t rejectedTopology = 0;  ///< preserveTopology
+  std::size_t rejectedNormal = 0;    ///< maxNormalDeviationDeg
+  std::size_t rejectedQuality = 0;   ///< minTriangleQuality
+  /// True when the queue ran out (or maxError stopped it) before the face target was reached.
+  bool targetNotReached = false;
+};
+
+/// Decimates a triangle mesh by quadric edge collapses (Garland & Heckbert 1997) with the feature
+/// penalty of the thesis (eq. 4.5).
+///
+/// Quadrics: each face contributes the quadric of its plane (weighted by its area when
+/// areaWeightedQuadrics) to its three vertices; boundary constraint planes are added (see
+/// DecimateOptions). A pair (v1,v2) (only mesh edges) has Q = Q1 + Q2; its placement minimises
+/// v^T Q v by solving the 3x3 system; if that is ill-conditioned (or the solution lies farther
+/// than 4 edge lengths from the edge), the minimum along the segment v1-v2 is used instead. An
+/// endpoint is preferred over the optimum when its cost is no higher (within 1e-12 relative), so
+/// vertices in flat regions and on straight creases keep input positions exactly.
+/// Locked endpoints / featureSnap fix the placement, see DecimateOptions.
+///
+/// Mean vertex cost (eq. 4.5, "mean of v^T Q_v v over the n vertices"): taken literally that is
+/// 0, since every plane of Q_v passes through v. It is defined here as the mean, over all
+/// vertices having at least one collapsible incident edge, of the cheapest unpenalised collapse
+/// cost of their incident edges, computed once on the input: the cost of removing the vertex by
+/// its cheapest collapse, the natural per-vertex QEM cost. The queue key of a penalised pair is
+/// cost + penaltyScale * meanVertexCost (Additive) or cost * featureWeight (Multiplicative).
+///
+/// Collapses are done cheapest first (ties broken by vertex index) from an indexed heap holding,
+/// for every vertex, its cheapest incident pair; only pairs touching the merged vertex are
+/// re-evaluated after a collapse, and the safety checks run when a pair reaches the top.
+/// Stops at the face target (faces <= target; at most one face below it), at maxError, or when
+/// no valid collapse remains.
+///
+/// @param input   triangle mesh; need not be manifold (non-manifold edges are never boundary
+///                edges and the link condition rejects most collapses touching them)
+/// @param options see DecimateOptions
+/// @return the decimated mesh and the point-data mapping
+/// @throws um::Error on empty input, out-of-range or repeated indices in a face, NaN/Inf
+///         coordinates, masks of the wrong size, out-of-range options; um::Aborted when the
+///         progress callback asks to stop.
+///
+/// \bug Only mesh edges are candidate pairs (virtual pairs are not implemented). The normal and
+///      quality checks are local: they do not prevent self-intersections between distant parts.
+///      Unreferenced input points are dropped. Memory is about 110 bytes per input face plus the
+///      input and output meshes.
+DecimateResult decimate(const TriangleMesh& input, const DecimateOptions& options);
+} // namespace um
