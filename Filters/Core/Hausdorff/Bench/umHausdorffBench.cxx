@@ -1,0 +1,335 @@
+// Benchmark of the Hausdorff core on the shared seed-scale meshes (not a test).
+//
+//   um_hausdorff_bench [A.ply B.ply] [--threads N] [--faces N] [--check N]
+//
+// Defaults: A = ahn3_02533_poisson_d11.ply, B = ahn3_02533_poisson_d10.ply from
+// <shared>/data/meshes. Prints BVH build times, query times, stats for A->B (vertices),
+// B->A (vertices), the symmetric value, optional face-sampled runs, a brute-force check of a few
+// samples, and the peak RSS (VmHWM).
+#include "umHausdorff.h"
+#include "umPointTriangle.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double>(b - a).count();
+}
+
+int typeSize(const std::string& t)
+{
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
+    return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
+    return 2;
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
+    t == "float32")
+    return 4;
+  if (t == "double" || t == "float64")
+    return 8;
+  throw std::runtime_error("PLY: unknown type " + t);
+}
+
+double readAs(const char* p, const std::string& t)
+{
+  if (t == "char" || t == "int8")
+    return *reinterpret_cast<const std::int8_t*>(p);
+  if (t == "uchar" || t == "uint8")
+    return *reinterpret_cast<const std::uint8_t*>(p);
+  std::int16_t s;
+  std::uint16_t us;
+  std::int32_t i;
+  std::uint32_t ui;
+  float f;
+  double d;
+  if (t == "short" || t == "int16")
+    return std::memcpy(&s, p, 2), s;
+  if (t == "ushort" || t == "uint16")
+    return std::memcpy(&us, p, 2), us;
+  if (t == "int" || t == "int32")
+    return std::memcpy(&i, p, 4), i;
+  if (t == "uint" || t == "uint32")
+    return std::memcpy(&ui, p, 4), ui;
+  if (t == "float" || t == "float32")
+    return std::memcpy(&f, p, 4), f;
+  std::memcpy(&d, p, 8);
+  return d;
+}
+
+/// Minimal binary little-endian PLY reader: vertex x y z (any scalar types), face index lists
+/// (triangles; polygons are fanned). Other elements are skipped if they have fixed size.
+um::TriangleMesh readPly(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw std::runtime_error("cannot open " + path);
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("ply", 0) != 0)
+    throw std::runtime_error(path + ": not a PLY file");
+  struct Prop
+  {
+    std::string name, type, countType; // countType non-empty for lists
+  };
+  struct Element
+  {
+    std::string name;
+    std::size_t count = 0;
+    std::vector<Prop> props;
+  };
+  std::vector<Element> elements;
+  while (std::getline(in, line))
+  {
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
+    std::istringstream ls(line);
+    std::string kw;
+    ls >> kw;
+    if (kw == "format")
+    {
+      std::string f;
+      ls >> f;
+      if (f != "binary_little_endian")
+        throw std::runtime_error(path + ": only binary_little_endian PLY is supported");
+    }
+    else if (kw == "element")
+    {
+      Element e;
+      ls >> e.name >> e.count;
+      elements.push_back(e);
+    }
+    else if (kw == "property")
+    {
+      Prop p;
+      std::string t;
+      ls >> t;
+      if (t == "list")
+        ls >> p.countType >> p.type >> p.name;
+      else
+        p.type = t, ls >> p.name;
+      elements.back().props.push_back(p);
+    }
+    else if (kw == "end_header")
+      break;
+  }
+  um::TriangleMesh mesh;
+  std::vector<char> buf;
+  for (const Element& e : elements)
+  {
+    if (e.name == "vertex")
+    {
+      std::size_t stride = 0;
+      int ox = -1, oy = -1, oz = -1;
+      std::string tx, ty, tz;
+      for (const Prop& p : e.props)
+      {
+        if (!p.countType.empty())
+          throw std::runtime_error("PLY: list property in vertex");
+        if (p.name == "x")
+          ox = static_cast<int>(stride), tx = p.type;
+        if (p.name == "y")
+          oy = static_cast<int>(stride), ty = p.type;
+        if (p.name == "z")
+          oz = static_cast<int>(stride), tz = p.type;
+        stride += typeSize(p.type);
+      }
+      if (ox < 0 || oy < 0 || oz < 0)
+        throw std::runtime_error("PLY: vertex without x y z");
+      buf.resize(stride * e.count);
+      in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+      mesh.points.resize(e.count);
+      for (std::size_t i = 0; i < e.count; ++i)
+      {
+        const char* r = buf.data() + i * stride;
+        mesh.points[i] = um::Vec3(readAs(r + ox, tx), readAs(r + oy, ty), readAs(r + oz, tz));
+      }
+    }
+    else if (e.name == "face")
+    {
+      if (e.props.size() != 1 || e.props[0].countType.empty())
+        throw std::runtime_error("PLY: face element must be a single list property");
+      const Prop& p = e.props[0];
+      const int cs = typeSize(p.countType), is = typeSize(p.type);
+      mesh.triangles.reserve(e.count);
+      char tmp[8];
+      std::vector<char> idx;
+      for (std::size_t f = 0; f < e.count; ++f)
+      {
+        in.read(tmp, cs);
+        const auto k = static_cast<std::size_t>(readAs(tmp, p.countType));
+        idx.resize(k * is);
+        in.read(idx.data(), static_cast<std::streamsize>(idx.size()));
+        for (std::size_t j = 2; j < k; ++j)
+        {
+          mesh.triangles.push_back(um::Tri{ static_cast<std::int32_t>(readAs(idx.data(), p.type)),
+            static_cast<std::int32_t>(readAs(idx.data() + (j - 1) * is, p.type)),
+            static_cast<std::int32_t>(readAs(idx.data() + j * is, p.type)) });
+        }
+      }
+    }
+    else
+    {
+      std::size_t stride = 0;
+      for (const Prop& p : e.props)
+      {
+        if (!p.countType.empty())
+          throw std::runtime_error("PLY: cannot skip element with a list: " + e.name);
+        stride += typeSize(p.type);
+      }
+      in.ignore(static_cast<std::streamsize>(stride * e.count));
+    }
+    if (!in)
+      throw std::runtime_error(path + ": truncated");
+  }
+  return mesh;
+}
+
+std::string peakRss()
+{
+  std::ifstream s("/proc/self/status");
+  std::string line;
+  while (std::getline(s, line))
+    if (line.rfind("VmHWM:", 0) == 0)
+      return line.substr(6);
+  return "?";
+}
+
+void printStats(const char* label, const um::DistanceStats& s, double diag)
+{
+  std::printf("  %-28s n=%zu min=%.6g max=%.6g mean=%.6g rms=%.6g (max/diag=%.3e)\n", label,
+    s.samples, s.min, s.max, s.mean, s.rms, s.max / diag);
+}
+
+/// Brute force over all triangles for `count` samples spread over the result; returns max error.
+double bruteCheck(const um::OneSidedDistance& r, const um::TriangleMesh& to, std::size_t count)
+{
+  double worst = 0;
+  const std::size_t n = r.samples.size();
+  for (std::size_t k = 0; k < count && n > 0; ++k)
+  {
+    const std::size_t i = (k * 2654435761ull) % n;
+    double best = std::numeric_limits<double>::infinity();
+    const um::Vec3 o = to.points[0];
+    const um::Vec3 p = r.samples[i] - o;
+    for (const um::Tri& t : to.triangles)
+    {
+      best = std::min(best,
+        um::pointTriangleDistanceSquared(p, to.points[t[0]] - o, to.points[t[1]] - o,
+          to.points[t[2]] - o));
+    }
+    worst = std::max(worst, std::abs(std::sqrt(best) - r.distances[i]));
+  }
+  return worst;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string dir = std::string(UM_SHARED_DIR) + "/data/meshes/";
+  if (const char* env = std::getenv("URBANMESH_SHARED"))
+    dir = std::string(env) + "/data/meshes/";
+  std::string pathA = dir + "ahn3_02533_poisson_d11.ply";
+  std::string pathB = dir + "ahn3_02533_poisson_d10.ply";
+  int threads = 2;
+  std::size_t faces = 0, check = 64;
+  std::vector<std::string> pos;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "--threads" && i + 1 < argc)
+      threads = std::atoi(argv[++i]);
+    else if (a == "--faces" && i + 1 < argc)
+      faces = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--check" && i + 1 < argc)
+      check = std::strtoull(argv[++i], nullptr, 10);
+    else
+      pos.push_back(a);
+  }
+  if (pos.size() == 2)
+    pathA = pos[0], pathB = pos[1];
+  try
+  {
+    auto t0 = Clock::now();
+    const um::TriangleMesh A = readPly(pathA);
+    const um::TriangleMesh B = readPly(pathB);
+    auto t1 = Clock::now();
+    std::printf("A: %s  %zu points, %zu triangles\nB: %s  %zu points, %zu triangles\n",
+      pathA.c_str(), A.points.size(), A.triangles.size(), pathB.c_str(), B.points.size(),
+      B.triangles.size());
+    std::printf("read: %.3f s, threads: %d\n", seconds(t0, t1), threads);
+
+    t0 = Clock::now();
+    const um::TriangleBVH bvhB(B);
+    t1 = Clock::now();
+    std::printf("BVH(B) build: %.3f s  (%zu nodes, depth %d, %.1f MB)\n", seconds(t0, t1),
+      bvhB.nodeCount(), bvhB.depth(), bvhB.memoryBytes() / 1048576.0);
+    t0 = Clock::now();
+    const um::TriangleBVH bvhA(A);
+    t1 = Clock::now();
+    std::printf("BVH(A) build: %.3f s  (%zu nodes, depth %d, %.1f MB)\n", seconds(t0, t1),
+      bvhA.nodeCount(), bvhA.depth(), bvhA.memoryBytes() / 1048576.0);
+    const double diag = bvhA.bounds().diagonal().norm();
+
+    um::DistanceOptions o;
+    o.threads = threads;
+    t0 = Clock::now();
+    const um::OneSidedDistance ab = um::oneSidedDistance(A, bvhB, o);
+    t1 = Clock::now();
+    std::printf("query A vertices -> B: %.3f s (%.0f ns/sample)\n", seconds(t0, t1),
+      1e9 * seconds(t0, t1) / ab.samples.size());
+    printStats("A->B", ab.stats, diag);
+    t0 = Clock::now();
+    const um::OneSidedDistance ba = um::oneSidedDistance(B, bvhA, o);
+    t1 = Clock::now();
+    std::printf("query B vertices -> A: %.3f s (%.0f ns/sample)\n", seconds(t0, t1),
+      1e9 * seconds(t0, t1) / ba.samples.size());
+    printStats("B->A", ba.stats, diag);
+    std::printf("  symmetric Hausdorff = %.6g\n", std::max(ab.stats.max, ba.stats.max));
+
+    // Whole pipeline through the mesh-taking entry point (build + query), A->B.
+    t0 = Clock::now();
+    const um::OneSidedDistance ab2 = um::oneSidedDistance(A, B, o);
+    t1 = Clock::now();
+    std::printf("oneSidedDistance(A, B) incl. build: %.3f s, identical to above: %s\n",
+      seconds(t0, t1), ab2.distances == ab.distances ? "yes" : "NO");
+
+    if (faces > 0)
+    {
+      um::DistanceOptions of = o;
+      of.sampleVertices = false;
+      of.faceSamples = faces;
+      t0 = Clock::now();
+      const um::OneSidedDistance fab = um::oneSidedDistance(A, bvhB, of);
+      t1 = Clock::now();
+      std::printf("query %zu face samples of A -> B: %.3f s\n", faces, seconds(t0, t1));
+      printStats("A faces->B", fab.stats, diag);
+    }
+    if (check > 0)
+    {
+      t0 = Clock::now();
+      const double e1 = bruteCheck(ab, B, check);
+      const double e2 = bruteCheck(ba, A, check);
+      t1 = Clock::now();
+      std::printf("brute-force check of %zu samples each way: max |error| = %.3g, %.3g (%.1f s)\n",
+        check, e1, e2, seconds(t0, t1));
+    }
+    std::printf("peak RSS (VmHWM): %s\n", peakRss().c_str());
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

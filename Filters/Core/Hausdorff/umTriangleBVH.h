@@ -1,0 +1,113 @@
+// Bounding-volume hierarchy over the triangles of a mesh, for exact closest-point queries.
+// Plain C++17 + Eigen, no VTK.
+#pragma once
+
+#include "umTypes.h"
+
+#include <Eigen/Geometry>
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace um
+{
+/// Checks a mesh for the core's input rules and throws um::Error with a message naming `what`
+/// (e.g. "oneSidedDistance: `to`") on: no points, no triangles (when `requireTriangles`),
+/// NaN/Inf coordinates, triangle indices outside [0, points.size()).
+///
+/// @param[in] mesh  mesh to check
+/// @param[in] what  prefix for the error message
+/// @param[in] requireTriangles  whether an empty triangle list is an error
+void validateMesh(const TriangleMesh& mesh, const char* what, bool requireTriangles);
+
+/// Axis-aligned BVH over the triangles of a TriangleMesh, answering "closest point of the
+/// surface to p" exactly (double precision point-triangle distances, see umPointTriangle.h).
+///
+/// Build: binned SAH (16 bins) on triangle centroids, leaves of at most `leafSize` triangles,
+/// nodes in one compact array (32 bytes each: float boxes rounded outward, so box distances
+/// remain valid lower bounds). The build is single-threaded and deterministic.
+///
+/// Precision: all coordinates are recentred on the centre of the mesh's bounding box (in
+/// double) before anything else, so a mesh translated by 1e6 (UTM-size coordinates) gives the
+/// same distances to about 1e-10 of its bounding-box diagonal. Query points are given and hits
+/// returned in the original coordinates.
+///
+/// Queries are const and thread-safe. Unreferenced points of the mesh are ignored (only the
+/// surface counts); degenerate triangles are kept and behave as segments or points.
+///
+/// \bug Memory is about 110 bytes per triangle (a recentred double copy of every triangle is
+/// kept for fast leaf tests); ties between equidistant triangles are broken by traversal order,
+/// so `Hit::triangle` (not the distance) may depend on the query variant / hint used.
+class TriangleBVH
+{
+public:
+  /// Builds the hierarchy.
+  ///
+  /// @param[in] mesh      the surface; copied (recentred), need not outlive the BVH
+  /// @param[in] leafSize  maximum triangles per leaf (clamped to [1, 32])
+  /// @throws um::Error    no points, no triangles, NaN/Inf coordinates, out-of-range indices
+  explicit TriangleBVH(const TriangleMesh& mesh, int leafSize = 4);
+
+  /// One closest-point answer. `triangle` is -1 when nothing was found (only from the bounded
+  /// variants); then distance is +inf.
+  struct Hit
+  {
+    double distance = std::numeric_limits<double>::infinity();
+    std::int32_t triangle = -1; ///< index into the mesh's `triangles`
+    Vec3 point = Vec3::Zero();  ///< closest surface point, original coordinates
+  };
+
+  /// Closest point of the surface to p (exact).
+  Hit closest(const Vec3& p) const;
+
+  /// Closest point if its distance is strictly below `upperBound`, else a Hit with
+  /// triangle == -1 (early exit: whole subtrees farther than the bound are skipped).
+  Hit closestWithin(const Vec3& p, double upperBound) const;
+
+  /// Same answer (distance) as closest(p), but starts from the distance to triangle `hint`
+  /// (e.g. the previous query's triangle for spatially coherent query points), which
+  /// prunes most of the tree at once. hint < 0 or out of range: same as closest(p).
+  Hit closestWithHint(const Vec3& p, std::int32_t hint) const;
+
+  /// Exact distance from p to one triangle of the mesh (index into the mesh's `triangles`).
+  double distanceToTriangle(const Vec3& p, std::int32_t triangle) const;
+
+  /// The recentring offset (centre of the bounding box of the mesh points).
+  const Vec3& origin() const { return Origin; }
+  /// Bounding box of the triangles, original coordinates.
+  Eigen::AlignedBox3d bounds() const;
+  std::size_t triangleCount() const { return Ids.size(); }
+  std::size_t nodeCount() const { return Nodes.size(); }
+  /// Maximum root-to-leaf depth (root = 0).
+  int depth() const { return Depth; }
+  /// Bytes held by the hierarchy (nodes + triangle copies + index maps).
+  std::size_t memoryBytes() const;
+
+private:
+  struct Node
+  {
+    float Lo[3];
+    float Hi[3];
+    std::uint32_t First; ///< internal: index of the left child (right = First + 1); leaf: first slot
+    std::uint32_t Count; ///< 0 for internal nodes, else number of triangles of the leaf
+  };
+  struct PackedTri
+  {
+    double V[9]; ///< recentred a, b, c
+  };
+
+  void build(const TriangleMesh& mesh, int leafSize);
+  /// Core traversal in recentred coordinates: improves (best2, bestSlot, bestPoint) in place.
+  void search(const Vec3& q, double& best2, std::int64_t& bestSlot, Vec3& bestPoint) const;
+  Hit makeHit(double best2, std::int64_t slot, const Vec3& point) const;
+
+  std::vector<Node> Nodes;
+  std::vector<PackedTri> Tris;       ///< triangles in leaf order ("slots")
+  std::vector<std::int32_t> Ids;     ///< slot -> mesh triangle index
+  std::vector<std::uint32_t> SlotOf; ///< mesh triangle index -> slot
+  Vec3 Origin = Vec3::Zero();
+  int Depth = 0;
+};
+} // namespace um
