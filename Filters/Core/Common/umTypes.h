@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry> // cross products on Vec3 everywhere
 
 #include <array>
 #include <cstdint>
