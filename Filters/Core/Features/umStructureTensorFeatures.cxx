@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <string>
 #include <utility>
@@ -144,6 +143,7 @@ FeatureResult computeStructureTensorFeatures(
     r2[s] = scales[s] * scales[s];
   }
   const double searchR = scales.back() * h;
+  const double minPts = 4; // smallest sphere population for a usable covariance
   const double gScale = options.gradientScale > 0 ? options.gradientScale : scales.back();
   const double gradR = gScale * h;
   const double sigma = 0.5 * gScale; // in units of h
@@ -203,7 +203,7 @@ FeatureResult computeStructureTensorFeatures(
             acc[4 + a] += sxx[6 * s + a];
           }
           const double m = acc[0];
-          if (m < 4)
+          if (m < minPts)
           {
             continue;
           }
@@ -232,8 +232,9 @@ FeatureResult computeStructureTensorFeatures(
 
   // 3-4. Scalar gradient G (units of 1/h) and gradient vector g (units of 1/h).
   std::vector<std::array<float, 3>> grad(n);
-  const bool lsq = options.gradientVector == GradientVector::LeastSquares;
-  const double ridge = std::getenv("UM_RIDGE") ? std::atof(std::getenv("UM_RIDGE")) : 0.1;
+  const bool hybrid = options.gradientVector == GradientVector::Hybrid;
+  const bool lsq = options.gradientVector == GradientVector::LeastSquares || hybrid;
+  const double ridge = 0.1; // Tikhonov weight of the least-squares gradient, times trace(A)/3
   parallelChunks(
     n, 1024,
     [&](std::size_t, std::size_t b, std::size_t e) {
@@ -289,6 +290,10 @@ FeatureResult computeStructureTensorFeatures(
         {
           g = gmax * gdir;
         }
+        if (hybrid && gmax != 0)
+        {
+          g = g.norm() * gdir; // least-squares magnitude, steepest-difference direction
+        }
         res.gradient[i] = static_cast<float>(gmax);
         grad[i] = { static_cast<float>(g.x()), static_cast<float>(g.y()),
           static_cast<float>(g.z()) };
@@ -301,9 +306,8 @@ FeatureResult computeStructureTensorFeatures(
   const bool relative = options.mode == ThresholdMode::Relative;
   const double k = options.k;
   const double tG = relative ? options.relativeGradientThreshold : options.gradientThreshold;
-  const double tR = relative ? options.relativeResponseThreshold : options.responseThreshold;
+  const double tRbase = relative ? options.relativeResponseThreshold : options.responseThreshold;
   res.usedGradientThreshold = tG;
-  res.usedResponseThreshold = tR;
   const double ratio = options.eigenRatio;
   // Absolute: G in 1/length = G~ / h; M in 1/length^2 = M~ / h^2.
   const double gUnit = relative ? 1.0 : invH;
@@ -341,19 +345,41 @@ FeatureResult computeStructureTensorFeatures(
         res.eigenvalues[i] = { static_cast<float>(ev[0]), static_cast<float>(ev[1]),
           static_cast<float>(ev[2]) };
         res.response[i] = static_cast<float>(R);
-        const double G = res.gradient[i] * gUnit;
-        res.gradient[i] = static_cast<float>(G);
-        const bool feature = G >= tG && (relative ? std::abs(R) >= tR : R >= tR);
-        if (feature)
+        res.gradient[i] = static_cast<float>(res.gradient[i] * gUnit);
+      }
+    },
+    threads);
+
+  // 7. Dual threshold (Relative: the response threshold adapts to the median |R|).
+  double tR = tRbase;
+  if (relative && options.relativeResponseMedianFactor > 0)
+  {
+    std::vector<float> absR(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      absR[i] = std::abs(res.response[i]);
+    }
+    auto mid = absR.begin() + static_cast<std::ptrdiff_t>(n / 2);
+    std::nth_element(absR.begin(), mid, absR.end());
+    tR = std::max(tR, options.relativeResponseMedianFactor * static_cast<double>(*mid));
+  }
+  res.usedResponseThreshold = tR;
+  parallelFor(
+    n,
+    [&](std::size_t i) {
+      const double R = res.response[i];
+      const bool feature =
+        res.gradient[i] >= tG && (relative ? std::abs(R) >= tR : R >= tR);
+      if (feature)
+      {
+        const auto& ev = res.eigenvalues[i];
+        res.isFeature[i] = 1;
+        int large = 0;
+        for (int a = 0; a < 3; ++a)
         {
-          res.isFeature[i] = 1;
-          int large = 0;
-          for (int a = 0; a < 3; ++a)
-          {
-            large += ev[a] >= ratio * ev[2] ? 1 : 0;
-          }
-          res.featureClass[i] = static_cast<std::uint8_t>(std::clamp(large, 1, 3));
+          large += ev[a] >= ratio * ev[2] ? 1 : 0;
         }
+        res.featureClass[i] = static_cast<std::uint8_t>(std::clamp(large, 1, 3));
       }
     },
     threads);

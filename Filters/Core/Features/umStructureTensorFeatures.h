@@ -20,14 +20,20 @@
 //  3. Gradient, scalar (thesis): G_i = max_{j in N_g(i), d_ij > 0} (C_i - C_j) / d_ij, with
 //     N_g = sphere of radius gradientScale*h; G_i = 0 when there is no neighbour at d > 0.
 //     Reported in units of 1/h (Relative) or 1/length (Absolute). Can be negative (local minima).
-//  4. Gradient, vector g_i (input of the tensor; the thesis does not define it):
-//     GradientVector::LeastSquares (default): the weighted least-squares gradient of the
-//     confidence field, g = argmin sum_j w_ij ((C_j - C_i) - g.(p_j - p_i))^2 + eps |g|^2, with
-//     Gaussian w_ij = exp(-d^2 / (2 sigma^2)), sigma = gradientScale*h/2, eps = 1e-3 trace(A)/3
-//     (ridge term: on a surface the normal direction is unconstrained). It uses every neighbour,
-//     so it is less noisy than a single difference and its direction is the direction of
-//     steepest ascent, which is what the tensor analyses.
-//     GradientVector::MaxDifference: the thesis' maximising neighbour j*: g = G_i (p_i - p_j*)/d.
+//  4. Gradient, vector g_i (input of the tensor; the thesis does not define it). Three choices:
+//     LeastSquares: the weighted least-squares gradient of the confidence field,
+//       g_ls = argmin sum_j w_ij ((C_j - C_i) - g.(p_j - p_i))^2 + eps |g|^2, Gaussian
+//       w_ij = exp(-d^2 / (2 sigma^2)), sigma = gradientScale*h/2, eps = 0.1 trace(A)/3 with
+//       A = sum_j w_ij d d^T (ridge term: on a surface the normal direction is unconstrained and
+//       would otherwise amplify noise). Smooth, but near a crease it points along the bisector
+//       of the two faces on both faces, so the tensor of an edge comes out of rank ~1.
+//     MaxDifference: the thesis' maximising neighbour j*: g = G_i (p_i - p_j*)/d_ij*. Points
+//       along the face (rank 2 at an edge) but a single difference is very noise sensitive.
+//     Hybrid (default): |g_ls| along (p_i - p_j*)/d_ij*: the noise robustness of the least
+//       squares magnitude with the in-face direction of the steepest difference. Measured on
+//       the synthetic building (Testing/): LeastSquares gives e1/e2 ~ 0.05 at edges (classes
+//       collapse to Boundary), MaxDifference gives a flat-area |R| as large as at edges under
+//       noise 0.05h, Hybrid gives both separation and e1/e2 ~ 0.6-0.75 at edges.
 //  5. Structure tensor: M_i = sum_j w_ij g_j g_j^T over N_g(i) (same Gaussian, w_ii = 1);
 //     Relative mode uses the weighted mean (divided by sum_j w_ij) so that M does not grow with
 //     the local density; Absolute mode the plain weighted sum (thesis). Eigenvalues
@@ -42,17 +48,23 @@
 //     Absolute: feature <=> G >= gradientThreshold and R >= responseThreshold, the thesis' raw
 //       values (2.25, 25), G in 1/length and M in 1/length^2 of the input unit. With k > 1/27 this
 //       selects nothing (see 6); it is kept verbatim for comparison with the thesis.
-//     Relative (default): feature <=> G*h >= relativeGradientThreshold and
-//       |R(M~)| >= relativeResponseThreshold, M~ = h^2 M the dimensionless weighted-mean tensor.
+//     Relative (default): feature <=> G*h >= relativeGradientThreshold and |R(M~)| >= T_R,
+//       M~ = h^2 M the dimensionless weighted-mean tensor and
+//       T_R = max(relativeResponseThreshold, relativeResponseMedianFactor * median_i |R_i|).
 //       |R| grows like tr(M~)^3 for every tensor shape when k > 1/27 (it lies in
-//       [(k - 1/27) tr^3, k tr^3]), so it measures how strong and coherent the gradient field is
-//       around the point, whatever its rank; the shape is decided by step 8.
+//       [(k - 1/27) tr^3, k tr^3]), so it measures how strong the gradient field is around the
+//       point, whatever its rank; the shape is decided by step 8. The median term makes the
+//       threshold rise with the noise floor of the confidence (irregular sampling, noise); it
+//       assumes features are a minority (< 50%) of the points, true of buildings. All of it is
+//       dimensionless, so scaling or translating the input leaves the classes unchanged up to
+//       float rounding.
 //  8. Class of a feature point: the number of "large" eigenvalues, e_m >= eigenRatio * e2:
 //       3 -> Corner, 2 -> Edge, 1 -> Boundary. Non-feature points get None. "Large" is relative
 //     to the point's own e2 (shape), the strength being already decided by the threshold in 7.
 //
 // Cost: three radius searches per point (confidence, gradient, tensor), no neighbour list is
-// kept; memory ~ 90 bytes per point besides the input (recentred copy, kd-tree, C, g, outputs).
+// kept; memory ~ 75 bytes per point besides the input (recentred copy, kd-tree, C, g, outputs,
+// one float per point for the median).
 // Results are bit-identical for any thread count (per-point outputs from const data).
 #pragma once
 
@@ -73,7 +85,8 @@ enum class ThresholdMode
 enum class GradientVector
 {
   LeastSquares, ///< weighted least-squares gradient of the confidence (default)
-  MaxDifference ///< direction and size of the thesis' maximising difference quotient
+  MaxDifference, ///< direction and size of the thesis' maximising difference quotient
+  Hybrid        ///< least-squares magnitude along the maximising difference's direction
 };
 
 enum FeatureClass : std::uint8_t
@@ -101,10 +114,13 @@ struct FeatureOptions
   double gradientThreshold = 2.25, responseThreshold = 25;
   /// Relative mode: G*h >= relativeGradientThreshold (confidence change per mean spacing) and
   /// |R(h^2 M)| >= relativeResponseThreshold (M the Gaussian-weighted mean tensor).
-  double relativeGradientThreshold = 0.1, relativeResponseThreshold = 1e-4;
+  double relativeGradientThreshold = 0.1, relativeResponseThreshold = 3e-7;
+  /// Relative mode: the response threshold is max(relativeResponseThreshold, this * median |R|)
+  /// over all points, so that it rises with the noise floor of the data; 0 disables.
+  double relativeResponseMedianFactor = 50;
   /// An eigenvalue e_m of the tensor is "large" when e_m >= eigenRatio * e2 (class, step 8).
-  double eigenRatio = 0.15;
-  GradientVector gradientVector = GradientVector::LeastSquares;
+  double eigenRatio = 0.2;
+  GradientVector gradientVector = GradientVector::Hybrid;
   int threads = 0; ///< 0: um::defaultThreadCount() / hardware
   ProgressCallback progress;
 };

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cmath>
+#include <cmath>
 #include <cstdlib>
 #include <limits>
 
@@ -22,9 +24,11 @@ bool isEdgeOrCorner(const um::FeatureResult& r, std::size_t i)
   return r.isFeature[i] && (r.featureClass[i] == um::Edge || r.featureClass[i] == um::Corner);
 }
 
-/// precision: detected corner/edge points within 1.5h of a known edge / detected;
+/// precision: detected corner/edge points within 1.5 mean spacings (~1.13 h on these grids:
+///   the two nearest grid rows of each face) of a known edge / detected;
 /// recall: points within 1.0h of a known edge (the nearest grid row of each face) detected;
-/// coverage: samples every h along the known edges with a detected point within 1.5h.
+/// coverage: samples every h along the known edges with a detected point within 1.5 mean
+///   spacings.
 Scores score(const Sampled& s, const um::FeatureResult& r)
 {
   const double h = s.spacing;
@@ -38,7 +42,7 @@ Scores score(const Sampled& s, const um::FeatureResult& r)
     if (hit)
     {
       det.push_back(s.points[i]);
-      tp += d <= 1.5 * h + 1e-9 ? 1 : 0;
+      tp += d <= 1.5 * r.meanSpacing ? 1 : 0;
     }
     if (d <= 1.0 * h)
     {
@@ -56,7 +60,7 @@ Scores score(const Sampled& s, const um::FeatureResult& r)
       ++samples;
       for (const um::Vec3& p : det)
       {
-        if ((p - q).squaredNorm() <= 2.25 * h * h)
+        if ((p - q).squaredNorm() <= 2.25 * r.meanSpacing * r.meanSpacing)
         {
           ++covered;
           break;
@@ -80,65 +84,254 @@ void printClasses(const char* what, const um::FeatureResult& r)
   std::printf("[%s] none %zu boundary %zu edge %zu corner %zu (h=%g)\n", what, c[0], c[1], c[2],
     c[3], r.meanSpacing);
 }
+
+Scores runBuilding(const char* name, const umtest::SampleNoise& noise)
+{
+  const Sampled s = umtest::makeBuilding(0.05, noise);
+  const um::FeatureResult r = um::computeStructureTensorFeatures(s.points, um::FeatureOptions());
+  const Scores sc = score(s, r);
+  std::printf("[%s] n=%zu detected corner+edge %zu: precision %.3f recall %.3f coverage %.3f "
+              "(T_R used %.3g)\n",
+    name, s.points.size(), sc.detected, sc.precision, sc.recall, sc.coverage,
+    r.usedResponseThreshold);
+  printClasses(name, r);
+  return sc;
+}
+
+umtest::SampleNoise noisy()
+{
+  umtest::SampleNoise n;
+  n.jitter = 0.1;  // in-plane sampling irregularity, +-0.1 h
+  n.normal = 0.05; // Gaussian noise along the normal, sigma 0.05 h
+  return n;
+}
+
+bool sameOutputs(const um::FeatureResult& a, const um::FeatureResult& b)
+{
+  return a.confidence == b.confidence && a.gradient == b.gradient &&
+    a.eigenvalues == b.eigenvalues && a.response == b.response &&
+    a.featureClass == b.featureClass && a.isFeature == b.isFeature &&
+    a.meanSpacing == b.meanSpacing && a.usedResponseThreshold == b.usedResponseThreshold;
+}
 } // namespace
 
-TEST(StructureTensorFeatures, Explore)
+// Measured (h = 0.05, 84k points, default options): clean precision 1.000 recall 0.981
+// coverage 1.000; the bounds leave margin for platform rounding.
+TEST(StructureTensorFeatures, SyntheticBuildingClean)
 {
+  const Scores sc = runBuilding("clean", umtest::SampleNoise());
+  EXPECT_GE(sc.precision, 0.97);
+  EXPECT_GE(sc.recall, 0.95);
+  EXPECT_GE(sc.coverage, 0.97);
+}
+
+// Normal noise sigma 0.02 h: measured precision 1.000 recall 0.981 coverage 1.000.
+TEST(StructureTensorFeatures, SyntheticBuildingSmallNoise)
+{
+  umtest::SampleNoise n;
+  n.normal = 0.02;
+  const Scores sc = runBuilding("noise 0.02h", n);
+  EXPECT_GE(sc.precision, 0.97);
+  EXPECT_GE(sc.recall, 0.95);
+  EXPECT_GE(sc.coverage, 0.97);
+}
+
+// Jitter +-0.1 h and normal noise 0.05 h: measured precision 0.983 recall 0.773 coverage 0.912.
+// (Heavier, jitter 0.2 h + noise 0.05 h: precision 0.94 but recall 0.27: see the \bug note.)
+TEST(StructureTensorFeatures, SyntheticBuildingNoisy)
+{
+  const Scores sc = runBuilding("jitter 0.1h noise 0.05h", noisy());
+  EXPECT_GE(sc.precision, 0.93);
+  EXPECT_GE(sc.recall, 0.65);
+  EXPECT_GE(sc.coverage, 0.85);
+}
+
+// Relative mode is unit-free: x1000 and +1e6 leave the classes unchanged. Bit-identity is not
+// possible (1000 is not a power of two; +1e6 rounds the coordinates to 1.2e-10), so the
+// assertion is >= 99.9% identical classes; the figures are printed.
+TEST(StructureTensorFeatures, ScaleAndTranslationInvariance)
+{
+  const Sampled s = umtest::makeBuilding(0.05, noisy());
+  const um::FeatureResult ref = um::computeStructureTensorFeatures(s.points);
   for (int variant = 0; variant < 3; ++variant)
   {
-    umtest::SampleNoise noise;
-    if (variant == 1)
+    std::vector<um::Vec3> p = s.points;
+    for (um::Vec3& q : p)
     {
-      noise.jitter = 0.2;
-      noise.normal = 0.05;
+      if (variant == 0)
+        q *= 1000.0;
+      else if (variant == 1)
+        q += um::Vec3(1e6, 1e6, 1e6);
+      else
+        q = q * 1000.0 + um::Vec3(1e6, -2e6, 3e5);
     }
-    if (variant == 2)
-    {
-      noise.jitter = 0.3;
-      noise.normal = 0.1;
-    }
-    Sampled s = umtest::makeBuilding(0.05, noise);
-    um::FeatureOptions o;
-    if (const char* e = std::getenv("TG"))
-      o.relativeGradientThreshold = std::atof(e);
-    if (const char* e = std::getenv("TR"))
-      o.relativeResponseThreshold = std::atof(e);
-    if (const char* e = std::getenv("ER"))
-      o.eigenRatio = std::atof(e);
-    if (const char* e = std::getenv("MD"))
-      o.gradientVector = um::GradientVector::MaxDifference;
-    um::FeatureResult r = um::computeStructureTensorFeatures(s.points, o);
-    Scores sc = score(s, r);
-    std::printf("variant %d: n=%zu detected %zu precision %.3f recall %.3f coverage %.3f\n",
-      variant, s.points.size(), sc.detected, sc.precision, sc.recall, sc.coverage);
-    printClasses("building", r);
-    // distributions: G and |R| for points near vs far from edges
-    std::vector<float> gn, gf, rn, rf, cn, cf;
+    const um::FeatureResult r = um::computeStructureTensorFeatures(p);
+    std::size_t same = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      same += r.featureClass[i] == ref.featureClass[i] ? 1 : 0;
+    const double frac = double(same) / p.size();
+    std::printf("[invariance %s] identical classes %zu / %zu (%.5f), meanSpacing ratio %.9f\n",
+      variant == 0 ? "x1000" : variant == 1 ? "+1e6" : "x1000+offset", same, p.size(), frac,
+      r.meanSpacing / ref.meanSpacing);
+    EXPECT_GE(frac, 0.999);
+  }
+}
+
+// A flat dense square: (almost) no features inside, its border marked Boundary.
+TEST(StructureTensorFeatures, FlatPlane)
+{
+  for (int noiseCase = 0; noiseCase < 2; ++noiseCase)
+  {
+    umtest::SampleNoise n;
+    if (noiseCase)
+      n = noisy();
+    const double h = 0.01, S = 2.0;
+    const Sampled s = umtest::makePlane(h, S, n);
+    const um::FeatureResult r = um::computeStructureTensorFeatures(s.points);
+    std::size_t interior = 0, interiorFeat = 0, border = 0, borderBoundary = 0, borderFeat = 0;
     for (std::size_t i = 0; i < s.points.size(); ++i)
     {
-      const double d = umtest::distanceToEdges(s.points[i], s.edges);
-      if (d <= 1.0 * s.spacing)
+      const um::Vec3& p = s.points[i];
+      const double dx = std::min(p.x(), S - p.x()), dy = std::min(p.y(), S - p.y());
+      const double dBorder = std::min(dx, dy);
+      if (dBorder > 4 * r.meanSpacing)
       {
-        gn.push_back(r.gradient[i]);
-        cn.push_back(r.confidence[i]);
-        rn.push_back(std::abs(r.response[i]));
+        ++interior;
+        interiorFeat += r.isFeature[i];
       }
-      else if (d > 4 * s.spacing)
+      else if (dBorder < h && std::max(dx, dy) > 4 * r.meanSpacing) // border row, not corners
       {
-        gf.push_back(r.gradient[i]);
-        cf.push_back(r.confidence[i]);
-        rf.push_back(std::abs(r.response[i]));
+        ++border;
+        borderFeat += r.isFeature[i];
+        borderBoundary += r.featureClass[i] == um::Boundary ? 1 : 0;
       }
     }
-    auto q = [](std::vector<float> v, double f) {
-      std::sort(v.begin(), v.end());
-      return v.empty() ? 0.f : v[std::min(v.size() - 1, size_t(f * v.size()))];
-    };
-    std::printf(" near: G q10 %.3g q50 %.3g q90 %.3g |R| q10 %.3g q50 %.3g q90 %.3g\n", q(gn, .1),
-      q(gn, .5), q(gn, .9), q(rn, .1), q(rn, .5), q(rn, .9));
-    std::printf(" far : G q50 %.3g q90 %.3g q99 %.3g |R| q50 %.3g q90 %.3g q99 %.3g q999 %.3g\n",
-      q(gf, .5), q(gf, .9), q(gf, .99), q(rf, .5), q(rf, .9), q(rf, .99), q(rf, .999));
-    std::printf(" conf near q10 %.3g q50 %.3g q90 %.3g far q50 %.3g q90 %.3g q99 %.3g\n", q(cn, .1),
-      q(cn, .5), q(cn, .9), q(cf, .5), q(cf, .9), q(cf, .99));
+    std::printf("[plane %s] interior features %zu / %zu, border row: features %zu boundary %zu "
+                "/ %zu\n",
+      noiseCase ? "noisy" : "clean", interiorFeat, interior, borderFeat, borderBoundary, border);
+    // Measured: clean 0 / 36100 inside, 760 / 760 border points Boundary; noisy 28 / 36463
+    // inside, 762 / 762 border points detected of which 509 Boundary (the rest Edge: noise
+    // lifts e1 above 0.2 e2).
+    EXPECT_LE(double(interiorFeat), 0.001 * interior);
+    EXPECT_GE(double(borderFeat), 0.95 * border);
+    EXPECT_GE(double(borderBoundary), (noiseCase ? 0.5 : 0.9) * border);
   }
+}
+
+TEST(StructureTensorFeatures, BadInput)
+{
+  std::vector<um::Vec3> few(um::kMinFeaturePoints - 1);
+  for (std::size_t i = 0; i < few.size(); ++i)
+    few[i] = um::Vec3(double(i), 0, 0);
+  EXPECT_THROW(um::computeStructureTensorFeatures(few), um::Error);
+  EXPECT_THROW(um::computeStructureTensorFeatures({}), um::Error);
+
+  const Sampled s = umtest::makePlane(0.1, 1.0);
+  std::vector<um::Vec3> p = s.points;
+  p[17].y() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(um::computeStructureTensorFeatures(p), um::Error);
+  p = s.points;
+  p[3].z() = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(um::computeStructureTensorFeatures(p), um::Error);
+
+  const std::vector<um::Vec3> same(100, um::Vec3(1, 2, 3)); // all coincident: no spacing
+  EXPECT_THROW(um::computeStructureTensorFeatures(same), um::Error);
+
+  um::FeatureOptions o;
+  o.scales = {};
+  EXPECT_THROW(um::computeStructureTensorFeatures(s.points, o), um::Error);
+  o.scales = { 1.0, -1.0 };
+  EXPECT_THROW(um::computeStructureTensorFeatures(s.points, o), um::Error);
+}
+
+// Duplicates (every 5th point twice, one point 10 times) must not divide by zero.
+TEST(StructureTensorFeatures, DuplicatePointsTolerated)
+{
+  const Sampled s = umtest::makeBuilding(0.05);
+  std::vector<um::Vec3> p = s.points;
+  for (std::size_t i = 0; i < s.points.size(); i += 5)
+    p.push_back(s.points[i]);
+  for (int t = 0; t < 9; ++t)
+    p.push_back(s.points[1234]);
+  um::FeatureResult r;
+  ASSERT_NO_THROW(r = um::computeStructureTensorFeatures(p));
+  ASSERT_EQ(r.confidence.size(), p.size());
+  std::size_t finite = 0, detected = 0, near = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    const bool ok = std::isfinite(r.confidence[i]) && std::isfinite(r.gradient[i]) &&
+      std::isfinite(r.response[i]) && std::isfinite(r.eigenvalues[i][0]) &&
+      std::isfinite(r.eigenvalues[i][2]);
+    finite += ok ? 1 : 0;
+    if (isEdgeOrCorner(r, i))
+    {
+      ++detected;
+      near += umtest::distanceToEdges(p[i], s.edges) <= 1.5 * r.meanSpacing ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(finite, p.size());
+  ASSERT_GT(detected, 0u);
+  std::printf("[duplicates] precision %.3f over %zu detections\n", double(near) / detected,
+    detected);
+  EXPECT_GE(double(near) / detected, 0.9);
+}
+
+TEST(StructureTensorFeatures, DeterministicAcrossThreadCounts)
+{
+  const Sampled s = umtest::makeBuilding(0.05, noisy());
+  for (um::GradientVector gv : { um::GradientVector::Hybrid, um::GradientVector::LeastSquares,
+         um::GradientVector::MaxDifference })
+  {
+    um::FeatureOptions o;
+    o.gradientVector = gv;
+    o.threads = 1;
+    const um::FeatureResult a = um::computeStructureTensorFeatures(s.points, o);
+    o.threads = 2;
+    const um::FeatureResult b = um::computeStructureTensorFeatures(s.points, o);
+    o.threads = 3;
+    const um::FeatureResult c = um::computeStructureTensorFeatures(s.points, o);
+    EXPECT_TRUE(sameOutputs(a, b));
+    EXPECT_TRUE(sameOutputs(a, c));
+  }
+}
+
+// The thesis' Absolute thresholds with k = 0.04 > 1/27: R <= 0 everywhere (AM-GM), so R >= 25
+// never holds and nothing is detected. This documents the \bug, it is not a goal.
+TEST(StructureTensorFeatures, AbsoluteModeWithThesisValues)
+{
+  const Sampled s = umtest::makeBuilding(0.05);
+  um::FeatureOptions o;
+  o.mode = um::ThresholdMode::Absolute;
+  const um::FeatureResult r = um::computeStructureTensorFeatures(s.points, o);
+  std::size_t feat = 0, positive = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+  {
+    feat += r.isFeature[i];
+    positive += r.response[i] > 0 ? 1 : 0;
+  }
+  EXPECT_EQ(positive, 0u);
+  EXPECT_EQ(feat, 0u);
+  EXPECT_EQ(r.usedGradientThreshold, 2.25);
+  EXPECT_EQ(r.usedResponseThreshold, 25.0);
+  // Gradient in 1/length: the Relative figure divided by h.
+  const um::FeatureResult rel = um::computeStructureTensorFeatures(s.points);
+  for (std::size_t i : { 100u, 5000u, 40000u })
+    EXPECT_NEAR(r.gradient[i] * r.meanSpacing, rel.gradient[i], 1e-5);
+}
+
+TEST(StructureTensorFeatures, ProgressAndAbort)
+{
+  const Sampled s = umtest::makePlane(0.05, 1.0);
+  std::vector<double> seen;
+  um::FeatureOptions o;
+  o.progress = [&](double f) {
+    seen.push_back(f);
+    return true;
+  };
+  um::computeStructureTensorFeatures(s.points, o);
+  ASSERT_GE(seen.size(), 2u);
+  EXPECT_EQ(seen.front(), 0.0);
+  EXPECT_EQ(seen.back(), 1.0);
+  o.progress = [](double f) { return f < 0.3; };
+  EXPECT_THROW(um::computeStructureTensorFeatures(s.points, o), um::Aborted);
 }
