@@ -63,8 +63,8 @@
 //     to the point's own e2 (shape), the strength being already decided by the threshold in 7.
 //
 // Cost: three radius searches per point (confidence, gradient, tensor), no neighbour list is
-// kept; memory ~ 75 bytes per point besides the input (recentred copy, kd-tree, C, g, outputs,
-// one float per point for the median).
+// kept; memory ~ 70 bytes per point besides the input (recentred copy, kd-tree, C, g, outputs,
+// one float per point for the median). 742k points: ~4.2 s CPU, ~2.2 s wall on 2 idle cores.
 // Results are bit-identical for any thread count (per-point outputs from const data).
 #pragma once
 
@@ -114,6 +114,10 @@ struct FeatureOptions
   double gradientThreshold = 2.25, responseThreshold = 25;
   /// Relative mode: G*h >= relativeGradientThreshold (confidence change per mean spacing) and
   /// |R(h^2 M)| >= relativeResponseThreshold (M the Gaussian-weighted mean tensor).
+  /// Calibration (synthetic building, Testing/): G*h is >= 0.15 on 90% of the points next to a
+  /// crease, ~0.08 median on noisy flat areas, ~1e-9 on clean ones; 3e-7 on |R| is, for a
+  /// rank-2 tensor with k = 0.04, a trace of ~0.02, i.e. a gradient of ~0.1 per spacing, while
+  /// |R| next to creases is 1e-6..2.5e-5.
   double relativeGradientThreshold = 0.1, relativeResponseThreshold = 3e-7;
   /// Relative mode: the response threshold is max(relativeResponseThreshold, this * median |R|)
   /// over all points, so that it rises with the noise floor of the data; 0 disables.
@@ -156,11 +160,16 @@ constexpr std::size_t kMinFeaturePoints = 10;
 /// @throws um::Aborted when options.progress returns false
 ///
 /// \bug Absolute mode with the thesis' k = 0.04 and T_M = 25 detects no point at all: R <= 0
-///      for every tensor when k > 1/27 (see step 6 above). The Relative thresholds are
-///      calibrated on densely, evenly sampled synthetic buildings (see Testing/); on uneven
-///      sampling (adaptive Poisson vertices) the confidence at the smallest scale is noisy and
-///      flat areas can produce scattered false features. Classes near a sharp edge form a band:
-///      its centre is Edge, its rim (where the tensor sphere sees only one face) is Boundary.
+///      for every tensor when k > 1/27 (see step 6 above); it is kept verbatim, not "fixed".
+///      The Relative defaults are calibrated on densely, evenly sampled synthetic buildings
+///      (Testing/): precision >= 0.98 everywhere measured, but recall falls with sampling
+///      irregularity, 0.98 (grid, noise 0.02 h) -> 0.77 (jitter 0.1 h + noise 0.05 h) -> 0.27
+///      (jitter 0.2 h): the 4-6 point spheres of the smallest scale make the confidence of
+///      flat areas noisy, and the median-adaptive threshold then rises. Under noise many
+///      Edge points become Corner (noise lifts e0 above eigenRatio * e2). The median rule
+///      assumes features are fewer than half the points. On untrimmed Poisson meshes the
+///      invented blob surfaces are detected too (11% of the 742k vertices of the seed mesh).
+///      Feature bands are about two sample rows wide on each side of a crease.
 FeatureResult computeStructureTensorFeatures(
   const std::vector<Vec3>& points, const FeatureOptions& options = FeatureOptions());
 } // namespace um

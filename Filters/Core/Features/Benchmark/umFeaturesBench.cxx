@@ -4,6 +4,8 @@
 // ahn3_02533_poisson_d11.ply and the point cloud city3d/ahn3_02533.ply. Not a test.
 #include "umStructureTensorFeatures.h"
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -90,6 +92,13 @@ bool readPlyVertices(const std::string& path, std::vector<um::Vec3>& pts)
   return true;
 }
 
+double cpuSeconds()
+{
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
 long peakRssKb()
 {
   std::ifstream f("/proc/self/status");
@@ -130,17 +139,19 @@ int main(int argc, char** argv)
     const long rssBefore = peakRssKb();
     um::FeatureOptions o;
     o.threads = threads;
+    const double cpu0 = cpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     um::FeatureResult r = um::computeStructureTensorFeatures(pts, o);
     const double sec =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = cpuSeconds() - cpu0;
     std::size_t c[4] = { 0, 0, 0, 0 };
     for (auto v : r.featureClass)
       ++c[v];
-    std::printf("%s\n  points %zu  meanSpacing %.4g  time %.3f s  VmHWM %ld kB (%ld kB after "
+    std::printf("%s\n  points %zu  meanSpacing %.4g  time %.3f s (cpu %.3f s)  VmHWM %ld kB (%ld kB after "
                 "reading; %.0f bytes/point)\n  none %zu  boundary %zu  edge %zu  corner %zu  "
                 "(features %.2f%%)\n",
-      f.c_str(), pts.size(), r.meanSpacing, sec, peakRssKb(), rssBefore,
+      f.c_str(), pts.size(), r.meanSpacing, sec, cpu, peakRssKb(), rssBefore,
       1024.0 * double(peakRssKb()) / double(pts.size()), c[0], c[1], c[2], c[3],
       100.0 * double(c[1] + c[2] + c[3]) / double(pts.size()));
   }
