@@ -16,6 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 
@@ -27,6 +29,9 @@ constexpr std::uint8_t kLocked = 1;
 constexpr std::uint8_t kFeature = 2;
 constexpr std::uint8_t kDead = 4;
 constexpr std::uint8_t kBoundary = 8;
+// The heap key of a dirty vertex is only a lower bound of the cost of each of its pairs (its
+// cheapest pair got more expensive); it is re-evaluated when it reaches the top of the queue.
+constexpr std::uint8_t kDirty = 16;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Quadric
@@ -233,6 +238,7 @@ private:
   // ---- pair evaluation: cost (unpenalised) and key; symmetric in (a,b).
   double evalPair(std::int32_t a, std::int32_t b, Vec3& p, double* rawOut = nullptr) const
   {
+    ++StatEval;
     if (a > b)
     {
       std::swap(a, b);
@@ -340,16 +346,19 @@ private:
   std::vector<std::uint8_t> FaceDead, Flags;
   std::vector<std::int32_t> Partner, HPos;
   std::vector<HeapEntry> H;
-  std::vector<std::int32_t> SrcA, SrcB;
+  std::vector<std::int32_t> SrcA, SrcB; // input point indices
+  std::vector<std::int32_t> Orig;       // working vertex -> input point
   std::vector<float> SrcT;
   std::vector<std::uint32_t> Mark;
   std::uint32_t Stamp = 0;
+  mutable std::size_t StatEval = 0, StatCheck = 0, StatRecompute = 0, StatRevalidate = 0, StatPop = 0;
   double Penalty = 0;
   double CosMax = -2;
   std::size_t LiveFaces = 0;
 
   // scratch of check() reused by collapse()
   std::vector<RingFace> RU, RW;
+  std::int32_t TailW = -1, TailU = -1;
   std::vector<std::int32_t> Nbrs;
   std::vector<std::pair<double, std::int32_t>> Cand;
 
@@ -421,26 +430,110 @@ void Decimator::validateInput()
   }
 }
 
+inline std::uint64_t spreadBits(std::uint64_t x)
+{
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
 void Decimator::buildTopology()
 {
-  NV = In.points.size();
-  // Faces with a repeated index are dropped (they carry no surface).
-  Corners.reserve(In.triangles.size() * 3);
+  const std::size_t nIn = In.points.size();
+  // Referenced points only.
+  std::vector<std::int32_t> work(nIn, -1);
   for (const Tri& t : In.triangles)
   {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
     {
-      continue;
+      work[t[0]] = work[t[1]] = work[t[2]] = 0;
     }
-    Corners.push_back(t[0]);
-    Corners.push_back(t[1]);
-    Corners.push_back(t[2]);
   }
-  NF = Corners.size() / 3;
-  if (NF == 0)
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInf), hi = -lo;
+  std::size_t nRef = 0;
+  for (std::size_t v = 0; v < nIn; ++v)
+  {
+    if (work[v] == 0)
+    {
+      lo = lo.cwiseMin(In.points[v]);
+      hi = hi.cwiseMax(In.points[v]);
+      ++nRef;
+    }
+  }
+  if (nRef == 0)
   {
     throw Error("decimate: input has no non-degenerate triangle");
   }
+  Center = 0.5 * (lo + hi);
+  NV = nRef;
+
+  // Working vertex order: Morton order of the positions (cache locality of the whole run);
+  // ties by input index, so the order is deterministic.
+  {
+    std::vector<std::pair<std::uint64_t, std::int32_t>> key;
+    key.reserve(nRef);
+    const double ext = std::max((hi - lo).maxCoeff(), 1e-300);
+    const double scale = 2097151.0 / ext;
+    for (std::size_t v = 0; v < nIn; ++v)
+    {
+      if (work[v] < 0)
+      {
+        continue;
+      }
+      const Vec3 q = (In.points[v] - lo) * scale;
+      const std::uint64_t code = spreadBits(static_cast<std::uint64_t>(q.x())) |
+        spreadBits(static_cast<std::uint64_t>(q.y())) << 1 |
+        spreadBits(static_cast<std::uint64_t>(q.z())) << 2;
+      key.emplace_back(code, static_cast<std::int32_t>(v));
+    }
+    std::sort(key.begin(), key.end());
+    Orig.resize(nRef);
+    for (std::size_t i = 0; i < nRef; ++i)
+    {
+      Orig[i] = key[i].second;
+      work[key[i].second] = static_cast<std::int32_t>(i);
+    }
+  }
+
+  // Faces (with a repeated index dropped: they carry no surface) in order of their smallest
+  // working vertex (counting sort, stable).
+  {
+    std::vector<std::int32_t> start(NV + 1, 0);
+    std::size_t nf = 0;
+    auto minWork = [&](const Tri& t) {
+      return std::min(work[t[0]], std::min(work[t[1]], work[t[2]]));
+    };
+    for (const Tri& t : In.triangles)
+    {
+      if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+      {
+        ++start[minWork(t) + 1];
+        ++nf;
+      }
+    }
+    for (std::size_t v = 0; v < NV; ++v)
+    {
+      start[v + 1] += start[v];
+    }
+    NF = nf;
+    Corners.resize(3 * NF);
+    for (const Tri& t : In.triangles)
+    {
+      if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+      {
+        const std::int32_t f = start[minWork(t)]++;
+        Corners[3 * f] = work[t[0]];
+        Corners[3 * f + 1] = work[t[1]];
+        Corners[3 * f + 2] = work[t[2]];
+      }
+    }
+  }
+  std::vector<std::int32_t>().swap(work);
+
   LiveFaces = NF;
   FaceDead.assign(NF, 0);
   Head.assign(NV, -1);
@@ -453,41 +546,27 @@ void Decimator::buildTopology()
     Head[v] = static_cast<std::int32_t>(c);
   }
 
-  // Centre the coordinates (precision of the quadrics far from the origin).
-  Eigen::Vector3d lo = In.points[0], hi = In.points[0];
-  for (const Vec3& p : In.points)
-  {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  Center = 0.5 * (lo + hi);
   Pos.resize(NV);
   Flags.assign(NV, 0);
-  const bool lockFeatures = Opt.penalty == FeaturePenalty::Lock;
-  for (std::size_t v = 0; v < NV; ++v)
-  {
-    Pos[v] = In.points[v] - Center;
-    std::uint8_t fl = 0;
-    if (!Opt.lockedMask.empty() && Opt.lockedMask[v])
-    {
-      fl |= kLocked;
-    }
-    if (!Opt.featureMask.empty() && Opt.featureMask[v])
-    {
-      fl |= lockFeatures ? kLocked : kFeature;
-    }
-    if (Head[v] < 0)
-    {
-      fl |= kDead; // unreferenced
-    }
-    Flags[v] = fl;
-  }
   SrcA.resize(NV);
   SrcB.resize(NV);
   SrcT.assign(NV, 0.f);
+  const bool lockFeatures = Opt.penalty == FeaturePenalty::Lock;
   for (std::size_t v = 0; v < NV; ++v)
   {
-    SrcA[v] = SrcB[v] = static_cast<std::int32_t>(v);
+    const std::int32_t o = Orig[v];
+    Pos[v] = In.points[o] - Center;
+    std::uint8_t fl = 0;
+    if (!Opt.lockedMask.empty() && Opt.lockedMask[o])
+    {
+      fl |= kLocked;
+    }
+    if (!Opt.featureMask.empty() && Opt.featureMask[o])
+    {
+      fl |= lockFeatures ? kLocked : kFeature;
+    }
+    Flags[v] = fl;
+    SrcA[v] = SrcB[v] = o;
   }
   Mark.assign(NV, 0u);
   Partner.assign(NV, -1);
@@ -787,6 +866,7 @@ void Decimator::heapRemove(std::int32_t v)
 // Full re-evaluation of the cheapest pair of v.
 void Decimator::recompute(std::int32_t v)
 {
+  ++StatRecompute;
   const std::uint32_t s = newStamp(1);
   double best = kInf;
   std::int32_t bp = -1;
@@ -809,6 +889,7 @@ void Decimator::recompute(std::int32_t v)
     }
   });
   Partner[v] = bp;
+  Flags[v] &= static_cast<std::uint8_t>(~kDirty);
   if (bp >= 0 && best < kInf)
   {
     heapSet(v, static_cast<float>(best));
@@ -824,6 +905,7 @@ void Decimator::recompute(std::int32_t v)
 // from the queue (it is re-evaluated when its neighbourhood changes). Returns true if found.
 bool Decimator::revalidate(std::int32_t v)
 {
+  ++StatRevalidate;
   const std::uint32_t s = newStamp(1);
   Cand.clear();
   walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
@@ -867,11 +949,20 @@ bool Decimator::revalidate(std::int32_t v)
 // Safety checks of collapsing u and w into a vertex at p. Fills RU, RW, Nbrs.
 Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p)
 {
+  ++StatCheck;
   RU.clear();
   RW.clear();
   Nbrs.clear();
-  walk(u, [&](std::int32_t, std::int32_t f, std::int32_t k) { RU.push_back({ f, k }); });
-  walk(w, [&](std::int32_t, std::int32_t f, std::int32_t k) { RW.push_back({ f, k }); });
+  TailU = -1;
+  walk(u, [&](std::int32_t c, std::int32_t f, std::int32_t k) {
+    RU.push_back({ f, k });
+    TailU = c;
+  });
+  TailW = -1;
+  walk(w, [&](std::int32_t c, std::int32_t f, std::int32_t k) {
+    RW.push_back({ f, k });
+    TailW = c;
+  });
   const std::uint32_t s = newStamp(3); // s: N(u) only, s+1: both, s+2: N(w) only
   std::size_t nu = 0, nw = 0, common = 0, shared = 0;
   std::int32_t opp[2] = { -1, -1 };
@@ -1040,11 +1131,12 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
     }
   }
   // Relabel w's corners and splice its list onto u's.
-  std::int32_t tail = -1;
-  walk(w, [&](std::int32_t c, std::int32_t, std::int32_t) {
-    Corners[c] = u;
-    tail = c;
-  });
+  // (RW is the live ring of w and TailW the last corner of its list, see check()).
+  for (const RingFace& r : RW)
+  {
+    Corners[3 * r.f + r.k] = u;
+  }
+  const std::int32_t tail = TailW;
   if (tail >= 0)
   {
     Next[tail] = Head[u];
@@ -1106,13 +1198,39 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
       continue;
     }
     const std::int32_t px = Partner[x];
-    if (px == u || px == w || px < 0 || HPos[x] < 0)
+    if (px < 0 || HPos[x] < 0)
     {
       Cand.emplace_back(0.0, x); // recompute after (needs the walk scratch)
       continue;
     }
     const float fk = static_cast<float>(key);
     const HeapEntry& cur = H[HPos[x]];
+    if (Flags[x] & kDirty)
+    {
+      // key <= every pair of x: a cheaper new pair is the exact minimum.
+      if (fk < cur.key)
+      {
+        Partner[x] = u;
+        Flags[x] &= static_cast<std::uint8_t>(~kDirty);
+        heapSet(x, fk);
+      }
+      continue;
+    }
+    if (px == u || px == w)
+    {
+      // Its cheapest pair changed: still the cheapest if not more expensive than before,
+      // since the other pairs of x did not change; otherwise the old key is a lower bound.
+      Partner[x] = u;
+      if (fk <= cur.key)
+      {
+        heapSet(x, fk);
+      }
+      else
+      {
+        Flags[x] |= kDirty;
+      }
+      continue;
+    }
     if (fk < cur.key || (fk == cur.key && u < px))
     {
       Partner[x] = u;
@@ -1120,6 +1238,7 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
     }
   }
   Partner[u] = bp;
+  Flags[u] &= static_cast<std::uint8_t>(~kDirty);
   if (bp >= 0 && best < kInf)
   {
     heapSet(u, static_cast<float>(best));
@@ -1145,12 +1264,20 @@ void Decimator::buildOutput()
       map[Corners[3 * f + k]] = 0;
     }
   }
+  // Output points in the order of the input index of their working vertex.
   std::int32_t n = 0;
-  for (std::size_t v = 0; v < NV; ++v)
   {
-    if (map[v] == 0)
+    std::vector<std::int32_t> inv(In.points.size(), -1);
+    for (std::size_t v = 0; v < NV; ++v)
     {
-      map[v] = n++;
+      inv[Orig[v]] = static_cast<std::int32_t>(v);
+    }
+    for (const std::int32_t v : inv)
+    {
+      if (v >= 0 && map[v] == 0)
+      {
+        map[v] = n++;
+      }
     }
   }
   TriangleMesh& out = Res.mesh;
@@ -1222,6 +1349,7 @@ DecimateResult Decimator::run()
       const double done = toRemove ? double(startFaces - LiveFaces) / double(toRemove) : 1.0;
       reportProgress(Opt.progress, 0.1 + 0.85 * std::min(1.0, done));
     }
+    ++StatPop;
     const HeapEntry top = H[0];
     if (Opt.maxError >= 0 && top.key > Opt.maxError)
     {
@@ -1229,7 +1357,7 @@ DecimateResult Decimator::run()
     }
     const std::int32_t u = top.v;
     const std::int32_t w = Partner[u];
-    if (w < 0 || (Flags[w] & kDead))
+    if (w < 0 || (Flags[w] & kDead) || (Flags[u] & kDirty))
     {
       recompute(u);
       continue;
@@ -1254,6 +1382,7 @@ DecimateResult Decimator::run()
     {
       std::swap(keep, gone);
       std::swap(RU, RW);
+      std::swap(TailU, TailW);
     }
     Cand.clear();
     collapse(keep, gone, p);
@@ -1264,6 +1393,11 @@ DecimateResult Decimator::run()
     }
   }
   Res.targetNotReached = LiveFaces > target;
+  if (std::getenv("UM_DECIMATE_STATS"))
+  {
+    std::fprintf(stderr, "evals %zu checks %zu recomputes %zu revalidates %zu pops %zu\n", StatEval,
+      StatCheck, StatRecompute, StatRevalidate, StatPop);
+  }
   buildOutput();
   reportProgress(Opt.progress, 1.0);
   return std::move(Res);

@@ -10,8 +10,16 @@
 #include <iostream>
 #include <string>
 
+#include <ctime>
+
 namespace
 {
+double cpuSeconds()
+{
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
 long vmHWMkB()
 {
   std::ifstream f("/proc/self/status");
@@ -64,13 +72,15 @@ int main(int argc, char** argv)
       um::DecimateOptions opt;
       opt.targetReduction = 1.0 - k;
       opt.threads = threads;
+      const double c0 = cpuSeconds();
       auto s = std::chrono::steady_clock::now();
       um::DecimateResult r = um::decimate(mesh, opt);
       auto e = std::chrono::steady_clock::now();
+      const double cpu = cpuSeconds() - c0;
       const auto st = umtest::edgeStats(r.mesh);
-      std::printf("keep %.3f: %.3f s, faces %zu -> %zu (target %.0f), points %zu, collapses %zu, "
+      std::printf("keep %.3f: %.3f s wall, %.3f s CPU (all threads), faces %zu -> %zu (target %.0f), points %zu, collapses %zu, "
                   "VmHWM %.1f MB (%.1f B/input face over the input's read peak)\n",
-        k, std::chrono::duration<double>(e - s).count(), mesh.triangles.size(),
+        k, std::chrono::duration<double>(e - s).count(), cpu, mesh.triangles.size(),
         r.mesh.triangles.size(), std::ceil(mesh.triangles.size() * k), r.mesh.points.size(),
         r.collapses, vmHWMkB() / 1024.0,
         (vmHWMkB() - rssRead) * 1024.0 / double(mesh.triangles.size()));

@@ -1,6 +1,444 @@
+// Tests of um::decimate on meshes generated in code. They assert correctness, never time.
 #include "umDecimate.h"
 #include "umDecimateTestUtil.h"
 
 #include <gtest/gtest.h>
 
-TEST(Decimate, Placeholder) { SUCCEED(); }
+#include <random>
+#include <map>
+#include <set>
+
+namespace
+{
+using um::DecimateOptions;
+using um::DecimateResult;
+using um::TriangleMesh;
+using um::Vec3;
+
+bool samePoint(const Vec3& a, const Vec3& b)
+{
+  return a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
+}
+
+// Euler characteristic V - E + F of the used part of a mesh.
+long euler(const TriangleMesh& m)
+{
+  std::set<std::int32_t> used;
+  for (const auto& t : m.triangles)
+    used.insert(t.begin(), t.end());
+  const auto st = umtest::edgeStats(m);
+  return static_cast<long>(used.size()) - static_cast<long>(st.edges) +
+    static_cast<long>(m.triangles.size());
+}
+
+void expectClean(const TriangleMesh& m)
+{
+  std::vector<char> used(m.points.size(), 0);
+  for (const auto& t : m.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ASSERT_GE(t[k], 0);
+      ASSERT_LT(t[k], static_cast<std::int32_t>(m.points.size()));
+      used[t[k]] = 1;
+    }
+    EXPECT_TRUE(t[0] != t[1] && t[1] != t[2] && t[0] != t[2]);
+  }
+  for (char u : used)
+    EXPECT_TRUE(u);
+}
+
+void expectSourcesConsistent(const TriangleMesh& in, const DecimateResult& r)
+{
+  ASSERT_EQ(r.sourceA.size(), r.mesh.points.size());
+  ASSERT_EQ(r.sourceB.size(), r.mesh.points.size());
+  ASSERT_EQ(r.sourceT.size(), r.mesh.points.size());
+  for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+  {
+    ASSERT_GE(r.sourceA[i], 0);
+    ASSERT_LT(r.sourceA[i], static_cast<std::int32_t>(in.points.size()));
+    ASSERT_GE(r.sourceB[i], 0);
+    ASSERT_LT(r.sourceB[i], static_cast<std::int32_t>(in.points.size()));
+    EXPECT_GE(r.sourceT[i], 0.f);
+    EXPECT_LE(r.sourceT[i], 1.f);
+    if (r.sourceA[i] == r.sourceB[i] && r.sourceT[i] == 0.f)
+      EXPECT_TRUE(samePoint(r.mesh.points[i], in.points[r.sourceA[i]]));
+  }
+}
+} // namespace
+
+TEST(Decimate, CubeToCorners)
+{
+  const TriangleMesh cube = umtest::subdividedCube(8); // 768 faces, coordinates exact in binary
+  DecimateOptions opt;
+  opt.targetFaces = 12;
+  const DecimateResult r = um::decimate(cube, opt);
+  expectClean(r.mesh);
+  expectSourcesConsistent(cube, r);
+  ASSERT_EQ(r.mesh.triangles.size(), 12u);
+  ASSERT_EQ(r.mesh.points.size(), 8u);
+  std::set<std::array<double, 3>> corners;
+  for (const Vec3& p : r.mesh.points)
+  {
+    for (int a = 0; a < 3; ++a)
+      EXPECT_TRUE(p[a] == 1.0 || p[a] == -1.0) << p.transpose();
+    corners.insert({ p.x(), p.y(), p.z() });
+  }
+  EXPECT_EQ(corners.size(), 8u);
+  EXPECT_EQ(umtest::edgeStats(r.mesh).boundary, 0u);
+  EXPECT_EQ(umtest::edgeStats(r.mesh).nonManifold, 0u);
+  EXPECT_EQ(umtest::orientationConflicts(r.mesh), 0u);
+  // Outward normals, each face lies in a cube face.
+  for (const auto& t : r.mesh.triangles)
+  {
+    const Vec3 n = umtest::faceNormal(r.mesh, t);
+    const Vec3 c = (r.mesh.points[t[0]] + r.mesh.points[t[1]] + r.mesh.points[t[2]]) / 3.0;
+    EXPECT_GT(n.dot(c), 0.0);
+    int axis;
+    n.cwiseAbs().maxCoeff(&axis);
+    EXPECT_NEAR(std::abs(n[axis]), n.norm(), 1e-12);
+  }
+}
+
+TEST(Decimate, PlanarGridKeepsBoundary)
+{
+  const int n = 24;
+  const TriangleMesh g = umtest::grid(n, n, 3.0, 2.0, [](double, double) { return 0.0; });
+  for (const bool quality : { true, false })
+  {
+    DecimateOptions opt;
+    opt.targetFaces = 2;
+    opt.maxError = 1e-12; // only collapses that do not change the shape
+    if (!quality)
+      opt.minTriangleQuality = 0;
+    const DecimateResult r = um::decimate(g, opt);
+    expectClean(r.mesh);
+    expectSourcesConsistent(g, r);
+    EXPECT_LE(r.mesh.triangles.size(), quality ? g.triangles.size() / 20 : 4u)
+      << "quality check " << quality;
+    // The four corners exactly.
+    for (const Vec3 c : { Vec3(0, 0, 0), Vec3(3, 0, 0), Vec3(3, 2, 0), Vec3(0, 2, 0) })
+    {
+      bool found = false;
+      for (const Vec3& p : r.mesh.points)
+        found = found || samePoint(p, c);
+      EXPECT_TRUE(found) << c.transpose();
+    }
+    const auto st = umtest::edgeStats(r.mesh);
+    EXPECT_EQ(st.nonManifold, 0u);
+    // Boundary vertices stay on the boundary lines; with no quality limit, every vertex does.
+    std::set<std::int32_t> bv;
+    {
+      std::map<std::uint64_t, int> cnt;
+      for (const auto& t : r.mesh.triangles)
+        for (int k = 0; k < 3; ++k)
+          ++cnt[umtest::edgeKey(t[k], t[(k + 1) % 3])];
+      for (const auto& [k, c] : cnt)
+        if (c == 1)
+        {
+          bv.insert(static_cast<std::int32_t>(k >> 32));
+          bv.insert(static_cast<std::int32_t>(k & 0xffffffffu));
+        }
+    }
+    for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+    {
+      const Vec3& p = r.mesh.points[i];
+      EXPECT_EQ(p.z(), 0.0);
+      const bool onBoundary = p.x() == 0.0 || p.x() == 3.0 || p.y() == 0.0 || p.y() == 2.0;
+      if (bv.count(static_cast<std::int32_t>(i)) || !quality)
+        EXPECT_TRUE(onBoundary) << p.transpose();
+    }
+    // Area is preserved: the boundary polygon is the rectangle; no flips.
+    double area = 0;
+    for (const auto& t : r.mesh.triangles)
+    {
+      const Vec3 nn = umtest::faceNormal(r.mesh, t);
+      EXPECT_GT(nn.z(), 0.0);
+      area += 0.5 * nn.norm();
+    }
+    EXPECT_NEAR(area, 6.0, 1e-9);
+    EXPECT_EQ(euler(r.mesh), 1);
+  }
+}
+
+TEST(Decimate, SphereStaysClosedManifold)
+{
+  const TriangleMesh s = umtest::icosphere(5); // 20480 faces
+  DecimateOptions opt;
+  opt.targetReduction = 0.99;
+  const DecimateResult r = um::decimate(s, opt);
+  expectClean(r.mesh);
+  expectSourcesConsistent(s, r);
+  const std::size_t target = static_cast<std::size_t>(std::ceil(s.triangles.size() * 0.01));
+  EXPECT_LE(r.mesh.triangles.size(), target);
+  EXPECT_GE(r.mesh.triangles.size() + 2, target);
+  const auto st = umtest::edgeStats(r.mesh);
+  EXPECT_EQ(st.boundary, 0u);
+  EXPECT_EQ(st.nonManifold, 0u);
+  EXPECT_EQ(umtest::orientationConflicts(r.mesh), 0u);
+  EXPECT_EQ(euler(r.mesh), euler(s));
+  EXPECT_EQ(euler(r.mesh), 2);
+  for (const auto& t : r.mesh.triangles)
+  {
+    const Vec3 c = (r.mesh.points[t[0]] + r.mesh.points[t[1]] + r.mesh.points[t[2]]) / 3.0;
+    EXPECT_GT(umtest::faceNormal(r.mesh, t).normalized().dot(c.normalized()), 0.5);
+  }
+  for (const Vec3& p : r.mesh.points)
+    EXPECT_NEAR(p.norm(), 1.0, 0.05);
+}
+
+TEST(Decimate, LockedVerticesSurvive)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> noise(-0.01, 0.01);
+  TriangleMesh g = umtest::grid(30, 30, 1.0, 1.0, [&](double x, double y) {
+    return 0.1 * std::sin(6 * x) * std::cos(5 * y);
+  });
+  for (auto& p : g.points)
+    p.z() += noise(rng);
+  DecimateOptions opt;
+  opt.targetReduction = 0.95;
+  opt.lockedMask.assign(g.points.size(), 0);
+  std::vector<std::int32_t> locked;
+  for (std::size_t i = 0; i < g.points.size(); i += 37)
+  {
+    opt.lockedMask[i] = 1;
+    locked.push_back(static_cast<std::int32_t>(i));
+  }
+  const DecimateResult r = um::decimate(g, opt);
+  expectClean(r.mesh);
+  expectSourcesConsistent(g, r);
+  for (std::int32_t v : locked)
+  {
+    bool found = false;
+    for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+      found = found ||
+        (samePoint(r.mesh.points[i], g.points[v]) && r.sourceA[i] == v && r.sourceB[i] == v);
+    EXPECT_TRUE(found) << "locked vertex " << v;
+  }
+  // Feature vertices in Lock mode behave the same.
+  DecimateOptions lockF;
+  lockF.targetReduction = 0.95;
+  lockF.featureMask = opt.lockedMask;
+  lockF.penalty = um::FeaturePenalty::Lock;
+  const DecimateResult r2 = um::decimate(g, lockF);
+  for (std::int32_t v : locked)
+  {
+    bool found = false;
+    for (const Vec3& p : r2.mesh.points)
+      found = found || samePoint(p, g.points[v]);
+    EXPECT_TRUE(found) << "Lock-mode feature vertex " << v;
+  }
+}
+
+namespace
+{
+TriangleMesh bumpyGrid(int n, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> noise(-0.004, 0.004);
+  TriangleMesh g = umtest::grid(n, n, 1.0, 1.0, [&](double x, double y) {
+    return 0.05 * std::sin(9 * x) * std::sin(7 * y);
+  });
+  for (auto& p : g.points)
+    p.z() += noise(rng);
+  return g;
+}
+
+// Fraction of the marked (resp. unmarked) input points still present at their input position.
+std::pair<double, double> survival(const TriangleMesh& in, const DecimateResult& r,
+  const std::vector<std::uint8_t>& mask)
+{
+  std::vector<char> kept(in.points.size(), 0);
+  for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+    if (r.sourceA[i] == r.sourceB[i] && r.sourceT[i] == 0.f)
+      kept[r.sourceA[i]] = 1;
+  double a = 0, na = 0, b = 0, nb = 0;
+  for (std::size_t v = 0; v < in.points.size(); ++v)
+  {
+    if (mask[v])
+    {
+      a += kept[v];
+      ++na;
+    }
+    else
+    {
+      b += kept[v];
+      ++nb;
+    }
+  }
+  return { a / na, b / nb };
+}
+} // namespace
+
+TEST(Decimate, PenalisedVerticesSurviveMoreOften)
+{
+  const TriangleMesh g = bumpyGrid(60, 3);
+  std::mt19937 rng(11);
+  std::vector<std::uint8_t> mask(g.points.size(), 0);
+  for (auto& m : mask)
+    m = static_cast<std::uint8_t>(rng() & 1u);
+  for (um::FeaturePenalty mode : { um::FeaturePenalty::Additive, um::FeaturePenalty::Multiplicative })
+  {
+    DecimateOptions opt;
+    opt.targetReduction = 0.6;
+    opt.featureMask = mask;
+    opt.penalty = mode;
+    const DecimateResult r = um::decimate(g, opt);
+    expectClean(r.mesh);
+    expectSourcesConsistent(g, r);
+    EXPECT_GT(r.meanVertexCost, 0.0);
+    const auto [feat, plain] = survival(g, r, mask);
+    EXPECT_GT(feat, 3.0 * plain) << "mode " << int(mode) << " feature " << feat << " plain " << plain;
+    EXPECT_GT(feat, 0.1) << "mode " << int(mode) << " plain " << plain;
+    if (mode == um::FeaturePenalty::Additive)
+      EXPECT_DOUBLE_EQ(r.additivePenalty, r.meanVertexCost);
+  }
+  // A large additive penalty keeps nearly all feature points while there are other collapses.
+  {
+    DecimateOptions opt;
+    opt.targetReduction = 0.3;
+    opt.featureMask = mask;
+    opt.penaltyScale = 1e6;
+    const DecimateResult r = um::decimate(g, opt);
+    const auto [feat, plain] = survival(g, r, mask);
+    EXPECT_GT(feat, 0.95) << "plain " << plain;
+  }
+  // Without a mask, the same halves survive alike.
+  DecimateOptions none;
+  none.targetReduction = 0.6;
+  const DecimateResult r0 = um::decimate(g, none);
+  const auto [a, b] = survival(g, r0, mask);
+  EXPECT_LT(std::abs(a - b), 0.05);
+}
+
+TEST(Decimate, TargetFaceCount)
+{
+  const TriangleMesh g = bumpyGrid(50, 5); // 5000 faces
+  for (std::int64_t target : { 4000, 2501, 1000, 333, 50 })
+  {
+    DecimateOptions opt;
+    opt.targetFaces = target;
+    const DecimateResult r = um::decimate(g, opt);
+    EXPECT_LE(static_cast<std::int64_t>(r.mesh.triangles.size()), target);
+    EXPECT_GE(static_cast<std::int64_t>(r.mesh.triangles.size()), target - 2);
+    EXPECT_FALSE(r.targetNotReached);
+    EXPECT_EQ(umtest::edgeStats(r.mesh).nonManifold, 0u);
+    EXPECT_EQ(euler(r.mesh), 1);
+  }
+  DecimateOptions red;
+  red.targetReduction = 0.75;
+  const DecimateResult r = um::decimate(g, red);
+  EXPECT_LE(r.mesh.triangles.size(), 1250u);
+  EXPECT_GE(r.mesh.triangles.size(), 1248u);
+}
+
+TEST(Decimate, MaxErrorStopsEarly)
+{
+  const TriangleMesh g = bumpyGrid(40, 9);
+  DecimateOptions opt;
+  opt.targetFaces = 0;
+  opt.maxError = 0;
+  const DecimateResult r = um::decimate(g, opt);
+  EXPECT_TRUE(r.targetNotReached);
+  EXPECT_GT(r.mesh.triangles.size(), g.triangles.size() / 2);
+}
+
+TEST(Decimate, Deterministic)
+{
+  TriangleMesh s = umtest::icosphere(5);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> noise(-0.003, 0.003);
+  for (auto& p : s.points)
+    p += Vec3(noise(rng), noise(rng), noise(rng));
+  std::vector<std::uint8_t> mask(s.points.size(), 0);
+  for (std::size_t i = 0; i < mask.size(); i += 5)
+    mask[i] = 1;
+  DecimateOptions opt;
+  opt.targetReduction = 0.9;
+  opt.featureMask = mask;
+  opt.threads = 1;
+  const DecimateResult a = um::decimate(s, opt);
+  opt.threads = 2;
+  const DecimateResult b = um::decimate(s, opt);
+  opt.threads = 5;
+  const DecimateResult c = um::decimate(s, opt);
+  for (const DecimateResult* o : { &b, &c })
+  {
+    ASSERT_EQ(a.mesh.points.size(), o->mesh.points.size());
+    ASSERT_EQ(a.mesh.triangles, o->mesh.triangles);
+    for (std::size_t i = 0; i < a.mesh.points.size(); ++i)
+      ASSERT_TRUE(samePoint(a.mesh.points[i], o->mesh.points[i]));
+    EXPECT_EQ(a.sourceA, o->sourceA);
+    EXPECT_EQ(a.sourceB, o->sourceB);
+    EXPECT_EQ(a.sourceT, o->sourceT);
+    EXPECT_EQ(a.meanVertexCost, o->meanVertexCost);
+    EXPECT_EQ(a.collapses, o->collapses);
+  }
+}
+
+TEST(Decimate, BadInputThrows)
+{
+  DecimateOptions opt;
+  EXPECT_THROW(um::decimate(TriangleMesh{}, opt), um::Error);
+  TriangleMesh m = umtest::grid(2, 2, 1, 1, [](double, double) { return 0.0; });
+  TriangleMesh nan = m;
+  nan.points[3].y() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(um::decimate(nan, opt), um::Error);
+  TriangleMesh inf = m;
+  inf.points[1].x() = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(um::decimate(inf, opt), um::Error);
+  TriangleMesh bad = m;
+  bad.triangles[2][1] = static_cast<std::int32_t>(m.points.size());
+  EXPECT_THROW(um::decimate(bad, opt), um::Error);
+  bad.triangles[2][1] = -1;
+  EXPECT_THROW(um::decimate(bad, opt), um::Error);
+  DecimateOptions mask;
+  mask.featureMask.assign(m.points.size() + 1, 1);
+  EXPECT_THROW(um::decimate(m, mask), um::Error);
+  DecimateOptions lock;
+  lock.lockedMask.assign(m.points.size() - 1, 1);
+  EXPECT_THROW(um::decimate(m, lock), um::Error);
+  DecimateOptions red;
+  red.targetReduction = 1.0;
+  EXPECT_THROW(um::decimate(m, red), um::Error);
+  TriangleMesh noFaces = m;
+  noFaces.triangles.clear();
+  EXPECT_THROW(um::decimate(noFaces, opt), um::Error);
+  // Aborting through the progress callback.
+  DecimateOptions ab;
+  ab.progress = [](double f) { return f < 0.05; };
+  EXPECT_THROW(um::decimate(umtest::icosphere(3), ab), um::Aborted);
+}
+
+TEST(Decimate, ChecksCanBeSwitchedOff)
+{
+  const TriangleMesh g = bumpyGrid(30, 2);
+  DecimateOptions opt;
+  opt.targetReduction = 0.9;
+  opt.maxNormalDeviationDeg = 0;
+  opt.minTriangleQuality = 0;
+  opt.boundaryConstraints = false;
+  const DecimateResult r = um::decimate(g, opt);
+  expectClean(r.mesh);
+  EXPECT_EQ(r.rejectedNormal, 0u);
+  EXPECT_EQ(r.rejectedQuality, 0u);
+  EXPECT_LE(r.mesh.triangles.size(), static_cast<std::size_t>(std::ceil(0.1 * g.triangles.size())));
+}
+
+TEST(Decimate, LockBoundaryKeepsAllBoundaryPoints)
+{
+  const TriangleMesh g = bumpyGrid(20, 4);
+  DecimateOptions opt;
+  opt.targetReduction = 0.9;
+  opt.lockBoundary = true;
+  const DecimateResult r = um::decimate(g, opt);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+  {
+    const Vec3& p = r.mesh.points[i];
+    if (p.x() == 0.0 || p.x() == 1.0 || p.y() == 0.0 || p.y() == 1.0)
+      ++kept;
+  }
+  EXPECT_EQ(kept, 80u); // 4 * 20 boundary points of the 21 x 21 grid
+}
