@@ -1,0 +1,212 @@
+// um_poisson_bench: times screened Poisson on a binary little-endian PLY point cloud
+// (float x y z nx ny nz [+ uchar properties], no faces).
+// usage: um_poisson_bench file.ply [depth=10] [samplesPerNode=1.5] [threads=0] [out.ply]
+//        [--estimate-normals] [--pointWeight w]
+#include "umNormalEstimation.h"
+#include "umScreenedPoisson.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+bool readPly(const std::string& path, std::vector<um::Vec3>& pts, std::vector<um::Vec3>& nrm)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return false;
+  }
+  std::string line;
+  std::size_t count = 0;
+  std::vector<std::pair<std::string, int>> props; // name, size in bytes
+  bool inVertex = false;
+  while (std::getline(in, line))
+  {
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    std::istringstream ls(line);
+    std::string w;
+    ls >> w;
+    if (w == "format" && line.find("binary_little_endian") == std::string::npos)
+    {
+      std::cerr << "only binary_little_endian PLY is supported\n";
+      return false;
+    }
+    if (w == "element")
+    {
+      std::string name;
+      ls >> name;
+      inVertex = name == "vertex";
+      if (inVertex)
+      {
+        ls >> count;
+      }
+    }
+    else if (w == "property" && inVertex)
+    {
+      std::string type, name;
+      ls >> type >> name;
+      const int size = (type == "float" || type == "float32" || type == "int" || type == "uint")
+        ? 4
+        : (type == "double" ? 8 : (type == "uchar" || type == "char" || type == "uint8") ? 1 : 2);
+      props.push_back({ name, size });
+    }
+    else if (w == "end_header")
+    {
+      break;
+    }
+  }
+  int stride = 0, off[6] = { -1, -1, -1, -1, -1, -1 };
+  const char* names[6] = { "x", "y", "z", "nx", "ny", "nz" };
+  for (auto& p : props)
+  {
+    for (int k = 0; k < 6; ++k)
+    {
+      if (p.first == names[k])
+      {
+        off[k] = stride;
+      }
+    }
+    stride += p.second;
+  }
+  std::vector<char> buf(count * stride);
+  in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+  if (!in)
+  {
+    return false;
+  }
+  pts.resize(count);
+  nrm.resize(count);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    float v[6] = { 0, 0, 0, 0, 0, 0 };
+    for (int k = 0; k < 6; ++k)
+    {
+      if (off[k] >= 0)
+      {
+        std::memcpy(&v[k], &buf[i * stride + off[k]], 4);
+      }
+    }
+    pts[i] = um::Vec3(v[0], v[1], v[2]);
+    nrm[i] = um::Vec3(v[3], v[4], v[5]);
+  }
+  return true;
+}
+
+long peakRssKb()
+{
+  std::ifstream s("/proc/self/status");
+  std::string line;
+  while (std::getline(s, line))
+  {
+    if (line.rfind("VmHWM:", 0) == 0)
+    {
+      return std::atol(line.c_str() + 6);
+    }
+  }
+  return -1;
+}
+
+void writePly(const std::string& path, const um::TriangleMesh& m)
+{
+  std::ofstream o(path, std::ios::binary);
+  o << "ply\nformat binary_little_endian 1.0\nelement vertex " << m.points.size()
+    << "\nproperty float x\nproperty float y\nproperty float z\nelement face "
+    << m.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const um::Vec3& p : m.points)
+  {
+    const float f[3] = { float(p.x()), float(p.y()), float(p.z()) };
+    o.write(reinterpret_cast<const char*>(f), 12);
+  }
+  for (const um::Tri& t : m.triangles)
+  {
+    const unsigned char n = 3;
+    o.write(reinterpret_cast<const char*>(&n), 1);
+    o.write(reinterpret_cast<const char*>(t.data()), 12);
+  }
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc < 2)
+  {
+    std::cerr << "usage: um_poisson_bench file.ply [depth] [samplesPerNode] [threads] [out.ply] "
+                 "[--estimate-normals]\n";
+    return 2;
+  }
+  std::vector<std::string> pos;
+  bool estimate = false;
+  double pointWeight = 4.0;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (std::string(argv[i]) == "--estimate-normals")
+    {
+      estimate = true;
+    }
+    else if (std::string(argv[i]) == "--pointWeight" && i + 1 < argc)
+    {
+      pointWeight = std::atof(argv[++i]);
+    }
+    else
+    {
+      pos.push_back(argv[i]);
+    }
+  }
+  std::vector<um::Vec3> pts, nrm;
+  if (!readPly(pos[0], pts, nrm))
+  {
+    std::cerr << "cannot read " << pos[0] << "\n";
+    return 1;
+  }
+  um::PoissonOptions opt;
+  opt.depth = pos.size() > 1 ? std::atoi(pos[1].c_str()) : 10;
+  opt.samplesPerNode = pos.size() > 2 ? std::atof(pos[2].c_str()) : 1.5;
+  opt.threads = pos.size() > 3 ? std::atoi(pos[3].c_str()) : 0;
+  opt.pointWeight = pointWeight;
+  const auto t0 = std::chrono::steady_clock::now();
+  try
+  {
+    um::NormalOptions no;
+    no.threads = opt.threads;
+    if (estimate)
+    {
+      nrm = um::estimateNormals(pts, no);
+    }
+    else
+    {
+      um::orientNormals(pts, nrm, no);
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    um::PoissonResult r = um::reconstructScreenedPoisson(pts, nrm, opt);
+    const auto t2 = std::chrono::steady_clock::now();
+    const double tn = std::chrono::duration<double>(t1 - t0).count();
+    const double tp = std::chrono::duration<double>(t2 - t1).count();
+    std::printf("file %s points %zu depth %d samplesPerNode %.2f threads %d\n", pos[0].c_str(),
+      pts.size(), opt.depth, opt.samplesPerNode, opt.threads);
+    std::printf("normals %.2f s  poisson %.2f s  total %.2f s  peak RSS %.1f MB\n", tn, tp,
+      tn + tp, peakRssKb() / 1024.0);
+    std::printf("vertices %zu faces %zu maxDepthUsed %d iso %.6f\n", r.mesh.points.size(),
+      r.mesh.triangles.size(), r.maxDepthUsed, r.isoValue);
+    if (pos.size() > 4)
+    {
+      writePly(pos[4], r.mesh);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

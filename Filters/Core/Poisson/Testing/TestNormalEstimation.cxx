@@ -1,0 +1,4 @@
+#include "umNormalEstimation.h"
+#include "umPoissonTestUtil.h"
+
+#include <gtest/gtest.h>

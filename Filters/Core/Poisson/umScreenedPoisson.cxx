@@ -1,0 +1,1638 @@
+// Screened Poisson surface reconstruction on an adaptive octree with trilinear elements.
+// See umScreenedPoisson.h for the method; comments below explain the invariants the code
+// relies on (nested refinement, hanging-node values, canonical edge vertices).
+#include "umScreenedPoisson.h"
+
+#include "umKdTree.h"
+#include "umParallel.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <utility>
+
+namespace um
+{
+namespace
+{
+using u64 = std::uint64_t;
+
+// ---------------------------------------------------------------- Morton keys, hash index
+inline u64 spread3(u64 v)
+{
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+inline u64 compact3(u64 v)
+{
+  v &= 0x1249249249249249ULL;
+  v = (v ^ (v >> 2)) & 0x10c30c30c30c30c3ULL;
+  v = (v ^ (v >> 4)) & 0x100f00f00f00f00fULL;
+  v = (v ^ (v >> 8)) & 0x1f0000ff0000ffULL;
+  v = (v ^ (v >> 16)) & 0x1f00000000ffffULL;
+  v = (v ^ (v >> 32)) & 0x1fffffULL;
+  return v;
+}
+using I3 = std::array<int, 3>;
+inline u64 morton(const I3& c)
+{
+  return spread3(static_cast<u64>(c[0])) | (spread3(static_cast<u64>(c[1])) << 1) |
+    (spread3(static_cast<u64>(c[2])) << 2);
+}
+inline I3 demorton(u64 m)
+{
+  return { static_cast<int>(compact3(m)), static_cast<int>(compact3(m >> 1)),
+    static_cast<int>(compact3(m >> 2)) };
+}
+
+/// Open-addressing map from unique 64-bit keys to their position in a key array.
+class KeyIndex
+{
+public:
+  void build(const std::vector<u64>& keys)
+  {
+    int bits = 4;
+    while ((std::size_t(1) << bits) < keys.size() * 2 + 16)
+    {
+      ++bits;
+    }
+    Shift = 64 - bits;
+    Mask = (u64(1) << bits) - 1;
+    Keys.assign(std::size_t(1) << bits, 0);
+    Vals.assign(std::size_t(1) << bits, -1);
+    for (std::size_t i = 0; i < keys.size(); ++i)
+    {
+      u64 s = slot(keys[i]);
+      while (Vals[s] >= 0)
+      {
+        s = (s + 1) & Mask;
+      }
+      Keys[s] = keys[i];
+      Vals[s] = static_cast<std::int32_t>(i);
+    }
+  }
+  std::int32_t find(u64 key) const
+  {
+    u64 s = slot(key);
+    for (;;)
+    {
+      const std::int32_t v = Vals[s];
+      if (v < 0)
+      {
+        return -1;
+      }
+      if (Keys[s] == key)
+      {
+        return v;
+      }
+      s = (s + 1) & Mask;
+    }
+  }
+  void clear()
+  {
+    Keys = {};
+    Vals = {};
+  }
+
+private:
+  u64 slot(u64 k) const { return (k * 0x9E3779B97F4A7C15ULL) >> Shift; }
+  std::vector<u64> Keys;
+  std::vector<std::int32_t> Vals;
+  int Shift = 60;
+  u64 Mask = 15;
+};
+
+// ---------------------------------------------------------------- octree levels
+struct Level
+{
+  int depth = 0;
+  int res = 1; // cells per axis; nodes per axis res + 1
+  double h = 1;
+  std::vector<u64> cells; // Morton keys, sorted
+  KeyIndex cellIdx;
+  std::vector<std::uint8_t> refined;
+  std::vector<u64> nodes; // Morton keys of node coordinates, sorted
+  KeyIndex nodeIdx;
+  std::vector<std::uint8_t> active; // all adjacent in-domain cells are in this level
+  std::vector<std::uint8_t> combo;  // boundary case 0..26 (13: interior)
+  std::vector<std::int32_t> nbr;    // 27 per node, -1 when absent
+  std::vector<double> x;            // nodal values of the implicit function
+  std::vector<double> b;            // right-hand side
+
+  bool inCells(const I3& c) const
+  {
+    return c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < res && c[1] < res && c[2] < res;
+  }
+  bool inNodes(const I3& c) const
+  {
+    return c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] <= res && c[1] <= res && c[2] <= res;
+  }
+  std::int32_t findCell(const I3& c) const { return inCells(c) ? cellIdx.find(morton(c)) : -1; }
+  std::int32_t findNode(const I3& c) const { return inNodes(c) ? nodeIdx.find(morton(c)) : -1; }
+  bool isRefined(const I3& c) const
+  {
+    const std::int32_t i = findCell(c);
+    return i >= 0 && refined[i];
+  }
+};
+
+inline int offsetIndex(int dx, int dy, int dz)
+{
+  return (dx + 1) + 3 * (dy + 1) + 9 * (dz + 1);
+}
+
+/// 1D integrals of hat functions on [0, res] cells of width h, for a node in boundary case
+/// bc (0: at 0, 1: interior, 2: at res) and neighbour offset d in -1..1.
+struct Stencils1D
+{
+  double M[3][3], K[3][3], D[3][3];
+  explicit Stencils1D(double h)
+  {
+    for (int bc = 0; bc < 3; ++bc)
+    {
+      const double L = bc != 0 ? 1.0 : 0.0, R = bc != 2 ? 1.0 : 0.0;
+      M[bc][0] = L * h / 6;
+      M[bc][1] = (L + R) * h / 3;
+      M[bc][2] = R * h / 6;
+      K[bc][0] = -L / h;
+      K[bc][1] = (L + R) / h;
+      K[bc][2] = -R / h;
+      D[bc][0] = 0.5 * L; // integral of phi_i' phi_{i-1}
+      D[bc][1] = 0.5 * L - 0.5 * R;
+      D[bc][2] = -0.5 * R;
+    }
+  }
+};
+
+/// Laplacian (27 per combo) and gradient-mass (27 x 3 per combo) stencils of one level.
+struct Stencils
+{
+  std::vector<double> L;  // [combo][27]
+  std::vector<Vec3> G;    // [combo][27]: integral of grad(B_i) B_j
+  explicit Stencils(double h)
+    : L(27 * 27)
+    , G(27 * 27)
+  {
+    const Stencils1D s(h);
+    for (int cz = 0; cz < 3; ++cz)
+      for (int cy = 0; cy < 3; ++cy)
+        for (int cx = 0; cx < 3; ++cx)
+        {
+          const int combo = cx + 3 * cy + 9 * cz;
+          for (int dz = 0; dz < 3; ++dz)
+            for (int dy = 0; dy < 3; ++dy)
+              for (int dx = 0; dx < 3; ++dx)
+              {
+                const int o = dx + 3 * dy + 9 * dz;
+                L[combo * 27 + o] = s.K[cx][dx] * s.M[cy][dy] * s.M[cz][dz] +
+                  s.M[cx][dx] * s.K[cy][dy] * s.M[cz][dz] +
+                  s.M[cx][dx] * s.M[cy][dy] * s.K[cz][dz];
+                G[combo * 27 + o] = Vec3(s.D[cx][dx] * s.M[cy][dy] * s.M[cz][dz],
+                  s.M[cx][dx] * s.D[cy][dy] * s.M[cz][dz], s.M[cx][dx] * s.M[cy][dy] * s.D[cz][dz]);
+              }
+        }
+  }
+};
+
+inline int boundaryCase(int c, int res)
+{
+  return c == 0 ? 0 : (c == res ? 2 : 1);
+}
+
+/// Calls fn(coarseNodeIndex, weight) for the coarse-level nodes whose hat functions give the
+/// value at fine node `f` (prolongation of trilinear elements; weights 1 or 1/2 per axis), in a
+/// fixed order. Nodes missing in the coarse level are skipped (they carry zero).
+template <class Fn>
+inline void forCoarseParents(const Level& coarse, const I3& f, Fn&& fn)
+{
+  int lo[3], n[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    if ((f[a] & 1) == 0)
+    {
+      lo[a] = f[a] >> 1;
+      n[a] = 1;
+    }
+    else
+    {
+      lo[a] = f[a] >> 1;
+      n[a] = 2;
+    }
+  }
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i)
+      {
+        const std::int32_t c = coarse.findNode({ lo[0] + i, lo[1] + j, lo[2] + k });
+        if (c >= 0)
+        {
+          const double w =
+            (n[0] == 2 ? 0.5 : 1.0) * (n[1] == 2 ? 0.5 : 1.0) * (n[2] == 2 ? 0.5 : 1.0);
+          fn(c, w);
+        }
+      }
+}
+
+// deterministic dot product over active nodes
+double dotActive(const std::vector<double>& a, const std::vector<double>& b,
+  const std::vector<std::uint8_t>& active, int threads)
+{
+  const std::size_t n = a.size(), grain = 8192;
+  std::vector<double> part(chunkCount(n, grain), 0.0);
+  parallelChunks(
+    n, grain,
+    [&](std::size_t c, std::size_t s, std::size_t e) {
+      double acc = 0;
+      for (std::size_t i = s; i < e; ++i)
+      {
+        if (active[i])
+        {
+          acc += a[i] * b[i];
+        }
+      }
+      part[c] = acc;
+    },
+    threads);
+  double sum = 0;
+  for (double v : part)
+  {
+    sum += v;
+  }
+  return sum;
+}
+
+/// Screening data of one level: samples inside its cells with their 8 corner nodes/weights,
+/// and the transposed lists (node -> entries) for gathering.
+struct Screening
+{
+  double alpha = 0;
+  std::vector<std::int32_t> corner; // 8 per included sample
+  std::vector<float> weight;        // 8 per included sample
+  std::vector<double> sampleW;      // per included sample: alpha * area
+  std::vector<std::uint32_t> start; // per node: CSR start into entries
+  std::vector<std::uint32_t> entry; // included-sample*8 + corner
+};
+
+struct Solver
+{
+  const Stencils& st;
+  Level& L;
+  const Screening& S;
+  int threads;
+  std::vector<double> sval; // per included sample
+
+  void apply(const std::vector<double>& v, std::vector<double>& out)
+  {
+    const std::size_t ns = S.sampleW.size();
+    sval.resize(ns);
+    parallelFor(
+      ns,
+      [&](std::size_t s) {
+        double acc = 0;
+        for (int c = 0; c < 8; ++c)
+        {
+          acc += S.weight[s * 8 + c] * v[S.corner[s * 8 + c]];
+        }
+        sval[s] = acc * S.sampleW[s];
+      },
+      threads, 4096);
+    const std::size_t n = L.nodes.size();
+    parallelFor(
+      n,
+      [&](std::size_t i) {
+        if (!L.active[i])
+        {
+          out[i] = 0;
+          return;
+        }
+        const double* w = &st.L[L.combo[i] * 27];
+        const std::int32_t* nb = &L.nbr[i * 27];
+        double acc = 0;
+        for (int o = 0; o < 27; ++o)
+        {
+          if (nb[o] >= 0)
+          {
+            acc += w[o] * v[nb[o]];
+          }
+        }
+        for (std::uint32_t e = S.start[i]; e < S.start[i + 1]; ++e)
+        {
+          const std::uint32_t en = S.entry[e];
+          acc += S.weight[en] * sval[en >> 3];
+        }
+        out[i] = acc;
+      },
+      threads, 4096);
+  }
+
+  int solve(int maxIter, double tol)
+  {
+    const std::size_t n = L.nodes.size();
+    std::vector<double> diag(n, 1.0), r(n), p(n), q(n);
+    parallelFor(
+      n,
+      [&](std::size_t i) {
+        if (!L.active[i])
+        {
+          return;
+        }
+        double d = st.L[L.combo[i] * 27 + 13];
+        for (std::uint32_t e = S.start[i]; e < S.start[i + 1]; ++e)
+        {
+          const std::uint32_t en = S.entry[e];
+          d += double(S.weight[en]) * S.weight[en] * S.sampleW[en >> 3];
+        }
+        diag[i] = d > 0 ? d : 1.0;
+      },
+      threads, 4096);
+    apply(L.x, q);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      r[i] = L.active[i] ? L.b[i] - q[i] : 0.0;
+    }
+    const double bnorm = std::sqrt(dotActive(L.b, L.b, L.active, threads));
+    if (!(bnorm > 0))
+    {
+      return 0;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      p[i] = r[i] / diag[i];
+    }
+    double rz = dotActive(r, p, L.active, threads);
+    int it = 0;
+    for (; it < maxIter; ++it)
+    {
+      if (std::sqrt(dotActive(r, r, L.active, threads)) <= tol * bnorm)
+      {
+        break;
+      }
+      apply(p, q);
+      const double pq = dotActive(p, q, L.active, threads);
+      if (!(pq > 0))
+      {
+        break;
+      }
+      const double alpha = rz / pq;
+      parallelFor(
+        n,
+        [&](std::size_t i) {
+          if (L.active[i])
+          {
+            L.x[i] += alpha * p[i];
+            r[i] -= alpha * q[i];
+          }
+        },
+        threads, 8192);
+      double rzNew = 0;
+      {
+        const std::size_t grain = 8192;
+        std::vector<double> part(chunkCount(n, grain), 0.0);
+        parallelChunks(
+          n, grain,
+          [&](std::size_t c, std::size_t s, std::size_t e) {
+            double acc = 0;
+            for (std::size_t i = s; i < e; ++i)
+            {
+              if (L.active[i])
+              {
+                acc += r[i] * r[i] / diag[i];
+              }
+            }
+            part[c] = acc;
+          },
+          threads);
+        for (double v : part)
+        {
+          rzNew += v;
+        }
+      }
+      const double beta = rzNew / rz;
+      rz = rzNew;
+      parallelFor(
+        n,
+        [&](std::size_t i) {
+          if (L.active[i])
+          {
+            p[i] = r[i] / diag[i] + beta * p[i];
+          }
+        },
+        threads, 8192);
+    }
+    return it;
+  }
+};
+
+// ---------------------------------------------------------------- the reconstruction
+struct Reconstructor
+{
+  const PoissonOptions& opt;
+  int D = 8, L0 = 5, threads = 1;
+  std::vector<Vec3> P;      // samples in the unit cube
+  std::vector<Vec3> Nrm;    // normals
+  std::vector<I3> cellD;    // finest (depth D) cell of each sample
+  std::vector<int> sdepth;  // splat depth of each sample
+  std::vector<double> area; // area each sample stands for (unit-cube units)
+  std::vector<Level> lv;
+  Vec3 centre;
+  double worldScale = 1;
+  double iso = 0;
+
+  explicit Reconstructor(const PoissonOptions& o)
+    : opt(o)
+  {
+  }
+
+  I3 cellAt(int sampleIdx, int d) const
+  {
+    const I3& c = cellD[sampleIdx];
+    const int s = D - d;
+    return { c[0] >> s, c[1] >> s, c[2] >> s };
+  }
+
+  void normalise(const std::vector<Vec3>& points, const std::vector<Vec3>& normals)
+  {
+    Vec3 lo = points[0], hi = points[0];
+    for (const Vec3& p : points)
+    {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    centre = 0.5 * (lo + hi);
+    const double extent = (hi - lo).maxCoeff();
+    if (!(extent > 0))
+    {
+      throw Error("reconstructScreenedPoisson: all points are identical");
+    }
+    worldScale = extent * std::max(1.0, opt.scale);
+    const std::size_t n = points.size();
+    P.resize(n);
+    Nrm.resize(n);
+    cellD.resize(n);
+    const int res = 1 << D;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      P[i] = (points[i] - centre) / worldScale + Vec3::Constant(0.5);
+      Nrm[i] = normals[i];
+      for (int a = 0; a < 3; ++a)
+      {
+        int c = static_cast<int>(std::floor(P[i][a] * res));
+        cellD[i][a] = std::min(std::max(c, 0), res - 1);
+      }
+    }
+  }
+
+  // sample depths and areas from per-cell counts in 3x3x3 neighbourhoods
+  void sampleDepths()
+  {
+    const std::size_t n = P.size();
+    std::vector<u64> keyD(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      keyD[i] = morton(cellD[i]);
+    }
+    sdepth.assign(n, L0);
+    area.assign(n, 0.0);
+    std::vector<char> stopped(n, 0);
+    std::vector<double> blockAtDepth(n, 0.0);
+    for (int d = L0; d <= D; ++d)
+    {
+      const int sh = 3 * (D - d);
+      std::vector<u64> cells(n);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        cells[i] = keyD[i] >> sh;
+      }
+      std::vector<u64> uniq = cells;
+      std::sort(uniq.begin(), uniq.end());
+      std::vector<std::uint32_t> count;
+      {
+        std::vector<u64> u2;
+        for (std::size_t i = 0; i < uniq.size();)
+        {
+          std::size_t j = i;
+          while (j < uniq.size() && uniq[j] == uniq[i])
+          {
+            ++j;
+          }
+          u2.push_back(uniq[i]);
+          count.push_back(static_cast<std::uint32_t>(j - i));
+          i = j;
+        }
+        uniq.swap(u2);
+      }
+      KeyIndex idx;
+      idx.build(uniq);
+      const int res = 1 << d;
+      std::vector<double> block(uniq.size(), 0.0);
+      parallelFor(
+        uniq.size(),
+        [&](std::size_t u) {
+          const I3 c = demorton(uniq[u]);
+          double sum = 0;
+          for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+              for (int dx = -1; dx <= 1; ++dx)
+              {
+                const I3 q{ c[0] + dx, c[1] + dy, c[2] + dz };
+                if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= res || q[1] >= res || q[2] >= res)
+                {
+                  continue;
+                }
+                const std::int32_t k = idx.find(morton(q));
+                if (k >= 0)
+                {
+                  sum += count[k];
+                }
+              }
+          block[u] = sum;
+        },
+        threads);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        if (stopped[i])
+        {
+          continue;
+        }
+        const std::size_t u = std::lower_bound(uniq.begin(), uniq.end(), cells[i]) - uniq.begin();
+        const double est = block[u] / 9.0;
+        if (d == L0 || est >= opt.samplesPerNode)
+        {
+          sdepth[i] = d;
+          blockAtDepth[i] = block[u];
+        }
+        else
+        {
+          stopped[i] = 1;
+        }
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double h = 1.0 / (1 << sdepth[i]);
+      area[i] = 9.0 * h * h / std::max(1.0, blockAtDepth[i]);
+    }
+  }
+
+  void buildNodes(Level& L)
+  {
+    std::vector<u64> keys;
+    keys.reserve(L.cells.size() * 8);
+    for (u64 ck : L.cells)
+    {
+      const I3 c = demorton(ck);
+      for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < 2; ++j)
+          for (int i = 0; i < 2; ++i)
+          {
+            keys.push_back(morton({ c[0] + i, c[1] + j, c[2] + k }));
+          }
+    }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    L.nodes.swap(keys);
+    L.nodeIdx.build(L.nodes);
+    const std::size_t n = L.nodes.size();
+    L.active.assign(n, 0);
+    L.combo.assign(n, 13);
+    L.nbr.assign(n * 27, -1);
+    parallelFor(
+      n,
+      [&](std::size_t i) {
+        const I3 c = demorton(L.nodes[i]);
+        L.combo[i] = static_cast<std::uint8_t>(boundaryCase(c[0], L.res) +
+          3 * boundaryCase(c[1], L.res) + 9 * boundaryCase(c[2], L.res));
+        bool act = true;
+        for (int k = 0; k < 2 && act; ++k)
+          for (int j = 0; j < 2 && act; ++j)
+            for (int m = 0; m < 2 && act; ++m)
+            {
+              const I3 q{ c[0] - m, c[1] - j, c[2] - k };
+              if (L.inCells(q) && L.cellIdx.find(morton(q)) < 0)
+              {
+                act = false;
+              }
+            }
+        L.active[i] = act ? 1 : 0;
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+            {
+              L.nbr[i * 27 + offsetIndex(dx, dy, dz)] =
+                L.findNode({ c[0] + dx, c[1] + dy, c[2] + dz });
+            }
+      },
+      threads, 2048);
+  }
+
+  void buildOctree()
+  {
+    lv.resize(D + 1);
+    for (int d = 0; d <= D; ++d)
+    {
+      lv[d].depth = d;
+      lv[d].res = 1 << d;
+      lv[d].h = 1.0 / lv[d].res;
+    }
+    // complete levels
+    for (int d = 0; d <= L0; ++d)
+    {
+      Level& L = lv[d];
+      const u64 nc = u64(1) << (3 * d);
+      L.cells.resize(nc);
+      std::iota(L.cells.begin(), L.cells.end(), u64(0)); // Morton codes of a full 2^d cube
+    }
+    for (int d = 0; d <= D; ++d)
+    {
+      Level& L = lv[d];
+      if (d > L0)
+      {
+        // children of the refined cells of the coarser level (Morton order is preserved)
+        const Level& C = lv[d - 1];
+        L.cells.clear();
+        for (std::size_t i = 0; i < C.cells.size(); ++i)
+        {
+          if (C.refined[i])
+          {
+            for (u64 o = 0; o < 8; ++o)
+            {
+              L.cells.push_back((C.cells[i] << 3) | o);
+            }
+          }
+        }
+      }
+      L.cellIdx.build(L.cells);
+      L.refined.assign(L.cells.size(), d < L0 ? 1 : 0);
+      if (d >= L0 && d < D)
+      {
+        // refine the parents of the 3x3x3 neighbourhood (at depth d+1) of every sample deeper
+        // than d: the sample's depth-(d+1) cell then has all its corner nodes active.
+        std::vector<u64> mark;
+        const int fres = 1 << (d + 1);
+        for (std::size_t s = 0; s < P.size(); ++s)
+        {
+          if (sdepth[s] <= d)
+          {
+            continue;
+          }
+          const I3 f = cellAt(static_cast<int>(s), d + 1);
+          int cand[3][2], nc[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            nc[a] = 0;
+            for (int o = -1; o <= 1; ++o)
+            {
+              const int q = f[a] + o;
+              if (q < 0 || q >= fres)
+              {
+                continue;
+              }
+              const int p = q >> 1;
+              if (nc[a] == 0 || cand[a][nc[a] - 1] != p)
+              {
+                cand[a][nc[a]++] = p;
+              }
+            }
+          }
+          for (int k = 0; k < nc[2]; ++k)
+            for (int j = 0; j < nc[1]; ++j)
+              for (int i = 0; i < nc[0]; ++i)
+              {
+                mark.push_back(morton({ cand[0][i], cand[1][j], cand[2][k] }));
+              }
+        }
+        std::sort(mark.begin(), mark.end());
+        mark.erase(std::unique(mark.begin(), mark.end()), mark.end());
+        for (u64 m : mark)
+        {
+          const std::int32_t ci = L.cellIdx.find(m);
+          if (ci >= 0)
+          {
+            L.refined[ci] = 1;
+          }
+        }
+      }
+      buildNodes(L);
+      reportProgress(opt.progress, 0.05 + 0.1 * d / D);
+    }
+  }
+
+  // right-hand sides b_d = integral grad(B_i) . V for every level. V is the sum over samples of
+  // area * normal * (trilinear splat kernel at the sample's depth). For each level d the exact
+  // Galerkin right-hand side is G_d * (splats of shallower samples prolonged to d) + restriction
+  // of (G * splats) of deeper samples.
+  void buildRhs()
+  {
+    std::vector<std::vector<Vec3>> vown(D + 1);
+    for (int d = 0; d <= D; ++d)
+    {
+      vown[d].assign(lv[d].nodes.size(), Vec3::Zero());
+    }
+    for (std::size_t s = 0; s < P.size(); ++s)
+    {
+      const int d = sdepth[s];
+      const Level& L = lv[d];
+      const I3 c = cellAt(static_cast<int>(s), d);
+      const Vec3 t = P[s] * L.res - Vec3(c[0], c[1], c[2]);
+      const Vec3 v = area[s] * Nrm[s];
+      for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < 2; ++j)
+          for (int i = 0; i < 2; ++i)
+          {
+            const double w = (i ? t[0] : 1 - t[0]) * (j ? t[1] : 1 - t[1]) * (k ? t[2] : 1 - t[2]);
+            const std::int32_t ni = L.findNode({ c[0] + i, c[1] + j, c[2] + k });
+            if (ni >= 0)
+            {
+              vown[d][ni] += w * v;
+            }
+          }
+    }
+    auto applyG = [&](const Level& L, const std::vector<Vec3>& v, std::vector<double>& out, bool add) {
+      const Stencils st(L.h);
+      const double inv = 1.0 / (L.h * L.h * L.h);
+      parallelFor(
+        L.nodes.size(),
+        [&](std::size_t i) {
+          const Vec3* g = &st.G[L.combo[i] * 27];
+          const std::int32_t* nb = &L.nbr[i * 27];
+          double acc = 0;
+          for (int o = 0; o < 27; ++o)
+          {
+            if (nb[o] >= 0)
+            {
+              acc += g[o].dot(v[nb[o]]);
+            }
+          }
+          out[i] = (add ? out[i] : 0.0) + acc * inv;
+        },
+        threads, 4096);
+    };
+    // top-down: shallower splats prolonged
+    std::vector<Vec3> vco(lv[0].nodes.size(), Vec3::Zero()), vnext;
+    for (int d = 0; d <= D; ++d)
+    {
+      Level& L = lv[d];
+      if (d > 0)
+      {
+        const Level& C = lv[d - 1];
+        std::vector<Vec3> tot(C.nodes.size());
+        for (std::size_t i = 0; i < tot.size(); ++i)
+        {
+          tot[i] = vown[d - 1][i] + vco[i];
+        }
+        vnext.assign(L.nodes.size(), Vec3::Zero());
+        parallelFor(
+          L.nodes.size(),
+          [&](std::size_t m) {
+            Vec3 acc = Vec3::Zero();
+            forCoarseParents(
+              C, demorton(L.nodes[m]), [&](std::int32_t ci, double w) { acc += w * tot[ci]; });
+            vnext[m] = acc;
+          },
+          threads, 4096);
+        vco.swap(vnext);
+      }
+      L.b.assign(L.nodes.size(), 0.0);
+      applyG(L, vco, L.b, false);
+    }
+    vco = {};
+    vnext = {};
+    // bottom-up: deeper splats restricted
+    std::vector<double> bf, bcoarse;
+    for (int d = D; d >= 0; --d)
+    {
+      Level& L = lv[d];
+      bcoarse.assign(L.nodes.size(), 0.0);
+      applyG(L, vown[d], bcoarse, false);
+      if (d < D)
+      {
+        const Level& F = lv[d + 1];
+        for (std::size_t m = 0; m < F.nodes.size(); ++m)
+        {
+          const double v = bf[m];
+          if (v != 0)
+          {
+            forCoarseParents(
+              L, demorton(F.nodes[m]), [&](std::int32_t ci, double w) { bcoarse[ci] += w * v; });
+          }
+        }
+      }
+      bf.swap(bcoarse);
+      for (std::size_t i = 0; i < L.nodes.size(); ++i)
+      {
+        L.b[i] += bf[i];
+      }
+      vown[d] = {};
+    }
+  }
+
+  Screening screening(const Level& L)
+  {
+    Screening S;
+    S.alpha = opt.pointWeight * double(1 << L.depth);
+    std::vector<std::uint32_t> inc;
+    for (std::size_t s = 0; s < P.size(); ++s)
+    {
+      if (L.findCell(cellAt(static_cast<int>(s), L.depth)) >= 0)
+      {
+        inc.push_back(static_cast<std::uint32_t>(s));
+      }
+    }
+    const std::size_t m = S.alpha > 0 ? inc.size() : 0;
+    S.corner.resize(m * 8);
+    S.weight.resize(m * 8);
+    S.sampleW.resize(m);
+    parallelFor(
+      m,
+      [&](std::size_t q) {
+        const int s = static_cast<int>(inc[q]);
+        const I3 c = cellAt(s, L.depth);
+        const Vec3 t = P[s] * L.res - Vec3(c[0], c[1], c[2]);
+        int e = 0;
+        for (int k = 0; k < 2; ++k)
+          for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 2; ++i, ++e)
+            {
+              S.weight[q * 8 + e] = static_cast<float>(
+                (i ? t[0] : 1 - t[0]) * (j ? t[1] : 1 - t[1]) * (k ? t[2] : 1 - t[2]));
+              S.corner[q * 8 + e] = L.findNode({ c[0] + i, c[1] + j, c[2] + k });
+            }
+        S.sampleW[q] = S.alpha * area[s];
+      },
+      threads, 4096);
+    const std::size_t n = L.nodes.size();
+    S.start.assign(n + 1, 0);
+    for (std::size_t e = 0; e < m * 8; ++e)
+    {
+      ++S.start[S.corner[e] + 1];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      S.start[i + 1] += S.start[i];
+    }
+    S.entry.resize(m * 8);
+    std::vector<std::uint32_t> fill(S.start.begin(), S.start.end() - 1);
+    for (std::size_t e = 0; e < m * 8; ++e)
+    {
+      S.entry[fill[S.corner[e]]++] = static_cast<std::uint32_t>(e);
+    }
+    return S;
+  }
+
+  // values of the nodes that are not active at level d from level d-1 (hanging nodes)
+  void prolong(int d, bool ghostsOnly)
+  {
+    Level& L = lv[d];
+    const Level& C = lv[d - 1];
+    if (L.x.size() != L.nodes.size())
+    {
+      L.x.assign(L.nodes.size(), 0.0);
+    }
+    parallelFor(
+      L.nodes.size(),
+      [&](std::size_t m) {
+        if (ghostsOnly && L.active[m])
+        {
+          return;
+        }
+        double acc = 0;
+        forCoarseParents(
+          C, demorton(L.nodes[m]), [&](std::int32_t ci, double w) { acc += w * C.x[ci]; });
+        L.x[m] = acc;
+      },
+      threads, 4096);
+  }
+
+  void solve()
+  {
+    for (int d = 0; d <= D; ++d)
+    {
+      Level& L = lv[d];
+      if (d == 0)
+      {
+        L.x.assign(L.nodes.size(), 0.0);
+      }
+      else
+      {
+        prolong(d, false);
+      }
+      const Stencils st(L.h);
+      const Screening S = screening(L);
+      Solver solver{ st, L, S, threads, {} };
+      const bool full = d <= L0;
+      solver.solve(full ? 2000 : opt.cgIterations, full ? 1e-7 : opt.cgTolerance);
+      L.b = {};
+      reportProgress(opt.progress, 0.2 + 0.5 * (d + 1) / (D + 1));
+    }
+  }
+
+  /// Leaf containing p (unit cube): level and cell.
+  std::pair<int, I3> leafAt(const Vec3& p) const
+  {
+    for (int d = L0;; ++d)
+    {
+      const Level& L = lv[d];
+      I3 c;
+      for (int a = 0; a < 3; ++a)
+      {
+        c[a] = std::min(std::max(static_cast<int>(std::floor(p[a] * L.res)), 0), L.res - 1);
+      }
+      const std::int32_t ci = L.findCell(c);
+      if (d == D || ci < 0 || !L.refined[ci])
+      {
+        return { d, c };
+      }
+    }
+  }
+
+  double evaluate(const Vec3& p, Vec3* grad) const
+  {
+    const std::pair<int, I3> lc = leafAt(p);
+    const Level& L = lv[lc.first];
+    const I3& c = lc.second;
+    const Vec3 t = p * L.res - Vec3(c[0], c[1], c[2]);
+    double v[8];
+    int e = 0;
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i, ++e)
+        {
+          const std::int32_t ni = L.findNode({ c[0] + i, c[1] + j, c[2] + k });
+          v[e] = ni >= 0 ? L.x[ni] : 0.0;
+        }
+    const double x0 = t[0], y0 = t[1], z0 = t[2];
+    double val = 0;
+    Vec3 g = Vec3::Zero();
+    e = 0;
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i, ++e)
+        {
+          const double wx = i ? x0 : 1 - x0, wy = j ? y0 : 1 - y0, wz = k ? z0 : 1 - z0;
+          const double sx = i ? 1 : -1, sy = j ? 1 : -1, sz = k ? 1 : -1;
+          val += wx * wy * wz * v[e];
+          g += Vec3(sx * wy * wz, wx * sy * wz, wx * wy * sz) * v[e];
+        }
+    if (grad)
+    {
+      *grad = g * L.res;
+    }
+    return val;
+  }
+
+  void computeIso()
+  {
+    const std::size_t n = P.size(), grain = 4096;
+    std::vector<double> num(chunkCount(n, grain), 0.0), den(chunkCount(n, grain), 0.0);
+    parallelChunks(
+      n, grain,
+      [&](std::size_t c, std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i)
+        {
+          num[c] += area[i] * evaluate(P[i], nullptr);
+          den[c] += area[i];
+        }
+      },
+      threads);
+    double a = 0, w = 0;
+    for (std::size_t c = 0; c < num.size(); ++c)
+    {
+      a += num[c];
+      w += den[c];
+    }
+    iso = w > 0 ? a / w : 0.0;
+    // Hanging nodes take exactly the coarser level's values, nodes on the cube boundary are
+    // forced outside (>= iso) so the surface closes inside the cube.
+    for (int d = 0; d <= D; ++d)
+    {
+      Level& L = lv[d];
+      if (d > 0)
+      {
+        prolong(d, true);
+      }
+      for (std::size_t i = 0; i < L.nodes.size(); ++i)
+      {
+        if (L.combo[i] != 13 && L.x[i] < iso)
+        {
+          L.x[i] = iso;
+        }
+      }
+    }
+  }
+
+  // ------------------------------------------------------------ surface extraction
+  struct EdgeVertex
+  {
+    u64 key;
+    Vec3 pos;
+  };
+  struct Seg
+  {
+    u64 a, b;
+  };
+  struct ChunkOut
+  {
+    std::vector<EdgeVertex> verts;
+    std::vector<Vec3> centres;
+    std::vector<std::array<u64, 3>> tris; // edge keys, or kCentre | local centre index
+  };
+  static constexpr u64 kCentre = u64(1) << 63;
+
+  bool inside(double v) const { return v < iso; }
+
+  double nodeValue(int m, const I3& c) const
+  {
+    const std::int32_t i = lv[m].findNode(c);
+    return i >= 0 ? lv[m].x[i] : iso; // absent nodes cannot happen on a valid octree
+  }
+
+  /// Canonical vertex of a sign change on the edge (level m, axis, lower node): descends to the
+  /// finest sub-edge present in the octree. The function is linear along any edge of a leaf,
+  /// so every cell sharing (part of) the edge finds the same sub-edge and position.
+  EdgeVertex edgeVertex(int m, int axis, I3 lo, double va, double vb) const
+  {
+    while (m < D)
+    {
+      I3 mid{ 2 * lo[0], 2 * lo[1], 2 * lo[2] };
+      mid[axis] += 1;
+      const std::int32_t idx = lv[m + 1].findNode(mid);
+      if (idx < 0)
+      {
+        break;
+      }
+      const double vm = lv[m + 1].x[idx];
+      lo = { 2 * lo[0], 2 * lo[1], 2 * lo[2] };
+      if (inside(va) != inside(vm))
+      {
+        vb = vm;
+      }
+      else
+      {
+        lo[axis] += 1;
+        va = vm;
+      }
+      ++m;
+    }
+    double t = (iso - va) / (vb - va);
+    if (!(t >= 0))
+    {
+      t = 0;
+    }
+    if (t > 1)
+    {
+      t = 1;
+    }
+    Vec3 pos(lo[0], lo[1], lo[2]);
+    pos[axis] += t;
+    pos *= lv[m].h;
+    const u64 key = (u64(m) << 59) | (u64(axis) << 57) | morton(lo);
+    return { key, pos };
+  }
+
+  /// Iso-segments of the face (level m, normal axis a, lower corner F), on its finest
+  /// subdivision, oriented with the inside on the right seen from +a.
+  void faceSegments(int m, int a, const I3& F, std::vector<Seg>& segs, std::vector<EdgeVertex>& verts) const
+  {
+    const Level& L = lv[m];
+    if (m < D)
+    {
+      I3 lower = F;
+      lower[a] -= 1;
+      if (L.isRefined(lower) || L.isRefined(F))
+      {
+        const int u = (a + 1) % 3, v = (a + 2) % 3;
+        for (int j = 0; j < 2; ++j)
+          for (int i = 0; i < 2; ++i)
+          {
+            I3 G{ 2 * F[0], 2 * F[1], 2 * F[2] };
+            G[u] += i;
+            G[v] += j;
+            faceSegments(m + 1, a, G, segs, verts);
+          }
+        return;
+      }
+    }
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    I3 q[4] = { F, F, F, F };
+    q[1][u] += 1;
+    q[2][u] += 1;
+    q[2][v] += 1;
+    q[3][v] += 1;
+    double val[4];
+    int mask = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      val[k] = nodeValue(m, q[k]);
+      mask |= inside(val[k]) ? (1 << k) : 0;
+    }
+    if (mask == 0 || mask == 15)
+    {
+      return;
+    }
+    // CCW edges: q0->q1 (u), q1->q2 (v), q2->q3 (u, lower q3), q3->q0 (v, lower q0)
+    struct X
+    {
+      u64 key;
+      bool entry;
+    };
+    X xs[4];
+    int nx = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const int k1 = (k + 1) & 3;
+      const bool in0 = (mask >> k) & 1, in1 = (mask >> k1) & 1;
+      if (in0 == in1)
+      {
+        continue;
+      }
+      int axis, lo;
+      switch (k)
+      {
+        case 0: axis = u; lo = 0; break;
+        case 1: axis = v; lo = 1; break;
+        case 2: axis = u; lo = 3; break;
+        default: axis = v; lo = 0; break;
+      }
+      const int hi = (k == 0) ? 1 : (k == 1) ? 2 : (k == 2) ? 2 : 3;
+      const EdgeVertex ev = edgeVertex(m, axis, q[lo], val[lo], val[hi]);
+      verts.push_back(ev);
+      xs[nx++] = { ev.key, !in0 && in1 };
+    }
+    if (nx == 2)
+    {
+      if (xs[0].entry)
+      {
+        segs.push_back({ xs[0].key, xs[1].key });
+      }
+      else
+      {
+        segs.push_back({ xs[1].key, xs[0].key });
+      }
+      return;
+    }
+    // saddle: decide with the face-centre value of the bilinear interpolant
+    const double centre = 0.25 * (val[0] + val[1] + val[2] + val[3]);
+    const bool join = inside(centre);
+    for (int k = 0; k < 4; ++k)
+    {
+      if (!xs[k].entry)
+      {
+        continue;
+      }
+      const int partner = join ? (k + 3) & 3 : (k + 1) & 3;
+      segs.push_back({ xs[k].key, xs[partner].key });
+    }
+  }
+
+  /// Bit mask of the faces (2*axis + side) of the leaf (d, c) that contain the edge vertex.
+  static int faceMask(u64 key, int d, const I3& c)
+  {
+    const int m = static_cast<int>(key >> 59);
+    const int axis = static_cast<int>((key >> 57) & 3);
+    const I3 lo = demorton(key & ((u64(1) << 57) - 1));
+    const int s = m - d;
+    int mask = 0;
+    for (int b = 0; b < 3; ++b)
+    {
+      if (b == axis)
+      {
+        continue;
+      }
+      if (lo[b] == (c[b] << s))
+      {
+        mask |= 1 << (2 * b);
+      }
+      if (lo[b] == ((c[b] + 1) << s))
+      {
+        mask |= 1 << (2 * b + 1);
+      }
+    }
+    return mask;
+  }
+
+  void processLeaf(int d, const I3& c, ChunkOut& out, std::vector<Seg>& segs,
+    std::vector<EdgeVertex>& posCache) const
+  {
+    segs.clear();
+    posCache.clear();
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int side = 0; side < 2; ++side)
+      {
+        I3 F = c;
+        F[a] += side;
+        const std::size_t before = segs.size();
+        faceSegments(d, a, F, segs, posCache);
+        if (side == 0)
+        {
+          for (std::size_t k = before; k < segs.size(); ++k)
+          {
+            std::swap(segs[k].a, segs[k].b);
+          }
+        }
+      }
+    }
+    if (segs.empty())
+    {
+      return;
+    }
+    out.verts.insert(out.verts.end(), posCache.begin(), posCache.end());
+    // chain segments into closed loops (each vertex starts exactly one segment)
+    std::sort(segs.begin(), segs.end(), [](const Seg& x, const Seg& y) { return x.a < y.a; });
+    std::vector<char> used(segs.size(), 0);
+    auto findFrom = [&](u64 k) -> std::ptrdiff_t {
+      auto it = std::lower_bound(
+        segs.begin(), segs.end(), k, [](const Seg& s, u64 key) { return s.a < key; });
+      if (it == segs.end() || it->a != k)
+      {
+        return -1;
+      }
+      return it - segs.begin();
+    };
+    auto posOf = [&](u64 k) -> Vec3 {
+      for (const EdgeVertex& e : posCache)
+      {
+        if (e.key == k)
+        {
+          return e.pos;
+        }
+      }
+      return Vec3::Zero();
+    };
+    std::vector<u64> loop;
+    for (std::size_t s0 = 0; s0 < segs.size(); ++s0)
+    {
+      if (used[s0])
+      {
+        continue;
+      }
+      loop.clear();
+      std::ptrdiff_t s = static_cast<std::ptrdiff_t>(s0);
+      while (s >= 0 && !used[s])
+      {
+        used[s] = 1;
+        loop.push_back(segs[s].a);
+        s = findFrom(segs[s].b);
+      }
+      const std::size_t k = loop.size();
+      if (k < 3)
+      {
+        continue; // cannot happen for consistent input
+      }
+      if (k == 3)
+      {
+        out.tris.push_back({ loop[0], loop[1], loop[2] });
+        continue;
+      }
+      // fan from a vertex whose diagonals do not lie on a leaf face (such a diagonal could be
+      // used by the neighbour too and make an edge non-manifold); else a centre vertex
+      std::vector<int> masks(k);
+      for (std::size_t i = 0; i < k; ++i)
+      {
+        masks[i] = faceMask(loop[i], d, c);
+      }
+      int apex = -1;
+      for (std::size_t a = 0; a < k && apex < 0; ++a)
+      {
+        bool ok = true;
+        for (std::size_t j = 2; j + 1 < k && ok; ++j)
+        {
+          ok = (masks[a] & masks[(a + j) % k]) == 0;
+        }
+        if (ok)
+        {
+          apex = static_cast<int>(a);
+        }
+      }
+      if (apex >= 0)
+      {
+        for (std::size_t j = 1; j + 1 < k; ++j)
+        {
+          out.tris.push_back({ loop[apex], loop[(apex + j) % k], loop[(apex + j + 1) % k] });
+        }
+      }
+      else
+      {
+        Vec3 ctr = Vec3::Zero();
+        for (u64 key : loop)
+        {
+          ctr += posOf(key);
+        }
+        ctr /= static_cast<double>(k);
+        const u64 ci = kCentre | out.centres.size();
+        out.centres.push_back(ctr);
+        for (std::size_t j = 0; j < k; ++j)
+        {
+          out.tris.push_back({ ci, loop[j], loop[(j + 1) % k] });
+        }
+      }
+    }
+  }
+  /// Extracts the iso-surface (unit-cube coordinates).
+  TriangleMesh extract()
+  {
+    std::vector<std::pair<int, u64>> leaves;
+    for (int d = L0; d <= D; ++d)
+    {
+      const Level& L = lv[d];
+      for (std::size_t i = 0; i < L.cells.size(); ++i)
+      {
+        if (!L.refined[i])
+        {
+          leaves.push_back({ d, L.cells[i] });
+        }
+      }
+    }
+    const std::size_t grain = 4096;
+    std::vector<ChunkOut> outs(chunkCount(leaves.size(), grain));
+    parallelChunks(
+      leaves.size(), grain,
+      [&](std::size_t ch, std::size_t b, std::size_t e) {
+        std::vector<Seg> segs;
+        std::vector<EdgeVertex> cache;
+        ChunkOut& out = outs[ch];
+        for (std::size_t li = b; li < e; ++li)
+        {
+          const int d = leaves[li].first;
+          const Level& L = lv[d];
+          const I3 c = demorton(leaves[li].second);
+          int mask = 0;
+          for (int k = 0, e8 = 0; k < 2; ++k)
+            for (int j = 0; j < 2; ++j)
+              for (int i = 0; i < 2; ++i, ++e8)
+              {
+                mask |= inside(nodeValue(d, { c[0] + i, c[1] + j, c[2] + k })) ? (1 << e8) : 0;
+              }
+          if (mask == 0 || mask == 255)
+          {
+            bool anyRefined = false;
+            for (int a = 0; a < 3 && !anyRefined && d < D; ++a)
+            {
+              for (int s = -1; s <= 1; s += 2)
+              {
+                I3 q = c;
+                q[a] += s;
+                anyRefined = anyRefined || L.isRefined(q);
+              }
+            }
+            if (!anyRefined)
+            {
+              continue;
+            }
+          }
+          processLeaf(d, c, out, segs, cache);
+        }
+      },
+      threads);
+    // merge in chunk order: shared edge vertices by key, centre vertices appended
+    std::vector<EdgeVertex> all;
+    std::size_t nt = 0, nc = 0;
+    for (const ChunkOut& o : outs)
+    {
+      all.insert(all.end(), o.verts.begin(), o.verts.end());
+      nt += o.tris.size();
+      nc += o.centres.size();
+    }
+    std::sort(all.begin(), all.end(),
+      [](const EdgeVertex& x, const EdgeVertex& y) { return x.key < y.key; });
+    all.erase(std::unique(all.begin(), all.end(),
+                [](const EdgeVertex& x, const EdgeVertex& y) { return x.key == y.key; }),
+      all.end());
+    TriangleMesh mesh;
+    mesh.points.reserve(all.size() + nc);
+    for (const EdgeVertex& v : all)
+    {
+      mesh.points.push_back(v.pos);
+    }
+    mesh.triangles.reserve(nt);
+    for (const ChunkOut& o : outs)
+    {
+      const std::size_t base = mesh.points.size();
+      for (const Vec3& c : o.centres)
+      {
+        mesh.points.push_back(c);
+      }
+      for (const std::array<u64, 3>& t : o.tris)
+      {
+        Tri tri;
+        for (int k = 0; k < 3; ++k)
+        {
+          if (t[k] & kCentre)
+          {
+            tri[k] = static_cast<std::int32_t>(base + (t[k] & ~kCentre));
+          }
+          else
+          {
+            auto it = std::lower_bound(all.begin(), all.end(), t[k],
+              [](const EdgeVertex& x, u64 key) { return x.key < key; });
+            tri[k] = static_cast<std::int32_t>(it - all.begin());
+          }
+        }
+        mesh.triangles.push_back(tri);
+      }
+    }
+    return mesh;
+  }
+};
+
+void validate(
+  const std::vector<Vec3>& points, const std::vector<Vec3>& normals, const PoissonOptions& o)
+{
+  if (points.size() < 10)
+  {
+    throw Error("reconstructScreenedPoisson: at least 10 points are needed, got " +
+      std::to_string(points.size()));
+  }
+  if (normals.size() != points.size())
+  {
+    throw Error("reconstructScreenedPoisson: " + std::to_string(normals.size()) +
+      " normals for " + std::to_string(points.size()) + " points");
+  }
+  if (!allFinite(points))
+  {
+    throw Error("reconstructScreenedPoisson: points contain NaN or Inf coordinates");
+  }
+  if (!allFinite(normals))
+  {
+    throw Error("reconstructScreenedPoisson: normals contain NaN or Inf (repair them with "
+                "um::orientNormals)");
+  }
+  if (o.depth < 1 || o.depth > 12)
+  {
+    throw Error("reconstructScreenedPoisson: depth must be in 1..12, got " +
+      std::to_string(o.depth));
+  }
+  if (!(o.samplesPerNode > 0) || !std::isfinite(o.samplesPerNode))
+  {
+    throw Error("reconstructScreenedPoisson: samplesPerNode must be > 0");
+  }
+  if (!(o.pointWeight >= 0) || !std::isfinite(o.pointWeight))
+  {
+    throw Error("reconstructScreenedPoisson: pointWeight must be >= 0");
+  }
+  if (!(o.scale >= 1.0) || !std::isfinite(o.scale))
+  {
+    throw Error("reconstructScreenedPoisson: scale must be >= 1");
+  }
+  if (o.fullDepth < 0 || o.fullDepth > 8)
+  {
+    throw Error("reconstructScreenedPoisson: fullDepth must be in 0..8");
+  }
+  if (o.cgIterations < 1 || !(o.cgTolerance > 0))
+  {
+    throw Error("reconstructScreenedPoisson: cgIterations must be >= 1, cgTolerance > 0");
+  }
+}
+} // namespace
+
+PoissonResult reconstructScreenedPoisson(
+  const std::vector<Vec3>& points, const std::vector<Vec3>& normals, const PoissonOptions& options)
+{
+  validate(points, normals, options);
+  reportProgress(options.progress, 0.0);
+  Reconstructor R(options);
+  R.D = options.depth;
+  R.L0 = std::min(options.fullDepth, options.depth);
+  R.threads = resolveThreads(options.threads);
+  R.normalise(points, normals);
+  R.sampleDepths();
+  R.buildOctree();
+  R.buildRhs();
+  R.solve();
+  R.computeIso();
+  reportProgress(options.progress, 0.75);
+  PoissonResult result;
+  result.mesh = R.extract();
+  result.isoValue = R.iso;
+  result.maxDepthUsed = *std::max_element(R.sdepth.begin(), R.sdepth.end());
+  reportProgress(options.progress, 0.9);
+  // per-vertex arrays, computed in unit-cube coordinates
+  const std::size_t nv = result.mesh.points.size();
+  {
+    const KdTree tree(R.P);
+    const double radius = R.lv[R.D].h;
+    result.sampleDistance.resize(nv);
+    result.sampleDensity.resize(nv);
+    if (options.outputNormals)
+    {
+      result.normals.resize(nv);
+    }
+    parallelChunks(
+      nv, 2048,
+      [&](std::size_t, std::size_t b, std::size_t e) {
+        std::vector<std::uint32_t> idx;
+        std::vector<double> d2;
+        std::vector<std::pair<std::uint32_t, double>> within;
+        for (std::size_t i = b; i < e; ++i)
+        {
+          const Vec3& p = result.mesh.points[i];
+          tree.knn(p, 1, idx, d2);
+          result.sampleDistance[i] =
+            static_cast<float>((d2.empty() ? 0.0 : std::sqrt(d2[0])) * R.worldScale);
+          tree.radius(p, radius, within, false);
+          result.sampleDensity[i] = static_cast<float>(within.size());
+          if (options.outputNormals)
+          {
+            Vec3 g;
+            R.evaluate(p, &g);
+            const double len = g.norm();
+            result.normals[i] = len > 0 ? Vec3(g / len) : Vec3(0, 0, 1);
+          }
+        }
+      },
+      R.threads);
+  }
+  for (Vec3& p : result.mesh.points)
+  {
+    p = (p - Vec3::Constant(0.5)) * R.worldScale + R.centre;
+  }
+  reportProgress(options.progress, 1.0);
+  return result;
+}
+
+void trimBySampleDistance(PoissonResult& result, double maxDistance, TrimRule rule)
+{
+  TriangleMesh& m = result.mesh;
+  const std::size_t nv = m.points.size();
+  if (result.sampleDistance.size() != nv)
+  {
+    throw Error("trimBySampleDistance: sampleDistance has " +
+      std::to_string(result.sampleDistance.size()) + " values for " + std::to_string(nv) +
+      " vertices");
+  }
+  std::vector<char> far(nv);
+  for (std::size_t i = 0; i < nv; ++i)
+  {
+    far[i] = !(result.sampleDistance[i] <= maxDistance);
+  }
+  std::vector<Tri> kept;
+  kept.reserve(m.triangles.size());
+  for (const Tri& t : m.triangles)
+  {
+    const int nfar = far[t[0]] + far[t[1]] + far[t[2]];
+    const bool remove = rule == TrimRule::AnyVertexFar ? nfar > 0 : nfar == 3;
+    if (!remove)
+    {
+      kept.push_back(t);
+    }
+  }
+  std::vector<std::int32_t> remap(nv, -1);
+  std::int32_t next = 0;
+  for (Tri& t : kept)
+  {
+    for (std::int32_t& v : t)
+    {
+      if (remap[v] < 0)
+      {
+        remap[v] = next++;
+      }
+    }
+  }
+  // keep the original vertex order among the survivors
+  std::vector<std::int32_t> order(nv, -1);
+  next = 0;
+  for (std::size_t i = 0; i < nv; ++i)
+  {
+    if (remap[i] >= 0)
+    {
+      order[i] = next++;
+    }
+  }
+  for (Tri& t : kept)
+  {
+    for (std::int32_t& v : t)
+    {
+      v = order[v];
+    }
+  }
+  auto compact = [&](auto& arr) {
+    if (arr.size() != nv)
+    {
+      return;
+    }
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < nv; ++i)
+    {
+      if (order[i] >= 0)
+      {
+        arr[w++] = arr[i];
+      }
+    }
+    arr.resize(w);
+  };
+  compact(m.points);
+  compact(result.normals);
+  compact(result.sampleDistance);
+  compact(result.sampleDensity);
+  m.triangles.swap(kept);
+}
+} // namespace um
