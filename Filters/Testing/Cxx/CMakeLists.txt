@@ -1,0 +1,27 @@
+# VTK C++ tests of the filters; data are made in code or read from the shared folder (-D).
+vtk_add_test_cxx(UrbanMeshFiltersCxxTests tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestHausdorffCompare.cxx
+  TestFeaturePreservingDecimate.cxx
+  TestStructureTensorFeatures.cxx
+  TestPoissonSurface.cxx)
+vtk_test_cxx_executable(UrbanMeshFiltersCxxTests tests DISABLE_FLOATING_POINT_EXCEPTIONS)
+target_link_libraries(UrbanMeshFiltersCxxTests PRIVATE um_synthetic)
+
+# Regression image tests against baselines committed in Testing/Data/Baseline. They are added by
+# hand (not vtk_add_test_cxx) so that a missing baseline fails instead of passing silently.
+if(TARGET VTK::TestingRendering AND TARGET VTK::RenderingOpenGL2 AND TARGET VTK::InteractionStyle)
+  foreach(name TestPipelineImage)
+    add_executable(${name} ${name}.cxx)
+    target_link_libraries(${name} PRIVATE
+      UrbanMesh::Filters um_synthetic VTK::TestingRendering VTK::RenderingOpenGL2
+      VTK::InteractionStyle VTK::RenderingCore VTK::FiltersCore)
+    vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+    add_test(NAME UrbanMeshFilters-${name}
+      COMMAND ${name}
+        -D "${URBANMESH_SHARED_DIR}"
+        -T "${CMAKE_BINARY_DIR}/Testing/Temporary"
+        -V "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/${name}.png")
+    set_tests_properties(UrbanMeshFilters-${name} PROPERTIES LABELS "UrbanMesh;rendering")
+  endforeach()
+endif()

@@ -1,0 +1,162 @@
+// vtkFeaturePreservingDecimate in a VTK pipeline: exact cube corners, closed manifold output,
+// point data carried, thread-count independence, feature protection and bad input.
+#include "UrbanMeshTestUtilities.h"
+#include "vtkFeaturePreservingDecimate.h"
+#include "vtkHausdorffCompare.h"
+
+#include "vtkCubeSource.h"
+#include "vtkElevationFilter.h"
+#include "vtkLinearSubdivisionFilter.h"
+#include "vtkSphereSource.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cstdlib>
+
+using namespace urbanmesh_test;
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> SubdividedCube(int levels)
+{
+  vtkNew<vtkCubeSource> cube;
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputConnection(cube->GetOutputPort());
+  vtkNew<vtkCleanPolyData> clean; // the cube source repeats corners per face
+  clean->SetInputConnection(tri->GetOutputPort());
+  clean->PointMergingOn();
+  vtkNew<vtkLinearSubdivisionFilter> sub;
+  sub->SetInputConnection(clean->GetOutputPort());
+  sub->SetNumberOfSubdivisions(levels);
+  sub->Update();
+  vtkSmartPointer<vtkPolyData> out = sub->GetOutput();
+  out->GetPointData()->Initialize();
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> Sphere(int resolution)
+{
+  vtkNew<vtkSphereSource> s;
+  s->SetThetaResolution(resolution);
+  s->SetPhiResolution(resolution);
+  vtkNew<vtkElevationFilter> e; // a point array to be carried over
+  e->SetInputConnection(s->GetOutputPort());
+  e->SetLowPoint(0, 0, -0.5);
+  e->SetHighPoint(0, 0, 0.5);
+  e->Update();
+  vtkSmartPointer<vtkPolyData> out = vtkPolyData::SafeDownCast(e->GetOutput());
+  out->GetPointData()->SetNormals(nullptr);
+  return out;
+}
+}
+
+int TestFeaturePreservingDecimate(int, char*[])
+{
+  // A subdivided cube goes down to its 8 corners and 12 triangles, exactly in place.
+  {
+    vtkNew<vtkFeaturePreservingDecimate> d;
+    d->SetInputData(SubdividedCube(3));
+    d->SetFeaturePenaltyToNone();
+    d->SetTargetNumberOfFaces(12);
+    d->Update();
+    vtkPolyData* out = d->GetOutput();
+    UM_CHECK(out->GetNumberOfPolys() == 12 && out->GetNumberOfPoints() == 8);
+    for (vtkIdType i = 0; i < 8; ++i)
+    {
+      double p[3];
+      out->GetPoint(i, p);
+      for (double c : p)
+      {
+        UM_CHECK(std::abs(std::abs(c) - 0.5) < 1e-9);
+      }
+    }
+  }
+
+  // A closed sphere stays closed, manifold, of Euler characteristic 2; point data is carried;
+  // the result does not depend on the thread count.
+  vtkSmartPointer<vtkPolyData> sphere = Sphere(80);
+  vtkNew<vtkFeaturePreservingDecimate> d;
+  d->SetInputData(sphere);
+  d->SetFeaturePenaltyToNone();
+  d->SetTargetReduction(0.9);
+  d->SetNumberOfThreads(1);
+  d->Update();
+  vtkNew<vtkPolyData> one;
+  one->DeepCopy(d->GetOutput());
+  const vtkIdType target = sphere->GetNumberOfPolys() / 10;
+  UM_CHECK(std::abs(one->GetNumberOfPolys() - target) <= 2);
+  vtkIdType nonManifold, boundary;
+  EdgeCounts(one, nonManifold, boundary);
+  UM_CHECK(nonManifold == 0 && boundary == 0);
+  UM_CHECK(EulerCharacteristic(one) == 2);
+  vtkDataArray* elevation = one->GetPointData()->GetArray("Elevation");
+  UM_CHECK(elevation && elevation->GetNumberOfTuples() == one->GetNumberOfPoints());
+  UM_CHECK(elevation->GetRange()[0] >= -1e-6 && elevation->GetRange()[1] <= 1 + 1e-6);
+  d->SetNumberOfThreads(2);
+  d->Update();
+  UM_CHECK(d->GetOutput()->GetNumberOfPoints() == one->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < one->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    one->GetPoint(i, p);
+    d->GetOutput()->GetPoint(i, q);
+    UM_CHECK(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]);
+  }
+  vtkNew<vtkHausdorffCompare> h;
+  h->SetReferenceData(sphere);
+  h->SetComparedData(one);
+  h->Update();
+  UM_CHECK(h->GetHausdorff() < 0.02); // radius 0.5: the 10% sphere stays within 4% of it
+
+  // Feature vertices (one hemisphere) survive far more often than the others.
+  vtkNew<vtkUnsignedCharArray> mask;
+  mask->SetName("IsFeature");
+  mask->SetNumberOfValues(sphere->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < sphere->GetNumberOfPoints(); ++i)
+  {
+    mask->SetValue(i, sphere->GetPoint(i)[0] > 0 ? 1 : 0);
+  }
+  sphere->GetPointData()->AddArray(mask);
+  d->SetFeaturePenaltyToAdditive();
+  d->SetPenaltyScale(10);
+  d->Update();
+  vtkIdType east = 0, west = 0;
+  for (vtkIdType i = 0; i < d->GetOutput()->GetNumberOfPoints(); ++i)
+  {
+    (d->GetOutput()->GetPoint(i)[0] > 0 ? east : west)++;
+  }
+  UM_CHECK(east > 2 * west);
+  vtkDataArray* outMask = d->GetOutput()->GetPointData()->GetArray("IsFeature");
+  UM_CHECK(outMask != nullptr);
+
+  // Bad input: one clear error each, no crash.
+  vtkNew<ErrorCounter> errors;
+  errors->Watch(d);
+  sphere->GetPointData()->RemoveArray("IsFeature");
+  d->Update(); // penalty on, mask missing
+  UM_CHECK(errors->Errors == 1);
+  errors->Reset();
+  vtkNew<vtkFloatArray> wide;
+  wide->SetName("IsFeature");
+  wide->SetNumberOfComponents(3);
+  wide->SetNumberOfTuples(sphere->GetNumberOfPoints());
+  wide->Fill(1);
+  sphere->GetPointData()->AddArray(wide);
+  d->Modified();
+  d->Update();
+  UM_CHECK(errors->Errors == 1);
+  errors->Reset();
+  d->SetFeaturePenaltyToNone();
+  vtkNew<vtkPolyData> empty;
+  d->SetInputData(empty);
+  d->Update();
+  UM_CHECK(errors->Errors == 1);
+  errors->Reset();
+  vtkNew<vtkPolyData> nan;
+  nan->DeepCopy(SubdividedCube(1));
+  nan->GetPoints()->SetPoint(3, 0, std::nan(""), 0);
+  d->SetInputData(nan);
+  d->Update();
+  UM_CHECK(errors->Errors == 1);
+  return EXIT_SUCCESS;
+}

@@ -1,0 +1,199 @@
+#include "vtkFeaturePreservingDecimate.h"
+
+#include "vtkUrbanMeshConvert.h"
+
+#include "vtkDataArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include "umDecimate.h"
+
+vtkStandardNewMacro(vtkFeaturePreservingDecimate);
+
+vtkFeaturePreservingDecimate::vtkFeaturePreservingDecimate()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "IsFeature");
+}
+
+vtkFeaturePreservingDecimate::~vtkFeaturePreservingDecimate()
+{
+  this->SetLockedArrayName(nullptr);
+}
+
+namespace
+{
+// The mask array must be numeric with one component and one value per point.
+bool CheckMask(vtkAbstractArray* array, vtkIdType nPoints, const char* what, std::string& error)
+{
+  if (!vtkDataArray::SafeDownCast(array))
+  {
+    error = std::string(what) + " '" + (array->GetName() ? array->GetName() : "") +
+      "' is not a numeric array";
+    return false;
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    error = std::string(what) + " '" + array->GetName() + "' has " +
+      std::to_string(array->GetNumberOfComponents()) + " components, 1 is needed";
+    return false;
+  }
+  if (array->GetNumberOfTuples() != nPoints)
+  {
+    error = std::string(what) + " '" + array->GetName() + "' does not have one value per point";
+    return false;
+  }
+  return true;
+}
+}
+
+int vtkFeaturePreservingDecimate::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->NumberOfCollapses = 0;
+  this->MeanVertexCost = 0;
+
+  um::TriangleMesh mesh;
+  std::string error;
+  if (!vtkUrbanMeshConvert::ToTriangleMesh(input, mesh, error))
+  {
+    vtkErrorMacro("Cannot decimate: " << error << ".");
+    return 0;
+  }
+  const vtkIdType nPoints = input->GetNumberOfPoints();
+
+  um::DecimateOptions options;
+  options.targetReduction = this->TargetReduction;
+  options.targetFaces = this->TargetNumberOfFaces;
+  options.maxError = this->MaximumError;
+  if (this->FeaturePenalty != NONE)
+  {
+    vtkAbstractArray* mask = this->GetInputAbstractArrayToProcess(0, inputVector);
+    if (!mask)
+    {
+      vtkInformation* info = this->GetInputArrayInformation(0);
+      const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
+        ? info->Get(vtkDataObject::FIELD_NAME())
+        : "(none)";
+      vtkErrorMacro("The feature mask point array '"
+        << name
+        << "' was not found: run vtkStructureTensorFeatures first, select another array, "
+           "or set FeaturePenalty to NONE for plain QEM.");
+      return 0;
+    }
+    if (!CheckMask(mask, nPoints, "The feature mask", error))
+    {
+      vtkErrorMacro(<< error << ".");
+      return 0;
+    }
+    options.featureMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(mask));
+    options.penalty = this->FeaturePenalty == ADDITIVE ? um::FeaturePenalty::Additive
+      : this->FeaturePenalty == MULTIPLICATIVE       ? um::FeaturePenalty::Multiplicative
+                                                     : um::FeaturePenalty::Lock;
+  }
+  // "(none)" is what ParaView's array list offers for no selection.
+  if (this->LockedArrayName && *this->LockedArrayName &&
+    std::string(this->LockedArrayName) != "(none)")
+  {
+    vtkAbstractArray* locked = input->GetPointData()->GetAbstractArray(this->LockedArrayName);
+    if (!locked)
+    {
+      vtkErrorMacro("The locked-vertex point array '" << this->LockedArrayName
+                                                      << "' was not found.");
+      return 0;
+    }
+    if (!CheckMask(locked, nPoints, "The locked-vertex array", error))
+    {
+      vtkErrorMacro(<< error << ".");
+      return 0;
+    }
+    options.lockedMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(locked));
+  }
+  options.penaltyScale = this->PenaltyScale;
+  options.featureWeight = this->FeatureWeight;
+  options.virtualPairDistance = this->VirtualPairDistance;
+  options.areaWeightedQuadrics = this->AreaWeightedQuadrics;
+  options.preventNonManifold = this->PreventNonManifold;
+  options.maxNormalDeviationDeg = this->MaximumNormalDeviation;
+  options.minTriangleQuality = this->MinimumTriangleQuality;
+  options.boundaryConstraints = this->BoundaryConstraints;
+  options.boundaryWeight = this->BoundaryWeight;
+  options.lockBoundary = this->LockBoundary;
+  options.preserveTopology = this->PreserveTopology;
+  options.threads = this->NumberOfThreads;
+  options.progress = vtkUrbanMeshConvert::Progress(this);
+
+  um::DecimateResult result;
+  try
+  {
+    result = um::decimate(mesh, options);
+  }
+  catch (const um::Aborted&)
+  {
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Decimation failed: " << e.what());
+    return 0;
+  }
+  mesh = um::TriangleMesh(); // release the input copy before building the output
+
+  vtkSmartPointer<vtkPolyData> decimated =
+    vtkUrbanMeshConvert::NewPolyData(result.mesh, vtkUrbanMeshConvert::PointDataType(input));
+  output->ShallowCopy(decimated);
+
+  // Moved vertices get their data interpolated along the collapsed edge.
+  vtkPointData* inPD = input->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  const vtkIdType nOut = output->GetNumberOfPoints();
+  outPD->InterpolateAllocate(inPD, nOut);
+  for (vtkIdType i = 0; i < nOut; ++i)
+  {
+    const auto a = static_cast<vtkIdType>(result.sourceA[i]);
+    const auto b = static_cast<vtkIdType>(result.sourceB[i]);
+    const double t = result.sourceT[i];
+    if (a == b || t == 0.0)
+    {
+      outPD->CopyData(inPD, a, i);
+    }
+    else
+    {
+      outPD->InterpolateEdge(inPD, i, a, b, t);
+    }
+  }
+  this->NumberOfCollapses = static_cast<vtkIdType>(result.collapses);
+  this->MeanVertexCost = result.meanVertexCost;
+  return 1;
+}
+
+void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* penalties[] = { "None", "Additive", "Multiplicative", "Lock" };
+  os << indent << "TargetReduction: " << this->TargetReduction << "\n";
+  os << indent << "TargetNumberOfFaces: " << this->TargetNumberOfFaces << "\n";
+  os << indent << "MaximumError: " << this->MaximumError << "\n";
+  os << indent << "FeaturePenalty: " << penalties[this->FeaturePenalty] << "\n";
+  os << indent << "PenaltyScale: " << this->PenaltyScale << "\n";
+  os << indent << "FeatureWeight: " << this->FeatureWeight << "\n";
+  os << indent << "LockedArrayName: " << (this->LockedArrayName ? this->LockedArrayName : "(none)")
+     << "\n";
+  os << indent << "VirtualPairDistance: " << this->VirtualPairDistance << "\n";
+  os << indent << "AreaWeightedQuadrics: " << this->AreaWeightedQuadrics << "\n";
+  os << indent << "PreventNonManifold: " << this->PreventNonManifold << "\n";
+  os << indent << "MaximumNormalDeviation: " << this->MaximumNormalDeviation << "\n";
+  os << indent << "MinimumTriangleQuality: " << this->MinimumTriangleQuality << "\n";
+  os << indent << "BoundaryConstraints: " << this->BoundaryConstraints << "\n";
+  os << indent << "BoundaryWeight: " << this->BoundaryWeight << "\n";
+  os << indent << "LockBoundary: " << this->LockBoundary << "\n";
+  os << indent << "PreserveTopology: " << this->PreserveTopology << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "NumberOfCollapses: " << this->NumberOfCollapses << "\n";
+  os << indent << "MeanVertexCost: " << this->MeanVertexCost << "\n";
+}

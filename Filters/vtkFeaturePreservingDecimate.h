@@ -1,0 +1,231 @@
+/**
+ * @class   vtkFeaturePreservingDecimate
+ * @brief   quadric edge-collapse decimation that keeps marked feature vertices
+ *
+ * Garland-Heckbert quadric error metric edge collapse (thesis chapter 4.4, Algorithm 1) in which
+ * feature vertices carry a penalty: with FeaturePenalty ADDITIVE (default, thesis eq. 4.5) the cost
+ * of a collapse that moves or removes a feature vertex is its quadric cost plus PenaltyScale times
+ * the mean vertex cost of the mesh; MULTIPLICATIVE multiplies it by FeatureWeight; LOCK never
+ * moves nor removes feature vertices; NONE is plain QEM. The feature mask is the input array to
+ * process 0 (point data; default `IsFeature`, as written by vtkStructureTensorFeatures); any
+ * non-zero value marks a feature. With a penalty other than NONE, the array must exist and be a
+ * single-component numeric array, otherwise the filter reports an error.
+ *
+ * Safeguards, on by default, each switchable: the link condition (no non-manifold output), a
+ * maximum rotation of face normals (no flips), a minimum triangle quality (no needles or
+ * degenerate triangles), boundary constraint planes (or locked boundaries) and topology
+ * preservation (no holes). The output is a clean triangle mesh with no unused points; point data
+ * of the input is interpolated onto the output vertices, cell data is not carried.
+ *
+ * The result is identical, bit for bit, whatever NumberOfThreads.
+ *
+ * @sa vtkStructureTensorFeatures vtkHausdorffCompare vtkQuadricDecimation
+ */
+#ifndef vtkFeaturePreservingDecimate_h
+#define vtkFeaturePreservingDecimate_h
+
+#include "UrbanMeshFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class URBANMESHFILTERS_EXPORT vtkFeaturePreservingDecimate : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkFeaturePreservingDecimate* New();
+  vtkTypeMacro(vtkFeaturePreservingDecimate, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum PenaltyType
+  {
+    NONE = 0,
+    ADDITIVE = 1,
+    MULTIPLICATIVE = 2,
+    LOCK = 3
+  };
+
+  ///@{
+  /**
+   * Fraction of the faces to remove, in [0, 1). Default 0.9 (keep 10%).
+   */
+  vtkSetClampMacro(TargetReduction, double, 0.0, 0.999999);
+  vtkGetMacro(TargetReduction, double);
+  ///@}
+
+  ///@{
+  /**
+   * When >= 0, the number of faces to reach instead of TargetReduction. Default -1.
+   */
+  vtkSetClampMacro(TargetNumberOfFaces, vtkIdType, -1, VTK_ID_MAX);
+  vtkGetMacro(TargetNumberOfFaces, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * When >= 0, also stop once the cheapest remaining collapse costs more than this (a squared
+   * distance, in squared input units). Default -1 (off).
+   */
+  vtkSetMacro(MaximumError, double);
+  vtkGetMacro(MaximumError, double);
+  ///@}
+
+  ///@{
+  /**
+   * How feature vertices are protected. Default ADDITIVE (thesis eq. 4.5).
+   */
+  vtkSetClampMacro(FeaturePenalty, int, NONE, LOCK);
+  vtkGetMacro(FeaturePenalty, int);
+  void SetFeaturePenaltyToNone() { this->SetFeaturePenalty(NONE); }
+  void SetFeaturePenaltyToAdditive() { this->SetFeaturePenalty(ADDITIVE); }
+  void SetFeaturePenaltyToMultiplicative() { this->SetFeaturePenalty(MULTIPLICATIVE); }
+  void SetFeaturePenaltyToLock() { this->SetFeaturePenalty(LOCK); }
+  ///@}
+
+  ///@{
+  /**
+   * ADDITIVE: the mean vertex cost is multiplied by this before it is added. Default 1 (thesis).
+   */
+  vtkSetClampMacro(PenaltyScale, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(PenaltyScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * MULTIPLICATIVE: the factor on a feature vertex's cost. Default 10.
+   */
+  vtkSetClampMacro(FeatureWeight, double, 1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FeatureWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Name of an optional point array whose non-zero values lock vertices (they keep their
+   * position and survive), independent of the feature penalty. Default empty: none.
+   */
+  vtkSetStringMacro(LockedArrayName);
+  vtkGetStringMacro(LockedArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Garland-Heckbert virtual pairs: vertices closer than this are also collapse candidates even
+   * when no edge joins them. Default 0 (edges only).
+   */
+  vtkSetClampMacro(VirtualPairDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(VirtualPairDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Weight each face plane's quadric by the face's area. Default on.
+   */
+  vtkSetMacro(AreaWeightedQuadrics, bool);
+  vtkGetMacro(AreaWeightedQuadrics, bool);
+  vtkBooleanMacro(AreaWeightedQuadrics, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Refuse collapses that would make the mesh non-manifold (link condition). Default on.
+   */
+  vtkSetMacro(PreventNonManifold, bool);
+  vtkGetMacro(PreventNonManifold, bool);
+  vtkBooleanMacro(PreventNonManifold, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Refuse collapses that rotate a face normal by more than this many degrees (0: off).
+   * Default 60.
+   */
+  vtkSetClampMacro(MaximumNormalDeviation, double, 0.0, 180.0);
+  vtkGetMacro(MaximumNormalDeviation, double);
+  ///@}
+
+  ///@{
+  /**
+   * Refuse collapses that create a triangle of quality below this, quality being
+   * 4 sqrt(3) area / (sum of squared edge lengths): 1 for equilateral, 0 for degenerate
+   * (0: off). Default 0.05.
+   */
+  vtkSetClampMacro(MinimumTriangleQuality, double, 0.0, 1.0);
+  vtkGetMacro(MinimumTriangleQuality, double);
+  ///@}
+
+  ///@{
+  /**
+   * Add constraint planes along boundary edges (weight BoundaryWeight) so that boundaries keep
+   * their shape. Default on, weight 1000.
+   */
+  vtkSetMacro(BoundaryConstraints, bool);
+  vtkGetMacro(BoundaryConstraints, bool);
+  vtkBooleanMacro(BoundaryConstraints, bool);
+  vtkSetClampMacro(BoundaryWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(BoundaryWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Never move nor remove boundary vertices. Default off.
+   */
+  vtkSetMacro(LockBoundary, bool);
+  vtkGetMacro(LockBoundary, bool);
+  vtkBooleanMacro(LockBoundary, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Keep the topology (genus, boundaries): no holes appear, none is closed. Default on.
+   */
+  vtkSetMacro(PreserveTopology, bool);
+  vtkGetMacro(PreserveTopology, bool);
+  vtkBooleanMacro(PreserveTopology, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Threads used; 0 (default) uses every core. Results do not depend on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * After an update: the collapses done and the mean vertex cost used by the penalty.
+   */
+  vtkGetMacro(NumberOfCollapses, vtkIdType);
+  vtkGetMacro(MeanVertexCost, double);
+  ///@}
+
+protected:
+  vtkFeaturePreservingDecimate();
+  ~vtkFeaturePreservingDecimate() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double TargetReduction = 0.9;
+  vtkIdType TargetNumberOfFaces = -1;
+  double MaximumError = -1;
+  int FeaturePenalty = ADDITIVE;
+  double PenaltyScale = 1.0;
+  double FeatureWeight = 10.0;
+  char* LockedArrayName = nullptr;
+  double VirtualPairDistance = 0.0;
+  bool AreaWeightedQuadrics = true;
+  bool PreventNonManifold = true;
+  double MaximumNormalDeviation = 60.0;
+  double MinimumTriangleQuality = 0.05;
+  bool BoundaryConstraints = true;
+  double BoundaryWeight = 1000.0;
+  bool LockBoundary = false;
+  bool PreserveTopology = true;
+  int NumberOfThreads = 0;
+
+  vtkIdType NumberOfCollapses = 0;
+  double MeanVertexCost = 0.0;
+
+private:
+  vtkFeaturePreservingDecimate(const vtkFeaturePreservingDecimate&) = delete;
+  void operator=(const vtkFeaturePreservingDecimate&) = delete;
+};
+
+#endif

@@ -1,0 +1,143 @@
+/**
+ * @class   vtkHausdorffCompare
+ * @brief   exact distances between a reference surface and a compared (e.g. simplified) one
+ *
+ * Input port 0 is the reference (original) surface, port 1 the compared (simplified) surface.
+ * Every vertex of a sampled mesh (optionally plus area-uniform samples on its faces, Metro-style)
+ * is projected onto the other mesh's triangles through a bounding-volume hierarchy: the distances
+ * are exact point-to-triangle distances, computed in parallel, identical for any thread count.
+ *
+ * With Direction ReferenceToCompared the reference is sampled (the thesis' definition: original
+ * vertices against the simplified faces); ComparedToReference samples the compared mesh;
+ * Symmetric does both.
+ *
+ * Outputs:
+ * - port 0: the reference surface with point array `Distance` (its vertices' distance to the
+ *   compared surface) when the direction samples the reference;
+ * - port 1: the compared surface with point array `Distance` when the direction samples it;
+ * - port 2: a one-row vtkTable of statistics (see below); the same values are also put in the
+ *   field data of output 0.
+ * Table columns, for D in {ReferenceToCompared, ComparedToReference} when computed:
+ * `D_Samples`, `D_Min`, `D_Max`, `D_Mean`, `D_RMS`, and `D_MaxRelative`, `D_MeanRelative`,
+ * `D_RMSRelative` (divided by the reference's bounding-box diagonal); then `Hausdorff` (the
+ * larger maximum of the directions computed), `ReferenceDiagonal`, `ReferenceFaces`,
+ * `ComparedFaces` and `CompressionRatio` = compared faces / reference faces (thesis Table 4.1).
+ * Face samples count in the statistics only; per-point arrays hold the vertex distances.
+ *
+ * Polygons with more than three corners and strips are triangulated; vertices and lines are
+ * ignored. Empty inputs, inputs without polygons and NaN/Inf coordinates are refused with an
+ * error. Inputs that do not overlap give (large) distances and a warning.
+ */
+#ifndef vtkHausdorffCompare_h
+#define vtkHausdorffCompare_h
+
+#include "UrbanMeshFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class URBANMESHFILTERS_EXPORT vtkHausdorffCompare : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkHausdorffCompare* New();
+  vtkTypeMacro(vtkHausdorffCompare, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum DirectionType
+  {
+    REFERENCE_TO_COMPARED = 0,
+    COMPARED_TO_REFERENCE = 1,
+    SYMMETRIC = 2
+  };
+
+  ///@{
+  /**
+   * Which mesh is sampled against which. Default SYMMETRIC.
+   */
+  vtkSetClampMacro(Direction, int, REFERENCE_TO_COMPARED, SYMMETRIC);
+  vtkGetMacro(Direction, int);
+  void SetDirectionToReferenceToCompared() { this->SetDirection(REFERENCE_TO_COMPARED); }
+  void SetDirectionToComparedToReference() { this->SetDirection(COMPARED_TO_REFERENCE); }
+  void SetDirectionToSymmetric() { this->SetDirection(SYMMETRIC); }
+  ///@}
+
+  ///@{
+  /**
+   * Extra area-uniform samples on the faces of each sampled mesh: a total count per mesh, or
+   * (when the count is 0) a density in samples per unit area. Default 0 and 0: vertices only.
+   */
+  vtkSetClampMacro(NumberOfFaceSamples, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(NumberOfFaceSamples, vtkIdType);
+  vtkSetClampMacro(FaceSampleDensity, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FaceSampleDensity, double);
+  ///@}
+
+  ///@{
+  /**
+   * Seed of the face samples: the same seed gives the same samples whatever the thread count.
+   */
+  vtkSetMacro(Seed, vtkTypeUInt64);
+  vtkGetMacro(Seed, vtkTypeUInt64);
+  ///@}
+
+  ///@{
+  /**
+   * Threads used; 0 (default) uses every core. Results do not depend on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * Convenience: the reference (port 0) and compared (port 1) inputs.
+   */
+  void SetReferenceData(vtkDataObject* input) { this->SetInputData(0, input); }
+  void SetComparedData(vtkDataObject* input) { this->SetInputData(1, input); }
+  void SetReferenceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(0, output); }
+  void SetComparedConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  ///@}
+
+  ///@{
+  /**
+   * Results of the last update, also in the table of output port 2. -1 when not computed.
+   */
+  vtkGetMacro(Hausdorff, double);
+  vtkGetMacro(ReferenceToComparedMean, double);
+  vtkGetMacro(ReferenceToComparedRMS, double);
+  vtkGetMacro(ReferenceToComparedMax, double);
+  vtkGetMacro(ComparedToReferenceMean, double);
+  vtkGetMacro(ComparedToReferenceRMS, double);
+  vtkGetMacro(ComparedToReferenceMax, double);
+  vtkGetMacro(ReferenceDiagonal, double);
+  vtkGetMacro(CompressionRatio, double);
+  ///@}
+
+protected:
+  vtkHausdorffCompare();
+  ~vtkHausdorffCompare() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Direction = SYMMETRIC;
+  vtkIdType NumberOfFaceSamples = 0;
+  double FaceSampleDensity = 0.0;
+  vtkTypeUInt64 Seed = 1;
+  int NumberOfThreads = 0;
+
+  double Hausdorff = -1;
+  double ReferenceToComparedMean = -1;
+  double ReferenceToComparedRMS = -1;
+  double ReferenceToComparedMax = -1;
+  double ComparedToReferenceMean = -1;
+  double ComparedToReferenceRMS = -1;
+  double ComparedToReferenceMax = -1;
+  double ReferenceDiagonal = -1;
+  double CompressionRatio = -1;
+
+private:
+  vtkHausdorffCompare(const vtkHausdorffCompare&) = delete;
+  void operator=(const vtkHausdorffCompare&) = delete;
+};
+
+#endif

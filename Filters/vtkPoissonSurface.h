@@ -1,0 +1,174 @@
+/**
+ * @class   vtkPoissonSurface
+ * @brief   screened Poisson surface reconstruction of a point cloud, trimmed to its samples
+ *
+ * Thesis section 4.2 (Kazhdan and Hoppe 2013). Input: a point cloud (any vtkPointSet), with or
+ * without normals. Normals are the input's point normals (or the point array named
+ * NormalsArrayName) when present and UseInputNormals is on, repaired in orientation when
+ * RepairNormals is on; otherwise they are estimated by PCA over NormalNeighbours nearest
+ * neighbours and oriented (NormalOrientation UP, the default for airborne scans; VIEWPOINT toward
+ * Viewpoint; PROPAGATE consistently over a neighbour graph).
+ *
+ * The screened Poisson equation is solved on an adaptive octree of maximum Depth; SamplesPerNode,
+ * PointWeight and Scale are the parameters of the thesis (and of PoissonRecon). The output is a
+ * triangle mesh with point arrays `SampleDistance` (distance to the nearest input point),
+ * `SampleDensity` and, with OutputNormals, `Normals` from the implicit function's gradient.
+ * TrimDistance > 0 removes the faces whose vertices lie farther than that from every input
+ * sample: airborne scans see roofs, not walls, and untrimmed Poisson closes them with invented
+ * blobs.
+ *
+ * Coordinates far from the origin are recentred internally; the output is in place. Written in
+ * the VTK-free core so that it runs inside ParaView (no PCL, no second VTK). The result is
+ * identical, bit for bit, whatever NumberOfThreads.
+ *
+ * @sa vtkStructureTensorFeatures vtkFeaturePreservingDecimate
+ */
+#ifndef vtkPoissonSurface_h
+#define vtkPoissonSurface_h
+
+#include "UrbanMeshFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class URBANMESHFILTERS_EXPORT vtkPoissonSurface : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkPoissonSurface* New();
+  vtkTypeMacro(vtkPoissonSurface, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum NormalOrientationType
+  {
+    UP = 0,
+    VIEWPOINT = 1,
+    PROPAGATE = 2
+  };
+
+  ///@{
+  /**
+   * Maximum octree depth: the finest cells are (Scale x bounding cube) / 2^Depth. Default 8.
+   */
+  vtkSetClampMacro(Depth, int, 1, 12);
+  vtkGetMacro(Depth, int);
+  ///@}
+
+  ///@{
+  /**
+   * Minimum number of samples in an octree node before it is refined further; larger values
+   * smooth noisy data. Default 1.5.
+   */
+  vtkSetClampMacro(SamplesPerNode, double, 0.0, 1000.0);
+  vtkGetMacro(SamplesPerNode, double);
+  ///@}
+
+  ///@{
+  /**
+   * Screening weight: how strongly the surface is pulled through the samples. Default 4.
+   */
+  vtkSetClampMacro(PointWeight, double, 0.0, 1000.0);
+  vtkGetMacro(PointWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Ratio of the reconstruction cube to the samples' bounding cube. Default 1.1.
+   */
+  vtkSetClampMacro(Scale, double, 1.0, 10.0);
+  vtkGetMacro(Scale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Output point normals from the gradient of the implicit function. Default off.
+   */
+  vtkSetMacro(OutputNormals, bool);
+  vtkGetMacro(OutputNormals, bool);
+  vtkBooleanMacro(OutputNormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Use the input's normals when it has them. Default on. NormalsArrayName names a point array
+   * to use when the input has no active normals (default "Normals").
+   */
+  vtkSetMacro(UseInputNormals, bool);
+  vtkGetMacro(UseInputNormals, bool);
+  vtkBooleanMacro(UseInputNormals, bool);
+  vtkSetStringMacro(NormalsArrayName);
+  vtkGetStringMacro(NormalsArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Repair the orientation of input normals by the NormalOrientation rule (some airborne
+   * normals point down). Default on.
+   */
+  vtkSetMacro(RepairNormals, bool);
+  vtkGetMacro(RepairNormals, bool);
+  vtkBooleanMacro(RepairNormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * How estimated (or repaired) normals are oriented. Default UP.
+   */
+  vtkSetClampMacro(NormalOrientation, int, UP, PROPAGATE);
+  vtkGetMacro(NormalOrientation, int);
+  void SetNormalOrientationToUp() { this->SetNormalOrientation(UP); }
+  void SetNormalOrientationToViewpoint() { this->SetNormalOrientation(VIEWPOINT); }
+  void SetNormalOrientationToPropagate() { this->SetNormalOrientation(PROPAGATE); }
+  vtkSetVector3Macro(Viewpoint, double);
+  vtkGetVector3Macro(Viewpoint, double);
+  ///@}
+
+  ///@{
+  /**
+   * Neighbours used for PCA normals. Default 16.
+   */
+  vtkSetClampMacro(NormalNeighbours, int, 3, 256);
+  vtkGetMacro(NormalNeighbours, int);
+  ///@}
+
+  ///@{
+  /**
+   * Remove faces whose vertices are all farther than this from every input sample (input
+   * units); 0 (default) keeps the whole closed surface.
+   */
+  vtkSetClampMacro(TrimDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TrimDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Threads used; 0 (default) uses every core. Results do not depend on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+protected:
+  vtkPoissonSurface();
+  ~vtkPoissonSurface() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Depth = 8;
+  double SamplesPerNode = 1.5;
+  double PointWeight = 4.0;
+  double Scale = 1.1;
+  bool OutputNormals = false;
+  bool UseInputNormals = true;
+  char* NormalsArrayName = nullptr;
+  bool RepairNormals = true;
+  int NormalOrientation = UP;
+  double Viewpoint[3] = { 0.0, 0.0, 0.0 };
+  int NormalNeighbours = 16;
+  double TrimDistance = 0.0;
+  int NumberOfThreads = 0;
+
+private:
+  vtkPoissonSurface(const vtkPoissonSurface&) = delete;
+  void operator=(const vtkPoissonSurface&) = delete;
+};
+
+#endif

@@ -1,0 +1,195 @@
+#include "vtkUrbanMeshConvert.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTriangleFilter.h"
+
+#include <cmath>
+#include <limits>
+#include <thread>
+
+namespace vtkUrbanMeshConvert
+{
+bool ToPoints(vtkPointSet* input, std::vector<um::Vec3>& points, std::string& error)
+{
+  points.clear();
+  vtkPoints* pts = input ? input->GetPoints() : nullptr;
+  const vtkIdType n = pts ? pts->GetNumberOfPoints() : 0;
+  if (n == 0)
+  {
+    error = "the input has no points";
+    return false;
+  }
+  points.resize(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    pts->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      error = "point " + std::to_string(i) + " has a NaN or infinite coordinate";
+      points.clear();
+      return false;
+    }
+    points[i] = um::Vec3(p[0], p[1], p[2]);
+  }
+  return true;
+}
+
+namespace
+{
+bool OnlyTriangles(vtkPolyData* input)
+{
+  if (input->GetNumberOfStrips() > 0)
+  {
+    return false;
+  }
+  vtkCellArray* polys = input->GetPolys();
+  return polys->GetNumberOfCells() == 0 ||
+    polys->GetNumberOfConnectivityIds() == 3 * polys->GetNumberOfCells();
+}
+}
+
+bool ToTriangleMesh(vtkPolyData* input, um::TriangleMesh& mesh, std::string& error)
+{
+  mesh = um::TriangleMesh();
+  if (!input)
+  {
+    error = "no input";
+    return false;
+  }
+  if (!ToPoints(input, mesh.points, error))
+  {
+    return false;
+  }
+  vtkSmartPointer<vtkPolyData> tris = input;
+  if (!OnlyTriangles(input))
+  {
+    vtkNew<vtkPolyData> surface;
+    surface->SetPoints(input->GetPoints());
+    surface->SetPolys(input->GetPolys());
+    surface->SetStrips(input->GetStrips());
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(surface);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    tris = triangulate->GetOutput();
+  }
+  vtkCellArray* polys = tris->GetPolys();
+  if (!polys || polys->GetNumberOfCells() == 0)
+  {
+    error = "the input has no polygons (a surface mesh is needed)";
+    return false;
+  }
+  if (polys->GetNumberOfConnectivityIds() != 3 * polys->GetNumberOfCells())
+  {
+    error = "the input's polygons could not be triangulated";
+    return false;
+  }
+  const vtkIdType nPoints = input->GetNumberOfPoints();
+  if (nPoints > std::numeric_limits<std::int32_t>::max())
+  {
+    error = "more than 2^31 points are not supported";
+    return false;
+  }
+  mesh.triangles.reserve(static_cast<std::size_t>(polys->GetNumberOfCells()));
+  auto it = vtk::TakeSmartPointer(polys->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    it->GetCurrentCell(npts, ids);
+    um::Tri t;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= nPoints)
+      {
+        error = "a polygon refers to a point that does not exist";
+        mesh = um::TriangleMesh();
+        return false;
+      }
+      t[k] = static_cast<std::int32_t>(ids[k]);
+    }
+    mesh.triangles.push_back(t);
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkPoints> NewPoints(const std::vector<um::Vec3>& points, int dataType)
+{
+  auto out = vtkSmartPointer<vtkPoints>::New();
+  out->SetDataType(dataType == VTK_DOUBLE ? VTK_DOUBLE : VTK_FLOAT);
+  out->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    out->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+  }
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> NewPolyData(const um::TriangleMesh& mesh, int dataType)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(NewPoints(mesh.points, dataType));
+  vtkNew<vtkIdTypeArray> offsets;
+  vtkNew<vtkIdTypeArray> conn;
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(mesh.triangles.size() + 1));
+  conn->SetNumberOfValues(static_cast<vtkIdType>(3 * mesh.triangles.size()));
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+  {
+    offsets->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(3 * i));
+    for (int k = 0; k < 3; ++k)
+    {
+      conn->SetValue(static_cast<vtkIdType>(3 * i + k), mesh.triangles[i][k]);
+    }
+  }
+  offsets->SetValue(static_cast<vtkIdType>(mesh.triangles.size()),
+    static_cast<vtkIdType>(3 * mesh.triangles.size()));
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, conn);
+  out->SetPolys(polys);
+  return out;
+}
+
+int PointDataType(vtkPointSet* input)
+{
+  return input && input->GetPoints() ? input->GetPoints()->GetDataType() : VTK_FLOAT;
+}
+
+um::ProgressCallback Progress(vtkAlgorithm* algorithm, double begin, double end)
+{
+  const std::thread::id owner = std::this_thread::get_id();
+  return [algorithm, begin, end, owner](double f) {
+    if (std::this_thread::get_id() == owner)
+    {
+      algorithm->UpdateProgress(begin + f * (end - begin));
+    }
+    return !algorithm->GetAbortExecute();
+  };
+}
+
+std::vector<std::uint8_t> ToMask(vtkDataArray* array)
+{
+  std::vector<std::uint8_t> mask;
+  if (!array)
+  {
+    return mask;
+  }
+  const vtkIdType n = array->GetNumberOfTuples();
+  mask.resize(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double v = array->GetComponent(i, 0);
+    mask[i] = (v != 0.0 && !std::isnan(v)) ? 1 : 0;
+  }
+  return mask;
+}
+}

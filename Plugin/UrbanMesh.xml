@@ -1,0 +1,287 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+
+    <!-- ================================================================== Poisson Surface -->
+    <SourceProxy name="PoissonSurface" class="vtkPoissonSurface" label="Poisson Surface">
+      <Documentation
+        short_help="Screened Poisson reconstruction of a point cloud."
+        long_help="Reconstructs a triangle mesh from a point cloud by screened Poisson surface reconstruction (Kazhdan and Hoppe 2013).">
+        Screened Poisson surface reconstruction (thesis section 4.2). Normals are taken from the
+        input when present (and their orientation repaired), estimated and oriented otherwise.
+        The output carries SampleDistance (distance to the nearest input point) and SampleDensity;
+        Trim Distance removes the surface that no sample supports (airborne scans see roofs, not
+        walls).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <Documentation>The point cloud: any point set, with or without a normals array.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Depth" command="SetDepth" number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="1" max="12"/>
+        <Documentation>Maximum octree depth. The finest cells are (Scale x the samples' bounding cube) / 2^Depth: one more level halves the cell size, about quadruples the faces. 8-9 for previews, 10-11 for seed-scale meshes.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SamplesPerNode" label="Samples Per Node" command="SetSamplesPerNode" number_of_elements="1" default_values="1.5">
+        <DoubleRangeDomain name="range" min="0" max="20"/>
+        <Documentation>Minimum number of samples in an octree node before it is refined. Larger values smooth noisy scans, smaller ones keep detail (0.5 at depth 11 gives seed-scale meshes).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PointWeight" label="Point Weight" command="SetPointWeight" number_of_elements="1" default_values="4">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Screening weight: how strongly the surface is pulled through the samples. 0 gives the unscreened Poisson reconstruction.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Scale" command="SetScale" number_of_elements="1" default_values="1.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="4"/>
+        <Documentation>Ratio between the reconstruction cube and the bounding cube of the samples.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TrimDistance" label="Trim Distance" command="SetTrimDistance" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Remove the faces whose vertices all lie farther than this from every input point (input units). 0 keeps the whole closed surface. About 2-3 times the point spacing removes the invented walls and blobs under an airborne scan.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="OutputNormals" label="Output Normals" command="SetOutputNormals" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Write point normals computed from the gradient of the implicit function.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UseInputNormals" label="Use Input Normals" command="SetUseInputNormals" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Use the input's normals when it has them; otherwise they are estimated.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="NormalsArrayName" label="Normals Array Name" command="SetNormalsArrayName" number_of_elements="1" default_values="Normals" panel_visibility="advanced">
+        <Documentation>Point array holding the input normals when the input has no active normals.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="RepairNormals" label="Repair Normals" command="SetRepairNormals" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Repair the orientation of input normals with the Normal Orientation rule (a few percent of the normals of the shared airborne scans point down).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NormalOrientation" label="Normal Orientation" command="SetNormalOrientation" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Up (airborne)"/>
+          <Entry value="1" text="Toward viewpoint (scanner station)"/>
+          <Entry value="2" text="Consistent propagation"/>
+        </EnumerationDomain>
+        <Documentation>How estimated or repaired normals are oriented: toward +Z (airborne scans), toward the Viewpoint (a terrestrial scanner station), or by propagation over a neighbour graph.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Viewpoint" command="SetViewpoint" number_of_elements="3" default_values="0 0 0" panel_visibility="advanced">
+        <Documentation>Scanner position used by the viewpoint orientation.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NormalNeighbours" label="Normal Neighbours" command="SetNormalNeighbours" number_of_elements="1" default_values="16" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="3" max="256"/>
+        <Documentation>Nearest neighbours used to estimate a normal by PCA.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Threads to use; 0 uses every core. The result does not depend on it.</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="UrbanMesh"/></Hints>
+    </SourceProxy>
+
+    <!-- ======================================================== Structure Tensor Features -->
+    <SourceProxy name="StructureTensorFeatures" class="vtkStructureTensorFeatures" label="Structure Tensor Features">
+      <Documentation
+        short_help="Marks corners, edges and boundaries of facade elements."
+        long_help="Per-point confidence, its gradient, a gradient structure tensor and a dual threshold mark the feature points of a building (thesis section 4.3).">
+        Computes Confidence (thesis eq. 4.2) at several scales, its gradient, a smoothed gradient
+        structure tensor, the response R = e0 e1 e2 - K (e0+e1+e2)^3, and marks a point as a
+        feature when both the gradient and the response pass their thresholds. Writes Confidence,
+        ConfidenceGradient, TensorEigenvalues, FeatureResponse, FeatureClass (0 none, 1 boundary,
+        2 edge, 3 corner) and IsFeature, the mask Feature Preserving Decimate reads.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <Documentation>A surface mesh (its vertices are analysed) or a point cloud.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Scales" command="SetScale" set_number_command="SetNumberOfScales" use_index="1" repeat_command="1" number_of_elements_per_command="1" number_of_elements="3" default_values="1.0 1.5 2.0">
+        <DoubleRangeDomain name="range" min="0.1" max="20"/>
+        <Documentation>Neighbourhood radii in units of the mean point spacing (thesis: 1.0, 1.5, 2.0). Larger scales find coarser features and cost more time.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MeanSpacing" label="Mean Spacing" command="SetMeanSpacing" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Mean point spacing in input units; 0 measures it from the data.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SpacingNeighbours" label="Spacing Neighbours" command="SetSpacingNeighbours" number_of_elements="1" default_values="6" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>Nearest neighbours used to measure the mean spacing.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="K" command="SetK" number_of_elements="1" default_values="0.04" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>K of the response R = e0 e1 e2 - K (e0 + e1 + e2)^3 (Harris-like, 0.04 as usual).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ThresholdMode" label="Threshold Mode" command="SetThresholdMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Relative (unit-free)"/>
+          <Entry value="1" text="Absolute (thesis)"/>
+        </EnumerationDomain>
+        <Documentation>Relative thresholds give the same classes whatever the units, density or position of the scan. Absolute uses Gradient Threshold and Response Threshold as given (thesis: 2.25 and 25), whose meaning depends on units and density.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GradientThreshold" label="Gradient Threshold" command="SetGradientThreshold" number_of_elements="1" default_values="2.25">
+        <Documentation>Absolute mode: T_G, the minimum confidence gradient of a feature (per input unit).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ThresholdMode" value="1"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ResponseThreshold" label="Response Threshold" command="SetResponseThreshold" number_of_elements="1" default_values="25">
+        <Documentation>Absolute mode: T_M, the minimum structure tensor response of a feature.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ThresholdMode" value="1"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RelativeGradientThreshold" label="Relative Gradient Threshold" command="SetRelativeGradientThreshold" number_of_elements="1" default_values="@RELGRAD@">
+        <Documentation>Relative mode: the gradient threshold, unit-free (see the user guide for its definition). Lower marks more points.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ThresholdMode" value="0"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RelativeResponseThreshold" label="Relative Response Threshold" command="SetRelativeResponseThreshold" number_of_elements="1" default_values="@RELRESP@">
+        <Documentation>Relative mode: the response threshold, unit-free (see the user guide for its definition). Lower marks more points.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ThresholdMode" value="0"/></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Threads to use; 0 uses every core. The result does not depend on it.</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="UrbanMesh"/></Hints>
+    </SourceProxy>
+
+    <!-- ===================================================== Feature Preserving Decimate -->
+    <SourceProxy name="FeaturePreservingDecimate" class="vtkFeaturePreservingDecimate" label="Feature Preserving Decimate">
+      <Documentation
+        short_help="Quadric decimation that keeps feature vertices."
+        long_help="Garland-Heckbert quadric edge collapse in which feature vertices carry a penalty (thesis eq. 4.5), with manifold, flip, quality, boundary and topology safeguards.">
+        Decimates a triangle mesh by quadric edge collapse. Vertices marked in the Feature Mask
+        array (default IsFeature, from Structure Tensor Features) cost more to move or remove
+        (Additive: plus the mean vertex cost, thesis eq. 4.5), so facades keep their triangles and
+        walls lose theirs. The output is a clean manifold triangle mesh with no holes.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1"/>
+        <Documentation>A triangle surface (polygons are triangulated).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="TargetReduction" label="Target Reduction" command="SetTargetReduction" number_of_elements="1" default_values="0.9">
+        <DoubleRangeDomain name="range" min="0" max="0.999"/>
+        <Documentation>Fraction of the faces to remove: 0.9 keeps 10% of them.</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="TargetNumberOfFaces" label="Target Number Of Faces" command="SetTargetNumberOfFaces" number_of_elements="1" default_values="-1">
+        <Documentation>When 0 or more, the number of faces to reach instead of Target Reduction.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="MaximumError" label="Maximum Error" command="SetMaximumError" number_of_elements="1" default_values="-1" panel_visibility="advanced">
+        <Documentation>When 0 or more, also stop once the cheapest collapse costs more than this (a quadric error: squared input units). -1: off.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FeaturePenalty" label="Feature Penalty" command="SetFeaturePenalty" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None (plain QEM)"/>
+          <Entry value="1" text="Additive (thesis)"/>
+          <Entry value="2" text="Multiplicative"/>
+          <Entry value="3" text="Lock"/>
+        </EnumerationDomain>
+        <Documentation>How feature vertices are protected: Additive adds Penalty Scale times the mean vertex cost (thesis eq. 4.5); Multiplicative multiplies their cost by Feature Weight; Lock never moves nor removes them; None ignores the mask.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="FeatureMask" label="Feature Mask" command="SetInputArrayToProcess" number_of_elements="5" element_types="0 0 0 0 2" default_values="0 0 0 0 IsFeature">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Point array whose non-zero values mark feature vertices (IsFeature from Structure Tensor Features). Needed unless Feature Penalty is None.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="PenaltyScale" label="Penalty Scale" command="SetPenaltyScale" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Additive: multiple of the mean vertex cost added to a feature vertex's cost (1 = thesis eq. 4.5). Raise it to keep more facade detail.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FeatureWeight" label="Feature Weight" command="SetFeatureWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="1e6"/>
+        <Documentation>Multiplicative: the factor on a feature vertex's cost.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="LockedArrayName" label="Locked Array" command="SetLockedArrayName" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" none_string="(none)">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Optional point array whose non-zero values lock vertices: they keep their position and survive. (none): no locked vertices.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="VirtualPairDistance" label="Virtual Pair Distance" command="SetVirtualPairDistance" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Garland-Heckbert virtual pairs: vertices closer than this may merge even without an edge (joins nearby parts). 0: edges only.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="AreaWeightedQuadrics" label="Area Weighted Quadrics" command="SetAreaWeightedQuadrics" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Weight each face's plane quadric by its area (makes the result independent of the tessellation).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PreventNonManifold" label="Prevent Non Manifold" command="SetPreventNonManifold" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Refuse collapses that would make the mesh non-manifold (link condition).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumNormalDeviation" label="Maximum Normal Deviation" command="SetMaximumNormalDeviation" number_of_elements="1" default_values="60" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Refuse collapses that rotate a face normal by more than this many degrees (no flipped faces). 0: off.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumTriangleQuality" label="Minimum Triangle Quality" command="SetMinimumTriangleQuality" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Refuse collapses creating triangles of quality below this (4 sqrt(3) area / sum of squared edges: 1 equilateral, 0 degenerate). 0: off.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="BoundaryConstraints" label="Boundary Constraints" command="SetBoundaryConstraints" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add constraint planes along boundary edges so that boundaries keep their shape.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BoundaryWeight" label="Boundary Weight" command="SetBoundaryWeight" number_of_elements="1" default_values="1000" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Weight of the boundary constraint planes.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="LockBoundary" label="Lock Boundary" command="SetLockBoundary" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Never move nor remove boundary vertices.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PreserveTopology" label="Preserve Topology" command="SetPreserveTopology" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the topology: no holes appear and none is closed (thesis: no holes).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Threads to use; 0 uses every core. The result does not depend on it.</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="UrbanMesh"/></Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ Hausdorff Compare -->
+    <SourceProxy name="HausdorffCompare" class="vtkHausdorffCompare" label="Hausdorff Compare">
+      <Documentation
+        short_help="Distances between an original and a simplified surface."
+        long_help="Exact point-to-triangle distances between a reference and a compared surface: mean, RMS, max (Hausdorff) and compression ratio.">
+        Samples the vertices (and optionally the faces) of one surface and measures their exact
+        distance to the other's triangles. Output 0 is the reference with a Distance point array,
+        output 1 the compared surface with Distance, output 2 a one-row table with samples, min,
+        max, mean and RMS per direction (absolute and relative to the reference's bounding-box
+        diagonal), the face counts and the compression ratio.
+      </Documentation>
+      <InputProperty name="Reference" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The reference (original) surface.</Documentation>
+      </InputProperty>
+      <InputProperty name="Compared" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The compared (simplified) surface.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Direction" command="SetDirection" number_of_elements="1" default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Reference to compared"/>
+          <Entry value="1" text="Compared to reference"/>
+          <Entry value="2" text="Symmetric"/>
+        </EnumerationDomain>
+        <Documentation>Which surface is sampled: the reference (the thesis' definition: original vertices against the simplified faces), the compared one, or both.</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="NumberOfFaceSamples" label="Number Of Face Samples" command="SetNumberOfFaceSamples" number_of_elements="1" default_values="0">
+        <Documentation>Extra area-uniform samples on the faces of each sampled surface (Metro-style), counted in the statistics only. 0: vertices only.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="FaceSampleDensity" label="Face Sample Density" command="SetFaceSampleDensity" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Face samples per unit area, used when Number Of Face Samples is 0.</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <Documentation>Seed of the face samples: the same seed gives the same samples.</Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Threads to use; 0 uses every core. The result does not depend on it.</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Reference" index="0"/>
+      <OutputPort name="Compared" index="1"/>
+      <OutputPort name="Statistics" index="2"/>
+      <Hints><ShowInMenu category="UrbanMesh"/></Hints>
+    </SourceProxy>
+
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,1 @@
+# urbanmesh command-line tool
