@@ -6,7 +6,7 @@
 //                   unlinked lazily while walking; a collapse splices the list of the removed
 //                   vertex onto the survivor's.
 //   quadric[v]      10 doubles
-//   heap            indexed binary heap of vertices keyed by (cheapest pair key, vertex id),
+//   heap            indexed 4-ary heap of vertices keyed by (cheapest pair key, vertex id),
 //                   partner[v] is the other end of that pair.
 #include "umDecimate.h"
 
@@ -160,6 +160,24 @@ inline double triQuality(const Vec3& a, const Vec3& b, const Vec3& c, double are
   return s > 0 ? 2.0 * std::sqrt(3.0) * area2 / s : 0.0; // area2 = 2*area
 }
 
+// Per-vertex working data, interleaved for cache locality (a pair evaluation touches only the
+// records of its two vertices).
+struct Vertex
+{
+  Quadric q;
+  Vec3 p;
+  std::int32_t head; // first corner of the vertex's corner list, -1 none
+  std::uint8_t flags;
+};
+
+// Per-face record: the three corners and their next-corner links (corner c = 3f+k).
+// A dead face has v[0] = -1.
+struct Face
+{
+  std::int32_t v[3];
+  std::int32_t next[3];
+};
+
 struct HeapEntry
 {
   float key;
@@ -200,20 +218,20 @@ private:
   void walk(std::int32_t v, Fn&& fn)
   {
     std::int32_t prev = -1;
-    std::int32_t c = Head[v];
+    std::int32_t c = V[v].head;
     while (c >= 0)
     {
-      const std::int32_t n = Next[c];
+      const std::int32_t n = nextOf(c);
       const std::int32_t f = c / 3;
-      if (FaceDead[f])
+      if (dead(f))
       {
         if (prev < 0)
         {
-          Head[v] = n;
+          V[v].head = n;
         }
         else
         {
-          Next[prev] = n;
+          nextOf(prev) = n;
         }
       }
       else
@@ -228,7 +246,7 @@ private:
   template <class Fn>
   void walkConst(std::int32_t v, Fn&& fn) const
   {
-    for (std::int32_t c = Head[v]; c >= 0; c = Next[c])
+    for (std::int32_t c = V[v].head; c >= 0; c = nextOf(c))
     {
       const std::int32_t f = c / 3;
       fn(c, f, c - 3 * f);
@@ -243,8 +261,8 @@ private:
     {
       std::swap(a, b);
     }
-    const std::uint8_t fa = Flags[a], fb = Flags[b];
-    const Quadric Q = sum(Quad[a], Quad[b]);
+    const std::uint8_t fa = V[a].flags, fb = V[b].flags;
+    const Quadric Q = sum(V[a].q, V[b].q);
     double raw;
     if ((fa & kLocked) && (fb & kLocked))
     {
@@ -256,22 +274,22 @@ private:
     }
     if (fa & kLocked)
     {
-      p = Pos[a];
+      p = V[a].p;
       raw = std::max(0.0, Q.eval(p));
     }
     else if (fb & kLocked)
     {
-      p = Pos[b];
+      p = V[b].p;
       raw = std::max(0.0, Q.eval(p));
     }
     else if (Opt.featureSnap && ((fa ^ fb) & kFeature))
     {
-      p = (fa & kFeature) ? Pos[a] : Pos[b];
+      p = (fa & kFeature) ? V[a].p : V[b].p;
       raw = std::max(0.0, Q.eval(p));
     }
     else
     {
-      raw = optimalPlacement(Q, Pos[a], Pos[b], p);
+      raw = optimalPlacement(Q, V[a].p, V[b].p, p);
     }
     if (rawOut)
     {
@@ -340,10 +358,13 @@ private:
 
   std::size_t NV = 0, NF = 0;
   Vec3 Center = Vec3::Zero();
-  std::vector<Vec3> Pos;
-  std::vector<Quadric> Quad;
-  std::vector<std::int32_t> Corners, Next, Head;
-  std::vector<std::uint8_t> FaceDead, Flags;
+  std::vector<Vertex> V;
+  std::vector<Face> F;
+  std::int32_t& corner(std::int32_t c) { return F[c / 3].v[c % 3]; }
+  std::int32_t corner(std::int32_t c) const { return F[c / 3].v[c % 3]; }
+  std::int32_t& nextOf(std::int32_t c) { return F[c / 3].next[c % 3]; }
+  std::int32_t nextOf(std::int32_t c) const { return F[c / 3].next[c % 3]; }
+  bool dead(std::int32_t f) const { return F[f].v[0] < 0; }
   std::vector<std::int32_t> Partner, HPos;
   std::vector<HeapEntry> H;
   std::vector<std::int32_t> SrcA, SrcB; // input point indices
@@ -520,34 +541,35 @@ void Decimator::buildTopology()
       start[v + 1] += start[v];
     }
     NF = nf;
-    Corners.resize(3 * NF);
+    F.resize(NF);
     for (const Tri& t : In.triangles)
     {
       if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
       {
         const std::int32_t f = start[minWork(t)]++;
-        Corners[3 * f] = work[t[0]];
-        Corners[3 * f + 1] = work[t[1]];
-        Corners[3 * f + 2] = work[t[2]];
+        corner(3 * f) = work[t[0]];
+        corner(3 * f + 1) = work[t[1]];
+        corner(3 * f + 2) = work[t[2]];
       }
     }
   }
   std::vector<std::int32_t>().swap(work);
 
   LiveFaces = NF;
-  FaceDead.assign(NF, 0);
-  Head.assign(NV, -1);
-  Next.resize(Corners.size());
-  // Insert in reverse so every list is in increasing corner order.
-  for (std::size_t c = Corners.size(); c-- > 0;)
+  V.resize(NV);
+  for (Vertex& x : V)
   {
-    const std::int32_t v = Corners[c];
-    Next[c] = Head[v];
-    Head[v] = static_cast<std::int32_t>(c);
+    x.head = -1;
+    x.flags = 0;
+  }
+  // Insert in reverse so every list is in increasing corner order.
+  for (std::size_t c = 3 * NF; c-- > 0;)
+  {
+    const std::int32_t v = corner(static_cast<std::int32_t>(c));
+    nextOf(static_cast<std::int32_t>(c)) = V[v].head;
+    V[v].head = static_cast<std::int32_t>(c);
   }
 
-  Pos.resize(NV);
-  Flags.assign(NV, 0);
   SrcA.resize(NV);
   SrcB.resize(NV);
   SrcT.assign(NV, 0.f);
@@ -555,7 +577,7 @@ void Decimator::buildTopology()
   for (std::size_t v = 0; v < NV; ++v)
   {
     const std::int32_t o = Orig[v];
-    Pos[v] = In.points[o] - Center;
+    V[v].p = In.points[o] - Center;
     std::uint8_t fl = 0;
     if (!Opt.lockedMask.empty() && Opt.lockedMask[o])
     {
@@ -565,7 +587,7 @@ void Decimator::buildTopology()
     {
       fl |= lockFeatures ? kLocked : kFeature;
     }
-    Flags[v] = fl;
+    V[v].flags = fl;
     SrcA[v] = SrcB[v] = o;
   }
   Mark.assign(NV, 0u);
@@ -575,7 +597,6 @@ void Decimator::buildTopology()
 
 void Decimator::computeQuadrics()
 {
-  Quad.resize(NV);
   const bool area = Opt.areaWeightedQuadrics;
   const bool boundary = Opt.boundaryConstraints && Opt.boundaryWeight > 0;
   const bool lockB = Opt.lockBoundary;
@@ -587,14 +608,14 @@ void Decimator::computeQuadrics()
       for (std::size_t vi = b; vi < e; ++vi)
       {
         const auto v = static_cast<std::int32_t>(vi);
-        Quadric& Q = Quad[v];
+        Quadric& Q = V[v].q;
         Q.setZero();
         cnt.clear();
         cntN.clear();
         walkConst(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
-          const Vec3& p0 = Pos[Corners[3 * f]];
-          const Vec3& p1 = Pos[Corners[3 * f + 1]];
-          const Vec3& p2 = Pos[Corners[3 * f + 2]];
+          const Vec3& p0 = V[corner(3 * f)].p;
+          const Vec3& p1 = V[corner(3 * f + 1)].p;
+          const Vec3& p2 = V[corner(3 * f + 2)].p;
           const Vec3 c = (p1 - p0).cross(p2 - p0);
           const double len = c.norm();
           if (len > 0)
@@ -606,7 +627,7 @@ void Decimator::computeQuadrics()
           {
             for (int j = 1; j <= 2; ++j)
             {
-              const std::int32_t x = Corners[3 * f + (k + j) % 3];
+              const std::int32_t x = corner(3 * f + (k + j) % 3);
               std::size_t i = 0;
               for (; i < cnt.size(); ++i)
               {
@@ -640,23 +661,23 @@ void Decimator::computeQuadrics()
             continue;
           }
           const std::int32_t f = cnt[i].second;
-          const Vec3& p0 = Pos[Corners[3 * f]];
-          const Vec3& p1 = Pos[Corners[3 * f + 1]];
-          const Vec3& p2 = Pos[Corners[3 * f + 2]];
+          const Vec3& p0 = V[corner(3 * f)].p;
+          const Vec3& p1 = V[corner(3 * f + 1)].p;
+          const Vec3& p2 = V[corner(3 * f + 2)].p;
           const Vec3 fn = (p1 - p0).cross(p2 - p0);
-          const Vec3 ed = Pos[cnt[i].first] - Pos[v];
+          const Vec3 ed = V[cnt[i].first].p - V[v].p;
           Vec3 bn = ed.cross(fn);
           const double bl = bn.norm();
           if (bl > 0)
           {
             bn /= bl;
-            Q.addPlane(bn, -bn.dot(Pos[v]),
+            Q.addPlane(bn, -bn.dot(V[v].p),
               Opt.boundaryWeight * (area ? ed.squaredNorm() : 1.0));
           }
         }
         if (isBoundary)
         {
-          Flags[v] |= kBoundary | (lockB ? kLocked : 0);
+          V[v].flags |= kBoundary | (lockB ? kLocked : 0);
         }
       }
     },
@@ -677,7 +698,7 @@ void Decimator::initialCosts()
       for (std::size_t vi = b; vi < e; ++vi)
       {
         const auto v = static_cast<std::int32_t>(vi);
-        if (Flags[v] & kDead)
+        if (V[v].flags & kDead)
         {
           continue;
         }
@@ -685,7 +706,7 @@ void Decimator::initialCosts()
         walkConst(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
           for (int j = 1; j <= 2; ++j)
           {
-            const std::int32_t x = Corners[3 * f + (k + j) % 3];
+            const std::int32_t x = corner(3 * f + (k + j) % 3);
             if (std::find(nb.begin(), nb.end(), x) == nb.end())
             {
               nb.push_back(x);
@@ -703,7 +724,7 @@ void Decimator::initialCosts()
           {
             continue;
           }
-          const bool pen = ((Flags[v] | Flags[x]) & kFeature) != 0;
+          const bool pen = ((V[v].flags | V[x].flags) & kFeature) != 0;
           bestRaw = std::min(bestRaw, raw);
           if (pen)
           {
@@ -769,7 +790,7 @@ void Decimator::initialCosts()
   {
     HPos[H[i].v] = static_cast<std::int32_t>(i);
   }
-  for (std::size_t i = H.size() / 2; i-- > 0;)
+  for (std::size_t i = H.size() / 4 + 1; i-- > 0;)
   {
     siftDown(i);
   }
@@ -780,7 +801,7 @@ void Decimator::siftUp(std::size_t i)
   const HeapEntry e = H[i];
   while (i > 0)
   {
-    const std::size_t p = (i - 1) / 2;
+    const std::size_t p = (i - 1) / 4;
     if (!heapLess(e, H[p]))
     {
       break;
@@ -797,14 +818,19 @@ void Decimator::siftDown(std::size_t i)
   const std::size_t n = H.size();
   for (;;)
   {
-    std::size_t c = 2 * i + 1;
-    if (c >= n)
+    const std::size_t first = 4 * i + 1;
+    if (first >= n)
     {
       break;
     }
-    if (c + 1 < n && heapLess(H[c + 1], H[c]))
+    std::size_t c = first;
+    const std::size_t last = std::min(n, first + 4);
+    for (std::size_t j = first + 1; j < last; ++j)
     {
-      ++c;
+      if (heapLess(H[j], H[c]))
+      {
+        c = j;
+      }
     }
     if (!heapLess(H[c], e))
     {
@@ -873,7 +899,7 @@ void Decimator::recompute(std::int32_t v)
   walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
     for (int j = 1; j <= 2; ++j)
     {
-      const std::int32_t x = Corners[3 * f + (k + j) % 3];
+      const std::int32_t x = corner(3 * f + (k + j) % 3);
       if (Mark[x] == s)
       {
         continue;
@@ -889,7 +915,7 @@ void Decimator::recompute(std::int32_t v)
     }
   });
   Partner[v] = bp;
-  Flags[v] &= static_cast<std::uint8_t>(~kDirty);
+  V[v].flags &= static_cast<std::uint8_t>(~kDirty);
   if (bp >= 0 && best < kInf)
   {
     heapSet(v, static_cast<float>(best));
@@ -911,7 +937,7 @@ bool Decimator::revalidate(std::int32_t v)
   walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
     for (int j = 1; j <= 2; ++j)
     {
-      const std::int32_t x = Corners[3 * f + (k + j) % 3];
+      const std::int32_t x = corner(3 * f + (k + j) % 3);
       if (Mark[x] != s)
       {
         Mark[x] = s;
@@ -970,8 +996,8 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
   bool oppDistinct = true;
   for (const RingFace& r : RU)
   {
-    const std::int32_t a = Corners[3 * r.f + (r.k + 1) % 3];
-    const std::int32_t b = Corners[3 * r.f + (r.k + 2) % 3];
+    const std::int32_t a = corner(3 * r.f + (r.k + 1) % 3);
+    const std::int32_t b = corner(3 * r.f + (r.k + 2) % 3);
     if (a == w || b == w)
     {
       const std::int32_t o = a == w ? b : a;
@@ -1003,7 +1029,7 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
   {
     for (int j = 1; j <= 2; ++j)
     {
-      const std::int32_t x = Corners[3 * r.f + (r.k + j) % 3];
+      const std::int32_t x = corner(3 * r.f + (r.k + j) % 3);
       if (Mark[x] == s)
       {
         if (x != w)
@@ -1077,15 +1103,15 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
       const std::int32_t other = side == 0 ? w : u;
       for (const RingFace& r : R)
       {
-        const std::int32_t a = Corners[3 * r.f + (r.k + 1) % 3];
-        const std::int32_t b = Corners[3 * r.f + (r.k + 2) % 3];
+        const std::int32_t a = corner(3 * r.f + (r.k + 1) % 3);
+        const std::int32_t b = corner(3 * r.f + (r.k + 2) % 3);
         if (a == other || b == other)
         {
           continue;
         }
-        const Vec3& pc = Pos[Corners[3 * r.f + r.k]];
-        const Vec3& pa = Pos[a];
-        const Vec3& pb = Pos[b];
+        const Vec3& pc = V[corner(3 * r.f + r.k)].p;
+        const Vec3& pa = V[a].p;
+        const Vec3& pb = V[b].p;
         const Vec3 nOld = (pa - pc).cross(pb - pc);
         const Vec3 nNew = (pa - p).cross(pb - p);
         const double lNew2 = nNew.squaredNorm();
@@ -1119,37 +1145,35 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
 
 void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
 {
-  // Kill the shared faces.
-  for (const RingFace& r : RU)
-  {
-    const std::int32_t a = Corners[3 * r.f + (r.k + 1) % 3];
-    const std::int32_t b = Corners[3 * r.f + (r.k + 2) % 3];
-    if (a == w || b == w)
-    {
-      FaceDead[r.f] = 1;
-      --LiveFaces;
-    }
-  }
-  // Relabel w's corners and splice its list onto u's.
-  // (RW is the live ring of w and TailW the last corner of its list, see check()).
+  // Relabel w's corners (the shared faces, which contain u, are killed instead) and splice its
+  // list onto u's. (RW is the live ring of w and TailW the last corner of its list, see check().)
   for (const RingFace& r : RW)
   {
-    Corners[3 * r.f + r.k] = u;
+    Face& fc = F[r.f];
+    if (fc.v[(r.k + 1) % 3] == u || fc.v[(r.k + 2) % 3] == u)
+    {
+      fc.v[0] = -1;
+      --LiveFaces;
+    }
+    else
+    {
+      fc.v[r.k] = u;
+    }
   }
   const std::int32_t tail = TailW;
   if (tail >= 0)
   {
-    Next[tail] = Head[u];
-    Head[u] = Head[w];
+    nextOf(tail) = V[u].head;
+    V[u].head = V[w].head;
   }
-  Head[w] = -1;
+  V[w].head = -1;
 
   // Point-data source of the merged vertex.
-  if (p == Pos[u])
+  if (p == V[u].p)
   {
     // u keeps its source
   }
-  else if (p == Pos[w])
+  else if (p == V[w].p)
   {
     SrcA[u] = SrcA[w];
     SrcB[u] = SrcB[w];
@@ -1172,10 +1196,10 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
       SrcT[u] = 0.f;
     }
   }
-  Pos[u] = p;
-  Quad[u].add(Quad[w]);
-  Flags[u] |= Flags[w] & (kFeature | kBoundary);
-  Flags[w] |= kDead;
+  V[u].p = p;
+  V[u].q.add(V[w].q);
+  V[u].flags |= V[w].flags & (kFeature | kBoundary);
+  V[w].flags |= kDead;
   heapRemove(w);
   Partner[w] = -1;
   ++Res.collapses;
@@ -1193,7 +1217,7 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
       best = key;
       bp = x;
     }
-    if (Flags[x] & kDead)
+    if (V[x].flags & kDead)
     {
       continue;
     }
@@ -1205,13 +1229,13 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
     }
     const float fk = static_cast<float>(key);
     const HeapEntry& cur = H[HPos[x]];
-    if (Flags[x] & kDirty)
+    if (V[x].flags & kDirty)
     {
       // key <= every pair of x: a cheaper new pair is the exact minimum.
       if (fk < cur.key)
       {
         Partner[x] = u;
-        Flags[x] &= static_cast<std::uint8_t>(~kDirty);
+        V[x].flags &= static_cast<std::uint8_t>(~kDirty);
         heapSet(x, fk);
       }
       continue;
@@ -1227,7 +1251,7 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
       }
       else
       {
-        Flags[x] |= kDirty;
+        V[x].flags |= kDirty;
       }
       continue;
     }
@@ -1238,7 +1262,7 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
     }
   }
   Partner[u] = bp;
-  Flags[u] &= static_cast<std::uint8_t>(~kDirty);
+  V[u].flags &= static_cast<std::uint8_t>(~kDirty);
   if (bp >= 0 && best < kInf)
   {
     heapSet(u, static_cast<float>(best));
@@ -1255,13 +1279,13 @@ void Decimator::buildOutput()
   std::vector<std::int32_t> map(NV, -1);
   for (std::size_t f = 0; f < NF; ++f)
   {
-    if (FaceDead[f])
+    if (dead(f))
     {
       continue;
     }
     for (int k = 0; k < 3; ++k)
     {
-      map[Corners[3 * f + k]] = 0;
+      map[corner(3 * f + k)] = 0;
     }
   }
   // Output points in the order of the input index of their working vertex.
@@ -1293,7 +1317,7 @@ void Decimator::buildOutput()
       continue;
     }
     const bool original = SrcA[v] == SrcB[v] && SrcT[v] == 0.f;
-    out.points[i] = original ? In.points[SrcA[v]] : Vec3(Pos[v] + Center);
+    out.points[i] = original ? In.points[SrcA[v]] : Vec3(V[v].p + Center);
     Res.sourceA[i] = SrcA[v];
     Res.sourceB[i] = SrcB[v];
     Res.sourceT[i] = SrcT[v];
@@ -1302,11 +1326,11 @@ void Decimator::buildOutput()
   out.triangles.reserve(LiveFaces);
   for (std::size_t f = 0; f < NF; ++f)
   {
-    if (FaceDead[f])
+    if (dead(f))
     {
       continue;
     }
-    const Tri t{ map[Corners[3 * f]], map[Corners[3 * f + 1]], map[Corners[3 * f + 2]] };
+    const Tri t{ map[corner(3 * f)], map[corner(3 * f + 1)], map[corner(3 * f + 2)] };
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
     {
       continue;
@@ -1357,7 +1381,7 @@ DecimateResult Decimator::run()
     }
     const std::int32_t u = top.v;
     const std::int32_t w = Partner[u];
-    if (w < 0 || (Flags[w] & kDead) || (Flags[u] & kDirty))
+    if (w < 0 || (V[w].flags & kDead) || (V[u].flags & kDirty))
     {
       recompute(u);
       continue;
@@ -1378,7 +1402,7 @@ DecimateResult Decimator::run()
     }
     // Survivor: a locked/snapped endpoint keeps its index (placement equals its position).
     std::int32_t keep = u, gone = w;
-    if (p == Pos[w] && p != Pos[u])
+    if (p == V[w].p && p != V[u].p)
     {
       std::swap(keep, gone);
       std::swap(RU, RW);
