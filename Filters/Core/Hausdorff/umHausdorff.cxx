@@ -269,7 +269,7 @@ OneSidedDistance oneSidedDistance(
 {
   validateMesh(from, "oneSidedDistance: `from`", false);
   validateMesh(to, "oneSidedDistance: `to`", true);
-  const TriangleBVH bvh(to);
+  const TriangleBVH bvh(to, 4, options.threads);
   return oneSidedDistance(from, bvh, options);
 }
 

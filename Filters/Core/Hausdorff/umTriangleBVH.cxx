@@ -1,11 +1,29 @@
 #include "umTriangleBVH.h"
 
+#include "umParallel.h"
 #include "umPointTriangle.h"
 
 #include <algorithm>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 #include <cmath>
 #include <numeric>
 #include <string>
+
+#ifdef UM_BVH_COUNTERS
+#include <atomic>
+namespace um
+{
+namespace detail
+{
+std::atomic<std::uint64_t> gNodes{ 0 }, gTris{ 0 }, gQueries{ 0 };
+}
+}
+#define UM_COUNT(x, n) detail::x.fetch_add(n, std::memory_order_relaxed)
+#else
+#define UM_COUNT(x, n) ((void)0)
+#endif
 
 namespace um
 {
@@ -50,14 +68,16 @@ namespace
 {
 constexpr int kBins = 16;
 constexpr int kSahDepthLimit = 40; // beyond this depth: object-median splits (bounded depth)
+constexpr int kParallelDepth = 4;  // subtrees rooted at this depth are built in parallel
 constexpr int kMaxStack = 128;
+constexpr float kInf = std::numeric_limits<float>::infinity();
 
 float roundDown(double x)
 {
   float f = static_cast<float>(x);
   if (static_cast<double>(f) > x)
   {
-    f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+    f = std::nextafter(f, -kInf);
   }
   return f;
 }
@@ -67,36 +87,50 @@ float roundUp(double x)
   float f = static_cast<float>(x);
   if (static_cast<double>(f) < x)
   {
-    f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    f = std::nextafter(f, kInf);
   }
   return f;
 }
 
-struct Box
+/// Float box (4 lanes, the 4th unused); triangle boxes are rounded outward from the double
+/// coordinates, unions are exact.
+struct alignas(16) FBox
 {
-  double Lo[3] = { std::numeric_limits<double>::infinity(),
-    std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
-  double Hi[3] = { -std::numeric_limits<double>::infinity(),
-    -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
-  void grow(const Box& b)
+  float Lo[4] = { kInf, kInf, kInf, kInf };
+  float Hi[4] = { -kInf, -kInf, -kInf, -kInf };
+  void grow(const FBox& b)
   {
+#ifdef __SSE2__
+    _mm_store_ps(Lo, _mm_min_ps(_mm_load_ps(Lo), _mm_load_ps(b.Lo)));
+    _mm_store_ps(Hi, _mm_max_ps(_mm_load_ps(Hi), _mm_load_ps(b.Hi)));
+#else
     for (int k = 0; k < 3; ++k)
     {
       Lo[k] = std::min(Lo[k], b.Lo[k]);
       Hi[k] = std::max(Hi[k], b.Hi[k]);
     }
+#endif
   }
-  void grow(const double* p)
+  /// p: 16-byte aligned, 4 floats (the 4th ignored)
+  void grow(const float* p)
   {
+#ifdef __SSE2__
+    const __m128 v = _mm_load_ps(p);
+    _mm_store_ps(Lo, _mm_min_ps(_mm_load_ps(Lo), v));
+    _mm_store_ps(Hi, _mm_max_ps(_mm_load_ps(Hi), v));
+#else
     for (int k = 0; k < 3; ++k)
     {
       Lo[k] = std::min(Lo[k], p[k]);
       Hi[k] = std::max(Hi[k], p[k]);
     }
+#endif
   }
   double halfArea() const
   {
-    const double dx = Hi[0] - Lo[0], dy = Hi[1] - Lo[1], dz = Hi[2] - Lo[2];
+    const double dx = static_cast<double>(Hi[0]) - Lo[0];
+    const double dy = static_cast<double>(Hi[1]) - Lo[1];
+    const double dz = static_cast<double>(Hi[2]) - Lo[2];
     if (!(dx >= 0.0))
     {
       return 0.0; // empty
@@ -104,6 +138,349 @@ struct Box
     return dx * dy + dy * dz + dz * dx;
   }
 };
+
+/// A triangle during the build: its box, centroid (of the box) and index; moved, not indexed,
+/// so every pass over a node's range is sequential in memory. 48 bytes.
+struct alignas(16) Ref
+{
+  FBox Box;
+  float C[3];
+  std::uint32_t Id; ///< 4th lane of C: grown into centroid boxes' unused lane, never read there
+};
+static_assert(sizeof(Ref) == 48, "Ref layout");
+
+struct Range
+{
+  std::uint32_t Begin = 0, End = 0;
+  FBox Box, Cent;
+  int Depth = 0;
+};
+
+inline int binOf(float c, float lo, float scale)
+{
+  return std::min(kBins - 1, static_cast<int>((c - lo) * scale));
+}
+
+/// Bins of the three axes for one ref (same arithmetic as binOf).
+inline void binsOf(const Ref& ref, const FBox& cent, const float* scale4, int* out)
+{
+#ifdef __SSE2__
+  const __m128 t = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(ref.C), _mm_load_ps(cent.Lo)),
+    _mm_load_ps(scale4));
+  alignas(16) std::int32_t idx[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(idx), _mm_cvttps_epi32(t));
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = std::min(kBins - 1, idx[k]);
+  }
+#else
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = binOf(ref.C[k], cent.Lo[k], scale4[k]);
+  }
+#endif
+}
+
+FBox boxOf(const Ref* refs, std::uint32_t b, std::uint32_t e, FBox* cent)
+{
+  FBox box;
+  for (std::uint32_t i = b; i < e; ++i)
+  {
+    box.grow(refs[i].Box);
+    cent->grow(refs[i].C);
+  }
+  return box;
+}
+
+/// Splits r (binned SAH, or object median when SAH cannot separate or the depth is large);
+/// false when r is a leaf.
+bool splitRange(std::vector<Ref>& refs, const Range& r, int leafSize, Range& left, Range& right)
+{
+  const std::uint32_t count = r.End - r.Begin;
+  if (count <= static_cast<std::uint32_t>(leafSize))
+  {
+    return false;
+  }
+  Ref* data = refs.data();
+  std::uint32_t mid = r.Begin;
+  bool done = false;
+  if (r.Depth < kSahDepthLimit)
+  {
+    struct Bin
+    {
+      FBox B, C;
+      std::uint32_t N = 0;
+    };
+    Bin bins[3][kBins];
+    alignas(16) float scale[4] = { 0, 0, 0, 0 };
+    bool usable[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const float ext = r.Cent.Hi[k] - r.Cent.Lo[k];
+      usable[k] = ext > 0.0f && std::isfinite(kBins / ext);
+      scale[k] = usable[k] ? kBins / ext : 0.0f;
+    }
+    for (std::uint32_t i = r.Begin; i < r.End; ++i)
+    {
+      const Ref& ref = data[i];
+      int b[3];
+      binsOf(ref, r.Cent, scale, b);
+      for (int k = 0; k < 3; ++k)
+      {
+        Bin& bin = bins[k][b[k]];
+        bin.N++;
+        bin.B.grow(ref.Box);
+        bin.C.grow(ref.C);
+      }
+    }
+    double bestCost = std::numeric_limits<double>::infinity();
+    int bestAxis = -1, bestBin = -1;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (!usable[k])
+      {
+        continue;
+      }
+      double rightArea[kBins];
+      std::uint32_t rightCount[kBins];
+      FBox acc;
+      std::uint32_t n = 0;
+      for (int b = kBins - 1; b > 0; --b)
+      {
+        acc.grow(bins[k][b].B);
+        n += bins[k][b].N;
+        rightArea[b] = acc.halfArea();
+        rightCount[b] = n;
+      }
+      acc = FBox{};
+      n = 0;
+      for (int b = 0; b < kBins - 1; ++b)
+      {
+        acc.grow(bins[k][b].B);
+        n += bins[k][b].N;
+        if (n == 0 || rightCount[b + 1] == 0)
+        {
+          continue;
+        }
+        const double cost = acc.halfArea() * n + rightArea[b + 1] * rightCount[b + 1];
+        if (cost < bestCost)
+        {
+          bestCost = cost;
+          bestAxis = k;
+          bestBin = b + 1;
+        }
+      }
+    }
+    if (bestAxis >= 0)
+    {
+      Ref* it = std::partition(data + r.Begin, data + r.End, [&](const Ref& ref) {
+        int bb[3];
+        binsOf(ref, r.Cent, scale, bb);
+        return bb[bestAxis] < bestBin;
+      });
+      mid = static_cast<std::uint32_t>(it - data);
+      done = mid > r.Begin && mid < r.End;
+      if (done)
+      {
+        left.Box = right.Box = left.Cent = right.Cent = FBox{};
+        for (int b = 0; b < kBins; ++b)
+        {
+          Range& side = b < bestBin ? left : right;
+          side.Box.grow(bins[bestAxis][b].B);
+          side.Cent.grow(bins[bestAxis][b].C);
+        }
+      }
+    }
+  }
+  if (!done)
+  {
+    // Object median along the longest centroid axis, ties by triangle index (deterministic).
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+    {
+      if (r.Cent.Hi[k] - r.Cent.Lo[k] > r.Cent.Hi[axis] - r.Cent.Lo[axis])
+      {
+        axis = k;
+      }
+    }
+    mid = r.Begin + count / 2;
+    std::nth_element(data + r.Begin, data + mid, data + r.End, [axis](const Ref& a, const Ref& b) {
+      return a.C[axis] < b.C[axis] || (a.C[axis] == b.C[axis] && a.Id < b.Id);
+    });
+    left.Cent = right.Cent = FBox{};
+    left.Box = boxOf(data, r.Begin, mid, &left.Cent);
+    right.Box = boxOf(data, mid, r.End, &right.Cent);
+  }
+  left.Begin = r.Begin;
+  left.End = mid;
+  right.Begin = mid;
+  right.End = r.End;
+  left.Depth = right.Depth = r.Depth + 1;
+  return true;
+}
+
+detail::BVHNode makeNode(const FBox& b)
+{
+  detail::BVHNode n{};
+  for (int k = 0; k < 3; ++k)
+  {
+    n.Lo[k] = b.Lo[k];
+    n.Hi[k] = b.Hi[k];
+  }
+  return n;
+}
+
+struct Deferred
+{
+  std::uint32_t Node;
+  Range R;
+};
+
+/// Builds the subtree of `root` into `nodes` (root at index nodes.size() on entry... always 0
+/// here: callers pass an empty vector). Ranges reaching `deferDepth` are left for later.
+/// @return the maximum depth reached
+int buildSerial(std::vector<Ref>& refs, const Range& root, int leafSize, int deferDepth,
+  std::vector<detail::BVHNode>& nodes, std::vector<Deferred>* deferred)
+{
+  nodes.push_back(makeNode(root.Box));
+  std::vector<std::pair<std::uint32_t, Range>> work;
+  work.emplace_back(0u, root);
+  int depth = root.Depth;
+  while (!work.empty())
+  {
+    const auto [ni, r] = work.back();
+    work.pop_back();
+    depth = std::max(depth, r.Depth);
+    if (deferred && r.Depth == deferDepth && r.End - r.Begin > static_cast<std::uint32_t>(leafSize))
+    {
+      deferred->push_back(Deferred{ ni, r });
+      continue;
+    }
+    Range left, right;
+    if (!splitRange(refs, r, leafSize, left, right))
+    {
+      nodes[ni].First = r.Begin;
+      nodes[ni].Count = r.End - r.Begin;
+      continue;
+    }
+    const auto l = static_cast<std::uint32_t>(nodes.size());
+    nodes[ni].First = l;
+    nodes[ni].Count = 0;
+    nodes.push_back(makeNode(left.Box));
+    nodes.push_back(makeNode(right.Box));
+    work.emplace_back(l + 1, right); // left subtree laid out first
+    work.emplace_back(l, left);
+  }
+  return depth;
+}
+} // namespace
+
+TriangleBVH::TriangleBVH(const TriangleMesh& mesh, int leafSize, int threads)
+{
+  build(mesh, std::min(32, std::max(1, leafSize)), threads);
+}
+
+void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads)
+{
+  validateMesh(mesh, "TriangleBVH", true);
+
+  Eigen::AlignedBox3d all;
+  for (const Vec3& p : mesh.points)
+  {
+    all.extend(p);
+  }
+  Origin = all.center();
+
+  const std::size_t n = mesh.triangles.size();
+  std::vector<Ref> refs(n);
+  parallelFor(
+    n,
+    [&](std::size_t t) {
+      const Tri& tri = mesh.triangles[t];
+      Ref& ref = refs[t];
+      ref.Id = static_cast<std::uint32_t>(t);
+      for (int v = 0; v < 3; ++v)
+      {
+        const Vec3 q = mesh.points[static_cast<std::size_t>(tri[v])] - Origin;
+        for (int k = 0; k < 3; ++k)
+        {
+          ref.Box.Lo[k] = std::min(ref.Box.Lo[k], roundDown(q[k]));
+          ref.Box.Hi[k] = std::max(ref.Box.Hi[k], roundUp(q[k]));
+        }
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        ref.C[k] = 0.5f * ref.Box.Lo[k] + 0.5f * ref.Box.Hi[k];
+      }
+    },
+    threads, 16384);
+
+  Range root;
+  root.Begin = 0;
+  root.End = static_cast<std::uint32_t>(n);
+  root.Box = boxOf(refs.data(), 0, root.End, &root.Cent);
+
+  Nodes.clear();
+  Nodes.reserve(2 * ((n + leafSize - 1) / leafSize) + 1);
+  std::vector<Deferred> deferred;
+  Depth = buildSerial(refs, root, leafSize, kParallelDepth, Nodes, &deferred);
+  std::vector<std::vector<Node>> sub(deferred.size());
+  std::vector<int> subDepth(deferred.size(), 0);
+  parallelFor(
+    deferred.size(),
+    [&](std::size_t i) {
+      subDepth[i] = buildSerial(refs, deferred[i].R, leafSize, -1, sub[i], nullptr);
+    },
+    threads, 1);
+  for (std::size_t i = 0; i < deferred.size(); ++i)
+  {
+    // Local index 0 is the deferred node itself; local j >= 1 goes to base + j - 1.
+    const auto base = static_cast<std::uint32_t>(Nodes.size());
+    for (std::size_t j = 0; j < sub[i].size(); ++j)
+    {
+      Node node = sub[i][j];
+      if (node.Count == 0)
+      {
+        node.First = base + node.First - 1;
+      }
+      if (j == 0)
+      {
+        Nodes[deferred[i].Node] = node;
+      }
+      else
+      {
+        Nodes.push_back(node);
+      }
+    }
+    std::vector<Node>().swap(sub[i]);
+    Depth = std::max(Depth, subDepth[i]);
+  }
+  if (Depth >= kMaxStack - 1)
+  {
+    throw Error("TriangleBVH: hierarchy too deep"); // cannot happen: depth <= 40 + log2(n) + 1
+  }
+  Nodes.shrink_to_fit();
+
+  Tris.resize(n);
+  Ids.resize(n);
+  SlotOf.resize(n);
+  parallelFor(
+    n,
+    [&](std::size_t s) {
+      const std::uint32_t t = refs[s].Id;
+      Ids[s] = static_cast<std::int32_t>(t);
+      SlotOf[t] = static_cast<std::uint32_t>(s);
+      const Tri& tri = mesh.triangles[t];
+      for (int v = 0; v < 3; ++v)
+      {
+        const Vec3 q = mesh.points[static_cast<std::size_t>(tri[v])] - Origin;
+        Tris[s].V[3 * v + 0] = q.x();
+        Tris[s].V[3 * v + 1] = q.y();
+        Tris[s].V[3 * v + 2] = q.z();
+      }
+    },
+    threads, 16384);
+}
 
 template <class NodeT>
 inline double boxDistance2(const NodeT& n, const double* q)
@@ -118,202 +495,6 @@ inline double boxDistance2(const NodeT& n, const double* q)
   }
   return d2;
 }
-} // namespace
-
-TriangleBVH::TriangleBVH(const TriangleMesh& mesh, int leafSize)
-{
-  build(mesh, std::min(32, std::max(1, leafSize)));
-}
-
-void TriangleBVH::build(const TriangleMesh& mesh, int leafSize)
-{
-  validateMesh(mesh, "TriangleBVH", true);
-
-  Eigen::AlignedBox3d all;
-  for (const Vec3& p : mesh.points)
-  {
-    all.extend(p);
-  }
-  Origin = all.center();
-
-  const std::size_t n = mesh.triangles.size();
-  std::vector<PackedTri> tris(n);
-  std::vector<Box> boxes(n);
-  std::vector<double> cent(3 * n);
-  for (std::size_t t = 0; t < n; ++t)
-  {
-    const Tri& tri = mesh.triangles[t];
-    PackedTri& pt = tris[t];
-    for (int v = 0; v < 3; ++v)
-    {
-      const Vec3 q = mesh.points[static_cast<std::size_t>(tri[v])] - Origin;
-      pt.V[3 * v + 0] = q.x();
-      pt.V[3 * v + 1] = q.y();
-      pt.V[3 * v + 2] = q.z();
-      boxes[t].grow(pt.V + 3 * v);
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      cent[3 * t + k] = 0.5 * (boxes[t].Lo[k] + boxes[t].Hi[k]);
-    }
-  }
-
-  std::vector<std::uint32_t> perm(n);
-  std::iota(perm.begin(), perm.end(), 0u);
-  Nodes.clear();
-  Nodes.reserve(2 * ((n + leafSize - 1) / leafSize) + 1);
-  Nodes.push_back(Node{});
-  Depth = 0;
-
-  // Iterative build with an explicit work list (depth-first, left before right), so the layout
-  // depends only on the input.
-  struct Task
-  {
-    std::uint32_t Node;
-    std::uint32_t Begin, End;
-    int Depth;
-  };
-  std::vector<Task> work;
-  work.push_back(Task{ 0, 0, static_cast<std::uint32_t>(n), 0 });
-  struct Bin
-  {
-    Box B;
-    std::uint32_t Count = 0;
-  };
-  while (!work.empty())
-  {
-    const Task task = work.back();
-    work.pop_back();
-    Depth = std::max(Depth, task.Depth);
-    Box nodeBox, centBox;
-    for (std::uint32_t i = task.Begin; i < task.End; ++i)
-    {
-      nodeBox.grow(boxes[perm[i]]);
-      centBox.grow(&cent[3 * perm[i]]);
-    }
-    Node& node = Nodes[task.Node];
-    for (int k = 0; k < 3; ++k)
-    {
-      node.Lo[k] = roundDown(nodeBox.Lo[k]);
-      node.Hi[k] = roundUp(nodeBox.Hi[k]);
-    }
-    const std::uint32_t count = task.End - task.Begin;
-    if (count <= static_cast<std::uint32_t>(leafSize))
-    {
-      node.First = task.Begin;
-      node.Count = count;
-      continue;
-    }
-
-    std::uint32_t mid = task.Begin;
-    bool split = false;
-    if (task.Depth < kSahDepthLimit)
-    {
-      // Binned SAH over centroids.
-      double bestCost = std::numeric_limits<double>::infinity();
-      int bestAxis = -1, bestBin = -1;
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        const double lo = centBox.Lo[axis], ext = centBox.Hi[axis] - lo;
-        if (!(ext > 0.0))
-        {
-          continue;
-        }
-        const double scale = kBins / ext;
-        Bin bins[kBins];
-        for (std::uint32_t i = task.Begin; i < task.End; ++i)
-        {
-          const std::uint32_t t = perm[i];
-          const int b = std::min(kBins - 1, static_cast<int>((cent[3 * t + axis] - lo) * scale));
-          bins[b].Count++;
-          bins[b].B.grow(boxes[t]);
-        }
-        double rightArea[kBins];
-        std::uint32_t rightCount[kBins];
-        Box acc;
-        std::uint32_t cnt = 0;
-        for (int b = kBins - 1; b > 0; --b)
-        {
-          acc.grow(bins[b].B);
-          cnt += bins[b].Count;
-          rightArea[b] = acc.halfArea();
-          rightCount[b] = cnt;
-        }
-        acc = Box{};
-        cnt = 0;
-        for (int b = 0; b < kBins - 1; ++b)
-        {
-          acc.grow(bins[b].B);
-          cnt += bins[b].Count;
-          if (cnt == 0 || rightCount[b + 1] == 0)
-          {
-            continue;
-          }
-          const double cost = acc.halfArea() * cnt + rightArea[b + 1] * rightCount[b + 1];
-          if (cost < bestCost)
-          {
-            bestCost = cost;
-            bestAxis = axis;
-            bestBin = b + 1;
-          }
-        }
-      }
-      if (bestAxis >= 0)
-      {
-        const double lo = centBox.Lo[bestAxis];
-        const double scale = kBins / (centBox.Hi[bestAxis] - lo);
-        auto it = std::partition(perm.begin() + task.Begin, perm.begin() + task.End,
-          [&](std::uint32_t t) {
-            return std::min(kBins - 1, static_cast<int>((cent[3 * t + bestAxis] - lo) * scale)) <
-              bestBin;
-          });
-        mid = static_cast<std::uint32_t>(it - perm.begin());
-        split = mid > task.Begin && mid < task.End;
-      }
-    }
-    if (!split)
-    {
-      // Object median along the longest centroid axis, ties by triangle index (deterministic).
-      int axis = 0;
-      for (int k = 1; k < 3; ++k)
-      {
-        if (centBox.Hi[k] - centBox.Lo[k] > centBox.Hi[axis] - centBox.Lo[axis])
-        {
-          axis = k;
-        }
-      }
-      mid = task.Begin + count / 2;
-      std::nth_element(perm.begin() + task.Begin, perm.begin() + mid, perm.begin() + task.End,
-        [&](std::uint32_t a, std::uint32_t b) {
-          const double ca = cent[3 * a + axis], cb = cent[3 * b + axis];
-          return ca < cb || (ca == cb && a < b);
-        });
-    }
-    const auto left = static_cast<std::uint32_t>(Nodes.size());
-    Nodes[task.Node].First = left;
-    Nodes[task.Node].Count = 0;
-    Nodes.push_back(Node{});
-    Nodes.push_back(Node{});
-    // Right pushed first so the left subtree is laid out first.
-    work.push_back(Task{ left + 1, mid, task.End, task.Depth + 1 });
-    work.push_back(Task{ left, task.Begin, mid, task.Depth + 1 });
-  }
-  if (Depth >= kMaxStack - 1)
-  {
-    throw Error("TriangleBVH: hierarchy too deep"); // cannot happen: depth <= 40 + log2(n) + 1
-  }
-  Nodes.shrink_to_fit();
-
-  Tris.resize(n);
-  Ids.resize(n);
-  SlotOf.resize(n);
-  for (std::size_t s = 0; s < n; ++s)
-  {
-    Tris[s] = tris[perm[s]];
-    Ids[s] = static_cast<std::int32_t>(perm[s]);
-    SlotOf[perm[s]] = static_cast<std::uint32_t>(s);
-  }
-}
 
 void TriangleBVH::search(
   const Vec3& q, double& best2, std::int64_t& bestSlot, Vec3& bestPoint) const
@@ -325,6 +506,20 @@ void TriangleBVH::search(
   };
   Entry stack[kMaxStack];
   int sp = 0;
+#ifdef UM_BVH_COUNTERS
+  std::uint64_t cNodes = 0, cTris = 0;
+  struct Flush
+  {
+    std::uint64_t& N;
+    std::uint64_t& T;
+    ~Flush()
+    {
+      UM_COUNT(gNodes, N);
+      UM_COUNT(gTris, T);
+      UM_COUNT(gQueries, 1);
+    }
+  } flush{ cNodes, cTris };
+#endif
   const double* qd = q.data();
   if (boxDistance2(Nodes[0], qd) >= best2)
   {
@@ -334,6 +529,10 @@ void TriangleBVH::search(
   for (;;)
   {
     const Node& node = Nodes[ni];
+#ifdef UM_BVH_COUNTERS
+    ++cNodes;
+    cTris += node.Count;
+#endif
     if (node.Count != 0)
     {
       const std::uint32_t end = node.First + node.Count;

@@ -13,6 +13,18 @@
 
 namespace um
 {
+namespace detail
+{
+/// One BVH node: 32 bytes, float box rounded outward (a valid lower bound for box distances).
+struct BVHNode
+{
+  float Lo[3];
+  float Hi[3];
+  std::uint32_t First; ///< internal: index of the left child (right = First + 1); leaf: first slot
+  std::uint32_t Count; ///< 0 for internal nodes, else number of triangles of the leaf
+};
+} // namespace detail
+
 /// Checks a mesh for the core's input rules and throws um::Error with a message naming `what`
 /// (e.g. "oneSidedDistance: `to`") on: no points, no triangles (when `requireTriangles`),
 /// NaN/Inf coordinates, triangle indices outside [0, points.size()).
@@ -25,9 +37,10 @@ void validateMesh(const TriangleMesh& mesh, const char* what, bool requireTriang
 /// Axis-aligned BVH over the triangles of a TriangleMesh, answering "closest point of the
 /// surface to p" exactly (double precision point-triangle distances, see umPointTriangle.h).
 ///
-/// Build: binned SAH (16 bins) on triangle centroids, leaves of at most `leafSize` triangles,
-/// nodes in one compact array (32 bytes each: float boxes rounded outward, so box distances
-/// remain valid lower bounds). The build is single-threaded and deterministic.
+/// Build: binned SAH (16 bins, all three axes in one pass) on triangle centroids, leaves of at
+/// most `leafSize` triangles, nodes in one compact array (32 bytes each: float boxes rounded
+/// outward, so box distances remain valid lower bounds). The top 4 levels are built serially,
+/// the subtrees below them in parallel; the result does not depend on the thread count.
 ///
 /// Precision: all coordinates are recentred on the centre of the mesh's bounding box (in
 /// double) before anything else, so a mesh translated by 1e6 (UTM-size coordinates) gives the
@@ -47,8 +60,10 @@ public:
   ///
   /// @param[in] mesh      the surface; copied (recentred), need not outlive the BVH
   /// @param[in] leafSize  maximum triangles per leaf (clamped to [1, 32])
+  /// @param[in] threads   worker threads for the build (0: default); the hierarchy is the same
+  ///                      for any thread count (fixed split into subtrees at depth 4)
   /// @throws um::Error    no points, no triangles, NaN/Inf coordinates, out-of-range indices
-  explicit TriangleBVH(const TriangleMesh& mesh, int leafSize = 4);
+  explicit TriangleBVH(const TriangleMesh& mesh, int leafSize = 4, int threads = 0);
 
   /// One closest-point answer. `triangle` is -1 when nothing was found (only from the bounded
   /// variants); then distance is +inf.
@@ -86,19 +101,13 @@ public:
   std::size_t memoryBytes() const;
 
 private:
-  struct Node
-  {
-    float Lo[3];
-    float Hi[3];
-    std::uint32_t First; ///< internal: index of the left child (right = First + 1); leaf: first slot
-    std::uint32_t Count; ///< 0 for internal nodes, else number of triangles of the leaf
-  };
+  using Node = detail::BVHNode;
   struct PackedTri
   {
     double V[9]; ///< recentred a, b, c
   };
 
-  void build(const TriangleMesh& mesh, int leafSize);
+  void build(const TriangleMesh& mesh, int leafSize, int threads);
   /// Core traversal in recentred coordinates: improves (best2, bestSlot, bestPoint) in place.
   void search(const Vec3& q, double& best2, std::int64_t& bestSlot, Vec3& bestPoint) const;
   Hit makeHit(double best2, std::int64_t slot, const Vec3& point) const;

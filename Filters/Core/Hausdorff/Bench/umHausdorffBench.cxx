@@ -19,8 +19,31 @@
 #include <string>
 #include <vector>
 
+#ifdef UM_BVH_COUNTERS
+#include <atomic>
+namespace um::detail
+{
+extern std::atomic<std::uint64_t> gNodes, gTris, gQueries;
+}
+static void printCounters(const char* label)
+{
+  const double q = static_cast<double>(um::detail::gQueries.exchange(0));
+  std::printf("  [%s] per query: %.1f nodes, %.1f triangles\n", label,
+    um::detail::gNodes.exchange(0) / q, um::detail::gTris.exchange(0) / q);
+}
+#else
+static void printCounters(const char*) {}
+#endif
+#include <sys/resource.h>
+
 namespace
 {
+double cpuSeconds()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b)
 {
@@ -41,30 +64,65 @@ int typeSize(const std::string& t)
   throw std::runtime_error("PLY: unknown type " + t);
 }
 
-double readAs(const char* p, const std::string& t)
+enum class PlyType
+{
+  I8,
+  U8,
+  I16,
+  U16,
+  I32,
+  U32,
+  F32,
+  F64
+};
+
+PlyType typeCode(const std::string& t)
 {
   if (t == "char" || t == "int8")
-    return *reinterpret_cast<const std::int8_t*>(p);
+    return PlyType::I8;
   if (t == "uchar" || t == "uint8")
-    return *reinterpret_cast<const std::uint8_t*>(p);
-  std::int16_t s;
-  std::uint16_t us;
-  std::int32_t i;
-  std::uint32_t ui;
-  float f;
-  double d;
+    return PlyType::U8;
   if (t == "short" || t == "int16")
-    return std::memcpy(&s, p, 2), s;
+    return PlyType::I16;
   if (t == "ushort" || t == "uint16")
-    return std::memcpy(&us, p, 2), us;
+    return PlyType::U16;
   if (t == "int" || t == "int32")
-    return std::memcpy(&i, p, 4), i;
+    return PlyType::I32;
   if (t == "uint" || t == "uint32")
-    return std::memcpy(&ui, p, 4), ui;
+    return PlyType::U32;
   if (t == "float" || t == "float32")
-    return std::memcpy(&f, p, 4), f;
-  std::memcpy(&d, p, 8);
-  return d;
+    return PlyType::F32;
+  if (t == "double" || t == "float64")
+    return PlyType::F64;
+  throw std::runtime_error("PLY: unknown type " + t);
+}
+
+template <class T>
+double get(const char* p)
+{
+  T v;
+  std::memcpy(&v, p, sizeof(T));
+  return static_cast<double>(v);
+}
+
+double readAs(const char* p, PlyType t)
+{
+  switch (t)
+  {
+    case PlyType::I8: return get<std::int8_t>(p);
+    case PlyType::U8: return get<std::uint8_t>(p);
+    case PlyType::I16: return get<std::int16_t>(p);
+    case PlyType::U16: return get<std::uint16_t>(p);
+    case PlyType::I32: return get<std::int32_t>(p);
+    case PlyType::U32: return get<std::uint32_t>(p);
+    case PlyType::F32: return get<float>(p);
+    default: return get<double>(p);
+  }
+}
+
+double readAs(const char* p, const std::string& t)
+{
+  return readAs(p, typeCode(t));
 }
 
 /// Minimal binary little-endian PLY reader: vertex x y z (any scalar types), face index lists
@@ -149,10 +207,11 @@ um::TriangleMesh readPly(const std::string& path)
       buf.resize(stride * e.count);
       in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
       mesh.points.resize(e.count);
+      const PlyType cx = typeCode(tx), cy = typeCode(ty), cz = typeCode(tz);
       for (std::size_t i = 0; i < e.count; ++i)
       {
         const char* r = buf.data() + i * stride;
-        mesh.points[i] = um::Vec3(readAs(r + ox, tx), readAs(r + oy, ty), readAs(r + oz, tz));
+        mesh.points[i] = um::Vec3(readAs(r + ox, cx), readAs(r + oy, cy), readAs(r + oz, cz));
       }
     }
     else if (e.name == "face")
@@ -161,20 +220,21 @@ um::TriangleMesh readPly(const std::string& path)
         throw std::runtime_error("PLY: face element must be a single list property");
       const Prop& p = e.props[0];
       const int cs = typeSize(p.countType), is = typeSize(p.type);
+      const PlyType ct = typeCode(p.countType), it = typeCode(p.type);
       mesh.triangles.reserve(e.count);
       char tmp[8];
       std::vector<char> idx;
       for (std::size_t f = 0; f < e.count; ++f)
       {
         in.read(tmp, cs);
-        const auto k = static_cast<std::size_t>(readAs(tmp, p.countType));
+        const auto k = static_cast<std::size_t>(readAs(tmp, ct));
         idx.resize(k * is);
         in.read(idx.data(), static_cast<std::streamsize>(idx.size()));
         for (std::size_t j = 2; j < k; ++j)
         {
-          mesh.triangles.push_back(um::Tri{ static_cast<std::int32_t>(readAs(idx.data(), p.type)),
-            static_cast<std::int32_t>(readAs(idx.data() + (j - 1) * is, p.type)),
-            static_cast<std::int32_t>(readAs(idx.data() + j * is, p.type)) });
+          mesh.triangles.push_back(um::Tri{ static_cast<std::int32_t>(readAs(idx.data(), it)),
+            static_cast<std::int32_t>(readAs(idx.data() + (j - 1) * is, it)),
+            static_cast<std::int32_t>(readAs(idx.data() + j * is, it)) });
         }
       }
     }
@@ -260,69 +320,79 @@ int main(int argc, char** argv)
     pathA = pos[0], pathB = pos[1];
   try
   {
-    auto t0 = Clock::now();
+    struct Timer
+    {
+      Clock::time_point W = Clock::now();
+      double C = cpuSeconds();
+      /// "wall s (cpu s)"
+      std::string str() const
+      {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.3f s wall (%.3f s cpu)", seconds(W, Clock::now()),
+          cpuSeconds() - C);
+        return buf;
+      }
+      double wall() const { return seconds(W, Clock::now()); }
+    };
+    Timer t;
     const um::TriangleMesh A = readPly(pathA);
     const um::TriangleMesh B = readPly(pathB);
-    auto t1 = Clock::now();
     std::printf("A: %s  %zu points, %zu triangles\nB: %s  %zu points, %zu triangles\n",
       pathA.c_str(), A.points.size(), A.triangles.size(), pathB.c_str(), B.points.size(),
       B.triangles.size());
-    std::printf("read: %.3f s, threads: %d\n", seconds(t0, t1), threads);
+    std::printf("read: %s, threads: %d\n", t.str().c_str(), threads);
 
-    t0 = Clock::now();
-    const um::TriangleBVH bvhB(B);
-    t1 = Clock::now();
-    std::printf("BVH(B) build: %.3f s  (%zu nodes, depth %d, %.1f MB)\n", seconds(t0, t1),
+    t = Timer{};
+    const um::TriangleBVH bvhB(B, 4, threads);
+    std::printf("BVH(B) build: %s  (%zu nodes, depth %d, %.1f MB)\n", t.str().c_str(),
       bvhB.nodeCount(), bvhB.depth(), bvhB.memoryBytes() / 1048576.0);
-    t0 = Clock::now();
-    const um::TriangleBVH bvhA(A);
-    t1 = Clock::now();
-    std::printf("BVH(A) build: %.3f s  (%zu nodes, depth %d, %.1f MB)\n", seconds(t0, t1),
+    t = Timer{};
+    const um::TriangleBVH bvhA(A, 4, threads);
+    std::printf("BVH(A) build: %s  (%zu nodes, depth %d, %.1f MB)\n", t.str().c_str(),
       bvhA.nodeCount(), bvhA.depth(), bvhA.memoryBytes() / 1048576.0);
     const double diag = bvhA.bounds().diagonal().norm();
 
     um::DistanceOptions o;
     o.threads = threads;
-    t0 = Clock::now();
+    t = Timer{};
     const um::OneSidedDistance ab = um::oneSidedDistance(A, bvhB, o);
-    t1 = Clock::now();
-    std::printf("query A vertices -> B: %.3f s (%.0f ns/sample)\n", seconds(t0, t1),
-      1e9 * seconds(t0, t1) / ab.samples.size());
+    std::printf("query A vertices -> B: %s (%.0f ns/sample wall)\n", t.str().c_str(),
+      1e9 * t.wall() / ab.samples.size());
     printStats("A->B", ab.stats, diag);
-    t0 = Clock::now();
+    printCounters("A->B");
+    t = Timer{};
     const um::OneSidedDistance ba = um::oneSidedDistance(B, bvhA, o);
-    t1 = Clock::now();
-    std::printf("query B vertices -> A: %.3f s (%.0f ns/sample)\n", seconds(t0, t1),
-      1e9 * seconds(t0, t1) / ba.samples.size());
+    std::printf("query B vertices -> A: %s (%.0f ns/sample wall)\n", t.str().c_str(),
+      1e9 * t.wall() / ba.samples.size());
     printStats("B->A", ba.stats, diag);
+    printCounters("B->A");
     std::printf("  symmetric Hausdorff = %.6g\n", std::max(ab.stats.max, ba.stats.max));
 
     // Whole pipeline through the mesh-taking entry point (build + query), A->B.
-    t0 = Clock::now();
+    t = Timer{};
     const um::OneSidedDistance ab2 = um::oneSidedDistance(A, B, o);
-    t1 = Clock::now();
-    std::printf("oneSidedDistance(A, B) incl. build: %.3f s, identical to above: %s\n",
-      seconds(t0, t1), ab2.distances == ab.distances ? "yes" : "NO");
+    std::printf("oneSidedDistance(A, B) incl. build: %s, identical to above: %s\n",
+      t.str().c_str(), ab2.distances == ab.distances ? "yes" : "NO");
+    printCounters("A->B again");
 
     if (faces > 0)
     {
       um::DistanceOptions of = o;
       of.sampleVertices = false;
       of.faceSamples = faces;
-      t0 = Clock::now();
+      t = Timer{};
       const um::OneSidedDistance fab = um::oneSidedDistance(A, bvhB, of);
-      t1 = Clock::now();
-      std::printf("query %zu face samples of A -> B: %.3f s\n", faces, seconds(t0, t1));
+      std::printf("query %zu face samples of A -> B: %s\n", faces, t.str().c_str());
       printStats("A faces->B", fab.stats, diag);
+      printCounters("A faces->B");
     }
     if (check > 0)
     {
-      t0 = Clock::now();
+      t = Timer{};
       const double e1 = bruteCheck(ab, B, check);
       const double e2 = bruteCheck(ba, A, check);
-      t1 = Clock::now();
-      std::printf("brute-force check of %zu samples each way: max |error| = %.3g, %.3g (%.1f s)\n",
-        check, e1, e2, seconds(t0, t1));
+      std::printf("brute-force check of %zu samples each way: max |error| = %.3g, %.3g (%s)\n",
+        check, e1, e2, t.str().c_str());
     }
     std::printf("peak RSS (VmHWM): %s\n", peakRss().c_str());
   }

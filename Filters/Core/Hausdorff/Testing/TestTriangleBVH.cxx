@@ -177,3 +177,22 @@ TEST(HausdorffBVH, BadInputThrows)
     EXPECT_NE(std::string(e.what()).find("triangle 0"), std::string::npos) << e.what();
   }
 }
+
+TEST(HausdorffBVH, BuildDoesNotDependOnThreadCount)
+{
+  const TriangleMesh m = umtest::sphere(5); // 20480 triangles: parallel subtrees below depth 4
+  const TriangleBVH b1(m, 4, 1), b2(m, 4, 2), b3(m, 4, 5);
+  EXPECT_EQ(b1.nodeCount(), b2.nodeCount());
+  EXPECT_EQ(b1.nodeCount(), b3.nodeCount());
+  EXPECT_EQ(b1.depth(), b2.depth());
+  EXPECT_GT(b1.depth(), 4);
+  for (const Vec3& p : randomPoints(2000, 1.5, 8))
+  {
+    const auto h1 = b1.closest(p), h2 = b2.closest(p), h3 = b3.closest(p);
+    EXPECT_EQ(h1.distance, h2.distance);
+    EXPECT_EQ(h1.triangle, h2.triangle);
+    EXPECT_EQ(h1.triangle, h3.triangle);
+    EXPECT_EQ(h1.point, h3.point);
+  }
+  checkAgainstBruteForce(m, randomPoints(200, 1.5, 12), 4);
+}
