@@ -34,6 +34,88 @@ Eigen::Vector3d eigenvaluesSym(const Eigen::Matrix3d& m)
   return e;
 }
 
+/// Neighbour lists of the first pass, kept per chunk of kGrain points for the two later passes
+/// when the chunk holds at most maxPerPoint neighbours per point on average (this bounds
+/// the memory to ~4*maxPerPoint bytes per point); other chunks search again. Both paths
+/// visit the same neighbours in the same order (same query, same radius), so the results do not
+/// depend on which chunks were cached, and that only depends on the data.
+class NeighbourCache
+{
+public:
+  static constexpr std::size_t kGrain = 1024;
+
+  NeighbourCache(
+    const KdTree& tree, const std::vector<Vec3>& pts, double radius, std::size_t maxPerPoint)
+    : MaxPerPoint(maxPerPoint)
+    , Tree(tree)
+    , Pts(pts)
+    , Radius(radius)
+    , Lists(chunkCount(pts.size(), kGrain))
+    , Starts(Lists.size())
+  {
+  }
+
+  /// Searches the neighbours of p_i and records them into the chunk's list; call for every i
+  /// of chunk c in order, then close(c, count).
+  const Neighbours& search(std::size_t c, std::size_t i, Neighbours& nb)
+  {
+    Tree.radius(Pts[i], Radius, nb, false);
+    std::vector<std::uint32_t>& list = Lists[c];
+    std::vector<std::uint32_t>& start = Starts[c];
+    if (start.empty())
+    {
+      start.push_back(0);
+    }
+    for (const auto& e : nb)
+    {
+      list.push_back(e.first);
+    }
+    start.push_back(static_cast<std::uint32_t>(list.size()));
+    return nb;
+  }
+
+  void close(std::size_t c, std::size_t count)
+  {
+    if (Lists[c].size() > MaxPerPoint * count)
+    {
+      std::vector<std::uint32_t>().swap(Lists[c]);
+      std::vector<std::uint32_t>().swap(Starts[c]);
+    }
+    else
+    {
+      Lists[c].shrink_to_fit();
+    }
+  }
+
+  /// Calls fn(j) for every neighbour j of p_i (i in chunk c, which starts at b).
+  template <class Fn>
+  void visit(std::size_t c, std::size_t b, std::size_t i, Neighbours& nb, Fn&& fn) const
+  {
+    if (!Starts[c].empty())
+    {
+      const std::vector<std::uint32_t>& list = Lists[c];
+      const std::uint32_t e = Starts[c][i - b + 1];
+      for (std::uint32_t k = Starts[c][i - b]; k < e; ++k)
+      {
+        fn(list[k]);
+      }
+      return;
+    }
+    Tree.radius(Pts[i], Radius, nb, false);
+    for (const auto& e : nb)
+    {
+      fn(e.first);
+    }
+  }
+
+private:
+  std::size_t MaxPerPoint;
+  const KdTree& Tree;
+  const std::vector<Vec3>& Pts;
+  double Radius;
+  std::vector<std::vector<std::uint32_t>> Lists, Starts;
+};
+
 double measureMeanSpacing(const std::vector<Vec3>& pts, const KdTree& tree, int kNeighbours)
 {
   const std::size_t n = pts.size();
@@ -149,24 +231,27 @@ FeatureResult computeStructureTensorFeatures(
   const double sigma = 0.5 * gScale; // in units of h
   const double inv2s2 = 1.0 / (2.0 * sigma * sigma);
   const double gR2 = gScale * gScale;
+  NeighbourCache cache(tree, pts, std::max(searchR, gradR),
+    static_cast<std::size_t>(std::max(0, options.maxCachedNeighbours)));
+  constexpr std::size_t grain = NeighbourCache::kGrain;
 
   // 2. Confidence (eq. 4.2), all scales from one search: every neighbour lands in the bin of the
   //    smallest scale containing it, bins are prefix-summed in ascending scale order.
   parallelChunks(
-    n, 1024,
-    [&](std::size_t, std::size_t b, std::size_t e) {
+    n, grain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e) {
       Neighbours nb;
       std::vector<double> cnt(ns), sx(ns * 3), sxx(ns * 6);
       for (std::size_t i = b; i < e; ++i)
       {
-        tree.radius(pts[i], searchR, nb, false);
+        cache.search(chunk, i, nb);
         std::fill(cnt.begin(), cnt.end(), 0.0);
         std::fill(sx.begin(), sx.end(), 0.0);
         std::fill(sxx.begin(), sxx.end(), 0.0);
         const Vec3& pi = pts[i];
-        for (const auto& [j, dd] : nb)
+        for (const auto& e2 : nb)
         {
-          const Vec3 d = (pts[j] - pi) * invH;
+          const Vec3 d = (pts[e2.first] - pi) * invH;
           const double q = d.squaredNorm();
           std::size_t s = 0;
           while (s < ns && !(q < r2[s]))
@@ -226,6 +311,7 @@ FeatureResult computeStructureTensorFeatures(
         c = ccount > 0 ? 1.0 - sum / ccount : 1.0;
         res.confidence[i] = static_cast<float>(std::clamp(c, 0.0, 1.0));
       }
+      cache.close(chunk, e - b);
     },
     threads);
   reportProgress(options.progress, 0.4);
@@ -236,25 +322,23 @@ FeatureResult computeStructureTensorFeatures(
   const bool lsq = options.gradientVector == GradientVector::LeastSquares || hybrid;
   const double ridge = 0.1; // Tikhonov weight of the least-squares gradient, times trace(A)/3
   parallelChunks(
-    n, 1024,
-    [&](std::size_t, std::size_t b, std::size_t e) {
+    n, grain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e) {
       Neighbours nb;
       for (std::size_t i = b; i < e; ++i)
       {
-        tree.radius(pts[i], gradR, nb, false);
         const Vec3& pi = pts[i];
         const double ci = res.confidence[i];
         double gmax = -std::numeric_limits<double>::infinity();
         Eigen::Vector3d gdir = Eigen::Vector3d::Zero();
         Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
         Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-        for (const auto& [j, dd] : nb)
-        {
+        cache.visit(chunk, b, i, nb, [&](std::uint32_t j) {
           const Eigen::Vector3d d = (pts[j] - pi) * invH;
           const double q = d.squaredNorm();
           if (!(q > 0) || !(q < gR2))
           {
-            continue; // self, duplicates
+            return; // self, duplicates, outside the gradient sphere
           }
           const double dist = std::sqrt(q);
           const double dc = ci - res.confidence[j];
@@ -270,7 +354,7 @@ FeatureResult computeStructureTensorFeatures(
             A.noalias() += w * d * d.transpose();
             rhs.noalias() -= (w * dc) * d; // (C_j - C_i) d
           }
-        }
+        });
         Eigen::Vector3d g = Eigen::Vector3d::Zero();
         if (gmax == -std::numeric_limits<double>::infinity())
         {
@@ -313,27 +397,25 @@ FeatureResult computeStructureTensorFeatures(
   const double gUnit = relative ? 1.0 : invH;
   const double mUnit = relative ? 1.0 : invH * invH;
   parallelChunks(
-    n, 1024,
-    [&](std::size_t, std::size_t b, std::size_t e) {
+    n, grain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e) {
       Neighbours nb;
       for (std::size_t i = b; i < e; ++i)
       {
-        tree.radius(pts[i], gradR, nb, false);
         const Vec3& pi = pts[i];
         Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
         double wsum = 0;
-        for (const auto& [j, dd] : nb)
-        {
+        cache.visit(chunk, b, i, nb, [&](std::uint32_t j) {
           const double q = ((pts[j] - pi) * invH).squaredNorm();
           if (!(q < gR2))
           {
-            continue;
+            return;
           }
           const double w = std::exp(-q * inv2s2);
           const Eigen::Vector3d g(grad[j][0], grad[j][1], grad[j][2]);
           M.noalias() += w * g * g.transpose();
           wsum += w;
-        }
+        });
         if (relative && wsum > 0)
         {
           M /= wsum;

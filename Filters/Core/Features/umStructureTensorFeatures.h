@@ -62,9 +62,11 @@
 //       3 -> Corner, 2 -> Edge, 1 -> Boundary. Non-feature points get None. "Large" is relative
 //     to the point's own e2 (shape), the strength being already decided by the threshold in 7.
 //
-// Cost: three radius searches per point (confidence, gradient, tensor), no neighbour list is
-// kept; memory ~ 70 bytes per point besides the input (recentred copy, kd-tree, C, g, outputs,
-// one float per point for the median). 742k points: ~4.2 s CPU, ~2.2 s wall on 2 idle cores.
+// Cost: one radius search per point whose neighbour lists are kept per chunk for the gradient
+// and tensor passes (FeatureOptions::maxCachedNeighbours bounds them, otherwise the search is
+// repeated); memory ~ 70 bytes per point besides the input and the lists (recentred copy,
+// kd-tree, C, g, outputs, one float per point for the median), ~180 with the lists.
+// 742k Poisson vertices: 2.7 s CPU, 150 MB peak for the whole benchmark process.
 // Results are bit-identical for any thread count (per-point outputs from const data).
 #pragma once
 
@@ -125,6 +127,11 @@ struct FeatureOptions
   /// An eigenvalue e_m of the tensor is "large" when e_m >= eigenRatio * e2 (class, step 8).
   double eigenRatio = 0.2;
   GradientVector gradientVector = GradientVector::Hybrid;
+  /// The neighbour lists of the first pass are kept for the next two (saves two of the three
+  /// searches) for every chunk of 1024 points with at most this many neighbours per point on
+  /// average: memory <= 4 bytes x this per point; 0 disables (search three times). Results are
+  /// identical either way.
+  int maxCachedNeighbours = 40;
   int threads = 0; ///< 0: um::defaultThreadCount() / hardware
   ProgressCallback progress;
 };

@@ -139,6 +139,13 @@ int main(int argc, char** argv)
     const long rssBefore = peakRssKb();
     um::FeatureOptions o;
     o.threads = threads;
+    std::vector<std::pair<double, double>> phases; // (progress, seconds since start)
+    const auto tp0 = std::chrono::steady_clock::now();
+    o.progress = [&](double f) {
+      phases.emplace_back(
+        f, std::chrono::duration<double>(std::chrono::steady_clock::now() - tp0).count());
+      return true;
+    };
     const double cpu0 = cpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     um::FeatureResult r = um::computeStructureTensorFeatures(pts, o);
@@ -154,6 +161,10 @@ int main(int argc, char** argv)
       f.c_str(), pts.size(), r.meanSpacing, sec, cpu, peakRssKb(), rssBefore,
       1024.0 * double(peakRssKb()) / double(pts.size()), c[0], c[1], c[2], c[3],
       100.0 * double(c[1] + c[2] + c[3]) / double(pts.size()));
+    std::printf("  phases (progress@s):");
+    for (const auto& [f, t] : phases)
+      std::printf(" %.1f@%.3f", f, t);
+    std::printf("\n");
   }
   return rc;
 }

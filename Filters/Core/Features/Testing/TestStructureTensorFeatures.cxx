@@ -1,5 +1,5 @@
 #include "umStructureTensorFeatures.h"
-#include "umSyntheticBuilding.h"
+#include "umFeaturesSyntheticBuilding.h"
 
 #include <gtest/gtest.h>
 
@@ -293,6 +293,24 @@ TEST(StructureTensorFeatures, DeterministicAcrossThreadCounts)
     EXPECT_TRUE(sameOutputs(a, b));
     EXPECT_TRUE(sameOutputs(a, c));
   }
+}
+
+// The neighbour cache (kept lists) and the fallback (repeated searches) give identical results;
+// a wide tensor sphere makes some chunks overflow a small budget, so both paths mix.
+TEST(StructureTensorFeatures, NeighbourCacheDoesNotChangeResults)
+{
+  const Sampled s = umtest::makeBuilding(0.05, noisy());
+  um::FeatureOptions o;
+  const um::FeatureResult a = um::computeStructureTensorFeatures(s.points, o);
+  o.maxCachedNeighbours = 0;
+  const um::FeatureResult b = um::computeStructureTensorFeatures(s.points, o);
+  EXPECT_TRUE(sameOutputs(a, b));
+  o.gradientScale = 3.0;
+  o.maxCachedNeighbours = 38; // 37-41 per point at 3 h: most chunks cached, ~10-20 not
+  const um::FeatureResult c = um::computeStructureTensorFeatures(s.points, o);
+  o.maxCachedNeighbours = 0;
+  const um::FeatureResult d = um::computeStructureTensorFeatures(s.points, o);
+  EXPECT_TRUE(sameOutputs(c, d));
 }
 
 // The thesis' Absolute thresholds with k = 0.04 > 1/27: R <= 0 everywhere (AM-GM), so R >= 25
