@@ -29,9 +29,6 @@ constexpr std::uint8_t kLocked = 1;
 constexpr std::uint8_t kFeature = 2;
 constexpr std::uint8_t kDead = 4;
 constexpr std::uint8_t kBoundary = 8;
-// The heap key of a dirty vertex is only a lower bound of the cost of each of its pairs (its
-// cheapest pair got more expensive); it is re-evaluated when it reaches the top of the queue.
-constexpr std::uint8_t kDirty = 16;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Quadric
@@ -172,10 +169,13 @@ struct Vertex
 
 // Per-face record: the three corners and their next-corner links (corner c = 3f+k).
 // A dead face has v[0] = -1.
+// cost[k] caches the unpenalised cost (as float) of the pair (v[k], v[k+1]); it is refreshed for
+// every face around the merged vertex after a collapse.
 struct Face
 {
   std::int32_t v[3];
   std::int32_t next[3];
+  float cost[3];
 };
 
 struct HeapEntry
@@ -301,6 +301,15 @@ private:
     }
     return raw;
   }
+  // Queue key of the pair (a,b) from its cached unpenalised cost.
+  float keyOf(float raw, std::int32_t a, std::int32_t b) const
+  {
+    if (((V[a].flags | V[b].flags) & kFeature) && raw < std::numeric_limits<float>::infinity())
+    {
+      return static_cast<float>(penalise(raw));
+    }
+    return raw;
+  }
   double penalise(double raw) const
   {
     if (Opt.penalty == FeaturePenalty::Multiplicative)
@@ -327,6 +336,7 @@ private:
   void computeQuadrics();
   void initialCosts();
   void recompute(std::int32_t v);
+  void bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const;
   bool revalidate(std::int32_t v);
   Reason check(std::int32_t u, std::int32_t w, const Vec3& p);
   void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
@@ -381,6 +391,7 @@ private:
   std::vector<RingFace> RU, RW;
   std::int32_t TailW = -1, TailU = -1;
   std::vector<std::int32_t> Nbrs;
+  std::vector<float> NbrRaw;
   std::vector<std::pair<double, std::int32_t>> Cand;
 
   std::uint32_t newStamp(std::uint32_t step)
@@ -686,100 +697,80 @@ void Decimator::computeQuadrics()
 
 void Decimator::initialCosts()
 {
-  // Per vertex: cheapest unpenalised pair among non-feature pairs (key0) and cheapest raw cost
-  // among feature pairs (raw1); the penalty is monotone so the best key follows.
-  std::vector<double> rawMin(NV, kInf);
-  std::vector<double> key0(NV, kInf), raw1(NV, kInf);
-  std::vector<std::int32_t> part1(NV, -1);
-  parallelChunks(
-    NV, 2048,
-    [&](std::size_t, std::size_t b, std::size_t e) {
-      std::vector<std::int32_t> nb;
-      for (std::size_t vi = b; vi < e; ++vi)
+  // 1. Unpenalised cost of every face edge (interior edges are evaluated from both faces, with
+  //    the same symmetric result).
+  parallelFor(
+    NF,
+    [&](std::size_t fi) {
+      Face& fc = F[fi];
+      for (int k = 0; k < 3; ++k)
       {
-        const auto v = static_cast<std::int32_t>(vi);
-        if (V[v].flags & kDead)
-        {
-          continue;
-        }
-        nb.clear();
-        walkConst(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
-          for (int j = 1; j <= 2; ++j)
-          {
-            const std::int32_t x = corner(3 * f + (k + j) % 3);
-            if (std::find(nb.begin(), nb.end(), x) == nb.end())
-            {
-              nb.push_back(x);
-            }
-          }
-        });
-        double best0 = kInf, best1 = kInf, bestRaw = kInf;
-        std::int32_t p0 = -1, p1 = -1;
-        for (std::int32_t x : nb)
-        {
-          Vec3 p;
-          double raw;
-          evalPair(v, x, p, &raw);
-          if (raw == kInf)
-          {
-            continue;
-          }
-          const bool pen = ((V[v].flags | V[x].flags) & kFeature) != 0;
-          bestRaw = std::min(bestRaw, raw);
-          if (pen)
-          {
-            if (raw < best1 || (raw == best1 && x < p1))
-            {
-              best1 = raw;
-              p1 = x;
-            }
-          }
-          else if (raw < best0 || (raw == best0 && x < p0))
-          {
-            best0 = raw;
-            p0 = x;
-          }
-        }
-        rawMin[v] = bestRaw;
-        key0[v] = best0;
-        Partner[v] = p0;
-        raw1[v] = best1;
-        part1[v] = p1;
+        Vec3 p;
+        double raw;
+        evalPair(fc.v[k], fc.v[(k + 1) % 3], p, &raw);
+        fc.cost[k] = static_cast<float>(raw);
       }
     },
-    Opt.threads);
+    Opt.threads, 4096);
 
+  // 2. Mean vertex cost: mean over vertices of their cheapest incident pair (per-chunk partial
+  //    sums added in chunk order: independent of the thread count).
+  const std::size_t grain = 4096;
+  std::vector<double> partSum(chunkCount(NV, grain), 0.0);
+  std::vector<std::size_t> partCnt(partSum.size(), 0);
+  parallelChunks(
+    NV, grain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e) {
+      double sum = 0;
+      std::size_t cnt = 0;
+      for (std::size_t vi = b; vi < e; ++vi)
+      {
+        float m = std::numeric_limits<float>::infinity();
+        walkConst(static_cast<std::int32_t>(vi), [&](std::int32_t, std::int32_t f, std::int32_t k) {
+          m = std::min(m, std::min(F[f].cost[k], F[f].cost[(k + 2) % 3]));
+        });
+        if (m < std::numeric_limits<float>::infinity())
+        {
+          sum += m;
+          ++cnt;
+        }
+      }
+      partSum[chunk] = sum;
+      partCnt[chunk] = cnt;
+    },
+    Opt.threads);
   double s = 0;
   std::size_t n = 0;
-  for (std::size_t v = 0; v < NV; ++v)
+  for (std::size_t c = 0; c < partSum.size(); ++c)
   {
-    if (rawMin[v] < kInf)
-    {
-      s += rawMin[v];
-      ++n;
-    }
+    s += partSum[c];
+    n += partCnt[c];
   }
   Res.meanVertexCost = n ? s / static_cast<double>(n) : 0.0;
   Penalty = Opt.penalty == FeaturePenalty::Additive ? Opt.penaltyScale * Res.meanVertexCost : 0.0;
   Res.additivePenalty = Penalty;
 
+  // 3. Cheapest pair of every vertex.
+  std::vector<float> best(NV);
+  parallelFor(
+    NV,
+    [&](std::size_t vi) {
+      const auto v = static_cast<std::int32_t>(vi);
+      float bk = std::numeric_limits<float>::infinity();
+      std::int32_t bp = -1;
+      bestFromCache(v, bk, bp);
+      best[v] = bk;
+      Partner[v] = bp;
+    },
+    Opt.threads, 4096);
+
   H.clear();
   H.reserve(NV);
   for (std::size_t v = 0; v < NV; ++v)
   {
-    double k = key0[v];
-    if (part1[v] >= 0)
+    if (Partner[v] >= 0 && best[v] < std::numeric_limits<float>::infinity())
     {
-      const double k1 = penalise(raw1[v]);
-      if (k1 < k || (k1 == k && part1[v] < Partner[v]))
-      {
-        k = k1;
-        Partner[v] = part1[v];
-      }
-    }
-    if (k < kInf && Partner[v] >= 0)
-    {
-      H.push_back({ static_cast<float>(k), static_cast<std::int32_t>(v) });
+      H.push_back({ best[v], static_cast<std::int32_t>(v) });
     }
     else
     {
@@ -889,36 +880,39 @@ void Decimator::heapRemove(std::int32_t v)
   }
 }
 
-// Full re-evaluation of the cheapest pair of v.
+// Cheapest pair of v from the cached face-edge costs (ties: lower vertex index).
+void Decimator::bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const
+{
+  walkConst(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
+    const Face& fc = F[f];
+    const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
+    const float kn = keyOf(fc.cost[k], v, xn);
+    const float kp = keyOf(fc.cost[(k + 2) % 3], v, xp);
+    if (kn < bk || (kn == bk && xn < bp))
+    {
+      bk = kn;
+      bp = xn;
+    }
+    if (kp < bk || (kp == bk && xp < bp))
+    {
+      bk = kp;
+      bp = xp;
+    }
+  });
+}
+
+// Full re-evaluation of the cheapest pair of v (from the cache).
 void Decimator::recompute(std::int32_t v)
 {
   ++StatRecompute;
-  const std::uint32_t s = newStamp(1);
-  double best = kInf;
+  float best = std::numeric_limits<float>::infinity();
   std::int32_t bp = -1;
-  walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
-    for (int j = 1; j <= 2; ++j)
-    {
-      const std::int32_t x = corner(3 * f + (k + j) % 3);
-      if (Mark[x] == s)
-      {
-        continue;
-      }
-      Mark[x] = s;
-      Vec3 p;
-      const double key = evalPair(v, x, p);
-      if (key < best || (key == best && x < bp))
-      {
-        best = key;
-        bp = x;
-      }
-    }
-  });
+  walk(v, [&](std::int32_t, std::int32_t, std::int32_t) {}); // unlink dead corners
+  bestFromCache(v, best, bp);
   Partner[v] = bp;
-  V[v].flags &= static_cast<std::uint8_t>(~kDirty);
-  if (bp >= 0 && best < kInf)
+  if (bp >= 0 && best < std::numeric_limits<float>::infinity())
   {
-    heapSet(v, static_cast<float>(best));
+    heapSet(v, best);
   }
   else
   {
@@ -935,26 +929,23 @@ bool Decimator::revalidate(std::int32_t v)
   const std::uint32_t s = newStamp(1);
   Cand.clear();
   walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
+    const Face& fc = F[f];
     for (int j = 1; j <= 2; ++j)
     {
-      const std::int32_t x = corner(3 * f + (k + j) % 3);
+      const std::int32_t x = fc.v[(k + j) % 3];
       if (Mark[x] != s)
       {
         Mark[x] = s;
-        Cand.emplace_back(0.0, x);
+        const float raw = j == 1 ? fc.cost[k] : fc.cost[(k + 2) % 3];
+        Cand.emplace_back(static_cast<double>(keyOf(raw, v, x)), x);
       }
     }
   });
-  for (auto& c : Cand)
-  {
-    Vec3 p;
-    c.first = evalPair(v, c.second, p);
-  }
   std::sort(Cand.begin(), Cand.end());
   const std::vector<std::pair<double, std::int32_t>> cand = Cand; // check() reuses scratch
   for (const auto& c : cand)
   {
-    if (c.first == kInf || c.second == Partner[v])
+    if (!(c.first < kInf) || c.second == Partner[v])
     {
       continue;
     }
@@ -1204,68 +1195,69 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
   Partner[w] = -1;
   ++Res.collapses;
 
-  // Re-evaluate the pairs of u; neighbours take the new pair if cheaper, or re-evaluate fully
-  // when their cheapest pair involved u or w.
-  double best = kInf;
-  std::int32_t bp = -1;
-  for (std::int32_t x : Nbrs)
+  // Re-evaluate the pairs of u and refresh the cached edge costs of the faces around u.
+  const auto nn = static_cast<std::uint32_t>(Nbrs.size());
+  const std::uint32_t base = newStamp(nn + 1) - nn;
+  NbrRaw.resize(nn);
+  for (std::uint32_t i = 0; i < nn; ++i)
   {
+    const std::int32_t x = Nbrs[i];
     Vec3 q;
-    const double key = evalPair(u, x, q);
-    if (key < best || (key == best && x < bp))
+    double raw;
+    evalPair(u, x, q, &raw);
+    NbrRaw[i] = static_cast<float>(raw);
+    Mark[x] = base + i;
+  }
+  walk(u, [&](std::int32_t, std::int32_t f, std::int32_t k) {
+    Face& fc = F[f];
+    fc.cost[k] = NbrRaw[Mark[fc.v[(k + 1) % 3]] - base];
+    fc.cost[(k + 2) % 3] = NbrRaw[Mark[fc.v[(k + 2) % 3]] - base];
+  });
+  // Neighbours take the new pair if cheaper, or re-evaluate (from the cache) when their
+  // cheapest pair involved u or w and got more expensive.
+  float best = std::numeric_limits<float>::infinity();
+  std::int32_t bp = -1;
+  for (std::uint32_t i = 0; i < nn; ++i)
+  {
+    const std::int32_t x = Nbrs[i];
+    const float fk = keyOf(NbrRaw[i], u, x);
+    if (fk < best || (fk == best && x < bp))
     {
-      best = key;
+      best = fk;
       bp = x;
-    }
-    if (V[x].flags & kDead)
-    {
-      continue;
     }
     const std::int32_t px = Partner[x];
     if (px < 0 || HPos[x] < 0)
     {
-      Cand.emplace_back(0.0, x); // recompute after (needs the walk scratch)
+      recompute(x);
       continue;
     }
-    const float fk = static_cast<float>(key);
-    const HeapEntry& cur = H[HPos[x]];
-    if (V[x].flags & kDirty)
-    {
-      // key <= every pair of x: a cheaper new pair is the exact minimum.
-      if (fk < cur.key)
-      {
-        Partner[x] = u;
-        V[x].flags &= static_cast<std::uint8_t>(~kDirty);
-        heapSet(x, fk);
-      }
-      continue;
-    }
+    const float cur = H[HPos[x]].key;
     if (px == u || px == w)
     {
       // Its cheapest pair changed: still the cheapest if not more expensive than before,
-      // since the other pairs of x did not change; otherwise the old key is a lower bound.
-      Partner[x] = u;
-      if (fk <= cur.key)
+      // since the other pairs of x did not change.
+      if (fk <= cur)
       {
+        Partner[x] = u;
         heapSet(x, fk);
       }
       else
       {
-        V[x].flags |= kDirty;
+        recompute(x);
       }
       continue;
     }
-    if (fk < cur.key || (fk == cur.key && u < px))
+    if (fk < cur || (fk == cur && u < px))
     {
       Partner[x] = u;
       heapSet(x, fk);
     }
   }
   Partner[u] = bp;
-  V[u].flags &= static_cast<std::uint8_t>(~kDirty);
-  if (bp >= 0 && best < kInf)
+  if (bp >= 0 && best < std::numeric_limits<float>::infinity())
   {
-    heapSet(u, static_cast<float>(best));
+    heapSet(u, best);
   }
   else
   {
@@ -1381,7 +1373,7 @@ DecimateResult Decimator::run()
     }
     const std::int32_t u = top.v;
     const std::int32_t w = Partner[u];
-    if (w < 0 || (V[w].flags & kDead) || (V[u].flags & kDirty))
+    if (w < 0 || (V[w].flags & kDead))
     {
       recompute(u);
       continue;
@@ -1408,13 +1400,7 @@ DecimateResult Decimator::run()
       std::swap(RU, RW);
       std::swap(TailU, TailW);
     }
-    Cand.clear();
     collapse(keep, gone, p);
-    const std::vector<std::pair<double, std::int32_t>> redo = Cand;
-    for (const auto& c : redo)
-    {
-      recompute(c.second);
-    }
   }
   Res.targetNotReached = LiveFaces > target;
   if (std::getenv("UM_DECIMATE_STATS"))
