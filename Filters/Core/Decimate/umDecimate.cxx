@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -249,7 +250,10 @@ private:
     for (std::int32_t c = V[v].head; c >= 0; c = nextOf(c))
     {
       const std::int32_t f = c / 3;
-      fn(c, f, c - 3 * f);
+      if (F[f].v[0] >= 0)
+      {
+        fn(c, f, c - 3 * f);
+      }
     }
   }
 
@@ -337,7 +341,7 @@ private:
   void initialCosts();
   void recompute(std::int32_t v);
   void bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const;
-  bool revalidate(std::int32_t v);
+  void refreshAllCosts();
   Reason check(std::int32_t u, std::int32_t w, const Vec3& p);
   void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
   void countReject(Reason r)
@@ -384,6 +388,7 @@ private:
   std::uint32_t Stamp = 0;
   mutable std::size_t StatEval = 0, StatCheck = 0, StatRecompute = 0, StatRevalidate = 0, StatPop = 0;
   double Penalty = 0;
+  std::size_t Blocked = 0;
   double CosMax = -2;
   std::size_t LiveFaces = 0;
 
@@ -787,6 +792,63 @@ void Decimator::initialCosts()
   }
 }
 
+// Recomputes every cached face-edge cost and the queue (after pairs were blocked).
+void Decimator::refreshAllCosts()
+{
+  parallelFor(
+    NF,
+    [&](std::size_t fi) {
+      Face& fc = F[fi];
+      if (fc.v[0] < 0)
+      {
+        return;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        Vec3 p;
+        double raw;
+        evalPair(fc.v[k], fc.v[(k + 1) % 3], p, &raw);
+        fc.cost[k] = static_cast<float>(raw);
+      }
+    },
+    Opt.threads, 4096);
+  std::vector<float> best(NV, std::numeric_limits<float>::infinity());
+  parallelFor(
+    NV,
+    [&](std::size_t vi) {
+      const auto v = static_cast<std::int32_t>(vi);
+      Partner[v] = -1;
+      if (V[v].flags & kDead)
+      {
+        return;
+      }
+      float bk = std::numeric_limits<float>::infinity();
+      std::int32_t bp = -1;
+      bestFromCache(v, bk, bp);
+      best[v] = bk;
+      Partner[v] = bp;
+    },
+    Opt.threads, 4096);
+  H.clear();
+  std::fill(HPos.begin(), HPos.end(), -1);
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    if (Partner[v] >= 0 && best[v] < std::numeric_limits<float>::infinity())
+    {
+      HPos[v] = static_cast<std::int32_t>(H.size());
+      H.push_back({ best[v], static_cast<std::int32_t>(v) });
+    }
+    else
+    {
+      Partner[v] = -1;
+    }
+  }
+  for (std::size_t i = H.size() / 4 + 1; i-- > 0;)
+  {
+    siftDown(i);
+  }
+}
+
 void Decimator::siftUp(std::size_t i)
 {
   const HeapEntry e = H[i];
@@ -919,48 +981,6 @@ void Decimator::recompute(std::int32_t v)
     Partner[v] = -1;
     heapRemove(v);
   }
-}
-
-// After the pair of v was rejected: the cheapest pair of v that passes the checks, or remove v
-// from the queue (it is re-evaluated when its neighbourhood changes). Returns true if found.
-bool Decimator::revalidate(std::int32_t v)
-{
-  ++StatRevalidate;
-  const std::uint32_t s = newStamp(1);
-  Cand.clear();
-  walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
-    const Face& fc = F[f];
-    for (int j = 1; j <= 2; ++j)
-    {
-      const std::int32_t x = fc.v[(k + j) % 3];
-      if (Mark[x] != s)
-      {
-        Mark[x] = s;
-        const float raw = j == 1 ? fc.cost[k] : fc.cost[(k + 2) % 3];
-        Cand.emplace_back(static_cast<double>(keyOf(raw, v, x)), x);
-      }
-    }
-  });
-  std::sort(Cand.begin(), Cand.end());
-  const std::vector<std::pair<double, std::int32_t>> cand = Cand; // check() reuses scratch
-  for (const auto& c : cand)
-  {
-    if (!(c.first < kInf) || c.second == Partner[v])
-    {
-      continue;
-    }
-    Vec3 p;
-    evalPair(v, c.second, p);
-    if (check(v, c.second, p) == Ok)
-    {
-      Partner[v] = c.second;
-      heapSet(v, static_cast<float>(c.first));
-      return true;
-    }
-  }
-  Partner[v] = -1;
-  heapRemove(v);
-  return false;
 }
 
 // Safety checks of collapsing u and w into a vertex at p. Fills RU, RW, Nbrs.
@@ -1333,6 +1353,7 @@ void Decimator::buildOutput()
 
 DecimateResult Decimator::run()
 {
+  const auto tStart = std::chrono::steady_clock::now();
   validateInput();
   reportProgress(Opt.progress, 0.0);
   buildTopology();
@@ -1340,10 +1361,12 @@ DecimateResult Decimator::run()
   {
     CosMax = std::cos(std::min(180.0, Opt.maxNormalDeviationDeg) * M_PI / 180.0);
   }
+  const auto tTopo = std::chrono::steady_clock::now();
   computeQuadrics();
   reportProgress(Opt.progress, 0.05);
   initialCosts();
   reportProgress(Opt.progress, 0.1);
+  const auto tInit = std::chrono::steady_clock::now();
 
   std::size_t target;
   if (Opt.targetFaces >= 0)
@@ -1358,6 +1381,11 @@ DecimateResult Decimator::run()
   const std::size_t toRemove = LiveFaces > target ? LiveFaces - target : 0;
   const std::size_t startFaces = LiveFaces;
   std::size_t iter = 0;
+  bool stoppedByError = false;
+  for (int pass = 0;; ++pass)
+  {
+  const std::size_t collapsesBefore = Res.collapses;
+  Blocked = 0;
   while (LiveFaces > target && !H.empty())
   {
     if ((++iter & 0x3FFF) == 0 && Opt.progress)
@@ -1369,6 +1397,7 @@ DecimateResult Decimator::run()
     const HeapEntry top = H[0];
     if (Opt.maxError >= 0 && top.key > Opt.maxError)
     {
+      stoppedByError = true;
       break;
     }
     const std::int32_t u = top.v;
@@ -1388,8 +1417,24 @@ DecimateResult Decimator::run()
     const Reason r = check(u, w, p);
     if (r != Ok)
     {
+      // Block the pair until the faces holding it are refreshed (a collapse next to it or the
+      // next refresh pass), then both ends take their next cheapest pair.
       countReject(r);
-      revalidate(u);
+      for (const RingFace& rf : RU)
+      {
+        Face& fc = F[rf.f];
+        if (fc.v[(rf.k + 1) % 3] == w)
+        {
+          fc.cost[rf.k] = std::numeric_limits<float>::infinity();
+        }
+        else if (fc.v[(rf.k + 2) % 3] == w)
+        {
+          fc.cost[(rf.k + 2) % 3] = std::numeric_limits<float>::infinity();
+        }
+      }
+      ++Blocked;
+      recompute(u);
+      recompute(w);
       continue;
     }
     // Survivor: a locked/snapped endpoint keeps its index (placement equals its position).
@@ -1402,13 +1447,26 @@ DecimateResult Decimator::run()
     }
     collapse(keep, gone, p);
   }
+  // Queue exhausted with pairs blocked: refresh every cost and retry, while it helps.
+  if (LiveFaces <= target || stoppedByError || Blocked == 0 ||
+    (pass > 0 && Res.collapses == collapsesBefore) || pass >= 8)
+  {
+    break;
+  }
+  refreshAllCosts();
+  }
   Res.targetNotReached = LiveFaces > target;
+  const auto tLoop = std::chrono::steady_clock::now();
+  buildOutput();
   if (std::getenv("UM_DECIMATE_STATS"))
   {
+    const auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
+    std::fprintf(stderr, "time: topology %.3f init %.3f loop %.3f output %.3f s\n",
+      sec(tStart, tTopo), sec(tTopo, tInit), sec(tInit, tLoop),
+      sec(tLoop, std::chrono::steady_clock::now()));
     std::fprintf(stderr, "evals %zu checks %zu recomputes %zu revalidates %zu pops %zu\n", StatEval,
       StatCheck, StatRecompute, StatRevalidate, StatPop);
   }
-  buildOutput();
   reportProgress(Opt.progress, 1.0);
   return std::move(Res);
 }
