@@ -2,6 +2,8 @@
 
 #include "umParallel.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -106,6 +108,129 @@ double totalArea(const TriangleMesh& mesh)
   }
   return a;
 }
+/// Spreads the low 16 bits of x to every third bit.
+inline std::uint64_t spread3(std::uint64_t x)
+{
+  x &= 0xFFFFull;
+  x = (x | (x << 16)) & 0x0000FF0000FFull;
+  x = (x | (x << 8)) & 0x00F00F00F00Full;
+  x = (x | (x << 4)) & 0x0C30C30C30C3ull;
+  x = (x | (x << 2)) & 0x249249249249ull;
+  return x;
+}
+
+/// Sample indices in Morton (Z-curve) order of their positions, ties by index: consecutive
+/// queries are then spatially close, so the BVH nodes and triangles they touch stay in cache and
+/// the previous hit is a tight initial bound, whatever the order of the input points.
+/// Deterministic (LSD radix sort of 48-bit keys, stable).
+std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& pts)
+{
+  const std::size_t n = pts.size();
+  Eigen::AlignedBox3d box;
+  for (const Vec3& p : pts)
+  {
+    box.extend(p);
+  }
+  const Vec3 lo = box.min();
+  const Vec3 ext = box.max() - lo;
+  Vec3 scale;
+  for (int k = 0; k < 3; ++k)
+  {
+    scale[k] = ext[k] > 0 ? 65535.0 / ext[k] : 0.0;
+  }
+  std::vector<std::uint64_t> key(n), key2(n);
+  std::vector<std::uint32_t> idx(n), idx2(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::uint64_t c[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const double t = std::min(65535.0, std::max(0.0, (pts[i][k] - lo[k]) * scale[k]));
+      c[k] = static_cast<std::uint64_t>(t);
+    }
+    key[i] = spread3(c[0]) | (spread3(c[1]) << 1) | (spread3(c[2]) << 2);
+    idx[i] = static_cast<std::uint32_t>(i);
+  }
+  std::vector<std::uint32_t> count(1u << 16);
+  for (int pass = 0; pass < 3; ++pass)
+  {
+    const int shift = 16 * pass;
+    std::fill(count.begin(), count.end(), 0u);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      ++count[(key[i] >> shift) & 0xFFFF];
+    }
+    std::uint32_t sum = 0;
+    for (std::uint32_t& c : count)
+    {
+      const std::uint32_t t = c;
+      c = sum;
+      sum += t;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const std::uint32_t dst = count[(key[i] >> shift) & 0xFFFF]++;
+      key2[dst] = key[i];
+      idx2[dst] = idx[i];
+    }
+    key.swap(key2);
+    idx.swap(idx2);
+  }
+  return idx;
+}
+
+/// Closest points of all `pts` on `to`, in Morton order, fixed chunks (hints restart at every
+/// chunk), progress reported between blocks from the calling thread. Outputs are per index.
+void queryAll(const std::vector<Vec3>& pts, const TriangleBVH& to, int threads,
+  const ProgressCallback& progress, double progressScale, std::vector<double>& distances,
+  std::vector<std::int32_t>* triangles, std::vector<Vec3>* points)
+{
+  const std::size_t n = pts.size();
+  distances.resize(n);
+  if (triangles)
+  {
+    triangles->resize(n);
+  }
+  if (points)
+  {
+    points->resize(n);
+  }
+  if (n == 0)
+  {
+    return;
+  }
+  if (n > static_cast<std::size_t>(std::numeric_limits<std::uint32_t>::max()))
+  {
+    throw Error("too many samples (more than 2^32-1)");
+  }
+  const std::vector<std::uint32_t> order = mortonOrder(pts);
+  for (std::size_t b0 = 0; b0 < n; b0 += kQueryBlock)
+  {
+    const std::size_t b1 = std::min(n, b0 + kQueryBlock);
+    parallelChunks(
+      b1 - b0, kQueryGrain,
+      [&](std::size_t, std::size_t cb, std::size_t ce) {
+        std::int32_t hint = -1; // restarts at every fixed chunk: thread-count independent
+        for (std::size_t k = b0 + cb; k < b0 + ce; ++k)
+        {
+          const std::size_t i = order[k];
+          const TriangleBVH::Hit hit = to.closestWithHint(pts[i], hint);
+          distances[i] = hit.distance;
+          hint = hit.triangle;
+          if (triangles)
+          {
+            (*triangles)[i] = hit.triangle;
+          }
+          if (points)
+          {
+            (*points)[i] = hit.point;
+          }
+        }
+      },
+      threads);
+    reportProgress(progress, progressScale * static_cast<double>(b1) / static_cast<double>(n));
+  }
+}
 } // namespace
 
 DistanceStats computeStats(const std::vector<double>& values, int threads)
@@ -173,27 +298,8 @@ std::vector<double> pointDistances(const std::vector<Vec3>& points, const Triang
   {
     throw Error("pointDistances: a query point has a NaN or infinite coordinate");
   }
-  std::vector<double> d(points.size());
-  if (triangle)
-  {
-    triangle->assign(points.size(), -1);
-  }
-  parallelChunks(
-    points.size(), kQueryGrain,
-    [&](std::size_t, std::size_t b, std::size_t e) {
-      std::int32_t hint = -1;
-      for (std::size_t i = b; i < e; ++i)
-      {
-        const TriangleBVH::Hit hit = to.closestWithHint(points[i], hint);
-        d[i] = hit.distance;
-        hint = hit.triangle;
-        if (triangle)
-        {
-          (*triangle)[i] = hit.triangle;
-        }
-      }
-    },
-    threads);
+  std::vector<double> d;
+  queryAll(points, to, threads, ProgressCallback(), 1.0, d, triangle, nullptr);
   return d;
 }
 
@@ -230,35 +336,8 @@ OneSidedDistance oneSidedDistance(
     r.samples.insert(r.samples.end(), fs.begin(), fs.end());
   }
 
-  const std::size_t n = r.samples.size();
-  r.distances.resize(n);
-  r.closestTriangle.resize(n);
-  if (options.storeClosestPoints)
-  {
-    r.closestPoints.resize(n);
-  }
-  for (std::size_t b0 = 0; b0 < n; b0 += kQueryBlock)
-  {
-    const std::size_t b1 = std::min(n, b0 + kQueryBlock);
-    parallelChunks(
-      b1 - b0, kQueryGrain,
-      [&](std::size_t, std::size_t cb, std::size_t ce) {
-        std::int32_t hint = -1; // restarts at every fixed chunk: thread-count independent
-        for (std::size_t i = b0 + cb; i < b0 + ce; ++i)
-        {
-          const TriangleBVH::Hit hit = to.closestWithHint(r.samples[i], hint);
-          r.distances[i] = hit.distance;
-          r.closestTriangle[i] = hit.triangle;
-          hint = hit.triangle;
-          if (options.storeClosestPoints)
-          {
-            r.closestPoints[i] = hit.point;
-          }
-        }
-      },
-      options.threads);
-    reportProgress(options.progress, 0.99 * static_cast<double>(b1) / static_cast<double>(n));
-  }
+  queryAll(r.samples, to, options.threads, options.progress, 0.99, r.distances,
+    &r.closestTriangle, options.storeClosestPoints ? &r.closestPoints : nullptr);
   r.stats = statsImpl(r.distances, options.threads, &r.argMax);
   reportProgress(options.progress, 1.0);
   return r;

@@ -339,10 +339,15 @@ struct Deferred
 /// Builds the subtree of `root` into `nodes` (root at index nodes.size() on entry... always 0
 /// here: callers pass an empty vector). Ranges reaching `deferDepth` are left for later.
 /// @return the maximum depth reached
+template <class NodeVector>
 int buildSerial(std::vector<Ref>& refs, const Range& root, int leafSize, int deferDepth,
-  std::vector<detail::BVHNode>& nodes, std::vector<Deferred>* deferred)
+  NodeVector& nodes, std::vector<Deferred>* deferred, bool padAfterRoot)
 {
   nodes.push_back(makeNode(root.Box));
+  if (padAfterRoot)
+  {
+    nodes.push_back(detail::BVHNode{}); // never visited: puts sibling pairs at even indices
+  }
   std::vector<std::pair<std::uint32_t, Range>> work;
   work.emplace_back(0u, root);
   int depth = root.Depth;
@@ -423,18 +428,23 @@ void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads)
   Nodes.clear();
   Nodes.reserve(2 * ((n + leafSize - 1) / leafSize) + 1);
   std::vector<Deferred> deferred;
-  Depth = buildSerial(refs, root, leafSize, kParallelDepth, Nodes, &deferred);
+  Depth = buildSerial(refs, root, leafSize, kParallelDepth, Nodes, &deferred, true);
   std::vector<std::vector<Node>> sub(deferred.size());
   std::vector<int> subDepth(deferred.size(), 0);
   parallelFor(
     deferred.size(),
     [&](std::size_t i) {
-      subDepth[i] = buildSerial(refs, deferred[i].R, leafSize, -1, sub[i], nullptr);
+      subDepth[i] = buildSerial(refs, deferred[i].R, leafSize, -1, sub[i], nullptr, false);
     },
     threads, 1);
   for (std::size_t i = 0; i < deferred.size(); ++i)
   {
-    // Local index 0 is the deferred node itself; local j >= 1 goes to base + j - 1.
+    // Local index 0 is the deferred node itself; local j >= 1 goes to base + j - 1 (local
+    // sibling pairs start at 1, so an even base keeps global pairs at even indices).
+    if (Nodes.size() % 2 != 0)
+    {
+      Nodes.push_back(Node{});
+    }
     const auto base = static_cast<std::uint32_t>(Nodes.size());
     for (std::size_t j = 0; j < sub[i].size(); ++j)
     {

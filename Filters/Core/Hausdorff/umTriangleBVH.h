@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <new>
 #include <vector>
 
 namespace um
@@ -22,6 +23,34 @@ struct BVHNode
   float Hi[3];
   std::uint32_t First; ///< internal: index of the left child (right = First + 1); leaf: first slot
   std::uint32_t Count; ///< 0 for internal nodes, else number of triangles of the leaf
+};
+
+/// Allocator aligning to 64 bytes, so sibling nodes (32 bytes each, pairs at even indices)
+/// share one cache line.
+template <class T>
+struct CacheAlignedAllocator
+{
+  using value_type = T;
+  CacheAlignedAllocator() = default;
+  template <class U>
+  CacheAlignedAllocator(const CacheAlignedAllocator<U>&) noexcept
+  {
+  }
+  T* allocate(std::size_t n)
+  {
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64)));
+  }
+  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t(64)); }
+  template <class U>
+  bool operator==(const CacheAlignedAllocator<U>&) const noexcept
+  {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const CacheAlignedAllocator<U>&) const noexcept
+  {
+    return false;
+  }
 };
 } // namespace detail
 
@@ -112,7 +141,7 @@ private:
   void search(const Vec3& q, double& best2, std::int64_t& bestSlot, Vec3& bestPoint) const;
   Hit makeHit(double best2, std::int64_t slot, const Vec3& point) const;
 
-  std::vector<Node> Nodes;
+  std::vector<Node, detail::CacheAlignedAllocator<Node>> Nodes; ///< sibling pairs at even indices
   std::vector<PackedTri> Tris;       ///< triangles in leaf order ("slots")
   std::vector<std::int32_t> Ids;     ///< slot -> mesh triangle index
   std::vector<std::uint32_t> SlotOf; ///< mesh triangle index -> slot

@@ -1,6 +1,7 @@
 // Benchmark of the Hausdorff core on the shared seed-scale meshes (not a test).
 //
-//   um_hausdorff_bench [A.ply B.ply] [--threads N] [--faces N] [--check N]
+//   um_hausdorff_bench [A.ply B.ply] [--threads N] [--faces N] [--check N] [--shuffle]
+//                      [--translate T]
 //
 // Defaults: A = ahn3_02533_poisson_d11.ply, B = ahn3_02533_poisson_d10.ply from
 // <shared>/data/meshes. Prints BVH build times, query times, stats for A->B (vertices),
@@ -13,7 +14,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
 #include <fstream>
+#include <random>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -271,6 +274,13 @@ void printStats(const char* label, const um::DistanceStats& s, double diag)
     s.samples, s.min, s.max, s.mean, s.rms, s.max / diag);
 }
 
+um::TriangleMesh translated(um::TriangleMesh m, const um::Vec3& t)
+{
+  for (um::Vec3& p : m.points)
+    p += t;
+  return m;
+}
+
 /// Brute force over all triangles for `count` samples spread over the result; returns max error.
 double bruteCheck(const um::OneSidedDistance& r, const um::TriangleMesh& to, std::size_t count)
 {
@@ -303,6 +313,8 @@ int main(int argc, char** argv)
   std::string pathB = dir + "ahn3_02533_poisson_d10.ply";
   int threads = 2;
   std::size_t faces = 0, check = 64;
+  bool shuffle = false;     // permute the points of A (tests the query-order sensitivity)
+  double translate = 0;     // also run A->B with both meshes translated by this (precision)
   std::vector<std::string> pos;
   for (int i = 1; i < argc; ++i)
   {
@@ -311,6 +323,10 @@ int main(int argc, char** argv)
       threads = std::atoi(argv[++i]);
     else if (a == "--faces" && i + 1 < argc)
       faces = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--shuffle")
+      shuffle = true;
+    else if (a == "--translate" && i + 1 < argc)
+      translate = std::atof(argv[++i]);
     else if (a == "--check" && i + 1 < argc)
       check = std::strtoull(argv[++i], nullptr, 10);
     else
@@ -335,7 +351,22 @@ int main(int argc, char** argv)
       double wall() const { return seconds(W, Clock::now()); }
     };
     Timer t;
-    const um::TriangleMesh A = readPly(pathA);
+    um::TriangleMesh A = readPly(pathA);
+    if (shuffle)
+    {
+      std::vector<std::int32_t> perm(A.points.size());
+      for (std::size_t i = 0; i < perm.size(); ++i)
+        perm[i] = static_cast<std::int32_t>(i);
+      std::mt19937_64 rng(5);
+      std::shuffle(perm.begin(), perm.end(), rng);
+      std::vector<um::Vec3> pts(A.points.size());
+      for (std::size_t i = 0; i < perm.size(); ++i)
+        pts[perm[i]] = A.points[i];
+      for (um::Tri& t : A.triangles)
+        for (auto& v : t)
+          v = perm[v];
+      A.points.swap(pts);
+    }
     const um::TriangleMesh B = readPly(pathB);
     std::printf("A: %s  %zu points, %zu triangles\nB: %s  %zu points, %zu triangles\n",
       pathA.c_str(), A.points.size(), A.triangles.size(), pathB.c_str(), B.points.size(),
@@ -375,6 +406,19 @@ int main(int argc, char** argv)
       t.str().c_str(), ab2.distances == ab.distances ? "yes" : "NO");
     printCounters("A->B again");
 
+    if (translate != 0)
+    {
+      const um::Vec3 shift(translate, translate, 0.0);
+      const um::TriangleMesh At = translated(A, shift), Bt = translated(B, shift);
+      t = Timer{};
+      const um::OneSidedDistance abt = um::oneSidedDistance(At, Bt, o);
+      double worst = 0;
+      for (std::size_t i = 0; i < abt.distances.size(); ++i)
+        worst = std::max(worst, std::abs(abt.distances[i] - ab.distances[i]));
+      std::printf("A->B with both meshes translated by (%g, %g, 0): %s, max |difference| = %.3g "
+                  "(%.3g of the diagonal)\n",
+        translate, translate, t.str().c_str(), worst, worst / diag);
+    }
     if (faces > 0)
     {
       um::DistanceOptions of = o;
