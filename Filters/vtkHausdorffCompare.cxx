@@ -117,7 +117,7 @@ int vtkHausdorffCompare::RequestData(
   um::DistanceOptions options;
   options.faceSamples = static_cast<std::size_t>(this->NumberOfFaceSamples);
   options.faceSampleDensity = this->FaceSampleDensity;
-  options.seed = this->Seed;
+  options.seed = static_cast<std::uint64_t>(this->Seed);
   options.threads = this->NumberOfThreads;
 
   const bool doRef = this->Direction != COMPARED_TO_REFERENCE;

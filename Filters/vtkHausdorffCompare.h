@@ -74,8 +74,8 @@ public:
   /**
    * Seed of the face samples: the same seed gives the same samples whatever the thread count.
    */
-  vtkSetMacro(Seed, vtkTypeUInt64);
-  vtkGetMacro(Seed, vtkTypeUInt64);
+  vtkSetClampMacro(Seed, int, 0, VTK_INT_MAX);
+  vtkGetMacro(Seed, int);
   ///@}
 
   ///@{
@@ -122,7 +122,7 @@ protected:
   int Direction = SYMMETRIC;
   vtkIdType NumberOfFaceSamples = 0;
   double FaceSampleDensity = 0.0;
-  vtkTypeUInt64 Seed = 1;
+  int Seed = 1;
   int NumberOfThreads = 0;
 
   double Hausdorff = -1;

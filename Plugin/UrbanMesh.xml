@@ -270,9 +270,10 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Face samples per unit area, used when Number Of Face Samples is 0.</Documentation>
       </DoubleVectorProperty>
-      <IdTypeVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1" panel_visibility="advanced">
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>Seed of the face samples: the same seed gives the same samples.</Documentation>
-      </IdTypeVectorProperty>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1024"/>
         <Documentation>Threads to use; 0 uses every core. The result does not depend on it.</Documentation>

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Installs what a flavour needs (apt, idempotent), then configures and builds it.
+#   scripts/setup.sh [paraview|vtk]      (default: paraview, or $URBANMESH_FLAVOR)
+# Builds into build-<flavour>/ at the top of the repository and prints its path last.
+# ParaView's SDK and stock VTK 9.1 + PCL cannot be installed together on Debian 12
+# (python3-paraview conflicts with python3-vtk9): choosing a flavour switches the machine.
+set -euo pipefail
+flavour="${1:-${URBANMESH_FLAVOR:-paraview}}"
+flavour="$(echo "$flavour" | tr '[:upper:]' '[:lower:]')"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+common=(build-essential cmake libeigen3-dev libnanoflann-dev libgtest-dev xvfb xauth)
+case "$flavour" in
+  paraview)
+    want=("${common[@]}" paraview paraview-dev python3-paraview qtbase5-dev qttools5-dev
+          libqt5svg5-dev libqt5opengl5-dev qtxmlpatterns5-dev-tools libqt5x11extras5-dev
+          libopenmpi-dev libglew-dev)
+    remove=(python3-vtk9 libvtk9-dev libpcl-dev libvtk9-qt-dev)
+    cmake_flavour=ParaView ;;
+  vtk)
+    want=("${common[@]}" libvtk9-dev python3-vtk9 libpcl-dev libcgal-dev)
+    remove=(python3-paraview)
+    cmake_flavour=VTK ;;
+  *)
+    echo "setup.sh: unknown flavour '$flavour' (paraview or vtk)" >&2; exit 2 ;;
+esac
+
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
+missing=(); present=()
+for p in "${want[@]}"; do installed "$p" || missing+=("$p"); done
+for p in "${remove[@]}"; do installed "$p" && present+=("$p"); done
+if ((${#missing[@]} || ${#present[@]})); then
+  sudo=""; [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  echo "setup.sh: apt: installing ${missing[*]:-nothing}; removing ${present[*]:-nothing}" >&2
+  $sudo apt-get update -qq
+  # apt does not resolve the ParaView/VTK conflict alone: the removals are named (pkg-).
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q \
+    "${want[@]}" "${present[@]/%/-}" >&2
+fi
+
+build="$here/build-$flavour"
+jobs="$(nproc 2>/dev/null || echo 2)"
+cmake -S "$here" -B "$build" -DURBANMESH_FLAVOR="$cmake_flavour" -DCMAKE_BUILD_TYPE=Release >&2
+cmake --build "$build" -j "$jobs" >&2
+echo "$build"
