@@ -160,12 +160,16 @@ inline double triQuality(const Vec3& a, const Vec3& b, const Vec3& c, double are
 
 // Per-vertex working data, interleaved for cache locality (a pair evaluation touches only the
 // records of its two vertices).
-struct Vertex
+// 128 bytes, cache-line aligned: the first line holds what ring walks read of a neighbour
+// (position, list head, mark, partner, flags).
+struct alignas(64) Vertex
 {
-  Quadric q;
   Vec3 p;
-  std::int32_t head; // first corner of the vertex's corner list, -1 none
+  std::int32_t head;    // first corner of the vertex's corner list, -1 none
+  std::uint32_t mark;   // scratch stamp of the serial phase
+  std::int32_t partner; // other end of the vertex's cheapest pair, -1 none
   std::uint8_t flags;
+  Quadric q;
 };
 
 // Per-face record: the three corners and their next-corner links (corner c = 3f+k).
@@ -379,12 +383,11 @@ private:
   std::int32_t& nextOf(std::int32_t c) { return F[c / 3].next[c % 3]; }
   std::int32_t nextOf(std::int32_t c) const { return F[c / 3].next[c % 3]; }
   bool dead(std::int32_t f) const { return F[f].v[0] < 0; }
-  std::vector<std::int32_t> Partner, HPos;
+  std::vector<std::int32_t> HPos;
   std::vector<HeapEntry> H;
   std::vector<std::int32_t> SrcA, SrcB; // input point indices
   std::vector<std::int32_t> Orig;       // working vertex -> input point
   std::vector<float> SrcT;
-  std::vector<std::uint32_t> Mark;
   std::uint32_t Stamp = 0;
   mutable std::size_t StatEval = 0, StatCheck = 0, StatRecompute = 0, StatRevalidate = 0, StatPop = 0;
   double Penalty = 0;
@@ -403,7 +406,10 @@ private:
   {
     if (Stamp > 0xF0000000u)
     {
-      std::fill(Mark.begin(), Mark.end(), 0u);
+      for (Vertex& x : V)
+      {
+        x.mark = 0;
+      }
       Stamp = 0;
     }
     Stamp += step;
@@ -577,6 +583,8 @@ void Decimator::buildTopology()
   {
     x.head = -1;
     x.flags = 0;
+    x.mark = 0;
+    x.partner = -1;
   }
   // Insert in reverse so every list is in increasing corner order.
   for (std::size_t c = 3 * NF; c-- > 0;)
@@ -606,8 +614,6 @@ void Decimator::buildTopology()
     V[v].flags = fl;
     SrcA[v] = SrcB[v] = o;
   }
-  Mark.assign(NV, 0u);
-  Partner.assign(NV, -1);
   HPos.assign(NV, -1);
 }
 
@@ -765,7 +771,7 @@ void Decimator::initialCosts()
       std::int32_t bp = -1;
       bestFromCache(v, bk, bp);
       best[v] = bk;
-      Partner[v] = bp;
+      V[v].partner = bp;
     },
     Opt.threads, 4096);
 
@@ -773,13 +779,13 @@ void Decimator::initialCosts()
   H.reserve(NV);
   for (std::size_t v = 0; v < NV; ++v)
   {
-    if (Partner[v] >= 0 && best[v] < std::numeric_limits<float>::infinity())
+    if (V[v].partner >= 0 && best[v] < std::numeric_limits<float>::infinity())
     {
       H.push_back({ best[v], static_cast<std::int32_t>(v) });
     }
     else
     {
-      Partner[v] = -1;
+      V[v].partner = -1;
     }
   }
   for (std::size_t i = 0; i < H.size(); ++i)
@@ -817,7 +823,7 @@ void Decimator::refreshAllCosts()
     NV,
     [&](std::size_t vi) {
       const auto v = static_cast<std::int32_t>(vi);
-      Partner[v] = -1;
+      V[v].partner = -1;
       if (V[v].flags & kDead)
       {
         return;
@@ -826,21 +832,21 @@ void Decimator::refreshAllCosts()
       std::int32_t bp = -1;
       bestFromCache(v, bk, bp);
       best[v] = bk;
-      Partner[v] = bp;
+      V[v].partner = bp;
     },
     Opt.threads, 4096);
   H.clear();
   std::fill(HPos.begin(), HPos.end(), -1);
   for (std::size_t v = 0; v < NV; ++v)
   {
-    if (Partner[v] >= 0 && best[v] < std::numeric_limits<float>::infinity())
+    if (V[v].partner >= 0 && best[v] < std::numeric_limits<float>::infinity())
     {
       HPos[v] = static_cast<std::int32_t>(H.size());
       H.push_back({ best[v], static_cast<std::int32_t>(v) });
     }
     else
     {
-      Partner[v] = -1;
+      V[v].partner = -1;
     }
   }
   for (std::size_t i = H.size() / 4 + 1; i-- > 0;)
@@ -969,16 +975,30 @@ void Decimator::recompute(std::int32_t v)
   ++StatRecompute;
   float best = std::numeric_limits<float>::infinity();
   std::int32_t bp = -1;
-  walk(v, [&](std::int32_t, std::int32_t, std::int32_t) {}); // unlink dead corners
-  bestFromCache(v, best, bp);
-  Partner[v] = bp;
+  walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) { // also unlinks dead corners
+    const Face& fc = F[f];
+    const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
+    const float kn = keyOf(fc.cost[k], v, xn);
+    const float kp = keyOf(fc.cost[(k + 2) % 3], v, xp);
+    if (kn < best || (kn == best && xn < bp))
+    {
+      best = kn;
+      bp = xn;
+    }
+    if (kp < best || (kp == best && xp < bp))
+    {
+      best = kp;
+      bp = xp;
+    }
+  });
+  V[v].partner = bp;
   if (bp >= 0 && best < std::numeric_limits<float>::infinity())
   {
     heapSet(v, best);
   }
   else
   {
-    Partner[v] = -1;
+    V[v].partner = -1;
     heapRemove(v);
   }
 }
@@ -1025,9 +1045,9 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
     }
     for (std::int32_t x : { a, b })
     {
-      if (Mark[x] != s)
+      if (V[x].mark != s)
       {
-        Mark[x] = s;
+        V[x].mark = s;
         ++nu;
         if (x != w)
         {
@@ -1041,18 +1061,18 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
     for (int j = 1; j <= 2; ++j)
     {
       const std::int32_t x = corner(3 * r.f + (r.k + j) % 3);
-      if (Mark[x] == s)
+      if (V[x].mark == s)
       {
         if (x != w)
         {
-          Mark[x] = s + 1;
+          V[x].mark = s + 1;
           ++nw;
           ++common;
         }
       }
-      else if (Mark[x] != s + 1 && Mark[x] != s + 2)
+      else if (V[x].mark != s + 1 && V[x].mark != s + 2)
       {
-        Mark[x] = s + 2;
+        V[x].mark = s + 2;
         ++nw;
         if (x != u)
         {
@@ -1212,7 +1232,7 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
   V[u].flags |= V[w].flags & (kFeature | kBoundary);
   V[w].flags |= kDead;
   heapRemove(w);
-  Partner[w] = -1;
+  V[w].partner = -1;
   ++Res.collapses;
 
   // Re-evaluate the pairs of u and refresh the cached edge costs of the faces around u.
@@ -1226,12 +1246,12 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
     double raw;
     evalPair(u, x, q, &raw);
     NbrRaw[i] = static_cast<float>(raw);
-    Mark[x] = base + i;
+    V[x].mark = base + i;
   }
   walk(u, [&](std::int32_t, std::int32_t f, std::int32_t k) {
     Face& fc = F[f];
-    fc.cost[k] = NbrRaw[Mark[fc.v[(k + 1) % 3]] - base];
-    fc.cost[(k + 2) % 3] = NbrRaw[Mark[fc.v[(k + 2) % 3]] - base];
+    fc.cost[k] = NbrRaw[V[fc.v[(k + 1) % 3]].mark - base];
+    fc.cost[(k + 2) % 3] = NbrRaw[V[fc.v[(k + 2) % 3]].mark - base];
   });
   // Neighbours take the new pair if cheaper, or re-evaluate (from the cache) when their
   // cheapest pair involved u or w and got more expensive.
@@ -1246,7 +1266,7 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
       best = fk;
       bp = x;
     }
-    const std::int32_t px = Partner[x];
+    const std::int32_t px = V[x].partner;
     if (px < 0 || HPos[x] < 0)
     {
       recompute(x);
@@ -1259,7 +1279,7 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
       // since the other pairs of x did not change.
       if (fk <= cur)
       {
-        Partner[x] = u;
+        V[x].partner = u;
         heapSet(x, fk);
       }
       else
@@ -1270,18 +1290,18 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
     }
     if (fk < cur || (fk == cur && u < px))
     {
-      Partner[x] = u;
+      V[x].partner = u;
       heapSet(x, fk);
     }
   }
-  Partner[u] = bp;
+  V[u].partner = bp;
   if (bp >= 0 && best < std::numeric_limits<float>::infinity())
   {
     heapSet(u, best);
   }
   else
   {
-    Partner[u] = -1;
+    V[u].partner = -1;
     heapRemove(u);
   }
 }
@@ -1401,7 +1421,7 @@ DecimateResult Decimator::run()
       break;
     }
     const std::int32_t u = top.v;
-    const std::int32_t w = Partner[u];
+    const std::int32_t w = V[u].partner;
     if (w < 0 || (V[w].flags & kDead))
     {
       recompute(u);
