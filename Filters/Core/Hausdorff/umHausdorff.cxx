@@ -238,7 +238,8 @@ DistanceStats computeStats(const std::vector<double>& values, int threads)
   return statsImpl(values, threads, nullptr);
 }
 
-std::vector<Vec3> sampleFaces(const TriangleMesh& mesh, std::size_t count, std::uint64_t seed)
+std::vector<Vec3> sampleFaces(
+  const TriangleMesh& mesh, std::size_t count, std::uint64_t seed, int threads)
 {
   validateMesh(mesh, "sampleFaces", true);
   std::vector<Vec3> out;
@@ -271,23 +272,25 @@ std::vector<Vec3> sampleFaces(const TriangleMesh& mesh, std::size_t count, std::
   }
   out.resize(count);
   const double n = static_cast<double>(count);
-  for (std::size_t i = 0; i < count; ++i)
-  {
-    // Stratified in cumulative area: sample i lies in the i-th of `count` equal-area strata.
-    const double target = (static_cast<double>(i) + uniform01(seed, i, 0)) / n * acc;
-    std::size_t t = static_cast<std::size_t>(
-      std::upper_bound(cdf.begin(), cdf.end(), target) - cdf.begin());
-    t = std::min(t, lastPositive);
-    // Uniform point in the triangle (sqrt warp).
-    const double r1 = std::sqrt(uniform01(seed, i, 1));
-    const double r2 = uniform01(seed, i, 2);
-    const double v = r1 * (1.0 - r2), w = r1 * r2;
-    const Tri& tri = mesh.triangles[t];
-    const Vec3& a = mesh.points[static_cast<std::size_t>(tri[0])];
-    const Vec3& b = mesh.points[static_cast<std::size_t>(tri[1])];
-    const Vec3& c = mesh.points[static_cast<std::size_t>(tri[2])];
-    out[i] = a + v * (b - a) + w * (c - a);
-  }
+  parallelFor(
+    count,
+    [&](std::size_t i) {
+      // Stratified in cumulative area: sample i lies in the i-th of `count` equal-area strata.
+      const double target = (static_cast<double>(i) + uniform01(seed, i, 0)) / n * acc;
+      std::size_t t =
+        static_cast<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), target) - cdf.begin());
+      t = std::min(t, lastPositive);
+      // Uniform point in the triangle (sqrt warp).
+      const double r1 = std::sqrt(uniform01(seed, i, 1));
+      const double r2 = uniform01(seed, i, 2);
+      const double v = r1 * (1.0 - r2), w = r1 * r2;
+      const Tri& tri = mesh.triangles[t];
+      const Vec3& a = mesh.points[static_cast<std::size_t>(tri[0])];
+      const Vec3& b = mesh.points[static_cast<std::size_t>(tri[1])];
+      const Vec3& c = mesh.points[static_cast<std::size_t>(tri[2])];
+      out[i] = a + v * (b - a) + w * (c - a);
+    },
+    threads, 4096);
   return out;
 }
 
@@ -332,12 +335,12 @@ OneSidedDistance oneSidedDistance(
   r.vertexSamples = r.samples.size();
   if (faceCount > 0)
   {
-    std::vector<Vec3> fs = sampleFaces(from, faceCount, options.seed);
+    std::vector<Vec3> fs = sampleFaces(from, faceCount, options.seed, options.threads);
     r.samples.insert(r.samples.end(), fs.begin(), fs.end());
   }
 
-  queryAll(r.samples, to, options.threads, options.progress, 0.99, r.distances,
-    &r.closestTriangle, options.storeClosestPoints ? &r.closestPoints : nullptr);
+  queryAll(r.samples, to, options.threads, options.progress, 0.99, r.distances, &r.closestTriangle,
+    options.storeClosestPoints ? &r.closestPoints : nullptr);
   r.stats = statsImpl(r.distances, options.threads, &r.argMax);
   reportProgress(options.progress, 1.0);
   return r;

@@ -124,8 +124,10 @@ std::vector<double> pointDistances(const std::vector<Vec3>& points, const Triang
 /// @param[in] mesh     mesh with triangles (validated)
 /// @param[in] count    number of samples
 /// @param[in] seed     random seed
+/// @param[in] threads  worker threads (0: default); the samples do not depend on it
 /// @return `count` points (none if the total area is zero)
-std::vector<Vec3> sampleFaces(const TriangleMesh& mesh, std::size_t count, std::uint64_t seed);
+std::vector<Vec3> sampleFaces(
+  const TriangleMesh& mesh, std::size_t count, std::uint64_t seed, int threads = 0);
 
 /// Stats of `values` with fixed-chunk partial sums combined in order: bit-identical for any
 /// `threads`.

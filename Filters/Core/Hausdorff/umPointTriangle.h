@@ -79,8 +79,7 @@ inline double closestPointOnTriangle(
   const Vec3 ac = c - a;
   const Vec3 n = ab.cross(ac);
   const double nn = n.squaredNorm();
-  const double lmax =
-    std::max(ab.squaredNorm(), std::max(ac.squaredNorm(), (c - b).squaredNorm()));
+  const double lmax = std::max(ab.squaredNorm(), std::max(ac.squaredNorm(), (c - b).squaredNorm()));
   if (!(nn > 1e-24 * lmax * lmax))
   {
     // Degenerate: the triangle is (numerically) a segment or a point.

@@ -165,8 +165,8 @@ inline int binOf(float c, float lo, float scale)
 inline void binsOf(const Ref& ref, const FBox& cent, const float* scale4, int* out)
 {
 #ifdef __SSE2__
-  const __m128 t = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(ref.C), _mm_load_ps(cent.Lo)),
-    _mm_load_ps(scale4));
+  const __m128 t =
+    _mm_mul_ps(_mm_sub_ps(_mm_load_ps(ref.C), _mm_load_ps(cent.Lo)), _mm_load_ps(scale4));
   alignas(16) std::int32_t idx[4];
   _mm_store_si128(reinterpret_cast<__m128i*>(idx), _mm_cvttps_epi32(t));
   for (int k = 0; k < 3; ++k)
@@ -638,8 +638,8 @@ TriangleBVH::Hit TriangleBVH::closestWithHint(const Vec3& p, std::int32_t hint) 
   const std::uint32_t s = SlotOf[static_cast<std::size_t>(hint)];
   const double* v = Tris[s].V;
   Vec3 point;
-  double best2 = closestPointOnTriangle(q, Eigen::Map<const Vec3>(v),
-    Eigen::Map<const Vec3>(v + 3), Eigen::Map<const Vec3>(v + 6), point);
+  double best2 = closestPointOnTriangle(q, Eigen::Map<const Vec3>(v), Eigen::Map<const Vec3>(v + 3),
+    Eigen::Map<const Vec3>(v + 6), point);
   std::int64_t slot = s;
   search(q, best2, slot, point);
   return makeHit(best2, slot, point);

@@ -10,14 +10,14 @@
 #include "umHausdorff.h"
 #include "umPointTriangle.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <algorithm>
 #include <fstream>
-#include <random>
 #include <iostream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -59,8 +59,7 @@ int typeSize(const std::string& t)
     return 1;
   if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
     return 2;
-  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
-    t == "float32")
+  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32")
     return 4;
   if (t == "double" || t == "float64")
     return 8;
@@ -112,14 +111,22 @@ double readAs(const char* p, PlyType t)
 {
   switch (t)
   {
-    case PlyType::I8: return get<std::int8_t>(p);
-    case PlyType::U8: return get<std::uint8_t>(p);
-    case PlyType::I16: return get<std::int16_t>(p);
-    case PlyType::U16: return get<std::uint16_t>(p);
-    case PlyType::I32: return get<std::int32_t>(p);
-    case PlyType::U32: return get<std::uint32_t>(p);
-    case PlyType::F32: return get<float>(p);
-    default: return get<double>(p);
+    case PlyType::I8:
+      return get<std::int8_t>(p);
+    case PlyType::U8:
+      return get<std::uint8_t>(p);
+    case PlyType::I16:
+      return get<std::int16_t>(p);
+    case PlyType::U16:
+      return get<std::uint16_t>(p);
+    case PlyType::I32:
+      return get<std::int32_t>(p);
+    case PlyType::U32:
+      return get<std::uint32_t>(p);
+    case PlyType::F32:
+      return get<float>(p);
+    default:
+      return get<double>(p);
   }
 }
 
@@ -295,8 +302,8 @@ double bruteCheck(const um::OneSidedDistance& r, const um::TriangleMesh& to, std
     for (const um::Tri& t : to.triangles)
     {
       best = std::min(best,
-        um::pointTriangleDistanceSquared(p, to.points[t[0]] - o, to.points[t[1]] - o,
-          to.points[t[2]] - o));
+        um::pointTriangleDistanceSquared(
+          p, to.points[t[0]] - o, to.points[t[1]] - o, to.points[t[2]] - o));
     }
     worst = std::max(worst, std::abs(std::sqrt(best) - r.distances[i]));
   }
@@ -313,8 +320,8 @@ int main(int argc, char** argv)
   std::string pathB = dir + "ahn3_02533_poisson_d10.ply";
   int threads = 2;
   std::size_t faces = 0, check = 64;
-  bool shuffle = false;     // permute the points of A (tests the query-order sensitivity)
-  double translate = 0;     // also run A->B with both meshes translated by this (precision)
+  bool shuffle = false; // permute the points of A (tests the query-order sensitivity)
+  double translate = 0; // also run A->B with both meshes translated by this (precision)
   std::vector<std::string> pos;
   for (int i = 1; i < argc; ++i)
   {
@@ -344,8 +351,8 @@ int main(int argc, char** argv)
       std::string str() const
       {
         char buf[64];
-        std::snprintf(buf, sizeof buf, "%.3f s wall (%.3f s cpu)", seconds(W, Clock::now()),
-          cpuSeconds() - C);
+        std::snprintf(
+          buf, sizeof buf, "%.3f s wall (%.3f s cpu)", seconds(W, Clock::now()), cpuSeconds() - C);
         return buf;
       }
       double wall() const { return seconds(W, Clock::now()); }
@@ -402,8 +409,8 @@ int main(int argc, char** argv)
     // Whole pipeline through the mesh-taking entry point (build + query), A->B.
     t = Timer{};
     const um::OneSidedDistance ab2 = um::oneSidedDistance(A, B, o);
-    std::printf("oneSidedDistance(A, B) incl. build: %s, identical to above: %s\n",
-      t.str().c_str(), ab2.distances == ab.distances ? "yes" : "NO");
+    std::printf("oneSidedDistance(A, B) incl. build: %s, identical to above: %s\n", t.str().c_str(),
+      ab2.distances == ab.distances ? "yes" : "NO");
     printCounters("A->B again");
 
     if (translate != 0)

@@ -173,7 +173,8 @@ TEST(Hausdorff, InvariantUnderTranslationBy1e6)
 
 TEST(Hausdorff, FarApartMeshesGiveLargeFiniteDistances)
 {
-  const TriangleMesh a = umtest::grid(4, 0.0), b = umtest::translated(umtest::grid(4, 0.0), Vec3(0, 0, 1000));
+  const TriangleMesh a = umtest::grid(4, 0.0),
+                     b = umtest::translated(umtest::grid(4, 0.0), Vec3(0, 0, 1000));
   const auto r = um::oneSidedDistance(a, b, opts());
   EXPECT_NEAR(r.stats.min, 1000.0, 1e-12);
   EXPECT_NEAR(r.stats.max, 1000.0, 1e-12);
@@ -312,7 +313,7 @@ TEST(Hausdorff, BadInputThrows)
   TriangleMesh pointsOnly;
   pointsOnly.points = { Vec3(0, 0, 1) };
   EXPECT_THROW(um::oneSidedDistance(good, pointsOnly, opts()), um::Error); // `to` needs faces
-  EXPECT_NO_THROW(um::oneSidedDistance(pointsOnly, good, opts()));        // vertices only: fine
+  EXPECT_NO_THROW(um::oneSidedDistance(pointsOnly, good, opts()));         // vertices only: fine
   DistanceOptions f = opts();
   f.faceSamples = 10;
   EXPECT_THROW(um::oneSidedDistance(pointsOnly, good, f), um::Error); // faces asked, none there

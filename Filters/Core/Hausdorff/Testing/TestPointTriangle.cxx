@@ -140,10 +140,18 @@ TEST(HausdorffPointTriangle, RandomDegenerateAgainstReference)
     Vec3 c;
     switch (i % 4)
     {
-      case 0: c = a + u(rng) * (b - a); break;        // collinear (up to rounding)
-      case 1: c = a; break;                           // repeated corner
-      case 2: c = b + 1e-15 * Vec3(u(rng), u(rng), u(rng)); break; // near-repeated
-      default: c = a + 1e-13 * (b - a).unitOrthogonal(); break;    // needle
+      case 0:
+        c = a + u(rng) * (b - a);
+        break; // collinear (up to rounding)
+      case 1:
+        c = a;
+        break; // repeated corner
+      case 2:
+        c = b + 1e-15 * Vec3(u(rng), u(rng), u(rng));
+        break; // near-repeated
+      default:
+        c = a + 1e-13 * (b - a).unitOrthogonal();
+        break; // needle
     }
     const double got = dist(p, a, b, c);
     const double want = referenceDistance(p, a, b, c);

@@ -20,8 +20,8 @@ double bruteForce(const TriangleMesh& m, const Vec3& p)
   double best = std::numeric_limits<double>::infinity();
   for (const um::Tri& t : m.triangles)
   {
-    best = std::min(best, um::pointTriangleDistanceSquared(p, m.points[t[0]], m.points[t[1]],
-                            m.points[t[2]]));
+    best = std::min(
+      best, um::pointTriangleDistanceSquared(p, m.points[t[0]], m.points[t[1]], m.points[t[2]]));
   }
   return std::sqrt(best);
 }
