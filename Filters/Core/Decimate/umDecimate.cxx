@@ -219,7 +219,7 @@ private:
   };
 
   // ---- topology helpers
-  template <class Fn>
+  template<class Fn>
   void walk(std::int32_t v, Fn&& fn)
   {
     std::int32_t prev = -1;
@@ -248,7 +248,7 @@ private:
     }
   }
   // Read-only walk (parallel init, no dead faces yet).
-  template <class Fn>
+  template<class Fn>
   void walkConst(std::int32_t v, Fn&& fn) const
   {
     for (std::int32_t c = V[v].head; c >= 0; c = nextOf(c))
@@ -389,7 +389,8 @@ private:
   std::vector<std::int32_t> Orig;       // working vertex -> input point
   std::vector<float> SrcT;
   std::uint32_t Stamp = 0;
-  mutable std::size_t StatEval = 0, StatCheck = 0, StatRecompute = 0, StatRevalidate = 0, StatPop = 0;
+  mutable std::size_t StatEval = 0, StatCheck = 0, StatRecompute = 0, StatRevalidate = 0,
+                      StatPop = 0;
   double Penalty = 0;
   std::size_t Blocked = 0;
   double CosMax = -2;
@@ -469,7 +470,8 @@ void Decimator::validateInput()
   if (!std::isfinite(Opt.penaltyScale) || !std::isfinite(Opt.featureWeight) ||
     !std::isfinite(Opt.boundaryWeight) || Opt.boundaryWeight < 0 || Opt.featureWeight < 0)
   {
-    throw Error("decimate: penaltyScale, featureWeight, boundaryWeight must be finite (weights >= 0)");
+    throw Error(
+      "decimate: penaltyScale, featureWeight, boundaryWeight must be finite (weights >= 0)");
   }
 }
 
@@ -547,9 +549,8 @@ void Decimator::buildTopology()
   {
     std::vector<std::int32_t> start(NV + 1, 0);
     std::size_t nf = 0;
-    auto minWork = [&](const Tri& t) {
-      return std::min(work[t[0]], std::min(work[t[1]], work[t[2]]));
-    };
+    auto minWork = [&](const Tri& t)
+    { return std::min(work[t[0]], std::min(work[t[1]], work[t[2]])); };
     for (const Tri& t : In.triangles)
     {
       if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
@@ -624,7 +625,8 @@ void Decimator::computeQuadrics()
   const bool lockB = Opt.lockBoundary;
   parallelChunks(
     NV, 4096,
-    [&](std::size_t, std::size_t b, std::size_t e) {
+    [&](std::size_t, std::size_t b, std::size_t e)
+    {
       std::vector<std::pair<std::int32_t, std::int32_t>> cnt; // (neighbour, face or -1 if >1)
       std::vector<std::int32_t> cntN;
       for (std::size_t vi = b; vi < e; ++vi)
@@ -634,42 +636,44 @@ void Decimator::computeQuadrics()
         Q.setZero();
         cnt.clear();
         cntN.clear();
-        walkConst(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
-          const Vec3& p0 = V[corner(3 * f)].p;
-          const Vec3& p1 = V[corner(3 * f + 1)].p;
-          const Vec3& p2 = V[corner(3 * f + 2)].p;
-          const Vec3 c = (p1 - p0).cross(p2 - p0);
-          const double len = c.norm();
-          if (len > 0)
+        walkConst(v,
+          [&](std::int32_t, std::int32_t f, std::int32_t k)
           {
-            const Vec3 n = c / len;
-            Q.addPlane(n, -n.dot(p0), area ? 0.5 * len : 1.0);
-          }
-          if (boundary || lockB)
-          {
-            for (int j = 1; j <= 2; ++j)
+            const Vec3& p0 = V[corner(3 * f)].p;
+            const Vec3& p1 = V[corner(3 * f + 1)].p;
+            const Vec3& p2 = V[corner(3 * f + 2)].p;
+            const Vec3 c = (p1 - p0).cross(p2 - p0);
+            const double len = c.norm();
+            if (len > 0)
             {
-              const std::int32_t x = corner(3 * f + (k + j) % 3);
-              std::size_t i = 0;
-              for (; i < cnt.size(); ++i)
+              const Vec3 n = c / len;
+              Q.addPlane(n, -n.dot(p0), area ? 0.5 * len : 1.0);
+            }
+            if (boundary || lockB)
+            {
+              for (int j = 1; j <= 2; ++j)
               {
-                if (cnt[i].first == x)
+                const std::int32_t x = corner(3 * f + (k + j) % 3);
+                std::size_t i = 0;
+                for (; i < cnt.size(); ++i)
                 {
-                  break;
+                  if (cnt[i].first == x)
+                  {
+                    break;
+                  }
+                }
+                if (i == cnt.size())
+                {
+                  cnt.emplace_back(x, f);
+                  cntN.push_back(1);
+                }
+                else
+                {
+                  ++cntN[i];
                 }
               }
-              if (i == cnt.size())
-              {
-                cnt.emplace_back(x, f);
-                cntN.push_back(1);
-              }
-              else
-              {
-                ++cntN[i];
-              }
             }
-          }
-        });
+          });
         bool isBoundary = false;
         for (std::size_t i = 0; i < cnt.size(); ++i)
         {
@@ -693,8 +697,7 @@ void Decimator::computeQuadrics()
           if (bl > 0)
           {
             bn /= bl;
-            Q.addPlane(bn, -bn.dot(V[v].p),
-              Opt.boundaryWeight * (area ? ed.squaredNorm() : 1.0));
+            Q.addPlane(bn, -bn.dot(V[v].p), Opt.boundaryWeight * (area ? ed.squaredNorm() : 1.0));
           }
         }
         if (isBoundary)
@@ -708,21 +711,50 @@ void Decimator::computeQuadrics()
 
 void Decimator::initialCosts()
 {
-  // 1. Unpenalised cost of every face edge (interior edges are evaluated from both faces, with
-  //    the same symmetric result).
-  parallelFor(
-    NF,
-    [&](std::size_t fi) {
-      Face& fc = F[fi];
-      for (int k = 0; k < 3; ++k)
+  // 1. Unpenalised cost of every face edge: vertex v evaluates its pairs (v,x) with x > v once
+  //    and writes them into the slots of all faces around v holding that edge (the slots of a
+  //    pair are written by one vertex only, so the result does not depend on the threads).
+  parallelChunks(
+    NV, 2048,
+    [&](std::size_t, std::size_t b, std::size_t e)
+    {
+      std::vector<std::pair<std::int32_t, float>> done;
+      for (std::size_t vi = b; vi < e; ++vi)
       {
-        Vec3 p;
-        double raw;
-        evalPair(fc.v[k], fc.v[(k + 1) % 3], p, &raw);
-        fc.cost[k] = static_cast<float>(raw);
+        const auto v = static_cast<std::int32_t>(vi);
+        done.clear();
+        auto costTo = [&](std::int32_t x)
+        {
+          for (const auto& d : done)
+          {
+            if (d.first == x)
+            {
+              return d.second;
+            }
+          }
+          Vec3 p;
+          double raw;
+          evalPair(v, x, p, &raw);
+          done.emplace_back(x, static_cast<float>(raw));
+          return done.back().second;
+        };
+        walkConst(v,
+          [&](std::int32_t, std::int32_t f, std::int32_t k)
+          {
+            Face& fc = F[f];
+            const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
+            if (xn > v)
+            {
+              fc.cost[k] = costTo(xn);
+            }
+            if (xp > v)
+            {
+              fc.cost[(k + 2) % 3] = costTo(xp);
+            }
+          });
       }
     },
-    Opt.threads, 4096);
+    Opt.threads);
 
   // 2. Mean vertex cost: mean over vertices of their cheapest incident pair (per-chunk partial
   //    sums added in chunk order: independent of the thread count).
@@ -731,15 +763,16 @@ void Decimator::initialCosts()
   std::vector<std::size_t> partCnt(partSum.size(), 0);
   parallelChunks(
     NV, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e) {
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
+    {
       double sum = 0;
       std::size_t cnt = 0;
       for (std::size_t vi = b; vi < e; ++vi)
       {
         float m = std::numeric_limits<float>::infinity();
-        walkConst(static_cast<std::int32_t>(vi), [&](std::int32_t, std::int32_t f, std::int32_t k) {
-          m = std::min(m, std::min(F[f].cost[k], F[f].cost[(k + 2) % 3]));
-        });
+        walkConst(static_cast<std::int32_t>(vi),
+          [&](std::int32_t, std::int32_t f, std::int32_t k)
+          { m = std::min(m, std::min(F[f].cost[k], F[f].cost[(k + 2) % 3])); });
         if (m < std::numeric_limits<float>::infinity())
         {
           sum += m;
@@ -765,7 +798,8 @@ void Decimator::initialCosts()
   std::vector<float> best(NV);
   parallelFor(
     NV,
-    [&](std::size_t vi) {
+    [&](std::size_t vi)
+    {
       const auto v = static_cast<std::int32_t>(vi);
       float bk = std::numeric_limits<float>::infinity();
       std::int32_t bp = -1;
@@ -803,7 +837,8 @@ void Decimator::refreshAllCosts()
 {
   parallelFor(
     NF,
-    [&](std::size_t fi) {
+    [&](std::size_t fi)
+    {
       Face& fc = F[fi];
       if (fc.v[0] < 0)
       {
@@ -821,7 +856,8 @@ void Decimator::refreshAllCosts()
   std::vector<float> best(NV, std::numeric_limits<float>::infinity());
   parallelFor(
     NV,
-    [&](std::size_t vi) {
+    [&](std::size_t vi)
+    {
       const auto v = static_cast<std::int32_t>(vi);
       V[v].partner = -1;
       if (V[v].flags & kDead)
@@ -951,22 +987,24 @@ void Decimator::heapRemove(std::int32_t v)
 // Cheapest pair of v from the cached face-edge costs (ties: lower vertex index).
 void Decimator::bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const
 {
-  walkConst(v, [&](std::int32_t, std::int32_t f, std::int32_t k) {
-    const Face& fc = F[f];
-    const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
-    const float kn = keyOf(fc.cost[k], v, xn);
-    const float kp = keyOf(fc.cost[(k + 2) % 3], v, xp);
-    if (kn < bk || (kn == bk && xn < bp))
+  walkConst(v,
+    [&](std::int32_t, std::int32_t f, std::int32_t k)
     {
-      bk = kn;
-      bp = xn;
-    }
-    if (kp < bk || (kp == bk && xp < bp))
-    {
-      bk = kp;
-      bp = xp;
-    }
-  });
+      const Face& fc = F[f];
+      const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
+      const float kn = keyOf(fc.cost[k], v, xn);
+      const float kp = keyOf(fc.cost[(k + 2) % 3], v, xp);
+      if (kn < bk || (kn == bk && xn < bp))
+      {
+        bk = kn;
+        bp = xn;
+      }
+      if (kp < bk || (kp == bk && xp < bp))
+      {
+        bk = kp;
+        bp = xp;
+      }
+    });
 }
 
 // Full re-evaluation of the cheapest pair of v (from the cache).
@@ -1011,15 +1049,19 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
   RW.clear();
   Nbrs.clear();
   TailU = -1;
-  walk(u, [&](std::int32_t c, std::int32_t f, std::int32_t k) {
-    RU.push_back({ f, k });
-    TailU = c;
-  });
+  walk(u,
+    [&](std::int32_t c, std::int32_t f, std::int32_t k)
+    {
+      RU.push_back({ f, k });
+      TailU = c;
+    });
   TailW = -1;
-  walk(w, [&](std::int32_t c, std::int32_t f, std::int32_t k) {
-    RW.push_back({ f, k });
-    TailW = c;
-  });
+  walk(w,
+    [&](std::int32_t c, std::int32_t f, std::int32_t k)
+    {
+      RW.push_back({ f, k });
+      TailW = c;
+    });
   const std::uint32_t s = newStamp(3); // s: N(u) only, s+1: both, s+2: N(w) only
   std::size_t nu = 0, nw = 0, common = 0, shared = 0;
   std::int32_t opp[2] = { -1, -1 };
@@ -1150,8 +1192,7 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
         {
           const double lOld2 = nOld.squaredNorm();
           const double dot = nOld.dot(nNew);
-          if (lNew2 <= 1e-24 * lOld2 || dot <= 0 ||
-            dot * dot < CosMax * CosMax * lOld2 * lNew2)
+          if (lNew2 <= 1e-24 * lOld2 || dot <= 0 || dot * dot < CosMax * CosMax * lOld2 * lNew2)
           {
             return Normal;
           }
@@ -1248,11 +1289,13 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
     NbrRaw[i] = static_cast<float>(raw);
     V[x].mark = base + i;
   }
-  walk(u, [&](std::int32_t, std::int32_t f, std::int32_t k) {
-    Face& fc = F[f];
-    fc.cost[k] = NbrRaw[V[fc.v[(k + 1) % 3]].mark - base];
-    fc.cost[(k + 2) % 3] = NbrRaw[V[fc.v[(k + 2) % 3]].mark - base];
-  });
+  walk(u,
+    [&](std::int32_t, std::int32_t f, std::int32_t k)
+    {
+      Face& fc = F[f];
+      fc.cost[k] = NbrRaw[V[fc.v[(k + 1) % 3]].mark - base];
+      fc.cost[(k + 2) % 3] = NbrRaw[V[fc.v[(k + 2) % 3]].mark - base];
+    });
   // Neighbours take the new pair if cheaper, or re-evaluate (from the cache) when their
   // cheapest pair involved u or w and got more expensive.
   float best = std::numeric_limits<float>::infinity();
@@ -1404,76 +1447,77 @@ DecimateResult Decimator::run()
   bool stoppedByError = false;
   for (int pass = 0;; ++pass)
   {
-  const std::size_t collapsesBefore = Res.collapses;
-  Blocked = 0;
-  while (LiveFaces > target && !H.empty())
-  {
-    if ((++iter & 0x3FFF) == 0 && Opt.progress)
+    const std::size_t collapsesBefore = Res.collapses;
+    Blocked = 0;
+    while (LiveFaces > target && !H.empty())
     {
-      const double done = toRemove ? double(startFaces - LiveFaces) / double(toRemove) : 1.0;
-      reportProgress(Opt.progress, 0.1 + 0.85 * std::min(1.0, done));
+      if ((++iter & 0x3FFF) == 0 && Opt.progress)
+      {
+        const double done = toRemove ? double(startFaces - LiveFaces) / double(toRemove) : 1.0;
+        reportProgress(Opt.progress, 0.1 + 0.85 * std::min(1.0, done));
+      }
+      ++StatPop;
+      const HeapEntry top = H[0];
+      if (Opt.maxError >= 0 && top.key > Opt.maxError)
+      {
+        stoppedByError = true;
+        break;
+      }
+      const std::int32_t u = top.v;
+      const std::int32_t w = V[u].partner;
+      if (w < 0 || (V[w].flags & kDead))
+      {
+        recompute(u);
+        continue;
+      }
+      Vec3 p;
+      const double key = evalPair(u, w, p);
+      if (key == kInf)
+      {
+        recompute(u);
+        continue;
+      }
+      const Reason r = check(u, w, p);
+      if (r != Ok)
+      {
+        // Block the pair until the faces holding it are refreshed (a collapse next to it or the
+        // next refresh pass), then both ends take their next cheapest pair.
+        countReject(r);
+        for (const RingFace& rf : RU)
+        {
+          Face& fc = F[rf.f];
+          if (fc.v[(rf.k + 1) % 3] == w)
+          {
+            fc.cost[rf.k] = std::numeric_limits<float>::infinity();
+          }
+          else if (fc.v[(rf.k + 2) % 3] == w)
+          {
+            fc.cost[(rf.k + 2) % 3] = std::numeric_limits<float>::infinity();
+          }
+        }
+        ++Blocked;
+        recompute(u);
+        recompute(w);
+        continue;
+      }
+      // Survivor: a locked/snapped endpoint keeps its index (placement equals its position).
+      std::int32_t keep = u, gone = w;
+      if (p == V[w].p && p != V[u].p)
+      {
+        std::swap(keep, gone);
+        std::swap(RU, RW);
+        std::swap(TailU, TailW);
+      }
+      collapse(keep, gone, p);
     }
-    ++StatPop;
-    const HeapEntry top = H[0];
-    if (Opt.maxError >= 0 && top.key > Opt.maxError)
+    // Queue exhausted with pairs blocked: refresh every cost and retry, while it helps.
+    if (LiveFaces <= target || stoppedByError || Blocked == 0 ||
+      (pass > 0 && Res.collapses == collapsesBefore) || pass >= 8)
     {
-      stoppedByError = true;
       break;
     }
-    const std::int32_t u = top.v;
-    const std::int32_t w = V[u].partner;
-    if (w < 0 || (V[w].flags & kDead))
-    {
-      recompute(u);
-      continue;
-    }
-    Vec3 p;
-    const double key = evalPair(u, w, p);
-    if (key == kInf)
-    {
-      recompute(u);
-      continue;
-    }
-    const Reason r = check(u, w, p);
-    if (r != Ok)
-    {
-      // Block the pair until the faces holding it are refreshed (a collapse next to it or the
-      // next refresh pass), then both ends take their next cheapest pair.
-      countReject(r);
-      for (const RingFace& rf : RU)
-      {
-        Face& fc = F[rf.f];
-        if (fc.v[(rf.k + 1) % 3] == w)
-        {
-          fc.cost[rf.k] = std::numeric_limits<float>::infinity();
-        }
-        else if (fc.v[(rf.k + 2) % 3] == w)
-        {
-          fc.cost[(rf.k + 2) % 3] = std::numeric_limits<float>::infinity();
-        }
-      }
-      ++Blocked;
-      recompute(u);
-      recompute(w);
-      continue;
-    }
-    // Survivor: a locked/snapped endpoint keeps its index (placement equals its position).
-    std::int32_t keep = u, gone = w;
-    if (p == V[w].p && p != V[u].p)
-    {
-      std::swap(keep, gone);
-      std::swap(RU, RW);
-      std::swap(TailU, TailW);
-    }
-    collapse(keep, gone, p);
-  }
-  // Queue exhausted with pairs blocked: refresh every cost and retry, while it helps.
-  if (LiveFaces <= target || stoppedByError || Blocked == 0 ||
-    (pass > 0 && Res.collapses == collapsesBefore) || pass >= 8)
-  {
-    break;
-  }
-  refreshAllCosts();
+    refreshAllCosts();
+    ++Res.refreshPasses;
   }
   Res.targetNotReached = LiveFaces > target;
   const auto tLoop = std::chrono::steady_clock::now();

@@ -100,8 +100,9 @@ struct DecimateOptions
 /// Result of decimate().
 struct DecimateResult
 {
-  /// Clean output: only used points (in increasing order of their surviving working vertex),
-  /// no face with repeated indices.
+  /// Clean output: only used points, in increasing order of the input index they descend from
+  /// (the survivor of their collapses); no face with repeated indices, no unused point. Faces
+  /// are in a spatial (Morton) order, not in input order.
   TriangleMesh mesh;
   /// For carrying point data: output vertex i is the interpolation of input vertices
   /// sourceA[i] and sourceB[i] with weight sourceT[i] (0 -> A, 1 -> B). An output vertex that
@@ -116,13 +117,16 @@ struct DecimateResult
   double meanVertexCost = 0;
   /// The penalty added by FeaturePenalty::Additive (penaltyScale * meanVertexCost).
   double additivePenalty = 0;
-  /// Collapses rejected (a rejected candidate may be retried later), by reason.
-  std::size_t rejectedLink = 0;      ///< preventNonManifold
-  std::size_t rejectedTopology = 0;  ///< preserveTopology
-  std::size_t rejectedNormal = 0;    ///< maxNormalDeviationDeg
-  std::size_t rejectedQuality = 0;   ///< minTriangleQuality
+  /// Collapses rejected by the safety checks, by reason (a rejected pair is retried after its
+  /// neighbourhood changes or in a refresh pass, so the same pair may count more than once).
+  std::size_t rejectedLink = 0;     ///< preventNonManifold
+  std::size_t rejectedTopology = 0; ///< preserveTopology
+  std::size_t rejectedNormal = 0;   ///< maxNormalDeviationDeg
+  std::size_t rejectedQuality = 0;  ///< minTriangleQuality
   /// True when the queue ran out (or maxError stopped it) before the face target was reached.
   bool targetNotReached = false;
+  /// Number of refresh passes (all costs recomputed after the queue ran dry with blocked pairs).
+  int refreshPasses = 0;
 };
 
 /// Decimates a triangle mesh by quadric edge collapses (Garland & Heckbert 1997) with the feature
@@ -144,23 +148,39 @@ struct DecimateResult
 /// its cheapest collapse, the natural per-vertex QEM cost. The queue key of a penalised pair is
 /// cost + penaltyScale * meanVertexCost (Additive) or cost * featureWeight (Multiplicative).
 ///
-/// Collapses are done cheapest first (ties broken by vertex index) from an indexed heap holding,
-/// for every vertex, its cheapest incident pair; only pairs touching the merged vertex are
-/// re-evaluated after a collapse, and the safety checks run when a pair reaches the top.
+/// Queue: an indexed 4-ary heap holding, for every vertex, its cheapest incident pair, keyed by
+/// (key as float, vertex index) so ties break deterministically. The unpenalised cost of every
+/// face edge is cached (as float) in the face; after a collapse only the pairs of the merged
+/// vertex are re-evaluated (about 7), its neighbours take the new pair when it is cheaper or
+/// re-scan their cached edges. The safety checks run when a pair reaches the top; a rejected pair
+/// is blocked (cached cost = inf) until a collapse next to it refreshes it, and when the queue
+/// runs dry with blocked pairs all costs are recomputed and decimation resumes (at most 8 such
+/// refresh passes, only while they make progress).
 /// Stops at the face target (faces <= target; at most one face below it), at maxError, or when
-/// no valid collapse remains.
+/// no valid collapse remains (DecimateResult::targetNotReached).
+///
+/// Determinism: the quadrics and initial costs are computed in parallel with per-index results
+/// (and chunk-ordered sums); the collapse loop is serial. The output is bit-identical for any
+/// thread count.
 ///
 /// @param input   triangle mesh; need not be manifold (non-manifold edges are never boundary
 ///                edges and the link condition rejects most collapses touching them)
 /// @param options see DecimateOptions
 /// @return the decimated mesh and the point-data mapping
-/// @throws um::Error on empty input, out-of-range or repeated indices in a face, NaN/Inf
-///         coordinates, masks of the wrong size, out-of-range options; um::Aborted when the
-///         progress callback asks to stop.
+/// @throws um::Error on empty input (no point, no triangle, or only faces with a repeated
+///         index), out-of-range indices, NaN/Inf coordinates, masks of the wrong size,
+///         targetReduction outside [0,1), non-finite weights, virtualPairDistance > 0;
+///         um::Aborted when the progress callback asks to stop.
+///         Faces with a repeated index are ignored; unreferenced points are dropped.
+///
+/// Memory: about 115 bytes per input face at peak (128-byte vertex records with the quadric,
+/// 36-byte face records with corner links and edge costs, heap, point-data sources) on top of
+/// the input and output meshes; no per-vertex containers.
 ///
 /// \bug Only mesh edges are candidate pairs (virtual pairs are not implemented). The normal and
 ///      quality checks are local: they do not prevent self-intersections between distant parts.
-///      Unreferenced input points are dropped. Memory is about 110 bytes per input face plus the
-///      input and output meshes.
+///      Queue keys are floats, so pairs whose keys differ by less than float precision are
+///      ordered by vertex index. The link condition rejects most collapses next to a
+///      non-manifold edge, so such regions are decimated little.
 DecimateResult decimate(const TriangleMesh& input, const DecimateOptions& options);
 } // namespace um

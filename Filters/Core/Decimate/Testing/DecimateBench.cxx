@@ -37,7 +37,8 @@ long vmHWMkB()
 
 int main(int argc, char** argv)
 {
-  std::string path = std::string(URBANMESH_SHARED_DEFAULT) + "/data/meshes/ahn3_02533_poisson_d11.ply";
+  std::string path =
+    std::string(URBANMESH_SHARED_DEFAULT) + "/data/meshes/ahn3_02533_poisson_d11.ply";
   std::vector<double> keep;
   int threads = 0;
   std::string outPrefix;
@@ -65,8 +66,8 @@ int main(int argc, char** argv)
       path.c_str(), mesh.points.size(), mesh.triangles.size(),
       std::chrono::duration<double>(t1 - t0).count(), rssRead / 1024.0);
     const auto in = umtest::edgeStats(mesh);
-    std::printf("input edges %zu, boundary %zu, non-manifold %zu\n", in.edges, in.boundary,
-      in.nonManifold);
+    std::printf(
+      "input edges %zu, boundary %zu, non-manifold %zu\n", in.edges, in.boundary, in.nonManifold);
     for (double k : keep)
     {
       um::DecimateOptions opt;
@@ -78,7 +79,8 @@ int main(int argc, char** argv)
       auto e = std::chrono::steady_clock::now();
       const double cpu = cpuSeconds() - c0;
       const auto st = umtest::edgeStats(r.mesh);
-      std::printf("keep %.3f: %.3f s wall, %.3f s CPU (all threads), faces %zu -> %zu (target %.0f), points %zu, collapses %zu, "
+      std::printf("keep %.3f: %.3f s wall, %.3f s CPU (all threads), faces %zu -> %zu (target "
+                  "%.0f), points %zu, collapses %zu, "
                   "VmHWM %.1f MB (%.1f B/input face over the input's read peak)\n",
         k, std::chrono::duration<double>(e - s).count(), cpu, mesh.triangles.size(),
         r.mesh.triangles.size(), std::ceil(mesh.triangles.size() * k), r.mesh.points.size(),

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include <random>
 #include <map>
+#include <random>
 #include <set>
 
 namespace
@@ -191,9 +191,8 @@ TEST(Decimate, LockedVerticesSurvive)
 {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> noise(-0.01, 0.01);
-  TriangleMesh g = umtest::grid(30, 30, 1.0, 1.0, [&](double x, double y) {
-    return 0.1 * std::sin(6 * x) * std::cos(5 * y);
-  });
+  TriangleMesh g = umtest::grid(
+    30, 30, 1.0, 1.0, [&](double x, double y) { return 0.1 * std::sin(6 * x) * std::cos(5 * y); });
   for (auto& p : g.points)
     p.z() += noise(rng);
   DecimateOptions opt;
@@ -237,17 +236,16 @@ TriangleMesh bumpyGrid(int n, unsigned seed)
 {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> noise(-0.004, 0.004);
-  TriangleMesh g = umtest::grid(n, n, 1.0, 1.0, [&](double x, double y) {
-    return 0.05 * std::sin(9 * x) * std::sin(7 * y);
-  });
+  TriangleMesh g = umtest::grid(
+    n, n, 1.0, 1.0, [&](double x, double y) { return 0.05 * std::sin(9 * x) * std::sin(7 * y); });
   for (auto& p : g.points)
     p.z() += noise(rng);
   return g;
 }
 
 // Fraction of the marked (resp. unmarked) input points still present at their input position.
-std::pair<double, double> survival(const TriangleMesh& in, const DecimateResult& r,
-  const std::vector<std::uint8_t>& mask)
+std::pair<double, double> survival(
+  const TriangleMesh& in, const DecimateResult& r, const std::vector<std::uint8_t>& mask)
 {
   std::vector<char> kept(in.points.size(), 0);
   for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
@@ -278,7 +276,8 @@ TEST(Decimate, PenalisedVerticesSurviveMoreOften)
   std::vector<std::uint8_t> mask(g.points.size(), 0);
   for (auto& m : mask)
     m = static_cast<std::uint8_t>(rng() & 1u);
-  for (um::FeaturePenalty mode : { um::FeaturePenalty::Additive, um::FeaturePenalty::Multiplicative })
+  for (um::FeaturePenalty mode :
+    { um::FeaturePenalty::Additive, um::FeaturePenalty::Multiplicative })
   {
     DecimateOptions opt;
     opt.targetReduction = 0.6;
@@ -289,7 +288,8 @@ TEST(Decimate, PenalisedVerticesSurviveMoreOften)
     expectSourcesConsistent(g, r);
     EXPECT_GT(r.meanVertexCost, 0.0);
     const auto [feat, plain] = survival(g, r, mask);
-    EXPECT_GT(feat, 3.0 * plain) << "mode " << int(mode) << " feature " << feat << " plain " << plain;
+    EXPECT_GT(feat, 3.0 * plain) << "mode " << int(mode) << " feature " << feat << " plain "
+                                 << plain;
     EXPECT_GT(feat, 0.1) << "mode " << int(mode) << " plain " << plain;
     if (mode == um::FeaturePenalty::Additive)
       EXPECT_DOUBLE_EQ(r.additivePenalty, r.meanVertexCost);

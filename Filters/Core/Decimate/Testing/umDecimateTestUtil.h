@@ -99,7 +99,8 @@ inline um::TriangleMesh readPly(const std::string& path)
   {
     throw um::Error("only binary_little_endian PLY supported: " + path);
   }
-  auto size = [](const std::string& t) -> std::size_t {
+  auto size = [](const std::string& t) -> std::size_t
+  {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
       return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
@@ -280,7 +281,8 @@ inline um::TriangleMesh subdividedCube(int n)
     for (int sgn = -1; sgn <= 1; sgn += 2)
     {
       const int ua = (axis + 1) % 3, va = (axis + 2) % 3;
-      auto pt = [&](int i, int j) {
+      auto pt = [&](int i, int j)
+      {
         um::Vec3 p;
         p[axis] = sgn;
         p[ua] = -1.0 + 2.0 * i / n;
@@ -308,7 +310,7 @@ inline um::TriangleMesh subdividedCube(int n)
 }
 
 // Grid over [0,sx]x[0,sy] with nx x ny cells, z = height(x,y).
-template <class H>
+template<class H>
 um::TriangleMesh grid(int nx, int ny, double sx, double sy, H&& height)
 {
   um::TriangleMesh m;
@@ -345,14 +347,14 @@ inline um::TriangleMesh icosphere(int levels)
     { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
   for (auto& p : m.points)
     p.normalize();
-  m.triangles = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 },
-    { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 },
-    { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 },
-    { 8, 6, 7 }, { 9, 8, 1 } };
+  m.triangles = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 },
+    { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 },
+    { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
   for (int l = 0; l < levels; ++l)
   {
     std::unordered_map<std::uint64_t, std::int32_t> mid;
-    auto midpoint = [&](std::int32_t a, std::int32_t b) {
+    auto midpoint = [&](std::int32_t a, std::int32_t b)
+    {
       const std::uint64_t k = edgeKey(a, b);
       auto it = mid.find(k);
       if (it != mid.end())
