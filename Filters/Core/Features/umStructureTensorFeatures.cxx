@@ -225,7 +225,7 @@ FeatureResult computeStructureTensorFeatures(
     r2[s] = scales[s] * scales[s];
   }
   const double searchR = scales.back() * h;
-  const double minPts = 4; // smallest sphere population for a usable covariance
+  const double minPts = std::max(3, options.minScalePoints); // usable covariance
   const double gScale = options.gradientScale > 0 ? options.gradientScale : scales.back();
   const double gradR = gScale * h;
   const double sigma = 0.5 * gScale; // in units of h
@@ -389,10 +389,16 @@ FeatureResult computeStructureTensorFeatures(
   // 5-8. Tensor, response, dual threshold, class.
   const bool relative = options.mode == ThresholdMode::Relative;
   const double k = options.k;
-  const double tG = relative ? options.relativeGradientThreshold : options.gradientThreshold;
-  const double tRbase = relative ? options.relativeResponseThreshold : options.responseThreshold;
+  // Relative thresholds are stated in units of the gradient radius rho = gScale*h; the outputs
+  // are in units of h: G_h = G_rho / gScale, |R(h^2 M)| = |R(rho^2 M)| / gScale^6.
+  const double g6 = std::pow(gScale, 6);
+  const double tG =
+    relative ? options.relativeGradientThreshold / gScale : options.gradientThreshold;
+  const double tRbase =
+    relative ? options.relativeResponseThreshold / g6 : options.responseThreshold;
   res.usedGradientThreshold = tG;
   const double ratio = options.eigenRatio;
+  const double cornerRatio = std::max(options.cornerRatio, options.eigenRatio);
   // Absolute: G in 1/length = G~ / h; M in 1/length^2 = M~ / h^2.
   const double gUnit = relative ? 1.0 : invH;
   const double mUnit = relative ? 1.0 : invH * invH;
@@ -456,12 +462,8 @@ FeatureResult computeStructureTensorFeatures(
       {
         const auto& ev = res.eigenvalues[i];
         res.isFeature[i] = 1;
-        int large = 0;
-        for (int a = 0; a < 3; ++a)
-        {
-          large += ev[a] >= ratio * ev[2] ? 1 : 0;
-        }
-        res.featureClass[i] = static_cast<std::uint8_t>(std::clamp(large, 1, 3));
+        const bool two = ev[1] >= ratio * ev[2];
+        res.featureClass[i] = two && ev[0] >= cornerRatio * ev[2] ? Corner : two ? Edge : Boundary;
       }
     },
     threads);

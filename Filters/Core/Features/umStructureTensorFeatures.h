@@ -14,9 +14,9 @@
 //  2. Confidence (eq. 4.2). For each scale s, N_s(i) = points strictly within s*h of p_i (p_i and
 //     its duplicates included); covariance eigenvalues l0 <= l1 <= l2;
 //     Cf = l0/(l0+l1+l2), Cs = l1/l2, Conf_i = 1 - (1/n) sum_s (1 - 3 Cf) Cs, clamped to [0,1].
-//     A scale whose sphere holds fewer than 4 points, or whose covariance has zero trace (all
-//     duplicates), is skipped (n counts only the usable scales); Cs = 0 when l2 = 0. When no
-//     scale is usable the point is isolated and Conf = 1.
+//     A scale whose sphere holds fewer than minScalePoints (default 6) points, or whose
+//     covariance has zero trace (all duplicates), is skipped (n counts only the usable scales);
+//     Cs = 0 when l2 = 0. When no scale is usable the point is isolated and Conf = 1.
 //  3. Gradient, scalar (thesis): G_i = max_{j in N_g(i), d_ij > 0} (C_i - C_j) / d_ij, with
 //     N_g = sphere of radius gradientScale*h; G_i = 0 when there is no neighbour at d > 0.
 //     Reported in units of 1/h (Relative) or 1/length (Absolute). Can be negative (local minima).
@@ -48,9 +48,10 @@
 //     Absolute: feature <=> G >= gradientThreshold and R >= responseThreshold, the thesis' raw
 //       values (2.25, 25), G in 1/length and M in 1/length^2 of the input unit. With k > 1/27 this
 //       selects nothing (see 6); it is kept verbatim for comparison with the thesis.
-//     Relative (default): feature <=> G*h >= relativeGradientThreshold and |R(M~)| >= T_R,
-//       M~ = h^2 M the dimensionless weighted-mean tensor and
-//       T_R = max(relativeResponseThreshold, relativeResponseMedianFactor * median_i |R_i|).
+//     Relative (default): feature <=> G*h >= T_G and |R(M~)| >= T_R, M~ = h^2 M the
+//       dimensionless weighted-mean tensor, T_G = relativeGradientThreshold / gScale and
+//       T_R = max(relativeResponseThreshold / gScale^6, relativeResponseMedianFactor *
+//       median_i |R_i|) (the options are stated per gradient radius gScale*h, see there).
 //       |R| grows like tr(M~)^3 for every tensor shape when k > 1/27 (it lies in
 //       [(k - 1/27) tr^3, k tr^3]), so it measures how strong the gradient field is around the
 //       point, whatever its rank; the shape is decided by step 8. The median term makes the
@@ -58,9 +59,13 @@
 //       assumes features are a minority (< 50%) of the points, true of buildings. All of it is
 //       dimensionless, so scaling or translating the input leaves the classes unchanged up to
 //       float rounding.
-//  8. Class of a feature point: the number of "large" eigenvalues, e_m >= eigenRatio * e2:
-//       3 -> Corner, 2 -> Edge, 1 -> Boundary. Non-feature points get None. "Large" is relative
-//     to the point's own e2 (shape), the strength being already decided by the threshold in 7.
+//  8. Class of a feature point from the number of "large" eigenvalues: Corner (three large) when
+//     e1 >= eigenRatio e2 and e0 >= cornerRatio e2, Edge (two) when only e1 >= eigenRatio e2,
+//     Boundary (one) otherwise; non-feature points get None. "Large" is relative to the
+//     point's own e2 (shape only: the strength was decided in 7). Defaults 0.2 and 0.4,
+//     measured on the clean synthetic building: edges have e1/e2 >= 0.26 for 90% of their
+//     points but e0/e2 up to ~0.27, so a single 0.2 made half the Corner points edge points
+//     (corner precision 0.49); 0.4 gives 0.90 with every true corner still found.
 //
 // Cost: one radius search per point whose neighbour lists are kept per chunk for the gradient
 // and tensor passes (FeatureOptions::maxCachedNeighbours bounds them, otherwise the search is
@@ -109,23 +114,31 @@ struct FeatureOptions
   /// Mean spacing in the input unit; 0: measured (mean distance to spacingNeighbours nearest).
   double meanSpacing = 0;
   int spacingNeighbours = 6;
+  /// A scale whose sphere holds fewer points (p_i and duplicates included) is skipped in eq. 4.2.
+  /// 6, not the 3-4 a covariance needs: Cs = l1/l2 of 4-5 points is mostly sampling noise (on
+  /// the synthetic building with jitter 0.2h, 4 -> 6 raises recall from 0.27 to 0.68).
+  int minScalePoints = 6;
   /// R = e0 e1 e2 - k (e0+e1+e2)^3.
   double k = 0.04;
   ThresholdMode mode = ThresholdMode::Relative;
   /// Absolute mode (thesis values): G >= gradientThreshold [1/length], R >= responseThreshold.
   double gradientThreshold = 2.25, responseThreshold = 25;
-  /// Relative mode: G*h >= relativeGradientThreshold (confidence change per mean spacing) and
-  /// |R(h^2 M)| >= relativeResponseThreshold (M the Gaussian-weighted mean tensor).
-  /// Calibration (synthetic building, Testing/): G*h is >= 0.15 on 90% of the points next to a
-  /// crease, ~0.08 median on noisy flat areas, ~1e-9 on clean ones; 3e-7 on |R| is, for a
-  /// rank-2 tensor with k = 0.04, a trace of ~0.02, i.e. a gradient of ~0.1 per spacing, while
-  /// |R| next to creases is 1e-6..2.5e-5.
-  double relativeGradientThreshold = 0.1, relativeResponseThreshold = 3e-7;
+  /// Relative mode thresholds, stated per gradient radius rho = gradientScale*h (2h by
+  /// default) so that they carry over to other scales: G*rho >= relativeGradientThreshold (the
+  /// confidence drop across one radius) and |R(rho^2 M)| >= relativeResponseThreshold (M the
+  /// Gaussian-weighted mean tensor). In the units of the outputs (per h) they are
+  /// usedGradientThreshold = 0.2/2 = 0.1 and usedResponseThreshold = 2e-5/2^6 = 3.1e-7.
+  /// Calibration (synthetic building, Testing/, per h): G*h is >= 0.15 on 90% of the points
+  /// next to a crease, ~0.08 median on noisy flat areas, ~1e-9 on clean ones; 3.1e-7 on |R| is,
+  /// for a rank-2 tensor with k = 0.04, a trace of ~0.02, i.e. a gradient of ~0.1 per spacing,
+  /// while |R| next to creases is 1e-6..2.5e-5.
+  double relativeGradientThreshold = 0.2, relativeResponseThreshold = 2e-5;
   /// Relative mode: the response threshold is max(relativeResponseThreshold, this * median |R|)
   /// over all points, so that it rises with the noise floor of the data; 0 disables.
   double relativeResponseMedianFactor = 50;
-  /// An eigenvalue e_m of the tensor is "large" when e_m >= eigenRatio * e2 (class, step 8).
-  double eigenRatio = 0.2;
+  /// Class (step 8): e1 is "large" when e1 >= eigenRatio * e2, e0 when e0 >= cornerRatio * e2
+  /// (cornerRatio below eigenRatio acts as eigenRatio).
+  double eigenRatio = 0.2, cornerRatio = 0.4;
   GradientVector gradientVector = GradientVector::Hybrid;
   /// The neighbour lists of the first pass are kept for the next two (saves two of the three
   /// searches) for every chunk of 1024 points with at most this many neighbours per point on
@@ -168,15 +181,18 @@ constexpr std::size_t kMinFeaturePoints = 10;
 ///
 /// \bug Absolute mode with the thesis' k = 0.04 and T_M = 25 detects no point at all: R <= 0
 ///      for every tensor when k > 1/27 (see step 6 above); it is kept verbatim, not "fixed".
-///      The Relative defaults are calibrated on densely, evenly sampled synthetic buildings
-///      (Testing/): precision >= 0.98 everywhere measured, but recall falls with sampling
-///      irregularity, 0.98 (grid, noise 0.02 h) -> 0.77 (jitter 0.1 h + noise 0.05 h) -> 0.27
-///      (jitter 0.2 h): the 4-6 point spheres of the smallest scale make the confidence of
-///      flat areas noisy, and the median-adaptive threshold then rises. Under noise many
-///      Edge points become Corner (noise lifts e0 above eigenRatio * e2). The median rule
-///      assumes features are fewer than half the points. On untrimmed Poisson meshes the
-///      invented blob surfaces are detected too (11% of the 742k vertices of the seed mesh).
-///      Feature bands are about two sample rows wide on each side of a crease.
+///      The Relative defaults are calibrated on densely sampled synthetic buildings
+///      (Testing/). Edge+corner precision / recall: grid 1.00 / 0.98; jitter 0.1 h + noise
+///      0.05 h 0.99 / 0.84; jitter 0.2 h + noise 0.05 h 0.95 / 0.68; jitter 0.3 h + noise 0.1 h
+///      ~0.67 / 0.05 and jitter 0.5 h 0.11 / 0.01: on irregular sampling the confidence of flat
+///      areas (few points per sphere at scales 1-2) is as noisy as at creases, the median
+///      rule lifts T_R and the default scales fail; scales {2,3,4} recover 0.96 (within 3
+///      spacings) / 0.74 on jitter 0.5 h, with a feature band twice as wide. Airborne scans
+///      (city3d) are that irregular: use wider scales there. Under noise many Edge points of
+///      a crease read as Corner (noise lifts e0; corner precision 0.90 clean, ~0.35 noisy).
+///      The median rule assumes features are fewer than half the points. On untrimmed Poisson
+///      meshes the invented blob surfaces are detected too. Feature bands are about two
+///      sample rows wide on each side of a crease with the default scales.
 FeatureResult computeStructureTensorFeatures(
   const std::vector<Vec3>& points, const FeatureOptions& options = FeatureOptions());
 } // namespace um

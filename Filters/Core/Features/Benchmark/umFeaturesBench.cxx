@@ -1,4 +1,4 @@
-// um_features_bench [file.ply ...] [--threads N]: time, peak RSS (VmHWM) and class counts of
+// um_features_bench [file.ply ...] [--threads N] [--dump prefix]: time, peak RSS (VmHWM) and class counts of
 // um::computeStructureTensorFeatures on binary little-endian PLY vertices (float x y z first;
 // further vertex properties and faces are skipped). Default files: the shared seed-scale mesh
 // ahn3_02533_poisson_d11.ply and the point cloud city3d/ahn3_02533.ply. Not a test.
@@ -114,10 +114,13 @@ int main(int argc, char** argv)
 {
   std::vector<std::string> files;
   int threads = 0;
+  std::string dumpPrefix;
   for (int a = 1; a < argc; ++a)
   {
     if (std::strcmp(argv[a], "--threads") == 0 && a + 1 < argc)
       threads = std::atoi(argv[++a]);
+    else if (std::strcmp(argv[a], "--dump") == 0 && a + 1 < argc)
+      dumpPrefix = argv[++a];
     else
       files.push_back(argv[a]);
   }
@@ -161,6 +164,19 @@ int main(int argc, char** argv)
       f.c_str(), pts.size(), r.meanSpacing, sec, cpu, peakRssKb(), rssBefore,
       1024.0 * double(peakRssKb()) / double(pts.size()), c[0], c[1], c[2], c[3],
       100.0 * double(c[1] + c[2] + c[3]) / double(pts.size()));
+    if (!dumpPrefix.empty())
+    {
+      // float x y z, uint8 class, float confidence per point, for inspection.
+      const std::string out = dumpPrefix + std::to_string(&f - files.data()) + ".bin";
+      std::ofstream d(out, std::ios::binary);
+      for (std::size_t i = 0; i < pts.size(); ++i)
+      {
+        const float xyz[3] = { float(pts[i].x()), float(pts[i].y()), float(pts[i].z()) };
+        d.write(reinterpret_cast<const char*>(xyz), sizeof xyz);
+        d.put(static_cast<char>(r.featureClass[i]));
+        d.write(reinterpret_cast<const char*>(&r.confidence[i]), sizeof(float));
+      }
+    }
     std::printf("  phases (progress@s):");
     for (const auto& [f, t] : phases)
       std::printf(" %.1f@%.3f", f, t);

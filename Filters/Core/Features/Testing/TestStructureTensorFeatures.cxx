@@ -29,7 +29,7 @@ bool isEdgeOrCorner(const um::FeatureResult& r, std::size_t i)
 /// recall: points within 1.0h of a known edge (the nearest grid row of each face) detected;
 /// coverage: samples every h along the known edges with a detected point within 1.5 mean
 ///   spacings.
-Scores score(const Sampled& s, const um::FeatureResult& r)
+Scores score(const Sampled& s, const um::FeatureResult& r, double tol = 1.5)
 {
   const double h = s.spacing;
   Scores sc;
@@ -42,7 +42,7 @@ Scores score(const Sampled& s, const um::FeatureResult& r)
     if (hit)
     {
       det.push_back(s.points[i]);
-      tp += d <= 1.5 * r.meanSpacing ? 1 : 0;
+      tp += d <= tol * r.meanSpacing ? 1 : 0;
     }
     if (d <= 1.0 * h)
     {
@@ -60,7 +60,7 @@ Scores score(const Sampled& s, const um::FeatureResult& r)
       ++samples;
       for (const um::Vec3& p : det)
       {
-        if ((p - q).squaredNorm() <= 2.25 * r.meanSpacing * r.meanSpacing)
+        if ((p - q).squaredNorm() <= tol * tol * r.meanSpacing * r.meanSpacing)
         {
           ++covered;
           break;
@@ -115,7 +115,7 @@ bool sameOutputs(const um::FeatureResult& a, const um::FeatureResult& b)
 }
 } // namespace
 
-// Measured (h = 0.05, 84k points, default options): clean precision 1.000 recall 0.981
+// Measured (h = 0.05, 84k points, default options): clean precision 1.000 recall 0.979
 // coverage 1.000; the bounds leave margin for platform rounding.
 TEST(StructureTensorFeatures, SyntheticBuildingClean)
 {
@@ -125,7 +125,62 @@ TEST(StructureTensorFeatures, SyntheticBuildingClean)
   EXPECT_GE(sc.coverage, 0.97);
 }
 
-// Normal noise sigma 0.02 h: measured precision 1.000 recall 0.981 coverage 1.000.
+// Corner class on the clean building: every segment end is a true corner (3 faces meet).
+// Measured: 493 Corner points, 0.905 of them within 2.5 mean spacings of a true corner, all
+// 58 distinct true corners have at least one.
+TEST(StructureTensorFeatures, SyntheticBuildingCornerClass)
+{
+  const Sampled s = umtest::makeBuilding(0.05);
+  const um::FeatureResult r = um::computeStructureTensorFeatures(s.points);
+  std::vector<um::Vec3> corners;
+  for (const umtest::Segment& e : s.edges)
+  {
+    corners.push_back(e.a);
+    corners.push_back(e.b);
+  }
+  std::size_t nCorner = 0, nearCorner = 0, cornersFound = 0;
+  const double tol = 2.5 * r.meanSpacing;
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+  {
+    if (r.featureClass[i] != um::Corner)
+      continue;
+    ++nCorner;
+    for (const um::Vec3& c : corners)
+    {
+      if ((s.points[i] - c).norm() <= tol)
+      {
+        ++nearCorner;
+        break;
+      }
+    }
+  }
+  std::size_t distinct = 0;
+  for (std::size_t a = 0; a < corners.size(); ++a)
+  {
+    bool dup = false;
+    for (std::size_t b = 0; b < a && !dup; ++b)
+      dup = (corners[a] - corners[b]).norm() < 1e-9;
+    if (dup)
+      continue;
+    ++distinct;
+    for (std::size_t i = 0; i < s.points.size(); ++i)
+    {
+      if (r.featureClass[i] == um::Corner && (s.points[i] - corners[a]).norm() <= tol)
+      {
+        ++cornersFound;
+        break;
+      }
+    }
+  }
+  const double prec = nCorner ? double(nearCorner) / nCorner : 0;
+  std::printf("[corners] %zu Corner points, %.3f within 2.5 spacings of a true corner; %zu / %zu "
+              "true corners have one\n",
+    nCorner, prec, cornersFound, distinct);
+  EXPECT_GE(prec, 0.85);
+  EXPECT_EQ(cornersFound, distinct);
+}
+
+// Normal noise sigma 0.02 h: measured precision 1.000 recall 0.979 coverage 1.000.
 TEST(StructureTensorFeatures, SyntheticBuildingSmallNoise)
 {
   umtest::SampleNoise n;
@@ -136,14 +191,36 @@ TEST(StructureTensorFeatures, SyntheticBuildingSmallNoise)
   EXPECT_GE(sc.coverage, 0.97);
 }
 
-// Jitter +-0.1 h and normal noise 0.05 h: measured precision 0.983 recall 0.773 coverage 0.912.
-// (Heavier, jitter 0.2 h + noise 0.05 h: precision 0.94 but recall 0.27: see the \bug note.)
+// Jitter +-0.1 h and normal noise 0.05 h: measured precision 0.989 recall 0.835 coverage 0.911.
 TEST(StructureTensorFeatures, SyntheticBuildingNoisy)
 {
   const Scores sc = runBuilding("jitter 0.1h noise 0.05h", noisy());
-  EXPECT_GE(sc.precision, 0.93);
-  EXPECT_GE(sc.recall, 0.65);
+  EXPECT_GE(sc.precision, 0.95);
+  EXPECT_GE(sc.recall, 0.75);
   EXPECT_GE(sc.coverage, 0.85);
+}
+
+// Irregular sampling (jitter +-0.5 h, noise 0.1 h), like airborne scans: the default scales
+// (1, 1.5, 2) fail (measured recall 0.006: the confidence of flat areas is as noisy as at the
+// creases); scales (2, 3, 4) recover the creases with a band about twice as wide: measured
+// precision 0.963 within 3 mean spacings, recall 0.741.
+TEST(StructureTensorFeatures, IrregularSamplingWithWiderScales)
+{
+  umtest::SampleNoise n;
+  n.jitter = 0.5;
+  n.normal = 0.1;
+  const Sampled s = umtest::makeBuilding(0.05, n);
+  const Scores narrow = score(s, um::computeStructureTensorFeatures(s.points));
+  um::FeatureOptions o;
+  o.scales = { 2.0, 3.0, 4.0 };
+  const um::FeatureResult r = um::computeStructureTensorFeatures(s.points, o);
+  const Scores wide = score(s, r, 3.0);
+  std::printf("[irregular] default scales: precision %.3f recall %.3f; scales 2,3,4: precision "
+              "(3 spacings) %.3f recall %.3f coverage %.3f\n",
+    narrow.precision, narrow.recall, wide.precision, wide.recall, wide.coverage);
+  printClasses("irregular, scales 2,3,4", r);
+  EXPECT_GE(wide.precision, 0.9);
+  EXPECT_GE(wide.recall, 0.65);
 }
 
 // Relative mode is unit-free: x1000 and +1e6 leave the classes unchanged. Bit-identity is not
@@ -209,12 +286,12 @@ TEST(StructureTensorFeatures, FlatPlane)
     std::printf("[plane %s] interior features %zu / %zu, border row: features %zu boundary %zu "
                 "/ %zu\n",
       noiseCase ? "noisy" : "clean", interiorFeat, interior, borderFeat, borderBoundary, border);
-    // Measured: clean 0 / 36100 inside, 760 / 760 border points Boundary; noisy 28 / 36463
-    // inside, 762 / 762 border points detected of which 509 Boundary (the rest Edge: noise
+    // Measured: clean 0 / 36100 inside, 760 / 760 border points Boundary; noisy 0 / 36463
+    // inside, 762 / 762 border points detected of which 728 Boundary (the rest Edge: noise
     // lifts e1 above 0.2 e2).
     EXPECT_LE(double(interiorFeat), 0.001 * interior);
     EXPECT_GE(double(borderFeat), 0.95 * border);
-    EXPECT_GE(double(borderBoundary), (noiseCase ? 0.5 : 0.9) * border);
+    EXPECT_GE(double(borderBoundary), (noiseCase ? 0.85 : 0.9) * border);
   }
 }
 
