@@ -1049,11 +1049,18 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
   RW.clear();
   Nbrs.clear();
   TailU = -1;
+  if (V[w].head >= 0)
+  {
+    __builtin_prefetch(&F[V[w].head / 3]);
+  }
+  // The walks prefetch the neighbour records (memory-level parallelism for the marking below).
   walk(u,
     [&](std::int32_t c, std::int32_t f, std::int32_t k)
     {
       RU.push_back({ f, k });
       TailU = c;
+      __builtin_prefetch(&V[F[f].v[(k + 1) % 3]]);
+      __builtin_prefetch(&V[F[f].v[(k + 2) % 3]]);
     });
   TailW = -1;
   walk(w,
@@ -1061,6 +1068,8 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
     {
       RW.push_back({ f, k });
       TailW = c;
+      __builtin_prefetch(&V[F[f].v[(k + 1) % 3]]);
+      __builtin_prefetch(&V[F[f].v[(k + 2) % 3]]);
     });
   const std::uint32_t s = newStamp(3); // s: N(u) only, s+1: both, s+2: N(w) only
   std::size_t nu = 0, nw = 0, common = 0, shared = 0;
@@ -1287,6 +1296,10 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
     double raw;
     evalPair(u, x, q, &raw);
     NbrRaw[i] = static_cast<float>(raw);
+    if (HPos[x] >= 0)
+    {
+      __builtin_prefetch(&H[HPos[x]]);
+    }
     V[x].mark = base + i;
   }
   walk(u,
