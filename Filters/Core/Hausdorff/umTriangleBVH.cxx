@@ -471,22 +471,39 @@ void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads)
   }
   Nodes.shrink_to_fit();
 
-  Tris.resize(n);
   Ids.resize(n);
   SlotOf.resize(n);
-  parallelFor(
-    n,
-    [&](std::size_t s) {
-      const std::uint32_t t = refs[s].Id;
-      Ids[s] = static_cast<std::int32_t>(t);
-      SlotOf[t] = static_cast<std::uint32_t>(s);
-      const Tri& tri = mesh.triangles[t];
-      for (int v = 0; v < 3; ++v)
+  Corners.resize(n);
+  std::vector<std::uint32_t> remap(mesh.points.size(), std::numeric_limits<std::uint32_t>::max());
+  std::uint32_t used = 0;
+  for (std::size_t s = 0; s < n; ++s)
+  {
+    const std::uint32_t t = refs[s].Id;
+    Ids[s] = static_cast<std::int32_t>(t);
+    SlotOf[t] = static_cast<std::uint32_t>(s);
+    const Tri& tri = mesh.triangles[t];
+    for (int v = 0; v < 3; ++v)
+    {
+      std::uint32_t& m = remap[static_cast<std::size_t>(tri[v])];
+      if (m == std::numeric_limits<std::uint32_t>::max())
       {
-        const Vec3 q = mesh.points[static_cast<std::size_t>(tri[v])] - Origin;
-        Tris[s].V[3 * v + 0] = q.x();
-        Tris[s].V[3 * v + 1] = q.y();
-        Tris[s].V[3 * v + 2] = q.z();
+        m = used++;
+      }
+      Corners[s][v] = m;
+    }
+  }
+  std::vector<Ref>().swap(refs);
+  Verts.resize(3 * static_cast<std::size_t>(used));
+  parallelFor(
+    mesh.points.size(),
+    [&](std::size_t i) {
+      const std::uint32_t m = remap[i];
+      if (m != std::numeric_limits<std::uint32_t>::max())
+      {
+        const Vec3 q = mesh.points[i] - Origin; // the same arithmetic as the node boxes
+        Verts[3 * m + 0] = q.x();
+        Verts[3 * m + 1] = q.y();
+        Verts[3 * m + 2] = q.z();
       }
     },
     threads, 16384);
@@ -548,10 +565,8 @@ void TriangleBVH::search(
       const std::uint32_t end = node.First + node.Count;
       for (std::uint32_t s = node.First; s < end; ++s)
       {
-        const double* v = Tris[s].V;
         Vec3 cp;
-        const double d2 = closestPointOnTriangle(q, Eigen::Map<const Vec3>(v),
-          Eigen::Map<const Vec3>(v + 3), Eigen::Map<const Vec3>(v + 6), cp);
+        const double d2 = slotDistance2(q, s, cp);
         if (d2 < best2)
         {
           best2 = d2;
@@ -597,6 +612,14 @@ void TriangleBVH::search(
   }
 }
 
+double TriangleBVH::slotDistance2(const Vec3& q, std::size_t slot, Vec3& cp) const
+{
+  const auto& c = Corners[slot];
+  return closestPointOnTriangle(q, Eigen::Map<const Vec3>(&Verts[3 * std::size_t{ c[0] }]),
+    Eigen::Map<const Vec3>(&Verts[3 * std::size_t{ c[1] }]),
+    Eigen::Map<const Vec3>(&Verts[3 * std::size_t{ c[2] }]), cp);
+}
+
 TriangleBVH::Hit TriangleBVH::makeHit(double best2, std::int64_t slot, const Vec3& point) const
 {
   Hit hit;
@@ -636,10 +659,8 @@ TriangleBVH::Hit TriangleBVH::closestWithHint(const Vec3& p, std::int32_t hint) 
   }
   const Vec3 q = p - Origin;
   const std::uint32_t s = SlotOf[static_cast<std::size_t>(hint)];
-  const double* v = Tris[s].V;
   Vec3 point;
-  double best2 = closestPointOnTriangle(q, Eigen::Map<const Vec3>(v), Eigen::Map<const Vec3>(v + 3),
-    Eigen::Map<const Vec3>(v + 6), point);
+  double best2 = slotDistance2(q, s, point);
   std::int64_t slot = s;
   search(q, best2, slot, point);
   return makeHit(best2, slot, point);
@@ -651,27 +672,24 @@ double TriangleBVH::distanceToTriangle(const Vec3& p, std::int32_t triangle) con
   {
     throw Error("TriangleBVH::distanceToTriangle: triangle index out of range");
   }
-  const double* v = Tris[SlotOf[static_cast<std::size_t>(triangle)]].V;
-  return std::sqrt(pointTriangleDistanceSquared(p - Origin, Eigen::Map<const Vec3>(v),
-    Eigen::Map<const Vec3>(v + 3), Eigen::Map<const Vec3>(v + 6)));
+  Vec3 cp;
+  return std::sqrt(slotDistance2(p - Origin, SlotOf[static_cast<std::size_t>(triangle)], cp));
 }
 
 Eigen::AlignedBox3d TriangleBVH::bounds() const
 {
   Eigen::AlignedBox3d box;
-  for (const PackedTri& t : Tris)
+  for (std::size_t i = 0; i < Verts.size(); i += 3)
   {
-    for (int v = 0; v < 3; ++v)
-    {
-      box.extend(Eigen::Map<const Vec3>(t.V + 3 * v) + Origin);
-    }
+    box.extend(Eigen::Map<const Vec3>(&Verts[i]) + Origin);
   }
   return box;
 }
 
 std::size_t TriangleBVH::memoryBytes() const
 {
-  return Nodes.capacity() * sizeof(Node) + Tris.capacity() * sizeof(PackedTri) +
-    Ids.capacity() * sizeof(std::int32_t) + SlotOf.capacity() * sizeof(std::uint32_t);
+  return Nodes.capacity() * sizeof(Node) + Verts.capacity() * sizeof(double) +
+    Corners.capacity() * sizeof(Corners[0]) + Ids.capacity() * sizeof(std::int32_t) +
+    SlotOf.capacity() * sizeof(std::uint32_t);
 }
 } // namespace um

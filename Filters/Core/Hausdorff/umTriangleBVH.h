@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -79,9 +80,10 @@ void validateMesh(const TriangleMesh& mesh, const char* what, bool requireTriang
 /// Queries are const and thread-safe. Unreferenced points of the mesh are ignored (only the
 /// surface counts); degenerate triangles are kept and behave as segments or points.
 ///
-/// \bug Memory is about 110 bytes per triangle (a recentred double copy of every triangle is
-/// kept for fast leaf tests); ties between equidistant triangles are broken by traversal order,
-/// so `Hit::triangle` (not the distance) may depend on the query variant / hint used.
+/// \bug Memory is about 60 bytes per triangle plus 24 per used point (nodes, corner indices,
+/// index maps, a recentred double copy of the points); ties between equidistant triangles are
+/// broken by traversal order, so `Hit::triangle` (not the distance) may depend on the query variant
+/// / hint used.
 class TriangleBVH
 {
 public:
@@ -131,20 +133,20 @@ public:
 
 private:
   using Node = detail::BVHNode;
-  struct PackedTri
-  {
-    double V[9]; ///< recentred a, b, c
-  };
-
   void build(const TriangleMesh& mesh, int leafSize, int threads);
   /// Core traversal in recentred coordinates: improves (best2, bestSlot, bestPoint) in place.
   void search(const Vec3& q, double& best2, std::int64_t& bestSlot, Vec3& bestPoint) const;
   Hit makeHit(double best2, std::int64_t slot, const Vec3& point) const;
+  /// Squared distance from recentred q to the triangle in `slot`, closest point in `cp`.
+  double slotDistance2(const Vec3& q, std::size_t slot, Vec3& cp) const;
 
   std::vector<Node, detail::CacheAlignedAllocator<Node>> Nodes; ///< sibling pairs at even indices
-  std::vector<PackedTri> Tris;       ///< triangles in leaf order ("slots")
-  std::vector<std::int32_t> Ids;     ///< slot -> mesh triangle index
-  std::vector<std::uint32_t> SlotOf; ///< mesh triangle index -> slot
+  /// Recentred coordinates (x y z ...) of the points the triangles use, in first-use order of
+  /// the slots, so the corners of a leaf's triangles are close in memory.
+  std::vector<double> Verts;
+  std::vector<std::array<std::uint32_t, 3>> Corners; ///< per slot: corner indices into Verts/3
+  std::vector<std::int32_t> Ids;                     ///< slot -> mesh triangle index
+  std::vector<std::uint32_t> SlotOf;                 ///< mesh triangle index -> slot
   Vec3 Origin = Vec3::Zero();
   int Depth = 0;
 };

@@ -320,6 +320,7 @@ int main(int argc, char** argv)
   std::string pathB = dir + "ahn3_02533_poisson_d10.ply";
   int threads = 2;
   std::size_t faces = 0, check = 64;
+  int leaf = 4;
   bool shuffle = false; // permute the points of A (tests the query-order sensitivity)
   double translate = 0; // also run A->B with both meshes translated by this (precision)
   std::vector<std::string> pos;
@@ -330,6 +331,8 @@ int main(int argc, char** argv)
       threads = std::atoi(argv[++i]);
     else if (a == "--faces" && i + 1 < argc)
       faces = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--leaf" && i + 1 < argc)
+      leaf = std::atoi(argv[++i]);
     else if (a == "--shuffle")
       shuffle = true;
     else if (a == "--translate" && i + 1 < argc)
@@ -381,11 +384,11 @@ int main(int argc, char** argv)
     std::printf("read: %s, threads: %d\n", t.str().c_str(), threads);
 
     t = Timer{};
-    const um::TriangleBVH bvhB(B, 4, threads);
+    const um::TriangleBVH bvhB(B, leaf, threads);
     std::printf("BVH(B) build: %s  (%zu nodes, depth %d, %.1f MB)\n", t.str().c_str(),
       bvhB.nodeCount(), bvhB.depth(), bvhB.memoryBytes() / 1048576.0);
     t = Timer{};
-    const um::TriangleBVH bvhA(A, 4, threads);
+    const um::TriangleBVH bvhA(A, leaf, threads);
     std::printf("BVH(A) build: %s  (%zu nodes, depth %d, %.1f MB)\n", t.str().c_str(),
       bvhA.nodeCount(), bvhA.depth(), bvhA.memoryBytes() / 1048576.0);
     const double diag = bvhA.bounds().diagonal().norm();
