@@ -1,1 +1,52 @@
-# project-level tests
+# Project-level tests: the ParaView plugin in pvbatch (LoadPlugin and PV_PLUGIN_PATH), pvpython
+# and the ParaView GUI under Xvfb; the macro that builds the whole pipeline.
+add_subdirectory(Benchmarks)
+if(NOT URBANMESH_HAVE_PARAVIEW)
+  add_subdirectory(PCL)
+  return()
+endif()
+find_program(URBANMESH_PVBATCH pvbatch)
+find_program(URBANMESH_PVPYTHON pvpython)
+find_program(URBANMESH_PARAVIEW paraview)
+set(plugin "${URBANMESH_PLUGIN_DIR}/UrbanMesh/UrbanMesh.so")
+set(scan "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00717.ply")
+set(out "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${out}")
+
+if(URBANMESH_PVBATCH)
+  add_test(NAME UrbanMeshPlugin-pvbatch-LoadPlugin
+    COMMAND "${URBANMESH_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginPipeline.py"
+      --plugin "${plugin}" --input "${scan}")
+  add_test(NAME UrbanMeshPlugin-pvbatch-PV_PLUGIN_PATH
+    COMMAND "${URBANMESH_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginPipeline.py"
+      --input "${scan}")
+  set_tests_properties(UrbanMeshPlugin-pvbatch-PV_PLUGIN_PATH PROPERTIES
+    ENVIRONMENT "PV_PLUGIN_PATH=${URBANMESH_PLUGIN_DIR}/UrbanMesh")
+  add_test(NAME UrbanMeshPlugin-pvbatch-Macro
+    COMMAND "${URBANMESH_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPipelineMacro.py"
+      --plugin "${plugin}" --input "${scan}"
+      --macro "${PROJECT_SOURCE_DIR}/Plugin/Macros/UrbanMeshPipeline.py")
+endif()
+if(URBANMESH_PVPYTHON)
+  add_test(NAME UrbanMeshPlugin-pvpython-LoadPlugin
+    COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginPipeline.py"
+      --plugin "${plugin}" --input "${scan}")
+endif()
+if(URBANMESH_PARAVIEW AND URBANMESH_PVPYTHON)
+  # The GUI itself: loads the plugin, applies the whole pipeline, saves a screenshot; then the
+  # screenshot is checked not to be empty (many distinct colours, not only the background).
+  set(shot "${out}/UrbanMeshGUI.png")
+  add_test(NAME UrbanMeshPlugin-ParaViewGUI
+    COMMAND "${CMAKE_COMMAND}"
+      -DPARAVIEW=${URBANMESH_PARAVIEW} -DPVPYTHON=${URBANMESH_PVPYTHON}
+      -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/Python/GuiPipeline.py
+      -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckScreenshot.py
+      -DPLUGIN=${plugin} -DINPUT=${scan} -DSHOT=${shot}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunParaViewGUI.cmake")
+  set_tests_properties(UrbanMeshPlugin-ParaViewGUI PROPERTIES TIMEOUT 300)
+endif()
+get_property(_tests DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS _tests)
+  set_property(TEST ${t} APPEND PROPERTY LABELS "UrbanMesh;plugin")
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "URBANMESH_SHARED=${URBANMESH_SHARED_DIR}")
+endforeach()

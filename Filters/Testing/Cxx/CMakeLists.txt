@@ -11,17 +11,17 @@ target_link_libraries(UrbanMeshFiltersCxxTests PRIVATE um_synthetic)
 # Regression image tests against baselines committed in Testing/Data/Baseline. They are added by
 # hand (not vtk_add_test_cxx) so that a missing baseline fails instead of passing silently.
 if(TARGET VTK::TestingRendering AND TARGET VTK::RenderingOpenGL2 AND TARGET VTK::InteractionStyle)
-  foreach(name TestPipelineImage)
-    add_executable(${name} ${name}.cxx)
-    target_link_libraries(${name} PRIVATE
-      UrbanMesh::Filters um_synthetic VTK::TestingRendering VTK::RenderingOpenGL2
-      VTK::InteractionStyle VTK::RenderingCore VTK::FiltersCore)
-    vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-    add_test(NAME UrbanMeshFilters-${name}
-      COMMAND ${name}
+  add_executable(TestFilterImages TestFilterImages.cxx)
+  target_link_libraries(TestFilterImages PRIVATE
+    UrbanMesh::Filters um_synthetic VTK::TestingRendering VTK::RenderingOpenGL2
+    VTK::InteractionStyle VTK::RenderingCore VTK::FiltersCore VTK::IOPLY)
+  vtk_module_autoinit(TARGETS TestFilterImages MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  foreach(stage poisson features decimate compare pipeline)
+    add_test(NAME UrbanMeshFilters-Image-${stage}
+      COMMAND TestFilterImages ${stage}
         -D "${URBANMESH_SHARED_DIR}"
         -T "${CMAKE_BINARY_DIR}/Testing/Temporary"
-        -V "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/${name}.png")
-    set_tests_properties(UrbanMeshFilters-${name} PROPERTIES LABELS "UrbanMesh;rendering")
+        -V "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline/TestFilterImages-${stage}.png")
+    set_tests_properties(UrbanMeshFilters-Image-${stage} PROPERTIES LABELS "UrbanMesh;rendering")
   endforeach()
 endif()

@@ -1,1 +1,23 @@
-# Python tests of the wrapped module
+# Python tests of the wrapped module: pvpython in the ParaView flavour (ParaView's vtkmodules),
+# Debian's /usr/bin/python3 with stock vtkmodules otherwise.
+if(URBANMESH_HAVE_PARAVIEW)
+  find_program(URBANMESH_PVPYTHON pvpython)
+  set(_python "${URBANMESH_PVPYTHON}")
+else()
+  set(_python "${Python3_EXECUTABLE}")
+endif()
+if(NOT _python)
+  message(WARNING "No Python interpreter for the wrapped module: its tests are not added.")
+  return()
+endif()
+set(URBANMESH_PYTHON_ENV
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${URBANMESH_PYTHON_DIR}"
+  "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
+  "URBANMESH_SHARED=${URBANMESH_SHARED_DIR}")
+set(URBANMESH_PYTHON_ENV "${URBANMESH_PYTHON_ENV}" PARENT_SCOPE)
+foreach(name TestWrappedFilters)
+  add_test(NAME UrbanMeshFiltersPython-${name}
+    COMMAND "${_python}" "${CMAKE_CURRENT_SOURCE_DIR}/${name}.py")
+  set_tests_properties(UrbanMeshFiltersPython-${name} PROPERTIES
+    LABELS "UrbanMesh;python" ENVIRONMENT "${URBANMESH_PYTHON_ENV}")
+endforeach()

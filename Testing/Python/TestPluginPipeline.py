@@ -1,0 +1,48 @@
+"""The UrbanMesh plugin in pvbatch/pvpython: the four filters exist in paraview.simple (loaded
+with LoadPlugin, or found through PV_PLUGIN_PATH), run as a pipeline on a real scan, and give
+sane results."""
+import argparse
+import math
+import sys
+
+from paraview.simple import *  # noqa: F401,F403
+from paraview import servermanager as sm
+
+parser = argparse.ArgumentParser()
+parser.add_argument("--plugin", help="UrbanMesh.so; without it PV_PLUGIN_PATH must find it")
+parser.add_argument("--input", required=True)
+args = parser.parse_args()
+if args.plugin:
+    LoadPlugin(args.plugin, remote=False, ns=globals())
+
+
+def check(cond, what):
+    if not cond:
+        print("FAILED:", what)
+        sys.exit(1)
+
+
+for name in ("PoissonSurface", "StructureTensorFeatures", "FeaturePreservingDecimate",
+             "HausdorffCompare"):
+    check(name in globals(), name + " is in paraview.simple")
+
+scan = PLYReader(FileNames=[args.input])
+surface = PoissonSurface(Input=scan, Depth=7, TrimDistance=1.5)
+features = StructureTensorFeatures(Input=surface)
+decimated = FeaturePreservingDecimate(Input=features, TargetReduction=0.9)
+compare = HausdorffCompare(Reference=surface, Compared=decimated)
+compare.UpdatePipeline()
+
+faces = surface.GetDataInformation().GetNumberOfCells()
+kept = decimated.GetDataInformation().GetNumberOfCells()
+check(faces > 1000, "Poisson surface has faces (%d)" % faces)
+check(abs(kept - 0.1 * faces) <= 2, "decimated to 10%% (%d of %d)" % (kept, faces))
+mask = features.PointData["IsFeature"]
+check(mask is not None and mask.GetRange()[1] == 1, "features marked")
+table = sm.Fetch(compare, 2)
+hausdorff = table.GetColumnByName("Hausdorff").GetValue(0)
+ratio = table.GetColumnByName("CompressionRatio").GetValue(0)
+check(math.isfinite(hausdorff) and hausdorff > 0, "finite Hausdorff distance (%g)" % hausdorff)
+check(abs(ratio - kept / faces) < 1e-9, "compression ratio")
+print("faces %d -> %d, Hausdorff %.4f m, ratio %.3f" % (faces, kept, hausdorff, ratio))
+print("PASSED")
