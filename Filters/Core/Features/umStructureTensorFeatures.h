@@ -188,7 +188,11 @@ constexpr std::size_t kMinFeaturePoints = 10;
 ///      areas (few points per sphere at scales 1-2) is as noisy as at creases, the median
 ///      rule lifts T_R and the default scales fail; scales {2,3,4} recover 0.96 (within 3
 ///      spacings) / 0.74 on jitter 0.5 h, with a feature band twice as wide. Airborne scans
-///      (city3d) are that irregular: use wider scales there. Under noise many Edge points of
+///      (city3d) are that irregular: use wider scales there (visual check on ahn3_02533.ply:
+///      default scales give scattered points, {2,3,4} the outline and every sawtooth roof
+///      step; on its Poisson mesh the default scales already find both, {2,3,4} picks up
+///      Poisson bumps). Wider scales hold more than maxCachedNeighbours neighbours, so the
+///      searches are repeated (~3.5x the CPU time). Under noise many Edge points of
 ///      a crease read as Corner (noise lifts e0; corner precision 0.90 clean, ~0.35 noisy).
 ///      The median rule assumes features are fewer than half the points. On untrimmed Poisson
 ///      meshes the invented blob surfaces are detected too. Feature bands are about two

@@ -1,4 +1,4 @@
-// um_features_bench [file.ply ...] [--threads N] [--dump prefix]: time, peak RSS (VmHWM) and class counts of
+// um_features_bench [file.ply ...] [--threads N] [--scales a,b,c] [--dump prefix]: time, peak RSS (VmHWM) and class counts of
 // um::computeStructureTensorFeatures on binary little-endian PLY vertices (float x y z first;
 // further vertex properties and faces are skipped). Default files: the shared seed-scale mesh
 // ahn3_02533_poisson_d11.ply and the point cloud city3d/ahn3_02533.ply. Not a test.
@@ -115,12 +115,21 @@ int main(int argc, char** argv)
   std::vector<std::string> files;
   int threads = 0;
   std::string dumpPrefix;
+  std::vector<double> scales = um::FeatureOptions().scales;
   for (int a = 1; a < argc; ++a)
   {
     if (std::strcmp(argv[a], "--threads") == 0 && a + 1 < argc)
       threads = std::atoi(argv[++a]);
     else if (std::strcmp(argv[a], "--dump") == 0 && a + 1 < argc)
       dumpPrefix = argv[++a];
+    else if (std::strcmp(argv[a], "--scales") == 0 && a + 1 < argc)
+    {
+      scales.clear();
+      std::stringstream ss(argv[++a]);
+      std::string item;
+      while (std::getline(ss, item, ','))
+        scales.push_back(std::atof(item.c_str()));
+    }
     else
       files.push_back(argv[a]);
   }
@@ -142,6 +151,7 @@ int main(int argc, char** argv)
     const long rssBefore = peakRssKb();
     um::FeatureOptions o;
     o.threads = threads;
+    o.scales = scales;
     std::vector<std::pair<double, double>> phases; // (progress, seconds since start)
     const auto tp0 = std::chrono::steady_clock::now();
     o.progress = [&](double f) {
