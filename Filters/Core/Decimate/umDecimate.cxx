@@ -22,6 +22,10 @@
 #include <limits>
 #include <sstream>
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 namespace um
 {
 namespace
@@ -150,6 +154,24 @@ double optimalPlacement(const Quadric& Q, const Vec3& pa, const Vec3& pb, Vec3& 
   }
   out = p;
   return cOpt;
+}
+
+// Reserves a vector's storage and, on Linux, asks for transparent huge pages on it before it is
+// touched: the collapse loop reads vertex and face records at random, so TLB misses matter.
+template <class T>
+void reserveHuge(std::vector<T>& v, std::size_t n)
+{
+  v.reserve(n);
+#ifdef __linux__
+  constexpr std::uintptr_t huge = 2u << 20;
+  const auto b = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t e = b + n * sizeof(T);
+  const std::uintptr_t ab = (b + huge - 1) & ~(huge - 1);
+  if (e > ab + huge)
+  {
+    madvise(reinterpret_cast<void*>(ab), (e - ab) & ~(huge - 1), MADV_HUGEPAGE);
+  }
+#endif
 }
 
 inline double triQuality(const Vec3& a, const Vec3& b, const Vec3& c, double area2)
@@ -564,6 +586,7 @@ void Decimator::buildTopology()
       start[v + 1] += start[v];
     }
     NF = nf;
+    reserveHuge(F, NF);
     F.resize(NF);
     for (const Tri& t : In.triangles)
     {
@@ -579,6 +602,7 @@ void Decimator::buildTopology()
   std::vector<std::int32_t>().swap(work);
 
   LiveFaces = NF;
+  reserveHuge(V, NV);
   V.resize(NV);
   for (Vertex& x : V)
   {
@@ -615,6 +639,7 @@ void Decimator::buildTopology()
     V[v].flags = fl;
     SrcA[v] = SrcB[v] = o;
   }
+  reserveHuge(HPos, NV);
   HPos.assign(NV, -1);
 }
 
@@ -810,7 +835,7 @@ void Decimator::initialCosts()
     Opt.threads, 4096);
 
   H.clear();
-  H.reserve(NV);
+  reserveHuge(H, NV);
   for (std::size_t v = 0; v < NV; ++v)
   {
     if (V[v].partner >= 0 && best[v] < std::numeric_limits<float>::infinity())

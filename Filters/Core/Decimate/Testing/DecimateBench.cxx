@@ -3,6 +3,7 @@
 // peak RSS (VmHWM), face counts, non-manifold edges and orientation conflicts.
 #include "umDecimate.h"
 #include "umDecimateTestUtil.h"
+#include "umKdTree.h"
 
 #include <chrono>
 #include <cstdio>
@@ -35,18 +36,54 @@ long vmHWMkB()
 }
 } // namespace
 
+// Flips: output faces whose normal points against the normal of the input face whose centroid
+// is nearest to their centroid.
+void evaluate(const um::TriangleMesh& mesh, const um::TriangleMesh& out)
+{
+  const auto st = umtest::edgeStats(out);
+  std::printf(
+    "  eval: faces %zu, non-manifold edges %zu, boundary edges %zu, orientation conflicts "
+    "%zu\n",
+    out.triangles.size(), st.nonManifold, st.boundary, umtest::orientationConflicts(out));
+  std::vector<um::Vec3> cent(mesh.triangles.size());
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+  {
+    const auto& t = mesh.triangles[f];
+    cent[f] = (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3.0;
+  }
+  um::KdTree tree(cent);
+  std::vector<std::uint32_t> idx;
+  std::vector<double> d2;
+  std::size_t flips = 0, strong = 0;
+  for (const auto& t : out.triangles)
+  {
+    const um::Vec3 c = (out.points[t[0]] + out.points[t[1]] + out.points[t[2]]) / 3.0;
+    const um::Vec3 n = umtest::faceNormal(out, t).normalized();
+    tree.knn(c, 1, idx, d2);
+    const um::Vec3 m = umtest::faceNormal(mesh, mesh.triangles[idx[0]]).normalized();
+    const double dot = n.dot(m);
+    flips += dot < 0;
+    strong += dot < -0.5;
+  }
+  std::printf("  eval: faces facing against the input face of nearest centroid: %zu (%zu with dot "
+              "< -0.5)\n",
+    flips, strong);
+}
+
 int main(int argc, char** argv)
 {
   std::string path =
     std::string(URBANMESH_SHARED_DEFAULT) + "/data/meshes/ahn3_02533_poisson_d11.ply";
   std::vector<double> keep;
   int threads = 0;
-  std::string outPrefix;
+  std::string outPrefix, evalPath;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     if (a == "--threads" && i + 1 < argc)
       threads = std::stoi(argv[++i]);
+    else if (a == "--eval" && i + 1 < argc)
+      evalPath = argv[++i];
     else if (a == "--out" && i + 1 < argc)
       outPrefix = argv[++i];
     else if (a.size() > 4 && a.substr(a.size() - 4) == ".ply")
@@ -65,6 +102,12 @@ int main(int argc, char** argv)
     std::printf("input %s: %zu points, %zu faces, read %.2f s, VmHWM after read %.1f MB\n",
       path.c_str(), mesh.points.size(), mesh.triangles.size(),
       std::chrono::duration<double>(t1 - t0).count(), rssRead / 1024.0);
+    if (!evalPath.empty())
+    {
+      std::printf("evaluating %s against the input\n", evalPath.c_str());
+      evaluate(mesh, umtest::readPly(evalPath));
+      return 0;
+    }
     const auto in = umtest::edgeStats(mesh);
     std::printf(
       "input edges %zu, boundary %zu, non-manifold %zu\n", in.edges, in.boundary, in.nonManifold);
@@ -90,6 +133,7 @@ int main(int argc, char** argv)
                   "rejected link %zu topo %zu normal %zu quality %zu, meanVertexCost %.3g\n",
         st.nonManifold, st.boundary, umtest::orientationConflicts(r.mesh), r.rejectedLink,
         r.rejectedTopology, r.rejectedNormal, r.rejectedQuality, r.meanVertexCost);
+      evaluate(mesh, r.mesh);
       if (!outPrefix.empty())
         umtest::writePlyAscii(outPrefix + std::to_string(k) + ".ply", r.mesh);
     }
