@@ -7,6 +7,9 @@
 #include "umParallel.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -20,6 +23,13 @@ namespace um
 namespace
 {
 using u64 = std::uint64_t;
+
+/// A sample goes one level deeper while the 3x3x3 cell neighbourhood of its cell at that depth
+/// holds at least kDensityDivisor * samplesPerNode samples. A plane through the neighbourhood
+/// crosses about 9 cells, so this asks for about samplesPerNode / 3 samples per cell crossed;
+/// the divisor was calibrated so that face counts match PCL's Poisson (PoissonRecon 4) for the
+/// same depth / samplesPerNode on airborne clouds.
+constexpr double kDensityDivisor = 3.0;
 
 // ---------------------------------------------------------------- Morton keys, hash index
 inline u64 spread3(u64 v)
@@ -111,6 +121,44 @@ private:
   u64 Mask = 15;
 };
 
+/// Map from Morton keys to indices: a hash of aligned 8x8x8 bricks, each a dense array of 512
+/// indices. Neighbouring keys mostly share a brick, so lookups stay in cache.
+class BrickIndex
+{
+public:
+  /// @param keys Morton keys (any order), value = position in the array
+  void build(const std::vector<u64>& keys)
+  {
+    std::vector<u64> bricks;
+    bricks.reserve(keys.size() / 64 + 1);
+    for (u64 k : keys)
+    {
+      if (bricks.empty() || bricks.back() != (k >> 9))
+      {
+        bricks.push_back(k >> 9);
+      }
+    }
+    std::sort(bricks.begin(), bricks.end());
+    bricks.erase(std::unique(bricks.begin(), bricks.end()), bricks.end());
+    Bricks.build(bricks);
+    Dense.assign(bricks.size() * 512, -1);
+    for (std::size_t i = 0; i < keys.size(); ++i)
+    {
+      const std::int32_t b = Bricks.find(keys[i] >> 9);
+      Dense[std::size_t(b) * 512 + (keys[i] & 511)] = static_cast<std::int32_t>(i);
+    }
+  }
+  std::int32_t find(u64 key) const
+  {
+    const std::int32_t b = Bricks.find(key >> 9);
+    return b < 0 ? -1 : Dense[std::size_t(b) * 512 + (key & 511)];
+  }
+
+private:
+  KeyIndex Bricks;
+  std::vector<std::int32_t> Dense;
+};
+
 // ---------------------------------------------------------------- octree levels
 struct Level
 {
@@ -118,13 +166,15 @@ struct Level
   int res = 1; // cells per axis; nodes per axis res + 1
   double h = 1;
   std::vector<u64> cells; // Morton keys, sorted
-  KeyIndex cellIdx;
+  BrickIndex cellIdx;
   std::vector<std::uint8_t> refined;
-  std::vector<u64> nodes; // Morton keys of node coordinates, sorted
-  KeyIndex nodeIdx;
+  std::vector<u64> nodes; // Morton keys of node coordinates: active nodes first, then the
+                          // hanging ("ghost") ones, each part in Morton order
+  std::size_t nActive = 0;
+  BrickIndex nodeIdx;
   std::vector<std::uint8_t> active; // all adjacent in-domain cells are in this level
   std::vector<std::uint8_t> combo;  // boundary case 0..26 (13: interior)
-  std::vector<std::int32_t> nbr;    // 27 per node, -1 when absent
+  std::vector<std::int32_t> nbr;    // 27 per active node, -1 when absent
   std::vector<double> x;            // nodal values of the implicit function
   std::vector<double> b;            // right-hand side
 
@@ -305,15 +355,10 @@ struct Solver
         sval[s] = acc * S.sampleW[s];
       },
       threads, 4096);
-    const std::size_t n = L.nodes.size();
+    const std::size_t n = L.nActive;
     parallelFor(
       n,
       [&](std::size_t i) {
-        if (!L.active[i])
-        {
-          out[i] = 0;
-          return;
-        }
         const double* w = &st.L[L.combo[i] * 27];
         const std::int32_t* nb = &L.nbr[i * 27];
         double acc = 0;
@@ -564,7 +609,7 @@ struct Reconstructor
           continue;
         }
         const std::size_t u = std::lower_bound(uniq.begin(), uniq.end(), cells[i]) - uniq.begin();
-        const double est = block[u] / 9.0;
+        const double est = block[u] / kDensityDivisor;
         if (d == L0 || est >= opt.samplesPerNode)
         {
           sdepth[i] = d;
@@ -573,6 +618,21 @@ struct Reconstructor
         else
         {
           stopped[i] = 1;
+        }
+      }
+    }
+    if (std::getenv("UM_POISSON_VERBOSE"))
+    {
+      std::vector<std::size_t> hist(D + 1, 0);
+      for (int s : sdepth)
+      {
+        ++hist[s];
+      }
+      for (int d = 0; d <= D; ++d)
+      {
+        if (hist[d])
+        {
+          std::fprintf(stderr, "[poisson] samples at depth %d: %zu\n", d, hist[d]);
         }
       }
     }
@@ -598,37 +658,55 @@ struct Reconstructor
           }
     }
     std::sort(keys.begin(), keys.end());
-    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-    L.nodes.swap(keys);
+    // a node is active when all its in-domain adjacent cells exist: count them by run length
+    std::vector<u64> act, ghost;
+    for (std::size_t i = 0; i < keys.size();)
+    {
+      std::size_t j = i;
+      while (j < keys.size() && keys[j] == keys[i])
+      {
+        ++j;
+      }
+      const I3 c = demorton(keys[i]);
+      int expect = 1;
+      for (int a = 0; a < 3; ++a)
+      {
+        expect *= (c[a] > 0 && c[a] < L.res) ? 2 : 1;
+      }
+      (static_cast<int>(j - i) == expect ? act : ghost).push_back(keys[i]);
+      i = j;
+    }
+    keys = {};
+    L.nActive = act.size();
+    L.nodes.swap(act);
+    L.nodes.insert(L.nodes.end(), ghost.begin(), ghost.end());
+    ghost = {};
     L.nodeIdx.build(L.nodes);
     const std::size_t n = L.nodes.size();
     L.active.assign(n, 0);
+    std::fill(L.active.begin(), L.active.begin() + L.nActive, 1);
     L.combo.assign(n, 13);
-    L.nbr.assign(n * 27, -1);
+    L.nbr.assign(L.nActive * 27, -1);
     parallelFor(
       n,
       [&](std::size_t i) {
         const I3 c = demorton(L.nodes[i]);
         L.combo[i] = static_cast<std::uint8_t>(boundaryCase(c[0], L.res) +
           3 * boundaryCase(c[1], L.res) + 9 * boundaryCase(c[2], L.res));
-        bool act = true;
-        for (int k = 0; k < 2 && act; ++k)
-          for (int j = 0; j < 2 && act; ++j)
-            for (int m = 0; m < 2 && act; ++m)
-            {
-              const I3 q{ c[0] - m, c[1] - j, c[2] - k };
-              if (L.inCells(q) && L.cellIdx.find(morton(q)) < 0)
-              {
-                act = false;
-              }
-            }
-        L.active[i] = act ? 1 : 0;
+        if (i >= L.nActive)
+        {
+          return;
+        }
+        std::int32_t* row = &L.nbr[i * 27];
+        row[13] = static_cast<std::int32_t>(i);
         for (int dz = -1; dz <= 1; ++dz)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
             {
-              L.nbr[i * 27 + offsetIndex(dx, dy, dz)] =
-                L.findNode({ c[0] + dx, c[1] + dy, c[2] + dz });
+              if (dx || dy || dz)
+              {
+                row[offsetIndex(dx, dy, dz)] = L.findNode({ c[0] + dx, c[1] + dy, c[2] + dz });
+              }
             }
       },
       threads, 2048);
@@ -756,11 +834,11 @@ struct Reconstructor
             }
           }
     }
-    auto applyG = [&](const Level& L, const std::vector<Vec3>& v, std::vector<double>& out, bool add) {
+    auto applyG = [&](const Level& L, const std::vector<Vec3>& v, std::vector<double>& out) {
       const Stencils st(L.h);
       const double inv = 1.0 / (L.h * L.h * L.h);
       parallelFor(
-        L.nodes.size(),
+        L.nActive,
         [&](std::size_t i) {
           const Vec3* g = &st.G[L.combo[i] * 27];
           const std::int32_t* nb = &L.nbr[i * 27];
@@ -772,11 +850,11 @@ struct Reconstructor
               acc += g[o].dot(v[nb[o]]);
             }
           }
-          out[i] = (add ? out[i] : 0.0) + acc * inv;
+          out[i] += acc * inv;
         },
         threads, 4096);
     };
-    // top-down: shallower splats prolonged
+    // top-down: shallower splats prolonged to every level, b_d = G_d * vco_d
     std::vector<Vec3> vco(lv[0].nodes.size(), Vec3::Zero()), vnext;
     for (int d = 0; d <= D; ++d)
     {
@@ -802,17 +880,40 @@ struct Reconstructor
         vco.swap(vnext);
       }
       L.b.assign(L.nodes.size(), 0.0);
-      applyG(L, vco, L.b, false);
+      applyG(L, vco, L.b);
     }
     vco = {};
     vnext = {};
-    // bottom-up: deeper splats restricted
+    // bottom-up: own splats (G scattered from the splat nodes, which are all active) plus the
+    // restriction of the finer levels' part
     std::vector<double> bf, bcoarse;
     for (int d = D; d >= 0; --d)
     {
       Level& L = lv[d];
+      const Stencils st(L.h);
+      const double inv = 1.0 / (L.h * L.h * L.h);
       bcoarse.assign(L.nodes.size(), 0.0);
-      applyG(L, vown[d], bcoarse, false);
+      for (std::size_t k = 0; k < L.nodes.size(); ++k)
+      {
+        const Vec3& v = vown[d][k];
+        if (v.isZero(0))
+        {
+          continue;
+        }
+        if (k >= L.nActive)
+        {
+          throw Error("reconstructScreenedPoisson: internal error (splat on a hanging node)");
+        }
+        const std::int32_t* nb = &L.nbr[k * 27];
+        for (int o = 0; o < 27; ++o)
+        {
+          const std::int32_t i = nb[o];
+          if (i >= 0)
+          {
+            bcoarse[i] += st.G[L.combo[i] * 27 + (26 - o)].dot(v) * inv;
+          }
+        }
+      }
       if (d < D)
       {
         const Level& F = lv[d + 1];
@@ -929,8 +1030,19 @@ struct Reconstructor
       const Screening S = screening(L);
       Solver solver{ st, L, S, threads, {} };
       const bool full = d <= L0;
-      solver.solve(full ? 2000 : opt.cgIterations, full ? 1e-7 : opt.cgTolerance);
+      const int its = solver.solve(full ? 2000 : opt.cgIterations, full ? 1e-7 : opt.cgTolerance);
+      if (std::getenv("UM_POISSON_VERBOSE"))
+      {
+        std::size_t act = 0;
+        for (std::uint8_t a : L.active)
+        {
+          act += a;
+        }
+        std::fprintf(stderr, "[poisson] level %2d cells %9zu nodes %9zu active %9zu samples %8zu cg %d\n", d,
+          L.cells.size(), L.nodes.size(), act, S.sampleW.size(), its);
+      }
       L.b = {};
+      L.nbr = {}; // not needed after the level's solve
       reportProgress(opt.progress, 0.2 + 0.5 * (d + 1) / (D + 1));
     }
   }
@@ -1394,11 +1506,28 @@ struct Reconstructor
       },
       threads);
     // merge in chunk order: shared edge vertices by key, centre vertices appended
+    auto byKey = [](const EdgeVertex& x, const EdgeVertex& y) { return x.key < y.key; };
+    auto sameKey = [](const EdgeVertex& x, const EdgeVertex& y) { return x.key == y.key; };
+    parallelFor(
+      outs.size(),
+      [&](std::size_t c) {
+        std::vector<EdgeVertex>& v = outs[c].verts;
+        std::sort(v.begin(), v.end(), byKey);
+        v.erase(std::unique(v.begin(), v.end(), sameKey), v.end());
+        v.shrink_to_fit();
+      },
+      threads, 1);
     std::vector<EdgeVertex> all;
-    std::size_t nt = 0, nc = 0;
+    std::size_t nt = 0, nc = 0, nvAll = 0;
     for (const ChunkOut& o : outs)
     {
+      nvAll += o.verts.size();
+    }
+    all.reserve(nvAll);
+    for (ChunkOut& o : outs)
+    {
       all.insert(all.end(), o.verts.begin(), o.verts.end());
+      o.verts = {};
       nt += o.tris.size();
       nc += o.centres.size();
     }
@@ -1499,19 +1628,47 @@ PoissonResult reconstructScreenedPoisson(
 {
   validate(points, normals, options);
   reportProgress(options.progress, 0.0);
+  const bool verbose = std::getenv("UM_POISSON_VERBOSE") != nullptr;
+  auto tick = std::chrono::steady_clock::now();
+  auto stage = [&](const char* name) {
+    if (verbose)
+    {
+      const auto now = std::chrono::steady_clock::now();
+      long rss = 0, hwm = 0;
+      if (FILE* st = std::fopen("/proc/self/status", "r"))
+      {
+        char line[256];
+        while (std::fgets(line, sizeof line, st))
+        {
+          std::sscanf(line, "VmRSS: %ld", &rss);
+          std::sscanf(line, "VmHWM: %ld", &hwm);
+        }
+        std::fclose(st);
+      }
+      std::fprintf(stderr, "[poisson] %-12s %.3f s  RSS %.1f MB  peak %.1f MB\n", name,
+        std::chrono::duration<double>(now - tick).count(), rss / 1024.0, hwm / 1024.0);
+      tick = now;
+    }
+  };
   Reconstructor R(options);
   R.D = options.depth;
   R.L0 = std::min(options.fullDepth, options.depth);
   R.threads = resolveThreads(options.threads);
   R.normalise(points, normals);
   R.sampleDepths();
+  stage("depths");
   R.buildOctree();
+  stage("octree");
   R.buildRhs();
+  stage("rhs");
   R.solve();
+  stage("solve");
   R.computeIso();
+  stage("iso");
   reportProgress(options.progress, 0.75);
   PoissonResult result;
   result.mesh = R.extract();
+  stage("extract");
   result.isoValue = R.iso;
   result.maxDepthUsed = *std::max_element(R.sdepth.begin(), R.sdepth.end());
   reportProgress(options.progress, 0.9);
@@ -1542,8 +1699,17 @@ PoissonResult reconstructScreenedPoisson(
           result.sampleDensity[i] = static_cast<float>(within.size());
           if (options.outputNormals)
           {
+            // central differences over one leaf cell each way: smoother than the gradient of
+            // the single trilinear cell the vertex lies on
+            const double hl = R.lv[R.leafAt(p).first].h;
             Vec3 g;
-            R.evaluate(p, &g);
+            for (int a = 0; a < 3; ++a)
+            {
+              Vec3 q0 = p, q1 = p;
+              q0[a] = std::max(0.0, p[a] - hl);
+              q1[a] = std::min(1.0, p[a] + hl);
+              g[a] = (R.evaluate(q1, nullptr) - R.evaluate(q0, nullptr)) / (q1[a] - q0[a]);
+            }
             const double len = g.norm();
             result.normals[i] = len > 0 ? Vec3(g / len) : Vec3(0, 0, 1);
           }
@@ -1551,6 +1717,7 @@ PoissonResult reconstructScreenedPoisson(
       },
       R.threads);
   }
+  stage("per-vertex");
   for (Vec3& p : result.mesh.points)
   {
     p = (p - Vec3::Constant(0.5)) * R.worldScale + R.centre;
