@@ -8,6 +8,7 @@
 #include <emmintrin.h>
 #endif
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <string>
 
@@ -139,15 +140,40 @@ struct alignas(16) FBox
   }
 };
 
-/// A triangle during the build: its box, centroid (of the box) and index; moved, not indexed,
-/// so every pass over a node's range is sequential in memory. 48 bytes.
+/// A triangle during the build: its box, with its index in the unused 4th lane of Box.Lo (a
+/// bit copy). Moved, not indexed, so every pass over a node's range is sequential in memory.
+/// 32 bytes. Its centroid is the centre of the box, computed on the fly.
 struct alignas(16) Ref
 {
   FBox Box;
-  float C[3];
-  std::uint32_t Id; ///< 4th lane of C: grown into centroid boxes' unused lane, never read there
+  std::uint32_t id() const
+  {
+    std::uint32_t v;
+    std::memcpy(&v, &Box.Lo[3], sizeof v);
+    return v;
+  }
+  void setId(std::uint32_t v) { std::memcpy(&Box.Lo[3], &v, sizeof v); }
+  /// centre of the box in out[0..2] (out: 16-byte aligned, 4 floats; out[3] unspecified)
+  void centroid(float* out) const
+  {
+#ifdef __SSE2__
+    const __m128 h = _mm_set1_ps(0.5f);
+    _mm_store_ps(
+      out, _mm_add_ps(_mm_mul_ps(h, _mm_load_ps(Box.Lo)), _mm_mul_ps(h, _mm_load_ps(Box.Hi))));
+#else
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = 0.5f * Box.Lo[k] + 0.5f * Box.Hi[k];
+    }
+    out[3] = 0.0f;
+#endif
+  }
+  float centroid(int k) const
+  {
+    return 0.5f * Box.Lo[k] + 0.5f * Box.Hi[k];
+  }
 };
-static_assert(sizeof(Ref) == 48, "Ref layout");
+static_assert(sizeof(Ref) == 32, "Ref layout");
 
 struct Range
 {
@@ -164,9 +190,11 @@ inline int binOf(float c, float lo, float scale)
 /// Bins of the three axes for one ref (same arithmetic as binOf).
 inline void binsOf(const Ref& ref, const FBox& cent, const float* scale4, int* out)
 {
+  alignas(16) float c[4];
+  ref.centroid(c);
 #ifdef __SSE2__
   const __m128 t =
-    _mm_mul_ps(_mm_sub_ps(_mm_load_ps(ref.C), _mm_load_ps(cent.Lo)), _mm_load_ps(scale4));
+    _mm_mul_ps(_mm_sub_ps(_mm_load_ps(c), _mm_load_ps(cent.Lo)), _mm_load_ps(scale4));
   alignas(16) std::int32_t idx[4];
   _mm_store_si128(reinterpret_cast<__m128i*>(idx), _mm_cvttps_epi32(t));
   for (int k = 0; k < 3; ++k)
@@ -176,7 +204,7 @@ inline void binsOf(const Ref& ref, const FBox& cent, const float* scale4, int* o
 #else
   for (int k = 0; k < 3; ++k)
   {
-    out[k] = binOf(ref.C[k], cent.Lo[k], scale4[k]);
+    out[k] = binOf(c[k], cent.Lo[k], scale4[k]);
   }
 #endif
 }
@@ -187,7 +215,9 @@ FBox boxOf(const Ref* refs, std::uint32_t b, std::uint32_t e, FBox* cent)
   for (std::uint32_t i = b; i < e; ++i)
   {
     box.grow(refs[i].Box);
-    cent->grow(refs[i].C);
+    alignas(16) float c[4];
+    refs[i].centroid(c);
+    cent->grow(c);
   }
   return box;
 }
@@ -208,7 +238,7 @@ bool splitRange(std::vector<Ref>& refs, const Range& r, int leafSize, Range& lef
   {
     struct Bin
     {
-      FBox B, C;
+      FBox B;
       std::uint32_t N = 0;
     };
     Bin bins[3][kBins];
@@ -230,7 +260,6 @@ bool splitRange(std::vector<Ref>& refs, const Range& r, int leafSize, Range& lef
         Bin& bin = bins[k][b[k]];
         bin.N++;
         bin.B.grow(ref.Box);
-        bin.C.grow(ref.C);
       }
     }
     double bestCost = std::numeric_limits<double>::infinity();
@@ -273,22 +302,64 @@ bool splitRange(std::vector<Ref>& refs, const Range& r, int leafSize, Range& lef
     }
     if (bestAxis >= 0)
     {
-      Ref* it = std::partition(data + r.Begin, data + r.End, [&](const Ref& ref) {
+      // Partition (Hoare style, deterministic), growing the children's centroid boxes.
+      auto goesLeft = [&](const Ref& ref) {
         int bb[3];
         binsOf(ref, r.Cent, scale, bb);
         return bb[bestAxis] < bestBin;
-      });
-      mid = static_cast<std::uint32_t>(it - data);
+      };
+      FBox leftCent, rightCent;
+      Ref* i = data + r.Begin;
+      Ref* j = data + r.End;
+      for (;;)
+      {
+        while (i < j && goesLeft(*i))
+        {
+          {
+            alignas(16) float c[4];
+            i->centroid(c);
+            leftCent.grow(c);
+          }
+          ++i;
+        }
+        while (i < j && !goesLeft(*(j - 1)))
+        {
+          --j;
+          {
+            alignas(16) float c[4];
+            j->centroid(c);
+            rightCent.grow(c);
+          }
+        }
+        if (i >= j)
+        {
+          break;
+        }
+        std::swap(*i, *(j - 1)); // *i now goes left, *(j - 1) right
+        {
+          alignas(16) float c[4];
+          i->centroid(c);
+          leftCent.grow(c);
+        }
+        ++i;
+        --j;
+        {
+          alignas(16) float c[4];
+          j->centroid(c);
+          rightCent.grow(c);
+        }
+      }
+      mid = static_cast<std::uint32_t>(i - data);
       done = mid > r.Begin && mid < r.End;
       if (done)
       {
-        left.Box = right.Box = left.Cent = right.Cent = FBox{};
+        left.Box = right.Box = FBox{};
         for (int b = 0; b < kBins; ++b)
         {
-          Range& side = b < bestBin ? left : right;
-          side.Box.grow(bins[bestAxis][b].B);
-          side.Cent.grow(bins[bestAxis][b].C);
+          (b < bestBin ? left : right).Box.grow(bins[bestAxis][b].B);
         }
+        left.Cent = leftCent;
+        right.Cent = rightCent;
       }
     }
   }
@@ -305,7 +376,8 @@ bool splitRange(std::vector<Ref>& refs, const Range& r, int leafSize, Range& lef
     }
     mid = r.Begin + count / 2;
     std::nth_element(data + r.Begin, data + mid, data + r.End, [axis](const Ref& a, const Ref& b) {
-      return a.C[axis] < b.C[axis] || (a.C[axis] == b.C[axis] && a.Id < b.Id);
+      const float ca = a.centroid(axis), cb = b.centroid(axis);
+      return ca < cb || (ca == cb && a.id() < b.id());
     });
     left.Cent = right.Cent = FBox{};
     left.Box = boxOf(data, r.Begin, mid, &left.Cent);
@@ -403,7 +475,6 @@ void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads)
     [&](std::size_t t) {
       const Tri& tri = mesh.triangles[t];
       Ref& ref = refs[t];
-      ref.Id = static_cast<std::uint32_t>(t);
       for (int v = 0; v < 3; ++v)
       {
         const Vec3 q = mesh.points[static_cast<std::size_t>(tri[v])] - Origin;
@@ -413,10 +484,7 @@ void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads)
           ref.Box.Hi[k] = std::max(ref.Box.Hi[k], roundUp(q[k]));
         }
       }
-      for (int k = 0; k < 3; ++k)
-      {
-        ref.C[k] = 0.5f * ref.Box.Lo[k] + 0.5f * ref.Box.Hi[k];
-      }
+      ref.setId(static_cast<std::uint32_t>(t));
     },
     threads, 16384);
 
@@ -478,7 +546,7 @@ void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads)
   std::uint32_t used = 0;
   for (std::size_t s = 0; s < n; ++s)
   {
-    const std::uint32_t t = refs[s].Id;
+    const std::uint32_t t = refs[s].id();
     Ids[s] = static_cast<std::int32_t>(t);
     SlotOf[t] = static_cast<std::uint32_t>(s);
     const Tri& tri = mesh.triangles[t];
