@@ -1,0 +1,405 @@
+#!/usr/bin/env pvpython
+"""Benchmark (not a test): vtkFeaturePreservingDecimate against VTK and CGAL decimations.
+
+Inputs (seed-scale Poisson meshes of the real scan ahn3_02533, see ../shared/data/README.md):
+  meshes/ahn3_02533_poisson_d11.ply (1.485M faces) and meshes/ahn3_02533_poisson_d10.ply (412k),
+each decimated to 10% and 3% of its faces (--quick: the d10 mesh only) by:
+  um        vtkFeaturePreservingDecimate, FeaturePenalty NONE (plain QEM), TargetNumberOfFaces
+  um+feat   vtkStructureTensorFeatures on the input mesh, then vtkFeaturePreservingDecimate with
+            the default FeaturePenalty ADDITIVE (time = features + decimation, both printed)
+  vtkQD     vtkQuadricDecimation, TargetReduction = 1 - budget / input faces
+  vtkPro    vtkDecimatePro, same TargetReduction, PreserveTopology OFF (so it can reach the
+            target; with it on it stops far above the budget), splitting on (default)
+  cgalLT    CGAL 5.5 edge_collapse, LindstromTurk_cost/placement       (cgal_decimate lt)
+  cgalGH    CGAL 5.5 edge_collapse, GarlandHeckbert_plane_policies      (cgal_decimate gh)
+            both stopped by Count_stop_predicate (an edge count) set from the face budget:
+            E0 - 1.5 (F0 - budget) edges, i.e. the budget for a closed mesh.
+Each method runs in its own subprocess (pvpython for VTK/UrbanMesh, the cgal_decimate binary),
+reads the input, and is timed around the decimation only (input already in memory; CGAL's soup
+repair/orientation and Surface_mesh build excluded). Peak memory is the child's VmHWM (also
+cross-checked with os.wait4's ru_maxrss); "B/face peak" = VmHWM / input faces, "B/face work" =
+(VmHWM - VmRSS just before decimating) / input faces (the decimation's own memory).
+
+Quality, in this process, of each output against the ORIGINAL mesh:
+  mean/RMS/max: vtkHausdorffCompare ReferenceToCompared, vertices only (original vertices to the
+                output's triangles, exact), as % of the original's bbox diagonal;
+  Hausdorff:    vtkHausdorffCompare Symmetric, vertices only, % of the diagonal;
+  nm edges:     vtkFeatureEdges with only NonManifoldEdges on (edges used by > 2 faces);
+  flipped:      output faces whose unit normal n has dot(n, m) < 0, where m is the unit normal
+                of the original face nearest to the output face's centroid (vtkStaticCellLocator);
+                zero-area output faces are counted apart as "degen" and not as flipped.
+Ratios: speed = vtkQD time / method time; max/GH, max/LT = method's max / CGAL's max.
+
+  VTK_SMP_BACKEND_IN_USE=STDThread PYTHONPATH=/tmp/b-bench/lib/python3/dist-packages \
+    LD_LIBRARY_PATH=/tmp/b-bench/lib pvpython Testing/Benchmarks/bench_decimate.py \
+    --cgal /tmp/b-bench/bin/cgal_decimate [--quick] --out /tmp/bench_decimate.md
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DATA = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "meshes"))
+METHODS = ["um", "um+feat", "vtkQD", "vtkPro", "cgalLT", "cgalGH"]
+
+
+def log(*a):
+    print(*a, flush=True)
+
+
+def status_kb(key):
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith(key + ":"):
+                return int(line.split()[1])
+    return -1
+
+
+def read_ply(path):
+    from vtkmodules.vtkIOPLY import vtkPLYReader
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    r = vtkPLYReader()
+    r.SetFileName(path)
+    r.Update()
+    out = vtkPolyData()
+    out.ShallowCopy(r.GetOutput())
+    return out
+
+
+def write_ply(pd, path):
+    from vtkmodules.vtkIOPLY import vtkPLYWriter
+    w = vtkPLYWriter()
+    w.SetFileName(path)
+    w.SetFileTypeToBinary()
+    w.SetInputData(pd)
+    if not w.Write():
+        raise RuntimeError("cannot write " + path)
+
+
+# ----------------------------------------------------------------------------- worker (child)
+def worker(method, inp, budget, out):
+    mesh = read_ply(inp)
+    f0 = mesh.GetNumberOfPolys()
+    reduction = 1.0 - budget / float(f0)
+    extra = {}
+    rss_before = status_kb("VmRSS")
+    if method in ("um", "um+feat"):
+        import urbanmesh
+        src = mesh
+        t0 = time.perf_counter()
+        if method == "um+feat":
+            feat = urbanmesh.vtkStructureTensorFeatures()
+            feat.SetInputData(mesh)
+            feat.Update()
+            src = feat.GetOutput()
+            arr = src.GetPointData().GetArray("IsFeature")
+            nfeat = 0
+            if arr is not None:
+                from vtkmodules.util.numpy_support import vtk_to_numpy
+                nfeat = int((vtk_to_numpy(arr) != 0).sum())
+            extra["features_s"] = time.perf_counter() - t0
+            extra["feature_points"] = nfeat
+        t1 = time.perf_counter()
+        dec = urbanmesh.vtkFeaturePreservingDecimate()
+        dec.SetInputData(src)
+        dec.SetTargetNumberOfFaces(budget)
+        if method == "um":
+            dec.SetFeaturePenaltyToNone()
+        dec.Update()
+        t2 = time.perf_counter()
+        res = dec.GetOutput()
+        extra["decimate_s"] = t2 - t1
+        secs = t2 - t0
+    elif method == "vtkQD":
+        from vtkmodules.vtkFiltersCore import vtkQuadricDecimation
+        dec = vtkQuadricDecimation()
+        dec.SetInputData(mesh)
+        dec.SetTargetReduction(reduction)
+        t0 = time.perf_counter()
+        dec.Update()
+        secs = time.perf_counter() - t0
+        res = dec.GetOutput()
+    elif method == "vtkPro":
+        from vtkmodules.vtkFiltersCore import vtkDecimatePro
+        dec = vtkDecimatePro()
+        dec.SetInputData(mesh)
+        dec.SetTargetReduction(reduction)
+        dec.PreserveTopologyOff()
+        t0 = time.perf_counter()
+        dec.Update()
+        secs = time.perf_counter() - t0
+        res = dec.GetOutput()
+    else:
+        raise SystemExit("unknown method " + method)
+    peak = status_kb("VmHWM")
+    write_ply(res, out)
+    rec = dict(method=method, in_faces=f0, out_faces=res.GetNumberOfPolys(), secs=secs,
+               peak_kb=peak, rss_before_kb=rss_before)
+    rec.update(extra)
+    print("RESULT " + json.dumps(rec), flush=True)
+
+
+# ----------------------------------------------------------------------------- parent
+def run_method(method, inp, budget, out, cgal, env):
+    if method.startswith("cgal"):
+        if not cgal or not os.path.exists(cgal):
+            return None, "cgal_decimate not found (--cgal)"
+        cmd = [cgal, "lt" if method == "cgalLT" else "gh", inp, out, str(budget)]
+    else:
+        cmd = [sys.executable, os.path.abspath(__file__), "--worker", method, "--input", inp,
+               "--budget", str(budget), "--output", out]
+    # wait4 gives this child's own ru_maxrss (RUSAGE_CHILDREN would be the max over all children)
+    t = time.perf_counter()
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    so, se = p.stdout.read(), p.stderr.read()
+    _, status, ru = os.wait4(p.pid, 0)
+    p.returncode = os.waitstatus_to_exitcode(status)
+    wall = time.perf_counter() - t
+    so = so.decode(errors="replace")
+    se = se.decode(errors="replace")
+    if p.returncode != 0:
+        return None, "exit %d: %s" % (p.returncode, (se or so).strip()[-400:])
+    rec = None
+    if method.startswith("cgal"):
+        for line in so.splitlines():
+            if line.startswith("method="):
+                kv = dict(x.split("=", 1) for x in line.split())
+                rec = dict(method=method, in_faces=int(kv["in_faces"]),
+                           out_faces=int(kv["out_faces"]), secs=float(kv["simplify_s"]),
+                           peak_kb=int(kv["peak_rss_kb"]), rss_before_kb=int(kv["rss_before_kb"]),
+                           prep_s=float(kv["read_s"]) + float(kv["prep_s"]),
+                           soup_was_mesh=int(kv["was_mesh"]))
+    else:
+        for line in so.splitlines():
+            if line.startswith("RESULT "):
+                rec = json.loads(line[7:])
+    if rec is None:
+        return None, "no result line: " + (so + se).strip()[-400:]
+    rec["child_wall_s"] = wall
+    rec["ru_maxrss_kb"] = ru.ru_maxrss
+    return rec, None
+
+
+class Quality:
+    """Distances, non-manifold edges and flips of outputs against one original mesh."""
+
+    def __init__(self, orig_path):
+        import numpy as np
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        from vtkmodules.vtkCommonDataModel import vtkStaticCellLocator
+        self.np = np
+        self.orig = read_ply(orig_path)
+        b = self.orig.GetBounds()
+        self.diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2)
+        self.orig_normals = self.face_normals(self.orig)[0]
+        self.loc = vtkStaticCellLocator()
+        self.loc.SetDataSet(self.orig)
+        self.loc.BuildLocator()
+
+    def face_normals(self, pd):
+        np = self.np
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        pts = vtk_to_numpy(pd.GetPoints().GetData()).astype(np.float64)
+        polys = pd.GetPolys()
+        offs = vtk_to_numpy(polys.GetOffsetsArray())
+        conn = vtk_to_numpy(polys.GetConnectivityArray())
+        if not np.all(np.diff(offs) == 3):
+            raise RuntimeError("non-triangle faces")
+        tri = conn.reshape(-1, 3)
+        a, b, c = pts[tri[:, 0]], pts[tri[:, 1]], pts[tri[:, 2]]
+        n = np.cross(b - a, c - a)
+        ln = np.linalg.norm(n, axis=1)
+        unit = n / np.where(ln > 0, ln, 1.0)[:, None]
+        return unit, ln, (a + b + c) / 3.0
+
+    def evaluate(self, out_path):
+        import urbanmesh
+        from vtkmodules.vtkFiltersCore import vtkFeatureEdges
+        np = self.np
+        out = read_ply(out_path)
+        res = {}
+        h = urbanmesh.vtkHausdorffCompare()
+        h.SetReferenceData(self.orig)
+        h.SetComparedData(out)
+        h.SetDirectionToReferenceToCompared()
+        h.Update()
+        res["mean"] = 100.0 * h.GetReferenceToComparedMean() / self.diag
+        res["rms"] = 100.0 * h.GetReferenceToComparedRMS() / self.diag
+        res["max"] = 100.0 * h.GetReferenceToComparedMax() / self.diag
+        hs = urbanmesh.vtkHausdorffCompare()
+        hs.SetReferenceData(self.orig)
+        hs.SetComparedData(out)
+        hs.SetDirectionToSymmetric()
+        hs.Update()
+        res["hausdorff"] = 100.0 * hs.GetHausdorff() / self.diag
+        fe = vtkFeatureEdges()
+        fe.SetInputData(out)
+        fe.BoundaryEdgesOff()
+        fe.FeatureEdgesOff()
+        fe.ManifoldEdgesOff()
+        fe.NonManifoldEdgesOn()
+        fe.Update()
+        res["nm_edges"] = fe.GetOutput().GetNumberOfLines()
+        unit, ln, cen = self.face_normals(out)
+        closest = [0.0, 0.0, 0.0]
+        from vtkmodules.vtkCommonCore import reference
+        cid, sid, d2 = reference(0), reference(0), reference(0.0)
+        nearest = np.empty(len(cen), dtype=np.int64)
+        for i in range(len(cen)):
+            self.loc.FindClosestPoint(cen[i], closest, cid, sid, d2)
+            nearest[i] = cid.get()
+        dots = np.einsum("ij,ij->i", unit, self.orig_normals[nearest])
+        degen = ln <= 1e-12 * self.diag * self.diag
+        res["flipped"] = int(((dots < 0) & ~degen).sum())
+        res["degen"] = int(degen.sum())
+        return res
+
+
+def fmt(x, spec):
+    return "-" if x is None else format(x, spec)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--worker", help=argparse.SUPPRESS)
+    ap.add_argument("--input", help=argparse.SUPPRESS)
+    ap.add_argument("--budget", type=int, help=argparse.SUPPRESS)
+    ap.add_argument("--output", help=argparse.SUPPRESS)
+    ap.add_argument("--data", default=DATA, help="folder with the ahn3_02533_poisson_d1x.ply meshes")
+    ap.add_argument("--cgal", default="/tmp/b-bench/bin/cgal_decimate", help="cgal_decimate binary")
+    ap.add_argument("--quick", action="store_true", help="the d10 mesh only")
+    ap.add_argument("--methods", default=",".join(METHODS))
+    ap.add_argument("--fractions", default="0.10,0.03")
+    ap.add_argument("--work", default="/tmp/urbanmesh-bench/decimate", help="output meshes")
+    ap.add_argument("--out", default="bench_decimate.md", help="Markdown table written here")
+    args = ap.parse_args()
+    if args.worker:
+        worker(args.worker, args.input, args.budget, args.output)
+        return 0
+
+    env = dict(os.environ)
+    env.setdefault("VTK_SMP_BACKEND_IN_USE", "STDThread")
+    os.makedirs(args.work, exist_ok=True)
+    meshes = ["ahn3_02533_poisson_d10.ply"] if args.quick else \
+        ["ahn3_02533_poisson_d11.ply", "ahn3_02533_poisson_d10.ply"]
+    fractions = [float(x) for x in args.fractions.split(",")]
+    methods = args.methods.split(",")
+    log("machine: %d cores (shared: timings are noisy), VTK_SMP_BACKEND_IN_USE=%s, started %s"
+        % (os.cpu_count(), env["VTK_SMP_BACKEND_IN_USE"], time.strftime("%Y-%m-%d %H:%M:%S")))
+    t_start = time.perf_counter()
+    rows = []
+    failures = []
+    for mname in meshes:
+        inp = os.path.join(args.data, mname)
+        q = Quality(inp)
+        f0 = q.orig.GetNumberOfPolys()
+        log("== %s: %d vertices, %d faces, bbox diagonal %.4g" % (mname, q.orig.GetNumberOfPoints(), f0, q.diag))
+        for frac in fractions:
+            budget = int(round(frac * f0))
+            for m in methods:
+                out = os.path.join(args.work, "%s_%02d_%s.ply" % (mname[:-4], int(round(frac * 100)), m.replace("+", "_")))
+                rec, err = run_method(m, inp, budget, out, args.cgal, env)
+                if err:
+                    log("  %s %d%% %s FAILED: %s" % (mname, frac * 100, m, err))
+                    failures.append((mname, frac, m, err))
+                    continue
+                rec.update(mesh=mname, frac=frac, budget=budget)
+                rec.update(q.evaluate(out))
+                log("  %-8s %4.0f%% -> %7d faces  %7.2f s  peak %6.0f MB  mean %.4f%%  max %.4f%%  nm %d  flipped %d%s"
+                    % (m, frac * 100, rec["out_faces"], rec["secs"], rec["peak_kb"] / 1024.0, rec["mean"],
+                       rec["max"], rec["nm_edges"], rec["flipped"],
+                       ("  (features %.2f s + decimate %.2f s, %d feature points)"
+                        % (rec["features_s"], rec["decimate_s"], rec["feature_points"])) if "features_s" in rec else ""))
+                rows.append(rec)
+        del q
+
+    # ratios
+    def find(mesh, frac, method):
+        for r in rows:
+            if r["mesh"] == mesh and r["frac"] == frac and r["method"] == method:
+                return r
+        return None
+
+    header = ("| mesh | target | method | out faces | time (s) | speed vs vtkQD | peak RSS (MB) | B/face peak "
+              "| B/face work | mean % | RMS % | max % | max/GH | max/LT | Hausdorff % | nm edges | flipped | degen |")
+    lines = [header, "|" + "|".join(["---"] * (header.count("|") - 1)) + "|"]
+    for r in rows:
+        qd = find(r["mesh"], r["frac"], "vtkQD")
+        gh = find(r["mesh"], r["frac"], "cgalGH")
+        lt = find(r["mesh"], r["frac"], "cgalLT")
+        speed = qd["secs"] / r["secs"] if qd and r["secs"] > 0 else None
+        lines.append("| %s | %d%% (%d) | %s | %d | %.2f | %s | %.0f | %.0f | %.0f | %.4f | %.4f | %.4f | %s | %s | %.4f | %d | %d | %d |" % (
+            r["mesh"].replace("ahn3_02533_poisson_", "").replace(".ply", ""), round(r["frac"] * 100), r["budget"],
+            r["method"], r["out_faces"], r["secs"], fmt(speed, ".2f") + ("x" if speed else ""),
+            r["peak_kb"] / 1024.0, r["peak_kb"] * 1024.0 / r["in_faces"],
+            (r["peak_kb"] - r["rss_before_kb"]) * 1024.0 / r["in_faces"],
+            r["mean"], r["rms"], r["max"],
+            fmt(r["max"] / gh["max"] if gh and gh["max"] > 0 else None, ".2f"),
+            fmt(r["max"] / lt["max"] if lt and lt["max"] > 0 else None, ".2f"),
+            r["hausdorff"], r["nm_edges"], r["flipped"], r["degen"]))
+    notes = [
+        "",
+        "time: the decimation only, input in memory (um+feat: features + decimation; CGAL: edge_collapse only, "
+        "soup repair/orientation/Surface_mesh build excluded). peak RSS: the child's VmHWM. "
+        "B/face peak = VmHWM / input faces; B/face work = (VmHWM - VmRSS before decimating) / input faces.",
+        "mean/RMS/max: original vertices to the output (vtkHausdorffCompare ReferenceToCompared), % of bbox "
+        "diagonal; Hausdorff: symmetric, vertices only. nm edges: vtkFeatureEdges NonManifoldEdges. "
+        "flipped: output faces with dot(normal, normal of the original face nearest its centroid) < 0; "
+        "degen: zero-area output faces (not counted as flipped).",
+        "vtkPro: vtkDecimatePro with PreserveTopology OFF (splitting on) so it reaches the target. "
+        "CGAL: Count_stop_predicate (edges) at E0 - 1.5 (F0 - budget).",
+        "2 cores, machine shared with other engineers: timings are noisy; compare ratios within a run.",
+    ]
+    extra = []
+    for r in rows:
+        if "features_s" in r:
+            extra.append("um+feat %s %d%%: features %.2f s + decimation %.2f s, %d feature points" % (
+                r["mesh"], round(r["frac"] * 100), r["features_s"], r["decimate_s"], r["feature_points"]))
+        if "soup_was_mesh" in r and not r["soup_was_mesh"]:
+            extra.append("%s %s %d%%: input soup was not a valid polygon mesh after repair: orient_polygon_soup "
+                         "used (CGAL input %d faces; prep %.2f s)" % (r["method"], r["mesh"], round(r["frac"] * 100),
+                                                                      r["in_faces"], r["prep_s"]))
+        if abs(r["ru_maxrss_kb"] - r["peak_kb"]) > 0.05 * r["peak_kb"]:
+            extra.append("%s %s: wait4 ru_maxrss %d kB differs from VmHWM %d kB" % (
+                r["method"], r["mesh"], r["ru_maxrss_kb"], r["peak_kb"]))
+    goals = []
+    for mname in meshes:
+        for frac in fractions:
+            um = find(mname, frac, "um")
+            qd = find(mname, frac, "vtkQD")
+            gh = find(mname, frac, "cgalGH")
+            for key in ("um", "um+feat"):
+                u = find(mname, frac, key)
+                if not u or not qd:
+                    continue
+                g = ["%s %s %d%%:" % (key, mname, round(frac * 100))]
+                sp = qd["secs"] / u["secs"]
+                g.append("speed %.1fx vtkQD (goal >= 10x: %s);" % (sp, "met" if sp >= 10 else "NOT met"))
+                bpf = u["peak_kb"] * 1024.0 / u["in_faces"]
+                g.append("%.0f B/face peak (goal <= 150: %s);" % (bpf, "met" if bpf <= 150 else "NOT met"))
+                g.append("mean %.4f vs vtkQD %.4f (%s);" % (u["mean"], qd["mean"], "met" if u["mean"] <= qd["mean"] else "NOT met"))
+                if gh:
+                    g.append("max %.4f vs CGAL GH %.4f (%s);" % (u["max"], gh["max"], "met" if u["max"] <= gh["max"] else "NOT met"))
+                g.append("nm %d, flipped %d (%s)" % (u["nm_edges"], u["flipped"],
+                                                     "met" if u["nm_edges"] == 0 and u["flipped"] == 0 else "NOT met"))
+                goals.append(" ".join(g))
+    text = "\n".join(lines + notes + [""] + extra + [""] + ["Goals (UrbanMesh):"] + goals)
+    if failures:
+        text += "\n\nFailed runs:\n" + "\n".join("%s %d%% %s: %s" % (a, b * 100, c, d) for a, b, c, d in failures)
+    log("")
+    log(text)
+    log("")
+    log("total benchmark time %.1f s" % (time.perf_counter() - t_start))
+    with open(args.out, "w") as f:
+        f.write("# bench_decimate.py, %s\n\n" % time.strftime("%Y-%m-%d %H:%M"))
+        f.write(text + "\n")
+    log("Markdown written to " + args.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
