@@ -91,9 +91,9 @@ enum class ThresholdMode
 
 enum class GradientVector
 {
-  LeastSquares, ///< weighted least-squares gradient of the confidence (default)
+  LeastSquares,  ///< weighted least-squares gradient of the confidence
   MaxDifference, ///< direction and size of the thesis' maximising difference quotient
-  Hybrid        ///< least-squares magnitude along the maximising difference's direction
+  Hybrid         ///< least-squares magnitude along the maximising difference's direction (default)
 };
 
 enum FeatureClass : std::uint8_t
@@ -175,8 +175,9 @@ constexpr std::size_t kMinFeaturePoints = 10;
 /// @param points   input points (any unit and placement; duplicates allowed)
 /// @param options  see FeatureOptions
 /// @return per-point confidence, gradient, tensor eigenvalues, response and classes
-/// @throws um::Error  fewer than kMinFeaturePoints points, a NaN/Inf coordinate, an empty or
-///                    non-positive scale, all points coincident, non-positive meanSpacing option
+/// @throws um::Error  fewer than kMinFeaturePoints points, a NaN/Inf coordinate, no scale or a
+///                    non-positive one, all points coincident, a negative or non-finite
+///                    meanSpacing or gradientScale option
 /// @throws um::Aborted when options.progress returns false
 ///
 /// \bug Absolute mode with the thesis' k = 0.04 and T_M = 25 detects no point at all: R <= 0

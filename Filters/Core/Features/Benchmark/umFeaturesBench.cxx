@@ -2,6 +2,7 @@
 // um::computeStructureTensorFeatures on binary little-endian PLY vertices (float x y z first;
 // further vertex properties and faces are skipped). Default files: the shared seed-scale mesh
 // ahn3_02533_poisson_d11.ply and the point cloud city3d/ahn3_02533.ply. Not a test.
+// VmHWM is the process' peak, so its bytes/point figure only means something for the first file.
 #include "umStructureTensorFeatures.h"
 
 #include <sys/resource.h>
