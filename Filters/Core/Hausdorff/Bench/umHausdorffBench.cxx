@@ -1,7 +1,7 @@
 // Benchmark of the Hausdorff core on the shared seed-scale meshes (not a test).
 //
 //   um_hausdorff_bench [A.ply B.ply] [--threads N] [--faces N] [--check N] [--shuffle]
-//                      [--translate T]
+//                      [--translate T] [--leaf N] [--cluster FACES]
 //
 // Defaults: A = ahn3_02533_poisson_d11.ply, B = ahn3_02533_poisson_d10.ply from
 // <shared>/data/meshes. Prints BVH build times, query times, stats for A->B (vertices),
@@ -11,13 +11,16 @@
 #include "umPointTriangle.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -128,11 +131,6 @@ double readAs(const char* p, PlyType t)
     default:
       return get<double>(p);
   }
-}
-
-double readAs(const char* p, const std::string& t)
-{
-  return readAs(p, typeCode(t));
 }
 
 /// Minimal binary little-endian PLY reader: vertex x y z (any scalar types), face index lists
@@ -281,6 +279,51 @@ void printStats(const char* label, const um::DistanceStats& s, double diag)
     s.samples, s.min, s.max, s.mean, s.rms, s.max / diag);
 }
 
+/// Crude decimation for the benchmark: vertex clustering on a grid of cell size h (cluster
+/// point = mean), triangles remapped, degenerate and duplicate ones dropped.
+um::TriangleMesh clusterMesh(const um::TriangleMesh& m, double h)
+{
+  um::Vec3 lo = m.points[0];
+  for (const um::Vec3& p : m.points)
+    lo = lo.cwiseMin(p);
+  std::map<std::array<std::int64_t, 3>, std::int32_t> cells;
+  std::vector<std::int32_t> cellOf(m.points.size());
+  std::vector<um::Vec3> sum;
+  std::vector<int> count;
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+  {
+    const um::Vec3 c = (m.points[i] - lo) / h;
+    const std::array<std::int64_t, 3> key{ static_cast<std::int64_t>(c.x()),
+      static_cast<std::int64_t>(c.y()), static_cast<std::int64_t>(c.z()) };
+    auto it = cells.find(key);
+    if (it == cells.end())
+    {
+      it = cells.emplace(key, static_cast<std::int32_t>(sum.size())).first;
+      sum.push_back(um::Vec3::Zero());
+      count.push_back(0);
+    }
+    cellOf[i] = it->second;
+    sum[it->second] += m.points[i];
+    count[it->second]++;
+  }
+  um::TriangleMesh out;
+  out.points.resize(sum.size());
+  for (std::size_t c = 0; c < sum.size(); ++c)
+    out.points[c] = sum[c] / count[c];
+  std::set<std::array<std::int32_t, 3>> seen;
+  for (const um::Tri& t : m.triangles)
+  {
+    um::Tri r{ cellOf[t[0]], cellOf[t[1]], cellOf[t[2]] };
+    if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2])
+      continue;
+    std::array<std::int32_t, 3> key{ r[0], r[1], r[2] };
+    std::sort(key.begin(), key.end());
+    if (seen.insert(key).second)
+      out.triangles.push_back(r);
+  }
+  return out;
+}
+
 um::TriangleMesh translated(um::TriangleMesh m, const um::Vec3& t)
 {
   for (um::Vec3& p : m.points)
@@ -321,8 +364,9 @@ int main(int argc, char** argv)
   int threads = 2;
   std::size_t faces = 0, check = 64;
   int leaf = 4;
-  bool shuffle = false; // permute the points of A (tests the query-order sensitivity)
-  double translate = 0; // also run A->B with both meshes translated by this (precision)
+  std::size_t cluster = 0; // B = A vertex-clustered to about this many faces (instead of pathB)
+  bool shuffle = false;    // permute the points of A (tests the query-order sensitivity)
+  double translate = 0;    // also run A->B with both meshes translated by this (precision)
   std::vector<std::string> pos;
   for (int i = 1; i < argc; ++i)
   {
@@ -331,6 +375,8 @@ int main(int argc, char** argv)
       threads = std::atoi(argv[++i]);
     else if (a == "--faces" && i + 1 < argc)
       faces = std::strtoull(argv[++i], nullptr, 10);
+    else if (a == "--cluster" && i + 1 < argc)
+      cluster = std::strtoull(argv[++i], nullptr, 10);
     else if (a == "--leaf" && i + 1 < argc)
       leaf = std::atoi(argv[++i]);
     else if (a == "--shuffle")
@@ -372,12 +418,29 @@ int main(int argc, char** argv)
       std::vector<um::Vec3> pts(A.points.size());
       for (std::size_t i = 0; i < perm.size(); ++i)
         pts[perm[i]] = A.points[i];
-      for (um::Tri& t : A.triangles)
-        for (auto& v : t)
+      for (um::Tri& tri : A.triangles)
+        for (auto& v : tri)
           v = perm[v];
       A.points.swap(pts);
     }
-    const um::TriangleMesh B = readPly(pathB);
+    um::TriangleMesh B;
+    if (cluster > 0)
+    {
+      // Cell size from the mean edge length, then refined towards the face target.
+      double h = 0;
+      for (std::size_t k = 0; k < A.triangles.size(); k += 97)
+        h += (A.points[A.triangles[k][0]] - A.points[A.triangles[k][1]]).norm();
+      h *= 97.0 / static_cast<double>(A.triangles.size());
+      h *= std::sqrt(static_cast<double>(A.triangles.size()) / static_cast<double>(cluster));
+      for (int it = 0; it < 4; ++it)
+      {
+        B = clusterMesh(A, h);
+        h *= std::sqrt(static_cast<double>(B.triangles.size()) / static_cast<double>(cluster));
+      }
+      pathB = "A vertex-clustered (cell " + std::to_string(h) + ")";
+    }
+    else
+      B = readPly(pathB);
     std::printf("A: %s  %zu points, %zu triangles\nB: %s  %zu points, %zu triangles\n",
       pathA.c_str(), A.points.size(), A.triangles.size(), pathB.c_str(), B.points.size(),
       B.triangles.size());
