@@ -351,8 +351,21 @@ OneSidedDistance oneSidedDistance(
 {
   validateMesh(from, "oneSidedDistance: `from`", false);
   validateMesh(to, "oneSidedDistance: `to`", true);
+  if (!options.progress)
+  {
+    const TriangleBVH bvh(to, 4, options.threads);
+    return oneSidedDistance(from, bvh, options);
+  }
+  // Progress: the build takes a share estimated from the sizes (a build costs about as much
+  // per triangle as two queries), the queries the rest.
+  reportProgress(options.progress, 0.0);
+  const double nt = static_cast<double>(to.triangles.size());
+  const double ns = static_cast<double>(from.points.size() + options.faceSamples);
+  const double buildShare = nt / (nt + 2.0 * ns);
   const TriangleBVH bvh(to, 4, options.threads);
-  return oneSidedDistance(from, bvh, options);
+  DistanceOptions o = options;
+  o.progress = [&](double f) { return options.progress(buildShare + (1.0 - buildShare) * f); };
+  return oneSidedDistance(from, bvh, o);
 }
 
 HausdorffDistance hausdorffDistance(

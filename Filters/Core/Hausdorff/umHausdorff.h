@@ -6,6 +6,11 @@
 // every sample, the exact Euclidean distance to the closest point of B's surface (the union of
 // its triangles, not its vertices). The symmetric Hausdorff distance is the larger of the two
 // one-sided maxima.
+//
+// How: a TriangleBVH of the measured-against mesh; samples are queried in Morton (Z-curve)
+// order, cut into fixed chunks of 1024 spread over the threads, each query starting from the
+// distance to the previous sample's triangle. Every output is per sample index and the stats use
+// fixed-chunk sums, so all results are bit-identical for any thread count.
 #pragma once
 
 #include "umTriangleBVH.h"
@@ -32,14 +37,17 @@ struct DistanceOptions
   bool sampleVertices = true;
   /// Extra area-uniform samples on the faces of `from` (Metro-style): total count.
   std::size_t faceSamples = 0;
-  /// Or samples per unit area (used when faceSamples == 0): count = round(density * area).
+  /// Or samples per unit area (used when faceSamples == 0): count = round(density * total
+  /// area of `from`).
   double faceSampleDensity = 0;
   /// Face samples repeat for the same seed, whatever the thread count.
   std::uint64_t seed = 1;
   /// Worker threads (0: um::defaultThreadCount(), then hardware concurrency).
   int threads = 0;
-  /// Progress in [0,1], called from the calling thread only; returning false aborts
-  /// (um::Aborted is thrown).
+  /// Progress in [0,1], called from the calling thread only, between blocks of 65536 queries;
+  /// returning false aborts (um::Aborted is thrown). The mesh-taking variant first reports 0,
+  /// builds the hierarchy (a share estimated from the sizes; no report or abort inside the
+  /// build), then maps the queries onto the rest.
   ProgressCallback progress;
   /// Also fill OneSidedDistance::closestPoints (24 bytes per sample).
   bool storeClosestPoints = false;
@@ -92,8 +100,10 @@ struct OneSidedDistance
 ///                     asked), NaN/Inf coordinates, out-of-range indices; um::Aborted
 ///
 /// \bug Face samples need positive total area in `from`; a mesh of only degenerate triangles
-/// gets no face samples (no error). Ties between equidistant triangles make closestTriangle
-/// depend on the sample order (never on the thread count).
+/// gets no face samples (no error). When several triangles are equally close, which one
+/// closestTriangle names depends on the whole sample set (query order and hints), never on the
+/// thread count; the distance does not. Samples are all the points of `from`, also points no
+/// triangle uses (so distances[i] belongs to from.points[i] for i < vertexSamples).
 OneSidedDistance oneSidedDistance(
   const TriangleMesh& from, const TriangleMesh& to, const DistanceOptions& options);
 
@@ -105,7 +115,8 @@ OneSidedDistance oneSidedDistance(
 OneSidedDistance oneSidedDistance(
   const TriangleMesh& from, const TriangleBVH& to, const DistanceOptions& options);
 
-/// Distances from arbitrary points to the surface of `to` (parallel, deterministic).
+/// Distances from arbitrary points to the surface of `to` (parallel, deterministic, same
+/// Morton-order scheme as oneSidedDistance()).
 ///
 /// @param[in] points   query points (must be finite)
 /// @param[in] to       hierarchy of the surface

@@ -74,8 +74,9 @@ void validateMesh(const TriangleMesh& mesh, const char* what, bool requireTriang
 ///
 /// Precision: all coordinates are recentred on the centre of the mesh's bounding box (in
 /// double) before anything else, so a mesh translated by 1e6 (UTM-size coordinates) gives the
-/// same distances to about 1e-10 of its bounding-box diagonal. Query points are given and hits
-/// returned in the original coordinates.
+/// same distances up to the rounding of the translated input itself (about 1e-16 * 1e6 = 1e-10
+/// absolute; the tests assert 1e-9 of the bounding-box diagonal). Query points are given and
+/// hits returned in the original coordinates.
 ///
 /// Queries are const and thread-safe. Unreferenced points of the mesh are ignored (only the
 /// surface counts); degenerate triangles are kept and behave as segments or points.
@@ -122,13 +123,13 @@ public:
 
   /// The recentring offset (centre of the bounding box of the mesh points).
   const Vec3& origin() const { return Origin; }
-  /// Bounding box of the triangles, original coordinates.
+  /// Bounding box of the points the triangles use, original coordinates.
   Eigen::AlignedBox3d bounds() const;
   std::size_t triangleCount() const { return Ids.size(); }
   std::size_t nodeCount() const { return Nodes.size(); }
   /// Maximum root-to-leaf depth (root = 0).
   int depth() const { return Depth; }
-  /// Bytes held by the hierarchy (nodes + triangle copies + index maps).
+  /// Bytes held by the hierarchy (nodes, corner indices, recentred points, index maps).
   std::size_t memoryBytes() const;
 
 private:
