@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace
 {
@@ -343,5 +345,83 @@ TEST(Hausdorff, BadInputThrows)
   catch (const um::Error& e)
   {
     EXPECT_NE(std::string(e.what()).find("`to`"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Hausdorff, OptionsForSampleMode)
+{
+  const auto v = um::optionsFor(um::SampleMode::Vertices, 100);
+  EXPECT_TRUE(v.sampleVertices);
+  EXPECT_EQ(v.faceSamples, 0u);
+  const auto f = um::optionsFor(um::SampleMode::VerticesAndFaces, 100);
+  EXPECT_TRUE(f.sampleVertices);
+  EXPECT_EQ(f.faceSamples, 100u);
+}
+
+TEST(Hausdorff, ClosestPointsAndTrianglesAreConsistent)
+{
+  const TriangleMesh a = umtest::sphere(3);
+  const TriangleMesh b = umtest::translated(umtest::icosahedron(), Vec3(0.2, 0.1, 0));
+  DistanceOptions o = opts();
+  o.faceSamples = 2000;
+  o.storeClosestPoints = true;
+  const auto r = um::oneSidedDistance(a, b, o);
+  const um::TriangleBVH bvh(b);
+  ASSERT_EQ(r.closestPoints.size(), r.samples.size());
+  for (std::size_t i = 0; i < r.samples.size(); ++i)
+  {
+    EXPECT_NEAR((r.closestPoints[i] - r.samples[i]).norm(), r.distances[i], 1e-14);
+    EXPECT_NEAR(bvh.distanceToTriangle(r.samples[i], r.closestTriangle[i]), r.distances[i], 1e-14);
+    EXPECT_NEAR(bvh.closest(r.samples[i]).distance, r.distances[i], 1e-15);
+  }
+  std::vector<std::int32_t> tri;
+  const auto d = um::pointDistances(r.samples, bvh, 2, &tri);
+  EXPECT_EQ(d, r.distances);
+  EXPECT_EQ(tri, r.closestTriangle);
+}
+
+TEST(Hausdorff, DistancesDoNotDependOnTheOrderOfThePoints)
+{
+  // Queries run in Morton order with hints; a permuted input gives the permuted distances.
+  const TriangleMesh a = umtest::sphere(4);
+  const TriangleMesh b = umtest::translated(umtest::sphere(2), Vec3(0.05, 0, 0));
+  TriangleMesh p = a;
+  std::mt19937_64 rng(3);
+  std::vector<std::size_t> perm(a.points.size());
+  for (std::size_t i = 0; i < perm.size(); ++i)
+  {
+    perm[i] = i;
+  }
+  std::shuffle(perm.begin(), perm.end(), rng);
+  for (std::size_t i = 0; i < perm.size(); ++i)
+  {
+    p.points[perm[i]] = a.points[i];
+  }
+  const auto ra = um::oneSidedDistance(a, b, opts());
+  const auto rp = um::oneSidedDistance(p, b, opts());
+  for (std::size_t i = 0; i < perm.size(); ++i)
+  {
+    ASSERT_NEAR(ra.distances[i], rp.distances[perm[i]], 1e-15);
+  }
+  EXPECT_NEAR(ra.stats.max, rp.stats.max, 1e-15);
+}
+
+TEST(Hausdorff, SymmetricProgressIsMonotone)
+{
+  const TriangleMesh a = umtest::sphere(4), b = umtest::sphere(3);
+  DistanceOptions o = opts();
+  std::vector<double> seen;
+  o.progress = [&](double f) {
+    seen.push_back(f);
+    return true;
+  };
+  um::hausdorffDistance(a, b, o);
+  ASSERT_GE(seen.size(), 4u);
+  EXPECT_EQ(seen.front(), 0.0);
+  EXPECT_EQ(seen.back(), 1.0);
+  for (std::size_t i = 1; i < seen.size(); ++i)
+  {
+    EXPECT_GE(seen[i], seen[i - 1]);
+    EXPECT_LE(seen[i], 1.0);
   }
 }
