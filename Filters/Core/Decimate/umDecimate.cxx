@@ -158,7 +158,7 @@ double optimalPlacement(const Quadric& Q, const Vec3& pa, const Vec3& pb, Vec3& 
 
 // Reserves a vector's storage and, on Linux, asks for transparent huge pages on it before it is
 // touched: the collapse loop reads vertex and face records at random, so TLB misses matter.
-template <class T>
+template<class T>
 void reserveHuge(std::vector<T>& v, std::size_t n)
 {
   v.reserve(n);
@@ -1202,6 +1202,7 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
   }
   const bool normals = Opt.maxNormalDeviationDeg > 0;
   const bool quality = Opt.minTriangleQuality > 0;
+  double qNewMin = kInf;
   if (normals || quality)
   {
     for (int side = 0; side < 2; ++side)
@@ -1233,17 +1234,32 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
         }
         if (quality)
         {
-          const double qNew = triQuality(p, pa, pb, std::sqrt(lNew2));
-          if (qNew < Opt.minTriangleQuality)
-          {
-            const double qOld = triQuality(pc, pa, pb, nOld.norm());
-            if (qNew < qOld)
-            {
-              return Quality;
-            }
-          }
+          qNewMin = std::min(qNewMin, triQuality(p, pa, pb, std::sqrt(lNew2)));
         }
       }
+    }
+  }
+  if (quality && qNewMin < Opt.minTriangleQuality)
+  {
+    // Reject only if the new worst triangle is worse than the worst one it replaces.
+    double qOldMin = kInf;
+    for (const RingFace& r : RU)
+    {
+      const Vec3& pc = V[corner(3 * r.f + r.k)].p;
+      const Vec3& pa = V[corner(3 * r.f + (r.k + 1) % 3)].p;
+      const Vec3& pb = V[corner(3 * r.f + (r.k + 2) % 3)].p;
+      qOldMin = std::min(qOldMin, triQuality(pc, pa, pb, (pa - pc).cross(pb - pc).norm()));
+    }
+    for (const RingFace& r : RW)
+    {
+      const Vec3& pc = V[corner(3 * r.f + r.k)].p;
+      const Vec3& pa = V[corner(3 * r.f + (r.k + 1) % 3)].p;
+      const Vec3& pb = V[corner(3 * r.f + (r.k + 2) % 3)].p;
+      qOldMin = std::min(qOldMin, triQuality(pc, pa, pb, (pa - pc).cross(pb - pc).norm()));
+    }
+    if (qNewMin < qOldMin)
+    {
+      return Quality;
     }
   }
   return Ok;

@@ -71,8 +71,10 @@ struct DecimateOptions
   /// <= 0 turns the check off (then faces may flip).
   double maxNormalDeviationDeg = 60;
   /// Reject collapses creating a triangle whose quality q = 4*sqrt(3)*area / (l0^2+l1^2+l2^2)
-  /// (1 = equilateral, 0 = degenerate) is below this AND below the quality that face had before
-  /// (so slivers of the input can still be improved). <= 0 turns it off.
+  /// (1 = equilateral, 0 = degenerate) is below this AND below the worst quality among the
+  /// faces around the two endpoints before the collapse (so a collapse never makes its
+  /// neighbourhood's worst triangle worse once below the limit, and slivers of the input can
+  /// still be collapsed away). <= 0 turns it off.
   double minTriangleQuality = 0.05;
   /// Add, for every boundary edge, the quadric of the plane through the edge perpendicular to
   /// its face, weighted by boundaryWeight (times the squared edge length when

@@ -4,6 +4,7 @@
 #include "umDecimate.h"
 #include "umDecimateTestUtil.h"
 #include "umKdTree.h"
+#include "umParallel.h"
 
 #include <chrono>
 #include <cstdio>
@@ -35,6 +36,47 @@ long vmHWMkB()
   return -1;
 }
 } // namespace
+
+// Approximate mean / max distance from the points of `from` to the surface `to`: exact
+// point-triangle distance to the 16 faces of `to` with the nearest centroids (an upper bound of
+// the true distance; the same estimator for every mesh compared).
+std::pair<double, double> meanDistance(const um::TriangleMesh& from, const um::TriangleMesh& to)
+{
+  std::vector<um::Vec3> cent(to.triangles.size());
+  for (std::size_t f = 0; f < to.triangles.size(); ++f)
+  {
+    const auto& t = to.triangles[f];
+    cent[f] = (to.points[t[0]] + to.points[t[1]] + to.points[t[2]]) / 3.0;
+  }
+  um::KdTree tree(cent);
+  std::vector<double> dist(from.points.size());
+  um::parallelChunks(from.points.size(), 4096,
+    [&](std::size_t, std::size_t b, std::size_t e)
+    {
+      std::vector<std::uint32_t> idx;
+      std::vector<double> d2;
+      for (std::size_t i = b; i < e; ++i)
+      {
+        tree.knn(from.points[i], 16, idx, d2);
+        double best = 1e300;
+        for (std::uint32_t f : idx)
+        {
+          const auto& t = to.triangles[f];
+          best = std::min(best,
+            umtest::pointTriangleDist2(
+              from.points[i], to.points[t[0]], to.points[t[1]], to.points[t[2]]));
+        }
+        dist[i] = std::sqrt(best);
+      }
+    });
+  double s = 0, m = 0;
+  for (double d : dist)
+  {
+    s += d;
+    m = std::max(m, d);
+  }
+  return { s / double(dist.size()), m };
+}
 
 // Flips: output faces whose normal points against the normal of the input face whose centroid
 // is nearest to their centroid.
@@ -68,6 +110,11 @@ void evaluate(const um::TriangleMesh& mesh, const um::TriangleMesh& out)
   std::printf("  eval: faces facing against the input face of nearest centroid: %zu (%zu with dot "
               "< -0.5)\n",
     flips, strong);
+  const auto a = meanDistance(mesh, out);
+  const auto b = meanDistance(out, mesh);
+  std::printf("  eval: distance input points -> output mean %.6f max %.5f; output points -> input "
+              "mean %.6f max %.5f\n",
+    a.first, a.second, b.first, b.second);
 }
 
 int main(int argc, char** argv)
@@ -77,11 +124,20 @@ int main(int argc, char** argv)
   std::vector<double> keep;
   int threads = 0;
   std::string outPrefix, evalPath;
+  um::DecimateOptions base;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     if (a == "--threads" && i + 1 < argc)
       threads = std::stoi(argv[++i]);
+    else if (a == "--quality" && i + 1 < argc)
+      base.minTriangleQuality = std::stod(argv[++i]);
+    else if (a == "--normal" && i + 1 < argc)
+      base.maxNormalDeviationDeg = std::stod(argv[++i]);
+    else if (a == "--boundary-weight" && i + 1 < argc)
+      base.boundaryWeight = std::stod(argv[++i]);
+    else if (a == "--no-area")
+      base.areaWeightedQuadrics = false;
     else if (a == "--eval" && i + 1 < argc)
       evalPath = argv[++i];
     else if (a == "--out" && i + 1 < argc)
@@ -113,7 +169,7 @@ int main(int argc, char** argv)
       "input edges %zu, boundary %zu, non-manifold %zu\n", in.edges, in.boundary, in.nonManifold);
     for (double k : keep)
     {
-      um::DecimateOptions opt;
+      um::DecimateOptions opt = base;
       opt.targetReduction = 1.0 - k;
       opt.threads = threads;
       const double c0 = cpuSeconds();
