@@ -1,1 +1,145 @@
 # urbanmesh command-line tool
+add_executable(urbanmesh
+  urbanmesh.cxx
+  umCliCommands.cxx
+  umCliCommands.h
+  umCliIO.cxx
+  umCliIO.h
+  umCliOptions.cxx
+  umCliOptions.h
+  umCliPipeline.cxx
+  umCliProgress.cxx
+  umCliProgress.h
+  umCliStages.cxx
+  umCliStages.h)
+target_link_libraries(urbanmesh PRIVATE
+  UrbanMesh::Filters
+  um_synthetic
+  VTK::CommonCore
+  VTK::CommonDataModel
+  VTK::CommonExecutionModel
+  VTK::CommonMisc
+  VTK::IOCore
+  VTK::IOPLY
+  VTK::IOXML
+  VTK::IOGeometry
+  VTK::IOLegacy)
+vtk_module_autoinit(TARGETS urbanmesh
+  MODULES UrbanMesh::Filters VTK::CommonCore VTK::IOPLY VTK::IOXML VTK::IOGeometry VTK::IOLegacy)
+install(TARGETS urbanmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+if(NOT BUILD_TESTING)
+  return()
+endif()
+
+# Command-line tests (label "cli"): every run writes under cli-tests/ of this build directory.
+set(_cli_dir "${CMAKE_CURRENT_BINARY_DIR}/cli-tests")
+file(MAKE_DIRECTORY "${_cli_dir}")
+set(_check "${CMAKE_CURRENT_SOURCE_DIR}/Testing/umCliCheck.cmake")
+
+# umcli_test(NAME <name> [EXPECT ok|error] [FILES f...] [ABSENT f...] [MATCH regex...] [NOMATCH regex]
+#            [SETUP fixture] [REQUIRES fixture...] ARGS args...)
+# Runs urbanmesh through Testing/umCliCheck.cmake, which checks the exit code (0, or non-zero
+# with exactly one "urbanmesh: error:" line on stderr), that FILES exist and are not empty, that
+# ABSENT files (and temporaries) do not exist and that the output matches every MATCH.
+function(umcli_test)
+  cmake_parse_arguments(t "" "NAME;EXPECT;SETUP" "FILES;ABSENT;MATCH;REQUIRES;ARGS" ${ARGN})
+  if(NOT t_EXPECT)
+    set(t_EXPECT ok)
+  endif()
+  string(REPLACE ";" "\\;" _args "${t_ARGS}")
+  string(REPLACE ";" "\\;" _files "${t_FILES}")
+  string(REPLACE ";" "\\;" _absent "${t_ABSENT}")
+  string(REPLACE ";" "\\;" _match "${t_MATCH}")
+  add_test(NAME cli.${t_NAME}
+    COMMAND ${CMAKE_COMMAND}
+      "-DEXE=$<TARGET_FILE:urbanmesh>" "-DEXPECT=${t_EXPECT}" "-DARGS=${_args}"
+      "-DFILES=${_files}" "-DABSENT=${_absent}" "-DMATCH=${_match}"
+      -P "${_check}"
+    WORKING_DIRECTORY "${_cli_dir}")
+  set_tests_properties(cli.${t_NAME} PROPERTIES LABELS cli TIMEOUT 60)
+  if(t_SETUP)
+    set_tests_properties(cli.${t_NAME} PROPERTIES FIXTURES_SETUP "${t_SETUP}")
+  endif()
+  if(t_REQUIRES)
+    set_tests_properties(cli.${t_NAME} PROPERTIES FIXTURES_REQUIRED "${t_REQUIRES}")
+  endif()
+endfunction()
+
+# --help of the tool and of every subcommand.
+umcli_test(NAME help EXPECT ok ARGS --help MATCH "Commands:" "pipeline")
+foreach(cmd pipeline reconstruct features decimate compare convert info)
+  umcli_test(NAME help.${cmd} EXPECT ok ARGS ${cmd} --help MATCH "Usage: urbanmesh ${cmd}" "--threads N")
+endforeach()
+umcli_test(NAME help.short EXPECT ok ARGS decimate -h MATCH "--penalty")
+
+# The default pipeline (synthetic building, small depth) writes its result and intermediates.
+umcli_test(NAME pipeline.default SETUP cli_default
+  ARGS pipeline --depth 6 --threads 2
+  FILES urbanmesh-output/building_decimated.ply urbanmesh-output/building_scan.ply
+        urbanmesh-output/building_reconstructed.ply urbanmesh-output/building_features.vtp
+        urbanmesh-output/building_distances.vtp
+  MATCH "faces before" "compression ratio" "Hausdorff distance" "reconstruct" "peak"
+        "urbanmesh-output/building_decimated.ply")
+
+# Single stages on the pipeline's generated files.
+umcli_test(NAME decimate.nofeatures REQUIRES cli_default
+  ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_nofeat.ply --target 0.8
+  FILES dec_nofeat.ply MATCH "feature penalty none")
+umcli_test(NAME decimate.features REQUIRES cli_default
+  ARGS decimate urbanmesh-output/building_features.vtp -o dec_feat.obj --faces 500 --penalty lock
+  FILES dec_feat.obj MATCH "penalty lock")
+umcli_test(NAME features REQUIRES cli_default SETUP cli_features
+  ARGS features urbanmesh-output/building_reconstructed.ply -o feat.vtp --scales 1,2 --threads 1
+  FILES feat.vtp MATCH "feature points")
+umcli_test(NAME compare REQUIRES cli_default
+  ARGS compare urbanmesh-output/building_reconstructed.ply urbanmesh-output/building_decimated.ply
+       --face-samples 2000 -o cmp_dist.vtp
+  FILES cmp_dist.vtp MATCH "Hausdorff distance" "% of diagonal" "reference -> compared")
+umcli_test(NAME reconstruct.xyz REQUIRES cli_default SETUP cli_xyz
+  ARGS convert urbanmesh-output/building_scan.ply -o scan.xyz FILES scan.xyz)
+umcli_test(NAME reconstruct REQUIRES cli_xyz
+  ARGS reconstruct scan.xyz -o rec.vtp --depth 5 --orientation propagate --ascii
+  FILES rec.vtp MATCH "faces")
+umcli_test(NAME pipeline.mesh REQUIRES cli_default
+  ARGS pipeline urbanmesh-output/building_reconstructed.ply -o mesh_in/out_decimated.vtp --faces 800 --no-intermediate
+  FILES mesh_in/out_decimated.vtp MATCH "reconstruct: skipped")
+
+# Readers round-trip: text files written by the check script, read back and rewritten.
+set(_rt "${CMAKE_CURRENT_SOURCE_DIR}/Testing/umCliRoundTrip.cmake")
+add_test(NAME cli.roundtrip
+  COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:urbanmesh>" -P "${_rt}"
+  WORKING_DIRECTORY "${_cli_dir}")
+set_tests_properties(cli.roundtrip PROPERTIES LABELS cli TIMEOUT 60)
+
+# Errors: non-zero exit, one line on stderr, no output left behind.
+umcli_test(NAME error.nocommand EXPECT error ARGS "" MATCH "no command|unknown command")
+umcli_test(NAME error.command EXPECT error ARGS frobnicate MATCH "unknown command 'frobnicate'")
+umcli_test(NAME error.option EXPECT error ARGS decimate in.ply -o x.ply --bogus MATCH "unknown option '--bogus'")
+umcli_test(NAME error.value EXPECT error ARGS reconstruct in.xyz -o x.ply --depth MATCH "needs a value")
+umcli_test(NAME error.number EXPECT error ARGS reconstruct in.xyz -o x.ply --depth 7x MATCH "not an integer")
+umcli_test(NAME error.range EXPECT error ARGS decimate in.ply -o x.ply --target 1.5 MATCH "out of range")
+umcli_test(NAME error.choice EXPECT error ARGS compare a.ply b.ply --direction sideways MATCH "not one of")
+umcli_test(NAME error.missing EXPECT error ARGS decimate does-not-exist.ply -o x.ply
+  ABSENT x.ply MATCH "does not exist")
+umcli_test(NAME error.noutput EXPECT error ARGS decimate in.ply MATCH "needs an output")
+umcli_test(NAME error.inext EXPECT error ARGS info thing.stl MATCH "does not exist|unsupported")
+umcli_test(NAME error.outext REQUIRES cli_default EXPECT error
+  ARGS decimate urbanmesh-output/building_reconstructed.ply -o out.stl MATCH "unsupported output extension")
+umcli_test(NAME error.cloud REQUIRES cli_default EXPECT error
+  ARGS decimate urbanmesh-output/building_scan.ply -o cloud_dec.ply
+  ABSENT cloud_dec.ply MATCH "no faces")
+umcli_test(NAME error.penalty REQUIRES cli_default EXPECT error
+  ARGS decimate urbanmesh-output/building_reconstructed.ply -o pen.ply --penalty additive
+  ABSENT pen.ply MATCH "IsFeature")
+umcli_test(NAME error.outdir REQUIRES cli_default EXPECT error
+  ARGS decimate urbanmesh-output/building_reconstructed.ply -o no/such/dir/x.ply MATCH "does not exist")
+add_test(NAME cli.badfiles.setup
+  COMMAND ${CMAKE_COMMAND} -DMODE=badfiles -P "${_rt}"
+  WORKING_DIRECTORY "${_cli_dir}")
+set_tests_properties(cli.badfiles.setup PROPERTIES LABELS cli FIXTURES_SETUP cli_badfiles)
+foreach(bad empty.ply empty.xyz nan.xyz nopoints.off garbage.ply badcols.txt badoff.off)
+  string(REPLACE "." "_" _n "${bad}")
+  umcli_test(NAME error.bad.${_n} REQUIRES cli_badfiles EXPECT error
+    ARGS reconstruct bad/${bad} -o bad_${_n}.ply --depth 5 ABSENT bad_${_n}.ply MATCH ".")
+endforeach()
