@@ -24,12 +24,14 @@ namespace
 {
 using u64 = std::uint64_t;
 
-/// A sample goes one level deeper while the 3x3x3 cell neighbourhood of its cell at that depth
-/// holds at least kDensityDivisor * samplesPerNode samples. A plane through the neighbourhood
-/// crosses about 9 cells, so this asks for about samplesPerNode / 3 samples per cell crossed;
-/// the divisor was calibrated so that face counts match PCL's Poisson (PoissonRecon 4) for the
-/// same depth / samplesPerNode on airborne clouds.
-constexpr double kDensityDivisor = 3.0;
+/// A sample is splatted at the deepest depth d at which its local density times the 3x3-cell
+/// footprint of a node (9 h_d^2) reaches kFootprintFactor * samplesPerNode. The factor was
+/// calibrated so that face counts match PCL's Poisson (PoissonRecon 4) for the same depth and
+/// samplesPerNode on the airborne clouds of the project (ahn3_02533: depth 10 / 1.5 and
+/// depth 11 / 0.5).
+constexpr double kFootprintFactor = 2.0;
+/// Neighbours of the kNN density estimate.
+constexpr std::size_t kDensityNeighbours = 10;
 
 // ---------------------------------------------------------------- Morton keys, hash index
 inline u64 spread3(u64 v)
@@ -536,90 +538,63 @@ struct Reconstructor
     }
   }
 
-  // sample depths and areas from per-cell counts in 3x3x3 neighbourhoods
+  // Sample depths and areas from a kNN density estimate (smoothed over the neighbourhood):
+  // a sample goes to the deepest depth d at which (local density) * 9 h_d^2 - the samples on
+  // the 3x3-cell footprint of a node - is at least kFootprintFactor * samplesPerNode.
   void sampleDepths()
   {
     const std::size_t n = P.size();
-    std::vector<u64> keyD(n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      keyD[i] = morton(cellD[i]);
-    }
+    const std::size_t k = std::min<std::size_t>(kDensityNeighbours, n - 1);
+    const KdTree tree(P);
+    std::vector<double> rho(n);
+    std::vector<std::uint32_t> graph(n * k);
+    parallelChunks(
+      n, 2048,
+      [&](std::size_t, std::size_t b, std::size_t e) {
+        std::vector<std::uint32_t> idx;
+        std::vector<double> d2;
+        for (std::size_t i = b; i < e; ++i)
+        {
+          tree.knn(P[i], k + 1, idx, d2);
+          // distance to the k-th other sample; duplicates make it 0: floor at a tiny radius
+          const double r2 = std::max(d2.back(), 1e-24);
+          rho[i] = static_cast<double>(k) / (M_PI * r2);
+          for (std::size_t j = 0; j < k; ++j)
+          {
+            graph[i * k + j] = j + 1 < idx.size() ? idx[j + 1] : static_cast<std::uint32_t>(i);
+          }
+        }
+      },
+      threads);
+    std::vector<double> smooth(n);
+    parallelFor(
+      n,
+      [&](std::size_t i) {
+        // harmonic mean of the neighbourhood: the mean of the areas per sample
+        double a = 1.0 / rho[i];
+        for (std::size_t j = 0; j < k; ++j)
+        {
+          a += 1.0 / rho[graph[i * k + j]];
+        }
+        smooth[i] = static_cast<double>(k + 1) / a;
+      },
+      threads);
     sdepth.assign(n, L0);
     area.assign(n, 0.0);
-    std::vector<char> stopped(n, 0);
-    std::vector<double> blockAtDepth(n, 0.0);
-    for (int d = L0; d <= D; ++d)
+    for (std::size_t i = 0; i < n; ++i)
     {
-      const int sh = 3 * (D - d);
-      std::vector<u64> cells(n);
-      for (std::size_t i = 0; i < n; ++i)
+      int d = L0;
+      while (d < D)
       {
-        cells[i] = keyD[i] >> sh;
+        const double h = 1.0 / (1 << (d + 1));
+        if (smooth[i] * 9.0 * h * h < kFootprintFactor * opt.samplesPerNode)
+        {
+          break;
+        }
+        ++d;
       }
-      std::vector<u64> uniq = cells;
-      std::sort(uniq.begin(), uniq.end());
-      std::vector<std::uint32_t> count;
-      {
-        std::vector<u64> u2;
-        for (std::size_t i = 0; i < uniq.size();)
-        {
-          std::size_t j = i;
-          while (j < uniq.size() && uniq[j] == uniq[i])
-          {
-            ++j;
-          }
-          u2.push_back(uniq[i]);
-          count.push_back(static_cast<std::uint32_t>(j - i));
-          i = j;
-        }
-        uniq.swap(u2);
-      }
-      KeyIndex idx;
-      idx.build(uniq);
-      const int res = 1 << d;
-      std::vector<double> block(uniq.size(), 0.0);
-      parallelFor(
-        uniq.size(),
-        [&](std::size_t u) {
-          const I3 c = demorton(uniq[u]);
-          double sum = 0;
-          for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-              for (int dx = -1; dx <= 1; ++dx)
-              {
-                const I3 q{ c[0] + dx, c[1] + dy, c[2] + dz };
-                if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= res || q[1] >= res || q[2] >= res)
-                {
-                  continue;
-                }
-                const std::int32_t k = idx.find(morton(q));
-                if (k >= 0)
-                {
-                  sum += count[k];
-                }
-              }
-          block[u] = sum;
-        },
-        threads);
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        if (stopped[i])
-        {
-          continue;
-        }
-        const std::size_t u = std::lower_bound(uniq.begin(), uniq.end(), cells[i]) - uniq.begin();
-        const double est = block[u] / kDensityDivisor;
-        if (d == L0 || est >= opt.samplesPerNode)
-        {
-          sdepth[i] = d;
-          blockAtDepth[i] = block[u];
-        }
-        else
-        {
-          stopped[i] = 1;
-        }
-      }
+      sdepth[i] = d;
+      area[i] = 1.0 / smooth[i];
     }
     if (std::getenv("UM_POISSON_VERBOSE"))
     {
@@ -635,11 +610,6 @@ struct Reconstructor
           std::fprintf(stderr, "[poisson] samples at depth %d: %zu\n", d, hist[d]);
         }
       }
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const double h = 1.0 / (1 << sdepth[i]);
-      area[i] = 9.0 * h * h / std::max(1.0, blockAtDepth[i]);
     }
   }
 

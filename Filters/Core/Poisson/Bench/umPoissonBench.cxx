@@ -1,9 +1,11 @@
 // um_poisson_bench: times screened Poisson on a binary little-endian PLY point cloud
 // (float x y z nx ny nz [+ uchar properties], no faces).
 // usage: um_poisson_bench file.ply [depth=10] [samplesPerNode=1.5] [threads=0] [out.ply]
-//        [--estimate-normals] [--pointWeight w]
+//        [--estimate-normals] [--pointWeight w] [--check] [--trim maxDistance]
+// Input normals are repaired with um::orientNormals (Up) unless --estimate-normals.
 #include "umNormalEstimation.h"
 #include "umScreenedPoisson.h"
+#include "../Testing/umPoissonTestUtil.h"
 
 #include <chrono>
 #include <cstdio>
@@ -146,11 +148,20 @@ int main(int argc, char** argv)
     return 2;
   }
   std::vector<std::string> pos;
-  bool estimate = false;
+  bool estimate = false, check = false;
+  double trim = -1;
   double pointWeight = 4.0;
   for (int i = 1; i < argc; ++i)
   {
-    if (std::string(argv[i]) == "--estimate-normals")
+    if (std::string(argv[i]) == "--check")
+    {
+      check = true;
+    }
+    else if (std::string(argv[i]) == "--trim" && i + 1 < argc)
+    {
+      trim = std::atof(argv[++i]);
+    }
+    else if (std::string(argv[i]) == "--estimate-normals")
     {
       estimate = true;
     }
@@ -198,6 +209,20 @@ int main(int argc, char** argv)
       tn + tp, peakRssKb() / 1024.0);
     std::printf("vertices %zu faces %zu maxDepthUsed %d iso %.6f\n", r.mesh.points.size(),
       r.mesh.triangles.size(), r.maxDepthUsed, r.isoValue);
+    if (check)
+    {
+      const umtest::Topology t = umtest::topology(r.mesh);
+      std::printf("topology: closed %d oriented %d vertexManifold %d boundaryEdges %zu "
+                  "nonManifoldEdges %zu degenerate %zu volume %.6g\n",
+        t.closed, t.oriented, t.vertexManifold, t.boundaryEdges, t.nonManifoldEdges, t.degenerate,
+        t.signedVolume);
+    }
+    if (trim >= 0)
+    {
+      um::trimBySampleDistance(r, trim);
+      std::printf("trimmed at %.3f: vertices %zu faces %zu\n", trim, r.mesh.points.size(),
+        r.mesh.triangles.size());
+    }
     if (pos.size() > 4)
     {
       writePly(pos[4], r.mesh);
