@@ -101,14 +101,28 @@ void evaluate(const um::TriangleMesh& mesh, const um::TriangleMesh& out)
   {
     const um::Vec3 c = (out.points[t[0]] + out.points[t[1]] + out.points[t[2]]) / 3.0;
     const um::Vec3 n = umtest::faceNormal(out, t).normalized();
-    tree.knn(c, 1, idx, d2);
-    const um::Vec3 m = umtest::faceNormal(mesh, mesh.triangles[idx[0]]).normalized();
+    tree.knn(c, 16, idx, d2);
+    // the input face closest to the centroid (exact point-triangle distance)
+    double best = 1e300;
+    std::uint32_t bf = idx[0];
+    for (std::uint32_t f : idx)
+    {
+      const auto& it = mesh.triangles[f];
+      const double d =
+        umtest::pointTriangleDist2(c, mesh.points[it[0]], mesh.points[it[1]], mesh.points[it[2]]);
+      if (d < best)
+      {
+        best = d;
+        bf = f;
+      }
+    }
+    const um::Vec3 m = umtest::faceNormal(mesh, mesh.triangles[bf]).normalized();
     const double dot = n.dot(m);
     flips += dot < 0;
     strong += dot < -0.5;
   }
-  std::printf("  eval: faces facing against the input face of nearest centroid: %zu (%zu with dot "
-              "< -0.5)\n",
+  std::printf("  eval: faces facing against the input face closest to their centroid: %zu (%zu "
+              "with dot < -0.5)\n",
     flips, strong);
   const auto a = meanDistance(mesh, out);
   const auto b = meanDistance(out, mesh);
