@@ -47,14 +47,10 @@ function(umcli_test)
   if(NOT t_EXPECT)
     set(t_EXPECT ok)
   endif()
-  string(REPLACE ";" "\\;" _args "${t_ARGS}")
-  string(REPLACE ";" "\\;" _files "${t_FILES}")
-  string(REPLACE ";" "\\;" _absent "${t_ABSENT}")
-  string(REPLACE ";" "\\;" _match "${t_MATCH}")
   add_test(NAME cli.${t_NAME}
     COMMAND ${CMAKE_COMMAND}
-      "-DEXE=$<TARGET_FILE:urbanmesh>" "-DEXPECT=${t_EXPECT}" "-DARGS=${_args}"
-      "-DFILES=${_files}" "-DABSENT=${_absent}" "-DMATCH=${_match}"
+      "-DEXE=$<TARGET_FILE:urbanmesh>" "-DEXPECT=${t_EXPECT}" "-DARGS=${t_ARGS}"
+      "-DFILES=${t_FILES}" "-DABSENT=${t_ABSENT}" "-DMATCH=${t_MATCH}"
       -P "${_check}"
     WORKING_DIRECTORY "${_cli_dir}")
   set_tests_properties(cli.${t_NAME} PROPERTIES LABELS cli TIMEOUT 60)

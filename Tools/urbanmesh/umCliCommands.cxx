@@ -107,6 +107,7 @@ int commandReconstruct(int argc, char** argv, int first)
   {
     return 0;
   }
+  checkOptions(o, true, false, false, false);
   needInputs(o, 1, "one input point cloud");
   const std::string out = outputOf(o);
   StageRecord records[3];
@@ -135,6 +136,7 @@ int commandFeatures(int argc, char** argv, int first)
   {
     return 0;
   }
+  checkOptions(o, false, true, false, false);
   needInputs(o, 1, "one input (mesh or point cloud)");
   const std::string out = outputOf(o);
   StageRecord records[3];
@@ -166,6 +168,7 @@ int commandDecimate(int argc, char** argv, int first)
   {
     return 0;
   }
+  checkOptions(o, false, false, true, false);
   needInputs(o, 1, "one input mesh");
   const std::string out = outputOf(o);
   StageRecord records[3];
@@ -200,6 +203,7 @@ int commandCompare(int argc, char** argv, int first)
   {
     return 0;
   }
+  checkOptions(o, false, false, false, true);
   needInputs(o, 2, "two inputs: REF CMP");
   const std::string out = o.str("output");
   if (!out.empty())

@@ -99,6 +99,7 @@ int commandPipeline(int argc, char** argv, int first)
     throw UsageError("urbanmesh pipeline takes at most one input (got " +
       std::to_string(o.positional().size()) + ")");
   }
+  checkOptions(o, true, false, true, true);
   const bool synthetic = o.positional().empty();
   const double spacing = o.number("spacing", 1e-4, 100.0);
   const double noise = o.number("noise", 0.0, 10.0);
@@ -130,6 +131,7 @@ int commandPipeline(int argc, char** argv, int first)
     }
     fo.parse(static_cast<int>(av.size()), av.data(), 1);
   }
+  checkOptions(fo, false, true, false, false);
 
   std::vector<StageRecord> records;
   std::vector<std::string> written;

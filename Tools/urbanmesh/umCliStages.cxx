@@ -155,10 +155,10 @@ void addCompareOptions(Options& o)
     .add("seed", "N", "1", "seed of the face samples");
 }
 
-vtkSmartPointer<vtkPolyData> runReconstruct(
-  vtkPolyData* cloud, const Options& o, StageRecord& record)
+namespace
 {
-  vtkNew<vtkPoissonSurface> f;
+void configureReconstruct(vtkPoissonSurface* f, const Options& o)
+{
   f->SetDepth(o.integer("depth", 1, 12));
   f->SetSamplesPerNode(o.number("samples-per-node", 0.0, 1000.0));
   f->SetPointWeight(o.number("point-weight", 0.0, 1000.0));
@@ -175,6 +175,14 @@ vtkSmartPointer<vtkPolyData> runReconstruct(
   f->SetUseInputNormals(!o.isSet("ignore-normals"));
   f->SetRepairNormals(!o.isSet("no-repair-normals"));
   f->SetNumberOfThreads(threads(o));
+}
+}
+
+vtkSmartPointer<vtkPolyData> runReconstruct(
+  vtkPolyData* cloud, const Options& o, StageRecord& record)
+{
+  vtkNew<vtkPoissonSurface> f;
+  configureReconstruct(f, o);
   f->SetInputData(cloud);
   StageMeter meter("reconstruct");
   auto out = runStage(f, "reconstruct");
@@ -187,9 +195,10 @@ vtkSmartPointer<vtkPolyData> runReconstruct(
   return out;
 }
 
-vtkSmartPointer<vtkPolyData> runFeatures(vtkPolyData* data, const Options& o, StageRecord& record)
+namespace
 {
-  vtkNew<vtkStructureTensorFeatures> f;
+void configureFeatures(vtkStructureTensorFeatures* f, const Options& o)
+{
   const std::vector<double> scales = o.numbers("scales", 1e-6, 1e6);
   f->SetNumberOfScales(static_cast<int>(scales.size()));
   for (std::size_t i = 0; i < scales.size(); ++i)
@@ -204,6 +213,13 @@ vtkSmartPointer<vtkPolyData> runFeatures(vtkPolyData* data, const Options& o, St
   f->SetRelativeGradientThreshold(o.number("relative-gradient-threshold", -1e300, 1e300));
   f->SetRelativeResponseThreshold(o.number("relative-response-threshold", -1e300, 1e300));
   f->SetNumberOfThreads(threads(o));
+}
+}
+
+vtkSmartPointer<vtkPolyData> runFeatures(vtkPolyData* data, const Options& o, StageRecord& record)
+{
+  vtkNew<vtkStructureTensorFeatures> f;
+  configureFeatures(f, o);
   f->SetInputData(data);
   StageMeter meter("features");
   auto out = runStage(f, "features");
@@ -214,14 +230,10 @@ vtkSmartPointer<vtkPolyData> runFeatures(vtkPolyData* data, const Options& o, St
   return out;
 }
 
-vtkSmartPointer<vtkPolyData> runDecimate(
-  vtkPolyData* mesh, const Options& o, StageRecord& record, std::string& note)
+namespace
 {
-  if (!hasSurface(mesh))
-  {
-    throw RunError("decimate: the input has no faces (a point cloud? run reconstruct first)");
-  }
-  vtkNew<vtkFeaturePreservingDecimate> f;
+void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
+{
   if (o.given("faces"))
   {
     if (o.given("target"))
@@ -238,6 +250,30 @@ vtkSmartPointer<vtkPolyData> runDecimate(
   {
     f->SetMaximumError(o.number("max-error", 0.0, 1e300));
   }
+  o.choice("penalty", penalties);
+  f->SetPenaltyScale(o.number("penalty-scale", 0.0, 1e300));
+  f->SetFeatureWeight(o.number("feature-weight", 1.0, 1e300));
+  f->SetVirtualPairDistance(o.number("virtual-pairs", 0.0, 1e300));
+  f->SetMaximumNormalDeviation(o.number("max-normal-deviation", 0.0, 180.0));
+  f->SetMinimumTriangleQuality(o.number("min-quality", 0.0, 1.0));
+  f->SetBoundaryWeight(o.number("boundary-weight", 0.0, 1e300));
+  f->SetBoundaryConstraints(!o.isSet("no-boundary-constraints"));
+  f->SetLockBoundary(o.isSet("lock-boundary"));
+  f->SetPreserveTopology(!o.isSet("no-preserve-topology"));
+  f->SetPreventNonManifold(!o.isSet("allow-non-manifold"));
+  f->SetNumberOfThreads(threads(o));
+}
+}
+
+vtkSmartPointer<vtkPolyData> runDecimate(
+  vtkPolyData* mesh, const Options& o, StageRecord& record, std::string& note)
+{
+  if (!hasSurface(mesh))
+  {
+    throw RunError("decimate: the input has no faces (a point cloud? run reconstruct first)");
+  }
+  vtkNew<vtkFeaturePreservingDecimate> f;
+  configureDecimate(f, o);
   const std::string featureArray = o.str("feature-array");
   int penalty = o.choice("penalty", penalties);
   vtkDataArray* mask = mesh->GetPointData()->GetArray(featureArray.c_str());
@@ -253,8 +289,6 @@ vtkSmartPointer<vtkPolyData> runDecimate(
       "' point array: feature penalty none (run urbanmesh features first, or give --penalty)";
   }
   f->SetFeaturePenalty(penalty);
-  f->SetPenaltyScale(o.number("penalty-scale", 0.0, 1e300));
-  f->SetFeatureWeight(o.number("feature-weight", 1.0, 1e300));
   f->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, featureArray.c_str());
   if (!o.str("locked-array").empty())
@@ -265,20 +299,50 @@ vtkSmartPointer<vtkPolyData> runDecimate(
     }
     f->SetLockedArrayName(o.str("locked-array").c_str());
   }
-  f->SetVirtualPairDistance(o.number("virtual-pairs", 0.0, 1e300));
-  f->SetMaximumNormalDeviation(o.number("max-normal-deviation", 0.0, 180.0));
-  f->SetMinimumTriangleQuality(o.number("min-quality", 0.0, 1.0));
-  f->SetBoundaryWeight(o.number("boundary-weight", 0.0, 1e300));
-  f->SetBoundaryConstraints(!o.isSet("no-boundary-constraints"));
-  f->SetLockBoundary(o.isSet("lock-boundary"));
-  f->SetPreserveTopology(!o.isSet("no-preserve-topology"));
-  f->SetPreventNonManifold(!o.isSet("allow-non-manifold"));
-  f->SetNumberOfThreads(threads(o));
   f->SetInputData(mesh);
   StageMeter meter("decimate");
   auto out = runStage(f, "decimate");
   record = meter.stop(thousands(countTriangles(out)) + " faces (penalty " + penalties[penalty] + ")");
   return out;
+}
+
+namespace
+{
+void configureCompare(vtkHausdorffCompare* f, const Options& o)
+{
+  const int direction = o.choice("direction", directions);
+  f->SetDirection(direction == 0 ? vtkHausdorffCompare::REFERENCE_TO_COMPARED
+      : direction == 1           ? vtkHausdorffCompare::COMPARED_TO_REFERENCE
+                                 : vtkHausdorffCompare::SYMMETRIC);
+  f->SetNumberOfFaceSamples(o.integer64("face-samples", 0, VTK_ID_MAX));
+  f->SetFaceSampleDensity(o.number("face-density", 0.0, 1e300));
+  f->SetSeed(o.integer("seed", 0, VTK_INT_MAX));
+  f->SetNumberOfThreads(threads(o));
+}
+}
+
+void checkOptions(const Options& o, bool reconstruct, bool features, bool decimate, bool compare)
+{
+  if (reconstruct)
+  {
+    vtkNew<vtkPoissonSurface> f;
+    configureReconstruct(f, o);
+  }
+  if (features)
+  {
+    vtkNew<vtkStructureTensorFeatures> f;
+    configureFeatures(f, o);
+  }
+  if (decimate)
+  {
+    vtkNew<vtkFeaturePreservingDecimate> f;
+    configureDecimate(f, o);
+  }
+  if (compare)
+  {
+    vtkNew<vtkHausdorffCompare> f;
+    configureCompare(f, o);
+  }
 }
 
 CompareStats runCompare(vtkPolyData* reference, vtkPolyData* compared, const Options& o,
@@ -293,14 +357,8 @@ CompareStats runCompare(vtkPolyData* reference, vtkPolyData* compared, const Opt
     throw RunError("compare: the compared surface has no faces (a point cloud?)");
   }
   vtkNew<vtkHausdorffCompare> f;
+  configureCompare(f, o);
   const int direction = o.choice("direction", directions);
-  f->SetDirection(direction == 0 ? vtkHausdorffCompare::REFERENCE_TO_COMPARED
-      : direction == 1           ? vtkHausdorffCompare::COMPARED_TO_REFERENCE
-                                 : vtkHausdorffCompare::SYMMETRIC);
-  f->SetNumberOfFaceSamples(o.integer64("face-samples", 0, VTK_ID_MAX));
-  f->SetFaceSampleDensity(o.number("face-density", 0.0, 1e300));
-  f->SetSeed(o.integer("seed", 0, VTK_INT_MAX));
-  f->SetNumberOfThreads(threads(o));
   f->SetReferenceData(reference);
   f->SetComparedData(compared);
   StageMeter meter("compare");

@@ -16,9 +16,11 @@ namespace umCli
 {
 void addReconstructOptions(Options& options);
 void addFeaturesOptions(Options& options);
-/// `withTarget`: --target/--faces (the pipeline and decimate both have them).
 void addDecimateOptions(Options& options);
 void addCompareOptions(Options& options);
+
+/// Checks the values of the given stages' options (throws UsageError) before any work.
+void checkOptions(const Options& options, bool reconstruct, bool features, bool decimate, bool compare);
 
 /// Screened Poisson reconstruction of a point cloud.
 vtkSmartPointer<vtkPolyData> runReconstruct(
