@@ -351,9 +351,22 @@ OneSidedDistance oneSidedDistance(
 {
   validateMesh(from, "oneSidedDistance: `from`", false);
   validateMesh(to, "oneSidedDistance: `to`", true);
+  // A one-off hierarchy: the cheaper Morton build when it will serve fewer queries than it has
+  // triangles (then the build dominates), else SAH. Distances do not depend on the choice.
+  double queries = options.sampleVertices ? static_cast<double>(from.points.size()) : 0.0;
+  if (options.faceSamples > 0)
+  {
+    queries += static_cast<double>(options.faceSamples);
+  }
+  else if (options.faceSampleDensity > 0 && std::isfinite(options.faceSampleDensity))
+  {
+    queries += options.faceSampleDensity * totalArea(from);
+  }
+  const BVHBuild method =
+    static_cast<double>(to.triangles.size()) > queries ? BVHBuild::Morton : BVHBuild::SAH;
   if (!options.progress)
   {
-    const TriangleBVH bvh(to, 4, options.threads);
+    const TriangleBVH bvh(to, 4, options.threads, method);
     return oneSidedDistance(from, bvh, options);
   }
   // Progress: the build takes a share estimated from the sizes (a build costs about as much
@@ -362,7 +375,7 @@ OneSidedDistance oneSidedDistance(
   const double nt = static_cast<double>(to.triangles.size());
   const double ns = static_cast<double>(from.points.size() + options.faceSamples);
   const double buildShare = nt / (nt + 2.0 * ns);
-  const TriangleBVH bvh(to, 4, options.threads);
+  const TriangleBVH bvh(to, 4, options.threads, method);
   DistanceOptions o = options;
   o.progress = [&](double f) { return options.progress(buildShare + (1.0 - buildShare) * f); };
   return oneSidedDistance(from, bvh, o);

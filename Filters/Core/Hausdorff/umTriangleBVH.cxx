@@ -391,6 +391,112 @@ bool splitRange(std::vector<Ref>& refs, const Range& r, int leafSize, Range& lef
   return true;
 }
 
+/// Spreads the low 21 bits of x to every third bit.
+inline std::uint64_t spread3x21(std::uint64_t x)
+{
+  x &= 0x1FFFFFull;
+  x = (x | (x << 32)) & 0x1F00000000FFFFull;
+  x = (x | (x << 16)) & 0x1F0000FF0000FFull;
+  x = (x | (x << 8)) & 0x100F00F00F00F00Full;
+  x = (x | (x << 4)) & 0x10C30C30C30C30C3ull;
+  x = (x | (x << 2)) & 0x1249249249249249ull;
+  return x;
+}
+
+/// Sorts refs by the 63-bit Morton code of their centroids in `cent` (stable LSD radix sort,
+/// ties keep the input order: deterministic). Returns the sorted codes.
+std::vector<std::uint64_t> mortonSort(std::vector<Ref>& refs, const FBox& cent)
+{
+  const std::size_t n = refs.size();
+  std::vector<std::uint64_t> key(n), key2(n);
+  float scale[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const float ext = cent.Hi[k] - cent.Lo[k];
+    scale[k] = ext > 0.0f && std::isfinite(2097151.0f / ext) ? 2097151.0f / ext : 0.0f;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::uint64_t c[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const float t = (refs[i].centroid(k) - cent.Lo[k]) * scale[k];
+      c[k] = static_cast<std::uint64_t>(std::min(2097151.0f, std::max(0.0f, t)));
+    }
+    key[i] = (spread3x21(c[0]) << 2) | (spread3x21(c[1]) << 1) | spread3x21(c[2]);
+  }
+  std::vector<Ref> tmp(n);
+  std::vector<std::uint32_t> count(1u << 16);
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    const int shift = 16 * pass;
+    std::fill(count.begin(), count.end(), 0u);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      ++count[(key[i] >> shift) & 0xFFFF];
+    }
+    std::uint32_t sum = 0;
+    for (std::uint32_t& c : count)
+    {
+      const std::uint32_t t = c;
+      c = sum;
+      sum += t;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const std::uint32_t dst = count[(key[i] >> shift) & 0xFFFF]++;
+      key2[dst] = key[i];
+      tmp[dst] = refs[i];
+    }
+    key.swap(key2);
+    refs.swap(tmp);
+  }
+  return key;
+}
+
+/// Splits a Morton-sorted range at its highest differing code bit (object median when all codes
+/// are equal); false when r is a leaf.
+bool splitMorton(const std::vector<Ref>& refs, const std::vector<std::uint64_t>& codes,
+  const Range& r, int leafSize, Range& left, Range& right)
+{
+  const std::uint32_t count = r.End - r.Begin;
+  if (count <= static_cast<std::uint32_t>(leafSize))
+  {
+    return false;
+  }
+  std::uint32_t mid = r.Begin + count / 2;
+  const std::uint64_t a = codes[r.Begin], b = codes[r.End - 1];
+  if (a != b && r.Depth < kSahDepthLimit + 20)
+  {
+    int bit = 63;
+    while (!(((a ^ b) >> bit) & 1u))
+    {
+      --bit;
+    }
+    // First index whose code has `bit` set (codes share the prefix above it: monotone).
+    const std::uint64_t mask = std::uint64_t{ 1 } << bit;
+    mid = static_cast<std::uint32_t>(
+      std::partition_point(codes.begin() + r.Begin, codes.begin() + r.End,
+        [mask](std::uint64_t c) { return (c & mask) == 0; }) -
+      codes.begin());
+  }
+  left.Box = right.Box = FBox{};
+  for (std::uint32_t i = r.Begin; i < mid; ++i)
+  {
+    left.Box.grow(refs[i].Box);
+  }
+  for (std::uint32_t i = mid; i < r.End; ++i)
+  {
+    right.Box.grow(refs[i].Box);
+  }
+  left.Begin = r.Begin;
+  left.End = mid;
+  right.Begin = mid;
+  right.End = r.End;
+  left.Depth = right.Depth = r.Depth + 1;
+  return true;
+}
+
 detail::BVHNode makeNode(const FBox& b)
 {
   detail::BVHNode n{};
@@ -411,8 +517,8 @@ struct Deferred
 /// Builds the subtree of `root` into `nodes` (root at index nodes.size() on entry... always 0
 /// here: callers pass an empty vector). Ranges reaching `deferDepth` are left for later.
 /// @return the maximum depth reached
-template <class NodeVector>
-int buildSerial(std::vector<Ref>& refs, const Range& root, int leafSize, int deferDepth,
+template <class NodeVector, class Splitter>
+int buildSerial(const Splitter& split, const Range& root, int leafSize, int deferDepth,
   NodeVector& nodes, std::vector<Deferred>* deferred, bool padAfterRoot)
 {
   nodes.push_back(makeNode(root.Box));
@@ -434,7 +540,7 @@ int buildSerial(std::vector<Ref>& refs, const Range& root, int leafSize, int def
       continue;
     }
     Range left, right;
-    if (!splitRange(refs, r, leafSize, left, right))
+    if (!split(r, left, right))
     {
       nodes[ni].First = r.Begin;
       nodes[ni].Count = r.End - r.Begin;
@@ -452,12 +558,12 @@ int buildSerial(std::vector<Ref>& refs, const Range& root, int leafSize, int def
 }
 } // namespace
 
-TriangleBVH::TriangleBVH(const TriangleMesh& mesh, int leafSize, int threads)
+TriangleBVH::TriangleBVH(const TriangleMesh& mesh, int leafSize, int threads, BVHBuild method)
 {
-  build(mesh, std::min(32, std::max(1, leafSize)), threads);
+  build(mesh, std::min(32, std::max(1, leafSize)), threads, method);
 }
 
-void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads)
+void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads, BVHBuild method)
 {
   validateMesh(mesh, "TriangleBVH", true);
 
@@ -496,13 +602,23 @@ void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads)
   Nodes.clear();
   Nodes.reserve(2 * ((n + leafSize - 1) / leafSize) + 1);
   std::vector<Deferred> deferred;
-  Depth = buildSerial(refs, root, leafSize, kParallelDepth, Nodes, &deferred, true);
+  const bool morton = method == BVHBuild::Morton;
+  std::vector<std::uint64_t> codes;
+  if (morton)
+  {
+    codes = mortonSort(refs, root.Cent);
+  }
+  auto split = [&](const Range& r, Range& left, Range& right) {
+    return morton ? splitMorton(refs, codes, r, leafSize, left, right)
+                  : splitRange(refs, r, leafSize, left, right);
+  };
+  Depth = buildSerial(split, root, leafSize, kParallelDepth, Nodes, &deferred, true);
   std::vector<std::vector<Node>> sub(deferred.size());
   std::vector<int> subDepth(deferred.size(), 0);
   parallelFor(
     deferred.size(),
     [&](std::size_t i) {
-      subDepth[i] = buildSerial(refs, deferred[i].R, leafSize, -1, sub[i], nullptr, false);
+      subDepth[i] = buildSerial(split, deferred[i].R, leafSize, -1, sub[i], nullptr, false);
     },
     threads, 1);
   for (std::size_t i = 0; i < deferred.size(); ++i)

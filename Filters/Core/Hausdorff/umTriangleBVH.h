@@ -64,13 +64,26 @@ struct CacheAlignedAllocator
 /// @param[in] requireTriangles  whether an empty triangle list is an error
 void validateMesh(const TriangleMesh& mesh, const char* what, bool requireTriangles);
 
+/// How TriangleBVH splits its nodes.
+enum class BVHBuild
+{
+  /// Binned surface-area heuristic (16 bins, three axes): best query speed, slower build
+  /// (about 0.8 us per triangle on one core here).
+  SAH,
+  /// Split at the highest differing bit of the centroids' 63-bit Morton codes (radix-sorted):
+  /// about 2x faster build, queries about 20% slower. Worth it when the hierarchy serves fewer
+  /// queries than it has triangles.
+  Morton,
+};
+
 /// Axis-aligned BVH over the triangles of a TriangleMesh, answering "closest point of the
 /// surface to p" exactly (double precision point-triangle distances, see umPointTriangle.h).
 ///
-/// Build: binned SAH (16 bins, all three axes in one pass) on triangle centroids, leaves of at
-/// most `leafSize` triangles, nodes in one compact array (32 bytes each: float boxes rounded
-/// outward, so box distances remain valid lower bounds). The top 4 levels are built serially,
-/// the subtrees below them in parallel; the result does not depend on the thread count.
+/// Build: binned SAH (16 bins, all three axes in one pass) on triangle centroids, or Morton-code
+/// splits (BVHBuild), leaves of at most `leafSize` triangles, nodes in one compact array (32 bytes
+/// each: float boxes rounded outward, so box distances remain valid lower bounds). The top 4 levels
+/// are built serially, the subtrees below them in parallel; the result does not depend on the
+/// thread count.
 ///
 /// Precision: all coordinates are recentred on the centre of the mesh's bounding box (in
 /// double) before anything else, so a mesh translated by 1e6 (UTM-size coordinates) gives the
@@ -94,8 +107,10 @@ public:
   /// @param[in] leafSize  maximum triangles per leaf (clamped to [1, 32])
   /// @param[in] threads   worker threads for the build (0: default); the hierarchy is the same
   ///                      for any thread count (fixed split into subtrees at depth 4)
+  /// @param[in] method    node splitting (see BVHBuild); distances do not depend on it
   /// @throws um::Error    no points, no triangles, NaN/Inf coordinates, out-of-range indices
-  explicit TriangleBVH(const TriangleMesh& mesh, int leafSize = 4, int threads = 0);
+  explicit TriangleBVH(
+    const TriangleMesh& mesh, int leafSize = 4, int threads = 0, BVHBuild method = BVHBuild::SAH);
 
   /// One closest-point answer. `triangle` is -1 when nothing was found (only from the bounded
   /// variants); then distance is +inf.
@@ -134,7 +149,7 @@ public:
 
 private:
   using Node = detail::BVHNode;
-  void build(const TriangleMesh& mesh, int leafSize, int threads);
+  void build(const TriangleMesh& mesh, int leafSize, int threads, BVHBuild method);
   /// Core traversal in recentred coordinates: improves (best2, bestSlot, bestPoint) in place.
   void search(const Vec3& q, double& best2, std::int64_t& bestSlot, Vec3& bestPoint) const;
   Hit makeHit(double best2, std::int64_t slot, const Vec3& point) const;

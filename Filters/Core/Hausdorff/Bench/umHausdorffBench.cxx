@@ -1,7 +1,7 @@
 // Benchmark of the Hausdorff core on the shared seed-scale meshes (not a test).
 //
 //   um_hausdorff_bench [A.ply B.ply] [--threads N] [--faces N] [--check N] [--shuffle]
-//                      [--translate T] [--leaf N] [--cluster FACES]
+//                      [--translate T] [--leaf N] [--cluster FACES] [--morton]
 //
 // Defaults: A = ahn3_02533_poisson_d11.ply, B = ahn3_02533_poisson_d10.ply from
 // <shared>/data/meshes. Prints BVH build times, query times, stats for A->B (vertices),
@@ -364,6 +364,7 @@ int main(int argc, char** argv)
   int threads = 2;
   std::size_t faces = 0, check = 64;
   int leaf = 4;
+  um::BVHBuild method = um::BVHBuild::SAH; // of the two prebuilt hierarchies
   std::size_t cluster = 0; // B = A vertex-clustered to about this many faces (instead of pathB)
   bool shuffle = false;    // permute the points of A (tests the query-order sensitivity)
   double translate = 0;    // also run A->B with both meshes translated by this (precision)
@@ -379,6 +380,8 @@ int main(int argc, char** argv)
       cluster = std::strtoull(argv[++i], nullptr, 10);
     else if (a == "--leaf" && i + 1 < argc)
       leaf = std::atoi(argv[++i]);
+    else if (a == "--morton")
+      method = um::BVHBuild::Morton;
     else if (a == "--shuffle")
       shuffle = true;
     else if (a == "--translate" && i + 1 < argc)
@@ -447,11 +450,11 @@ int main(int argc, char** argv)
     std::printf("read: %s, threads: %d\n", t.str().c_str(), threads);
 
     t = Timer{};
-    const um::TriangleBVH bvhB(B, leaf, threads);
+    const um::TriangleBVH bvhB(B, leaf, threads, method);
     std::printf("BVH(B) build: %s  (%zu nodes, depth %d, %.1f MB)\n", t.str().c_str(),
       bvhB.nodeCount(), bvhB.depth(), bvhB.memoryBytes() / 1048576.0);
     t = Timer{};
-    const um::TriangleBVH bvhA(A, leaf, threads);
+    const um::TriangleBVH bvhA(A, leaf, threads, method);
     std::printf("BVH(A) build: %s  (%zu nodes, depth %d, %.1f MB)\n", t.str().c_str(),
       bvhA.nodeCount(), bvhA.depth(), bvhA.memoryBytes() / 1048576.0);
     const double diag = bvhA.bounds().diagonal().norm();
@@ -472,12 +475,18 @@ int main(int argc, char** argv)
     printCounters("B->A");
     std::printf("  symmetric Hausdorff = %.6g\n", std::max(ab.stats.max, ba.stats.max));
 
-    // Whole pipeline through the mesh-taking entry point (build + query), A->B.
+    // Whole pipeline through the mesh-taking entry points (build + query, the build method
+    // chosen from the sizes), both directions.
     t = Timer{};
     const um::OneSidedDistance ab2 = um::oneSidedDistance(A, B, o);
     std::printf("oneSidedDistance(A, B) incl. build: %s, identical to above: %s\n", t.str().c_str(),
       ab2.distances == ab.distances ? "yes" : "NO");
     printCounters("A->B again");
+    t = Timer{};
+    const um::OneSidedDistance ba2 = um::oneSidedDistance(B, A, o);
+    std::printf("oneSidedDistance(B, A) incl. build: %s, identical to above: %s\n", t.str().c_str(),
+      ba2.distances == ba.distances ? "yes" : "NO");
+    printCounters("B->A again");
 
     if (translate != 0)
     {

@@ -38,9 +38,10 @@ std::vector<Vec3> randomPoints(std::size_t n, double r, unsigned seed)
   return pts;
 }
 
-void checkAgainstBruteForce(const TriangleMesh& m, const std::vector<Vec3>& pts, int leafSize)
+void checkAgainstBruteForce(const TriangleMesh& m, const std::vector<Vec3>& pts, int leafSize,
+  um::BVHBuild method = um::BVHBuild::SAH)
 {
-  const TriangleBVH bvh(m, leafSize);
+  const TriangleBVH bvh(m, leafSize, 0, method);
   EXPECT_EQ(bvh.triangleCount(), m.triangles.size());
   std::int32_t hint = -1;
   for (const Vec3& p : pts)
@@ -195,4 +196,33 @@ TEST(HausdorffBVH, BuildDoesNotDependOnThreadCount)
     EXPECT_EQ(h1.point, h3.point);
   }
   checkAgainstBruteForce(m, randomPoints(200, 1.5, 12), 4);
+}
+
+TEST(HausdorffBVH, MortonBuildMatchesBruteForce)
+{
+  const auto morton = um::BVHBuild::Morton;
+  const auto pts = randomPoints(400, 1.5, 21);
+  for (int leaf : { 1, 4, 8 })
+  {
+    checkAgainstBruteForce(umtest::randomSoup(3000, 0.05, 11), pts, leaf, morton);
+  }
+  checkAgainstBruteForce(umtest::sphere(4), pts, 4, morton);
+  // All centroids equal: every split is an object median.
+  TriangleMesh same;
+  same.points = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0) };
+  same.triangles.assign(500, um::Tri{ 0, 1, 2 });
+  const TriangleBVH b(same, 4, 0, morton);
+  EXPECT_LT(b.depth(), 20);
+  EXPECT_DOUBLE_EQ(b.closest(Vec3(0.2, 0.2, 2)).distance, 2.0);
+  // Independent of the thread count, and the same distances as SAH.
+  const TriangleMesh m = umtest::sphere(5);
+  const TriangleBVH m1(m, 4, 1, morton), m2(m, 4, 2, morton), s(m);
+  EXPECT_EQ(m1.nodeCount(), m2.nodeCount());
+  for (const Vec3& p : randomPoints(1000, 1.5, 22))
+  {
+    const auto h1 = m1.closest(p), h2 = m2.closest(p);
+    EXPECT_EQ(h1.triangle, h2.triangle);
+    EXPECT_EQ(h1.distance, h2.distance);
+    EXPECT_NEAR(h1.distance, s.closest(p).distance, 1e-15);
+  }
 }
