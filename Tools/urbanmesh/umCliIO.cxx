@@ -506,7 +506,12 @@ vtkSmartPointer<vtkPolyData> runReader(Reader* reader, const std::string& path)
   clearErrors();
   reader->SetFileName(path.c_str());
   reader->Update();
-  const std::string error = lastError();
+  std::string error = lastError();
+  if (error.empty())
+  {
+    // vtkPLY reports a truncated file only by generic warnings, and returns the points anyway.
+    error = lastGenericWarning();
+  }
   if (!error.empty())
   {
     throw RunError("cannot read " + quoted(path) + ": " + error);

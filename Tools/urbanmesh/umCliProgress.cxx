@@ -2,6 +2,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkLogger.h"
 #include "vtkObject.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
@@ -23,6 +24,7 @@ namespace
 std::mutex messagesMutex;
 std::string firstError;
 std::string outputWindowError;
+std::string genericWarning;
 std::vector<std::string> warnings;
 
 void addWarning(const std::string& text)
@@ -67,7 +69,15 @@ public:
     }
   }
   void DisplayWarningText(const char*) override {}
-  void DisplayGenericWarningText(const char*) override {}
+  void DisplayGenericWarningText(const char* text) override
+  {
+    // Helpers without an object (e.g. vtkPLY on a truncated file) warn through here.
+    std::lock_guard<std::mutex> lock(messagesMutex);
+    if (text && genericWarning.empty())
+    {
+      genericWarning = oneLine(text);
+    }
+  }
   void DisplayDebugText(const char*) override {}
 
 protected:
@@ -126,8 +136,8 @@ std::string oneLine(const std::string& vtkMessage)
 {
   std::string s = vtkMessage;
   // Drop the "ERROR: In file, line N" / "Warning: In file, line N" header line.
-  if (s.compare(0, 6, "ERROR:") == 0 || s.compare(0, 8, "Warning:") == 0 ||
-    s.compare(0, 14, "Generic Warning") == 0)
+  auto startsWith = [&s](const char* prefix) { return s.rfind(prefix, 0) == 0; };
+  if (startsWith("ERROR:") || startsWith("Warning:") || startsWith("Generic Warning:"))
   {
     const std::size_t nl = s.find('\n');
     if (nl != std::string::npos)
@@ -159,6 +169,8 @@ std::string oneLine(const std::string& vtkMessage)
 
 void installDiagnostics()
 {
+  // vtkLogger would print errors and warnings to stderr itself, with timestamps and colours.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   vtkNew<SilentOutputWindow> window;
   vtkOutputWindow::SetInstance(window);
 }
@@ -184,6 +196,13 @@ void clearErrors()
   std::lock_guard<std::mutex> lock(messagesMutex);
   firstError.clear();
   outputWindowError.clear();
+  genericWarning.clear();
+}
+
+std::string lastGenericWarning()
+{
+  std::lock_guard<std::mutex> lock(messagesMutex);
+  return genericWarning;
 }
 
 std::vector<std::string> takeWarnings()
@@ -250,12 +269,13 @@ void Progress::update(double fraction)
   }
   else
   {
-    // Plain lines at every quarter.
+    // Plain lines at every quarter (stdout is flushed first so that lines stay in order).
     const int step = (percent / 25) * 25;
     if (step > this->LastShown && step > 0)
     {
-      std::fprintf(stderr, "%s: %d%%\n", this->Stage.c_str(), step);
-      std::fflush(stderr);
+      // On stdout: stderr keeps only errors and warnings when it is not a terminal.
+      std::fprintf(stdout, "%s: %d%%\n", this->Stage.c_str(), step);
+      std::fflush(stdout);
       this->LastShown = step;
     }
   }
@@ -265,7 +285,7 @@ void Progress::finish()
 {
   if (this->Active && this->Terminal && !this->Quiet && this->LastShown >= 0)
   {
-    std::fprintf(stderr, "\r%s\r", std::string(60, ' ').c_str());
+    std::fputc('\n', stderr); // the finished bar stays on screen
     std::fflush(stderr);
   }
   this->Active = false;

@@ -1,5 +1,6 @@
 // Progress, diagnostics and measurements of the urbanmesh tool:
-// - Progress: a bar on a terminal (stderr is a tty), plain "stage: 50%" lines otherwise, driven
+// - Progress: a bar on a terminal (stderr is a tty), plain "stage: 50%" lines on stdout otherwise
+//   (so that stderr holds nothing but the one error line when a stage fails), driven
 //   by vtkCommand::ProgressEvent of the filters;
 // - Diagnostics: VTK's error and warning messages caught (ErrorEvent/WarningEvent observers and a
 //   silent vtkOutputWindow) and turned into one-line messages, so VTK never dumps its multi-line
@@ -28,6 +29,9 @@ void clearErrors();
 
 /// Warnings caught so far (one line each, duplicates removed), printed on success.
 std::vector<std::string> takeWarnings();
+
+/// The first warning of an object-less helper (vtkGenericWarningMacro) since clearErrors().
+std::string lastGenericWarning();
 
 /// Messages that reached the output window (from objects without observers, e.g. executives).
 std::string lastOutputWindowError();
