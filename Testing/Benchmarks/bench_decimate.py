@@ -17,7 +17,8 @@ each decimated to 10% and 3% of its faces (--quick: the d10 mesh only) by:
 Each method runs in its own subprocess (pvpython for VTK/UrbanMesh, the cgal_decimate binary),
 reads the input, and is timed around the decimation only (input already in memory; CGAL's soup
 repair/orientation and Surface_mesh build excluded). Peak memory is the child's VmHWM (also
-cross-checked with os.wait4's ru_maxrss); "B/face peak" = VmHWM / input faces, "B/face work" =
+not os.wait4's ru_maxrss: Linux carries the forked parent's RSS over exec into it, so it
+reads high by this process' size); "B/face peak" = VmHWM / input faces, "B/face work" =
 (VmHWM - VmRSS just before decimating) / input faces (the decimation's own memory).
 
 Quality, in this process, of each output against the ORIGINAL mesh:
@@ -195,7 +196,8 @@ class Quality:
         self.orig = read_ply(orig_path)
         b = self.orig.GetBounds()
         self.diag = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2)
-        self.orig_normals = self.face_normals(self.orig)[0]
+        self.orig_normals, ln, _ = self.face_normals(self.orig)
+        self.orig_degen = int((ln <= 1e-12 * self.diag * self.diag).sum())
         self.loc = vtkStaticCellLocator()
         self.loc.SetDataSet(self.orig)
         self.loc.BuildLocator()
@@ -222,20 +224,17 @@ class Quality:
         np = self.np
         out = read_ply(out_path)
         res = {}
+        # One Symmetric run gives both: ReferenceToCompared statistics (original vertices to the
+        # output) and the symmetric Hausdorff distance (vertices only, no face samples).
         h = urbanmesh.vtkHausdorffCompare()
         h.SetReferenceData(self.orig)
         h.SetComparedData(out)
-        h.SetDirectionToReferenceToCompared()
+        h.SetDirectionToSymmetric()
         h.Update()
         res["mean"] = 100.0 * h.GetReferenceToComparedMean() / self.diag
         res["rms"] = 100.0 * h.GetReferenceToComparedRMS() / self.diag
         res["max"] = 100.0 * h.GetReferenceToComparedMax() / self.diag
-        hs = urbanmesh.vtkHausdorffCompare()
-        hs.SetReferenceData(self.orig)
-        hs.SetComparedData(out)
-        hs.SetDirectionToSymmetric()
-        hs.Update()
-        res["hausdorff"] = 100.0 * hs.GetHausdorff() / self.diag
+        res["hausdorff"] = 100.0 * h.GetHausdorff() / self.diag
         fe = vtkFeatureEdges()
         fe.SetInputData(out)
         fe.BoundaryEdgesOff()
@@ -293,11 +292,14 @@ def main():
     t_start = time.perf_counter()
     rows = []
     failures = []
+    inputs_info = []
     for mname in meshes:
         inp = os.path.join(args.data, mname)
         q = Quality(inp)
         f0 = q.orig.GetNumberOfPolys()
-        log("== %s: %d vertices, %d faces, bbox diagonal %.4g" % (mname, q.orig.GetNumberOfPoints(), f0, q.diag))
+        log("== %s: %d vertices, %d faces (%d of zero area), bbox diagonal %.4g"
+            % (mname, q.orig.GetNumberOfPoints(), f0, q.orig_degen, q.diag))
+        inputs_info.append("%s: %d faces, %d of zero area in the input" % (mname, f0, q.orig_degen))
         for frac in fractions:
             budget = int(round(frac * f0))
             for m in methods:
@@ -349,7 +351,9 @@ def main():
         "mean/RMS/max: original vertices to the output (vtkHausdorffCompare ReferenceToCompared), % of bbox "
         "diagonal; Hausdorff: symmetric, vertices only. nm edges: vtkFeatureEdges NonManifoldEdges. "
         "flipped: output faces with dot(normal, normal of the original face nearest its centroid) < 0; "
-        "degen: zero-area output faces (not counted as flipped).",
+        "degen: zero-area output faces (not counted as flipped). "
+        "Caveat: on thin or two-sided parts of the untrimmed Poisson surface the nearest original face can lie "
+        "on the other sheet, so a few flips may be of that kind; every method is counted the same way.",
         "vtkPro: vtkDecimatePro with PreserveTopology OFF (splitting on) so it reaches the target. "
         "CGAL: Count_stop_predicate (edges) at E0 - 1.5 (F0 - budget).",
         "2 cores, machine shared with other engineers: timings are noisy; compare ratios within a run.",
@@ -363,9 +367,6 @@ def main():
             extra.append("%s %s %d%%: input soup was not a valid polygon mesh after repair: orient_polygon_soup "
                          "used (CGAL input %d faces; prep %.2f s)" % (r["method"], r["mesh"], round(r["frac"] * 100),
                                                                       r["in_faces"], r["prep_s"]))
-        if abs(r["ru_maxrss_kb"] - r["peak_kb"]) > 0.05 * r["peak_kb"]:
-            extra.append("%s %s: wait4 ru_maxrss %d kB differs from VmHWM %d kB" % (
-                r["method"], r["mesh"], r["ru_maxrss_kb"], r["peak_kb"]))
     goals = []
     for mname in meshes:
         for frac in fractions:
@@ -387,7 +388,7 @@ def main():
                 g.append("nm %d, flipped %d (%s)" % (u["nm_edges"], u["flipped"],
                                                      "met" if u["nm_edges"] == 0 and u["flipped"] == 0 else "NOT met"))
                 goals.append(" ".join(g))
-    text = "\n".join(lines + notes + [""] + extra + [""] + ["Goals (UrbanMesh):"] + goals)
+    text = "\n".join(lines + notes + inputs_info + [""] + extra + [""] + ["Goals (UrbanMesh):"] + goals)
     if failures:
         text += "\n\nFailed runs:\n" + "\n".join("%s %d%% %s: %s" % (a, b * 100, c, d) for a, b, c, d in failures)
     log("")

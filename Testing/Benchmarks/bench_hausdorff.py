@@ -59,12 +59,13 @@ def read_ply(path):
 
 def write_ply(pd, path):
     w = vtkPLYWriter()
-    w.SetFileName(path + ".tmp")
+    tmp = path[:-4] + ".tmp.ply"  # vtkPLYWriter appends .ply to other names
+    w.SetFileName(tmp)
     w.SetFileTypeToBinary()
     w.SetInputData(pd)
     if not w.Write():
         raise RuntimeError("cannot write " + path)
-    os.replace(path + ".tmp", path)
+    os.replace(tmp, path)
 
 
 def diag(pd):
