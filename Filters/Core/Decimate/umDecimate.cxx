@@ -215,14 +215,44 @@ inline bool heapLess(const HeapEntry& a, const HeapEntry& b)
   return a.key < b.key || (a.key == b.key && a.v < b.v);
 }
 
+// The bulk working data, shared by the lanes (partitions) of the parallel phase.
+struct SharedData
+{
+  std::size_t NV = 0, NF = 0;
+  Vec3 Center = Vec3::Zero();
+  std::vector<Vertex> V;
+  std::vector<Face> F;
+  std::vector<std::int32_t> HPos;
+  std::vector<std::int32_t> SrcA, SrcB; // input point indices
+  std::vector<std::int32_t> Orig;       // working vertex -> input point
+  std::vector<float> SrcT;
+  double Penalty = 0;
+  double CosMax = -2;
+};
+
+// The decimation state machine. Copying a Decimator gives a lane: it shares the bulk data
+// (reference members) and owns its heap, scratch and counters.
 class Decimator
 {
 public:
-  Decimator(const TriangleMesh& in, const DecimateOptions& opt)
+  Decimator(const TriangleMesh& in, const DecimateOptions& opt, SharedData& sh)
     : In(in)
     , Opt(opt)
+    , NV(sh.NV)
+    , NF(sh.NF)
+    , Center(sh.Center)
+    , V(sh.V)
+    , F(sh.F)
+    , HPos(sh.HPos)
+    , SrcA(sh.SrcA)
+    , SrcB(sh.SrcB)
+    , Orig(sh.Orig)
+    , SrcT(sh.SrcT)
+    , Penalty(sh.Penalty)
+    , CosMax(sh.CosMax)
   {
   }
+  Decimator(const Decimator&) = default;
   DecimateResult run();
 
 private:
@@ -286,7 +316,6 @@ private:
   // ---- pair evaluation: cost (unpenalised) and key; symmetric in (a,b).
   double evalPair(std::int32_t a, std::int32_t b, Vec3& p, double* rawOut = nullptr) const
   {
-    ++StatEval;
     if (a > b)
     {
       std::swap(a, b);
@@ -396,26 +425,28 @@ private:
   const DecimateOptions& Opt;
   DecimateResult Res;
 
-  std::size_t NV = 0, NF = 0;
-  Vec3 Center = Vec3::Zero();
-  std::vector<Vertex> V;
-  std::vector<Face> F;
+  std::size_t& NV;
+  std::size_t& NF;
+  Vec3& Center;
+  std::vector<Vertex>& V;
+  std::vector<Face>& F;
+  std::vector<std::int32_t>& HPos;
+  std::vector<std::int32_t>& SrcA;
+  std::vector<std::int32_t>& SrcB;
+  std::vector<std::int32_t>& Orig;
+  std::vector<float>& SrcT;
+  double& Penalty;
+  double& CosMax;
   std::int32_t& corner(std::int32_t c) { return F[c / 3].v[c % 3]; }
   std::int32_t corner(std::int32_t c) const { return F[c / 3].v[c % 3]; }
   std::int32_t& nextOf(std::int32_t c) { return F[c / 3].next[c % 3]; }
   std::int32_t nextOf(std::int32_t c) const { return F[c / 3].next[c % 3]; }
   bool dead(std::int32_t f) const { return F[f].v[0] < 0; }
-  std::vector<std::int32_t> HPos;
   std::vector<HeapEntry> H;
-  std::vector<std::int32_t> SrcA, SrcB; // input point indices
-  std::vector<std::int32_t> Orig;       // working vertex -> input point
-  std::vector<float> SrcT;
   std::uint32_t Stamp = 0;
-  mutable std::size_t StatEval = 0, StatCheck = 0, StatRecompute = 0, StatRevalidate = 0,
+  std::size_t StatCheck = 0, StatRecompute = 0, StatRevalidate = 0,
                       StatPop = 0;
-  double Penalty = 0;
   std::size_t Blocked = 0;
-  double CosMax = -2;
   std::size_t LiveFaces = 0;
 
   // scratch of check() reused by collapse()
@@ -1582,7 +1613,7 @@ DecimateResult Decimator::run()
     std::fprintf(stderr, "time: topology %.3f init %.3f loop %.3f output %.3f s\n",
       sec(tStart, tTopo), sec(tTopo, tInit), sec(tInit, tLoop),
       sec(tLoop, std::chrono::steady_clock::now()));
-    std::fprintf(stderr, "evals %zu checks %zu recomputes %zu revalidates %zu pops %zu\n", StatEval,
+    std::fprintf(stderr, "checks %zu recomputes %zu revalidates %zu pops %zu\n", 
       StatCheck, StatRecompute, StatRevalidate, StatPop);
   }
   reportProgress(Opt.progress, 1.0);
@@ -1592,7 +1623,8 @@ DecimateResult Decimator::run()
 
 DecimateResult decimate(const TriangleMesh& input, const DecimateOptions& options)
 {
-  Decimator d(input, options);
+  SharedData shared;
+  Decimator d(input, options, shared);
   return d.run();
 }
 } // namespace um
