@@ -2,6 +2,7 @@
 //
 //   um_hausdorff_bench [A.ply B.ply] [--threads N] [--faces N] [--check N] [--shuffle]
 //                      [--translate T] [--leaf N] [--cluster FACES] [--morton]
+//                      [--ablation]
 //
 // Defaults: A = ahn3_02533_poisson_d11.ply, B = ahn3_02533_poisson_d10.ply from
 // <shared>/data/meshes. Prints BVH build times, query times, stats for A->B (vertices),
@@ -366,8 +367,10 @@ int main(int argc, char** argv)
   int leaf = 4;
   um::BVHBuild method = um::BVHBuild::SAH; // of the two prebuilt hierarchies
   std::size_t cluster = 0; // B = A vertex-clustered to about this many faces (instead of pathB)
-  bool shuffle = false;    // permute the points of A (tests the query-order sensitivity)
-  double translate = 0;    // also run A->B with both meshes translated by this (precision)
+  bool shuffle = false;
+  bool ablation = false; // time queries with and without the previous-hit bound    // permute the
+                         // points of A (tests the query-order sensitivity)
+  double translate = 0;  // also run A->B with both meshes translated by this (precision)
   std::vector<std::string> pos;
   for (int i = 1; i < argc; ++i)
   {
@@ -382,6 +385,8 @@ int main(int argc, char** argv)
       leaf = std::atoi(argv[++i]);
     else if (a == "--morton")
       method = um::BVHBuild::Morton;
+    else if (a == "--ablation")
+      ablation = true;
     else if (a == "--shuffle")
       shuffle = true;
     else if (a == "--translate" && i + 1 < argc)
@@ -488,6 +493,27 @@ int main(int argc, char** argv)
       ba2.distances == ba.distances ? "yes" : "NO");
     printCounters("B->A again");
 
+    if (ablation)
+    {
+      // Single thread, input order: the previous hit as initial bound vs a search from scratch.
+      double s1 = 0, s2 = 0;
+      t = Timer{};
+      std::int32_t hint = -1;
+      for (const um::Vec3& p : A.points)
+      {
+        const auto h = bvhB.closestWithHint(p, hint);
+        hint = h.triangle;
+        s1 += h.distance;
+      }
+      std::printf("ablation, 1 thread: closestWithHint over A's points: %s\n", t.str().c_str());
+      printCounters("with hint");
+      t = Timer{};
+      for (const um::Vec3& p : A.points)
+        s2 += bvhB.closest(p).distance;
+      std::printf("ablation, 1 thread: closest (no hint) over A's points: %s (same sum: %s)\n",
+        t.str().c_str(), s1 == s2 ? "yes" : "no");
+      printCounters("no hint");
+    }
     if (translate != 0)
     {
       const um::Vec3 shift(translate, translate, 0.0);
