@@ -97,7 +97,9 @@ enum class BVHBuild
 /// \bug Memory is about 60 bytes per triangle plus 24 per used point (nodes, corner indices,
 /// index maps, a recentred double copy of the points); ties between equidistant triangles are
 /// broken by traversal order, so `Hit::triangle` (not the distance) may depend on the query variant
-/// / hint used.
+/// / hint used. Squared distances overflow for coordinates beyond about 1e150 (after
+/// recentring): such queries return distance +inf and triangle -1, never NaN. No progress or
+/// abort inside the build (about 1 s for 1.5M triangles on one core).
 class TriangleBVH
 {
 public:

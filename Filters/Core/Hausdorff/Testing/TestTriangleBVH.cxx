@@ -226,3 +226,18 @@ TEST(HausdorffBVH, MortonBuildMatchesBruteForce)
     EXPECT_NEAR(h1.distance, s.closest(p).distance, 1e-15);
   }
 }
+
+TEST(HausdorffBVH, HugeQueryCoordinatesGiveInfinityNotNaN)
+{
+  TriangleMesh m;
+  m.points = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0) };
+  m.triangles = { um::Tri{ 0, 1, 2 } };
+  const TriangleBVH bvh(m);
+  const auto far = bvh.closest(Vec3(1e200, 0, 0));
+  EXPECT_FALSE(std::isnan(far.distance));
+  EXPECT_TRUE(std::isinf(far.distance));
+  EXPECT_EQ(far.triangle, -1);
+  const auto ok = bvh.closest(Vec3(1e100, 0, 0)); // still representable when squared
+  EXPECT_EQ(ok.triangle, 0);
+  EXPECT_DOUBLE_EQ(ok.distance, 1e100 - 1);
+}
