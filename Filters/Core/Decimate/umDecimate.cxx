@@ -34,6 +34,8 @@ constexpr std::uint8_t kLocked = 1;
 constexpr std::uint8_t kFeature = 2;
 constexpr std::uint8_t kDead = 4;
 constexpr std::uint8_t kBoundary = 8;
+// Border vertex of a partition during the parallel phase: no pair touching it is collapsible.
+constexpr std::uint8_t kFrozen = 16;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Quadric
@@ -323,7 +325,7 @@ private:
     const std::uint8_t fa = V[a].flags, fb = V[b].flags;
     const Quadric Q = sum(V[a].q, V[b].q);
     double raw;
-    if ((fa & kLocked) && (fb & kLocked))
+    if (((fa & kLocked) && (fb & kLocked)) || ((fa | fb) & kFrozen))
     {
       if (rawOut)
       {
@@ -363,7 +365,12 @@ private:
   // Queue key of the pair (a,b) from its cached unpenalised cost.
   float keyOf(float raw, std::int32_t a, std::int32_t b) const
   {
-    if (((V[a].flags | V[b].flags) & kFeature) && raw < std::numeric_limits<float>::infinity())
+    const std::uint8_t fl = V[a].flags | V[b].flags;
+    if (fl & kFrozen)
+    {
+      return std::numeric_limits<float>::infinity();
+    }
+    if ((fl & kFeature) && raw < std::numeric_limits<float>::infinity())
     {
       return static_cast<float>(penalise(raw));
     }
@@ -420,6 +427,8 @@ private:
     }
   }
   void buildOutput();
+  bool collapseLoop(std::size_t target, bool report);
+  void parallelPhase(std::size_t target);
 
   const TriangleMesh& In;
   const DecimateOptions& Opt;
@@ -444,10 +453,10 @@ private:
   bool dead(std::int32_t f) const { return F[f].v[0] < 0; }
   std::vector<HeapEntry> H;
   std::uint32_t Stamp = 0;
-  std::size_t StatCheck = 0, StatRecompute = 0, StatRevalidate = 0,
-                      StatPop = 0;
+  std::size_t StatCheck = 0, StatRecompute = 0, StatRevalidate = 0, StatPop = 0;
   std::size_t Blocked = 0;
   std::size_t LiveFaces = 0;
+  std::size_t ProgStart = 0, ProgRemove = 0;
 
   // scratch of check() reused by collapse()
   std::vector<RingFace> RU, RW;
@@ -1499,6 +1508,189 @@ void Decimator::buildOutput()
   }
 }
 
+// Collapses cheapest first until `target` faces remain, the queue is empty (returns false) or
+// maxError stops it (returns true).
+bool Decimator::collapseLoop(std::size_t target, bool report)
+{
+  std::size_t iter = 0;
+  while (LiveFaces > target && !H.empty())
+  {
+    if (report && (++iter & 0x3FFF) == 0 && Opt.progress)
+    {
+      const double done =
+        ProgRemove ? double(ProgStart - std::min(ProgStart, LiveFaces)) / double(ProgRemove) : 1.0;
+      reportProgress(Opt.progress, 0.1 + 0.85 * std::min(1.0, done));
+    }
+    ++StatPop;
+    const HeapEntry top = H[0];
+    if (Opt.maxError >= 0 && top.key > Opt.maxError)
+    {
+      return true;
+    }
+    const std::int32_t u = top.v;
+    const std::int32_t w = V[u].partner;
+    if (w < 0 || (V[w].flags & kDead))
+    {
+      recompute(u);
+      continue;
+    }
+    Vec3 p;
+    const double key = evalPair(u, w, p);
+    if (key == kInf)
+    {
+      recompute(u);
+      continue;
+    }
+    const Reason r = check(u, w, p);
+    if (r != Ok)
+    {
+      // Block the pair until the faces holding it are refreshed (a collapse next to it or the
+      // next refresh pass), then both ends take their next cheapest pair.
+      countReject(r);
+      for (const RingFace& rf : RU)
+      {
+        Face& fc = F[rf.f];
+        if (fc.v[(rf.k + 1) % 3] == w)
+        {
+          fc.cost[rf.k] = std::numeric_limits<float>::infinity();
+        }
+        else if (fc.v[(rf.k + 2) % 3] == w)
+        {
+          fc.cost[(rf.k + 2) % 3] = std::numeric_limits<float>::infinity();
+        }
+      }
+      ++Blocked;
+      recompute(u);
+      recompute(w);
+      continue;
+    }
+    // Survivor: a locked/snapped endpoint keeps its index (placement equals its position).
+    std::int32_t keep = u, gone = w;
+    if (p == V[w].p && p != V[u].p)
+    {
+      std::swap(keep, gone);
+      std::swap(RU, RW);
+      std::swap(TailU, TailW);
+    }
+    collapse(keep, gone, p);
+  }
+  return false;
+}
+
+// Parallel phase: the working vertices (in Morton order) are cut into P fixed ranges; faces with
+// vertices in two ranges freeze their vertices; each range is decimated by its own lane (own heap,
+// same rules) to 90% of its share of the reduction. P does not depend on the thread count, so
+// neither does the result. The serial greedy pass then finishes globally, borders included.
+void Decimator::parallelPhase(std::size_t target)
+{
+  int P = Opt.partitions;
+  if (P < 0)
+  {
+    P = NF >= 200000 ? 8 : 1;
+  }
+  if (P <= 1 || NV < static_cast<std::size_t>(P) * 64 || LiveFaces <= target)
+  {
+    return;
+  }
+  const auto part = [&](std::int32_t v)
+  { return static_cast<int>(static_cast<std::int64_t>(v) * P / static_cast<std::int64_t>(NV)); };
+  std::vector<std::size_t> interior(P, 0);
+  for (std::size_t f = 0; f < NF; ++f)
+  {
+    const Face& fc = F[f];
+    if (fc.v[0] < 0)
+    {
+      continue;
+    }
+    const int p0 = part(fc.v[0]);
+    if (p0 == part(fc.v[1]) && p0 == part(fc.v[2]))
+    {
+      ++interior[p0];
+    }
+    else
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        V[fc.v[k]].flags |= kFrozen;
+      }
+    }
+  }
+  H.clear();
+  std::fill(HPos.begin(), HPos.end(), -1);
+  const double keep = static_cast<double>(target) / static_cast<double>(LiveFaces);
+  struct LaneOut
+  {
+    std::size_t removed = 0, collapses = 0, link = 0, topo = 0, normal = 0, quality = 0;
+    std::uint32_t stamp = 0;
+  };
+  std::vector<LaneOut> out(P);
+  parallelChunks(
+    static_cast<std::size_t>(P), 1,
+    [&](std::size_t c, std::size_t, std::size_t)
+    {
+      Decimator lane(*this);
+      lane.Res = DecimateResult{};
+      lane.LiveFaces = interior[c];
+      const std::size_t vb = (c * NV + P - 1) / P, ve = ((c + 1) * NV + P - 1) / P;
+      for (std::size_t vi = vb; vi < ve; ++vi)
+      {
+        const auto v = static_cast<std::int32_t>(vi);
+        if (V[v].flags & (kDead | kFrozen))
+        {
+          continue;
+        }
+        float bk = std::numeric_limits<float>::infinity();
+        std::int32_t bp = -1;
+        bestFromCache(v, bk, bp);
+        V[v].partner = bp;
+        if (bp >= 0 && bk < std::numeric_limits<float>::infinity())
+        {
+          HPos[v] = static_cast<std::int32_t>(lane.H.size());
+          lane.H.push_back({ bk, v });
+        }
+        else
+        {
+          V[v].partner = -1;
+        }
+      }
+      for (std::size_t i = lane.H.size() / 4 + 1; i-- > 0;)
+      {
+        lane.siftDown(i);
+      }
+      const double share = static_cast<double>(interior[c]) * (1.0 - keep);
+      const std::size_t goal = interior[c] - static_cast<std::size_t>(0.9 * share);
+      lane.collapseLoop(goal, false);
+      for (const HeapEntry& e : lane.H)
+      {
+        HPos[e.v] = -1;
+      }
+      LaneOut& o = out[c];
+      o.removed = interior[c] - lane.LiveFaces;
+      o.collapses = lane.Res.collapses;
+      o.link = lane.Res.rejectedLink;
+      o.topo = lane.Res.rejectedTopology;
+      o.normal = lane.Res.rejectedNormal;
+      o.quality = lane.Res.rejectedQuality;
+      o.stamp = lane.Stamp;
+    },
+    Opt.threads);
+  for (const LaneOut& o : out)
+  {
+    LiveFaces -= o.removed;
+    Res.collapses += o.collapses;
+    Res.rejectedLink += o.link;
+    Res.rejectedTopology += o.topo;
+    Res.rejectedNormal += o.normal;
+    Res.rejectedQuality += o.quality;
+    Stamp = std::max(Stamp, o.stamp);
+  }
+  for (Vertex& x : V)
+  {
+    x.flags &= static_cast<std::uint8_t>(~kFrozen);
+  }
+  refreshAllCosts();
+}
+
 DecimateResult Decimator::run()
 {
   const auto tStart = std::chrono::steady_clock::now();
@@ -1526,75 +1718,20 @@ DecimateResult Decimator::run()
     target = static_cast<std::size_t>(
       std::ceil(static_cast<double>(In.triangles.size()) * (1.0 - Opt.targetReduction)));
   }
-  const std::size_t toRemove = LiveFaces > target ? LiveFaces - target : 0;
-  const std::size_t startFaces = LiveFaces;
-  std::size_t iter = 0;
+  ProgRemove = LiveFaces > target ? LiveFaces - target : 0;
+  ProgStart = LiveFaces;
   bool stoppedByError = false;
+  parallelPhase(target);
+  reportProgress(Opt.progress,
+    0.1 +
+      0.85 *
+        (ProgRemove ? double(ProgStart - std::min(ProgStart, LiveFaces)) / double(ProgRemove)
+                    : 1.0));
   for (int pass = 0;; ++pass)
   {
     const std::size_t collapsesBefore = Res.collapses;
     Blocked = 0;
-    while (LiveFaces > target && !H.empty())
-    {
-      if ((++iter & 0x3FFF) == 0 && Opt.progress)
-      {
-        const double done = toRemove ? double(startFaces - LiveFaces) / double(toRemove) : 1.0;
-        reportProgress(Opt.progress, 0.1 + 0.85 * std::min(1.0, done));
-      }
-      ++StatPop;
-      const HeapEntry top = H[0];
-      if (Opt.maxError >= 0 && top.key > Opt.maxError)
-      {
-        stoppedByError = true;
-        break;
-      }
-      const std::int32_t u = top.v;
-      const std::int32_t w = V[u].partner;
-      if (w < 0 || (V[w].flags & kDead))
-      {
-        recompute(u);
-        continue;
-      }
-      Vec3 p;
-      const double key = evalPair(u, w, p);
-      if (key == kInf)
-      {
-        recompute(u);
-        continue;
-      }
-      const Reason r = check(u, w, p);
-      if (r != Ok)
-      {
-        // Block the pair until the faces holding it are refreshed (a collapse next to it or the
-        // next refresh pass), then both ends take their next cheapest pair.
-        countReject(r);
-        for (const RingFace& rf : RU)
-        {
-          Face& fc = F[rf.f];
-          if (fc.v[(rf.k + 1) % 3] == w)
-          {
-            fc.cost[rf.k] = std::numeric_limits<float>::infinity();
-          }
-          else if (fc.v[(rf.k + 2) % 3] == w)
-          {
-            fc.cost[(rf.k + 2) % 3] = std::numeric_limits<float>::infinity();
-          }
-        }
-        ++Blocked;
-        recompute(u);
-        recompute(w);
-        continue;
-      }
-      // Survivor: a locked/snapped endpoint keeps its index (placement equals its position).
-      std::int32_t keep = u, gone = w;
-      if (p == V[w].p && p != V[u].p)
-      {
-        std::swap(keep, gone);
-        std::swap(RU, RW);
-        std::swap(TailU, TailW);
-      }
-      collapse(keep, gone, p);
-    }
+    stoppedByError = collapseLoop(target, true);
     // Queue exhausted with pairs blocked: refresh every cost and retry, while it helps.
     if (LiveFaces <= target || stoppedByError || Blocked == 0 ||
       (pass > 0 && Res.collapses == collapsesBefore) || pass >= 8)
@@ -1613,8 +1750,8 @@ DecimateResult Decimator::run()
     std::fprintf(stderr, "time: topology %.3f init %.3f loop %.3f output %.3f s\n",
       sec(tStart, tTopo), sec(tTopo, tInit), sec(tInit, tLoop),
       sec(tLoop, std::chrono::steady_clock::now()));
-    std::fprintf(stderr, "checks %zu recomputes %zu revalidates %zu pops %zu\n", 
-      StatCheck, StatRecompute, StatRevalidate, StatPop);
+    std::fprintf(stderr, "checks %zu recomputes %zu revalidates %zu pops %zu\n", StatCheck,
+      StatRecompute, StatRevalidate, StatPop);
   }
   reportProgress(Opt.progress, 1.0);
   return std::move(Res);

@@ -92,8 +92,15 @@ struct DecimateOptions
   /// It does not prevent geometric self-intersections.
   bool preserveTopology = true;
 
-  /// Worker threads for the initial quadric/cost computation (0: um::defaultThreadCount()).
-  /// The output is bit-identical for any value.
+  /// Parallel phase: the vertices (in a Morton order) are cut into this many fixed ranges; the
+  /// vertices of faces spanning two ranges are frozen and every range is decimated
+  /// independently (own queue, same rules) to 90% of its share of the reduction, in parallel;
+  /// a global serial greedy pass then finishes (borders included). -1: automatic (8 for inputs
+  /// of 200000 faces or more, else 1); 1: purely serial global greedy. The result depends on
+  /// this value, never on the thread count.
+  int partitions = -1;
+  /// Worker threads for the initial quadric/cost computation and the parallel phase
+  /// (0: um::defaultThreadCount()). The output is bit-identical for any value.
   int threads = 0;
   /// Called with a fraction in [0,1]; returning false aborts (decimate throws um::Aborted).
   ProgressCallback progress;

@@ -150,6 +150,8 @@ int main(int argc, char** argv)
       base.maxNormalDeviationDeg = std::stod(argv[++i]);
     else if (a == "--boundary-weight" && i + 1 < argc)
       base.boundaryWeight = std::stod(argv[++i]);
+    else if (a == "--partitions" && i + 1 < argc)
+      base.partitions = std::stoi(argv[++i]);
     else if (a == "--no-area")
       base.areaWeightedQuadrics = false;
     else if (a == "--eval" && i + 1 < argc)

@@ -164,27 +164,32 @@ TEST(Decimate, PlanarGridKeepsBoundary)
 TEST(Decimate, SphereStaysClosedManifold)
 {
   const TriangleMesh s = umtest::icosphere(5); // 20480 faces
-  DecimateOptions opt;
-  opt.targetReduction = 0.99;
-  const DecimateResult r = um::decimate(s, opt);
-  expectClean(r.mesh);
-  expectSourcesConsistent(s, r);
-  const std::size_t target = static_cast<std::size_t>(std::ceil(s.triangles.size() * 0.01));
-  EXPECT_LE(r.mesh.triangles.size(), target);
-  EXPECT_GE(r.mesh.triangles.size() + 2, target);
-  const auto st = umtest::edgeStats(r.mesh);
-  EXPECT_EQ(st.boundary, 0u);
-  EXPECT_EQ(st.nonManifold, 0u);
-  EXPECT_EQ(umtest::orientationConflicts(r.mesh), 0u);
-  EXPECT_EQ(euler(r.mesh), euler(s));
-  EXPECT_EQ(euler(r.mesh), 2);
-  for (const auto& t : r.mesh.triangles)
+  for (const int partitions : { 1, 6 })
   {
-    const Vec3 c = (r.mesh.points[t[0]] + r.mesh.points[t[1]] + r.mesh.points[t[2]]) / 3.0;
-    EXPECT_GT(umtest::faceNormal(r.mesh, t).normalized().dot(c.normalized()), 0.5);
+    SCOPED_TRACE("partitions " + std::to_string(partitions));
+    DecimateOptions opt;
+    opt.partitions = partitions;
+    opt.targetReduction = 0.99;
+    const DecimateResult r = um::decimate(s, opt);
+    expectClean(r.mesh);
+    expectSourcesConsistent(s, r);
+    const std::size_t target = static_cast<std::size_t>(std::ceil(s.triangles.size() * 0.01));
+    EXPECT_LE(r.mesh.triangles.size(), target);
+    EXPECT_GE(r.mesh.triangles.size() + 2, target);
+    const auto st = umtest::edgeStats(r.mesh);
+    EXPECT_EQ(st.boundary, 0u);
+    EXPECT_EQ(st.nonManifold, 0u);
+    EXPECT_EQ(umtest::orientationConflicts(r.mesh), 0u);
+    EXPECT_EQ(euler(r.mesh), euler(s));
+    EXPECT_EQ(euler(r.mesh), 2);
+    for (const auto& t : r.mesh.triangles)
+    {
+      const Vec3 c = (r.mesh.points[t[0]] + r.mesh.points[t[1]] + r.mesh.points[t[2]]) / 3.0;
+      EXPECT_GT(umtest::faceNormal(r.mesh, t).normalized().dot(c.normalized()), 0.5);
+    }
+    for (const Vec3& p : r.mesh.points)
+      EXPECT_NEAR(p.norm(), 1.0, 0.05);
   }
-  for (const Vec3& p : r.mesh.points)
-    EXPECT_NEAR(p.norm(), 1.0, 0.05);
 }
 
 TEST(Decimate, LockedVerticesSurvive)
@@ -354,26 +359,30 @@ TEST(Decimate, Deterministic)
   std::vector<std::uint8_t> mask(s.points.size(), 0);
   for (std::size_t i = 0; i < mask.size(); i += 5)
     mask[i] = 1;
-  DecimateOptions opt;
-  opt.targetReduction = 0.9;
-  opt.featureMask = mask;
-  opt.threads = 1;
-  const DecimateResult a = um::decimate(s, opt);
-  opt.threads = 2;
-  const DecimateResult b = um::decimate(s, opt);
-  opt.threads = 5;
-  const DecimateResult c = um::decimate(s, opt);
-  for (const DecimateResult* o : { &b, &c })
+  for (const int partitions : { 1, 4 })
   {
-    ASSERT_EQ(a.mesh.points.size(), o->mesh.points.size());
-    ASSERT_EQ(a.mesh.triangles, o->mesh.triangles);
-    for (std::size_t i = 0; i < a.mesh.points.size(); ++i)
-      ASSERT_TRUE(samePoint(a.mesh.points[i], o->mesh.points[i]));
-    EXPECT_EQ(a.sourceA, o->sourceA);
-    EXPECT_EQ(a.sourceB, o->sourceB);
-    EXPECT_EQ(a.sourceT, o->sourceT);
-    EXPECT_EQ(a.meanVertexCost, o->meanVertexCost);
-    EXPECT_EQ(a.collapses, o->collapses);
+    DecimateOptions opt;
+    opt.targetReduction = 0.9;
+    opt.featureMask = mask;
+    opt.partitions = partitions;
+    opt.threads = 1;
+    const DecimateResult a = um::decimate(s, opt);
+    opt.threads = 2;
+    const DecimateResult b = um::decimate(s, opt);
+    opt.threads = 5;
+    const DecimateResult c = um::decimate(s, opt);
+    for (const DecimateResult* o : { &b, &c })
+    {
+      ASSERT_EQ(a.mesh.points.size(), o->mesh.points.size());
+      ASSERT_EQ(a.mesh.triangles, o->mesh.triangles);
+      for (std::size_t i = 0; i < a.mesh.points.size(); ++i)
+        ASSERT_TRUE(samePoint(a.mesh.points[i], o->mesh.points[i]));
+      EXPECT_EQ(a.sourceA, o->sourceA);
+      EXPECT_EQ(a.sourceB, o->sourceB);
+      EXPECT_EQ(a.sourceT, o->sourceT);
+      EXPECT_EQ(a.meanVertexCost, o->meanVertexCost);
+      EXPECT_EQ(a.collapses, o->collapses);
+    }
   }
 }
 
