@@ -30,6 +30,8 @@ using u64 = std::uint64_t;
 /// samplesPerNode on the airborne clouds of the project (ahn3_02533: depth 10 / 1.5 and
 /// depth 11 / 0.5).
 constexpr double kFootprintFactor = 2.0;
+/// Value of the implicit function on the cube boundary with Dirichlet conditions.
+constexpr double kOutsideValue = 0.5;
 /// Neighbours of the kNN density estimate.
 constexpr std::size_t kDensityNeighbours = 10;
 
@@ -641,7 +643,8 @@ struct Reconstructor
       int expect = 1;
       for (int a = 0; a < 3; ++a)
       {
-        expect *= (c[a] > 0 && c[a] < L.res) ? 2 : 1;
+        const bool onBoundary = c[a] == 0 || c[a] == L.res;
+        expect *= !onBoundary ? 2 : (opt.neumannBoundary ? 1 : 1000); // Dirichlet: never active
       }
       (static_cast<int>(j - i) == expect ? act : ghost).push_back(keys[i]);
       i = j;
@@ -990,7 +993,9 @@ struct Reconstructor
       Level& L = lv[d];
       if (d == 0)
       {
-        L.x.assign(L.nodes.size(), 0.0);
+        // Dirichlet: the cube boundary holds the "outside" value (+1/2: the function rises by
+        // about 1 from inside to outside across the surface and is screened to 0 on it)
+        L.x.assign(L.nodes.size(), opt.neumannBoundary ? 0.0 : kOutsideValue);
       }
       else
       {

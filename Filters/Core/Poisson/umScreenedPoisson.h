@@ -17,6 +17,10 @@ struct PoissonOptions
   bool outputNormals = false;  ///< from the gradient of the implicit function
   int threads = 0;             ///< 0: default thread count
   ProgressCallback progress;
+  /// Boundary of the reconstruction cube: false (default) = Dirichlet, the implicit function
+  /// is 0 on the cube (open scans close near the samples, as in PoissonRecon 4 / PCL); true =
+  /// Neumann (zero normal derivative; open scans tend to extend to the cube's faces).
+  bool neumannBoundary = false;
   int fullDepth = 5;           ///< levels up to this depth are solved on complete grids
   int cgIterations = 60;       ///< max conjugate-gradient iterations on the adaptive levels
   double cgTolerance = 1e-5;   ///< relative residual at which a level's CG stops

@@ -60,7 +60,8 @@ TEST(Poisson, SphereExactNormalsIsCloseClosedManifold)
   const Cloud c = umtest::sphere(12000, kCentre, 1.0);
   for (int depth : { 6, 7 })
   {
-    const um::PoissonResult r = run(c, depth);
+    const um::PoissonResult r = run(c, depth, 0, 1.0);
+    EXPECT_EQ(r.maxDepthUsed, depth);
     ASSERT_GT(r.mesh.triangles.size(), 1000u);
     expectWatertight(r.mesh);
     // cube edge 2.2: a depth-6 cell is 0.034, a depth-7 cell 0.017 (radius 1)
@@ -247,12 +248,13 @@ TEST(Poisson, TrimRemovesInventedSurface)
   }
   um::PoissonResult r = run(c, 6);
   expectWatertight(r.mesh);
-  double lowest = 1e9;
-  for (const um::Vec3& p : r.mesh.points)
+  // the untrimmed surface closes the hemisphere with an invented cap far from the samples
+  float farthest = 0;
+  for (float d : r.sampleDistance)
   {
-    lowest = std::min(lowest, p.z() - kCentre.z());
+    farthest = std::max(farthest, d);
   }
-  ASSERT_LT(lowest, -0.1) << "the untrimmed surface is expected to close below the samples";
+  ASSERT_GT(farthest, 0.3f) << "the untrimmed surface is expected to close the hemisphere";
   const std::size_t before = r.mesh.triangles.size();
   um::trimBySampleDistance(r, 0.05);
   EXPECT_LT(r.mesh.triangles.size(), before);
