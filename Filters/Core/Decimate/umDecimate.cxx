@@ -1722,6 +1722,7 @@ DecimateResult Decimator::run()
   ProgStart = LiveFaces;
   bool stoppedByError = false;
   parallelPhase(target);
+  const auto tPar = std::chrono::steady_clock::now();
   reportProgress(Opt.progress,
     0.1 +
       0.85 *
@@ -1747,8 +1748,9 @@ DecimateResult Decimator::run()
   if (std::getenv("UM_DECIMATE_STATS"))
   {
     const auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
-    std::fprintf(stderr, "time: topology %.3f init %.3f loop %.3f output %.3f s\n",
-      sec(tStart, tTopo), sec(tTopo, tInit), sec(tInit, tLoop),
+    std::fprintf(stderr,
+      "time: topology %.3f init %.3f parallel phase %.3f serial loop %.3f output %.3f s\n",
+      sec(tStart, tTopo), sec(tTopo, tInit), sec(tInit, tPar), sec(tPar, tLoop),
       sec(tLoop, std::chrono::steady_clock::now()));
     std::fprintf(stderr, "checks %zu recomputes %zu revalidates %zu pops %zu\n", StatCheck,
       StatRecompute, StatRevalidate, StatPop);

@@ -153,9 +153,11 @@ struct DecimateResult
 /// Mean vertex cost (eq. 4.5, "mean of v^T Q_v v over the n vertices"): taken literally that is
 /// 0, since every plane of Q_v passes through v. It is defined here as the mean, over all
 /// vertices having at least one collapsible incident edge, of the cheapest unpenalised collapse
-/// cost of their incident edges, computed once on the input: the cost of removing the vertex by
-/// its cheapest collapse, the natural per-vertex QEM cost. The queue key of a penalised pair is
-/// cost + penaltyScale * meanVertexCost (Additive) or cost * featureWeight (Multiplicative).
+/// cost of their incident edges (with the placement that would be used, float precision),
+/// computed once on the input: the cost of removing the vertex by its cheapest collapse, the
+/// natural per-vertex QEM cost, on the same scale as the pair costs it is added to. The queue
+/// key of a penalised pair is cost + penaltyScale * meanVertexCost (Additive) or
+/// cost * featureWeight (Multiplicative).
 ///
 /// Queue: an indexed 4-ary heap holding, for every vertex, its cheapest incident pair, keyed by
 /// (key as float, vertex index) so ties break deterministically. The unpenalised cost of every
@@ -168,9 +170,15 @@ struct DecimateResult
 /// Stops at the face target (faces <= target; at most one face below it), at maxError, or when
 /// no valid collapse remains (DecimateResult::targetNotReached).
 ///
+/// Parallel phase (DecimateOptions::partitions, automatic on large inputs): fixed spatial
+/// partitions are first decimated independently with frozen borders, to 90% of their share of
+/// the reduction, then the global serial greedy pass finishes. This departs from a strict global
+/// cheapest-first order (each partition removes its share whatever its costs); measured on the
+/// 1.485M-face Poisson mesh at 10% it changed the mean distance by +0.2%.
+///
 /// Determinism: the quadrics and initial costs are computed in parallel with per-index results
-/// (and chunk-ordered sums); the collapse loop is serial. The output is bit-identical for any
-/// thread count.
+/// (and chunk-ordered sums), the partitions do not depend on the thread count and each is
+/// processed by one thread. The output is bit-identical for any thread count.
 ///
 /// @param input   triangle mesh; need not be manifold (non-manifold edges are never boundary
 ///                edges and the link condition rejects most collapses touching them)
@@ -182,9 +190,10 @@ struct DecimateResult
 ///         um::Aborted when the progress callback asks to stop.
 ///         Faces with a repeated index are ignored; unreferenced points are dropped.
 ///
-/// Memory: about 115 bytes per input face at peak (128-byte vertex records with the quadric,
+/// Memory: about 120 bytes per input face at peak (128-byte vertex records with the quadric,
 /// 36-byte face records with corner links and edge costs, heap, point-data sources) on top of
-/// the input and output meshes; no per-vertex containers.
+/// the input and output meshes; no per-vertex containers. On Linux the big arrays ask for
+/// transparent huge pages (madvise).
 ///
 /// \bug Only mesh edges are candidate pairs (virtual pairs are not implemented). The normal and
 ///      quality checks are local: they do not prevent self-intersections between distant parts.
