@@ -451,3 +451,59 @@ TEST(Decimate, LockBoundaryKeepsAllBoundaryPoints)
   }
   EXPECT_EQ(kept, 80u); // 4 * 20 boundary points of the 21 x 21 grid
 }
+
+TEST(Decimate, PointDataSourcesInterpolate)
+{
+  const TriangleMesh g = bumpyGrid(40, 8);
+  DecimateOptions opt;
+  opt.targetReduction = 0.9;
+  const DecimateResult r = um::decimate(g, opt);
+  expectSourcesConsistent(g, r);
+  std::size_t moved = 0;
+  const double h = 1.0 / 40;
+  for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+  {
+    const Vec3 lerp = (1.0 - r.sourceT[i]) * g.points[r.sourceA[i]] +
+      static_cast<double>(r.sourceT[i]) * g.points[r.sourceB[i]];
+    EXPECT_LT((r.mesh.points[i] - lerp).norm(), 4 * h) << i;
+    moved += r.sourceA[i] != r.sourceB[i];
+  }
+  EXPECT_GT(moved, 0u);
+}
+
+TEST(Decimate, DegenerateAndUnreferencedInput)
+{
+  TriangleMesh g = bumpyGrid(20, 6);
+  const std::size_t faces = g.triangles.size();
+  g.triangles.push_back({ 3, 3, 4 });   // repeated index: ignored
+  g.points.emplace_back(5.0, 5.0, 5.0); // unreferenced: dropped
+  g.triangles.push_back({ 0, 1, 21 });  // duplicates an existing face's vertices
+  DecimateOptions opt;
+  opt.targetFaces = static_cast<std::int64_t>(faces / 4);
+  const DecimateResult r = um::decimate(g, opt);
+  expectClean(r.mesh);
+  expectSourcesConsistent(g, r);
+  for (const Vec3& p : r.mesh.points)
+    EXPECT_FALSE(p.x() == 5.0 && p.y() == 5.0);
+  EXPECT_LE(r.mesh.triangles.size(), faces / 4);
+}
+
+TEST(Decimate, NonManifoldInputDoesNotGetWorse)
+{
+  // Two grids sharing their first row of cells' edge line, plus a fin on one edge.
+  TriangleMesh g = bumpyGrid(16, 1);
+  const auto n0 = static_cast<std::int32_t>(g.points.size());
+  const std::int32_t a = 8, b = 9; // an interior edge (i=8..9, j=0) on the boundary row
+  g.points.emplace_back(8.5 / 16, 0.0, 0.3);
+  g.triangles.push_back({ a, b, n0 });
+  g.points.emplace_back(8.5 / 16, 0.0, -0.3);
+  g.triangles.push_back({ b, a, n0 + 1 }); // edge a-b now has 3 faces
+  const auto before = umtest::edgeStats(g);
+  ASSERT_GE(before.nonManifold, 1u);
+  DecimateOptions opt;
+  opt.targetReduction = 0.8;
+  const DecimateResult r = um::decimate(g, opt);
+  expectClean(r.mesh);
+  EXPECT_LE(umtest::edgeStats(r.mesh).nonManifold, before.nonManifold);
+  EXPECT_LT(r.mesh.triangles.size(), g.triangles.size() / 2);
+}
