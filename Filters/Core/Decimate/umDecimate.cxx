@@ -1360,7 +1360,7 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
   }
   V[u].p = p;
   V[u].q.add(V[w].q);
-  V[u].flags |= V[w].flags & (kFeature | kBoundary);
+  V[u].flags |= V[w].flags & (kFeature | kBoundary | kLocked);
   V[w].flags |= kDead;
   heapRemove(w);
   V[w].partner = -1;
@@ -1566,7 +1566,7 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
     }
     // Survivor: a locked/snapped endpoint keeps its index (placement equals its position).
     std::int32_t keep = u, gone = w;
-    if (p == V[w].p && p != V[u].p)
+    if (((V[w].flags & kLocked) && !(V[u].flags & kLocked)) || (p == V[w].p && p != V[u].p))
     {
       std::swap(keep, gone);
       std::swap(RU, RW);
