@@ -65,6 +65,9 @@ if(URBANMESH_HAVE_PARAVIEW)
     PATHS "${ParaView_DIR}/vtk" NO_DEFAULT_PATH)
 else()
   set(URBANMESH_FLAVOR_USED "VTK")
+  # Debian's VTK 9.1 exports VTK::GUISupportQt, whose interface names Qt5::OpenGL: find it first
+  # (PCL's config asks VTK for it too).
+  find_package(Qt5 QUIET COMPONENTS Core Gui Widgets OpenGL)
   find_package(VTK 9.1 REQUIRED COMPONENTS ${URBANMESH_VTK_COMPONENTS}
     OPTIONAL_COMPONENTS ${URBANMESH_VTK_OPTIONAL_COMPONENTS})
 endif()

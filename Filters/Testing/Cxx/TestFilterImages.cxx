@@ -38,6 +38,31 @@ void Show(vtkRenderer* renderer, vtkAlgorithm* source, int port, const char* arr
     mapper->SelectColorArray(array);
     mapper->SetScalarRange(lo, hi);
     mapper->ScalarVisibilityOn();
+    mapper->SetColorModeToMapScalars(); // FeatureClass is uint8: map it, do not take it as a colour
+    vtkNew<vtkLookupTable> lut;
+    if (std::string(array) == "FeatureClass")
+    {
+      // none, boundary, edge, corner
+      lut->SetNumberOfTableValues(4);
+      lut->SetTableValue(0, 0.85, 0.85, 0.8);
+      lut->SetTableValue(1, 0.2, 0.4, 0.9);
+      lut->SetTableValue(2, 1.0, 0.6, 0.0);
+      lut->SetTableValue(3, 0.9, 0.1, 0.1);
+    }
+    else
+    {
+      lut->SetHueRange(0.667, 0.0);
+    }
+    lut->SetRange(lo, hi);
+    lut->Build();
+    if (std::string(array) == "FeatureClass")
+    {
+      lut->SetTableValue(0, 0.85, 0.85, 0.8);
+      lut->SetTableValue(1, 0.2, 0.4, 0.9);
+      lut->SetTableValue(2, 1.0, 0.6, 0.0);
+      lut->SetTableValue(3, 0.9, 0.1, 0.1);
+    }
+    mapper->SetLookupTable(lut);
   }
   else
   {
@@ -46,7 +71,7 @@ void Show(vtkRenderer* renderer, vtkAlgorithm* source, int port, const char* arr
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->SetEdgeVisibility(edges);
-  actor->GetProperty()->SetEdgeColor(0.15, 0.15, 0.15);
+  actor->GetProperty()->SetEdgeColor(0.3, 0.3, 0.3);
   actor->GetProperty()->SetColor(0.85, 0.85, 0.8);
   renderer->AddActor(actor);
 }
@@ -66,8 +91,8 @@ int main(int argc, char* argv[])
   vtkNew<vtkPoissonSurface> poisson;
   if (stage == "pipeline")
   {
-    poisson->SetInputData(urbanmesh_test::BuildingScan(0.15, 0.01));
-    poisson->SetTrimDistance(0.3);
+    poisson->SetInputData(urbanmesh_test::BuildingScan(0.2, 0.01));
+    poisson->SetTrimDistance(0.4);
   }
   else
   {
@@ -89,7 +114,7 @@ int main(int argc, char* argv[])
   features->SetInputConnection(poisson->GetOutputPort());
   vtkNew<vtkFeaturePreservingDecimate> decimate;
   decimate->SetInputConnection(features->GetOutputPort());
-  decimate->SetTargetReduction(0.85);
+  decimate->SetTargetReduction(stage == "pipeline" ? 0.95 : 0.85);
   vtkNew<vtkHausdorffCompare> compare;
   compare->SetReferenceConnection(poisson->GetOutputPort());
   compare->SetComparedConnection(decimate->GetOutputPort());
@@ -107,7 +132,7 @@ int main(int argc, char* argv[])
   }
   else if (stage == "decimate" || stage == "pipeline")
   {
-    Show(renderer, decimate, 0, "FeatureClass", 0, 3, true);
+    Show(renderer, decimate, 0, "FeatureClass", 0, 3, stage == "decimate");
   }
   else
   {
@@ -120,13 +145,16 @@ int main(int argc, char* argv[])
   window->SetMultiSamples(0);
   vtkNew<vtkRenderWindowInteractor> interactor;
   interactor->SetRenderWindow(window);
-  renderer->ResetCamera();
+  // An oblique view from above and from the south-west, fitted to the scene.
+  double b[6];
+  renderer->ComputeVisiblePropBounds(b);
+  const double c[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
   vtkCamera* camera = renderer->GetActiveCamera();
-  camera->Elevation(-55);
-  camera->Azimuth(30);
+  camera->SetFocalPoint(c);
+  camera->SetPosition(c[0] - 0.5, c[1] - 1.0, c[2] + 0.9);
   camera->SetViewUp(0, 0, 1);
   renderer->ResetCamera();
-  camera->Zoom(1.3);
+  camera->Zoom(1.25);
   window->Render();
 
   const int result = vtkRegressionTestImage(window);
