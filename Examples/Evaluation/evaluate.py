@@ -167,6 +167,26 @@ def run_cgal(binary, policy, in_ply, out_ply, target):
             "faces_reported": int(kv.get("out_faces", -1))}
 
 
+def run_cgal_budget(binary, policy, in_ply, out_ply, target, tolerance=0.005, attempts=5):
+    """cgal_decimate turns the face budget into an edge-count stop assuming interior collapses
+    (3 edges, 2 faces); on trimmed meshes boundary collapses (2 edges, 1 face) make it stop
+    above the budget. Correct the budget passed (secant steps) until the output is within
+    `tolerance` of `target`; the figures are those of the last run."""
+    passed, prev = target, None
+    for _ in range(attempts):
+        res = run_cgal(binary, policy, in_ply, out_ply, passed)
+        faces = res["faces_reported"]
+        res["passed_target"] = passed
+        if faces < 0 or abs(faces - target) <= tolerance * target:
+            break
+        slope = 0.85  # faces removed per unit of budget passed, before any measurement
+        if prev is not None and prev[0] != passed and prev[1] != faces:
+            slope = max(0.3, min(1.5, float(faces - prev[1]) / (passed - prev[0])))
+        prev = (passed, faces)
+        passed = max(4, int(round(passed - (faces - target) / slope)))
+    return res
+
+
 def find_cgal(args):
     cands = []
     if args.cgal:
@@ -192,16 +212,34 @@ def find_cgal(args):
     return None
 
 
+_WORKER_PYTHON = []
+
+
 def worker_python():
-    """The interpreter for the workers: this one (pvpython or python3 with vtkmodules)."""
-    exe = sys.executable
-    if exe and os.path.basename(exe).startswith(("python", "pvpython", "pvbatch")):
-        return [exe]
-    for name in ("pvpython", "python3"):
-        w = shutil.which(name)
-        if w:
-            return [w]
-    return [exe]
+    """The interpreter for the workers: the first of /usr/bin/python3, this interpreter and
+    pvpython that imports the same VTK (version) and urbanmesh. pvpython itself takes ~8 s to
+    start here, a plain python3 with ParaView's vtkmodules well under 1 s."""
+    if _WORKER_PYTHON:
+        return list(_WORKER_PYTHON)
+    from vtkmodules.vtkCommonCore import vtkVersion
+
+    mine = vtkVersion.GetVTKVersion()
+    probe = ("import vtkmodules.vtkFiltersCore, vtkmodules.vtkIOXML, urbanmesh; "
+             "from vtkmodules.vtkCommonCore import vtkVersion; print(vtkVersion.GetVTKVersion())")
+    cands = ["/usr/bin/python3", sys.executable, shutil.which("python3"), shutil.which("pvpython")]
+    for c in cands:
+        if not c or not os.path.isfile(c) or not os.access(c, os.X_OK):
+            continue
+        try:
+            p = subprocess.run([c, "-c", probe], stdout=subprocess.PIPE,
+                               stderr=subprocess.DEVNULL, universal_newlines=True, timeout=120)
+        except (OSError, subprocess.SubprocessError):
+            continue
+        if p.returncode == 0 and p.stdout.strip().splitlines()[-1:] == [mine]:
+            _WORKER_PYTHON.append(c)
+            log("workers run with %s (VTK %s)" % (c, mine))
+            return [c]
+    raise RuntimeError("no interpreter imports VTK %s and urbanmesh for the workers" % mine)
 
 
 def spawn(args_list, env=None):
@@ -397,7 +435,7 @@ def evaluate_scan(scan, args, cgal, rows):
                                                        json.dumps(spec)])
                     out = read_ply(out_ply)
                 else:
-                    res = run_cgal(cgal, opts["policy"], in_ply, out_ply, target)
+                    res = run_cgal_budget(cgal, opts["policy"], in_ply, out_ply, target)
                     out = read_ply(out_ply)
                     res["bytes"] = write_geometry_ply(out, out_ply)  # same writer for all
                     res["faces"] = out.GetNumberOfPolys()
@@ -495,8 +533,9 @@ def write_markdown(rows, infos, path, cgal, args):
             name, info["faces"], info["depth"], info["trim"], info["mesh_spacing"],
             info["feature_vertices"]))
     out += ["", "| Model | Compression ratio | Mean | RMS | Method | Feature retention | "
-            "Mean (% diag) | Max both ways | Time (s) | Peak RSS (MB) | PLY (bytes) |",
-            "|---|---|---|---|---|---|---|---|---|---|---|"]
+            "Mean (% diag) | Max both ways | Faces | Time (s) | Peak RSS (MB) | RSS increase (MB) | "
+            "PLY (bytes) |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     order = {k: i for i, k in enumerate(METHOD_ORDER)}
     for model in [n for n, _ in infos]:
         first = True
@@ -505,12 +544,12 @@ def write_markdown(rows, infos, path, cgal, args):
             rs = sorted([r for r in good if r["model"] == model and r["budget"] == budget],
                         key=lambda r: order.get(r["key"], 99))
             for r in rs:
-                out.append("| %s | %.2f%% | %.4f | %.4f | %s | %.1f%% | %.4f%% | %.4f | %.2f | "
-                           "%.0f | %d |" % (model if first else "", 100 * r["ratio"],
-                                            r["r2c_mean"], r["r2c_rms"], r["method"],
-                                            100 * r["retention"], r["r2c_mean_pct"],
-                                            r["hausdorff"], r["seconds"], r["peak_rss_mb"],
-                                            r["bytes"]))
+                out.append("| %s | %.2f%% | %.4f | %.4f | %s | %.1f%% | %.4f%% | %.4f | %d | %.2f | "
+                           "%.0f | %.0f | %d |" % (
+                               model if first else "", 100 * r["ratio"], r["r2c_mean"],
+                               r["r2c_rms"], r["method"], 100 * r["retention"],
+                               r["r2c_mean_pct"], r["hausdorff"], r["faces"], r["seconds"],
+                               r["peak_rss_mb"], r["rss_increase_mb"], r["bytes"]))
                 first = False
     failed = [r for r in rows if r.get("error")]
     if failed:
@@ -521,10 +560,12 @@ def write_markdown(rows, infos, path, cgal, args):
         out += ["", "CGAL peers skipped: cgal_decimate (Testing/Benchmarks) not found."]
     out += ["", "## Assessment (UrbanMesh = ADDITIVE penalty, PenaltyScale 1)", ""]
     out += assessment(rows) or ["(no UrbanMesh/GH pairs)"]
-    out += ["", "Time: the decimation call only (VTK: Update(); CGAL: soup-to-mesh + simplify). "
-            "Peak RSS: VmHWM of the subprocess that ran the decimation (interpreter and input "
-            "mesh included)%s." % (" (in-process, VmHWM reset before each call)"
-                                   if args.in_process else ""), ""]
+    out += ["", "Time: the decimation call only (VTK: Update(); CGAL: soup-to-mesh + simplify of "
+            "the last run: cgal_decimate's budget is corrected until it lands within 0.5%%). "
+            "Peak RSS: VmHWM of the process that ran the decimation (the Python worker with its "
+            "interpreter and input mesh, VmHWM reset just before the call%s; cgal_decimate over "
+            "its whole run); RSS increase: that peak minus VmRSS just before decimating." % (
+                "; in-process run: the main process" if args.in_process else ""), ""]
     with open(path, "w") as f:
         f.write("\n".join(out))
 
