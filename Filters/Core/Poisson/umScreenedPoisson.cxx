@@ -659,27 +659,32 @@ struct Reconstructor
     L.active.assign(n, 0);
     std::fill(L.active.begin(), L.active.begin() + L.nActive, 1);
     L.combo.assign(n, 13);
-    L.nbr.assign(L.nActive * 27, -1);
     parallelFor(
       n,
       [&](std::size_t i) {
         const I3 c = demorton(L.nodes[i]);
         L.combo[i] = static_cast<std::uint8_t>(boundaryCase(c[0], L.res) +
           3 * boundaryCase(c[1], L.res) + 9 * boundaryCase(c[2], L.res));
-        if (i >= L.nActive)
-        {
-          return;
-        }
+      },
+      threads, 4096);
+  }
+
+  /// 27-neighbour tables of the active nodes (built per level when needed, then released).
+  void buildNbr(Level& L)
+  {
+    L.nbr.assign(L.nActive * 27, -1);
+    parallelFor(
+      L.nActive,
+      [&](std::size_t i) {
+        const I3 c = demorton(L.nodes[i]);
         std::int32_t* row = &L.nbr[i * 27];
-        row[13] = static_cast<std::int32_t>(i);
         for (int dz = -1; dz <= 1; ++dz)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
             {
-              if (dx || dy || dz)
-              {
-                row[offsetIndex(dx, dy, dz)] = L.findNode({ c[0] + dx, c[1] + dy, c[2] + dz });
-              }
+              row[offsetIndex(dx, dy, dz)] = (dx || dy || dz)
+                ? L.findNode({ c[0] + dx, c[1] + dy, c[2] + dz })
+                : static_cast<std::int32_t>(i);
             }
       },
       threads, 2048);
@@ -777,17 +782,16 @@ struct Reconstructor
     }
   }
 
-  // right-hand sides b_d = integral grad(B_i) . V for every level. V is the sum over samples of
+  // Right-hand sides b_d = integral grad(B_i) . V. V is the sum over samples of
   // area * normal * (trilinear splat kernel at the sample's depth). For each level d the exact
-  // Galerkin right-hand side is G_d * (splats of shallower samples prolonged to d) + restriction
-  // of (G * splats) of deeper samples.
+  // Galerkin right-hand side is restriction of (G * splats) of samples at depth >= d (bottom-up,
+  // here) + G_d * (splats of shallower samples prolonged to d) (top-down, fused with the solve).
+  // Splats are kept sparse: (node, vector) pairs per level.
+  std::vector<std::vector<std::pair<std::int32_t, Vec3>>> splats;
+
   void buildRhs()
   {
-    std::vector<std::vector<Vec3>> vown(D + 1);
-    for (int d = 0; d <= D; ++d)
-    {
-      vown[d].assign(lv[d].nodes.size(), Vec3::Zero());
-    }
+    splats.assign(D + 1, {});
     for (std::size_t s = 0; s < P.size(); ++s)
     {
       const int d = sdepth[s];
@@ -803,60 +807,32 @@ struct Reconstructor
             const std::int32_t ni = L.findNode({ c[0] + i, c[1] + j, c[2] + k });
             if (ni >= 0)
             {
-              vown[d][ni] += w * v;
+              splats[d].push_back({ ni, w * v });
             }
           }
     }
-    auto applyG = [&](const Level& L, const std::vector<Vec3>& v, std::vector<double>& out) {
-      const Stencils st(L.h);
-      const double inv = 1.0 / (L.h * L.h * L.h);
-      parallelFor(
-        L.nActive,
-        [&](std::size_t i) {
-          const Vec3* g = &st.G[L.combo[i] * 27];
-          const std::int32_t* nb = &L.nbr[i * 27];
-          double acc = 0;
-          for (int o = 0; o < 27; ++o)
-          {
-            if (nb[o] >= 0)
-            {
-              acc += g[o].dot(v[nb[o]]);
-            }
-          }
-          out[i] += acc * inv;
-        },
-        threads, 4096);
-    };
-    // top-down: shallower splats prolonged to every level, b_d = G_d * vco_d
-    std::vector<Vec3> vco(lv[0].nodes.size(), Vec3::Zero()), vnext;
-    for (int d = 0; d <= D; ++d)
+    for (auto& sp : splats)
     {
-      Level& L = lv[d];
-      if (d > 0)
+      // merge entries of the same node, summing in sample order (stable sort)
+      std::stable_sort(sp.begin(), sp.end(),
+        [](const std::pair<std::int32_t, Vec3>& a, const std::pair<std::int32_t, Vec3>& b) {
+          return a.first < b.first;
+        });
+      std::size_t w = 0;
+      for (std::size_t r = 0; r < sp.size(); ++r)
       {
-        const Level& C = lv[d - 1];
-        std::vector<Vec3> tot(C.nodes.size());
-        for (std::size_t i = 0; i < tot.size(); ++i)
+        if (w > 0 && sp[w - 1].first == sp[r].first)
         {
-          tot[i] = vown[d - 1][i] + vco[i];
+          sp[w - 1].second += sp[r].second;
         }
-        vnext.assign(L.nodes.size(), Vec3::Zero());
-        parallelFor(
-          L.nodes.size(),
-          [&](std::size_t m) {
-            Vec3 acc = Vec3::Zero();
-            forCoarseParents(
-              C, demorton(L.nodes[m]), [&](std::int32_t ci, double w) { acc += w * tot[ci]; });
-            vnext[m] = acc;
-          },
-          threads, 4096);
-        vco.swap(vnext);
+        else
+        {
+          sp[w++] = sp[r];
+        }
       }
-      L.b.assign(L.nodes.size(), 0.0);
-      applyG(L, vco, L.b);
+      sp.resize(w);
+      sp.shrink_to_fit();
     }
-    vco = {};
-    vnext = {};
     // bottom-up: own splats (G scattered from the splat nodes, which are all active) plus the
     // restriction of the finer levels' part
     std::vector<double> bf, bcoarse;
@@ -866,26 +842,25 @@ struct Reconstructor
       const Stencils st(L.h);
       const double inv = 1.0 / (L.h * L.h * L.h);
       bcoarse.assign(L.nodes.size(), 0.0);
-      for (std::size_t k = 0; k < L.nodes.size(); ++k)
+      for (const auto& sp : splats[d])
       {
-        const Vec3& v = vown[d][k];
-        if (v.isZero(0))
-        {
-          continue;
-        }
-        if (k >= L.nActive)
+        const std::int32_t k = sp.first;
+        if (static_cast<std::size_t>(k) >= L.nActive)
         {
           throw Error("reconstructScreenedPoisson: internal error (splat on a hanging node)");
         }
-        const std::int32_t* nb = &L.nbr[k * 27];
-        for (int o = 0; o < 27; ++o)
-        {
-          const std::int32_t i = nb[o];
-          if (i >= 0)
-          {
-            bcoarse[i] += st.G[L.combo[i] * 27 + (26 - o)].dot(v) * inv;
-          }
-        }
+        const I3 c = demorton(L.nodes[k]);
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+            {
+              const std::int32_t i = L.findNode({ c[0] + dx, c[1] + dy, c[2] + dz });
+              if (i >= 0)
+              {
+                // G_ik with k at offset -(dx,dy,dz) from i
+                bcoarse[i] += st.G[L.combo[i] * 27 + offsetIndex(-dx, -dy, -dz)].dot(sp.second) * inv;
+              }
+            }
       }
       if (d < D)
       {
@@ -901,11 +876,7 @@ struct Reconstructor
         }
       }
       bf.swap(bcoarse);
-      for (std::size_t i = 0; i < L.nodes.size(); ++i)
-      {
-        L.b[i] += bf[i];
-      }
-      vown[d] = {};
+      L.b = bf;
     }
   }
 
@@ -988,6 +959,7 @@ struct Reconstructor
 
   void solve()
   {
+    std::vector<Vec3> vco(lv[0].nodes.size(), Vec3::Zero()), vnext, tot;
     for (int d = 0; d <= D; ++d)
     {
       Level& L = lv[d];
@@ -1000,26 +972,64 @@ struct Reconstructor
       else
       {
         prolong(d, false);
+        // shallower splats prolonged to this level
+        const Level& C = lv[d - 1];
+        tot.swap(vco);
+        for (const auto& sp : splats[d - 1])
+        {
+          tot[sp.first] += sp.second;
+        }
+        splats[d - 1] = {};
+        vnext.assign(L.nodes.size(), Vec3::Zero());
+        parallelFor(
+          L.nodes.size(),
+          [&](std::size_t m) {
+            Vec3 acc = Vec3::Zero();
+            forCoarseParents(
+              C, demorton(L.nodes[m]), [&](std::int32_t ci, double w) { acc += w * tot[ci]; });
+            vnext[m] = acc;
+          },
+          threads, 4096);
+        vco.swap(vnext);
+        tot = {};
+        vnext = {};
       }
+      buildNbr(L);
       const Stencils st(L.h);
+      {
+        const double inv = 1.0 / (L.h * L.h * L.h);
+        parallelFor(
+          L.nActive,
+          [&](std::size_t i) {
+            const Vec3* g = &st.G[L.combo[i] * 27];
+            const std::int32_t* nb = &L.nbr[i * 27];
+            double acc = 0;
+            for (int o = 0; o < 27; ++o)
+            {
+              if (nb[o] >= 0)
+              {
+                acc += g[o].dot(vco[nb[o]]);
+              }
+            }
+            L.b[i] += acc * inv;
+          },
+          threads, 4096);
+      }
       const Screening S = screening(L);
       Solver solver{ st, L, S, threads, {} };
       const bool full = d <= L0;
       const int its = solver.solve(full ? 2000 : opt.cgIterations, full ? 1e-7 : opt.cgTolerance);
       if (std::getenv("UM_POISSON_VERBOSE"))
       {
-        std::size_t act = 0;
-        for (std::uint8_t a : L.active)
-        {
-          act += a;
-        }
-        std::fprintf(stderr, "[poisson] level %2d cells %9zu nodes %9zu active %9zu samples %8zu cg %d\n", d,
-          L.cells.size(), L.nodes.size(), act, S.sampleW.size(), its);
+        std::fprintf(stderr,
+          "[poisson] level %2d cells %9zu nodes %9zu active %9zu samples %8zu cg %d\n", d,
+          L.cells.size(), L.nodes.size(), L.nActive, S.sampleW.size(), its);
       }
       L.b = {};
       L.nbr = {}; // not needed after the level's solve
       reportProgress(opt.progress, 0.2 + 0.5 * (d + 1) / (D + 1));
     }
+    splats = {};
   }
 
   /// Leaf containing p (unit cube): level and cell.
@@ -1478,20 +1488,19 @@ struct Reconstructor
           }
           processLeaf(d, c, out, segs, cache);
         }
+        // each edge vertex is seen by up to 4 leaves: deduplicate per chunk right away
+        std::sort(out.verts.begin(), out.verts.end(),
+          [](const EdgeVertex& x, const EdgeVertex& y) { return x.key < y.key; });
+        out.verts.erase(std::unique(out.verts.begin(), out.verts.end(),
+                          [](const EdgeVertex& x, const EdgeVertex& y) { return x.key == y.key; }),
+          out.verts.end());
+        out.verts.shrink_to_fit();
+        out.tris.shrink_to_fit();
       },
       threads);
     // merge in chunk order: shared edge vertices by key, centre vertices appended
     auto byKey = [](const EdgeVertex& x, const EdgeVertex& y) { return x.key < y.key; };
     auto sameKey = [](const EdgeVertex& x, const EdgeVertex& y) { return x.key == y.key; };
-    parallelFor(
-      outs.size(),
-      [&](std::size_t c) {
-        std::vector<EdgeVertex>& v = outs[c].verts;
-        std::sort(v.begin(), v.end(), byKey);
-        v.erase(std::unique(v.begin(), v.end(), sameKey), v.end());
-        v.shrink_to_fit();
-      },
-      threads, 1);
     std::vector<EdgeVertex> all;
     std::size_t nt = 0, nc = 0, nvAll = 0;
     for (const ChunkOut& o : outs)
@@ -1639,6 +1648,11 @@ PoissonResult reconstructScreenedPoisson(
   R.solve();
   stage("solve");
   R.computeIso();
+  for (Level& L : R.lv)
+  {
+    L.active = {};
+    L.combo = {};
+  }
   stage("iso");
   reportProgress(options.progress, 0.75);
   PoissonResult result;
