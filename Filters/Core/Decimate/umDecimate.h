@@ -83,13 +83,14 @@ struct DecimateOptions
   double boundaryWeight = 1000;
   /// true: boundary vertices of the input are locked.
   bool lockBoundary = false;
-  /// true: a mesh component never degenerates: reject collapses that would turn a closed
-  /// component of 4 faces (tetrahedron) or an open component into a flat/double-sided sheet or
-  /// make it vanish (an opposite vertex of valence 3, or a merged vertex left with no face).
-  /// Together with preventNonManifold (both default) on an edge-manifold input this keeps the
-  /// number of components, the number of boundary loops and the Euler characteristic of every
-  /// component (hence the genus): the output has no new holes and no closed hole.
-  /// It does not prevent geometric self-intersections.
+  /// true: a mesh component never degenerates. Rejects a collapse (a,b) when the merged vertex
+  /// would be left with no face (a component vanishes), when a and b are both interior and the
+  /// merged vertex would keep fewer than 3 faces (a tetrahedron folding into a double-sided
+  /// sheet), or when the edge is a boundary edge whose opposite vertex has no other face (a
+  /// triangular boundary loop would close). Together with preventNonManifold (both default), on
+  /// an edge-manifold input this keeps the number of components, the number of boundary loops
+  /// and the Euler characteristic of every component (hence the genus): no hole is opened or
+  /// closed. It does not prevent geometric self-intersections.
   bool preserveTopology = true;
 
   /// Parallel phase: the vertices (in a Morton order) are cut into this many fixed ranges; the
@@ -102,7 +103,9 @@ struct DecimateOptions
   /// Worker threads for the initial quadric/cost computation and the parallel phase
   /// (0: um::defaultThreadCount()). The output is bit-identical for any value.
   int threads = 0;
-  /// Called with a fraction in [0,1]; returning false aborts (decimate throws um::Aborted).
+  /// Called with a fraction in [0,1], from the calling thread only (not during the parallel
+  /// phase, so an abort takes effect after it); returning false aborts (decimate throws
+  /// um::Aborted).
   ProgressCallback progress;
 };
 
@@ -199,6 +202,9 @@ struct DecimateResult
 ///      quality checks are local: they do not prevent self-intersections between distant parts.
 ///      Queue keys are floats, so pairs whose keys differ by less than float precision are
 ///      ordered by vertex index. The link condition rejects most collapses next to a
-///      non-manifold edge, so such regions are decimated little.
+///      non-manifold edge, so such regions are decimated little. The parallel phase makes the
+///      result depend on DecimateOptions::partitions (never on threads). With the default safety
+///      checks the mean distance is on par with vtkQuadricDecimation at 10% of the faces and
+///      about 1% worse at 3% (which, unlike this, creates non-manifold edges).
 DecimateResult decimate(const TriangleMesh& input, const DecimateOptions& options);
 } // namespace um
