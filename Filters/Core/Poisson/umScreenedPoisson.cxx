@@ -844,11 +844,7 @@ struct Reconstructor
       bcoarse.assign(L.nodes.size(), 0.0);
       for (const auto& sp : splats[d])
       {
-        const std::int32_t k = sp.first;
-        if (static_cast<std::size_t>(k) >= L.nActive)
-        {
-          throw Error("reconstructScreenedPoisson: internal error (splat on a hanging node)");
-        }
+        const std::int32_t k = sp.first; // active, or a Dirichlet node on the cube boundary
         const I3 c = demorton(L.nodes[k]);
         for (int dz = -1; dz <= 1; ++dz)
           for (int dy = -1; dy <= 1; ++dy)
@@ -994,6 +990,10 @@ struct Reconstructor
         tot = {};
         vnext = {};
       }
+      if (d == D)
+      {
+        tot = {};
+      }
       buildNbr(L);
       const Stencils st(L.h);
       {
@@ -1027,6 +1027,10 @@ struct Reconstructor
       }
       L.b = {};
       L.nbr = {}; // not needed after the level's solve
+      if (d == D)
+      {
+        vco = {};
+      }
       reportProgress(opt.progress, 0.2 + 0.5 * (d + 1) / (D + 1));
     }
     splats = {};

@@ -333,3 +333,43 @@ TEST(Poisson, ProgressAbortThrowsAborted)
   EXPECT_THROW(um::reconstructScreenedPoisson(c.points, c.normals, o), um::Aborted);
   EXPECT_GT(calls, 1);
 }
+
+TEST(Poisson, ShallowDepthsAndOpenSurfacesStayWatertight)
+{
+  const Cloud c = umtest::sphere(3000, kCentre, 1.0);
+  for (int depth : { 1, 2, 4 })
+  {
+    const um::PoissonResult r = run(c, depth);
+    ASSERT_GT(r.mesh.triangles.size(), 0u) << depth;
+    expectWatertight(r.mesh);
+  }
+  // an open planar patch (an airborne flat roof) closes, with either boundary condition
+  Cloud p;
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 50; ++j)
+    {
+      p.points.push_back({ 0.1 * i, 0.1 * j, 0.0 });
+      p.normals.push_back({ 0, 0, 1 });
+    }
+  for (bool neumann : { false, true })
+  {
+    um::PoissonOptions o;
+    o.depth = 6;
+    o.neumannBoundary = neumann;
+    const um::PoissonResult r = um::reconstructScreenedPoisson(p.points, p.normals, o);
+    ASSERT_GT(r.mesh.triangles.size(), 0u);
+    const umtest::Topology t = umtest::topology(r.mesh);
+    EXPECT_TRUE(t.closed && t.oriented && t.vertexManifold) << "neumann " << neumann;
+    // the top of the patch is reproduced
+    std::size_t onPatch = 0;
+    for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+    {
+      const um::Vec3& q = r.mesh.points[i];
+      if (q.x() > 0.5 && q.x() < 4.4 && q.y() > 0.5 && q.y() < 4.4 && std::abs(q.z()) < 0.05)
+      {
+        ++onPatch;
+      }
+    }
+    EXPECT_GT(onPatch, 100u);
+  }
+}
