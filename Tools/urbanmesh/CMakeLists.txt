@@ -134,8 +134,11 @@ add_test(NAME cli.badfiles.setup
   COMMAND ${CMAKE_COMMAND} -DMODE=badfiles -P "${_rt}"
   WORKING_DIRECTORY "${_cli_dir}")
 set_tests_properties(cli.badfiles.setup PROPERTIES LABELS cli FIXTURES_SETUP cli_badfiles)
-foreach(bad empty.ply empty.xyz nan.xyz nopoints.off garbage.ply badcols.txt badoff.off)
+foreach(bad empty.ply empty.xyz nan.xyz nopoints.off garbage.ply badcols.txt badoff.off
+    nanmesh.off truncated.ply huge.ply)
   string(REPLACE "." "_" _n "${bad}")
   umcli_test(NAME error.bad.${_n} REQUIRES cli_badfiles EXPECT error
     ARGS reconstruct bad/${bad} -o bad_${_n}.ply --depth 5 ABSENT bad_${_n}.ply MATCH ".")
 endforeach()
+umcli_test(NAME read.nanpoints REQUIRES cli_badfiles
+  ARGS info bad/nanpart.txt MATCH "points: 2\n" "warning: dropped 1 points with NaN")

@@ -146,8 +146,7 @@ int commandFeatures(int argc, char** argv, int first)
   const std::string ext = extensionOf(out);
   if (ext != ".vtp" && ext != ".vtk")
   {
-    std::cerr << "urbanmesh: warning: " << ext
-              << " keeps no IsFeature array; write .vtp to decimate with features\n";
+    addWarning(ext + " keeps no IsFeature array; write .vtp to decimate with features");
   }
   records[2] = timedWrite(marked, out, o.isSet("ascii"));
   printStageTable(records, 3);

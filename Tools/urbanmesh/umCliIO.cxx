@@ -35,6 +35,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 #include <fstream>
 #include <vector>
 
@@ -499,6 +500,136 @@ vtkSmartPointer<vtkPolyData> dropNonFinite(vtkPolyData* input, vtkIdType& droppe
   return out;
 }
 
+int plyTypeSize(const std::string& type)
+{
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
+  {
+    return 1;
+  }
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
+  {
+    return 2;
+  }
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+    type == "float32")
+  {
+    return 4;
+  }
+  if (type == "double" || type == "float64")
+  {
+    return 8;
+  }
+  return 0;
+}
+
+/// Checks a PLY header against the file's size: vtkPLYReader notices neither a truncated file
+/// (it fills in zeros and prints to stderr) nor counts far beyond the file (it allocates them).
+void checkPly(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::string format;
+  struct Element
+  {
+    std::string name;
+    long long count = 0;
+    long long minSize = 0;
+  };
+  std::vector<Element> elements;
+  bool ended = false;
+  for (int n = 0; n < 100000 && std::getline(in, line); ++n)
+  {
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "format")
+    {
+      words >> format;
+    }
+    else if (key == "element")
+    {
+      Element e;
+      words >> e.name >> e.count;
+      if (!words || e.count < 0)
+      {
+        throw RunError("cannot read " + quoted(path) + ": bad PLY header line '" + line + "'");
+      }
+      elements.push_back(e);
+    }
+    else if (key == "property" && !elements.empty())
+    {
+      std::string type;
+      words >> type;
+      if (type == "list")
+      {
+        std::string countType, itemType;
+        words >> countType >> itemType;
+        const int items = elements.back().name == "face" ? 3 : 0;
+        elements.back().minSize += plyTypeSize(countType) + items * plyTypeSize(itemType);
+      }
+      else
+      {
+        elements.back().minSize += plyTypeSize(type);
+      }
+    }
+    else if (key == "end_header")
+    {
+      ended = true;
+      break;
+    }
+  }
+  if (!ended)
+  {
+    throw RunError("cannot read " + quoted(path) + ": PLY header without end_header");
+  }
+  const long long body = static_cast<long long>(fs::file_size(path)) - static_cast<long long>(in.tellg());
+  if (format == "ascii")
+  {
+    long long needed = 0;
+    for (const Element& e : elements)
+    {
+      needed += e.count;
+    }
+    long long lines = 0;
+    std::string l;
+    while (lines < needed && std::getline(in, l))
+    {
+      if (l.find_first_not_of(" \t\r") != std::string::npos)
+      {
+        ++lines;
+      }
+    }
+    if (lines < needed)
+    {
+      throw RunError("cannot read " + quoted(path) + ": truncated ASCII PLY (" +
+        std::to_string(lines) + " of " + std::to_string(needed) + " element lines)");
+    }
+  }
+  else
+  {
+    long long needed = 0;
+    for (const Element& e : elements)
+    {
+      needed += e.count * e.minSize;
+    }
+    if (body < needed)
+    {
+      std::string counts;
+      for (const Element& e : elements)
+      {
+        counts += (counts.empty() ? "" : ", ") + std::to_string(e.count) + " " + e.name;
+      }
+      throw RunError("cannot read " + quoted(path) + ": truncated PLY (the header announces " +
+        counts + ": at least " + std::to_string(needed) + " bytes, the file has " +
+        std::to_string(body) + ")");
+    }
+  }
+}
+
 template <class Reader>
 vtkSmartPointer<vtkPolyData> runReader(Reader* reader, const std::string& path)
 {
@@ -852,6 +983,7 @@ vtkSmartPointer<vtkPolyData> readPolyData(const std::string& path)
     {
       throw RunError("cannot read " + quoted(path) + ": not a PLY file");
     }
+    checkPly(path);
     data = runReader(reader.Get(), path);
   }
   else if (ext == ".obj")
@@ -905,8 +1037,8 @@ vtkSmartPointer<vtkPolyData> readPolyData(const std::string& path)
       {
         throw RunError("input " + quoted(path) + " has no point with finite coordinates");
       }
-      std::fprintf(stderr, "urbanmesh: warning: dropped %s points with NaN/Inf coordinates from %s\n",
-        thousands(dropped).c_str(), quoted(path).c_str());
+      addWarning("dropped " + thousands(dropped) + " points with NaN/Inf coordinates from " +
+        quoted(path));
     }
   }
   else

@@ -75,7 +75,8 @@ int commandPipeline(int argc, char** argv, int first)
     "(12 x 8 m, gable roof, recessed windows) is used. Besides OUT, the intermediate results are\n"
     "written next to it: PREFIX_scan.ply (synthetic input), PREFIX_reconstructed.ply,\n"
     "PREFIX_features.vtp, PREFIX_distances.vtp, where OUT is PREFIX_decimated.EXT.\n"
-    "All options of reconstruct, features, decimate and compare apply.");
+    "The options of reconstruct, decimate and compare apply, and of features --scales, --mode,\n"
+    "--k and --feature-spacing (features' --spacing; --spacing here is the synthetic scan's).");
   o.add("output", "OUT", "urbanmesh-output/<name>_decimated.ply", "decimated mesh", "o")
     .add("spacing", "X", "0.1", "synthetic input: sample spacing (m)")
     .add("noise", "X", "0.01", "synthetic input: normal noise standard deviation (m)")

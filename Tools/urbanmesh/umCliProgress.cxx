@@ -27,6 +27,8 @@ std::string outputWindowError;
 std::string genericWarning;
 std::vector<std::string> warnings;
 
+} // namespace
+
 void addWarning(const std::string& text)
 {
   std::lock_guard<std::mutex> lock(messagesMutex);
@@ -35,6 +37,9 @@ void addWarning(const std::string& text)
     warnings.push_back(text);
   }
 }
+
+namespace
+{
 
 /// Keeps what would be displayed instead of printing it: errors of objects that have no
 /// observer (executives, internal helpers) are reported by the tool's own message instead.

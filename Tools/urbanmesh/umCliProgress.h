@@ -27,6 +27,10 @@ void watch(vtkObject* object);
 std::string lastError();
 void clearErrors();
 
+/// Adds a warning of the tool itself; warnings are printed (one line each) only on success,
+/// so that a failing run prints nothing but its error.
+void addWarning(const std::string& text);
+
 /// Warnings caught so far (one line each, duplicates removed), printed on success.
 std::vector<std::string> takeWarnings();
 

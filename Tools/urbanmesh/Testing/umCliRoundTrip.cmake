@@ -11,6 +11,13 @@ if(MODE STREQUAL "badfiles")
   file(WRITE bad/garbage.ply "this is not a ply file\n")
   file(WRITE bad/badcols.txt "1 2\n3 4\n")
   file(WRITE bad/badoff.off "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n")
+  file(WRITE bad/nanmesh.off "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n")
+  set(header "ply\nformat ascii 1.0\nelement vertex 10\nproperty float x\nproperty float y\nproperty float z\nend_header\n")
+  file(WRITE bad/truncated.ply "${header}0 0 0\n1 1 1\n")
+  file(WRITE bad/huge.ply "ply\nformat binary_little_endian 1.0\nelement vertex 100000000\n"
+    "property float x\nproperty float y\nproperty float z\nend_header\n")
+  # Readable, with one NaN point that is dropped with a warning.
+  file(WRITE bad/nanpart.txt "0 0 0 1 2 3 4\nnan 0 0 1 2 3 4\n1 1 1 1 2 3 4\n")
   return()
 endif()
 
