@@ -232,11 +232,13 @@ int commandPipeline(int argc, char** argv, int first)
   std::cout << formatCompare(stats) << "\n";
   printStageTable(records.data(), static_cast<int>(records.size()));
   double total = 0;
+  double peak = peakRssMiB();
   for (const StageRecord& s : records)
   {
     total += s.seconds;
+    peak = std::max(peak, s.peakMiB);
   }
-  std::printf("total %.2f s, peak memory of the process %.0f MiB\n", total, peakRssMiB());
+  std::printf("total %.2f s, peak memory of the process %.0f MiB\n", total, peak);
   std::cout << "\nwrote:\n";
   for (const std::string& w : written)
   {
