@@ -40,32 +40,46 @@ struct PoissonResult
 
 /// Screened Poisson surface reconstruction of oriented points.
 ///
-/// Method: points are recentred and scaled into the unit cube (so UTM offsets and any units
-/// work; the mesh is put back in place). An octree is complete down to `fullDepth` and refined
-/// below it only around samples whose local density (samples per node area in a 3x3x3
-/// neighbourhood) is at least `samplesPerNode`, down to `depth`. The implicit function is a
-/// continuous piecewise-trilinear (degree-1 B-spline) finite element function on this octree
-/// (hanging nodes take the value of the coarser level). Normals are splatted trilinearly at
-/// each sample's own depth, weighted by the area the sample stands for. The screened system
-/// (Laplacian + alpha 2^d point-interpolation term) is solved coarse-to-fine (cascadic
-/// conjugate gradients): complete levels fully, adaptive levels in their narrow band with
-/// Dirichlet values from the coarser level. Iso-value: area-weighted average of the function at
-/// the samples. The surface is extracted per octree leaf from closed iso-curve loops on the
-/// leaf faces (marching squares on the finest face subdivision, shared edge vertices), which
-/// makes the mesh watertight and manifold across depth changes.
+/// Method (details in README.md next to this header):
+///  - points are recentred and scaled into the unit cube (so UTM offsets and any units work;
+///    the mesh is put back in place);
+///  - adaptive octree: complete down to `fullDepth`; below, each sample has a depth: the deepest
+///    at which its local density (kNN estimate, smoothed over the neighbourhood) times the
+///    3x3-cell footprint of a node reaches 2 * samplesPerNode (calibrated to PCL's face counts);
+///    cells around deeper samples are refined;
+///  - finite elements: continuous piecewise-trilinear (degree-1 B-spline) functions on the
+///    octree, hanging nodes taking the coarser level's value;
+///  - vector field: each normal, weighted by the area its sample stands for, splatted
+///    trilinearly at the sample's depth; exact Galerkin right-hand sides on every level;
+///  - screened system: Laplacian + alpha * 2^d * sum_s area_s B_i(s) B_j(s), solved coarse to
+///    fine (cascadic Jacobi-preconditioned conjugate gradients): complete levels to a relative
+///    residual of 1e-7, adaptive levels in their narrow band (cgIterations / cgTolerance) with
+///    Dirichlet values from the coarser level; cube boundary Dirichlet (outside value) by
+///    default, Neumann as an option;
+///  - iso-value: area-weighted average of the implicit function at the samples;
+///  - extraction per octree leaf: marching squares on every leaf face, on the finest subdivision
+///    of that face by neighbouring leaves, with a canonical vertex per edge crossing (the finest
+///    sub-edge); face segments are chained into closed loops per leaf and triangulated (fan from
+///    a vertex when no diagonal lies on a leaf face, else from a centre vertex). Every face
+///    segment is shared by exactly two leaves, so the mesh is watertight, manifold and
+///    consistently (outward) oriented across depth changes; the cube boundary counts as outside.
 ///
 /// @param points   sample positions (>= 10, finite); duplicates are tolerated
-/// @param normals  one per point, outward; need not be unit; zero normals carry no flux
+/// @param normals  one per point, outward; need not be unit (the length weighs the sample's
+///                 flux); zero normals carry no flux but still screen
 /// @param options  see PoissonOptions
 /// @return mesh and per-vertex arrays; bit-identical for any thread count
 /// @throws um::Error on bad input (too few points, non-finite values, wrong normal count,
-///         depth outside 1..12, bad options); um::Aborted if progress asks to stop
+///         all points identical, depth outside 1..12, bad options); um::Aborted if progress
+///         asks to stop
 ///
 /// \bug Degree-1 elements: the surface is less smooth than with Kazhdan's degree-2 B-splines
-///      (faceting at the scale of the finest cells). The cascadic solve never revisits coarse
+///      (faceting at the finest cell size; normals from the implicit function can deviate by
+///      up to ~25 degrees where the depth changes). The cascadic solve never revisits coarse
 ///      levels, so far from the samples the function is only as accurate as the coarse levels.
-///      The reconstruction cube boundary is treated as outside: a surface that would leave the
-///      cube is closed on its boundary.
+///      Surfaces invented far from the samples (under airborne scans) follow coarse cells and
+///      are closed on the cube boundary if they reach it; trim them with trimBySampleDistance.
+///      Memory: about 400 bytes per active fine node during the finest solve.
 PoissonResult reconstructScreenedPoisson(
   const std::vector<Vec3>& points, const std::vector<Vec3>& normals, const PoissonOptions& options);
 
