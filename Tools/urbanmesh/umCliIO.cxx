@@ -400,7 +400,7 @@ vtkSmartPointer<vtkPolyData> readOff(const std::string& path)
   const long long nv = static_cast<long long>(counts[0]);
   const long long nf = static_cast<long long>(counts[1]);
   std::vector<double> xyz;
-  xyz.reserve(static_cast<std::size_t>(std::min<long long>(nv, 1 << 24)) * 3);
+  xyz.reserve(static_cast<std::size_t>(std::min<long long>(nv, 1 << 20)) * 3);
   std::vector<double> values;
   for (long long i = 0; i < nv;)
   {
