@@ -296,11 +296,10 @@ inline void forCoarseParents(const Level& coarse, const I3& f, Fn&& fn)
       }
 }
 
-// deterministic dot product over active nodes
-double dotActive(const std::vector<double>& a, const std::vector<double>& b,
-  const std::vector<std::uint8_t>& active, int threads)
+// deterministic dot product of the first n entries (fixed chunks, chunk-ordered sum)
+double dotN(const std::vector<double>& a, const std::vector<double>& b, std::size_t n, int threads)
 {
-  const std::size_t n = a.size(), grain = 8192;
+  const std::size_t grain = 8192;
   std::vector<double> part(chunkCount(n, grain), 0.0);
   parallelChunks(
     n, grain,
@@ -308,10 +307,7 @@ double dotActive(const std::vector<double>& a, const std::vector<double>& b,
       double acc = 0;
       for (std::size_t i = s; i < e; ++i)
       {
-        if (active[i])
-        {
-          acc += a[i] * b[i];
-        }
+        acc += a[i] * b[i];
       }
       part[c] = acc;
     },
@@ -385,15 +381,13 @@ struct Solver
 
   int solve(int maxIter, double tol)
   {
-    const std::size_t n = L.nodes.size();
-    std::vector<double> diag(n, 1.0), r(n), p(n), q(n);
+    // active nodes come first: CG vectors live on [0, na); p is padded with zeros on the
+    // hanging nodes so the stencil can read it there
+    const std::size_t na = L.nActive;
+    std::vector<double> diag(na, 1.0), r(na), p(L.nodes.size(), 0.0), q(na);
     parallelFor(
-      n,
+      na,
       [&](std::size_t i) {
-        if (!L.active[i])
-        {
-          return;
-        }
         double d = st.L[L.combo[i] * 27 + 13];
         for (std::uint32_t e = S.start[i]; e < S.start[i + 1]; ++e)
         {
@@ -404,58 +398,52 @@ struct Solver
       },
       threads, 4096);
     apply(L.x, q);
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < na; ++i)
     {
-      r[i] = L.active[i] ? L.b[i] - q[i] : 0.0;
+      r[i] = L.b[i] - q[i];
     }
-    const double bnorm = std::sqrt(dotActive(L.b, L.b, L.active, threads));
+    const double bnorm = std::sqrt(dotN(L.b, L.b, na, threads));
     if (!(bnorm > 0))
     {
       return 0;
     }
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < na; ++i)
     {
       p[i] = r[i] / diag[i];
     }
-    double rz = dotActive(r, p, L.active, threads);
+    double rz = dotN(r, p, na, threads);
     int it = 0;
     for (; it < maxIter; ++it)
     {
-      if (std::sqrt(dotActive(r, r, L.active, threads)) <= tol * bnorm)
+      if (std::sqrt(dotN(r, r, na, threads)) <= tol * bnorm)
       {
         break;
       }
       apply(p, q);
-      const double pq = dotActive(p, q, L.active, threads);
+      const double pq = dotN(p, q, na, threads);
       if (!(pq > 0))
       {
         break;
       }
       const double alpha = rz / pq;
       parallelFor(
-        n,
+        na,
         [&](std::size_t i) {
-          if (L.active[i])
-          {
-            L.x[i] += alpha * p[i];
-            r[i] -= alpha * q[i];
-          }
+          L.x[i] += alpha * p[i];
+          r[i] -= alpha * q[i];
         },
         threads, 8192);
       double rzNew = 0;
       {
         const std::size_t grain = 8192;
-        std::vector<double> part(chunkCount(n, grain), 0.0);
+        std::vector<double> part(chunkCount(na, grain), 0.0);
         parallelChunks(
-          n, grain,
+          na, grain,
           [&](std::size_t c, std::size_t s, std::size_t e) {
             double acc = 0;
             for (std::size_t i = s; i < e; ++i)
             {
-              if (L.active[i])
-              {
-                acc += r[i] * r[i] / diag[i];
-              }
+              acc += r[i] * r[i] / diag[i];
             }
             part[c] = acc;
           },
@@ -468,14 +456,7 @@ struct Solver
       const double beta = rzNew / rz;
       rz = rzNew;
       parallelFor(
-        n,
-        [&](std::size_t i) {
-          if (L.active[i])
-          {
-            p[i] = r[i] / diag[i] + beta * p[i];
-          }
-        },
-        threads, 8192);
+        na, [&](std::size_t i) { p[i] = r[i] / diag[i] + beta * p[i]; }, threads, 8192);
     }
     return it;
   }
