@@ -56,11 +56,15 @@ void printHelp()
   std::fflush(stdout);
 }
 
+volatile sig_atomic_t stderrIsTerminal = 0;
+
 void onSignal(int sig)
 {
   umCli::removePendingTemporary();
+  // On a terminal, first end the progress bar's line.
   const char msg[] = "\nurbanmesh: error: interrupted\n";
-  ssize_t ignored = write(STDERR_FILENO, msg, sizeof(msg) - 1);
+  const int skip = stderrIsTerminal ? 0 : 1;
+  ssize_t ignored = write(STDERR_FILENO, msg + skip, sizeof(msg) - 1 - skip);
   (void)ignored;
   _exit(128 + sig);
 }
@@ -77,6 +81,7 @@ int fail(const char* what, int code)
 
 int main(int argc, char** argv)
 {
+  stderrIsTerminal = isatty(STDERR_FILENO) ? 1 : 0;
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   std::signal(SIGHUP, onSignal);
