@@ -19,6 +19,8 @@ import os
 import sys
 import time
 
+import paraview.simple
+
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager as sm
 
@@ -35,11 +37,12 @@ parser.add_argument("--width", type=int, default=800)
 parser.add_argument("--height", type=int, default=600)
 parser.add_argument("--azimuth", type=float, default=-35.0, help="camera azimuth (degrees)")
 parser.add_argument("--elevation", type=float, default=40.0, help="camera elevation (degrees)")
-parser.add_argument("--zoom", type=float, default=1.25, help="camera dolly after fitting")
+parser.add_argument("--zoom", type=float, default=1.35, help="camera dolly after fitting")
 args = parser.parse_args()
 
 os.makedirs(args.out, exist_ok=True)
 LoadPlugin(args.plugin, remote=False, ns=globals())
+paraview.simple._DisableFirstRenderCameraReset()  # the camera is placed explicitly
 
 lines = []
 
@@ -68,7 +71,10 @@ report("points: %d; bounds x %.2f..%.2f, y %.2f..%.2f, z %.2f..%.2f" % (
 has_normals = cloud.GetPointData().GetNormals() is not None
 report("input normals: %s" % ("yes" if has_normals else "no"))
 
-height = Calculator(Input=scan, ResultArrayName="Height", Function="coordsZ")
+# A PLY point cloud has no cells, and ParaView draws only cells: give every point a vertex.
+vertices = MaskPoints(Input=scan, OnRatio=1, MaximumNumberofPoints=2 ** 30, RandomSampling=0,
+                      GenerateVertices=1, SingleVertexPerCell=1)
+height = Calculator(Input=vertices, ResultArrayName="Height", Function="coordsZ")
 
 view = CreateView("RenderView")
 view.ViewSize = [args.width, args.height]
@@ -88,18 +94,25 @@ def place_camera():
     az = math.radians(args.azimuth)
     el = math.radians(args.elevation)
     direction = [math.cos(el) * math.sin(az), -math.cos(el) * math.cos(az), math.sin(el)]
+    # Distance at which the bounding sphere fills the 30 degree view angle, then the zoom.
+    distance = 0.5 * diag / math.tan(math.radians(15.0)) / args.zoom
     view.CameraFocalPoint = center
-    view.CameraPosition = [center[i] + 2.0 * diag * direction[i] for i in range(3)]
+    view.CameraPosition = [center[i] + distance * direction[i] for i in range(3)]
     view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraViewAngle = 30.0
     view.CameraParallelProjection = 0
-    view.ResetCamera(False)
-    GetActiveCamera().Dolly(args.zoom)
 
 
 def screenshot(name):
+    place_camera()
     Render(view)
     path = os.path.join(args.out, name)
     SaveScreenshot(path, view, ImageResolution=[args.width, args.height], CompressionLevel="9")
+    try:  # a 256-colour palette makes the PNGs about 3x smaller
+        from PIL import Image
+        Image.open(path).convert("RGB").quantize(256).save(path, optimize=True)
+    except ImportError:
+        pass
     report("wrote %s (%d bytes)" % (path, os.path.getsize(path)))
 
 
@@ -115,9 +128,10 @@ def scalar_bar(lut, title):
     bar.ComponentTitle = ""
     bar.TitleColor = [0.1, 0.1, 0.1]
     bar.LabelColor = [0.1, 0.1, 0.1]
+    bar.HorizontalTitle = 1
     bar.WindowLocation = "Any Location"
-    bar.Position = [0.88, 0.1]
-    bar.ScalarBarLength = 0.5
+    bar.Position = [0.86, 0.52]
+    bar.ScalarBarLength = 0.4
     bar.Visibility = 1
     return bar
 
@@ -155,7 +169,7 @@ del whole
 
 d = Show(surface, view)
 d.SetRepresentationType("Surface")
-ColorBy(d, None)
+d.ColorArrayName = ["POINTS", ""]
 d.DiffuseColor = [0.85, 0.85, 0.82]
 d.AmbientColor = [0.85, 0.85, 0.82]
 d.Specular = 0.1
@@ -204,8 +218,12 @@ bar.Visibility = 0
 Hide(features, view)
 
 # -------------------------------------------------------------------- stage 4: the decimation
-decimated = FeaturePreservingDecimate(Input=features, TargetReduction=args.target)
-report("FeaturePreservingDecimate: TargetReduction %g, other properties at their defaults" % args.target)
+# FeatureMask and LockedArray are set explicitly: the plugin's XML defaults for them are not
+# reliable (see the note in Tutorial.md).
+decimated = FeaturePreservingDecimate(Input=features, TargetReduction=args.target,
+                                      FeatureMask=["POINTS", "IsFeature"], LockedArray="(none)")
+report("FeaturePreservingDecimate: TargetReduction %g, FeatureMask IsFeature, LockedArray (none), "
+       "other properties at their defaults" % args.target)
 t = timed(decimated)
 ddata = sm.Fetch(decimated)
 report("decimated: %d vertices, %d faces (%.1f s)" % (
@@ -227,24 +245,55 @@ bar.Visibility = 0
 Hide(decimated, view)
 
 # ------------------------------------------------------------------- stage 5: the comparison
-compare = HausdorffCompare(Reference=surface, Compared=decimated)
+# The reference is the features output: the same surface as PoissonSurface's, with IsFeature,
+# so that the distances can also be split into feature and non-feature vertices.
+
+
+def compare_stats(compared, label):
+    comp = HausdorffCompare(Reference=features, Compared=compared)
+    t = timed(comp)
+    stats = sm.Fetch(comp, idx=2)
+
+    def column(name):
+        c = stats.GetColumnByName(name)
+        return c.GetValue(0) if c is not None else float("nan")
+
+    report("%s (%.1f s): reference faces %d, compared faces %d, compression ratio %.4f" % (
+        label, t, column("ReferenceFaces"), column("ComparedFaces"), column("CompressionRatio")))
+    for direction in ("ReferenceToCompared", "ComparedToReference"):
+        report("  %s: samples %d, mean %.4g, RMS %.4g, max %.4g (max / diagonal %.3g)" % (
+            direction, column(direction + "_Samples"), column(direction + "_Mean"),
+            column(direction + "_RMS"), column(direction + "_Max"), column(direction + "_MaxRelative")))
+    report("  Hausdorff %.4g, reference diagonal %.4g" % (column("Hausdorff"), column("ReferenceDiagonal")))
+    ref = sm.Fetch(comp, idx=0).GetPointData()
+    dist, isf = ref.GetArray("Distance"), ref.GetArray("IsFeature")
+    groups = {0: [], 1: []}
+    for i in range(dist.GetNumberOfTuples()):
+        groups[1 if isf.GetValue(i) else 0].append(dist.GetValue(i))
+    # Feature vertices of the reference that are still vertices (same position) of the output.
+    out_points = sm.Fetch(compared).GetPoints()
+    kept = set(out_points.GetPoint(i) for i in range(out_points.GetNumberOfPoints()))
+    ref_points = sm.Fetch(comp, idx=0).GetPoints()
+    nfeat = sum(1 for i in range(isf.GetNumberOfTuples()) if isf.GetValue(i))
+    survived = sum(1 for i in range(isf.GetNumberOfTuples())
+                   if isf.GetValue(i) and ref_points.GetPoint(i) in kept)
+    report("  reference feature vertices kept as output vertices: %d of %d" % (survived, nfeat))
+    for key, name in ((1, "feature"), (0, "non-feature")):
+        v = groups[key]
+        if v:
+            report("  reference %s vertices (%d): mean %.4g, RMS %.4g, max %.4g" % (
+                name, len(v), sum(v) / len(v), math.sqrt(sum(x * x for x in v) / len(v)), max(v)))
+    return comp
+
+
 report("HausdorffCompare: Direction Symmetric, vertices only (defaults)")
-t = timed(compare)
-stats = sm.Fetch(compare, 2)
+compare = compare_stats(decimated, "compare, feature penalty Additive")
 
-
-def column(name):
-    c = stats.GetColumnByName(name)
-    return c.GetValue(0) if c is not None else float("nan")
-
-
-report("compare (%.1f s): reference faces %d, compared faces %d, compression ratio %.4f" % (
-    t, column("ReferenceFaces"), column("ComparedFaces"), column("CompressionRatio")))
-for direction in ("ReferenceToCompared", "ComparedToReference"):
-    report("  %s: samples %d, mean %.4g, RMS %.4g, max %.4g (max / diagonal %.3g)" % (
-        direction, column(direction + "_Samples"), column(direction + "_Mean"),
-        column(direction + "_RMS"), column(direction + "_Max"), column(direction + "_MaxRelative")))
-report("  Hausdorff %.4g, reference diagonal %.4g" % (column("Hausdorff"), column("ReferenceDiagonal")))
+# Plain QEM on the same mesh and face target, for comparison (no picture).
+plain = FeaturePreservingDecimate(Input=features, TargetReduction=args.target,
+                                  FeaturePenalty="None (plain QEM)", LockedArray="(none)")
+plain.UpdatePipeline()
+compare_plain = compare_stats(plain, "compare, FeaturePenalty None (plain QEM)")
 
 reference = OutputPort(compare, 0)
 d = Show(reference, view)
@@ -254,7 +303,7 @@ dist_lut = GetColorTransferFunction("Distance")
 dist_lut.ApplyPreset("Inferno (matplotlib)", True)
 # The range: 0 .. the 99th percentile of the vertex distances, so that the few largest do
 # not wash the picture out; the max is in figures.txt.
-dist = sm.Fetch(compare, 0).GetPointData().GetArray("Distance")
+dist = sm.Fetch(compare, idx=0).GetPointData().GetArray("Distance")
 values = sorted(dist.GetValue(i) for i in range(dist.GetNumberOfTuples()))
 p99 = values[min(len(values) - 1, int(0.99 * len(values)))] if values else 1.0
 dist_lut.RescaleTransferFunction(0.0, max(p99, 1e-9))
