@@ -39,8 +39,10 @@ import argparse
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -145,23 +147,34 @@ def worker(method, inp, budget, out):
 
 
 # ----------------------------------------------------------------------------- parent
+def child_python():
+    """The interpreter for the workers: this one, unless it is pvpython (whose sys.executable
+    names a vtkpython that does not exist): then pvpython from PATH."""
+    exe = sys.executable
+    if exe and os.path.exists(exe) and os.path.basename(exe).startswith(("python", "pvpython")):
+        return exe
+    return shutil.which("pvpython") or shutil.which("pvbatch") or exe
+
+
 def run_method(method, inp, budget, out, cgal, env):
     if method.startswith("cgal"):
         if not cgal or not os.path.exists(cgal):
             return None, "cgal_decimate not found (--cgal)"
         cmd = [cgal, "lt" if method == "cgalLT" else "gh", inp, out, str(budget)]
     else:
-        cmd = [sys.executable, os.path.abspath(__file__), "--worker", method, "--input", inp,
+        cmd = [child_python(), os.path.abspath(__file__), "--worker", method, "--input", inp,
                "--budget", str(budget), "--output", out]
     # wait4 gives this child's own ru_maxrss (RUSAGE_CHILDREN would be the max over all children)
     t = time.perf_counter()
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
-    so, se = p.stdout.read(), p.stderr.read()
-    _, status, ru = os.wait4(p.pid, 0)
-    p.returncode = os.waitstatus_to_exitcode(status)
-    wall = time.perf_counter() - t
-    so = so.decode(errors="replace")
-    se = se.decode(errors="replace")
+    with tempfile.TemporaryFile() as fo, tempfile.TemporaryFile() as fe:
+        p = subprocess.Popen(cmd, stdout=fo, stderr=fe, env=env)
+        _, status, ru = os.wait4(p.pid, 0)
+        p.returncode = os.waitstatus_to_exitcode(status)
+        wall = time.perf_counter() - t
+        fo.seek(0)
+        fe.seek(0)
+        so = fo.read().decode(errors="replace")
+        se = fe.read().decode(errors="replace")
     if p.returncode != 0:
         return None, "exit %d: %s" % (p.returncode, (se or so).strip()[-400:])
     rec = None
