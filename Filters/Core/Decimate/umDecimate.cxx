@@ -228,7 +228,6 @@ struct SharedData
   std::vector<std::int32_t> SrcA, SrcB; // input point indices
   std::vector<std::int32_t> Orig;       // working vertex -> input point
   std::vector<float> SrcT;
-  double Penalty = 0;
   double CosMax = -2;
 };
 
@@ -250,7 +249,6 @@ public:
     , SrcB(sh.SrcB)
     , Orig(sh.Orig)
     , SrcT(sh.SrcT)
-    , Penalty(sh.Penalty)
     , CosMax(sh.CosMax)
   {
   }
@@ -444,8 +442,23 @@ private:
   std::vector<std::int32_t>& SrcB;
   std::vector<std::int32_t>& Orig;
   std::vector<float>& SrcT;
-  double& Penalty;
   double& CosMax;
+  // Additive penalty currently added to the key of a penalised pair. Owned by each lane of the
+  // parallel phase (never shared between threads). With PenaltyReference::Current it only grows:
+  // Penalty = max(Penalty, penaltyScale * CostEst) after every unpenalised collapse, where
+  // CostEst is an exponential moving average (weight Alpha) of the raw cost of the unpenalised
+  // collapses, starting at the input meanVertexCost. Heap keys of penalised pairs made with an
+  // older Penalty are therefore lower bounds, re-keyed lazily when they reach the top.
+  double Penalty = 0;
+  double CostEst = 0;
+  double Alpha = 0;
+  bool Track = false;          // Additive + PenaltyReference::Current + a feature mask
+  std::int32_t LastRekey = -1; // vertex re-keyed last, since the last collapse
+  void trackCost(double raw)
+  {
+    CostEst += Alpha * (raw - CostEst);
+    Penalty = std::max(Penalty, Opt.penaltyScale * CostEst);
+  }
   std::int32_t& corner(std::int32_t c) { return F[c / 3].v[c % 3]; }
   std::int32_t corner(std::int32_t c) const { return F[c / 3].v[c % 3]; }
   std::int32_t& nextOf(std::int32_t c) { return F[c / 3].next[c % 3]; }
@@ -453,7 +466,7 @@ private:
   bool dead(std::int32_t f) const { return F[f].v[0] < 0; }
   std::vector<HeapEntry> H;
   std::uint32_t Stamp = 0;
-  std::size_t StatCheck = 0, StatRecompute = 0, StatRevalidate = 0, StatPop = 0;
+  std::size_t StatCheck = 0, StatRecompute = 0, StatRevalidate = 0, StatPop = 0, StatRekey = 0;
   std::size_t Blocked = 0;
   std::size_t LiveFaces = 0;
   std::size_t ProgStart = 0, ProgRemove = 0;
@@ -858,6 +871,11 @@ void Decimator::initialCosts()
   Res.meanVertexCost = n ? s / static_cast<double>(n) : 0.0;
   Penalty = Opt.penalty == FeaturePenalty::Additive ? Opt.penaltyScale * Res.meanVertexCost : 0.0;
   Res.additivePenalty = Penalty;
+  CostEst = Res.meanVertexCost;
+  Track = Opt.penalty == FeaturePenalty::Additive &&
+    Opt.penaltyReference == PenaltyReference::Current && !Opt.featureMask.empty() &&
+    Opt.penaltyScale > 0;
+  Alpha = 1.0 / 16;
 
   // 3. Cheapest pair of every vertex.
   std::vector<float> best(NV);
@@ -1535,9 +1553,21 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
       continue;
     }
     Vec3 p;
-    const double key = evalPair(u, w, p);
+    double raw;
+    const double key = evalPair(u, w, p, &raw);
     if (key == kInf)
     {
+      recompute(u);
+      continue;
+    }
+    const bool penalised = ((V[u].flags | V[w].flags) & kFeature) != 0;
+    if (Track && penalised && u != LastRekey &&
+      keyOf(static_cast<float>(raw), u, w) > top.key)
+    {
+      // Stale key (the penalty grew since it was made): bring u up to date (its cheapest pair
+      // may now be another one) and pop again. Unpenalised pairs never take this branch.
+      LastRekey = u;
+      ++StatRekey;
       recompute(u);
       continue;
     }
@@ -1573,6 +1603,11 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
       std::swap(TailU, TailW);
     }
     collapse(keep, gone, p);
+    LastRekey = -1;
+    if (Track && !penalised)
+    {
+      trackCost(raw);
+    }
   }
   return false;
 }
@@ -1622,6 +1657,7 @@ void Decimator::parallelPhase(std::size_t target)
   {
     std::size_t removed = 0, collapses = 0, link = 0, topo = 0, normal = 0, quality = 0;
     std::uint32_t stamp = 0;
+    double penalty = 0, costEst = 0;
   };
   std::vector<LaneOut> out(P);
   parallelChunks(
@@ -1672,10 +1708,16 @@ void Decimator::parallelPhase(std::size_t target)
       o.normal = lane.Res.rejectedNormal;
       o.quality = lane.Res.rejectedQuality;
       o.stamp = lane.Stamp;
+      o.penalty = lane.Penalty;
+      o.costEst = lane.CostEst;
     },
     Opt.threads);
+  // Each lane tracked its own penalty; the serial pass starts from their maximum (taken in lane
+  // order, independent of the scheduling). refreshAllCosts() re-keys every pair with it.
   for (const LaneOut& o : out)
   {
+    Penalty = std::max(Penalty, o.penalty);
+    CostEst = std::max(CostEst, o.costEst);
     LiveFaces -= o.removed;
     Res.collapses += o.collapses;
     Res.rejectedLink += o.link;
@@ -1743,6 +1785,7 @@ DecimateResult Decimator::run()
     ++Res.refreshPasses;
   }
   Res.targetNotReached = LiveFaces > target;
+  Res.additivePenalty = Penalty;
   const auto tLoop = std::chrono::steady_clock::now();
   buildOutput();
   if (std::getenv("UM_DECIMATE_STATS"))
@@ -1752,8 +1795,10 @@ DecimateResult Decimator::run()
       "time: topology %.3f init %.3f parallel phase %.3f serial loop %.3f output %.3f s\n",
       sec(tStart, tTopo), sec(tTopo, tInit), sec(tInit, tPar), sec(tPar, tLoop),
       sec(tLoop, std::chrono::steady_clock::now()));
-    std::fprintf(stderr, "checks %zu recomputes %zu revalidates %zu pops %zu\n", StatCheck,
-      StatRecompute, StatRevalidate, StatPop);
+    std::fprintf(stderr,
+      "checks %zu recomputes %zu revalidates %zu pops %zu rekeys %zu penalty %g (input %g)\n",
+      StatCheck, StatRecompute, StatRevalidate, StatPop, StatRekey, Penalty,
+      Opt.penaltyScale * Res.meanVertexCost);
   }
   reportProgress(Opt.progress, 1.0);
   return std::move(Res);

@@ -21,6 +21,19 @@ enum class FeaturePenalty
   Lock
 };
 
+/// What the Additive penalty (FeaturePenalty::Additive) is proportional to.
+enum class PenaltyReference
+{
+  /// Penalty(t) = penaltyScale * C(t), where C(t) tracks the cost of the collapses being
+  /// performed now (see decimate(), "Current penalty reference"). Quadric costs grow by orders
+  /// of magnitude during decimation, so this is what keeps protecting features at real budgets.
+  Current,
+  /// Thesis-literal eq. 4.5: penalty = penaltyScale * meanVertexCost of the INPUT, constant.
+  /// Measured: negligible at real budgets (a 10% decimation of a half-marked sphere kept 313
+  /// marked vs 313 unmarked vertices), since the costs soon exceed it by orders of magnitude.
+  Input
+};
+
 /// Options of decimate(). Defaults are those of vtkFeaturePreservingDecimate.
 struct DecimateOptions
 {
@@ -38,8 +51,11 @@ struct DecimateOptions
   /// twice) when v1 OR v2 is a feature vertex. After a collapse the merged vertex is a feature
   /// vertex when either endpoint was one.
   FeaturePenalty penalty = FeaturePenalty::Additive;
-  /// Additive: penalty = penaltyScale * meanVertexCost (1.0 = thesis eq. 4.5).
+  /// Additive: penalty = penaltyScale * reference cost (see penaltyReference; with
+  /// PenaltyReference::Input and 1.0 this is thesis eq. 4.5 literally).
   double penaltyScale = 1.0;
+  /// Additive: what the penalty is proportional to (ignored by the other modes).
+  PenaltyReference penaltyReference = PenaltyReference::Current;
   /// Multiplicative: cost factor for penalised pairs.
   double featureWeight = 10.0;
   /// Placement of a penalised pair with exactly one feature endpoint.
@@ -125,9 +141,11 @@ struct DecimateResult
   std::vector<float> sourceT;
 
   std::size_t collapses = 0;
-  /// The mean QEM vertex cost of eq. 4.5, see decimate().
+  /// The mean QEM vertex cost of eq. 4.5 of the INPUT, see decimate().
   double meanVertexCost = 0;
-  /// The penalty added by FeaturePenalty::Additive (penaltyScale * meanVertexCost).
+  /// The penalty added by FeaturePenalty::Additive at the end of the decimation:
+  /// penaltyScale * meanVertexCost with PenaltyReference::Input, the final (largest) value of
+  /// the running penalty with PenaltyReference::Current; 0 for the other modes.
   double additivePenalty = 0;
   /// Collapses rejected by the safety checks, by reason (a rejected pair is retried after its
   /// neighbourhood changes or in a refresh pass, so the same pair may count more than once).
@@ -159,8 +177,33 @@ struct DecimateResult
 /// cost of their incident edges (with the placement that would be used, float precision),
 /// computed once on the input: the cost of removing the vertex by its cheapest collapse, the
 /// natural per-vertex QEM cost, on the same scale as the pair costs it is added to. The queue
-/// key of a penalised pair is cost + penaltyScale * meanVertexCost (Additive) or
-/// cost * featureWeight (Multiplicative).
+/// key of a penalised pair is cost + Penalty (Additive) or cost * featureWeight (Multiplicative).
+///
+/// Additive penalty reference (DecimateOptions::penaltyReference):
+/// - Input (thesis-literal): Penalty = penaltyScale * meanVertexCost, constant. Quadric costs
+///   grow by orders of magnitude during a decimation (about 500x on a sphere at 10%), so this
+///   penalty soon stops mattering: it only protects features during the first collapses.
+/// - Current (default): Penalty(t) = max over s <= t of penaltyScale * C(s), where C is an
+///   exponential moving average, with weight alpha = 1/16 per collapse, of the raw (unpenalised)
+///   cost of the unpenalised collapses performed, starting at C(0) = meanVertexCost. So the
+///   penalty never falls below the Input one and never decreases (it ratchets up with the noise
+///   of the recent collapse costs; alpha 1/16 was chosen over 1/64 and 1/256, which lag the
+///   growing costs too much to protect anything on the test sphere). Penalised collapses do not
+///   feed C (when every vertex is a feature, Current equals Input). Heap keys of penalised pairs
+///   made with an earlier Penalty are lower bounds of their current key; when such a pair
+///   reaches the top and its key with the current Penalty is larger, the vertex is re-keyed
+///   (its cheapest pair recomputed) and the queue is popped again instead of collapsing (at most
+///   once per vertex between two collapses). Unpenalised pairs are never re-keyed, so without a
+///   feature mask (or with Input, Multiplicative, Lock) the decimation is unchanged. In the
+///   parallel phase every partition tracks its own C and Penalty; the serial pass continues
+///   from the maximum over the partitions (hence deterministic, independent of the threads).
+///   Measured on a UV sphere (vtkSphereSource 80x80, 12480 faces, half of the vertices marked
+///   by x > 0) at 10%: marked/unmarked output vertices 373/253 at penaltyScale 1, 565/61 at 2
+///   (Input: 308/318 at 1, 309/317 at 10; Multiplicative x10 about 2x; Lock cannot reach the
+///   target). The protection is steep in penaltyScale because a collapse cost grows like the
+///   6th power of the local edge length on a smooth surface: a marked pair is chosen when
+///   raw + Penalty <= the unpenalised cost now, so scale 1 only protects when the costs grow
+///   fast, scale >= 2 protects strongly. DecimateResult::additivePenalty is the final Penalty.
 ///
 /// Queue: an indexed 4-ary heap holding, for every vertex, its cheapest incident pair, keyed by
 /// (key as float, vertex index) so ties break deterministically. The unpenalised cost of every

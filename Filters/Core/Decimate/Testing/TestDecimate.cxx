@@ -297,7 +297,7 @@ TEST(Decimate, PenalisedVerticesSurviveMoreOften)
                                  << plain;
     EXPECT_GT(feat, 0.1) << "mode " << int(mode) << " plain " << plain;
     if (mode == um::FeaturePenalty::Additive)
-      EXPECT_DOUBLE_EQ(r.additivePenalty, r.meanVertexCost);
+      EXPECT_GE(r.additivePenalty, r.meanVertexCost); // Current reference: only grows
   }
   // A large additive penalty keeps nearly all feature points while there are other collapses.
   {
@@ -315,6 +315,116 @@ TEST(Decimate, PenalisedVerticesSurviveMoreOften)
   const DecimateResult r0 = um::decimate(g, none);
   const auto [a, b] = survival(g, r0, mask);
   EXPECT_LT(std::abs(a - b), 0.05);
+}
+
+// UV sphere like vtkSphereSource (thetaResolution nt, phiResolution np): poles + rings.
+TriangleMesh uvSphere(int nt, int np)
+{
+  TriangleMesh m;
+  m.points.push_back(Vec3(0, 0, 1));
+  for (int j = 1; j < np; ++j)
+  {
+    const double phi = M_PI * j / np;
+    for (int i = 0; i < nt; ++i)
+    {
+      const double th = 2 * M_PI * i / nt;
+      m.points.push_back(Vec3(std::sin(phi) * std::cos(th), std::sin(phi) * std::sin(th),
+        std::cos(phi)));
+    }
+  }
+  m.points.push_back(Vec3(0, 0, -1));
+  const auto ring = [&](int j, int i) { return 1 + (j - 1) * nt + (i % nt); };
+  const int south = static_cast<int>(m.points.size()) - 1;
+  for (int i = 0; i < nt; ++i)
+  {
+    m.triangles.push_back({ 0, ring(1, i), ring(1, i + 1) });
+    for (int j = 1; j + 1 < np; ++j)
+    {
+      m.triangles.push_back({ ring(j, i), ring(j + 1, i), ring(j + 1, i + 1) });
+      m.triangles.push_back({ ring(j, i), ring(j + 1, i + 1), ring(j, i + 1) });
+    }
+    m.triangles.push_back({ ring(np - 1, i), south, ring(np - 1, i + 1) });
+  }
+  return m;
+}
+
+// Output vertices descending (by survival) from marked / unmarked input vertices.
+std::pair<std::size_t, std::size_t> markedCounts(
+  const DecimateResult& r, const std::vector<std::uint8_t>& mask)
+{
+  std::size_t a = 0, b = 0;
+  for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+  {
+    const std::int32_t s = r.sourceT[i] < 0.5f ? r.sourceA[i] : r.sourceB[i];
+    (mask[s] ? a : b)++;
+  }
+  return { a, b };
+}
+
+// The measured problem: the input-time additive penalty (thesis eq. 4.5) becomes negligible as the
+// quadric costs grow; the Current reference keeps protecting the marked half at a 10% budget.
+TEST(Decimate, AdditivePenaltyTracksCurrentCost)
+{
+  const TriangleMesh s = uvSphere(80, 79); // = vtkSphereSource 80x80
+  ASSERT_EQ(s.triangles.size(), 12480u);
+  std::vector<std::uint8_t> mask(s.points.size(), 0);
+  for (std::size_t v = 0; v < s.points.size(); ++v)
+    mask[v] = s.points[v].x() > 0 ? 1 : 0;
+  const std::size_t target = static_cast<std::size_t>(std::ceil(s.triangles.size() * 0.1));
+  std::map<int, std::pair<std::size_t, std::size_t>> counts;
+  struct Case
+  {
+    um::PenaltyReference ref;
+    double scale;
+  };
+  for (const Case cs : { Case{ um::PenaltyReference::Current, 1.0 },
+         Case{ um::PenaltyReference::Current, 2.0 }, Case{ um::PenaltyReference::Input, 1.0 },
+         Case{ um::PenaltyReference::Input, 10.0 } })
+  {
+    const um::PenaltyReference ref = cs.ref;
+    for (const int partitions : { 1, 4 })
+    {
+      SCOPED_TRACE("reference " + std::to_string(int(ref)) + " scale " +
+        std::to_string(cs.scale) + " partitions " + std::to_string(partitions));
+      DecimateOptions opt;
+      opt.targetReduction = 0.9;
+      opt.featureMask = mask;
+      opt.penalty = um::FeaturePenalty::Additive;
+      opt.penaltyScale = cs.scale;
+      opt.penaltyReference = ref;
+      opt.partitions = partitions;
+      const DecimateResult r = um::decimate(s, opt);
+      expectClean(r.mesh);
+      expectSourcesConsistent(s, r);
+      EXPECT_FALSE(r.targetNotReached);
+      EXPECT_LE(r.mesh.triangles.size(), target);
+      EXPECT_GE(r.mesh.triangles.size() + 2, target);
+      const auto st = umtest::edgeStats(r.mesh);
+      EXPECT_EQ(st.boundary, 0u);
+      EXPECT_EQ(st.nonManifold, 0u);
+      EXPECT_EQ(umtest::orientationConflicts(r.mesh), 0u);
+      EXPECT_EQ(euler(r.mesh), 2);
+      EXPECT_GT(r.meanVertexCost, 0.0);
+      const auto c = markedCounts(r, mask);
+      std::printf("reference %d scale %g partitions %d: marked %zu unmarked %zu, penalty %g "
+                  "(input mean vertex cost %g)\n",
+        int(ref), cs.scale, partitions, c.first, c.second, r.additivePenalty, r.meanVertexCost);
+      if (ref == um::PenaltyReference::Current)
+      {
+        // Measured (alpha 1/16): scale 1 -> 373/253 (p1), 379/247 (p4); scale 2 -> 9x.
+        // Scale 1 is not a 3x protection on a sphere: see the header (h^6 cost scaling).
+        EXPECT_GE(c.first, (cs.scale >= 2 ? 3.0 : 1.3) * c.second);
+        EXPECT_GT(r.additivePenalty, 100 * cs.scale * r.meanVertexCost);
+      }
+      else
+      {
+        // Thesis-literal: the constant input-time penalty makes (nearly) no difference.
+        EXPECT_DOUBLE_EQ(r.additivePenalty, cs.scale * r.meanVertexCost);
+        EXPECT_LT(c.first, 1.2 * c.second);
+        EXPECT_GT(c.first, 0.8 * c.second);
+      }
+    }
+  }
 }
 
 TEST(Decimate, TargetFaceCount)
@@ -381,6 +491,7 @@ TEST(Decimate, Deterministic)
       EXPECT_EQ(a.sourceB, o->sourceB);
       EXPECT_EQ(a.sourceT, o->sourceT);
       EXPECT_EQ(a.meanVertexCost, o->meanVertexCost);
+      EXPECT_EQ(a.additivePenalty, o->additivePenalty); // default: Additive, Current reference
       EXPECT_EQ(a.collapses, o->collapses);
     }
   }
