@@ -17,12 +17,22 @@
 #include <numeric>
 #include <string>
 #include <utility>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace um
 {
 namespace
 {
 using u64 = std::uint64_t;
+
+/// Releases a vector's storage (`v = {}` would only clear it and keep the capacity).
+template <class V>
+inline void release(V& v)
+{
+  V().swap(v);
+}
 
 /// A sample is splatted at the deepest depth d at which its local density times the 3x3-cell
 /// footprint of a node (9 h_d^2) reaches kFootprintFactor * samplesPerNode. The factor was
@@ -113,9 +123,10 @@ public:
   }
   void clear()
   {
-    Keys = {};
-    Vals = {};
+    release(Keys);
+    release(Vals);
   }
+  std::size_t bytes() const { return Keys.capacity() * 8 + Vals.capacity() * 4; }
 
 private:
   u64 slot(u64 k) const { return (k * 0x9E3779B97F4A7C15ULL) >> Shift; }
@@ -157,6 +168,8 @@ public:
     const std::int32_t b = Bricks.find(key >> 9);
     return b < 0 ? -1 : Dense[std::size_t(b) * 512 + (key & 511)];
   }
+
+  std::size_t bytes() const { return Dense.capacity() * 4 + Bricks.bytes(); }
 
 private:
   KeyIndex Bricks;
@@ -462,6 +475,30 @@ struct Solver
   }
 };
 
+/// Gives freed heap pages back to the system between stages (glibc keeps them otherwise,
+/// which inflates the peak resident size of the later, larger stages).
+inline double rssMB()
+{
+  long rss = 0;
+  if (FILE* st = std::fopen("/proc/self/status", "r"))
+  {
+    char line[256];
+    while (std::fgets(line, sizeof line, st))
+    {
+      std::sscanf(line, "VmRSS: %ld", &rss);
+    }
+    std::fclose(st);
+  }
+  return rss / 1024.0;
+}
+
+inline void releaseMemory()
+{
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
 // ---------------------------------------------------------------- the reconstruction
 struct Reconstructor
 {
@@ -630,11 +667,11 @@ struct Reconstructor
       (static_cast<int>(j - i) == expect ? act : ghost).push_back(keys[i]);
       i = j;
     }
-    keys = {};
+    release(keys);
     L.nActive = act.size();
     L.nodes.swap(act);
     L.nodes.insert(L.nodes.end(), ghost.begin(), ghost.end());
-    ghost = {};
+    release(ghost);
     L.nodeIdx.build(L.nodes);
     const std::size_t n = L.nodes.size();
     L.active.assign(n, 0);
@@ -956,7 +993,7 @@ struct Reconstructor
         {
           tot[sp.first] += sp.second;
         }
-        splats[d - 1] = {};
+        release(splats[d - 1]);
         vnext.assign(L.nodes.size(), Vec3::Zero());
         parallelFor(
           L.nodes.size(),
@@ -968,12 +1005,12 @@ struct Reconstructor
           },
           threads, 4096);
         vco.swap(vnext);
-        tot = {};
-        vnext = {};
+        release(tot);
+        release(vnext);
       }
       if (d == D)
       {
-        tot = {};
+        release(tot);
       }
       buildNbr(L);
       const Stencils st(L.h);
@@ -996,6 +1033,11 @@ struct Reconstructor
           },
           threads, 4096);
       }
+      if (d == D)
+      {
+        release(vco); // the finest level needs no prolonged splats any more
+      }
+      releaseMemory();
       const Screening S = screening(L);
       Solver solver{ st, L, S, threads, {} };
       const bool full = d <= L0;
@@ -1003,18 +1045,21 @@ struct Reconstructor
       if (std::getenv("UM_POISSON_VERBOSE"))
       {
         std::fprintf(stderr,
-          "[poisson] level %2d cells %9zu nodes %9zu active %9zu samples %8zu cg %d\n", d,
-          L.cells.size(), L.nodes.size(), L.nActive, S.sampleW.size(), its);
+          "[poisson] level %2d cells %9zu nodes %9zu active %9zu samples %8zu cg %d  index MB: "
+          "cells %.1f nodes %.1f\n",
+          d, L.cells.size(), L.nodes.size(), L.nActive, S.sampleW.size(), its,
+          L.cellIdx.bytes() / 1048576.0, L.nodeIdx.bytes() / 1048576.0);
       }
-      L.b = {};
-      L.nbr = {}; // not needed after the level's solve
-      if (d == D)
+      const double before = rssMB();
+      release(L.b);
+      release(L.nbr); // not needed after the level's solve
+      if (std::getenv("UM_POISSON_VERBOSE"))
       {
-        vco = {};
+        std::fprintf(stderr, "[poisson]   rss at end of level %d: %.1f -> %.1f MB\n", d, before, rssMB());
       }
       reportProgress(opt.progress, 0.2 + 0.5 * (d + 1) / (D + 1));
     }
-    splats = {};
+    release(splats);
   }
 
   /// Leaf containing p (unit cube): level and cell.
@@ -1496,7 +1541,7 @@ struct Reconstructor
     for (ChunkOut& o : outs)
     {
       all.insert(all.end(), o.verts.begin(), o.verts.end());
-      o.verts = {};
+      release(o.verts);
       nt += o.tris.size();
       nc += o.centres.size();
     }
@@ -1629,15 +1674,17 @@ PoissonResult reconstructScreenedPoisson(
   R.buildOctree();
   stage("octree");
   R.buildRhs();
+  releaseMemory();
   stage("rhs");
   R.solve();
   stage("solve");
   R.computeIso();
   for (Level& L : R.lv)
   {
-    L.active = {};
-    L.combo = {};
+    release(L.active);
+    release(L.combo);
   }
+  releaseMemory();
   stage("iso");
   reportProgress(options.progress, 0.75);
   PoissonResult result;
