@@ -176,6 +176,41 @@ private:
   std::vector<std::int32_t> Dense;
 };
 
+/// Sorts 64-bit keys on several threads: fixed pieces sorted in parallel, merged pairwise.
+/// The result is the unique sorted order, whatever the thread count.
+void parallelSort(std::vector<u64>& v, int threads)
+{
+  const std::size_t n = v.size(), pieces = 8;
+  if (n < 65536 || threads <= 1)
+  {
+    std::sort(v.begin(), v.end());
+    return;
+  }
+  std::vector<std::size_t> bound(pieces + 1);
+  for (std::size_t k = 0; k <= pieces; ++k)
+  {
+    bound[k] = n * k / pieces;
+  }
+  parallelFor(
+    pieces, [&](std::size_t k) { std::sort(v.begin() + bound[k], v.begin() + bound[k + 1]); },
+    threads, 1);
+  std::vector<u64> tmp(n);
+  for (std::size_t width = 1; width < pieces; width *= 2)
+  {
+    const std::size_t pairs = (pieces + 2 * width - 1) / (2 * width);
+    parallelFor(
+      pairs,
+      [&](std::size_t p) {
+        const std::size_t a = bound[2 * p * width];
+        const std::size_t m = bound[std::min(pieces, (2 * p + 1) * width)];
+        const std::size_t e = bound[std::min(pieces, (2 * p + 2) * width)];
+        std::merge(v.begin() + a, v.begin() + m, v.begin() + m, v.begin() + e, tmp.begin() + a);
+      },
+      threads, 1);
+    v.swap(tmp);
+  }
+}
+
 // ---------------------------------------------------------------- octree levels
 struct Level
 {
@@ -647,7 +682,7 @@ struct Reconstructor
             keys.push_back(morton({ c[0] + i, c[1] + j, c[2] + k }));
           }
     }
-    std::sort(keys.begin(), keys.end());
+    parallelSort(keys, threads);
     // a node is active when all its in-domain adjacent cells exist: count them by run length
     std::vector<u64> act, ghost;
     for (std::size_t i = 0; i < keys.size();)
@@ -784,7 +819,7 @@ struct Reconstructor
                 mark.push_back(morton({ cand[0][i], cand[1][j], cand[2][k] }));
               }
         }
-        std::sort(mark.begin(), mark.end());
+        parallelSort(mark, threads);
         mark.erase(std::unique(mark.begin(), mark.end()), mark.end());
         for (u64 m : mark)
         {
