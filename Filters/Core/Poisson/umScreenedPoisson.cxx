@@ -1564,8 +1564,6 @@ struct Reconstructor
       },
       threads);
     // merge in chunk order: shared edge vertices by key, centre vertices appended
-    auto byKey = [](const EdgeVertex& x, const EdgeVertex& y) { return x.key < y.key; };
-    auto sameKey = [](const EdgeVertex& x, const EdgeVertex& y) { return x.key == y.key; };
     std::vector<EdgeVertex> all;
     std::size_t nt = 0, nc = 0, nvAll = 0;
     for (const ChunkOut& o : outs)
