@@ -492,7 +492,7 @@ def assessment(rows):
     lines = []
     good = ok_rows(rows)
     idx = {(r["model"], r["budget"], r["key"]): r for r in good}
-    for model in sorted({r["model"] for r in good}):
+    for model in list(dict.fromkeys(r["model"] for r in good)):
         for budget in sorted({r["budget"] for r in good if r["model"] == model}, reverse=True):
             um = idx.get((model, budget, "um"))
             gh = idx.get((model, budget, "gh"))
@@ -514,6 +514,10 @@ def assessment(rows):
             verdict.append("retention >= 95%%: %s" % ("yes" if um["retention"] >= 0.95 else "no"))
             verdict.append("mean <= 1.2x GH: %s" % ("yes" if um["r2c_mean"] <= 1.2 * gh["r2c_mean"]
                                                     else "no"))
+            missed = ["%s %.2f%%" % (r["method"], 100 * r["ratio"]) for r in (um, gh, lt, um10)
+                      if r and abs(r["faces"] - r["target_faces"]) > 0.01 * r["target_faces"]]
+            if missed:
+                verdict.append("budget missed by more than 1%: " + ", ".join(missed))
             lines.append(s + " [" + ", ".join(verdict) + "]")
     return lines
 
@@ -526,7 +530,7 @@ def write_markdown(rows, infos, path, cgal, args):
            "input's bounding-box diagonal; Max (both ways) includes output vertices plus as many "
            "face samples as the input has vertices, against the input faces; retention = input "
            "feature vertices closer than 0.5 x mean spacing to the output surface.", ""]
-    out.append("| model | input faces | depth | trim (m) | mean spacing (m) | feature vertices |")
+    out.append("| model | input faces | depth | trim (m) | mesh mean spacing (m) | feature vertices |")
     out.append("|---|---|---|---|---|---|")
     for name, info in infos:
         out.append("| %s | %d | %d | %.3f | %.4f | %d |" % (
