@@ -593,7 +593,7 @@ def plot(rows, name, outdir):
             ax.plot([100 * r["ratio"] for r in rs], [scale * r[metric] for r in rs], "o-",
                     label=METHODS[key][0])
         ax.set_xscale("log")
-        ticks = sorted({round(100 * r["ratio"], 2) for r in good})
+        ticks = sorted({100 * r["budget"] for r in good})
         ax.set_xticks(ticks)
         ax.set_xticklabels(["%g" % t for t in ticks])
         ax.minorticks_off()
@@ -658,7 +658,8 @@ def render(spec):
         else:
             mapper.ScalarVisibilityOff()
             actor.GetProperty().SetColor(0.85, 0.85, 0.85)
-            actor.GetProperty().EdgeVisibilityOn()
+            # edges show the triangle density; beyond ~8000 faces at this size they only blacken
+            actor.GetProperty().SetEdgeVisibility(poly.GetNumberOfPolys() <= 8000)
             actor.GetProperty().SetEdgeColor(0.15, 0.15, 0.3)
             actor.GetProperty().SetLineWidth(0.6)
         ren = vtkRenderer()
