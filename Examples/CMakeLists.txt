@@ -1,4 +1,5 @@
 # Examples, each run by a test on a small shared scan.
+add_subdirectory(Evaluation)
 add_executable(UrbanMeshPipelineExample Cxx/UrbanMeshPipelineExample.cxx)
 target_link_libraries(UrbanMeshPipelineExample PRIVATE UrbanMesh::Filters VTK::IOPLY VTK::CommonCore)
 vtk_module_autoinit(TARGETS UrbanMeshPipelineExample MODULES UrbanMesh::Filters VTK::IOPLY)

@@ -74,6 +74,14 @@ int vtkFeaturePreservingDecimate::RequestData(
   if (this->FeaturePenalty != NONE)
   {
     vtkAbstractArray* mask = this->GetInputAbstractArrayToProcess(0, inputVector);
+    vtkInformation* selection = this->GetInputArrayInformation(0);
+    const bool unnamed = !selection || !selection->Has(vtkDataObject::FIELD_NAME()) ||
+      !*selection->Get(vtkDataObject::FIELD_NAME());
+    if (!mask && unnamed)
+    {
+      // No selection (e.g. a pvpython proxy made before its input ran): the documented default.
+      mask = input->GetPointData()->GetAbstractArray("IsFeature");
+    }
     if (!mask)
     {
       vtkInformation* info = this->GetInputArrayInformation(0);
@@ -115,6 +123,8 @@ int vtkFeaturePreservingDecimate::RequestData(
     options.lockedMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(locked));
   }
   options.penaltyScale = this->PenaltyScale;
+  options.penaltyReference = this->PenaltyReference == INPUT_COST ? um::PenaltyReference::Input
+                                                                   : um::PenaltyReference::Current;
   options.featureWeight = this->FeatureWeight;
   options.virtualPairDistance = this->VirtualPairDistance;
   options.areaWeightedQuadrics = this->AreaWeightedQuadrics;
@@ -181,6 +191,8 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumError: " << this->MaximumError << "\n";
   os << indent << "FeaturePenalty: " << penalties[this->FeaturePenalty] << "\n";
   os << indent << "PenaltyScale: " << this->PenaltyScale << "\n";
+  os << indent << "PenaltyReference: "
+     << (this->PenaltyReference == INPUT_COST ? "InputCost" : "CurrentCost") << "\n";
   os << indent << "FeatureWeight: " << this->FeatureWeight << "\n";
   os << indent << "LockedArrayName: " << (this->LockedArrayName ? this->LockedArrayName : "(none)")
      << "\n";

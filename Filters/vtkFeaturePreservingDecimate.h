@@ -87,6 +87,24 @@ public:
   vtkGetMacro(PenaltyScale, double);
   ///@}
 
+  enum PenaltyReferenceType
+  {
+    INPUT_COST = 0,
+    CURRENT_COST = 1
+  };
+
+  ///@{
+  /**
+   * ADDITIVE: which mean vertex cost the penalty is a multiple of. INPUT_COST is the thesis read
+   * literally (the mean over the input's vertices, computed once); since quadric costs grow by
+   * orders of magnitude while the mesh is decimated, that penalty soon stops mattering.
+   * CURRENT_COST (default) follows the cost of the collapses being done now (a moving average,
+   * never decreasing), so features stay protected down to small budgets.
+   */
+  vtkSetClampMacro(PenaltyReference, int, INPUT_COST, CURRENT_COST);
+  vtkGetMacro(PenaltyReference, int);
+  ///@}
+
   ///@{
   /**
    * MULTIPLICATIVE: the factor on a feature vertex's cost. Default 10.
@@ -207,6 +225,7 @@ protected:
   double MaximumError = -1;
   int FeaturePenalty = ADDITIVE;
   double PenaltyScale = 1.0;
+  int PenaltyReference = CURRENT_COST;
   double FeatureWeight = 10.0;
   char* LockedArrayName = nullptr;
   double VirtualPairDistance = 0.0;

@@ -164,7 +164,8 @@ int vtkStructureTensorFeatures::RequestData(
   output->GetPointData()->AddArray(eigen);
   byteArray("FeatureClass", result.featureClass);
   byteArray("IsFeature", result.isFeature);
-  output->GetPointData()->SetActiveScalars("FeatureClass");
+  // Active scalars: the mask, so that ParaView's array selection of the decimator picks it.
+  output->GetPointData()->SetActiveScalars("IsFeature");
 
   auto fieldValue = [&](const char* name, double v) {
     vtkNew<vtkDoubleArray> a;

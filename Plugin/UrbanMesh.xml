@@ -121,11 +121,11 @@
         <Documentation>Absolute mode: T_M, the minimum structure tensor response of a feature.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ThresholdMode" value="1"/></Hints>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="RelativeGradientThreshold" label="Relative Gradient Threshold" command="SetRelativeGradientThreshold" number_of_elements="1" default_values="@RELGRAD@">
+      <DoubleVectorProperty name="RelativeGradientThreshold" label="Relative Gradient Threshold" command="SetRelativeGradientThreshold" number_of_elements="1" default_values="0.2">
         <Documentation>Relative mode: the gradient threshold, unit-free (see the user guide for its definition). Lower marks more points.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ThresholdMode" value="0"/></Hints>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="RelativeResponseThreshold" label="Relative Response Threshold" command="SetRelativeResponseThreshold" number_of_elements="1" default_values="@RELRESP@">
+      <DoubleVectorProperty name="RelativeResponseThreshold" label="Relative Response Threshold" command="SetRelativeResponseThreshold" number_of_elements="1" default_values="2e-5">
         <Documentation>Relative mode: the response threshold, unit-free (see the user guide for its definition). Lower marks more points.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ThresholdMode" value="0"/></Hints>
       </DoubleVectorProperty>
@@ -171,16 +171,23 @@
         </EnumerationDomain>
         <Documentation>How feature vertices are protected: Additive adds Penalty Scale times the mean vertex cost (thesis eq. 4.5); Multiplicative multiplies their cost by Feature Weight; Lock never moves nor removes them; None ignores the mask.</Documentation>
       </IntVectorProperty>
-      <StringVectorProperty name="FeatureMask" label="Feature Mask" command="SetInputArrayToProcess" number_of_elements="5" element_types="0 0 0 0 2" default_values="0 0 0 0 IsFeature">
+      <StringVectorProperty name="FeatureMask" label="Feature Mask" command="SetInputArrayToProcess" number_of_elements="5" element_types="0 0 0 0 2">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
-        <Documentation>Point array whose non-zero values mark feature vertices (IsFeature from Structure Tensor Features). Needed unless Feature Penalty is None.</Documentation>
+        <Documentation>Point array whose non-zero values mark feature vertices (IsFeature, the active scalars of Structure Tensor Features, is picked by default). Needed unless Feature Penalty is None.</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="PenaltyScale" label="Penalty Scale" command="SetPenaltyScale" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" max="1000"/>
         <Documentation>Additive: multiple of the mean vertex cost added to a feature vertex's cost (1 = thesis eq. 4.5). Raise it to keep more facade detail.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="PenaltyReference" label="Penalty Reference" command="SetPenaltyReference" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Input mean cost (thesis, literal)"/>
+          <Entry value="1" text="Current cost"/>
+        </EnumerationDomain>
+        <Documentation>Additive: the mean cost the penalty is a multiple of. The thesis' mean over the input's vertices is computed once and soon stops mattering (quadric costs grow by orders of magnitude while decimating); Current cost follows the collapses being done now, so features stay protected to small budgets.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="FeatureWeight" label="Feature Weight" command="SetFeatureWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" max="1e6"/>
         <Documentation>Multiplicative: the factor on a feature vertex's cost.</Documentation>

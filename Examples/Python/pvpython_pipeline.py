@@ -14,7 +14,7 @@ decimated = FeaturePreservingDecimate(Input=features, TargetReduction=0.9)
 compare = HausdorffCompare(Reference=surface, Compared=decimated)
 compare.UpdatePipeline()
 
-stats = sm.Fetch(compare, 2)
+stats = sm.Fetch(compare, idx=2)
 value = lambda name: stats.GetColumnByName(name).GetValue(0)
 print("faces %d -> %d (ratio %.3f); mean %.4f, RMS %.4f, Hausdorff %.4f" % (
     value("ReferenceFaces"), value("ComparedFaces"), value("CompressionRatio"),

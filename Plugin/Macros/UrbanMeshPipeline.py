@@ -8,10 +8,18 @@ The UrbanMesh plugin must be loaded (Tools > Manage Plugins, or PV_PLUGIN_PATH).
 """
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager as sm
+from paraview import simple as _simple
 
 
 def build_pipeline(source=None, depth=8, target_reduction=0.9, render=True):
     """Adds the UrbanMesh filters below `source` (default: the active source); returns them."""
+    # The plugin may have been loaded after this module was imported (Plugin Manager, or
+    # LoadPlugin into another namespace): refresh the filter functions of this module.
+    _simple._add_functions(globals())
+    for name in ("PoissonSurface", "StructureTensorFeatures", "FeaturePreservingDecimate",
+                 "HausdorffCompare"):
+        if name not in globals():
+            raise RuntimeError("UrbanMesh pipeline: load the UrbanMesh plugin first (%s missing)" % name)
     source = source or GetActiveSource()
     if source is None:
         raise RuntimeError("UrbanMesh pipeline: select a point cloud or a mesh first")
@@ -28,7 +36,7 @@ def build_pipeline(source=None, depth=8, target_reduction=0.9, render=True):
     stages["compare"] = HausdorffCompare(
         registrationName="Compare", Reference=mesh, Compared=stages["decimated"])
     stages["compare"].UpdatePipeline()
-    table = sm.Fetch(stages["compare"], 2)
+    table = sm.Fetch(stages["compare"], idx=2)
     col = lambda name: table.GetColumnByName(name).GetValue(0)
     print("UrbanMesh: %d -> %d faces (ratio %.3f), mean %.4g, RMS %.4g, Hausdorff %.4g" % (
         col("ReferenceFaces"), col("ComparedFaces"), col("CompressionRatio"),

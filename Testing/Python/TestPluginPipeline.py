@@ -39,7 +39,7 @@ check(faces > 1000, "Poisson surface has faces (%d)" % faces)
 check(abs(kept - 0.1 * faces) <= 2, "decimated to 10%% (%d of %d)" % (kept, faces))
 mask = features.PointData["IsFeature"]
 check(mask is not None and mask.GetRange()[1] == 1, "features marked")
-table = sm.Fetch(compare, 2)
+table = sm.Fetch(compare, idx=2)
 hausdorff = table.GetColumnByName("Hausdorff").GetValue(0)
 ratio = table.GetColumnByName("CompressionRatio").GetValue(0)
 check(math.isfinite(hausdorff) and hausdorff > 0, "finite Hausdorff distance (%g)" % hausdorff)

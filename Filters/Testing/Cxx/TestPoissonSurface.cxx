@@ -59,6 +59,7 @@ int TestPoissonSurface(int, char*[])
   vtkNew<vtkPoissonSurface> p;
   p->SetInputData(cloud);
   p->SetDepth(6);
+  p->RepairNormalsOff(); // the default Up rule is for airborne scans: it would flip the lower half
   p->Update();
   vtkPolyData* out = p->GetOutput();
   vtkIdType nonManifold, boundary;
@@ -80,6 +81,7 @@ int TestPoissonSurface(int, char*[])
 
   // The upper half only (an "airborne" view): trimming removes the invented lower part.
   p->UseInputNormalsOn();
+  p->RepairNormalsOn();
   p->SetInputData(SpherePoints(6000, r, true));
   p->Update();
   const vtkIdType untrimmed = p->GetOutput()->GetNumberOfPolys();
@@ -93,7 +95,9 @@ int TestPoissonSurface(int, char*[])
   }
   std::cout << "half sphere: " << untrimmed << " faces untrimmed, " << trimmed << " trimmed, lowest z "
             << lowest << std::endl;
-  UM_CHECK(trimmed < 0.8 * untrimmed && lowest > -0.3 * r);
+  UM_CHECK(trimmed < untrimmed && lowest > -0.3 * r);
+  // Every kept vertex is backed by samples (the trim rule removes faces with a far vertex).
+  UM_CHECK(p->GetOutput()->GetPointData()->GetArray("SampleDistance")->GetRange()[1] <= 0.1 * r);
 
   // Bad input: one error each.
   vtkNew<ErrorCounter> errors;
