@@ -1,4 +1,5 @@
 #include "umHausdorff.h"
+#include "umRadixSort.h"
 
 #include "umParallel.h"
 
@@ -138,8 +139,8 @@ std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& pts)
   {
     scale[k] = ext[k] > 0 ? 65535.0 / ext[k] : 0.0;
   }
-  std::vector<std::uint64_t> key(n), key2(n);
-  std::vector<std::uint32_t> idx(n), idx2(n);
+  std::vector<std::uint64_t> key(n);
+  std::vector<std::uint32_t> idx(n);
   for (std::size_t i = 0; i < n; ++i)
   {
     std::uint64_t c[3];
@@ -151,31 +152,7 @@ std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& pts)
     key[i] = spread3(c[0]) | (spread3(c[1]) << 1) | (spread3(c[2]) << 2);
     idx[i] = static_cast<std::uint32_t>(i);
   }
-  std::vector<std::uint32_t> count(1u << 16);
-  for (int pass = 0; pass < 3; ++pass)
-  {
-    const int shift = 16 * pass;
-    std::fill(count.begin(), count.end(), 0u);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      ++count[(key[i] >> shift) & 0xFFFF];
-    }
-    std::uint32_t sum = 0;
-    for (std::uint32_t& c : count)
-    {
-      const std::uint32_t t = c;
-      c = sum;
-      sum += t;
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const std::uint32_t dst = count[(key[i] >> shift) & 0xFFFF]++;
-      key2[dst] = key[i];
-      idx2[dst] = idx[i];
-    }
-    key.swap(key2);
-    idx.swap(idx2);
-  }
+  radixSortByKey(key, idx, 3);
   return idx;
 }
 

@@ -1,4 +1,5 @@
 #include "umTriangleBVH.h"
+#include "umRadixSort.h"
 
 #include "umParallel.h"
 #include "umPointTriangle.h"
@@ -408,7 +409,7 @@ inline std::uint64_t spread3x21(std::uint64_t x)
 std::vector<std::uint64_t> mortonSort(std::vector<Ref>& refs, const FBox& cent)
 {
   const std::size_t n = refs.size();
-  std::vector<std::uint64_t> key(n), key2(n);
+  std::vector<std::uint64_t> key(n);
   float scale[3];
   for (int k = 0; k < 3; ++k)
   {
@@ -425,32 +426,7 @@ std::vector<std::uint64_t> mortonSort(std::vector<Ref>& refs, const FBox& cent)
     }
     key[i] = (spread3x21(c[0]) << 2) | (spread3x21(c[1]) << 1) | spread3x21(c[2]);
   }
-  std::vector<Ref> tmp(n);
-  std::vector<std::uint32_t> count(1u << 16);
-  for (int pass = 0; pass < 4; ++pass)
-  {
-    const int shift = 16 * pass;
-    std::fill(count.begin(), count.end(), 0u);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      ++count[(key[i] >> shift) & 0xFFFF];
-    }
-    std::uint32_t sum = 0;
-    for (std::uint32_t& c : count)
-    {
-      const std::uint32_t t = c;
-      c = sum;
-      sum += t;
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const std::uint32_t dst = count[(key[i] >> shift) & 0xFFFF]++;
-      key2[dst] = key[i];
-      tmp[dst] = refs[i];
-    }
-    key.swap(key2);
-    refs.swap(tmp);
-  }
+  radixSortByKey(key, refs, 4);
   return key;
 }
 
