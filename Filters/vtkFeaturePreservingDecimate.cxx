@@ -123,6 +123,7 @@ int vtkFeaturePreservingDecimate::RequestData(
     options.lockedMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(locked));
   }
   options.penaltyScale = this->PenaltyScale;
+  options.featureSnap = this->FeatureSnap;
   options.penaltyReference = this->PenaltyReference == INPUT_COST ? um::PenaltyReference::Input
                                                                    : um::PenaltyReference::Current;
   options.featureWeight = this->FeatureWeight;
@@ -191,6 +192,7 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumError: " << this->MaximumError << "\n";
   os << indent << "FeaturePenalty: " << penalties[this->FeaturePenalty] << "\n";
   os << indent << "PenaltyScale: " << this->PenaltyScale << "\n";
+  os << indent << "FeatureSnap: " << this->FeatureSnap << "\n";
   os << indent << "PenaltyReference: "
      << (this->PenaltyReference == INPUT_COST ? "InputCost" : "CurrentCost") << "\n";
   os << indent << "FeatureWeight: " << this->FeatureWeight << "\n";

@@ -87,6 +87,17 @@ public:
   vtkGetMacro(PenaltyScale, double);
   ///@}
 
+  ///@{
+  /**
+   * A collapse of a feature vertex with a non-feature one moves the latter onto the former, so
+   * feature points keep their exact input position (default on). Off: the usual optimal quadric
+   * placement, only the cost is penalised (the thesis' "placement is not changed").
+   */
+  vtkSetMacro(FeatureSnap, bool);
+  vtkGetMacro(FeatureSnap, bool);
+  vtkBooleanMacro(FeatureSnap, bool);
+  ///@}
+
   enum PenaltyReferenceType
   {
     INPUT_COST = 0,
@@ -226,6 +237,7 @@ protected:
   int FeaturePenalty = ADDITIVE;
   double PenaltyScale = 1.0;
   int PenaltyReference = CURRENT_COST;
+  bool FeatureSnap = true;
   double FeatureWeight = 10.0;
   char* LockedArrayName = nullptr;
   double VirtualPairDistance = 0.0;

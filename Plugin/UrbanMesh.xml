@@ -181,6 +181,10 @@
         <DoubleRangeDomain name="range" min="0" max="1000"/>
         <Documentation>Additive: multiple of the mean vertex cost added to a feature vertex's cost (1 = thesis eq. 4.5). Raise it to keep more facade detail.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="FeatureSnap" label="Feature Snap" command="SetFeatureSnap" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>A collapse of a feature vertex with another vertex moves the other onto it, so feature points keep their exact position. Off: the optimal quadric placement, only the cost is penalised.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="PenaltyReference" label="Penalty Reference" command="SetPenaltyReference" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Input mean cost (thesis, literal)"/>
