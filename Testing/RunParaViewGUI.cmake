@@ -6,7 +6,10 @@ set(ENV{URBANMESH_INPUT} "${INPUT}")
 set(ENV{URBANMESH_SHOT} "${SHOT}")
 execute_process(
   COMMAND "${PARAVIEW}" --dr "--script=${SCRIPT}"
-  RESULT_VARIABLE rc TIMEOUT 240)
+  RESULT_VARIABLE rc TIMEOUT 150)
+if(NOT rc EQUAL 0)
+  message(WARNING "ParaView exited with '${rc}' (a timeout means it did not quit after the script)")
+endif()
 if(NOT EXISTS "${SHOT}")
   message(FATAL_ERROR "ParaView (exit ${rc}) wrote no screenshot ${SHOT}")
 endif()

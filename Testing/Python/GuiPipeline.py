@@ -1,6 +1,7 @@
 """Run inside the ParaView GUI (paraview --script=...): loads the plugin, applies the whole
 pipeline to a scan, saves a screenshot and quits the application."""
 import os
+import sys
 
 from paraview.simple import *  # noqa: F401,F403
 
@@ -18,5 +19,7 @@ view.ResetCamera()
 Render(view)
 SaveScreenshot(os.environ["URBANMESH_SHOT"], view, ImageResolution=[800, 600])
 
-from paraview.qt import QtWidgets  # noqa: E402  (the GUI's Qt, to quit when done)
-QtWidgets.QApplication.instance().quit()
+# ParaView's Python has no handle on the GUI's event loop: once the screenshot is on disk, end
+# the process (it is a test: nothing else is left to save).
+sys.stdout.flush()
+os._exit(0)
