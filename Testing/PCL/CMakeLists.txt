@@ -13,3 +13,12 @@ add_test(NAME UrbanMeshPCL-PoissonAgreesWithPcl
   COMMAND um_pcl_poisson_compare --check
     "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00717.ply" --depth 8)
 set_tests_properties(UrbanMeshPCL-PoissonAgreesWithPcl PROPERTIES LABELS "UrbanMesh;pcl" TIMEOUT 600)
+
+# Peer comparison of the feature detector with PCL's HarrisKeypoint3D (a benchmark, not a test).
+find_package(PCL 1.13 QUIET COMPONENTS common io keypoints)
+if(PCL_KEYPOINTS_FOUND OR TARGET pcl_keypoints)
+  add_executable(um_pcl_harris_compare HarrisAgainstFeatures.cxx)
+  target_include_directories(um_pcl_harris_compare PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(um_pcl_harris_compare PRIVATE ${PCL_DEFINITIONS})
+  target_link_libraries(um_pcl_harris_compare PRIVATE ${PCL_LIBRARIES} um_features)
+endif()
