@@ -401,6 +401,8 @@ private:
   void initialCosts();
   void recompute(std::int32_t v);
   void bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const;
+  void considerCorner(
+    std::int32_t v, const Face& fc, std::int32_t k, float& bk, std::int32_t& bp) const;
   void refreshAllCosts();
   Reason check(std::int32_t u, std::int32_t w, const Vec3& p);
   void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
@@ -1067,27 +1069,31 @@ void Decimator::heapRemove(std::int32_t v)
   }
 }
 
+// Keeps in (bk, bp) the cheaper of itself and the two pairs of v in corner k of fc
+// (ties: lower vertex index).
+inline void Decimator::considerCorner(
+  std::int32_t v, const Face& fc, std::int32_t k, float& bk, std::int32_t& bp) const
+{
+  const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
+  const float kn = keyOf(fc.cost[k], v, xn);
+  const float kp = keyOf(fc.cost[(k + 2) % 3], v, xp);
+  if (kn < bk || (kn == bk && xn < bp))
+  {
+    bk = kn;
+    bp = xn;
+  }
+  if (kp < bk || (kp == bk && xp < bp))
+  {
+    bk = kp;
+    bp = xp;
+  }
+}
+
 // Cheapest pair of v from the cached face-edge costs (ties: lower vertex index).
 void Decimator::bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const
 {
   walkConst(v,
-    [&](std::int32_t, std::int32_t f, std::int32_t k)
-    {
-      const Face& fc = F[f];
-      const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
-      const float kn = keyOf(fc.cost[k], v, xn);
-      const float kp = keyOf(fc.cost[(k + 2) % 3], v, xp);
-      if (kn < bk || (kn == bk && xn < bp))
-      {
-        bk = kn;
-        bp = xn;
-      }
-      if (kp < bk || (kp == bk && xp < bp))
-      {
-        bk = kp;
-        bp = xp;
-      }
-    });
+    [&](std::int32_t, std::int32_t f, std::int32_t k) { considerCorner(v, F[f], k, bk, bp); });
 }
 
 // Full re-evaluation of the cheapest pair of v (from the cache).
@@ -1096,22 +1102,8 @@ void Decimator::recompute(std::int32_t v)
   ++StatRecompute;
   float best = std::numeric_limits<float>::infinity();
   std::int32_t bp = -1;
-  walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) { // also unlinks dead corners
-    const Face& fc = F[f];
-    const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
-    const float kn = keyOf(fc.cost[k], v, xn);
-    const float kp = keyOf(fc.cost[(k + 2) % 3], v, xp);
-    if (kn < best || (kn == best && xn < bp))
-    {
-      best = kn;
-      bp = xn;
-    }
-    if (kp < best || (kp == best && xp < bp))
-    {
-      best = kp;
-      bp = xp;
-    }
-  });
+  walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) // also unlinks dead corners
+    { considerCorner(v, F[f], k, best, bp); });
   V[v].partner = bp;
   if (bp >= 0 && best < std::numeric_limits<float>::infinity())
   {
