@@ -8,13 +8,18 @@
 //   quadric[v]      10 doubles
 //   heap            indexed 4-ary heap of vertices keyed by (cheapest pair key, vertex id),
 //                   partner[v] is the other end of that pair.
+//   VE, VHead       virtual pairs only (virtualPairDistance > 0): every non-edge pair is two
+//                   directed entries, one in the singly linked list of each endpoint, each knowing
+//                   its mirror, so a merge renames and re-costs the other side in O(1) per pair.
 #include "umDecimate.h"
 
+#include "umKdTree.h"
 #include "umParallel.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -37,6 +42,9 @@ constexpr std::uint8_t kBoundary = 8;
 // Border vertex of a partition during the parallel phase: no pair touching it is collapsible.
 constexpr std::uint8_t kFrozen = 16;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Memory cap of the virtual pairs: candidate pairs per working vertex, on average (32 bytes per
+// pair, so at most 512 bytes per vertex).
+constexpr std::size_t kMaxVirtualPairsPerVertex = 16;
 
 struct Quadric
 {
@@ -207,6 +215,16 @@ struct Face
   float cost[3];
 };
 
+// Directed virtual pair entry; partner < 0: dead (unlinked lazily while walking).
+// cost caches the unpenalised cost (as float); the entry and its mirror always hold the same.
+struct VirtualEntry
+{
+  std::int32_t partner;
+  float cost;
+  std::int32_t next;
+  std::int32_t mirror;
+};
+
 struct HeapEntry
 {
   float key;
@@ -229,6 +247,8 @@ struct SharedData
   std::vector<std::int32_t> Orig;       // working vertex -> input point
   std::vector<float> SrcT;
   double CosMax = -2;
+  std::vector<VirtualEntry> VE;
+  std::vector<std::int32_t> VHead; // first virtual entry of each vertex, -1 none
 };
 
 // The decimation state machine. Copying a Decimator gives a lane: it shares the bulk data
@@ -250,6 +270,9 @@ public:
     , Orig(sh.Orig)
     , SrcT(sh.SrcT)
     , CosMax(sh.CosMax)
+    , VE(sh.VE)
+    , VHead(sh.VHead)
+    , Virtual(opt.virtualPairDistance > 0)
   {
   }
   Decimator(const Decimator&) = default;
@@ -311,6 +334,56 @@ private:
         fn(c, f, c - 3 * f);
       }
     }
+  }
+
+  // Virtual pair entries of v (fn(entry, partner)); unlinks dead entries.
+  template<class Fn>
+  void walkVirtual(std::int32_t v, Fn&& fn)
+  {
+    std::int32_t prev = -1;
+    std::int32_t e = VHead[v];
+    while (e >= 0)
+    {
+      const std::int32_t n = VE[e].next;
+      if (VE[e].partner < 0)
+      {
+        if (prev < 0)
+        {
+          VHead[v] = n;
+        }
+        else
+        {
+          VE[prev].next = n;
+        }
+      }
+      else
+      {
+        fn(e, VE[e].partner);
+        prev = e;
+      }
+      e = n;
+    }
+  }
+  template<class Fn>
+  void walkVirtualConst(std::int32_t v, Fn&& fn) const
+  {
+    for (std::int32_t e = VHead[v]; e >= 0; e = VE[e].next)
+    {
+      if (VE[e].partner >= 0)
+      {
+        fn(e, VE[e].partner);
+      }
+    }
+  }
+  void killVirtual(std::int32_t e)
+  {
+    VE[e].partner = -1;
+    VE[VE[e].mirror].partner = -1;
+  }
+  void setVirtualCost(std::int32_t e, float c)
+  {
+    VE[e].cost = c;
+    VE[VE[e].mirror].cost = c;
   }
 
   // ---- pair evaluation: cost (unpenalised) and key; symmetric in (a,b).
@@ -398,6 +471,8 @@ private:
   void validateInput();
   void buildTopology();
   void computeQuadrics();
+  void buildVirtualPairs();
+  void virtualCosts();
   void initialCosts();
   void recompute(std::int32_t v);
   void bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const;
@@ -406,6 +481,7 @@ private:
   void refreshAllCosts();
   Reason check(std::int32_t u, std::int32_t w, const Vec3& p);
   void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
+  void offer(std::int32_t x, float fk, std::int32_t u, std::int32_t w);
   void countReject(Reason r)
   {
     switch (r)
@@ -445,6 +521,10 @@ private:
   std::vector<std::int32_t>& Orig;
   std::vector<float>& SrcT;
   double& CosMax;
+  std::vector<VirtualEntry>& VE;
+  std::vector<std::int32_t>& VHead;
+  // Virtual pairs on: serial only (no parallel phase), no link/topology checks (validated).
+  const bool Virtual;
   // Additive penalty currently added to the key of a penalised pair. Owned by each lane of the
   // parallel phase (never shared between threads). With PenaltyReference::Current it only grows:
   // Penalty = max(Penalty, penaltyScale * CostEst) after every unpenalised collapse, where
@@ -470,6 +550,7 @@ private:
   std::uint32_t Stamp = 0;
   std::size_t StatCheck = 0, StatRecompute = 0, StatRevalidate = 0, StatPop = 0, StatRekey = 0;
   std::size_t Blocked = 0;
+  std::size_t SharedFaces = 0; // faces holding both ends of the pair last checked
   std::size_t LiveFaces = 0;
   std::size_t ProgStart = 0, ProgRemove = 0;
 
@@ -478,6 +559,8 @@ private:
   std::int32_t TailW = -1, TailU = -1;
   std::vector<std::int32_t> Nbrs;
   std::vector<float> NbrRaw;
+  std::vector<std::int32_t> VNbrs; // live virtual partners of the merged vertex, see collapse()
+  std::vector<float> VNbrRaw;
   std::vector<std::pair<double, std::int32_t>> Cand;
 
   std::uint32_t newStamp(std::uint32_t step)
@@ -540,9 +623,16 @@ void Decimator::validateInput()
   {
     throw Error("decimate: targetReduction must be in [0,1)");
   }
-  if (Opt.virtualPairDistance > 0)
+  if (!std::isfinite(Opt.virtualPairDistance))
   {
-    throw Error("decimate: virtual pairs (virtualPairDistance > 0) are not implemented");
+    throw Error("decimate: virtualPairDistance must be finite");
+  }
+  if (Opt.virtualPairDistance > 0 && (Opt.preventNonManifold || Opt.preserveTopology))
+  {
+    // The link condition rejects every pair that is not an edge and preserveTopology forbids
+    // joining components, which is all virtual pairs do.
+    throw Error("decimate: virtual pairs (virtualPairDistance > 0) join separate parts: turn off "
+                "both preventNonManifold and preserveTopology to use them");
   }
   if (!std::isfinite(Opt.penaltyScale) || !std::isfinite(Opt.featureWeight) ||
     !std::isfinite(Opt.boundaryWeight) || Opt.boundaryWeight < 0 || Opt.featureWeight < 0)
@@ -789,6 +879,147 @@ void Decimator::computeQuadrics()
     Opt.threads);
 }
 
+// Candidate virtual pairs: every pair of working vertices closer than virtualPairDistance that
+// shares no edge and is not two locked vertices (those never merge), found with a kd-tree on
+// the input positions. Per-chunk results concatenated in chunk order and sorted per vertex: the
+// pair set and the entry order do not depend on the thread count.
+void Decimator::buildVirtualPairs()
+{
+  const double t = Opt.virtualPairDistance;
+  const double t2 = t * t;
+  std::vector<Vec3> pts(NV);
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    pts[v] = V[v].p;
+  }
+  const KdTree tree(pts);
+  const std::size_t cap = kMaxVirtualPairsPerVertex * NV;
+  const std::size_t grain = 2048;
+  std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> parts(chunkCount(NV, grain));
+  std::atomic<std::size_t> total{ 0 };
+  parallelChunks(
+    NV, grain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
+    {
+      std::vector<std::pair<std::uint32_t, double>> found;
+      std::vector<std::int32_t> nb;
+      auto& out = parts[chunk];
+      for (std::size_t vi = b; vi < e; ++vi)
+      {
+        if (total.load(std::memory_order_relaxed) > cap)
+        {
+          return; // the total is over the cap whatever the other chunks find: we throw below
+        }
+        const auto v = static_cast<std::int32_t>(vi);
+        tree.radius(V[v].p, t, found, false);
+        nb.clear();
+        walkConst(v,
+          [&](std::int32_t, std::int32_t f, std::int32_t k)
+          {
+            nb.push_back(F[f].v[(k + 1) % 3]);
+            nb.push_back(F[f].v[(k + 2) % 3]);
+          });
+        std::sort(nb.begin(), nb.end());
+        const std::size_t before = out.size();
+        for (const auto& hit : found)
+        {
+          const auto x = static_cast<std::int32_t>(hit.first);
+          if (x <= v || !(hit.second < t2) || (V[v].flags & V[x].flags & kLocked) ||
+            std::binary_search(nb.begin(), nb.end(), x))
+          {
+            continue;
+          }
+          out.emplace_back(v, x);
+        }
+        std::sort(out.begin() + static_cast<std::ptrdiff_t>(before), out.end());
+        total.fetch_add(out.size() - before, std::memory_order_relaxed);
+      }
+    },
+    Opt.threads);
+  const std::size_t P = total.load();
+  if (P > cap || 2 * P >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+  {
+    std::ostringstream s;
+    s << "decimate: virtualPairDistance " << t << " gives more than "
+      << kMaxVirtualPairsPerVertex << " candidate pairs per vertex on average (" << NV
+      << " vertices), the memory limit: use a smaller distance";
+    throw Error(s.str());
+  }
+  std::vector<std::int32_t> pos(NV + 1, 0);
+  for (const auto& part : parts)
+  {
+    for (const auto& pr : part)
+    {
+      ++pos[pr.first + 1];
+      ++pos[pr.second + 1];
+    }
+  }
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    pos[v + 1] += pos[v];
+  }
+  VHead.assign(NV, -1);
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    if (pos[v] < pos[v + 1])
+    {
+      VHead[v] = pos[v];
+    }
+  }
+  VE.resize(2 * P);
+  for (auto& part : parts)
+  {
+    for (const auto& pr : part)
+    {
+      const std::int32_t ea = pos[pr.first]++, eb = pos[pr.second]++;
+      VE[ea] = { pr.second, std::numeric_limits<float>::infinity(), ea + 1, eb };
+      VE[eb] = { pr.first, std::numeric_limits<float>::infinity(), eb + 1, ea };
+    }
+    std::vector<std::pair<std::int32_t, std::int32_t>>().swap(part);
+  }
+  // pos[v] is now the end of v's range: terminate the lists there.
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    if (VHead[v] >= 0)
+    {
+      VE[pos[v] - 1].next = -1;
+    }
+  }
+  Res.virtualPairs = P;
+}
+
+// Cost of every live virtual pair, written into both entries by the lower endpoint (one writer
+// per pair: independent of the threads).
+void Decimator::virtualCosts()
+{
+  parallelChunks(
+    NV, 2048,
+    [&](std::size_t, std::size_t b, std::size_t e)
+    {
+      for (std::size_t vi = b; vi < e; ++vi)
+      {
+        const auto v = static_cast<std::int32_t>(vi);
+        if (V[v].flags & kDead)
+        {
+          continue;
+        }
+        walkVirtualConst(v,
+          [&](std::int32_t ve, std::int32_t x)
+          {
+            if (x > v)
+            {
+              Vec3 p;
+              double raw;
+              evalPair(v, x, p, &raw);
+              VE[ve].cost = static_cast<float>(raw);
+              VE[VE[ve].mirror].cost = static_cast<float>(raw);
+            }
+          });
+      }
+    },
+    Opt.threads);
+}
+
 void Decimator::initialCosts()
 {
   // 1. Unpenalised cost of every face edge: vertex v evaluates its pairs (v,x) with x > v once
@@ -879,6 +1110,12 @@ void Decimator::initialCosts()
     Opt.penaltyScale > 0;
   Alpha = 1.0 / 16;
 
+  // The mean vertex cost above is of the edges only, so it does not depend on the distance.
+  if (Virtual)
+  {
+    virtualCosts();
+  }
+
   // 3. Cheapest pair of every vertex.
   std::vector<float> best(NV);
   parallelFor(
@@ -938,6 +1175,10 @@ void Decimator::refreshAllCosts()
       }
     },
     Opt.threads, 4096);
+  if (Virtual)
+  {
+    virtualCosts();
+  }
   std::vector<float> best(NV, std::numeric_limits<float>::infinity());
   parallelFor(
     NV,
@@ -1094,6 +1335,19 @@ void Decimator::bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const
 {
   walkConst(v,
     [&](std::int32_t, std::int32_t f, std::int32_t k) { considerCorner(v, F[f], k, bk, bp); });
+  if (Virtual)
+  {
+    walkVirtualConst(v,
+      [&](std::int32_t e, std::int32_t x)
+      {
+        const float kx = keyOf(VE[e].cost, v, x);
+        if (kx < bk || (kx == bk && x < bp))
+        {
+          bk = kx;
+          bp = x;
+        }
+      });
+  }
 }
 
 // Full re-evaluation of the cheapest pair of v (from the cache).
@@ -1104,6 +1358,19 @@ void Decimator::recompute(std::int32_t v)
   std::int32_t bp = -1;
   walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) // also unlinks dead corners
     { considerCorner(v, F[f], k, best, bp); });
+  if (Virtual)
+  {
+    walkVirtual(v,
+      [&](std::int32_t e, std::int32_t x)
+      {
+        const float kx = keyOf(VE[e].cost, v, x);
+        if (kx < best || (kx == best && x < bp))
+        {
+          best = kx;
+          bp = x;
+        }
+      });
+  }
   V[v].partner = bp;
   if (bp >= 0 && best < std::numeric_limits<float>::infinity())
   {
@@ -1207,10 +1474,11 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
       }
     }
   }
-  if (shared == 0)
+  if (shared == 0 && !Virtual)
   {
     return Link; // not an edge any more (cannot happen with consistent bookkeeping)
   }
+  SharedFaces = shared;
   const bool uBoundary = nu != RU.size();
   const bool wBoundary = nw != RW.size();
   if (Opt.preventNonManifold)
@@ -1375,6 +1643,30 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
   heapRemove(w);
   V[w].partner = -1;
   ++Res.collapses;
+  if (Virtual)
+  {
+    // u inherits w's virtual pairs: their other sides are renamed, the pairs with u itself die.
+    std::int32_t tail = -1;
+    walkVirtual(w,
+      [&](std::int32_t e, std::int32_t x)
+      {
+        if (x == u)
+        {
+          killVirtual(e);
+        }
+        else
+        {
+          VE[VE[e].mirror].partner = u;
+        }
+        tail = e;
+      });
+    if (tail >= 0)
+    {
+      VE[tail].next = VHead[u];
+      VHead[u] = VHead[w];
+    }
+    VHead[w] = -1;
+  }
 
   // Re-evaluate the pairs of u and refresh the cached edge costs of the faces around u.
   const auto nn = static_cast<std::uint32_t>(Nbrs.size());
@@ -1400,6 +1692,33 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
       fc.cost[k] = NbrRaw[V[fc.v[(k + 1) % 3]].mark - base];
       fc.cost[(k + 2) % 3] = NbrRaw[V[fc.v[(k + 2) % 3]].mark - base];
     });
+  if (Virtual)
+  {
+    // Drop the virtual pairs of u that became edges (partner in Nbrs, marked base..base+nn-1)
+    // or duplicates (u and w both paired with x; the stamp base+nn, unused by Nbrs, marks the
+    // partners seen), re-cost the others. A partner now farther than the distance stays a
+    // candidate (the pair set is fixed, as in Garland-Heckbert).
+    const std::uint32_t seen = base + nn;
+    VNbrs.clear();
+    VNbrRaw.clear();
+    walkVirtual(u,
+      [&](std::int32_t e, std::int32_t x)
+      {
+        const std::uint32_t m = V[x].mark;
+        if (m >= base && m <= seen)
+        {
+          killVirtual(e);
+          return;
+        }
+        V[x].mark = seen;
+        Vec3 q;
+        double raw;
+        evalPair(u, x, q, &raw);
+        setVirtualCost(e, static_cast<float>(raw));
+        VNbrs.push_back(x);
+        VNbrRaw.push_back(static_cast<float>(raw));
+      });
+  }
   // Neighbours take the new pair if cheaper, or re-evaluate (from the cache) when their
   // cheapest pair involved u or w and got more expensive.
   float best = std::numeric_limits<float>::infinity();
@@ -1413,33 +1732,18 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
       best = fk;
       bp = x;
     }
-    const std::int32_t px = V[x].partner;
-    if (px < 0 || HPos[x] < 0)
+    offer(x, fk, u, w);
+  }
+  for (std::size_t i = 0; i < VNbrs.size(); ++i) // empty unless Virtual
+  {
+    const std::int32_t x = VNbrs[i];
+    const float fk = keyOf(VNbrRaw[i], u, x);
+    if (fk < best || (fk == best && x < bp))
     {
-      recompute(x);
-      continue;
+      best = fk;
+      bp = x;
     }
-    const float cur = H[HPos[x]].key;
-    if (px == u || px == w)
-    {
-      // Its cheapest pair changed: still the cheapest if not more expensive than before,
-      // since the other pairs of x did not change.
-      if (fk <= cur)
-      {
-        V[x].partner = u;
-        heapSet(x, fk);
-      }
-      else
-      {
-        recompute(x);
-      }
-      continue;
-    }
-    if (fk < cur || (fk == cur && u < px))
-    {
-      V[x].partner = u;
-      heapSet(x, fk);
-    }
+    offer(x, fk, u, w);
   }
   V[u].partner = bp;
   if (bp >= 0 && best < std::numeric_limits<float>::infinity())
@@ -1450,6 +1754,40 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
   {
     V[u].partner = -1;
     heapRemove(u);
+  }
+}
+
+// Neighbour x of the merged vertex u (w the removed one) whose pair with u now has key fk:
+// x takes it if cheaper, or re-evaluates (from the cache) when its cheapest pair involved u or w
+// and got more expensive.
+inline void Decimator::offer(std::int32_t x, float fk, std::int32_t u, std::int32_t w)
+{
+  const std::int32_t px = V[x].partner;
+  if (px < 0 || HPos[x] < 0)
+  {
+    recompute(x);
+    return;
+  }
+  const float cur = H[HPos[x]].key;
+  if (px == u || px == w)
+  {
+    // Its cheapest pair changed: still the cheapest if not more expensive than before,
+    // since the other pairs of x did not change.
+    if (fk <= cur)
+    {
+      V[x].partner = u;
+      heapSet(x, fk);
+    }
+    else
+    {
+      recompute(x);
+    }
+    return;
+  }
+  if (fk < cur || (fk == cur && u < px))
+  {
+    V[x].partner = u;
+    heapSet(x, fk);
   }
 }
 
@@ -1581,6 +1919,17 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
           fc.cost[(rf.k + 2) % 3] = std::numeric_limits<float>::infinity();
         }
       }
+      if (Virtual)
+      {
+        walkVirtual(u,
+          [&](std::int32_t e, std::int32_t x)
+          {
+            if (x == w)
+            {
+              setVirtualCost(e, std::numeric_limits<float>::infinity());
+            }
+          });
+      }
       ++Blocked;
       recompute(u);
       recompute(w);
@@ -1593,6 +1942,10 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
       std::swap(keep, gone);
       std::swap(RU, RW);
       std::swap(TailU, TailW);
+    }
+    if (Virtual && SharedFaces == 0)
+    {
+      ++Res.virtualCollapses;
     }
     collapse(keep, gone, p);
     LastRekey = -1;
@@ -1615,7 +1968,7 @@ void Decimator::parallelPhase(std::size_t target)
   {
     P = NF >= 200000 ? 8 : 1;
   }
-  if (P <= 1 || NV < static_cast<std::size_t>(P) * 64 || LiveFaces <= target)
+  if (P <= 1 || NV < static_cast<std::size_t>(P) * 64 || LiveFaces <= target || Virtual)
   {
     return;
   }
@@ -1737,6 +2090,10 @@ DecimateResult Decimator::run()
   }
   const auto tTopo = std::chrono::steady_clock::now();
   computeQuadrics();
+  if (Virtual)
+  {
+    buildVirtualPairs();
+  }
   reportProgress(Opt.progress, 0.05);
   initialCosts();
   reportProgress(Opt.progress, 0.1);
@@ -1791,6 +2148,11 @@ DecimateResult Decimator::run()
       "checks %zu recomputes %zu revalidates %zu pops %zu rekeys %zu penalty %g (input %g)\n",
       StatCheck, StatRecompute, StatRevalidate, StatPop, StatRekey, Penalty,
       Opt.penaltyScale * Res.meanVertexCost);
+    if (Virtual)
+    {
+      std::fprintf(stderr, "virtual pairs %zu, virtual contractions %zu\n", Res.virtualPairs,
+        Res.virtualCollapses);
+    }
   }
   reportProgress(Opt.progress, 1.0);
   return std::move(Res);

@@ -70,8 +70,13 @@ struct DecimateOptions
   /// with one locked endpoint collapses onto it; a pair of two locked vertices never collapses.
   std::vector<std::uint8_t> lockedMask;
 
-  /// > 0: also consider non-edge pairs closer than this (Garland-Heckbert virtual pairs).
-  /// \bug Not implemented yet: a value > 0 throws um::Error.
+  /// > 0: Garland-Heckbert virtual pairs: every pair of input vertices closer than this
+  /// (Euclidean distance, strictly) that shares no edge is also a candidate. Contracting one
+  /// merges the two vertices (optimal placement of Q1+Q2, same cost, feature and lock rules as an
+  /// edge) and removes no face: it joins separate parts, so the output may be non-manifold.
+  /// Needs preventNonManifold = false and preserveTopology = false (um::Error otherwise), and
+  /// turns the parallel phase off (partitions is treated as 1). See decimate(), "Virtual pairs".
+  /// 0 (default): mesh edges only.
   double virtualPairDistance = 0;
 
   /// true: the quadric of each face plane is weighted by the face area, so costs are
@@ -114,7 +119,7 @@ struct DecimateOptions
   /// independently (own queue, same rules) to 90% of its share of the reduction, in parallel;
   /// a global serial greedy pass then finishes (borders included). -1: automatic (8 for inputs
   /// of 200000 faces or more, else 1); 1: purely serial global greedy. The result depends on
-  /// this value, never on the thread count.
+  /// this value, never on the thread count. Ignored (1) when virtualPairDistance > 0.
   int partitions = -1;
   /// Worker threads for the initial quadric/cost computation and the parallel phase
   /// (0: um::defaultThreadCount()). The output is bit-identical for any value.
@@ -157,6 +162,10 @@ struct DecimateResult
   bool targetNotReached = false;
   /// Number of refresh passes (all costs recomputed after the queue ran dry with blocked pairs).
   int refreshPasses = 0;
+  /// Virtual pairs: candidate pairs found on the input, and contractions of a pair that was not
+  /// an edge when it was contracted (both 0 when virtualPairDistance is 0).
+  std::size_t virtualPairs = 0;
+  std::size_t virtualCollapses = 0;
 };
 
 /// Decimates a triangle mesh by quadric edge collapses (Garland & Heckbert 1997) with the feature
@@ -164,7 +173,7 @@ struct DecimateResult
 ///
 /// Quadrics: each face contributes the quadric of its plane (weighted by its area when
 /// areaWeightedQuadrics) to its three vertices; boundary constraint planes are added (see
-/// DecimateOptions). A pair (v1,v2) (only mesh edges) has Q = Q1 + Q2; its placement minimises
+/// DecimateOptions). A pair (v1,v2) (a mesh edge or a virtual pair) has Q = Q1 + Q2; its placement minimises
 /// v^T Q v by solving the 3x3 system; if that is ill-conditioned (or the solution lies farther
 /// than 4 edge lengths from the edge), the minimum along the segment v1-v2 is used instead. An
 /// endpoint is preferred over the optimum when its cost is no higher (within 1e-12 relative), so
@@ -216,6 +225,26 @@ struct DecimateResult
 /// Stops at the face target (faces <= target; at most one face below it), at maxError, or when
 /// no valid collapse remains (DecimateResult::targetNotReached).
 ///
+/// Virtual pairs (DecimateOptions::virtualPairDistance = t > 0; GH 1997, thesis Algorithm 1
+/// line 3): the candidates are all pairs of (referenced) input vertices with ||v1-v2|| < t that
+/// share no edge, except pairs of two locked vertices (they never merge), found once with a
+/// kd-tree, deterministically (independent of the thread count). Each pair is stored as two
+/// 16-byte directed entries in flat arrays (a linked list per vertex, no per-vertex container);
+/// their number is capped at 16 pairs per vertex on average, i.e. at most 512 bytes per vertex
+/// on top of the figure under "Memory" (beyond the cap um::Error asks for a smaller t). A
+/// vertex's queue entry is its cheapest pair, edge or virtual. A virtual pair is contracted like
+/// an edge: the normal-deviation and quality checks (when on) test every face of both vertices
+/// (none is removed), a feature endpoint adds the penalty once, a locked endpoint fixes the
+/// placement. After a contraction the survivor inherits the virtual pairs of both endpoints;
+/// pairs that became edges, pairs of the survivor with itself and duplicates are dropped; a pair
+/// whose vertices moved farther apart than t stays a candidate (the pair set is fixed, as in GH;
+/// its cost grows with the distance). The link condition and the topology check cannot allow a
+/// join, so both must be off (um::Error otherwise): the output may then be non-manifold, have
+/// duplicate faces or fewer components, and is only as good as a mesh without those safeguards.
+/// The parallel phase is skipped (partitions treated as 1: one global serial greedy order).
+/// meanVertexCost is taken over the edges only (it does not depend on t).
+/// With t = 0 none of this runs: the output is that of the edge-only decimation.
+///
 /// Parallel phase (DecimateOptions::partitions, automatic on large inputs): fixed spatial
 /// partitions are first decimated independently with frozen borders, to 90% of their share of
 /// the reduction, then the global serial greedy pass finishes. This departs from a strict global
@@ -232,17 +261,22 @@ struct DecimateResult
 /// @return the decimated mesh and the point-data mapping
 /// @throws um::Error on empty input (no point, no triangle, or only faces with a repeated
 ///         index), out-of-range indices, NaN/Inf coordinates, masks of the wrong size,
-///         targetReduction outside [0,1), non-finite weights, virtualPairDistance > 0;
-///         um::Aborted when the progress callback asks to stop.
+///         targetReduction outside [0,1), non-finite weights, a non-finite virtualPairDistance,
+///         virtualPairDistance > 0 with preventNonManifold or preserveTopology on, more virtual
+///         pairs than the memory cap; um::Aborted when the progress callback asks to stop.
 ///         Faces with a repeated index are ignored; unreferenced points are dropped.
 ///
 /// Memory: about 120 bytes per input face at peak (128-byte vertex records with the quadric,
 /// 36-byte face records with corner links and edge costs, heap, point-data sources) on top of
 /// the input and output meshes; no per-vertex containers. On Linux the big arrays ask for
-/// transparent huge pages (madvise).
+/// transparent huge pages (madvise). Virtual pairs add 32 bytes per candidate pair (at most 512
+/// per vertex, see above) and, while they are searched, a copy of the positions and a kd-tree
+/// (about 30 bytes per vertex) and 8 bytes per pair.
 ///
-/// \bug Only mesh edges are candidate pairs (virtual pairs are not implemented). The normal and
-///      quality checks are local: they do not prevent self-intersections between distant parts.
+/// \bug The normal and quality checks are local: they do not prevent self-intersections between
+///      distant parts. Virtual pairs need the link condition and the topology check off, so
+///      with them the output is not guaranteed manifold; their candidate set is fixed on the
+///      input (no new pair appears as vertices move closer) and capped in number.
 ///      Queue keys are floats, so pairs whose keys differ by less than float precision are
 ///      ordered by vertex index. The link condition rejects most collapses next to a
 ///      non-manifold edge, so such regions are decimated little. The parallel phase makes the

@@ -1,4 +1,5 @@
 // um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix]
+//                   [--virtual-pairs D (also turns the link condition and topology check off)]
 // Decimates a mesh to the given fractions of its faces (default 0.10 and 0.03) and prints time,
 // peak RSS (VmHWM), face counts, non-manifold edges and orientation conflicts.
 #include "umDecimate.h"
@@ -152,6 +153,13 @@ int main(int argc, char** argv)
       base.boundaryWeight = std::stod(argv[++i]);
     else if (a == "--partitions" && i + 1 < argc)
       base.partitions = std::stoi(argv[++i]);
+    else if (a == "--virtual-pairs" && i + 1 < argc)
+    {
+      // Virtual pairs need both safeguards that forbid joining parts off.
+      base.virtualPairDistance = std::stod(argv[++i]);
+      base.preventNonManifold = false;
+      base.preserveTopology = false;
+    }
     else if (a == "--no-area")
       base.areaWeightedQuadrics = false;
     else if (a == "--eval" && i + 1 < argc)
@@ -205,6 +213,9 @@ int main(int argc, char** argv)
                   "rejected link %zu topo %zu normal %zu quality %zu, meanVertexCost %.3g\n",
         st.nonManifold, st.boundary, umtest::orientationConflicts(r.mesh), r.rejectedLink,
         r.rejectedTopology, r.rejectedNormal, r.rejectedQuality, r.meanVertexCost);
+      if (opt.virtualPairDistance > 0)
+        std::printf("  virtual pairs %zu, virtual contractions %zu\n", r.virtualPairs,
+          r.virtualCollapses);
       evaluate(mesh, r.mesh);
       if (!outPrefix.empty())
         umtest::writePlyAscii(outPrefix + std::to_string(k) + ".ply", r.mesh);

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
+#include <string>
 
 namespace
 {
@@ -617,4 +619,204 @@ TEST(Decimate, NonManifoldInputDoesNotGetWorse)
   expectClean(r.mesh);
   EXPECT_LE(umtest::edgeStats(r.mesh).nonManifold, before.nonManifold);
   EXPECT_LT(r.mesh.triangles.size(), g.triangles.size() / 2);
+}
+
+namespace
+{
+// Two cubes [-1,1]^3, each face a 4 x 4 grid (spacing 0.5), the second shifted by 2 + gap
+// along x: two closed components whose facing sides (x = 1 and x = 1 + gap) are `gap` apart.
+TriangleMesh twoCubes(double gap)
+{
+  TriangleMesh a = umtest::subdividedCube(4);
+  const TriangleMesh b = a;
+  const auto n = static_cast<std::int32_t>(a.points.size());
+  for (const Vec3& p : b.points)
+    a.points.push_back(p + Vec3(2.0 + gap, 0, 0));
+  for (const auto& t : b.triangles)
+    a.triangles.push_back({ t[0] + n, t[1] + n, t[2] + n });
+  return a;
+}
+
+// Connected components (through shared vertices) of the faces of m.
+std::size_t components(const TriangleMesh& m)
+{
+  std::vector<std::int32_t> up(m.points.size());
+  for (std::size_t i = 0; i < up.size(); ++i)
+    up[i] = static_cast<std::int32_t>(i);
+  auto find = [&](std::int32_t x)
+  {
+    while (up[x] != x)
+      x = up[x] = up[up[x]];
+    return x;
+  };
+  for (const auto& t : m.triangles)
+  {
+    up[find(t[1])] = find(t[0]);
+    up[find(t[2])] = find(t[0]);
+  }
+  std::set<std::int32_t> roots;
+  for (const auto& t : m.triangles)
+    roots.insert(find(t[0]));
+  return roots.size();
+}
+
+DecimateOptions virtualOptions(double t)
+{
+  DecimateOptions opt;
+  opt.virtualPairDistance = t;
+  opt.preventNonManifold = false;
+  opt.preserveTopology = false;
+  // Below 24 faces (the two 12-face cubes, reached by zero-cost collapses on the flat sides)
+  // only the virtual pairs of the facing corners are cheap.
+  opt.targetFaces = 20;
+  return opt;
+}
+
+void expectSame(const DecimateResult& a, const DecimateResult& b)
+{
+  ASSERT_EQ(a.mesh.points.size(), b.mesh.points.size());
+  ASSERT_EQ(a.mesh.triangles, b.mesh.triangles);
+  for (std::size_t i = 0; i < a.mesh.points.size(); ++i)
+    ASSERT_TRUE(samePoint(a.mesh.points[i], b.mesh.points[i])) << i;
+  EXPECT_EQ(a.sourceA, b.sourceA);
+  EXPECT_EQ(a.sourceB, b.sourceB);
+  EXPECT_EQ(a.sourceT, b.sourceT);
+  EXPECT_EQ(a.collapses, b.collapses);
+}
+} // namespace
+
+TEST(Decimate, VirtualPairsNeedSafeguardsOff)
+{
+  const TriangleMesh g = twoCubes(0.1);
+  DecimateOptions opt;
+  opt.virtualPairDistance = 0.15;
+  EXPECT_THROW(um::decimate(g, opt), um::Error); // both on (defaults)
+  opt.preventNonManifold = false;
+  EXPECT_THROW(um::decimate(g, opt), um::Error);
+  opt.preventNonManifold = true;
+  opt.preserveTopology = false;
+  EXPECT_THROW(um::decimate(g, opt), um::Error);
+  try
+  {
+    um::decimate(g, opt);
+  }
+  catch (const um::Error& e)
+  {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("preventNonManifold"), std::string::npos) << what;
+    EXPECT_NE(what.find("preserveTopology"), std::string::npos) << what;
+  }
+  opt.preventNonManifold = false;
+  EXPECT_NO_THROW(um::decimate(g, opt));
+  opt.virtualPairDistance = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(um::decimate(g, opt), um::Error);
+  // Memory cap: every vertex paired with every other one.
+  opt.virtualPairDistance = 10;
+  EXPECT_THROW(um::decimate(g, opt), um::Error);
+}
+
+TEST(Decimate, VirtualPairsJoinSeparateParts)
+{
+  const TriangleMesh g = twoCubes(0.1);
+  ASSERT_EQ(components(g), 2u);
+  const DecimateResult r = um::decimate(g, virtualOptions(0.15));
+  expectClean(r.mesh);
+  expectSourcesConsistent(g, r);
+  EXPECT_EQ(r.mesh.triangles.size(), 20u);
+  EXPECT_EQ(r.virtualPairs, 25u); // the facing 5 x 5 grids, point to point (diagonals: 0.51)
+  EXPECT_GT(r.virtualCollapses, 0u);
+  EXPECT_EQ(components(r.mesh), 1u);
+  // Some output vertex has faces on both sides of the gap.
+  bool both = false;
+  for (std::size_t v = 0; v < r.mesh.points.size() && !both; ++v)
+  {
+    bool left = false, right = false;
+    for (const auto& t : r.mesh.triangles)
+    {
+      if (t[0] != static_cast<std::int32_t>(v) && t[1] != static_cast<std::int32_t>(v) &&
+        t[2] != static_cast<std::int32_t>(v))
+        continue;
+      const Vec3 c = (r.mesh.points[t[0]] + r.mesh.points[t[1]] + r.mesh.points[t[2]]) / 3.0;
+      left = left || c.x() < 1.0; // strictly inside the left cube's side of the gap
+      right = right || c.x() > 1.1;
+    }
+    both = left && right;
+  }
+  EXPECT_TRUE(both);
+
+  // Without virtual pairs, or with a distance below the gap, the parts stay separate (and the
+  // output is that of the edge-only decimation).
+  const DecimateResult e = um::decimate(g, virtualOptions(0));
+  EXPECT_EQ(components(e.mesh), 2u);
+  EXPECT_EQ(e.virtualPairs, 0u);
+  const DecimateResult s = um::decimate(g, virtualOptions(0.05));
+  EXPECT_EQ(s.virtualPairs, 0u);
+  EXPECT_EQ(components(s.mesh), 2u);
+  expectSame(e, s);
+}
+
+TEST(Decimate, VirtualPairsDeterministic)
+{
+  TriangleMesh g = twoCubes(0.1);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> noise(-0.01, 0.01);
+  for (auto& p : g.points)
+    p += Vec3(noise(rng), noise(rng), noise(rng));
+  std::vector<std::uint8_t> mask(g.points.size(), 0);
+  for (std::size_t i = 0; i < mask.size(); i += 7)
+    mask[i] = 1;
+  DecimateOptions opt = virtualOptions(0.6); // also the diagonals across the gap
+  opt.targetFaces = -1;
+  opt.targetReduction = 0.9;
+  opt.featureMask = mask;
+  opt.threads = 1;
+  const DecimateResult a = um::decimate(g, opt);
+  EXPECT_GT(a.virtualPairs, 25u);
+  EXPECT_GT(a.virtualCollapses, 0u);
+  opt.threads = 2;
+  const DecimateResult b = um::decimate(g, opt);
+  expectSame(a, b);
+  EXPECT_EQ(a.virtualPairs, b.virtualPairs);
+  EXPECT_EQ(a.virtualCollapses, b.virtualCollapses);
+  opt.partitions = 4; // ignored with virtual pairs
+  const DecimateResult c = um::decimate(g, opt);
+  expectSame(a, c);
+}
+
+TEST(Decimate, VirtualPairsKeepLockedVerticesExact)
+{
+  const TriangleMesh g = twoCubes(0.1);
+  const std::size_t half = g.points.size() / 2;
+  // Lock the facing side of the left cube: virtual pairs collapse onto their locked end.
+  DecimateOptions opt = virtualOptions(0.15);
+  opt.lockedMask.assign(g.points.size(), 0);
+  std::vector<std::int32_t> locked;
+  for (std::size_t v = 0; v < half; ++v)
+    if (g.points[v].x() == 1.0)
+    {
+      opt.lockedMask[v] = 1;
+      locked.push_back(static_cast<std::int32_t>(v));
+    }
+  ASSERT_EQ(locked.size(), 25u);
+  const DecimateResult r = um::decimate(g, opt);
+  expectClean(r.mesh);
+  EXPECT_EQ(r.virtualPairs, 25u);
+  EXPECT_GT(r.virtualCollapses, 0u);
+  EXPECT_EQ(components(r.mesh), 1u);
+  for (std::int32_t v : locked)
+  {
+    bool found = false;
+    for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+      found = found ||
+        (samePoint(r.mesh.points[i], g.points[v]) && r.sourceA[i] == v && r.sourceB[i] == v);
+    EXPECT_TRUE(found) << "locked vertex " << v;
+  }
+  // Lock the facing side of the right cube too: two locked vertices never merge, so there is
+  // no candidate left and the parts stay separate.
+  for (std::size_t v = half; v < g.points.size(); ++v)
+    if (g.points[v].x() == 1.1)
+      opt.lockedMask[v] = 1;
+  const DecimateResult r2 = um::decimate(g, opt);
+  EXPECT_EQ(r2.virtualPairs, 0u);
+  EXPECT_EQ(components(r2.mesh), 2u);
 }
