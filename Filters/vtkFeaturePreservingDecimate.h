@@ -135,8 +135,13 @@ public:
 
   ///@{
   /**
-   * Garland-Heckbert virtual pairs: vertices closer than this are also collapse candidates even
-   * when no edge joins them. Default 0 (edges only).
+   * Garland-Heckbert virtual pairs: vertices closer than this (input positions) are also
+   * collapse candidates even when no edge joins them; contracting such a pair merges them and
+   * joins separate parts of the mesh. Default 0 (edges only). A value > 0 needs
+   * PreventNonManifoldOff() and PreserveTopologyOff() (otherwise RequestData reports an error);
+   * the output may then be non-manifold. It also makes the decimation serial after the initial
+   * costs, and is refused when it gives more than 16 candidate pairs per vertex on average
+   * (about 512 bytes per vertex).
    */
   vtkSetClampMacro(VirtualPairDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(VirtualPairDistance, double);

@@ -1,12 +1,15 @@
 // vtkFeaturePreservingDecimate in a VTK pipeline: exact cube corners, closed manifold output,
-// point data carried, thread-count independence, feature protection and bad input.
+// point data carried, thread-count independence, feature protection, virtual pairs and bad
+// input.
 #include "UrbanMeshTestUtilities.h"
 #include "vtkFeaturePreservingDecimate.h"
 #include "vtkHausdorffCompare.h"
 
+#include "vtkAppendPolyData.h"
 #include "vtkCubeSource.h"
 #include "vtkElevationFilter.h"
 #include "vtkLinearSubdivisionFilter.h"
+#include "vtkPolyDataConnectivityFilter.h"
 #include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
@@ -32,6 +35,35 @@ vtkSmartPointer<vtkPolyData> SubdividedCube(int levels)
   vtkSmartPointer<vtkPolyData> out = sub->GetOutput();
   out->GetPointData()->Initialize();
   return out;
+}
+
+// Two unit cubes (triangulated, subdivided twice: spacing 0.25), the second shifted by 1 + gap
+// along x: two closed parts whose facing sides are `gap` apart.
+vtkSmartPointer<vtkPolyData> TwoCubes(double gap)
+{
+  vtkSmartPointer<vtkPolyData> a = SubdividedCube(2);
+  vtkNew<vtkPolyData> b;
+  b->DeepCopy(a);
+  for (vtkIdType i = 0; i < b->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    b->GetPoint(i, p);
+    b->GetPoints()->SetPoint(i, p[0] + 1 + gap, p[1], p[2]);
+  }
+  vtkNew<vtkAppendPolyData> append;
+  append->AddInputData(a);
+  append->AddInputData(b);
+  append->Update();
+  return append->GetOutput();
+}
+
+int Regions(vtkPolyData* mesh)
+{
+  vtkNew<vtkPolyDataConnectivityFilter> c;
+  c->SetInputData(mesh);
+  c->SetExtractionModeToAllRegions();
+  c->Update();
+  return c->GetNumberOfExtractedRegions();
 }
 
 vtkSmartPointer<vtkPolyData> Sphere(int resolution)
@@ -131,6 +163,39 @@ int TestFeaturePreservingDecimate(int, char*[])
 
   // Bad input: one clear error each, no crash.
   vtkNew<ErrorCounter> errors;
+
+  // Virtual pairs join two cubes 0.1 apart, only with the link condition and the topology check
+  // off (one clear error otherwise). Below 24 faces (two 12-face cubes) the cheapest collapses
+  // are those of the facing corners.
+  {
+    vtkSmartPointer<vtkPolyData> cubes = TwoCubes(0.1);
+    UM_CHECK(Regions(cubes) == 2);
+    vtkNew<vtkFeaturePreservingDecimate> v;
+    errors->Watch(v);
+    v->SetInputData(cubes);
+    v->SetFeaturePenaltyToNone();
+    v->SetTargetNumberOfFaces(20);
+    v->SetVirtualPairDistance(0.15);
+    UM_CHECK(v->GetVirtualPairDistance() == 0.15);
+    v->Update();
+    UM_CHECK(errors->Errors == 1);
+    UM_CHECK(errors->Last.find("PreventNonManifold") != std::string::npos ||
+      errors->Last.find("preventNonManifold") != std::string::npos);
+    UM_CHECK(v->GetOutput()->GetNumberOfPolys() == 0);
+    errors->Reset();
+    v->PreventNonManifoldOff();
+    v->PreserveTopologyOff();
+    v->Update();
+    UM_CHECK(errors->Errors == 0);
+    UM_CHECK(v->GetOutput()->GetNumberOfPolys() == 20);
+    UM_CHECK(Regions(v->GetOutput()) == 1);
+    v->SetVirtualPairDistance(0);
+    v->Update();
+    UM_CHECK(errors->Errors == 0);
+    UM_CHECK(Regions(v->GetOutput()) == 2);
+    errors->Reset();
+  }
+
   errors->Watch(d);
   sphere->GetPointData()->RemoveArray("IsFeature");
   d->Update(); // penalty on, mask missing
