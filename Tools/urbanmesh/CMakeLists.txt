@@ -85,6 +85,10 @@ umcli_test(NAME decimate.nofeatures REQUIRES cli_default
 umcli_test(NAME decimate.features REQUIRES cli_default
   ARGS decimate urbanmesh-output/building_features.vtp -o dec_feat.obj --faces 500 --penalty lock
   FILES dec_feat.obj MATCH "penalty lock")
+umcli_test(NAME decimate.virtualpairs REQUIRES cli_default
+  ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_vp.ply --target 0.8
+       --virtual-pairs 0.05 --allow-non-manifold --no-preserve-topology
+  FILES dec_vp.ply)
 umcli_test(NAME features REQUIRES cli_default SETUP cli_features
   ARGS features urbanmesh-output/building_reconstructed.ply -o feat.vtp --scales 1,2 --threads 1
   FILES feat.vtp MATCH "feature points")
@@ -128,6 +132,10 @@ umcli_test(NAME error.cloud REQUIRES cli_default EXPECT error
 umcli_test(NAME error.penalty REQUIRES cli_default EXPECT error
   ARGS decimate urbanmesh-output/building_reconstructed.ply -o pen.ply --penalty additive
   ABSENT pen.ply MATCH "IsFeature")
+umcli_test(NAME error.virtualpairs REQUIRES cli_default EXPECT error
+  ARGS decimate urbanmesh-output/building_reconstructed.ply -o vp.ply --virtual-pairs 0.05
+       --allow-non-manifold
+  ABSENT vp.ply MATCH "needs --allow-non-manifold and --no-preserve-topology")
 umcli_test(NAME error.outdir REQUIRES cli_default EXPECT error
   ARGS decimate urbanmesh-output/building_reconstructed.ply -o no/such/dir/x.ply MATCH "does not exist")
 add_test(NAME cli.badfiles.setup

@@ -134,7 +134,8 @@ void addDecimateOptions(Options& o)
     .add("feature-array", "NAME", "IsFeature", "point array marking features (non-zero)")
     .add("locked-array", "NAME", "", "point array whose non-zero vertices never move")
     .add("virtual-pairs", "D", fmt(d->GetVirtualPairDistance()),
-      "also collapse unconnected vertices closer than D")
+      "also merge unconnected vertices closer than D, joining nearby parts "
+      "(needs --allow-non-manifold --no-preserve-topology; 0: edges only)")
     .add("max-normal-deviation", "DEG", fmt(d->GetMaximumNormalDeviation()),
       "refuse collapses rotating a face normal more (0: off)")
     .add("min-quality", "Q", fmt(d->GetMinimumTriangleQuality()),
@@ -254,6 +255,12 @@ void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
   f->SetPenaltyScale(o.number("penalty-scale", 0.0, 1e300));
   f->SetFeatureWeight(o.number("feature-weight", 1.0, 1e300));
   f->SetVirtualPairDistance(o.number("virtual-pairs", 0.0, 1e300));
+  if (f->GetVirtualPairDistance() > 0 &&
+    !(o.isSet("allow-non-manifold") && o.isSet("no-preserve-topology")))
+  {
+    throw UsageError("--virtual-pairs joins separate parts: it needs --allow-non-manifold and "
+                     "--no-preserve-topology");
+  }
   f->SetMaximumNormalDeviation(o.number("max-normal-deviation", 0.0, 180.0));
   f->SetMinimumTriangleQuality(o.number("min-quality", 0.0, 1.0));
   f->SetBoundaryWeight(o.number("boundary-weight", 0.0, 1e300));
