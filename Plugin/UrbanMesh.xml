@@ -204,7 +204,7 @@
       </StringVectorProperty>
       <DoubleVectorProperty name="VirtualPairDistance" label="Virtual Pair Distance" command="SetVirtualPairDistance" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Garland-Heckbert virtual pairs: vertices closer than this may merge even without an edge (joins nearby parts). 0: edges only.</Documentation>
+        <Documentation>Garland-Heckbert virtual pairs: vertices closer than this (input positions) may merge even without an edge, which joins nearby separate parts. 0 (default): edges only. A value &gt; 0 needs Prevent Non Manifold and Preserve Topology both off (the filter reports an error otherwise), so the output may be non-manifold; the decimation then runs serially after the initial costs, and a distance giving more than 16 candidate pairs per vertex on average is refused (memory).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="AreaWeightedQuadrics" label="Area Weighted Quadrics" command="SetAreaWeightedQuadrics" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
