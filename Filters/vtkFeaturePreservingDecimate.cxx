@@ -57,6 +57,8 @@ int vtkFeaturePreservingDecimate::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->NumberOfCollapses = 0;
   this->MeanVertexCost = 0;
+  this->NumberOfVirtualPairs = 0;
+  this->NumberOfVirtualCollapses = 0;
 
   um::TriangleMesh mesh;
   std::string error;
@@ -180,6 +182,8 @@ int vtkFeaturePreservingDecimate::RequestData(
   }
   this->NumberOfCollapses = static_cast<vtkIdType>(result.collapses);
   this->MeanVertexCost = result.meanVertexCost;
+  this->NumberOfVirtualPairs = static_cast<vtkIdType>(result.virtualPairs);
+  this->NumberOfVirtualCollapses = static_cast<vtkIdType>(result.virtualCollapses);
   return 1;
 }
 
@@ -210,4 +214,6 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "NumberOfCollapses: " << this->NumberOfCollapses << "\n";
   os << indent << "MeanVertexCost: " << this->MeanVertexCost << "\n";
+  os << indent << "NumberOfVirtualPairs: " << this->NumberOfVirtualPairs << "\n";
+  os << indent << "NumberOfVirtualCollapses: " << this->NumberOfVirtualCollapses << "\n";
 }

@@ -230,6 +230,15 @@ public:
   vtkGetMacro(MeanVertexCost, double);
   ///@}
 
+  ///@{
+  /**
+   * After an update with VirtualPairDistance > 0: the candidate virtual pairs found on the input
+   * and the contractions of a pair that was not an edge (parts joined or closed up); 0 otherwise.
+   */
+  vtkGetMacro(NumberOfVirtualPairs, vtkIdType);
+  vtkGetMacro(NumberOfVirtualCollapses, vtkIdType);
+  ///@}
+
 protected:
   vtkFeaturePreservingDecimate();
   ~vtkFeaturePreservingDecimate() override;
@@ -258,6 +267,8 @@ protected:
 
   vtkIdType NumberOfCollapses = 0;
   double MeanVertexCost = 0.0;
+  vtkIdType NumberOfVirtualPairs = 0;
+  vtkIdType NumberOfVirtualCollapses = 0;
 
 private:
   vtkFeaturePreservingDecimate(const vtkFeaturePreservingDecimate&) = delete;

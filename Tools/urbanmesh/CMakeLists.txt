@@ -88,7 +88,7 @@ umcli_test(NAME decimate.features REQUIRES cli_default
 umcli_test(NAME decimate.virtualpairs REQUIRES cli_default
   ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_vp.ply --target 0.8
        --virtual-pairs 0.05 --allow-non-manifold --no-preserve-topology
-  FILES dec_vp.ply)
+  FILES dec_vp.ply MATCH "virtual pairs merged")
 umcli_test(NAME features REQUIRES cli_default SETUP cli_features
   ARGS features urbanmesh-output/building_reconstructed.ply -o feat.vtp --scales 1,2 --threads 1
   FILES feat.vtp MATCH "feature points")

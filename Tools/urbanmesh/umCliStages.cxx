@@ -309,7 +309,13 @@ vtkSmartPointer<vtkPolyData> runDecimate(
   f->SetInputData(mesh);
   StageMeter meter("decimate");
   auto out = runStage(f, "decimate");
-  record = meter.stop(thousands(countTriangles(out)) + " faces (penalty " + penalties[penalty] + ")");
+  std::string detail = thousands(countTriangles(out)) + " faces (penalty " + penalties[penalty];
+  if (f->GetVirtualPairDistance() > 0)
+  {
+    detail += ", " + thousands(f->GetNumberOfVirtualCollapses()) + " of " +
+      thousands(f->GetNumberOfVirtualPairs()) + " virtual pairs merged";
+  }
+  record = meter.stop(detail + ")");
   return out;
 }
 

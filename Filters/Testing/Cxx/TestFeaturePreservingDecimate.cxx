@@ -188,10 +188,12 @@ int TestFeaturePreservingDecimate(int, char*[])
     v->Update();
     UM_CHECK(errors->Errors == 0);
     UM_CHECK(v->GetOutput()->GetNumberOfPolys() == 20);
+    UM_CHECK(v->GetNumberOfVirtualPairs() > 0 && v->GetNumberOfVirtualCollapses() > 0);
     UM_CHECK(Regions(v->GetOutput()) == 1);
     v->SetVirtualPairDistance(0);
     v->Update();
     UM_CHECK(errors->Errors == 0);
+    UM_CHECK(v->GetNumberOfVirtualPairs() == 0 && v->GetNumberOfVirtualCollapses() == 0);
     UM_CHECK(Regions(v->GetOutput()) == 2);
     errors->Reset();
   }
