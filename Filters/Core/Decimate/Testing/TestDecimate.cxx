@@ -820,3 +820,38 @@ TEST(Decimate, VirtualPairsKeepLockedVerticesExact)
   EXPECT_EQ(r2.virtualPairs, 0u);
   EXPECT_EQ(components(r2.mesh), 2u);
 }
+
+TEST(Decimate, VirtualPairsWeldCoincidentVertices)
+{
+  // A bumpy grid cut along the column i = 10 into two halves that do not share their seam
+  // vertices (an unwelded mesh): a tiny distance welds the 21 coincident pairs first (they cost
+  // 0) and the result is one component.
+  const int n = 20;
+  TriangleMesh g = bumpyGrid(n, 9);
+  std::vector<std::int32_t> copy(g.points.size(), -1);
+  for (int j = 0; j <= n; ++j)
+  {
+    const std::int32_t v = j * (n + 1) + n / 2;
+    copy[v] = static_cast<std::int32_t>(g.points.size());
+    g.points.push_back(g.points[v]);
+  }
+  for (auto& t : g.triangles)
+  {
+    const Vec3 c = (g.points[t[0]] + g.points[t[1]] + g.points[t[2]]) / 3.0;
+    if (c.x() > 0.5)
+      for (auto& v : t)
+        if (copy[v] >= 0)
+          v = copy[v];
+  }
+  ASSERT_EQ(components(g), 2u);
+  DecimateOptions opt = virtualOptions(1e-9);
+  opt.targetFaces = -1;
+  opt.targetReduction = 0.5;
+  const DecimateResult r = um::decimate(g, opt);
+  expectClean(r.mesh);
+  expectSourcesConsistent(g, r);
+  EXPECT_EQ(r.virtualPairs, 21u);
+  EXPECT_EQ(r.virtualCollapses, 21u);
+  EXPECT_EQ(components(r.mesh), 1u);
+  EXPECT_EQ(umtest::edgeStats(r.mesh).nonManifold, 0u);
+}
