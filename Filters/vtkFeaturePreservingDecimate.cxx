@@ -11,6 +11,8 @@
 
 #include "umDecimate.h"
 
+#include <utility>
+
 vtkStandardNewMacro(vtkFeaturePreservingDecimate);
 
 vtkFeaturePreservingDecimate::vtkFeaturePreservingDecimate()
@@ -142,7 +144,7 @@ int vtkFeaturePreservingDecimate::RequestData(
   um::DecimateResult result;
   try
   {
-    result = um::decimate(mesh, options);
+    result = um::decimate(std::move(mesh), options);
   }
   catch (const um::Aborted&)
   {

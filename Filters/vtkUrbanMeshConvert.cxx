@@ -2,8 +2,9 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkPointSet.h"
@@ -28,17 +29,41 @@ bool ToPoints(vtkPointSet* input, std::vector<um::Vec3>& points, std::string& er
     return false;
   }
   points.resize(static_cast<std::size_t>(n));
+  // Float and double coordinates are read straight from their buffer (no virtual call a point:
+  // this conversion is part of every filter's run time on meshes of millions of points).
+  auto copy = [&](const auto* xyz)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      points[i] = um::Vec3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+    }
+  };
+  vtkDataArray* data = pts->GetData();
+  if (auto* f = vtkFloatArray::SafeDownCast(data))
+  {
+    copy(f->GetPointer(0));
+  }
+  else if (auto* d = vtkDoubleArray::SafeDownCast(data))
+  {
+    copy(d->GetPointer(0));
+  }
+  else
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double p[3];
+      pts->GetPoint(i, p);
+      points[i] = um::Vec3(p[0], p[1], p[2]);
+    }
+  }
   for (vtkIdType i = 0; i < n; ++i)
   {
-    double p[3];
-    pts->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    if (!points[i].allFinite())
     {
       error = "point " + std::to_string(i) + " has a NaN or infinite coordinate";
       points.clear();
       return false;
     }
-    points[i] = um::Vec3(p[0], p[1], p[2]);
   }
   return true;
 }
@@ -100,25 +125,35 @@ bool ToTriangleMesh(vtkPolyData* input, um::TriangleMesh& mesh, std::string& err
     error = "more than 2^31 points are not supported";
     return false;
   }
-  mesh.triangles.reserve(static_cast<std::size_t>(polys->GetNumberOfCells()));
-  auto it = vtk::TakeSmartPointer(polys->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  // Only triangles: the connectivity array is the flat list of their corners.
+  const std::size_t nTri = static_cast<std::size_t>(polys->GetNumberOfCells());
+  mesh.triangles.resize(nTri);
+  bool inRange = true;
+  auto copy = [&](const auto* ids)
   {
-    vtkIdType npts;
-    const vtkIdType* ids;
-    it->GetCurrentCell(npts, ids);
-    um::Tri t;
-    for (int k = 0; k < 3; ++k)
+    for (std::size_t i = 0; i < nTri; ++i)
     {
-      if (ids[k] < 0 || ids[k] >= nPoints)
+      for (int k = 0; k < 3; ++k)
       {
-        error = "a polygon refers to a point that does not exist";
-        mesh = um::TriangleMesh();
-        return false;
+        const auto id = ids[3 * i + k];
+        inRange = inRange && id >= 0 && id < nPoints;
+        mesh.triangles[i][k] = static_cast<std::int32_t>(id);
       }
-      t[k] = static_cast<std::int32_t>(ids[k]);
     }
-    mesh.triangles.push_back(t);
+  };
+  if (polys->IsStorage64Bit())
+  {
+    copy(polys->GetConnectivityArray64()->GetPointer(0));
+  }
+  else
+  {
+    copy(polys->GetConnectivityArray32()->GetPointer(0));
+  }
+  if (!inRange)
+  {
+    error = "a polygon refers to a point that does not exist";
+    mesh = um::TriangleMesh();
+    return false;
   }
   return true;
 }

@@ -11,6 +11,7 @@
 #include "umDecimate.h"
 
 #include "umParallel.h"
+#include "umRadixSort.h"
 
 #include <Eigen/Geometry>
 
@@ -205,7 +206,48 @@ struct Face
   std::int32_t v[3];
   std::int32_t next[3];
   float cost[3];
+  // Unit normal of the input triangle this face descends from (octahedral, 16+16 bits), or
+  // kNoNormal for a zero-area input triangle. Faces are never created, only their corners move,
+  // so every live face keeps its ancestor: the normal check refuses to turn a face more than 90
+  // degrees from it, which the step-by-step 60-degree check alone does not ensure (many small
+  // turns add up).
+  std::uint32_t n0;
 };
+constexpr std::uint32_t kNoNormal = 0xFFFFFFFFu;
+
+// Octahedral encoding of a unit vector: exact enough (about 1e-4 rad) for a 90-degree test.
+inline std::uint32_t encodeNormal(const Vec3& n)
+{
+  const double s = std::abs(n.x()) + std::abs(n.y()) + std::abs(n.z());
+  if (!(s > 0))
+  {
+    return kNoNormal;
+  }
+  double x = n.x() / s, y = n.y() / s;
+  if (n.z() < 0)
+  {
+    const double ox = (1 - std::abs(y)) * (x >= 0 ? 1 : -1);
+    const double oy = (1 - std::abs(x)) * (y >= 0 ? 1 : -1);
+    x = ox;
+    y = oy;
+  }
+  const auto q = [](double o)
+  { return static_cast<std::uint32_t>(std::lround((o * 0.5 + 0.5) * 65535.0)); };
+  const std::uint32_t code = q(x) | q(y) << 16;
+  // (65535, 65535) and (65535, 0) both decode to -z; keep the first for "no normal".
+  return code == kNoNormal ? 0x0000FFFFu : code;
+}
+inline Vec3 decodeNormal(std::uint32_t code)
+{
+  const double x = (code & 0xFFFF) / 65535.0 * 2 - 1;
+  const double y = (code >> 16) / 65535.0 * 2 - 1;
+  const double z = 1 - std::abs(x) - std::abs(y);
+  if (z < 0)
+  {
+    return Vec3((1 - std::abs(y)) * (x >= 0 ? 1 : -1), (1 - std::abs(x)) * (y >= 0 ? 1 : -1), z);
+  }
+  return Vec3(x, y, z);
+}
 
 struct HeapEntry
 {
@@ -254,6 +296,8 @@ public:
   }
   Decimator(const Decimator&) = default;
   DecimateResult run();
+  // The caller's triangle list, freed once the working topology is built (decimate(&&)).
+  std::vector<Tri>* ReleaseTriangles = nullptr;
 
 private:
   struct RingFace
@@ -403,7 +447,7 @@ private:
   void bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const;
   void considerCorner(
     std::int32_t v, const Face& fc, std::int32_t k, float& bk, std::int32_t& bp) const;
-  void refreshAllCosts();
+  void refreshAllCosts(bool onlyBlocked = false);
   Reason check(std::int32_t u, std::int32_t w, const Vec3& p);
   void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
   void countReject(Reason r)
@@ -429,6 +473,7 @@ private:
   void buildOutput();
   bool collapseLoop(std::size_t target, bool report);
   void parallelPhase(std::size_t target);
+  void parallelRound(std::size_t target, int P, bool shifted, double fraction, float keyLimit);
 
   const TriangleMesh& In;
   const DecimateOptions& Opt;
@@ -467,6 +512,8 @@ private:
   std::int32_t nextOf(std::int32_t c) const { return F[c / 3].next[c % 3]; }
   bool dead(std::int32_t f) const { return F[f].v[0] < 0; }
   std::vector<HeapEntry> H;
+  // A lane of parallel round 2 stops before any pair keyed above this (see parallelPhase()).
+  float KeyLimit = std::numeric_limits<float>::infinity();
   std::uint32_t Stamp = 0;
   std::size_t StatCheck = 0, StatRecompute = 0, StatRevalidate = 0, StatPop = 0, StatRekey = 0;
   std::size_t Blocked = 0;
@@ -594,31 +641,34 @@ void Decimator::buildTopology()
   NV = nRef;
 
   // Working vertex order: Morton order of the positions (cache locality of the whole run);
-  // ties by input index, so the order is deterministic.
+  // ties by input index (the radix sort is stable and the points enter in index order), so the
+  // order is deterministic.
   {
-    std::vector<std::pair<std::uint64_t, std::int32_t>> key;
-    key.reserve(nRef);
+    Orig.resize(nRef);
+    for (std::size_t v = 0, i = 0; v < nIn; ++v)
+    {
+      if (work[v] == 0)
+      {
+        Orig[i++] = static_cast<std::int32_t>(v);
+      }
+    }
+    std::vector<std::uint64_t> key(nRef);
     const double ext = std::max((hi - lo).maxCoeff(), 1e-300);
     const double scale = 2097151.0 / ext;
-    for (std::size_t v = 0; v < nIn; ++v)
-    {
-      if (work[v] < 0)
+    parallelFor(
+      nRef,
+      [&](std::size_t i)
       {
-        continue;
-      }
-      const Vec3 q = (In.points[v] - lo) * scale;
-      const std::uint64_t code = spreadBits(static_cast<std::uint64_t>(q.x())) |
-        spreadBits(static_cast<std::uint64_t>(q.y())) << 1 |
-        spreadBits(static_cast<std::uint64_t>(q.z())) << 2;
-      key.emplace_back(code, static_cast<std::int32_t>(v));
-    }
-    std::sort(key.begin(), key.end());
-    Orig.resize(nRef);
-    for (std::size_t i = 0; i < nRef; ++i)
-    {
-      Orig[i] = key[i].second;
-      work[key[i].second] = static_cast<std::int32_t>(i);
-    }
+        const Vec3 q = (In.points[Orig[i]] - lo) * scale;
+        key[i] = spreadBits(static_cast<std::uint64_t>(q.x())) |
+          spreadBits(static_cast<std::uint64_t>(q.y())) << 1 |
+          spreadBits(static_cast<std::uint64_t>(q.z())) << 2;
+      },
+      Opt.threads, 8192);
+    radixSortByKey(key, Orig, 4);
+    parallelFor(
+      nRef, [&](std::size_t i) { work[Orig[i]] = static_cast<std::int32_t>(i); }, Opt.threads,
+      8192);
   }
 
   // Faces (with a repeated index dropped: they carry no surface) in order of their smallest
@@ -659,41 +709,59 @@ void Decimator::buildTopology()
   LiveFaces = NF;
   reserveHuge(V, NV);
   V.resize(NV);
-  for (Vertex& x : V)
-  {
-    x.head = -1;
-    x.flags = 0;
-    x.mark = 0;
-    x.partner = -1;
-  }
-  // Insert in reverse so every list is in increasing corner order.
-  for (std::size_t c = 3 * NF; c-- > 0;)
-  {
-    const std::int32_t v = corner(static_cast<std::int32_t>(c));
-    nextOf(static_cast<std::int32_t>(c)) = V[v].head;
-    V[v].head = static_cast<std::int32_t>(c);
-  }
-
   SrcA.resize(NV);
   SrcB.resize(NV);
   SrcT.assign(NV, 0.f);
   const bool lockFeatures = Opt.penalty == FeaturePenalty::Lock;
-  for (std::size_t v = 0; v < NV; ++v)
-  {
-    const std::int32_t o = Orig[v];
-    V[v].p = In.points[o] - Center;
-    std::uint8_t fl = 0;
-    if (!Opt.lockedMask.empty() && Opt.lockedMask[o])
+  const int nt = resolveThreads(Opt.threads);
+  // Corner lists in increasing corner order. Every thread owns a range of vertices and scans
+  // all corners (a cheap sequential read) linking only its own, so no two threads write the
+  // same list and the lists do not depend on the thread count.
+  parallelChunks(
+    NV, (NV + nt - 1) / nt,
+    [&](std::size_t, std::size_t vb, std::size_t ve)
     {
-      fl |= kLocked;
-    }
-    if (!Opt.featureMask.empty() && Opt.featureMask[o])
+      for (std::size_t v = vb; v < ve; ++v)
+      {
+        Vertex& x = V[v];
+        x.head = -1;
+        x.mark = 0;
+        x.partner = -1;
+        const std::int32_t o = Orig[v];
+        x.p = In.points[o] - Center;
+        std::uint8_t fl = 0;
+        if (!Opt.lockedMask.empty() && Opt.lockedMask[o])
+        {
+          fl |= kLocked;
+        }
+        if (!Opt.featureMask.empty() && Opt.featureMask[o])
+        {
+          fl |= lockFeatures ? kLocked : kFeature;
+        }
+        x.flags = fl;
+        SrcA[v] = SrcB[v] = o;
+      }
+      const auto b = static_cast<std::int32_t>(vb), e = static_cast<std::int32_t>(ve);
+      for (std::size_t c = 3 * NF; c-- > 0;)
+      {
+        const std::int32_t v = corner(static_cast<std::int32_t>(c));
+        if (v >= b && v < e)
+        {
+          nextOf(static_cast<std::int32_t>(c)) = V[v].head;
+          V[v].head = static_cast<std::int32_t>(c);
+        }
+      }
+    },
+    nt);
+  parallelFor(
+    NF,
+    [&](std::size_t f)
     {
-      fl |= lockFeatures ? kLocked : kFeature;
-    }
-    V[v].flags = fl;
-    SrcA[v] = SrcB[v] = o;
-  }
+      Face& fc = F[f];
+      const Vec3& a = V[fc.v[0]].p;
+      F[f].n0 = encodeNormal((V[fc.v[1]].p - a).cross(V[fc.v[2]].p - a));
+    },
+    Opt.threads, 8192);
   reserveHuge(HPos, NV);
   HPos.assign(NV, -1);
 }
@@ -918,7 +986,11 @@ void Decimator::initialCosts()
 }
 
 // Recomputes every cached face-edge cost and the queue (after pairs were blocked).
-void Decimator::refreshAllCosts()
+// onlyBlocked: only the slots holding inf (blocked pairs, pairs with a frozen end) are
+// re-evaluated. Every other slot already holds what evalPair gives now, because a collapse
+// re-evaluates all pairs of the merged vertex and no other pair's quadrics, positions or flags
+// change; so the result is the same as a full refresh, at a fraction of the cost.
+void Decimator::refreshAllCosts(bool onlyBlocked)
 {
   parallelFor(
     NF,
@@ -931,6 +1003,10 @@ void Decimator::refreshAllCosts()
       }
       for (int k = 0; k < 3; ++k)
       {
+        if (onlyBlocked && fc.cost[k] < std::numeric_limits<float>::infinity())
+        {
+          continue;
+        }
         Vec3 p;
         double raw;
         evalPair(fc.v[k], fc.v[(k + 1) % 3], p, &raw);
@@ -1273,14 +1349,23 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
         const Vec3 nOld = (pa - pc).cross(pb - pc);
         const Vec3 nNew = (pa - p).cross(pb - p);
         const double lNew2 = nNew.squaredNorm();
-        if (normals)
+        // A face of zero area in the input (Poisson meshes have a few hundred) has no normal to
+        // keep: comparing against it rejected every collapse around it, so such faces survived
+        // to the output. They are exempt; the collapses that remove them are then allowed.
+        const double lOld2 = nOld.squaredNorm();
+        const bool oldDegenerate =
+          lOld2 <= 1e-12 * (pa - pc).squaredNorm() * (pb - pc).squaredNorm();
+        if (normals && !oldDegenerate)
         {
-          const double lOld2 = nOld.squaredNorm();
           const double dot = nOld.dot(nNew);
           if (lNew2 <= 1e-24 * lOld2 || dot <= 0 || dot * dot < CosMax * CosMax * lOld2 * lNew2)
           {
             return Normal;
           }
+        }
+        if (normals && F[r.f].n0 != kNoNormal && nNew.dot(decodeNormal(F[r.f].n0)) <= 0)
+        {
+          return Normal;
         }
         if (quality)
         {
@@ -1537,6 +1622,10 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
     {
       return true;
     }
+    if (top.key > KeyLimit)
+    {
+      return false;
+    }
     const std::int32_t u = top.v;
     const std::int32_t w = V[u].partner;
     if (w < 0 || (V[w].flags & kDead))
@@ -1619,8 +1708,36 @@ void Decimator::parallelPhase(std::size_t target)
   {
     return;
   }
+  // Round 1 removes 90% of the reduction with the borders frozen. Those borders are a serial
+  // bottleneck if left to the global pass, so round 2 cuts the vertex order half a range
+  // further (the old borders now lie inside the ranges) and removes 90% of what remains; the
+  // serial pass finishes the last 1%, the new borders and whatever the lanes could not do.
+  parallelRound(target, P, false, 0.9, std::numeric_limits<float>::infinity());
+  if (LiveFaces <= target || H.empty())
+  {
+    return;
+  }
+  // Round 2 must not impose a share on every range (a flat range should give more than a
+  // curved one, which is what the global order decides): its lanes only do the pairs cheaper
+  // than the key of rank (collapses still needed) in the current queue, i.e. pairs the global
+  // pass would have done soon anyway, and at most their share.
+  std::vector<float> keys(H.size());
+  for (std::size_t i = 0; i < H.size(); ++i)
+  {
+    keys[i] = H[i].key;
+  }
+  const std::size_t rank = std::min(keys.size() - 1, (LiveFaces - target) / 2);
+  std::nth_element(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(rank), keys.end());
+  parallelRound(target, P, true, 1.0, keys[rank]);
+}
+
+void Decimator::parallelRound(
+  std::size_t target, int P, bool shifted, double fraction, float keyLimit)
+{
+  const std::int64_t n = static_cast<std::int64_t>(NV);
+  const std::int64_t shift = shifted ? n / (2 * P) : 0;
   const auto part = [&](std::int32_t v)
-  { return static_cast<int>(static_cast<std::int64_t>(v) * P / static_cast<std::int64_t>(NV)); };
+  { return static_cast<int>(((static_cast<std::int64_t>(v) + shift) % n) * P / n); };
   std::vector<std::size_t> interior(P, 0);
   for (std::size_t f = 0; f < NF; ++f)
   {
@@ -1659,10 +1776,12 @@ void Decimator::parallelPhase(std::size_t target)
       Decimator lane(*this);
       lane.Res = DecimateResult{};
       lane.LiveFaces = interior[c];
+      // The vertices with part(v) == c: [vb, ve) in the shifted order, taken modulo NV.
       const std::size_t vb = (c * NV + P - 1) / P, ve = ((c + 1) * NV + P - 1) / P;
-      for (std::size_t vi = vb; vi < ve; ++vi)
+      for (std::size_t si = vb; si < ve; ++si)
       {
-        const auto v = static_cast<std::int32_t>(vi);
+        const auto v =
+          static_cast<std::int32_t>((static_cast<std::int64_t>(si) - shift + n) % n);
         if (V[v].flags & (kDead | kFrozen))
         {
           continue;
@@ -1686,7 +1805,8 @@ void Decimator::parallelPhase(std::size_t target)
         lane.siftDown(i);
       }
       const double share = static_cast<double>(interior[c]) * (1.0 - keep);
-      const std::size_t goal = interior[c] - static_cast<std::size_t>(0.9 * share);
+      const std::size_t goal = interior[c] - static_cast<std::size_t>(fraction * share);
+      lane.KeyLimit = keyLimit;
       lane.collapseLoop(goal, false);
       for (const HeapEntry& e : lane.H)
       {
@@ -1722,7 +1842,7 @@ void Decimator::parallelPhase(std::size_t target)
   {
     x.flags &= static_cast<std::uint8_t>(~kFrozen);
   }
-  refreshAllCosts();
+  refreshAllCosts(true);
 }
 
 DecimateResult Decimator::run()
@@ -1731,6 +1851,11 @@ DecimateResult Decimator::run()
   validateInput();
   reportProgress(Opt.progress, 0.0);
   buildTopology();
+  const std::size_t inputTriangles = In.triangles.size();
+  if (ReleaseTriangles)
+  {
+    std::vector<Tri>().swap(*ReleaseTriangles);
+  }
   if (Opt.maxNormalDeviationDeg > 0)
   {
     CosMax = std::cos(std::min(180.0, Opt.maxNormalDeviationDeg) * M_PI / 180.0);
@@ -1750,7 +1875,7 @@ DecimateResult Decimator::run()
   else
   {
     target = static_cast<std::size_t>(
-      std::ceil(static_cast<double>(In.triangles.size()) * (1.0 - Opt.targetReduction)));
+      std::ceil(static_cast<double>(inputTriangles) * (1.0 - Opt.targetReduction)));
   }
   ProgRemove = LiveFaces > target ? LiveFaces - target : 0;
   ProgStart = LiveFaces;
@@ -1801,6 +1926,14 @@ DecimateResult decimate(const TriangleMesh& input, const DecimateOptions& option
 {
   SharedData shared;
   Decimator d(input, options, shared);
+  return d.run();
+}
+
+DecimateResult decimate(TriangleMesh&& input, const DecimateOptions& options)
+{
+  SharedData shared;
+  Decimator d(input, options, shared);
+  d.ReleaseTriangles = &input.triangles;
   return d.run();
 }
 } // namespace um

@@ -83,8 +83,11 @@ struct DecimateOptions
   /// boundary vertices through an interior edge. A manifold input then stays manifold.
   bool preventNonManifold = true;
   /// Reject collapses that rotate the normal of any surviving incident face by more than this
-  /// (degrees), which includes flipping it; also rejects faces that become zero-area.
-  /// <= 0 turns the check off (then faces may flip).
+  /// (degrees), which includes flipping it; also rejects faces that become zero-area. With it,
+  /// a face may also never turn more than 90 degrees from the input triangle it descends from
+  /// (faces are never created, only their corners move), so small turns cannot add up to a
+  /// flip. Faces of zero area in the input have no normal and are exempt (so the collapses that
+  /// remove them are allowed). <= 0 turns the check off (then faces may flip).
   double maxNormalDeviationDeg = 60;
   /// Reject collapses creating a triangle whose quality q = 4*sqrt(3)*area / (l0^2+l1^2+l2^2)
   /// (1 = equilateral, 0 = degenerate) is below this AND below the worst quality among the
@@ -112,9 +115,11 @@ struct DecimateOptions
   /// Parallel phase: the vertices (in a Morton order) are cut into this many fixed ranges; the
   /// vertices of faces spanning two ranges are frozen and every range is decimated
   /// independently (own queue, same rules) to 90% of its share of the reduction, in parallel;
-  /// a global serial greedy pass then finishes (borders included). -1: automatic (8 for inputs
-  /// of 200000 faces or more, else 1); 1: purely serial global greedy. The result depends on
-  /// this value, never on the thread count.
+  /// a second parallel round with the ranges shifted by half a range (so the first borders
+  /// are inside) does the pairs cheaper than a global cost threshold; a global serial greedy
+  /// pass then finishes (borders included). -1: automatic (8 for inputs of 200000 faces or
+  /// more, else 1); 1: purely serial global greedy. The result depends on this value, never
+  /// on the thread count.
   int partitions = -1;
   /// Worker threads for the initial quadric/cost computation and the parallel phase
   /// (0: um::defaultThreadCount()). The output is bit-identical for any value.
@@ -218,9 +223,15 @@ struct DecimateResult
 ///
 /// Parallel phase (DecimateOptions::partitions, automatic on large inputs): fixed spatial
 /// partitions are first decimated independently with frozen borders, to 90% of their share of
-/// the reduction, then the global serial greedy pass finishes. This departs from a strict global
-/// cheapest-first order (each partition removes its share whatever its costs); measured on the
-/// 1.485M-face Poisson mesh at 10% it changed the mean distance by +0.2%.
+/// the reduction. Round 2 shifts the ranges by half a range and lets every lane do only the
+/// pairs keyed below tau, the key of rank (collapses still needed) in the global queue, and at
+/// most its share: pairs the global order would take soon anyway, so no share is imposed on
+/// a range (a fixed 90% share there made a 1% sphere 7.7% off its radius). The global serial
+/// greedy pass then finishes. Round 1 departs from a strict global cheapest-first order (each
+/// partition removes its share whatever its costs); measured on the 1.485M-face Poisson mesh
+/// at 10% it changed the mean distance by +0.2%. Round 2 cut the serial pass from 76,493 to
+/// 47,148 pops there at 10% with the mean distance unchanged (0.002950% -> 0.002949% of the
+/// diagonal; 3%: 0.005729% -> 0.005725%).
 ///
 /// Determinism: the quadrics and initial costs are computed in parallel with per-index results
 /// (and chunk-ordered sums), the partitions do not depend on the thread count and each is
@@ -236,10 +247,11 @@ struct DecimateResult
 ///         um::Aborted when the progress callback asks to stop.
 ///         Faces with a repeated index are ignored; unreferenced points are dropped.
 ///
-/// Memory: about 120 bytes per input face at peak (128-byte vertex records with the quadric,
-/// 36-byte face records with corner links and edge costs, heap, point-data sources) on top of
-/// the input and output meshes; no per-vertex containers. On Linux the big arrays ask for
-/// transparent huge pages (madvise).
+/// Memory: about 124 bytes per input face at peak (128-byte vertex records with the quadric,
+/// 40-byte face records with corner links, edge costs and the ancestor normal, heap, point-data
+/// sources) on top of the input and output meshes; no per-vertex containers. The rvalue
+/// overload frees the input triangles once the topology is built. On Linux the big arrays ask
+/// for transparent huge pages (madvise).
 ///
 /// \bug Only mesh edges are candidate pairs (virtual pairs are not implemented). The normal and
 ///      quality checks are local: they do not prevent self-intersections between distant parts.
@@ -250,4 +262,9 @@ struct DecimateResult
 ///      checks the mean distance is on par with vtkQuadricDecimation at 10% of the faces and
 ///      about 1% worse at 3% (which, unlike this, creates non-manifold edges).
 DecimateResult decimate(const TriangleMesh& input, const DecimateOptions& options);
+
+/// Same as above, for a caller that no longer needs its mesh: the input's triangle list is freed
+/// as soon as the working topology is built (12 bytes per input face off the peak); its points
+/// are read until the end. Afterwards `input` holds its points and no triangles.
+DecimateResult decimate(TriangleMesh&& input, const DecimateOptions& options);
 } // namespace um
