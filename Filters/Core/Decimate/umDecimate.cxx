@@ -2063,8 +2063,8 @@ void Decimator::parallelPhase(std::size_t target)
   }
   // Round 1 removes 90% of the reduction with the borders frozen. Those borders are a serial
   // bottleneck if left to the global pass, so round 2 cuts the vertex order half a range
-  // further (the old borders now lie inside the ranges) and removes 90% of what remains; the
-  // serial pass finishes the last 1%, the new borders and whatever the lanes could not do.
+  // further (the old borders now lie inside the ranges) and does the cheap pairs there (below
+  // the threshold computed next); the serial pass finishes the rest, new borders included.
   parallelRound(target, P, false, 0.9, std::numeric_limits<float>::infinity());
   if (LiveFaces <= target || H.empty())
   {
