@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <random>
@@ -599,6 +601,40 @@ TEST(Decimate, DegenerateAndUnreferencedInput)
   for (const Vec3& p : r.mesh.points)
     EXPECT_FALSE(p.x() == 5.0 && p.y() == 5.0);
   EXPECT_LE(r.mesh.triangles.size(), faces / 4);
+}
+
+// Poisson meshes have a few hundred zero-area triangles (mostly two coincident vertices). They
+// have no normal; while the normal check compared against it, every collapse whose ring held
+// one was refused and 16 of the 61 in this mesh reached its 10% output (90 of 343 in d11).
+TEST(Decimate, ZeroAreaInputFacesDoNotSurvive)
+{
+  const char* shared = std::getenv("URBANMESH_SHARED");
+  const std::string path =
+    std::string(shared ? shared : "") + "/data/meshes/ahn3_02533_poisson_d10.ply";
+  if (!shared || !std::ifstream(path))
+    GTEST_SKIP() << "shared data not found: " << path;
+  const TriangleMesh g = umtest::readPly(path);
+  auto zeroArea = [](const TriangleMesh& m)
+  {
+    std::size_t n = 0;
+    for (const auto& t : m.triangles)
+    {
+      const Vec3 a = m.points[t[1]] - m.points[t[0]], b = m.points[t[2]] - m.points[t[0]];
+      if (a.cross(b).squaredNorm() <= 1e-24 * a.squaredNorm() * b.squaredNorm() ||
+        a.cross(b).squaredNorm() == 0)
+        ++n;
+    }
+    return n;
+  };
+  ASSERT_GE(zeroArea(g), 40u);
+  DecimateOptions opt;
+  opt.targetReduction = 0.9;
+  const DecimateResult r = um::decimate(g, opt);
+  expectClean(r.mesh);
+  EXPECT_EQ(zeroArea(r.mesh), 0u);
+  const auto st = umtest::edgeStats(r.mesh);
+  EXPECT_EQ(st.nonManifold, 0u);
+  EXPECT_EQ(umtest::orientationConflicts(r.mesh), 0u);
 }
 
 TEST(Decimate, NonManifoldInputDoesNotGetWorse)
