@@ -31,6 +31,9 @@
 #ifdef __linux__
 #include <sys/mman.h>
 #endif
+#ifdef __GLIBC__
+#include <malloc.h> // malloc_trim
+#endif
 
 namespace um
 {
@@ -795,6 +798,18 @@ void Decimator::buildTopology()
     }
   }
   std::vector<std::int32_t>().swap(work);
+  // The input triangles are not read again: freeing them before the vertex records exist takes
+  // them off the peak.
+  if (ReleaseTriangles)
+  {
+    std::vector<Tri>().swap(*ReleaseTriangles);
+#ifdef __GLIBC__
+    // A block freed inside glibc's heap (not mmapped: the mmap threshold grows after earlier
+    // large frees) stays resident until trimmed; measured in the VTK filter on the 1.485M mesh:
+    // 145 instead of 136 bytes per input face at peak without this.
+    malloc_trim(0);
+#endif
+  }
 
   LiveFaces = NF;
   reserveHuge(V, NV);
@@ -2203,12 +2218,8 @@ DecimateResult Decimator::run()
   const auto tStart = std::chrono::steady_clock::now();
   validateInput();
   reportProgress(Opt.progress, 0.0);
-  buildTopology();
   const std::size_t inputTriangles = In.triangles.size();
-  if (ReleaseTriangles)
-  {
-    std::vector<Tri>().swap(*ReleaseTriangles);
-  }
+  buildTopology();
   if (Opt.maxNormalDeviationDeg > 0)
   {
     CosMax = std::cos(std::min(180.0, Opt.maxNormalDeviationDeg) * M_PI / 180.0);

@@ -1,4 +1,4 @@
-// um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix]
+// um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix] [--move] [--quality Q] [--normal DEG] [--boundary-weight W] [--partitions P] [--no-area]
 //                   [--virtual-pairs D (also turns the link condition and topology check off)]
 // Decimates a mesh to the given fractions of its faces (default 0.10 and 0.03) and prints time,
 // peak RSS (VmHWM), face counts, non-manifold edges and orientation conflicts.
@@ -140,6 +140,7 @@ int main(int argc, char** argv)
   int threads = 0;
   std::string outPrefix, evalPath;
   um::DecimateOptions base;
+  bool moveInput = false;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -160,6 +161,8 @@ int main(int argc, char** argv)
       base.preventNonManifold = false;
       base.preserveTopology = false;
     }
+    else if (a == "--move")
+      moveInput = true; // hand decimate() a copy by rvalue, as the VTK filter does
     else if (a == "--no-area")
       base.areaWeightedQuadrics = false;
     else if (a == "--eval" && i + 1 < argc)
@@ -198,7 +201,7 @@ int main(int argc, char** argv)
       opt.threads = threads;
       const double c0 = cpuSeconds();
       auto s = std::chrono::steady_clock::now();
-      um::DecimateResult r = um::decimate(mesh, opt);
+      um::DecimateResult r = moveInput ? um::decimate(um::TriangleMesh(mesh), opt) : um::decimate(mesh, opt);
       auto e = std::chrono::steady_clock::now();
       const double cpu = cpuSeconds() - c0;
       const auto st = umtest::edgeStats(r.mesh);
