@@ -34,12 +34,14 @@ inline void release(V& v)
   V().swap(v);
 }
 
-/// A sample is splatted at the deepest depth d at which its local density times the 3x3-cell
-/// footprint of a node (9 h_d^2) reaches kFootprintFactor * samplesPerNode. The factor was
-/// calibrated so that face counts match PCL's Poisson (PoissonRecon 4) for the same depth and
-/// samplesPerNode on the airborne clouds of the project (ahn3_02533: depth 10 / 1.5 and
-/// depth 11 / 0.5).
-constexpr double kFootprintFactor = 2.0;
+/// How many samples a node of size h "holds", per unit of sample density rho (samples per unit
+/// area): n = kNodeCount * rho * h^2. It is the value that PCL's Poisson (PoissonRecon 4), whose
+/// samplesPerNode we follow, measures on a uniformly sampled plane: its count is a kernel
+/// density estimate (quadratic B-spline weights over the 3x3x3 nodes around the sample, with a
+/// correction for sampling a surface applied to one of the three weights per axis), which for an
+/// axis-aligned plane averages (1.1140)^2 * 0.5842 = 0.725 rho h^2. On ahn3_02533 its count
+/// divided by our rho h^2 has median 0.73 (5th-95th percentile 0.62-0.85) at depth 8.
+constexpr double kNodeCount = 0.725;
 /// Value of the implicit function on the cube boundary with Dirichlet conditions.
 constexpr double kOutsideValue = 0.5;
 /// Neighbours of the kNN density estimate.
@@ -593,9 +595,12 @@ struct Reconstructor
     }
   }
 
-  // Sample depths and areas from a kNN density estimate (smoothed over the neighbourhood):
-  // a sample goes to the deepest depth d at which (local density) * 9 h_d^2 - the samples on
-  // the 3x3-cell footprint of a node - is at least kFootprintFactor * samplesPerNode.
+  // Sample depths and areas from a kNN density estimate (smoothed over the neighbourhood). A
+  // sample's depth is the shallowest d (>= fullDepth, <= depth) whose node holds at most
+  // samplesPerNode samples (kNodeCount * rho * h_d^2 <= samplesPerNode): PCL computes the
+  // continuous depth at which a node holds exactly samplesPerNode samples and refines the tree
+  // to the next integer depth (its "top depth"): the sample's node holds between
+  // samplesPerNode / 4 and samplesPerNode samples (unless clamped to fullDepth or depth).
   void sampleDepths()
   {
     const std::size_t n = P.size();
@@ -641,8 +646,8 @@ struct Reconstructor
       int d = L0;
       while (d < D)
       {
-        const double h = 1.0 / (1 << (d + 1));
-        if (smooth[i] * 9.0 * h * h < kFootprintFactor * opt.samplesPerNode)
+        const double h = 1.0 / (1 << d);
+        if (kNodeCount * smooth[i] * h * h <= opt.samplesPerNode)
         {
           break;
         }

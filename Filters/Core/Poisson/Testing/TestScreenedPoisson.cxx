@@ -60,7 +60,9 @@ TEST(Poisson, SphereExactNormalsIsCloseClosedManifold)
   const Cloud c = umtest::sphere(12000, kCentre, 1.0);
   for (int depth : { 6, 7 })
   {
-    const um::PoissonResult r = run(c, depth, 0, 1.0);
+    // 12000 samples on the unit sphere in a cube of edge 2.2: a depth-6 node holds about 0.8
+    // samples (samples per node as PCL counts them), so depth 7 needs samplesPerNode below that
+    const um::PoissonResult r = run(c, depth, 0, 0.5);
     EXPECT_EQ(r.maxDepthUsed, depth);
     ASSERT_GT(r.mesh.triangles.size(), 1000u);
     expectWatertight(r.mesh);
