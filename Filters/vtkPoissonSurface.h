@@ -53,8 +53,9 @@ public:
 
   ///@{
   /**
-   * Minimum number of samples in an octree node before it is refined further; larger values
-   * smooth noisy data. Default 1.5.
+   * An octree node is refined only while it holds more than this many samples, counted as
+   * PCL's pcl::Poisson (PoissonRecon 4) counts them, so the same value gives about the same
+   * octree depths as PCL; larger values smooth noisy data. Default 1.5.
    */
   vtkSetClampMacro(SamplesPerNode, double, 0.0, 1000.0);
   vtkGetMacro(SamplesPerNode, double);

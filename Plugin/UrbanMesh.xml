@@ -23,7 +23,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="SamplesPerNode" label="Samples Per Node" command="SetSamplesPerNode" number_of_elements="1" default_values="1.5">
         <DoubleRangeDomain name="range" min="0" max="20"/>
-        <Documentation>Minimum number of samples in an octree node before it is refined. Larger values smooth noisy scans, smaller ones keep detail (0.5 at depth 11 gives seed-scale meshes).</Documentation>
+        <Documentation>An octree node is refined only while it holds more than this many samples (counted as in PCL's Poisson, so the same value gives about the same depths). Larger values smooth noisy scans, smaller ones keep detail (0.5 at depth 11 gives seed-scale meshes).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="PointWeight" label="Point Weight" command="SetPointWeight" number_of_elements="1" default_values="4">
         <DoubleRangeDomain name="range" min="0" max="100"/>

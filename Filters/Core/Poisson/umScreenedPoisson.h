@@ -11,7 +11,9 @@ namespace um
 struct PoissonOptions
 {
   int depth = 8;               ///< maximum octree depth, 1..12
-  double samplesPerNode = 1.5; ///< minimum samples per octree node (adaptive depth), > 0
+  /// adaptive depth, > 0: a sample lives at the shallowest depth whose node holds at most this
+  /// many samples (counted as PCL's pcl::Poisson counts them), see README.md
+  double samplesPerNode = 1.5;
   double pointWeight = 4.0;    ///< screening weight (Kazhdan-Hoppe alpha), >= 0
   double scale = 1.1;          ///< reconstruction cube / bounding cube of samples, >= 1
   bool outputNormals = false;  ///< from the gradient of the implicit function
@@ -43,10 +45,11 @@ struct PoissonResult
 /// Method (details in README.md next to this header):
 ///  - points are recentred and scaled into the unit cube (so UTM offsets and any units work;
 ///    the mesh is put back in place);
-///  - adaptive octree: complete down to `fullDepth`; below, each sample has a depth: the deepest
-///    at which its local density (kNN estimate, smoothed over the neighbourhood) times the
-///    3x3-cell footprint of a node reaches 2 * samplesPerNode (calibrated to PCL's face counts);
-///    cells around deeper samples are refined;
+///  - adaptive octree: complete down to `fullDepth`; below, each sample has a depth: the
+///    shallowest at which its node holds at most samplesPerNode samples, a node of size h
+///    holding 0.725 * rho * h^2 of them (rho: kNN density, smoothed over the neighbourhood; 0.725
+///    is what PCL's kernel count gives on a uniformly sampled plane, so depths follow PCL's
+///    pcl::Poisson for the same samplesPerNode); cells around deeper samples are refined;
 ///  - finite elements: continuous piecewise-trilinear (degree-1 B-spline) functions on the
 ///    octree, hanging nodes taking the coarser level's value;
 ///  - vector field: each normal, weighted by the area its sample stands for, splatted
