@@ -1077,7 +1077,9 @@ struct Reconstructor
       {
         release(vco); // the finest level needs no prolonged splats any more
       }
-      releaseMemory();
+      // no malloc_trim between levels: a level's buffers mostly reuse the pages the previous,
+      // smaller level freed; trimming them cost about 1 s of CPU (page faults, ahn3_02533 at
+      // depth 10) to save 6 MB of peak (16 MB at depth 11)
       const Screening S = screening(L);
       Solver solver{ st, L, S, threads, {} };
       const bool full = d <= L0;
