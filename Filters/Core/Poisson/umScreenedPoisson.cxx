@@ -173,6 +173,14 @@ public:
 
   std::size_t bytes() const { return Dense.capacity() * 4 + Bricks.bytes(); }
 
+  /// Two-step lookup for many keys of the same few bricks: brick(key >> 9) once, then
+  /// inBrick(b, key) for each key of that brick (b >= 0).
+  std::int32_t brick(u64 brickKey) const { return Bricks.find(brickKey); }
+  std::int32_t inBrick(std::int32_t b, u64 key) const
+  {
+    return Dense[std::size_t(b) * 512 + (key & 511)];
+  }
+
 private:
   KeyIndex Bricks;
   std::vector<std::int32_t> Dense;
@@ -742,13 +750,38 @@ struct Reconstructor
       [&](std::size_t i) {
         const I3 c = demorton(L.nodes[i]);
         std::int32_t* row = &L.nbr[i * 27];
+        // the 3x3x3 block spans at most 2 bricks per axis: look each brick up once (lazily),
+        // not each of the 26 neighbours through the hash
+        int lo[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = (c[a] + 7) / 8 - 1; // brick of c - 1 (floor division, c - 1 may be -1)
+        }
+        std::int32_t brickIdx[8] = { -2, -2, -2, -2, -2, -2, -2, -2 }; // -2: not looked up yet
         for (int dz = -1; dz <= 1; ++dz)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
             {
-              row[offsetIndex(dx, dy, dz)] = (dx || dy || dz)
-                ? L.findNode({ c[0] + dx, c[1] + dy, c[2] + dz })
-                : static_cast<std::int32_t>(i);
+              const I3 q{ c[0] + dx, c[1] + dy, c[2] + dz };
+              std::int32_t v = -1;
+              if (!(dx || dy || dz))
+              {
+                v = static_cast<std::int32_t>(i);
+              }
+              else if (L.inNodes(q))
+              {
+                const I3 bq{ q[0] >> 3, q[1] >> 3, q[2] >> 3 };
+                const int sel = (bq[0] - lo[0]) | ((bq[1] - lo[1]) << 1) | ((bq[2] - lo[2]) << 2);
+                if (brickIdx[sel] == -2)
+                {
+                  brickIdx[sel] = L.nodeIdx.brick(morton(bq));
+                }
+                if (brickIdx[sel] >= 0)
+                {
+                  v = L.nodeIdx.inBrick(brickIdx[sel], morton(q));
+                }
+              }
+              row[offsetIndex(dx, dy, dz)] = v;
             }
       },
       threads, 2048);
