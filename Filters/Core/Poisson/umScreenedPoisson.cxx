@@ -34,12 +34,14 @@ inline void release(V& v)
   V().swap(v);
 }
 
-/// A sample is splatted at the deepest depth d at which its local density times the 3x3-cell
-/// footprint of a node (9 h_d^2) reaches kFootprintFactor * samplesPerNode. The factor was
-/// calibrated so that face counts match PCL's Poisson (PoissonRecon 4) for the same depth and
-/// samplesPerNode on the airborne clouds of the project (ahn3_02533: depth 10 / 1.5 and
-/// depth 11 / 0.5).
-constexpr double kFootprintFactor = 2.0;
+/// How many samples a node of size h "holds", per unit of sample density rho (samples per unit
+/// area): n = kNodeCount * rho * h^2. It is the value that PCL's Poisson (PoissonRecon 4), whose
+/// samplesPerNode we follow, measures on a uniformly sampled plane: its count is a kernel
+/// density estimate (quadratic B-spline weights over the 3x3x3 nodes around the sample, with a
+/// correction for sampling a surface applied to one of the three weights per axis), which for an
+/// axis-aligned plane averages (1.1140)^2 * 0.5842 = 0.725 rho h^2. On ahn3_02533 its count
+/// divided by our rho h^2 has median 0.73 (5th-95th percentile 0.62-0.85) at depth 8.
+constexpr double kNodeCount = 0.725;
 /// Value of the implicit function on the cube boundary with Dirichlet conditions.
 constexpr double kOutsideValue = 0.5;
 /// Neighbours of the kNN density estimate.
@@ -171,42 +173,56 @@ public:
 
   std::size_t bytes() const { return Dense.capacity() * 4 + Bricks.bytes(); }
 
+  /// Two-step lookup for many keys of the same few bricks: brick(key >> 9) once, then
+  /// inBrick(b, key) for each key of that brick (b >= 0).
+  std::int32_t brick(u64 brickKey) const { return Bricks.find(brickKey); }
+  std::int32_t inBrick(std::int32_t b, u64 key) const
+  {
+    return Dense[std::size_t(b) * 512 + (key & 511)];
+  }
+
 private:
   KeyIndex Bricks;
   std::vector<std::int32_t> Dense;
 };
 
-/// Sorts 64-bit keys on several threads: fixed pieces sorted in parallel, merged pairwise.
-/// The result is the unique sorted order, whatever the thread count.
-void parallelSort(std::vector<u64>& v, int threads)
+/// Sorts 64-bit keys (Morton codes of at most 3 * 13 bits here): LSD radix sort, 16 bits a
+/// pass, only as many passes as the largest key needs. About 4x faster than std::sort on the
+/// millions of node keys of a level; the sorted order is unique, so the result is the same as
+/// any other sort's.
+void sortKeys(std::vector<u64>& v)
 {
-  const std::size_t n = v.size(), pieces = 8;
-  if (n < 65536 || threads <= 1)
+  const std::size_t n = v.size();
+  if (n < 4096)
   {
     std::sort(v.begin(), v.end());
     return;
   }
-  std::vector<std::size_t> bound(pieces + 1);
-  for (std::size_t k = 0; k <= pieces; ++k)
+  u64 maxKey = 0;
+  for (u64 k : v)
   {
-    bound[k] = n * k / pieces;
+    maxKey = std::max(maxKey, k);
   }
-  parallelFor(
-    pieces, [&](std::size_t k) { std::sort(v.begin() + bound[k], v.begin() + bound[k + 1]); },
-    threads, 1);
   std::vector<u64> tmp(n);
-  for (std::size_t width = 1; width < pieces; width *= 2)
+  std::vector<std::uint32_t> count(1u << 16);
+  for (int shift = 0; shift < 64 && (maxKey >> shift) != 0; shift += 16)
   {
-    const std::size_t pairs = (pieces + 2 * width - 1) / (2 * width);
-    parallelFor(
-      pairs,
-      [&](std::size_t p) {
-        const std::size_t a = bound[2 * p * width];
-        const std::size_t m = bound[std::min(pieces, (2 * p + 1) * width)];
-        const std::size_t e = bound[std::min(pieces, (2 * p + 2) * width)];
-        std::merge(v.begin() + a, v.begin() + m, v.begin() + m, v.begin() + e, tmp.begin() + a);
-      },
-      threads, 1);
+    std::fill(count.begin(), count.end(), 0u);
+    for (u64 k : v)
+    {
+      ++count[(k >> shift) & 0xFFFF];
+    }
+    std::uint32_t sum = 0;
+    for (std::uint32_t& c : count)
+    {
+      const std::uint32_t t = c;
+      c = sum;
+      sum += t;
+    }
+    for (u64 k : v)
+    {
+      tmp[count[(k >> shift) & 0xFFFF]++] = k;
+    }
     v.swap(tmp);
   }
 }
@@ -593,9 +609,12 @@ struct Reconstructor
     }
   }
 
-  // Sample depths and areas from a kNN density estimate (smoothed over the neighbourhood):
-  // a sample goes to the deepest depth d at which (local density) * 9 h_d^2 - the samples on
-  // the 3x3-cell footprint of a node - is at least kFootprintFactor * samplesPerNode.
+  // Sample depths and areas from a kNN density estimate (smoothed over the neighbourhood). A
+  // sample's depth is the shallowest d (>= fullDepth, <= depth) whose node holds at most
+  // samplesPerNode samples (kNodeCount * rho * h_d^2 <= samplesPerNode): PCL computes the
+  // continuous depth at which a node holds exactly samplesPerNode samples and refines the tree
+  // to the next integer depth (its "top depth"): the sample's node holds between
+  // samplesPerNode / 4 and samplesPerNode samples (unless clamped to fullDepth or depth).
   void sampleDepths()
   {
     const std::size_t n = P.size();
@@ -641,8 +660,8 @@ struct Reconstructor
       int d = L0;
       while (d < D)
       {
-        const double h = 1.0 / (1 << (d + 1));
-        if (smooth[i] * 9.0 * h * h < kFootprintFactor * opt.samplesPerNode)
+        const double h = 1.0 / (1 << d);
+        if (kNodeCount * smooth[i] * h * h <= opt.samplesPerNode)
         {
           break;
         }
@@ -682,7 +701,7 @@ struct Reconstructor
             keys.push_back(morton({ c[0] + i, c[1] + j, c[2] + k }));
           }
     }
-    parallelSort(keys, threads);
+    sortKeys(keys);
     // a node is active when all its in-domain adjacent cells exist: count them by run length
     std::vector<u64> act, ghost;
     for (std::size_t i = 0; i < keys.size();)
@@ -731,13 +750,38 @@ struct Reconstructor
       [&](std::size_t i) {
         const I3 c = demorton(L.nodes[i]);
         std::int32_t* row = &L.nbr[i * 27];
+        // the 3x3x3 block spans at most 2 bricks per axis: look each brick up once (lazily),
+        // not each of the 26 neighbours through the hash
+        int lo[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = (c[a] + 7) / 8 - 1; // brick of c - 1 (floor division, c - 1 may be -1)
+        }
+        std::int32_t brickIdx[8] = { -2, -2, -2, -2, -2, -2, -2, -2 }; // -2: not looked up yet
         for (int dz = -1; dz <= 1; ++dz)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
             {
-              row[offsetIndex(dx, dy, dz)] = (dx || dy || dz)
-                ? L.findNode({ c[0] + dx, c[1] + dy, c[2] + dz })
-                : static_cast<std::int32_t>(i);
+              const I3 q{ c[0] + dx, c[1] + dy, c[2] + dz };
+              std::int32_t v = -1;
+              if (!(dx || dy || dz))
+              {
+                v = static_cast<std::int32_t>(i);
+              }
+              else if (L.inNodes(q))
+              {
+                const I3 bq{ q[0] >> 3, q[1] >> 3, q[2] >> 3 };
+                const int sel = (bq[0] - lo[0]) | ((bq[1] - lo[1]) << 1) | ((bq[2] - lo[2]) << 2);
+                if (brickIdx[sel] == -2)
+                {
+                  brickIdx[sel] = L.nodeIdx.brick(morton(bq));
+                }
+                if (brickIdx[sel] >= 0)
+                {
+                  v = L.nodeIdx.inBrick(brickIdx[sel], morton(q));
+                }
+              }
+              row[offsetIndex(dx, dy, dz)] = v;
             }
       },
       threads, 2048);
@@ -819,7 +863,7 @@ struct Reconstructor
                 mark.push_back(morton({ cand[0][i], cand[1][j], cand[2][k] }));
               }
         }
-        parallelSort(mark, threads);
+        sortKeys(mark);
         mark.erase(std::unique(mark.begin(), mark.end()), mark.end());
         for (u64 m : mark)
         {
@@ -1072,7 +1116,9 @@ struct Reconstructor
       {
         release(vco); // the finest level needs no prolonged splats any more
       }
-      releaseMemory();
+      // no malloc_trim between levels: a level's buffers mostly reuse the pages the previous,
+      // smaller level freed; trimming them cost about 1 s of CPU (page faults, ahn3_02533 at
+      // depth 10) to save 6 MB of peak (16 MB at depth 11)
       const Screening S = screening(L);
       Solver solver{ st, L, S, threads, {} };
       const bool full = d <= L0;
