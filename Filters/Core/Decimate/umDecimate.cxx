@@ -200,6 +200,9 @@ inline double triQuality(const Vec3& a, const Vec3& b, const Vec3& c, double are
 // (position, list head, mark, partner, flags).
 struct alignas(64) Vertex
 {
+  // No zeroing on construction: buildTopology() sets every field in a parallel loop (and
+  // computeQuadrics() the quadric), which is also where the pages are first touched.
+  Vertex() {}
   Vec3 p;
   std::int32_t head;    // first corner of the vertex's corner list, -1 none
   std::uint32_t mark;   // scratch stamp of the serial phase
