@@ -18,7 +18,7 @@ case "$flavour" in
     remove=(python3-vtk9 libvtk9-dev libpcl-dev libvtk9-qt-dev)
     cmake_flavour=ParaView ;;
   vtk)
-    want=("${common[@]}" libvtk9-dev python3-vtk9 libpcl-dev libcgal-dev)
+    want=("${common[@]}" libvtk9-dev python3-vtk9 python3-numpy libpcl-dev libcgal-dev)
     remove=(python3-paraview)
     cmake_flavour=VTK ;;
   *)
