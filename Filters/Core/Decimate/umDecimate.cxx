@@ -528,6 +528,17 @@ private:
   void bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const;
   void considerCorner(
     std::int32_t v, const Face& fc, std::int32_t k, float& bk, std::int32_t& bp) const;
+  // Same for the virtual pair entry e of v (partner x).
+  void considerVirtual(
+    std::int32_t v, std::int32_t e, std::int32_t x, float& bk, std::int32_t& bp) const
+  {
+    const float kx = keyOf(VE[e].cost, v, x);
+    if (kx < bk || (kx == bk && x < bp))
+    {
+      bk = kx;
+      bp = x;
+    }
+  }
   void refreshAllCosts(bool onlyBlocked = false);
   Reason check(std::int32_t u, std::int32_t w, const Vec3& p);
   void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
@@ -1431,16 +1442,8 @@ void Decimator::bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const
     [&](std::int32_t, std::int32_t f, std::int32_t k) { considerCorner(v, F[f], k, bk, bp); });
   if (Virtual)
   {
-    walkVirtualConst(v,
-      [&](std::int32_t e, std::int32_t x)
-      {
-        const float kx = keyOf(VE[e].cost, v, x);
-        if (kx < bk || (kx == bk && x < bp))
-        {
-          bk = kx;
-          bp = x;
-        }
-      });
+    walkVirtualConst(
+      v, [&](std::int32_t e, std::int32_t x) { considerVirtual(v, e, x, bk, bp); });
   }
 }
 
@@ -1454,16 +1457,8 @@ void Decimator::recompute(std::int32_t v)
     { considerCorner(v, F[f], k, best, bp); });
   if (Virtual)
   {
-    walkVirtual(v,
-      [&](std::int32_t e, std::int32_t x)
-      {
-        const float kx = keyOf(VE[e].cost, v, x);
-        if (kx < best || (kx == best && x < bp))
-        {
-          best = kx;
-          bp = x;
-        }
-      });
+    walkVirtual(
+      v, [&](std::int32_t e, std::int32_t x) { considerVirtual(v, e, x, best, bp); });
   }
   V[v].partner = bp;
   if (bp >= 0 && best < std::numeric_limits<float>::infinity())

@@ -69,6 +69,24 @@ void expectSourcesConsistent(const TriangleMesh& in, const DecimateResult& r)
       EXPECT_TRUE(samePoint(r.mesh.points[i], in.points[r.sourceA[i]]));
   }
 }
+
+// Adds uniform noise in [-a, a] to every coordinate (seeded: the same mesh every run).
+void jitter(TriangleMesh& m, unsigned seed, double a)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> noise(-a, a);
+  for (auto& p : m.points)
+    p += Vec3(noise(rng), noise(rng), noise(rng));
+}
+
+// A mask marking every k-th point.
+std::vector<std::uint8_t> everyNth(std::size_t n, std::size_t k)
+{
+  std::vector<std::uint8_t> mask(n, 0);
+  for (std::size_t i = 0; i < n; i += k)
+    mask[i] = 1;
+  return mask;
+}
 } // namespace
 
 TEST(Decimate, CubeToCorners)
@@ -466,13 +484,8 @@ TEST(Decimate, MaxErrorStopsEarly)
 TEST(Decimate, Deterministic)
 {
   TriangleMesh s = umtest::icosphere(5);
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> noise(-0.003, 0.003);
-  for (auto& p : s.points)
-    p += Vec3(noise(rng), noise(rng), noise(rng));
-  std::vector<std::uint8_t> mask(s.points.size(), 0);
-  for (std::size_t i = 0; i < mask.size(); i += 5)
-    mask[i] = 1;
+  jitter(s, 1, 0.003);
+  const std::vector<std::uint8_t> mask = everyNth(s.points.size(), 5);
   for (const int partitions : { 1, 4 })
   {
     DecimateOptions opt;
@@ -794,13 +807,8 @@ TEST(Decimate, VirtualPairsJoinSeparateParts)
 TEST(Decimate, VirtualPairsDeterministic)
 {
   TriangleMesh g = twoCubes(0.1);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> noise(-0.01, 0.01);
-  for (auto& p : g.points)
-    p += Vec3(noise(rng), noise(rng), noise(rng));
-  std::vector<std::uint8_t> mask(g.points.size(), 0);
-  for (std::size_t i = 0; i < mask.size(); i += 7)
-    mask[i] = 1;
+  jitter(g, 5, 0.01);
+  const std::vector<std::uint8_t> mask = everyNth(g.points.size(), 7);
   DecimateOptions opt = virtualOptions(0.6); // also the diagonals across the gap
   opt.targetFaces = -1;
   opt.targetReduction = 0.9;
