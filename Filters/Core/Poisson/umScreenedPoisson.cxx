@@ -27,6 +27,37 @@ namespace
 {
 using u64 = std::uint64_t;
 
+/// Allocator whose value-less construct() leaves the element uninitialised, so resize() does
+/// not zero-fill. For scratch arrays that are fully overwritten right after resizing: the fill
+/// would be a serial first touch of fresh pages (page faults are expensive in VMs), the
+/// overwrite touches them anyway, in parallel.
+template <class T>
+struct NoInitAlloc : std::allocator<T>
+{
+  template <class U>
+  struct rebind
+  {
+    using other = NoInitAlloc<U>;
+  };
+  NoInitAlloc() = default;
+  template <class U>
+  NoInitAlloc(const NoInitAlloc<U>&) noexcept
+  {
+  }
+  template <class U>
+  void construct(U* ptr) noexcept
+  {
+    ::new (static_cast<void*>(ptr)) U;
+  }
+  template <class U, class... A>
+  void construct(U* ptr, A&&... args)
+  {
+    ::new (static_cast<void*>(ptr)) U(std::forward<A>(args)...);
+  }
+};
+template <class T>
+using ScratchVec = std::vector<T, NoInitAlloc<T>>;
+
 /// Releases a vector's storage (`v = {}` would only clear it and keep the capacity).
 template <class V>
 inline void release(V& v)
@@ -242,7 +273,7 @@ struct Level
   BrickIndex nodeIdx;
   std::vector<std::uint8_t> active; // all adjacent in-domain cells are in this level
   std::vector<std::uint8_t> combo;  // boundary case 0..26 (13: interior)
-  std::vector<std::int32_t> nbr;    // 27 per active node, -1 when absent
+  ScratchVec<std::int32_t> nbr;     // 27 per active node, -1 when absent
   std::vector<double> x;            // nodal values of the implicit function
   std::vector<double> b;            // right-hand side
 
@@ -361,7 +392,8 @@ inline void forCoarseParents(const Level& coarse, const I3& f, Fn&& fn)
 }
 
 // deterministic dot product of the first n entries (fixed chunks, chunk-ordered sum)
-double dotN(const std::vector<double>& a, const std::vector<double>& b, std::size_t n, int threads)
+template <class VA, class VB>
+double dotN(const VA& a, const VB& b, std::size_t n, int threads)
 {
   const std::size_t grain = 8192;
   std::vector<double> part(chunkCount(n, grain), 0.0);
@@ -389,11 +421,19 @@ double dotN(const std::vector<double>& a, const std::vector<double>& b, std::siz
 struct Screening
 {
   double alpha = 0;
-  std::vector<std::int32_t> corner; // 8 per included sample
-  std::vector<float> weight;        // 8 per included sample
-  std::vector<double> sampleW;      // per included sample: alpha * area
+  ScratchVec<std::int32_t> corner;  // 8 per included sample
+  ScratchVec<float> weight;         // 8 per included sample
+  ScratchVec<double> sampleW;       // per included sample: alpha * area
   std::vector<std::uint32_t> start; // per node: CSR start into entries
-  std::vector<std::uint32_t> entry; // included-sample*8 + corner
+  ScratchVec<std::uint32_t> entry;  // included-sample*8 + corner
+};
+
+/// CG work arrays, kept across the levels of the cascadic solve: each level is larger than the
+/// previous one, so with fresh vectors every level would fault in new pages; reserved once
+/// for the largest level, the pages of the smaller levels are reused.
+struct SolverWork
+{
+  ScratchVec<double> sval, diag, r, p, q;
 };
 
 struct Solver
@@ -402,12 +442,14 @@ struct Solver
   Level& L;
   const Screening& S;
   int threads;
-  std::vector<double> sval; // per included sample
+  SolverWork& ws;
 
-  void apply(const std::vector<double>& v, std::vector<double>& out)
+  template <class V, class Out>
+  void apply(const V& v, Out& out)
   {
     const std::size_t ns = S.sampleW.size();
-    sval.resize(ns);
+    ScratchVec<double>& sval = ws.sval;
+    sval.resize(ns); // fully overwritten below
     parallelFor(
       ns,
       [&](std::size_t s) {
@@ -448,7 +490,13 @@ struct Solver
     // active nodes come first: CG vectors live on [0, na); p is padded with zeros on the
     // hanging nodes so the stencil can read it there
     const std::size_t na = L.nActive;
-    std::vector<double> diag(na, 1.0), r(na), p(L.nodes.size(), 0.0), q(na);
+    // diag, r and q are fully overwritten before use; p only needs zeros on the hanging nodes
+    ScratchVec<double>&diag = ws.diag, &r = ws.r, &p = ws.p, &q = ws.q;
+    diag.resize(na);
+    r.resize(na);
+    q.resize(na);
+    p.resize(L.nodes.size());
+    std::fill(p.begin() + na, p.end(), 0.0);
     parallelFor(
       na,
       [&](std::size_t i) {
@@ -744,7 +792,7 @@ struct Reconstructor
   /// 27-neighbour tables of the active nodes (built per level when needed, then released).
   void buildNbr(Level& L)
   {
-    L.nbr.assign(L.nActive * 27, -1);
+    L.nbr.resize(L.nActive * 27); // every entry is written below
     parallelFor(
       L.nActive,
       [&](std::size_t i) {
@@ -978,6 +1026,7 @@ struct Reconstructor
     Screening S;
     S.alpha = opt.pointWeight * double(1 << L.depth);
     std::vector<std::uint32_t> inc;
+    inc.reserve(P.size());
     for (std::size_t s = 0; s < P.size(); ++s)
     {
       if (L.findCell(cellAt(static_cast<int>(s), L.depth)) >= 0)
@@ -1053,6 +1102,24 @@ struct Reconstructor
   void solve()
   {
     std::vector<Vec3> vco(lv[0].nodes.size(), Vec3::Zero()), vnext, tot;
+    // work arrays and the neighbour table are reused from level to level (reserved for the
+    // largest level), so each level faults in only the pages the smaller ones did not touch
+    SolverWork work;
+    ScratchVec<std::int32_t> nbrPool;
+    {
+      std::size_t maxActive = 0, maxNodes = 0;
+      for (const Level& L : lv)
+      {
+        maxActive = std::max(maxActive, L.nActive);
+        maxNodes = std::max(maxNodes, L.nodes.size());
+      }
+      work.diag.reserve(maxActive);
+      work.r.reserve(maxActive);
+      work.q.reserve(maxActive);
+      work.p.reserve(maxNodes);
+      work.sval.reserve(P.size());
+      nbrPool.reserve(maxActive * 27);
+    }
     for (int d = 0; d <= D; ++d)
     {
       Level& L = lv[d];
@@ -1091,6 +1158,7 @@ struct Reconstructor
       {
         release(tot);
       }
+      L.nbr.swap(nbrPool);
       buildNbr(L);
       const Stencils st(L.h);
       {
@@ -1120,7 +1188,7 @@ struct Reconstructor
       // smaller level freed; trimming them cost about 1 s of CPU (page faults, ahn3_02533 at
       // depth 10) to save 6 MB of peak (16 MB at depth 11)
       const Screening S = screening(L);
-      Solver solver{ st, L, S, threads, {} };
+      Solver solver{ st, L, S, threads, work };
       const bool full = d <= L0;
       const int its = solver.solve(full ? 2000 : opt.cgIterations, full ? 1e-7 : opt.cgTolerance);
       if (std::getenv("UM_POISSON_VERBOSE"))
@@ -1133,7 +1201,8 @@ struct Reconstructor
       }
       const double before = rssMB();
       release(L.b);
-      release(L.nbr); // not needed after the level's solve
+      L.nbr.swap(nbrPool); // not needed after the level's solve: back to the pool
+      release(L.nbr);
       if (std::getenv("UM_POISSON_VERBOSE"))
       {
         std::fprintf(stderr, "[poisson]   rss at end of level %d: %.1f -> %.1f MB\n", d, before, rssMB());
