@@ -124,7 +124,9 @@ public:
     }
     Shift = 64 - bits;
     Mask = (u64(1) << bits) - 1;
-    Keys.assign(std::size_t(1) << bits, 0);
+    // Keys is only read where Vals marks a used slot: no need to zero it
+    Keys.clear();
+    Keys.resize(std::size_t(1) << bits);
     Vals.assign(std::size_t(1) << bits, -1);
     for (std::size_t i = 0; i < keys.size(); ++i)
     {
@@ -163,7 +165,7 @@ public:
 
 private:
   u64 slot(u64 k) const { return (k * 0x9E3779B97F4A7C15ULL) >> Shift; }
-  std::vector<u64> Keys;
+  ScratchVec<u64> Keys;
   std::vector<std::int32_t> Vals;
   int Shift = 60;
   u64 Mask = 15;
@@ -175,7 +177,7 @@ class BrickIndex
 {
 public:
   /// @param keys Morton keys (any order), value = position in the array
-  void build(const std::vector<u64>& keys)
+  void build(const std::vector<u64>& keys, int threads)
   {
     std::vector<u64> bricks;
     bricks.reserve(keys.size() / 64 + 1);
@@ -190,11 +192,14 @@ public:
     bricks.erase(std::unique(bricks.begin(), bricks.end()), bricks.end());
     Bricks.build(bricks);
     Dense.assign(bricks.size() * 512, -1);
-    for (std::size_t i = 0; i < keys.size(); ++i)
-    {
-      const std::int32_t b = Bricks.find(keys[i] >> 9);
-      Dense[std::size_t(b) * 512 + (keys[i] & 511)] = static_cast<std::int32_t>(i);
-    }
+    // keys are unique, so every key has its own slot: a race-free parallel fill
+    parallelFor(
+      keys.size(),
+      [&](std::size_t i) {
+        const std::int32_t b = Bricks.find(keys[i] >> 9);
+        Dense[std::size_t(b) * 512 + (keys[i] & 511)] = static_cast<std::int32_t>(i);
+      },
+      threads, 8192);
   }
   std::int32_t find(u64 key) const
   {
@@ -221,7 +226,8 @@ private:
 /// pass, only as many passes as the largest key needs. About 4x faster than std::sort on the
 /// millions of node keys of a level; the sorted order is unique, so the result is the same as
 /// any other sort's.
-void sortKeys(std::vector<u64>& v)
+template <class V>
+void sortKeys(V& v)
 {
   const std::size_t n = v.size();
   if (n < 4096)
@@ -234,14 +240,17 @@ void sortKeys(std::vector<u64>& v)
   {
     maxKey = std::max(maxKey, k);
   }
-  std::vector<u64> tmp(n);
+  // the buffer is fully overwritten by each pass: not zero-filled
+  ScratchVec<u64> tmp(n);
   std::vector<std::uint32_t> count(1u << 16);
+  u64* src = v.data();
+  u64* dst = tmp.data();
   for (int shift = 0; shift < 64 && (maxKey >> shift) != 0; shift += 16)
   {
     std::fill(count.begin(), count.end(), 0u);
-    for (u64 k : v)
+    for (std::size_t i = 0; i < n; ++i)
     {
-      ++count[(k >> shift) & 0xFFFF];
+      ++count[(src[i] >> shift) & 0xFFFF];
     }
     std::uint32_t sum = 0;
     for (std::uint32_t& c : count)
@@ -250,11 +259,16 @@ void sortKeys(std::vector<u64>& v)
       c = sum;
       sum += t;
     }
-    for (u64 k : v)
+    for (std::size_t i = 0; i < n; ++i)
     {
-      tmp[count[(k >> shift) & 0xFFFF]++] = k;
+      const u64 k = src[i];
+      dst[count[(k >> shift) & 0xFFFF]++] = k;
     }
-    v.swap(tmp);
+    std::swap(src, dst);
+  }
+  if (src != v.data())
+  {
+    std::copy(src, src + n, v.data()); // odd number of passes
   }
 }
 
@@ -377,11 +391,26 @@ inline void forCoarseParents(const Level& coarse, const I3& f, Fn&& fn)
       n[a] = 2;
     }
   }
+  // the (up to 8) parents mostly share one 8x8x8 brick of the node index: remember the last
+  // brick looked up instead of hashing every parent (same indices as coarse.findNode)
+  u64 lastBrick = 0;
+  std::int32_t lastB = -2; // -2: nothing looked up yet
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i)
       {
-        const std::int32_t c = coarse.findNode({ lo[0] + i, lo[1] + j, lo[2] + k });
+        const I3 q{ lo[0] + i, lo[1] + j, lo[2] + k };
+        if (!coarse.inNodes(q))
+        {
+          continue;
+        }
+        const u64 key = morton(q);
+        if (lastB == -2 || (key >> 9) != lastBrick)
+        {
+          lastBrick = key >> 9;
+          lastB = coarse.nodeIdx.brick(lastBrick);
+        }
+        const std::int32_t c = lastB < 0 ? -1 : coarse.nodeIdx.inBrick(lastB, key);
         if (c >= 0)
         {
           const double w =
@@ -510,19 +539,15 @@ struct Solver
       },
       threads, 4096);
     apply(L.x, q);
-    for (std::size_t i = 0; i < na; ++i)
-    {
-      r[i] = L.b[i] - q[i];
-    }
+    parallelFor(
+      na, [&](std::size_t i) { r[i] = L.b[i] - q[i]; }, threads, 8192);
     const double bnorm = std::sqrt(dotN(L.b, L.b, na, threads));
     if (!(bnorm > 0))
     {
       return 0;
     }
-    for (std::size_t i = 0; i < na; ++i)
-    {
-      p[i] = r[i] / diag[i];
-    }
+    parallelFor(
+      na, [&](std::size_t i) { p[i] = r[i] / diag[i]; }, threads, 8192);
     double rz = dotN(r, p, na, threads);
     int it = 0;
     for (; it < maxIter; ++it)
@@ -737,21 +762,27 @@ struct Reconstructor
 
   void buildNodes(Level& L)
   {
-    std::vector<u64> keys;
-    keys.reserve(L.cells.size() * 8);
-    for (u64 ck : L.cells)
-    {
-      const I3 c = demorton(ck);
-      for (int k = 0; k < 2; ++k)
-        for (int j = 0; j < 2; ++j)
-          for (int i = 0; i < 2; ++i)
-          {
-            keys.push_back(morton({ c[0] + i, c[1] + j, c[2] + k }));
-          }
-    }
+    // 8 corner keys per cell, written in parallel (the buffer is fully overwritten: no fill)
+    ScratchVec<u64> keys(L.cells.size() * 8);
+    parallelFor(
+      L.cells.size(),
+      [&](std::size_t ci) {
+        const I3 c = demorton(L.cells[ci]);
+        u64* out = &keys[ci * 8];
+        for (int k = 0; k < 2; ++k)
+          for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 2; ++i)
+            {
+              *out++ = morton({ c[0] + i, c[1] + j, c[2] + k });
+            }
+      },
+      threads, 4096);
     sortKeys(keys);
-    // a node is active when all its in-domain adjacent cells exist: count them by run length
-    std::vector<u64> act, ghost;
+    // a node is active when all its in-domain adjacent cells exist: count them by run length.
+    // The unique keys are compacted in place (bit 63 marks active ones; keys use <= 39 bits),
+    // then split into the node array, sized once (no growing act/ghost vectors).
+    constexpr u64 kActive = u64(1) << 63;
+    std::size_t nu = 0, na = 0;
     for (std::size_t i = 0; i < keys.size();)
     {
       std::size_t j = i;
@@ -766,15 +797,19 @@ struct Reconstructor
         const bool onBoundary = c[a] == 0 || c[a] == L.res;
         expect *= !onBoundary ? 2 : (opt.neumannBoundary ? 1 : 1000); // Dirichlet: never active
       }
-      (static_cast<int>(j - i) == expect ? act : ghost).push_back(keys[i]);
+      const bool isActive = static_cast<int>(j - i) == expect;
+      na += isActive;
+      keys[nu++] = keys[i] | (isActive ? kActive : 0);
       i = j;
     }
+    L.nActive = na;
+    L.nodes.resize(nu);
+    for (std::size_t i = 0, a = 0, g = na; i < nu; ++i)
+    {
+      L.nodes[(keys[i] & kActive) ? a++ : g++] = keys[i] & ~kActive;
+    }
     release(keys);
-    L.nActive = act.size();
-    L.nodes.swap(act);
-    L.nodes.insert(L.nodes.end(), ghost.begin(), ghost.end());
-    release(ghost);
-    L.nodeIdx.build(L.nodes);
+    L.nodeIdx.build(L.nodes, threads);
     const std::size_t n = L.nodes.size();
     L.active.assign(n, 0);
     std::fill(L.active.begin(), L.active.begin() + L.nActive, 1);
@@ -789,49 +824,52 @@ struct Reconstructor
       threads, 4096);
   }
 
+  /// Indices of the 27 nodes around node i (at c) of L, in offsetIndex order, -1 when absent:
+  /// the same as L.findNode, row[13] = i.
+  static void neighbours27(const Level& L, std::size_t i, const I3& c, std::int32_t* row)
+  {
+    // the 3x3x3 block spans at most 2 bricks per axis: look each brick up once (lazily),
+    // not each of the 26 neighbours through the hash
+    int lo[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = (c[a] + 7) / 8 - 1; // brick of c - 1 (floor division, c - 1 may be -1)
+    }
+    std::int32_t brickIdx[8] = { -2, -2, -2, -2, -2, -2, -2, -2 }; // -2: not looked up yet
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          const I3 q{ c[0] + dx, c[1] + dy, c[2] + dz };
+          std::int32_t v = -1;
+          if (!(dx || dy || dz))
+          {
+            v = static_cast<std::int32_t>(i);
+          }
+          else if (L.inNodes(q))
+          {
+            const I3 bq{ q[0] >> 3, q[1] >> 3, q[2] >> 3 };
+            const int sel = (bq[0] - lo[0]) | ((bq[1] - lo[1]) << 1) | ((bq[2] - lo[2]) << 2);
+            if (brickIdx[sel] == -2)
+            {
+              brickIdx[sel] = L.nodeIdx.brick(morton(bq));
+            }
+            if (brickIdx[sel] >= 0)
+            {
+              v = L.nodeIdx.inBrick(brickIdx[sel], morton(q));
+            }
+          }
+          row[offsetIndex(dx, dy, dz)] = v;
+        }
+  }
+
   /// 27-neighbour tables of the active nodes (built per level when needed, then released).
   void buildNbr(Level& L)
   {
     L.nbr.resize(L.nActive * 27); // every entry is written below
     parallelFor(
       L.nActive,
-      [&](std::size_t i) {
-        const I3 c = demorton(L.nodes[i]);
-        std::int32_t* row = &L.nbr[i * 27];
-        // the 3x3x3 block spans at most 2 bricks per axis: look each brick up once (lazily),
-        // not each of the 26 neighbours through the hash
-        int lo[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          lo[a] = (c[a] + 7) / 8 - 1; // brick of c - 1 (floor division, c - 1 may be -1)
-        }
-        std::int32_t brickIdx[8] = { -2, -2, -2, -2, -2, -2, -2, -2 }; // -2: not looked up yet
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx)
-            {
-              const I3 q{ c[0] + dx, c[1] + dy, c[2] + dz };
-              std::int32_t v = -1;
-              if (!(dx || dy || dz))
-              {
-                v = static_cast<std::int32_t>(i);
-              }
-              else if (L.inNodes(q))
-              {
-                const I3 bq{ q[0] >> 3, q[1] >> 3, q[2] >> 3 };
-                const int sel = (bq[0] - lo[0]) | ((bq[1] - lo[1]) << 1) | ((bq[2] - lo[2]) << 2);
-                if (brickIdx[sel] == -2)
-                {
-                  brickIdx[sel] = L.nodeIdx.brick(morton(bq));
-                }
-                if (brickIdx[sel] >= 0)
-                {
-                  v = L.nodeIdx.inBrick(brickIdx[sel], morton(q));
-                }
-              }
-              row[offsetIndex(dx, dy, dz)] = v;
-            }
-      },
+      [&](std::size_t i) { neighbours27(L, i, demorton(L.nodes[i]), &L.nbr[i * 27]); },
       threads, 2048);
   }
 
@@ -860,6 +898,8 @@ struct Reconstructor
         // children of the refined cells of the coarser level (Morton order is preserved)
         const Level& C = lv[d - 1];
         L.cells.clear();
+        L.cells.reserve(8 * static_cast<std::size_t>(
+                              std::count(C.refined.begin(), C.refined.end(), std::uint8_t(1))));
         for (std::size_t i = 0; i < C.cells.size(); ++i)
         {
           if (C.refined[i])
@@ -871,13 +911,15 @@ struct Reconstructor
           }
         }
       }
-      L.cellIdx.build(L.cells);
+      L.cellIdx.build(L.cells, threads);
       L.refined.assign(L.cells.size(), d < L0 ? 1 : 0);
       if (d >= L0 && d < D)
       {
         // refine the parents of the 3x3x3 neighbourhood (at depth d+1) of every sample deeper
         // than d: the sample's depth-(d+1) cell then has all its corner nodes active.
         std::vector<u64> mark;
+        mark.reserve(8 * static_cast<std::size_t>(std::count_if(
+                           sdepth.begin(), sdepth.end(), [d](int sd) { return sd > d; })));
         const int fres = 1 << (d + 1);
         for (std::size_t s = 0; s < P.size(); ++s)
         {
@@ -937,6 +979,18 @@ struct Reconstructor
   void buildRhs()
   {
     splats.assign(D + 1, {});
+    {
+      // at most 8 entries per sample of a level: reserve instead of growing
+      std::vector<std::size_t> perDepth(D + 1, 0);
+      for (int sd : sdepth)
+      {
+        ++perDepth[sd];
+      }
+      for (int d = 0; d <= D; ++d)
+      {
+        splats[d].reserve(8 * perDepth[d]);
+      }
+    }
     for (std::size_t s = 0; s < P.size(); ++s)
     {
       const int d = sdepth[s];
@@ -990,12 +1044,13 @@ struct Reconstructor
       for (const auto& sp : splats[d])
       {
         const std::int32_t k = sp.first; // active, or a Dirichlet node on the cube boundary
-        const I3 c = demorton(L.nodes[k]);
+        std::int32_t row[27];
+        neighbours27(L, static_cast<std::size_t>(k), demorton(L.nodes[k]), row);
         for (int dz = -1; dz <= 1; ++dz)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
             {
-              const std::int32_t i = L.findNode({ c[0] + dx, c[1] + dy, c[2] + dz });
+              const std::int32_t i = row[offsetIndex(dx, dy, dz)];
               if (i >= 0)
               {
                 // G_ik with k at offset -(dx,dy,dz) from i
@@ -1618,6 +1673,15 @@ struct Reconstructor
   TriangleMesh extract()
   {
     std::vector<std::pair<int, u64>> leaves;
+    {
+      std::size_t nLeaves = 0;
+      for (int d = L0; d <= D; ++d)
+      {
+        nLeaves += static_cast<std::size_t>(
+          std::count(lv[d].refined.begin(), lv[d].refined.end(), std::uint8_t(0)));
+      }
+      leaves.reserve(nLeaves);
+    }
     for (int d = L0; d <= D; ++d)
     {
       const Level& L = lv[d];
