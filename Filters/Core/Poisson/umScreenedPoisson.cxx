@@ -1157,16 +1157,30 @@ struct Reconstructor
   void solve()
   {
     std::vector<Vec3> vco(lv[0].nodes.size(), Vec3::Zero()), vnext, tot;
-    // work arrays and the neighbour table are reused from level to level (reserved for the
-    // largest level), so each level faults in only the pages the smaller ones did not touch
+    // Work arrays and the neighbour table are reused from level to level, reserved for the
+    // largest level but the biggest one, so each level faults in only the pages the smaller
+    // ones did not touch. Before the biggest level they are released: it allocates them fresh,
+    // as without reuse, so the pages the smaller levels touched do not stay resident next to
+    // its prolongation buffers (that would raise the peak).
     SolverWork work;
     ScratchVec<std::int32_t> nbrPool;
+    int dBig = 0;
+    for (int d = 0; d <= D; ++d)
+    {
+      if (lv[d].nodes.size() > lv[dBig].nodes.size())
+      {
+        dBig = d;
+      }
+    }
     {
       std::size_t maxActive = 0, maxNodes = 0;
-      for (const Level& L : lv)
+      for (int d = 0; d <= D; ++d)
       {
-        maxActive = std::max(maxActive, L.nActive);
-        maxNodes = std::max(maxNodes, L.nodes.size());
+        if (d != dBig)
+        {
+          maxActive = std::max(maxActive, lv[d].nActive);
+          maxNodes = std::max(maxNodes, lv[d].nodes.size());
+        }
       }
       work.diag.reserve(maxActive);
       work.r.reserve(maxActive);
@@ -1178,6 +1192,15 @@ struct Reconstructor
     for (int d = 0; d <= D; ++d)
     {
       Level& L = lv[d];
+      if (d == dBig)
+      {
+        release(work.sval);
+        release(work.diag);
+        release(work.r);
+        release(work.p);
+        release(work.q);
+        release(nbrPool);
+      }
       if (d == 0)
       {
         // Dirichlet: the cube boundary holds the "outside" value (+1/2: the function rises by
