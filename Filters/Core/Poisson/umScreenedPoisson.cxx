@@ -1010,9 +1010,9 @@ struct Reconstructor
             }
           }
     }
-    for (auto& sp : splats)
+    for (int d = 0; d <= D; ++d)
     {
-      // merge entries of the same node, summing in sample order (stable sort)
+      auto& sp = splats[d];
       std::stable_sort(sp.begin(), sp.end(),
         [](const std::pair<std::int32_t, Vec3>& a, const std::pair<std::int32_t, Vec3>& b) {
           return a.first < b.first;
@@ -1785,39 +1785,53 @@ struct Reconstructor
     all.erase(std::unique(all.begin(), all.end(),
                 [](const EdgeVertex& x, const EdgeVertex& y) { return x.key == y.key; }),
       all.end());
+    // Output layout (edge vertices, then per chunk its centres; triangles in chunk order) is
+    // fixed by prefix sums, so the chunks fill their parts in parallel (the key lookups are
+    // the bulk of the merge).
+    const std::size_t nch = outs.size();
+    std::vector<std::size_t> pointBase(nch), triBase(nch);
+    {
+      std::size_t pb = all.size(), tb = 0;
+      for (std::size_t c = 0; c < nch; ++c)
+      {
+        pointBase[c] = pb;
+        triBase[c] = tb;
+        pb += outs[c].centres.size();
+        tb += outs[c].tris.size();
+      }
+    }
     TriangleMesh mesh;
-    mesh.points.reserve(all.size() + nc);
-    for (const EdgeVertex& v : all)
-    {
-      mesh.points.push_back(v.pos);
-    }
-    mesh.triangles.reserve(nt);
-    for (const ChunkOut& o : outs)
-    {
-      const std::size_t base = mesh.points.size();
-      for (const Vec3& c : o.centres)
-      {
-        mesh.points.push_back(c);
-      }
-      for (const std::array<u64, 3>& t : o.tris)
-      {
-        Tri tri;
-        for (int k = 0; k < 3; ++k)
+    mesh.points.resize(all.size() + nc);
+    mesh.triangles.resize(nt);
+    parallelFor(
+      all.size(), [&](std::size_t i) { mesh.points[i] = all[i].pos; }, threads, 8192);
+    parallelFor(
+      nch,
+      [&](std::size_t c) {
+        const ChunkOut& o = outs[c];
+        const std::size_t base = pointBase[c];
+        std::copy(o.centres.begin(), o.centres.end(), mesh.points.begin() + base);
+        Tri* dst = mesh.triangles.data() + triBase[c];
+        for (const std::array<u64, 3>& t : o.tris)
         {
-          if (t[k] & kCentre)
+          Tri tri;
+          for (int k = 0; k < 3; ++k)
           {
-            tri[k] = static_cast<std::int32_t>(base + (t[k] & ~kCentre));
+            if (t[k] & kCentre)
+            {
+              tri[k] = static_cast<std::int32_t>(base + (t[k] & ~kCentre));
+            }
+            else
+            {
+              auto it = std::lower_bound(all.begin(), all.end(), t[k],
+                [](const EdgeVertex& x, u64 key) { return x.key < key; });
+              tri[k] = static_cast<std::int32_t>(it - all.begin());
+            }
           }
-          else
-          {
-            auto it = std::lower_bound(all.begin(), all.end(), t[k],
-              [](const EdgeVertex& x, u64 key) { return x.key < key; });
-            tri[k] = static_cast<std::int32_t>(it - all.begin());
-          }
+          *dst++ = tri;
         }
-        mesh.triangles.push_back(tri);
-      }
-    }
+      },
+      threads, 1);
     return mesh;
   }
 };
