@@ -227,7 +227,7 @@ private:
 /// millions of node keys of a level; the sorted order is unique, so the result is the same as
 /// any other sort's.
 template <class V>
-void sortKeys(V& v)
+void sortKeys(V& v, int threads)
 {
   const std::size_t n = v.size();
   if (n < 4096)
@@ -240,30 +240,53 @@ void sortKeys(V& v)
   {
     maxKey = std::max(maxKey, k);
   }
+  // Each pass is split into fixed chunks of the input: per-chunk digit histograms, then each
+  // chunk scatters from its own offsets (digit-major, chunk order), which keeps every pass
+  // stable, so the result is the plain sorted order for any thread count.
+  const std::size_t nChunks = static_cast<std::size_t>(std::max(1, resolveThreads(threads)));
+  const std::size_t grain = (n + nChunks - 1) / nChunks;
+  const std::size_t chunks = chunkCount(n, grain);
+  constexpr std::size_t kDigits = std::size_t(1) << 16;
   // the buffer is fully overwritten by each pass: not zero-filled
   ScratchVec<u64> tmp(n);
-  std::vector<std::uint32_t> count(1u << 16);
+  std::vector<std::uint32_t> count(chunks * kDigits);
   u64* src = v.data();
   u64* dst = tmp.data();
   for (int shift = 0; shift < 64 && (maxKey >> shift) != 0; shift += 16)
   {
-    std::fill(count.begin(), count.end(), 0u);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      ++count[(src[i] >> shift) & 0xFFFF];
-    }
+    parallelChunks(
+      n, grain,
+      [&](std::size_t c, std::size_t b, std::size_t e) {
+        std::uint32_t* cnt = &count[c * kDigits];
+        std::fill(cnt, cnt + kDigits, 0u);
+        for (std::size_t i = b; i < e; ++i)
+        {
+          ++cnt[(src[i] >> shift) & 0xFFFF];
+        }
+      },
+      threads);
     std::uint32_t sum = 0;
-    for (std::uint32_t& c : count)
+    for (std::size_t d = 0; d < kDigits; ++d)
     {
-      const std::uint32_t t = c;
-      c = sum;
-      sum += t;
+      for (std::size_t c = 0; c < chunks; ++c)
+      {
+        std::uint32_t& x = count[c * kDigits + d];
+        const std::uint32_t t = x;
+        x = sum;
+        sum += t;
+      }
     }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const u64 k = src[i];
-      dst[count[(k >> shift) & 0xFFFF]++] = k;
-    }
+    parallelChunks(
+      n, grain,
+      [&](std::size_t c, std::size_t b, std::size_t e) {
+        std::uint32_t* cnt = &count[c * kDigits];
+        for (std::size_t i = b; i < e; ++i)
+        {
+          const u64 k = src[i];
+          dst[cnt[(k >> shift) & 0xFFFF]++] = k;
+        }
+      },
+      threads);
     std::swap(src, dst);
   }
   if (src != v.data())
@@ -777,7 +800,7 @@ struct Reconstructor
             }
       },
       threads, 4096);
-    sortKeys(keys);
+    sortKeys(keys, threads);
     // a node is active when all its in-domain adjacent cells exist: count them by run length.
     // The unique keys are compacted in place (bit 63 marks active ones; keys use <= 39 bits),
     // then split into the node array, sized once (no growing act/ghost vectors).
@@ -953,7 +976,7 @@ struct Reconstructor
                 mark.push_back(morton({ cand[0][i], cand[1][j], cand[2][k] }));
               }
         }
-        sortKeys(mark);
+        sortKeys(mark, threads);
         mark.erase(std::unique(mark.begin(), mark.end()), mark.end());
         for (u64 m : mark)
         {
