@@ -785,21 +785,53 @@ struct Reconstructor
 
   void buildNodes(Level& L)
   {
-    // 8 corner keys per cell, written in parallel (the buffer is fully overwritten: no fill)
-    ScratchVec<u64> keys(L.cells.size() * 8);
-    parallelFor(
-      L.cells.size(),
-      [&](std::size_t ci) {
-        const I3 c = demorton(L.cells[ci]);
-        u64* out = &keys[ci * 8];
-        for (int k = 0; k < 2; ++k)
-          for (int j = 0; j < 2; ++j)
-            for (int i = 0; i < 2; ++i)
-            {
-              *out++ = morton({ c[0] + i, c[1] + j, c[2] + k });
-            }
-      },
-      threads, 4096);
+    // Corner keys with the number of listed cells they are a corner of: (morton << 4) | count.
+    // Cells normally come as complete sibling groups (the 8 children of a refined cell, in
+    // order): a group's 64 corners are 27 distinct nodes, so emit those 27 with their counts
+    // (less to sort, fewer fresh pages); otherwise 8 corners per cell with count 1. The buffer
+    // is fully overwritten: no fill.
+    const std::size_t nc = L.cells.size();
+    bool groups = nc % 8 == 0 && nc > 0;
+    for (std::size_t g = 0; groups && g < nc; g += 8)
+    {
+      groups = (L.cells[g] & 7) == 0 && L.cells[g + 7] == (L.cells[g] | 7);
+    }
+    ScratchVec<u64> keys;
+    if (groups)
+    {
+      keys.resize(nc / 8 * 27);
+      parallelFor(
+        nc / 8,
+        [&](std::size_t g) {
+          const I3 c = demorton(L.cells[g * 8]); // lowest child: even coordinates
+          u64* out = &keys[g * 27];
+          for (int k = 0; k < 3; ++k)
+            for (int j = 0; j < 3; ++j)
+              for (int i = 0; i < 3; ++i)
+              {
+                const u64 count = u64(i == 1 ? 2 : 1) * (j == 1 ? 2 : 1) * (k == 1 ? 2 : 1);
+                *out++ = (morton({ c[0] + i, c[1] + j, c[2] + k }) << 4) | count;
+              }
+        },
+        threads, 512);
+    }
+    else
+    {
+      keys.resize(nc * 8);
+      parallelFor(
+        nc,
+        [&](std::size_t ci) {
+          const I3 c = demorton(L.cells[ci]);
+          u64* out = &keys[ci * 8];
+          for (int k = 0; k < 2; ++k)
+            for (int j = 0; j < 2; ++j)
+              for (int i = 0; i < 2; ++i)
+              {
+                *out++ = (morton({ c[0] + i, c[1] + j, c[2] + k }) << 4) | 1;
+              }
+        },
+        threads, 4096);
+    }
     sortKeys(keys, threads);
     // a node is active when all its in-domain adjacent cells exist: count them by run length.
     // The unique keys are compacted in place (bit 63 marks active ones; keys use <= 39 bits),
@@ -808,21 +840,24 @@ struct Reconstructor
     std::size_t nu = 0, na = 0;
     for (std::size_t i = 0; i < keys.size();)
     {
+      const u64 node = keys[i] >> 4;
       std::size_t j = i;
-      while (j < keys.size() && keys[j] == keys[i])
+      int cellCount = 0;
+      while (j < keys.size() && (keys[j] >> 4) == node)
       {
+        cellCount += static_cast<int>(keys[j] & 15);
         ++j;
       }
-      const I3 c = demorton(keys[i]);
+      const I3 c = demorton(node);
       int expect = 1;
       for (int a = 0; a < 3; ++a)
       {
         const bool onBoundary = c[a] == 0 || c[a] == L.res;
         expect *= !onBoundary ? 2 : (opt.neumannBoundary ? 1 : 1000); // Dirichlet: never active
       }
-      const bool isActive = static_cast<int>(j - i) == expect;
+      const bool isActive = cellCount == expect;
       na += isActive;
-      keys[nu++] = keys[i] | (isActive ? kActive : 0);
+      keys[nu++] = node | (isActive ? kActive : 0);
       i = j;
     }
     L.nActive = na;
