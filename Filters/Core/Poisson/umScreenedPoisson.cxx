@@ -622,8 +622,7 @@ struct Solver
   }
 };
 
-/// Gives freed heap pages back to the system between stages (glibc keeps them otherwise,
-/// which inflates the peak resident size of the later, larger stages).
+/// Resident size of the process (verbose diagnostics).
 inline double rssMB()
 {
   long rss = 0;
@@ -639,6 +638,7 @@ inline double rssMB()
   return rss / 1024.0;
 }
 
+/// Gives freed heap pages back to the system (glibc keeps them otherwise).
 inline void releaseMemory()
 {
 #if defined(__GLIBC__)
@@ -1944,7 +1944,9 @@ void validate(
 }
 } // namespace
 
-PoissonResult reconstructScreenedPoisson(
+namespace
+{
+PoissonResult reconstruct(
   const std::vector<Vec3>& points, const std::vector<Vec3>& normals, const PoissonOptions& options)
 {
   validate(points, normals, options);
@@ -1981,7 +1983,10 @@ PoissonResult reconstructScreenedPoisson(
   R.buildOctree();
   stage("octree");
   R.buildRhs();
-  releaseMemory();
+  // No malloc_trim between stages: the solve and the extraction reuse the pages the earlier
+  // stages freed; trimming handed them back, so they faulted in again (about 0.3 s at depth 10
+  // on ahn3_02533, where first touches are expensive), and the peak is the same or lower
+  // without it (the finest solve dominates). Freed pages are returned once, at the end.
   stage("rhs");
   R.solve();
   stage("solve");
@@ -1991,7 +1996,6 @@ PoissonResult reconstructScreenedPoisson(
     release(L.active);
     release(L.combo);
   }
-  releaseMemory();
   stage("iso");
   reportProgress(options.progress, 0.75);
   PoissonResult result;
@@ -2051,6 +2055,17 @@ PoissonResult reconstructScreenedPoisson(
     p = (p - Vec3::Constant(0.5)) * R.worldScale + R.centre;
   }
   reportProgress(options.progress, 1.0);
+  return result;
+}
+} // namespace
+
+PoissonResult reconstructScreenedPoisson(
+  const std::vector<Vec3>& points, const std::vector<Vec3>& normals, const PoissonOptions& options)
+{
+  PoissonResult result = reconstruct(points, normals, options);
+  // the reconstruction's buffers are freed now: give their pages back to the system (glibc
+  // keeps them otherwise, and the host application, ParaView, lives on)
+  releaseMemory();
   return result;
 }
 
