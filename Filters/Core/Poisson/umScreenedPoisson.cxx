@@ -243,7 +243,9 @@ void sortKeys(V& v, int threads)
   // Each pass is split into fixed chunks of the input: per-chunk digit histograms, then each
   // chunk scatters from its own offsets (digit-major, chunk order), which keeps every pass
   // stable, so the result is the plain sorted order for any thread count.
-  const std::size_t nChunks = static_cast<std::size_t>(std::max(1, resolveThreads(threads)));
+  // (at most one chunk per 65536 keys: each chunk has a 256 KB histogram to clear and scan)
+  const std::size_t nChunks = std::min<std::size_t>(
+    static_cast<std::size_t>(std::max(1, resolveThreads(threads))), std::max<std::size_t>(1, n >> 16));
   const std::size_t grain = (n + nChunks - 1) / nChunks;
   const std::size_t chunks = chunkCount(n, grain);
   constexpr std::size_t kDigits = std::size_t(1) << 16;
