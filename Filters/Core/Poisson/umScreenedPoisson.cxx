@@ -27,6 +27,37 @@ namespace
 {
 using u64 = std::uint64_t;
 
+/// Allocator whose value-less construct() leaves the element uninitialised, so resize() does
+/// not zero-fill. For scratch arrays that are fully overwritten right after resizing: the fill
+/// would be a serial first touch of fresh pages (page faults are expensive in VMs), the
+/// overwrite touches them anyway, in parallel.
+template <class T>
+struct NoInitAlloc : std::allocator<T>
+{
+  template <class U>
+  struct rebind
+  {
+    using other = NoInitAlloc<U>;
+  };
+  NoInitAlloc() = default;
+  template <class U>
+  NoInitAlloc(const NoInitAlloc<U>&) noexcept
+  {
+  }
+  template <class U>
+  void construct(U* ptr) noexcept
+  {
+    ::new (static_cast<void*>(ptr)) U;
+  }
+  template <class U, class... A>
+  void construct(U* ptr, A&&... args)
+  {
+    ::new (static_cast<void*>(ptr)) U(std::forward<A>(args)...);
+  }
+};
+template <class T>
+using ScratchVec = std::vector<T, NoInitAlloc<T>>;
+
 /// Releases a vector's storage (`v = {}` would only clear it and keep the capacity).
 template <class V>
 inline void release(V& v)
@@ -93,7 +124,9 @@ public:
     }
     Shift = 64 - bits;
     Mask = (u64(1) << bits) - 1;
-    Keys.assign(std::size_t(1) << bits, 0);
+    // Keys is only read where Vals marks a used slot: no need to zero it
+    Keys.clear();
+    Keys.resize(std::size_t(1) << bits);
     Vals.assign(std::size_t(1) << bits, -1);
     for (std::size_t i = 0; i < keys.size(); ++i)
     {
@@ -132,7 +165,7 @@ public:
 
 private:
   u64 slot(u64 k) const { return (k * 0x9E3779B97F4A7C15ULL) >> Shift; }
-  std::vector<u64> Keys;
+  ScratchVec<u64> Keys;
   std::vector<std::int32_t> Vals;
   int Shift = 60;
   u64 Mask = 15;
@@ -144,7 +177,7 @@ class BrickIndex
 {
 public:
   /// @param keys Morton keys (any order), value = position in the array
-  void build(const std::vector<u64>& keys)
+  void build(const std::vector<u64>& keys, int threads)
   {
     std::vector<u64> bricks;
     bricks.reserve(keys.size() / 64 + 1);
@@ -159,11 +192,14 @@ public:
     bricks.erase(std::unique(bricks.begin(), bricks.end()), bricks.end());
     Bricks.build(bricks);
     Dense.assign(bricks.size() * 512, -1);
-    for (std::size_t i = 0; i < keys.size(); ++i)
-    {
-      const std::int32_t b = Bricks.find(keys[i] >> 9);
-      Dense[std::size_t(b) * 512 + (keys[i] & 511)] = static_cast<std::int32_t>(i);
-    }
+    // keys are unique, so every key has its own slot: a race-free parallel fill
+    parallelFor(
+      keys.size(),
+      [&](std::size_t i) {
+        const std::int32_t b = Bricks.find(keys[i] >> 9);
+        Dense[std::size_t(b) * 512 + (keys[i] & 511)] = static_cast<std::int32_t>(i);
+      },
+      threads, 8192);
   }
   std::int32_t find(u64 key) const
   {
@@ -190,7 +226,8 @@ private:
 /// pass, only as many passes as the largest key needs. About 4x faster than std::sort on the
 /// millions of node keys of a level; the sorted order is unique, so the result is the same as
 /// any other sort's.
-void sortKeys(std::vector<u64>& v)
+template <class V>
+void sortKeys(V& v, int threads)
 {
   const std::size_t n = v.size();
   if (n < 4096)
@@ -203,27 +240,60 @@ void sortKeys(std::vector<u64>& v)
   {
     maxKey = std::max(maxKey, k);
   }
-  std::vector<u64> tmp(n);
-  std::vector<std::uint32_t> count(1u << 16);
+  // Each pass is split into fixed chunks of the input: per-chunk digit histograms, then each
+  // chunk scatters from its own offsets (digit-major, chunk order), which keeps every pass
+  // stable, so the result is the plain sorted order for any thread count.
+  // (at most one chunk per 65536 keys: each chunk has a 256 KB histogram to clear and scan)
+  const std::size_t nChunks = std::min<std::size_t>(
+    static_cast<std::size_t>(std::max(1, resolveThreads(threads))), std::max<std::size_t>(1, n >> 16));
+  const std::size_t grain = (n + nChunks - 1) / nChunks;
+  const std::size_t chunks = chunkCount(n, grain);
+  constexpr std::size_t kDigits = std::size_t(1) << 16;
+  // the buffer is fully overwritten by each pass: not zero-filled
+  ScratchVec<u64> tmp(n);
+  std::vector<std::uint32_t> count(chunks * kDigits);
+  u64* src = v.data();
+  u64* dst = tmp.data();
   for (int shift = 0; shift < 64 && (maxKey >> shift) != 0; shift += 16)
   {
-    std::fill(count.begin(), count.end(), 0u);
-    for (u64 k : v)
-    {
-      ++count[(k >> shift) & 0xFFFF];
-    }
+    parallelChunks(
+      n, grain,
+      [&](std::size_t c, std::size_t b, std::size_t e) {
+        std::uint32_t* cnt = &count[c * kDigits];
+        std::fill(cnt, cnt + kDigits, 0u);
+        for (std::size_t i = b; i < e; ++i)
+        {
+          ++cnt[(src[i] >> shift) & 0xFFFF];
+        }
+      },
+      threads);
     std::uint32_t sum = 0;
-    for (std::uint32_t& c : count)
+    for (std::size_t d = 0; d < kDigits; ++d)
     {
-      const std::uint32_t t = c;
-      c = sum;
-      sum += t;
+      for (std::size_t c = 0; c < chunks; ++c)
+      {
+        std::uint32_t& x = count[c * kDigits + d];
+        const std::uint32_t t = x;
+        x = sum;
+        sum += t;
+      }
     }
-    for (u64 k : v)
-    {
-      tmp[count[(k >> shift) & 0xFFFF]++] = k;
-    }
-    v.swap(tmp);
+    parallelChunks(
+      n, grain,
+      [&](std::size_t c, std::size_t b, std::size_t e) {
+        std::uint32_t* cnt = &count[c * kDigits];
+        for (std::size_t i = b; i < e; ++i)
+        {
+          const u64 k = src[i];
+          dst[cnt[(k >> shift) & 0xFFFF]++] = k;
+        }
+      },
+      threads);
+    std::swap(src, dst);
+  }
+  if (src != v.data())
+  {
+    std::copy(src, src + n, v.data()); // odd number of passes
   }
 }
 
@@ -242,7 +312,7 @@ struct Level
   BrickIndex nodeIdx;
   std::vector<std::uint8_t> active; // all adjacent in-domain cells are in this level
   std::vector<std::uint8_t> combo;  // boundary case 0..26 (13: interior)
-  std::vector<std::int32_t> nbr;    // 27 per active node, -1 when absent
+  ScratchVec<std::int32_t> nbr;     // 27 per active node, -1 when absent
   std::vector<double> x;            // nodal values of the implicit function
   std::vector<double> b;            // right-hand side
 
@@ -346,11 +416,26 @@ inline void forCoarseParents(const Level& coarse, const I3& f, Fn&& fn)
       n[a] = 2;
     }
   }
+  // the (up to 8) parents mostly share one 8x8x8 brick of the node index: remember the last
+  // brick looked up instead of hashing every parent (same indices as coarse.findNode)
+  u64 lastBrick = 0;
+  std::int32_t lastB = -2; // -2: nothing looked up yet
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i)
       {
-        const std::int32_t c = coarse.findNode({ lo[0] + i, lo[1] + j, lo[2] + k });
+        const I3 q{ lo[0] + i, lo[1] + j, lo[2] + k };
+        if (!coarse.inNodes(q))
+        {
+          continue;
+        }
+        const u64 key = morton(q);
+        if (lastB == -2 || (key >> 9) != lastBrick)
+        {
+          lastBrick = key >> 9;
+          lastB = coarse.nodeIdx.brick(lastBrick);
+        }
+        const std::int32_t c = lastB < 0 ? -1 : coarse.nodeIdx.inBrick(lastB, key);
         if (c >= 0)
         {
           const double w =
@@ -361,7 +446,8 @@ inline void forCoarseParents(const Level& coarse, const I3& f, Fn&& fn)
 }
 
 // deterministic dot product of the first n entries (fixed chunks, chunk-ordered sum)
-double dotN(const std::vector<double>& a, const std::vector<double>& b, std::size_t n, int threads)
+template <class VA, class VB>
+double dotN(const VA& a, const VB& b, std::size_t n, int threads)
 {
   const std::size_t grain = 8192;
   std::vector<double> part(chunkCount(n, grain), 0.0);
@@ -389,11 +475,19 @@ double dotN(const std::vector<double>& a, const std::vector<double>& b, std::siz
 struct Screening
 {
   double alpha = 0;
-  std::vector<std::int32_t> corner; // 8 per included sample
-  std::vector<float> weight;        // 8 per included sample
-  std::vector<double> sampleW;      // per included sample: alpha * area
+  ScratchVec<std::int32_t> corner;  // 8 per included sample
+  ScratchVec<float> weight;         // 8 per included sample
+  ScratchVec<double> sampleW;       // per included sample: alpha * area
   std::vector<std::uint32_t> start; // per node: CSR start into entries
-  std::vector<std::uint32_t> entry; // included-sample*8 + corner
+  ScratchVec<std::uint32_t> entry;  // included-sample*8 + corner
+};
+
+/// CG work arrays, kept across the levels of the cascadic solve: each level is larger than the
+/// previous one, so with fresh vectors every level would fault in new pages; reserved once
+/// for the largest level, the pages of the smaller levels are reused.
+struct SolverWork
+{
+  ScratchVec<double> sval, diag, r, p, q;
 };
 
 struct Solver
@@ -402,12 +496,14 @@ struct Solver
   Level& L;
   const Screening& S;
   int threads;
-  std::vector<double> sval; // per included sample
+  SolverWork& ws;
 
-  void apply(const std::vector<double>& v, std::vector<double>& out)
+  template <class V, class Out>
+  void apply(const V& v, Out& out)
   {
     const std::size_t ns = S.sampleW.size();
-    sval.resize(ns);
+    ScratchVec<double>& sval = ws.sval;
+    sval.resize(ns); // fully overwritten below
     parallelFor(
       ns,
       [&](std::size_t s) {
@@ -448,7 +544,13 @@ struct Solver
     // active nodes come first: CG vectors live on [0, na); p is padded with zeros on the
     // hanging nodes so the stencil can read it there
     const std::size_t na = L.nActive;
-    std::vector<double> diag(na, 1.0), r(na), p(L.nodes.size(), 0.0), q(na);
+    // diag, r and q are fully overwritten before use; p only needs zeros on the hanging nodes
+    ScratchVec<double>&diag = ws.diag, &r = ws.r, &p = ws.p, &q = ws.q;
+    diag.resize(na);
+    r.resize(na);
+    q.resize(na);
+    p.resize(L.nodes.size());
+    std::fill(p.begin() + na, p.end(), 0.0);
     parallelFor(
       na,
       [&](std::size_t i) {
@@ -462,19 +564,15 @@ struct Solver
       },
       threads, 4096);
     apply(L.x, q);
-    for (std::size_t i = 0; i < na; ++i)
-    {
-      r[i] = L.b[i] - q[i];
-    }
+    parallelFor(
+      na, [&](std::size_t i) { r[i] = L.b[i] - q[i]; }, threads, 8192);
     const double bnorm = std::sqrt(dotN(L.b, L.b, na, threads));
     if (!(bnorm > 0))
     {
       return 0;
     }
-    for (std::size_t i = 0; i < na; ++i)
-    {
-      p[i] = r[i] / diag[i];
-    }
+    parallelFor(
+      na, [&](std::size_t i) { p[i] = r[i] / diag[i]; }, threads, 8192);
     double rz = dotN(r, p, na, threads);
     int it = 0;
     for (; it < maxIter; ++it)
@@ -526,8 +624,7 @@ struct Solver
   }
 };
 
-/// Gives freed heap pages back to the system between stages (glibc keeps them otherwise,
-/// which inflates the peak resident size of the later, larger stages).
+/// Resident size of the process (verbose diagnostics).
 inline double rssMB()
 {
   long rss = 0;
@@ -543,6 +640,7 @@ inline double rssMB()
   return rss / 1024.0;
 }
 
+/// Gives freed heap pages back to the system (glibc keeps them otherwise).
 inline void releaseMemory()
 {
 #if defined(__GLIBC__)
@@ -689,44 +787,89 @@ struct Reconstructor
 
   void buildNodes(Level& L)
   {
-    std::vector<u64> keys;
-    keys.reserve(L.cells.size() * 8);
-    for (u64 ck : L.cells)
+    // Corner keys with the number of listed cells they are a corner of: (morton << 4) | count.
+    // Cells normally come as complete sibling groups (the 8 children of a refined cell, in
+    // order): a group's 64 corners are 27 distinct nodes, so emit those 27 with their counts
+    // (less to sort, fewer fresh pages); otherwise 8 corners per cell with count 1. The buffer
+    // is fully overwritten: no fill.
+    const std::size_t nc = L.cells.size();
+    bool groups = nc % 8 == 0 && nc > 0;
+    for (std::size_t g = 0; groups && g < nc; g += 8)
     {
-      const I3 c = demorton(ck);
-      for (int k = 0; k < 2; ++k)
-        for (int j = 0; j < 2; ++j)
-          for (int i = 0; i < 2; ++i)
-          {
-            keys.push_back(morton({ c[0] + i, c[1] + j, c[2] + k }));
-          }
+      groups = (L.cells[g] & 7) == 0 && L.cells[g + 7] == (L.cells[g] | 7);
     }
-    sortKeys(keys);
-    // a node is active when all its in-domain adjacent cells exist: count them by run length
-    std::vector<u64> act, ghost;
+    ScratchVec<u64> keys;
+    if (groups)
+    {
+      keys.resize(nc / 8 * 27);
+      parallelFor(
+        nc / 8,
+        [&](std::size_t g) {
+          const I3 c = demorton(L.cells[g * 8]); // lowest child: even coordinates
+          u64* out = &keys[g * 27];
+          for (int k = 0; k < 3; ++k)
+            for (int j = 0; j < 3; ++j)
+              for (int i = 0; i < 3; ++i)
+              {
+                const u64 count = u64(i == 1 ? 2 : 1) * (j == 1 ? 2 : 1) * (k == 1 ? 2 : 1);
+                *out++ = (morton({ c[0] + i, c[1] + j, c[2] + k }) << 4) | count;
+              }
+        },
+        threads, 512);
+    }
+    else
+    {
+      keys.resize(nc * 8);
+      parallelFor(
+        nc,
+        [&](std::size_t ci) {
+          const I3 c = demorton(L.cells[ci]);
+          u64* out = &keys[ci * 8];
+          for (int k = 0; k < 2; ++k)
+            for (int j = 0; j < 2; ++j)
+              for (int i = 0; i < 2; ++i)
+              {
+                *out++ = (morton({ c[0] + i, c[1] + j, c[2] + k }) << 4) | 1;
+              }
+        },
+        threads, 4096);
+    }
+    sortKeys(keys, threads);
+    // a node is active when all its in-domain adjacent cells exist: count them by run length.
+    // The unique keys are compacted in place (bit 63 marks active ones; keys use <= 39 bits),
+    // then split into the node array, sized once (no growing act/ghost vectors).
+    constexpr u64 kActive = u64(1) << 63;
+    std::size_t nu = 0, na = 0;
     for (std::size_t i = 0; i < keys.size();)
     {
+      const u64 node = keys[i] >> 4;
       std::size_t j = i;
-      while (j < keys.size() && keys[j] == keys[i])
+      int cellCount = 0;
+      while (j < keys.size() && (keys[j] >> 4) == node)
       {
+        cellCount += static_cast<int>(keys[j] & 15);
         ++j;
       }
-      const I3 c = demorton(keys[i]);
+      const I3 c = demorton(node);
       int expect = 1;
       for (int a = 0; a < 3; ++a)
       {
         const bool onBoundary = c[a] == 0 || c[a] == L.res;
         expect *= !onBoundary ? 2 : (opt.neumannBoundary ? 1 : 1000); // Dirichlet: never active
       }
-      (static_cast<int>(j - i) == expect ? act : ghost).push_back(keys[i]);
+      const bool isActive = cellCount == expect;
+      na += isActive;
+      keys[nu++] = node | (isActive ? kActive : 0);
       i = j;
     }
+    L.nActive = na;
+    L.nodes.resize(nu);
+    for (std::size_t i = 0, a = 0, g = na; i < nu; ++i)
+    {
+      L.nodes[(keys[i] & kActive) ? a++ : g++] = keys[i] & ~kActive;
+    }
     release(keys);
-    L.nActive = act.size();
-    L.nodes.swap(act);
-    L.nodes.insert(L.nodes.end(), ghost.begin(), ghost.end());
-    release(ghost);
-    L.nodeIdx.build(L.nodes);
+    L.nodeIdx.build(L.nodes, threads);
     const std::size_t n = L.nodes.size();
     L.active.assign(n, 0);
     std::fill(L.active.begin(), L.active.begin() + L.nActive, 1);
@@ -741,49 +884,52 @@ struct Reconstructor
       threads, 4096);
   }
 
+  /// Indices of the 27 nodes around node i (at c) of L, in offsetIndex order, -1 when absent:
+  /// the same as L.findNode, row[13] = i.
+  static void neighbours27(const Level& L, std::size_t i, const I3& c, std::int32_t* row)
+  {
+    // the 3x3x3 block spans at most 2 bricks per axis: look each brick up once (lazily),
+    // not each of the 26 neighbours through the hash
+    int lo[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = (c[a] + 7) / 8 - 1; // brick of c - 1 (floor division, c - 1 may be -1)
+    }
+    std::int32_t brickIdx[8] = { -2, -2, -2, -2, -2, -2, -2, -2 }; // -2: not looked up yet
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          const I3 q{ c[0] + dx, c[1] + dy, c[2] + dz };
+          std::int32_t v = -1;
+          if (!(dx || dy || dz))
+          {
+            v = static_cast<std::int32_t>(i);
+          }
+          else if (L.inNodes(q))
+          {
+            const I3 bq{ q[0] >> 3, q[1] >> 3, q[2] >> 3 };
+            const int sel = (bq[0] - lo[0]) | ((bq[1] - lo[1]) << 1) | ((bq[2] - lo[2]) << 2);
+            if (brickIdx[sel] == -2)
+            {
+              brickIdx[sel] = L.nodeIdx.brick(morton(bq));
+            }
+            if (brickIdx[sel] >= 0)
+            {
+              v = L.nodeIdx.inBrick(brickIdx[sel], morton(q));
+            }
+          }
+          row[offsetIndex(dx, dy, dz)] = v;
+        }
+  }
+
   /// 27-neighbour tables of the active nodes (built per level when needed, then released).
   void buildNbr(Level& L)
   {
-    L.nbr.assign(L.nActive * 27, -1);
+    L.nbr.resize(L.nActive * 27); // every entry is written below
     parallelFor(
       L.nActive,
-      [&](std::size_t i) {
-        const I3 c = demorton(L.nodes[i]);
-        std::int32_t* row = &L.nbr[i * 27];
-        // the 3x3x3 block spans at most 2 bricks per axis: look each brick up once (lazily),
-        // not each of the 26 neighbours through the hash
-        int lo[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          lo[a] = (c[a] + 7) / 8 - 1; // brick of c - 1 (floor division, c - 1 may be -1)
-        }
-        std::int32_t brickIdx[8] = { -2, -2, -2, -2, -2, -2, -2, -2 }; // -2: not looked up yet
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx)
-            {
-              const I3 q{ c[0] + dx, c[1] + dy, c[2] + dz };
-              std::int32_t v = -1;
-              if (!(dx || dy || dz))
-              {
-                v = static_cast<std::int32_t>(i);
-              }
-              else if (L.inNodes(q))
-              {
-                const I3 bq{ q[0] >> 3, q[1] >> 3, q[2] >> 3 };
-                const int sel = (bq[0] - lo[0]) | ((bq[1] - lo[1]) << 1) | ((bq[2] - lo[2]) << 2);
-                if (brickIdx[sel] == -2)
-                {
-                  brickIdx[sel] = L.nodeIdx.brick(morton(bq));
-                }
-                if (brickIdx[sel] >= 0)
-                {
-                  v = L.nodeIdx.inBrick(brickIdx[sel], morton(q));
-                }
-              }
-              row[offsetIndex(dx, dy, dz)] = v;
-            }
-      },
+      [&](std::size_t i) { neighbours27(L, i, demorton(L.nodes[i]), &L.nbr[i * 27]); },
       threads, 2048);
   }
 
@@ -812,6 +958,8 @@ struct Reconstructor
         // children of the refined cells of the coarser level (Morton order is preserved)
         const Level& C = lv[d - 1];
         L.cells.clear();
+        L.cells.reserve(8 * static_cast<std::size_t>(
+                              std::count(C.refined.begin(), C.refined.end(), std::uint8_t(1))));
         for (std::size_t i = 0; i < C.cells.size(); ++i)
         {
           if (C.refined[i])
@@ -823,13 +971,15 @@ struct Reconstructor
           }
         }
       }
-      L.cellIdx.build(L.cells);
+      L.cellIdx.build(L.cells, threads);
       L.refined.assign(L.cells.size(), d < L0 ? 1 : 0);
       if (d >= L0 && d < D)
       {
         // refine the parents of the 3x3x3 neighbourhood (at depth d+1) of every sample deeper
         // than d: the sample's depth-(d+1) cell then has all its corner nodes active.
         std::vector<u64> mark;
+        mark.reserve(8 * static_cast<std::size_t>(std::count_if(
+                           sdepth.begin(), sdepth.end(), [d](int sd) { return sd > d; })));
         const int fres = 1 << (d + 1);
         for (std::size_t s = 0; s < P.size(); ++s)
         {
@@ -863,7 +1013,7 @@ struct Reconstructor
                 mark.push_back(morton({ cand[0][i], cand[1][j], cand[2][k] }));
               }
         }
-        sortKeys(mark);
+        sortKeys(mark, threads);
         mark.erase(std::unique(mark.begin(), mark.end()), mark.end());
         for (u64 m : mark)
         {
@@ -889,6 +1039,18 @@ struct Reconstructor
   void buildRhs()
   {
     splats.assign(D + 1, {});
+    {
+      // at most 8 entries per sample of a level: reserve instead of growing
+      std::vector<std::size_t> perDepth(D + 1, 0);
+      for (int sd : sdepth)
+      {
+        ++perDepth[sd];
+      }
+      for (int d = 0; d <= D; ++d)
+      {
+        splats[d].reserve(8 * perDepth[d]);
+      }
+    }
     for (std::size_t s = 0; s < P.size(); ++s)
     {
       const int d = sdepth[s];
@@ -908,9 +1070,9 @@ struct Reconstructor
             }
           }
     }
-    for (auto& sp : splats)
+    for (int d = 0; d <= D; ++d)
     {
-      // merge entries of the same node, summing in sample order (stable sort)
+      auto& sp = splats[d];
       std::stable_sort(sp.begin(), sp.end(),
         [](const std::pair<std::int32_t, Vec3>& a, const std::pair<std::int32_t, Vec3>& b) {
           return a.first < b.first;
@@ -942,12 +1104,13 @@ struct Reconstructor
       for (const auto& sp : splats[d])
       {
         const std::int32_t k = sp.first; // active, or a Dirichlet node on the cube boundary
-        const I3 c = demorton(L.nodes[k]);
+        std::int32_t row[27];
+        neighbours27(L, static_cast<std::size_t>(k), demorton(L.nodes[k]), row);
         for (int dz = -1; dz <= 1; ++dz)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
             {
-              const std::int32_t i = L.findNode({ c[0] + dx, c[1] + dy, c[2] + dz });
+              const std::int32_t i = row[offsetIndex(dx, dy, dz)];
               if (i >= 0)
               {
                 // G_ik with k at offset -(dx,dy,dz) from i
@@ -978,6 +1141,7 @@ struct Reconstructor
     Screening S;
     S.alpha = opt.pointWeight * double(1 << L.depth);
     std::vector<std::uint32_t> inc;
+    inc.reserve(P.size());
     for (std::size_t s = 0; s < P.size(); ++s)
     {
       if (L.findCell(cellAt(static_cast<int>(s), L.depth)) >= 0)
@@ -1053,9 +1217,50 @@ struct Reconstructor
   void solve()
   {
     std::vector<Vec3> vco(lv[0].nodes.size(), Vec3::Zero()), vnext, tot;
+    // Work arrays and the neighbour table are reused from level to level, reserved for the
+    // largest level but the biggest one, so each level faults in only the pages the smaller
+    // ones did not touch. Before the biggest level they are released: it allocates them fresh,
+    // as without reuse, so the pages the smaller levels touched do not stay resident next to
+    // its prolongation buffers (that would raise the peak).
+    SolverWork work;
+    ScratchVec<std::int32_t> nbrPool;
+    int dBig = 0;
+    for (int d = 0; d <= D; ++d)
+    {
+      if (lv[d].nodes.size() > lv[dBig].nodes.size())
+      {
+        dBig = d;
+      }
+    }
+    {
+      std::size_t maxActive = 0, maxNodes = 0;
+      for (int d = 0; d <= D; ++d)
+      {
+        if (d != dBig)
+        {
+          maxActive = std::max(maxActive, lv[d].nActive);
+          maxNodes = std::max(maxNodes, lv[d].nodes.size());
+        }
+      }
+      work.diag.reserve(maxActive);
+      work.r.reserve(maxActive);
+      work.q.reserve(maxActive);
+      work.p.reserve(maxNodes);
+      work.sval.reserve(P.size());
+      nbrPool.reserve(maxActive * 27);
+    }
     for (int d = 0; d <= D; ++d)
     {
       Level& L = lv[d];
+      if (d == dBig)
+      {
+        release(work.sval);
+        release(work.diag);
+        release(work.r);
+        release(work.p);
+        release(work.q);
+        release(nbrPool);
+      }
       if (d == 0)
       {
         // Dirichlet: the cube boundary holds the "outside" value (+1/2: the function rises by
@@ -1091,6 +1296,7 @@ struct Reconstructor
       {
         release(tot);
       }
+      L.nbr.swap(nbrPool);
       buildNbr(L);
       const Stencils st(L.h);
       {
@@ -1120,7 +1326,7 @@ struct Reconstructor
       // smaller level freed; trimming them cost about 1 s of CPU (page faults, ahn3_02533 at
       // depth 10) to save 6 MB of peak (16 MB at depth 11)
       const Screening S = screening(L);
-      Solver solver{ st, L, S, threads, {} };
+      Solver solver{ st, L, S, threads, work };
       const bool full = d <= L0;
       const int its = solver.solve(full ? 2000 : opt.cgIterations, full ? 1e-7 : opt.cgTolerance);
       if (std::getenv("UM_POISSON_VERBOSE"))
@@ -1133,7 +1339,8 @@ struct Reconstructor
       }
       const double before = rssMB();
       release(L.b);
-      release(L.nbr); // not needed after the level's solve
+      L.nbr.swap(nbrPool); // not needed after the level's solve: back to the pool
+      release(L.nbr);
       if (std::getenv("UM_POISSON_VERBOSE"))
       {
         std::fprintf(stderr, "[poisson]   rss at end of level %d: %.1f -> %.1f MB\n", d, before, rssMB());
@@ -1549,6 +1756,15 @@ struct Reconstructor
   TriangleMesh extract()
   {
     std::vector<std::pair<int, u64>> leaves;
+    {
+      std::size_t nLeaves = 0;
+      for (int d = L0; d <= D; ++d)
+      {
+        nLeaves += static_cast<std::size_t>(
+          std::count(lv[d].refined.begin(), lv[d].refined.end(), std::uint8_t(0)));
+      }
+      leaves.reserve(nLeaves);
+    }
     for (int d = L0; d <= D; ++d)
     {
       const Level& L = lv[d];
@@ -1629,39 +1845,53 @@ struct Reconstructor
     all.erase(std::unique(all.begin(), all.end(),
                 [](const EdgeVertex& x, const EdgeVertex& y) { return x.key == y.key; }),
       all.end());
+    // Output layout (edge vertices, then per chunk its centres; triangles in chunk order) is
+    // fixed by prefix sums, so the chunks fill their parts in parallel (the key lookups are
+    // the bulk of the merge).
+    const std::size_t nch = outs.size();
+    std::vector<std::size_t> pointBase(nch), triBase(nch);
+    {
+      std::size_t pb = all.size(), tb = 0;
+      for (std::size_t c = 0; c < nch; ++c)
+      {
+        pointBase[c] = pb;
+        triBase[c] = tb;
+        pb += outs[c].centres.size();
+        tb += outs[c].tris.size();
+      }
+    }
     TriangleMesh mesh;
-    mesh.points.reserve(all.size() + nc);
-    for (const EdgeVertex& v : all)
-    {
-      mesh.points.push_back(v.pos);
-    }
-    mesh.triangles.reserve(nt);
-    for (const ChunkOut& o : outs)
-    {
-      const std::size_t base = mesh.points.size();
-      for (const Vec3& c : o.centres)
-      {
-        mesh.points.push_back(c);
-      }
-      for (const std::array<u64, 3>& t : o.tris)
-      {
-        Tri tri;
-        for (int k = 0; k < 3; ++k)
+    mesh.points.resize(all.size() + nc);
+    mesh.triangles.resize(nt);
+    parallelFor(
+      all.size(), [&](std::size_t i) { mesh.points[i] = all[i].pos; }, threads, 8192);
+    parallelFor(
+      nch,
+      [&](std::size_t c) {
+        const ChunkOut& o = outs[c];
+        const std::size_t base = pointBase[c];
+        std::copy(o.centres.begin(), o.centres.end(), mesh.points.begin() + base);
+        Tri* dst = mesh.triangles.data() + triBase[c];
+        for (const std::array<u64, 3>& t : o.tris)
         {
-          if (t[k] & kCentre)
+          Tri tri;
+          for (int k = 0; k < 3; ++k)
           {
-            tri[k] = static_cast<std::int32_t>(base + (t[k] & ~kCentre));
+            if (t[k] & kCentre)
+            {
+              tri[k] = static_cast<std::int32_t>(base + (t[k] & ~kCentre));
+            }
+            else
+            {
+              auto it = std::lower_bound(all.begin(), all.end(), t[k],
+                [](const EdgeVertex& x, u64 key) { return x.key < key; });
+              tri[k] = static_cast<std::int32_t>(it - all.begin());
+            }
           }
-          else
-          {
-            auto it = std::lower_bound(all.begin(), all.end(), t[k],
-              [](const EdgeVertex& x, u64 key) { return x.key < key; });
-            tri[k] = static_cast<std::int32_t>(it - all.begin());
-          }
+          *dst++ = tri;
         }
-        mesh.triangles.push_back(tri);
-      }
-    }
+      },
+      threads, 1);
     return mesh;
   }
 };
@@ -1716,7 +1946,9 @@ void validate(
 }
 } // namespace
 
-PoissonResult reconstructScreenedPoisson(
+namespace
+{
+PoissonResult reconstruct(
   const std::vector<Vec3>& points, const std::vector<Vec3>& normals, const PoissonOptions& options)
 {
   validate(points, normals, options);
@@ -1753,7 +1985,10 @@ PoissonResult reconstructScreenedPoisson(
   R.buildOctree();
   stage("octree");
   R.buildRhs();
-  releaseMemory();
+  // No malloc_trim between stages: the solve and the extraction reuse the pages the earlier
+  // stages freed; trimming handed them back, so they faulted in again (about 0.3 s at depth 10
+  // on ahn3_02533, where first touches are expensive), and the peak is the same or lower
+  // without it (the finest solve dominates). Freed pages are returned once, at the end.
   stage("rhs");
   R.solve();
   stage("solve");
@@ -1763,7 +1998,6 @@ PoissonResult reconstructScreenedPoisson(
     release(L.active);
     release(L.combo);
   }
-  releaseMemory();
   stage("iso");
   reportProgress(options.progress, 0.75);
   PoissonResult result;
@@ -1823,6 +2057,17 @@ PoissonResult reconstructScreenedPoisson(
     p = (p - Vec3::Constant(0.5)) * R.worldScale + R.centre;
   }
   reportProgress(options.progress, 1.0);
+  return result;
+}
+} // namespace
+
+PoissonResult reconstructScreenedPoisson(
+  const std::vector<Vec3>& points, const std::vector<Vec3>& normals, const PoissonOptions& options)
+{
+  PoissonResult result = reconstruct(points, normals, options);
+  // the reconstruction's buffers are freed now: give their pages back to the system (glibc
+  // keeps them otherwise, and the host application, ParaView, lives on)
+  releaseMemory();
   return result;
 }
 
