@@ -277,7 +277,8 @@ struct DecimateResult
 ///         pairs than the memory cap; um::Aborted when the progress callback asks to stop.
 ///         Faces with a repeated index are ignored; unreferenced points are dropped.
 ///
-/// Memory: about 124 bytes per input face at peak (128-byte vertex records with the quadric,
+/// Memory: about 124 bytes per input face at peak, 112 with the rvalue overload (measured on the
+/// 1.485M-face Poisson mesh; 128-byte vertex records with the quadric,
 /// 40-byte face records with corner links, edge costs and the ancestor normal, heap, point-data
 /// sources) on top of the input and output meshes; no per-vertex containers. The rvalue
 /// overload frees the input triangles once the topology is built. On Linux the big arrays ask
@@ -293,8 +294,9 @@ struct DecimateResult
 ///      ordered by vertex index. The link condition rejects most collapses next to a
 ///      non-manifold edge, so such regions are decimated little. The parallel phase makes the
 ///      result depend on DecimateOptions::partitions (never on threads). With the default safety
-///      checks the mean distance is on par with vtkQuadricDecimation at 10% of the faces and
-///      about 1% worse at 3% (which, unlike this, creates non-manifold edges).
+///      checks the mean distance is on par with vtkQuadricDecimation's (which, unlike this,
+///      creates non-manifold edges and flips): on the 1.485M Poisson mesh 0.2% worse at 10% of
+///      the faces and 0.6% worse at 3%, on the 412k one 4% and 6% better.
 DecimateResult decimate(const TriangleMesh& input, const DecimateOptions& options);
 
 /// Same as above, for a caller that no longer needs its mesh: the input's triangle list is freed
