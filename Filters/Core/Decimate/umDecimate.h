@@ -197,12 +197,16 @@ struct DecimateResult
 /// - Input (thesis-literal): Penalty = penaltyScale * meanVertexCost, constant. Quadric costs
 ///   grow by orders of magnitude during a decimation (about 500x on a sphere at 10%), so this
 ///   penalty soon stops mattering: it only protects features during the first collapses.
-/// - Current (default): Penalty(t) = max over s <= t of penaltyScale * C(s), where C is an
-///   exponential moving average, with weight alpha = 1/16 per collapse, of the raw (unpenalised)
-///   cost of the unpenalised collapses performed, starting at C(0) = meanVertexCost. So the
-///   penalty never falls below the Input one and never decreases (it ratchets up with the noise
-///   of the recent collapse costs; alpha 1/16 was chosen over 1/64 and 1/256, which lag the
-///   growing costs too much to protect anything on the test sphere). Penalised collapses do not
+/// - Current (default): Penalty follows M(t) = max over s <= t of penaltyScale * C(s), where C
+///   is an exponential moving average, with weight alpha = 1/16 per collapse, of the raw
+///   (unpenalised) cost of the unpenalised collapses performed, starting at C(0) =
+///   meanVertexCost, in steps: whenever penaltyScale * C passes Penalty, Penalty becomes 1.25
+///   times it, so M <= Penalty <= 1.25 M. So the penalty never falls below the Input one and
+///   never decreases (it ratchets up with the noise of the recent collapse costs; alpha 1/16
+///   was chosen over 1/64 and 1/256, which lag the growing costs too much to protect anything
+///   on the test sphere). The steps keep the re-keying below cheap: following M exactly made
+///   every penalised key stale after every collapse (1.9M re-keys for 17k checks on the
+///   412k-face Poisson mesh at 10%, 0.12M with the steps; that decimation 2.6x faster). Penalised collapses do not
 ///   feed C (when every vertex is a feature, Current equals Input). Heap keys of penalised pairs
 ///   made with an earlier Penalty are lower bounds of their current key; when such a pair
 ///   reaches the top and its key with the current Penalty is larger, the vertex is re-keyed
@@ -212,7 +216,7 @@ struct DecimateResult
 ///   parallel phase every partition tracks its own C and Penalty; the serial pass continues
 ///   from the maximum over the partitions (hence deterministic, independent of the threads).
 ///   Measured on a UV sphere (vtkSphereSource 80x80, 12480 faces, half of the vertices marked
-///   by x > 0) at 10%: marked/unmarked output vertices 373/253 at penaltyScale 1, 565/61 at 2
+///   by x > 0) at 10%: marked/unmarked output vertices 380/246 at penaltyScale 1, 590/36 at 2
 ///   (Input: 308/318 at 1, 309/317 at 10; Multiplicative x10 about 2x; Lock cannot reach the
 ///   target). The protection is steep in penaltyScale because a collapse cost grows like the
 ///   6th power of the local edge length on a smooth surface: a marked pair is chosen when

@@ -433,7 +433,8 @@ TEST(Decimate, AdditivePenaltyTracksCurrentCost)
         int(ref), cs.scale, partitions, c.first, c.second, r.additivePenalty, r.meanVertexCost);
       if (ref == um::PenaltyReference::Current)
       {
-        // Measured (alpha 1/16): scale 1 -> 373/253 (p1), 379/247 (p4); scale 2 -> 9x.
+        // Measured (alpha 1/16, 25% penalty steps): scale 1 -> 380/246 (p1), 378/248 (p4);
+        // scale 2 -> 590/36 (p1), 586/40 (p4).
         // Scale 1 is not a 3x protection on a sphere: see the header (h^6 cost scaling).
         EXPECT_GE(c.first, (cs.scale >= 2 ? 3.0 : 1.3) * c.second);
         EXPECT_GT(r.additivePenalty, 100 * cs.scale * r.meanVertexCost);
