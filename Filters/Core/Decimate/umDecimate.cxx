@@ -1832,27 +1832,23 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
   // cheapest pair involved u or w and got more expensive.
   float best = std::numeric_limits<float>::infinity();
   std::int32_t bp = -1;
-  for (std::uint32_t i = 0; i < nn; ++i)
+  auto update = [&](std::int32_t x, float raw)
   {
-    const std::int32_t x = Nbrs[i];
-    const float fk = keyOf(NbrRaw[i], u, x);
+    const float fk = keyOf(raw, u, x);
     if (fk < best || (fk == best && x < bp))
     {
       best = fk;
       bp = x;
     }
     offer(x, fk, u, w);
+  };
+  for (std::uint32_t i = 0; i < nn; ++i)
+  {
+    update(Nbrs[i], NbrRaw[i]);
   }
   for (std::size_t i = 0; i < VNbrs.size(); ++i) // empty unless Virtual
   {
-    const std::int32_t x = VNbrs[i];
-    const float fk = keyOf(VNbrRaw[i], u, x);
-    if (fk < best || (fk == best && x < bp))
-    {
-      best = fk;
-      bp = x;
-    }
-    offer(x, fk, u, w);
+    update(VNbrs[i], VNbrRaw[i]);
   }
   V[u].partner = bp;
   if (bp >= 0 && best < std::numeric_limits<float>::infinity())

@@ -70,6 +70,20 @@ void expectSourcesConsistent(const TriangleMesh& in, const DecimateResult& r)
   }
 }
 
+// Every locked input vertex is an output vertex at exactly its input position.
+void expectLockedKept(
+  const TriangleMesh& in, const DecimateResult& r, const std::vector<std::int32_t>& locked)
+{
+  for (std::int32_t v : locked)
+  {
+    bool found = false;
+    for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+      found = found ||
+        (samePoint(r.mesh.points[i], in.points[v]) && r.sourceA[i] == v && r.sourceB[i] == v);
+    EXPECT_TRUE(found) << "locked vertex " << v;
+  }
+}
+
 // Adds uniform noise in [-a, a] to every coordinate (seeded: the same mesh every run).
 void jitter(TriangleMesh& m, unsigned seed, double a)
 {
@@ -234,14 +248,7 @@ TEST(Decimate, LockedVerticesSurvive)
   const DecimateResult r = um::decimate(g, opt);
   expectClean(r.mesh);
   expectSourcesConsistent(g, r);
-  for (std::int32_t v : locked)
-  {
-    bool found = false;
-    for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
-      found = found ||
-        (samePoint(r.mesh.points[i], g.points[v]) && r.sourceA[i] == v && r.sourceB[i] == v);
-    EXPECT_TRUE(found) << "locked vertex " << v;
-  }
+  expectLockedKept(g, r, locked);
   // Feature vertices in Lock mode behave the same.
   DecimateOptions lockF;
   lockF.targetReduction = 0.95;
@@ -848,14 +855,7 @@ TEST(Decimate, VirtualPairsKeepLockedVerticesExact)
   EXPECT_EQ(r.virtualPairs, 25u);
   EXPECT_GT(r.virtualCollapses, 0u);
   EXPECT_EQ(components(r.mesh), 1u);
-  for (std::int32_t v : locked)
-  {
-    bool found = false;
-    for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
-      found = found ||
-        (samePoint(r.mesh.points[i], g.points[v]) && r.sourceA[i] == v && r.sourceB[i] == v);
-    EXPECT_TRUE(found) << "locked vertex " << v;
-  }
+  expectLockedKept(g, r, locked);
   // Lock the facing side of the right cube too: two locked vertices never merge, so there is
   // no candidate left and the parts stay separate.
   for (std::size_t v = half; v < g.points.size(); ++v)
