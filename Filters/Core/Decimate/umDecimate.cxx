@@ -2075,7 +2075,19 @@ void Decimator::parallelPhase(std::size_t target)
   int P = Opt.partitions;
   if (P < 0)
   {
-    P = NF >= 200000 ? 8 : 1;
+    // At least 8 ranges, and no more than 150,000 faces a range: small lanes keep their heap
+    // and rings in cache (1.485M-face mesh at 10%, 2 threads: parallel phase 1.60 s with 8,
+    // 1.12-1.43 s with 16, mean distance 0.002948% vs 0.002949% of the diagonal; 32 and more
+    // ranges were faster still but cost 0.2-3% in mean distance).
+    P = 1;
+    if (NF >= 200000)
+    {
+      P = 8;
+      while (NF / static_cast<std::size_t>(P) > 150000)
+      {
+        P *= 2;
+      }
+    }
   }
   if (P <= 1 || NV < static_cast<std::size_t>(P) * 64 || LiveFaces <= target || Virtual)
   {

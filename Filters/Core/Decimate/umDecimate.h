@@ -122,9 +122,10 @@ struct DecimateOptions
   /// independently (own queue, same rules) to 90% of its share of the reduction, in parallel;
   /// a second parallel round with the ranges shifted by half a range (so the first borders
   /// are inside) does the pairs cheaper than a global cost threshold; a global serial greedy
-  /// pass then finishes (borders included). -1: automatic (8 for inputs of 200000 faces or
-  /// more, else 1); 1: purely serial global greedy. The result depends on this value, never
-  /// on the thread count. Ignored (1) when virtualPairDistance > 0.
+  /// pass then finishes (borders included). -1: automatic (1 below 200000 faces, else the
+  /// smallest power of two >= 8 giving at most 150000 faces a range: 8 up to 1.2M faces, 16
+  /// for the 1.485M-face Poisson mesh); 1: purely serial global greedy. The result depends on
+  /// this value, never on the thread count. Ignored (1) when virtualPairDistance > 0.
   int partitions = -1;
   /// Worker threads for the initial quadric/cost computation and the parallel phase
   /// (0: um::defaultThreadCount()). The output is bit-identical for any value.
