@@ -590,9 +590,9 @@ private:
   const bool Virtual;
   // Additive penalty currently added to the key of a penalised pair. Owned by each lane of the
   // parallel phase (never shared between threads). With PenaltyReference::Current it only grows:
-  // Penalty = max(Penalty, penaltyScale * CostEst) after every unpenalised collapse, where
-  // CostEst is an exponential moving average (weight Alpha) of the raw cost of the unpenalised
-  // collapses, starting at the input meanVertexCost. Heap keys of penalised pairs made with an
+  // after every unpenalised collapse, once penaltyScale * CostEst passes it, it is set 25% above
+  // (trackCost()), where CostEst is an exponential moving average (weight Alpha) of the raw cost
+  // of the unpenalised collapses, starting at the input meanVertexCost. Heap keys of penalised pairs made with an
   // older Penalty are therefore lower bounds, re-keyed lazily when they reach the top.
   double Penalty = 0;
   double CostEst = 0;
@@ -1119,8 +1119,7 @@ void Decimator::virtualCosts()
               Vec3 p;
               double raw;
               evalPair(v, x, p, &raw);
-              VE[ve].cost = static_cast<float>(raw);
-              VE[VE[ve].mirror].cost = static_cast<float>(raw);
+              setVirtualCost(ve, static_cast<float>(raw));
             }
           });
       }
