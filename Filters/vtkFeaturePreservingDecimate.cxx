@@ -132,7 +132,7 @@ int vtkFeaturePreservingDecimate::RequestData(
                                                                    : um::PenaltyReference::Current;
   options.featureWeight = this->FeatureWeight;
   options.virtualPairDistance = this->VirtualPairDistance;
-  options.areaWeightedQuadrics = this->AreaWeightedQuadrics;
+  options.areaWeighting = this->AreaWeighting;
   options.preventNonManifold = this->PreventNonManifold;
   options.maxNormalDeviationDeg = this->MaximumNormalDeviation;
   options.minTriangleQuality = this->MinimumTriangleQuality;
@@ -205,7 +205,7 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LockedArrayName: " << (this->LockedArrayName ? this->LockedArrayName : "(none)")
      << "\n";
   os << indent << "VirtualPairDistance: " << this->VirtualPairDistance << "\n";
-  os << indent << "AreaWeightedQuadrics: " << this->AreaWeightedQuadrics << "\n";
+  os << indent << "AreaWeighting: " << this->AreaWeighting << "\n";
   os << indent << "PreventNonManifold: " << this->PreventNonManifold << "\n";
   os << indent << "MaximumNormalDeviation: " << this->MaximumNormalDeviation << "\n";
   os << indent << "MinimumTriangleQuality: " << this->MinimumTriangleQuality << "\n";

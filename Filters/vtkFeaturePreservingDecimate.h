@@ -149,11 +149,13 @@ public:
 
   ///@{
   /**
-   * Weight each face plane's quadric by the face's area. Default on.
+   * Weight of each face plane's quadric: AreaWeighting * face area + (1 - AreaWeighting) *
+   * mean face area of the input, in [0,1]. 1: pure area weighting (Garland-Heckbert; thin
+   * small-area parts are cheap to remove), 0: every face alike. Default 0.5, which gave lower
+   * mean and maximum distances than both ends on the benchmark's Poisson meshes.
    */
-  vtkSetMacro(AreaWeightedQuadrics, bool);
-  vtkGetMacro(AreaWeightedQuadrics, bool);
-  vtkBooleanMacro(AreaWeightedQuadrics, bool);
+  vtkSetClampMacro(AreaWeighting, double, 0.0, 1.0);
+  vtkGetMacro(AreaWeighting, double);
   ///@}
 
   ///@{
@@ -255,7 +257,7 @@ protected:
   double FeatureWeight = 10.0;
   char* LockedArrayName = nullptr;
   double VirtualPairDistance = 0.0;
-  bool AreaWeightedQuadrics = true;
+  double AreaWeighting = 0.5;
   bool PreventNonManifold = true;
   double MaximumNormalDeviation = 60.0;
   double MinimumTriangleQuality = 0.05;

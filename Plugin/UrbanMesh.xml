@@ -206,10 +206,10 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Garland-Heckbert virtual pairs: vertices closer than this (input positions) may merge even without an edge, which joins nearby separate parts. 0 (default): edges only. A value &gt; 0 needs Prevent Non Manifold and Preserve Topology both off (the filter reports an error otherwise), so the output may be non-manifold; the decimation then runs serially after the initial costs, and a distance giving more than 16 candidate pairs per vertex on average is refused (memory).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="AreaWeightedQuadrics" label="Area Weighted Quadrics" command="SetAreaWeightedQuadrics" number_of_elements="1" default_values="1" panel_visibility="advanced">
-        <BooleanDomain name="bool"/>
-        <Documentation>Weight each face's plane quadric by its area (makes the result independent of the tessellation).</Documentation>
-      </IntVectorProperty>
+      <DoubleVectorProperty name="AreaWeighting" label="Area Weighting" command="SetAreaWeighting" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Weight of each face's plane quadric: this share of it is the face's area, the rest the mean face area of the input. 1: pure area weighting (Garland-Heckbert; small-area parts such as thin spikes are cheap to remove whatever their height), 0: every face alike. The default 0.5 gave lower mean and maximum distances than both ends on building meshes.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="PreventNonManifold" label="Prevent Non Manifold" command="SetPreventNonManifold" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Refuse collapses that would make the mesh non-manifold (link condition).</Documentation>

@@ -709,6 +709,10 @@ void Decimator::validateInput()
     throw Error("decimate: virtual pairs (virtualPairDistance > 0) join separate parts: turn off "
                 "both preventNonManifold and preserveTopology to use them");
   }
+  if (!(Opt.areaWeighting >= 0 && Opt.areaWeighting <= 1))
+  {
+    throw Error("decimate: areaWeighting must be in [0,1]");
+  }
   if (!std::isfinite(Opt.penaltyScale) || !std::isfinite(Opt.featureWeight) ||
     !std::isfinite(Opt.boundaryWeight) || Opt.boundaryWeight < 0 || Opt.featureWeight < 0)
   {
@@ -898,9 +902,33 @@ void Decimator::buildTopology()
 
 void Decimator::computeQuadrics()
 {
-  const bool area = Opt.areaWeightedQuadrics;
   const bool boundary = Opt.boundaryConstraints && Opt.boundaryWeight > 0;
   const bool lockB = Opt.lockBoundary;
+  // Face weight wA * area + wU (see DecimateOptions::areaWeighting); the mean area is summed
+  // per chunk and the partial sums added in chunk order, so it does not depend on the threads.
+  const std::size_t grain = 8192;
+  std::vector<double> partArea(chunkCount(NF, grain), 0.0);
+  parallelChunks(
+    NF, grain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
+    {
+      double sum = 0;
+      for (std::size_t f = b; f < e; ++f)
+      {
+        const Face& fc = F[f];
+        const Vec3& p0 = V[fc.v[0]].p;
+        sum += (V[fc.v[1]].p - p0).cross(V[fc.v[2]].p - p0).norm();
+      }
+      partArea[chunk] = 0.5 * sum;
+    },
+    Opt.threads);
+  double areaSum = 0;
+  for (double a : partArea)
+  {
+    areaSum += a;
+  }
+  const double wA = Opt.areaWeighting;
+  const double wU = (1.0 - wA) * areaSum / static_cast<double>(NF);
   parallelChunks(
     NV, 4096,
     [&](std::size_t, std::size_t b, std::size_t e)
@@ -925,7 +953,7 @@ void Decimator::computeQuadrics()
             if (len > 0)
             {
               const Vec3 n = c / len;
-              Q.addPlane(n, -n.dot(p0), area ? 0.5 * len : 1.0);
+              Q.addPlane(n, -n.dot(p0), wA * 0.5 * len + wU);
             }
             if (boundary || lockB)
             {
@@ -975,7 +1003,7 @@ void Decimator::computeQuadrics()
           if (bl > 0)
           {
             bn /= bl;
-            Q.addPlane(bn, -bn.dot(V[v].p), Opt.boundaryWeight * (area ? ed.squaredNorm() : 1.0));
+            Q.addPlane(bn, -bn.dot(V[v].p), Opt.boundaryWeight * ed.squaredNorm());
           }
         }
         if (isBoundary)

@@ -29,8 +29,8 @@ enum class PenaltyReference
   /// of magnitude during decimation, so this is what keeps protecting features at real budgets.
   Current,
   /// Thesis-literal eq. 4.5: penalty = penaltyScale * meanVertexCost of the INPUT, constant.
-  /// Measured: negligible at real budgets (a 10% decimation of a half-marked sphere kept 313
-  /// marked vs 313 unmarked vertices), since the costs soon exceed it by orders of magnitude.
+  /// Measured: negligible at real budgets (a 10% decimation of a half-marked sphere kept 306
+  /// marked vs 320 unmarked vertices), since the costs soon exceed it by orders of magnitude.
   Input
 };
 
@@ -79,10 +79,17 @@ struct DecimateOptions
   /// 0 (default): mesh edges only.
   double virtualPairDistance = 0;
 
-  /// true: the quadric of each face plane is weighted by the face area, so costs are
-  /// area * squared distance (resolution-independent); false: weight 1 per face (costs are sums
-  /// of squared distances).
-  bool areaWeightedQuadrics = true;
+  /// Weight of the quadric of each face plane, in [0,1]: areaWeighting * (face area) +
+  /// (1 - areaWeighting) * (mean face area of the input). Costs are area * squared distance for
+  /// any value. 1: pure area weighting (GH's choice: independent of the tessellation, but a
+  /// small-area part such as a thin spike is cheap to remove whatever its height); 0: every face
+  /// alike (costs follow the sampling density, which is what a mean over the input vertices
+  /// measures). The default blend was better than both ends on the Poisson meshes of the
+  /// benchmark (distance of the input vertices to the output, % of the diagonal, at 10% / 3% of
+  /// the faces: 1.485M faces, mean 0.002949 / 0.005727 with 1, 0.002967 / 0.005675 with 0,
+  /// 0.002932 / 0.005633 with 0.5; 412k faces, max 0.198 / 0.245 with 1, 0.131 / 0.256 with
+  /// 0, 0.130 / 0.252 with 0.5).
+  double areaWeighting = 0.5;
   /// Link condition: reject a collapse (a,b) unless the vertices adjacent to both a and b are
   /// exactly the third vertices of the faces containing edge ab; also reject joining two
   /// boundary vertices through an interior edge. A manifold input then stays manifold.
@@ -101,8 +108,8 @@ struct DecimateOptions
   /// still be collapsed away). <= 0 turns it off.
   double minTriangleQuality = 0.05;
   /// Add, for every boundary edge, the quadric of the plane through the edge perpendicular to
-  /// its face, weighted by boundaryWeight (times the squared edge length when
-  /// areaWeightedQuadrics), so boundaries stay in place.
+  /// its face, weighted by boundaryWeight times the squared edge length (an area, like the face
+  /// weights), so boundaries stay in place.
   bool boundaryConstraints = true;
   double boundaryWeight = 1000;
   /// true: boundary vertices of the input are locked.
@@ -177,8 +184,8 @@ struct DecimateResult
 /// Decimates a triangle mesh by quadric edge collapses (Garland & Heckbert 1997) with the feature
 /// penalty of the thesis (eq. 4.5).
 ///
-/// Quadrics: each face contributes the quadric of its plane (weighted by its area when
-/// areaWeightedQuadrics) to its three vertices; boundary constraint planes are added (see
+/// Quadrics: each face contributes the quadric of its plane (weighted by a blend of its area
+/// and the mean face area, see areaWeighting) to its three vertices; boundary constraint planes are added (see
 /// DecimateOptions). A pair (v1,v2) (a mesh edge or a virtual pair) has Q = Q1 + Q2; its placement minimises
 /// v^T Q v by solving the 3x3 system; if that is ill-conditioned (or the solution lies farther
 /// than 4 edge lengths from the edge), the minimum along the segment v1-v2 is used instead. An
@@ -217,8 +224,8 @@ struct DecimateResult
 ///   parallel phase every partition tracks its own C and Penalty; the serial pass continues
 ///   from the maximum over the partitions (hence deterministic, independent of the threads).
 ///   Measured on a UV sphere (vtkSphereSource 80x80, 12480 faces, half of the vertices marked
-///   by x > 0) at 10%: marked/unmarked output vertices 380/246 at penaltyScale 1, 590/36 at 2
-///   (Input: 308/318 at 1, 309/317 at 10; Multiplicative x10 about 2x; Lock cannot reach the
+///   by x > 0) at 10%: marked/unmarked output vertices 385/241 at penaltyScale 1, 571/55 at 2
+///   (Input: 306/320 at 1, 307/319 at 10; Multiplicative x10 about 2x; Lock cannot reach the
 ///   target). The protection is steep in penaltyScale because a collapse cost grows like the
 ///   6th power of the local edge length on a smooth surface: a marked pair is chosen when
 ///   raw + Penalty <= the unpenalised cost now, so scale 1 only protects when the costs grow
@@ -298,10 +305,11 @@ struct DecimateResult
 ///      Queue keys are floats, so pairs whose keys differ by less than float precision are
 ///      ordered by vertex index. The link condition rejects most collapses next to a
 ///      non-manifold edge, so such regions are decimated little. The parallel phase makes the
-///      result depend on DecimateOptions::partitions (never on threads). With the default safety
-///      checks the mean distance is on par with vtkQuadricDecimation's (which, unlike this,
-///      creates non-manifold edges and flips): on the 1.485M Poisson mesh 0.2% worse at 10% of
-///      the faces and 0.6% worse at 3%, on the 412k one 4% and 6% better.
+///      result depend on DecimateOptions::partitions (never on threads). The safety checks cost
+///      some mean distance (on the 1.485M Poisson mesh at 10%, 0.1% with quality 0.02 and
+///      normal 90 instead of the defaults); with the default area weighting it is still below
+///      vtkQuadricDecimation's (0.3% at 10% and 1.0% at 3% of the faces on the 1.485M mesh,
+///      6% and 7% on the 412k one), which creates non-manifold edges and flips.
 DecimateResult decimate(const TriangleMesh& input, const DecimateOptions& options);
 
 /// Same as above, for a caller that no longer needs its mesh: the input's triangle list is freed

@@ -1,4 +1,4 @@
-// um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix] [--move] [--quality Q] [--normal DEG] [--boundary-weight W] [--partitions P] [--no-area]
+// um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix] [--move] [--quality Q] [--normal DEG] [--boundary-weight W] [--partitions P] [--area-weighting A]
 //                   [--virtual-pairs D (also turns the link condition and topology check off)]
 // Decimates a mesh to the given fractions of its faces (default 0.10 and 0.03) and prints time,
 // peak RSS (VmHWM), face counts, non-manifold edges and orientation conflicts.
@@ -163,8 +163,8 @@ int main(int argc, char** argv)
     }
     else if (a == "--move")
       moveInput = true; // hand decimate() a copy by rvalue, as the VTK filter does
-    else if (a == "--no-area")
-      base.areaWeightedQuadrics = false;
+    else if (a == "--area-weighting" && i + 1 < argc)
+      base.areaWeighting = std::stod(argv[++i]);
     else if (a == "--eval" && i + 1 < argc)
       evalPath = argv[++i];
     else if (a == "--out" && i + 1 < argc)

@@ -440,8 +440,8 @@ TEST(Decimate, AdditivePenaltyTracksCurrentCost)
         int(ref), cs.scale, partitions, c.first, c.second, r.additivePenalty, r.meanVertexCost);
       if (ref == um::PenaltyReference::Current)
       {
-        // Measured (alpha 1/16, 25% penalty steps): scale 1 -> 380/246 (p1), 378/248 (p4);
-        // scale 2 -> 590/36 (p1), 586/40 (p4).
+        // Measured (alpha 1/16, 25% penalty steps, area weighting 0.5): scale 1 -> 385/241 (p1),
+        // 374/252 (p4); scale 2 -> 571/55 (p1), 584/42 (p4).
         // Scale 1 is not a 3x protection on a sphere: see the header (h^6 cost scaling).
         EXPECT_GE(c.first, (cs.scale >= 2 ? 3.0 : 1.3) * c.second);
         EXPECT_GT(r.additivePenalty, 100 * cs.scale * r.meanVertexCost);
@@ -454,6 +454,57 @@ TEST(Decimate, AdditivePenaltyTracksCurrentCost)
         EXPECT_GT(c.first, 0.8 * c.second);
       }
     }
+  }
+}
+
+// The same smooth bumps on [0,1]^2, tessellated twice as finely for x < 0.5 as for x > 0.5
+// (2/3 of the grid columns lie in the left half).
+TriangleMesh halfFineGrid(int n)
+{
+  TriangleMesh g = umtest::grid(n, n, 1.0, 1.0, [](double, double) { return 0.0; });
+  for (auto& p : g.points)
+  {
+    const double u = p.x();
+    p.x() = u < 2.0 / 3.0 ? 0.75 * u : 0.5 + 1.5 * (u - 2.0 / 3.0);
+    p.z() = 0.05 * std::sin(9 * p.x()) * std::sin(7 * p.y());
+  }
+  return g;
+}
+
+TEST(Decimate, AreaWeighting)
+{
+  const TriangleMesh g = halfFineGrid(60);
+  // Output vertices in the finely tessellated half per output vertex in the other half.
+  std::map<double, double> ratio;
+  for (double w : { 0.0, 0.5, 1.0 })
+  {
+    SCOPED_TRACE("areaWeighting " + std::to_string(w));
+    DecimateOptions opt;
+    opt.targetReduction = 0.9;
+    opt.areaWeighting = w;
+    const DecimateResult r = um::decimate(g, opt);
+    expectClean(r.mesh);
+    EXPECT_FALSE(r.targetNotReached);
+    EXPECT_GT(r.meanVertexCost, 0.0);
+    double left = 0, right = 0;
+    for (const Vec3& p : r.mesh.points)
+      (p.x() < 0.5 ? left : right) += 1;
+    ratio[w] = left / right;
+    std::printf("areaWeighting %g: output vertices fine half / coarse half %.3f\n", w, ratio[w]);
+  }
+  // Area weights make the costs independent of the tessellation, so both halves end up about
+  // alike; equal weights per face make the finer half weigh more, so it keeps more vertices.
+  // Measured: 0.889 (1), 0.980 (0.5), 1.130 (0).
+  EXPECT_NEAR(ratio[1.0], 1.0, 0.15);
+  EXPECT_GT(ratio[0.5], ratio[1.0] + 0.045);
+  EXPECT_GT(ratio[0.0], ratio[0.5] + 0.075);
+
+  TriangleMesh m = umtest::grid(4, 4, 1, 1, [](double, double) { return 0.0; });
+  for (double bad : { -0.1, 1.5, std::numeric_limits<double>::quiet_NaN() })
+  {
+    DecimateOptions opt;
+    opt.areaWeighting = bad;
+    EXPECT_THROW(um::decimate(m, opt), um::Error);
   }
 }
 
