@@ -373,6 +373,53 @@ private:
       c = n;
     }
   }
+  // walk(a, fa) and walk(b, fb) advanced in lockstep: the two corner lists are independent
+  // chains of dependent loads, so stepping both at once overlaps their cache misses. Each fn
+  // sees its own list in the order walk() gives.
+  template<class FnA, class FnB>
+  void walkTwo(std::int32_t a, FnA&& fa, std::int32_t b, FnB&& fb)
+  {
+    struct Chain
+    {
+      std::int32_t v, prev, c;
+    };
+    Chain ch[2] = { { a, -1, V[a].head }, { b, -1, V[b].head } };
+    const auto step = [&](Chain& x, auto&& fn)
+    {
+      const std::int32_t n = nextOf(x.c);
+      const std::int32_t f = x.c / 3;
+      if (dead(f))
+      {
+        if (x.prev < 0)
+        {
+          V[x.v].head = n;
+        }
+        else
+        {
+          nextOf(x.prev) = n;
+        }
+      }
+      else
+      {
+        fn(x.c, f, x.c - 3 * f);
+        x.prev = x.c;
+      }
+      x.c = n;
+    };
+    while (ch[0].c >= 0 && ch[1].c >= 0)
+    {
+      step(ch[0], fa);
+      step(ch[1], fb);
+    }
+    while (ch[0].c >= 0)
+    {
+      step(ch[0], fa);
+    }
+    while (ch[1].c >= 0)
+    {
+      step(ch[1], fb);
+    }
+  }
   // Read-only walk (parallel init, no dead faces yet).
   template<class Fn>
   void walkConst(std::int32_t v, Fn&& fn) const
@@ -524,7 +571,7 @@ private:
   void computeQuadrics();
   void buildVirtualPairs();
   void virtualCosts();
-  void initialCosts();
+  void initialCosts(bool buildQueue);
   void recompute(std::int32_t v);
   void bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const;
   void considerCorner(
@@ -566,7 +613,8 @@ private:
   }
   void buildOutput();
   bool collapseLoop(std::size_t target, bool report);
-  void parallelPhase(std::size_t target);
+  int partitionCount(std::size_t target) const;
+  void parallelPhase(std::size_t target, int P);
   void parallelRound(std::size_t target, int P, bool shifted, double fraction, float keyLimit);
 
   const TriangleMesh& In;
@@ -787,44 +835,58 @@ void Decimator::buildTopology()
           spreadBits(static_cast<std::uint64_t>(q.z())) << 2;
       },
       Opt.threads, 8192);
-    radixSortByKey(key, Orig, 4);
+    radixSortByKey(key, Orig, Opt.threads);
     parallelFor(
       nRef, [&](std::size_t i) { work[Orig[i]] = static_cast<std::int32_t>(i); }, Opt.threads,
       8192);
   }
 
   // Faces (with a repeated index dropped: they carry no surface) in order of their smallest
-  // working vertex (counting sort, stable).
+  // working vertex, ties in input order: a stable sort of (smallest vertex << 32 | triangle),
+  // by the high half only (dropped triangles get the largest key and end up last).
   {
-    std::vector<std::int32_t> start(NV + 1, 0);
-    std::size_t nf = 0;
-    auto minWork = [&](const Tri& t)
-    { return std::min(work[t[0]], std::min(work[t[1]], work[t[2]])); };
-    for (const Tri& t : In.triangles)
-    {
-      if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+    const std::size_t nt = In.triangles.size();
+    ScratchVec<std::uint64_t> order(nt);
+    std::vector<std::size_t> partKept(chunkCount(nt, 65536), 0);
+    parallelChunks(
+      nt, 65536,
+      [&](std::size_t chunk, std::size_t b, std::size_t e)
       {
-        ++start[minWork(t) + 1];
-        ++nf;
-      }
-    }
-    for (std::size_t v = 0; v < NV; ++v)
+        std::size_t kept = 0;
+        for (std::size_t i = b; i < e; ++i)
+        {
+          const Tri& t = In.triangles[i];
+          std::uint64_t k = ~std::uint64_t(0);
+          if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+          {
+            const std::int32_t m = std::min(work[t[0]], std::min(work[t[1]], work[t[2]]));
+            k = static_cast<std::uint64_t>(m) << 32 | i;
+            ++kept;
+          }
+          order[i] = k;
+        }
+        partKept[chunk] = kept;
+      },
+      Opt.threads);
+    NF = 0;
+    for (std::size_t k : partKept)
     {
-      start[v + 1] += start[v];
+      NF += k;
     }
-    NF = nf;
+    radixSort(order, Opt.threads, 32);
     reserveHuge(F, NF);
     F.resize(NF);
-    for (const Tri& t : In.triangles)
-    {
-      if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+    parallelFor(
+      NF,
+      [&](std::size_t f)
       {
-        const std::int32_t f = start[minWork(t)]++;
-        corner(3 * f) = work[t[0]];
-        corner(3 * f + 1) = work[t[1]];
-        corner(3 * f + 2) = work[t[2]];
-      }
-    }
+        const Tri& t = In.triangles[order[f] & 0xFFFFFFFFu];
+        for (int k = 0; k < 3; ++k)
+        {
+          F[f].v[k] = work[t[k]];
+        }
+      },
+      Opt.threads, 8192);
   }
   std::vector<std::int32_t>().swap(work);
   // The input triangles are not read again: freeing them before the vertex records exist takes
@@ -1155,7 +1217,9 @@ void Decimator::virtualCosts()
     Opt.threads);
 }
 
-void Decimator::initialCosts()
+// buildQueue: also fill the global queue (not needed when the parallel phase runs first: its
+// lanes build their own queues and the global one is rebuilt after it).
+void Decimator::initialCosts(bool buildQueue)
 {
   // 1. Unpenalised cost of every face edge: vertex v evaluates its pairs (v,x) with x > v once
   //    and writes them into the slots of all faces around v holding that edge (the slots of a
@@ -1251,6 +1315,10 @@ void Decimator::initialCosts()
     virtualCosts();
   }
 
+  if (!buildQueue)
+  {
+    return;
+  }
   // 3. Cheapest pair of every vertex.
   std::vector<float> best(NV);
   parallelFor(
@@ -1523,16 +1591,17 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
     __builtin_prefetch(&F[V[w].head / 3]);
   }
   // The walks prefetch the neighbour records (memory-level parallelism for the marking below).
-  walk(u,
+  TailW = -1;
+  walkTwo(
+    u,
     [&](std::int32_t c, std::int32_t f, std::int32_t k)
     {
       RU.push_back({ f, k });
       TailU = c;
       __builtin_prefetch(&V[F[f].v[(k + 1) % 3]]);
       __builtin_prefetch(&V[F[f].v[(k + 2) % 3]]);
-    });
-  TailW = -1;
-  walk(w,
+    },
+    w,
     [&](std::int32_t c, std::int32_t f, std::int32_t k)
     {
       RW.push_back({ f, k });
@@ -2003,6 +2072,14 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
     }
     ++StatPop;
     const HeapEntry top = H[0];
+    // The next top is most often a child of the root: fetch their records while this pop is
+    // processed (the records of a heap top and its partner are the loop's first cache misses).
+    for (std::size_t j = 1, je = std::min<std::size_t>(5, H.size()); j < je; ++j)
+    {
+      const char* rec = reinterpret_cast<const char*>(&V[H[j].v]);
+      __builtin_prefetch(rec);
+      __builtin_prefetch(rec + 64);
+    }
     if (Opt.maxError >= 0 && top.key > Opt.maxError)
     {
       return true;
@@ -2093,11 +2170,8 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
   return false;
 }
 
-// Parallel phase: the working vertices (in Morton order) are cut into P fixed ranges; faces with
-// vertices in two ranges freeze their vertices; each range is decimated by its own lane (own heap,
-// same rules) to 90% of its share of the reduction. P does not depend on the thread count, so
-// neither does the result. The serial greedy pass then finishes globally, borders included.
-void Decimator::parallelPhase(std::size_t target)
+// Number of ranges of the parallel phase; <= 1: no parallel phase.
+int Decimator::partitionCount(std::size_t target) const
 {
   int P = Opt.partitions;
   if (P < 0)
@@ -2117,6 +2191,19 @@ void Decimator::parallelPhase(std::size_t target)
     }
   }
   if (P <= 1 || NV < static_cast<std::size_t>(P) * 64 || LiveFaces <= target || Virtual)
+  {
+    return 1;
+  }
+  return P;
+}
+
+// Parallel phase: the working vertices (in Morton order) are cut into P fixed ranges; faces with
+// vertices in two ranges freeze their vertices; each range is decimated by its own lane (own heap,
+// same rules) to 90% of its share of the reduction. P does not depend on the thread count, so
+// neither does the result. The serial greedy pass then finishes globally, borders included.
+void Decimator::parallelPhase(std::size_t target, int P)
+{
+  if (P <= 1)
   {
     return;
   }
@@ -2274,11 +2361,6 @@ DecimateResult Decimator::run()
   {
     buildVirtualPairs();
   }
-  reportProgress(Opt.progress, 0.05);
-  initialCosts();
-  reportProgress(Opt.progress, 0.1);
-  const auto tInit = std::chrono::steady_clock::now();
-
   std::size_t target;
   if (Opt.targetFaces >= 0)
   {
@@ -2289,10 +2371,16 @@ DecimateResult Decimator::run()
     target = static_cast<std::size_t>(
       std::ceil(static_cast<double>(inputTriangles) * (1.0 - Opt.targetReduction)));
   }
+  const int partitions = partitionCount(target);
+  reportProgress(Opt.progress, 0.05);
+  initialCosts(partitions <= 1);
+  reportProgress(Opt.progress, 0.1);
+  const auto tInit = std::chrono::steady_clock::now();
+
   ProgRemove = LiveFaces > target ? LiveFaces - target : 0;
   ProgStart = LiveFaces;
   bool stoppedByError = false;
-  parallelPhase(target);
+  parallelPhase(target, partitions);
   const auto tPar = std::chrono::steady_clock::now();
   reportProgress(Opt.progress,
     0.1 +

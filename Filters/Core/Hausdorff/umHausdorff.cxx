@@ -152,7 +152,7 @@ std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& pts)
     key[i] = spread3(c[0]) | (spread3(c[1]) << 1) | (spread3(c[2]) << 2);
     idx[i] = static_cast<std::uint32_t>(i);
   }
-  radixSortByKey(key, idx, 3);
+  radixSortByKey(key, idx);
   return idx;
 }
 

@@ -426,7 +426,7 @@ std::vector<std::uint64_t> mortonSort(std::vector<Ref>& refs, const FBox& cent)
     }
     key[i] = (spread3x21(c[0]) << 2) | (spread3x21(c[1]) << 1) | spread3x21(c[2]);
   }
-  radixSortByKey(key, refs, 4);
+  radixSortByKey(key, refs);
   return key;
 }
 

@@ -5,6 +5,8 @@
 
 #include "umKdTree.h"
 #include "umParallel.h"
+#include "umRadixSort.h"
+#include "umScratchVector.h"
 
 #include <algorithm>
 #include <chrono>
@@ -27,36 +29,6 @@ namespace
 {
 using u64 = std::uint64_t;
 
-/// Allocator whose value-less construct() leaves the element uninitialised, so resize() does
-/// not zero-fill. For scratch arrays that are fully overwritten right after resizing: the fill
-/// would be a serial first touch of fresh pages (page faults are expensive in VMs), the
-/// overwrite touches them anyway, in parallel.
-template <class T>
-struct NoInitAlloc : std::allocator<T>
-{
-  template <class U>
-  struct rebind
-  {
-    using other = NoInitAlloc<U>;
-  };
-  NoInitAlloc() = default;
-  template <class U>
-  NoInitAlloc(const NoInitAlloc<U>&) noexcept
-  {
-  }
-  template <class U>
-  void construct(U* ptr) noexcept
-  {
-    ::new (static_cast<void*>(ptr)) U;
-  }
-  template <class U, class... A>
-  void construct(U* ptr, A&&... args)
-  {
-    ::new (static_cast<void*>(ptr)) U(std::forward<A>(args)...);
-  }
-};
-template <class T>
-using ScratchVec = std::vector<T, NoInitAlloc<T>>;
 
 /// Releases a vector's storage (`v = {}` would only clear it and keep the capacity).
 template <class V>
@@ -221,81 +193,6 @@ private:
   KeyIndex Bricks;
   std::vector<std::int32_t> Dense;
 };
-
-/// Sorts 64-bit keys (Morton codes of at most 3 * 13 bits here): LSD radix sort, 16 bits a
-/// pass, only as many passes as the largest key needs. About 4x faster than std::sort on the
-/// millions of node keys of a level; the sorted order is unique, so the result is the same as
-/// any other sort's.
-template <class V>
-void sortKeys(V& v, int threads)
-{
-  const std::size_t n = v.size();
-  if (n < 4096)
-  {
-    std::sort(v.begin(), v.end());
-    return;
-  }
-  u64 maxKey = 0;
-  for (u64 k : v)
-  {
-    maxKey = std::max(maxKey, k);
-  }
-  // Each pass is split into fixed chunks of the input: per-chunk digit histograms, then each
-  // chunk scatters from its own offsets (digit-major, chunk order), which keeps every pass
-  // stable, so the result is the plain sorted order for any thread count.
-  // (at most one chunk per 65536 keys: each chunk has a 256 KB histogram to clear and scan)
-  const std::size_t nChunks = std::min<std::size_t>(
-    static_cast<std::size_t>(std::max(1, resolveThreads(threads))), std::max<std::size_t>(1, n >> 16));
-  const std::size_t grain = (n + nChunks - 1) / nChunks;
-  const std::size_t chunks = chunkCount(n, grain);
-  constexpr std::size_t kDigits = std::size_t(1) << 16;
-  // the buffer is fully overwritten by each pass: not zero-filled
-  ScratchVec<u64> tmp(n);
-  std::vector<std::uint32_t> count(chunks * kDigits);
-  u64* src = v.data();
-  u64* dst = tmp.data();
-  for (int shift = 0; shift < 64 && (maxKey >> shift) != 0; shift += 16)
-  {
-    parallelChunks(
-      n, grain,
-      [&](std::size_t c, std::size_t b, std::size_t e) {
-        std::uint32_t* cnt = &count[c * kDigits];
-        std::fill(cnt, cnt + kDigits, 0u);
-        for (std::size_t i = b; i < e; ++i)
-        {
-          ++cnt[(src[i] >> shift) & 0xFFFF];
-        }
-      },
-      threads);
-    std::uint32_t sum = 0;
-    for (std::size_t d = 0; d < kDigits; ++d)
-    {
-      for (std::size_t c = 0; c < chunks; ++c)
-      {
-        std::uint32_t& x = count[c * kDigits + d];
-        const std::uint32_t t = x;
-        x = sum;
-        sum += t;
-      }
-    }
-    parallelChunks(
-      n, grain,
-      [&](std::size_t c, std::size_t b, std::size_t e) {
-        std::uint32_t* cnt = &count[c * kDigits];
-        for (std::size_t i = b; i < e; ++i)
-        {
-          const u64 k = src[i];
-          dst[cnt[(k >> shift) & 0xFFFF]++] = k;
-        }
-      },
-      threads);
-    std::swap(src, dst);
-  }
-  if (src != v.data())
-  {
-    std::copy(src, src + n, v.data()); // odd number of passes
-  }
-}
 
 // ---------------------------------------------------------------- octree levels
 struct Level
@@ -834,7 +731,7 @@ struct Reconstructor
         },
         threads, 4096);
     }
-    sortKeys(keys, threads);
+    radixSort(keys, threads);
     // a node is active when all its in-domain adjacent cells exist: count them by run length.
     // The unique keys are compacted in place (bit 63 marks active ones; keys use <= 39 bits),
     // then split into the node array, sized once (no growing act/ghost vectors).
@@ -1013,7 +910,7 @@ struct Reconstructor
                 mark.push_back(morton({ cand[0][i], cand[1][j], cand[2][k] }));
               }
         }
-        sortKeys(mark, threads);
+        radixSort(mark, threads);
         mark.erase(std::unique(mark.begin(), mark.end()), mark.end());
         for (u64 m : mark)
         {
