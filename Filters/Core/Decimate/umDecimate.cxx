@@ -2176,15 +2176,19 @@ int Decimator::partitionCount(std::size_t target) const
   int P = Opt.partitions;
   if (P < 0)
   {
-    // At least 8 ranges, and no more than 150,000 faces a range: small lanes keep their heap
-    // and rings in cache (1.485M-face mesh at 10%, 2 threads: parallel phase 1.60 s with 8,
-    // 1.12-1.43 s with 16, mean distance 0.002948% vs 0.002949% of the diagonal; 32 and more
-    // ranges were faster still but cost 0.2-3% in mean distance).
+    // At least 8 ranges, and no more than 50,000 faces a range: small lanes keep their heap
+    // and rings in cache. 1.485M-face mesh, 2 threads, area weighting 0.5, parallel phase +
+    // serial pass at 10% (mean distance, % of the diagonal, 10% / 3%): 16 ranges 1.49-1.80 s
+    // (0.002932 / 0.005633), 32 ranges 1.10-1.50 s (0.002935 / 0.005627), 64 ranges 1.22 s
+    // but 0.002943 / 0.005655 (the borders grow the serial pass and cost quality); purely
+    // serial (1) 0.002928 / 0.005625.
+    // 412k-face mesh: 8 ranges 0.29 s, 16 ranges 0.24-0.25 s (mean 0.003530 / 0.008215 vs
+    // 0.003530 / 0.008171).
     P = 1;
     if (NF >= 200000)
     {
       P = 8;
-      while (NF / static_cast<std::size_t>(P) > 150000)
+      while (NF / static_cast<std::size_t>(P) > 50000)
       {
         P *= 2;
       }

@@ -130,8 +130,8 @@ struct DecimateOptions
   /// a second parallel round with the ranges shifted by half a range (so the first borders
   /// are inside) does the pairs cheaper than a global cost threshold; a global serial greedy
   /// pass then finishes (borders included). -1: automatic (1 below 200000 faces, else the
-  /// smallest power of two >= 8 giving at most 150000 faces a range: 8 up to 1.2M faces, 16
-  /// for the 1.485M-face Poisson mesh); 1: purely serial global greedy. The result depends on
+  /// smallest power of two >= 8 giving at most 50000 faces a range: 8 up to 400k faces, 16 for
+  /// the 412k-face and 32 for the 1.485M-face Poisson mesh); 1: purely serial global greedy. The result depends on
   /// this value, never on the thread count. Ignored (1) when virtualPairDistance > 0.
   int partitions = -1;
   /// Worker threads for the initial quadric/cost computation and the parallel phase
@@ -270,7 +270,8 @@ struct DecimateResult
 /// a range (a fixed 90% share there made a 1% sphere 7.7% off its radius). The global serial
 /// greedy pass then finishes. Round 1 departs from a strict global cheapest-first order (each
 /// partition removes its share whatever its costs); measured on the 1.485M-face Poisson mesh
-/// at 10% it changed the mean distance by +0.2%. Round 2 cut the serial pass from 76,493 to
+/// (32 ranges) the mean distance is 0.2% above the purely serial order's at 10% of the faces,
+/// 0.04% at 3%. Round 2 cut the serial pass from 76,493 to
 /// 47,148 pops there at 10% with the mean distance unchanged (0.002950% -> 0.002949% of the
 /// diagonal; 3%: 0.005729% -> 0.005725%).
 ///
