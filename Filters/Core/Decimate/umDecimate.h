@@ -88,7 +88,10 @@ struct DecimateOptions
   /// benchmark (distance of the input vertices to the output, % of the diagonal, at 10% / 3% of
   /// the faces: 1.485M faces, mean 0.002949 / 0.005727 with 1, 0.002967 / 0.005675 with 0,
   /// 0.002932 / 0.005633 with 0.5; 412k faces, max 0.198 / 0.245 with 1, 0.131 / 0.256 with
-  /// 0, 0.130 / 0.252 with 0.5).
+  /// 0, 0.130 / 0.252 with 0.5). Not better everywhere: on Poisson meshes of the other shared
+  /// scans (mean distance 0.5 vs 1, at 10% / 3%) dales3d_00052 (179k faces) -3.3% / -1.6%,
+  /// dales3d_00017 (370k) -0.9% / +0.8%, ahn3_00717 (30k) -2.3% / +1.2%, ahn3_00303 (61k)
+  /// -0.2% / +1.3%, but vaihingen_00000 (15k) +14% / +68%: small meshes may do better with 1.
   double areaWeighting = 0.5;
   /// Link condition: reject a collapse (a,b) unless the vertices adjacent to both a and b are
   /// exactly the third vertices of the faces containing edge ab; also reject joining two
