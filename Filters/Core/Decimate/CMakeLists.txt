@@ -1,4 +1,6 @@
-add_library(um_decimate STATIC umDecimate.cxx umDecimate.h)
+add_library(um_decimate STATIC
+  umDecimate.cxx umDecimateSetup.cxx umDecimateCollapse.cxx
+  umDecimate.h umDecimator.h umDecimateRecords.h umDecimateQuadric.h)
 target_include_directories(um_decimate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_decimate PUBLIC um_common)
 

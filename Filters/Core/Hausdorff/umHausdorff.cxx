@@ -1,4 +1,5 @@
 #include "umHausdorff.h"
+#include "umMorton.h"
 #include "umRadixSort.h"
 
 #include "umParallel.h"
@@ -109,17 +110,6 @@ double totalArea(const TriangleMesh& mesh)
   }
   return a;
 }
-/// Spreads the low 16 bits of x to every third bit.
-inline std::uint64_t spread3(std::uint64_t x)
-{
-  x &= 0xFFFFull;
-  x = (x | (x << 16)) & 0x0000FF0000FFull;
-  x = (x | (x << 8)) & 0x00F00F00F00Full;
-  x = (x | (x << 4)) & 0x0C30C30C30C3ull;
-  x = (x | (x << 2)) & 0x249249249249ull;
-  return x;
-}
-
 /// Sample indices in Morton (Z-curve) order of their positions, ties by index: consecutive
 /// queries are then spatially close, so the BVH nodes and triangles they touch stay in cache and
 /// the previous hit is a tight initial bound, whatever the order of the input points.
@@ -149,7 +139,7 @@ std::vector<std::uint32_t> mortonOrder(const std::vector<Vec3>& pts)
       const double t = std::min(65535.0, std::max(0.0, (pts[i][k] - lo[k]) * scale[k]));
       c[k] = static_cast<std::uint64_t>(t);
     }
-    key[i] = spread3(c[0]) | (spread3(c[1]) << 1) | (spread3(c[2]) << 2);
+    key[i] = spreadBits3(c[0]) | (spreadBits3(c[1]) << 1) | (spreadBits3(c[2]) << 2);
     idx[i] = static_cast<std::uint32_t>(i);
   }
   radixSortByKey(key, idx);

@@ -1,4 +1,5 @@
 #include "umTriangleBVH.h"
+#include "umMorton.h"
 #include "umRadixSort.h"
 
 #include "umParallel.h"
@@ -392,18 +393,6 @@ bool splitRange(std::vector<Ref>& refs, const Range& r, int leafSize, Range& lef
   return true;
 }
 
-/// Spreads the low 21 bits of x to every third bit.
-inline std::uint64_t spread3x21(std::uint64_t x)
-{
-  x &= 0x1FFFFFull;
-  x = (x | (x << 32)) & 0x1F00000000FFFFull;
-  x = (x | (x << 16)) & 0x1F0000FF0000FFull;
-  x = (x | (x << 8)) & 0x100F00F00F00F00Full;
-  x = (x | (x << 4)) & 0x10C30C30C30C30C3ull;
-  x = (x | (x << 2)) & 0x1249249249249249ull;
-  return x;
-}
-
 /// Sorts refs by the 63-bit Morton code of their centroids in `cent` (stable LSD radix sort,
 /// ties keep the input order: deterministic). Returns the sorted codes.
 std::vector<std::uint64_t> mortonSort(std::vector<Ref>& refs, const FBox& cent)
@@ -424,7 +413,7 @@ std::vector<std::uint64_t> mortonSort(std::vector<Ref>& refs, const FBox& cent)
       const float t = (refs[i].centroid(k) - cent.Lo[k]) * scale[k];
       c[k] = static_cast<std::uint64_t>(std::min(2097151.0f, std::max(0.0f, t)));
     }
-    key[i] = (spread3x21(c[0]) << 2) | (spread3x21(c[1]) << 1) | spread3x21(c[2]);
+    key[i] = (spreadBits3(c[0]) << 2) | (spreadBits3(c[1]) << 1) | spreadBits3(c[2]);
   }
   radixSortByKey(key, refs);
   return key;

@@ -4,6 +4,7 @@
 #include "umScreenedPoisson.h"
 
 #include "umKdTree.h"
+#include "umMorton.h"
 #include "umParallel.h"
 #include "umRadixSort.h"
 #include "umScratchVector.h"
@@ -51,36 +52,16 @@ constexpr double kOutsideValue = 0.5;
 constexpr std::size_t kDensityNeighbours = 10;
 
 // ---------------------------------------------------------------- Morton keys, hash index
-inline u64 spread3(u64 v)
-{
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
-inline u64 compact3(u64 v)
-{
-  v &= 0x1249249249249249ULL;
-  v = (v ^ (v >> 2)) & 0x10c30c30c30c30c3ULL;
-  v = (v ^ (v >> 4)) & 0x100f00f00f00f00fULL;
-  v = (v ^ (v >> 8)) & 0x1f0000ff0000ffULL;
-  v = (v ^ (v >> 16)) & 0x1f00000000ffffULL;
-  v = (v ^ (v >> 32)) & 0x1fffffULL;
-  return v;
-}
 using I3 = std::array<int, 3>;
 inline u64 morton(const I3& c)
 {
-  return spread3(static_cast<u64>(c[0])) | (spread3(static_cast<u64>(c[1])) << 1) |
-    (spread3(static_cast<u64>(c[2])) << 2);
+  return spreadBits3(static_cast<u64>(c[0])) | (spreadBits3(static_cast<u64>(c[1])) << 1) |
+    (spreadBits3(static_cast<u64>(c[2])) << 2);
 }
 inline I3 demorton(u64 m)
 {
-  return { static_cast<int>(compact3(m)), static_cast<int>(compact3(m >> 1)),
-    static_cast<int>(compact3(m >> 2)) };
+  return { static_cast<int>(compactBits3(m)), static_cast<int>(compactBits3(m >> 1)),
+    static_cast<int>(compactBits3(m >> 2)) };
 }
 
 /// Open-addressing map from unique 64-bit keys to their position in a key array.

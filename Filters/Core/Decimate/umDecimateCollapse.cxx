@@ -1,0 +1,670 @@
+// Decimator greedy loop: the indexed queue, the safety checks, the collapse and its updates.
+// See umDecimator.h.
+#include "umDecimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace um
+{
+namespace detail
+{
+void Decimator::siftUp(std::size_t i)
+{
+  const HeapEntry e = H[i];
+  while (i > 0)
+  {
+    const std::size_t p = (i - 1) / 4;
+    if (!heapLess(e, H[p]))
+    {
+      break;
+    }
+    place(i, H[p]);
+    i = p;
+  }
+  place(i, e);
+}
+
+void Decimator::siftDown(std::size_t i)
+{
+  const HeapEntry e = H[i];
+  const std::size_t n = H.size();
+  for (;;)
+  {
+    const std::size_t first = 4 * i + 1;
+    if (first >= n)
+    {
+      break;
+    }
+    std::size_t c = first;
+    const std::size_t last = std::min(n, first + 4);
+    for (std::size_t j = first + 1; j < last; ++j)
+    {
+      if (heapLess(H[j], H[c]))
+      {
+        c = j;
+      }
+    }
+    if (!heapLess(H[c], e))
+    {
+      break;
+    }
+    place(i, H[c]);
+    i = c;
+  }
+  place(i, e);
+}
+
+void Decimator::heapSet(std::int32_t v, float key)
+{
+  const std::int32_t i = HPos[v];
+  if (i < 0)
+  {
+    H.push_back({ key, v });
+    HPos[v] = static_cast<std::int32_t>(H.size() - 1);
+    siftUp(H.size() - 1);
+    return;
+  }
+  const float old = H[i].key;
+  H[i].key = key;
+  if (key < old)
+  {
+    siftUp(static_cast<std::size_t>(i));
+  }
+  else
+  {
+    siftDown(static_cast<std::size_t>(i));
+  }
+}
+
+void Decimator::heapRemove(std::int32_t v)
+{
+  const std::int32_t i = HPos[v];
+  if (i < 0)
+  {
+    return;
+  }
+  HPos[v] = -1;
+  const HeapEntry last = H.back();
+  H.pop_back();
+  if (static_cast<std::size_t>(i) < H.size())
+  {
+    const HeapEntry old = H[i];
+    place(static_cast<std::size_t>(i), last);
+    if (heapLess(last, old))
+    {
+      siftUp(static_cast<std::size_t>(i));
+    }
+    else
+    {
+      siftDown(static_cast<std::size_t>(i));
+    }
+  }
+}
+
+// Cheapest pair of v from the cached face-edge costs (ties: lower vertex index).
+void Decimator::bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const
+{
+  walkConst(v,
+    [&](std::int32_t, std::int32_t f, std::int32_t k) { considerCorner(v, F[f], k, bk, bp); });
+  if (Virtual)
+  {
+    walkVirtualConst(
+      v, [&](std::int32_t e, std::int32_t x) { considerVirtual(v, e, x, bk, bp); });
+  }
+}
+
+// Full re-evaluation of the cheapest pair of v (from the cache).
+void Decimator::recompute(std::int32_t v)
+{
+  ++StatRecompute;
+  float best = std::numeric_limits<float>::infinity();
+  std::int32_t bp = -1;
+  walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) // also unlinks dead corners
+    { considerCorner(v, F[f], k, best, bp); });
+  if (Virtual)
+  {
+    walkVirtual(
+      v, [&](std::int32_t e, std::int32_t x) { considerVirtual(v, e, x, best, bp); });
+  }
+  V[v].partner = bp;
+  if (bp >= 0 && best < std::numeric_limits<float>::infinity())
+  {
+    heapSet(v, best);
+  }
+  else
+  {
+    V[v].partner = -1;
+    heapRemove(v);
+  }
+}
+
+// Safety checks of collapsing u and w into a vertex at p. Fills RU, RW, Nbrs.
+Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p)
+{
+  ++StatCheck;
+  RU.clear();
+  RW.clear();
+  Nbrs.clear();
+  TailU = -1;
+  if (V[w].head >= 0)
+  {
+    __builtin_prefetch(&F[V[w].head / 3]);
+  }
+  // The walks prefetch the neighbour records (memory-level parallelism for the marking below).
+  TailW = -1;
+  walkTwo(
+    u,
+    [&](std::int32_t c, std::int32_t f, std::int32_t k)
+    {
+      RU.push_back({ f, k });
+      TailU = c;
+      __builtin_prefetch(&V[F[f].v[(k + 1) % 3]]);
+      __builtin_prefetch(&V[F[f].v[(k + 2) % 3]]);
+    },
+    w,
+    [&](std::int32_t c, std::int32_t f, std::int32_t k)
+    {
+      RW.push_back({ f, k });
+      TailW = c;
+      __builtin_prefetch(&V[F[f].v[(k + 1) % 3]]);
+      __builtin_prefetch(&V[F[f].v[(k + 2) % 3]]);
+    });
+  const std::uint32_t s = newStamp(3); // s: N(u) only, s+1: both, s+2: N(w) only
+  std::size_t nu = 0, nw = 0, common = 0, shared = 0;
+  std::int32_t opp[2] = { -1, -1 };
+  std::size_t nOpp = 0;
+  bool oppDistinct = true;
+  for (const RingFace& r : RU)
+  {
+    const std::int32_t a = corner(3 * r.f + (r.k + 1) % 3);
+    const std::int32_t b = corner(3 * r.f + (r.k + 2) % 3);
+    if (a == w || b == w)
+    {
+      const std::int32_t o = a == w ? b : a;
+      if (nOpp < 2)
+      {
+        opp[nOpp] = o;
+      }
+      if (nOpp == 1 && opp[0] == o)
+      {
+        oppDistinct = false;
+      }
+      ++nOpp;
+      ++shared;
+    }
+    for (std::int32_t x : { a, b })
+    {
+      if (V[x].mark != s)
+      {
+        V[x].mark = s;
+        ++nu;
+        if (x != w)
+        {
+          Nbrs.push_back(x);
+        }
+      }
+    }
+  }
+  for (const RingFace& r : RW)
+  {
+    for (int j = 1; j <= 2; ++j)
+    {
+      const std::int32_t x = corner(3 * r.f + (r.k + j) % 3);
+      if (V[x].mark == s)
+      {
+        if (x != w)
+        {
+          V[x].mark = s + 1;
+          ++nw;
+          ++common;
+        }
+      }
+      else if (V[x].mark != s + 1 && V[x].mark != s + 2)
+      {
+        V[x].mark = s + 2;
+        ++nw;
+        if (x != u)
+        {
+          Nbrs.push_back(x);
+        }
+      }
+    }
+  }
+  if (shared == 0 && !Virtual)
+  {
+    return Link; // not an edge any more (cannot happen with consistent bookkeeping)
+  }
+  SharedFaces = shared;
+  const bool uBoundary = nu != RU.size();
+  const bool wBoundary = nw != RW.size();
+  if (Opt.preventNonManifold)
+  {
+    if (shared > 2 || !oppDistinct)
+    {
+      return Link;
+    }
+    if (common != shared)
+    {
+      return Link;
+    }
+    if (uBoundary && wBoundary && shared != 1)
+    {
+      return Link;
+    }
+  }
+  if (Opt.preserveTopology)
+  {
+    const std::size_t remaining = RU.size() + RW.size() - 2 * shared;
+    if (remaining == 0)
+    {
+      return Topology;
+    }
+    if (!uBoundary && !wBoundary && remaining < 3)
+    {
+      return Topology;
+    }
+    if (shared == 1)
+    {
+      // Opposite vertex whose only face is the one removed: a triangle loop would vanish.
+      std::size_t faces = 0;
+      walk(opp[0], [&](std::int32_t, std::int32_t, std::int32_t) { ++faces; });
+      if (faces <= 1)
+      {
+        return Topology;
+      }
+    }
+  }
+  const bool normals = Opt.maxNormalDeviationDeg > 0;
+  const bool quality = Opt.minTriangleQuality > 0;
+  double qNewMin = kInf;
+  if (normals || quality)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      const std::vector<RingFace>& R = side == 0 ? RU : RW;
+      const std::int32_t other = side == 0 ? w : u;
+      for (const RingFace& r : R)
+      {
+        const std::int32_t a = corner(3 * r.f + (r.k + 1) % 3);
+        const std::int32_t b = corner(3 * r.f + (r.k + 2) % 3);
+        if (a == other || b == other)
+        {
+          continue;
+        }
+        const Vec3& pc = V[corner(3 * r.f + r.k)].p;
+        const Vec3& pa = V[a].p;
+        const Vec3& pb = V[b].p;
+        const Vec3 nOld = (pa - pc).cross(pb - pc);
+        const Vec3 nNew = (pa - p).cross(pb - p);
+        const double lNew2 = nNew.squaredNorm();
+        // A face of zero area in the input (Poisson meshes have a few hundred) has no normal to
+        // keep: comparing against it rejected every collapse around it, so such faces survived
+        // to the output. They are exempt; the collapses that remove them are then allowed.
+        const double lOld2 = nOld.squaredNorm();
+        const bool oldDegenerate =
+          lOld2 <= 1e-12 * (pa - pc).squaredNorm() * (pb - pc).squaredNorm();
+        if (normals && !oldDegenerate)
+        {
+          const double dot = nOld.dot(nNew);
+          if (lNew2 <= 1e-24 * lOld2 || dot <= 0 || dot * dot < CosMax * CosMax * lOld2 * lNew2)
+          {
+            return Normal;
+          }
+        }
+        if (normals && F[r.f].n0 != kNoNormal && nNew.dot(decodeNormal(F[r.f].n0)) <= 0)
+        {
+          return Normal;
+        }
+        if (quality)
+        {
+          qNewMin = std::min(qNewMin, triQuality(p, pa, pb, std::sqrt(lNew2)));
+        }
+      }
+    }
+  }
+  if (quality && qNewMin < Opt.minTriangleQuality)
+  {
+    // Reject only if the new worst triangle is worse than the worst one it replaces.
+    double qOldMin = kInf;
+    for (const RingFace& r : RU)
+    {
+      const Vec3& pc = V[corner(3 * r.f + r.k)].p;
+      const Vec3& pa = V[corner(3 * r.f + (r.k + 1) % 3)].p;
+      const Vec3& pb = V[corner(3 * r.f + (r.k + 2) % 3)].p;
+      qOldMin = std::min(qOldMin, triQuality(pc, pa, pb, (pa - pc).cross(pb - pc).norm()));
+    }
+    for (const RingFace& r : RW)
+    {
+      const Vec3& pc = V[corner(3 * r.f + r.k)].p;
+      const Vec3& pa = V[corner(3 * r.f + (r.k + 1) % 3)].p;
+      const Vec3& pb = V[corner(3 * r.f + (r.k + 2) % 3)].p;
+      qOldMin = std::min(qOldMin, triQuality(pc, pa, pb, (pa - pc).cross(pb - pc).norm()));
+    }
+    if (qNewMin < qOldMin)
+    {
+      return Quality;
+    }
+  }
+  return Ok;
+}
+
+void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
+{
+  // Relabel w's corners (the shared faces, which contain u, are killed instead) and splice its
+  // list onto u's. (RW is the live ring of w and TailW the last corner of its list, see check().)
+  for (const RingFace& r : RW)
+  {
+    Face& fc = F[r.f];
+    if (fc.v[(r.k + 1) % 3] == u || fc.v[(r.k + 2) % 3] == u)
+    {
+      fc.v[0] = -1;
+      --LiveFaces;
+    }
+    else
+    {
+      fc.v[r.k] = u;
+    }
+  }
+  const std::int32_t tail = TailW;
+  if (tail >= 0)
+  {
+    nextOf(tail) = V[u].head;
+    V[u].head = V[w].head;
+  }
+  V[w].head = -1;
+
+  // Point-data source of the merged vertex.
+  if (p == V[u].p)
+  {
+    // u keeps its source
+  }
+  else if (p == V[w].p)
+  {
+    SrcA[u] = SrcA[w];
+    SrcB[u] = SrcB[w];
+    SrcT[u] = SrcT[w];
+  }
+  else
+  {
+    const std::int32_t a = SrcT[u] < 0.5f ? SrcA[u] : SrcB[u];
+    const std::int32_t b = SrcT[w] < 0.5f ? SrcA[w] : SrcB[w];
+    const Vec3 pa = In.points[a] - Center;
+    const Vec3 d = (In.points[b] - Center) - pa;
+    const double l2 = d.squaredNorm();
+    double t = l2 > 0 ? d.dot(p - pa) / l2 : 0.0;
+    t = std::min(1.0, std::max(0.0, t));
+    SrcA[u] = a;
+    SrcB[u] = b;
+    SrcT[u] = static_cast<float>(t);
+    if (a == b)
+    {
+      SrcT[u] = 0.f;
+    }
+  }
+  V[u].p = p;
+  V[u].q.add(V[w].q);
+  V[u].flags |= V[w].flags & (kFeature | kBoundary | kLocked);
+  V[w].flags |= kDead;
+  heapRemove(w);
+  V[w].partner = -1;
+  ++Res.collapses;
+  if (Virtual)
+  {
+    // u inherits w's virtual pairs: their other sides are renamed, the pairs with u itself die.
+    std::int32_t tail = -1;
+    walkVirtual(w,
+      [&](std::int32_t e, std::int32_t x)
+      {
+        if (x == u)
+        {
+          killVirtual(e);
+        }
+        else
+        {
+          VE[VE[e].mirror].partner = u;
+        }
+        tail = e;
+      });
+    if (tail >= 0)
+    {
+      VE[tail].next = VHead[u];
+      VHead[u] = VHead[w];
+    }
+    VHead[w] = -1;
+  }
+
+  // Re-evaluate the pairs of u and refresh the cached edge costs of the faces around u.
+  const auto nn = static_cast<std::uint32_t>(Nbrs.size());
+  const std::uint32_t base = newStamp(nn + 1) - nn;
+  NbrRaw.resize(nn);
+  for (std::uint32_t i = 0; i < nn; ++i)
+  {
+    const std::int32_t x = Nbrs[i];
+    Vec3 q;
+    double raw;
+    evalPair(u, x, q, &raw);
+    NbrRaw[i] = static_cast<float>(raw);
+    if (HPos[x] >= 0)
+    {
+      __builtin_prefetch(&H[HPos[x]]);
+    }
+    V[x].mark = base + i;
+  }
+  walk(u,
+    [&](std::int32_t, std::int32_t f, std::int32_t k)
+    {
+      Face& fc = F[f];
+      fc.cost[k] = NbrRaw[V[fc.v[(k + 1) % 3]].mark - base];
+      fc.cost[(k + 2) % 3] = NbrRaw[V[fc.v[(k + 2) % 3]].mark - base];
+    });
+  if (Virtual)
+  {
+    // Drop the virtual pairs of u that became edges (partner in Nbrs, marked base..base+nn-1)
+    // or duplicates (u and w both paired with x; the stamp base+nn, unused by Nbrs, marks the
+    // partners seen), re-cost the others. A partner now farther than the distance stays a
+    // candidate (the pair set is fixed, as in Garland-Heckbert).
+    const std::uint32_t seen = base + nn;
+    VNbrs.clear();
+    VNbrRaw.clear();
+    walkVirtual(u,
+      [&](std::int32_t e, std::int32_t x)
+      {
+        const std::uint32_t m = V[x].mark;
+        if (m >= base && m <= seen)
+        {
+          killVirtual(e);
+          return;
+        }
+        V[x].mark = seen;
+        Vec3 q;
+        double raw;
+        evalPair(u, x, q, &raw);
+        setVirtualCost(e, static_cast<float>(raw));
+        VNbrs.push_back(x);
+        VNbrRaw.push_back(static_cast<float>(raw));
+      });
+  }
+  // Neighbours take the new pair if cheaper, or re-evaluate (from the cache) when their
+  // cheapest pair involved u or w and got more expensive.
+  float best = std::numeric_limits<float>::infinity();
+  std::int32_t bp = -1;
+  auto update = [&](std::int32_t x, float raw)
+  {
+    const float fk = keyOf(raw, u, x);
+    if (fk < best || (fk == best && x < bp))
+    {
+      best = fk;
+      bp = x;
+    }
+    offer(x, fk, u, w);
+  };
+  for (std::uint32_t i = 0; i < nn; ++i)
+  {
+    update(Nbrs[i], NbrRaw[i]);
+  }
+  for (std::size_t i = 0; i < VNbrs.size(); ++i) // empty unless Virtual
+  {
+    update(VNbrs[i], VNbrRaw[i]);
+  }
+  V[u].partner = bp;
+  if (bp >= 0 && best < std::numeric_limits<float>::infinity())
+  {
+    heapSet(u, best);
+  }
+  else
+  {
+    V[u].partner = -1;
+    heapRemove(u);
+  }
+}
+
+// Neighbour x of the merged vertex u (w the removed one) whose pair with u now has key fk:
+// x takes it if cheaper, or re-evaluates (from the cache) when its cheapest pair involved u or w
+// and got more expensive.
+inline void Decimator::offer(std::int32_t x, float fk, std::int32_t u, std::int32_t w)
+{
+  const std::int32_t px = V[x].partner;
+  if (px < 0 || HPos[x] < 0)
+  {
+    recompute(x);
+    return;
+  }
+  const float cur = H[HPos[x]].key;
+  if (px == u || px == w)
+  {
+    // Its cheapest pair changed: still the cheapest if not more expensive than before,
+    // since the other pairs of x did not change.
+    if (fk <= cur)
+    {
+      V[x].partner = u;
+      heapSet(x, fk);
+    }
+    else
+    {
+      recompute(x);
+    }
+    return;
+  }
+  if (fk < cur || (fk == cur && u < px))
+  {
+    V[x].partner = u;
+    heapSet(x, fk);
+  }
+}
+
+// Collapses cheapest first until `target` faces remain, the queue is empty (returns false) or
+// maxError stops it (returns true).
+bool Decimator::collapseLoop(std::size_t target, bool report)
+{
+  std::size_t iter = 0;
+  while (LiveFaces > target && !H.empty())
+  {
+    if (report && (++iter & 0x3FFF) == 0 && Opt.progress)
+    {
+      const double done =
+        ProgRemove ? double(ProgStart - std::min(ProgStart, LiveFaces)) / double(ProgRemove) : 1.0;
+      reportProgress(Opt.progress, 0.1 + 0.85 * std::min(1.0, done));
+    }
+    ++StatPop;
+    const HeapEntry top = H[0];
+    // The next top is most often a child of the root: fetch their records while this pop is
+    // processed (the records of a heap top and its partner are the loop's first cache misses).
+    for (std::size_t j = 1, je = std::min<std::size_t>(5, H.size()); j < je; ++j)
+    {
+      const char* rec = reinterpret_cast<const char*>(&V[H[j].v]);
+      __builtin_prefetch(rec);
+      __builtin_prefetch(rec + 64);
+    }
+    if (Opt.maxError >= 0 && top.key > Opt.maxError)
+    {
+      return true;
+    }
+    if (top.key > KeyLimit)
+    {
+      return false;
+    }
+    const std::int32_t u = top.v;
+    const std::int32_t w = V[u].partner;
+    if (w < 0 || (V[w].flags & kDead))
+    {
+      recompute(u);
+      continue;
+    }
+    Vec3 p;
+    double raw;
+    const double key = evalPair(u, w, p, &raw);
+    if (key == kInf)
+    {
+      recompute(u);
+      continue;
+    }
+    const bool penalised = ((V[u].flags | V[w].flags) & kFeature) != 0;
+    if (Track && penalised && u != LastRekey &&
+      keyOf(static_cast<float>(raw), u, w) > top.key)
+    {
+      // Stale key (the penalty grew since it was made): bring u up to date (its cheapest pair
+      // may now be another one) and pop again. Unpenalised pairs never take this branch.
+      LastRekey = u;
+      ++StatRekey;
+      recompute(u);
+      continue;
+    }
+    const Reason r = check(u, w, p);
+    if (r != Ok)
+    {
+      // Block the pair until the faces holding it are refreshed (a collapse next to it or the
+      // next refresh pass), then both ends take their next cheapest pair.
+      countReject(r);
+      for (const RingFace& rf : RU)
+      {
+        Face& fc = F[rf.f];
+        if (fc.v[(rf.k + 1) % 3] == w)
+        {
+          fc.cost[rf.k] = std::numeric_limits<float>::infinity();
+        }
+        else if (fc.v[(rf.k + 2) % 3] == w)
+        {
+          fc.cost[(rf.k + 2) % 3] = std::numeric_limits<float>::infinity();
+        }
+      }
+      if (Virtual)
+      {
+        walkVirtual(u,
+          [&](std::int32_t e, std::int32_t x)
+          {
+            if (x == w)
+            {
+              setVirtualCost(e, std::numeric_limits<float>::infinity());
+            }
+          });
+      }
+      ++Blocked;
+      recompute(u);
+      recompute(w);
+      continue;
+    }
+    // Survivor: a locked/snapped endpoint keeps its index (placement equals its position).
+    std::int32_t keep = u, gone = w;
+    if (((V[w].flags & kLocked) && !(V[u].flags & kLocked)) || (p == V[w].p && p != V[u].p))
+    {
+      std::swap(keep, gone);
+      std::swap(RU, RW);
+      std::swap(TailU, TailW);
+    }
+    if (Virtual && SharedFaces == 0)
+    {
+      ++Res.virtualCollapses;
+    }
+    collapse(keep, gone, p);
+    LastRekey = -1;
+    if (Track && !penalised)
+    {
+      trackCost(raw);
+    }
+  }
+  return false;
+}
+} // namespace detail
+} // namespace um

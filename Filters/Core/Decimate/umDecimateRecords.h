@@ -1,0 +1,155 @@
+// Working records of the decimator (vertex, face, virtual pair, heap entry) and the data the
+// lanes of the parallel phase share. Internal to um_decimate (see umDecimate.h).
+#pragma once
+
+#include "umTypes.h"
+#include "umDecimateQuadric.h"
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
+namespace um
+{
+namespace detail
+{
+constexpr std::uint8_t kLocked = 1;
+constexpr std::uint8_t kFeature = 2;
+constexpr std::uint8_t kDead = 4;
+constexpr std::uint8_t kBoundary = 8;
+// Border vertex of a partition during the parallel phase: no pair touching it is collapsible.
+constexpr std::uint8_t kFrozen = 16;
+constexpr double kPenaltyStep = 1.25; // see trackCost()
+// Memory cap of the virtual pairs: candidate pairs per working vertex, on average (32 bytes per
+// pair, so at most 512 bytes per vertex).
+constexpr std::size_t kMaxVirtualPairsPerVertex = 16;
+
+// Reserves a vector's storage and, on Linux, asks for transparent huge pages on it before it is
+// touched: the collapse loop reads vertex and face records at random, so TLB misses matter.
+template<class T>
+void reserveHuge(std::vector<T>& v, std::size_t n)
+{
+  v.reserve(n);
+#ifdef __linux__
+  constexpr std::uintptr_t huge = 2u << 20;
+  const auto b = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t e = b + n * sizeof(T);
+  const std::uintptr_t ab = (b + huge - 1) & ~(huge - 1);
+  if (e > ab + huge)
+  {
+    madvise(reinterpret_cast<void*>(ab), (e - ab) & ~(huge - 1), MADV_HUGEPAGE);
+  }
+#endif
+}
+
+// Per-vertex working data, interleaved for cache locality (a pair evaluation touches only the
+// records of its two vertices).
+// 128 bytes, cache-line aligned: the first line holds what ring walks read of a neighbour
+// (position, list head, mark, partner, flags).
+struct alignas(64) Vertex
+{
+  // No zeroing on construction: buildTopology() sets every field in a parallel loop (and
+  // computeQuadrics() the quadric), which is also where the pages are first touched.
+  Vertex() {}
+  Vec3 p;
+  std::int32_t head;    // first corner of the vertex's corner list, -1 none
+  std::uint32_t mark;   // scratch stamp of the serial phase
+  std::int32_t partner; // other end of the vertex's cheapest pair, -1 none
+  std::uint8_t flags;
+  Quadric q;
+};
+
+// Per-face record: the three corners and their next-corner links (corner c = 3f+k).
+// A dead face has v[0] = -1.
+// cost[k] caches the unpenalised cost (as float) of the pair (v[k], v[k+1]); it is refreshed for
+// every face around the merged vertex after a collapse.
+struct Face
+{
+  std::int32_t v[3];
+  std::int32_t next[3];
+  float cost[3];
+  // Unit normal of the input triangle this face descends from (octahedral, 16+16 bits), or
+  // kNoNormal for a zero-area input triangle. Faces are never created, only their corners move,
+  // so every live face keeps its ancestor: the normal check refuses to turn a face more than 90
+  // degrees from it, which the step-by-step 60-degree check alone does not ensure (many small
+  // turns add up).
+  std::uint32_t n0;
+};
+constexpr std::uint32_t kNoNormal = 0xFFFFFFFFu;
+
+// Octahedral encoding of a unit vector: exact enough (about 1e-4 rad) for a 90-degree test.
+inline std::uint32_t encodeNormal(const Vec3& n)
+{
+  const double s = std::abs(n.x()) + std::abs(n.y()) + std::abs(n.z());
+  if (!(s > 0))
+  {
+    return kNoNormal;
+  }
+  double x = n.x() / s, y = n.y() / s;
+  if (n.z() < 0)
+  {
+    const double ox = (1 - std::abs(y)) * (x >= 0 ? 1 : -1);
+    const double oy = (1 - std::abs(x)) * (y >= 0 ? 1 : -1);
+    x = ox;
+    y = oy;
+  }
+  const auto q = [](double o)
+  { return static_cast<std::uint32_t>(std::lround((o * 0.5 + 0.5) * 65535.0)); };
+  const std::uint32_t code = q(x) | q(y) << 16;
+  // (65535, 65535) and (65535, 0) both decode to -z; keep the first for "no normal".
+  return code == kNoNormal ? 0x0000FFFFu : code;
+}
+inline Vec3 decodeNormal(std::uint32_t code)
+{
+  const double x = (code & 0xFFFF) / 65535.0 * 2 - 1;
+  const double y = (code >> 16) / 65535.0 * 2 - 1;
+  const double z = 1 - std::abs(x) - std::abs(y);
+  if (z < 0)
+  {
+    return Vec3((1 - std::abs(y)) * (x >= 0 ? 1 : -1), (1 - std::abs(x)) * (y >= 0 ? 1 : -1), z);
+  }
+  return Vec3(x, y, z);
+}
+
+// Directed virtual pair entry; partner < 0: dead (unlinked lazily while walking).
+// cost caches the unpenalised cost (as float); the entry and its mirror always hold the same.
+struct VirtualEntry
+{
+  std::int32_t partner;
+  float cost;
+  std::int32_t next;
+  std::int32_t mirror;
+};
+
+struct HeapEntry
+{
+  float key;
+  std::int32_t v;
+};
+inline bool heapLess(const HeapEntry& a, const HeapEntry& b)
+{
+  return a.key < b.key || (a.key == b.key && a.v < b.v);
+}
+
+// The bulk working data, shared by the lanes (partitions) of the parallel phase.
+struct SharedData
+{
+  std::size_t NV = 0, NF = 0;
+  Vec3 Center = Vec3::Zero();
+  std::vector<Vertex> V;
+  std::vector<Face> F;
+  std::vector<std::int32_t> HPos;
+  std::vector<std::int32_t> SrcA, SrcB; // input point indices
+  std::vector<std::int32_t> Orig;       // working vertex -> input point
+  std::vector<float> SrcT;
+  double CosMax = -2;
+  std::vector<VirtualEntry> VE;
+  std::vector<std::int32_t> VHead; // first virtual entry of each vertex, -1 none
+};
+} // namespace detail
+} // namespace um

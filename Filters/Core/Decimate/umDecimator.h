@@ -1,0 +1,454 @@
+// The decimation state machine of um::decimate(). Internal to um_decimate.
+//
+// Data layout (all linear, no per-vertex containers):
+//   corners[3f+k]   vertex of corner k of face f (relabelled on collapse)
+//   nextCorner[c]   singly linked list of the corners of each vertex (head[v]); dead faces are
+//                   unlinked lazily while walking; a collapse splices the list of the removed
+//                   vertex onto the survivor's.
+//   quadric[v]      10 doubles
+//   heap            indexed 4-ary heap of vertices keyed by (cheapest pair key, vertex id),
+//                   partner[v] is the other end of that pair.
+//   VE, VHead       virtual pairs only (virtualPairDistance > 0): every non-edge pair is two
+//                   directed entries, one in the singly linked list of each endpoint, each knowing
+//                   its mirror, so a merge renames and re-costs the other side in O(1) per pair.
+//
+// Its steps live in umDecimateSetup.cxx (input checks, topology, quadrics, virtual pairs,
+// initial costs, cost refresh), umDecimateCollapse.cxx (queue, safety checks, collapse, the
+// greedy loop) and umDecimate.cxx (parallel phase, output, run).
+#pragma once
+
+#include "umDecimate.h"
+#include "umDecimateRecords.h"
+
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace um
+{
+namespace detail
+{
+// The decimation state machine. Copying a Decimator gives a lane: it shares the bulk data
+// (reference members) and owns its heap, scratch and counters.
+class Decimator
+{
+public:
+  Decimator(const TriangleMesh& in, const DecimateOptions& opt, SharedData& sh)
+    : In(in)
+    , Opt(opt)
+    , NV(sh.NV)
+    , NF(sh.NF)
+    , Center(sh.Center)
+    , V(sh.V)
+    , F(sh.F)
+    , HPos(sh.HPos)
+    , SrcA(sh.SrcA)
+    , SrcB(sh.SrcB)
+    , Orig(sh.Orig)
+    , SrcT(sh.SrcT)
+    , CosMax(sh.CosMax)
+    , VE(sh.VE)
+    , VHead(sh.VHead)
+    , Virtual(opt.virtualPairDistance > 0)
+  {
+  }
+  Decimator(const Decimator&) = default;
+  DecimateResult run();
+  // The caller's triangle list, freed once the working topology is built (decimate(&&)).
+  std::vector<Tri>* ReleaseTriangles = nullptr;
+
+private:
+  struct RingFace
+  {
+    std::int32_t f;
+    std::int32_t k; // corner slot of the centre vertex
+  };
+  enum Reason
+  {
+    Ok = 0,
+    Link,
+    Topology,
+    Normal,
+    Quality
+  };
+
+  // ---- topology helpers
+  template<class Fn>
+  void walk(std::int32_t v, Fn&& fn)
+  {
+    std::int32_t prev = -1;
+    std::int32_t c = V[v].head;
+    while (c >= 0)
+    {
+      const std::int32_t n = nextOf(c);
+      const std::int32_t f = c / 3;
+      if (dead(f))
+      {
+        if (prev < 0)
+        {
+          V[v].head = n;
+        }
+        else
+        {
+          nextOf(prev) = n;
+        }
+      }
+      else
+      {
+        fn(c, f, c - 3 * f);
+        prev = c;
+      }
+      c = n;
+    }
+  }
+  // walk(a, fa) and walk(b, fb) advanced in lockstep: the two corner lists are independent
+  // chains of dependent loads, so stepping both at once overlaps their cache misses. Each fn
+  // sees its own list in the order walk() gives.
+  template<class FnA, class FnB>
+  void walkTwo(std::int32_t a, FnA&& fa, std::int32_t b, FnB&& fb)
+  {
+    struct Chain
+    {
+      std::int32_t v, prev, c;
+    };
+    Chain ch[2] = { { a, -1, V[a].head }, { b, -1, V[b].head } };
+    const auto step = [&](Chain& x, auto&& fn)
+    {
+      const std::int32_t n = nextOf(x.c);
+      const std::int32_t f = x.c / 3;
+      if (dead(f))
+      {
+        if (x.prev < 0)
+        {
+          V[x.v].head = n;
+        }
+        else
+        {
+          nextOf(x.prev) = n;
+        }
+      }
+      else
+      {
+        fn(x.c, f, x.c - 3 * f);
+        x.prev = x.c;
+      }
+      x.c = n;
+    };
+    while (ch[0].c >= 0 && ch[1].c >= 0)
+    {
+      step(ch[0], fa);
+      step(ch[1], fb);
+    }
+    while (ch[0].c >= 0)
+    {
+      step(ch[0], fa);
+    }
+    while (ch[1].c >= 0)
+    {
+      step(ch[1], fb);
+    }
+  }
+  // Read-only walk (parallel init, no dead faces yet).
+  template<class Fn>
+  void walkConst(std::int32_t v, Fn&& fn) const
+  {
+    for (std::int32_t c = V[v].head; c >= 0; c = nextOf(c))
+    {
+      const std::int32_t f = c / 3;
+      if (F[f].v[0] >= 0)
+      {
+        fn(c, f, c - 3 * f);
+      }
+    }
+  }
+
+  // Virtual pair entries of v (fn(entry, partner)); unlinks dead entries.
+  template<class Fn>
+  void walkVirtual(std::int32_t v, Fn&& fn)
+  {
+    std::int32_t prev = -1;
+    std::int32_t e = VHead[v];
+    while (e >= 0)
+    {
+      const std::int32_t n = VE[e].next;
+      if (VE[e].partner < 0)
+      {
+        if (prev < 0)
+        {
+          VHead[v] = n;
+        }
+        else
+        {
+          VE[prev].next = n;
+        }
+      }
+      else
+      {
+        fn(e, VE[e].partner);
+        prev = e;
+      }
+      e = n;
+    }
+  }
+  template<class Fn>
+  void walkVirtualConst(std::int32_t v, Fn&& fn) const
+  {
+    for (std::int32_t e = VHead[v]; e >= 0; e = VE[e].next)
+    {
+      if (VE[e].partner >= 0)
+      {
+        fn(e, VE[e].partner);
+      }
+    }
+  }
+  void killVirtual(std::int32_t e)
+  {
+    VE[e].partner = -1;
+    VE[VE[e].mirror].partner = -1;
+  }
+  void setVirtualCost(std::int32_t e, float c)
+  {
+    VE[e].cost = c;
+    VE[VE[e].mirror].cost = c;
+  }
+
+  // ---- pair evaluation: cost (unpenalised) and key; symmetric in (a,b).
+  double evalPair(std::int32_t a, std::int32_t b, Vec3& p, double* rawOut = nullptr) const
+  {
+    if (a > b)
+    {
+      std::swap(a, b);
+    }
+    const std::uint8_t fa = V[a].flags, fb = V[b].flags;
+    const Quadric Q = sum(V[a].q, V[b].q);
+    double raw;
+    if (((fa & kLocked) && (fb & kLocked)) || ((fa | fb) & kFrozen))
+    {
+      if (rawOut)
+      {
+        *rawOut = kInf;
+      }
+      return kInf;
+    }
+    if (fa & kLocked)
+    {
+      p = V[a].p;
+      raw = std::max(0.0, Q.eval(p));
+    }
+    else if (fb & kLocked)
+    {
+      p = V[b].p;
+      raw = std::max(0.0, Q.eval(p));
+    }
+    else if (Opt.featureSnap && ((fa ^ fb) & kFeature))
+    {
+      p = (fa & kFeature) ? V[a].p : V[b].p;
+      raw = std::max(0.0, Q.eval(p));
+    }
+    else
+    {
+      raw = optimalPlacement(Q, V[a].p, V[b].p, p);
+    }
+    if (rawOut)
+    {
+      *rawOut = raw;
+    }
+    if ((fa | fb) & kFeature)
+    {
+      return penalise(raw);
+    }
+    return raw;
+  }
+  // Queue key of the pair (a,b) from its cached unpenalised cost.
+  float keyOf(float raw, std::int32_t a, std::int32_t b) const
+  {
+    const std::uint8_t fl = V[a].flags | V[b].flags;
+    if (fl & kFrozen)
+    {
+      return std::numeric_limits<float>::infinity();
+    }
+    if ((fl & kFeature) && raw < std::numeric_limits<float>::infinity())
+    {
+      return static_cast<float>(penalise(raw));
+    }
+    return raw;
+  }
+  double penalise(double raw) const
+  {
+    if (Opt.penalty == FeaturePenalty::Multiplicative)
+    {
+      return raw * Opt.featureWeight;
+    }
+    return raw + Penalty;
+  }
+
+  // ---- heap
+  void heapSet(std::int32_t v, float key);
+  void heapRemove(std::int32_t v);
+  void siftUp(std::size_t i);
+  void siftDown(std::size_t i);
+  void place(std::size_t i, const HeapEntry& e)
+  {
+    H[i] = e;
+    HPos[e.v] = static_cast<std::int32_t>(i);
+  }
+
+  // ---- steps
+  void validateInput();
+  void buildTopology();
+  void computeQuadrics();
+  void buildVirtualPairs();
+  void virtualCosts();
+  void initialCosts(bool withQueue);
+  void recompute(std::int32_t v);
+  void bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const;
+  void considerCorner(
+    std::int32_t v, const Face& fc, std::int32_t k, float& bk, std::int32_t& bp) const;
+  // Same for the virtual pair entry e of v (partner x).
+  void considerVirtual(
+    std::int32_t v, std::int32_t e, std::int32_t x, float& bk, std::int32_t& bp) const
+  {
+    const float kx = keyOf(VE[e].cost, v, x);
+    if (kx < bk || (kx == bk && x < bp))
+    {
+      bk = kx;
+      bp = x;
+    }
+  }
+  void refreshAllCosts(bool onlyBlocked = false);
+  void buildQueue();
+  Reason check(std::int32_t u, std::int32_t w, const Vec3& p);
+  void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
+  void offer(std::int32_t x, float fk, std::int32_t u, std::int32_t w);
+  void countReject(Reason r)
+  {
+    switch (r)
+    {
+      case Link:
+        ++Res.rejectedLink;
+        break;
+      case Topology:
+        ++Res.rejectedTopology;
+        break;
+      case Normal:
+        ++Res.rejectedNormal;
+        break;
+      case Quality:
+        ++Res.rejectedQuality;
+        break;
+      default:
+        break;
+    }
+  }
+  void buildOutput();
+  bool collapseLoop(std::size_t target, bool report);
+  int partitionCount(std::size_t target) const;
+  void parallelPhase(std::size_t target, int P);
+  void parallelRound(std::size_t target, int P, bool shifted, double fraction, float keyLimit);
+
+  const TriangleMesh& In;
+  const DecimateOptions& Opt;
+  DecimateResult Res;
+
+  std::size_t& NV;
+  std::size_t& NF;
+  Vec3& Center;
+  std::vector<Vertex>& V;
+  std::vector<Face>& F;
+  std::vector<std::int32_t>& HPos;
+  std::vector<std::int32_t>& SrcA;
+  std::vector<std::int32_t>& SrcB;
+  std::vector<std::int32_t>& Orig;
+  std::vector<float>& SrcT;
+  double& CosMax;
+  std::vector<VirtualEntry>& VE;
+  std::vector<std::int32_t>& VHead;
+  // Virtual pairs on: serial only (no parallel phase), no link/topology checks (validated).
+  const bool Virtual;
+  // Additive penalty currently added to the key of a penalised pair. Owned by each lane of the
+  // parallel phase (never shared between threads). With PenaltyReference::Current it only grows:
+  // after every unpenalised collapse, once penaltyScale * CostEst passes it, it is set 25% above
+  // (trackCost()), where CostEst is an exponential moving average (weight Alpha) of the raw cost
+  // of the unpenalised collapses, starting at the input meanVertexCost. Heap keys of penalised pairs made with an
+  // older Penalty are therefore lower bounds, re-keyed lazily when they reach the top.
+  double Penalty = 0;
+  double CostEst = 0;
+  double Alpha = 0;
+  bool Track = false;          // Additive + PenaltyReference::Current + a feature mask
+  std::int32_t LastRekey = -1; // vertex re-keyed last, since the last collapse
+  void trackCost(double raw)
+  {
+    CostEst += Alpha * (raw - CostEst);
+    // The penalty moves in steps: when the tracked value passes it, it is set 25% above.
+    // Raised after every collapse (the continuous ratchet), it left every penalised heap key
+    // stale by a hair, and each was re-keyed when it reached the top, again after the next
+    // collapse: 1.9M re-keys for 17k checks on the 412k-face Poisson mesh at 10%; stepped,
+    // 0.12M and the decimation 2.6x faster. It is never below the continuous ratchet (at most
+    // 25% above), so features are protected at least as much as before.
+    const double tracked = Opt.penaltyScale * CostEst;
+    if (tracked > Penalty)
+    {
+      Penalty = kPenaltyStep * tracked;
+    }
+  }
+  std::int32_t& corner(std::int32_t c) { return F[c / 3].v[c % 3]; }
+  std::int32_t corner(std::int32_t c) const { return F[c / 3].v[c % 3]; }
+  std::int32_t& nextOf(std::int32_t c) { return F[c / 3].next[c % 3]; }
+  std::int32_t nextOf(std::int32_t c) const { return F[c / 3].next[c % 3]; }
+  bool dead(std::int32_t f) const { return F[f].v[0] < 0; }
+  std::vector<HeapEntry> H;
+  // A lane of parallel round 2 stops before any pair keyed above this (see parallelPhase()).
+  float KeyLimit = std::numeric_limits<float>::infinity();
+  std::uint32_t Stamp = 0;
+  std::size_t StatCheck = 0, StatRecompute = 0, StatRevalidate = 0, StatPop = 0, StatRekey = 0;
+  std::size_t Blocked = 0;
+  std::size_t SharedFaces = 0; // faces holding both ends of the pair last checked
+  std::size_t LiveFaces = 0;
+  std::size_t ProgStart = 0, ProgRemove = 0;
+
+  // scratch of check() reused by collapse()
+  std::vector<RingFace> RU, RW;
+  std::int32_t TailW = -1, TailU = -1;
+  std::vector<std::int32_t> Nbrs;
+  std::vector<float> NbrRaw;
+  std::vector<std::int32_t> VNbrs; // live virtual partners of the merged vertex, see collapse()
+  std::vector<float> VNbrRaw;
+  std::vector<std::pair<double, std::int32_t>> Cand;
+
+  std::uint32_t newStamp(std::uint32_t step)
+  {
+    if (Stamp > 0xF0000000u)
+    {
+      for (Vertex& x : V)
+      {
+        x.mark = 0;
+      }
+      Stamp = 0;
+    }
+    Stamp += step;
+    return Stamp;
+  }
+};
+
+// Keeps in (bk, bp) the cheaper of itself and the two pairs of v in corner k of fc
+// (ties: lower vertex index).
+inline void Decimator::considerCorner(
+  std::int32_t v, const Face& fc, std::int32_t k, float& bk, std::int32_t& bp) const
+{
+  const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
+  const float kn = keyOf(fc.cost[k], v, xn);
+  const float kp = keyOf(fc.cost[(k + 2) % 3], v, xp);
+  if (kn < bk || (kn == bk && xn < bp))
+  {
+    bk = kn;
+    bp = xn;
+  }
+  if (kp < bk || (kp == bk && xp < bp))
+  {
+    bk = kp;
+    bp = xp;
+  }
+}
+} // namespace detail
+} // namespace um
