@@ -128,16 +128,7 @@ void Decimator::recompute(std::int32_t v)
     walkVirtual(
       v, [&](std::int32_t e, std::int32_t x) { considerVirtual(v, e, x, best, bp); });
   }
-  V[v].partner = bp;
-  if (bp >= 0 && best < std::numeric_limits<float>::infinity())
-  {
-    heapSet(v, best);
-  }
-  else
-  {
-    V[v].partner = -1;
-    heapRemove(v);
-  }
+  setCheapest(v, best, bp);
 }
 
 // Safety checks of collapsing u and w into a vertex at p. Fills RU, RW, Nbrs.
@@ -508,16 +499,7 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
   {
     update(VNbrs[i], VNbrRaw[i]);
   }
-  V[u].partner = bp;
-  if (bp >= 0 && best < std::numeric_limits<float>::infinity())
-  {
-    heapSet(u, best);
-  }
-  else
-  {
-    V[u].partner = -1;
-    heapRemove(u);
-  }
+  setCheapest(u, best, bp);
 }
 
 // Neighbour x of the merged vertex u (w the removed one) whose pair with u now has key fk:

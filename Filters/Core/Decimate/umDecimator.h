@@ -286,6 +286,20 @@ private:
   // ---- heap
   void heapSet(std::int32_t v, float key);
   void heapRemove(std::int32_t v);
+  // v's queue entry: its cheapest pair (key, partner), or none when there is no finite one.
+  void setCheapest(std::int32_t v, float key, std::int32_t partner)
+  {
+    if (partner >= 0 && key < std::numeric_limits<float>::infinity())
+    {
+      V[v].partner = partner;
+      heapSet(v, key);
+    }
+    else
+    {
+      V[v].partner = -1;
+      heapRemove(v);
+    }
+  }
   void siftUp(std::size_t i);
   void siftDown(std::size_t i);
   void place(std::size_t i, const HeapEntry& e)
