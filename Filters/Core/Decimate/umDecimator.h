@@ -74,32 +74,44 @@ private:
   };
 
   // ---- topology helpers
-  template<class Fn>
-  void walk(std::int32_t v, Fn&& fn)
+  // A position in the corner list of vertex v: c the current corner (-1: end), prev the last
+  // live corner passed (-1: none).
+  struct WalkCursor
   {
-    std::int32_t prev = -1;
-    std::int32_t c = V[v].head;
-    while (c >= 0)
+    std::int32_t v, prev, c;
+  };
+  WalkCursor walkStart(std::int32_t v) const { return { v, -1, V[v].head }; }
+  // One step of a walk: unlinks the current corner if its face is dead, else calls fn(c, f, k).
+  template<class Fn>
+  void walkStep(WalkCursor& x, Fn&& fn)
+  {
+    const std::int32_t n = nextOf(x.c);
+    const std::int32_t f = x.c / 3;
+    if (dead(f))
     {
-      const std::int32_t n = nextOf(c);
-      const std::int32_t f = c / 3;
-      if (dead(f))
+      if (x.prev < 0)
       {
-        if (prev < 0)
-        {
-          V[v].head = n;
-        }
-        else
-        {
-          nextOf(prev) = n;
-        }
+        V[x.v].head = n;
       }
       else
       {
-        fn(c, f, c - 3 * f);
-        prev = c;
+        nextOf(x.prev) = n;
       }
-      c = n;
+    }
+    else
+    {
+      fn(x.c, f, x.c - 3 * f);
+      x.prev = x.c;
+    }
+    x.c = n;
+  }
+  // fn(corner, face, slot) for every live corner of v, in list order; unlinks dead corners.
+  template<class Fn>
+  void walk(std::int32_t v, Fn&& fn)
+  {
+    for (WalkCursor x = walkStart(v); x.c >= 0;)
+    {
+      walkStep(x, fn);
     }
   }
   // walk(a, fa) and walk(b, fb) advanced in lockstep: the two corner lists are independent
@@ -108,45 +120,19 @@ private:
   template<class FnA, class FnB>
   void walkTwo(std::int32_t a, FnA&& fa, std::int32_t b, FnB&& fb)
   {
-    struct Chain
+    WalkCursor xa = walkStart(a), xb = walkStart(b);
+    while (xa.c >= 0 && xb.c >= 0)
     {
-      std::int32_t v, prev, c;
-    };
-    Chain ch[2] = { { a, -1, V[a].head }, { b, -1, V[b].head } };
-    const auto step = [&](Chain& x, auto&& fn)
-    {
-      const std::int32_t n = nextOf(x.c);
-      const std::int32_t f = x.c / 3;
-      if (dead(f))
-      {
-        if (x.prev < 0)
-        {
-          V[x.v].head = n;
-        }
-        else
-        {
-          nextOf(x.prev) = n;
-        }
-      }
-      else
-      {
-        fn(x.c, f, x.c - 3 * f);
-        x.prev = x.c;
-      }
-      x.c = n;
-    };
-    while (ch[0].c >= 0 && ch[1].c >= 0)
-    {
-      step(ch[0], fa);
-      step(ch[1], fb);
+      walkStep(xa, fa);
+      walkStep(xb, fb);
     }
-    while (ch[0].c >= 0)
+    while (xa.c >= 0)
     {
-      step(ch[0], fa);
+      walkStep(xa, fa);
     }
-    while (ch[1].c >= 0)
+    while (xb.c >= 0)
     {
-      step(ch[1], fb);
+      walkStep(xb, fb);
     }
   }
   // Read-only walk (parallel init, no dead faces yet).
