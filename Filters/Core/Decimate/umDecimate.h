@@ -287,7 +287,8 @@ struct DecimateResult
 /// @param options see DecimateOptions
 /// @return the decimated mesh and the point-data mapping
 /// @throws um::Error on empty input (no point, no triangle, or only faces with a repeated
-///         index), out-of-range indices, NaN/Inf coordinates, masks of the wrong size,
+///         index), out-of-range indices, NaN/Inf coordinates, a mesh spanning more than 1e9
+///         units (its costs would overflow the float queue keys), masks of the wrong size,
 ///         targetReduction outside [0,1), non-finite weights, a non-finite virtualPairDistance,
 ///         virtualPairDistance > 0 with preventNonManifold or preserveTopology on, more virtual
 ///         pairs than the memory cap; um::Aborted when the progress callback asks to stop.

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #ifdef __GLIBC__
@@ -115,6 +116,19 @@ void Decimator::buildTopology()
   if (nRef == 0)
   {
     throw Error("decimate: input has no non-degenerate triangle");
+  }
+  // Queue keys are floats and a collapse cost grows like (extent)^4 (an area times a squared
+  // distance): beyond this extent late costs pass the float range (3.4e38), become inf and
+  // read as blocked pairs, so the decimation would silently stop (a sphere of radius 1e18 was
+  // returned undecimated). The offset does not matter: positions are taken about the centre.
+  constexpr double kMaxExtent = 1e9;
+  const double extent = (hi - lo).maxCoeff();
+  if (!(extent <= kMaxExtent))
+  {
+    std::ostringstream msg;
+    msg << "decimate: the mesh spans " << extent << " units, more than " << kMaxExtent
+        << ": its collapse costs would overflow; scale the input down";
+    throw Error(msg.str());
   }
   Center = 0.5 * (lo + hi);
   NV = nRef;

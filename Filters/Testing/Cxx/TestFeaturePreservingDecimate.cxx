@@ -225,5 +225,12 @@ int TestFeaturePreservingDecimate(int, char*[])
   d->SetInputData(nan);
   d->Update();
   UM_CHECK(errors->Errors == 1);
+  errors->Reset();
+  vtkNew<vtkPolyData> huge;
+  huge->DeepCopy(SubdividedCube(1));
+  huge->GetPoints()->SetPoint(3, 1e300, 0, 0);
+  d->SetInputData(huge);
+  d->Update();
+  UM_CHECK(errors->Errors == 1);
   return EXIT_SUCCESS;
 }

@@ -601,6 +601,18 @@ TEST(Decimate, BadInputThrows)
   TriangleMesh noFaces = m;
   noFaces.triangles.clear();
   EXPECT_THROW(um::decimate(noFaces, opt), um::Error);
+  // Huge extents overflow the costs (a sphere of radius 1e18 came back undecimated); a huge
+  // offset with a small extent is fine.
+  TriangleMesh huge = umtest::icosphere(3);
+  for (auto& p : huge.points)
+    p *= 1e18;
+  EXPECT_THROW(um::decimate(huge, opt), um::Error);
+  TriangleMesh far = umtest::icosphere(3);
+  for (auto& p : far.points)
+    p += Vec3(1e12, -1e12, 1e12);
+  const DecimateResult rf = um::decimate(far, opt);
+  EXPECT_FALSE(rf.targetNotReached);
+  EXPECT_LT(rf.mesh.triangles.size(), far.triangles.size() / 5);
   // Aborting through the progress callback.
   DecimateOptions ab;
   ab.progress = [](double f) { return f < 0.05; };
