@@ -272,25 +272,8 @@ void Decimator::buildTopology()
       }
     },
     nt);
-  parallelFor(
-    NF,
-    [&](std::size_t f)
-    {
-      Face& fc = F[f];
-      const Vec3& a = V[fc.v[0]].p;
-      F[f].n0 = encodeNormal((V[fc.v[1]].p - a).cross(V[fc.v[2]].p - a));
-    },
-    Opt.threads, 8192);
-  reserveHuge(HPos, NV);
-  HPos.assign(NV, -1);
-}
-
-void Decimator::computeQuadrics()
-{
-  const bool boundary = Opt.boundaryConstraints && Opt.boundaryWeight > 0;
-  const bool lockB = Opt.lockBoundary;
-  // Face weight wA * area + wU (see DecimateOptions::areaWeighting); the mean area is summed
-  // per chunk and the partial sums added in chunk order, so it does not depend on the threads.
+  // Ancestor normals, and the mean face area of the quadric weights (computeQuadrics()) from
+  // the same cross products: per-chunk sums added in chunk order, independent of the threads.
   const std::size_t grain = 8192;
   std::vector<double> partArea(chunkCount(NF, grain), 0.0);
   parallelChunks(
@@ -300,9 +283,11 @@ void Decimator::computeQuadrics()
       double sum = 0;
       for (std::size_t f = b; f < e; ++f)
       {
-        const Face& fc = F[f];
-        const Vec3& p0 = V[fc.v[0]].p;
-        sum += (V[fc.v[1]].p - p0).cross(V[fc.v[2]].p - p0).norm();
+        Face& fc = F[f];
+        const Vec3& a = V[fc.v[0]].p;
+        const Vec3 c = (V[fc.v[1]].p - a).cross(V[fc.v[2]].p - a);
+        fc.n0 = encodeNormal(c);
+        sum += c.norm();
       }
       partArea[chunk] = 0.5 * sum;
     },
@@ -312,8 +297,18 @@ void Decimator::computeQuadrics()
   {
     areaSum += a;
   }
+  MeanFaceArea = areaSum / static_cast<double>(NF);
+  reserveHuge(HPos, NV);
+  HPos.assign(NV, -1);
+}
+
+void Decimator::computeQuadrics()
+{
+  const bool boundary = Opt.boundaryConstraints && Opt.boundaryWeight > 0;
+  const bool lockB = Opt.lockBoundary;
+  // Face weight wA * area + wU, see DecimateOptions::areaWeighting.
   const double wA = Opt.areaWeighting;
-  const double wU = (1.0 - wA) * areaSum / static_cast<double>(NF);
+  const double wU = (1.0 - wA) * MeanFaceArea;
   parallelChunks(
     NV, 4096,
     [&](std::size_t, std::size_t b, std::size_t e)

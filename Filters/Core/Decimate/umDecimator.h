@@ -405,6 +405,7 @@ private:
   std::size_t Blocked = 0;
   std::size_t SharedFaces = 0; // faces holding both ends of the pair last checked
   std::size_t LiveFaces = 0;
+  double MeanFaceArea = 0; // of the working input faces, set by buildTopology()
   std::size_t ProgStart = 0, ProgRemove = 0;
 
   // scratch of check() reused by collapse()
