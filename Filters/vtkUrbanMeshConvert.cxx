@@ -1,5 +1,7 @@
 #include "vtkUrbanMeshConvert.h"
 
+#include "umScratchVector.h"
+
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -28,6 +30,7 @@ bool ToPoints(vtkPointSet* input, std::vector<um::Vec3>& points, std::string& er
     error = "the input has no points";
     return false;
   }
+  um::reserveHuge(points, static_cast<std::size_t>(n));
   points.resize(static_cast<std::size_t>(n));
   // Float and double coordinates are read straight from their buffer (no virtual call a point:
   // this conversion is part of every filter's run time on meshes of millions of points).
@@ -127,6 +130,7 @@ bool ToTriangleMesh(vtkPolyData* input, um::TriangleMesh& mesh, std::string& err
   }
   // Only triangles: the connectivity array is the flat list of their corners.
   const std::size_t nTri = static_cast<std::size_t>(polys->GetNumberOfCells());
+  um::reserveHuge(mesh.triangles, nTri);
   mesh.triangles.resize(nTri);
   bool inRange = true;
   auto copy = [&](const auto* ids)

@@ -150,11 +150,11 @@ void radixSort(KeyVec& keys, int threads, int firstBit = 0)
 
 /// Sorts `payload` (and `key` with it) by ascending key. Stable: equal keys keep their order,
 /// so the result is deterministic (and independent of the thread count).
-/// @param[in,out] key      one key per element
-/// @param[in,out] payload  same size as key
+/// @param[in,out] key      one std::uint64_t key per element (std::vector or ScratchVec)
+/// @param[in,out] payload  same size as key (std::vector or ScratchVec)
 /// @param threads          worker threads (0: default)
-template <class T>
-void radixSortByKey(std::vector<std::uint64_t>& key, std::vector<T>& payload, int threads = 1)
+template <class KeyVec, class PayVec>
+void radixSortByKey(KeyVec& key, PayVec& payload, int threads = 1)
 {
   detail::radixSortImpl(key.data(), payload.data(), key.size(), 0, threads);
 }

@@ -151,26 +151,42 @@ void Decimator::parallelRound(
   const std::int64_t shift = shifted ? n / (2 * P) : 0;
   const auto part = [&](std::int32_t v)
   { return static_cast<int>(((static_cast<std::int64_t>(v) + shift) % n) * P / n); };
-  std::vector<std::size_t> interior(P, 0);
-  for (std::size_t f = 0; f < NF; ++f)
-  {
-    const Face& fc = F[f];
-    if (fc.v[0] < 0)
+  // Faces inside each range, counted per chunk and summed in chunk order; the vertices of
+  // faces across ranges are frozen (an OR of the same bit from any thread: the flags do not
+  // depend on the order).
+  const std::size_t faceGrain = 65536;
+  std::vector<std::size_t> partInterior(chunkCount(NF, faceGrain) * P, 0);
+  parallelChunks(
+    NF, faceGrain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
     {
-      continue;
-    }
-    const int p0 = part(fc.v[0]);
-    if (p0 == part(fc.v[1]) && p0 == part(fc.v[2]))
-    {
-      ++interior[p0];
-    }
-    else
-    {
-      for (int k = 0; k < 3; ++k)
+      std::size_t* cnt = &partInterior[chunk * P];
+      for (std::size_t f = b; f < e; ++f)
       {
-        V[fc.v[k]].flags |= kFrozen;
+        const Face& fc = F[f];
+        if (fc.v[0] < 0)
+        {
+          continue;
+        }
+        const int p0 = part(fc.v[0]);
+        if (p0 == part(fc.v[1]) && p0 == part(fc.v[2]))
+        {
+          ++cnt[p0];
+        }
+        else
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            atomicOr(V[fc.v[k]].flags, kFrozen);
+          }
+        }
       }
-    }
+    },
+    Opt.threads);
+  std::vector<std::size_t> interior(P, 0);
+  for (std::size_t i = 0; i < partInterior.size(); ++i)
+  {
+    interior[i % P] += partInterior[i];
   }
   H.clear();
   std::fill(HPos.begin(), HPos.end(), -1);
@@ -251,10 +267,9 @@ void Decimator::parallelRound(
     Res.rejectedQuality += o.quality;
     Stamp = std::max(Stamp, o.stamp);
   }
-  for (Vertex& x : V)
-  {
-    x.flags &= static_cast<std::uint8_t>(~kFrozen);
-  }
+  parallelFor(
+    NV, [&](std::size_t v) { V[v].flags &= static_cast<std::uint8_t>(~kFrozen); }, Opt.threads,
+    16384);
   refreshAllCosts(true);
 }
 

@@ -4,15 +4,13 @@
 
 #include "umTypes.h"
 #include "umDecimateQuadric.h"
+#include "umScratchVector.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#ifdef __linux__
-#include <sys/mman.h>
-#endif
 
 namespace um
 {
@@ -29,21 +27,13 @@ constexpr double kPenaltyStep = 1.25; // see trackCost()
 // pair, so at most 512 bytes per vertex).
 constexpr std::size_t kMaxVirtualPairsPerVertex = 16;
 
-// Reserves a vector's storage and, on Linux, asks for transparent huge pages on it before it is
-// touched: the collapse loop reads vertex and face records at random, so TLB misses matter.
-template<class T>
-void reserveHuge(std::vector<T>& v, std::size_t n)
+// x |= m, atomically (relaxed): for flags that several threads may set at once.
+inline void atomicOr(std::uint8_t& x, std::uint8_t m)
 {
-  v.reserve(n);
-#ifdef __linux__
-  constexpr std::uintptr_t huge = 2u << 20;
-  const auto b = reinterpret_cast<std::uintptr_t>(v.data());
-  const std::uintptr_t e = b + n * sizeof(T);
-  const std::uintptr_t ab = (b + huge - 1) & ~(huge - 1);
-  if (e > ab + huge)
-  {
-    madvise(reinterpret_cast<void*>(ab), (e - ab) & ~(huge - 1), MADV_HUGEPAGE);
-  }
+#if defined(__GNUC__) || defined(__clang__)
+  __atomic_fetch_or(&x, m, __ATOMIC_RELAXED);
+#else
+  reinterpret_cast<std::atomic<std::uint8_t>&>(x).fetch_or(m, std::memory_order_relaxed);
 #endif
 }
 
@@ -53,8 +43,9 @@ void reserveHuge(std::vector<T>& v, std::size_t n)
 // (position, list head, mark, partner, flags).
 struct alignas(64) Vertex
 {
-  // No zeroing on construction: buildTopology() sets every field in a parallel loop (and
-  // computeQuadrics() the quadric), which is also where the pages are first touched.
+  // No zeroing on construction (ScratchVec leaves it uninitialised anyway): buildTopology()
+  // sets every field in a parallel loop (and computeQuadrics() the quadric), which is also
+  // where the pages are first touched.
   Vertex() {}
   Vec3 p;
   std::int32_t head;    // first corner of the vertex's corner list, -1 none
@@ -141,12 +132,14 @@ struct SharedData
 {
   std::size_t NV = 0, NF = 0;
   Vec3 Center = Vec3::Zero();
-  std::vector<Vertex> V;
-  std::vector<Face> F;
-  std::vector<std::int32_t> HPos;
-  std::vector<std::int32_t> SrcA, SrcB; // input point indices
-  std::vector<std::int32_t> Orig;       // working vertex -> input point
-  std::vector<float> SrcT;
+  // Scratch vectors: no zero-fill on resize, huge pages (umScratchVector.h); the collapse loop
+  // reads vertex and face records at random, so TLB misses matter too.
+  ScratchVec<Vertex> V;
+  ScratchVec<Face> F;
+  ScratchVec<std::int32_t> HPos;
+  ScratchVec<std::int32_t> SrcA, SrcB; // input point indices
+  ScratchVec<std::int32_t> Orig;       // working vertex -> input point
+  ScratchVec<float> SrcT;
   double CosMax = -2;
   std::vector<VirtualEntry> VE;
   std::vector<std::int32_t> VHead; // first virtual entry of each vertex, -1 none

@@ -94,7 +94,8 @@ void Decimator::buildTopology()
 {
   const std::size_t nIn = In.points.size();
   // Referenced points only.
-  std::vector<std::int32_t> work(nIn, -1);
+  ScratchVec<std::int32_t> work(nIn);
+  std::fill(work.begin(), work.end(), -1);
   for (const Tri& t : In.triangles)
   {
     if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
@@ -145,7 +146,7 @@ void Decimator::buildTopology()
         Orig[i++] = static_cast<std::int32_t>(v);
       }
     }
-    std::vector<std::uint64_t> key(nRef);
+    ScratchVec<std::uint64_t> key(nRef);
     const double ext = std::max((hi - lo).maxCoeff(), 1e-300);
     const double scale = 2097151.0 / ext;
     parallelFor(
@@ -197,7 +198,6 @@ void Decimator::buildTopology()
       NF += k;
     }
     radixSort(order, Opt.threads, 32);
-    reserveHuge(F, NF);
     F.resize(NF);
     parallelFor(
       NF,
@@ -211,7 +211,7 @@ void Decimator::buildTopology()
       },
       Opt.threads, 8192);
   }
-  std::vector<std::int32_t>().swap(work);
+  ScratchVec<std::int32_t>().swap(work);
   // The input triangles are not read again: freeing them before the vertex records exist takes
   // them off the peak.
   if (ReleaseTriangles)
@@ -226,11 +226,10 @@ void Decimator::buildTopology()
   }
 
   LiveFaces = NF;
-  reserveHuge(V, NV);
   V.resize(NV);
   SrcA.resize(NV);
   SrcB.resize(NV);
-  SrcT.assign(NV, 0.f);
+  SrcT.resize(NV);
   const bool lockFeatures = Opt.penalty == FeaturePenalty::Lock;
   const int nt = resolveThreads(Opt.threads);
   // Corner lists in increasing corner order. Every thread owns a range of vertices and scans
@@ -259,6 +258,7 @@ void Decimator::buildTopology()
         }
         x.flags = fl;
         SrcA[v] = SrcB[v] = o;
+        SrcT[v] = 0.f;
       }
       const auto b = static_cast<std::int32_t>(vb), e = static_cast<std::int32_t>(ve);
       for (std::size_t c = 3 * NF; c-- > 0;)
@@ -298,7 +298,6 @@ void Decimator::buildTopology()
     areaSum += a;
   }
   MeanFaceArea = areaSum / static_cast<double>(NF);
-  reserveHuge(HPos, NV);
   HPos.assign(NV, -1);
 }
 
@@ -678,44 +677,65 @@ void Decimator::refreshAllCosts(bool onlyBlocked)
 }
 
 // The global queue: every live vertex keyed by its cheapest pair (from the cached costs).
+// Entries in vertex order (per-chunk counts, then each chunk writes from its offset), then
+// heapified: the queue does not depend on the thread count.
 void Decimator::buildQueue()
 {
-  std::vector<float> best(NV, std::numeric_limits<float>::infinity());
-  parallelFor(
-    NV,
-    [&](std::size_t vi)
+  ScratchVec<float> best(NV);
+  const std::size_t grain = 8192;
+  std::vector<std::size_t> offset(chunkCount(NV, grain) + 1, 0);
+  parallelChunks(
+    NV, grain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
     {
-      const auto v = static_cast<std::int32_t>(vi);
-      V[v].partner = -1;
-      if (V[v].flags & kDead)
+      std::size_t n = 0;
+      for (std::size_t vi = b; vi < e; ++vi)
       {
-        return;
+        const auto v = static_cast<std::int32_t>(vi);
+        HPos[v] = -1;
+        V[v].partner = -1;
+        if (V[v].flags & kDead)
+        {
+          continue;
+        }
+        float bk = std::numeric_limits<float>::infinity();
+        std::int32_t bp = -1;
+        bestFromCache(v, bk, bp);
+        if (bp >= 0 && bk < std::numeric_limits<float>::infinity())
+        {
+          best[v] = bk;
+          V[v].partner = bp;
+          ++n;
+        }
       }
-      float bk = std::numeric_limits<float>::infinity();
-      std::int32_t bp = -1;
-      bestFromCache(v, bk, bp);
-      best[v] = bk;
-      V[v].partner = bp;
+      offset[chunk + 1] = n;
     },
-    Opt.threads, 4096);
-  H.clear();
+    Opt.threads);
+  for (std::size_t c = 1; c < offset.size(); ++c)
+  {
+    offset[c] += offset[c - 1];
+  }
   if (H.capacity() < NV)
   {
-    reserveHuge(H, NV);
+    H.reserve(NV);
   }
-  std::fill(HPos.begin(), HPos.end(), -1);
-  for (std::size_t v = 0; v < NV; ++v)
-  {
-    if (V[v].partner >= 0 && best[v] < std::numeric_limits<float>::infinity())
+  H.resize(offset.back());
+  parallelChunks(
+    NV, grain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
     {
-      HPos[v] = static_cast<std::int32_t>(H.size());
-      H.push_back({ best[v], static_cast<std::int32_t>(v) });
-    }
-    else
-    {
-      V[v].partner = -1;
-    }
-  }
+      std::size_t i = offset[chunk];
+      for (std::size_t vi = b; vi < e; ++vi)
+      {
+        const auto v = static_cast<std::int32_t>(vi);
+        if (V[v].partner >= 0)
+        {
+          HPos[v] = static_cast<std::int32_t>(i);
+          H[i++] = { best[v], v };
+        }
+      }
+    },
+    Opt.threads);
   for (std::size_t i = H.size() / 4 + 1; i-- > 0;)
   {
     siftDown(i);

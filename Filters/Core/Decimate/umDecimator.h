@@ -354,13 +354,13 @@ private:
   std::size_t& NV;
   std::size_t& NF;
   Vec3& Center;
-  std::vector<Vertex>& V;
-  std::vector<Face>& F;
-  std::vector<std::int32_t>& HPos;
-  std::vector<std::int32_t>& SrcA;
-  std::vector<std::int32_t>& SrcB;
-  std::vector<std::int32_t>& Orig;
-  std::vector<float>& SrcT;
+  ScratchVec<Vertex>& V;
+  ScratchVec<Face>& F;
+  ScratchVec<std::int32_t>& HPos;
+  ScratchVec<std::int32_t>& SrcA;
+  ScratchVec<std::int32_t>& SrcB;
+  ScratchVec<std::int32_t>& Orig;
+  ScratchVec<float>& SrcT;
   double& CosMax;
   std::vector<VirtualEntry>& VE;
   std::vector<std::int32_t>& VHead;
@@ -397,7 +397,7 @@ private:
   std::int32_t& nextOf(std::int32_t c) { return F[c / 3].next[c % 3]; }
   std::int32_t nextOf(std::int32_t c) const { return F[c / 3].next[c % 3]; }
   bool dead(std::int32_t f) const { return F[f].v[0] < 0; }
-  std::vector<HeapEntry> H;
+  ScratchVec<HeapEntry> H;
   // A lane of parallel round 2 stops before any pair keyed above this (see parallelPhase()).
   float KeyLimit = std::numeric_limits<float>::infinity();
   std::uint32_t Stamp = 0;

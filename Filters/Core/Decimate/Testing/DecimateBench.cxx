@@ -140,7 +140,7 @@ int main(int argc, char** argv)
   int threads = 0;
   std::string outPrefix, evalPath;
   um::DecimateOptions base;
-  bool moveInput = false;
+  bool moveInput = false, eval = true;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -165,6 +165,8 @@ int main(int argc, char** argv)
       moveInput = true; // hand decimate() a copy by rvalue, as the VTK filter does
     else if (a == "--area-weighting" && i + 1 < argc)
       base.areaWeighting = std::stod(argv[++i]);
+    else if (a == "--no-eval")
+      eval = false; // timing and profiling of decimate() alone
     else if (a == "--eval" && i + 1 < argc)
       evalPath = argv[++i];
     else if (a == "--out" && i + 1 < argc)
@@ -219,7 +221,8 @@ int main(int argc, char** argv)
       if (opt.virtualPairDistance > 0)
         std::printf("  virtual pairs %zu, virtual contractions %zu\n", r.virtualPairs,
           r.virtualCollapses);
-      evaluate(mesh, r.mesh);
+      if (eval)
+        evaluate(mesh, r.mesh);
       if (!outPrefix.empty())
         umtest::writePlyAscii(outPrefix + std::to_string(k) + ".ply", r.mesh);
     }
