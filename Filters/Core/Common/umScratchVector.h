@@ -46,17 +46,51 @@ inline void adviseHuge(const void* p, std::size_t bytes)
 #endif
 }
 
-// A block of whole, aligned huge pages (freed with std::free).
+inline std::size_t hugeRounded(std::size_t bytes)
+{
+  return (bytes + kHugePage - 1) & ~(kHugePage - 1);
+}
+
+// A block of whole, aligned huge pages, freed with freeHuge(). On Linux it is mapped directly
+// (not taken from the malloc heap): freeing it gives its pages back at once, so the resident
+// peak is the sum of the blocks alive, and no 2 MB alignment slack is left in the heap.
 inline void* allocateHuge(std::size_t bytes)
 {
-  const std::size_t rounded = (bytes + kHugePage - 1) & ~(kHugePage - 1);
-  void* p = nullptr;
-  if (posix_memalign(&p, kHugePage, rounded) != 0)
+  const std::size_t rounded = hugeRounded(bytes);
+#ifdef __linux__
+  void* map = mmap(nullptr, rounded + kHugePage, PROT_READ | PROT_WRITE,
+    MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (map == MAP_FAILED)
   {
     throw std::bad_alloc();
   }
-  adviseHuge(p, rounded);
+  const auto b = reinterpret_cast<std::uintptr_t>(map);
+  const std::uintptr_t a = (b + kHugePage - 1) & ~(kHugePage - 1);
+  if (a > b)
+  {
+    munmap(map, a - b);
+  }
+  const std::uintptr_t tail = b + rounded + kHugePage - (a + rounded);
+  if (tail > 0)
+  {
+    munmap(reinterpret_cast<void*>(a + rounded), tail);
+  }
+  void* p = reinterpret_cast<void*>(a);
+  madvise(p, rounded, MADV_HUGEPAGE);
   return p;
+#else
+  return ::operator new(rounded, std::align_val_t(kHugePage));
+#endif
+}
+
+inline void freeHuge(void* p, std::size_t bytes) noexcept
+{
+#ifdef __linux__
+  munmap(p, hugeRounded(bytes));
+#else
+  (void)bytes;
+  ::operator delete(p, std::align_val_t(kHugePage));
+#endif
 }
 } // namespace detail
 
@@ -110,7 +144,7 @@ struct NoInitAlloc : std::allocator<T>
       std::allocator<T>::deallocate(p, n);
       return;
     }
-    std::free(p);
+    detail::freeHuge(p, n * sizeof(T));
   }
   template <class U>
   void construct(U* ptr) noexcept
@@ -127,4 +161,25 @@ struct NoInitAlloc : std::allocator<T>
 /// A vector for scratch data: resize() does not initialise (see NoInitAlloc).
 template <class T>
 using ScratchVec = std::vector<T, NoInitAlloc<T>>;
+
+/// Shrinks v to n elements and gives the whole pages of its block beyond them back to the
+/// system (the block stays mapped, so v keeps its capacity; re-growing touches fresh zero
+/// pages). Elsewhere than on Linux only the size changes.
+/// @param[in,out] v  vector to shrink
+/// @param n          new size, at most v.size()
+template <class T>
+void shrinkScratch(ScratchVec<T>& v, std::size_t n)
+{
+  v.resize(n);
+#ifdef __linux__
+  constexpr std::uintptr_t page = 4096;
+  const auto b = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t from = (b + n * sizeof(T) + page - 1) & ~(page - 1);
+  const std::uintptr_t to = (b + v.capacity() * sizeof(T)) & ~(page - 1);
+  if (v.capacity() * sizeof(T) >= detail::kHugeMin && to > from)
+  {
+    madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
+  }
+#endif
+}
 } // namespace um

@@ -1,5 +1,5 @@
 add_library(um_decimate STATIC
-  umDecimate.cxx umDecimateSetup.cxx umDecimateCollapse.cxx
+  umDecimate.cxx umDecimateSetup.cxx umDecimateCollapse.cxx umDecimateCompact.cxx
   umDecimate.h umDecimator.h umDecimateRecords.h umDecimateQuadric.h)
 target_include_directories(um_decimate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_decimate PUBLIC um_common)

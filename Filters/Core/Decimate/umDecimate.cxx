@@ -125,27 +125,65 @@ void Decimator::parallelPhase(std::size_t target, int P)
   // bottleneck if left to the global pass, so round 2 cuts the vertex order half a range
   // further (the old borders now lie inside the ranges) and does the cheap pairs there (below
   // the threshold computed next); the serial pass finishes the rest, new borders included.
-  parallelRound(target, P, false, 0.9, std::numeric_limits<float>::infinity());
-  if (LiveFaces <= target || H.empty())
+  parallelRound(target, P, false, 0.9, std::numeric_limits<float>::infinity(), nullptr);
+  // About a fifth of the records are alive now: round 2 and the serial pass run on them alone.
+  // 1.485M-face mesh at 10%, 2 threads, 6 alternating runs (median parallel phase + serial
+  // pass): 1.087 s without compaction, 0.932 s with it; a third and fourth round after it
+  // (0.940 s, 0.975 s) did not pay.
+  compact();
+  refreshCosts(true);
+  if (LiveFaces > target)
   {
-    return;
+    // Round 2 must not impose a share on every range (a flat range should give more than a
+    // curved one, which is what the global order decides): its lanes only do the pairs cheaper
+    // than the key of rank (collapses still needed) among the cheapest pairs of all vertices,
+    // i.e. pairs the global pass would have done soon anyway, and at most their share.
+    const ScratchVec<float> best = cheapestKeys();
+    std::vector<float> keys;
+    keys.reserve(best.size());
+    for (const float k : best)
+    {
+      if (k < std::numeric_limits<float>::infinity())
+      {
+        keys.push_back(k);
+      }
+    }
+    if (!keys.empty())
+    {
+      const std::size_t rank = std::min(keys.size() - 1, (LiveFaces - target) / 2);
+      std::nth_element(
+        keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(rank), keys.end());
+      parallelRound(target, P, true, 1.0, keys[rank], &best);
+      refreshCosts(true);
+    }
   }
-  // Round 2 must not impose a share on every range (a flat range should give more than a
-  // curved one, which is what the global order decides): its lanes only do the pairs cheaper
-  // than the key of rank (collapses still needed) in the current queue, i.e. pairs the global
-  // pass would have done soon anyway, and at most their share.
-  std::vector<float> keys(H.size());
-  for (std::size_t i = 0; i < H.size(); ++i)
-  {
-    keys[i] = H[i].key;
-  }
-  const std::size_t rank = std::min(keys.size() - 1, (LiveFaces - target) / 2);
-  std::nth_element(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(rank), keys.end());
-  parallelRound(target, P, true, 1.0, keys[rank]);
+  buildQueue();
 }
 
-void Decimator::parallelRound(
-  std::size_t target, int P, bool shifted, double fraction, float keyLimit)
+// Key of the cheapest pair of every vertex (inf: none, or dead), borders not frozen.
+ScratchVec<float> Decimator::cheapestKeys() const
+{
+  ScratchVec<float> best(NV);
+  parallelFor(
+    NV,
+    [&](std::size_t vi)
+    {
+      const auto v = static_cast<std::int32_t>(vi);
+      float bk = std::numeric_limits<float>::infinity();
+      std::int32_t bp = -1;
+      if (!(V[v].flags & kDead))
+      {
+        bestFromCache(v, bk, bp);
+      }
+      best[vi] = bp >= 0 ? bk : std::numeric_limits<float>::infinity();
+    },
+    Opt.threads, 4096);
+  return best;
+}
+
+// keys: with a finite keyLimit, the cheapest-pair key of every vertex (cheapestKeys()).
+void Decimator::parallelRound(std::size_t target, int P, bool shifted, double fraction,
+  float keyLimit, const ScratchVec<float>* keys)
 {
   const std::int64_t n = static_cast<std::int64_t>(NV);
   const std::int64_t shift = shifted ? n / (2 * P) : 0;
@@ -188,8 +226,12 @@ void Decimator::parallelRound(
   {
     interior[i % P] += partInterior[i];
   }
+  // No queue entry may be left from before (the lanes keep their heaps in HPos).
+  for (const HeapEntry& e : H)
+  {
+    HPos[e.v] = -1;
+  }
   H.clear();
-  std::fill(HPos.begin(), HPos.end(), -1);
   const double keep = static_cast<double>(target) / static_cast<double>(LiveFaces);
   struct LaneOut
   {
@@ -211,7 +253,10 @@ void Decimator::parallelRound(
       {
         const auto v =
           static_cast<std::int32_t>((static_cast<std::int64_t>(si) - shift + n) % n);
-        if (V[v].flags & (kDead | kFrozen))
+        // A vertex whose cheapest pair is not below the limit stays out: with the borders
+        // frozen its key is no lower, so it would never be popped; should a collapse next to
+        // it make it cheaper, offer() enters it then.
+        if ((V[v].flags & (kDead | kFrozen)) || (keys && !((*keys)[v] < keyLimit)))
         {
           continue;
         }
@@ -254,7 +299,7 @@ void Decimator::parallelRound(
     },
     Opt.threads);
   // Each lane tracked its own penalty; the serial pass starts from their maximum (taken in lane
-  // order, independent of the scheduling). refreshAllCosts() re-keys every pair with it.
+  // order, independent of the scheduling); the next queue (buildQueue()) keys every pair with it.
   for (const LaneOut& o : out)
   {
     Penalty = std::max(Penalty, o.penalty);
@@ -270,7 +315,6 @@ void Decimator::parallelRound(
   parallelFor(
     NV, [&](std::size_t v) { V[v].flags &= static_cast<std::uint8_t>(~kFrozen); }, Opt.threads,
     16384);
-  refreshAllCosts(true);
 }
 
 DecimateResult Decimator::run()
@@ -333,6 +377,10 @@ DecimateResult Decimator::run()
   Res.targetNotReached = LiveFaces > target;
   Res.additivePenalty = Penalty;
   const auto tLoop = std::chrono::steady_clock::now();
+  // The queue is not read again: freeing it before the output arrays exist takes it off the
+  // peak.
+  ScratchVec<HeapEntry>().swap(H);
+  ScratchVec<std::int32_t>().swap(HPos);
   buildOutput();
   if (std::getenv("UM_DECIMATE_STATS"))
   {

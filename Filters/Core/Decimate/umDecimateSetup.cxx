@@ -232,9 +232,7 @@ void Decimator::buildTopology()
   SrcT.resize(NV);
   const bool lockFeatures = Opt.penalty == FeaturePenalty::Lock;
   const int nt = resolveThreads(Opt.threads);
-  // Corner lists in increasing corner order. Every thread owns a range of vertices and scans
-  // all corners (a cheap sequential read) linking only its own, so no two threads write the
-  // same list and the lists do not depend on the thread count.
+  // Vertex records and corner lists (linkCorners()), each thread a range of vertices.
   parallelChunks(
     NV, (NV + nt - 1) / nt,
     [&](std::size_t, std::size_t vb, std::size_t ve)
@@ -260,16 +258,7 @@ void Decimator::buildTopology()
         SrcA[v] = SrcB[v] = o;
         SrcT[v] = 0.f;
       }
-      const auto b = static_cast<std::int32_t>(vb), e = static_cast<std::int32_t>(ve);
-      for (std::size_t c = 3 * NF; c-- > 0;)
-      {
-        const std::int32_t v = corner(static_cast<std::int32_t>(c));
-        if (v >= b && v < e)
-        {
-          nextOf(static_cast<std::int32_t>(c)) = V[v].head;
-          V[v].head = static_cast<std::int32_t>(c);
-        }
-      }
+      linkCorners(vb, ve);
     },
     nt);
   // Ancestor normals, and the mean face area of the quadric weights (computeQuadrics()) from
@@ -299,6 +288,28 @@ void Decimator::buildTopology()
   }
   MeanFaceArea = areaSum / static_cast<double>(NF);
   HPos.assign(NV, -1);
+}
+
+// The corner lists of the vertices [vb, ve), in increasing corner order, from the faces' corners
+// (dead faces included: their corners are unlinked lazily). A thread owning a vertex range
+// scans all corners (a cheap sequential read) and links only its own, so no two threads write
+// the same list and the lists do not depend on the thread count.
+void Decimator::linkCorners(std::size_t vb, std::size_t ve)
+{
+  for (std::size_t v = vb; v < ve; ++v)
+  {
+    V[v].head = -1;
+  }
+  const auto b = static_cast<std::int32_t>(vb), e = static_cast<std::int32_t>(ve);
+  for (std::size_t c = 3 * NF; c-- > 0;)
+  {
+    const std::int32_t v = corner(static_cast<std::int32_t>(c));
+    if (v >= b && v < e)
+    {
+      nextOf(static_cast<std::int32_t>(c)) = V[v].head;
+      V[v].head = static_cast<std::int32_t>(c);
+    }
+  }
 }
 
 void Decimator::computeQuadrics()
@@ -647,6 +658,17 @@ void Decimator::initialCosts(bool withQueue)
 // change; so the result is the same as a full refresh, at a fraction of the cost.
 void Decimator::refreshAllCosts(bool onlyBlocked)
 {
+  refreshCosts(onlyBlocked);
+  if (Virtual)
+  {
+    virtualCosts();
+  }
+  buildQueue();
+}
+
+// The cached face-edge costs of refreshAllCosts(); see there.
+void Decimator::refreshCosts(bool onlyBlocked)
+{
   parallelFor(
     NF,
     [&](std::size_t fi)
@@ -669,11 +691,6 @@ void Decimator::refreshAllCosts(bool onlyBlocked)
       }
     },
     Opt.threads, 4096);
-  if (Virtual)
-  {
-    virtualCosts();
-  }
-  buildQueue();
 }
 
 // The global queue: every live vertex keyed by its cheapest pair (from the cached costs).
@@ -703,7 +720,7 @@ void Decimator::buildQueue()
         bestFromCache(v, bk, bp);
         if (bp >= 0 && bk < std::numeric_limits<float>::infinity())
         {
-          best[v] = bk;
+          best[vi] = bk;
           V[v].partner = bp;
           ++n;
         }
@@ -717,6 +734,7 @@ void Decimator::buildQueue()
   }
   if (H.capacity() < NV)
   {
+    ScratchVec<HeapEntry>().swap(H);
     H.reserve(NV);
   }
   H.resize(offset.back());
@@ -731,7 +749,7 @@ void Decimator::buildQueue()
         if (V[v].partner >= 0)
         {
           HPos[v] = static_cast<std::int32_t>(i);
-          H[i++] = { best[v], v };
+          H[i++] = { best[vi], v };
         }
       }
     },

@@ -297,6 +297,7 @@ private:
   // ---- steps
   void validateInput();
   void buildTopology();
+  void linkCorners(std::size_t vb, std::size_t ve);
   void computeQuadrics();
   void buildVirtualPairs();
   void virtualCosts();
@@ -317,7 +318,10 @@ private:
     }
   }
   void refreshAllCosts(bool onlyBlocked = false);
+  void refreshCosts(bool onlyBlocked);
   void buildQueue();
+  void compact();
+  ScratchVec<float> cheapestKeys() const;
   Reason check(std::int32_t u, std::int32_t w, const Vec3& p);
   void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
   void offer(std::int32_t x, float fk, std::int32_t u, std::int32_t w);
@@ -345,7 +349,8 @@ private:
   bool collapseLoop(std::size_t target, bool report);
   int partitionCount(std::size_t target) const;
   void parallelPhase(std::size_t target, int P);
-  void parallelRound(std::size_t target, int P, bool shifted, double fraction, float keyLimit);
+  void parallelRound(std::size_t target, int P, bool shifted, double fraction, float keyLimit,
+    const ScratchVec<float>* keys);
 
   const TriangleMesh& In;
   const DecimateOptions& Opt;

@@ -654,20 +654,26 @@ TEST(Decimate, LockBoundaryKeepsAllBoundaryPoints)
 TEST(Decimate, PointDataSourcesInterpolate)
 {
   const TriangleMesh g = bumpyGrid(40, 8);
-  DecimateOptions opt;
-  opt.targetReduction = 0.9;
-  const DecimateResult r = um::decimate(g, opt);
-  expectSourcesConsistent(g, r);
-  std::size_t moved = 0;
-  const double h = 1.0 / 40;
-  for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+  // partitions 4: the sources go through the compaction after round 1 of the parallel phase
+  for (const int partitions : { 1, 4 })
   {
-    const Vec3 lerp = (1.0 - r.sourceT[i]) * g.points[r.sourceA[i]] +
-      static_cast<double>(r.sourceT[i]) * g.points[r.sourceB[i]];
-    EXPECT_LT((r.mesh.points[i] - lerp).norm(), 4 * h) << i;
-    moved += r.sourceA[i] != r.sourceB[i];
+    SCOPED_TRACE("partitions " + std::to_string(partitions));
+    DecimateOptions opt;
+    opt.targetReduction = 0.9;
+    opt.partitions = partitions;
+    const DecimateResult r = um::decimate(g, opt);
+    expectSourcesConsistent(g, r);
+    std::size_t moved = 0;
+    const double h = 1.0 / 40;
+    for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+    {
+      const Vec3 lerp = (1.0 - r.sourceT[i]) * g.points[r.sourceA[i]] +
+        static_cast<double>(r.sourceT[i]) * g.points[r.sourceB[i]];
+      EXPECT_LT((r.mesh.points[i] - lerp).norm(), 4 * h) << i;
+      moved += r.sourceA[i] != r.sourceB[i];
+    }
+    EXPECT_GT(moved, 0u);
   }
-  EXPECT_GT(moved, 0u);
 }
 
 TEST(Decimate, DegenerateAndUnreferencedInput)
