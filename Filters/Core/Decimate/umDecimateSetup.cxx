@@ -319,6 +319,55 @@ void Decimator::computeQuadrics()
   // Face weight wA * area + wU, see DecimateOptions::areaWeighting.
   const double wA = Opt.areaWeighting;
   const double wU = (1.0 - wA) * MeanFaceArea;
+  // Face planes. Each thread owns a range of vertices and scans the faces in order, computing
+  // the plane of a face once if it has a vertex of its range and adding it to those vertices:
+  // every quadric gets its planes in increasing face order, the order of its corner list, so
+  // it is the sum a walk of the ring gives (and does not depend on the threads), with one plane
+  // per face instead of one per corner.
+  const int nt = resolveThreads(Opt.threads);
+  parallelChunks(
+    NV, (NV + nt - 1) / nt,
+    [&](std::size_t, std::size_t vb, std::size_t ve)
+    {
+      for (std::size_t v = vb; v < ve; ++v)
+      {
+        V[v].q.setZero();
+      }
+      const auto b = static_cast<std::int32_t>(vb), e = static_cast<std::int32_t>(ve);
+      for (std::size_t f = 0; f < NF; ++f)
+      {
+        const Face& fc = F[f];
+        const bool in0 = fc.v[0] >= b && fc.v[0] < e;
+        const bool in1 = fc.v[1] >= b && fc.v[1] < e;
+        const bool in2 = fc.v[2] >= b && fc.v[2] < e;
+        if (!(in0 || in1 || in2))
+        {
+          continue;
+        }
+        const Vec3& p0 = V[fc.v[0]].p;
+        const Vec3 c = (V[fc.v[1]].p - p0).cross(V[fc.v[2]].p - p0);
+        const double len = c.norm();
+        if (len > 0)
+        {
+          const Vec3 n = c / len;
+          const double d = -n.dot(p0), w = wA * 0.5 * len + wU;
+          for (int k = 0; k < 3; ++k)
+          {
+            if (k == 0 ? in0 : k == 1 ? in1 : in2)
+            {
+              V[fc.v[k]].q.addPlane(n, d, w);
+            }
+          }
+        }
+      }
+    },
+    nt);
+  if (!boundary && !lockB)
+  {
+    return;
+  }
+  // Boundary vertices (an edge with one face) and their constraint planes, after the face
+  // planes as before.
   parallelChunks(
     NV, 4096,
     [&](std::size_t, std::size_t b, std::size_t e)
@@ -329,44 +378,30 @@ void Decimator::computeQuadrics()
       {
         const auto v = static_cast<std::int32_t>(vi);
         Quadric& Q = V[v].q;
-        Q.setZero();
         cnt.clear();
         cntN.clear();
         walkConst(v,
           [&](std::int32_t, std::int32_t f, std::int32_t k)
           {
-            const Vec3& p0 = V[corner(3 * f)].p;
-            const Vec3& p1 = V[corner(3 * f + 1)].p;
-            const Vec3& p2 = V[corner(3 * f + 2)].p;
-            const Vec3 c = (p1 - p0).cross(p2 - p0);
-            const double len = c.norm();
-            if (len > 0)
+            for (int j = 1; j <= 2; ++j)
             {
-              const Vec3 n = c / len;
-              Q.addPlane(n, -n.dot(p0), wA * 0.5 * len + wU);
-            }
-            if (boundary || lockB)
-            {
-              for (int j = 1; j <= 2; ++j)
+              const std::int32_t x = corner(3 * f + (k + j) % 3);
+              std::size_t i = 0;
+              for (; i < cnt.size(); ++i)
               {
-                const std::int32_t x = corner(3 * f + (k + j) % 3);
-                std::size_t i = 0;
-                for (; i < cnt.size(); ++i)
+                if (cnt[i].first == x)
                 {
-                  if (cnt[i].first == x)
-                  {
-                    break;
-                  }
+                  break;
                 }
-                if (i == cnt.size())
-                {
-                  cnt.emplace_back(x, f);
-                  cntN.push_back(1);
-                }
-                else
-                {
-                  ++cntN[i];
-                }
+              }
+              if (i == cnt.size())
+              {
+                cnt.emplace_back(x, f);
+                cntN.push_back(1);
+              }
+              else
+              {
+                ++cntN[i];
               }
             }
           });
