@@ -130,9 +130,10 @@ struct DecimateOptions
   /// Parallel phase: the vertices (in a Morton order) are cut into this many fixed ranges; the
   /// vertices of faces spanning two ranges are frozen and every range is decimated
   /// independently (own queue, same rules) to 90% of its share of the reduction, in parallel;
-  /// a second parallel round with the ranges shifted by half a range (so the first borders
-  /// are inside) does the pairs cheaper than a global cost threshold; a global serial greedy
-  /// pass then finishes (borders included). -1: automatic (1 below 200000 faces, else the
+  /// the live records are then compacted (in order), and a second parallel round with the
+  /// ranges of the compacted order shifted by half a range (so the first borders are inside)
+  /// does the pairs cheaper than a global cost threshold; a global serial greedy pass then
+  /// finishes (borders included). -1: automatic (1 below 200000 faces, else the
   /// smallest power of two >= 8 giving at most 50000 faces a range: 8 up to 400k faces, 16 for
   /// the 412k-face and 32 for the 1.485M-face Poisson mesh); 1: purely serial global greedy. The result depends on
   /// this value, never on the thread count. Ignored (1) when virtualPairDistance > 0.
@@ -267,16 +268,21 @@ struct DecimateResult
 ///
 /// Parallel phase (DecimateOptions::partitions, automatic on large inputs): fixed spatial
 /// partitions are first decimated independently with frozen borders, to 90% of their share of
-/// the reduction. Round 2 shifts the ranges by half a range and lets every lane do only the
-/// pairs keyed below tau, the key of rank (collapses still needed) in the global queue, and at
-/// most its share: pairs the global order would take soon anyway, so no share is imposed on
+/// the reduction. The live vertex and face records (about a fifth) are then moved to the front
+/// in their order (index comparisons, so all tie-breaks, are unchanged; the corner lists are
+/// rebuilt; the freed memory is returned), so that round 2 and the serial pass read dense
+/// records: on the 1.485M-face mesh at 10% this took the parallel phase + serial pass from
+/// 1.09 to 0.93 s. Round 2 cuts the compacted order into ranges shifted by half a range and
+/// lets every lane do only the pairs keyed below tau, the key of rank (collapses still needed)
+/// among the cheapest pairs of all vertices, and at most its share: pairs the global order would take soon anyway, so no share is imposed on
 /// a range (a fixed 90% share there made a 1% sphere 7.7% off its radius). The global serial
 /// greedy pass then finishes. Round 1 departs from a strict global cheapest-first order (each
 /// partition removes its share whatever its costs); measured on the 1.485M-face Poisson mesh
 /// (32 ranges) the mean distance is 0.2% above the purely serial order's at 10% of the faces,
 /// 0.04% at 3%. Round 2 cut the serial pass from 76,493 to
 /// 47,148 pops there at 10% with the mean distance unchanged (0.002950% -> 0.002949% of the
-/// diagonal; 3%: 0.005729% -> 0.005725%).
+/// diagonal; 3%: 0.005729% -> 0.005725%). A third and fourth round after the compaction did
+/// not pay (0.94 and 0.98 s against 0.93 s).
 ///
 /// Determinism: the quadrics and initial costs are computed in parallel with per-index results
 /// (and chunk-ordered sums), the partitions do not depend on the thread count and each is
