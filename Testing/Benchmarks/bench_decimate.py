@@ -38,16 +38,20 @@ Quality, in this process, of each output against the ORIGINAL mesh:
                 clean output: 16 of them flagged, nothing else.
   degen:        zero-area output faces (counted apart, neither facing nor flipped).
 Ratios: speed = vtkQD time / method time; max/GH, max/LT = method's max / CGAL's max.
+With --repeat N the methods of --repeat-methods (default um and vtkQD, the speed goal's pair)
+are timed N times each, alternating, and the table shows the median (all runs in the notes):
+single runs on this shared 2-core VM vary by +-30%.
 
   VTK_SMP_BACKEND_IN_USE=STDThread PYTHONPATH=/tmp/b-bench/lib/python3/dist-packages \
     LD_LIBRARY_PATH=/tmp/b-bench/lib pvpython Testing/Benchmarks/bench_decimate.py \
-    --cgal /tmp/b-bench/bin/cgal_decimate [--quick] --out /tmp/bench_decimate.md
+    --cgal /tmp/b-bench/bin/cgal_decimate [--quick] [--repeat 3] --out /tmp/bench_decimate.md
 """
 import argparse
 import json
 import math
 import os
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -355,6 +359,11 @@ def main():
     ap.add_argument("--fractions", default="0.10,0.03")
     ap.add_argument("--work", default="/tmp/urbanmesh-bench/decimate", help="output meshes")
     ap.add_argument("--out", default="bench_decimate.md", help="Markdown table written here")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="timed runs of each --repeat-methods method per mesh and target, "
+                         "alternating between the methods; the table shows the median")
+    ap.add_argument("--repeat-methods", default="um,vtkQD",
+                    help="methods timed --repeat times (default: the pair of the speed goal)")
     args = ap.parse_args()
     if args.worker:
         worker(args.worker, args.input, args.budget, args.output)
@@ -396,7 +405,27 @@ def main():
                        rec["max"], rec["nm_edges"], rec["facing"], rec["flipped"], rec["degen"],
                        ("  (features %.2f s + decimate %.2f s, %d feature points)"
                         % (rec["features_s"], rec["decimate_s"], rec["feature_points"])) if "features_s" in rec else ""))
+                rec["secs_runs"] = [rec["secs"]]
                 rows.append(rec)
+            # Further timed runs of the repeated methods (no quality: the output is the same),
+            # alternating the order so that drifts of the shared machine hit both alike.
+            rep = [m for m in methods if m in args.repeat_methods.split(",")]
+            for i in range(1, max(1, args.repeat)):
+                for m in (rep[::-1] if i % 2 else rep):
+                    r0 = next((r for r in rows if r["mesh"] == mname and r["frac"] == frac
+                               and r["method"] == m), None)
+                    if r0 is None:
+                        continue
+                    out = os.path.join(args.work, "repeat_%s.ply" % m.replace("+", "_"))
+                    rec, err = run_method(m, inp, budget, out, args.cgal, env)
+                    if err:
+                        log("  %s %d%% %s repeat FAILED: %s" % (mname, frac * 100, m, err))
+                        continue
+                    r0["secs_runs"].append(rec["secs"])
+                    log("  %-8s %4.0f%% repeat %d: %7.2f s" % (m, frac * 100, i + 1, rec["secs"]))
+            for r in rows:
+                if r["mesh"] == mname and r["frac"] == frac and len(r["secs_runs"]) > 1:
+                    r["secs"] = statistics.median(r["secs_runs"])
         del q
 
     # ratios
@@ -440,6 +469,11 @@ def main():
         "2 cores, machine shared with other engineers: timings are noisy; compare ratios within a run.",
     ]
     extra = []
+    for r in rows:
+        if len(r["secs_runs"]) > 1:
+            extra.append("%s %s %d%%: time = median of %d runs (%s s)" % (
+                r["method"], r["mesh"], round(r["frac"] * 100), len(r["secs_runs"]),
+                ", ".join("%.2f" % x for x in r["secs_runs"])))
     for r in rows:
         if "features_s" in r:
             extra.append("um+feat %s %d%%: features %.2f s + decimation %.2f s, %d feature points" % (
