@@ -143,7 +143,21 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
   {
     __builtin_prefetch(&F[V[w].head / 3]);
   }
-  // The walks prefetch the neighbour records (memory-level parallelism for the marking below).
+  // The walks prefetch the neighbour records, both lines (memory-level parallelism for the
+  // marking below, and for collapse(), which reads their quadrics); the sources of u and w, read
+  // by collapse() (input points in input order: far apart), are fetched meanwhile as well.
+  for (const std::int32_t x : { u, w })
+  {
+    __builtin_prefetch(&In.points[SrcA[x]]);
+    __builtin_prefetch(&In.points[SrcB[x]]);
+    __builtin_prefetch(&SrcT[x]);
+  }
+  const auto fetch = [&](std::int32_t x)
+  {
+    const char* rec = reinterpret_cast<const char*>(&V[x]);
+    __builtin_prefetch(rec);
+    __builtin_prefetch(rec + 64);
+  };
   TailW = -1;
   walkTwo(
     u,
@@ -151,16 +165,16 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
     {
       RU.push_back({ f, k });
       TailU = c;
-      __builtin_prefetch(&V[F[f].v[(k + 1) % 3]]);
-      __builtin_prefetch(&V[F[f].v[(k + 2) % 3]]);
+      fetch(F[f].v[(k + 1) % 3]);
+      fetch(F[f].v[(k + 2) % 3]);
     },
     w,
     [&](std::int32_t c, std::int32_t f, std::int32_t k)
     {
       RW.push_back({ f, k });
       TailW = c;
-      __builtin_prefetch(&V[F[f].v[(k + 1) % 3]]);
-      __builtin_prefetch(&V[F[f].v[(k + 2) % 3]]);
+      fetch(F[f].v[(k + 1) % 3]);
+      fetch(F[f].v[(k + 2) % 3]);
     });
   const std::uint32_t s = newStamp(3); // s: N(u) only, s+1: both, s+2: N(w) only
   std::size_t nu = 0, nw = 0, common = 0, shared = 0;
