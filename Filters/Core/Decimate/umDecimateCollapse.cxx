@@ -157,6 +157,7 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
     const char* rec = reinterpret_cast<const char*>(&V[x]);
     __builtin_prefetch(rec);
     __builtin_prefetch(rec + 64);
+    __builtin_prefetch(&HPos[x]);
   };
   TailW = -1;
   walkTwo(
@@ -454,6 +455,11 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
     if (HPos[x] >= 0)
     {
       __builtin_prefetch(&H[HPos[x]]);
+    }
+    // offer() may walk x's ring (recompute()): its first face.
+    if (V[x].head >= 0)
+    {
+      __builtin_prefetch(&F[V[x].head / 3]);
     }
     V[x].mark = base + i;
   }
