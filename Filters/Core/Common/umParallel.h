@@ -116,4 +116,35 @@ void parallelFor(std::size_t n, Fn&& fn, int threads = 0, std::size_t grain = 10
     },
     threads);
 }
+
+/// Stable parallel compaction over fixed chunks of [0,n), in two passes: count(b, e) returns
+/// how many items the chunk [b, e) emits (and may compute what they hold), then write(b, e, o)
+/// emits them from position o, where o is the total of the chunks before. The positions do not
+/// depend on the thread count.
+/// @param n       number of indices
+/// @param grain   chunk size
+/// @param count   std::size_t(std::size_t b, std::size_t e)
+/// @param write   void(std::size_t b, std::size_t e, std::size_t first)
+/// @param resize  void(std::size_t total), called between the passes (e.g. to size the output)
+/// @param threads worker threads (0: default)
+/// @return the total number of items
+template <class Count, class Resize, class Write>
+std::size_t parallelPack(
+  std::size_t n, std::size_t grain, Count&& count, Resize&& resize, Write&& write, int threads = 0)
+{
+  std::vector<std::size_t> offset(chunkCount(n, grain) + 1, 0);
+  parallelChunks(
+    n, grain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e) { offset[chunk + 1] = count(b, e); },
+    threads);
+  for (std::size_t c = 1; c < offset.size(); ++c)
+  {
+    offset[c] += offset[c - 1];
+  }
+  resize(offset.back());
+  parallelChunks(
+    n, grain, [&](std::size_t chunk, std::size_t b, std::size_t e) { write(b, e, offset[chunk]); },
+    threads);
+  return offset.back();
+}
 } // namespace um

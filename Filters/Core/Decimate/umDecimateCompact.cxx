@@ -4,6 +4,7 @@
 #include "umParallel.h"
 
 #include <algorithm>
+#include <cstddef>
 
 namespace um
 {
@@ -11,35 +12,25 @@ namespace detail
 {
 namespace
 {
-// Indices i in [0, n) with isLive(i), increasing: per-chunk counts, then each chunk writes from
-// its offset (the list does not depend on the threads).
+// Indices i in [0, n) with isLive(i), increasing (parallelPack(): independent of the threads).
 template <class IsLive>
 ScratchVec<std::int32_t> liveIndices(std::size_t n, IsLive isLive, int threads)
 {
-  const std::size_t grain = 16384;
-  std::vector<std::size_t> offset(chunkCount(n, grain) + 1, 0);
-  parallelChunks(
-    n, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e)
+  ScratchVec<std::int32_t> list;
+  parallelPack(
+    n, 16384,
+    [&](std::size_t b, std::size_t e)
     {
       std::size_t cnt = 0;
       for (std::size_t i = b; i < e; ++i)
       {
         cnt += isLive(i) ? 1 : 0;
       }
-      offset[chunk + 1] = cnt;
+      return cnt;
     },
-    threads);
-  for (std::size_t c = 1; c < offset.size(); ++c)
-  {
-    offset[c] += offset[c - 1];
-  }
-  ScratchVec<std::int32_t> list(offset.back());
-  parallelChunks(
-    n, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e)
+    [&](std::size_t total) { list.resize(total); },
+    [&](std::size_t b, std::size_t e, std::size_t o)
     {
-      std::size_t o = offset[chunk];
       for (std::size_t i = b; i < e; ++i)
       {
         if (isLive(i))

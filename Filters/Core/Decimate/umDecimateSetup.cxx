@@ -729,16 +729,14 @@ void Decimator::refreshCosts(bool onlyBlocked)
 }
 
 // The global queue: every live vertex keyed by its cheapest pair (from the cached costs).
-// Entries in vertex order (per-chunk counts, then each chunk writes from its offset), then
-// heapified: the queue does not depend on the thread count.
+// Entries in vertex order (parallelPack()), then heapified: the queue does not depend on the
+// thread count.
 void Decimator::buildQueue()
 {
   ScratchVec<float> best(NV);
-  const std::size_t grain = 8192;
-  std::vector<std::size_t> offset(chunkCount(NV, grain) + 1, 0);
-  parallelChunks(
-    NV, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e)
+  parallelPack(
+    NV, 8192,
+    [&](std::size_t b, std::size_t e)
     {
       std::size_t n = 0;
       for (std::size_t vi = b; vi < e; ++vi)
@@ -760,24 +758,19 @@ void Decimator::buildQueue()
           ++n;
         }
       }
-      offset[chunk + 1] = n;
+      return n;
     },
-    Opt.threads);
-  for (std::size_t c = 1; c < offset.size(); ++c)
-  {
-    offset[c] += offset[c - 1];
-  }
-  if (H.capacity() < NV)
-  {
-    ScratchVec<HeapEntry>().swap(H);
-    H.reserve(NV);
-  }
-  H.resize(offset.back());
-  parallelChunks(
-    NV, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e)
+    [&](std::size_t total)
     {
-      std::size_t i = offset[chunk];
+      if (H.capacity() < NV)
+      {
+        ScratchVec<HeapEntry>().swap(H);
+        H.reserve(NV);
+      }
+      H.resize(total);
+    },
+    [&](std::size_t b, std::size_t e, std::size_t i)
+    {
       for (std::size_t vi = b; vi < e; ++vi)
       {
         const auto v = static_cast<std::int32_t>(vi);

@@ -53,3 +53,47 @@ TEST(Parallel, EmptyRangeCallsNothing)
   um::parallelFor(0, [&](std::size_t) { ++calls; }, 2);
   EXPECT_EQ(calls, 0);
 }
+
+TEST(Parallel, PackKeepsOrderWhateverTheThreads)
+{
+  // the multiples of 3 or 7 below 100003, packed in chunks of 1000
+  const std::size_t n = 100003;
+  const auto keep = [](std::size_t i) { return i % 3 == 0 || i % 7 == 0; };
+  std::vector<std::size_t> expected;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (keep(i))
+    {
+      expected.push_back(i);
+    }
+  }
+  for (const int threads : { 1, 2, 7 })
+  {
+    std::vector<std::size_t> out;
+    const std::size_t total = um::parallelPack(
+      n, 1000,
+      [&](std::size_t b, std::size_t e)
+      {
+        std::size_t c = 0;
+        for (std::size_t i = b; i < e; ++i)
+        {
+          c += keep(i) ? 1 : 0;
+        }
+        return c;
+      },
+      [&](std::size_t t) { out.assign(t, n); },
+      [&](std::size_t b, std::size_t e, std::size_t o)
+      {
+        for (std::size_t i = b; i < e; ++i)
+        {
+          if (keep(i))
+          {
+            out[o++] = i;
+          }
+        }
+      },
+      threads);
+    EXPECT_EQ(total, expected.size());
+    EXPECT_EQ(out, expected) << threads << " threads";
+  }
+}
