@@ -3,8 +3,9 @@
 //
 // Why: a first touch of fresh memory costs a page fault per 4 KB page, and in virtual machines
 // a fault is expensive (measured on this project's 2-core VM: 96 MB first touched in 270-360 ms
-// on 4 KB pages, 4-9 ms on 2 MB pages). The decimator's working arrays are hundreds of MB for
-// meshes of millions of faces, so the faults were a large part of its setup.
+// on 4 KB pages; on 2 MB pages 141 ms the first time, 4-9 ms once the host backed the memory).
+// The decimator's working arrays are hundreds of MB for meshes of millions of faces, so the
+// faults were a large part of its setup.
 #pragma once
 
 #include <cstddef>
