@@ -1,8 +1,6 @@
 // Stable LSD radix sorts of 64-bit keys (Morton orders of points, triangles and octree nodes).
 #pragma once
 
-
-
 #include "umParallel.h"
 #include "umScratchVector.h"
 

@@ -182,6 +182,7 @@ ScratchVec<float> Decimator::cheapestKeys() const
 }
 
 // keys: with a finite keyLimit, the cheapest-pair key of every vertex (cheapestKeys()).
+// Called with no global queue (H empty, HPos all -1): the lanes keep their heaps in HPos.
 void Decimator::parallelRound(std::size_t target, int P, bool shifted, double fraction,
   float keyLimit, const ScratchVec<float>* keys)
 {
@@ -226,12 +227,6 @@ void Decimator::parallelRound(std::size_t target, int P, bool shifted, double fr
   {
     interior[i % P] += partInterior[i];
   }
-  // No queue entry may be left from before (the lanes keep their heaps in HPos).
-  for (const HeapEntry& e : H)
-  {
-    HPos[e.v] = -1;
-  }
-  H.clear();
   const double keep = static_cast<double>(target) / static_cast<double>(LiveFaces);
   struct LaneOut
   {

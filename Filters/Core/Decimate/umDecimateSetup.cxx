@@ -240,8 +240,7 @@ void Decimator::buildTopology()
       for (std::size_t v = vb; v < ve; ++v)
       {
         Vertex& x = V[v];
-        x.head = -1;
-        x.mark = 0;
+        x.mark = 0; // head: linkCorners()
         x.partner = -1;
         const std::int32_t o = Orig[v];
         x.p = In.points[o] - Center;
