@@ -707,7 +707,8 @@ def render_scan(name, in_vtp, outputs, faces0, budget, args):
         if not xvfb:
             log("  renders skipped: no DISPLAY and no xvfb-run")
             return None
-        cmd = [xvfb, "-a", "-s", "-screen 0 3000x600x24"] + cmd
+        # -noreset: a server reset between two render windows would drop the second
+        cmd = [xvfb, "-a", "-s", "-screen 0 3000x600x24 -noreset"] + cmd
     try:
         spawn(cmd)
     except Exception as e:
