@@ -64,7 +64,7 @@ int vtkFeaturePreservingDecimate::RequestData(
 
   um::TriangleMesh mesh;
   std::string error;
-  if (!vtkUrbanMeshConvert::ToTriangleMesh(input, mesh, error))
+  if (!vtkUrbanMeshConvert::ToTriangleMesh(input, mesh, error, this->NumberOfThreads))
   {
     vtkErrorMacro("Cannot decimate: " << error << ".");
     return 0;

@@ -98,12 +98,12 @@ int vtkHausdorffCompare::RequestData(
 
   um::TriangleMesh refMesh, cmpMesh;
   std::string error;
-  if (!vtkUrbanMeshConvert::ToTriangleMesh(reference, refMesh, error))
+  if (!vtkUrbanMeshConvert::ToTriangleMesh(reference, refMesh, error, this->NumberOfThreads))
   {
     vtkErrorMacro("Reference surface (port 0): " << error << ".");
     return 0;
   }
-  if (!vtkUrbanMeshConvert::ToTriangleMesh(compared, cmpMesh, error))
+  if (!vtkUrbanMeshConvert::ToTriangleMesh(compared, cmpMesh, error, this->NumberOfThreads))
   {
     vtkErrorMacro("Compared surface (port 1): " << error << ".");
     return 0;

@@ -40,7 +40,7 @@ int vtkPoissonSurface::RequestData(
 
   std::vector<um::Vec3> points;
   std::string error;
-  if (!vtkUrbanMeshConvert::ToPoints(input, points, error))
+  if (!vtkUrbanMeshConvert::ToPoints(input, points, error, this->NumberOfThreads))
   {
     vtkErrorMacro("Cannot reconstruct: " << error << ".");
     return 0;

@@ -74,7 +74,7 @@ int vtkStructureTensorFeatures::RequestData(
 
   std::vector<um::Vec3> points;
   std::string error;
-  if (!vtkUrbanMeshConvert::ToPoints(input, points, error))
+  if (!vtkUrbanMeshConvert::ToPoints(input, points, error, this->NumberOfThreads))
   {
     vtkErrorMacro("Cannot detect features: " << error << ".");
     return 0;

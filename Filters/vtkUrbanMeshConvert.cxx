@@ -1,5 +1,6 @@
 #include "vtkUrbanMeshConvert.h"
 
+#include "umParallel.h"
 #include "umScratchVector.h"
 
 #include "vtkAlgorithm.h"
@@ -14,13 +15,21 @@
 #include "vtkPolyData.h"
 #include "vtkTriangleFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <thread>
 
 namespace vtkUrbanMeshConvert
 {
-bool ToPoints(vtkPointSet* input, std::vector<um::Vec3>& points, std::string& error)
+namespace
+{
+// Items a chunk of the parallel copies (a fixed size: the chunks, hence the first bad index
+// reported, do not depend on the thread count).
+constexpr std::size_t kGrain = 65536;
+}
+
+bool ToPoints(vtkPointSet* input, std::vector<um::Vec3>& points, std::string& error, int threads)
 {
   points.clear();
   vtkPoints* pts = input ? input->GetPoints() : nullptr;
@@ -32,14 +41,27 @@ bool ToPoints(vtkPointSet* input, std::vector<um::Vec3>& points, std::string& er
   }
   um::reserveHuge(points, static_cast<std::size_t>(n));
   points.resize(static_cast<std::size_t>(n));
-  // Float and double coordinates are read straight from their buffer (no virtual call a point:
-  // this conversion is part of every filter's run time on meshes of millions of points).
+  // Float and double coordinates are read straight from their buffer (no virtual call a point),
+  // copied and checked in one pass, in parallel chunks: this conversion is part of every
+  // filter's run time, and most of its cost is the first touch of the copy's pages.
+  // firstBad: the lowest index of a NaN or infinite point of each chunk (n: none).
+  std::vector<vtkIdType> firstBad(um::chunkCount(static_cast<std::size_t>(n), kGrain), n);
   auto copy = [&](const auto* xyz)
   {
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      points[i] = um::Vec3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-    }
+    um::parallelChunks(
+      static_cast<std::size_t>(n), kGrain,
+      [&](std::size_t chunk, std::size_t b, std::size_t e)
+      {
+        for (std::size_t i = b; i < e; ++i)
+        {
+          points[i] = um::Vec3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+          if (!points[i].allFinite() && firstBad[chunk] == n)
+          {
+            firstBad[chunk] = static_cast<vtkIdType>(i);
+          }
+        }
+      },
+      threads);
   };
   vtkDataArray* data = pts->GetData();
   if (auto* f = vtkFloatArray::SafeDownCast(data))
@@ -57,16 +79,18 @@ bool ToPoints(vtkPointSet* input, std::vector<um::Vec3>& points, std::string& er
       double p[3];
       pts->GetPoint(i, p);
       points[i] = um::Vec3(p[0], p[1], p[2]);
+      if (!points[i].allFinite() && firstBad[0] == n)
+      {
+        firstBad[0] = i;
+      }
     }
   }
-  for (vtkIdType i = 0; i < n; ++i)
+  const vtkIdType bad = *std::min_element(firstBad.begin(), firstBad.end());
+  if (bad < n)
   {
-    if (!points[i].allFinite())
-    {
-      error = "point " + std::to_string(i) + " has a NaN or infinite coordinate";
-      points.clear();
-      return false;
-    }
+    error = "point " + std::to_string(bad) + " has a NaN or infinite coordinate";
+    points.clear();
+    return false;
   }
   return true;
 }
@@ -85,7 +109,8 @@ bool OnlyTriangles(vtkPolyData* input)
 }
 }
 
-bool ToTriangleMesh(vtkPolyData* input, um::TriangleMesh& mesh, std::string& error)
+bool ToTriangleMesh(
+  vtkPolyData* input, um::TriangleMesh& mesh, std::string& error, int threads)
 {
   mesh = um::TriangleMesh();
   if (!input)
@@ -93,7 +118,7 @@ bool ToTriangleMesh(vtkPolyData* input, um::TriangleMesh& mesh, std::string& err
     error = "no input";
     return false;
   }
-  if (!ToPoints(input, mesh.points, error))
+  if (!ToPoints(input, mesh.points, error, threads))
   {
     return false;
   }
@@ -132,18 +157,26 @@ bool ToTriangleMesh(vtkPolyData* input, um::TriangleMesh& mesh, std::string& err
   const std::size_t nTri = static_cast<std::size_t>(polys->GetNumberOfCells());
   um::reserveHuge(mesh.triangles, nTri);
   mesh.triangles.resize(nTri);
-  bool inRange = true;
+  std::vector<char> inRange(um::chunkCount(nTri, kGrain), 1); // per chunk
   auto copy = [&](const auto* ids)
   {
-    for (std::size_t i = 0; i < nTri; ++i)
-    {
-      for (int k = 0; k < 3; ++k)
+    um::parallelChunks(
+      nTri, kGrain,
+      [&](std::size_t chunk, std::size_t b, std::size_t e)
       {
-        const auto id = ids[3 * i + k];
-        inRange = inRange && id >= 0 && id < nPoints;
-        mesh.triangles[i][k] = static_cast<std::int32_t>(id);
-      }
-    }
+        bool ok = true;
+        for (std::size_t i = b; i < e; ++i)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            const auto id = ids[3 * i + k];
+            ok = ok && id >= 0 && id < nPoints;
+            mesh.triangles[i][k] = static_cast<std::int32_t>(id);
+          }
+        }
+        inRange[chunk] = ok;
+      },
+      threads);
   };
   if (polys->IsStorage64Bit())
   {
@@ -153,7 +186,7 @@ bool ToTriangleMesh(vtkPolyData* input, um::TriangleMesh& mesh, std::string& err
   {
     copy(polys->GetConnectivityArray32()->GetPointer(0));
   }
-  if (!inRange)
+  if (std::find(inRange.begin(), inRange.end(), 0) != inRange.end())
   {
     error = "a polygon refers to a point that does not exist";
     mesh = um::TriangleMesh();

@@ -18,13 +18,16 @@ class vtkPoints;
 
 namespace vtkUrbanMeshConvert
 {
-/// Copies the points of `input`; false (with `error`) when there are none or one is NaN/Inf.
-bool ToPoints(vtkPointSet* input, std::vector<um::Vec3>& points, std::string& error);
+/// Copies the points of `input`; false (with `error`, naming the first bad point) when there are
+/// none or one is NaN/Inf. threads: worker threads of the copy (0: default).
+bool ToPoints(
+  vtkPointSet* input, std::vector<um::Vec3>& points, std::string& error, int threads = 0);
 
 /// Triangle mesh from the polygons and strips of `input` (polygons with more than three corners
 /// are triangulated by vtkTriangleFilter); vertices and lines are ignored. False (with `error`)
-/// for no points, NaN/Inf coordinates or no polygon at all.
-bool ToTriangleMesh(vtkPolyData* input, um::TriangleMesh& mesh, std::string& error);
+/// for no points, NaN/Inf coordinates or no polygon at all. threads: as for ToPoints().
+bool ToTriangleMesh(
+  vtkPolyData* input, um::TriangleMesh& mesh, std::string& error, int threads = 0);
 
 /// vtkPoints of the given data type (VTK_FLOAT or VTK_DOUBLE) holding `points`.
 vtkSmartPointer<vtkPoints> NewPoints(const std::vector<um::Vec3>& points, int dataType);

@@ -14,7 +14,9 @@
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 
 using namespace urbanmesh_test;
 
@@ -226,6 +228,27 @@ int TestFeaturePreservingDecimate(int, char*[])
   d->Update();
   UM_CHECK(errors->Errors == 1);
   errors->Reset();
+  // The points are copied and checked in parallel chunks of 65536: the error names the first
+  // bad point whatever the chunk it lies in and the number of threads.
+  vtkNew<vtkPolyData> nanFar;
+  nanFar->DeepCopy(SubdividedCube(1));
+  for (int i = 0; i < 140000; ++i)
+  {
+    nanFar->GetPoints()->InsertNextPoint(i, 0, 0); // unreferenced: copied and checked all the same
+  }
+  nanFar->GetPoints()->SetPoint(131000, std::nan(""), 0, 0);
+  nanFar->GetPoints()->SetPoint(70001, 0, 0, std::numeric_limits<double>::infinity());
+  d->SetInputData(nanFar);
+  for (int threads : { 1, 2, 3 })
+  {
+    d->SetNumberOfThreads(threads);
+    d->Modified();
+    d->Update();
+    UM_CHECK(errors->Errors == 1);
+    UM_CHECK(errors->Last.find("point 70001 has a NaN or infinite") != std::string::npos);
+    errors->Reset();
+  }
+  d->SetNumberOfThreads(0);
   vtkNew<vtkPolyData> huge;
   huge->DeepCopy(SubdividedCube(1));
   huge->GetPoints()->SetPoint(3, 1e300, 0, 0);
