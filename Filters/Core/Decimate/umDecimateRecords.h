@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace um
@@ -34,6 +35,39 @@ inline void atomicOr(std::uint8_t& x, std::uint8_t m)
   __atomic_fetch_or(&x, m, __ATOMIC_RELAXED);
 #else
   reinterpret_cast<std::atomic<std::uint8_t>&>(x).fetch_or(m, std::memory_order_relaxed);
+#endif
+}
+
+// The bits of a float as an int32 and back: for non-negative floats (+inf included) the
+// integers order as the floats do.
+inline std::int32_t floatBits(float f)
+{
+  std::int32_t i;
+  std::memcpy(&i, &f, sizeof i);
+  return i;
+}
+inline float bitsFloat(std::int32_t i)
+{
+  float f;
+  std::memcpy(&f, &i, sizeof f);
+  return f;
+}
+
+// x = min(x, m), atomically (relaxed); a min gives the same whatever order the threads apply it.
+inline void atomicMin(std::int32_t& x, std::int32_t m)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  std::int32_t cur = __atomic_load_n(&x, __ATOMIC_RELAXED);
+  while (m < cur &&
+    !__atomic_compare_exchange_n(&x, &cur, m, true, __ATOMIC_RELAXED, __ATOMIC_RELAXED))
+  {
+  }
+#else
+  auto& a = reinterpret_cast<std::atomic<std::int32_t>&>(x);
+  std::int32_t cur = a.load(std::memory_order_relaxed);
+  while (m < cur && !a.compare_exchange_weak(cur, m, std::memory_order_relaxed))
+  {
+  }
 #endif
 }
 

@@ -199,17 +199,39 @@ void Decimator::buildTopology()
     }
     radixSort(order, Opt.threads, 32);
     F.resize(NF);
-    parallelFor(
-      NF,
-      [&](std::size_t f)
+    // With the faces: their ancestor normals, and the mean face area of the quadric weights
+    // (computeQuadrics()) from the same cross products, per-chunk sums added in chunk order
+    // (independent of the threads). The corners are taken as the vertex records will hold
+    // them (input point minus centre), so the products are those of the working positions.
+    const std::size_t grain = 8192;
+    std::vector<double> partArea(chunkCount(NF, grain), 0.0);
+    parallelChunks(
+      NF, grain,
+      [&](std::size_t chunk, std::size_t b, std::size_t e)
       {
-        const Tri& t = In.triangles[order[f] & 0xFFFFFFFFu];
-        for (int k = 0; k < 3; ++k)
+        double sum = 0;
+        for (std::size_t f = b; f < e; ++f)
         {
-          F[f].v[k] = work[t[k]];
+          const Tri& t = In.triangles[order[f] & 0xFFFFFFFFu];
+          Face& fc = F[f];
+          for (int k = 0; k < 3; ++k)
+          {
+            fc.v[k] = work[t[k]];
+          }
+          const Vec3 a = In.points[t[0]] - Center;
+          const Vec3 c = ((In.points[t[1]] - Center) - a).cross((In.points[t[2]] - Center) - a);
+          fc.n0 = encodeNormal(c);
+          sum += c.norm();
         }
+        partArea[chunk] = 0.5 * sum;
       },
-      Opt.threads, 8192);
+      Opt.threads);
+    double areaSum = 0;
+    for (double a : partArea)
+    {
+      areaSum += a;
+    }
+    MeanFaceArea = areaSum / static_cast<double>(NF);
   }
   ScratchVec<std::int32_t>().swap(work);
   // The input triangles are not read again: freeing them before the vertex records exist takes
@@ -260,33 +282,7 @@ void Decimator::buildTopology()
       linkCorners(vb, ve);
     },
     nt);
-  // Ancestor normals, and the mean face area of the quadric weights (computeQuadrics()) from
-  // the same cross products: per-chunk sums added in chunk order, independent of the threads.
-  const std::size_t grain = 8192;
-  std::vector<double> partArea(chunkCount(NF, grain), 0.0);
-  parallelChunks(
-    NF, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e)
-    {
-      double sum = 0;
-      for (std::size_t f = b; f < e; ++f)
-      {
-        Face& fc = F[f];
-        const Vec3& a = V[fc.v[0]].p;
-        const Vec3 c = (V[fc.v[1]].p - a).cross(V[fc.v[2]].p - a);
-        fc.n0 = encodeNormal(c);
-        sum += c.norm();
-      }
-      partArea[chunk] = 0.5 * sum;
-    },
-    Opt.threads);
-  double areaSum = 0;
-  for (double a : partArea)
-  {
-    areaSum += a;
-  }
-  MeanFaceArea = areaSum / static_cast<double>(NF);
-  HPos.assign(NV, -1);
+  HPos.resize(NV); // set by initialCosts()
 }
 
 // The corner lists of the vertices [vb, ve), in increasing corner order, from the faces' corners
@@ -583,6 +579,13 @@ void Decimator::virtualCosts()
 // lanes build their own queues and the global one is rebuilt after it).
 void Decimator::initialCosts(bool withQueue)
 {
+  // The cheapest pair cost of every vertex (for the mean below) is gathered meanwhile, in HPos
+  // (not in use until the queue is built): the bits of a non-negative float order as the float
+  // does, so an atomic integer min is the float min, and a min does not depend on the order in
+  // which the threads apply it.
+  const std::int32_t infBits = floatBits(std::numeric_limits<float>::infinity());
+  parallelFor(
+    NV, [&](std::size_t v) { HPos[v] = infBits; }, Opt.threads, 16384);
   // 1. Unpenalised cost of every face edge: vertex v evaluates its pairs (v,x) with x > v once
   //    and writes them into the slots of all faces around v holding that edge (the slots of a
   //    pair are written by one vertex only, so the result does not depend on the threads).
@@ -595,6 +598,7 @@ void Decimator::initialCosts(bool withQueue)
       {
         const auto v = static_cast<std::int32_t>(vi);
         done.clear();
+        float vMin = std::numeric_limits<float>::infinity();
         auto costTo = [&](std::int32_t x)
         {
           for (const auto& d : done)
@@ -607,8 +611,11 @@ void Decimator::initialCosts(bool withQueue)
           Vec3 p;
           double raw;
           evalPair(v, x, p, &raw);
-          done.emplace_back(x, static_cast<float>(raw));
-          return done.back().second;
+          const float c = static_cast<float>(raw);
+          done.emplace_back(x, c);
+          vMin = std::min(vMin, c);
+          atomicMin(HPos[x], floatBits(c));
+          return c;
         };
         walkConst(v,
           [&](std::int32_t, std::int32_t f, std::int32_t k)
@@ -624,12 +631,13 @@ void Decimator::initialCosts(bool withQueue)
               fc.cost[(k + 2) % 3] = costTo(xp);
             }
           });
+        atomicMin(HPos[v], floatBits(vMin));
       }
     },
     Opt.threads);
 
   // 2. Mean vertex cost: mean over vertices of their cheapest incident pair (per-chunk partial
-  //    sums added in chunk order: independent of the thread count).
+  //    sums added in chunk order: independent of the thread count); HPos back to "no entry".
   const std::size_t grain = 4096;
   std::vector<double> partSum(chunkCount(NV, grain), 0.0);
   std::vector<std::size_t> partCnt(partSum.size(), 0);
@@ -639,12 +647,10 @@ void Decimator::initialCosts(bool withQueue)
     {
       double sum = 0;
       std::size_t cnt = 0;
-      for (std::size_t vi = b; vi < e; ++vi)
+      for (std::size_t v = b; v < e; ++v)
       {
-        float m = std::numeric_limits<float>::infinity();
-        walkConst(static_cast<std::int32_t>(vi),
-          [&](std::int32_t, std::int32_t f, std::int32_t k)
-          { m = std::min(m, std::min(F[f].cost[k], F[f].cost[(k + 2) % 3])); });
+        const float m = bitsFloat(HPos[v]);
+        HPos[v] = -1;
         if (m < std::numeric_limits<float>::infinity())
         {
           sum += m;
