@@ -38,6 +38,16 @@ inline void atomicOr(std::uint8_t& x, std::uint8_t m)
 #endif
 }
 
+// x = m, atomically (relaxed): for a value that several threads may store at once.
+inline void relaxedStore(std::int32_t& x, std::int32_t m)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __atomic_store_n(&x, m, __ATOMIC_RELAXED);
+#else
+  reinterpret_cast<std::atomic<std::int32_t>&>(x).store(m, std::memory_order_relaxed);
+#endif
+}
+
 // The bits of a float as an int32 and back: for non-negative floats (+inf included) the
 // integers order as the floats do.
 inline std::int32_t floatBits(float f)

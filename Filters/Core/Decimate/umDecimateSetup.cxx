@@ -34,23 +34,53 @@ void Decimator::validateInput()
   {
     throw Error("decimate: mesh too large for 32-bit indices");
   }
-  if (!allFinite(In.points))
+  // Both scans in fixed chunks: the triangle reported is the first bad one, whatever the threads.
+  const std::size_t grain = 65536;
+  const std::size_t np = In.points.size(), nt = In.triangles.size();
+  std::vector<char> finite(chunkCount(np, grain), 1);
+  parallelChunks(
+    np, grain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
+    {
+      bool ok = true;
+      for (std::size_t i = b; i < e; ++i)
+      {
+        ok = ok && In.points[i].allFinite();
+      }
+      finite[chunk] = ok;
+    },
+    Opt.threads);
+  if (std::find(finite.begin(), finite.end(), 0) != finite.end())
   {
     throw Error("decimate: input has NaN or infinite coordinates");
   }
-  const auto n = static_cast<std::int64_t>(In.points.size());
-  for (std::size_t f = 0; f < In.triangles.size(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
+  const auto n = static_cast<std::int64_t>(np);
+  std::vector<std::size_t> firstBad(chunkCount(nt, grain), nt);
+  parallelChunks(
+    nt, grain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
     {
-      const std::int64_t v = In.triangles[f][k];
-      if (v < 0 || v >= n)
+      for (std::size_t f = b; f < e; ++f)
       {
-        std::ostringstream s;
-        s << "decimate: triangle " << f << " has point index " << v << " out of range [0," << n
-          << ")";
-        throw Error(s.str());
+        const Tri& t = In.triangles[f];
+        if (t[0] < 0 || t[0] >= n || t[1] < 0 || t[1] >= n || t[2] < 0 || t[2] >= n)
+        {
+          firstBad[chunk] = f;
+          return;
+        }
       }
+    },
+    Opt.threads);
+  const std::size_t bad = *std::min_element(firstBad.begin(), firstBad.end());
+  for (int k = 0; bad < nt && k < 3; ++k)
+  {
+    const std::int64_t v = In.triangles[bad][k];
+    if (v < 0 || v >= n)
+    {
+      std::ostringstream s;
+      s << "decimate: triangle " << bad << " has point index " << v << " out of range [0," << n
+        << ")";
+      throw Error(s.str());
     }
   }
   if (!Opt.featureMask.empty() && Opt.featureMask.size() != In.points.size())
@@ -93,26 +123,56 @@ void Decimator::validateInput()
 void Decimator::buildTopology()
 {
   const std::size_t nIn = In.points.size();
-  // Referenced points only.
+  // Referenced points only (0 in work), and their bounding box. Every thread stores the same
+  // value (relaxed atomic stores), and min/max per chunk combined in chunk order are exact: the
+  // result does not depend on the threads.
+  const std::size_t scanGrain = 65536;
   ScratchVec<std::int32_t> work(nIn);
-  std::fill(work.begin(), work.end(), -1);
-  for (const Tri& t : In.triangles)
-  {
-    if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+  parallelFor(
+    nIn, [&](std::size_t v) { work[v] = -1; }, Opt.threads, scanGrain);
+  parallelFor(
+    In.triangles.size(),
+    [&](std::size_t i)
     {
-      work[t[0]] = work[t[1]] = work[t[2]] = 0;
-    }
-  }
+      const Tri& t = In.triangles[i];
+      if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          relaxedStore(work[t[k]], 0);
+        }
+      }
+    },
+    Opt.threads, scanGrain);
+  struct Box
+  {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInf), hi = Eigen::Vector3d::Constant(-kInf);
+    std::size_t n = 0;
+  };
+  std::vector<Box> boxes(chunkCount(nIn, scanGrain));
+  parallelChunks(
+    nIn, scanGrain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
+    {
+      Box& x = boxes[chunk];
+      for (std::size_t v = b; v < e; ++v)
+      {
+        if (work[v] == 0)
+        {
+          x.lo = x.lo.cwiseMin(In.points[v]);
+          x.hi = x.hi.cwiseMax(In.points[v]);
+          ++x.n;
+        }
+      }
+    },
+    Opt.threads);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInf), hi = -lo;
   std::size_t nRef = 0;
-  for (std::size_t v = 0; v < nIn; ++v)
+  for (const Box& x : boxes)
   {
-    if (work[v] == 0)
-    {
-      lo = lo.cwiseMin(In.points[v]);
-      hi = hi.cwiseMax(In.points[v]);
-      ++nRef;
-    }
+    lo = lo.cwiseMin(x.lo);
+    hi = hi.cwiseMax(x.hi);
+    nRef += x.n;
   }
   if (nRef == 0)
   {
@@ -138,14 +198,22 @@ void Decimator::buildTopology()
   // ties by input index (the radix sort is stable and the points enter in index order), so the
   // order is deterministic.
   {
-    Orig.resize(nRef);
-    for (std::size_t v = 0, i = 0; v < nIn; ++v)
-    {
-      if (work[v] == 0)
+    parallelPack(
+      nIn, scanGrain,
+      [&](std::size_t b, std::size_t e)
+      { return static_cast<std::size_t>(std::count(work.data() + b, work.data() + e, 0)); },
+      [&](std::size_t total) { Orig.resize(total); },
+      [&](std::size_t b, std::size_t e, std::size_t i)
       {
-        Orig[i++] = static_cast<std::int32_t>(v);
-      }
-    }
+        for (std::size_t v = b; v < e; ++v)
+        {
+          if (work[v] == 0)
+          {
+            Orig[i++] = static_cast<std::int32_t>(v);
+          }
+        }
+      },
+      Opt.threads);
     ScratchVec<std::uint64_t> key(nRef);
     const double ext = std::max((hi - lo).maxCoeff(), 1e-300);
     const double scale = 2097151.0 / ext;

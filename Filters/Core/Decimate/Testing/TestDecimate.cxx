@@ -589,6 +589,29 @@ TEST(Decimate, BadInputThrows)
   EXPECT_THROW(um::decimate(bad, opt), um::Error);
   bad.triangles[2][1] = -1;
   EXPECT_THROW(um::decimate(bad, opt), um::Error);
+  // The triangles are checked in parallel chunks of 65536: the error names the first bad one,
+  // whatever its chunk and the number of threads.
+  TriangleMesh big = umtest::grid(200, 200, 1, 1, [](double, double) { return 0.0; });
+  ASSERT_GT(big.triangles.size(), 75000u);
+  big.triangles[75000][0] = -7;
+  big.triangles[70001][2] = static_cast<std::int32_t>(big.points.size()) + 3;
+  for (const int threads : { 1, 2, 3 })
+  {
+    DecimateOptions t;
+    t.threads = threads;
+    try
+    {
+      um::decimate(big, t);
+      ADD_FAILURE() << "no error with " << threads << " threads";
+    }
+    catch (const um::Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("triangle 70001 has point index " +
+                  std::to_string(big.points.size() + 3)),
+        std::string::npos)
+        << e.what();
+    }
+  }
   DecimateOptions mask;
   mask.featureMask.assign(m.points.size() + 1, 1);
   EXPECT_THROW(um::decimate(m, mask), um::Error);
