@@ -147,4 +147,40 @@ std::size_t parallelPack(
     threads);
   return offset.back();
 }
+
+/// The indices i in [0, n) with keep(i), in increasing order, into out (resized to their
+/// number): parallelPack() over fixed chunks, so the list does not depend on the thread count.
+/// @param n       number of indices
+/// @param grain   chunk size
+/// @param keep    bool(std::size_t i)
+/// @param[out] out  a vector of an integer type (std::vector or ScratchVec)
+/// @param threads worker threads (0: default)
+template <class Keep, class Vec>
+void packIndices(std::size_t n, std::size_t grain, Keep&& keep, Vec& out, int threads = 0)
+{
+  using Index = typename Vec::value_type;
+  parallelPack(
+    n, grain,
+    [&](std::size_t b, std::size_t e)
+    {
+      std::size_t cnt = 0;
+      for (std::size_t i = b; i < e; ++i)
+      {
+        cnt += keep(i) ? 1 : 0;
+      }
+      return cnt;
+    },
+    [&](std::size_t total) { out.resize(total); },
+    [&](std::size_t b, std::size_t e, std::size_t o)
+    {
+      for (std::size_t i = b; i < e; ++i)
+      {
+        if (keep(i))
+        {
+          out[o++] = static_cast<Index>(i);
+        }
+      }
+    },
+    threads);
+}
 } // namespace um

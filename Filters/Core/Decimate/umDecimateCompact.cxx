@@ -10,39 +10,6 @@ namespace um
 {
 namespace detail
 {
-namespace
-{
-// Indices i in [0, n) with isLive(i), increasing (parallelPack(): independent of the threads).
-template <class IsLive>
-ScratchVec<std::int32_t> liveIndices(std::size_t n, IsLive isLive, int threads)
-{
-  ScratchVec<std::int32_t> list;
-  parallelPack(
-    n, 16384,
-    [&](std::size_t b, std::size_t e)
-    {
-      std::size_t cnt = 0;
-      for (std::size_t i = b; i < e; ++i)
-      {
-        cnt += isLive(i) ? 1 : 0;
-      }
-      return cnt;
-    },
-    [&](std::size_t total) { list.resize(total); },
-    [&](std::size_t b, std::size_t e, std::size_t o)
-    {
-      for (std::size_t i = b; i < e; ++i)
-      {
-        if (isLive(i))
-        {
-          list[o++] = static_cast<std::int32_t>(i);
-        }
-      }
-    },
-    threads);
-  return list;
-}
-} // namespace
 
 // After round 1 only about a fifth of the vertex and face records are alive, one in five: round
 // 2 and the serial pass then touch a new cache line for nearly every record they read. The live
@@ -52,11 +19,12 @@ ScratchVec<std::int32_t> liveIndices(std::size_t n, IsLive isLive, int threads)
 // the system. Called with no queue (H empty, HPos all -1).
 void Decimator::compact()
 {
-  const ScratchVec<std::int32_t> liveV =
-    liveIndices(NV, [&](std::size_t v) { return !(V[v].flags & kDead); }, Opt.threads);
-  const ScratchVec<std::int32_t> liveF =
-    liveIndices(NF, [&](std::size_t f) { return !dead(static_cast<std::int32_t>(f)); },
-      Opt.threads);
+  ScratchVec<std::int32_t> liveV, liveF;
+  packIndices(
+    NV, 16384, [&](std::size_t v) { return !(V[v].flags & kDead); }, liveV, Opt.threads);
+  packIndices(
+    NF, 16384, [&](std::size_t f) { return !dead(static_cast<std::int32_t>(f)); }, liveF,
+    Opt.threads);
   const std::size_t nv = liveV.size(), nf = liveF.size();
   // New vertex index by old one, in HPos (not in use between rounds).
   parallelFor(

@@ -34,26 +34,14 @@ void Decimator::validateInput()
   {
     throw Error("decimate: mesh too large for 32-bit indices");
   }
-  // Both scans in fixed chunks: the triangle reported is the first bad one, whatever the threads.
-  const std::size_t grain = 65536;
-  const std::size_t np = In.points.size(), nt = In.triangles.size();
-  std::vector<char> finite(chunkCount(np, grain), 1);
-  parallelChunks(
-    np, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e)
-    {
-      bool ok = true;
-      for (std::size_t i = b; i < e; ++i)
-      {
-        ok = ok && In.points[i].allFinite();
-      }
-      finite[chunk] = ok;
-    },
-    Opt.threads);
-  if (std::find(finite.begin(), finite.end(), 0) != finite.end())
+  if (!allFinite(In.points))
   {
     throw Error("decimate: input has NaN or infinite coordinates");
   }
+  // The indices in fixed chunks: the triangle reported is the first bad one, whatever the
+  // threads.
+  const std::size_t grain = 65536;
+  const std::size_t np = In.points.size(), nt = In.triangles.size();
   const auto n = static_cast<std::int64_t>(np);
   std::vector<std::size_t> firstBad(chunkCount(nt, grain), nt);
   parallelChunks(
@@ -198,22 +186,8 @@ void Decimator::buildTopology()
   // ties by input index (the radix sort is stable and the points enter in index order), so the
   // order is deterministic.
   {
-    parallelPack(
-      nIn, scanGrain,
-      [&](std::size_t b, std::size_t e)
-      { return static_cast<std::size_t>(std::count(work.data() + b, work.data() + e, 0)); },
-      [&](std::size_t total) { Orig.resize(total); },
-      [&](std::size_t b, std::size_t e, std::size_t i)
-      {
-        for (std::size_t v = b; v < e; ++v)
-        {
-          if (work[v] == 0)
-          {
-            Orig[i++] = static_cast<std::int32_t>(v);
-          }
-        }
-      },
-      Opt.threads);
+    packIndices(
+      nIn, scanGrain, [&](std::size_t v) { return work[v] == 0; }, Orig, Opt.threads);
     ScratchVec<std::uint64_t> key(nRef);
     const double ext = std::max((hi - lo).maxCoeff(), 1e-300);
     const double scale = 2097151.0 / ext;

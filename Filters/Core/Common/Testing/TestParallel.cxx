@@ -95,5 +95,8 @@ TEST(Parallel, PackKeepsOrderWhateverTheThreads)
       threads);
     EXPECT_EQ(total, expected.size());
     EXPECT_EQ(out, expected) << threads << " threads";
+    std::vector<std::size_t> indices{ 1, 2, 3 }; // resized and overwritten
+    um::packIndices(n, 1000, keep, indices, threads);
+    EXPECT_EQ(indices, expected) << "packIndices, " << threads << " threads";
   }
 }
