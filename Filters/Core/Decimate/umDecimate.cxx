@@ -181,6 +181,47 @@ ScratchVec<float> Decimator::cheapestKeys() const
   return best;
 }
 
+// Sets the cached cost of every pair with a frozen end to inf, which is what evalPair() gives
+// for it, so that keyOf() need not look at the flags (PlainKeys). The refresh after the round
+// (refreshCosts(true)) evaluates these slots again; since neither end of such a pair has changed
+// unless a collapse re-evaluated it, they get back the cost they held.
+void Decimator::blockFrozenPairs()
+{
+  if (!PlainKeys)
+  {
+    return;
+  }
+  constexpr float inf = std::numeric_limits<float>::infinity();
+  parallelFor(
+    NF,
+    [&](std::size_t f)
+    {
+      Face& fc = F[f];
+      if (fc.v[0] < 0)
+      {
+        return;
+      }
+      const std::uint8_t a = V[fc.v[0]].flags, b = V[fc.v[1]].flags, c = V[fc.v[2]].flags;
+      if (!((a | b | c) & kFrozen))
+      {
+        return;
+      }
+      if ((a | b) & kFrozen)
+      {
+        fc.cost[0] = inf;
+      }
+      if ((b | c) & kFrozen)
+      {
+        fc.cost[1] = inf;
+      }
+      if ((c | a) & kFrozen)
+      {
+        fc.cost[2] = inf;
+      }
+    },
+    Opt.threads, 16384);
+}
+
 // keys: with a finite keyLimit, the cheapest-pair key of every vertex (cheapestKeys()).
 // Called with no global queue (H empty, HPos all -1): the lanes keep their heaps in HPos.
 void Decimator::parallelRound(std::size_t target, int P, bool shifted, double fraction,
@@ -222,6 +263,7 @@ void Decimator::parallelRound(std::size_t target, int P, bool shifted, double fr
       }
     },
     Opt.threads);
+  blockFrozenPairs();
   std::vector<std::size_t> interior(P, 0);
   for (std::size_t i = 0; i < partInterior.size(); ++i)
   {

@@ -115,6 +115,24 @@ void Decimator::bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const
   }
 }
 
+// Sets the cached cost of the pair (u,w) to inf in the faces around u.
+void Decimator::blockPair(std::int32_t u, std::int32_t w)
+{
+  walk(u,
+    [&](std::int32_t, std::int32_t f, std::int32_t k)
+    {
+      Face& fc = F[f];
+      if (fc.v[(k + 1) % 3] == w)
+      {
+        fc.cost[k] = std::numeric_limits<float>::infinity();
+      }
+      else if (fc.v[(k + 2) % 3] == w)
+      {
+        fc.cost[(k + 2) % 3] = std::numeric_limits<float>::infinity();
+      }
+    });
+}
+
 // Full re-evaluation of the cheapest pair of v (from the cache).
 void Decimator::recompute(std::int32_t v)
 {
@@ -599,6 +617,9 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
     const double key = evalPair(u, w, p, &raw);
     if (key == kInf)
     {
+      // Not collapsible (a frozen or twice-locked end) although its cached cost is finite:
+      // blocked, so that recompute() takes another pair and the loop cannot spin on this one.
+      blockPair(u, w);
       recompute(u);
       continue;
     }

@@ -349,6 +349,41 @@ void Decimator::linkCorners(std::size_t vb, std::size_t ve)
   }
 }
 
+// True when no edge at v has exactly one face: the neighbours that follow v in its faces and
+// those that precede it are the same multiset (so each neighbour is counted an even number of
+// times). This holds at every interior vertex of an oriented surface and is much cheaper than
+// the per-neighbour count of computeQuadrics(), which runs where it fails (boundaries, and fans
+// too large for the arrays here or not consistently oriented).
+bool Decimator::closedFan(std::int32_t v) const
+{
+  constexpr int kMax = 24;
+  std::int32_t nx[kMax], pv[kMax];
+  int d = 0;
+  for (std::int32_t c = V[v].head; c >= 0; c = nextOf(c))
+  {
+    const std::int32_t f = c / 3;
+    if (F[f].v[0] < 0)
+    {
+      continue;
+    }
+    if (d == kMax)
+    {
+      return false;
+    }
+    const std::int32_t k = c - 3 * f;
+    nx[d] = F[f].v[(k + 1) % 3];
+    pv[d] = F[f].v[(k + 2) % 3];
+    ++d;
+  }
+  if (d == 0)
+  {
+    return false;
+  }
+  std::sort(nx, nx + d);
+  std::sort(pv, pv + d);
+  return std::equal(nx, nx + d, pv);
+}
+
 void Decimator::computeQuadrics()
 {
   const bool boundary = Opt.boundaryConstraints && Opt.boundaryWeight > 0;
@@ -414,6 +449,10 @@ void Decimator::computeQuadrics()
       for (std::size_t vi = b; vi < e; ++vi)
       {
         const auto v = static_cast<std::int32_t>(vi);
+        if (closedFan(v))
+        {
+          continue;
+        }
         Quadric& Q = V[v].q;
         cnt.clear();
         cntN.clear();

@@ -51,6 +51,7 @@ public:
     , VE(sh.VE)
     , VHead(sh.VHead)
     , Virtual(opt.virtualPairDistance > 0)
+    , PlainKeys(opt.featureMask.empty() || opt.penalty == FeaturePenalty::Lock)
   {
   }
   Decimator(const Decimator&) = default;
@@ -249,6 +250,13 @@ private:
   // Queue key of the pair (a,b) from its cached unpenalised cost.
   float keyOf(float raw, std::int32_t a, std::int32_t b) const
   {
+    if (PlainKeys)
+    {
+      // With no penalised vertex the key is the cost: the records of a and b need not be read
+      // (in the ring walks of recompute() they are the vertices around the neighbours, mostly
+      // not in cache). A frozen end is in the cost itself then, see blockFrozenPairs().
+      return raw;
+    }
     const std::uint8_t fl = V[a].flags | V[b].flags;
     if (fl & kFrozen)
     {
@@ -299,10 +307,12 @@ private:
   void buildTopology();
   void linkCorners(std::size_t vb, std::size_t ve);
   void computeQuadrics();
+  bool closedFan(std::int32_t v) const;
   void buildVirtualPairs();
   void virtualCosts();
   void initialCosts(bool withQueue);
   void recompute(std::int32_t v);
+  void blockPair(std::int32_t u, std::int32_t w);
   void bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const;
   void considerCorner(
     std::int32_t v, const Face& fc, std::int32_t k, float& bk, std::int32_t& bp) const;
@@ -348,6 +358,7 @@ private:
   void buildOutput();
   bool collapseLoop(std::size_t target, bool report);
   int partitionCount(std::size_t target) const;
+  void blockFrozenPairs();
   void parallelPhase(std::size_t target, int P);
   void parallelRound(std::size_t target, int P, bool shifted, double fraction, float keyLimit,
     const ScratchVec<float>* keys);
@@ -371,6 +382,8 @@ private:
   std::vector<std::int32_t>& VHead;
   // Virtual pairs on: serial only (no parallel phase), no link/topology checks (validated).
   const bool Virtual;
+  // No vertex is penalised (no feature mask, or features locked): keyOf() is the cost.
+  const bool PlainKeys;
   // Additive penalty currently added to the key of a penalised pair. Owned by each lane of the
   // parallel phase (never shared between threads). With PenaltyReference::Current it only grows:
   // after every unpenalised collapse, once penaltyScale * CostEst passes it, it is set 25% above
