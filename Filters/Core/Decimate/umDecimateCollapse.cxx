@@ -337,7 +337,7 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
             return Normal;
           }
         }
-        if (normals && F[r.f].n0 != kNoNormal && nNew.dot(decodeNormal(F[r.f].n0)) <= 0)
+        if (normals && F[r.f].n0 != kNoNormal && nNew.dot(decodeNormalDirection(F[r.f].n0)) <= 0)
         {
           return Normal;
         }

@@ -139,14 +139,18 @@ inline std::uint32_t encodeNormal(const Vec3& n)
   // (65535, 65535) and (65535, 0) both decode to -z; keep the first for "no normal".
   return code == kNoNormal ? 0x0000FFFFu : code;
 }
-inline Vec3 decodeNormal(std::uint32_t code)
+// The direction encoded by encodeNormal(), scaled by 65535/2 (the octahedral grid in integer
+// steps, so every step is exact and there is no division): for sign tests, where the scale does
+// not matter.
+inline Vec3 decodeNormalDirection(std::uint32_t code)
 {
-  const double x = (code & 0xFFFF) / 65535.0 * 2 - 1;
-  const double y = (code >> 16) / 65535.0 * 2 - 1;
-  const double z = 1 - std::abs(x) - std::abs(y);
+  constexpr double h = 32767.5;
+  const double x = static_cast<double>(code & 0xFFFF) - h;
+  const double y = static_cast<double>(code >> 16) - h;
+  const double z = h - std::abs(x) - std::abs(y);
   if (z < 0)
   {
-    return Vec3((1 - std::abs(y)) * (x >= 0 ? 1 : -1), (1 - std::abs(x)) * (y >= 0 ? 1 : -1), z);
+    return Vec3((h - std::abs(y)) * (x >= 0 ? 1 : -1), (h - std::abs(x)) * (y >= 0 ? 1 : -1), z);
   }
   return Vec3(x, y, z);
 }

@@ -1,5 +1,6 @@
 // Tests of um::decimate on meshes generated in code. They assert correctness, never time.
 #include "umDecimate.h"
+#include "umDecimateRecords.h"
 #include "umDecimateTestUtil.h"
 
 #include <gtest/gtest.h>
@@ -102,6 +103,30 @@ std::vector<std::uint8_t> everyNth(std::size_t n, std::size_t k)
   return mask;
 }
 } // namespace
+
+// The ancestor normals of the flip check are stored in 32 bits; the check reads them back as a
+// direction (scaled, for its sign test), which must stay within a few 1e-5 rad of the original.
+TEST(Decimate, NormalCodeKeepsDirection)
+{
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Vec3> dirs = { Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0),
+    Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(1, 1, -1e-9), Vec3(-1, 2, -3) };
+  for (int i = 0; i < 20000; ++i)
+    dirs.emplace_back(g(rng), g(rng), g(rng));
+  double worst = 0;
+  for (const Vec3& d : dirs)
+  {
+    const Vec3 n = d.normalized();
+    const std::uint32_t code = um::detail::encodeNormal(3.0 * n);
+    ASSERT_NE(code, um::detail::kNoNormal);
+    const Vec3 back = um::detail::decodeNormalDirection(code);
+    ASSERT_GT(back.norm(), 1e4);
+    worst = std::max(worst, std::acos(std::min(1.0, back.normalized().dot(n))));
+  }
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_EQ(um::detail::encodeNormal(Vec3::Zero()), um::detail::kNoNormal);
+}
 
 TEST(Decimate, CubeToCorners)
 {
