@@ -311,10 +311,7 @@ void Decimator::parallelRound(std::size_t target, int P, bool shifted, double fr
           V[v].partner = -1;
         }
       }
-      for (std::size_t i = lane.H.size() / 4 + 1; i-- > 0;)
-      {
-        lane.siftDown(i);
-      }
+      lane.heapify();
       const double share = static_cast<double>(interior[c]) * (1.0 - keep);
       const std::size_t goal = interior[c] - static_cast<std::size_t>(fraction * share);
       lane.KeyLimit = keyLimit;

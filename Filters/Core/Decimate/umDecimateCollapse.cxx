@@ -56,6 +56,16 @@ void Decimator::siftDown(std::size_t i)
   place(i, e);
 }
 
+// Heap order over the whole of H (bottom-up). An empty queue (nothing collapsible: every vertex
+// locked, or a lane with no candidate) is left alone; sifting its root read past the end.
+void Decimator::heapify()
+{
+  for (std::size_t i = H.size() / 4 + 1; H.size() > 1 && i-- > 0;)
+  {
+    siftDown(i);
+  }
+}
+
 void Decimator::heapSet(std::int32_t v, float key)
 {
   const std::int32_t i = HPos[v];

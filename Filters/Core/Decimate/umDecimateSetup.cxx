@@ -868,10 +868,7 @@ void Decimator::buildQueue()
       }
     },
     Opt.threads);
-  for (std::size_t i = H.size() / 4 + 1; i-- > 0;)
-  {
-    siftDown(i);
-  }
+  heapify();
 }
 } // namespace detail
 } // namespace um

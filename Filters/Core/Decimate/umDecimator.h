@@ -294,6 +294,7 @@ private:
       heapRemove(v);
     }
   }
+  void heapify();
   void siftUp(std::size_t i);
   void siftDown(std::size_t i);
   void place(std::size_t i, const HeapEntry& e)

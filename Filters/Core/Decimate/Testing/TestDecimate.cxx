@@ -253,6 +253,26 @@ TEST(Decimate, SphereStaysClosedManifold)
   }
 }
 
+// Nothing can collapse: the queues (the global one, and each lane's in the parallel phase) are
+// empty, and the mesh comes back whole.
+TEST(Decimate, AllLockedGivesInputBack)
+{
+  const TriangleMesh g = umtest::grid(40, 40, 1.0, 1.0, [](double x, double y) { return x * y; });
+  for (const int partitions : { 1, 4 })
+  {
+    SCOPED_TRACE("partitions " + std::to_string(partitions));
+    DecimateOptions opt;
+    opt.targetReduction = 0.9;
+    opt.partitions = partitions;
+    opt.lockedMask.assign(g.points.size(), 1);
+    const DecimateResult r = um::decimate(g, opt);
+    EXPECT_EQ(r.collapses, 0u);
+    EXPECT_TRUE(r.targetNotReached);
+    EXPECT_EQ(r.mesh.triangles.size(), g.triangles.size());
+    EXPECT_EQ(r.mesh.points.size(), g.points.size());
+  }
+}
+
 TEST(Decimate, LockedVerticesSurvive)
 {
   std::mt19937 rng(7);
