@@ -349,39 +349,80 @@ void Decimator::linkCorners(std::size_t vb, std::size_t ve)
   }
 }
 
-// True when no edge at v has exactly one face: the neighbours that follow v in its faces and
-// those that precede it are the same multiset (so each neighbour is counted an even number of
-// times). This holds at every interior vertex of an oriented surface and is much cheaper than
-// the per-neighbour count of computeQuadrics(), which runs where it fails (boundaries, and fans
-// too large for the arrays here or not consistently oriented).
+// True when no edge at v has exactly one face (FanCheck, see umDecimator.h).
 bool Decimator::closedFan(std::int32_t v) const
 {
-  constexpr int kMax = 24;
-  std::int32_t nx[kMax], pv[kMax];
-  int d = 0;
-  for (std::int32_t c = V[v].head; c >= 0; c = nextOf(c))
+  FanCheck fan;
+  walkConst(v, [&](std::int32_t, std::int32_t f, std::int32_t k) { fan.add(F[f], k); });
+  return fan.closed();
+}
+
+// The exact boundary test of v (an edge at v with one face): marks v kBoundary (and kLocked with
+// lockBoundary) and adds its boundary constraint planes, after its face planes. Returns whether
+// v is a boundary vertex. cnt, cntN: scratch.
+bool Decimator::markBoundary(std::int32_t v, std::vector<std::pair<std::int32_t, std::int32_t>>& cnt,
+  std::vector<std::int32_t>& cntN)
+{
+  const bool boundary = Opt.boundaryConstraints && Opt.boundaryWeight > 0;
+  Quadric& Q = V[v].q;
+  cnt.clear(); // (neighbour, face)
+  cntN.clear();
+  walkConst(v,
+    [&](std::int32_t, std::int32_t f, std::int32_t k)
+    {
+      for (int j = 1; j <= 2; ++j)
+      {
+        const std::int32_t x = corner(3 * f + (k + j) % 3);
+        std::size_t i = 0;
+        for (; i < cnt.size(); ++i)
+        {
+          if (cnt[i].first == x)
+          {
+            break;
+          }
+        }
+        if (i == cnt.size())
+        {
+          cnt.emplace_back(x, f);
+          cntN.push_back(1);
+        }
+        else
+        {
+          ++cntN[i];
+        }
+      }
+    });
+  bool isBoundary = false;
+  for (std::size_t i = 0; i < cnt.size(); ++i)
   {
-    const std::int32_t f = c / 3;
-    if (F[f].v[0] < 0)
+    if (cntN[i] != 1)
     {
       continue;
     }
-    if (d == kMax)
+    isBoundary = true;
+    if (!boundary)
     {
-      return false;
+      continue;
     }
-    const std::int32_t k = c - 3 * f;
-    nx[d] = F[f].v[(k + 1) % 3];
-    pv[d] = F[f].v[(k + 2) % 3];
-    ++d;
+    const std::int32_t f = cnt[i].second;
+    const Vec3& p0 = V[corner(3 * f)].p;
+    const Vec3& p1 = V[corner(3 * f + 1)].p;
+    const Vec3& p2 = V[corner(3 * f + 2)].p;
+    const Vec3 fn = (p1 - p0).cross(p2 - p0);
+    const Vec3 ed = V[cnt[i].first].p - V[v].p;
+    Vec3 bn = ed.cross(fn);
+    const double bl = bn.norm();
+    if (bl > 0)
+    {
+      bn /= bl;
+      Q.addPlane(bn, -bn.dot(V[v].p), Opt.boundaryWeight * ed.squaredNorm());
+    }
   }
-  if (d == 0)
+  if (isBoundary)
   {
-    return false;
+    V[v].flags |= kBoundary | (Opt.lockBoundary ? kLocked : 0);
   }
-  std::sort(nx, nx + d);
-  std::sort(pv, pv + d);
-  return std::equal(nx, nx + d, pv);
+  return isBoundary;
 }
 
 void Decimator::computeQuadrics()
@@ -434,82 +475,25 @@ void Decimator::computeQuadrics()
       }
     },
     nt);
-  if (!boundary && !lockB)
+  // Boundary vertices (an edge with one face): their flags and constraint planes. Without
+  // virtual pairs this is done by initialCosts(), whose ring walks find the candidates; the
+  // virtual pairs are chosen before the costs and need the boundary locks.
+  if ((!boundary && !lockB) || !Virtual)
   {
     return;
   }
-  // Boundary vertices (an edge with one face) and their constraint planes, after the face
-  // planes as before.
   parallelChunks(
     NV, 4096,
     [&](std::size_t, std::size_t b, std::size_t e)
     {
-      std::vector<std::pair<std::int32_t, std::int32_t>> cnt; // (neighbour, face or -1 if >1)
+      std::vector<std::pair<std::int32_t, std::int32_t>> cnt;
       std::vector<std::int32_t> cntN;
       for (std::size_t vi = b; vi < e; ++vi)
       {
         const auto v = static_cast<std::int32_t>(vi);
-        if (closedFan(v))
+        if (!closedFan(v))
         {
-          continue;
-        }
-        Quadric& Q = V[v].q;
-        cnt.clear();
-        cntN.clear();
-        walkConst(v,
-          [&](std::int32_t, std::int32_t f, std::int32_t k)
-          {
-            for (int j = 1; j <= 2; ++j)
-            {
-              const std::int32_t x = corner(3 * f + (k + j) % 3);
-              std::size_t i = 0;
-              for (; i < cnt.size(); ++i)
-              {
-                if (cnt[i].first == x)
-                {
-                  break;
-                }
-              }
-              if (i == cnt.size())
-              {
-                cnt.emplace_back(x, f);
-                cntN.push_back(1);
-              }
-              else
-              {
-                ++cntN[i];
-              }
-            }
-          });
-        bool isBoundary = false;
-        for (std::size_t i = 0; i < cnt.size(); ++i)
-        {
-          if (cntN[i] != 1)
-          {
-            continue;
-          }
-          isBoundary = true;
-          if (!boundary)
-          {
-            continue;
-          }
-          const std::int32_t f = cnt[i].second;
-          const Vec3& p0 = V[corner(3 * f)].p;
-          const Vec3& p1 = V[corner(3 * f + 1)].p;
-          const Vec3& p2 = V[corner(3 * f + 2)].p;
-          const Vec3 fn = (p1 - p0).cross(p2 - p0);
-          const Vec3 ed = V[cnt[i].first].p - V[v].p;
-          Vec3 bn = ed.cross(fn);
-          const double bl = bn.norm();
-          if (bl > 0)
-          {
-            bn /= bl;
-            Q.addPlane(bn, -bn.dot(V[v].p), Opt.boundaryWeight * ed.squaredNorm());
-          }
-        }
-        if (isBoundary)
-        {
-          V[v].flags |= kBoundary | (lockB ? kLocked : 0);
+          markBoundary(v, cnt, cntN);
         }
       }
     },
@@ -670,14 +654,20 @@ void Decimator::initialCosts(bool withQueue)
   // 1. Unpenalised cost of every face edge: vertex v evaluates its pairs (v,x) with x > v once
   //    and writes them into the slots of all faces around v holding that edge (the slots of a
   //    pair are written by one vertex only, so the result does not depend on the threads).
+  //    The same walks find the candidates of the boundary search when computeQuadrics() left
+  //    it (no virtual pairs): vertices whose fan is not closed (FanCheck).
+  const bool findBoundary = (Opt.lockBoundary || (Opt.boundaryConstraints && Opt.boundaryWeight > 0)) && !Virtual;
+  const std::size_t costGrain = 2048;
+  std::vector<std::vector<std::int32_t>> open(findBoundary ? chunkCount(NV, costGrain) : 0);
   parallelChunks(
-    NV, 2048,
-    [&](std::size_t, std::size_t b, std::size_t e)
+    NV, costGrain,
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
     {
       std::vector<std::pair<std::int32_t, float>> done;
       for (std::size_t vi = b; vi < e; ++vi)
       {
         const auto v = static_cast<std::int32_t>(vi);
+        FanCheck fan;
         done.clear();
         float vMin = std::numeric_limits<float>::infinity();
         auto costTo = [&](std::int32_t x)
@@ -711,11 +701,28 @@ void Decimator::initialCosts(bool withQueue)
             {
               fc.cost[(k + 2) % 3] = costTo(xp);
             }
+            if (findBoundary)
+            {
+              fan.add(fc, k);
+            }
           });
         atomicMin(HPos[v], floatBits(vMin));
+        if (findBoundary && !fan.closed())
+        {
+          open[chunk].push_back(v);
+        }
       }
     },
     Opt.threads);
+  if (findBoundary)
+  {
+    std::vector<std::int32_t> candidates;
+    for (const auto& part : open)
+    {
+      candidates.insert(candidates.end(), part.begin(), part.end());
+    }
+    boundaryAfterCosts(candidates);
+  }
 
   // 2. Mean vertex cost: mean over vertices of their cheapest incident pair (per-chunk partial
   //    sums added in chunk order: independent of the thread count); HPos back to "no entry".
@@ -770,6 +777,98 @@ void Decimator::initialCosts(bool withQueue)
   }
   // 3. Cheapest pair of every vertex.
   buildQueue();
+}
+
+// The boundary search after the initial costs (no virtual pairs): the exact test on the
+// candidates (markBoundary(): flags, constraint planes), then, as if the planes had been there
+// from the start, the costs of the pairs at boundary vertices are evaluated again and the
+// cheapest pair cost of these vertices and their neighbours (in HPos, for the mean) is taken
+// again from the slots. A pair (b,x) is evaluated from b when x is not a boundary vertex or
+// b < x, so every slot has one writer; each vertex's minimum is written by one thread.
+void Decimator::boundaryAfterCosts(const std::vector<std::int32_t>& candidates)
+{
+  if (candidates.empty())
+  {
+    return;
+  }
+  std::vector<std::uint8_t> isBoundary(candidates.size(), 0);
+  parallelChunks(
+    candidates.size(), 256,
+    [&](std::size_t, std::size_t b, std::size_t e)
+    {
+      std::vector<std::pair<std::int32_t, std::int32_t>> cnt;
+      std::vector<std::int32_t> cntN;
+      for (std::size_t i = b; i < e; ++i)
+      {
+        isBoundary[i] = markBoundary(candidates[i], cnt, cntN) ? 1 : 0;
+      }
+    },
+    Opt.threads);
+  std::vector<std::int32_t> B;
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+  {
+    if (isBoundary[i])
+    {
+      B.push_back(candidates[i]);
+    }
+  }
+  if (B.empty())
+  {
+    return;
+  }
+  parallelFor(
+    B.size(),
+    [&](std::size_t i)
+    {
+      const std::int32_t v = B[i];
+      const auto cost = [&](std::int32_t x)
+      {
+        Vec3 p;
+        double raw;
+        evalPair(v, x, p, &raw);
+        return static_cast<float>(raw);
+      };
+      walkConst(v,
+        [&](std::int32_t, std::int32_t f, std::int32_t k)
+        {
+          Face& fc = F[f];
+          const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
+          if (!(V[xn].flags & kBoundary) || v < xn)
+          {
+            fc.cost[k] = cost(xn);
+          }
+          if (!(V[xp].flags & kBoundary) || v < xp)
+          {
+            fc.cost[(k + 2) % 3] = cost(xp);
+          }
+        });
+    },
+    Opt.threads, 256);
+  std::vector<std::int32_t> touched;
+  for (const std::int32_t v : B)
+  {
+    touched.push_back(v);
+    walkConst(v,
+      [&](std::int32_t, std::int32_t f, std::int32_t k)
+      {
+        touched.push_back(F[f].v[(k + 1) % 3]);
+        touched.push_back(F[f].v[(k + 2) % 3]);
+      });
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  parallelFor(
+    touched.size(),
+    [&](std::size_t i)
+    {
+      const std::int32_t v = touched[i];
+      float m = std::numeric_limits<float>::infinity();
+      walkConst(v,
+        [&](std::int32_t, std::int32_t f, std::int32_t k)
+        { m = std::min(m, std::min(F[f].cost[k], F[f].cost[(k + 2) % 3])); });
+      HPos[v] = floatBits(m);
+    },
+    Opt.threads, 256);
 }
 
 // Recomputes every cached face-edge cost and the queue (after pairs were blocked).
