@@ -161,6 +161,42 @@ TEST(Decimate, CubeToCorners)
   }
 }
 
+// The boundary search runs with the initial costs, or before them when virtual pairs need the
+// boundary locks first. Both must give the same quadrics and costs: the mean vertex cost (of the
+// edges only, so independent of the virtual pairs, of which a distance this small finds none)
+// is compared bit for bit, on a bumpy grid (its border) with a hole (a second border).
+TEST(Decimate, BoundarySearchSameWithAndWithoutVirtualPairs)
+{
+  TriangleMesh g = umtest::grid(
+    40, 40, 1.0, 1.0, [](double x, double y) { return 0.2 * std::sin(7 * x) * std::cos(4 * y); });
+  std::vector<um::Tri> kept;
+  for (const um::Tri& t : g.triangles)
+  {
+    const Vec3 c = (g.points[t[0]] + g.points[t[1]] + g.points[t[2]]) / 3.0;
+    if ((c.head<2>() - Eigen::Vector2d(0.4, 0.6)).norm() > 0.15)
+      kept.push_back(t);
+  }
+  g.triangles = kept;
+  for (const bool constraints : { true, false })
+    for (const bool lock : { false, true })
+    {
+      SCOPED_TRACE(std::string("constraints ") + (constraints ? "on" : "off") + ", lock " +
+        (lock ? "on" : "off"));
+      DecimateOptions opt;
+      opt.targetReduction = 0.5;
+      opt.boundaryConstraints = constraints;
+      opt.lockBoundary = lock;
+      opt.preventNonManifold = false; // required with virtual pairs
+      opt.preserveTopology = false;
+      const DecimateResult a = um::decimate(g, opt);
+      opt.virtualPairDistance = 1e-9;
+      const DecimateResult b = um::decimate(g, opt);
+      EXPECT_EQ(b.virtualPairs, 0u);
+      EXPECT_GT(a.meanVertexCost, 0.0);
+      EXPECT_EQ(a.meanVertexCost, b.meanVertexCost);
+    }
+}
+
 TEST(Decimate, PlanarGridKeepsBoundary)
 {
   const int n = 24;
