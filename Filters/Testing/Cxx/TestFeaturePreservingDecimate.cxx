@@ -106,6 +106,35 @@ int TestFeaturePreservingDecimate(int, char*[])
     }
   }
 
+  // Nothing collapsible, every vertex locked by the locked array or, with LOCK, by the feature
+  // mask: the mesh comes back whole and without error (the empty queue used to crash it).
+  {
+    vtkSmartPointer<vtkPolyData> cube = SubdividedCube(2);
+    for (const char* name : { "Locked", "IsFeature" })
+    {
+      vtkNew<vtkUnsignedCharArray> all;
+      all->SetName(name);
+      all->SetNumberOfTuples(cube->GetNumberOfPoints());
+      all->FillValue(1);
+      cube->GetPointData()->AddArray(all);
+    }
+    vtkNew<vtkFeaturePreservingDecimate> locked;
+    locked->SetInputData(cube);
+    locked->SetTargetReduction(0.9);
+    locked->SetFeaturePenaltyToNone();
+    locked->SetLockedArrayName("Locked");
+    locked->Update();
+    UM_CHECK(locked->GetOutput()->GetNumberOfPolys() == cube->GetNumberOfPolys());
+    UM_CHECK(locked->GetNumberOfCollapses() == 0);
+    vtkNew<vtkFeaturePreservingDecimate> features;
+    features->SetInputData(cube);
+    features->SetTargetReduction(0.9);
+    features->SetFeaturePenaltyToLock();
+    features->Update();
+    UM_CHECK(features->GetOutput()->GetNumberOfPolys() == cube->GetNumberOfPolys());
+    UM_CHECK(features->GetNumberOfCollapses() == 0);
+  }
+
   // A closed sphere stays closed, manifold, of Euler characteristic 2; point data is carried;
   // the result does not depend on the thread count.
   vtkSmartPointer<vtkPolyData> sphere = Sphere(80);
