@@ -210,6 +210,7 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
   std::int32_t opp[2] = { -1, -1 };
   std::size_t nOpp = 0;
   bool oppDistinct = true;
+  bool lockedOpposite = false;
   for (const RingFace& r : RU)
   {
     const std::int32_t a = corner(3 * r.f + (r.k + 1) % 3);
@@ -224,6 +225,10 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
       if (nOpp == 1 && opp[0] == o)
       {
         oppDistinct = false;
+      }
+      if (V[o].flags & kLocked)
+      {
+        lockedOpposite = true;
       }
       ++nOpp;
       ++shared;
@@ -305,6 +310,42 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
       std::size_t faces = 0;
       walk(opp[0], [&](std::int32_t, std::int32_t, std::int32_t) { ++faces; });
       if (faces <= 1)
+      {
+        return Topology;
+      }
+    }
+  }
+  // A locked vertex never disappears, whatever the safeguards (without them a collapse may
+  // remove the last faces of a vertex): neither the survivor, when every face of u and w is one
+  // of the faces removed, nor a vertex opposite the edge all of whose faces go with it.
+  if (((V[u].flags | V[w].flags) & kLocked) && RU.size() + RW.size() == 2 * shared)
+  {
+    return Topology;
+  }
+  if (lockedOpposite)
+  {
+    for (const RingFace& r : RU)
+    {
+      const std::int32_t a = corner(3 * r.f + (r.k + 1) % 3);
+      const std::int32_t b = corner(3 * r.f + (r.k + 2) % 3);
+      const std::int32_t o = a == w ? b : b == w ? a : -1;
+      if (o < 0 || !(V[o].flags & kLocked))
+      {
+        continue;
+      }
+      std::size_t removed = 0;
+      for (const RingFace& q : RU)
+      {
+        const std::int32_t qa = corner(3 * q.f + (q.k + 1) % 3);
+        const std::int32_t qb = corner(3 * q.f + (q.k + 2) % 3);
+        if ((qa == w && qb == o) || (qb == w && qa == o))
+        {
+          ++removed;
+        }
+      }
+      std::size_t faces = 0;
+      walk(o, [&](std::int32_t, std::int32_t, std::int32_t) { ++faces; });
+      if (faces <= removed)
       {
         return Topology;
       }

@@ -309,6 +309,51 @@ TEST(Decimate, AllLockedGivesInputBack)
   }
 }
 
+// A locked vertex never disappears, whatever the safeguards: without them a collapse may remove
+// every face of a vertex, here the apex of a lone triangle and of a fin on a grid edge (found by
+// fuzzing: both vanished unless both safeguards were on).
+TEST(Decimate, LockedVerticesNeverDisappear)
+{
+  TriangleMesh tri;
+  tri.points = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0) };
+  tri.triangles = { { 0, 1, 2 } };
+  TriangleMesh fin = umtest::grid(4, 4, 1.0, 1.0, [](double, double) { return 0.0; });
+  const um::Tri t = fin.triangles[10];
+  fin.points.push_back(0.5 * (fin.points[t[0]] + fin.points[t[1]]) + Vec3(0, 0, 0.3));
+  fin.triangles.push_back({ t[0], t[1], static_cast<std::int32_t>(fin.points.size() - 1) });
+  for (const TriangleMesh* m : { &tri, &fin })
+    for (const bool manifold : { false, true })
+      for (const bool topology : { false, true })
+        for (const bool byFeature : { false, true })
+        {
+          SCOPED_TRACE(std::string(m == &tri ? "triangle" : "grid with fin") +
+            (manifold ? ", preventNonManifold" : "") + (topology ? ", preserveTopology" : "") +
+            (byFeature ? ", feature mask with Lock" : ", lockedMask"));
+          const std::size_t apex = m->points.size() - 1;
+          std::vector<std::uint8_t> mask(m->points.size(), 0);
+          mask[apex] = 1;
+          DecimateOptions opt;
+          opt.targetFaces = 0;
+          opt.preventNonManifold = manifold;
+          opt.preserveTopology = topology;
+          if (byFeature)
+          {
+            opt.featureMask = mask;
+            opt.penalty = um::FeaturePenalty::Lock;
+          }
+          else
+          {
+            opt.lockedMask = mask;
+          }
+          const DecimateResult r = um::decimate(*m, opt);
+          bool kept = false;
+          for (const Vec3& p : r.mesh.points)
+            kept = kept || samePoint(p, m->points[apex]);
+          EXPECT_TRUE(kept);
+          EXPECT_FALSE(r.mesh.triangles.empty());
+        }
+}
+
 TEST(Decimate, LockedVerticesSurvive)
 {
   std::mt19937 rng(7);
