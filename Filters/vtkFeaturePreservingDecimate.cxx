@@ -136,6 +136,7 @@ int vtkFeaturePreservingDecimate::RequestData(
   options.preventNonManifold = this->PreventNonManifold;
   options.maxNormalDeviationDeg = this->MaximumNormalDeviation;
   options.minTriangleQuality = this->MinimumTriangleQuality;
+  options.maxValence = this->MaximumValence;
   options.boundaryConstraints = this->BoundaryConstraints;
   options.boundaryWeight = this->BoundaryWeight;
   options.lockBoundary = this->LockBoundary;
@@ -209,6 +210,7 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PreventNonManifold: " << this->PreventNonManifold << "\n";
   os << indent << "MaximumNormalDeviation: " << this->MaximumNormalDeviation << "\n";
   os << indent << "MinimumTriangleQuality: " << this->MinimumTriangleQuality << "\n";
+  os << indent << "MaximumValence: " << this->MaximumValence << "\n";
   os << indent << "BoundaryConstraints: " << this->BoundaryConstraints << "\n";
   os << indent << "BoundaryWeight: " << this->BoundaryWeight << "\n";
   os << indent << "LockBoundary: " << this->LockBoundary << "\n";

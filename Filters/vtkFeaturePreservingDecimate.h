@@ -188,6 +188,17 @@ public:
 
   ///@{
   /**
+   * Refuse collapses after which the merged vertex would have more than this many faces
+   * (0: no limit). A guard against degenerate input (many points at one position), where one
+   * vertex would otherwise swallow all the others and the decimation take quadratic time.
+   * Default 64; building meshes do not reach it.
+   */
+  vtkSetClampMacro(MaximumValence, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaximumValence, int);
+  ///@}
+
+  ///@{
+  /**
    * Add constraint planes along boundary edges (weight BoundaryWeight) so that boundaries keep
    * their shape. Default on, weight 1000.
    */
@@ -261,6 +272,7 @@ protected:
   bool PreventNonManifold = true;
   double MaximumNormalDeviation = 60.0;
   double MinimumTriangleQuality = 0.05;
+  int MaximumValence = 64;
   bool BoundaryConstraints = true;
   double BoundaryWeight = 1000.0;
   bool LockBoundary = false;

@@ -222,6 +222,10 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Refuse collapses creating triangles of quality below this (4 sqrt(3) area / sum of squared edges: 1 equilateral, 0 degenerate). 0: off.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumValence" label="Maximum Valence" command="SetMaximumValence" number_of_elements="1" default_values="64" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Refuse collapses after which a vertex would have more faces than this (a guard against degenerate input, e.g. many points at one position, which would otherwise take quadratic time). 0: no limit.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="BoundaryConstraints" label="Boundary Constraints" command="SetBoundaryConstraints" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Add constraint planes along boundary edges so that boundaries keep their shape.</Documentation>

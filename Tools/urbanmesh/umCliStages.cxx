@@ -140,6 +140,8 @@ void addDecimateOptions(Options& o)
       "refuse collapses rotating a face normal more (0: off)")
     .add("min-quality", "Q", fmt(d->GetMinimumTriangleQuality()),
       "refuse collapses making a triangle of lower quality (0: off)")
+    .add("max-valence", "N", std::to_string(d->GetMaximumValence()),
+      "refuse collapses leaving a vertex with more faces (0: no limit)")
     .add("area-weighting", "A", fmt(d->GetAreaWeighting()),
       "share of a face's quadric weight given by its area, the rest by the mean area, in [0,1]")
     .add("boundary-weight", "W", fmt(d->GetBoundaryWeight()), "weight of boundary constraint planes")
@@ -265,6 +267,7 @@ void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
   }
   f->SetMaximumNormalDeviation(o.number("max-normal-deviation", 0.0, 180.0));
   f->SetMinimumTriangleQuality(o.number("min-quality", 0.0, 1.0));
+  f->SetMaximumValence(o.integer("max-valence", 0, 1 << 30));
   f->SetAreaWeighting(o.number("area-weighting", 0.0, 1.0));
   f->SetBoundaryWeight(o.number("boundary-weight", 0.0, 1e300));
   f->SetBoundaryConstraints(!o.isSet("no-boundary-constraints"));

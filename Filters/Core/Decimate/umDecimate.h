@@ -110,6 +110,13 @@ struct DecimateOptions
   /// neighbourhood's worst triangle worse once below the limit, and slivers of the input can
   /// still be collapsed away). <= 0 turns it off.
   double minTriangleQuality = 0.05;
+  /// Reject collapses after which the merged vertex would have more than this many faces
+  /// (0: no limit). A guard against degenerate input rather than a quality bound: where many
+  /// points sit at one position every collapse there costs 0, one vertex swallows them all and
+  /// each collapse next to it re-checks its growing ring, in quadratic time (a 20k-face sphere
+  /// with all its points at one place: 8 s without a limit, 0.25 s with 64). On the benchmark's
+  /// Poisson meshes (10% and 3%) no collapse reaches 32 faces: the limit changes nothing there.
+  int maxValence = 64;
   /// Add, for every boundary edge, the quadric of the plane through the edge perpendicular to
   /// its face, weighted by boundaryWeight times the squared edge length (an area, like the face
   /// weights), so boundaries stay in place.
@@ -172,9 +179,10 @@ struct DecimateResult
   /// Collapses rejected by the safety checks, by reason (a rejected pair is retried after its
   /// neighbourhood changes or in a refresh pass, so the same pair may count more than once).
   std::size_t rejectedLink = 0;     ///< preventNonManifold
-  std::size_t rejectedTopology = 0; ///< preserveTopology
+  std::size_t rejectedTopology = 0; ///< preserveTopology, or a locked vertex would vanish
   std::size_t rejectedNormal = 0;   ///< maxNormalDeviationDeg
   std::size_t rejectedQuality = 0;  ///< minTriangleQuality
+  std::size_t rejectedValence = 0;  ///< maxValence
   /// True when the queue ran out (or maxError stopped it) before the face target was reached.
   bool targetNotReached = false;
   /// Number of refresh passes (all costs recomputed after the queue ran dry with blocked pairs).

@@ -276,6 +276,11 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
     return Link; // not an edge any more (cannot happen with consistent bookkeeping)
   }
   SharedFaces = shared;
+  if (Opt.maxValence > 0 &&
+    RU.size() + RW.size() - 2 * shared > static_cast<std::size_t>(Opt.maxValence))
+  {
+    return Valence;
+  }
   const bool uBoundary = nu != RU.size();
   const bool wBoundary = nw != RW.size();
   if (Opt.preventNonManifold)

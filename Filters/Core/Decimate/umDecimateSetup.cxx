@@ -100,6 +100,10 @@ void Decimator::validateInput()
   {
     throw Error("decimate: areaWeighting must be in [0,1]");
   }
+  if (Opt.maxValence < 0)
+  {
+    throw Error("decimate: maxValence must be >= 0 (0: no limit)");
+  }
   if (!std::isfinite(Opt.penaltyScale) || !std::isfinite(Opt.featureWeight) ||
     !std::isfinite(Opt.boundaryWeight) || Opt.boundaryWeight < 0 || Opt.featureWeight < 0)
   {

@@ -71,7 +71,8 @@ private:
     Link,
     Topology,
     Normal,
-    Quality
+    Quality,
+    Valence
   };
 
   // ---- topology helpers
@@ -401,6 +402,9 @@ private:
         break;
       case Quality:
         ++Res.rejectedQuality;
+        break;
+      case Valence:
+        ++Res.rejectedValence;
         break;
       default:
         break;

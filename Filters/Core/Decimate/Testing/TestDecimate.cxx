@@ -354,6 +354,34 @@ TEST(Decimate, LockedVerticesNeverDisappear)
         }
 }
 
+// Every point at one position: every collapse costs 0 and, without a valence limit, one vertex
+// swallowed the others, each collapse next to it re-checking its growing ring (quadratic time,
+// found by fuzzing: 8 s for 20k faces). The limit holds on the output, and the decimation still
+// reaches its target with a valid mesh.
+TEST(Decimate, CoincidentPointsKeepValenceBounded)
+{
+  TriangleMesh s = umtest::icosphere(4); // 5120 faces
+  for (Vec3& p : s.points)
+    p = Vec3(0.3, 0.2, 0.1);
+  for (const int limit : { 64, 16 })
+  {
+    SCOPED_TRACE("maxValence " + std::to_string(limit));
+    DecimateOptions opt;
+    opt.targetReduction = 0.9;
+    opt.maxValence = limit;
+    const DecimateResult r = um::decimate(s, opt);
+    EXPECT_FALSE(r.targetNotReached);
+    EXPECT_GT(r.rejectedValence, 0u);
+    std::vector<int> faces(r.mesh.points.size(), 0);
+    for (const auto& t : r.mesh.triangles)
+      for (const std::int32_t v : t)
+        ++faces[v];
+    EXPECT_LE(*std::max_element(faces.begin(), faces.end()), limit);
+    const auto st = umtest::edgeStats(r.mesh);
+    EXPECT_EQ(st.nonManifold, 0u);
+  }
+}
+
 TEST(Decimate, LockedVerticesSurvive)
 {
   std::mt19937 rng(7);
@@ -710,6 +738,11 @@ TEST(Decimate, BadInputThrows)
   TriangleMesh inf = m;
   inf.points[1].x() = std::numeric_limits<double>::infinity();
   EXPECT_THROW(um::decimate(inf, opt), um::Error);
+  {
+    DecimateOptions negative;
+    negative.maxValence = -1;
+    EXPECT_THROW(um::decimate(m, negative), um::Error);
+  }
   TriangleMesh bad = m;
   bad.triangles[2][1] = static_cast<std::int32_t>(m.points.size());
   EXPECT_THROW(um::decimate(bad, opt), um::Error);
