@@ -36,18 +36,13 @@ void Decimator::buildOutput()
     },
     Opt.threads, grain);
   // Output points in the order of the input index of their working vertex.
-  std::vector<std::int32_t> order; // working vertex of each output point
-  {
-    std::vector<std::int32_t> inv(In.points.size(), -1);
-    parallelFor(
-      NV, [&](std::size_t v) { inv[Orig[v]] = static_cast<std::int32_t>(v); }, Opt.threads,
-      grain);
-    packIndices(
-      inv.size(), grain, [&](std::size_t i) { return inv[i] >= 0 && map[inv[i]] == 0; }, order,
-      Opt.threads);
-    parallelFor(
-      order.size(), [&](std::size_t i) { order[i] = inv[order[i]]; }, Opt.threads, grain);
-  }
+  std::vector<std::int32_t> inv(In.points.size(), -1);
+  parallelFor(
+    NV, [&](std::size_t v) { inv[Orig[v]] = static_cast<std::int32_t>(v); }, Opt.threads, grain);
+  std::vector<std::int32_t> order; // input indices of the output points
+  packIndices(
+    inv.size(), grain, [&](std::size_t i) { return inv[i] >= 0 && map[inv[i]] == 0; }, order,
+    Opt.threads);
   const std::size_t n = order.size();
   TriangleMesh& out = Res.mesh;
   out.points.resize(n);
@@ -58,7 +53,7 @@ void Decimator::buildOutput()
     n,
     [&](std::size_t i)
     {
-      const std::int32_t v = order[i];
+      const std::int32_t v = inv[order[i]];
       map[v] = static_cast<std::int32_t>(i);
       const bool original = SrcA[v] == SrcB[v] && SrcT[v] == 0.f;
       out.points[i] = original ? In.points[SrcA[v]] : Vec3(V[v].p + Center);
