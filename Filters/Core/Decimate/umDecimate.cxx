@@ -17,69 +17,67 @@ namespace detail
 {
 void Decimator::buildOutput()
 {
-  // Parallel in fixed chunks; every list is packed in index order, so the output does not
-  // depend on the threads.
-  const std::size_t grain = 16384;
-  // Referenced working vertices (0 in map), and the triangles kept: live, no repeated corner.
   std::vector<std::int32_t> map(NV, -1);
-  parallelFor(
-    NF,
-    [&](std::size_t f)
+  for (std::size_t f = 0; f < NF; ++f)
+  {
+    if (dead(f))
     {
-      if (!dead(static_cast<std::int32_t>(f)))
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          relaxedStore(map[F[f].v[k]], 0);
-        }
-      }
-    },
-    Opt.threads, grain);
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      map[corner(3 * f + k)] = 0;
+    }
+  }
   // Output points in the order of the input index of their working vertex.
-  std::vector<std::int32_t> inv(In.points.size(), -1);
-  parallelFor(
-    NV, [&](std::size_t v) { inv[Orig[v]] = static_cast<std::int32_t>(v); }, Opt.threads, grain);
-  std::vector<std::int32_t> order; // input indices of the output points
-  packIndices(
-    inv.size(), grain, [&](std::size_t i) { return inv[i] >= 0 && map[inv[i]] == 0; }, order,
-    Opt.threads);
-  const std::size_t n = order.size();
+  std::int32_t n = 0;
+  {
+    std::vector<std::int32_t> inv(In.points.size(), -1);
+    for (std::size_t v = 0; v < NV; ++v)
+    {
+      inv[Orig[v]] = static_cast<std::int32_t>(v);
+    }
+    for (const std::int32_t v : inv)
+    {
+      if (v >= 0 && map[v] == 0)
+      {
+        map[v] = n++;
+      }
+    }
+  }
   TriangleMesh& out = Res.mesh;
   out.points.resize(n);
   Res.sourceA.resize(n);
   Res.sourceB.resize(n);
   Res.sourceT.resize(n);
-  parallelFor(
-    n,
-    [&](std::size_t i)
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    const std::int32_t i = map[v];
+    if (i < 0)
     {
-      const std::int32_t v = inv[order[i]];
-      map[v] = static_cast<std::int32_t>(i);
-      const bool original = SrcA[v] == SrcB[v] && SrcT[v] == 0.f;
-      out.points[i] = original ? In.points[SrcA[v]] : Vec3(V[v].p + Center);
-      Res.sourceA[i] = SrcA[v];
-      Res.sourceB[i] = SrcB[v];
-      Res.sourceT[i] = SrcT[v];
-    },
-    Opt.threads, grain);
-  std::vector<std::int32_t> kept;
-  packIndices(
-    NF, grain,
-    [&](std::size_t f)
+      continue;
+    }
+    const bool original = SrcA[v] == SrcB[v] && SrcT[v] == 0.f;
+    out.points[i] = original ? In.points[SrcA[v]] : Vec3(V[v].p + Center);
+    Res.sourceA[i] = SrcA[v];
+    Res.sourceB[i] = SrcB[v];
+    Res.sourceT[i] = SrcT[v];
+  }
+  out.triangles.clear();
+  out.triangles.reserve(LiveFaces);
+  for (std::size_t f = 0; f < NF; ++f)
+  {
+    if (dead(f))
     {
-      const Face& fc = F[f];
-      return fc.v[0] >= 0 && fc.v[0] != fc.v[1] && fc.v[1] != fc.v[2] && fc.v[0] != fc.v[2];
-    },
-    kept, Opt.threads);
-  out.triangles.resize(kept.size());
-  parallelFor(
-    kept.size(),
-    [&](std::size_t i)
+      continue;
+    }
+    const Tri t{ map[corner(3 * f)], map[corner(3 * f + 1)], map[corner(3 * f + 2)] };
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
     {
-      const Face& fc = F[kept[i]];
-      out.triangles[i] = Tri{ map[fc.v[0]], map[fc.v[1]], map[fc.v[2]] };
-    },
-    Opt.threads, grain);
+      continue;
+    }
+    out.triangles.push_back(t);
+  }
 }
 
 // Number of ranges of the parallel phase; <= 1: no parallel phase.

@@ -11,34 +11,6 @@ namespace um
 namespace detail
 {
 
-// move(j) moves record from(j) to j, for j in [0, n), where from() is increasing and from(j) >= j:
-// in place, so a record may only be written once every record that moves from there has been
-// read. The moves of j in [jb, je) with je <= from(jb) read at from(jb) or above and write below
-// je: they are independent, and run in parallel; blocks go in increasing order. With a fifth of
-// the records alive the gaps, and so the blocks, grow geometrically. The result is that of the
-// moves one by one in increasing order, whatever the threads.
-template <class Move, class From>
-void Decimator::moveDown(std::size_t n, Move&& move, From&& from)
-{
-  std::size_t jb = 0;
-  while (jb < n)
-  {
-    const std::size_t je = from(jb) > jb ? std::min(n, from(jb)) : jb + 1;
-    if (je - jb < 4096)
-    {
-      for (std::size_t j = jb; j < je; ++j)
-      {
-        move(j);
-      }
-    }
-    else
-    {
-      parallelFor(je - jb, [&](std::size_t i) { move(jb + i); }, Opt.threads, 4096);
-    }
-    jb = je;
-  }
-}
-
 // After round 1 only about a fifth of the vertex and face records are alive, one in five: round
 // 2 and the serial pass then touch a new cache line for nearly every record they read. The live
 // records are moved to the front, in their order, so every comparison of indices (the
@@ -58,32 +30,28 @@ void Decimator::compact()
   parallelFor(
     nv, [&](std::size_t i) { HPos[liveV[i]] = static_cast<std::int32_t>(i); }, Opt.threads,
     16384);
-  moveDown(
-    nf,
-    [&](std::size_t j)
+  // Serial moves in increasing order: a record only moves down, onto one already moved or
+  // dead (a parallel in-place move could overwrite a record another thread has yet to read).
+  for (std::size_t j = 0; j < nf; ++j)
+  {
+    Face fc = F[liveF[j]];
+    for (int k = 0; k < 3; ++k)
     {
-      Face fc = F[liveF[j]];
-      for (int k = 0; k < 3; ++k)
-      {
-        fc.v[k] = HPos[fc.v[k]];
-      }
-      F[j] = fc;
-    },
-    [&](std::size_t j) { return static_cast<std::size_t>(liveF[j]); });
-  moveDown(
-    nv,
-    [&](std::size_t i)
-    {
-      const auto v = static_cast<std::size_t>(liveV[i]);
-      Vertex x = V[v];
-      x.partner = x.partner >= 0 ? HPos[x.partner] : -1; // -1 as well for a dead partner
-      V[i] = x;
-      SrcA[i] = SrcA[v];
-      SrcB[i] = SrcB[v];
-      SrcT[i] = SrcT[v];
-      Orig[i] = Orig[v];
-    },
-    [&](std::size_t i) { return static_cast<std::size_t>(liveV[i]); });
+      fc.v[k] = HPos[fc.v[k]];
+    }
+    F[j] = fc;
+  }
+  for (std::size_t i = 0; i < nv; ++i)
+  {
+    const auto v = static_cast<std::size_t>(liveV[i]);
+    Vertex x = V[v];
+    x.partner = x.partner >= 0 ? HPos[x.partner] : -1; // -1 as well for a dead partner
+    V[i] = x;
+    SrcA[i] = SrcA[v];
+    SrcB[i] = SrcB[v];
+    SrcT[i] = SrcT[v];
+    Orig[i] = Orig[v];
+  }
   NV = nv;
   NF = nf;
   const int nt = resolveThreads(Opt.threads);

@@ -381,8 +381,6 @@ private:
   void refreshCosts(bool onlyBlocked);
   void buildQueue();
   void compact();
-  template <class Move, class From>
-  void moveDown(std::size_t n, Move&& move, From&& from);
   ScratchVec<float> cheapestKeys() const;
   Reason check(std::int32_t u, std::int32_t w, const Vec3& p);
   void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
