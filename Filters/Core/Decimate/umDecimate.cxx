@@ -389,10 +389,12 @@ DecimateResult Decimator::run()
   bool stoppedByError = false;
   parallelPhase(target, partitions);
   const auto tPar = std::chrono::steady_clock::now();
+  // The lanes may remove a few faces more than asked (2 per collapse): clamped, as in the loop.
   reportProgress(Opt.progress,
     0.1 +
       0.85 *
-        (ProgRemove ? double(ProgStart - std::min(ProgStart, LiveFaces)) / double(ProgRemove)
+        (ProgRemove ? std::min(1.0,
+                        double(ProgStart - std::min(ProgStart, LiveFaces)) / double(ProgRemove))
                     : 1.0));
   for (int pass = 0;; ++pass)
   {

@@ -382,6 +382,32 @@ TEST(Decimate, CoincidentPointsKeepValenceBounded)
   }
 }
 
+// Progress stays in [0,1] even when the parallel phase overshoots a target close to the input
+// size (found by fuzzing: 1.1625 was reported for 12 faces to remove of 2450 with 8 ranges).
+TEST(Decimate, ProgressStaysInRange)
+{
+  const TriangleMesh g =
+    umtest::grid(36, 36, 1.0, 1.0, [](double x, double y) { return 0.01 * (x * x - y); });
+  for (const int remove : { 12, 200 })
+  {
+    DecimateOptions opt;
+    opt.targetFaces = static_cast<long long>(g.triangles.size()) - remove;
+    opt.partitions = 8;
+    opt.threads = 1;
+    double lo = 1, hi = 0;
+    opt.progress = [&](double f)
+    {
+      lo = std::min(lo, f);
+      hi = std::max(hi, f);
+      return true;
+    };
+    um::decimate(g, opt);
+    EXPECT_GE(lo, 0.0);
+    EXPECT_LE(hi, 1.0);
+    EXPECT_EQ(hi, 1.0);
+  }
+}
+
 TEST(Decimate, LockedVerticesSurvive)
 {
   std::mt19937 rng(7);
