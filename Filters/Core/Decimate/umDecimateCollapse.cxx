@@ -128,19 +128,7 @@ void Decimator::bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const
 // Sets the cached cost of the pair (u,w) to inf in the faces around u.
 void Decimator::blockPair(std::int32_t u, std::int32_t w)
 {
-  walk(u,
-    [&](std::int32_t, std::int32_t f, std::int32_t k)
-    {
-      Face& fc = F[f];
-      if (fc.v[(k + 1) % 3] == w)
-      {
-        fc.cost[k] = std::numeric_limits<float>::infinity();
-      }
-      else if (fc.v[(k + 2) % 3] == w)
-      {
-        fc.cost[(k + 2) % 3] = std::numeric_limits<float>::infinity();
-      }
-    });
+  walk(u, [&](std::int32_t, std::int32_t f, std::int32_t k) { blockSlot(F[f], k, w); });
 }
 
 // Full re-evaluation of the cheapest pair of v (from the cache).
@@ -522,10 +510,7 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
   for (std::uint32_t i = 0; i < nn; ++i)
   {
     const std::int32_t x = Nbrs[i];
-    Vec3 q;
-    double raw;
-    evalPair(u, x, q, &raw);
-    NbrRaw[i] = static_cast<float>(raw);
+    NbrRaw[i] = pairCost(u, x);
     if (HPos[x] >= 0)
     {
       __builtin_prefetch(&H[HPos[x]]);
@@ -563,12 +548,10 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
           return;
         }
         V[x].mark = seen;
-        Vec3 q;
-        double raw;
-        evalPair(u, x, q, &raw);
-        setVirtualCost(e, static_cast<float>(raw));
+        const float c = pairCost(u, x);
+        setVirtualCost(e, c);
         VNbrs.push_back(x);
-        VNbrRaw.push_back(static_cast<float>(raw));
+        VNbrRaw.push_back(c);
       });
   }
   // Neighbours take the new pair if cheaper, or re-evaluate (from the cache) when their
@@ -698,15 +681,7 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
       countReject(r);
       for (const RingFace& rf : RU)
       {
-        Face& fc = F[rf.f];
-        if (fc.v[(rf.k + 1) % 3] == w)
-        {
-          fc.cost[rf.k] = std::numeric_limits<float>::infinity();
-        }
-        else if (fc.v[(rf.k + 2) % 3] == w)
-        {
-          fc.cost[(rf.k + 2) % 3] = std::numeric_limits<float>::infinity();
-        }
+        blockSlot(F[rf.f], rf.k, w);
       }
       if (Virtual)
       {

@@ -367,7 +367,7 @@ bool Decimator::closedFan(std::int32_t v) const
 bool Decimator::markBoundary(std::int32_t v, std::vector<std::pair<std::int32_t, std::int32_t>>& cnt,
   std::vector<std::int32_t>& cntN)
 {
-  const bool boundary = Opt.boundaryConstraints && Opt.boundaryWeight > 0;
+  const bool boundary = boundaryPlanes();
   Quadric& Q = V[v].q;
   cnt.clear(); // (neighbour, face)
   cntN.clear();
@@ -431,8 +431,6 @@ bool Decimator::markBoundary(std::int32_t v, std::vector<std::pair<std::int32_t,
 
 void Decimator::computeQuadrics()
 {
-  const bool boundary = Opt.boundaryConstraints && Opt.boundaryWeight > 0;
-  const bool lockB = Opt.lockBoundary;
   // Face weight wA * area + wU, see DecimateOptions::areaWeighting.
   const double wA = Opt.areaWeighting;
   const double wU = (1.0 - wA) * MeanFaceArea;
@@ -482,7 +480,7 @@ void Decimator::computeQuadrics()
   // Boundary vertices (an edge with one face): their flags and constraint planes. Without
   // virtual pairs this is done by initialCosts(), whose ring walks find the candidates; the
   // virtual pairs are chosen before the costs and need the boundary locks.
-  if ((!boundary && !lockB) || !Virtual)
+  if (!searchBoundary() || !Virtual)
   {
     return;
   }
@@ -633,10 +631,7 @@ void Decimator::virtualCosts()
           {
             if (x > v)
             {
-              Vec3 p;
-              double raw;
-              evalPair(v, x, p, &raw);
-              setVirtualCost(ve, static_cast<float>(raw));
+              setVirtualCost(ve, pairCost(v, x));
             }
           });
       }
@@ -660,7 +655,7 @@ void Decimator::initialCosts(bool withQueue)
   //    pair are written by one vertex only, so the result does not depend on the threads).
   //    The same walks find the candidates of the boundary search when computeQuadrics() left
   //    it (no virtual pairs): vertices whose fan is not closed (FanCheck).
-  const bool findBoundary = (Opt.lockBoundary || (Opt.boundaryConstraints && Opt.boundaryWeight > 0)) && !Virtual;
+  const bool findBoundary = searchBoundary() && !Virtual;
   const std::size_t costGrain = 2048;
   std::vector<std::vector<std::int32_t>> open(findBoundary ? chunkCount(NV, costGrain) : 0);
   parallelChunks(
@@ -683,10 +678,7 @@ void Decimator::initialCosts(bool withQueue)
               return d.second;
             }
           }
-          Vec3 p;
-          double raw;
-          evalPair(v, x, p, &raw);
-          const float c = static_cast<float>(raw);
+          const float c = pairCost(v, x);
           done.emplace_back(x, c);
           vMin = std::min(vMin, c);
           atomicMin(HPos[x], floatBits(c));
@@ -825,13 +817,6 @@ void Decimator::boundaryAfterCosts(const std::vector<std::int32_t>& candidates)
     [&](std::size_t i)
     {
       const std::int32_t v = B[i];
-      const auto cost = [&](std::int32_t x)
-      {
-        Vec3 p;
-        double raw;
-        evalPair(v, x, p, &raw);
-        return static_cast<float>(raw);
-      };
       walkConst(v,
         [&](std::int32_t, std::int32_t f, std::int32_t k)
         {
@@ -839,11 +824,11 @@ void Decimator::boundaryAfterCosts(const std::vector<std::int32_t>& candidates)
           const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
           if (!(V[xn].flags & kBoundary) || v < xn)
           {
-            fc.cost[k] = cost(xn);
+            fc.cost[k] = pairCost(v, xn);
           }
           if (!(V[xp].flags & kBoundary) || v < xp)
           {
-            fc.cost[(k + 2) % 3] = cost(xp);
+            fc.cost[(k + 2) % 3] = pairCost(v, xp);
           }
         });
     },
@@ -908,10 +893,7 @@ void Decimator::refreshCosts(bool onlyBlocked)
         {
           continue;
         }
-        Vec3 p;
-        double raw;
-        evalPair(fc.v[k], fc.v[(k + 1) % 3], p, &raw);
-        fc.cost[k] = static_cast<float>(raw);
+        fc.cost[k] = pairCost(fc.v[k], fc.v[(k + 1) % 3]);
       }
     },
     Opt.threads, 4096);

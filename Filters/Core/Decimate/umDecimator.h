@@ -248,6 +248,18 @@ private:
     }
     return raw;
   }
+  // The unpenalised cost of (a,b) as the slots cache it (float).
+  float pairCost(std::int32_t a, std::int32_t b) const
+  {
+    Vec3 p;
+    double raw;
+    evalPair(a, b, p, &raw);
+    return static_cast<float>(raw);
+  }
+  // Whether the input's boundary is searched (constraint planes or locks), and whether the
+  // boundary vertices get constraint planes.
+  bool boundaryPlanes() const { return Opt.boundaryConstraints && Opt.boundaryWeight > 0; }
+  bool searchBoundary() const { return boundaryPlanes() || Opt.lockBoundary; }
   // Queue key of the pair (a,b) from its cached unpenalised cost.
   float keyOf(float raw, std::int32_t a, std::int32_t b) const
   {
@@ -363,6 +375,18 @@ private:
   void initialCosts(bool withQueue);
   void recompute(std::int32_t v);
   void blockPair(std::int32_t u, std::int32_t w);
+  // In face fc, whose corner k is one end of a pair, the slot of the pair with w set to inf.
+  static void blockSlot(Face& fc, std::int32_t k, std::int32_t w)
+  {
+    if (fc.v[(k + 1) % 3] == w)
+    {
+      fc.cost[k] = std::numeric_limits<float>::infinity();
+    }
+    else if (fc.v[(k + 2) % 3] == w)
+    {
+      fc.cost[(k + 2) % 3] = std::numeric_limits<float>::infinity();
+    }
+  }
   void bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const;
   void considerCorner(
     std::int32_t v, const Face& fc, std::int32_t k, float& bk, std::int32_t& bp) const;
