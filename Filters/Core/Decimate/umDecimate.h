@@ -329,6 +329,10 @@ struct DecimateResult
 ///      normal 90 instead of the defaults); with the default area weighting it is still below
 ///      vtkQuadricDecimation's (0.3% at 10% and 1.0% at 3% of the faces on the 1.485M mesh,
 ///      6% and 7% on the 412k one), which creates non-manifold edges and flips.
+///      A tiny triangle inside a fan of slivers at the precision of the input coordinates can
+///      survive: on the 1.485M Poisson mesh one of 1.2e-8 m2 (edges 0.1-0.26 mm, one float step
+///      of its coordinates) is kept at 10% and at 3%, since each collapse of its edges would make
+///      the worst sliver around it worse (quality) or turn one over (normal check).
 DecimateResult decimate(const TriangleMesh& input, const DecimateOptions& options);
 
 /// Same as above, for a caller that no longer needs its mesh: the input's triangle list is freed
