@@ -422,10 +422,14 @@ def main():
                         log("  %s %d%% %s repeat FAILED: %s" % (mname, frac * 100, m, err))
                         continue
                     r0["secs_runs"].append(rec["secs"])
+                    if "decimate_s" in rec:
+                        r0.setdefault("decimate_runs", [r0["decimate_s"]]).append(rec["decimate_s"])
                     log("  %-8s %4.0f%% repeat %d: %7.2f s" % (m, frac * 100, i + 1, rec["secs"]))
             for r in rows:
                 if r["mesh"] == mname and r["frac"] == frac and len(r["secs_runs"]) > 1:
                     r["secs"] = statistics.median(r["secs_runs"])
+                    if "decimate_runs" in r:
+                        r["decimate_s"] = statistics.median(r["decimate_runs"])
         del q
 
     # ratios
@@ -476,8 +480,11 @@ def main():
                 ", ".join("%.2f" % x for x in r["secs_runs"])))
     for r in rows:
         if "features_s" in r:
-            extra.append("um+feat %s %d%%: features %.2f s + decimation %.2f s, %d feature points" % (
-                r["mesh"], round(r["frac"] * 100), r["features_s"], r["decimate_s"], r["feature_points"]))
+            runs = r.get("decimate_runs", [])
+            extra.append("um+feat %s %d%%: features %.2f s (first run) + decimation %.2f s%s, %d feature points" % (
+                r["mesh"], round(r["frac"] * 100), r["features_s"], r["decimate_s"],
+                " (median of %s)" % ", ".join("%.2f" % x for x in runs) if len(runs) > 1 else "",
+                r["feature_points"]))
         if "soup_was_mesh" in r and not r["soup_was_mesh"]:
             extra.append("%s %s %d%%: input soup was not a valid polygon mesh after repair: orient_polygon_soup "
                          "used (CGAL input %d faces; prep %.2f s)" % (r["method"], r["mesh"], round(r["frac"] * 100),

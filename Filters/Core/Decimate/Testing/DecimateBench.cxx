@@ -1,5 +1,7 @@
 // um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix] [--move] [--quality Q] [--normal DEG] [--boundary-weight W] [--partitions P] [--area-weighting A]
 //                   [--virtual-pairs D (also turns the link condition and topology check off)]
+//                   [--mask points.u8 (one byte per input point, non-zero: feature; the default
+//                    Additive penalty then applies, as with vtkStructureTensorFeatures' IsFeature)]
 // Decimates a mesh to the given fractions of its faces (default 0.10 and 0.03) and prints time,
 // peak RSS (VmHWM), face counts, non-manifold edges and orientation conflicts.
 #include "umDecimate.h"
@@ -11,6 +13,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include <ctime>
@@ -138,7 +141,7 @@ int main(int argc, char** argv)
     std::string(URBANMESH_SHARED_DEFAULT) + "/data/meshes/ahn3_02533_poisson_d11.ply";
   std::vector<double> keep;
   int threads = 0;
-  std::string outPrefix, evalPath;
+  std::string outPrefix, evalPath, maskPath;
   um::DecimateOptions base;
   bool moveInput = false, eval = true;
   for (int i = 1; i < argc; ++i)
@@ -165,6 +168,8 @@ int main(int argc, char** argv)
       moveInput = true; // hand decimate() a copy by rvalue, as the VTK filter does
     else if (a == "--area-weighting" && i + 1 < argc)
       base.areaWeighting = std::stod(argv[++i]);
+    else if (a == "--mask" && i + 1 < argc)
+      maskPath = argv[++i]; // one byte per input point, non-zero: feature (Additive penalty)
     else if (a == "--no-eval")
       eval = false; // timing and profiling of decimate() alone
     else if (a == "--eval" && i + 1 < argc)
@@ -192,6 +197,24 @@ int main(int argc, char** argv)
       std::printf("evaluating %s against the input\n", evalPath.c_str());
       evaluate(mesh, umtest::readPly(evalPath));
       return 0;
+    }
+    if (!maskPath.empty())
+    {
+      std::ifstream mf(maskPath, std::ios::binary);
+      base.featureMask.resize(mesh.points.size());
+      if (!mf.read(reinterpret_cast<char*>(base.featureMask.data()),
+            static_cast<std::streamsize>(base.featureMask.size())) ||
+        mf.peek() != std::ifstream::traits_type::eof())
+      {
+        throw std::runtime_error(maskPath + ": not one byte per input point (" +
+          std::to_string(mesh.points.size()) + ")");
+      }
+      std::size_t n = 0;
+      for (const std::uint8_t m : base.featureMask)
+      {
+        n += m != 0;
+      }
+      std::printf("feature mask %s: %zu feature points\n", maskPath.c_str(), n);
     }
     const auto in = umtest::edgeStats(mesh);
     std::printf(
