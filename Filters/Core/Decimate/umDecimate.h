@@ -230,8 +230,10 @@ struct DecimateResult
 ///   feed C (when every vertex is a feature, Current equals Input). Heap keys of penalised pairs
 ///   made with an earlier Penalty are lower bounds of their current key; when such a pair
 ///   reaches the top and its key with the current Penalty is larger, the vertex is re-keyed
-///   (its cheapest pair recomputed) and the queue is popped again instead of collapsing (at most
-///   once per vertex between two collapses). Unpenalised pairs are never re-keyed, so without a
+///   and the queue is popped again instead of collapsing (at most once per vertex between two
+///   collapses): a feature vertex (all of whose pairs are penalised, so all its keys moved
+///   alike) keeps its pair and takes the new key; any other vertex has its cheapest pair
+///   recomputed, since an unpenalised pair may now be cheaper. Unpenalised pairs are never re-keyed, so without a
 ///   feature mask (or with Input, Multiplicative, Lock) the decimation is unchanged. In the
 ///   parallel phase every partition tracks its own C and Penalty; the serial pass continues
 ///   from the maximum over the partitions (hence deterministic, independent of the threads).

@@ -666,11 +666,23 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
     if (Track && penalised && u != LastRekey &&
       keyOf(static_cast<float>(raw), u, w) > top.key)
     {
-      // Stale key (the penalty grew since it was made): bring u up to date (its cheapest pair
-      // may now be another one) and pop again. Unpenalised pairs never take this branch.
+      // Stale key (the penalty grew since it was made): bring u up to date and pop again.
+      // Unpenalised pairs never take this branch.
       LastRekey = u;
       ++StatRekey;
-      recompute(u);
+      if (V[u].flags & kFeature)
+      {
+        // Every pair of a feature vertex is penalised: a penalty step raises all its keys
+        // alike, so w stays its cheapest pair (but for float ties) and only the key moves.
+        // Nine in ten re-keys are of feature vertices (300k on the 412k mesh at 10%), and the
+        // ring walk of recompute() was most of their cost.
+        heapSet(u, keyOf(static_cast<float>(raw), u, w));
+      }
+      else
+      {
+        // Its cheapest pair may now be an unpenalised one.
+        recompute(u);
+      }
       continue;
     }
     const Reason r = check(u, w, p);
