@@ -226,17 +226,19 @@ struct DecimateResult
 ///   was chosen over 1/64 and 1/256, which lag the growing costs too much to protect anything
 ///   on the test sphere). The steps keep the re-keying below cheap: following M exactly made
 ///   every penalised key stale after every collapse (1.9M re-keys for 17k checks on the
-///   412k-face Poisson mesh at 10%, 0.12M with the steps; that decimation 2.6x faster). Penalised collapses do not
-///   feed C (when every vertex is a feature, Current equals Input). Heap keys of penalised pairs
-///   made with an earlier Penalty are lower bounds of their current key; when such a pair
-///   reaches the top and its key with the current Penalty is larger, the vertex is re-keyed
-///   and the queue is popped again instead of collapsing (at most once per vertex between two
-///   collapses): a feature vertex (all of whose pairs are penalised, so all its keys moved
-///   alike) keeps its pair and takes the new key; any other vertex has its cheapest pair
-///   recomputed, since an unpenalised pair may now be cheaper. Unpenalised pairs are never re-keyed, so without a
-///   feature mask (or with Input, Multiplicative, Lock) the decimation is unchanged. In the
-///   parallel phase every partition tracks its own C and Penalty; the serial pass continues
-///   from the maximum over the partitions (hence deterministic, independent of the threads).
+///   412k-face Poisson mesh at 10%, 0.12M with the steps; that decimation 2.6x faster; counted
+///   again with the IsFeature mask of vtkStructureTensorFeatures: 73k in the serial pass, 0.3M
+///   with the lanes of the parallel phase). Penalised collapses do not feed C (when every vertex is
+///   a feature, Current equals Input). Heap keys of penalised pairs made with an earlier Penalty
+///   are lower bounds of their current key; when such a pair reaches the top and its key with the
+///   current Penalty is larger, the vertex is re-keyed and the queue is popped again instead of
+///   collapsing (at most once per vertex between two collapses): a feature vertex (all of whose
+///   pairs are penalised, so all its keys moved alike) keeps its pair and takes the new key; any
+///   other vertex has its cheapest pair recomputed, since an unpenalised pair may now be cheaper.
+///   Unpenalised pairs are never re-keyed, so without a feature mask (or with Input,
+///   Multiplicative, Lock) the decimation is unchanged. In the parallel phase every partition
+///   tracks its own C and Penalty; the serial pass continues from the maximum over the partitions
+///   (hence deterministic, independent of the threads).
 ///   Measured on a UV sphere (vtkSphereSource 80x80, 12480 faces, half of the vertices marked
 ///   by x > 0) at 10%: marked/unmarked output vertices 385/241 at penaltyScale 1, 571/55 at 2
 ///   (Input: 306/320 at 1, 307/319 at 10; Multiplicative x10 about 2x; Lock cannot reach the

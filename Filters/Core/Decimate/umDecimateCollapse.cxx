@@ -674,8 +674,8 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
       {
         // Every pair of a feature vertex is penalised: a penalty step raises all its keys
         // alike, so w stays its cheapest pair (but for float ties) and only the key moves.
-        // Nine in ten re-keys are of feature vertices (300k on the 412k mesh at 10%), and the
-        // ring walk of recompute() was most of their cost.
+        // Nine in ten of the re-keys (300k on the 412k mesh at 10%, lanes and serial pass) are
+        // of feature vertices, and the ring walk of recompute() was most of their cost.
         heapSet(u, keyOf(static_cast<float>(raw), u, w));
       }
       else
