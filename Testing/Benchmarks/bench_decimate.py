@@ -500,6 +500,7 @@ def main():
                 if not u or not qd:
                     continue
                 g = ["%s %s %d%%:" % (key, mname, round(frac * 100))]
+                bpw = (u["peak_kb"] - u["rss_before_kb"]) * 1024.0 / u["in_faces"]
                 if key == "um+feat":
                     # The speed, memory and distance goals are set for plain QEM (no feature
                     # mask), the comparison vtkQD and CGAL can be held to; the penalty trades
@@ -509,22 +510,17 @@ def main():
                     g.append("(reference, the goals are for no feature mask) decimation alone %.1fx vtkQD, "
                              "with the features filter %.1fx; %.0f B/face above the loaded input, features "
                              "filter included; mean %.6f vs vtkQD %.6f;"
-                             % (qd["secs"] / u["decimate_s"], qd["secs"] / u["secs"],
-                                (u["peak_kb"] - u["rss_before_kb"]) * 1024.0 / u["in_faces"],
+                             % (qd["secs"] / u["decimate_s"], qd["secs"] / u["secs"], bpw,
                                 u["mean"], qd["mean"]))
-                    g.append("nm %d, flipped %d (%s)" % (u["nm_edges"], u["flipped"],
-                                                         "met" if u["nm_edges"] == 0 and u["flipped"] == 0 else "NOT met"))
-                    goals.append(" ".join(g))
-                    continue
-                sp = qd["secs"] / u["secs"]
-                g.append("speed %.1fx vtkQD (goal >= 10x: %s);" % (sp, "met" if sp >= 10 else "NOT met"))
-                bpf = u["peak_kb"] * 1024.0 / u["in_faces"]
-                bpw = (u["peak_kb"] - u["rss_before_kb"]) * 1024.0 / u["in_faces"]
-                g.append("%.0f B/face above the loaded input (goal <= 150: %s; whole process %.0f);"
-                         % (bpw, "met" if bpw <= 150 else "NOT met", bpf))
-                g.append("mean %.6f vs vtkQD %.6f (%s);" % (u["mean"], qd["mean"], "met" if u["mean"] <= qd["mean"] else "NOT met"))
-                if gh:
-                    g.append("max %.4f vs CGAL GH %.4f (%s);" % (u["max"], gh["max"], "met" if u["max"] <= gh["max"] else "NOT met"))
+                else:
+                    sp = qd["secs"] / u["secs"]
+                    g.append("speed %.1fx vtkQD (goal >= 10x: %s);" % (sp, "met" if sp >= 10 else "NOT met"))
+                    bpf = u["peak_kb"] * 1024.0 / u["in_faces"]
+                    g.append("%.0f B/face above the loaded input (goal <= 150: %s; whole process %.0f);"
+                             % (bpw, "met" if bpw <= 150 else "NOT met", bpf))
+                    g.append("mean %.6f vs vtkQD %.6f (%s);" % (u["mean"], qd["mean"], "met" if u["mean"] <= qd["mean"] else "NOT met"))
+                    if gh:
+                        g.append("max %.4f vs CGAL GH %.4f (%s);" % (u["max"], gh["max"], "met" if u["max"] <= gh["max"] else "NOT met"))
                 g.append("nm %d, flipped %d (%s)" % (u["nm_edges"], u["flipped"],
                                                      "met" if u["nm_edges"] == 0 and u["flipped"] == 0 else "NOT met"))
                 goals.append(" ".join(g))

@@ -663,8 +663,11 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
       continue;
     }
     const bool penalised = ((V[u].flags | V[w].flags) & kFeature) != 0;
-    if (Track && penalised && u != LastRekey &&
-      keyOf(static_cast<float>(raw), u, w) > top.key)
+    // The key with the current Penalty where the queue key may be stale (a penalised pair not
+    // re-keyed since the last collapse), else the queue key.
+    const float fresh =
+      Track && penalised && u != LastRekey ? keyOf(static_cast<float>(raw), u, w) : top.key;
+    if (fresh > top.key)
     {
       // Stale key (the penalty grew since it was made): bring u up to date and pop again.
       // Unpenalised pairs never take this branch.
@@ -676,7 +679,7 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
         // alike, so w stays its cheapest pair (but for float ties) and only the key moves.
         // Nine in ten of the re-keys (300k on the 412k mesh at 10%, lanes and serial pass) are
         // of feature vertices, and the ring walk of recompute() was most of their cost.
-        heapSet(u, keyOf(static_cast<float>(raw), u, w));
+        heapSet(u, fresh);
       }
       else
       {
