@@ -201,6 +201,10 @@ int main(int argc, char** argv)
     if (!maskPath.empty())
     {
       std::ifstream mf(maskPath, std::ios::binary);
+      if (!mf)
+      {
+        throw std::runtime_error(maskPath + ": cannot open the mask file");
+      }
       base.featureMask.resize(mesh.points.size());
       if (!mf.read(reinterpret_cast<char*>(base.featureMask.data()),
             static_cast<std::streamsize>(base.featureMask.size())) ||
