@@ -117,6 +117,34 @@ void parallelFor(std::size_t n, Fn&& fn, int threads = 0, std::size_t grain = 10
     threads);
 }
 
+/// Deterministic reduction over the fixed chunks of [0,n): partial(b, e) computes the value of
+/// the chunk [b, e) (in parallel), then the partials are folded serially in chunk order,
+/// acc = combine(acc, partial_c) starting from acc = init. Chunk boundaries and the order of
+/// the fold do not depend on the thread count, so floating-point sums are bit-identical for any
+/// number of threads (they differ from a plain serial loop, which rounds in another order).
+/// @param n        number of indices
+/// @param grain    chunk size
+/// @param init     start value of the fold (the identity of combine, e.g. 0.0 for a sum)
+/// @param partial  T(std::size_t b, std::size_t e)
+/// @param combine  T(const T& acc, const T& part)
+/// @param threads  worker threads (0: default)
+/// @return init for an empty range, else the fold of the chunks' partials
+template <class T, class Partial, class Combine>
+T parallelReduce(std::size_t n, std::size_t grain, T init, Partial&& partial, Combine&& combine,
+  int threads = 0)
+{
+  std::vector<T> part(chunkCount(n, grain), init);
+  parallelChunks(
+    n, grain, [&](std::size_t chunk, std::size_t b, std::size_t e) { part[chunk] = partial(b, e); },
+    threads);
+  T acc = init;
+  for (const T& p : part)
+  {
+    acc = combine(acc, p);
+  }
+  return acc;
+}
+
 /// Stable parallel compaction over fixed chunks of [0,n), in two passes: count(b, e) returns
 /// how many items the chunk [b, e) emits (and may compute what they hold), then write(b, e, o)
 /// emits them from position o, where o is the total of the chunks before. The positions do not

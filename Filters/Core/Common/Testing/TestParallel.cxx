@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
 #include <numeric>
 #include <stdexcept>
 
@@ -99,4 +103,82 @@ TEST(Parallel, PackKeepsOrderWhateverTheThreads)
     um::packIndices(n, 1000, keep, indices, threads);
     EXPECT_EQ(indices, expected) << "packIndices, " << threads << " threads";
   }
+}
+
+TEST(Parallel, ReduceIsBitIdenticalWhateverTheThreads)
+{
+  // terms of very different magnitude, so that the rounding depends on the order of the adds
+  const std::size_t n = 100003;
+  std::vector<double> values(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    values[i] = (i % 2 ? -1.0 : 1.0) * std::pow(1.37, static_cast<double>(i % 61)) / (1.0 + i);
+  }
+  const std::size_t grain = 1000;
+  auto sum = [&](int threads) {
+    return um::parallelReduce(
+      n, grain, 0.0,
+      [&](std::size_t b, std::size_t e) {
+        double acc = 0;
+        for (std::size_t i = b; i < e; ++i)
+        {
+          acc += values[i];
+        }
+        return acc;
+      },
+      std::plus<double>(), threads);
+  };
+  // the same grouping written out serially: chunk sums, then their sum in chunk order
+  double expected = 0;
+  for (std::size_t b = 0; b < n; b += grain)
+  {
+    double acc = 0;
+    for (std::size_t i = b; i < std::min(n, b + grain); ++i)
+    {
+      acc += values[i];
+    }
+    expected += acc;
+  }
+  double serial = 0;
+  for (double v : values)
+  {
+    serial += v;
+  }
+  for (const int threads : { 1, 2, 7 })
+  {
+    const double s = sum(threads);
+    // bit-identical, not merely close: compare the representations
+    EXPECT_EQ(std::memcmp(&s, &expected, sizeof s), 0) << threads << " threads: " << s;
+  }
+  // the test can fail: the data is chosen so that another grouping rounds differently
+  EXPECT_NE(expected, serial);
+  EXPECT_NEAR(expected, serial, 1e-9 * std::abs(serial) + 1e-12);
+}
+
+TEST(Parallel, ReduceFoldsInChunkOrder)
+{
+  // a non-commutative combine (append the chunk's first index) shows the fold order
+  using Firsts = std::vector<std::size_t>;
+  for (const int threads : { 1, 2, 7 })
+  {
+    const Firsts firsts = um::parallelReduce(
+      10, 3, Firsts{}, [](std::size_t b, std::size_t) { return Firsts{ b }; },
+      [](Firsts acc, const Firsts& p) {
+        acc.insert(acc.end(), p.begin(), p.end());
+        return acc;
+      },
+      threads);
+    EXPECT_EQ(firsts, (Firsts{ 0, 3, 6, 9 })) << threads << " threads";
+  }
+  // an empty range gives init without calling partial
+  int calls = 0;
+  const double r = um::parallelReduce(
+    0, 8, 42.0,
+    [&](std::size_t, std::size_t) {
+      ++calls;
+      return 1.0;
+    },
+    std::plus<double>(), 2);
+  EXPECT_EQ(r, 42.0);
+  EXPECT_EQ(calls, 0);
 }
