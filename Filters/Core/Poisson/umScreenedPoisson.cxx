@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -323,29 +324,21 @@ inline void forCoarseParents(const Level& coarse, const I3& f, Fn&& fn)
       }
 }
 
-// deterministic dot product of the first n entries (fixed chunks, chunk-ordered sum)
+// deterministic dot product of the first n entries
 template <class VA, class VB>
 double dotN(const VA& a, const VB& b, std::size_t n, int threads)
 {
-  const std::size_t grain = 8192;
-  std::vector<double> part(chunkCount(n, grain), 0.0);
-  parallelChunks(
-    n, grain,
-    [&](std::size_t c, std::size_t s, std::size_t e) {
+  return parallelReduce(
+    n, 8192, 0.0,
+    [&](std::size_t s, std::size_t e) {
       double acc = 0;
       for (std::size_t i = s; i < e; ++i)
       {
         acc += a[i] * b[i];
       }
-      part[c] = acc;
+      return acc;
     },
-    threads);
-  double sum = 0;
-  for (double v : part)
-  {
-    sum += v;
-  }
-  return sum;
+    std::plus<double>(), threads);
 }
 
 /// Screening data of one level: samples inside its cells with their 8 corner nodes/weights,
@@ -473,26 +466,17 @@ struct Solver
           r[i] -= alpha * q[i];
         },
         threads, 8192);
-      double rzNew = 0;
-      {
-        const std::size_t grain = 8192;
-        std::vector<double> part(chunkCount(na, grain), 0.0);
-        parallelChunks(
-          na, grain,
-          [&](std::size_t c, std::size_t s, std::size_t e) {
-            double acc = 0;
-            for (std::size_t i = s; i < e; ++i)
-            {
-              acc += r[i] * r[i] / diag[i];
-            }
-            part[c] = acc;
-          },
-          threads);
-        for (double v : part)
-        {
-          rzNew += v;
-        }
-      }
+      const double rzNew = parallelReduce(
+        na, 8192, 0.0,
+        [&](std::size_t s, std::size_t e) {
+          double acc = 0;
+          for (std::size_t i = s; i < e; ++i)
+          {
+            acc += r[i] * r[i] / diag[i];
+          }
+          return acc;
+        },
+        std::plus<double>(), threads);
       const double beta = rzNew / rz;
       rz = rzNew;
       parallelFor(
@@ -1284,24 +1268,22 @@ struct Reconstructor
 
   void computeIso()
   {
-    const std::size_t n = P.size(), grain = 4096;
-    std::vector<double> num(chunkCount(n, grain), 0.0), den(chunkCount(n, grain), 0.0);
-    parallelChunks(
-      n, grain,
-      [&](std::size_t c, std::size_t b, std::size_t e) {
+    // area-weighted sum of the function and the total area, per chunk then in chunk order
+    using Sums = std::array<double, 2>;
+    const Sums sums = parallelReduce(
+      P.size(), 4096, Sums{ 0.0, 0.0 },
+      [&](std::size_t b, std::size_t e) {
+        Sums acc{ 0.0, 0.0 };
         for (std::size_t i = b; i < e; ++i)
         {
-          num[c] += area[i] * evaluate(P[i], nullptr);
-          den[c] += area[i];
+          acc[0] += area[i] * evaluate(P[i], nullptr);
+          acc[1] += area[i];
         }
+        return acc;
       },
+      [](const Sums& acc, const Sums& p) { return Sums{ acc[0] + p[0], acc[1] + p[1] }; },
       threads);
-    double a = 0, w = 0;
-    for (std::size_t c = 0; c < num.size(); ++c)
-    {
-      a += num[c];
-      w += den[c];
-    }
+    const double a = sums[0], w = sums[1];
     iso = w > 0 ? a / w : 0.0;
     // Hanging nodes take exactly the coarser level's values, nodes on the cube boundary are
     // forced outside (>= iso) so the surface closes inside the cube.
