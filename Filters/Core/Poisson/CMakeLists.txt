@@ -1,7 +1,10 @@
 # Screened Poisson surface reconstruction and normal estimation (VTK-free core).
 add_library(um_poisson STATIC
-  umNormalEstimation.cxx
-  umScreenedPoisson.cxx)
+  umNormalEstimation.cxx umNormalEstimation.h
+  umScreenedPoisson.cxx umScreenedPoisson.h
+  umPoissonOctree.cxx umPoissonStencils.cxx umPoissonSolve.cxx umPoissonExtract.cxx
+  umPoissonTrim.cxx
+  umPoissonInternal.h umPoissonIndex.h)
 target_include_directories(um_poisson PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_poisson PUBLIC um_common)
 
