@@ -1,5 +1,6 @@
-// Screened Poisson surface reconstruction (Kazhdan & Hoppe 2013), VTK-free core of
-// vtkPoissonSurface. Plain C++17 + Eigen.
+// Screened Poisson surface reconstruction (Kazhdan & Hoppe 2013) of oriented points, the
+// VTK-free core of vtkPoissonSurface. Plain C++17 + Eigen. How it is implemented, what it was
+// measured at and how it compares with PCL: README.md next to this header.
 #pragma once
 
 #include "umTypes.h"
@@ -8,85 +9,102 @@
 
 namespace um
 {
+/// Options of reconstructScreenedPoisson(). Defaults are vtkPoissonSurface's for the options it
+/// exposes; depth, samplesPerNode, pointWeight and scale mean what they mean in pcl::Poisson.
 struct PoissonOptions
 {
-  int depth = 8;               ///< maximum octree depth, 1..12
-  /// adaptive depth, > 0: a sample lives at the shallowest depth whose node holds at most this
-  /// many samples (counted as PCL's pcl::Poisson counts them), see README.md
+  /// Maximum octree depth, 1..12: the finest cells are the reconstruction cube / 2^depth.
+  int depth = 8;
+  /// > 0. Adaptivity: a sample lives at the shallowest depth whose node holds at most this many
+  /// samples, so dense parts get finer cells; smaller values give finer meshes.
   double samplesPerNode = 1.5;
-  double pointWeight = 4.0;    ///< screening weight (Kazhdan-Hoppe alpha), >= 0
-  double scale = 1.1;          ///< reconstruction cube / bounding cube of samples, >= 1
-  bool outputNormals = false;  ///< from the gradient of the implicit function
-  int threads = 0;             ///< 0: default thread count
+  /// >= 0. Screening weight (Kazhdan-Hoppe alpha): how strongly the surface is pulled through
+  /// the samples; 0 gives the unscreened Poisson surface.
+  double pointWeight = 4.0;
+  /// >= 1. Reconstruction cube / bounding cube of the samples: room for the surface to close.
+  double scale = 1.1;
+  /// Fill PoissonResult::normals from the gradient of the implicit function.
+  bool outputNormals = false;
+  /// Worker threads; 0: um::defaultThreadCount(), or every core if that is 0. The result does
+  /// not depend on it.
+  int threads = 0;
+  /// Called with the fraction done; returning false aborts (um::Aborted is thrown).
   ProgressCallback progress;
-  /// Boundary of the reconstruction cube: false (default) = Dirichlet, the implicit function
-  /// is 0 on the cube (open scans close near the samples, as in PoissonRecon 4 / PCL); true =
-  /// Neumann (zero normal derivative; open scans tend to extend to the cube's faces).
+  /// Boundary condition on the reconstruction cube. false: Dirichlet, the function is "outside"
+  /// on the cube, so open scans close near the samples (as in PoissonRecon 4 / PCL). true:
+  /// Neumann (zero normal derivative); open scans tend to extend to the cube's faces.
   bool neumannBoundary = false;
-  int fullDepth = 5;           ///< levels up to this depth are solved on complete grids
-  int cgIterations = 60;       ///< max conjugate-gradient iterations on the adaptive levels
-  double cgTolerance = 1e-5;   ///< relative residual at which a level's CG stops
+  /// 0..8. Levels up to this depth are complete grids, solved everywhere (to a relative residual
+  /// of 1e-7), not only near the samples: they decide the function far from the samples.
+  int fullDepth = 5;
+  /// >= 1. Maximum conjugate-gradient iterations on each adaptive level.
+  int cgIterations = 60;
+  /// > 0. Relative residual at which the conjugate gradients of an adaptive level stop.
+  double cgTolerance = 1e-5;
 };
 
+/// Output of reconstructScreenedPoisson(); the per-vertex arrays are in step with mesh.points.
 struct PoissonResult
 {
   TriangleMesh mesh;                 ///< watertight manifold triangle mesh, outward oriented
-  std::vector<Vec3> normals;         ///< per output vertex when outputNormals (unit, outward)
-  std::vector<float> sampleDistance; ///< per output vertex: distance to the nearest input sample
-  /// per output vertex: number of input samples within one finest-cell width (the edge of a
+  std::vector<Vec3> normals;         ///< per vertex when outputNormals (unit, outward), else empty
+  std::vector<float> sampleDistance; ///< per vertex: distance to the nearest input sample
+  /// per vertex: number of input samples within one finest-cell width (the edge of a
   /// depth-`depth` cell of the reconstruction cube, in input units) of the vertex
   std::vector<float> sampleDensity;
   double isoValue = 0;               ///< iso-value of the implicit function that was extracted
   int maxDepthUsed = 0;              ///< deepest octree level that holds samples
 };
 
-/// Screened Poisson surface reconstruction of oriented points.
+/// Screened Poisson surface reconstruction: the closed surface whose inside indicator's
+/// gradient best matches the oriented samples, pulled through the samples by screening.
 ///
-/// Method (details in README.md next to this header):
-///  - points are recentred and scaled into the unit cube (so UTM offsets and any units work;
-///    the mesh is put back in place);
-///  - adaptive octree: complete down to `fullDepth`; below, each sample has a depth: the
-///    shallowest at which its node holds at most samplesPerNode samples, a node of size h
-///    holding 0.725 * rho * h^2 of them (rho: kNN density, smoothed over the neighbourhood; 0.725
-///    is what PCL's kernel count gives on a uniformly sampled plane, so depths follow PCL's
-///    pcl::Poisson for the same samplesPerNode); cells around deeper samples are refined;
-///  - finite elements: continuous piecewise-trilinear (degree-1 B-spline) functions on the
-///    octree, hanging nodes taking the coarser level's value;
-///  - vector field: each normal, weighted by the area its sample stands for, splatted
-///    trilinearly at the sample's depth; exact Galerkin right-hand sides on every level;
-///  - screened system: Laplacian + alpha * 2^d * sum_s area_s B_i(s) B_j(s), solved coarse to
-///    fine (cascadic Jacobi-preconditioned conjugate gradients): complete levels to a relative
-///    residual of 1e-7, adaptive levels in their narrow band (cgIterations / cgTolerance) with
-///    Dirichlet values from the coarser level; cube boundary Dirichlet (outside value) by
-///    default, Neumann as an option;
-///  - iso-value: area-weighted average of the implicit function at the samples;
-///  - extraction per octree leaf: marching squares on every leaf face, on the finest subdivision
-///    of that face by neighbouring leaves, with a canonical vertex per edge crossing (the finest
-///    sub-edge); face segments are chained into closed loops per leaf and triangulated (fan from
-///    a vertex when no diagonal lies on a leaf face, else from a centre vertex). Every face
-///    segment is shared by exactly two leaves, so the mesh is watertight, manifold and
-///    consistently (outward) oriented across depth changes; the cube boundary counts as outside.
+/// Why: a watertight, manifold mesh from noisy LiDAR with holes, adaptive to the sampling
+/// density, without PCL; deterministic, so images and regression tests do not depend on the
+/// machine's cores.
+///
+/// Algorithm (trilinear finite elements on an adaptive octree):
+///   P <- points mapped into the unit cube (bounding cube * scale, recentred)
+///   depth(s) <- shallowest d in fullDepth..depth whose node holds <= samplesPerNode samples
+///               (from a kNN density); area(s) <- 1 / density(s)
+///   octree <- complete grids to fullDepth; below, at each depth d refine the cells around
+///             (3x3x3 one level deeper) every sample with depth(s) > d
+///   V <- sum_s area(s) * normal(s) * trilinear splat at depth(s)
+///   for d = 0 .. depth:                                  // cascadic, coarse to fine
+///     b_d <- integral grad(B_i) . V                     // exact Galerkin right-hand side
+///     A_d <- Laplacian + pointWeight * 2^d * sum_s area(s) B_i(s) B_j(s)
+///     x_d <- Jacobi-preconditioned CG on A_d x = b_d, started from x_{d-1} prolonged;
+///            hanging nodes and (Dirichlet) cube boundary fixed
+///   iso <- area-weighted mean of x at the samples
+///   x <- hanging nodes from the final coarser values, cube-boundary nodes >= iso
+///   mesh <- per octree leaf: marching squares on each leaf face (finest subdivision),
+///           one vertex per edge crossing (on its finest sub-edge), face segments chained
+///           into loops, each loop a fan from a vertex or from a centre vertex
+///   per vertex: sampleDistance, sampleDensity, normals (central differences of x)
+/// Every face segment is shared by exactly two leaves, hence watertight, manifold and
+/// consistently oriented where the depth changes too.
 ///
 /// @param points   sample positions (>= 10, finite); duplicates are tolerated
 /// @param normals  one per point, outward; need not be unit (the length weighs the sample's
 ///                 flux); zero normals carry no flux but still screen
 /// @param options  see PoissonOptions
-/// @return mesh and per-vertex arrays; bit-identical for any thread count
+/// @return mesh and per-vertex arrays in input coordinates; bit-identical for any thread count
 /// @throws um::Error on bad input (too few points, non-finite values, wrong normal count,
-///         all points identical, depth outside 1..12, bad options); um::Aborted if progress
-///         asks to stop
+///         all points identical, an option out of its range); um::Aborted if progress asks to
+///         stop
 ///
-/// \bug Degree-1 elements: the surface is less smooth than with Kazhdan's degree-2 B-splines
-///      (faceting at the finest cell size; normals from the implicit function can deviate by
-///      up to ~25 degrees where the depth changes). The cascadic solve never revisits coarse
-///      levels, so far from the samples the function is only as accurate as the coarse levels.
-///      Surfaces invented far from the samples (under airborne scans) follow coarse cells and
-///      are closed on the cube boundary if they reach it; trim them with trimBySampleDistance.
-///      Memory: about 400 bytes per active fine node during the finest solve.
+/// \bug Degree-1 elements: less smooth than Kazhdan's degree-2 B-splines (faceting at the
+///      finest cell size; output normals deviate where the depth changes).
+/// \bug The cascadic solve never revisits coarse levels: far from the samples the function is
+///      only as accurate as the complete levels.
+/// \bug Surfaces invented far from the samples (under airborne scans) follow coarse cells and
+///      close on the cube boundary if they reach it; trim them with trimBySampleDistance().
+/// \bug Memory peaks during the finest level's solve (neighbour tables and CG vectors per
+///      active node); see README.md for figures.
 PoissonResult reconstructScreenedPoisson(
   const std::vector<Vec3>& points, const std::vector<Vec3>& normals, const PoissonOptions& options);
 
-/// Which faces trimBySampleDistance removes.
+/// Which faces trimBySampleDistance() removes.
 enum class TrimRule
 {
   AnyVertexFar, ///< remove a face if any of its vertices is farther than maxDistance (default)
@@ -95,6 +113,8 @@ enum class TrimRule
 
 /// Removes faces far from the samples (by PoissonResult::sampleDistance), drops unused vertices,
 /// keeps the per-vertex arrays (normals, sampleDistance, sampleDensity) in step.
+///
+/// Why: the invented closing surfaces of open scans lie far from any sample.
 ///
 /// @param[in,out] result   a reconstruction with sampleDistance filled
 /// @param maxDistance      distance threshold in input units
