@@ -1,18 +1,37 @@
-# urbanmesh command-line tool
-add_executable(urbanmesh
-  urbanmesh.cxx
+# urbanmesh command-line tool. Everything but main() is a static library, so that the format
+# table can be unit-tested (Testing/umCliFormatsTest.cxx).
+add_library(urbanmesh_cli STATIC
+  umCliAtomicWrite.cxx
+  umCliAtomicWrite.h
   umCliCommands.cxx
   umCliCommands.h
+  umCliDiagnostics.cxx
+  umCliDiagnostics.h
+  umCliFormats.cxx
+  umCliFormats.h
   umCliIO.cxx
   umCliIO.h
+  umCliOff.cxx
   umCliOptions.cxx
   umCliOptions.h
   umCliPipeline.cxx
+  umCliPly.cxx
   umCliProgress.cxx
   umCliProgress.h
+  umCliStageCompare.cxx
+  umCliStageDecimate.cxx
+  umCliStageFeatures.cxx
+  umCliStageReconstruct.cxx
+  umCliStageRun.h
   umCliStages.cxx
-  umCliStages.h)
-target_link_libraries(urbanmesh PRIVATE
+  umCliStages.h
+  umCliTextFormats.cxx
+  umCliTextTokens.cxx
+  umCliTextTokens.h
+  umCliVtkFormats.cxx
+  umCliVtkRun.h)
+target_include_directories(urbanmesh_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(urbanmesh_cli PUBLIC
   UrbanMesh::Filters
   um_synthetic
   VTK::CommonCore
@@ -24,6 +43,8 @@ target_link_libraries(urbanmesh PRIVATE
   VTK::IOXML
   VTK::IOGeometry
   VTK::IOLegacy)
+add_executable(urbanmesh urbanmesh.cxx)
+target_link_libraries(urbanmesh PRIVATE urbanmesh_cli)
 vtk_module_autoinit(TARGETS urbanmesh
   MODULES UrbanMesh::Filters VTK::CommonCore VTK::IOPLY VTK::IOXML VTK::IOGeometry VTK::IOLegacy)
 install(TARGETS urbanmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
@@ -150,3 +171,18 @@ foreach(bad empty.ply empty.xyz nan.xyz nopoints.off garbage.ply badcols.txt bad
 endforeach()
 umcli_test(NAME read.nanpoints REQUIRES cli_badfiles
   ARGS info bad/nanpart.txt MATCH "points: 2\n" "warning: dropped 1 points with NaN")
+
+# The format table against the readers, writers, help and errors (GoogleTest, label "cli").
+if(URBANMESH_CORE_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(umCliFormatsTest Testing/umCliFormatsTest.cxx)
+  target_link_libraries(umCliFormatsTest PRIVATE urbanmesh_cli GTest::gtest GTest::gtest_main)
+  target_compile_definitions(umCliFormatsTest PRIVATE "URBANMESH_EXE=\"$<TARGET_FILE:urbanmesh>\""
+    "URBANMESH_CLI_README=\"${CMAKE_CURRENT_SOURCE_DIR}/README.md\"")
+  add_dependencies(umCliFormatsTest urbanmesh)
+  vtk_module_autoinit(TARGETS umCliFormatsTest
+    MODULES UrbanMesh::Filters VTK::CommonCore VTK::IOPLY VTK::IOXML VTK::IOGeometry VTK::IOLegacy)
+  gtest_discover_tests(umCliFormatsTest DISCOVERY_MODE PRE_TEST TEST_PREFIX "cli."
+    WORKING_DIRECTORY "${_cli_dir}" PROPERTIES LABELS cli)
+endif()

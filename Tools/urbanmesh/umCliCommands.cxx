@@ -2,6 +2,8 @@
 // convert and info.
 #include "umCliCommands.h"
 
+#include "umCliDiagnostics.h"
+#include "umCliFormats.h"
 #include "umCliIO.h"
 #include "umCliOptions.h"
 #include "umCliProgress.h"
@@ -100,7 +102,7 @@ int commandReconstruct(int argc, char** argv, int first)
   Options o("reconstruct", "urbanmesh reconstruct IN -o OUT [options]",
     "Screened Poisson surface reconstruction of a point cloud (vtkPoissonSurface). Uses the\n"
     "input's normals when it has them (orientation repaired), estimates them otherwise.");
-  o.add("output", "OUT", "", "output mesh (.ply .obj .vtp .vtk .off)", "o");
+  o.add("output", "OUT", "", "output mesh (" + extensionList(Listed::WritableMesh) + ")", "o");
   addReconstructOptions(o);
   o.addCommon(true);
   if (handleCommon(o, argc, argv, first))
@@ -128,8 +130,10 @@ int commandFeatures(int argc, char** argv, int first)
 {
   Options o("features", "urbanmesh features IN -o OUT [options]",
     "Marks corners, edges and boundaries (vtkStructureTensorFeatures): point arrays IsFeature,\n"
-    "FeatureClass, FeatureResponse... Write .vtp to keep them (PLY/OBJ/OFF/XYZ drop them).");
-  o.add("output", "OUT", "", "output (.vtp keeps the feature arrays)", "o");
+    "FeatureClass, FeatureResponse... Only " + extensionList(Listed::WritableAllArrays) +
+      " keep them.");
+  o.add("output", "OUT", "", "output (" + extensionList(Listed::WritableAllArrays) +
+      " keep the feature arrays)", "o");
   addFeaturesOptions(o);
   o.addCommon(true);
   if (handleCommon(o, argc, argv, first))
@@ -144,9 +148,10 @@ int commandFeatures(int argc, char** argv, int first)
   records[0] = timedRead(o.positional()[0], data);
   auto marked = runFeatures(data, o, records[1]);
   const std::string ext = extensionOf(out);
-  if (ext != ".vtp" && ext != ".vtk")
+  if (!findFormat(ext)->writesAllArrays)
   {
-    addWarning(ext + " keeps no IsFeature array; write .vtp to decimate with features");
+    addWarning(ext + " keeps no IsFeature array; write " +
+      extensionList(Listed::WritableAllArrays) + " to decimate with features");
   }
   records[2] = timedWrite(marked, out, o.isSet("ascii"));
   printStageTable(records, 3);
@@ -160,7 +165,7 @@ int commandDecimate(int argc, char** argv, int first)
     "Feature-preserving quadric edge-collapse decimation (vtkFeaturePreservingDecimate).\n"
     "Feature vertices are those with a non-zero --feature-array value (from `urbanmesh\n"
     "features`, written as .vtp); without that array the penalty is none unless --penalty is given.");
-  o.add("output", "OUT", "", "output mesh (.ply .obj .vtp .vtk .off)", "o");
+  o.add("output", "OUT", "", "output mesh (" + extensionList(Listed::WritableMesh) + ")", "o");
   addDecimateOptions(o);
   o.addCommon(true);
   if (handleCommon(o, argc, argv, first))
@@ -234,7 +239,7 @@ int commandConvert(int argc, char** argv, int first)
 {
   Options o("convert", "urbanmesh convert IN -o OUT",
     "Reads any supported input and writes it in the format of OUT's extension.");
-  o.add("output", "OUT", "", "output (.ply .obj .vtp .vtk .off .xyz)", "o");
+  o.add("output", "OUT", "", "output (" + extensionList(Listed::Writable) + ")", "o");
   o.addCommon(true);
   if (handleCommon(o, argc, argv, first))
   {

@@ -1,12 +1,8 @@
-// Readers and writers of the urbanmesh tool, chosen by file extension, and the atomic write
-// (temporary file in the output's directory, renamed on success, removed on failure).
-//
-// Read: .ply (vtkPLYReader, normals kept), .obj (vtkOBJReader), .off (ASCII OFF, own reader),
-// .vtp (vtkXMLPolyDataReader), .vtk (legacy polydata, vtkPolyDataReader), .xyz (x y z [nx ny nz]),
-// .txt/.pts (Semantic3D "x y z intensity r g b"; any text cloud is recognised by its column count:
-// 3 xyz, 4 xyz+intensity, 6 xyz+normals, 7 Semantic3D).
-// Write: .ply (binary, or ASCII), .obj, .vtp (binary appended, or ASCII), .vtk (legacy), .off and
-// .xyz (text).
+// Reading and writing the urbanmesh tool's inputs and outputs. The format is chosen by the
+// file's extension through the one table of umCliFormats.h; outputs are written atomically
+// (umCliAtomicWrite.h). This file holds the policies shared by every format: an input must exist,
+// not be empty and have points; a point cloud loses its non-finite points (with a warning), a mesh
+// with one is refused; an output's extension and directory are checked before any work.
 #pragma once
 
 #include "vtkSmartPointer.h"
@@ -28,9 +24,6 @@ void checkOutputPath(const std::string& path, bool createDirectory = false);
 
 /// Writes `data` to `path` atomically; throws RunError on failure (nothing is left behind).
 void writePolyData(vtkPolyData* data, const std::string& path, bool ascii);
-
-/// Removes the temporary file of a write in progress (from a signal handler too).
-void removePendingTemporary();
 
 /// True when `data` has polygons or triangle strips.
 bool hasSurface(vtkPolyData* data);

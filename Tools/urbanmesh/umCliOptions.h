@@ -72,6 +72,9 @@ public:
   /// Comma-separated numbers, each in [min, max].
   std::vector<double> numbers(const std::string& name, double min, double max) const;
 
+  /// The declaration of option `name`, or nullptr (to declare it again under another name).
+  const OptionSpec* declared(const std::string& name) const { return this->find(name); }
+
   const std::vector<std::string>& positional() const { return this->Positional; }
   const std::string& command() const { return this->Command; }
 

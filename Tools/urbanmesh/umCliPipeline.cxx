@@ -83,11 +83,19 @@ int commandPipeline(int argc, char** argv, int first)
     .add("synthetic-seed", "N", "1", "synthetic input: random seed")
     .flag("no-intermediate", "write only OUT");
   addReconstructOptions(o);
-  // features' --spacing would clash with the synthetic input's --spacing: renamed here.
-  o.add("scales", "A,B,C", "1,1.5,2", "features: neighbourhood radii in units of the mean spacing")
-    .add("mode", "relative|absolute", "relative", "features: threshold mode")
-    .add("feature-spacing", "X", "0", "features: mean point spacing; 0 measures it")
-    .add("k", "X", "0.04", "features: K of the response");
+  {
+    // Four of features' options, declared as features declares them (one default, one help);
+    // its --spacing would clash with the synthetic input's --spacing: renamed here.
+    Options features("features", "", "");
+    addFeaturesOptions(features);
+    const char* const names[][2] = { { "scales", "scales" }, { "mode", "mode" },
+      { "feature-spacing", "spacing" }, { "k", "k" } };
+    for (const auto& name : names)
+    {
+      const OptionSpec* s = features.declared(name[1]);
+      o.add(name[0], s->placeholder, s->defaultValue, "features: " + s->help);
+    }
+  }
   addDecimateOptions(o);
   addCompareOptions(o);
   o.addCommon(true);

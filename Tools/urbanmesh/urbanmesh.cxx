@@ -5,8 +5,10 @@
 // main(): diagnostics set-up, dispatch to a subcommand, and the one-line error policy:
 // every failure prints exactly one "urbanmesh: error: ..." line on stderr and exits non-zero
 // (2 for bad arguments, 1 for anything else).
+#include "umCliAtomicWrite.h"
 #include "umCliCommands.h"
-#include "umCliIO.h"
+#include "umCliDiagnostics.h"
+#include "umCliFormats.h"
 #include "umCliOptions.h"
 #include "umCliProgress.h"
 
@@ -49,9 +51,9 @@ void printHelp()
   {
     std::printf("  %-12s %s\n", c.name, c.summary);
   }
-  std::cout << "\nInputs: .ply .obj .off .vtp .vtk .xyz (x y z [nx ny nz]), .txt/.pts (Semantic3D:\n"
-               "x y z intensity r g b). Outputs: .ply (binary; --ascii) .obj .vtp .vtk .off .xyz.\n"
-               "Common options: --threads N (0: all cores), --quiet/-q, --help/-h.\n"
+  std::cout << "\n"
+            << umCli::formatsHelp()
+            << "Common options: --threads N (0: all cores), --quiet/-q, --help/-h.\n"
                "Exit status: 0 success, 1 failure, 2 bad arguments.\n";
   std::fflush(stdout);
 }

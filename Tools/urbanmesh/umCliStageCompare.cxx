@@ -1,0 +1,128 @@
+// The compare stage: vtkHausdorffCompare's options, configuration, run and report.
+#include "umCliStages.h"
+
+#include "umCliIO.h"
+#include "umCliStageRun.h"
+
+#include "vtkAbstractArray.h"
+#include "vtkHausdorffCompare.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkTable.h"
+#include "vtkVariant.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace umCli
+{
+namespace
+{
+const std::vector<std::string> directions = { "ref", "cmp", "symmetric" };
+} // namespace
+
+void addCompareOptions(Options& o)
+{
+  o.add("direction", "symmetric|ref|cmp", "symmetric",
+     "sample the reference (ref), the compared mesh (cmp) or both")
+    .add("face-samples", "N", "0", "extra area-uniform samples per sampled mesh (0: vertices only)")
+    .add("face-density", "X", "0", "when --face-samples is 0: samples per unit area")
+    .add("seed", "N", "1", "seed of the face samples");
+}
+
+void configureCompare(vtkHausdorffCompare* f, const Options& o)
+{
+  const int direction = o.choice("direction", directions);
+  f->SetDirection(direction == 0 ? vtkHausdorffCompare::REFERENCE_TO_COMPARED
+      : direction == 1           ? vtkHausdorffCompare::COMPARED_TO_REFERENCE
+                                 : vtkHausdorffCompare::SYMMETRIC);
+  f->SetNumberOfFaceSamples(o.integer64("face-samples", 0, VTK_ID_MAX));
+  f->SetFaceSampleDensity(o.number("face-density", 0.0, 1e300));
+  f->SetSeed(o.integer("seed", 0, VTK_INT_MAX));
+  f->SetNumberOfThreads(threads(o));
+}
+
+CompareStats runCompare(vtkPolyData* reference, vtkPolyData* compared, const Options& o,
+  StageRecord& record, vtkSmartPointer<vtkPolyData>* withDistances)
+{
+  if (!hasSurface(reference))
+  {
+    throw RunError("compare: the reference has no faces (a point cloud?)");
+  }
+  if (!hasSurface(compared))
+  {
+    throw RunError("compare: the compared surface has no faces (a point cloud?)");
+  }
+  vtkNew<vtkHausdorffCompare> f;
+  configureCompare(f, o);
+  const int direction = o.choice("direction", directions);
+  f->SetReferenceData(reference);
+  f->SetComparedData(compared);
+  StageMeter meter("compare");
+  auto sampled = runStage(f, "compare", direction == 1 ? 1 : 0);
+  vtkTable* table = vtkTable::SafeDownCast(f->GetOutputDataObject(2));
+  auto column = [table](const std::string& name, double& value) {
+    vtkAbstractArray* a = table ? table->GetColumnByName(name.c_str()) : nullptr;
+    if (a && a->GetNumberOfTuples() > 0)
+    {
+      value = a->GetVariantValue(0).ToDouble();
+      return true;
+    }
+    return false;
+  };
+  CompareStats s;
+  s.refToCmp = column("ReferenceToCompared_Samples", s.refToCmpSamples);
+  column("ReferenceToCompared_Mean", s.refToCmpMean);
+  column("ReferenceToCompared_RMS", s.refToCmpRms);
+  column("ReferenceToCompared_Max", s.refToCmpMax);
+  s.cmpToRef = column("ComparedToReference_Samples", s.cmpToRefSamples);
+  column("ComparedToReference_Mean", s.cmpToRefMean);
+  column("ComparedToReference_RMS", s.cmpToRefRms);
+  column("ComparedToReference_Max", s.cmpToRefMax);
+  column("Hausdorff", s.hausdorff);
+  column("ReferenceDiagonal", s.diagonal);
+  column("ReferenceFaces", s.referenceFaces);
+  column("ComparedFaces", s.comparedFaces);
+  column("CompressionRatio", s.compression);
+  record = meter.stop("Hausdorff " + fmt(s.hausdorff));
+  if (withDistances)
+  {
+    *withDistances = sampled;
+  }
+  return s;
+}
+
+std::string formatCompare(const CompareStats& s)
+{
+  std::ostringstream os;
+  const double diag = s.diagonal > 0 ? s.diagonal : 1.0;
+  auto pct = [diag](double v) { return fmt(100.0 * v / diag, 3) + "%"; };
+  char line[256];
+  os << "faces: reference " << thousands(static_cast<long long>(s.referenceFaces)) << ", compared "
+     << thousands(static_cast<long long>(s.comparedFaces)) << ", compression ratio "
+     << fmt(s.compression, 4) << " (compared/reference)\n";
+  os << "reference bounding-box diagonal: " << fmt(s.diagonal, 6) << "\n";
+  std::snprintf(line, sizeof(line), "%-22s %10s %12s %12s %12s\n", "distance", "samples", "mean",
+    "RMS", "max");
+  os << line;
+  auto row = [&](const char* name, double n, double mean, double rms, double max) {
+    std::snprintf(line, sizeof(line), "%-22s %10s %12s %12s %12s\n", name,
+      thousands(static_cast<long long>(n)).c_str(), fmt(mean).c_str(), fmt(rms).c_str(),
+      fmt(max).c_str());
+    os << line;
+    std::snprintf(line, sizeof(line), "%-22s %10s %12s %12s %12s\n", "  % of diagonal", "",
+      pct(mean).c_str(), pct(rms).c_str(), pct(max).c_str());
+    os << line;
+  };
+  if (s.refToCmp)
+  {
+    row("reference -> compared", s.refToCmpSamples, s.refToCmpMean, s.refToCmpRms, s.refToCmpMax);
+  }
+  if (s.cmpToRef)
+  {
+    row("compared -> reference", s.cmpToRefSamples, s.cmpToRefMean, s.cmpToRefRms, s.cmpToRefMax);
+  }
+  os << "Hausdorff distance: " << fmt(s.hausdorff) << " (" << pct(s.hausdorff) << " of diagonal)\n";
+  return os.str();
+}
+} // namespace umCli
