@@ -89,6 +89,8 @@ foreach(cmd pipeline reconstruct features decimate compare convert info)
   umcli_test(NAME help.${cmd} EXPECT ok ARGS ${cmd} --help MATCH "Usage: urbanmesh ${cmd}" "--threads N")
 endforeach()
 umcli_test(NAME help.short EXPECT ok ARGS decimate -h MATCH "--penalty")
+umcli_test(NAME help.budget EXPECT ok ARGS decimate --help
+  MATCH "--keep F +fraction of the faces to KEEP" "--reduction F +fraction of the faces to REMOVE")
 
 # The default pipeline (synthetic building, small depth) writes its result and intermediates.
 umcli_test(NAME pipeline.default SETUP cli_default
@@ -96,18 +98,19 @@ umcli_test(NAME pipeline.default SETUP cli_default
   FILES urbanmesh-output/building_decimated.ply urbanmesh-output/building_scan.ply
         urbanmesh-output/building_reconstructed.ply urbanmesh-output/building_features.vtp
         urbanmesh-output/building_distances.vtp
-  MATCH "faces before" "compression ratio" "Hausdorff distance" "reconstruct" "peak"
+  MATCH "faces before" "kept [0-9.]+% of the faces \\([0-9,]+ -> [0-9,]+\\)" "compression ratio"
+        "Hausdorff distance" "reconstruct" "peak"
         "urbanmesh-output/building_decimated.ply")
 
 # Single stages on the pipeline's generated files.
 umcli_test(NAME decimate.nofeatures REQUIRES cli_default
-  ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_nofeat.ply --target 0.8
+  ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_nofeat.ply --keep 0.2
   FILES dec_nofeat.ply MATCH "feature penalty none")
 umcli_test(NAME decimate.features REQUIRES cli_default
   ARGS decimate urbanmesh-output/building_features.vtp -o dec_feat.obj --faces 500 --penalty lock
   FILES dec_feat.obj MATCH "penalty lock")
 umcli_test(NAME decimate.virtualpairs REQUIRES cli_default
-  ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_vp.ply --target 0.8
+  ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_vp.ply --reduction 0.8
        --virtual-pairs 0.05 --allow-non-manifold --no-preserve-topology
   FILES dec_vp.ply MATCH "virtual pairs merged")
 umcli_test(NAME features REQUIRES cli_default SETUP cli_features
@@ -126,6 +129,48 @@ umcli_test(NAME pipeline.mesh REQUIRES cli_default
   ARGS pipeline urbanmesh-output/building_reconstructed.ply -o mesh_in/out_decimated.vtp --faces 800 --no-intermediate
   FILES mesh_in/out_decimated.vtp MATCH "reconstruct: skipped")
 
+# Decimation budgets (issue 20): --keep is the fraction kept, --reduction VTK's fraction removed,
+# --target the deprecated alias of --reduction (warns); the share of faces is measured with info.
+set(_budget "${CMAKE_CURRENT_SOURCE_DIR}/Testing/umCliBudget.cmake")
+set(_rec urbanmesh-output/building_reconstructed.ply)
+# umcli_budget(<name> <command> <kept per mille> [WARN regex] FLAGS ...)
+function(umcli_budget name command permille)
+  cmake_parse_arguments(b "" "WARN" "FLAGS" ${ARGN})
+  add_test(NAME cli.budget.${name}
+    COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:urbanmesh>" -DCMD=${command}
+      -DIN=${_rec} -DOUT=budget_${name}.ply "-DFLAGS=${b_FLAGS}" -DKEPT_PERMILLE=${permille}
+      -DTOLERANCE_PERMILLE=5 "-DWARN=${b_WARN}" -P "${_budget}"
+    WORKING_DIRECTORY "${_cli_dir}")
+  set_tests_properties(cli.budget.${name} PROPERTIES LABELS cli TIMEOUT 120
+    FIXTURES_REQUIRED cli_default)
+endfunction()
+umcli_budget(keep decimate 50 FLAGS --keep 0.05)
+umcli_budget(keep_half decimate 500 FLAGS --keep 0.5)
+umcli_budget(reduction decimate 50 FLAGS --reduction 0.95)
+umcli_budget(target_warns decimate 950 FLAGS --target 0.05
+  WARN "urbanmesh: warning: --target .*--keep 0.95.*--reduction 0.05")
+umcli_budget(pipeline_keep pipeline 200 FLAGS --keep 0.2)
+umcli_budget(pipeline_target pipeline 200 FLAGS --target 0.8
+  WARN "urbanmesh: warning: --target .*--keep 0.2.*--reduction 0.8")
+# Two budgets at once: one error line, exit 2, no output written.
+foreach(pair "keep;0.1;faces;500" "keep;0.1;reduction;0.9" "target;0.9;faces;500"
+    "reduction;0.9;target;0.9")
+  list(GET pair 0 f1)
+  list(GET pair 1 v1)
+  list(GET pair 2 f2)
+  list(GET pair 3 v2)
+  umcli_test(NAME error.budget.${f1}_${f2} REQUIRES cli_default EXPECT error
+    ARGS decimate ${_rec} -o conflict_${f1}_${f2}.ply --${f1} ${v1} --${f2} ${v2}
+    ABSENT conflict_${f1}_${f2}.ply MATCH "give only one of --keep, --reduction, --faces")
+endforeach()
+umcli_test(NAME error.budget.pipeline REQUIRES cli_default EXPECT error
+  ARGS pipeline ${_rec} -o conflict_pipe/out.ply --keep 0.1 --reduction 0.9
+  ABSENT conflict_pipe/out.ply MATCH "give only one of")
+# A percentage given to a fraction flag is refused with a hint.
+umcli_test(NAME error.budget.percent REQUIRES cli_default EXPECT error
+  ARGS decimate ${_rec} -o percent.ply --keep 5 ABSENT percent.ply
+  MATCH "--keep: 5 is out of range.*a fraction.*0.05 means 5%")
+
 # Readers round-trip: text files written by the check script, read back and rewritten.
 set(_rt "${CMAKE_CURRENT_SOURCE_DIR}/Testing/umCliRoundTrip.cmake")
 add_test(NAME cli.roundtrip
@@ -139,7 +184,7 @@ umcli_test(NAME error.command EXPECT error ARGS frobnicate MATCH "unknown comman
 umcli_test(NAME error.option EXPECT error ARGS decimate in.ply -o x.ply --bogus MATCH "unknown option '--bogus'")
 umcli_test(NAME error.value EXPECT error ARGS reconstruct in.xyz -o x.ply --depth MATCH "needs a value")
 umcli_test(NAME error.number EXPECT error ARGS reconstruct in.xyz -o x.ply --depth 7x MATCH "not an integer")
-umcli_test(NAME error.range EXPECT error ARGS decimate in.ply -o x.ply --target 1.5 MATCH "out of range")
+umcli_test(NAME error.range EXPECT error ARGS decimate in.ply -o x.ply --reduction 1.5 MATCH "out of range")
 umcli_test(NAME error.choice EXPECT error ARGS compare a.ply b.ply --direction sideways MATCH "not one of")
 umcli_test(NAME error.missing EXPECT error ARGS decimate does-not-exist.ply -o x.ply
   ABSENT x.ply MATCH "does not exist")

@@ -161,7 +161,7 @@ int commandFeatures(int argc, char** argv, int first)
 
 int commandDecimate(int argc, char** argv, int first)
 {
-  Options o("decimate", "urbanmesh decimate IN -o OUT (--target F | --faces N) [options]",
+  Options o("decimate", "urbanmesh decimate IN -o OUT [--keep F | --reduction F | --faces N] [options]",
     "Feature-preserving quadric edge-collapse decimation (vtkFeaturePreservingDecimate).\n"
     "Feature vertices are those with a non-zero --feature-array value (from `urbanmesh\n"
     "features`, written as .vtp); without that array the penalty is none unless --penalty is given.");
@@ -188,9 +188,7 @@ int commandDecimate(int argc, char** argv, int first)
   records[2] = timedWrite(decimated, out, o.isSet("ascii"));
   printStageTable(records, 3);
   const long long after = countTriangles(decimated);
-  std::cout << "faces: " << thousands(before) << " -> " << thousands(after) << " (ratio "
-            << fmt(before > 0 ? static_cast<double>(after) / static_cast<double>(before) : 0.0)
-            << ")\nwrote " << out << "\n";
+  std::cout << keptLine(before, after) << "\nwrote " << out << "\n";
   return 0;
 }
 

@@ -64,7 +64,7 @@ Options& Options::addCommon(bool withOutputFormat)
   this->add("threads", "N", "0", "threads per filter; 0 uses every core");
   if (withOutputFormat)
   {
-    this->flag("ascii", "write ASCII PLY/VTP instead of binary");
+    this->flag("ascii", "write text PLY, VTP or VTK instead of binary (OBJ, OFF, XYZ are text)");
   }
   this->flag("quiet", "no progress output", "q");
   this->flag("help", "show this help and exit", "h");
@@ -265,6 +265,18 @@ double checkNumber(const std::string& name, const std::string& text, double min,
 double Options::number(const std::string& name, double min, double max) const
 {
   return checkNumber(name, this->str(name), min, max);
+}
+
+double Options::fraction(const std::string& name, double min, double max) const
+{
+  const std::string text = this->str(name);
+  double value = 0;
+  if (parseDouble(text, value) && (value < min || value > max) && value > 1 && value <= 100)
+  {
+    throw UsageError("option --" + name + ": " + text + " is out of range [" + formatNumber(min) +
+      ", " + formatNumber(max) + "]: a fraction, not a percentage (0.05 means 5%)");
+  }
+  return checkNumber(name, text, min, max);
 }
 
 int Options::choice(const std::string& name, const std::vector<std::string>& choices) const

@@ -67,6 +67,9 @@ public:
   int integer(const std::string& name, long long min, long long max) const;
   long long integer64(const std::string& name, long long min, long long max) const;
   double number(const std::string& name, double min, double max) const;
+  /// number() for a fraction: a value out of range that looks like a percentage (1 to 100) gets
+  /// a hint that a fraction is meant.
+  double fraction(const std::string& name, double min, double max) const;
   /// One of `choices`; returns its index.
   int choice(const std::string& name, const std::vector<std::string>& choices) const;
   /// Comma-separated numbers, each in [min, max].

@@ -69,14 +69,16 @@ int commandPipeline(int argc, char** argv, int first)
 {
   Options o("pipeline", "urbanmesh pipeline [IN] [-o OUT] [options]",
     "Runs reconstruct -> features -> decimate -> compare and prints a summary: faces before\n"
-    "and after, compression ratio, Hausdorff mean/RMS/max (absolute and % of the bounding-box\n"
+    "and after (the share kept), Hausdorff mean/RMS/max (absolute and % of the bounding-box\n"
     "diagonal), time and peak memory per stage. A point cloud IN is reconstructed first; a mesh\n"
     "IN (with faces) skips reconstruction. Without IN, a synthetic building scan made in code\n"
     "(12 x 8 m, gable roof, recessed windows) is used. Besides OUT, the intermediate results are\n"
     "written next to it: PREFIX_scan.ply (synthetic input), PREFIX_reconstructed.ply,\n"
     "PREFIX_features.vtp, PREFIX_distances.vtp, where OUT is PREFIX_decimated.EXT.\n"
     "The options of reconstruct, decimate and compare apply, and of features --scales, --mode,\n"
-    "--k and --feature-spacing (features' --spacing; --spacing here is the synthetic scan's).");
+    "--k and --feature-spacing (features' --spacing; --spacing here is the synthetic scan's).\n"
+    "The budget is one of --keep F (fraction kept, default), --reduction F (fraction removed)\n"
+    "or --faces N.");
   o.add("output", "OUT", "urbanmesh-output/<name>_decimated.ply", "decimated mesh", "o")
     .add("spacing", "X", "0.1", "synthetic input: sample spacing (m)")
     .add("noise", "X", "0.01", "synthetic input: normal noise standard deviation (m)")
@@ -234,9 +236,7 @@ int commandPipeline(int argc, char** argv, int first)
   const long long after = countTriangles(decimated);
   std::cout << "\n== urbanmesh pipeline summary ==\n";
   std::cout << "faces before: " << thousands(before) << "\nfaces after:  " << thousands(after)
-            << "\ncompression ratio: "
-            << fmt(before > 0 ? static_cast<double>(after) / static_cast<double>(before) : 0.0)
-            << " (after/before)\n";
+            << "\n" << keptLine(before, after) << "\n";
   std::cout << formatCompare(stats) << "\n";
   printStageTable(records.data(), static_cast<int>(records.size()));
   double total = 0;

@@ -26,7 +26,7 @@ void addCompareOptions(Options& o)
   o.add("direction", "symmetric|ref|cmp", "symmetric",
      "sample the reference (ref), the compared mesh (cmp) or both")
     .add("face-samples", "N", "0", "extra area-uniform samples per sampled mesh (0: vertices only)")
-    .add("face-density", "X", "0", "when --face-samples is 0: samples per unit area")
+    .add("face-density", "X", "0", "when --face-samples is 0: samples per square input unit")
     .add("seed", "N", "1", "seed of the face samples");
 }
 

@@ -1,6 +1,7 @@
 // The decimate stage: vtkFeaturePreservingDecimate's options, configuration and run.
 #include "umCliStages.h"
 
+#include "umCliDiagnostics.h"
 #include "umCliIO.h"
 #include "umCliStageRun.h"
 
@@ -15,33 +16,90 @@ namespace umCli
 namespace
 {
 const std::vector<std::string> penalties = { "none", "additive", "multiplicative", "lock" };
+
+/// The face budget. --target is VTK's TargetReduction, the fraction removed, while the word
+/// reads as what is kept (--target 0.05 kept 95%): it still works, for old scripts, with a
+/// warning that names the unambiguous flags.
+void setBudget(vtkFeaturePreservingDecimate* f, const Options& o)
+{
+  std::string given;
+  int count = 0;
+  for (const char* name : { "keep", "reduction", "faces", "target" })
+  {
+    if (o.given(name))
+    {
+      given += (count++ ? " and --" : "--") + std::string(name);
+    }
+  }
+  if (count > 1)
+  {
+    throw UsageError("give only one of --keep, --reduction, --faces (got " + given + ")");
+  }
+  if (o.given("faces"))
+  {
+    f->SetTargetNumberOfFaces(o.integer64("faces", 0, VTK_ID_MAX));
+  }
+  else if (o.given("reduction") || o.given("target"))
+  {
+    const std::string name = o.given("reduction") ? "reduction" : "target";
+    const double reduction = o.fraction(name, 0.0, 0.999999);
+    f->SetTargetReduction(reduction);
+    if (name == "target")
+    {
+      addWarning("--target " + o.str("target") + " removes " + fmt(100.0 * reduction, 3) +
+        "% of the faces and keeps " + fmt(100.0 * (1.0 - reduction), 3) +
+        "% (it is VTK's TargetReduction); --target is deprecated: say --keep " +
+        fmt(1.0 - reduction) + " (fraction kept) or --reduction " + o.str("target") +
+        " (fraction removed)");
+    }
+  }
+  else
+  {
+    f->SetTargetReduction(1.0 - o.fraction("keep", 1e-6, 1.0));
+  }
+}
 } // namespace
+
+std::string keptLine(long long before, long long after)
+{
+  const double percent =
+    before > 0 ? 100.0 * static_cast<double>(after) / static_cast<double>(before) : 0.0;
+  return "kept " + fmt(percent, 3) + "% of the faces (" + thousands(before) + " -> " +
+    thousands(after) + ")";
+}
 
 void addDecimateOptions(Options& o)
 {
   vtkNew<vtkFeaturePreservingDecimate> d;
-  o.add("target", "F", fmt(d->GetTargetReduction()),
-     "fraction of the faces to remove, in [0,1) (0.9 keeps 10%)")
-    .add("faces", "N", "", "number of faces to reach (instead of --target)")
-    .add("max-error", "E", "", "also stop when the cheapest collapse costs more than E (squared units)")
+  // The budget: one of --keep, --reduction, --faces (--target: the old name of --reduction).
+  o.add("keep", "F", fmt(1.0 - d->GetTargetReduction()),
+     "fraction of the faces to KEEP, in (0,1]: 0.05 keeps 5% (used when no other budget is given)")
+    .add("reduction", "F", "",
+      "fraction of the faces to REMOVE, in [0,1) (VTK's TargetReduction): 0.95 keeps 5%")
+    .add("faces", "N", "", "number of faces (triangles) to keep")
+    .add("target", "F", "",
+      "deprecated name of --reduction (it reads backwards: --target 0.05 keeps 95%); warns")
+    .add("max-error", "E", "", "also stop when the cheapest collapse costs more than E (a quadric error: squared input units)")
     .add("penalty", "none|additive|multiplicative|lock", penalties[d->GetFeaturePenalty()],
       "protection of feature vertices (none when the input has no feature array and this is not given)")
-    .add("penalty-scale", "X", fmt(d->GetPenaltyScale()), "additive: factor on the mean vertex cost")
-    .add("feature-weight", "X", fmt(d->GetFeatureWeight()), "multiplicative: factor on a feature's cost")
+    .add("penalty-scale", "X", fmt(d->GetPenaltyScale()), "additive: added cost of moving a feature vertex, in mean vertex costs")
+    .add("feature-weight", "X", fmt(d->GetFeatureWeight()), "multiplicative: factor (>= 1) on a feature vertex's cost")
     .add("feature-array", "NAME", "IsFeature", "point array marking features (non-zero)")
     .add("locked-array", "NAME", "", "point array whose non-zero vertices never move")
     .add("virtual-pairs", "D", fmt(d->GetVirtualPairDistance()),
-      "also merge unconnected vertices closer than D, joining nearby parts "
+      "also merge unconnected vertices closer than D (input units), joining nearby parts "
       "(needs --allow-non-manifold --no-preserve-topology; 0: edges only)")
     .add("max-normal-deviation", "DEG", fmt(d->GetMaximumNormalDeviation()),
-      "refuse collapses rotating a face normal more (0: off)")
+      "refuse collapses rotating a face normal by more degrees (0: off)")
     .add("min-quality", "Q", fmt(d->GetMinimumTriangleQuality()),
-      "refuse collapses making a triangle of lower quality (0: off)")
+      "refuse collapses making a triangle of lower quality, a fraction: 4 sqrt(3) area / sum of squared "
+      "edges, 1 equilateral, 0 degenerate (0: off)")
     .add("max-valence", "N", std::to_string(d->GetMaximumValence()),
       "refuse collapses leaving a vertex with more faces (0: no limit)")
     .add("area-weighting", "A", fmt(d->GetAreaWeighting()),
-      "share of a face's quadric weight given by its area, the rest by the mean area, in [0,1]")
-    .add("boundary-weight", "W", fmt(d->GetBoundaryWeight()), "weight of boundary constraint planes")
+      "fraction of a face's quadric weight given by its area, the rest by the mean area, in [0,1]")
+    .add("boundary-weight", "W", fmt(d->GetBoundaryWeight()),
+      "weight of boundary constraint planes, times the squared edge length")
     .flag("no-boundary-constraints", "no boundary constraint planes")
     .flag("lock-boundary", "never move nor remove boundary vertices")
     .flag("no-preserve-topology", "allow holes to open or close")
@@ -50,18 +108,7 @@ void addDecimateOptions(Options& o)
 
 void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
 {
-  if (o.given("faces"))
-  {
-    if (o.given("target"))
-    {
-      throw UsageError("give either --target or --faces, not both");
-    }
-    f->SetTargetNumberOfFaces(o.integer64("faces", 0, VTK_ID_MAX));
-  }
-  else
-  {
-    f->SetTargetReduction(o.number("target", 0.0, 0.999999));
-  }
+  setBudget(f, o);
   if (o.given("max-error"))
   {
     f->SetMaximumError(o.number("max-error", 0.0, 1e300));
@@ -77,9 +124,9 @@ void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
                      "--no-preserve-topology");
   }
   f->SetMaximumNormalDeviation(o.number("max-normal-deviation", 0.0, 180.0));
-  f->SetMinimumTriangleQuality(o.number("min-quality", 0.0, 1.0));
+  f->SetMinimumTriangleQuality(o.fraction("min-quality", 0.0, 1.0));
   f->SetMaximumValence(o.integer("max-valence", 0, 1 << 30));
-  f->SetAreaWeighting(o.number("area-weighting", 0.0, 1.0));
+  f->SetAreaWeighting(o.fraction("area-weighting", 0.0, 1.0));
   f->SetBoundaryWeight(o.number("boundary-weight", 0.0, 1e300));
   f->SetBoundaryConstraints(!o.isSet("no-boundary-constraints"));
   f->SetLockBoundary(o.isSet("lock-boundary"));

@@ -28,16 +28,16 @@ void addFeaturesOptions(Options& o)
   o.add("scales", "A,B,C", scales, "neighbourhood radii in units of the mean spacing")
     .add("mode", "relative|absolute", modes[d->GetThresholdMode()],
       "threshold mode (relative is unit-free)")
-    .add("spacing", "X", fmt(d->GetMeanSpacing()), "mean point spacing; 0 measures it")
+    .add("spacing", "X", fmt(d->GetMeanSpacing()), "mean point spacing in input units; 0 measures it")
     .add("k", "X", fmt(d->GetK()), "K of the response e0 e1 e2 - K (e0+e1+e2)^3")
     .add("gradient-threshold", "X", fmt(d->GetGradientThreshold()),
-      "absolute mode: threshold on the confidence gradient")
+      "absolute mode: threshold on the confidence gradient (per input unit)")
     .add("response-threshold", "X", fmt(d->GetResponseThreshold()),
-      "absolute mode: threshold on the response")
+      "absolute mode: threshold on the response (depends on units and density)")
     .add("relative-gradient-threshold", "X", fmt(d->GetRelativeGradientThreshold()),
-      "relative mode: gradient threshold")
+      "relative mode: confidence drop across one gradient radius (unit-free)")
     .add("relative-response-threshold", "X", fmt(d->GetRelativeResponseThreshold()),
-      "relative mode: response threshold");
+      "relative mode: response threshold (unit-free)");
 }
 
 void configureFeatures(vtkStructureTensorFeatures* f, const Options& o)

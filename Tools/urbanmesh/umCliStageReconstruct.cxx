@@ -26,13 +26,13 @@ void addReconstructOptions(Options& o)
   o.add("depth", "N", std::to_string(d->GetDepth()), "maximum octree depth (1-12)")
     .add("samples-per-node", "X", fmt(d->GetSamplesPerNode()),
       "minimum samples per octree node (larger smooths noise)")
-    .add("point-weight", "X", fmt(d->GetPointWeight()), "screening weight")
-    .add("scale", "X", fmt(d->GetScale()), "reconstruction cube / bounding cube (1-10)")
+    .add("point-weight", "X", fmt(d->GetPointWeight()), "screening weight (Kazhdan-Hoppe alpha; 0: unscreened)")
+    .add("scale", "X", fmt(d->GetScale()), "ratio of the reconstruction cube to the bounding cube of the input (1-10)")
     .add("trim", "D", fmt(d->GetTrimDistance()),
       "remove faces farther than D from every sample (input units); 0 keeps all")
     .add("orientation", "up|viewpoint|propagate", orientations[d->GetNormalOrientation()],
       "orientation rule of estimated or repaired normals")
-    .add("viewpoint", "X,Y,Z", vec3(d->GetViewpoint()), "viewpoint for --orientation viewpoint")
+    .add("viewpoint", "X,Y,Z", vec3(d->GetViewpoint()), "viewpoint for --orientation viewpoint (input coordinates)")
     .add("neighbours", "N", std::to_string(d->GetNormalNeighbours()),
       "neighbours for PCA normals (3-256)")
     .flag("ignore-normals", "estimate normals even when the input has them")

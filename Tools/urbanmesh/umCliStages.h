@@ -52,6 +52,9 @@ CompareStats runCompare(vtkPolyData* reference, vtkPolyData* compared, const Opt
 /// The statistics as a readable block of text.
 std::string formatCompare(const CompareStats& stats);
 
+/// "kept 10% of the faces (141,440 -> 14,144)": the summary of a decimation.
+std::string keptLine(long long before, long long after);
+
 /// "%.4g"
 std::string fmt(double value, int digits = 4);
 } // namespace umCli
