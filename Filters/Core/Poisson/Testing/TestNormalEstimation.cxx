@@ -1,4 +1,5 @@
 #include "umNormalEstimation.h"
+#include "umOrientationScenes.h"
 #include "umPoissonTestUtil.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,28 @@
 
 namespace
 {
+umtest::Cloud fromScene(const umscene::Scene& s)
+{
+  umtest::Cloud c;
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+  {
+    c.points.emplace_back(s.points[i][0], s.points[i][1], s.points[i][2]);
+    c.normals.emplace_back(s.normals[i][0], s.normals[i][1], s.normals[i][2]);
+  }
+  return c;
+}
+
+// fraction of the normals on the same side as the true ones
+double fractionOriented(const std::vector<um::Vec3>& n, const std::vector<um::Vec3>& truth)
+{
+  std::size_t ok = 0;
+  for (std::size_t i = 0; i < n.size(); ++i)
+  {
+    ok += n[i].dot(truth[i]) > 0;
+  }
+  return static_cast<double>(ok) / static_cast<double>(n.size());
+}
+
 // a tilted plane patch with slight deterministic jitter in-plane
 umtest::Cloud plane(const um::Vec3& n, const um::Vec3& offset, int m, double step)
 {
@@ -160,4 +183,155 @@ TEST(PoissonNormals, BadInputThrows)
   um::NormalOptions o;
   o.neighbours = 2;
   EXPECT_THROW(um::estimateNormals(c.points, o), um::Error);
+}
+
+// ---- The defaults must keep correct normals and orient estimated ones outward (issue 20) ----
+
+// Repair with the defaults keeps exact normals bit for bit: the old Up rule flipped the lower
+// half of a sphere (37% of the normals).
+TEST(PoissonNormalsDefaults, SphereGivenNormalsAreKept)
+{
+  const umtest::Cloud c = umtest::sphere(40000, um::Vec3(0, 0, 0), 1.0);
+  std::vector<um::Vec3> n = c.normals;
+  um::NormalReport rep;
+  um::orientNormals(c.points, n, um::NormalOptions{}, &rep);
+  EXPECT_EQ(fractionOriented(n, c.normals), 1.0);
+  EXPECT_EQ(rep.flipped, 0u);
+  EXPECT_EQ(rep.kept, c.points.size());
+  for (std::size_t i = 0; i < n.size(); ++i)
+  {
+    ASSERT_NEAR((n[i] - c.normals[i]).norm(), 0.0, 1e-15) << i;
+  }
+}
+
+TEST(PoissonNormalsDefaults, SphereEstimatedNormalsPointOutward)
+{
+  const umtest::Cloud c = umtest::sphere(40000, um::Vec3(3, -2, 50), 1.0);
+  um::NormalReport rep;
+  const std::vector<um::Vec3> n = um::estimateNormals(c.points, um::NormalOptions{}, &rep);
+  EXPECT_EQ(rep.replaced, c.points.size());
+  EXPECT_EQ(rep.rule, um::NormalOrientation::Up);
+  EXPECT_GE(fractionOriented(n, c.normals), 0.9999) << fractionOriented(n, c.normals);
+}
+
+// A sphere whose given normals are flipped at random for 10%: those disagree with their
+// neighbourhood and are repaired, the others are kept.
+TEST(PoissonNormalsDefaults, SphereRandomFlipsAreRepaired)
+{
+  const umtest::Cloud c = umtest::sphere(20000, um::Vec3(0, 0, 0), 1.0);
+  std::vector<um::Vec3> n = c.normals;
+  std::mt19937 rng(3);
+  std::bernoulli_distribution flip(0.1);
+  for (um::Vec3& v : n)
+  {
+    if (flip(rng))
+    {
+      v = -v;
+    }
+  }
+  um::orientNormals(c.points, n, um::NormalOptions{});
+  EXPECT_EQ(fractionOriented(n, c.normals), 1.0);
+}
+
+TEST(PoissonNormalsDefaults, EaveAndBalconyFacesLookingDown)
+{
+  const umtest::Cloud c = fromScene(umscene::eaveBalconyBuilding(0.1));
+  std::size_t down = 0;
+  for (const um::Vec3& v : c.normals)
+  {
+    down += v.z() < -0.5;
+  }
+  ASSERT_GT(down, 10000u); // floor, eave and balcony undersides
+  std::vector<um::Vec3> n = c.normals;
+  um::NormalReport rep;
+  um::orientNormals(c.points, n, um::NormalOptions{}, &rep);
+  EXPECT_EQ(rep.flipped, 0u);
+  EXPECT_EQ(fractionOriented(n, c.normals), 1.0);
+
+  const std::vector<um::Vec3> est = um::estimateNormals(c.points, um::NormalOptions{});
+  EXPECT_GE(fractionOriented(est, c.normals), 0.995) << fractionOriented(est, c.normals);
+}
+
+TEST(PoissonNormalsDefaults, FacadeScanWithViewpoint)
+{
+  const umscene::P3 vp = umscene::facadeViewpoint();
+  const umtest::Cloud c = fromScene(umscene::facadeScan(0.05, vp));
+  std::size_t lintel = 0;
+  for (const um::Vec3& v : c.normals)
+  {
+    lintel += v.z() < -0.5;
+  }
+  ASSERT_GT(lintel, 500u);
+  std::vector<um::Vec3> n = c.normals;
+  um::NormalReport rep;
+  um::orientNormals(c.points, n, um::NormalOptions{}, &rep);
+  EXPECT_EQ(rep.flipped, 0u);
+  EXPECT_EQ(fractionOriented(n, c.normals), 1.0);
+
+  um::NormalOptions o;
+  o.viewpoint = um::Vec3(vp[0], vp[1], vp[2]);
+  o.viewpointKnown = true;
+  const std::vector<um::Vec3> est = um::estimateNormals(c.points, o, &rep);
+  EXPECT_EQ(rep.rule, um::NormalOrientation::Viewpoint);
+  EXPECT_GE(fractionOriented(est, c.normals), 0.995) << fractionOriented(est, c.normals);
+}
+
+// Explicit Up keeps the given normals too; estimated, it orients the undersides by propagation.
+TEST(PoissonNormalsDefaults, ExplicitUpDoesNotFlipUndersides)
+{
+  const umtest::Cloud c = fromScene(umscene::eaveBalconyBuilding(0.1));
+  um::NormalOptions o;
+  o.orientation = um::NormalOrientation::Up;
+  std::vector<um::Vec3> n = c.normals;
+  um::orientNormals(c.points, n, o);
+  EXPECT_EQ(fractionOriented(n, c.normals), 1.0);
+  const std::vector<um::Vec3> est = um::estimateNormals(c.points, o);
+  EXPECT_GE(fractionOriented(est, c.normals), 0.995);
+}
+
+TEST(PoissonNormalsDefaults, DeterministicAcrossThreads)
+{
+  const umtest::Cloud c = fromScene(umscene::eaveBalconyBuilding(0.15));
+  um::NormalOptions o;
+  o.threads = 1;
+  const std::vector<um::Vec3> a = um::estimateNormals(c.points, o);
+  o.threads = 3;
+  const std::vector<um::Vec3> b = um::estimateNormals(c.points, o);
+  EXPECT_EQ(a, b);
+}
+
+TEST(PoissonNormalsDefaults, BadNormalsGetDefinedResults)
+{
+  const umtest::Cloud c = umtest::sphere(3000, um::Vec3(0, 0, 0), 1.0);
+  // all zero: the same as estimated normals
+  std::vector<um::Vec3> zero(c.points.size(), um::Vec3::Zero());
+  um::NormalReport rep;
+  um::orientNormals(c.points, zero, um::NormalOptions{}, &rep);
+  EXPECT_EQ(rep.replaced, c.points.size());
+  EXPECT_EQ(zero, um::estimateNormals(c.points, um::NormalOptions{}));
+  // all NaN
+  std::vector<um::Vec3> nan(c.points.size(), um::Vec3::Constant(std::nan("")));
+  um::orientNormals(c.points, nan, um::NormalOptions{});
+  EXPECT_EQ(nan, zero);
+  // 3 points (fewer than the neighbours), collinear
+  std::vector<um::Vec3> three = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 } };
+  std::vector<um::Vec3> n3 = um::estimateNormals(three, um::NormalOptions{});
+  for (const um::Vec3& v : n3)
+  {
+    EXPECT_NEAR(v.norm(), 1.0, 1e-12);
+  }
+  // coincident points
+  std::vector<um::Vec3> same(50, um::Vec3(5, 5, 5));
+  std::vector<um::Vec3> ns = um::estimateNormals(same, um::NormalOptions{});
+  for (const um::Vec3& v : ns)
+  {
+    EXPECT_NEAR(v.norm(), 1.0, 1e-12);
+    EXPECT_TRUE(v.allFinite());
+  }
+  // a viewpoint on a point: no crash, unit normals
+  um::NormalOptions o;
+  o.viewpointKnown = true;
+  o.viewpoint = c.points[0];
+  std::vector<um::Vec3> nv = um::estimateNormals(c.points, o);
+  EXPECT_NEAR(nv[0].norm(), 1.0, 1e-12);
 }
