@@ -14,6 +14,8 @@
 #include "umNormalEstimation.h"
 #include "umScreenedPoisson.h"
 
+#include <cmath>
+
 vtkStandardNewMacro(vtkPoissonSurface);
 
 vtkPoissonSurface::vtkPoissonSurface()
@@ -48,10 +50,30 @@ int vtkPoissonSurface::RequestData(
 
   um::NormalOptions normalOptions;
   normalOptions.neighbours = this->NormalNeighbours;
-  normalOptions.orientation = this->NormalOrientation == VIEWPOINT ? um::NormalOrientation::Viewpoint
-    : this->NormalOrientation == PROPAGATE                         ? um::NormalOrientation::Propagate
-                                                                   : um::NormalOrientation::Up;
+  switch (this->NormalOrientation)
+  {
+    case UP:
+      normalOptions.orientation = um::NormalOrientation::Up;
+      break;
+    case VIEWPOINT:
+      normalOptions.orientation = um::NormalOrientation::Viewpoint;
+      break;
+    case PROPAGATE:
+      normalOptions.orientation = um::NormalOrientation::Propagate;
+      break;
+    default:
+      normalOptions.orientation = um::NormalOrientation::Auto;
+      break;
+  }
   normalOptions.viewpoint = um::Vec3(this->Viewpoint[0], this->Viewpoint[1], this->Viewpoint[2]);
+  normalOptions.viewpointKnown = this->UseViewpoint;
+  if (this->UseViewpoint &&
+    !(std::isfinite(this->Viewpoint[0]) && std::isfinite(this->Viewpoint[1]) &&
+      std::isfinite(this->Viewpoint[2])))
+  {
+    vtkErrorMacro("The Viewpoint must be finite.");
+    return 0;
+  }
   normalOptions.threads = this->NumberOfThreads;
   normalOptions.progress = vtkUrbanMeshConvert::Progress(this, 0.0, 0.1);
 
@@ -74,6 +96,7 @@ int vtkPoissonSurface::RequestData(
 
   std::vector<um::Vec3> normals;
   um::PoissonResult result;
+  um::NormalReport normalReport;
   try
   {
     if (inNormals)
@@ -87,13 +110,17 @@ int vtkPoissonSurface::RequestData(
       }
       if (this->RepairNormals)
       {
-        um::orientNormals(points, normals, normalOptions);
+        um::orientNormals(points, normals, normalOptions, &normalReport);
       }
     }
     else
     {
-      normals = um::estimateNormals(points, normalOptions);
+      normals = um::estimateNormals(points, normalOptions, &normalReport);
     }
+    vtkDebugMacro("Normals: " << normalReport.replaced << " replaced, " << normalReport.inconsistent
+                              << " inconsistent, " << normalReport.kept << " kept as given, "
+                              << normalReport.flipped << " flipped, " << normalReport.seeds
+                              << " rule seeds, of " << normalReport.points << ".");
 
     um::PoissonOptions options;
     options.depth = this->Depth;
@@ -157,7 +184,7 @@ int vtkPoissonSurface::RequestData(
 void vtkPoissonSurface::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* orientations[] = { "Up", "Viewpoint", "Propagate" };
+  static const char* orientations[] = { "Up", "Viewpoint", "Propagate", "Auto" };
   os << indent << "Depth: " << this->Depth << "\n";
   os << indent << "SamplesPerNode: " << this->SamplesPerNode << "\n";
   os << indent << "PointWeight: " << this->PointWeight << "\n";
@@ -170,6 +197,7 @@ void vtkPoissonSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NormalOrientation: " << orientations[this->NormalOrientation] << "\n";
   os << indent << "Viewpoint: " << this->Viewpoint[0] << " " << this->Viewpoint[1] << " "
      << this->Viewpoint[2] << "\n";
+  os << indent << "UseViewpoint: " << this->UseViewpoint << "\n";
   os << indent << "NormalNeighbours: " << this->NormalNeighbours << "\n";
   os << indent << "TrimDistance: " << this->TrimDistance << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

@@ -4,10 +4,14 @@
  *
  * Thesis section 4.2 (Kazhdan and Hoppe 2013). Input: a point cloud (any vtkPointSet), with or
  * without normals. Normals are the input's point normals (or the point array named
- * NormalsArrayName) when present and UseInputNormals is on, repaired in orientation when
- * RepairNormals is on; otherwise they are estimated by PCA over NormalNeighbours nearest
- * neighbours and oriented (NormalOrientation UP, the default for airborne scans; VIEWPOINT toward
- * Viewpoint; PROPAGATE consistently over a neighbour graph).
+ * NormalsArrayName) when present and UseInputNormals is on; otherwise they are estimated by PCA
+ * over NormalNeighbours nearest neighbours. RepairNormals replaces invalid input normals and
+ * re-orients only those that disagree with their neighbourhood (a given normal that agrees with
+ * its neighbours is never flipped); the signs that are missing come from a propagation over the
+ * neighbour graph, seeded by the NormalOrientation rule where that rule is reliable: AUTO (the
+ * default: VIEWPOINT when UseViewpoint, else UP with an outward test for closed parts), UP
+ * (surfaces with nothing above them face up: airborne scans, closed objects), VIEWPOINT (toward
+ * Viewpoint, a scanner station), PROPAGATE (from each part's highest point).
  *
  * The screened Poisson equation is solved on an adaptive octree of maximum Depth; SamplesPerNode,
  * PointWeight and Scale are the parameters of the thesis (and of PoissonRecon). The output is a
@@ -40,7 +44,8 @@ public:
   {
     UP = 0,
     VIEWPOINT = 1,
-    PROPAGATE = 2
+    PROPAGATE = 2,
+    AUTO = 3
   };
 
   ///@{
@@ -100,8 +105,9 @@ public:
 
   ///@{
   /**
-   * Repair the orientation of input normals by the NormalOrientation rule (some airborne
-   * normals point down). Default on.
+   * Repair input normals: replace zero/NaN ones, and re-orient those that disagree with their
+   * neighbourhood (some airborne normals point down) by propagation from the ones that agree,
+   * which are kept as given. Default on.
    */
   vtkSetMacro(RepairNormals, bool);
   vtkGetMacro(RepairNormals, bool);
@@ -110,15 +116,22 @@ public:
 
   ///@{
   /**
-   * How estimated (or repaired) normals are oriented. Default UP.
+   * The rule that seeds the orientation of estimated normals and of repaired ones that have no
+   * trusted neighbour (see the class description and Documentation/PoissonSurface.md).
+   * Default AUTO. Viewpoint is the scanner position for VIEWPOINT, and for AUTO when
+   * UseViewpoint is on (default off).
    */
-  vtkSetClampMacro(NormalOrientation, int, UP, PROPAGATE);
+  vtkSetClampMacro(NormalOrientation, int, UP, AUTO);
   vtkGetMacro(NormalOrientation, int);
   void SetNormalOrientationToUp() { this->SetNormalOrientation(UP); }
   void SetNormalOrientationToViewpoint() { this->SetNormalOrientation(VIEWPOINT); }
   void SetNormalOrientationToPropagate() { this->SetNormalOrientation(PROPAGATE); }
+  void SetNormalOrientationToAuto() { this->SetNormalOrientation(AUTO); }
   vtkSetVector3Macro(Viewpoint, double);
   vtkGetVector3Macro(Viewpoint, double);
+  vtkSetMacro(UseViewpoint, bool);
+  vtkGetMacro(UseViewpoint, bool);
+  vtkBooleanMacro(UseViewpoint, bool);
   ///@}
 
   ///@{
@@ -161,8 +174,9 @@ protected:
   bool UseInputNormals = true;
   char* NormalsArrayName = nullptr;
   bool RepairNormals = true;
-  int NormalOrientation = UP;
+  int NormalOrientation = AUTO;
   double Viewpoint[3] = { 0.0, 0.0, 0.0 };
+  bool UseViewpoint = false;
   int NormalNeighbours = 16;
   double TrimDistance = 0.0;
   int NumberOfThreads = 0;

@@ -50,19 +50,24 @@
       </StringVectorProperty>
       <IntVectorProperty name="RepairNormals" label="Repair Normals" command="SetRepairNormals" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Repair the orientation of input normals with the Normal Orientation rule (a few percent of the normals of the shared airborne scans point down).</Documentation>
+        <Documentation>Repair input normals: zero or NaN normals are replaced, normals that disagree with their neighbourhood are re-oriented from the ones that agree. A normal that agrees with its neighbours is kept as given (patches of them flip only as a whole, e.g. a roof face given pointing down in an airborne scan).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="NormalOrientation" label="Normal Orientation" command="SetNormalOrientation" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="NormalOrientation" label="Normal Orientation" command="SetNormalOrientation" number_of_elements="1" default_values="3">
         <EnumerationDomain name="enum">
+          <Entry value="3" text="Auto"/>
           <Entry value="0" text="Up (airborne)"/>
           <Entry value="1" text="Toward viewpoint (scanner station)"/>
           <Entry value="2" text="Consistent propagation"/>
         </EnumerationDomain>
-        <Documentation>How estimated or repaired normals are oriented: toward +Z (airborne scans), toward the Viewpoint (a terrestrial scanner station), or by propagation over a neighbour graph.</Documentation>
+        <Documentation>The rule that seeds the orientation of estimated normals and of repaired ones with no trusted neighbour; the rest follows by propagation over a neighbour graph. Auto: toward the Viewpoint when Use Viewpoint is on; Up when the cloud looks airborne or closed (near-horizontal surfaces with nothing above them face up); otherwise consistent propagation with an outward test. Up: the airborne rule. Toward viewpoint: a terrestrial scan from one station. Consistent propagation: from each part's highest point.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Viewpoint" command="SetViewpoint" number_of_elements="3" default_values="0 0 0" panel_visibility="advanced">
-        <Documentation>Scanner position used by the viewpoint orientation.</Documentation>
+        <Documentation>Scanner position used by the viewpoint orientation (and by Auto when Use Viewpoint is on).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="UseViewpoint" label="Use Viewpoint" command="SetUseViewpoint" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Auto orientation: the cloud is a terrestrial scan from Viewpoint; normals without a trusted sign are oriented toward it.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NormalNeighbours" label="Normal Neighbours" command="SetNormalNeighbours" number_of_elements="1" default_values="16" panel_visibility="advanced">
         <IntRangeDomain name="range" min="3" max="256"/>
         <Documentation>Nearest neighbours used to estimate a normal by PCA.</Documentation>

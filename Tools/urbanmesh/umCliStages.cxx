@@ -29,7 +29,7 @@ std::string fmt(double value, int digits)
 
 namespace
 {
-const std::vector<std::string> orientations = { "up", "viewpoint", "propagate" };
+const std::vector<std::string> orientations = { "up", "viewpoint", "propagate", "auto" };
 const std::vector<std::string> modes = { "relative", "absolute" };
 const std::vector<std::string> penalties = { "none", "additive", "multiplicative", "lock" };
 const std::vector<std::string> directions = { "ref", "cmp", "symmetric" };
@@ -88,7 +88,7 @@ void addReconstructOptions(Options& o)
     .add("scale", "X", fmt(d->GetScale()), "reconstruction cube / bounding cube (1-10)")
     .add("trim", "D", fmt(d->GetTrimDistance()),
       "remove faces farther than D from every sample (input units); 0 keeps all")
-    .add("orientation", "up|viewpoint|propagate", orientations[d->GetNormalOrientation()],
+    .add("orientation", "auto|up|viewpoint|propagate", orientations[d->GetNormalOrientation()],
       "orientation rule of estimated or repaired normals")
     .add("viewpoint", "X,Y,Z", vec3(d->GetViewpoint()), "viewpoint for --orientation viewpoint")
     .add("neighbours", "N", std::to_string(d->GetNormalNeighbours()),

@@ -3,6 +3,7 @@
 // std types so that both the core GoogleTests and the VTK tests can use them.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -163,6 +164,45 @@ inline Scene facadeScan(double step, const P3& viewpoint)
     }
   }
   return seen;
+}
+
+/// Distance from p to the true facade of facadeScan() (wall with openings, jambs, sills,
+/// lintels, glass; seen or not): the planar error of a reconstruction.
+inline double facadeDistance(const P3& p)
+{
+  std::vector<Box> rects; // degenerate boxes
+  for (const auto& z : { P3{ 0, 1, 0 }, P3{ 2.5, 4, 0 }, P3{ 5.5, 7, 0 } })
+  {
+    rects.push_back({ { 0, 0, z[0] }, { 12, 0, z[1] } });
+  }
+  for (const auto& z : { P3{ 1, 2.5, 0 }, P3{ 4, 5.5, 0 } })
+  {
+    for (const auto& x : { P3{ 0, 1.5, 0 }, P3{ 2.7, 5.4, 0 }, P3{ 6.6, 9.3, 0 }, P3{ 10.5, 12, 0 } })
+    {
+      rects.push_back({ { x[0], 0, z[0] }, { x[1], 0, z[1] } });
+    }
+  }
+  for (const Window& w : facadeWindows())
+  {
+    const double d = 0.3;
+    rects.push_back({ { w.x0, 0, w.z0 }, { w.x0, d, w.z0 + w.h } });
+    rects.push_back({ { w.x0 + w.w, 0, w.z0 }, { w.x0 + w.w, d, w.z0 + w.h } });
+    rects.push_back({ { w.x0, 0, w.z0 }, { w.x0 + w.w, d, w.z0 } });
+    rects.push_back({ { w.x0, 0, w.z0 + w.h }, { w.x0 + w.w, d, w.z0 + w.h } });
+    rects.push_back({ { w.x0, d, w.z0 }, { w.x0 + w.w, d, w.z0 + w.h } });
+  }
+  double best = 1e300;
+  for (const Box& r : rects)
+  {
+    double d2 = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double c = std::min(std::max(p[a], r.lo[a]), r.hi[a]);
+      d2 += (p[a] - c) * (p[a] - c);
+    }
+    best = std::min(best, d2);
+  }
+  return std::sqrt(best);
 }
 
 inline P3 facadeViewpoint()
