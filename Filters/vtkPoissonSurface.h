@@ -9,9 +9,11 @@
  * re-orients only those that disagree with their neighbourhood (a given normal that agrees with
  * its neighbours is never flipped); the signs that are missing come from a propagation over the
  * neighbour graph, seeded by the NormalOrientation rule where that rule is reliable: AUTO (the
- * default: VIEWPOINT when UseViewpoint, else UP with an outward test for closed parts), UP
- * (surfaces with nothing above them face up: airborne scans, closed objects), VIEWPOINT (toward
- * Viewpoint, a scanner station), PROPAGATE (from each part's highest point).
+ * default: VIEWPOINT when UseViewpoint; UP when the cloud looks airborne or closed; otherwise
+ * PROPAGATE with an outward test), UP (near-horizontal surfaces with nothing above them face
+ * up: airborne scans, the top of closed objects), VIEWPOINT (toward Viewpoint, a scanner
+ * station), PROPAGATE (from each part's highest point). Documentation/PoissonSurface.md,
+ * "Normal orientation", has the details and the measurements.
  *
  * The screened Poisson equation is solved on an adaptive octree of maximum Depth; SamplesPerNode,
  * PointWeight and Scale are the parameters of the thesis (and of PoissonRecon). The output is a

@@ -290,6 +290,18 @@ int TestPoissonSurface(int, char*[])
   p->Update();
   UM_CHECK(errors->Errors == 1 && p->GetOutput()->GetNumberOfPoints() == 0);
   errors->Reset();
+  for (int count : { 1, 2, 50 }) // too few points; 50 coincident points
+  {
+    vtkSmartPointer<vtkPolyData> same = SpherePoints(count, r, false);
+    for (vtkIdType i = 0; i < same->GetNumberOfPoints(); ++i)
+    {
+      same->GetPoints()->SetPoint(i, 1, 2, 3);
+    }
+    p->SetInputData(same);
+    p->Update();
+    UM_CHECK(errors->Errors == 1 && p->GetOutput()->GetNumberOfPoints() == 0);
+    errors->Reset();
+  }
   p->UseViewpointOn();
   p->SetViewpoint(std::nan(""), 0, 0);
   p->SetInputData(sphere6000);
