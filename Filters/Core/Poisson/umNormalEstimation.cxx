@@ -485,58 +485,14 @@ bool outward(const std::vector<Vec3>& local, const std::vector<Vec3>& normals,
   }
   return sum >= 0;
 }
-} // namespace
-
-void orientNormals(const std::vector<Vec3>& points, std::vector<Vec3>& normals,
-  const NormalOptions& options, NormalReport* report)
+// Step 2 of orientNormals(): which valid given normals agree with their neighbourhood.
+std::vector<char> trustedGiven(const std::vector<Vec3>& local, const std::vector<Vec3>& normals,
+  const Adjacency& adj, const std::vector<char>& valid, double spacing,
+  double maxInconsistentFraction, int threads, NormalReport& rep)
 {
-  checkPoints(points, options);
-  if (normals.size() != points.size())
-  {
-    throw Error("orientNormals: " + std::to_string(normals.size()) + " normals for " +
-      std::to_string(points.size()) + " points");
-  }
-  const std::size_t n = points.size();
-  if (n > std::numeric_limits<std::uint32_t>::max() / 2)
-  {
-    throw Error("orientNormals: too many points (" + std::to_string(n) + ")");
-  }
-  const int threads = options.threads;
-  const Vec3 centre = centreOf(points);
-  const std::vector<Vec3> local = recentred(points, centre);
-  const KdTree tree(local);
-  const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(options.neighbours), n);
-  reportProgress(options.progress, 0.0);
-  const std::vector<std::uint32_t> graph = knnGraph(local, tree, k, threads);
-  reportProgress(options.progress, 0.3);
-  const Adjacency adj = symmetric(graph, n, k, threads);
-
-  NormalReport rep;
-  rep.points = n;
-  // 1. re-normalise; replace bad normals by (unsigned) PCA normals
-  std::vector<char> valid(n, 1);
-  parallelFor(
-    n,
-    [&](std::size_t i) {
-      Vec3& nm = normals[i];
-      const double len = nm.allFinite() ? nm.norm() : 0.0;
-      if (len > 1e-30 && std::isfinite(len))
-      {
-        nm /= len;
-      }
-      else
-      {
-        nm = pcaNormal(local, graph.data() + i * k, k);
-        valid[i] = 0;
-      }
-    },
-    threads);
-  const std::vector<Vec3> given = normals;
-  reportProgress(options.progress, 0.5);
-
-  // 2. votes: does each valid normal agree with its valid neighbours on the same sheet? Nearer
+  const std::size_t n = local.size();
+  // does each valid normal agree with its valid neighbours on the same sheet? Nearer
   // neighbours count more. Pass 1 with all of them, pass 2 with those that agreed in pass 1.
-  const double spacing = spacingOf(local, graph, k);
   const double invS2 = spacing > 0 ? 1.0 / (spacing * spacing) : 0.0;
   auto vote = [&](std::size_t i, const std::vector<char>& voters) -> double {
     double num = 0, den = 0;
@@ -568,7 +524,7 @@ void orientNormals(const std::vector<Vec3>& points, std::vector<Vec3>& normals,
   rep.replaced = n - nValid;
   rep.inconsistent = nInconsistent;
   const bool useGiven = nValid > 0 &&
-    static_cast<double>(nInconsistent) <= options.maxInconsistentFraction * static_cast<double>(nValid);
+    static_cast<double>(nInconsistent) <= maxInconsistentFraction * static_cast<double>(nValid);
   if (useGiven)
   {
     parallelFor(
@@ -580,14 +536,21 @@ void orientNormals(const std::vector<Vec3>& points, std::vector<Vec3>& normals,
   }
   rep.givenTrusted = rep.kept > 0;
 
+  return trusted;
+}
+
+// Step 3 of orientNormals(): the rule actually used, and where it is reliable (seed).
+NormalOrientation ruleSeeds(const std::vector<Vec3>& local, const std::vector<Vec3>& normals,
+  double spacing, const NormalOptions& options, const Vec3& viewLocal, std::vector<char>& seed,
+  int threads)
+{
+  const std::size_t n = local.size();
   // 3. the rule's seeds: where it is reliable, and which sign it wants there
   // Auto: the viewpoint when there is one; Up when the cloud looks airborne or closed (many
   // near-horizontal points with nothing above them); otherwise (a facade, a scan from the
   // side) nothing is known above a surface, and consistent propagation with the outward test
   // decides
   NormalOrientation rule = options.orientation;
-  const Vec3 viewLocal = options.viewpoint - centre;
-  std::vector<char> seed(n, 0);
   if (rule == NormalOrientation::Auto && options.viewpointKnown)
   {
     rule = NormalOrientation::Viewpoint;
@@ -607,21 +570,28 @@ void orientNormals(const std::vector<Vec3>& points, std::vector<Vec3>& normals,
       std::fill(seed.begin(), seed.end(), 0);
     }
   }
-  rep.rule = rule;
   if (rule == NormalOrientation::Viewpoint)
   {
     viewpointSeeds(local, normals, viewLocal, seed, threads);
   }
-  auto ruleAgrees = [&](std::size_t i) {
-    return rule == NormalOrientation::Viewpoint ? normals[i].dot(viewLocal - local[i]) > 0
-                                                : normals[i].z() > 0;
-  };
+  return rule;
+}
 
+// Step 4 of orientNormals().
+template <class Agrees>
+void settlePatches(const std::vector<Vec3>& local, std::vector<Vec3>& normals,
+  const Adjacency& adj, const std::vector<char>& trusted, const std::vector<char>& seed,
+  const Agrees& ruleAgrees, NormalReport& rep)
+{
+  const std::size_t n = local.size();
   // 4. trusted normals form patches (smooth, agreeing neighbours). A patch is a unit: it keeps
   // its given sign unless the rule's seeds in it clearly disagree (a whole roof face given
   // pointing down), or, without seeds, its neighbouring patches say it is flipped (a wall given
   // pointing into the building next to a roof).
-  if (rep.kept > 0)
+  if (rep.kept == 0)
+  {
+    return;
+  }
   {
     DisjointSets sets(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -780,35 +750,15 @@ void orientNormals(const std::vector<Vec3>& points, std::vector<Vec3>& normals,
       }
     }
   }
-  std::vector<char> done = trusted;
-  reportProgress(options.progress, 0.7);
+}
 
-  // 5. the others from the trusted ones
-  Propagation prop(local, normals, adj, done);
-  prop.fromAllDone();
-
-  // 6. parts without trusted normals, by the rule
-  if (std::find(done.begin(), done.end(), 0) != done.end())
-  {
-    if (rule == NormalOrientation::Viewpoint)
-    {
-      // a single station sees only surfaces that face it: its seeds are reliable one by one
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        if (!done[i] && seed[i])
-        {
-          if (!ruleAgrees(i))
-          {
-            normals[i] = -normals[i];
-          }
-          done[i] = 1;
-          ++rep.seeds;
-        }
-      }
-      prop.fromAllDone();
-    }
-    reportProgress(options.progress, 0.85);
-
+// Step 6 of orientNormals(): each part still unoriented.
+template <class Agrees>
+void orientParts(const std::vector<Vec3>& local, std::vector<Vec3>& normals, const Adjacency& adj,
+  std::vector<char>& done, const std::vector<char>& seed, NormalOrientation rule, bool outwardTest,
+  const Agrees& ruleAgrees, Propagation& prop, NormalReport& rep)
+{
+  const std::size_t n = local.size();
     // each part still unoriented: a consistent orientation from its highest point, then its
     // sign by the vote of its Up seeds (a few wrong seeds, e.g. an underside close below a roof
     // edge, are outvoted), or by the outward test (Auto), or up
@@ -868,7 +818,7 @@ void orientNormals(const std::vector<Vec3>& points, std::vector<Vec3>& normals,
         }
       }
       bool flip = votes < 0;
-      if (voters == 0 && options.orientation == NormalOrientation::Auto)
+      if (voters == 0 && outwardTest)
       {
         flip = !outward(local, normals, part);
       }
@@ -881,6 +831,105 @@ void orientNormals(const std::vector<Vec3>& points, std::vector<Vec3>& normals,
         }
       }
     }
+}
+
+} // namespace
+
+void orientNormals(const std::vector<Vec3>& points, std::vector<Vec3>& normals,
+  const NormalOptions& options, NormalReport* report)
+{
+  checkPoints(points, options);
+  if (normals.size() != points.size())
+  {
+    throw Error("orientNormals: " + std::to_string(normals.size()) + " normals for " +
+      std::to_string(points.size()) + " points");
+  }
+  const std::size_t n = points.size();
+  if (n > std::numeric_limits<std::uint32_t>::max() / 2)
+  {
+    throw Error("orientNormals: too many points (" + std::to_string(n) + ")");
+  }
+  const int threads = options.threads;
+  const Vec3 centre = centreOf(points);
+  const std::vector<Vec3> local = recentred(points, centre);
+  const KdTree tree(local);
+  const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(options.neighbours), n);
+  reportProgress(options.progress, 0.0);
+  const std::vector<std::uint32_t> graph = knnGraph(local, tree, k, threads);
+  reportProgress(options.progress, 0.3);
+  const Adjacency adj = symmetric(graph, n, k, threads);
+
+  NormalReport rep;
+  rep.points = n;
+  // 1. re-normalise; replace bad normals by (unsigned) PCA normals
+  std::vector<char> valid(n, 1);
+  parallelFor(
+    n,
+    [&](std::size_t i) {
+      Vec3& nm = normals[i];
+      const double len = nm.allFinite() ? nm.norm() : 0.0;
+      if (len > 1e-30 && std::isfinite(len))
+      {
+        nm /= len;
+      }
+      else
+      {
+        nm = pcaNormal(local, graph.data() + i * k, k);
+        valid[i] = 0;
+      }
+    },
+    threads);
+  const std::vector<Vec3> given = normals;
+  reportProgress(options.progress, 0.5);
+
+  // 2. votes: trusted given normals are kept as given
+  const double spacing = spacingOf(local, graph, k);
+  const std::vector<char> trusted = trustedGiven(
+    local, normals, adj, valid, spacing, options.maxInconsistentFraction, threads, rep);
+
+  // 3. the rule's seeds: where it is reliable, and which sign it wants there
+  const Vec3 viewLocal = options.viewpoint - centre;
+  std::vector<char> seed(n, 0);
+  const NormalOrientation rule = ruleSeeds(local, normals, spacing, options, viewLocal, seed, threads);
+  rep.rule = rule;
+  auto ruleAgrees = [&](std::size_t i) {
+    return rule == NormalOrientation::Viewpoint ? normals[i].dot(viewLocal - local[i]) > 0
+                                                : normals[i].z() > 0;
+  };
+
+  // 4. trusted normals form patches (smooth, agreeing neighbours), flipped only as a whole
+  settlePatches(local, normals, adj, trusted, seed, ruleAgrees, rep);
+  std::vector<char> done = trusted;
+  reportProgress(options.progress, 0.7);
+
+  // 5. the others from the trusted ones
+  Propagation prop(local, normals, adj, done);
+  prop.fromAllDone();
+
+  // 6. parts without trusted normals, by the rule
+  if (std::find(done.begin(), done.end(), 0) != done.end())
+  {
+    if (rule == NormalOrientation::Viewpoint)
+    {
+      // a single station sees only surfaces that face it: its seeds are reliable one by one
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        if (!done[i] && seed[i])
+        {
+          if (!ruleAgrees(i))
+          {
+            normals[i] = -normals[i];
+          }
+          done[i] = 1;
+          ++rep.seeds;
+        }
+      }
+      prop.fromAllDone();
+    }
+    reportProgress(options.progress, 0.85);
+
+    orientParts(local, normals, adj, done, seed, rule,
+      options.orientation == NormalOrientation::Auto, ruleAgrees, prop, rep);
   }
   for (std::size_t i = 0; i < n; ++i)
   {
