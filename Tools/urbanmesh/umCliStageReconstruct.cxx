@@ -12,7 +12,8 @@ namespace umCli
 {
 namespace
 {
-const std::vector<std::string> orientations = { "up", "viewpoint", "propagate" };
+// Indexed by vtkPoissonSurface::NormalOrientationType (UP, VIEWPOINT, PROPAGATE, AUTO).
+const std::vector<std::string> orientations = { "up", "viewpoint", "propagate", "auto" };
 
 std::string vec3(const double v[3])
 {
@@ -30,9 +31,10 @@ void addReconstructOptions(Options& o)
     .add("scale", "X", fmt(d->GetScale()), "ratio of the reconstruction cube to the bounding cube of the input (1-10)")
     .add("trim", "D", fmt(d->GetTrimDistance()),
       "remove faces farther than D from every sample (input units); 0 keeps all")
-    .add("orientation", "up|viewpoint|propagate", orientations[d->GetNormalOrientation()],
-      "orientation rule of estimated or repaired normals")
-    .add("viewpoint", "X,Y,Z", vec3(d->GetViewpoint()), "viewpoint for --orientation viewpoint (input coordinates)")
+    .add("orientation", "auto|up|viewpoint|propagate", orientations[d->GetNormalOrientation()],
+      "orientation rule of estimated or repaired normals (auto: viewpoint when --viewpoint is "
+      "given, up for airborne or closed clouds, else propagation)")
+    .add("viewpoint", "X,Y,Z", vec3(d->GetViewpoint()), "scanner position (input coordinates) for --orientation viewpoint, and for auto when given")
     .add("neighbours", "N", std::to_string(d->GetNormalNeighbours()),
       "neighbours for PCA normals (3-256)")
     .flag("ignore-normals", "estimate normals even when the input has them")
@@ -53,6 +55,7 @@ void configureReconstruct(vtkPoissonSurface* f, const Options& o)
     throw UsageError("option --viewpoint needs three numbers X,Y,Z");
   }
   f->SetViewpoint(vp[0], vp[1], vp[2]);
+  f->SetUseViewpoint(o.isSet("viewpoint"));
   f->SetNormalNeighbours(o.integer("neighbours", 3, 256));
   f->SetUseInputNormals(!o.isSet("ignore-normals"));
   f->SetRepairNormals(!o.isSet("no-repair-normals"));
