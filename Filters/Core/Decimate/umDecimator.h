@@ -12,12 +12,16 @@
 //                   directed entries, one in the singly linked list of each endpoint, each knowing
 //                   its mirror, so a merge renames and re-costs the other side in O(1) per pair.
 //
-// Its steps live in umDecimateSetup.cxx (input checks, topology, quadrics, virtual pairs,
-// initial costs, cost refresh), umDecimateCollapse.cxx (queue, safety checks, collapse, the
-// greedy loop) and umDecimate.cxx (parallel phase, output, run).
+// Its steps live in umDecimateSetup.cxx (input checks, topology, quadrics),
+// umDecimateBoundary.cxx (boundary search, constraint planes), umDecimateVirtual.cxx (virtual
+// pairs), umDecimateInitialCosts.cxx (initial costs, refresh, queue build),
+// umDecimateLegality.cxx (the safety checks, one function a rule), umDecimateCollapse.cxx
+// (heap, collapse, the greedy loop), umDecimateCompact.cxx and umDecimate.cxx (parallel phase,
+// output, run). Cost and placement: umDecimateCost.h.
 #pragma once
 
 #include "umDecimate.h"
+#include "umDecimateCost.h"
 #include "umDecimateRecords.h"
 
 #include <cstdint>
@@ -201,48 +205,20 @@ private:
     VE[VE[e].mirror].cost = c;
   }
 
-  // ---- pair evaluation: cost (unpenalised) and key; symmetric in (a,b).
+  // ---- pair evaluation (the policy: umDecimateCost.h): cost (unpenalised) and key; symmetric
+  // in (a,b).
   double evalPair(std::int32_t a, std::int32_t b, Vec3& p, double* rawOut = nullptr) const
   {
     if (a > b)
     {
       std::swap(a, b);
     }
-    const std::uint8_t fa = V[a].flags, fb = V[b].flags;
-    const Quadric Q = sum(V[a].q, V[b].q);
-    double raw;
-    if (((fa & kLocked) && (fb & kLocked)) || ((fa | fb) & kFrozen))
-    {
-      if (rawOut)
-      {
-        *rawOut = kInf;
-      }
-      return kInf;
-    }
-    if (fa & kLocked)
-    {
-      p = V[a].p;
-      raw = std::max(0.0, Q.eval(p));
-    }
-    else if (fb & kLocked)
-    {
-      p = V[b].p;
-      raw = std::max(0.0, Q.eval(p));
-    }
-    else if (Opt.featureSnap && ((fa ^ fb) & kFeature))
-    {
-      p = (fa & kFeature) ? V[a].p : V[b].p;
-      raw = std::max(0.0, Q.eval(p));
-    }
-    else
-    {
-      raw = optimalPlacement(Q, V[a].p, V[b].p, p);
-    }
+    const double raw = PairCost::pairCost(V[a], V[b], Opt, p);
     if (rawOut)
     {
       *rawOut = raw;
     }
-    if ((fa | fb) & kFeature)
+    if (raw != kInf && ((V[a].flags | V[b].flags) & kFeature))
     {
       return penalise(raw);
     }
@@ -281,14 +257,7 @@ private:
     }
     return raw;
   }
-  double penalise(double raw) const
-  {
-    if (Opt.penalty == FeaturePenalty::Multiplicative)
-    {
-      return raw * Opt.featureWeight;
-    }
-    return raw + Penalty;
-  }
+  double penalise(double raw) const { return PairCost::penalise(raw, Opt, Penalty); }
 
   // ---- heap
   void heapSet(std::int32_t v, float key);
@@ -347,8 +316,7 @@ private:
       {
         return false;
       }
-      // Every next vertex matched to a distinct equal previous one (measured faster than
-      // sorting both: 15 vs 19 ms for the whole pass on the 412k mesh, one thread).
+      // Every next vertex matched to a distinct equal previous one (faster than sorting both).
       std::uint32_t used = 0;
       for (int i = 0; i < d; ++i)
       {
@@ -406,7 +374,17 @@ private:
   void buildQueue();
   void compact();
   ScratchVec<float> cheapestKeys() const;
+  // Legality (umDecimateCollapse.cxx): check() gathers the rings, then one function a rule.
   Reason check(std::int32_t u, std::int32_t w, const Vec3& p);
+  void gatherRings(std::int32_t u, std::int32_t w);
+  Reason checkValence() const;
+  Reason checkLinkCondition() const;
+  Reason checkTopology();
+  Reason checkLocks(std::int32_t u, std::int32_t w);
+  Reason checkNewFaces(std::int32_t u, std::int32_t w, const Vec3& p) const;
+  bool normalRule(const Vec3& pc, const Vec3& pa, const Vec3& pb, const Vec3& nNew, double lNew2,
+    std::uint32_t n0) const;
+  bool qualityRule(double qNewMin) const;
   void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
   void offer(std::int32_t x, float fk, std::int32_t u, std::int32_t w);
   void countReject(Reason r)
@@ -475,12 +453,9 @@ private:
   void trackCost(double raw)
   {
     CostEst += Alpha * (raw - CostEst);
-    // The penalty moves in steps: when the tracked value passes it, it is set 25% above.
-    // Raised after every collapse (the continuous ratchet), it left every penalised heap key
-    // stale by a hair, and each was re-keyed when it reached the top, again after the next
-    // collapse: 1.9M re-keys for 17k checks on the 412k-face Poisson mesh at 10%; stepped,
-    // 0.12M and the decimation 2.6x faster. It is never below the continuous ratchet (at most
-    // 25% above), so features are protected at least as much as before.
+    // The penalty moves in steps (when the tracked value passes it, it is set 25% above), so
+    // that penalised keys go stale rarely: each stale key costs a re-key when it reaches the
+    // top (figures: Documentation/FeaturePreservingDecimate.md, "Design notes").
     const double tracked = Opt.penaltyScale * CostEst;
     if (tracked > Penalty)
     {
@@ -503,6 +478,20 @@ private:
   double MeanFaceArea = 0; // of the working input faces, set by buildTopology()
   std::size_t ProgStart = 0, ProgRemove = 0;
 
+  // What gatherRings() counts on the rings of the pair being checked.
+  struct RingSummary
+  {
+    std::size_t nu = 0, nw = 0; // distinct neighbours of u (w included), of w (u included)
+    std::size_t common = 0;     // neighbours of both (w, u excluded)
+    std::size_t shared = 0;     // faces holding both u and w
+    std::size_t remaining = 0;  // faces of the merged vertex
+    std::int32_t opp[2] = { -1, -1 }; // vertices opposite the edge (the first two)
+    std::size_t nOpp = 0;
+    bool oppDistinct = true;
+    bool lockedOpposite = false;
+    bool uBoundary = false, wBoundary = false;
+  };
+  RingSummary Ring;
   // scratch of check() reused by collapse()
   std::vector<RingFace> RU, RW;
   std::int32_t TailW = -1, TailU = -1;
