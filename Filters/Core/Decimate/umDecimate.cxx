@@ -364,6 +364,10 @@ DecimateResult Decimator::run()
   }
   const auto tTopo = std::chrono::steady_clock::now();
   computeQuadrics();
+  if (Lines)
+  {
+    markFeatureLines();
+  }
   if (Virtual)
   {
     buildVirtualPairs();

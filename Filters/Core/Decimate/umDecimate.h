@@ -4,6 +4,7 @@
 
 #include "umTypes.h"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -18,7 +19,11 @@ enum class FeaturePenalty
   /// cost(pair) * featureWeight. Note: a pair whose QEM cost is 0 (flat region) stays at 0.
   Multiplicative,
   /// Feature vertices are treated like locked vertices: they never move or disappear.
-  Lock
+  Lock,
+  /// Feature lines (DecimateOptions::featureEdges) are simplified as curves: a line vertex
+  /// slides along its line and merges only with its neighbours on it, corners stay, every
+  /// other vertex is plain QEM (no penalty; featureMask is not read).
+  Lines
 };
 
 /// What the Additive penalty (FeaturePenalty::Additive) is proportional to.
@@ -64,6 +69,20 @@ struct DecimateOptions
   /// placement, only the cost is penalised.
   /// Pairs of two feature vertices always use the optimal QEM placement.
   bool featureSnap = true;
+
+  /// FeaturePenalty::Lines: the mesh edges on creases, as pairs of input point ids (either
+  /// order; duplicates and pairs that are not mesh edges are ignored). A vertex with exactly two
+  /// feature edges is a line vertex, one with another number a corner (line ends, junctions).
+  /// Rules: every feature edge adds, for each face at it, the plane through the edge
+  /// perpendicular to the face (weight featureEdgeWeight times its squared length, as the
+  /// boundary planes); a line vertex merges only along one of its feature edges (the merged
+  /// vertex on the segment between them) or takes a non-line neighbour onto its own position;
+  /// corners never move nor disappear; two line vertices not joined by a feature edge never
+  /// merge, and neither do two whose lines would fold (a shared feature neighbour); the
+  /// survivor inherits the feature edges of the vertex removed. Ignored by the other modes.
+  std::vector<std::array<std::int32_t, 2>> featureEdges;
+  /// FeaturePenalty::Lines: weight of the feature edges' constraint planes (>= 0).
+  double featureEdgeWeight = 10;
 
   /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
   /// with one locked endpoint collapses onto it; a pair of two locked vertices never collapses.
@@ -169,6 +188,9 @@ struct DecimateResult
   std::size_t rejectedNormal = 0;   ///< maxNormalDeviationDeg
   std::size_t rejectedQuality = 0;  ///< minTriangleQuality
   std::size_t rejectedValence = 0;  ///< maxValence
+  std::size_t rejectedLine = 0;     ///< FeaturePenalty::Lines rules
+  /// FeaturePenalty::Lines: feature edges found in the mesh, line vertices and corners.
+  std::size_t lineEdges = 0, lineVertices = 0, lineCorners = 0;
   /// True when the queue ran out (or maxError stopped it) before the face target was reached.
   bool targetNotReached = false;
   /// Number of refresh passes (all costs recomputed after the queue ran dry with blocked pairs).
@@ -199,6 +221,13 @@ struct DecimateResult
 ///     if not legal(u, w, p): block (u,w), recompute u and w, continue   (check())
 ///     collapse w into u at p; Q_u += Q_w; re-evaluate the pairs of u; update the neighbours
 ///   when the heap runs dry with blocked pairs: recompute all costs (at most 8 passes)
+///
+/// Feature lines (FeaturePenalty::Lines): the feature edges are marked in the faces; their
+/// constraint planes join the quadrics; a pair of two line vertices is legal only along a
+/// feature edge (cost inf otherwise) and placed on its segment; a line vertex takes a non-line
+/// neighbour onto its own position; corners are locked; a collapse carries the feature edges of
+/// the vertex removed to the survivor (the faces are relabelled, edges merged by a dying face
+/// are OR-ed).
 ///
 /// Mean vertex cost (eq. 4.5, "mean of v^T Q_v v"; literally 0, since every plane of Q_v passes
 /// through v): here the mean over the vertices of the cost of their cheapest collapse on the
@@ -245,6 +274,9 @@ struct DecimateResult
 /// \bug Regions next to a non-manifold edge are decimated little (the link condition).
 /// \bug The result depends on DecimateOptions::partitions (never on threads); round 1 departs
 ///      from a strict global cheapest-first order (0.2% more mean distance on the 1.485M mesh).
+/// \bug FeaturePenalty::Lines: a line vertex moves along the chord of its two neighbours, so
+///      a curved crease becomes a polyline of its own vertices' chords (the constraint planes
+///      price the deviation); lines do not combine with virtual pairs (um::Error).
 /// \bug A tiny triangle inside a fan of slivers at the precision of the coordinates can survive
 ///      (each collapse of its edges would make a sliver worse or turn one over).
 DecimateResult decimate(const TriangleMesh& input, const DecimateOptions& options);

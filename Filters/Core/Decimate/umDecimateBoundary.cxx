@@ -130,11 +130,11 @@ void Decimator::boundaryAfterCosts(const std::vector<std::int32_t>& candidates)
           const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
           if (!(V[xn].flags & kBoundary) || v < xn)
           {
-            fc.cost[k] = pairCost(v, xn);
+            fc.cost[k] = gateLine(f, k, pairCost(v, xn));
           }
           if (!(V[xp].flags & kBoundary) || v < xp)
           {
-            fc.cost[(k + 2) % 3] = pairCost(v, xp);
+            fc.cost[(k + 2) % 3] = gateLine(f, (k + 2) % 3, pairCost(v, xp));
           }
         });
     },

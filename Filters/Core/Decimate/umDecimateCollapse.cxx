@@ -152,11 +152,22 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
 {
   // Relabel w's corners (the shared faces, which contain u, are killed instead) and splice its
   // list onto u's. (RW is the live ring of w and TailW the last corner of its list, see check().)
+  LineCarry.clear();
   for (const RingFace& r : RW)
   {
     Face& fc = F[r.f];
     if (fc.v[(r.k + 1) % 3] == u || fc.v[(r.k + 2) % 3] == u)
     {
+      if (Lines)
+      {
+        // The feature edge (w, o) of a face that dies merges with (u, o): remember o.
+        const std::int32_t o = fc.v[(r.k + 1) % 3] == u ? fc.v[(r.k + 2) % 3] : fc.v[(r.k + 1) % 3];
+        std::int32_t slot;
+        if (featureSlot(r.f, r.k, o, slot))
+        {
+          LineCarry.push_back(o);
+        }
+      }
       fc.v[0] = -1;
       --LiveFaces;
     }
@@ -203,7 +214,7 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
   }
   V[u].p = p;
   PairCost::merge(V[u].q, V[w].q);
-  V[u].flags |= V[w].flags & (kFeature | kBoundary | kLocked);
+  V[u].flags |= V[w].flags & (kFeature | kBoundary | kLocked | kOnLine);
   V[w].flags |= kDead;
   heapRemove(w);
   V[w].partner = -1;
@@ -251,6 +262,10 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
       __builtin_prefetch(&F[V[x].head / 3]);
     }
     V[x].mark = base + i;
+  }
+  if (Lines)
+  {
+    carryLines(u, base, nn);
   }
   walk(u,
     [&](std::int32_t, std::int32_t f, std::int32_t k)

@@ -40,6 +40,10 @@ void Decimator::compact()
       fc.v[k] = HPos[fc.v[k]];
     }
     F[j] = fc;
+    if (Lines)
+    {
+      FE[j] = FE[liveF[j]];
+    }
   }
   for (std::size_t i = 0; i < nv; ++i)
   {
@@ -60,6 +64,11 @@ void Decimator::compact()
     { linkCorners(vb, ve); }, nt);
   shrinkScratch(V, nv);
   shrinkScratch(F, nf);
+  if (Lines)
+  {
+    FE.resize(nf);
+    FE.shrink_to_fit();
+  }
   shrinkScratch(SrcA, nv);
   shrinkScratch(SrcB, nv);
   shrinkScratch(SrcT, nv);

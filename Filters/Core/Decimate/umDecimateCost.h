@@ -61,6 +61,8 @@ struct GarlandHeckbertCost
   // Unpenalised cost of merging vertices a and b (records va, vb; a < b for symmetry) and its
   // placement p. kInf: the pair may not collapse (two locked ends, a frozen end).
   //   locked end          -> p = that end
+  //   one line end (FeaturePenalty::Lines) -> p = that end: a line vertex never leaves its line
+  //   two line ends       -> the best point of the segment: it slides along its line
   //   featureSnap, exactly one feature end -> p = the feature end
   //   otherwise           -> optimalPlacement()
   static double pairCost(
@@ -81,6 +83,15 @@ struct GarlandHeckbertCost
     {
       p = vb.p;
       return std::max(0.0, Q.eval(p));
+    }
+    if ((fa | fb) & kOnLine)
+    {
+      if ((fa ^ fb) & kOnLine)
+      {
+        p = (fa & kOnLine) ? va.p : vb.p;
+        return std::max(0.0, Q.eval(p));
+      }
+      return segmentPlacement(Q, va.p, vb.p, p);
     }
     if (opt.featureSnap && ((fa ^ fb) & kFeature))
     {

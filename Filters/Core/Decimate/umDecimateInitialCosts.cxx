@@ -64,11 +64,11 @@ void Decimator::initialCosts(bool withQueue)
             const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
             if (xn > v)
             {
-              fc.cost[k] = costTo(xn);
+              fc.cost[k] = gateLine(f, k, costTo(xn));
             }
             if (xp > v)
             {
-              fc.cost[(k + 2) % 3] = costTo(xp);
+              fc.cost[(k + 2) % 3] = gateLine(f, (k + 2) % 3, costTo(xp));
             }
             if (findBoundary)
             {
@@ -181,7 +181,7 @@ void Decimator::refreshCosts(bool onlyBlocked)
         {
           continue;
         }
-        fc.cost[k] = pairCost(fc.v[k], fc.v[(k + 1) % 3]);
+        fc.cost[k] = gateLine(static_cast<std::int32_t>(fi), k, pairCost(fc.v[k], fc.v[(k + 1) % 3]));
       }
     },
     Opt.threads, 4096);

@@ -25,7 +25,7 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
   SharedFaces = g.shared;
   Reason r = Ok;
   if ((r = checkValence()) != Ok || (r = checkLinkCondition()) != Ok ||
-    (r = checkTopology()) != Ok || (r = checkLocks(u, w)) != Ok ||
+    (r = checkTopology()) != Ok || (r = checkLocks(u, w)) != Ok || (r = checkLines(u, w)) != Ok ||
     (r = checkNewFaces(u, w, p)) != Ok)
   {
     return r;

@@ -134,6 +134,40 @@ inline double optimalPlacement(const Quadric& Q, const Vec3& pa, const Vec3& pb,
   return cOpt;
 }
 
+// The point of the segment pa-pb minimising v^T Q v (an endpoint when no interior point is
+// cheaper); returns the cost (>= 0) and writes the placement.
+inline double segmentPlacement(const Quadric& Q, const Vec3& pa, const Vec3& pb, Vec3& out)
+{
+  const double* q = Q.q;
+  const double ca = std::max(0.0, Q.eval(pa));
+  const double cb = std::max(0.0, Q.eval(pb));
+  out = ca <= cb ? pa : pb;
+  double best = std::min(ca, cb);
+  const Vec3 d = pb - pa;
+  const Vec3 Aa(q[0] * pa.x() + q[1] * pa.y() + q[2] * pa.z() + q[3],
+    q[1] * pa.x() + q[4] * pa.y() + q[5] * pa.z() + q[6],
+    q[2] * pa.x() + q[5] * pa.y() + q[7] * pa.z() + q[8]);
+  const Vec3 Ad(q[0] * d.x() + q[1] * d.y() + q[2] * d.z(),
+    q[1] * d.x() + q[4] * d.y() + q[5] * d.z(), q[2] * d.x() + q[5] * d.y() + q[7] * d.z());
+  const double dAd = d.dot(Ad);
+  const double tr = q[0] + q[4] + q[7];
+  if (dAd > 1e-14 * tr * d.squaredNorm())
+  {
+    const double t = -d.dot(Aa) / dAd;
+    if (t > 0 && t < 1)
+    {
+      const Vec3 p = pa + t * d;
+      const double c = std::max(0.0, Q.eval(p));
+      if (c < best - 1e-12 * tr * d.squaredNorm())
+      {
+        out = p;
+        best = c;
+      }
+    }
+  }
+  return best;
+}
+
 inline double triQuality(const Vec3& a, const Vec3& b, const Vec3& c, double area2)
 {
   const double s = (b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm();

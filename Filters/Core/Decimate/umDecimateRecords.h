@@ -23,6 +23,11 @@ constexpr std::uint8_t kDead = 4;
 constexpr std::uint8_t kBoundary = 8;
 // Border vertex of a partition during the parallel phase: no pair touching it is collapsible.
 constexpr std::uint8_t kFrozen = 16;
+// FeaturePenalty::Lines: a vertex with two feature edges (kLine) or another number (kCorner,
+// also kLocked).
+constexpr std::uint8_t kLine = 32;
+constexpr std::uint8_t kCorner = 64;
+constexpr std::uint8_t kOnLine = kLine | kCorner;
 constexpr double kPenaltyStep = 1.25; // see trackCost()
 // Memory cap of the virtual pairs: candidate pairs per working vertex, on average (32 bytes per
 // pair, so at most 512 bytes per vertex).
@@ -191,6 +196,10 @@ struct SharedData
   double CosMax = -2;
   std::vector<VirtualEntry> VE;
   std::vector<std::int32_t> VHead; // first virtual entry of each vertex, -1 none
+  // FeaturePenalty::Lines only (else empty): bit k of FE[f] marks the edge (v[k], v[k+1]) of
+  // face f as a feature edge; both faces of an edge carry it, and relabelling a face on
+  // collapse carries it to the survivor.
+  std::vector<std::uint8_t> FE;
 };
 } // namespace detail
 } // namespace um

@@ -81,6 +81,23 @@ void Decimator::validateInput()
     throw Error("decimate: lockedMask has " + std::to_string(Opt.lockedMask.size()) +
       " entries, expected one per point (" + std::to_string(In.points.size()) + ")");
   }
+  for (std::size_t i = 0; i < Opt.featureEdges.size(); ++i)
+  {
+    const auto& e = Opt.featureEdges[i];
+    if (e[0] < 0 || e[0] >= n || e[1] < 0 || e[1] >= n)
+    {
+      throw Error("decimate: featureEdges[" + std::to_string(i) + "] has a point index out of " +
+        "range [0," + std::to_string(n) + ")");
+    }
+  }
+  if (Opt.penalty == FeaturePenalty::Lines && Opt.virtualPairDistance > 0)
+  {
+    throw Error("decimate: FeaturePenalty::Lines does not combine with virtual pairs");
+  }
+  if (!(Opt.featureEdgeWeight >= 0) || !std::isfinite(Opt.featureEdgeWeight))
+  {
+    throw Error("decimate: featureEdgeWeight must be finite and >= 0");
+  }
   if (!(Opt.targetReduction >= 0 && Opt.targetReduction < 1))
   {
     throw Error("decimate: targetReduction must be in [0,1)");
@@ -279,6 +296,19 @@ void Decimator::buildTopology()
     }
     MeanFaceArea = areaSum / static_cast<double>(NF);
   }
+  if (Lines)
+  {
+    // The feature edges in working ids (pairs with an unreferenced end are not mesh edges).
+    LineEdges.clear();
+    for (const auto& e : Opt.featureEdges)
+    {
+      const std::int32_t a = work[e[0]], b = work[e[1]];
+      if (a >= 0 && b >= 0 && a != b)
+      {
+        LineEdges.push_back({ a, b });
+      }
+    }
+  }
   ScratchVec<std::int32_t>().swap(work);
   // The input triangles are not read again: freeing them before the vertex records exist takes
   // them off the peak.
@@ -317,7 +347,7 @@ void Decimator::buildTopology()
         {
           fl |= kLocked;
         }
-        if (!Opt.featureMask.empty() && Opt.featureMask[o])
+        if (!Opt.featureMask.empty() && Opt.featureMask[o] && Opt.penalty != FeaturePenalty::Lines)
         {
           fl |= lockFeatures ? kLocked : kFeature;
         }

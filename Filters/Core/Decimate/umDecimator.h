@@ -24,6 +24,7 @@
 #include "umDecimateCost.h"
 #include "umDecimateRecords.h"
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -54,8 +55,11 @@ public:
     , CosMax(sh.CosMax)
     , VE(sh.VE)
     , VHead(sh.VHead)
+    , FE(sh.FE)
     , Virtual(opt.virtualPairDistance > 0)
-    , PlainKeys(opt.featureMask.empty() || opt.penalty == FeaturePenalty::Lock)
+    , PlainKeys(opt.featureMask.empty() || opt.penalty == FeaturePenalty::Lock ||
+        opt.penalty == FeaturePenalty::Lines)
+    , Lines(opt.penalty == FeaturePenalty::Lines && !opt.featureEdges.empty())
   {
   }
   Decimator(const Decimator&) = default;
@@ -76,7 +80,8 @@ private:
     Topology,
     Normal,
     Quality,
-    Valence
+    Valence,
+    Line
   };
 
   // ---- topology helpers
@@ -339,6 +344,27 @@ private:
     std::vector<std::int32_t>& cntN);
   void boundaryAfterCosts(const std::vector<std::int32_t>& candidates);
   void buildVirtualPairs();
+  // FeaturePenalty::Lines (umDecimateLines.cxx): feature edge bits, line/corner flags and
+  // constraint planes; the cost of a face slot with the line rule applied; the feature edges
+  // carried to the survivor of a collapse.
+  void markFeatureLines();
+  float gateLine(std::int32_t f, std::int32_t slot, float c) const
+  {
+    if (!Lines)
+    {
+      return c;
+    }
+    const Face& fc = F[f];
+    const std::uint8_t both = V[fc.v[slot]].flags & V[fc.v[(slot + 1) % 3]].flags;
+    return (both & kOnLine) && !(FE[f] >> slot & 1) ? std::numeric_limits<float>::infinity() : c;
+  }
+  bool featureSlot(std::int32_t f, std::int32_t k, std::int32_t x, std::int32_t& slot) const
+  {
+    const Face& fc = F[f];
+    slot = fc.v[(k + 1) % 3] == x ? k : fc.v[(k + 2) % 3] == x ? (k + 2) % 3 : -1;
+    return slot >= 0 && (FE[f] >> slot & 1);
+  }
+  void carryLines(std::int32_t u, std::uint32_t base, std::uint32_t nn);
   void virtualCosts();
   void initialCosts(bool withQueue);
   void recompute(std::int32_t v);
@@ -381,6 +407,7 @@ private:
   Reason checkLinkCondition() const;
   Reason checkTopology();
   Reason checkLocks(std::int32_t u, std::int32_t w);
+  Reason checkLines(std::int32_t u, std::int32_t w);
   Reason checkNewFaces(std::int32_t u, std::int32_t w, const Vec3& p) const;
   bool normalRule(const Vec3& pc, const Vec3& pa, const Vec3& pb, const Vec3& nNew, double lNew2,
     std::uint32_t n0) const;
@@ -405,6 +432,9 @@ private:
         break;
       case Valence:
         ++Res.rejectedValence;
+        break;
+      case Line:
+        ++Res.rejectedLine;
         break;
       default:
         break;
@@ -435,10 +465,17 @@ private:
   double& CosMax;
   std::vector<VirtualEntry>& VE;
   std::vector<std::int32_t>& VHead;
+  std::vector<std::uint8_t>& FE;
   // Virtual pairs on: serial only (no parallel phase), no link/topology checks (validated).
   const bool Virtual;
   // No vertex is penalised (no feature mask, or features locked): keyOf() is the cost.
   const bool PlainKeys;
+  // FeaturePenalty::Lines with feature edges: FE, kLine and kCorner are in use.
+  const bool Lines;
+  // The feature edges in working vertex ids (buildTopology(); freed by markFeatureLines()).
+  std::vector<std::array<std::int32_t, 2>> LineEdges;
+  std::vector<std::int32_t> LineCarry; // collapse(): opposite vertices of killed feature edges
+  std::vector<std::uint8_t> NbrFeat;
   // Additive penalty currently added to the key of a penalised pair. Owned by each lane of the
   // parallel phase (never shared between threads). With PenaltyReference::Current it only grows:
   // after every unpenalised collapse, once penaltyScale * CostEst passes it, it is set 25% above
