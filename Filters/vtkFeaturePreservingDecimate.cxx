@@ -2,6 +2,7 @@
 
 #include "vtkUrbanMeshConvert.h"
 
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -11,12 +12,17 @@
 
 #include "umDecimate.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkFeaturePreservingDecimate);
 
 vtkFeaturePreservingDecimate::vtkFeaturePreservingDecimate()
 {
+  this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "IsFeature");
 }
@@ -50,6 +56,64 @@ bool CheckMask(vtkAbstractArray* array, vtkIdType nPoints, const char* what, std
   }
   return true;
 }
+
+// The mesh edges whose two ends are marked and whose two faces' normals differ by more than
+// `angleDeg`: a stand-in for the features core's line extraction.
+std::vector<std::array<std::int32_t, 2>> FeatureEdgesFromMask(
+  const um::TriangleMesh& mesh, const std::vector<std::uint8_t>& mask, double angleDeg)
+{
+  struct Half
+  {
+    std::int32_t a, b, f;
+  };
+  std::vector<Half> halves;
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+  {
+    const um::Tri& t = mesh.triangles[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t a = t[k], b = t[(k + 1) % 3];
+      if (a != b && mask[a] && mask[b])
+      {
+        halves.push_back({ std::min(a, b), std::max(a, b), static_cast<std::int32_t>(f) });
+      }
+    }
+  }
+  std::sort(halves.begin(), halves.end(),
+    [](const Half& x, const Half& y) { return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.f < y.f; });
+  const auto normal = [&](std::int32_t f)
+  {
+    const um::Tri& t = mesh.triangles[f];
+    const um::Vec3& p = mesh.points[t[0]];
+    return (mesh.points[t[1]] - p).cross(mesh.points[t[2]] - p).normalized();
+  };
+  const double cosMax = std::cos(angleDeg * M_PI / 180.0);
+  std::vector<std::array<std::int32_t, 2>> edges;
+  for (std::size_t i = 0; i + 1 < halves.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < halves.size() && halves[j].a == halves[i].a && halves[j].b == halves[i].b)
+    {
+      ++j;
+    }
+    if (j - i == 2 && normal(halves[i].f).dot(normal(halves[i + 1].f)) < cosMax)
+    {
+      edges.push_back({ halves[i].a, halves[i].b });
+    }
+    i = j;
+  }
+  return edges;
+}
+}
+
+int vtkFeaturePreservingDecimate::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
 }
 
 int vtkFeaturePreservingDecimate::RequestData(
@@ -61,6 +125,8 @@ int vtkFeaturePreservingDecimate::RequestData(
   this->MeanVertexCost = 0;
   this->NumberOfVirtualPairs = 0;
   this->NumberOfVirtualCollapses = 0;
+  this->NumberOfFeatureEdges = 0;
+  this->NumberOfLineCorners = 0;
 
   um::TriangleMesh mesh;
   std::string error;
@@ -75,7 +141,33 @@ int vtkFeaturePreservingDecimate::RequestData(
   options.targetReduction = this->TargetReduction;
   options.targetFaces = this->TargetNumberOfFaces;
   options.maxError = this->MaximumError;
-  if (this->FeaturePenalty != NONE)
+  vtkPolyData* lines = this->GetNumberOfInputConnections(1) > 0
+    ? vtkPolyData::GetData(inputVector[1], 0)
+    : nullptr;
+  if (this->FeaturePenalty == LINES && lines)
+  {
+    // The feature lines' consecutive point ids are the feature edges.
+    vtkCellArray* cells = lines->GetLines();
+    vtkIdType npts = 0;
+    const vtkIdType* ids = nullptr;
+    for (cells->InitTraversal(); cells->GetNextCell(npts, ids);)
+    {
+      for (vtkIdType k = 0; k + 1 < npts; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= nPoints || ids[k + 1] < 0 || ids[k + 1] >= nPoints)
+        {
+          vtkErrorMacro("The FeatureLines input has point id "
+            << std::max(ids[k], ids[k + 1]) << ", outside the mesh's " << nPoints
+            << " points: its point ids must index the points of input 0.");
+          return 0;
+        }
+        options.featureEdges.push_back(
+          { static_cast<std::int32_t>(ids[k]), static_cast<std::int32_t>(ids[k + 1]) });
+      }
+    }
+    options.penalty = um::FeaturePenalty::Lines;
+  }
+  else if (this->FeaturePenalty != NONE)
   {
     vtkAbstractArray* mask = this->GetInputAbstractArrayToProcess(0, inputVector);
     vtkInformation* selection = this->GetInputArrayInformation(0);
@@ -106,7 +198,13 @@ int vtkFeaturePreservingDecimate::RequestData(
     options.featureMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(mask));
     options.penalty = this->FeaturePenalty == ADDITIVE ? um::FeaturePenalty::Additive
       : this->FeaturePenalty == MULTIPLICATIVE       ? um::FeaturePenalty::Multiplicative
-                                                     : um::FeaturePenalty::Lock;
+      : this->FeaturePenalty == LOCK                 ? um::FeaturePenalty::Lock
+                                                     : um::FeaturePenalty::Lines;
+    if (this->FeaturePenalty == LINES)
+    {
+      options.featureEdges = FeatureEdgesFromMask(mesh, options.featureMask, this->FeatureAngle);
+      options.featureMask.clear();
+    }
   }
   // "(none)" is what ParaView's array list offers for no selection.
   if (this->LockedArrayName && *this->LockedArrayName &&
@@ -142,6 +240,7 @@ int vtkFeaturePreservingDecimate::RequestData(
   options.lockBoundary = this->LockBoundary;
   options.preserveTopology = this->PreserveTopology;
   options.threads = this->NumberOfThreads;
+  options.featureEdgeWeight = this->FeatureEdgeWeight;
   options.progress = vtkUrbanMeshConvert::Progress(this);
 
   um::DecimateResult result;
@@ -187,13 +286,15 @@ int vtkFeaturePreservingDecimate::RequestData(
   this->MeanVertexCost = result.meanVertexCost;
   this->NumberOfVirtualPairs = static_cast<vtkIdType>(result.virtualPairs);
   this->NumberOfVirtualCollapses = static_cast<vtkIdType>(result.virtualCollapses);
+  this->NumberOfFeatureEdges = static_cast<vtkIdType>(result.lineEdges);
+  this->NumberOfLineCorners = static_cast<vtkIdType>(result.lineCorners);
   return 1;
 }
 
 void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* penalties[] = { "None", "Additive", "Multiplicative", "Lock" };
+  static const char* penalties[] = { "None", "Additive", "Multiplicative", "Lock", "Lines" };
   os << indent << "TargetReduction: " << this->TargetReduction << "\n";
   os << indent << "TargetNumberOfFaces: " << this->TargetNumberOfFaces << "\n";
   os << indent << "MaximumError: " << this->MaximumError << "\n";
@@ -216,6 +317,10 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LockBoundary: " << this->LockBoundary << "\n";
   os << indent << "PreserveTopology: " << this->PreserveTopology << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "FeatureEdgeWeight: " << this->FeatureEdgeWeight << "\n";
+  os << indent << "NumberOfFeatureEdges: " << this->NumberOfFeatureEdges << "\n";
+  os << indent << "NumberOfLineCorners: " << this->NumberOfLineCorners << "\n";
   os << indent << "NumberOfCollapses: " << this->NumberOfCollapses << "\n";
   os << indent << "MeanVertexCost: " << this->MeanVertexCost << "\n";
   os << indent << "NumberOfVirtualPairs: " << this->NumberOfVirtualPairs << "\n";

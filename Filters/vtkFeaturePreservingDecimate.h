@@ -6,7 +6,12 @@
  * feature vertices carry a penalty: with FeaturePenalty ADDITIVE (default, thesis eq. 4.5) the cost
  * of a collapse that moves or removes a feature vertex is its quadric cost plus PenaltyScale times
  * the mean vertex cost of the mesh; MULTIPLICATIVE multiplies it by FeatureWeight; LOCK never
- * moves nor removes feature vertices; NONE is plain QEM. The feature mask is the input array to
+ * moves nor removes feature vertices; NONE is plain QEM; LINES simplifies feature lines as curves:
+ * their vertices slide along the lines and merge only with their neighbours on them, the line
+ * ends and junctions stay, every other vertex is plain QEM. The lines come from the optional
+ * second input (port 1, "FeatureLines": a vtkPolyData of line or polyline cells whose point ids
+ * index input 0's points); without it they are the mesh edges whose two ends are features and
+ * whose dihedral angle exceeds FeatureAngle. The feature mask is the input array to
  * process 0 (point data; default `IsFeature`, as written by vtkStructureTensorFeatures); any
  * non-zero value marks a feature. With a penalty other than NONE, the array must exist and be a
  * single-component numeric array, otherwise the filter reports an error.
@@ -39,7 +44,8 @@ public:
     NONE = 0,
     ADDITIVE = 1,
     MULTIPLICATIVE = 2,
-    LOCK = 3
+    LOCK = 3,
+    LINES = 4
   };
 
   ///@{
@@ -71,12 +77,41 @@ public:
   /**
    * How feature vertices are protected. Default ADDITIVE (thesis eq. 4.5).
    */
-  vtkSetClampMacro(FeaturePenalty, int, NONE, LOCK);
+  vtkSetClampMacro(FeaturePenalty, int, NONE, LINES);
   vtkGetMacro(FeaturePenalty, int);
   void SetFeaturePenaltyToNone() { this->SetFeaturePenalty(NONE); }
   void SetFeaturePenaltyToAdditive() { this->SetFeaturePenalty(ADDITIVE); }
   void SetFeaturePenaltyToMultiplicative() { this->SetFeaturePenalty(MULTIPLICATIVE); }
   void SetFeaturePenaltyToLock() { this->SetFeaturePenalty(LOCK); }
+  void SetFeaturePenaltyToLines() { this->SetFeaturePenalty(LINES); }
+  ///@}
+
+  ///@{
+  /**
+   * LINES: the feature lines, a vtkPolyData of line/polyline cells whose point ids index the
+   * points of input 0 (optional input port 1). Without it, see FeatureAngle.
+   */
+  void SetFeatureLinesConnection(vtkAlgorithmOutput* port) { this->SetInputConnection(1, port); }
+  void SetFeatureLinesData(vtkDataObject* lines) { this->SetInputData(1, lines); }
+  ///@}
+
+  ///@{
+  /**
+   * LINES without a FeatureLines input: a mesh edge whose two ends are feature vertices (the
+   * feature mask) is a feature edge when the normals of its two faces differ by more than this
+   * many degrees. Default 30.
+   */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * LINES: weight of the constraint planes of the feature edges (through the edge,
+   * perpendicular to each face at it), as BoundaryWeight for boundaries. Default 10.
+   */
+  vtkSetClampMacro(FeatureEdgeWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FeatureEdgeWeight, double);
   ///@}
 
   ///@{
@@ -252,11 +287,21 @@ public:
   vtkGetMacro(NumberOfVirtualCollapses, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * After an update with LINES: the feature edges found in the mesh, and the corners (line
+   * ends and junctions, which stay) among their vertices.
+   */
+  vtkGetMacro(NumberOfFeatureEdges, vtkIdType);
+  vtkGetMacro(NumberOfLineCorners, vtkIdType);
+  ///@}
+
 protected:
   vtkFeaturePreservingDecimate();
   ~vtkFeaturePreservingDecimate() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
 
   double TargetReduction = 0.9;
   vtkIdType TargetNumberOfFaces = -1;
@@ -278,11 +323,15 @@ protected:
   bool LockBoundary = false;
   bool PreserveTopology = true;
   int NumberOfThreads = 0;
+  double FeatureAngle = 30.0;
+  double FeatureEdgeWeight = 10.0;
 
   vtkIdType NumberOfCollapses = 0;
   double MeanVertexCost = 0.0;
   vtkIdType NumberOfVirtualPairs = 0;
   vtkIdType NumberOfVirtualCollapses = 0;
+  vtkIdType NumberOfFeatureEdges = 0;
+  vtkIdType NumberOfLineCorners = 0;
 
 private:
   vtkFeaturePreservingDecimate(const vtkFeaturePreservingDecimate&) = delete;

@@ -152,6 +152,12 @@
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" optional="1"/>
         <Documentation>A triangle surface (polygons are triangulated).</Documentation>
       </InputProperty>
+      <InputProperty name="FeatureLines" label="Feature Lines" command="SetInputConnection" port_index="1" null_on_empty="1">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Hints><Optional/></Hints>
+        <Documentation>Optional, Feature Penalty Lines: line or polyline cells along the creases whose point ids index the mesh's points. Without it the feature edges are the mesh edges between two feature vertices whose dihedral angle exceeds Feature Angle.</Documentation>
+      </InputProperty>
       <DoubleVectorProperty name="TargetReduction" label="Target Reduction" command="SetTargetReduction" number_of_elements="1" default_values="0.9">
         <DoubleRangeDomain name="range" min="0" max="0.999"/>
         <Documentation>Fraction of the faces to remove: 0.9 keeps 10% of them.</Documentation>
@@ -168,9 +174,18 @@
           <Entry value="1" text="Additive (thesis)"/>
           <Entry value="2" text="Multiplicative"/>
           <Entry value="3" text="Lock"/>
+          <Entry value="4" text="Lines"/>
         </EnumerationDomain>
-        <Documentation>How feature vertices are protected: Additive adds Penalty Scale times the mean vertex cost (thesis eq. 4.5); Multiplicative multiplies their cost by Feature Weight; Lock never moves nor removes them; None ignores the mask.</Documentation>
+        <Documentation>How feature vertices are protected: Additive adds Penalty Scale times the mean vertex cost (thesis eq. 4.5); Multiplicative multiplies their cost by Feature Weight; Lock never moves nor removes them; Lines simplifies the feature lines as curves (their vertices slide along them, line ends and junctions stay, the rest is plain QEM); None ignores the mask.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="FeatureAngle" label="Feature Angle" command="SetFeatureAngle" number_of_elements="1" default_values="30" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Lines without a Feature Lines input: a mesh edge between two feature vertices is a feature edge when the normals of its two faces differ by more than this (degrees).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FeatureEdgeWeight" label="Feature Edge Weight" command="SetFeatureEdgeWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Lines: weight of the constraint planes along the feature edges (through the edge, perpendicular to each face at it), as Boundary Weight for boundaries.</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="FeatureMask" label="Feature Mask" command="SetInputArrayToProcess" number_of_elements="5" element_types="0 0 0 0 2">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>

@@ -6,6 +6,7 @@
 #include "vtkHausdorffCompare.h"
 
 #include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
 #include "vtkCubeSource.h"
 #include "vtkElevationFilter.h"
 #include "vtkLinearSubdivisionFilter.h"
@@ -104,6 +105,89 @@ int TestFeaturePreservingDecimate(int, char*[])
         UM_CHECK(std::abs(std::abs(c) - 0.5) < 1e-9);
       }
     }
+  }
+
+  // LINES: the cube's 12 edges as feature lines, from the mask (every vertex a feature, dihedral
+  // 90 > 30 degrees) or from a FeatureLines input holding the same edges; both find the 96 edge
+  // segments and the 8 corners, and the cube still goes down to its 12 triangles, exactly.
+  {
+    vtkSmartPointer<vtkPolyData> cube = SubdividedCube(3);
+    vtkNew<vtkUnsignedCharArray> all;
+    all->SetName("IsFeature");
+    all->SetNumberOfTuples(cube->GetNumberOfPoints());
+    all->Fill(1);
+    cube->GetPointData()->AddArray(all);
+    vtkNew<vtkPolyData> lines;
+    lines->SetPoints(cube->GetPoints());
+    vtkNew<vtkCellArray> segs;
+    const auto onEdge = [&](vtkIdType a, vtkIdType b)
+    {
+      double pa[3], pb[3];
+      cube->GetPoint(a, pa);
+      cube->GetPoint(b, pb);
+      int same = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        same += std::abs(std::abs(pa[k]) - 0.5) < 1e-12 && pa[k] == pb[k];
+      }
+      return same >= 2;
+    };
+    for (vtkIdType c = 0; c < cube->GetNumberOfCells(); ++c)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      cube->GetCellPoints(c, n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        const vtkIdType a = ids[k], b = ids[(k + 1) % n];
+        if (a < b && onEdge(a, b))
+        {
+          const vtkIdType seg[2] = { a, b };
+          segs->InsertNextCell(2, seg);
+        }
+      }
+    }
+    lines->SetLines(segs);
+    for (int withLines = 0; withLines < 2; ++withLines)
+    {
+      vtkNew<vtkFeaturePreservingDecimate> d;
+      d->SetInputData(cube);
+      if (withLines)
+      {
+        d->SetFeatureLinesData(lines);
+      }
+      d->SetFeaturePenaltyToLines();
+      d->SetTargetNumberOfFaces(12);
+      d->Update();
+      vtkPolyData* out = d->GetOutput();
+      UM_CHECK(d->GetNumberOfFeatureEdges() == 96);
+      UM_CHECK(d->GetNumberOfLineCorners() == 8);
+      UM_CHECK(out->GetNumberOfPolys() == 12 && out->GetNumberOfPoints() == 8);
+      for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+      {
+        double p[3];
+        out->GetPoint(i, p);
+        for (double c : p)
+        {
+          UM_CHECK(std::abs(std::abs(c) - 0.5) < 1e-9);
+        }
+      }
+    }
+    // Lines whose point ids do not index the mesh are refused.
+    vtkNew<ErrorCounter> errors;
+    vtkNew<vtkPolyData> bad;
+    bad->SetPoints(cube->GetPoints());
+    vtkNew<vtkCellArray> badSegs;
+    const vtkIdType far[2] = { 0, cube->GetNumberOfPoints() + 5 };
+    badSegs->InsertNextCell(2, far);
+    bad->SetLines(badSegs);
+    vtkNew<vtkFeaturePreservingDecimate> d;
+    errors->Watch(d);
+    d->SetInputData(cube);
+    d->SetFeatureLinesData(bad);
+    d->SetFeaturePenaltyToLines();
+    d->Update();
+    UM_CHECK(errors->Errors == 1);
   }
 
   // Nothing collapsible, every vertex locked by the locked array or, with LOCK, by the feature
