@@ -58,9 +58,10 @@ bool CheckMask(vtkAbstractArray* array, vtkIdType nPoints, const char* what, std
 }
 
 // The mesh edges whose two ends are marked and whose two faces' normals differ by more than
-// `angleDeg`: a stand-in for the features core's line extraction.
-std::vector<std::array<std::int32_t, 2>> FeatureEdgesFromMask(
-  const um::TriangleMesh& mesh, const std::vector<std::uint8_t>& mask, double angleDeg)
+// `angleDeg`, in connected pieces of at least `minEdges` edges (shorter ones are specks whose
+// ends would all be corners): a stand-in for the features core's line extraction.
+std::vector<std::array<std::int32_t, 2>> FeatureEdgesFromMask(const um::TriangleMesh& mesh,
+  const std::vector<std::uint8_t>& mask, double angleDeg, int minEdges)
 {
   struct Half
   {
@@ -102,6 +103,32 @@ std::vector<std::array<std::int32_t, 2>> FeatureEdgesFromMask(
     }
     i = j;
   }
+  // Pieces: union-find over the edges' vertices.
+  std::vector<std::int32_t> parent(mesh.points.size());
+  for (std::size_t v = 0; v < parent.size(); ++v)
+  {
+    parent[v] = static_cast<std::int32_t>(v);
+  }
+  const auto root = [&](std::int32_t v)
+  {
+    while (parent[v] != v)
+    {
+      v = parent[v] = parent[parent[v]];
+    }
+    return v;
+  };
+  for (const auto& e : edges)
+  {
+    parent[root(e[0])] = root(e[1]);
+  }
+  std::vector<std::int32_t> size(parent.size(), 0);
+  for (const auto& e : edges)
+  {
+    ++size[root(e[0])];
+  }
+  edges.erase(std::remove_if(edges.begin(), edges.end(),
+                [&](const std::array<std::int32_t, 2>& e) { return size[root(e[0])] < minEdges; }),
+    edges.end());
   return edges;
 }
 }
@@ -202,7 +229,8 @@ int vtkFeaturePreservingDecimate::RequestData(
                                                      : um::FeaturePenalty::Lines;
     if (this->FeaturePenalty == LINES)
     {
-      options.featureEdges = FeatureEdgesFromMask(mesh, options.featureMask, this->FeatureAngle);
+      options.featureEdges = FeatureEdgesFromMask(
+        mesh, options.featureMask, this->FeatureAngle, this->MinimumLineEdges);
       options.featureMask.clear();
     }
   }
@@ -318,6 +346,7 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PreserveTopology: " << this->PreserveTopology << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "MinimumLineEdges: " << this->MinimumLineEdges << "\n";
   os << indent << "FeatureEdgeWeight: " << this->FeatureEdgeWeight << "\n";
   os << indent << "NumberOfFeatureEdges: " << this->NumberOfFeatureEdges << "\n";
   os << indent << "NumberOfLineCorners: " << this->NumberOfLineCorners << "\n";

@@ -107,6 +107,15 @@ public:
 
   ///@{
   /**
+   * LINES without a FeatureLines input: connected pieces of fewer feature edges than this are
+   * dropped (specks: their ends would be corners, which never move). Default 5.
+   */
+  vtkSetClampMacro(MinimumLineEdges, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MinimumLineEdges, int);
+  ///@}
+
+  ///@{
+  /**
    * LINES: weight of the constraint planes of the feature edges (through the edge,
    * perpendicular to each face at it), as BoundaryWeight for boundaries. Default 10.
    */
@@ -324,6 +333,7 @@ protected:
   bool PreserveTopology = true;
   int NumberOfThreads = 0;
   double FeatureAngle = 30.0;
+  int MinimumLineEdges = 5;
   double FeatureEdgeWeight = 10.0;
 
   vtkIdType NumberOfCollapses = 0;

@@ -182,6 +182,10 @@
         <DoubleRangeDomain name="range" min="0" max="180"/>
         <Documentation>Lines without a Feature Lines input: a mesh edge between two feature vertices is a feature edge when the normals of its two faces differ by more than this (degrees).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="MinimumLineEdges" label="Minimum Line Edges" command="SetMinimumLineEdges" number_of_elements="1" default_values="5" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Lines without a Feature Lines input: connected pieces of fewer feature edges than this are dropped (their ends would be corners, which never move).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="FeatureEdgeWeight" label="Feature Edge Weight" command="SetFeatureEdgeWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Lines: weight of the constraint planes along the feature edges (through the edge, perpendicular to each face at it), as Boundary Weight for boundaries.</Documentation>

@@ -330,3 +330,19 @@ TEST(DecimateLines, OtherModesIgnoreTheFeatureEdges)
   EXPECT_EQ(ra.mesh.triangles, rb.mesh.triangles);
   EXPECT_EQ(ra.mesh.points, rb.mesh.points);
 }
+
+TEST(DecimateLines, ParallelPhaseKeepsTheRulesAndIgnoresTheThreadCount)
+{
+  LineSetup s;
+  s.roughenWalls(0.01);
+  um::DecimateOptions opt = linesOptions(s, 0.05);
+  opt.partitions = 4;
+  opt.threads = 1;
+  const um::DecimateResult a = um::decimate(s.mesh, opt);
+  opt.threads = 3;
+  const um::DecimateResult b = um::decimate(s.mesh, opt);
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+  EXPECT_EQ(a.mesh.points, b.mesh.points);
+  EXPECT_EQ(umtest::edgeStats(a.mesh).nonManifold, 0u);
+  EXPECT_LE(creaseMidpointError(s.mesh, s.creases, a.mesh), 1e-9 * s.diag);
+}
