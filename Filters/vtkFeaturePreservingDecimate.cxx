@@ -269,6 +269,7 @@ int vtkFeaturePreservingDecimate::RequestData(
   options.preserveTopology = this->PreserveTopology;
   options.threads = this->NumberOfThreads;
   options.featureEdgeWeight = this->FeatureEdgeWeight;
+  options.lockLineEnds = this->LockLineEnds;
   options.progress = vtkUrbanMeshConvert::Progress(this);
 
   um::DecimateResult result;
@@ -347,6 +348,7 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "MinimumLineEdges: " << this->MinimumLineEdges << "\n";
+  os << indent << "LockLineEnds: " << this->LockLineEnds << "\n";
   os << indent << "FeatureEdgeWeight: " << this->FeatureEdgeWeight << "\n";
   os << indent << "NumberOfFeatureEdges: " << this->NumberOfFeatureEdges << "\n";
   os << indent << "NumberOfLineCorners: " << this->NumberOfLineCorners << "\n";

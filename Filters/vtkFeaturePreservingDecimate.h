@@ -116,6 +116,17 @@ public:
 
   ///@{
   /**
+   * LINES: a line end (a vertex with one feature edge) never moves (on, default), or may slide
+   * into its neighbour on the line so that lines shorten from their ends (off); junctions
+   * always stay.
+   */
+  vtkSetMacro(LockLineEnds, bool);
+  vtkGetMacro(LockLineEnds, bool);
+  vtkBooleanMacro(LockLineEnds, bool);
+  ///@}
+
+  ///@{
+  /**
    * LINES: weight of the constraint planes of the feature edges (through the edge,
    * perpendicular to each face at it), as BoundaryWeight for boundaries. Default 10.
    */
@@ -334,6 +345,7 @@ protected:
   int NumberOfThreads = 0;
   double FeatureAngle = 30.0;
   int MinimumLineEdges = 5;
+  bool LockLineEnds = true;
   double FeatureEdgeWeight = 10.0;
 
   vtkIdType NumberOfCollapses = 0;

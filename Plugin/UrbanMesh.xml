@@ -186,6 +186,10 @@
         <IntRangeDomain name="range" min="1"/>
         <Documentation>Lines without a Feature Lines input: connected pieces of fewer feature edges than this are dropped (their ends would be corners, which never move).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="LockLineEnds" label="Lock Line Ends" command="SetLockLineEnds" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Lines: a line end never moves (on), or may slide into its neighbour on the line so that lines shorten from their ends (off). Junctions always stay.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="FeatureEdgeWeight" label="Feature Edge Weight" command="SetFeatureEdgeWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Lines: weight of the constraint planes along the feature edges (through the edge, perpendicular to each face at it), as Boundary Weight for boundaries.</Documentation>

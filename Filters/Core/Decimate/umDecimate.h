@@ -83,6 +83,10 @@ struct DecimateOptions
   std::vector<std::array<std::int32_t, 2>> featureEdges;
   /// FeaturePenalty::Lines: weight of the feature edges' constraint planes (>= 0).
   double featureEdgeWeight = 10;
+  /// FeaturePenalty::Lines: true: a line end (one feature edge) is a corner (locked). false: it
+  /// is a line vertex that may merge into its neighbour on the line (the line shortens from its
+  /// ends); only junctions (three or more feature edges) are corners.
+  bool lockLineEnds = true;
 
   /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
   /// with one locked endpoint collapses onto it; a pair of two locked vertices never collapses.

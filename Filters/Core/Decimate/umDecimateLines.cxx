@@ -10,8 +10,9 @@ namespace um
 {
 namespace detail
 {
-// Marks the feature edges in the faces (FE), flags their vertices kLine (two feature edges) or
-// kCorner | kLocked (another number) and adds the constraint planes. Serial, in face order:
+// Marks the feature edges in the faces (FE), flags their vertices kLine (two feature edges, or
+// one without lockLineEnds) or kCorner | kLocked (another number) and adds the constraint
+// planes. A line vertex left with fewer feature edges by later collapses keeps kLine. Serial, in face order:
 // independent of the threads.
 void Decimator::markFeatureLines()
 {
@@ -63,7 +64,7 @@ void Decimator::markFeatureLines()
     std::sort(nb.begin(), nb.end());
     const std::size_t deg = std::unique(nb.begin(), nb.end()) - nb.begin();
     degSum += deg;
-    if (deg == 2)
+    if (deg == 2 || (deg == 1 && !Opt.lockLineEnds))
     {
       V[v].flags |= kLine;
       ++Res.lineVertices;

@@ -84,6 +84,7 @@ def main():
     ap.add_argument("--feature-angle", type=float, default=30)
     ap.add_argument("--edge-weight", type=float, default=10)
     ap.add_argument("--min-edges", type=int, default=5)
+    ap.add_argument("--free-ends", action="store_true", help="LockLineEnds off")
     ap.add_argument("--work", default="/tmp/um_lines_measure")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--methods", nargs="+", default=["lines", "qem", "additive", "vtkqd", "lt"])
@@ -132,6 +133,7 @@ def main():
                         d.SetFeatureAngle(args.feature_angle)
                         d.SetFeatureEdgeWeight(args.edge_weight)
                         d.SetMinimumLineEdges(args.min_edges)
+                        d.SetLockLineEnds(not args.free_ends)
                     elif method == "qem":
                         d.SetFeaturePenaltyToNone()
                     else:

@@ -346,3 +346,33 @@ TEST(DecimateLines, ParallelPhaseKeepsTheRulesAndIgnoresTheThreadCount)
   EXPECT_EQ(umtest::edgeStats(a.mesh).nonManifold, 0u);
   EXPECT_LE(creaseMidpointError(s.mesh, s.creases, a.mesh), 1e-9 * s.diag);
 }
+
+TEST(DecimateLines, LineEndsStayUnlessFreed)
+{
+  // A tent roof (ridge y = 2, slopes 0.5) with part of its ridge, x in [1, 3], as a line with two
+  // open ends.
+  um::TriangleMesh m = umtest::grid(32, 32, 4, 4, [](double, double y) { return 0.5 - 0.5 * std::abs(y - 2); });
+  const auto id = [](int i, int j) { return static_cast<std::int32_t>(j * 33 + i); };
+  um::DecimateOptions opt;
+  opt.penalty = um::FeaturePenalty::Lines;
+  for (int i = 8; i < 24; ++i)
+    opt.featureEdges.push_back({ id(i, 16), id(i + 1, 16) });
+  opt.targetReduction = 0.97;
+  for (bool lockEnds : { true, false })
+  {
+    opt.lockLineEnds = lockEnds;
+    const um::DecimateResult r = um::decimate(m, opt);
+    EXPECT_EQ(r.lineCorners, lockEnds ? 2u : 0u);
+    std::set<std::int32_t> kept;
+    for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+    {
+      if (r.sourceA[i] == r.sourceB[i])
+        kept.insert(r.sourceA[i]);
+      const std::int32_t s = r.sourceA[i];
+      if (s % 33 >= 8 && s % 33 <= 24 && s / 33 == 16)
+        EXPECT_LE(distanceToSegment(r.mesh.points[i], Vec3(1, 2, 0.5), Vec3(3, 2, 0.5)), 1e-12);
+    }
+    const bool endsKept = kept.count(id(8, 16)) && kept.count(id(24, 16));
+    EXPECT_EQ(endsKept, lockEnds);
+  }
+}
