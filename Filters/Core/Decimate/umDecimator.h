@@ -15,7 +15,8 @@
 // Its steps live in umDecimateSetup.cxx (input checks, topology, quadrics),
 // umDecimateBoundary.cxx (boundary search, constraint planes), umDecimateVirtual.cxx (virtual
 // pairs), umDecimateInitialCosts.cxx (initial costs, refresh, queue build),
-// umDecimateLegality.cxx (the safety checks, one function a rule), umDecimateCollapse.cxx
+// umDecimateLegality.cxx (the safety checks, one function a rule), umDecimateLines.cxx
+// (FeaturePenalty::Lines: feature edges, their planes, rule and carry-over), umDecimateCollapse.cxx
 // (heap, collapse, the greedy loop), umDecimateCompact.cxx and umDecimate.cxx (parallel phase,
 // output, run). Cost and placement: umDecimateCost.h.
 #pragma once
