@@ -1,4 +1,5 @@
-// Decimator greedy loop: the indexed queue, the safety checks, the collapse and its updates.
+// Decimator greedy loop: the indexed queue, the collapse and its updates (the safety checks are
+// in umDecimateLegality.cxx).
 // See umDecimator.h.
 #include "umDecimator.h"
 
@@ -147,286 +148,26 @@ void Decimator::recompute(std::int32_t v)
   setCheapest(v, best, bp);
 }
 
-// Safety checks of collapsing u and w into a vertex at p. Fills RU, RW, Nbrs.
-Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p)
-{
-  ++StatCheck;
-  RU.clear();
-  RW.clear();
-  Nbrs.clear();
-  TailU = -1;
-  if (V[w].head >= 0)
-  {
-    __builtin_prefetch(&F[V[w].head / 3]);
-  }
-  // The walks prefetch the neighbour records, both lines (memory-level parallelism for the
-  // marking below, and for collapse(), which reads their quadrics); the sources of u and w, read
-  // by collapse() (input points in input order: far apart), are fetched meanwhile as well.
-  for (const std::int32_t x : { u, w })
-  {
-    __builtin_prefetch(&In.points[SrcA[x]]);
-    __builtin_prefetch(&In.points[SrcB[x]]);
-    __builtin_prefetch(&SrcT[x]);
-  }
-  const auto fetch = [&](std::int32_t x)
-  {
-    const char* rec = reinterpret_cast<const char*>(&V[x]);
-    __builtin_prefetch(rec);
-    __builtin_prefetch(rec + 64);
-    __builtin_prefetch(&HPos[x]);
-  };
-  TailW = -1;
-  walkTwo(
-    u,
-    [&](std::int32_t c, std::int32_t f, std::int32_t k)
-    {
-      RU.push_back({ f, k });
-      TailU = c;
-      fetch(F[f].v[(k + 1) % 3]);
-      fetch(F[f].v[(k + 2) % 3]);
-    },
-    w,
-    [&](std::int32_t c, std::int32_t f, std::int32_t k)
-    {
-      RW.push_back({ f, k });
-      TailW = c;
-      fetch(F[f].v[(k + 1) % 3]);
-      fetch(F[f].v[(k + 2) % 3]);
-    });
-  const std::uint32_t s = newStamp(3); // s: N(u) only, s+1: both, s+2: N(w) only
-  std::size_t nu = 0, nw = 0, common = 0, shared = 0;
-  std::int32_t opp[2] = { -1, -1 };
-  std::size_t nOpp = 0;
-  bool oppDistinct = true;
-  bool lockedOpposite = false;
-  for (const RingFace& r : RU)
-  {
-    const std::int32_t a = corner(3 * r.f + (r.k + 1) % 3);
-    const std::int32_t b = corner(3 * r.f + (r.k + 2) % 3);
-    if (a == w || b == w)
-    {
-      const std::int32_t o = a == w ? b : a;
-      if (nOpp < 2)
-      {
-        opp[nOpp] = o;
-      }
-      if (nOpp == 1 && opp[0] == o)
-      {
-        oppDistinct = false;
-      }
-      if (V[o].flags & kLocked)
-      {
-        lockedOpposite = true;
-      }
-      ++nOpp;
-      ++shared;
-    }
-    for (std::int32_t x : { a, b })
-    {
-      if (V[x].mark != s)
-      {
-        V[x].mark = s;
-        ++nu;
-        if (x != w)
-        {
-          Nbrs.push_back(x);
-        }
-      }
-    }
-  }
-  for (const RingFace& r : RW)
-  {
-    for (int j = 1; j <= 2; ++j)
-    {
-      const std::int32_t x = corner(3 * r.f + (r.k + j) % 3);
-      if (V[x].mark == s)
-      {
-        if (x != w)
-        {
-          V[x].mark = s + 1;
-          ++nw;
-          ++common;
-        }
-      }
-      else if (V[x].mark != s + 1 && V[x].mark != s + 2)
-      {
-        V[x].mark = s + 2;
-        ++nw;
-        if (x != u)
-        {
-          Nbrs.push_back(x);
-        }
-      }
-    }
-  }
-  if (shared == 0 && !Virtual)
-  {
-    return Link; // not an edge any more (cannot happen with consistent bookkeeping)
-  }
-  SharedFaces = shared;
-  if (Opt.maxValence > 0 &&
-    RU.size() + RW.size() - 2 * shared > static_cast<std::size_t>(Opt.maxValence))
-  {
-    return Valence;
-  }
-  const bool uBoundary = nu != RU.size();
-  const bool wBoundary = nw != RW.size();
-  if (Opt.preventNonManifold)
-  {
-    if (shared > 2 || !oppDistinct)
-    {
-      return Link;
-    }
-    if (common != shared)
-    {
-      return Link;
-    }
-    if (uBoundary && wBoundary && shared != 1)
-    {
-      return Link;
-    }
-  }
-  if (Opt.preserveTopology)
-  {
-    const std::size_t remaining = RU.size() + RW.size() - 2 * shared;
-    if (remaining == 0)
-    {
-      return Topology;
-    }
-    if (!uBoundary && !wBoundary && remaining < 3)
-    {
-      return Topology;
-    }
-    if (shared == 1)
-    {
-      // Opposite vertex whose only face is the one removed: a triangle loop would vanish.
-      std::size_t faces = 0;
-      walk(opp[0], [&](std::int32_t, std::int32_t, std::int32_t) { ++faces; });
-      if (faces <= 1)
-      {
-        return Topology;
-      }
-    }
-  }
-  // A locked vertex never disappears, whatever the safeguards (without them a collapse may
-  // remove the last faces of a vertex): neither the survivor, when every face of u and w is one
-  // of the faces removed, nor a vertex opposite the edge all of whose faces go with it.
-  if (((V[u].flags | V[w].flags) & kLocked) && RU.size() + RW.size() == 2 * shared)
-  {
-    return Topology;
-  }
-  if (lockedOpposite)
-  {
-    for (const RingFace& r : RU)
-    {
-      const std::int32_t a = corner(3 * r.f + (r.k + 1) % 3);
-      const std::int32_t b = corner(3 * r.f + (r.k + 2) % 3);
-      const std::int32_t o = a == w ? b : b == w ? a : -1;
-      if (o < 0 || !(V[o].flags & kLocked))
-      {
-        continue;
-      }
-      std::size_t removed = 0;
-      for (const RingFace& q : RU)
-      {
-        const std::int32_t qa = corner(3 * q.f + (q.k + 1) % 3);
-        const std::int32_t qb = corner(3 * q.f + (q.k + 2) % 3);
-        if ((qa == w && qb == o) || (qb == w && qa == o))
-        {
-          ++removed;
-        }
-      }
-      std::size_t faces = 0;
-      walk(o, [&](std::int32_t, std::int32_t, std::int32_t) { ++faces; });
-      if (faces <= removed)
-      {
-        return Topology;
-      }
-    }
-  }
-  const bool normals = Opt.maxNormalDeviationDeg > 0;
-  const bool quality = Opt.minTriangleQuality > 0;
-  double qNewMin = kInf;
-  if (normals || quality)
-  {
-    for (int side = 0; side < 2; ++side)
-    {
-      const std::vector<RingFace>& R = side == 0 ? RU : RW;
-      const std::int32_t other = side == 0 ? w : u;
-      for (const RingFace& r : R)
-      {
-        const std::int32_t a = corner(3 * r.f + (r.k + 1) % 3);
-        const std::int32_t b = corner(3 * r.f + (r.k + 2) % 3);
-        if (a == other || b == other)
-        {
-          continue;
-        }
-        const Vec3& pc = V[corner(3 * r.f + r.k)].p;
-        const Vec3& pa = V[a].p;
-        const Vec3& pb = V[b].p;
-        const Vec3 nOld = (pa - pc).cross(pb - pc);
-        const Vec3 nNew = (pa - p).cross(pb - p);
-        const double lNew2 = nNew.squaredNorm();
-        // A face of zero area in the input (Poisson meshes have a few hundred) has no normal to
-        // keep: comparing against it rejected every collapse around it, so such faces survived
-        // to the output. They are exempt; the collapses that remove them are then allowed.
-        const double lOld2 = nOld.squaredNorm();
-        const bool oldDegenerate =
-          lOld2 <= 1e-12 * (pa - pc).squaredNorm() * (pb - pc).squaredNorm();
-        if (normals && !oldDegenerate)
-        {
-          const double dot = nOld.dot(nNew);
-          if (lNew2 <= 1e-24 * lOld2 || dot <= 0 || dot * dot < CosMax * CosMax * lOld2 * lNew2)
-          {
-            return Normal;
-          }
-        }
-        if (normals && F[r.f].n0 != kNoNormal && nNew.dot(decodeNormalDirection(F[r.f].n0)) <= 0)
-        {
-          return Normal;
-        }
-        if (quality)
-        {
-          qNewMin = std::min(qNewMin, triQuality(p, pa, pb, std::sqrt(lNew2)));
-        }
-      }
-    }
-  }
-  if (quality && qNewMin < Opt.minTriangleQuality)
-  {
-    // Reject only if the new worst triangle is worse than the worst one it replaces.
-    double qOldMin = kInf;
-    for (const RingFace& r : RU)
-    {
-      const Vec3& pc = V[corner(3 * r.f + r.k)].p;
-      const Vec3& pa = V[corner(3 * r.f + (r.k + 1) % 3)].p;
-      const Vec3& pb = V[corner(3 * r.f + (r.k + 2) % 3)].p;
-      qOldMin = std::min(qOldMin, triQuality(pc, pa, pb, (pa - pc).cross(pb - pc).norm()));
-    }
-    for (const RingFace& r : RW)
-    {
-      const Vec3& pc = V[corner(3 * r.f + r.k)].p;
-      const Vec3& pa = V[corner(3 * r.f + (r.k + 1) % 3)].p;
-      const Vec3& pb = V[corner(3 * r.f + (r.k + 2) % 3)].p;
-      qOldMin = std::min(qOldMin, triQuality(pc, pa, pb, (pa - pc).cross(pb - pc).norm()));
-    }
-    if (qNewMin < qOldMin)
-    {
-      return Quality;
-    }
-  }
-  return Ok;
-}
-
 void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
 {
   // Relabel w's corners (the shared faces, which contain u, are killed instead) and splice its
   // list onto u's. (RW is the live ring of w and TailW the last corner of its list, see check().)
+  LineCarry.clear();
   for (const RingFace& r : RW)
   {
     Face& fc = F[r.f];
     if (fc.v[(r.k + 1) % 3] == u || fc.v[(r.k + 2) % 3] == u)
     {
+      if (Lines)
+      {
+        // The feature edge (w, o) of a face that dies merges with (u, o): remember o.
+        const std::int32_t o = fc.v[(r.k + 1) % 3] == u ? fc.v[(r.k + 2) % 3] : fc.v[(r.k + 1) % 3];
+        std::int32_t slot;
+        if (featureSlot(r.f, r.k, o, slot))
+        {
+          LineCarry.push_back(o);
+        }
+      }
       fc.v[0] = -1;
       --LiveFaces;
     }
@@ -472,8 +213,8 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
     }
   }
   V[u].p = p;
-  V[u].q.add(V[w].q);
-  V[u].flags |= V[w].flags & (kFeature | kBoundary | kLocked);
+  PairCost::merge(V[u].q, V[w].q);
+  V[u].flags |= V[w].flags & (kFeature | kBoundary | kLocked | kOnLine);
   V[w].flags |= kDead;
   heapRemove(w);
   V[w].partner = -1;
@@ -521,6 +262,10 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
       __builtin_prefetch(&F[V[x].head / 3]);
     }
     V[x].mark = base + i;
+  }
+  if (Lines)
+  {
+    carryLines(u, base, nn);
   }
   walk(u,
     [&](std::int32_t, std::int32_t f, std::int32_t k)

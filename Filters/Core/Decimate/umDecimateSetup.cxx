@@ -1,8 +1,8 @@
-// Decimator steps before the greedy loop: input checks, working topology, quadrics, virtual
-// pairs, initial costs and the cost refresh. See umDecimator.h.
+// Decimator steps before the greedy loop: input checks, working topology and quadrics (the
+// boundary search is in umDecimateBoundary.cxx, virtual pairs in umDecimateVirtual.cxx, the
+// initial costs and the queue in umDecimateInitialCosts.cxx). See umDecimator.h.
 #include "umDecimator.h"
 
-#include "umKdTree.h"
 #include "umMorton.h"
 #include "umParallel.h"
 #include "umRadixSort.h"
@@ -80,6 +80,23 @@ void Decimator::validateInput()
   {
     throw Error("decimate: lockedMask has " + std::to_string(Opt.lockedMask.size()) +
       " entries, expected one per point (" + std::to_string(In.points.size()) + ")");
+  }
+  for (std::size_t i = 0; i < Opt.featureEdges.size(); ++i)
+  {
+    const auto& e = Opt.featureEdges[i];
+    if (e[0] < 0 || e[0] >= n || e[1] < 0 || e[1] >= n)
+    {
+      throw Error("decimate: featureEdges[" + std::to_string(i) + "] has a point index out of " +
+        "range [0," + std::to_string(n) + ")");
+    }
+  }
+  if (Opt.penalty == FeaturePenalty::Lines && Opt.virtualPairDistance > 0)
+  {
+    throw Error("decimate: FeaturePenalty::Lines does not combine with virtual pairs");
+  }
+  if (!(Opt.featureEdgeWeight >= 0) || !std::isfinite(Opt.featureEdgeWeight))
+  {
+    throw Error("decimate: featureEdgeWeight must be finite and >= 0");
   }
   if (!(Opt.targetReduction >= 0 && Opt.targetReduction < 1))
   {
@@ -279,6 +296,19 @@ void Decimator::buildTopology()
     }
     MeanFaceArea = areaSum / static_cast<double>(NF);
   }
+  if (Lines)
+  {
+    // The feature edges in working ids (pairs with an unreferenced end are not mesh edges).
+    LineEdges.clear();
+    for (const auto& e : Opt.featureEdges)
+    {
+      const std::int32_t a = work[e[0]], b = work[e[1]];
+      if (a >= 0 && b >= 0 && a != b)
+      {
+        LineEdges.push_back({ a, b });
+      }
+    }
+  }
   ScratchVec<std::int32_t>().swap(work);
   // The input triangles are not read again: freeing them before the vertex records exist takes
   // them off the peak.
@@ -317,7 +347,7 @@ void Decimator::buildTopology()
         {
           fl |= kLocked;
         }
-        if (!Opt.featureMask.empty() && Opt.featureMask[o])
+        if (!Opt.featureMask.empty() && Opt.featureMask[o] && Opt.penalty != FeaturePenalty::Lines)
         {
           fl |= lockFeatures ? kLocked : kFeature;
         }
@@ -353,87 +383,9 @@ void Decimator::linkCorners(std::size_t vb, std::size_t ve)
   }
 }
 
-// True when no edge at v has exactly one face (FanCheck, see umDecimator.h).
-bool Decimator::closedFan(std::int32_t v) const
-{
-  FanCheck fan;
-  walkConst(v, [&](std::int32_t, std::int32_t f, std::int32_t k) { fan.add(F[f], k); });
-  return fan.closed();
-}
-
-// The exact boundary test of v (an edge at v with one face): marks v kBoundary (and kLocked with
-// lockBoundary) and adds its boundary constraint planes, after its face planes. Returns whether
-// v is a boundary vertex. cnt, cntN: scratch.
-bool Decimator::markBoundary(std::int32_t v, std::vector<std::pair<std::int32_t, std::int32_t>>& cnt,
-  std::vector<std::int32_t>& cntN)
-{
-  const bool boundary = boundaryPlanes();
-  Quadric& Q = V[v].q;
-  cnt.clear(); // (neighbour, face)
-  cntN.clear();
-  walkConst(v,
-    [&](std::int32_t, std::int32_t f, std::int32_t k)
-    {
-      for (int j = 1; j <= 2; ++j)
-      {
-        const std::int32_t x = corner(3 * f + (k + j) % 3);
-        std::size_t i = 0;
-        for (; i < cnt.size(); ++i)
-        {
-          if (cnt[i].first == x)
-          {
-            break;
-          }
-        }
-        if (i == cnt.size())
-        {
-          cnt.emplace_back(x, f);
-          cntN.push_back(1);
-        }
-        else
-        {
-          ++cntN[i];
-        }
-      }
-    });
-  bool isBoundary = false;
-  for (std::size_t i = 0; i < cnt.size(); ++i)
-  {
-    if (cntN[i] != 1)
-    {
-      continue;
-    }
-    isBoundary = true;
-    if (!boundary)
-    {
-      continue;
-    }
-    const std::int32_t f = cnt[i].second;
-    const Vec3& p0 = V[corner(3 * f)].p;
-    const Vec3& p1 = V[corner(3 * f + 1)].p;
-    const Vec3& p2 = V[corner(3 * f + 2)].p;
-    const Vec3 fn = (p1 - p0).cross(p2 - p0);
-    const Vec3 ed = V[cnt[i].first].p - V[v].p;
-    Vec3 bn = ed.cross(fn);
-    const double bl = bn.norm();
-    if (bl > 0)
-    {
-      bn /= bl;
-      Q.addPlane(bn, -bn.dot(V[v].p), Opt.boundaryWeight * ed.squaredNorm());
-    }
-  }
-  if (isBoundary)
-  {
-    V[v].flags |= kBoundary | (Opt.lockBoundary ? kLocked : 0);
-  }
-  return isBoundary;
-}
-
 void Decimator::computeQuadrics()
 {
-  // Face weight wA * area + wU, see DecimateOptions::areaWeighting.
-  const double wA = Opt.areaWeighting;
-  const double wU = (1.0 - wA) * MeanFaceArea;
+  const PairCost::FaceWeight weight(Opt, MeanFaceArea);
   // Face planes. Each thread owns a range of vertices and scans the faces in order, computing
   // the plane of a face once if it has a vertex of its range and adding it to those vertices:
   // every quadric gets its planes in increasing face order, the order of its corner list, so
@@ -465,7 +417,7 @@ void Decimator::computeQuadrics()
         if (len > 0)
         {
           const Vec3 n = c / len;
-          const double d = -n.dot(p0), w = wA * 0.5 * len + wU;
+          const double d = -n.dot(p0), w = weight(len);
           for (int k = 0; k < 3; ++k)
           {
             if (k == 0 ? in0 : k == 1 ? in1 : in2)
@@ -502,458 +454,5 @@ void Decimator::computeQuadrics()
     Opt.threads);
 }
 
-// Candidate virtual pairs: every pair of working vertices closer than virtualPairDistance that
-// shares no edge and is not two locked vertices (those never merge), found with a kd-tree on
-// the input positions. Per-chunk results concatenated in chunk order and sorted per vertex: the
-// pair set and the entry order do not depend on the thread count.
-void Decimator::buildVirtualPairs()
-{
-  const double t = Opt.virtualPairDistance;
-  const double t2 = t * t;
-  std::vector<Vec3> pts(NV);
-  for (std::size_t v = 0; v < NV; ++v)
-  {
-    pts[v] = V[v].p;
-  }
-  const KdTree tree(pts);
-  const std::size_t cap = kMaxVirtualPairsPerVertex * NV;
-  const std::size_t grain = 2048;
-  std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> parts(chunkCount(NV, grain));
-  std::atomic<std::size_t> total{ 0 };
-  parallelChunks(
-    NV, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e)
-    {
-      std::vector<std::pair<std::uint32_t, double>> found;
-      std::vector<std::int32_t> nb;
-      auto& out = parts[chunk];
-      for (std::size_t vi = b; vi < e; ++vi)
-      {
-        if (total.load(std::memory_order_relaxed) > cap)
-        {
-          return; // the total is over the cap whatever the other chunks find: we throw below
-        }
-        const auto v = static_cast<std::int32_t>(vi);
-        tree.radius(V[v].p, t, found, false);
-        nb.clear();
-        walkConst(v,
-          [&](std::int32_t, std::int32_t f, std::int32_t k)
-          {
-            nb.push_back(F[f].v[(k + 1) % 3]);
-            nb.push_back(F[f].v[(k + 2) % 3]);
-          });
-        std::sort(nb.begin(), nb.end());
-        const std::size_t before = out.size();
-        for (const auto& hit : found)
-        {
-          const auto x = static_cast<std::int32_t>(hit.first);
-          if (x <= v || !(hit.second < t2) || (V[v].flags & V[x].flags & kLocked) ||
-            std::binary_search(nb.begin(), nb.end(), x))
-          {
-            continue;
-          }
-          out.emplace_back(v, x);
-        }
-        std::sort(out.begin() + static_cast<std::ptrdiff_t>(before), out.end());
-        total.fetch_add(out.size() - before, std::memory_order_relaxed);
-      }
-    },
-    Opt.threads);
-  const std::size_t P = total.load();
-  if (P > cap || 2 * P >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
-  {
-    std::ostringstream s;
-    s << "decimate: virtualPairDistance " << t << " gives more than "
-      << kMaxVirtualPairsPerVertex << " candidate pairs per vertex on average (" << NV
-      << " vertices), the memory limit: use a smaller distance";
-    throw Error(s.str());
-  }
-  std::vector<std::int32_t> pos(NV + 1, 0);
-  for (const auto& part : parts)
-  {
-    for (const auto& pr : part)
-    {
-      ++pos[pr.first + 1];
-      ++pos[pr.second + 1];
-    }
-  }
-  for (std::size_t v = 0; v < NV; ++v)
-  {
-    pos[v + 1] += pos[v];
-  }
-  VHead.assign(NV, -1);
-  for (std::size_t v = 0; v < NV; ++v)
-  {
-    if (pos[v] < pos[v + 1])
-    {
-      VHead[v] = pos[v];
-    }
-  }
-  VE.resize(2 * P);
-  for (auto& part : parts)
-  {
-    for (const auto& pr : part)
-    {
-      const std::int32_t ea = pos[pr.first]++, eb = pos[pr.second]++;
-      VE[ea] = { pr.second, std::numeric_limits<float>::infinity(), ea + 1, eb };
-      VE[eb] = { pr.first, std::numeric_limits<float>::infinity(), eb + 1, ea };
-    }
-    std::vector<std::pair<std::int32_t, std::int32_t>>().swap(part);
-  }
-  // pos[v] is now the end of v's range: terminate the lists there.
-  for (std::size_t v = 0; v < NV; ++v)
-  {
-    if (VHead[v] >= 0)
-    {
-      VE[pos[v] - 1].next = -1;
-    }
-  }
-  Res.virtualPairs = P;
-}
-
-// Cost of every live virtual pair, written into both entries by the lower endpoint (one writer
-// per pair: independent of the threads).
-void Decimator::virtualCosts()
-{
-  parallelChunks(
-    NV, 2048,
-    [&](std::size_t, std::size_t b, std::size_t e)
-    {
-      for (std::size_t vi = b; vi < e; ++vi)
-      {
-        const auto v = static_cast<std::int32_t>(vi);
-        if (V[v].flags & kDead)
-        {
-          continue;
-        }
-        walkVirtualConst(v,
-          [&](std::int32_t ve, std::int32_t x)
-          {
-            if (x > v)
-            {
-              setVirtualCost(ve, pairCost(v, x));
-            }
-          });
-      }
-    },
-    Opt.threads);
-}
-
-// withQueue: also fill the global queue (not needed when the parallel phase runs first: its
-// lanes build their own queues and the global one is rebuilt after it).
-void Decimator::initialCosts(bool withQueue)
-{
-  // The cheapest pair cost of every vertex (for the mean below) is gathered meanwhile, in HPos
-  // (not in use until the queue is built): the bits of a non-negative float order as the float
-  // does, so an atomic integer min is the float min, and a min does not depend on the order in
-  // which the threads apply it.
-  const std::int32_t infBits = floatBits(std::numeric_limits<float>::infinity());
-  parallelFor(
-    NV, [&](std::size_t v) { HPos[v] = infBits; }, Opt.threads, 16384);
-  // 1. Unpenalised cost of every face edge: vertex v evaluates its pairs (v,x) with x > v once
-  //    and writes them into the slots of all faces around v holding that edge (the slots of a
-  //    pair are written by one vertex only, so the result does not depend on the threads).
-  //    The same walks find the candidates of the boundary search when computeQuadrics() left
-  //    it (no virtual pairs): vertices whose fan is not closed (FanCheck).
-  const bool findBoundary = searchBoundary() && !Virtual;
-  const std::size_t costGrain = 2048;
-  std::vector<std::vector<std::int32_t>> open(findBoundary ? chunkCount(NV, costGrain) : 0);
-  parallelChunks(
-    NV, costGrain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e)
-    {
-      std::vector<std::pair<std::int32_t, float>> done;
-      for (std::size_t vi = b; vi < e; ++vi)
-      {
-        const auto v = static_cast<std::int32_t>(vi);
-        FanCheck fan;
-        done.clear();
-        float vMin = std::numeric_limits<float>::infinity();
-        auto costTo = [&](std::int32_t x)
-        {
-          for (const auto& d : done)
-          {
-            if (d.first == x)
-            {
-              return d.second;
-            }
-          }
-          const float c = pairCost(v, x);
-          done.emplace_back(x, c);
-          vMin = std::min(vMin, c);
-          atomicMin(HPos[x], floatBits(c));
-          return c;
-        };
-        walkConst(v,
-          [&](std::int32_t, std::int32_t f, std::int32_t k)
-          {
-            Face& fc = F[f];
-            const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
-            if (xn > v)
-            {
-              fc.cost[k] = costTo(xn);
-            }
-            if (xp > v)
-            {
-              fc.cost[(k + 2) % 3] = costTo(xp);
-            }
-            if (findBoundary)
-            {
-              fan.add(fc, k);
-            }
-          });
-        atomicMin(HPos[v], floatBits(vMin));
-        if (findBoundary && !fan.closed())
-        {
-          open[chunk].push_back(v);
-        }
-      }
-    },
-    Opt.threads);
-  if (findBoundary)
-  {
-    std::vector<std::int32_t> candidates;
-    for (const auto& part : open)
-    {
-      candidates.insert(candidates.end(), part.begin(), part.end());
-    }
-    boundaryAfterCosts(candidates);
-  }
-
-  // 2. Mean vertex cost: mean over vertices of their cheapest incident pair (per-chunk partial
-  //    sums added in chunk order: independent of the thread count); HPos back to "no entry".
-  const std::size_t grain = 4096;
-  std::vector<double> partSum(chunkCount(NV, grain), 0.0);
-  std::vector<std::size_t> partCnt(partSum.size(), 0);
-  parallelChunks(
-    NV, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e)
-    {
-      double sum = 0;
-      std::size_t cnt = 0;
-      for (std::size_t v = b; v < e; ++v)
-      {
-        const float m = bitsFloat(HPos[v]);
-        HPos[v] = -1;
-        if (m < std::numeric_limits<float>::infinity())
-        {
-          sum += m;
-          ++cnt;
-        }
-      }
-      partSum[chunk] = sum;
-      partCnt[chunk] = cnt;
-    },
-    Opt.threads);
-  double s = 0;
-  std::size_t n = 0;
-  for (std::size_t c = 0; c < partSum.size(); ++c)
-  {
-    s += partSum[c];
-    n += partCnt[c];
-  }
-  Res.meanVertexCost = n ? s / static_cast<double>(n) : 0.0;
-  Penalty = Opt.penalty == FeaturePenalty::Additive ? Opt.penaltyScale * Res.meanVertexCost : 0.0;
-  Res.additivePenalty = Penalty;
-  CostEst = Res.meanVertexCost;
-  Track = Opt.penalty == FeaturePenalty::Additive &&
-    Opt.penaltyReference == PenaltyReference::Current && !Opt.featureMask.empty() &&
-    Opt.penaltyScale > 0;
-  Alpha = 1.0 / 16;
-
-  // The mean vertex cost above is of the edges only, so it does not depend on the distance.
-  if (Virtual)
-  {
-    virtualCosts();
-  }
-
-  if (!withQueue)
-  {
-    return;
-  }
-  // 3. Cheapest pair of every vertex.
-  buildQueue();
-}
-
-// The boundary search after the initial costs (no virtual pairs): the exact test on the
-// candidates (markBoundary(): flags, constraint planes), then, as if the planes had been there
-// from the start, the costs of the pairs at boundary vertices are evaluated again and the
-// cheapest pair cost of these vertices and their neighbours (in HPos, for the mean) is taken
-// again from the slots. A pair (b,x) is evaluated from b when x is not a boundary vertex or
-// b < x, so every slot has one writer; each vertex's minimum is written by one thread.
-void Decimator::boundaryAfterCosts(const std::vector<std::int32_t>& candidates)
-{
-  if (candidates.empty())
-  {
-    return;
-  }
-  std::vector<std::uint8_t> isBoundary(candidates.size(), 0);
-  parallelChunks(
-    candidates.size(), 256,
-    [&](std::size_t, std::size_t b, std::size_t e)
-    {
-      std::vector<std::pair<std::int32_t, std::int32_t>> cnt;
-      std::vector<std::int32_t> cntN;
-      for (std::size_t i = b; i < e; ++i)
-      {
-        isBoundary[i] = markBoundary(candidates[i], cnt, cntN) ? 1 : 0;
-      }
-    },
-    Opt.threads);
-  std::vector<std::int32_t> B;
-  for (std::size_t i = 0; i < candidates.size(); ++i)
-  {
-    if (isBoundary[i])
-    {
-      B.push_back(candidates[i]);
-    }
-  }
-  if (B.empty())
-  {
-    return;
-  }
-  parallelFor(
-    B.size(),
-    [&](std::size_t i)
-    {
-      const std::int32_t v = B[i];
-      walkConst(v,
-        [&](std::int32_t, std::int32_t f, std::int32_t k)
-        {
-          Face& fc = F[f];
-          const std::int32_t xn = fc.v[(k + 1) % 3], xp = fc.v[(k + 2) % 3];
-          if (!(V[xn].flags & kBoundary) || v < xn)
-          {
-            fc.cost[k] = pairCost(v, xn);
-          }
-          if (!(V[xp].flags & kBoundary) || v < xp)
-          {
-            fc.cost[(k + 2) % 3] = pairCost(v, xp);
-          }
-        });
-    },
-    Opt.threads, 256);
-  std::vector<std::int32_t> touched;
-  for (const std::int32_t v : B)
-  {
-    touched.push_back(v);
-    walkConst(v,
-      [&](std::int32_t, std::int32_t f, std::int32_t k)
-      {
-        touched.push_back(F[f].v[(k + 1) % 3]);
-        touched.push_back(F[f].v[(k + 2) % 3]);
-      });
-  }
-  std::sort(touched.begin(), touched.end());
-  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
-  parallelFor(
-    touched.size(),
-    [&](std::size_t i)
-    {
-      const std::int32_t v = touched[i];
-      float m = std::numeric_limits<float>::infinity();
-      walkConst(v,
-        [&](std::int32_t, std::int32_t f, std::int32_t k)
-        { m = std::min(m, std::min(F[f].cost[k], F[f].cost[(k + 2) % 3])); });
-      HPos[v] = floatBits(m);
-    },
-    Opt.threads, 256);
-}
-
-// Recomputes every cached face-edge cost and the queue (after pairs were blocked).
-// onlyBlocked: only the slots holding inf (blocked pairs, pairs with a frozen end) are
-// re-evaluated. Every other slot already holds what evalPair gives now, because a collapse
-// re-evaluates all pairs of the merged vertex and no other pair's quadrics, positions or flags
-// change; so the result is the same as a full refresh, at a fraction of the cost.
-void Decimator::refreshAllCosts(bool onlyBlocked)
-{
-  refreshCosts(onlyBlocked);
-  if (Virtual)
-  {
-    virtualCosts();
-  }
-  buildQueue();
-}
-
-// The cached face-edge costs of refreshAllCosts(); see there.
-void Decimator::refreshCosts(bool onlyBlocked)
-{
-  parallelFor(
-    NF,
-    [&](std::size_t fi)
-    {
-      Face& fc = F[fi];
-      if (fc.v[0] < 0)
-      {
-        return;
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        if (onlyBlocked && fc.cost[k] < std::numeric_limits<float>::infinity())
-        {
-          continue;
-        }
-        fc.cost[k] = pairCost(fc.v[k], fc.v[(k + 1) % 3]);
-      }
-    },
-    Opt.threads, 4096);
-}
-
-// The global queue: every live vertex keyed by its cheapest pair (from the cached costs).
-// Entries in vertex order (parallelPack()), then heapified: the queue does not depend on the
-// thread count.
-void Decimator::buildQueue()
-{
-  ScratchVec<float> best(NV);
-  parallelPack(
-    NV, 8192,
-    [&](std::size_t b, std::size_t e)
-    {
-      std::size_t n = 0;
-      for (std::size_t vi = b; vi < e; ++vi)
-      {
-        const auto v = static_cast<std::int32_t>(vi);
-        HPos[v] = -1;
-        V[v].partner = -1;
-        if (V[v].flags & kDead)
-        {
-          continue;
-        }
-        float bk = std::numeric_limits<float>::infinity();
-        std::int32_t bp = -1;
-        bestFromCache(v, bk, bp);
-        if (bp >= 0 && bk < std::numeric_limits<float>::infinity())
-        {
-          best[vi] = bk;
-          V[v].partner = bp;
-          ++n;
-        }
-      }
-      return n;
-    },
-    [&](std::size_t total)
-    {
-      if (H.capacity() < NV)
-      {
-        ScratchVec<HeapEntry>().swap(H);
-        H.reserve(NV);
-      }
-      H.resize(total);
-    },
-    [&](std::size_t b, std::size_t e, std::size_t i)
-    {
-      for (std::size_t vi = b; vi < e; ++vi)
-      {
-        const auto v = static_cast<std::int32_t>(vi);
-        if (V[v].partner >= 0)
-        {
-          HPos[v] = static_cast<std::int32_t>(i);
-          H[i++] = { best[vi], v };
-        }
-      }
-    },
-    Opt.threads);
-  heapify();
-}
 } // namespace detail
 } // namespace um

@@ -12,14 +12,20 @@
 //                   directed entries, one in the singly linked list of each endpoint, each knowing
 //                   its mirror, so a merge renames and re-costs the other side in O(1) per pair.
 //
-// Its steps live in umDecimateSetup.cxx (input checks, topology, quadrics, virtual pairs,
-// initial costs, cost refresh), umDecimateCollapse.cxx (queue, safety checks, collapse, the
-// greedy loop) and umDecimate.cxx (parallel phase, output, run).
+// Its steps live in umDecimateSetup.cxx (input checks, topology, quadrics),
+// umDecimateBoundary.cxx (boundary search, constraint planes), umDecimateVirtual.cxx (virtual
+// pairs), umDecimateInitialCosts.cxx (initial costs, refresh, queue build),
+// umDecimateLegality.cxx (the safety checks, one function a rule), umDecimateLines.cxx
+// (FeaturePenalty::Lines: feature edges, their planes, rule and carry-over), umDecimateCollapse.cxx
+// (heap, collapse, the greedy loop), umDecimateCompact.cxx and umDecimate.cxx (parallel phase,
+// output, run). Cost and placement: umDecimateCost.h.
 #pragma once
 
 #include "umDecimate.h"
+#include "umDecimateCost.h"
 #include "umDecimateRecords.h"
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -50,8 +56,11 @@ public:
     , CosMax(sh.CosMax)
     , VE(sh.VE)
     , VHead(sh.VHead)
+    , FE(sh.FE)
     , Virtual(opt.virtualPairDistance > 0)
-    , PlainKeys(opt.featureMask.empty() || opt.penalty == FeaturePenalty::Lock)
+    , PlainKeys(opt.featureMask.empty() || opt.penalty == FeaturePenalty::Lock ||
+        opt.penalty == FeaturePenalty::Lines)
+    , Lines(opt.penalty == FeaturePenalty::Lines && !opt.featureEdges.empty())
   {
   }
   Decimator(const Decimator&) = default;
@@ -72,7 +81,8 @@ private:
     Topology,
     Normal,
     Quality,
-    Valence
+    Valence,
+    Line
   };
 
   // ---- topology helpers
@@ -201,48 +211,20 @@ private:
     VE[VE[e].mirror].cost = c;
   }
 
-  // ---- pair evaluation: cost (unpenalised) and key; symmetric in (a,b).
+  // ---- pair evaluation (the policy: umDecimateCost.h): cost (unpenalised) and key; symmetric
+  // in (a,b).
   double evalPair(std::int32_t a, std::int32_t b, Vec3& p, double* rawOut = nullptr) const
   {
     if (a > b)
     {
       std::swap(a, b);
     }
-    const std::uint8_t fa = V[a].flags, fb = V[b].flags;
-    const Quadric Q = sum(V[a].q, V[b].q);
-    double raw;
-    if (((fa & kLocked) && (fb & kLocked)) || ((fa | fb) & kFrozen))
-    {
-      if (rawOut)
-      {
-        *rawOut = kInf;
-      }
-      return kInf;
-    }
-    if (fa & kLocked)
-    {
-      p = V[a].p;
-      raw = std::max(0.0, Q.eval(p));
-    }
-    else if (fb & kLocked)
-    {
-      p = V[b].p;
-      raw = std::max(0.0, Q.eval(p));
-    }
-    else if (Opt.featureSnap && ((fa ^ fb) & kFeature))
-    {
-      p = (fa & kFeature) ? V[a].p : V[b].p;
-      raw = std::max(0.0, Q.eval(p));
-    }
-    else
-    {
-      raw = optimalPlacement(Q, V[a].p, V[b].p, p);
-    }
+    const double raw = PairCost::pairCost(V[a], V[b], Opt, p);
     if (rawOut)
     {
       *rawOut = raw;
     }
-    if ((fa | fb) & kFeature)
+    if (raw != kInf && ((V[a].flags | V[b].flags) & kFeature))
     {
       return penalise(raw);
     }
@@ -281,14 +263,7 @@ private:
     }
     return raw;
   }
-  double penalise(double raw) const
-  {
-    if (Opt.penalty == FeaturePenalty::Multiplicative)
-    {
-      return raw * Opt.featureWeight;
-    }
-    return raw + Penalty;
-  }
+  double penalise(double raw) const { return PairCost::penalise(raw, Opt, Penalty); }
 
   // ---- heap
   void heapSet(std::int32_t v, float key);
@@ -347,8 +322,7 @@ private:
       {
         return false;
       }
-      // Every next vertex matched to a distinct equal previous one (measured faster than
-      // sorting both: 15 vs 19 ms for the whole pass on the 412k mesh, one thread).
+      // Every next vertex matched to a distinct equal previous one (faster than sorting both).
       std::uint32_t used = 0;
       for (int i = 0; i < d; ++i)
       {
@@ -371,6 +345,27 @@ private:
     std::vector<std::int32_t>& cntN);
   void boundaryAfterCosts(const std::vector<std::int32_t>& candidates);
   void buildVirtualPairs();
+  // FeaturePenalty::Lines (umDecimateLines.cxx): feature edge bits, line/corner flags and
+  // constraint planes; the cost of a face slot with the line rule applied; the feature edges
+  // carried to the survivor of a collapse.
+  void markFeatureLines();
+  float gateLine(std::int32_t f, std::int32_t slot, float c) const
+  {
+    if (!Lines)
+    {
+      return c;
+    }
+    const Face& fc = F[f];
+    const std::uint8_t both = V[fc.v[slot]].flags & V[fc.v[(slot + 1) % 3]].flags;
+    return (both & kOnLine) && !(FE[f] >> slot & 1) ? std::numeric_limits<float>::infinity() : c;
+  }
+  bool featureSlot(std::int32_t f, std::int32_t k, std::int32_t x, std::int32_t& slot) const
+  {
+    const Face& fc = F[f];
+    slot = fc.v[(k + 1) % 3] == x ? k : fc.v[(k + 2) % 3] == x ? (k + 2) % 3 : -1;
+    return slot >= 0 && (FE[f] >> slot & 1);
+  }
+  void carryLines(std::int32_t u, std::uint32_t base, std::uint32_t nn);
   void virtualCosts();
   void initialCosts(bool withQueue);
   void recompute(std::int32_t v);
@@ -406,7 +401,18 @@ private:
   void buildQueue();
   void compact();
   ScratchVec<float> cheapestKeys() const;
+  // Legality (umDecimateCollapse.cxx): check() gathers the rings, then one function a rule.
   Reason check(std::int32_t u, std::int32_t w, const Vec3& p);
+  void gatherRings(std::int32_t u, std::int32_t w);
+  Reason checkValence() const;
+  Reason checkLinkCondition() const;
+  Reason checkTopology();
+  Reason checkLocks(std::int32_t u, std::int32_t w);
+  Reason checkLines(std::int32_t u, std::int32_t w);
+  Reason checkNewFaces(std::int32_t u, std::int32_t w, const Vec3& p) const;
+  bool normalRule(const Vec3& pc, const Vec3& pa, const Vec3& pb, const Vec3& nNew, double lNew2,
+    std::uint32_t n0) const;
+  bool qualityRule(double qNewMin) const;
   void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
   void offer(std::int32_t x, float fk, std::int32_t u, std::int32_t w);
   void countReject(Reason r)
@@ -427,6 +433,9 @@ private:
         break;
       case Valence:
         ++Res.rejectedValence;
+        break;
+      case Line:
+        ++Res.rejectedLine;
         break;
       default:
         break;
@@ -457,10 +466,17 @@ private:
   double& CosMax;
   std::vector<VirtualEntry>& VE;
   std::vector<std::int32_t>& VHead;
+  std::vector<std::uint8_t>& FE;
   // Virtual pairs on: serial only (no parallel phase), no link/topology checks (validated).
   const bool Virtual;
   // No vertex is penalised (no feature mask, or features locked): keyOf() is the cost.
   const bool PlainKeys;
+  // FeaturePenalty::Lines with feature edges: FE, kLine and kCorner are in use.
+  const bool Lines;
+  // The feature edges in working vertex ids (buildTopology(); freed by markFeatureLines()).
+  std::vector<std::array<std::int32_t, 2>> LineEdges;
+  std::vector<std::int32_t> LineCarry; // collapse(): opposite vertices of killed feature edges
+  std::vector<std::uint8_t> NbrFeat;
   // Additive penalty currently added to the key of a penalised pair. Owned by each lane of the
   // parallel phase (never shared between threads). With PenaltyReference::Current it only grows:
   // after every unpenalised collapse, once penaltyScale * CostEst passes it, it is set 25% above
@@ -475,12 +491,9 @@ private:
   void trackCost(double raw)
   {
     CostEst += Alpha * (raw - CostEst);
-    // The penalty moves in steps: when the tracked value passes it, it is set 25% above.
-    // Raised after every collapse (the continuous ratchet), it left every penalised heap key
-    // stale by a hair, and each was re-keyed when it reached the top, again after the next
-    // collapse: 1.9M re-keys for 17k checks on the 412k-face Poisson mesh at 10%; stepped,
-    // 0.12M and the decimation 2.6x faster. It is never below the continuous ratchet (at most
-    // 25% above), so features are protected at least as much as before.
+    // The penalty moves in steps (when the tracked value passes it, it is set 25% above), so
+    // that penalised keys go stale rarely: each stale key costs a re-key when it reaches the
+    // top (figures: Documentation/FeaturePreservingDecimate.md, "Design notes").
     const double tracked = Opt.penaltyScale * CostEst;
     if (tracked > Penalty)
     {
@@ -503,6 +516,20 @@ private:
   double MeanFaceArea = 0; // of the working input faces, set by buildTopology()
   std::size_t ProgStart = 0, ProgRemove = 0;
 
+  // What gatherRings() counts on the rings of the pair being checked.
+  struct RingSummary
+  {
+    std::size_t nu = 0, nw = 0; // distinct neighbours of u (w included), of w (u included)
+    std::size_t common = 0;     // neighbours of both (w, u excluded)
+    std::size_t shared = 0;     // faces holding both u and w
+    std::size_t remaining = 0;  // faces of the merged vertex
+    std::int32_t opp[2] = { -1, -1 }; // vertices opposite the edge (the first two)
+    std::size_t nOpp = 0;
+    bool oppDistinct = true;
+    bool lockedOpposite = false;
+    bool uBoundary = false, wBoundary = false;
+  };
+  RingSummary Ring;
   // scratch of check() reused by collapse()
   std::vector<RingFace> RU, RW;
   std::int32_t TailW = -1, TailU = -1;
