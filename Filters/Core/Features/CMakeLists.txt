@@ -1,10 +1,19 @@
-add_library(um_features STATIC umStructureTensorFeatures.cxx umStructureTensorFeatures.h)
+add_library(um_features STATIC
+  umStructureTensorFeatures.cxx umStructureTensorFeatures.h
+  umFeatureLines.cxx umFeatureLines.h)
 target_include_directories(um_features PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_features PUBLIC um_common)
 
 um_add_gtest(um_features_tests
   SOURCES Testing/TestStructureTensorFeatures.cxx
   LIBS um_features)
+
+um_add_gtest(um_feature_lines_tests
+  SOURCES Testing/TestFeatureLines.cxx
+  LIBS um_features)
+if(TARGET um_feature_lines_tests)
+  target_include_directories(um_feature_lines_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Testing)
+endif()
 
 # Benchmark (not a test): time, peak RSS and class counts on the shared seed-scale data.
 add_executable(um_features_bench Benchmark/umFeaturesBench.cxx)

@@ -1,0 +1,128 @@
+// Feature lines of a triangle mesh: the feature vertices of the structure-tensor detector
+// (umStructureTensorFeatures.h) chained along mesh edges into thin polylines that follow the
+// creases, with their corners. Plain C++17 + Eigen, no VTK (the VTK adapter is the second
+// output port of vtkStructureTensorFeatures).
+//
+// Why: the detector marks points, in bands a few vertices wide; a decimator that lets crease
+// vertices slide along their crease needs the crease itself, one edge wide, and the points where
+// it must not slide (corners).
+//
+// Method (h = spacing, the mean mesh edge length unless given; r = creaseScale * h):
+//  1. Crease angle at scale. On Poisson meshes a crease is rounded over a few edges, so the
+//     dihedral angle of one edge says little. For each candidate vertex v (mask != 0) the
+//     area-weighted normal tensor T = sum_f A_f n_f n_f^T / sum_f A_f of the faces met by a
+//     breadth-first walk over the mesh from v that stays within distance r of v (so a thin wall's
+//     other side is not reached) is decomposed, mu0 <= mu1 <= mu2. Two planes meeting at angle
+//     theta give mu1/mu2 = tan^2(theta/2) when both sides are equally represented, so
+//     theta_v = 2 atan(sqrt(mu1/mu2)) is the crease angle seen at v; it is largest on the ridge of
+//     the band (both sides balanced) and falls off to each side. The eigenvector of mu0 is the
+//     crease direction t_v (for a crease-like tensor).
+//  2. Candidates S: mask != 0 and theta_v >= creaseAngle.
+//  3. Thinning: ordered homotopic thinning of S on the mesh (weakest theta first): a vertex of S
+//     is removed when it lies on the border of S, has at least two S neighbours and its S
+//     neighbours are connected through the edges of its link (so removing it changes neither
+//     the connectivity nor the ends of S). What is left is one vertex wide and follows the
+//     ridge (the vertices of largest theta) of every band.
+//  4. Line graph: the mesh edges between remaining vertices, except edges whose direction is
+//     more than maxDirectionDeviation away from the crease direction t of both of their ends (a
+//     vertex whose tensor is not crease-like, mu0 > 0.25 mu1, accepts every direction), and the
+//     longest edge of every face whose three edges all remain.
+//  5. Clean-up: branches that end freely within spurLength of a junction are cut (repeated
+//     until none is left), then connected pieces shorter than minLineLength (in h) or with fewer
+//     than minLineEdges edges are dropped (specks, stubs).
+//  6. Corners: line ends, junctions (three or more line edges), vertices where the line turns by
+//     at least cornerAngle measured over cornerScale * h on each side (the vertex of largest turn
+//     of each run), and, when useDetectorCorners, one vertex (the middle) of each run of vertices
+//     of the detector's Corner class along a line.
+//  7. Polylines: the line graph cut at corners; a loop without corner is one closed polyline.
+//
+// Cost: O(V + F) memory (vertex-to-face table, per-vertex angle, direction and flags); time
+// dominated by step 1, ~ (r/h)^2 faces per candidate vertex, parallel over vertices. Steps 3-7
+// are sequential over the (few) candidate vertices. The result is identical whatever the thread
+// count.
+#pragma once
+
+#include "umTypes.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace um
+{
+struct FeatureLineOptions
+{
+  /// Spacing h in input units, the length unit of the scales below; 0: the mean edge length.
+  double spacing = 0;
+  /// Radius of the neighbourhood of the crease angle, in h. Two spacings see past the rounding
+  /// of a Poisson crease (1-2 edges) while a window reveal of three spacings still stands out.
+  double creaseScale = 2.0;
+  /// Smallest crease angle (degrees, between the normals of the two sides, measured at
+  /// creaseScale) of a line vertex. 25 keeps a 15-degree-pitch roof ridge (30 degrees) and
+  /// rejects the faceting of Poisson meshes and noise of a few percent of h.
+  double creaseAngle = 25.0;
+  /// A line edge may deviate from the crease direction of one of its ends by at most this
+  /// (degrees). Lenient because crease edges of a marching-cubes mesh zigzag by up to 45 degrees.
+  double maxDirectionDeviation = 60.0;
+  /// Free branches shorter than this (in h) hanging off a junction are cut.
+  double spurLength = 3.0;
+  /// Connected pieces shorter than this (in h, summed edge length) are dropped.
+  double minLineLength = 6.0;
+  /// Connected pieces with fewer edges are dropped.
+  int minLineEdges = 3;
+  /// A line vertex where the line turns by at least this (degrees) is a corner.
+  double cornerAngle = 50.0;
+  /// Arm length (in h) on each side of a vertex over which its turn angle is measured.
+  double cornerScale = 2.0;
+  /// Mark the middle vertex of each run of detector Corner vertices (mask value um::Corner)
+  /// along a line as a corner too.
+  bool useDetectorCorners = true;
+  int threads = 0; ///< 0: um::defaultThreadCount() / hardware
+  ProgressCallback progress;
+};
+
+struct FeatureLineResult
+{
+  /// The line edges: mesh edges (both point ids index the input points), each once, grouped by
+  /// line and in line order (edges[k][1] == edges[k+1][0] within a line).
+  std::vector<std::array<std::int32_t, 2>> edges;
+  /// Line id of every edge (index into `lines`).
+  std::vector<std::int32_t> edgeLine;
+  /// Per input point: 1 at line ends, junctions, sharp turns and kept detector corners.
+  std::vector<std::uint8_t> isCorner;
+  /// Polylines as ordered point ids, from corner to corner; a closed line repeats its first id
+  /// at the end. lines[i] has the edges of edgeLine == i, in order.
+  std::vector<std::vector<std::int32_t>> lines;
+  /// Per input point: crease angle at scale (degrees, step 1) where it was computed (mask != 0),
+  /// 0 elsewhere.
+  std::vector<float> creaseAngle;
+  double spacing = 0;               ///< h used, input unit
+  std::size_t candidateVertices = 0; ///< |S| before thinning
+};
+
+/// Chains feature vertices along mesh edges into thin crease lines (see the method above).
+///
+/// @param points      mesh vertices
+/// @param triangles   triangles indexing `points` (any orientation; non-manifold edges and
+///                    open borders are tolerated)
+/// @param featureMask per point: 0 = not a feature, any other value = feature; the value
+///                    um::Corner (3) also marks the detector's corner class. Pass
+///                    FeatureResult::featureClass (or an IsFeature 0/1 mask, then no detector
+///                    corners). Empty: every vertex is a candidate (pure crease-angle lines).
+/// @param options     see FeatureLineOptions
+/// @return line edges, their line ids, corner mask, polylines, per-point crease angle
+/// @throws um::Error  a mask of the wrong size, a triangle index out of range, a NaN/Inf
+///                    coordinate, a negative or non-finite option
+/// @throws um::Aborted when options.progress returns false
+///
+/// \bug Lines break where the detector's band has a gap and do not bridge it. A crease
+///      gentler than creaseAngle at creaseScale (a low-pitch ridge, a crease rounded over more
+///      than ~creaseScale spacings) gives no line. Two creases closer than ~creaseScale
+///      spacings (a shallow window reveal) blur into one band whose skeleton may run between
+///      them. A closed loop without sharp turn (a round feature) gets no corner. On a mesh
+///      border the walk sees one side only, so borders are not lines (the decimator keeps
+///      borders by itself).
+FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
+  const std::vector<Tri>& triangles, const std::vector<std::uint8_t>& featureMask,
+  const FeatureLineOptions& options = FeatureLineOptions());
+} // namespace um
