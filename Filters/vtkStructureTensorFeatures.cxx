@@ -7,13 +7,16 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
+#include "vtkIntArray.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkCellData.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "umFeatureLines.h"
 #include "umStructureTensorFeatures.h"
 
 #include <algorithm>
@@ -27,6 +30,12 @@ vtkStructureTensorFeatures::vtkStructureTensorFeatures()
   this->Scales = defaults.scales;
   this->RelativeGradientThreshold = defaults.relativeGradientThreshold;
   this->RelativeResponseThreshold = defaults.relativeResponseThreshold;
+  const um::FeatureLineOptions lineDefaults;
+  this->CreaseAngle = lineDefaults.creaseAngle;
+  this->CreaseScale = lineDefaults.creaseScale;
+  this->MinimumLineLength = lineDefaults.minLineLength;
+  this->CornerAngle = lineDefaults.cornerAngle;
+  this->SetNumberOfOutputPorts(2);
 }
 
 void vtkStructureTensorFeatures::SetNumberOfScales(int n)
@@ -69,8 +78,12 @@ int vtkStructureTensorFeatures::RequestData(
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* linesOutput = vtkPolyData::GetData(outputVector, 1);
   this->UsedMeanSpacing = 0;
   this->NumberOfFeatures = 0;
+  this->NumberOfFeatureLines = 0;
+  this->NumberOfFeatureLineEdges = 0;
+  this->NumberOfCorners = 0;
 
   std::vector<um::Vec3> points;
   std::string error;
@@ -98,7 +111,10 @@ int vtkStructureTensorFeatures::RequestData(
   options.relativeGradientThreshold = this->RelativeGradientThreshold;
   options.relativeResponseThreshold = this->RelativeResponseThreshold;
   options.threads = this->NumberOfThreads;
-  options.progress = vtkUrbanMeshConvert::Progress(this);
+  vtkPolyData* inputMesh = vtkPolyData::SafeDownCast(input);
+  const bool lines = this->ExtractFeatureLines && inputMesh &&
+    inputMesh->GetNumberOfPolys() + inputMesh->GetNumberOfStrips() > 0;
+  options.progress = vtkUrbanMeshConvert::Progress(this, 0.0, lines ? 0.8 : 1.0);
 
   um::FeatureResult result;
   try
@@ -177,10 +193,94 @@ int vtkStructureTensorFeatures::RequestData(
   fieldValue("GradientThreshold", result.usedGradientThreshold);
   fieldValue("ResponseThreshold", result.usedResponseThreshold);
 
+  linesOutput->Initialize();
+  linesOutput->SetPoints(input->GetPoints());
+  if (lines && !this->RequestFeatureLines(inputMesh, result.featureClass, linesOutput))
+  {
+    return 0;
+  }
+
   this->UsedMeanSpacing = result.meanSpacing;
   this->NumberOfFeatures = static_cast<vtkIdType>(
     std::count_if(result.isFeature.begin(), result.isFeature.end(), [](std::uint8_t v) { return v != 0; }));
   return 1;
+}
+
+bool vtkStructureTensorFeatures::RequestFeatureLines(
+  vtkPolyData* input, const std::vector<std::uint8_t>& featureClass, vtkPolyData* linesOutput)
+{
+  um::TriangleMesh mesh;
+  std::string error;
+  if (!vtkUrbanMeshConvert::ToTriangleMesh(input, mesh, error, this->NumberOfThreads))
+  {
+    vtkErrorMacro("Cannot extract feature lines: " << error << ".");
+    return false;
+  }
+  if (mesh.points.size() != featureClass.size())
+  {
+    vtkErrorMacro("Cannot extract feature lines: the triangulated mesh has "
+      << mesh.points.size() << " points, the input " << featureClass.size() << ".");
+    return false;
+  }
+  um::FeatureLineOptions options;
+  options.creaseAngle = this->CreaseAngle;
+  options.creaseScale = this->CreaseScale;
+  options.minLineLength = this->MinimumLineLength;
+  options.cornerAngle = this->CornerAngle;
+  options.threads = this->NumberOfThreads;
+  options.progress = vtkUrbanMeshConvert::Progress(this, 0.8, 1.0);
+  um::FeatureLineResult r;
+  try
+  {
+    r = um::extractFeatureLines(mesh.points, mesh.triangles, featureClass, options);
+  }
+  catch (const um::Aborted&)
+  {
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Feature line extraction failed: " << e.what());
+    return false;
+  }
+
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(static_cast<vtkIdType>(r.lines.size()),
+    static_cast<vtkIdType>(r.edges.size() + r.lines.size()));
+  vtkNew<vtkIntArray> lineId;
+  lineId->SetName("FeatureLineId");
+  lineId->SetNumberOfValues(static_cast<vtkIdType>(r.lines.size()));
+  std::vector<vtkIdType> ids;
+  for (std::size_t l = 0; l < r.lines.size(); ++l)
+  {
+    ids.assign(r.lines[l].begin(), r.lines[l].end());
+    cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    lineId->SetValue(static_cast<vtkIdType>(l), static_cast<int>(l));
+  }
+  linesOutput->SetLines(cells);
+  linesOutput->GetCellData()->AddArray(lineId);
+  const vtkIdType n = static_cast<vtkIdType>(r.isCorner.size());
+  vtkNew<vtkUnsignedCharArray> corner;
+  corner->SetName("IsCorner");
+  corner->SetNumberOfValues(n);
+  std::copy(r.isCorner.begin(), r.isCorner.end(), corner->GetPointer(0));
+  linesOutput->GetPointData()->AddArray(corner);
+  linesOutput->GetPointData()->SetActiveScalars("IsCorner");
+  vtkNew<vtkFloatArray> angle;
+  angle->SetName("CreaseAngle");
+  angle->SetNumberOfValues(n);
+  std::copy(r.creaseAngle.begin(), r.creaseAngle.end(), angle->GetPointer(0));
+  linesOutput->GetPointData()->AddArray(angle);
+  vtkNew<vtkDoubleArray> spacing;
+  spacing->SetName("FeatureLineSpacing");
+  spacing->InsertNextValue(r.spacing);
+  linesOutput->GetFieldData()->AddArray(spacing);
+
+  this->NumberOfFeatureLines = static_cast<vtkIdType>(r.lines.size());
+  this->NumberOfFeatureLineEdges = static_cast<vtkIdType>(r.edges.size());
+  this->NumberOfCorners = static_cast<vtkIdType>(
+    std::count(r.isCorner.begin(), r.isCorner.end(), std::uint8_t(1)));
+  return true;
 }
 
 void vtkStructureTensorFeatures::PrintSelf(ostream& os, vtkIndent indent)
@@ -204,4 +304,12 @@ void vtkStructureTensorFeatures::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "UsedMeanSpacing: " << this->UsedMeanSpacing << "\n";
   os << indent << "NumberOfFeatures: " << this->NumberOfFeatures << "\n";
+  os << indent << "ExtractFeatureLines: " << (this->ExtractFeatureLines ? "On" : "Off") << "\n";
+  os << indent << "CreaseAngle: " << this->CreaseAngle << "\n";
+  os << indent << "CreaseScale: " << this->CreaseScale << "\n";
+  os << indent << "MinimumLineLength: " << this->MinimumLineLength << "\n";
+  os << indent << "CornerAngle: " << this->CornerAngle << "\n";
+  os << indent << "NumberOfFeatureLines: " << this->NumberOfFeatureLines << "\n";
+  os << indent << "NumberOfFeatureLineEdges: " << this->NumberOfFeatureLineEdges << "\n";
+  os << indent << "NumberOfCorners: " << this->NumberOfCorners << "\n";
 }

@@ -17,6 +17,17 @@
  * vtkFeaturePreservingDecimate), and field data `MeanSpacing`, `GradientThreshold`,
  * `ResponseThreshold` (the values used).
  *
+ * Output port 1, "FeatureLines" (when ExtractFeatureLines is on, the default, and the input is a
+ * vtkPolyData with polygons): the feature vertices chained along mesh edges into thin crease
+ * lines (um::extractFeatureLines, umFeatureLines.h states the method). A vtkPolyData that shares
+ * the input's vtkPoints (same point ids as port 0, so each line segment is an edge of the input
+ * mesh) with one polyline cell per line (from corner to corner; a closed line repeats its first
+ * point), cell data `FeatureLineId` (int, the cell index), point data `IsCorner` (uint8: line
+ * ends, junctions, sharp turns, kept detector corners) and `CreaseAngle` (float, degrees, the
+ * angle between the two sides measured at CreaseScale spacings; 0 where not measured), and field
+ * data `FeatureLineSpacing`. It is empty (points, no cells) for point clouds or when
+ * ExtractFeatureLines is off.
+ *
  * ThresholdMode RELATIVE (default) is unit-free: the same scan in millimetres or metres, or
  * moved to UTM coordinates, gives the same classes. ABSOLUTE uses GradientThreshold and
  * ResponseThreshold as given (the thesis: 2.25 and 25), whose meaning depends on units and density.
@@ -29,7 +40,10 @@
 #include "UrbanMeshFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-#include <vector> // for the scales
+class vtkPolyData;
+
+#include <cstdint> // for the feature classes
+#include <vector>  // for the scales
 
 class URBANMESHFILTERS_EXPORT vtkStructureTensorFeatures : public vtkPolyDataAlgorithm
 {
@@ -112,11 +126,49 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
+  ///@{
+  /**
+   * Feature lines on output port 1: on (default) or off.
+   */
+  vtkSetMacro(ExtractFeatureLines, vtkTypeBool);
+  vtkGetMacro(ExtractFeatureLines, vtkTypeBool);
+  vtkBooleanMacro(ExtractFeatureLines, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Smallest crease angle (degrees, between the two sides' normals) of a line vertex, measured
+   * over CreaseScale mesh spacings around it. Defaults 25 and 2.
+   */
+  vtkSetClampMacro(CreaseAngle, double, 0.0, 180.0);
+  vtkGetMacro(CreaseAngle, double);
+  vtkSetClampMacro(CreaseScale, double, 0.1, 100.0);
+  vtkGetMacro(CreaseScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Connected lines shorter than MinimumLineLength mesh spacings are dropped (default 6); a line
+   * turning by CornerAngle degrees or more (default 50) has a corner there.
+   */
+  vtkSetClampMacro(MinimumLineLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinimumLineLength, double);
+  vtkSetClampMacro(CornerAngle, double, 0.0, 180.0);
+  vtkGetMacro(CornerAngle, double);
+  ///@}
+
   /**
    * After an update: the mean spacing used and how many points are features.
    */
   vtkGetMacro(UsedMeanSpacing, double);
   vtkGetMacro(NumberOfFeatures, vtkIdType);
+
+  /**
+   * After an update: number of feature lines, of their edges and of corner points (port 1).
+   */
+  vtkGetMacro(NumberOfFeatureLines, vtkIdType);
+  vtkGetMacro(NumberOfFeatureLineEdges, vtkIdType);
+  vtkGetMacro(NumberOfCorners, vtkIdType);
 
 protected:
   vtkStructureTensorFeatures();
@@ -124,6 +176,9 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Port 1 from the triangles of `input` and the detector's classes; false after an error.
+  bool RequestFeatureLines(
+    vtkPolyData* input, const std::vector<std::uint8_t>& featureClass, vtkPolyData* linesOutput);
 
   std::vector<double> Scales;
   double MeanSpacing = 0.0;
@@ -135,8 +190,16 @@ protected:
   double RelativeGradientThreshold;
   double RelativeResponseThreshold;
   int NumberOfThreads = 0;
+  vtkTypeBool ExtractFeatureLines = 1;
+  double CreaseAngle;
+  double CreaseScale;
+  double MinimumLineLength;
+  double CornerAngle;
   double UsedMeanSpacing = 0.0;
   vtkIdType NumberOfFeatures = 0;
+  vtkIdType NumberOfFeatureLines = 0;
+  vtkIdType NumberOfFeatureLineEdges = 0;
+  vtkIdType NumberOfCorners = 0;
 
 private:
   vtkStructureTensorFeatures(const vtkStructureTensorFeatures&) = delete;

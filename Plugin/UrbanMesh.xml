@@ -84,7 +84,13 @@
         feature when both the gradient and the response pass their thresholds. Writes Confidence,
         ConfidenceGradient, TensorEigenvalues, FeatureResponse, FeatureClass (0 none, 1 boundary,
         2 edge, 3 corner) and IsFeature, the mask Feature Preserving Decimate reads.
+        The second output, Feature Lines, chains the feature vertices of a mesh along its edges
+        into thin crease lines: one polyline per line (FeatureLineId), the corners (IsCorner) and
+        the crease angle at scale (CreaseAngle); it shares the mesh's points, so each segment is
+        an edge of the mesh.
       </Documentation>
+      <OutputPort name="Output" index="0"/>
+      <OutputPort name="Feature Lines" index="1"/>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
@@ -133,6 +139,30 @@
         <IntRangeDomain name="range" min="0" max="1024"/>
         <Documentation>Threads to use; 0 uses every core. The result does not depend on it.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ExtractFeatureLines" label="Extract Feature Lines" command="SetExtractFeatureLines" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Chain the feature vertices of a mesh into crease lines on the second output (Feature Lines). Point clouds give no lines.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CreaseAngle" label="Crease Angle" command="SetCreaseAngle" number_of_elements="1" default_values="25">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Smallest angle (degrees) between the normals of the two sides of a crease, measured over Crease Scale spacings, for a line vertex. Lower finds gentler creases (and more noise).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ExtractFeatureLines" value="1"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CreaseScale" label="Crease Scale" command="SetCreaseScale" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.1" max="100"/>
+        <Documentation>Radius, in mesh spacings (mean edge lengths), over which the crease angle is measured. Two spacings see past the rounding of a Poisson crease.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ExtractFeatureLines" value="1"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumLineLength" label="Minimum Line Length" command="SetMinimumLineLength" number_of_elements="1" default_values="6">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Connected lines shorter than this many mesh spacings are dropped (specks, stubs).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ExtractFeatureLines" value="1"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CornerAngle" label="Corner Angle" command="SetCornerAngle" number_of_elements="1" default_values="50" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>A line that turns by at least this angle (degrees, over two spacings on each side) has a corner there; line ends and junctions are corners too.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ExtractFeatureLines" value="1"/></Hints>
+      </DoubleVectorProperty>
       <Hints><ShowInMenu category="UrbanMesh"/></Hints>
     </SourceProxy>
 
