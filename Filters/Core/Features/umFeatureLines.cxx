@@ -392,6 +392,10 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
   checkOption(finiteNonNeg(options.maxDirectionDeviation) && options.maxDirectionDeviation <= 90,
     "maxDirectionDeviation must be in [0, 90]");
   checkOption(finiteNonNeg(options.spurLength), "spurLength must be finite and >= 0");
+  checkOption(std::isfinite(options.weakCreaseFactor) && options.weakCreaseFactor > 0 &&
+      options.weakCreaseFactor <= 1,
+    "weakCreaseFactor must be in (0, 1]");
+  checkOption(options.maskDilation >= 0 && options.maskDilation <= 64, "maskDilation must be in [0, 64]");
   checkOption(finiteNonNeg(options.minLineLength), "minLineLength must be finite and >= 0");
   checkOption(options.minLineEdges >= 0, "minLineEdges must be >= 0");
   checkOption(finiteNonNeg(options.cornerAngle) && options.cornerAngle <= 180,
@@ -443,7 +447,42 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
   reportProgress(options.progress, 0.1);
 
   // Step 1: crease angle and direction at scale, for the masked vertices.
-  auto masked = [&](std::size_t v) { return featureMask.empty() || featureMask[v] != 0; };
+  // The mask grown by maskDilation rings: the detector's bands have gaps of a vertex or two.
+  std::vector<std::uint8_t> grown;
+  if (!featureMask.empty())
+  {
+    grown.resize(nv);
+    for (std::size_t v = 0; v < nv; ++v)
+    {
+      grown[v] = featureMask[v] != 0 ? 1 : 0;
+    }
+    for (int ring = 0; ring < options.maskDilation; ++ring)
+    {
+      std::vector<std::uint8_t> next(grown);
+      parallelFor(
+        nv,
+        [&](std::size_t v) {
+          if (grown[v])
+          {
+            return;
+          }
+          for (const std::int32_t* f = vf.begin(std::int32_t(v)); f != vf.end(std::int32_t(v)); ++f)
+          {
+            for (std::int32_t w : triangles[*f])
+            {
+              if (grown[w])
+              {
+                next[v] = 1;
+                return;
+              }
+            }
+          }
+        },
+        threads);
+      grown.swap(next);
+    }
+  }
+  auto masked = [&](std::size_t v) { return grown.empty() || grown[v] != 0; };
   std::vector<std::int32_t> todo;
   packIndices(nv, 8192, masked, todo, threads);
   std::vector<std::array<float, 3>> direction(nv, std::array<float, 3>{ 0.f, 0.f, 0.f });
@@ -486,15 +525,38 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
     }
   }
 
-  // Step 2: candidates.
+  // Step 2: candidates, with hysteresis: theta >= creaseAngle, or theta >= weakCreaseFactor *
+  // creaseAngle and connected to such a vertex through others.
   std::vector<std::uint8_t> inS(nv, 0);
-  const float minAngle = static_cast<float>(options.creaseAngle);
-  for (std::int32_t v : todo)
   {
-    if (result.creaseAngle[v] >= minAngle && vf.size(v) > 0)
+    const float minAngle = static_cast<float>(options.creaseAngle);
+    const float weakAngle = static_cast<float>(options.creaseAngle * options.weakCreaseFactor);
+    std::vector<std::int32_t> stack, nb;
+    for (std::int32_t v : todo)
     {
-      inS[v] = 1;
-      ++result.candidateVertices;
+      if (result.creaseAngle[v] >= minAngle && vf.size(v) > 0)
+      {
+        inS[v] = 1;
+        stack.push_back(v);
+      }
+    }
+    while (!stack.empty())
+    {
+      const std::int32_t v = stack.back();
+      stack.pop_back();
+      neighbours(v, vf, triangles, nb);
+      for (std::int32_t w : nb)
+      {
+        if (!inS[w] && masked(std::size_t(w)) && result.creaseAngle[w] >= weakAngle)
+        {
+          inS[w] = 1;
+          stack.push_back(w);
+        }
+      }
+    }
+    for (std::int32_t v : todo)
+    {
+      result.candidateVertices += inS[v];
     }
   }
   reportProgress(options.progress, 0.82);
@@ -808,7 +870,9 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
         ++b;
       }
       const Vec3 u = p - at(a), w = at(b) - p;
-      if (u.norm() > 0 && w.norm() > 0)
+      // only where both arms have their full length: near a chain's end the turn is the mesh's
+      // zigzag, and the end is a corner anyway
+      if (la >= arm && lb >= arm && u.norm() > 0 && w.norm() > 0)
       {
         turnCos[i] = u.dot(w) / (u.norm() * w.norm());
       }
@@ -858,17 +922,52 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
         result.isCorner[chain[pick]] = 1;
       }
     };
-    std::vector<std::uint8_t> flag(m, 0);
+    // Sharp turns, sharpest first, none within `arm` (along the line) of one already taken: a
+    // zigzag of the mesh around one bend gives one corner, not several.
+    std::vector<double> along(m + 1, 0.0);
+    for (std::size_t i = 1; i <= m; ++i)
+    {
+      along[i] = along[i - 1] + (at(std::ptrdiff_t(i)) - at(std::ptrdiff_t(i) - 1)).norm();
+    }
+    std::vector<std::size_t> sharp;
     for (std::size_t i = first; i < last; ++i)
     {
-      flag[i] = turnCos[i] <= cosTurn ? 1 : 0;
+      if (turnCos[i] <= cosTurn)
+      {
+        sharp.push_back(i);
+      }
     }
-    markRuns(flag, true);
+    std::sort(sharp.begin(), sharp.end(), [&](std::size_t a, std::size_t b) {
+      return turnCos[a] < turnCos[b] || (turnCos[a] == turnCos[b] && a < b);
+    });
+    std::vector<std::size_t> taken;
+    for (std::size_t i : sharp)
+    {
+      bool free = true;
+      for (std::size_t j : taken)
+      {
+        double d = std::abs(along[i] - along[j]);
+        if (loop)
+        {
+          d = std::min(d, along[m] - d);
+        }
+        free = free && d >= arm;
+      }
+      if (free)
+      {
+        taken.push_back(i);
+        result.isCorner[chain[i]] = 1;
+      }
+    }
+    std::vector<std::uint8_t> flag(m, 0);
     if (options.useDetectorCorners && !featureMask.empty())
     {
       for (std::size_t i = 0; i < m; ++i)
       {
-        flag[i] = (i >= first && i < last && featureMask[chain[i]] == kDetectorCorner) ? 1 : 0;
+        flag[i] = (i >= first && i < last && featureMask[chain[i]] == kDetectorCorner &&
+                  cornerLike[chain[i]])
+          ? 1
+          : 0;
       }
       markRuns(flag, false);
     }

@@ -12,12 +12,15 @@
 //     dihedral angle of one edge says little. For each candidate vertex v (mask != 0) the
 //     area-weighted normal tensor T = sum_f A_f n_f n_f^T / sum_f A_f of the faces met by a
 //     breadth-first walk over the mesh from v that stays within distance r of v (so a thin wall's
-//     other side is not reached) is decomposed, mu0 <= mu1 <= mu2. Two planes meeting at angle
-//     theta give mu1/mu2 = tan^2(theta/2) when both sides are equally represented, so
-//     theta_v = 2 atan(sqrt(mu1/mu2)) is the crease angle seen at v; it is largest on the ridge of
-//     the band (both sides balanced) and falls off to each side. The eigenvector of mu0 is the
-//     crease direction t_v (for a crease-like tensor).
-//  2. Candidates S: mask != 0 and theta_v >= creaseAngle.
+//     other side is not reached) is decomposed, mu0 <= mu1 <= mu2; its eigenvector of mu0 is the
+//     crease direction t_v (for a crease-like tensor). The faces are split by the plane through
+//     v spanned by t_v and their mean normal (faces whose centroid lies within h/4 of the plane
+//     left out: the rounded band itself) and theta_v is the angle between the area-weighted mean
+//     normals of the two sides. It is largest on the ridge of the band (the split falls on the
+//     crease) and falls off to each side; noise averages out in the means (the spread of the
+//     normals itself, e.g. 2 atan(sqrt(mu1/mu2)), would read noise as a crease).
+//  2. Candidates S: the mask grown by maskDilation rings, and theta_v >= creaseAngle, or
+//     theta_v >= weakCreaseFactor * creaseAngle when connected to such vertices (hysteresis).
 //  3. Thinning: ordered homotopic thinning of S on the mesh (weakest theta first): a vertex of S
 //     is removed when it lies on the border of S, has at least two S neighbours and its S
 //     neighbours are connected through the edges of its link (so removing it changes neither
@@ -61,21 +64,29 @@ struct FeatureLineOptions
   /// creaseScale) of a line vertex. 25 keeps a 15-degree-pitch roof ridge (30 degrees) and
   /// rejects the faceting of Poisson meshes and noise of a few percent of h.
   double creaseAngle = 25.0;
+  /// Hysteresis: a vertex with a crease angle of at least weakCreaseFactor * creaseAngle is a
+  /// candidate too when it is connected to one above creaseAngle through other candidates, so a
+  /// crease that weakens for a few vertices is not cut (1: no hysteresis).
+  double weakCreaseFactor = 0.6;
+  /// The feature mask is grown by this many rings of mesh neighbours before step 1: the
+  /// detector's bands have gaps of a vertex or two (0: the mask as given).
+  int maskDilation = 1;
   /// A line edge may deviate from the crease direction of one of its ends by at most this
   /// (degrees). Lenient because crease edges of a marching-cubes mesh zigzag by up to 45 degrees.
   double maxDirectionDeviation = 60.0;
   /// Free branches shorter than this (in h) hanging off a junction are cut.
-  double spurLength = 3.0;
+  double spurLength = 5.0;
   /// Connected pieces shorter than this (in h, summed edge length) are dropped.
   double minLineLength = 6.0;
   /// Connected pieces with fewer edges are dropped.
   int minLineEdges = 3;
   /// A line vertex where the line turns by at least this (degrees) is a corner.
-  double cornerAngle = 50.0;
+  double cornerAngle = 60.0;
   /// Arm length (in h) on each side of a vertex over which its turn angle is measured.
-  double cornerScale = 2.0;
+  double cornerScale = 3.0;
   /// Mark the middle vertex of each run of detector Corner vertices (mask value um::Corner)
-  /// along a line as a corner too.
+  /// along a line as a corner too, where the normals around it also spread in three directions
+  /// (mu0 > 0.25 mu1): under noise the detector calls many crease points corners.
   bool useDetectorCorners = true;
   int threads = 0; ///< 0: um::defaultThreadCount() / hardware
   ProgressCallback progress;

@@ -219,13 +219,13 @@ TEST(FeatureLines, BoxWithWindowsExact)
   print("box exact", s, r);
   dump("box_exact", b.mesh, r);
   expectWellFormed(r, b.mesh);
-  EXPECT_GE(s.coverage, 0.85);
-  EXPECT_GE(s.worstCrease, 0.6);
-  EXPECT_GE(s.precision, 0.93);
+  EXPECT_GE(s.coverage, 0.9);
+  EXPECT_GE(s.worstCrease, 0.75);
+  EXPECT_GE(s.precision, 0.97);
   EXPECT_EQ(cornersFound(r, b.mesh.points, b.boxCorners, 1.5 * b.h), 1.0);
   const double windows = cornersFound(r, b.mesh.points, b.windowCorners, 1.5 * b.h);
   std::printf("[box exact] window corners found %.3f\n", windows);
-  EXPECT_GE(windows, 0.75);
+  EXPECT_GE(windows, 0.9);
 }
 
 // Creases rounded over one or two edges and normal noise of 5% h, as on a Poisson mesh.
@@ -238,15 +238,15 @@ TEST(FeatureLines, BoxWithWindowsRoundedNoisy)
   print("box rounded+noisy", s, r);
   dump("box_rounded", b.mesh, r);
   expectWellFormed(r, b.mesh);
-  EXPECT_GE(s.coverage, 0.85);
-  EXPECT_GE(s.precision, 0.9);
-  // The smoothing itself pulls the box corners inwards by about 1.5 h.
+  EXPECT_GE(s.coverage, 0.92);
+  EXPECT_GE(s.precision, 0.97);
+  // The smoothing itself pulls the box corners inwards (by up to about h).
   for (double tol : { 1.5, 2.0, 2.5, 3.0 })
     std::printf("[box rounded+noisy] box corners within %.1f h: %.3f, window corners %.3f\n", tol,
       cornersFound(r, b.mesh.points, b.boxCorners, tol * b.h),
       cornersFound(r, b.mesh.points, b.windowCorners, tol * b.h));
-  EXPECT_EQ(cornersFound(r, b.mesh.points, b.boxCorners, 3.0 * b.h), 1.0);
-  EXPECT_GE(cornersFound(r, b.mesh.points, b.windowCorners, 3.0 * b.h), 0.75);
+  EXPECT_EQ(cornersFound(r, b.mesh.points, b.boxCorners, 2.0 * b.h), 1.0);
+  EXPECT_GE(cornersFound(r, b.mesh.points, b.windowCorners, 2.0 * b.h), 0.9);
 }
 
 // A crease angle alone (no detector mask) finds the same creases.
@@ -258,8 +258,8 @@ TEST(FeatureLines, BoxWithoutMask)
   const LineScore s = score(r, b.mesh.points, b.creases, b.h, 1.0 * b.h);
   print("box no mask", s, r);
   expectWellFormed(r, b.mesh);
-  EXPECT_GE(s.coverage, 0.85);
-  EXPECT_GE(s.precision, 0.9);
+  EXPECT_GE(s.coverage, 0.92);
+  EXPECT_GE(s.precision, 0.97);
 }
 
 TEST(FeatureLines, NoisyPlaneHasNoLines)
