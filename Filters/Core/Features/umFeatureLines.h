@@ -34,10 +34,20 @@
 //     until none is left), then connected pieces shorter than minLineLength (in h) or with fewer
 //     than minLineEdges edges are dropped (specks, stubs).
 //  6. Corners: line ends, junctions (three or more line edges), vertices where the line turns by
-//     at least cornerAngle measured over cornerScale * h on each side (the vertex of largest turn
-//     of each run), and, when useDetectorCorners, one vertex (the middle) of each run of vertices
-//     of the detector's Corner class along a line.
+//     at least cornerAngle measured between the chords to the points cornerScale * h before and
+//     after (only where both arms have that length; sharpest first, none within cornerScale * h
+//     of another), and, when useDetectorCorners, the middle vertex of each run of the detector's
+//     Corner vertices along a line whose normals also spread in three directions.
 //  7. Polylines: the line graph cut at corners; a loop without corner is one closed polyline.
+//
+// Pseudocode:
+//   h = spacing or mean edge length; M = dilate(mask != 0, maskDilation rings)
+//   for v in M (parallel): theta[v], t[v] = twoSidedCreaseAngle(walk(v, creaseScale*h))
+//   S = hysteresis(theta >= creaseAngle, theta >= weakCreaseFactor*creaseAngle) within M
+//   heap = S by (theta, id); while heap: v = pop; if removable(v): S -= v, push S-neighbours
+//   G = mesh edges inside S following t; drop the longest edge of full triangles
+//   cut spurs < spurLength*h; drop pieces < minLineLength*h or < minLineEdges edges
+//   corners = ends + junctions + sharp turns (+ detector corners); lines = G cut at corners
 //
 // Cost: O(V + F) memory (vertex-to-face table, per-vertex angle, direction and flags); time
 // dominated by step 1, ~ (r/h)^2 faces per candidate vertex, parallel over vertices. Steps 3-7
@@ -74,15 +84,18 @@ struct FeatureLineOptions
   /// A line edge may deviate from the crease direction of one of its ends by at most this
   /// (degrees). Lenient because crease edges of a marching-cubes mesh zigzag by up to 45 degrees.
   double maxDirectionDeviation = 60.0;
-  /// Free branches shorter than this (in h) hanging off a junction are cut.
+  /// Free branches shorter than this (in h) hanging off a junction are cut (the thinning of a
+  /// band leaves such stubs where its outline bulges).
   double spurLength = 5.0;
   /// Connected pieces shorter than this (in h, summed edge length) are dropped.
   double minLineLength = 6.0;
   /// Connected pieces with fewer edges are dropped.
   int minLineEdges = 3;
-  /// A line vertex where the line turns by at least this (degrees) is a corner.
+  /// A line vertex where the line turns by at least this (degrees) is a corner. 60: a building
+  /// corner turns by ~90 degrees, the zigzag of a Poisson crease over 3 h by up to ~45.
   double cornerAngle = 60.0;
-  /// Arm length (in h) on each side of a vertex over which its turn angle is measured.
+  /// Arm length (in h) on each side of a vertex over which its turn angle is measured; also the
+  /// smallest distance along a line between two turn corners.
   double cornerScale = 3.0;
   /// Mark the middle vertex of each run of detector Corner vertices (mask value um::Corner)
   /// along a line as a corner too, where the normals around it also spread in three directions
@@ -126,13 +139,16 @@ struct FeatureLineResult
 ///                    coordinate, a negative or non-finite option
 /// @throws um::Aborted when options.progress returns false
 ///
-/// \bug Lines break where the detector's band has a gap and do not bridge it. A crease
+/// \bug On real Poisson meshes the lines are fragmented: on dales3d_00017 / ahn3_02533
+///      (trimmed, depth 9) a piece has ~24 / ~15 edges and a line between corners ~4-6, with
+///      many junctions and ends (Documentation/StructureTensorFeatures.md); gaps of more than
+///      one ring in the detector's band are not bridged. A crease
 ///      gentler than creaseAngle at creaseScale (a low-pitch ridge, a crease rounded over more
 ///      than ~creaseScale spacings) gives no line. Two creases closer than ~creaseScale
 ///      spacings (a shallow window reveal) blur into one band whose skeleton may run between
-///      them. A closed loop without sharp turn (a round feature) gets no corner. On a mesh
-///      border the walk sees one side only, so borders are not lines (the decimator keeps
-///      borders by itself).
+///      them. A closed loop without sharp turn (a round feature) gets no corner. A mesh border
+///      is not a line by itself (the walk sees one side only; the decimator keeps borders on its
+///      own), but a crease next to a border or a hole is.
 FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
   const std::vector<Tri>& triangles, const std::vector<std::uint8_t>& featureMask,
   const FeatureLineOptions& options = FeatureLineOptions());
