@@ -206,7 +206,7 @@ CreaseTensor creaseAt(std::int32_t v, double r, double deadBand, const std::vect
   }
   const Vec3 t = es.eigenvectors().col(0);
   c.direction = { float(t[0]), float(t[1]), float(t[2]) };
-  c.cornerLike = mu[0] > 0.25 * mu[1];
+  c.cornerLike = mu[0] > 0.25 * mu[1] && mu[0] > 0.03 * mu[2];
   // Split across the crease: the side normal is perpendicular to t and to the mean normal (or,
   // where the mean normal vanishes or is along t, the eigenvector of mu1).
   Vec3 across = t.cross(meanNormal);
@@ -392,6 +392,7 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
   checkOption(finiteNonNeg(options.maxDirectionDeviation) && options.maxDirectionDeviation <= 90,
     "maxDirectionDeviation must be in [0, 90]");
   checkOption(finiteNonNeg(options.spurLength), "spurLength must be finite and >= 0");
+  checkOption(finiteNonNeg(options.gapLength), "gapLength must be finite and >= 0");
   checkOption(std::isfinite(options.weakCreaseFactor) && options.weakCreaseFactor > 0 &&
       options.weakCreaseFactor <= 1,
     "weakCreaseFactor must be in (0, 1]");
@@ -678,6 +679,149 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
       }
     }
     g.alive[longest] = 0;
+  }
+
+  // Step 4b: bridge gaps. From each line end (in vertex id order) a breadth-first walk over the
+  // mesh, within gapLength of the end and not through line vertices, looks for a vertex of
+  // another piece ahead of the end (within 45 degrees of the line's direction over its last
+  // cornerScale spacings) whose crease runs the same way (within 45 degrees, or a corner-like
+  // vertex): the gap of a crease, not a stub meeting another crease. The walk's path to the
+  // first one found becomes line edges.
+  if (options.gapLength > 0 && !g.vertexOf.empty())
+  {
+    const double gapMax = options.gapLength * h;
+    const double armBack = std::max(options.cornerScale, 1.0) * h;
+    std::vector<std::int32_t> piece(g.vertexOf.size());
+    for (std::size_t i = 0; i < piece.size(); ++i)
+    {
+      piece[i] = static_cast<std::int32_t>(i);
+    }
+    auto findPiece = [&](std::int32_t i) {
+      while (piece[i] != i)
+      {
+        i = piece[i] = piece[piece[i]];
+      }
+      return i;
+    };
+    auto unite = [&](std::int32_t a, std::int32_t b) { piece[findPiece(a)] = findPiece(b); };
+    for (std::size_t e = 0; e < g.edge.size(); ++e)
+    {
+      if (g.alive[e])
+      {
+        unite(g.nodeOf[g.edge[e][0]], g.nodeOf[g.edge[e][1]]);
+      }
+    }
+    auto nodeFor = [&](std::int32_t v) {
+      if (g.nodeOf[v] < 0)
+      {
+        g.nodeOf[v] = static_cast<std::int32_t>(g.vertexOf.size());
+        g.vertexOf.push_back(v);
+        g.incident.emplace_back();
+        piece.push_back(g.nodeOf[v]);
+      }
+      return g.nodeOf[v];
+    };
+    auto onLine = [&](std::int32_t v) { return g.nodeOf[v] >= 0 && g.degree(g.nodeOf[v]) > 0; };
+    std::vector<std::int32_t> ends;
+    for (std::size_t n = 0; n < g.vertexOf.size(); ++n)
+    {
+      if (g.degree(std::int32_t(n)) == 1)
+      {
+        ends.push_back(g.vertexOf[n]);
+      }
+    }
+    std::sort(ends.begin(), ends.end());
+    const double cos45 = std::sqrt(0.5);
+    std::vector<std::int32_t> queue, nb;
+    std::vector<std::pair<std::int32_t, std::int32_t>> parentOf; // (vertex, parent), sorted
+    for (std::int32_t v : ends)
+    {
+      const std::int32_t n = g.nodeOf[v];
+      if (g.degree(n) != 1)
+      {
+        continue;
+      }
+      // the line's direction at its end
+      std::int32_t back = v, e = g.nextEdge(n, -1);
+      double walked = 0;
+      while (e >= 0 && walked < armBack)
+      {
+        const std::int32_t next = g.other(e, back);
+        walked += edgeLength(points, g.edge[e]);
+        back = next;
+        if (back == v || g.degree(g.nodeOf[back]) != 2)
+        {
+          break;
+        }
+        e = g.nextEdge(g.nodeOf[back], e);
+      }
+      const Vec3 dir = points[v] - points[back];
+      if (!(dir.norm() > 0))
+      {
+        continue;
+      }
+      const Vec3 d = dir.normalized();
+      const std::int32_t own = findPiece(n);
+      queue.assign(1, v);
+      parentOf.assign(1, { v, -1 });
+      std::int32_t target = -1;
+      auto parent = [&](std::int32_t w) -> std::int32_t {
+        for (const auto& pw : parentOf)
+        {
+          if (pw.first == w)
+          {
+            return pw.second;
+          }
+        }
+        return -2; // not visited
+      };
+      for (std::size_t q = 0; q < queue.size() && target < 0; ++q)
+      {
+        neighbours(queue[q], vf, triangles, nb);
+        for (std::int32_t w : nb)
+        {
+          if (parent(w) != -2)
+          {
+            continue;
+          }
+          const Vec3 off = points[w] - points[v];
+          if (off.norm() > gapMax)
+          {
+            continue;
+          }
+          parentOf.emplace_back(w, queue[q]);
+          if (onLine(w))
+          {
+            const auto& t = direction[w];
+            const bool parallel = cornerLike[w] ||
+              std::abs(d[0] * t[0] + d[1] * t[1] + d[2] * t[2]) >= cos45;
+            if (findPiece(g.nodeOf[w]) != own && off.dot(d) >= cos45 * off.norm() && parallel)
+            {
+              target = w;
+              break;
+            }
+            continue; // do not walk through lines
+          }
+          queue.push_back(w);
+        }
+      }
+      if (target < 0)
+      {
+        continue;
+      }
+      for (std::int32_t w = target; w != v;)
+      {
+        const std::int32_t pw = parent(w);
+        const std::int32_t a = std::min(w, pw), b = std::max(w, pw);
+        const std::int32_t id = static_cast<std::int32_t>(g.edge.size());
+        g.edge.push_back({ a, b });
+        g.alive.push_back(1);
+        g.incident[nodeFor(a)].push_back(id);
+        g.incident[nodeFor(b)].push_back(id);
+        unite(g.nodeOf[a], g.nodeOf[b]);
+        w = pw;
+      }
+    }
   }
 
   // Step 5a: cut short free branches off junctions, shortest first, until none is left.

@@ -30,6 +30,10 @@
 //     more than maxDirectionDeviation away from the crease direction t of both of their ends (a
 //     vertex whose tensor is not crease-like, mu0 > 0.25 mu1, accepts every direction), and the
 //     longest edge of every face whose three edges all remain.
+//  4b. Gaps: from each line end a walk over the mesh (within gapLength, not through lines)
+//     looks for a vertex of another piece ahead of the end (within 45 degrees of the line's
+//     direction) whose crease direction t agrees (within 45 degrees); the path to the first one
+//     found is added to the lines.
 //  5. Clean-up: branches that end freely within spurLength of a junction are cut (repeated
 //     until none is left), then connected pieces shorter than minLineLength (in h) or with fewer
 //     than minLineEdges edges are dropped (specks, stubs).
@@ -46,6 +50,7 @@
 //   S = hysteresis(theta >= creaseAngle, theta >= weakCreaseFactor*creaseAngle) within M
 //   heap = S by (theta, id); while heap: v = pop; if removable(v): S -= v, push S-neighbours
 //   G = mesh edges inside S following t; drop the longest edge of full triangles
+//   for each end of G: add the mesh path to another piece ahead within gapLength*h
 //   cut spurs < spurLength*h; drop pieces < minLineLength*h or < minLineEdges edges
 //   corners = ends + junctions + sharp turns (+ detector corners); lines = G cut at corners
 //
@@ -84,9 +89,12 @@ struct FeatureLineOptions
   /// A line edge may deviate from the crease direction of one of its ends by at most this
   /// (degrees). Lenient because crease edges of a marching-cubes mesh zigzag by up to 45 degrees.
   double maxDirectionDeviation = 60.0;
+  /// Gaps up to this (in h) between a line end and another line ahead of it running the same
+  /// way (both within 45 degrees) are bridged by the shortest mesh path; 0: no bridging.
+  double gapLength = 4.0;
   /// Free branches shorter than this (in h) hanging off a junction are cut (the thinning of a
   /// band leaves such stubs where its outline bulges).
-  double spurLength = 5.0;
+  double spurLength = 8.0;
   /// Connected pieces shorter than this (in h, summed edge length) are dropped.
   double minLineLength = 6.0;
   /// Connected pieces with fewer edges are dropped.
