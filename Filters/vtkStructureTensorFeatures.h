@@ -149,7 +149,7 @@ public:
   ///@{
   /**
    * Connected lines shorter than MinimumLineLength mesh spacings are dropped (default 6); a line
-   * turning by CornerAngle degrees or more (default 50) has a corner there.
+   * turning by CornerAngle degrees or more (default 60) has a corner there.
    */
   vtkSetClampMacro(MinimumLineLength, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MinimumLineLength, double);

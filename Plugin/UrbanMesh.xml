@@ -158,9 +158,9 @@
         <Documentation>Connected lines shorter than this many mesh spacings are dropped (specks, stubs).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ExtractFeatureLines" value="1"/></Hints>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="CornerAngle" label="Corner Angle" command="SetCornerAngle" number_of_elements="1" default_values="50" panel_visibility="advanced">
+      <DoubleVectorProperty name="CornerAngle" label="Corner Angle" command="SetCornerAngle" number_of_elements="1" default_values="60" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>A line that turns by at least this angle (degrees, over two spacings on each side) has a corner there; line ends and junctions are corners too.</Documentation>
+        <Documentation>A line that turns by at least this angle (degrees, over three spacings on each side) has a corner there; line ends and junctions are corners too.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ExtractFeatureLines" value="1"/></Hints>
       </DoubleVectorProperty>
       <Hints><ShowInMenu category="UrbanMesh"/></Hints>

@@ -656,7 +656,9 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
     }
     return -1;
   };
-  // Faces with all three edges on lines: drop the longest (a line is one edge wide).
+  // Faces with all three edges on lines (a line is one edge wide): the weakest corner (lowest
+  // crease angle, the one off the ridge) loses the longer of its two edges, so that the line
+  // runs along the direct edge and the corner is left as a stub for the spur cut.
   for (const Tri& t : triangles)
   {
     if (degenerate(t) || !inS[t[0]] || !inS[t[1]] || !inS[t[2]])
@@ -669,16 +671,19 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
     {
       continue;
     }
-    std::int32_t longest = es[0];
-    for (std::int32_t e : es)
+    int weak = 0;
+    for (int k = 1; k < 3; ++k)
     {
-      const double le = edgeLength(points, g.edge[e]), ll = edgeLength(points, g.edge[longest]);
-      if (le > ll || (le == ll && e > longest))
+      const float ak = result.creaseAngle[t[k]], aw = result.creaseAngle[t[weak]];
+      if (ak < aw || (ak == aw && t[k] < t[weak]))
       {
-        longest = e;
+        weak = k;
       }
     }
-    g.alive[longest] = 0;
+    // edges at t[weak]: es[weak] (weak, weak+1) and es[(weak+2)%3] (weak+2, weak)
+    const std::int32_t e1 = es[weak], e2 = es[(weak + 2) % 3];
+    const double l1 = edgeLength(points, g.edge[e1]), l2 = edgeLength(points, g.edge[e2]);
+    g.alive[(l1 > l2 || (l1 == l2 && e1 > e2)) ? e1 : e2] = 0;
   }
 
   // Step 4b: bridge gaps. From each line end (in vertex id order) a breadth-first walk over the

@@ -28,8 +28,9 @@
 //     ridge (the vertices of largest theta) of every band.
 //  4. Line graph: the mesh edges between remaining vertices, except edges whose direction is
 //     more than maxDirectionDeviation away from the crease direction t of both of their ends (a
-//     vertex whose tensor is not crease-like, mu0 > 0.25 mu1, accepts every direction), and the
-//     longest edge of every face whose three edges all remain.
+//     vertex whose tensor is not crease-like, mu0 > 0.25 mu1 and > 0.03 mu2, accepts every
+//     direction); of a face whose three edges all remain, the vertex of lowest theta loses the
+//     longer of its two edges (the line takes the direct edge; the stub goes in step 5).
 //  4b. Gaps: from each line end a walk over the mesh (within gapLength, not through lines)
 //     looks for a vertex of another piece ahead of the end (within 45 degrees of the line's
 //     direction) whose crease direction t agrees (within 45 degrees); the path to the first one
@@ -49,7 +50,7 @@
 //   for v in M (parallel): theta[v], t[v] = twoSidedCreaseAngle(walk(v, creaseScale*h))
 //   S = hysteresis(theta >= creaseAngle, theta >= weakCreaseFactor*creaseAngle) within M
 //   heap = S by (theta, id); while heap: v = pop; if removable(v): S -= v, push S-neighbours
-//   G = mesh edges inside S following t; drop the longest edge of full triangles
+//   G = mesh edges inside S following t; in full triangles cut the weakest vertex's longer edge
 //   for each end of G: add the mesh path to another piece ahead within gapLength*h
 //   cut spurs < spurLength*h; drop pieces < minLineLength*h or < minLineEdges edges
 //   corners = ends + junctions + sharp turns (+ detector corners); lines = G cut at corners
@@ -125,8 +126,8 @@ struct FeatureLineResult
   /// Polylines as ordered point ids, from corner to corner; a closed line repeats its first id
   /// at the end. lines[i] has the edges of edgeLine == i, in order.
   std::vector<std::vector<std::int32_t>> lines;
-  /// Per input point: crease angle at scale (degrees, step 1) where it was computed (mask != 0),
-  /// 0 elsewhere.
+  /// Per input point: crease angle at scale (degrees, step 1) where it was computed (the mask
+  /// grown by maskDilation rings; every point for an empty mask), 0 elsewhere.
   std::vector<float> creaseAngle;
   double spacing = 0;               ///< h used, input unit
   std::size_t candidateVertices = 0; ///< |S| before thinning
@@ -147,10 +148,10 @@ struct FeatureLineResult
 ///                    coordinate, a negative or non-finite option
 /// @throws um::Aborted when options.progress returns false
 ///
-/// \bug On real Poisson meshes the lines are fragmented: on dales3d_00017 / ahn3_02533
-///      (trimmed, depth 9) a piece has ~24 / ~15 edges and a line between corners ~4-6, with
-///      many junctions and ends (Documentation/StructureTensorFeatures.md); gaps of more than
-///      one ring in the detector's band are not bridged. A crease
+/// \bug On real Poisson meshes the lines are broken up at junctions, small zigzags (read as
+///      turn corners) and roof clutter: on dales3d_00017 / ahn3_02533 (trimmed, depth 9) a line
+///      between corners has 5 / 8 edges on average (Documentation/StructureTensorFeatures.md);
+///      gaps longer than gapLength are not bridged. A crease
 ///      gentler than creaseAngle at creaseScale (a low-pitch ridge, a crease rounded over more
 ///      than ~creaseScale spacings) gives no line. Two creases closer than ~creaseScale
 ///      spacings (a shallow window reveal) blur into one band whose skeleton may run between
