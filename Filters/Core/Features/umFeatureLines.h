@@ -9,7 +9,7 @@
 //
 // Method (h = spacing, the mean mesh edge length unless given; r = creaseScale * h):
 //  1. Crease angle at scale. On Poisson meshes a crease is rounded over a few edges, so the
-//     dihedral angle of one edge says little. For each candidate vertex v (mask != 0) the
+//     dihedral angle of one edge says little. For each vertex v of the mask grown by maskDilation rings the
 //     area-weighted normal tensor T = sum_f A_f n_f n_f^T / sum_f A_f of the faces met by a
 //     breadth-first walk over the mesh from v that stays within distance r of v (so a thin wall's
 //     other side is not reached) is decomposed, mu0 <= mu1 <= mu2; its eigenvector of mu0 is the
@@ -55,7 +55,8 @@
 //   cut spurs < spurLength*h; drop pieces < minLineLength*h or < minLineEdges edges
 //   corners = ends + junctions + sharp turns (+ detector corners); lines = G cut at corners
 //
-// Cost: O(V + F) memory (vertex-to-face table, per-vertex angle, direction and flags); time
+// Cost: O(V + F) memory (vertex-to-face table, per-vertex angle, direction and flags, and
+// 4 bytes per vertex and face of visit marks per worker thread); time
 // dominated by step 1, ~ (r/h)^2 faces per candidate vertex, parallel over vertices. Steps 3-7
 // are sequential over the (few) candidate vertices. The result is identical whatever the thread
 // count.
