@@ -42,7 +42,7 @@ if(NOT URBANMESH_SHARED_DIR)
 endif()
 
 add_subdirectory(Common)
-foreach(component Hausdorff Decimate Features Poisson)
+foreach(component Hausdorff Measures Decimate Features Poisson)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
@@ -50,7 +50,7 @@ endforeach()
 
 # One target that brings every core library.
 add_library(UrbanMeshCore INTERFACE)
-foreach(lib um_hausdorff um_decimate um_features um_poisson)
+foreach(lib um_hausdorff um_measures um_decimate um_features um_poisson)
   if(TARGET ${lib})
     target_link_libraries(UrbanMeshCore INTERFACE ${lib})
   endif()
