@@ -2,6 +2,7 @@
 
 #include "vtkUrbanMeshConvert.h"
 
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -12,17 +13,40 @@
 #include "vtkPolyData.h"
 #include "vtkTable.h"
 
+#include "umFeatureMeasures.h"
 #include "umHausdorff.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
 #include <string>
 
 vtkStandardNewMacro(vtkHausdorffCompare);
+
+struct vtkHausdorffCompare::ReferenceCache
+{
+  // What the analysis depends on: the reference object and its modification time, the feature
+  // array and its time, the reference-side options.
+  const void* Reference = nullptr;
+  vtkMTimeType ReferenceTime = 0;
+  const void* Marks = nullptr;
+  vtkMTimeType MarksTime = 0;
+  double Spacing = -1, Angle = -1, Radius = -1;
+  um::ReferenceFeatures Features;
+};
 
 vtkHausdorffCompare::vtkHausdorffCompare()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
+  this->SetFeatureArrayName("IsFeature");
+}
+
+vtkHausdorffCompare::~vtkHausdorffCompare()
+{
+  this->Cache.reset();
+  this->SetFeatureArrayName(nullptr);
 }
 
 int vtkHausdorffCompare::FillInputPortInformation(int, vtkInformation* info)
@@ -87,6 +111,8 @@ int vtkHausdorffCompare::RequestData(
   vtkPolyData* outReference = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* outCompared = vtkPolyData::GetData(outputVector, 1);
   vtkTable* table = vtkTable::GetData(outputVector, 2);
+  this->CreaseRecall = this->FeatureRecall = this->FeatureErrorMean = this->NormalDeviationMean =
+    -1;
   this->Hausdorff = this->ReferenceToComparedMean = this->ReferenceToComparedRMS =
     this->ReferenceToComparedMax = this->ComparedToReferenceMean = this->ComparedToReferenceRMS =
       this->ComparedToReferenceMax = this->ReferenceDiagonal = this->CompressionRatio = -1;
@@ -120,20 +146,90 @@ int vtkHausdorffCompare::RequestData(
   options.seed = static_cast<std::uint64_t>(this->Seed);
   options.threads = this->NumberOfThreads;
 
+  std::vector<std::uint8_t> marked;
+  vtkDataArray* markArray = this->FeatureArrayName && this->ComputeFeatureMeasures
+    ? reference->GetPointData()->GetArray(this->FeatureArrayName)
+    : nullptr;
+  if (markArray)
+  {
+    if (markArray->GetNumberOfTuples() != reference->GetNumberOfPoints())
+    {
+      vtkErrorMacro("Feature array '" << this->FeatureArrayName << "' has "
+                                      << markArray->GetNumberOfTuples() << " values for "
+                                      << reference->GetNumberOfPoints() << " points.");
+      return 0;
+    }
+    marked.resize(static_cast<std::size_t>(reference->GetNumberOfPoints()));
+    for (vtkIdType i = 0; i < reference->GetNumberOfPoints(); ++i)
+    {
+      marked[static_cast<std::size_t>(i)] = markArray->GetComponent(i, 0) != 0 ? 1 : 0;
+    }
+  }
+
   const bool doRef = this->Direction != COMPARED_TO_REFERENCE;
   const bool doCmp = this->Direction != REFERENCE_TO_COMPARED;
+  const bool doFeatures = this->ComputeFeatureMeasures != 0;
+  // Progress shares: each distance direction one part, the feature measures two.
+  const double parts = (doRef ? 1 : 0) + (doCmp ? 1 : 0) + (doFeatures ? 2 : 0);
+  double done = 0;
+  auto stage = [&](double share) {
+    const um::ProgressCallback cb =
+      vtkUrbanMeshConvert::Progress(this, done / parts, (done + share) / parts);
+    done += share;
+    return cb;
+  };
   um::OneSidedDistance r2c, c2r;
+  um::FeatureMeasures fm;
   try
   {
     if (doRef)
     {
-      options.progress = vtkUrbanMeshConvert::Progress(this, 0.0, doCmp ? 0.5 : 1.0);
+      options.progress = stage(1);
       r2c = um::oneSidedDistance(refMesh, cmpMesh, options);
     }
     if (doCmp)
     {
-      options.progress = vtkUrbanMeshConvert::Progress(this, doRef ? 0.5 : 0.0, 1.0);
+      options.progress = stage(1);
       c2r = um::oneSidedDistance(cmpMesh, refMesh, options);
+    }
+    if (doFeatures)
+    {
+      um::FeatureMeasureOptions fo;
+      fo.spacing = this->Spacing;
+      fo.referenceCreaseAngle = this->ReferenceCreaseAngle;
+      fo.comparedCreaseAngle = this->ComparedCreaseAngle;
+      fo.angleRadius = this->CreaseAngleRadius;
+      fo.recallTolerance = this->RecallTolerance;
+      fo.wideRecallTolerance = 2 * this->RecallTolerance;
+      fo.retentionTolerances = { 0.1, 0.25, 0.5 };
+      fo.threads = this->NumberOfThreads;
+      const bool reuse = this->Cache && this->Cache->Reference == reference &&
+        this->Cache->ReferenceTime == reference->GetMTime() &&
+        this->Cache->Marks == markArray &&
+        this->Cache->MarksTime == (markArray ? markArray->GetMTime() : 0) &&
+        this->Cache->Spacing == this->Spacing && this->Cache->Angle == this->ReferenceCreaseAngle &&
+        this->Cache->Radius == this->CreaseAngleRadius;
+      if (!reuse)
+      {
+        this->Cache.reset();
+        auto cache = std::unique_ptr<ReferenceCache>(new ReferenceCache);
+        fo.progress = stage(1.5);
+        cache->Features = um::analyzeReference(refMesh, marked, fo);
+        cache->Reference = reference;
+        cache->ReferenceTime = reference->GetMTime();
+        cache->Marks = markArray;
+        cache->MarksTime = markArray ? markArray->GetMTime() : 0;
+        cache->Spacing = this->Spacing;
+        cache->Angle = this->ReferenceCreaseAngle;
+        cache->Radius = this->CreaseAngleRadius;
+        this->Cache = std::move(cache);
+      }
+      else
+      {
+        done += 1.5;
+      }
+      fo.progress = stage(0.5);
+      fm = um::featureMeasures(this->Cache->Features, cmpMesh, fo);
     }
   }
   catch (const um::Aborted&)
@@ -201,6 +297,45 @@ int vtkHausdorffCompare::RequestData(
   AddColumn(table, field, "ReferenceFaces", static_cast<double>(refMesh.triangles.size()));
   AddColumn(table, field, "ComparedFaces", static_cast<double>(cmpMesh.triangles.size()));
   AddColumn(table, field, "CompressionRatio", this->CompressionRatio);
+  if (doFeatures)
+  {
+    AddColumn(table, field, "FeatureSpacing", fm.spacing);
+    auto addRecall = [&](const std::string& name, const um::Recall& r, const char* count) {
+      AddColumn(table, field, name + "Recall", r.recall);
+      AddColumn(table, field, name + "RecallWide", r.wideRecall);
+      AddColumn(table, field, count, static_cast<double>(r.samples));
+    };
+    addRecall("Crease", fm.crease, "CreaseSamples");
+    addRecall("Boundary", fm.boundary, "BoundarySamples");
+    addRecall("Feature", fm.marked, "FeatureVertices");
+    auto addError = [&](const std::string& name, const um::ValueSummary& v,
+                      const std::vector<double>& retention) {
+      AddColumn(table, field, name + "ErrorMean", v.mean);
+      AddColumn(table, field, name + "ErrorP95", v.p95);
+      AddColumn(table, field, name + "ErrorMax", v.max);
+      static const char* suffix[] = { "010", "025", "050" };
+      for (std::size_t k = 0; k < 3; ++k)
+      {
+        AddColumn(table, field, name + "Retention" + suffix[k],
+          k < retention.size() ? retention[k] : std::nan(""));
+      }
+    };
+    addError("Feature", fm.markedError, fm.markedRetention);
+    addError("CreaseVertex", fm.creaseVertexError, fm.creaseVertexRetention);
+    AddColumn(table, field, "CreaseVertices", static_cast<double>(fm.referenceCreaseVertices));
+    AddColumn(table, field, "NormalDeviationMean", fm.normalDeviationMean);
+    AddColumn(table, field, "NormalDeviationP95", fm.normalDeviationP95);
+    AddColumn(table, field, "ReferenceCreaseEdges", static_cast<double>(fm.referenceCreaseEdges));
+    AddColumn(
+      table, field, "ReferenceBoundaryEdges", static_cast<double>(fm.referenceBoundaryEdges));
+    AddColumn(table, field, "ComparedCreaseEdges", static_cast<double>(fm.comparedCreaseEdges));
+    AddColumn(
+      table, field, "ComparedBoundaryEdges", static_cast<double>(fm.comparedBoundaryEdges));
+    this->CreaseRecall = fm.crease.recall;
+    this->FeatureRecall = fm.marked.recall;
+    this->FeatureErrorMean = fm.markedError.mean;
+    this->NormalDeviationMean = fm.normalDeviationMean;
+  }
   for (int i = 0; i < field->GetNumberOfArrays(); ++i)
   {
     outReference->GetFieldData()->AddArray(field->GetAbstractArray(i));
@@ -217,6 +352,16 @@ void vtkHausdorffCompare::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FaceSampleDensity: " << this->FaceSampleDensity << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "ComputeFeatureMeasures: " << this->ComputeFeatureMeasures << "\n";
+  os << indent << "Spacing: " << this->Spacing << "\n";
+  os << indent << "ReferenceCreaseAngle: " << this->ReferenceCreaseAngle << "\n";
+  os << indent << "ComparedCreaseAngle: " << this->ComparedCreaseAngle << "\n";
+  os << indent << "CreaseAngleRadius: " << this->CreaseAngleRadius << "\n";
+  os << indent << "RecallTolerance: " << this->RecallTolerance << "\n";
+  os << indent << "FeatureArrayName: " << (this->FeatureArrayName ? this->FeatureArrayName : "(none)")
+     << "\n";
+  os << indent << "CreaseRecall: " << this->CreaseRecall << "\n";
+  os << indent << "NormalDeviationMean: " << this->NormalDeviationMean << "\n";
   os << indent << "Hausdorff: " << this->Hausdorff << "\n";
   os << indent << "CompressionRatio: " << this->CompressionRatio << "\n";
 }

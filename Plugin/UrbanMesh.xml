@@ -258,7 +258,8 @@
         distance to the other's triangles. Output 0 is the reference with a Distance point array,
         output 1 the compared surface with Distance, output 2 a one-row table with samples, min,
         max, mean and RMS per direction (absolute and relative to the reference's bounding-box
-        diagonal), the face counts and the compression ratio.
+        diagonal), the face counts and the compression ratio, and the feature measures: crease,
+        boundary and IsFeature recall, feature-vertex error and retention, normal deviation.
       </Documentation>
       <InputProperty name="Reference" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
@@ -293,6 +294,33 @@
         <IntRangeDomain name="range" min="0" max="1024"/>
         <Documentation>Threads to use; 0 uses every core. The result does not depend on it.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ComputeFeatureMeasures" label="Compute Feature Measures" command="SetComputeFeatureMeasures" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also measure how well the compared surface keeps the reference's features: crease recall (crest samples of the reference's creases within Recall Tolerance of a compared crease edge: a rounded corner fails it), boundary and IsFeature recall, feature-vertex error and retention, normal deviation. Lengths are in spacings: the reference's mean edge length unless Spacing is set.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Spacing" command="SetSpacing" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The spacing the feature measures' lengths are multiples of, in model units. 0: the reference's mean edge length.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ReferenceCreaseAngle" label="Reference Crease Angle" command="SetReferenceCreaseAngle" number_of_elements="1" default_values="30" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>A reference edge is a crease at this angle (degrees) or more, measured between the mean normals of the faces within Crease Angle Radius on either side.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ComparedCreaseAngle" label="Compared Crease Angle" command="SetComparedCreaseAngle" number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>A compared edge is a crease at this angle (degrees) or more.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CreaseAngleRadius" label="Crease Angle Radius" command="SetCreaseAngleRadius" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="100"/>
+        <Documentation>Radius, in spacings, of the neighbourhood the crease angle is measured over: a crease spread over two or three edges still reads as one.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RecallTolerance" label="Recall Tolerance" command="SetRecallTolerance" number_of_elements="1" default_values="0.25" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.001" max="100"/>
+        <Documentation>Distance, in spacings, within which a compared crease edge recalls a reference crease sample (the Wide columns use twice this).</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="FeatureArrayName" label="Feature Array Name" command="SetFeatureArrayName" number_of_elements="1" default_values="IsFeature" panel_visibility="advanced">
+        <Documentation>Point array of the reference marking feature vertices (non-zero); without it the Feature columns are NaN.</Documentation>
+      </StringVectorProperty>
       <OutputPort name="Reference" index="0"/>
       <OutputPort name="Compared" index="1"/>
       <OutputPort name="Statistics" index="2"/>

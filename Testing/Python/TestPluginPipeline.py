@@ -44,5 +44,17 @@ hausdorff = table.GetColumnByName("Hausdorff").GetValue(0)
 ratio = table.GetColumnByName("CompressionRatio").GetValue(0)
 check(math.isfinite(hausdorff) and hausdorff > 0, "finite Hausdorff distance (%g)" % hausdorff)
 check(abs(ratio - kept / faces) < 1e-9, "compression ratio")
-print("faces %d -> %d, Hausdorff %.4f m, ratio %.3f" % (faces, kept, hausdorff, ratio))
+# The feature measures' defaults come from the XML, not the VTK class: check what the proxy got.
+defaults = {"ComputeFeatureMeasures": 1, "Spacing": 0.0, "ReferenceCreaseAngle": 30.0,
+            "ComparedCreaseAngle": 20.0, "CreaseAngleRadius": 1.0, "RecallTolerance": 0.25,
+            "FeatureArrayName": "IsFeature"}
+for prop, value in defaults.items():
+    got = compare.GetPropertyValue(prop)
+    check(got == value, "HausdorffCompare.%s default %r (got %r)" % (prop, value, got))
+recall = table.GetColumnByName("CreaseRecall")
+deviation = table.GetColumnByName("NormalDeviationMean")
+check(recall is not None and 0 <= recall.GetValue(0) <= 1, "crease recall in [0, 1]")
+check(deviation is not None and 0 <= deviation.GetValue(0) < 90, "normal deviation")
+print("faces %d -> %d, Hausdorff %.4f m, ratio %.3f, crease recall %.3f, normal deviation %.2f deg"
+      % (faces, kept, hausdorff, ratio, recall.GetValue(0), deviation.GetValue(0)))
 print("PASSED")

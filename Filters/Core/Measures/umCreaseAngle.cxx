@@ -46,6 +46,29 @@ Stamps& threadStamps()
   return s;
 }
 
+/// Whether the triangle comes within sqrt(r2) of p: a corner inside is enough, a bounding
+/// sphere outside rules it out, only the rest needs the exact point-triangle distance.
+bool withinRadius(const TriangleMesh& mesh, const Tri& t, const Vec3& p, double r2)
+{
+  const Vec3& a = mesh.points[static_cast<std::size_t>(t[0])];
+  const Vec3& b = mesh.points[static_cast<std::size_t>(t[1])];
+  const Vec3& c = mesh.points[static_cast<std::size_t>(t[2])];
+  const double da = (a - p).squaredNorm(), db = (b - p).squaredNorm(), dc = (c - p).squaredNorm();
+  if (da <= r2 || db <= r2 || dc <= r2)
+  {
+    return true;
+  }
+  const Vec3 centre = (a + b + c) / 3.0;
+  const double reach =
+    std::sqrt(std::max((a - centre).squaredNorm(), std::max((b - centre).squaredNorm(),
+      (c - centre).squaredNorm()))) + std::sqrt(r2);
+  if ((centre - p).squaredNorm() > reach * reach)
+  {
+    return false;
+  }
+  return pointTriangleDistanceSquared(p, a, b, c) <= r2;
+}
+
 double angleBetween(const Vec3& a, const Vec3& b)
 {
   return std::atan2(a.cross(b).norm(), a.dot(b)) * kDegrees;
@@ -81,10 +104,7 @@ CreaseAngle creaseAngleAt(const TriangleMesh& mesh, const MeshTopology& topo, co
           continue;
         }
         m = st.epoch;
-        const Tri& t = mesh.triangles[static_cast<std::size_t>(g)];
-        if (pointTriangleDistanceSquared(p, mesh.points[static_cast<std::size_t>(t[0])],
-              mesh.points[static_cast<std::size_t>(t[1])],
-              mesh.points[static_cast<std::size_t>(t[2])]) <= r2)
+        if (withinRadius(mesh, mesh.triangles[static_cast<std::size_t>(g)], p, r2))
         {
           st.queue.push_back(g);
         }

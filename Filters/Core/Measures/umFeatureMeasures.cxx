@@ -96,6 +96,33 @@ void checkAngle(double v, const char* name)
     throw Error(std::string("featureMeasures: ") + name + " must be in [0, 180] degrees");
   }
 }
+void checkOptions(const FeatureMeasureOptions& options)
+{
+  if (options.spacing < 0 || !std::isfinite(options.spacing))
+  {
+    throw Error("featureMeasures: spacing must be finite and >= 0 (0: the mean edge length)");
+  }
+  checkAngle(options.referenceCreaseAngle, "referenceCreaseAngle");
+  checkAngle(options.comparedCreaseAngle, "comparedCreaseAngle");
+  checkPositive(options.angleRadius, "angleRadius");
+  checkPositive(options.sampleStep, "sampleStep");
+  checkPositive(options.recallTolerance, "recallTolerance");
+  checkPositive(options.wideRecallTolerance, "wideRecallTolerance");
+  checkPositive(options.crestShift, "crestShift");
+  for (double t : options.retentionTolerances)
+  {
+    checkPositive(t, "a retention tolerance");
+  }
+}
+
+ProgressCallback part(const ProgressCallback& cb, double begin, double end)
+{
+  if (!cb)
+  {
+    return cb;
+  }
+  return [cb, begin, end](double f) { return cb(begin + f * (end - begin)); };
+}
 } // namespace
 
 ValueSummary summarize(std::vector<double> values)
@@ -120,38 +147,21 @@ ValueSummary summarize(std::vector<double> values)
   return s;
 }
 
-FeatureMeasures featureMeasures(const TriangleMesh& reference, const TriangleMesh& compared,
+ReferenceFeatures analyzeReference(const TriangleMesh& reference,
   const std::vector<std::uint8_t>& marked, const FeatureMeasureOptions& options)
 {
   validateMesh(reference, "featureMeasures: `reference`", true);
-  validateMesh(compared, "featureMeasures: `compared`", true);
   if (!marked.empty() && marked.size() != reference.points.size())
   {
     throw Error("featureMeasures: `marked` has " + std::to_string(marked.size()) +
       " flags for " + std::to_string(reference.points.size()) + " reference points");
   }
-  if (options.spacing < 0 || !std::isfinite(options.spacing))
-  {
-    throw Error("featureMeasures: spacing must be finite and >= 0 (0: the mean edge length)");
-  }
-  checkAngle(options.referenceCreaseAngle, "referenceCreaseAngle");
-  checkAngle(options.comparedCreaseAngle, "comparedCreaseAngle");
-  checkPositive(options.angleRadius, "angleRadius");
-  checkPositive(options.sampleStep, "sampleStep");
-  checkPositive(options.recallTolerance, "recallTolerance");
-  checkPositive(options.wideRecallTolerance, "wideRecallTolerance");
-  checkPositive(options.crestShift, "crestShift");
-  for (double t : options.retentionTolerances)
-  {
-    checkPositive(t, "a retention tolerance");
-  }
+  checkOptions(options);
   const int threads = options.threads;
   reportProgress(options.progress, 0.0);
-
-  const MeshTopology refTopo = buildTopology(reference, threads);
-  const MeshTopology cmpTopo = buildTopology(compared, threads);
-  FeatureMeasures r;
-  r.spacing = options.spacing > 0 ? options.spacing : refTopo.meanEdgeLength;
+  const MeshTopology topo = buildTopology(reference, threads);
+  ReferenceFeatures r;
+  r.spacing = options.spacing > 0 ? options.spacing : topo.meanEdgeLength;
   if (!(r.spacing > 0))
   {
     throw Error("featureMeasures: every edge of the reference has zero length (no spacing)");
@@ -159,36 +169,80 @@ FeatureMeasures featureMeasures(const TriangleMesh& reference, const TriangleMes
   const double s = r.spacing;
   const double radius = options.angleRadius * s;
   reportProgress(options.progress, 0.1);
+  const SharpEdgeSet edges =
+    classifyEdges(reference, topo, options.referenceCreaseAngle, radius, threads);
+  reportProgress(options.progress, 0.6);
 
-  const SharpEdgeSet refEdges =
-    classifyEdges(reference, refTopo, options.referenceCreaseAngle, radius, threads);
-  reportProgress(options.progress, 0.45);
-  const SharpEdgeSet cmpEdges =
-    classifyEdges(compared, cmpTopo, options.comparedCreaseAngle, radius, threads);
-  reportProgress(options.progress, 0.55);
-
-  // Reference crest samples (and every non-manifold edge, a crease by topology).
+  // Crest samples, and every non-manifold edge (a crease by topology).
   std::vector<std::int32_t> sampleEdge;
-  std::vector<Vec3> crest = creaseSamples(reference, refTopo, refEdges,
-    options.referenceCreaseAngle, radius, options.sampleStep * s, options.crestShift * s, threads,
-    &sampleEdge);
+  r.creaseSamples = creaseSamples(reference, topo, edges, options.referenceCreaseAngle, radius,
+    options.sampleStep * s, options.crestShift * s, threads, &sampleEdge);
   {
     std::vector<std::int32_t> owner;
     const std::vector<Vec3> nm =
-      sampleEdges(reference, refTopo, refEdges.nonManifold, options.sampleStep * s, &owner);
-    crest.insert(crest.end(), nm.begin(), nm.end());
+      sampleEdges(reference, topo, edges.nonManifold, options.sampleStep * s, &owner);
+    r.creaseSamples.insert(r.creaseSamples.end(), nm.begin(), nm.end());
     for (std::int32_t k : owner)
     {
-      sampleEdge.push_back(refEdges.nonManifold[static_cast<std::size_t>(k)]);
+      sampleEdge.push_back(edges.nonManifold[static_cast<std::size_t>(k)]);
     }
   }
-  std::vector<std::int32_t> creaseEdges = sampleEdge;
-  std::sort(creaseEdges.begin(), creaseEdges.end());
-  creaseEdges.erase(std::unique(creaseEdges.begin(), creaseEdges.end()), creaseEdges.end());
-  r.referenceCreaseEdges = creaseEdges.size();
-  r.referenceBoundaryEdges = refEdges.boundary.size();
-  r.referenceNonManifoldEdges = refEdges.nonManifold.size();
-  reportProgress(options.progress, 0.75);
+  std::sort(sampleEdge.begin(), sampleEdge.end());
+  r.creaseEdges = static_cast<std::size_t>(
+    std::unique(sampleEdge.begin(), sampleEdge.end()) - sampleEdge.begin());
+  r.boundaryEdges = edges.boundary.size();
+  r.nonManifoldEdges = edges.nonManifold.size();
+  r.boundarySamples = sampleEdges(reference, topo, edges.boundary, options.sampleStep * s);
+  reportProgress(options.progress, 0.85);
+
+  r.hasMarks = !marked.empty();
+  for (std::size_t i = 0; i < marked.size(); ++i)
+  {
+    if (marked[i])
+    {
+      r.markedPoints.push_back(reference.points[i]);
+    }
+  }
+  for (std::int32_t v : creaseVertices(reference, topo, edges, options.referenceCreaseAngle,
+         radius, options.crestShift * s, threads))
+  {
+    r.creaseVertexPoints.push_back(reference.points[static_cast<std::size_t>(v)]);
+  }
+  for (std::size_t f = 0; f < topo.faceArea.size(); ++f)
+  {
+    if (topo.faceArea[f] > 0)
+    {
+      r.faceCentroids.push_back(topo.faceCentroid[f]);
+      r.faceNormals.push_back(topo.faceNormal[f]);
+      r.faceAreas.push_back(topo.faceArea[f]);
+    }
+  }
+  reportProgress(options.progress, 1.0);
+  return r;
+}
+
+FeatureMeasures featureMeasures(const ReferenceFeatures& ref, const TriangleMesh& compared,
+  const FeatureMeasureOptions& options)
+{
+  validateMesh(compared, "featureMeasures: `compared`", true);
+  checkOptions(options);
+  if (!(ref.spacing > 0))
+  {
+    throw Error("featureMeasures: the reference was not analysed (no spacing)");
+  }
+  const int threads = options.threads;
+  reportProgress(options.progress, 0.0);
+  const MeshTopology cmpTopo = buildTopology(compared, threads);
+  FeatureMeasures r;
+  r.spacing = ref.spacing;
+  const double s = r.spacing;
+  const SharpEdgeSet cmpEdges =
+    classifyEdges(compared, cmpTopo, options.comparedCreaseAngle, options.angleRadius * s, threads);
+  reportProgress(options.progress, 0.4);
+  r.referenceCreaseEdges = ref.creaseEdges;
+  r.referenceBoundaryEdges = ref.boundaryEdges;
+  r.referenceNonManifoldEdges = ref.nonManifoldEdges;
+  r.referenceCreaseVertices = ref.creaseVertexPoints.size();
 
   std::vector<std::int32_t> cmpCrease = cmpEdges.sharp;
   cmpCrease.insert(cmpCrease.end(), cmpEdges.nonManifold.begin(), cmpEdges.nonManifold.end());
@@ -196,75 +250,49 @@ FeatureMeasures featureMeasures(const TriangleMesh& reference, const TriangleMes
   r.comparedCreaseEdges = cmpCrease.size();
   r.comparedBoundaryEdges = cmpEdges.boundary.size();
   const double tol = options.recallTolerance * s, wide = options.wideRecallTolerance * s;
-  r.crease = recallOf(edgeDistances(crest, compared, cmpTopo, cmpCrease, threads), tol, wide);
-  const std::vector<Vec3> boundarySamples =
-    sampleEdges(reference, refTopo, refEdges.boundary, options.sampleStep * s);
+  r.crease =
+    recallOf(edgeDistances(ref.creaseSamples, compared, cmpTopo, cmpCrease, threads), tol, wide);
   r.boundary = recallOf(
-    edgeDistances(boundarySamples, compared, cmpTopo, cmpEdges.boundary, threads), tol, wide);
-
-  std::vector<Vec3> markedPoints;
-  for (std::size_t i = 0; i < marked.size(); ++i)
+    edgeDistances(ref.boundarySamples, compared, cmpTopo, cmpEdges.boundary, threads), tol, wide);
+  if (ref.hasMarks)
   {
-    if (marked[i])
-    {
-      markedPoints.push_back(reference.points[i]);
-    }
-  }
-  std::vector<Vec3> creaseVertexPoints;
-  for (std::int32_t v : creaseVertices(reference, refTopo, refEdges, options.referenceCreaseAngle,
-         radius, options.crestShift * s, threads))
-  {
-    creaseVertexPoints.push_back(reference.points[static_cast<std::size_t>(v)]);
-  }
-  if (!marked.empty())
-  {
-    r.marked = recallOf(edgeDistances(markedPoints, compared, cmpTopo, cmpCrease, threads), tol,
-      wide);
+    r.marked =
+      recallOf(edgeDistances(ref.markedPoints, compared, cmpTopo, cmpCrease, threads), tol, wide);
   }
   else
   {
     r.marked.recall = r.marked.wideRecall = kNaN;
   }
-  reportProgress(options.progress, 0.8);
+  reportProgress(options.progress, 0.6);
 
   const TriangleBVH surface(compared, 4, threads);
-  const std::vector<double> markedDist =
-    markedPoints.empty() ? std::vector<double>() : pointDistances(markedPoints, surface, threads);
-  const std::vector<double> creaseDist = creaseVertexPoints.empty()
+  const std::vector<double> markedDist = ref.markedPoints.empty()
     ? std::vector<double>()
-    : pointDistances(creaseVertexPoints, surface, threads);
-  r.referenceCreaseVertices = creaseVertexPoints.size();
+    : pointDistances(ref.markedPoints, surface, threads);
+  const std::vector<double> creaseDist = ref.creaseVertexPoints.empty()
+    ? std::vector<double>()
+    : pointDistances(ref.creaseVertexPoints, surface, threads);
   r.markedError = summarize(markedDist);
   r.creaseVertexError = summarize(creaseDist);
   r.markedRetention = retention(markedDist, options.retentionTolerances, s);
   r.creaseVertexRetention = retention(creaseDist, options.retentionTolerances, s);
-  reportProgress(options.progress, 0.9);
+  reportProgress(options.progress, 0.75);
 
   // Normal deviation, area-weighted over the reference faces.
-  std::vector<Vec3> centroids;
-  std::vector<std::size_t> faceOf;
-  for (std::size_t f = 0; f < refTopo.faceArea.size(); ++f)
-  {
-    if (refTopo.faceArea[f] > 0)
-    {
-      centroids.push_back(refTopo.faceCentroid[f]);
-      faceOf.push_back(f);
-    }
-  }
   std::vector<std::int32_t> nearest;
-  pointDistances(centroids, surface, threads, &nearest);
+  pointDistances(ref.faceCentroids, surface, threads, &nearest);
   std::vector<std::pair<double, double>> angleArea;
-  angleArea.reserve(centroids.size());
+  angleArea.reserve(ref.faceCentroids.size());
   double areaSum = 0, weighted = 0;
-  for (std::size_t k = 0; k < centroids.size(); ++k)
+  for (std::size_t k = 0; k < ref.faceCentroids.size(); ++k)
   {
-    const Vec3& n = refTopo.faceNormal[faceOf[k]];
+    const Vec3& n = ref.faceNormals[k];
     const Vec3& m = cmpTopo.faceNormal[static_cast<std::size_t>(nearest[k])];
     if (m.squaredNorm() == 0)
     {
       continue; // the closest compared face is degenerate: no normal to compare with
     }
-    const double a = refTopo.faceArea[faceOf[k]];
+    const double a = ref.faceAreas[k];
     const double deg = std::atan2(n.cross(m).norm(), n.dot(m)) * (180.0 / 3.14159265358979323846);
     angleArea.emplace_back(deg, a);
     areaSum += a;
@@ -292,5 +320,21 @@ FeatureMeasures featureMeasures(const TriangleMesh& reference, const TriangleMes
   }
   reportProgress(options.progress, 1.0);
   return r;
+}
+
+FeatureMeasures featureMeasures(const TriangleMesh& reference, const TriangleMesh& compared,
+  const std::vector<std::uint8_t>& marked, const FeatureMeasureOptions& options)
+{
+  validateMesh(reference, "featureMeasures: `reference`", true);
+  validateMesh(compared, "featureMeasures: `compared`", true);
+  const ReferenceFeatures ref =
+    analyzeReference(reference, marked, [&] {
+      FeatureMeasureOptions o = options;
+      o.progress = part(options.progress, 0.0, 0.7);
+      return o;
+    }());
+  FeatureMeasureOptions o = options;
+  o.progress = part(options.progress, 0.7, 1.0);
+  return featureMeasures(ref, compared, o);
 }
 } // namespace um

@@ -89,6 +89,37 @@ struct FeatureMeasures
   double normalDeviationMean = 0, normalDeviationP95 = 0;
 };
 
+/// What featureMeasures() needs of the reference, computed once for many compared meshes
+/// (the crease analysis of the reference is most of the cost).
+struct ReferenceFeatures
+{
+  double spacing = 0;              ///< s (model units)
+  std::vector<Vec3> creaseSamples; ///< crest samples (and samples of non-manifold edges)
+  std::vector<Vec3> boundarySamples;
+  std::vector<Vec3> markedPoints;  ///< positions of the marked vertices
+  std::vector<Vec3> creaseVertexPoints;
+  bool hasMarks = false;
+  /// Faces of positive area: centroid, unit normal, area.
+  std::vector<Vec3> faceCentroids, faceNormals;
+  std::vector<double> faceAreas;
+  std::size_t creaseEdges = 0, boundaryEdges = 0, nonManifoldEdges = 0;
+};
+
+/// The reference half of featureMeasures(): uses spacing, referenceCreaseAngle, angleRadius,
+/// sampleStep, crestShift, threads and progress of `options`.
+///
+/// @throws um::Error / um::Aborted as featureMeasures()
+ReferenceFeatures analyzeReference(const TriangleMesh& reference,
+  const std::vector<std::uint8_t>& marked, const FeatureMeasureOptions& options);
+
+/// Feature measures of `compared` against an analysed reference; uses comparedCreaseAngle,
+/// angleRadius (times the reference's spacing), the tolerances, threads and progress.
+///
+/// @throws um::Error / um::Aborted as featureMeasures()
+FeatureMeasures featureMeasures(
+  const ReferenceFeatures& reference, const TriangleMesh& compared,
+  const FeatureMeasureOptions& options);
+
 /// Feature measures of `compared` against `reference`.
 ///
 /// @param[in] reference  the original surface (triangles needed)

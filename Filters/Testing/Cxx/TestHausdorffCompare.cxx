@@ -3,7 +3,12 @@
 #include "UrbanMeshTestUtilities.h"
 #include "vtkHausdorffCompare.h"
 
+#include "vtkCleanPolyData.h"
+#include "vtkCubeSource.h"
 #include "vtkDoubleArray.h"
+#include "vtkLinearSubdivisionFilter.h"
+#include "vtkSphereSource.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkPlaneSource.h"
 #include "vtkTable.h"
 #include "vtkTransform.h"
@@ -34,10 +39,99 @@ double Column(vtkHausdorffCompare* h, const char* name)
   vtkAbstractArray* column = table ? table->GetColumnByName(name) : nullptr;
   return column ? column->GetVariantValue(0).ToDouble() : std::nan("");
 }
+
+// A closed unit cube of welded triangles, each face cut 4^levels times.
+vtkSmartPointer<vtkPolyData> Cube(int levels)
+{
+  vtkNew<vtkCubeSource> cube;
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputConnection(cube->GetOutputPort());
+  vtkNew<vtkCleanPolyData> weld;
+  weld->SetInputConnection(tri->GetOutputPort());
+  vtkNew<vtkLinearSubdivisionFilter> sub;
+  sub->SetInputConnection(weld->GetOutputPort());
+  sub->SetNumberOfSubdivisions(levels);
+  sub->Update();
+  vtkSmartPointer<vtkPolyData> out = sub->GetOutput();
+  return out;
+}
+
+// The feature columns: a cube against itself recalls its creases, against a sphere of the same
+// size it does not (no crease left), the normal deviation of a mesh with itself is 0.
+int CheckFeatureMeasures()
+{
+  vtkSmartPointer<vtkPolyData> cube = Cube(3);
+  vtkNew<vtkUnsignedCharArray> isFeature;
+  isFeature->SetName("IsFeature");
+  isFeature->SetNumberOfValues(cube->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < cube->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    cube->GetPoint(i, p);
+    int onSide = 0;
+    for (double c : p)
+    {
+      onSide += std::abs(std::abs(c) - 0.5) < 1e-9;
+    }
+    isFeature->SetValue(i, onSide >= 2);
+  }
+  cube->GetPointData()->AddArray(isFeature);
+  vtkNew<vtkHausdorffCompare> h;
+  UM_CHECK(h->GetComputeFeatureMeasures() == 1 && h->GetReferenceCreaseAngle() == 30 &&
+    h->GetComparedCreaseAngle() == 20 && h->GetCreaseAngleRadius() == 1 &&
+    h->GetRecallTolerance() == 0.25 && std::string(h->GetFeatureArrayName()) == "IsFeature");
+  h->SetReferenceData(cube);
+  h->SetComparedData(cube);
+  h->Update();
+  UM_CHECK(h->GetCreaseRecall() == 1.0 && Column(h, "CreaseSamples") > 12 * 8);
+  UM_CHECK(h->GetFeatureRecall() == 1.0 && Column(h, "FeatureVertices") == 12 * 7 + 8);
+  UM_CHECK(h->GetNormalDeviationMean() == 0.0 && h->GetFeatureErrorMean() == 0.0);
+  UM_CHECK(Column(h, "FeatureRetention010") == 1.0 && Column(h, "CreaseVertexErrorMax") == 0.0);
+  UM_CHECK(std::abs(Column(h, "FeatureSpacing") - (2 + std::sqrt(2.0)) / 3 / 8) < 1e-12);
+  UM_CHECK(std::isnan(Column(h, "BoundaryRecall")) && Column(h, "ReferenceBoundaryEdges") == 0);
+  vtkFieldData* field = vtkPolyData::SafeDownCast(h->GetOutputDataObject(0))->GetFieldData();
+  UM_CHECK(field->GetArray("CreaseRecall") && field->GetArray("NormalDeviationMean"));
+
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(0.5);
+  sphere->SetThetaResolution(64);
+  sphere->SetPhiResolution(64);
+  sphere->Update();
+  h->SetComparedData(sphere->GetOutput());
+  h->Update();
+  UM_CHECK(h->GetCreaseRecall() < 0.2 && Column(h, "ComparedCreaseEdges") == 0);
+  UM_CHECK(h->GetNormalDeviationMean() > 10);
+
+  // Another reference: the cached analysis of the first one is not reused.
+  vtkSmartPointer<vtkPolyData> coarse = Cube(2);
+  h->SetReferenceData(coarse);
+  h->SetComparedData(coarse);
+  h->Update();
+  UM_CHECK(h->GetCreaseRecall() == 1.0 && std::isnan(h->GetFeatureRecall()));
+  UM_CHECK(std::abs(Column(h, "FeatureSpacing") - (2 + std::sqrt(2.0)) / 3 / 4) < 1e-12);
+  h->SetReferenceData(cube);
+  h->SetComparedData(sphere->GetOutput());
+
+  // No IsFeature array: the Feature columns are NaN, the rest is there.
+  h->SetFeatureArrayName("NoSuchArray");
+  h->Update();
+  UM_CHECK(std::isnan(h->GetFeatureRecall()) && std::isnan(Column(h, "FeatureErrorMean")));
+  UM_CHECK(h->GetCreaseRecall() < 0.2);
+  // Off: no feature columns, getters -1.
+  h->ComputeFeatureMeasuresOff();
+  h->Update();
+  UM_CHECK(std::isnan(Column(h, "CreaseRecall")) && h->GetCreaseRecall() == -1);
+  UM_CHECK(h->GetHausdorff() > 0);
+  return EXIT_SUCCESS;
+}
 }
 
 int TestHausdorffCompare(int, char*[])
 {
+  if (CheckFeatureMeasures() != EXIT_SUCCESS)
+  {
+    return EXIT_FAILURE;
+  }
   vtkNew<vtkPlaneSource> plane;
   plane->SetResolution(30, 20);
   plane->SetOrigin(0, 0, 0);

@@ -171,6 +171,26 @@ TEST(FeatureMeasures, SameResultForAnyThreadCount)
   }
 }
 
+TEST(FeatureMeasures, AnalysedReferenceGivesTheSameMeasures)
+{
+  const um::TriangleMesh a = umtest::box(cube(16));
+  const std::vector<std::uint8_t> f = umtest::boxEdgeFlags(a, 0, 1);
+  um::FeatureMeasureOptions o;
+  const um::ReferenceFeatures ref = um::analyzeReference(a, f, o);
+  for (double fillet : { 0.0, 0.05, 0.2 })
+  {
+    umtest::BoxOptions bo = cube(9);
+    bo.fillet = fillet;
+    const um::TriangleMesh b = umtest::box(bo);
+    const um::FeatureMeasures once = um::featureMeasures(a, b, f, o);
+    const um::FeatureMeasures reused = um::featureMeasures(ref, b, o);
+    EXPECT_EQ(once.crease.recall, reused.crease.recall);
+    EXPECT_EQ(once.marked.recall, reused.marked.recall);
+    EXPECT_EQ(once.markedError.mean, reused.markedError.mean);
+    EXPECT_EQ(once.normalDeviationMean, reused.normalDeviationMean);
+  }
+}
+
 TEST(FeatureMeasures, BadInputIsAClearError)
 {
   const um::TriangleMesh c = umtest::box(cube(3));
