@@ -18,16 +18,24 @@ For every scan (default: every *.ply in ../shared/data/city3d/) it
      and output vertices + face samples -> input faces, mean / RMS / max and % of the bounding-box
      diagonal; feature retention = fraction of the input's IsFeature=1 vertices whose distance to
      the output surface is below 0.5 x the features filter's mean spacing; file size of the
-     output as a geometry-only binary PLY (vtkPLYWriter).
+     output as a geometry-only binary PLY (vtkPLYWriter); the feature measures of
+     vtkHausdorffCompare (lengths in s = the input mesh's mean edge length): crease recall
+     (crest samples of the input's creases within 0.25 s of an output crease edge), IsFeature
+     recall, feature-vertex error (IsFeature and crest vertices: mean, p95, max), retention at
+     0.1/0.25/0.5 s, normal deviation.
 It writes to --out: results.csv, results.md (laid out like the thesis' Table 4.2, plus an
-assessment), <scan>_error.png and <scan>_retention.png, <scan>_methods.png (side-by-side renders
+assessment), <scan>_error.png, <scan>_retention.png, <scan>_crease_recall.png, <scan>_normal_deviation.png,
+<scan>_feature_error.png, <scan>_methods.png (side-by-side renders
 at one budget, through xvfb-run when there is no display), and the meshes.
 
     PYTHONPATH=<build>/lib/python3/dist-packages LD_LIBRARY_PATH=<build>/lib \\
         pvpython evaluate.py [scans or folders] [--out DIR] [--quick] [--check] [--budgets ...]
+            [--reuse]
+
+Modules: eval_measure.py (I/O, spacing, the comparisons), eval_report.py (CSV, markdown, plots,
+--check), eval_render.py (the side-by-side renders).
 """
 import argparse
-import csv
 import glob
 import json
 import math
@@ -37,6 +45,10 @@ import subprocess
 import sys
 import time
 
+from eval_measure import Comparer, mean_spacing, read_ply, write_geometry_ply  # noqa: E402
+from eval_report import (METHODS, METHOD_ORDER, check, plot, write_csv,  # noqa: E402
+                         write_markdown, assessment)
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_DATA = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "city3d"))
 if not os.path.isdir(DEFAULT_DATA):
@@ -45,18 +57,6 @@ THESIS_BUDGETS = [0.35, 0.25, 0.15]
 GH_LIKE_BUDGETS = [0.05, 0.03, 0.01]
 QUICK_SCAN = "ahn3_00717.ply"
 QUICK_BUDGETS = [0.15, 0.05]
-
-# key -> (label, kind, options)
-METHODS = {
-    "um": ("UrbanMesh", "vtk", {"penalty": "additive", "scale": 1.0}),
-    "um10": ("UrbanMesh x10", "vtk", {"penalty": "additive", "scale": 10.0}),
-    "qem": ("UrbanMesh QEM", "vtk", {"penalty": "none"}),
-    "gh": ("GH (VTK)", "vtk", {}),
-    "cgal-lt": ("LT (CGAL)", "cgal", {"policy": "lt"}),
-    "cgal-gh": ("GH (CGAL)", "cgal", {"policy": "gh"}),
-}
-METHOD_ORDER = ["gh", "cgal-gh", "cgal-lt", "qem", "um", "um10"]
-
 
 def log(*args):
     print(*args, flush=True)
@@ -76,29 +76,6 @@ def proc_status_kb(key):
 # ---------------------------------------------------------------------------------------------
 # worker: one decimation in its own process
 # ---------------------------------------------------------------------------------------------
-def write_geometry_ply(poly, path):
-    """Points (float32) and triangles only, binary PLY: the same file layout for every method."""
-    import numpy as np
-    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-    from vtkmodules.vtkCommonCore import vtkPoints
-    from vtkmodules.vtkCommonDataModel import vtkPolyData
-    from vtkmodules.vtkIOPLY import vtkPLYWriter
-
-    xyz = np.ascontiguousarray(vtk_to_numpy(poly.GetPoints().GetData()), dtype=np.float32)
-    pts = vtkPoints()
-    pts.SetData(numpy_to_vtk(xyz, deep=True))
-    geo = vtkPolyData()
-    geo.SetPoints(pts)
-    geo.SetPolys(poly.GetPolys())
-    w = vtkPLYWriter()
-    w.SetInputData(geo)
-    w.SetFileName(path)
-    w.SetFileTypeToBinary()
-    if w.Write() != 1:
-        raise RuntimeError("cannot write " + path)
-    return os.path.getsize(path)
-
-
 def run_worker(spec):
     from vtkmodules.vtkCommonDataModel import vtkDataObject
     from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
@@ -258,88 +235,6 @@ def spawn(args_list, env=None):
 # ---------------------------------------------------------------------------------------------
 # measurements
 # ---------------------------------------------------------------------------------------------
-def read_ply(path):
-    from vtkmodules.vtkIOPLY import vtkPLYReader
-
-    r = vtkPLYReader()
-    r.SetFileName(path)
-    r.Update()
-    from vtkmodules.vtkCommonDataModel import vtkPolyData
-
-    out = vtkPolyData()
-    out.ShallowCopy(r.GetOutput())
-    return out
-
-
-def mean_spacing(cloud, neighbours=6, max_samples=20000):
-    """Mean distance from a point to its `neighbours` nearest others (a subsample)."""
-    from vtkmodules.vtkCommonCore import vtkIdList
-    from vtkmodules.vtkCommonDataModel import vtkStaticPointLocator
-
-    loc = vtkStaticPointLocator()
-    loc.SetDataSet(cloud)
-    loc.BuildLocator()
-    n = cloud.GetNumberOfPoints()
-    step = max(1, n // max_samples)
-    ids = vtkIdList()
-    total, count = 0.0, 0
-    for i in range(0, n, step):
-        p = cloud.GetPoint(i)
-        loc.FindClosestNPoints(neighbours + 1, p, ids)
-        for k in range(ids.GetNumberOfIds()):
-            j = ids.GetId(k)
-            if j == i:
-                continue
-            q = cloud.GetPoint(j)
-            d = math.sqrt((p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2 + (p[2] - q[2]) ** 2)
-            total += d
-            count += 1
-    return total / max(count, 1)
-
-
-def compare(reference, is_feature, feature_radius, compared, threads):
-    import numpy as np
-    import urbanmesh
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-
-    c = urbanmesh.vtkHausdorffCompare()
-    c.SetReferenceData(reference)
-    c.SetComparedData(compared)
-    c.SetDirectionToReferenceToCompared()  # thesis: original vertices -> simplified faces
-    c.SetNumberOfThreads(threads)
-    c.Update()
-    dist = vtk_to_numpy(c.GetOutput(0).GetPointData().GetArray("Distance"))
-    if len(dist) != len(is_feature):
-        raise RuntimeError("Distance array does not match the reference vertices")
-    nfeat = int(is_feature.sum())
-    retained = int(np.count_nonzero(dist[is_feature] < feature_radius))
-    back = urbanmesh.vtkHausdorffCompare()
-    back.SetReferenceData(reference)
-    back.SetComparedData(compared)
-    back.SetDirectionToComparedToReference()
-    back.SetNumberOfFaceSamples(reference.GetNumberOfPoints())  # output vertices + samples
-    back.SetNumberOfThreads(threads)
-    back.Update()
-    diag = c.GetReferenceDiagonal()
-    m = {
-        "ratio": c.GetCompressionRatio(),
-        "r2c_mean": c.GetReferenceToComparedMean(),
-        "r2c_rms": c.GetReferenceToComparedRMS(),
-        "r2c_max": c.GetReferenceToComparedMax(),
-        "c2r_mean": back.GetComparedToReferenceMean(),
-        "c2r_rms": back.GetComparedToReferenceRMS(),
-        "c2r_max": back.GetComparedToReferenceMax(),
-        "diag": diag,
-        "feature_vertices": nfeat,
-        "features_retained": retained,
-        "retention": retained / nfeat if nfeat else float("nan"),
-    }
-    m["hausdorff"] = max(m["r2c_max"], m["c2r_max"])
-    for k in ("r2c_mean", "r2c_rms", "r2c_max", "c2r_mean", "c2r_rms", "c2r_max", "hausdorff"):
-        m[k + "_pct"] = 100.0 * m[k] / diag if diag > 0 else float("nan")
-    return m
-
-
 # ---------------------------------------------------------------------------------------------
 # one scan
 # ---------------------------------------------------------------------------------------------
@@ -393,29 +288,54 @@ def reconstruct(scan, args):
 
 
 def evaluate_scan(scan, args, cgal, rows):
-    import numpy as np
     from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
     name = os.path.splitext(os.path.basename(scan))[0]
     log("== %s" % name)
-    mesh, info = reconstruct(scan, args)
-    faces0 = mesh.GetNumberOfPolys()
-    if faces0 == 0:
-        raise RuntimeError("empty reconstruction for " + scan)
     work = os.path.join(args.out, "meshes", name)
     os.makedirs(work, exist_ok=True)
     in_vtp = os.path.join(work, "input.vtp")
-    w = vtkXMLPolyDataWriter()
-    w.SetInputData(mesh)
-    w.SetFileName(in_vtp)
-    w.SetDataModeToAppended()
-    w.EncodeAppendedDataOff()
-    w.Write()
     in_ply = os.path.join(work, "input.ply")
-    in_bytes = write_geometry_ply(mesh, in_ply)
+    info_json = os.path.join(work, "input.json")
+    if args.reuse and all(os.path.isfile(f) for f in (in_vtp, in_ply, info_json)):
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+        reader = vtkXMLPolyDataReader()
+        reader.SetFileName(in_vtp)
+        reader.Update()
+        mesh = reader.GetOutput()
+        with open(info_json) as f:
+            info = json.load(f)
+        in_bytes = os.path.getsize(in_ply)
+        log("  reused %s (%d faces)" % (in_vtp, mesh.GetNumberOfPolys()))
+    else:
+        mesh, info = reconstruct(scan, args)
+        w = vtkXMLPolyDataWriter()
+        w.SetInputData(mesh)
+        w.SetFileName(in_vtp)
+        w.SetDataModeToAppended()
+        w.EncodeAppendedDataOff()
+        w.Write()
+        in_bytes = write_geometry_ply(mesh, in_ply)
+        with open(info_json, "w") as f:
+            json.dump(info, f)
+    faces0 = mesh.GetNumberOfPolys()
+    if faces0 == 0:
+        raise RuntimeError("empty reconstruction for " + scan)
     is_feature = vtk_to_numpy(mesh.GetPointData().GetArray("IsFeature")) != 0
     radius = 0.5 * info["mesh_spacing"]
+    comparer = Comparer(mesh, is_feature, radius, args.threads)
+    t0 = time.perf_counter()
+    ceiling = comparer.features(mesh)  # the input against itself: the ceilings
+    info.update({"spacing_used": ceiling["spacing_used"],
+                 "crease_samples": ceiling["crease_samples"],
+                 "crease_vertices": ceiling["crease_vertices"],
+                 "self_isfeature_recall": ceiling["isfeature_recall"]})
+    log("  feature measures of the input: spacing s %.4f m, %d crease samples, %d crest vertices, "
+        "IsFeature recall of the input itself %.3f (%.1f s)" % (
+            info["spacing_used"], info["crease_samples"], info["crease_vertices"],
+            info["self_isfeature_recall"], time.perf_counter() - t0))
     outputs = {}
     for budget in args.budgets:
         target = int(round(budget * faces0))
@@ -424,8 +344,13 @@ def evaluate_scan(scan, args, cgal, rows):
             if kind == "cgal" and not cgal:
                 continue
             out_ply = os.path.join(work, "%s_%g.ply" % (key, budget))
+            res_json = out_ply + ".json"
             try:
-                if kind == "vtk":
+                if args.reuse and os.path.isfile(out_ply) and os.path.isfile(res_json):
+                    with open(res_json) as f:
+                        res = json.load(f)
+                    out = read_ply(out_ply)
+                elif kind == "vtk":
                     spec = {"method": key, "input": in_vtp, "output": out_ply,
                             "target_faces": target, "threads": args.threads}
                     if args.in_process:
@@ -439,7 +364,10 @@ def evaluate_scan(scan, args, cgal, rows):
                     out = read_ply(out_ply)
                     res["bytes"] = write_geometry_ply(out, out_ply)  # same writer for all
                     res["faces"] = out.GetNumberOfPolys()
-                m = compare(mesh, is_feature, radius, out, args.threads)
+                if not (args.reuse and os.path.isfile(res_json)):
+                    with open(res_json, "w") as f:
+                        json.dump(res, f)
+                m = comparer.measure(out)
             except Exception as e:  # one failing method must not stop the others
                 log("  %-14s budget %-5g FAILED: %s" % (label, budget, e))
                 rows.append({"model": name, "method": label, "key": key, "budget": budget,
@@ -457,241 +385,13 @@ def evaluate_scan(scan, args, cgal, rows):
             rows.append(row)
             outputs[(key, budget)] = out_ply
             log("  %-14s budget %-5g faces %8d (target %8d) ratio %6.2f%%  mean %.4f rms %.4f "
-                "max %.4f | back mean %.4f max %.4f | retention %6.2f%%  %.2f s %.0f MB  %d B"
+                "max %.4f | back max %.4f | retention %6.2f%% crease recall %.3f IsFeature recall %.3f "
+                "feature error %.4f normal dev %.2f | %.2f s %.0f MB"
                 % (label, budget, row["faces"], target, 100 * row["ratio"], row["r2c_mean"],
-                   row["r2c_rms"], row["r2c_max"], row["c2r_mean"], row["c2r_max"],
-                   100 * row["retention"], row["seconds"], row["peak_rss_mb"], row["bytes"]))
+                   row["r2c_rms"], row["r2c_max"], row["c2r_max"], 100 * row["retention"],
+                   row["crease_recall"], row["isfeature_recall"], row["isfeature_err_mean"],
+                   row["normal_dev_mean"], row["seconds"], row["peak_rss_mb"]))
     return name, info, in_vtp, outputs
-
-
-# ---------------------------------------------------------------------------------------------
-# reports
-# ---------------------------------------------------------------------------------------------
-CSV_FIELDS = ["model", "method", "budget", "input_faces", "target_faces", "faces",
-              "budget_error_pct", "ratio", "r2c_mean", "r2c_rms", "r2c_max", "c2r_mean",
-              "c2r_rms", "c2r_max", "hausdorff", "diag", "r2c_mean_pct", "r2c_rms_pct",
-              "r2c_max_pct", "c2r_mean_pct", "c2r_max_pct", "hausdorff_pct", "feature_vertices",
-              "features_retained", "retention", "seconds", "peak_rss_mb", "rss_increase_mb",
-              "bytes", "input_bytes", "depth", "trim", "mean_spacing", "error"]
-
-
-def write_csv(rows, path):
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=CSV_FIELDS, extrasaction="ignore")
-        w.writeheader()
-        for r in rows:
-            w.writerow(r)
-
-
-def ok_rows(rows):
-    return [r for r in rows if not r.get("error")]
-
-
-def assessment(rows):
-    """Per model and budget: UrbanMesh vs GH (VTK) and LT (CGAL)."""
-    lines = []
-    good = ok_rows(rows)
-    idx = {(r["model"], r["budget"], r["key"]): r for r in good}
-    for model in list(dict.fromkeys(r["model"] for r in good)):
-        for budget in sorted({r["budget"] for r in good if r["model"] == model}, reverse=True):
-            um = idx.get((model, budget, "um"))
-            gh = idx.get((model, budget, "gh"))
-            lt = idx.get((model, budget, "cgal-lt"))
-            if not um or not gh:
-                continue
-            s = "- %s at %g: UrbanMesh retention %.1f%% (GH %.1f%%" % (
-                model, budget, 100 * um["retention"], 100 * gh["retention"])
-            if lt:
-                s += ", LT %.1f%%" % (100 * lt["retention"])
-            s += "), mean %.2fx GH's" % (um["r2c_mean"] / gh["r2c_mean"]
-                                        if gh["r2c_mean"] > 0 else float("nan"))
-            um10 = idx.get((model, budget, "um10"))
-            if um10:
-                s += "; x10: retention %.1f%%, mean %.2fx GH's" % (
-                    100 * um10["retention"],
-                    um10["r2c_mean"] / gh["r2c_mean"] if gh["r2c_mean"] > 0 else float("nan"))
-            verdict = []
-            verdict.append("retention >= 95%%: %s" % ("yes" if um["retention"] >= 0.95 else "no"))
-            verdict.append("mean <= 1.2x GH: %s" % ("yes" if um["r2c_mean"] <= 1.2 * gh["r2c_mean"]
-                                                    else "no"))
-            missed = ["%s %.2f%%" % (r["method"], 100 * r["ratio"]) for r in (um, gh, lt, um10)
-                      if r and abs(r["faces"] - r["target_faces"]) > 0.01 * r["target_faces"]]
-            if missed:
-                verdict.append("budget missed by more than 1%: " + ", ".join(missed))
-            lines.append(s + " [" + ", ".join(verdict) + "]")
-    return lines
-
-
-def write_markdown(rows, infos, path, cgal, args):
-    good = ok_rows(rows)
-    out = ["# UrbanMesh evaluation", "",
-           "Compression ratio = output faces / input faces (thesis Table 4.1); Hausdorff mean and "
-           "RMS = input vertices to output faces (thesis definition), in metres and as % of the "
-           "input's bounding-box diagonal; Max (both ways) includes output vertices plus as many "
-           "face samples as the input has vertices, against the input faces; retention = input "
-           "feature vertices closer than 0.5 x mean spacing to the output surface.", ""]
-    out.append("| model | input faces | depth | trim (m) | mesh mean spacing (m) | feature vertices |")
-    out.append("|---|---|---|---|---|---|")
-    for name, info in infos:
-        out.append("| %s | %d | %d | %.3f | %.4f | %d |" % (
-            name, info["faces"], info["depth"], info["trim"], info["mesh_spacing"],
-            info["feature_vertices"]))
-    out += ["", "| Model | Compression ratio | Mean | RMS | Method | Feature retention | "
-            "Mean (% diag) | Max both ways | Faces | Time (s) | Peak RSS (MB) | RSS increase (MB) | "
-            "PLY (bytes) |",
-            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    order = {k: i for i, k in enumerate(METHOD_ORDER)}
-    for model in [n for n, _ in infos]:
-        first = True
-        budgets = sorted({r["budget"] for r in good if r["model"] == model}, reverse=True)
-        for budget in budgets:
-            rs = sorted([r for r in good if r["model"] == model and r["budget"] == budget],
-                        key=lambda r: order.get(r["key"], 99))
-            for r in rs:
-                out.append("| %s | %.2f%% | %.4f | %.4f | %s | %.1f%% | %.4f%% | %.4f | %d | %.2f | "
-                           "%.0f | %.0f | %d |" % (
-                               model if first else "", 100 * r["ratio"], r["r2c_mean"],
-                               r["r2c_rms"], r["method"], 100 * r["retention"],
-                               r["r2c_mean_pct"], r["hausdorff"], r["faces"], r["seconds"],
-                               r["peak_rss_mb"], r["rss_increase_mb"], r["bytes"]))
-                first = False
-    failed = [r for r in rows if r.get("error")]
-    if failed:
-        out += ["", "Failed runs:"]
-        out += ["- %s %s at %g: %s" % (r["model"], r["method"], r["budget"], r["error"])
-                for r in failed]
-    if not cgal:
-        out += ["", "CGAL peers skipped: cgal_decimate (Testing/Benchmarks) not found."]
-    out += ["", "## Assessment (UrbanMesh = ADDITIVE penalty, PenaltyScale 1)", ""]
-    out += assessment(rows) or ["(no UrbanMesh/GH pairs)"]
-    out += ["", "Time: the decimation call only (VTK: Update(); CGAL: soup-to-mesh + simplify of "
-            "the last run: cgal_decimate's budget is corrected until it lands within 0.5%%). "
-            "Peak RSS: VmHWM of the process that ran the decimation (the Python worker with its "
-            "interpreter and input mesh, VmHWM reset just before the call%s; cgal_decimate over "
-            "its whole run); RSS increase: that peak minus VmRSS just before decimating." % (
-                "; in-process run: the main process" if args.in_process else ""), ""]
-    with open(path, "w") as f:
-        f.write("\n".join(out))
-
-
-def plot(rows, name, outdir):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    good = [r for r in ok_rows(rows) if r["model"] == name]
-    files = []
-    for metric, ylabel, fname, scale in (
-            ("r2c_mean_pct", "mean distance, input -> output (% of bbox diagonal)", "error", 1),
-            ("retention", "feature retention (%)", "retention", 100)):
-        fig, ax = plt.subplots(figsize=(6.5, 4.5))
-        for key in METHOD_ORDER:
-            rs = sorted([r for r in good if r["key"] == key], key=lambda r: r["budget"])
-            if not rs:
-                continue
-            ax.plot([100 * r["ratio"] for r in rs], [scale * r[metric] for r in rs], "o-",
-                    label=METHODS[key][0])
-        ax.set_xscale("log")
-        ticks = sorted({100 * r["budget"] for r in good})
-        ax.set_xticks(ticks)
-        ax.set_xticklabels(["%g" % t for t in ticks])
-        ax.minorticks_off()
-        ax.set_xlabel("compression ratio = output / input faces (%)")
-        ax.set_ylabel(ylabel)
-        ax.set_title(name)
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        path = os.path.join(outdir, "%s_%s.png" % (name, fname))
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        files.append(path)
-    return files
-
-
-def render(spec):
-    """Side-by-side renders: the input (features in red) and each method's output, edges on."""
-    from vtkmodules.vtkCommonColor import vtkNamedColors  # noqa: F401 (loads colour names)
-    from vtkmodules.vtkIOImage import vtkPNGWriter
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-    from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
-                                             vtkRenderWindow, vtkTextActor,
-                                             vtkWindowToImageFilter)
-    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
-    import vtkmodules.vtkRenderingFreeType  # noqa: F401
-    import vtkmodules.vtkInteractionStyle  # noqa: F401
-
-    panels = [("input (features red), %d faces" % spec["input_faces"], spec["input"], True)]
-    panels += [(label, path, False) for label, path in spec["outputs"]]
-    size = 420
-    win = vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetSize(size * len(panels), size)
-    camera = None
-    for i, (label, path, is_input) in enumerate(panels):
-        if is_input:
-            r = vtkXMLPolyDataReader()
-            r.SetFileName(path)
-            r.Update()
-            poly = r.GetOutput()
-        else:
-            poly = read_ply(path)
-        mapper = vtkPolyDataMapper()
-        mapper.SetInputData(poly)
-        actor = vtkActor()
-        actor.SetMapper(mapper)
-        if is_input and poly.GetPointData().GetArray("IsFeature"):
-            from vtkmodules.vtkCommonCore import vtkLookupTable
-
-            lut = vtkLookupTable()
-            lut.SetNumberOfTableValues(2)
-            lut.SetTableValue(0, 0.85, 0.85, 0.85, 1)
-            lut.SetTableValue(1, 0.9, 0.1, 0.1, 1)
-            lut.Build()
-            mapper.SetScalarModeToUsePointFieldData()
-            mapper.SelectColorArray("IsFeature")
-            mapper.SetLookupTable(lut)
-            mapper.SetScalarRange(0, 1)
-            mapper.SetColorModeToMapScalars()  # uint8 would be taken as colours otherwise
-            mapper.ScalarVisibilityOn()
-        else:
-            mapper.ScalarVisibilityOff()
-            actor.GetProperty().SetColor(0.85, 0.85, 0.85)
-            # edges show the triangle density; beyond ~8000 faces at this size they only blacken
-            actor.GetProperty().SetEdgeVisibility(poly.GetNumberOfPolys() <= 8000)
-            actor.GetProperty().SetEdgeColor(0.15, 0.15, 0.3)
-            actor.GetProperty().SetLineWidth(0.6)
-        ren = vtkRenderer()
-        ren.SetViewport(i / len(panels), 0, (i + 1) / len(panels), 1)
-        ren.SetBackground(1, 1, 1)
-        ren.AddActor(actor)
-        txt = vtkTextActor()
-        txt.SetInput(label)
-        txt.GetTextProperty().SetFontSize(15)
-        txt.GetTextProperty().SetColor(0, 0, 0)
-        txt.SetPosition(8, size - 26)
-        ren.AddActor2D(txt)
-        if camera is None:
-            ren.ResetCamera()
-            camera = ren.GetActiveCamera()
-            camera.Elevation(-50)
-            camera.Azimuth(30)
-            camera.OrthogonalizeViewUp()
-            ren.ResetCamera()
-            camera.Zoom(1.3)
-        else:
-            ren.SetActiveCamera(camera)
-        win.AddRenderer(ren)
-    win.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(win)
-    grab.Update()
-    w = vtkPNGWriter()
-    w.SetInputConnection(grab.GetOutputPort())
-    w.SetFileName(spec["png"])
-    w.Write()
-    return {"png": spec["png"]}
 
 
 def render_scan(name, in_vtp, outputs, faces0, budget, args):
@@ -720,36 +420,6 @@ def render_scan(name, in_vtp, outputs, faces0, budget, args):
 # ---------------------------------------------------------------------------------------------
 # main
 # ---------------------------------------------------------------------------------------------
-def check(rows, cgal):
-    problems = []
-    good = ok_rows(rows)
-    for r in rows:
-        if r.get("error"):
-            problems.append("%s %s at %g failed: %s" % (r["model"], r["method"], r["budget"],
-                                                      r["error"]))
-    for r in good:
-        if abs(r["faces"] - r["target_faces"]) > 0.01 * r["target_faces"]:
-            problems.append("%s %s at %g: %d faces, budget %d (more than 1%% off)" % (
-                r["model"], r["method"], r["budget"], r["faces"], r["target_faces"]))
-        for k in ("r2c_mean", "r2c_rms", "r2c_max", "c2r_mean", "c2r_rms", "c2r_max"):
-            if not (isinstance(r[k], float) and math.isfinite(r[k]) and r[k] >= 0):
-                problems.append("%s %s at %g: %s = %r" % (r["model"], r["method"], r["budget"],
-                                                         k, r[k]))
-    idx = {(r["model"], r["budget"], r["key"]): r for r in good}
-    for (model, budget, key), r in idx.items():
-        if key != "um":
-            continue
-        gh = idx.get((model, budget, "gh"))
-        if gh is None:
-            problems.append("%s at %g: no GH result to compare with" % (model, budget))
-        elif r["retention"] < gh["retention"]:
-            problems.append("%s at %g: UrbanMesh retention %.4f < GH's %.4f" % (
-                model, budget, r["retention"], gh["retention"]))
-    if not any(r["key"] == "um" for r in good):
-        problems.append("no UrbanMesh result")
-    return problems
-
-
 def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -779,6 +449,9 @@ def parse_args(argv):
     p.add_argument("--in-process", action="store_true",
                    help="decimate in this process (peak RSS via VmHWM reset) instead of "
                    "one subprocess per decimation")
+    p.add_argument("--reuse", action="store_true",
+                   help="reuse the input mesh and the decimated meshes (with their time and "
+                   "memory figures) found in --out/meshes from an earlier run; only measure")
     p.add_argument("--worker", help=argparse.SUPPRESS)
     p.add_argument("--render", help=argparse.SUPPRESS)
     return p.parse_args(argv)
@@ -790,6 +463,8 @@ def main(argv):
         print("RESULT " + json.dumps(run_worker(json.loads(args.worker))), flush=True)
         return 0
     if args.render:
+        from eval_render import render
+
         print("RESULT " + json.dumps(render(json.loads(args.render))), flush=True)
         return 0
     import urbanmesh  # noqa: F401  (fail early with a clear message)
