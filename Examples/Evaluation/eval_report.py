@@ -96,6 +96,35 @@ def assessment(rows):
     return lines
 
 
+def versus_lt(rows):
+    """One line per scan and budget: crease recall of LT and of our modes, and our mean distance,
+    IsFeature error and normal deviation as multiples of LT's (the issue 16 goals' terms)."""
+    good = ok_rows(rows)
+    idx = {(r["model"], r["budget"], r["key"]): r for r in good}
+    ours = [k for k in ("qem", "um", "um10") if any(r["key"] == k for r in good)]
+    head = ("| scan | budget | crease recall LT | " + " | ".join(
+        "crease recall %s" % METHODS[k][0] for k in ours) + " | " + " | ".join(
+        "%s mean / IsFeature error / normal dev. (x LT)" % METHODS[k][0] for k in ours) + " |")
+    out = [head, "|" + "---|" * (3 + 2 * len(ours))]
+    for model in list(dict.fromkeys(r["model"] for r in good)):
+        for budget in sorted({r["budget"] for r in good if r["model"] == model}, reverse=True):
+            lt = idx.get((model, budget, "cgal-lt"))
+            if not lt:
+                continue
+            cells = [model, "%g%%" % (100 * budget), _f(lt["crease_recall"], "%.3f")]
+            for k in ours:
+                r = idx.get((model, budget, k))
+                cells.append(_f(r["crease_recall"], "%.3f") if r else "-")
+            for k in ours:
+                r = idx.get((model, budget, k))
+                cells.append("%.2f / %.2f / %.2f" % (
+                    _ratio(r["r2c_mean"], lt["r2c_mean"]),
+                    _ratio(r["isfeature_err_mean"], lt["isfeature_err_mean"]),
+                    _ratio(r["normal_dev_mean"], lt["normal_dev_mean"])) if r else "-")
+            out.append("| " + " | ".join(cells) + " |")
+    return out if len(out) > 2 else ["(no LT results)"]
+
+
 def _f(v, fmt):
     return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt % v
 
@@ -159,6 +188,7 @@ def write_markdown(rows, infos, path, cgal, args):
                 for r in failed]
     if not cgal:
         out += ["", "CGAL peers skipped: cgal_decimate (Testing/Benchmarks) not found."]
+    out += ["", "## Against Lindstrom-Turk (CGAL)", ""] + versus_lt(rows)
     out += ["", "## Assessment (UrbanMesh = ADDITIVE penalty, PenaltyScale 1)", ""]
     out += assessment(rows) or ["(no UrbanMesh/GH pairs)"]
     out += ["", "Time: the decimation call only (VTK: Update(); CGAL: soup-to-mesh + simplify of "
