@@ -10,6 +10,7 @@
 #include "vtkPolyData.h"
 
 #include "umDecimate.h"
+#include "umDecimateTopology.h"
 
 #include <utility>
 
@@ -187,6 +188,27 @@ int vtkFeaturePreservingDecimate::RequestData(
   this->MeanVertexCost = result.meanVertexCost;
   this->NumberOfVirtualPairs = static_cast<vtkIdType>(result.virtualPairs);
   this->NumberOfVirtualCollapses = static_cast<vtkIdType>(result.virtualCollapses);
+  this->TargetNotReached = result.targetNotReached;
+  this->NumberOfComponentsAtStop = this->NumberOfClosedComponentsAtStop = 0;
+  this->NumberOfHandlesAtStop = this->TopologyFaceFloor = 0;
+  if (result.targetNotReached && this->MaximumError < 0)
+  {
+    // Say what kept the target out of reach: with the topology kept, every piece and handle
+    // costs faces (a closed piece at least 4, every handle at least 4 more).
+    const um::SurfaceTopology topo = um::surfaceTopology(result.mesh);
+    this->NumberOfComponentsAtStop = static_cast<vtkIdType>(topo.components);
+    this->NumberOfClosedComponentsAtStop = static_cast<vtkIdType>(topo.closedComponents);
+    this->NumberOfHandlesAtStop = static_cast<vtkIdType>(topo.genus);
+    this->TopologyFaceFloor = static_cast<vtkIdType>(topo.minimumFaces);
+    vtkWarningMacro("Face target not reached: stopped at "
+      << result.mesh.triangles.size() << " faces, no valid collapse left. The output has "
+      << topo.components << " connected pieces (" << topo.closedComponents
+      << " closed, the smallest " << topo.smallestComponentFaces << " faces) and "
+      << topo.genus << " handles, which PreserveTopology and PreventNonManifold keep; a surface "
+      << "with that topology needs about " << topo.minimumFaces
+      << " faces or more. Turn PreventNonManifold off to let handles close, or remove small "
+      << "pieces from the input.");
+  }
   return 1;
 }
 
@@ -220,4 +242,10 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MeanVertexCost: " << this->MeanVertexCost << "\n";
   os << indent << "NumberOfVirtualPairs: " << this->NumberOfVirtualPairs << "\n";
   os << indent << "NumberOfVirtualCollapses: " << this->NumberOfVirtualCollapses << "\n";
+  os << indent << "TargetNotReached: " << this->TargetNotReached << "\n";
+  os << indent << "NumberOfComponentsAtStop: " << this->NumberOfComponentsAtStop << "\n";
+  os << indent << "NumberOfClosedComponentsAtStop: " << this->NumberOfClosedComponentsAtStop
+     << "\n";
+  os << indent << "NumberOfHandlesAtStop: " << this->NumberOfHandlesAtStop << "\n";
+  os << indent << "TopologyFaceFloor: " << this->TopologyFaceFloor << "\n";
 }

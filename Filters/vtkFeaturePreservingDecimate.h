@@ -200,7 +200,8 @@ public:
   ///@{
   /**
    * Add constraint planes along boundary edges (weight BoundaryWeight) so that boundaries keep
-   * their shape. Default on, weight 1000.
+   * their shape. Default on, weight 1 (the plane's weight is BoundaryWeight times the squared
+   * edge length, about 2.3 times the weight of an equilateral face on that edge).
    */
   vtkSetMacro(BoundaryConstraints, bool);
   vtkGetMacro(BoundaryConstraints, bool);
@@ -252,6 +253,22 @@ public:
   vtkGetMacro(NumberOfVirtualCollapses, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * After an update: whether the face target was missed (no valid collapse left, or
+   * MaximumError), and then the output's topology that the safety checks keep (0 when the
+   * target was reached): its connected components, the closed ones, the handles (summed genus)
+   * and an estimate of the fewest faces a surface with that topology can have (um::surfaceTopology).
+   * A target below that estimate needs PreventNonManifold off (handles may then close) or
+   * fewer pieces in the input; a warning says so.
+   */
+  vtkGetMacro(TargetNotReached, bool);
+  vtkGetMacro(NumberOfComponentsAtStop, vtkIdType);
+  vtkGetMacro(NumberOfClosedComponentsAtStop, vtkIdType);
+  vtkGetMacro(NumberOfHandlesAtStop, vtkIdType);
+  vtkGetMacro(TopologyFaceFloor, vtkIdType);
+  ///@}
+
 protected:
   vtkFeaturePreservingDecimate();
   ~vtkFeaturePreservingDecimate() override;
@@ -274,7 +291,7 @@ protected:
   double MinimumTriangleQuality = 0.05;
   int MaximumValence = 64;
   bool BoundaryConstraints = true;
-  double BoundaryWeight = 1000.0;
+  double BoundaryWeight = 1.0;
   bool LockBoundary = false;
   bool PreserveTopology = true;
   int NumberOfThreads = 0;
@@ -283,6 +300,11 @@ protected:
   double MeanVertexCost = 0.0;
   vtkIdType NumberOfVirtualPairs = 0;
   vtkIdType NumberOfVirtualCollapses = 0;
+  bool TargetNotReached = false;
+  vtkIdType NumberOfComponentsAtStop = 0;
+  vtkIdType NumberOfClosedComponentsAtStop = 0;
+  vtkIdType NumberOfHandlesAtStop = 0;
+  vtkIdType TopologyFaceFloor = 0;
 
 private:
   vtkFeaturePreservingDecimate(const vtkFeaturePreservingDecimate&) = delete;

@@ -230,9 +230,9 @@
         <BooleanDomain name="bool"/>
         <Documentation>Add constraint planes along boundary edges so that boundaries keep their shape.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="BoundaryWeight" label="Boundary Weight" command="SetBoundaryWeight" number_of_elements="1" default_values="1000" panel_visibility="advanced">
+      <DoubleVectorProperty name="BoundaryWeight" label="Boundary Weight" command="SetBoundaryWeight" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Weight of the boundary constraint planes.</Documentation>
+        <Documentation>Weight of the boundary constraint planes, times the squared edge length (1: about 2.3 times an equilateral face on the edge). Higher keeps ragged boundaries in place at the cost of the interior.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="LockBoundary" label="Lock Boundary" command="SetLockBoundary" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -1,11 +1,13 @@
 add_library(um_decimate STATIC
   umDecimate.cxx umDecimateSetup.cxx umDecimateBoundary.cxx umDecimateVirtual.cxx
   umDecimateInitialCosts.cxx umDecimateLegality.cxx umDecimateCollapse.cxx umDecimateCompact.cxx
+  umDecimateTopology.cxx umDecimateTopology.h
   umDecimate.h umDecimator.h umDecimateRecords.h umDecimateQuadric.h umDecimateCost.h)
 target_include_directories(um_decimate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_decimate PUBLIC um_common)
 
-um_add_gtest(um_decimate_tests SOURCES Testing/TestDecimate.cxx LIBS um_decimate)
+um_add_gtest(um_decimate_tests SOURCES Testing/TestDecimate.cxx Testing/TestDecimateTopology.cxx
+  LIBS um_decimate)
 
 # Benchmark (not a test): um_decimate_bench [mesh.ply] [fraction ...]
 add_executable(um_decimate_bench Testing/DecimateBench.cxx)

@@ -110,9 +110,12 @@ struct DecimateOptions
   int maxValence = 64;
   /// Add, for every boundary edge, the quadric of the plane through the edge perpendicular to
   /// its face, weighted by boundaryWeight times the squared edge length (an area, like the face
-  /// weights), so boundaries stay in place.
+  /// weights; 1 is about 2.3 times an equilateral face on the edge), so boundaries stay in place
+  /// without making every boundary vertex too dear to move: with 1000 the trimmed boundaries of
+  /// airborne meshes kept their faces and the interior paid for the whole reduction (see
+  /// Documentation/FeaturePreservingDecimate.md, "Boundary weight").
   bool boundaryConstraints = true;
-  double boundaryWeight = 1000;
+  double boundaryWeight = 1;
   /// true: boundary vertices of the input are locked.
   bool lockBoundary = false;
   /// true: a mesh component never degenerates. Rejects a collapse (a,b) when the merged vertex
