@@ -272,6 +272,25 @@ int vtkFeaturePreservingDecimate::RequestData(
   options.featureEdgeWeight = this->FeatureEdgeWeight;
   options.lockLineEnds = this->LockLineEnds;
   options.progress = vtkUrbanMeshConvert::Progress(this);
+  this->NumberOfDroppedComponents = 0;
+  if (this->MinimumComponentFaces > 1)
+  {
+    const std::size_t before = mesh.triangles.size();
+    this->NumberOfDroppedComponents = static_cast<vtkIdType>(
+      um::dropSmallComponents(mesh, static_cast<std::size_t>(this->MinimumComponentFaces)));
+    if (mesh.triangles.empty())
+    {
+      vtkErrorMacro("Every piece of the input has fewer than " << this->MinimumComponentFaces
+                                                               << " faces (MinimumComponentFaces).");
+      return 0;
+    }
+    if (this->NumberOfDroppedComponents > 0 && options.targetFaces < 0)
+    {
+      // The budget stays a share of the whole input, not of what is left.
+      options.targetFaces = static_cast<std::int64_t>(
+        std::ceil(static_cast<double>(before) * (1.0 - this->TargetReduction)));
+    }
+  }
 
   um::DecimateResult result;
   try
@@ -378,6 +397,8 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MeanVertexCost: " << this->MeanVertexCost << "\n";
   os << indent << "NumberOfVirtualPairs: " << this->NumberOfVirtualPairs << "\n";
   os << indent << "NumberOfVirtualCollapses: " << this->NumberOfVirtualCollapses << "\n";
+  os << indent << "MinimumComponentFaces: " << this->MinimumComponentFaces << "\n";
+  os << indent << "NumberOfDroppedComponents: " << this->NumberOfDroppedComponents << "\n";
   os << indent << "TargetNotReached: " << this->TargetNotReached << "\n";
   os << indent << "NumberOfComponentsAtStop: " << this->NumberOfComponentsAtStop << "\n";
   os << indent << "NumberOfClosedComponentsAtStop: " << this->NumberOfClosedComponentsAtStop

@@ -285,6 +285,18 @@ public:
 
   ///@{
   /**
+   * Remove, before decimating, every connected piece of the input with fewer faces than this
+   * (0, default: off). With PreserveTopology a closed piece keeps at least 4 faces, so many small
+   * blobs (vegetation on Poisson surfaces) take a share of a small budget. A TargetReduction
+   * stays relative to the whole input. NumberOfDroppedComponents says how many were removed.
+   */
+  vtkSetClampMacro(MinimumComponentFaces, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MinimumComponentFaces, vtkIdType);
+  vtkGetMacro(NumberOfDroppedComponents, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Threads used; 0 (default) uses every core. Results do not depend on it.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
@@ -370,6 +382,8 @@ protected:
   vtkIdType NumberOfVirtualPairs = 0;
   vtkIdType NumberOfVirtualCollapses = 0;
   bool TargetNotReached = false;
+  vtkIdType MinimumComponentFaces = 0;
+  vtkIdType NumberOfDroppedComponents = 0;
   vtkIdType NumberOfComponentsAtStop = 0;
   vtkIdType NumberOfClosedComponentsAtStop = 0;
   vtkIdType NumberOfHandlesAtStop = 0;

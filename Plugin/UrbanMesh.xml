@@ -257,6 +257,9 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Weight of the boundary constraint planes, times the squared edge length (1: about 2.3 times an equilateral face on the edge). Higher keeps ragged boundaries in place at the cost of the interior.</Documentation>
       </DoubleVectorProperty>
+      <IdTypeVectorProperty name="MinimumComponentFaces" label="Minimum Component Faces" command="SetMinimumComponentFaces" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <Documentation>Remove every connected piece of the input with fewer faces than this before decimating (0: off). Small closed pieces keep at least 4 faces each and take a share of small budgets.</Documentation>
+      </IdTypeVectorProperty>
       <IntVectorProperty name="LockBoundary" label="Lock Boundary" command="SetLockBoundary" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Never move nor remove boundary vertices.</Documentation>

@@ -47,6 +47,11 @@ std::size_t minimumFaces(std::int64_t chi, std::int64_t b)
   const std::int64_t closed = std::max<std::int64_t>(4, 2 * (static_cast<std::int64_t>(vMin) - chi - b));
   return static_cast<std::size_t>(std::max<std::int64_t>(std::max<std::int64_t>(b, 1), closed - 3 * b));
 }
+bool validIndices(const TriangleMesh& mesh, const Tri& f)
+{
+  const auto n = static_cast<std::int64_t>(mesh.points.size());
+  return f[0] >= 0 && f[1] >= 0 && f[2] >= 0 && f[0] < n && f[1] < n && f[2] < n;
+}
 } // namespace
 
 SurfaceTopology surfaceTopology(const TriangleMesh& mesh)
@@ -57,7 +62,7 @@ SurfaceTopology surfaceTopology(const TriangleMesh& mesh)
   tris.reserve(mesh.triangles.size());
   for (const Tri& f : mesh.triangles)
   {
-    if (f[0] != f[1] && f[1] != f[2] && f[2] != f[0])
+    if (f[0] != f[1] && f[1] != f[2] && f[2] != f[0] && validIndices(mesh, f))
     {
       tris.push_back(f);
     }
@@ -140,5 +145,50 @@ SurfaceTopology surfaceTopology(const TriangleMesh& mesh)
     t.minimumFaces += minimumFaces(chi, cb[v]);
   }
   return t;
+}
+
+std::size_t dropSmallComponents(TriangleMesh& mesh, std::size_t minFaces)
+{
+  if (minFaces <= 1 || mesh.triangles.empty())
+  {
+    return 0;
+  }
+  for (const Tri& f : mesh.triangles)
+  {
+    if (!validIndices(mesh, f))
+    {
+      return 0; // left to decimate() to report
+    }
+  }
+  UnionFind comp(mesh.points.size());
+  for (const Tri& f : mesh.triangles)
+  {
+    comp.join(f[0], f[1]);
+    comp.join(f[0], f[2]);
+  }
+  std::vector<std::size_t> faces(mesh.points.size(), 0);
+  for (const Tri& f : mesh.triangles)
+  {
+    ++faces[comp.find(f[0])];
+  }
+  std::size_t dropped = 0;
+  for (std::size_t v = 0; v < faces.size(); ++v)
+  {
+    dropped += faces[v] > 0 && faces[v] < minFaces;
+  }
+  if (dropped == 0)
+  {
+    return 0;
+  }
+  std::size_t n = 0;
+  for (const Tri& f : mesh.triangles)
+  {
+    if (faces[comp.find(f[0])] >= minFaces)
+    {
+      mesh.triangles[n++] = f;
+    }
+  }
+  mesh.triangles.resize(n);
+  return dropped;
 }
 } // namespace um

@@ -40,9 +40,23 @@ struct SurfaceTopology
 /// max(b, 1) (1 for a disk). Not always reachable by edge collapses; loops of more edges can make
 /// the true floor lower.
 ///
-/// @param mesh triangle mesh, need not be manifold
+/// @param mesh triangle mesh, need not be manifold (faces with an out-of-range index are ignored)
 /// @return the counts; all zero for a mesh without faces
 /// \bug Genus is only meaningful on edge-manifold, orientable components; boundary loops that
 ///      touch at a vertex count as one loop.
 SurfaceTopology surfaceTopology(const TriangleMesh& mesh);
+} // namespace um
+
+namespace um
+{
+/// Removes from `mesh` the triangles of every connected component (joined through shared
+/// vertices) with fewer than `minFaces` faces; points are kept (decimate() drops unreferenced
+/// points, and the point indices stay those of the input). For inputs whose small closed pieces
+/// (tetrahedron-like blobs of a Poisson surface around vegetation) would each keep at least 4
+/// faces of a small budget. Faces with a repeated index count as faces of their component.
+///
+/// @param mesh     triangle mesh, modified in place (triangle order kept)
+/// @param minFaces components with fewer faces are removed; 0 or 1 removes nothing
+/// @return the number of components removed (0, mesh unchanged, when an index is out of range)
+std::size_t dropSmallComponents(TriangleMesh& mesh, std::size_t minFaces);
 } // namespace um

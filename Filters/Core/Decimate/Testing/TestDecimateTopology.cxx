@@ -202,3 +202,41 @@ TEST(DecimateTopology, DefaultBoundaryWeightLetsJaggedRimsShrink)
   EXPECT_EQ(t.components, 1u);
   EXPECT_EQ(umtest::edgeStats(soft.mesh).nonManifold, 0u);
 }
+
+// Small closed pieces each keep 4 faces when the topology is kept; removing them first leaves
+// the budget to the main piece. The points (and so the indices) stay.
+TEST(DecimateTopology, DropSmallComponentsFreesTheBudget)
+{
+  um::TriangleMesh m;
+  append(m, umtest::icosphere(3), { 0, 0, 0 }); // 1280 faces
+  for (int i = 0; i < 10; ++i)
+  {
+    append(m, umtest::icosphere(1), { 5.0 + 3 * i, 0, 0 }); // 80 faces each
+  }
+  append(m, grid(2), { 0, 5, 0 }); // 8 faces, a disk
+  const std::size_t points = m.points.size();
+  um::TriangleMesh kept = m;
+  EXPECT_EQ(um::dropSmallComponents(kept, 0), 0u);
+  EXPECT_EQ(um::dropSmallComponents(kept, 8), 0u); // the grid has exactly 8
+  EXPECT_EQ(kept.triangles.size(), m.triangles.size());
+  EXPECT_EQ(um::dropSmallComponents(kept, 81), 11u);
+  EXPECT_EQ(kept.triangles.size(), 1280u);
+  EXPECT_EQ(kept.points.size(), points);
+  EXPECT_EQ(um::surfaceTopology(kept).components, 1u);
+  um::TriangleMesh bad = m;
+  bad.triangles.push_back({ 0, 1, static_cast<std::int32_t>(points) });
+  EXPECT_EQ(um::dropSmallComponents(bad, 81), 0u); // out-of-range index: left to decimate()
+  EXPECT_EQ(bad.triangles.size(), m.triangles.size() + 1);
+
+  // 40 faces: with the small pieces kept the 10 small spheres need 40 at least, the main one 4
+  // and the disk 1 (45); without them the main sphere gets all 40.
+  um::DecimateOptions opt;
+  opt.targetFaces = 40;
+  const um::DecimateResult all = um::decimate(m, opt);
+  EXPECT_TRUE(all.targetNotReached);
+  const um::DecimateResult main = um::decimate(kept, opt);
+  EXPECT_FALSE(main.targetNotReached);
+  EXPECT_LE(main.mesh.triangles.size(), 40u);
+  EXPECT_GE(main.mesh.triangles.size(), 39u);
+  EXPECT_EQ(um::surfaceTopology(main.mesh).components, 1u);
+}
