@@ -11,6 +11,7 @@
 #include "vtkPolyData.h"
 
 #include "umDecimate.h"
+#include "umDecimateTopology.h"
 
 #include <algorithm>
 #include <array>
@@ -271,6 +272,25 @@ int vtkFeaturePreservingDecimate::RequestData(
   options.featureEdgeWeight = this->FeatureEdgeWeight;
   options.lockLineEnds = this->LockLineEnds;
   options.progress = vtkUrbanMeshConvert::Progress(this);
+  this->NumberOfDroppedComponents = 0;
+  if (this->MinimumComponentFaces > 1)
+  {
+    const std::size_t before = mesh.triangles.size();
+    this->NumberOfDroppedComponents = static_cast<vtkIdType>(
+      um::dropSmallComponents(mesh, static_cast<std::size_t>(this->MinimumComponentFaces)));
+    if (mesh.triangles.empty())
+    {
+      vtkErrorMacro("Every piece of the input has fewer than " << this->MinimumComponentFaces
+                                                               << " faces (MinimumComponentFaces).");
+      return 0;
+    }
+    if (this->NumberOfDroppedComponents > 0 && options.targetFaces < 0)
+    {
+      // The budget stays a share of the whole input, not of what is left.
+      options.targetFaces = static_cast<std::int64_t>(
+        std::ceil(static_cast<double>(before) * (1.0 - this->TargetReduction)));
+    }
+  }
 
   um::DecimateResult result;
   try
@@ -317,6 +337,27 @@ int vtkFeaturePreservingDecimate::RequestData(
   this->NumberOfVirtualCollapses = static_cast<vtkIdType>(result.virtualCollapses);
   this->NumberOfFeatureEdges = static_cast<vtkIdType>(result.lineEdges);
   this->NumberOfLineCorners = static_cast<vtkIdType>(result.lineCorners);
+  this->TargetNotReached = result.targetNotReached;
+  this->NumberOfComponentsAtStop = this->NumberOfClosedComponentsAtStop = 0;
+  this->NumberOfHandlesAtStop = this->TopologyFaceFloor = 0;
+  if (result.targetNotReached && this->MaximumError < 0)
+  {
+    // Say what kept the target out of reach: with the topology kept, every piece and handle
+    // costs faces (a closed piece at least 4, every handle at least 4 more).
+    const um::SurfaceTopology topo = um::surfaceTopology(result.mesh);
+    this->NumberOfComponentsAtStop = static_cast<vtkIdType>(topo.components);
+    this->NumberOfClosedComponentsAtStop = static_cast<vtkIdType>(topo.closedComponents);
+    this->NumberOfHandlesAtStop = static_cast<vtkIdType>(topo.genus);
+    this->TopologyFaceFloor = static_cast<vtkIdType>(topo.minimumFaces);
+    vtkWarningMacro("Face target not reached: stopped at "
+      << result.mesh.triangles.size() << " faces, no valid collapse left. The output has "
+      << topo.components << " connected pieces (" << topo.closedComponents
+      << " closed, the smallest " << topo.smallestComponentFaces << " faces) and "
+      << topo.genus << " handles, which PreserveTopology and PreventNonManifold keep; a surface "
+      << "with that topology needs about " << topo.minimumFaces
+      << " faces or more. Turn PreventNonManifold off to let handles close, or remove small "
+      << "pieces from the input.");
+  }
   return 1;
 }
 
@@ -356,4 +397,12 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MeanVertexCost: " << this->MeanVertexCost << "\n";
   os << indent << "NumberOfVirtualPairs: " << this->NumberOfVirtualPairs << "\n";
   os << indent << "NumberOfVirtualCollapses: " << this->NumberOfVirtualCollapses << "\n";
+  os << indent << "MinimumComponentFaces: " << this->MinimumComponentFaces << "\n";
+  os << indent << "NumberOfDroppedComponents: " << this->NumberOfDroppedComponents << "\n";
+  os << indent << "TargetNotReached: " << this->TargetNotReached << "\n";
+  os << indent << "NumberOfComponentsAtStop: " << this->NumberOfComponentsAtStop << "\n";
+  os << indent << "NumberOfClosedComponentsAtStop: " << this->NumberOfClosedComponentsAtStop
+     << "\n";
+  os << indent << "NumberOfHandlesAtStop: " << this->NumberOfHandlesAtStop << "\n";
+  os << indent << "TopologyFaceFloor: " << this->TopologyFaceFloor << "\n";
 }

@@ -255,7 +255,8 @@ public:
   ///@{
   /**
    * Add constraint planes along boundary edges (weight BoundaryWeight) so that boundaries keep
-   * their shape. Default on, weight 1000.
+   * their shape. Default on, weight 1 (the plane's weight is BoundaryWeight times the squared
+   * edge length, about 2.3 times the weight of an equilateral face on that edge).
    */
   vtkSetMacro(BoundaryConstraints, bool);
   vtkGetMacro(BoundaryConstraints, bool);
@@ -284,6 +285,18 @@ public:
 
   ///@{
   /**
+   * Remove, before decimating, every connected piece of the input with fewer faces than this
+   * (0, default: off). With PreserveTopology a closed piece keeps at least 4 faces, so many small
+   * blobs (vegetation on Poisson surfaces) take a share of a small budget. A TargetReduction
+   * stays relative to the whole input. NumberOfDroppedComponents says how many were removed.
+   */
+  vtkSetClampMacro(MinimumComponentFaces, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MinimumComponentFaces, vtkIdType);
+  vtkGetMacro(NumberOfDroppedComponents, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Threads used; 0 (default) uses every core. Results do not depend on it.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
@@ -305,6 +318,22 @@ public:
    */
   vtkGetMacro(NumberOfVirtualPairs, vtkIdType);
   vtkGetMacro(NumberOfVirtualCollapses, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * After an update: whether the face target was missed (no valid collapse left, or
+   * MaximumError), and then the output's topology that the safety checks keep (0 when the
+   * target was reached): its connected components, the closed ones, the handles (summed genus)
+   * and an estimate of the fewest faces a surface with that topology can have (um::surfaceTopology).
+   * A target below that estimate needs PreventNonManifold off (handles may then close) or
+   * fewer pieces in the input; a warning says so.
+   */
+  vtkGetMacro(TargetNotReached, bool);
+  vtkGetMacro(NumberOfComponentsAtStop, vtkIdType);
+  vtkGetMacro(NumberOfClosedComponentsAtStop, vtkIdType);
+  vtkGetMacro(NumberOfHandlesAtStop, vtkIdType);
+  vtkGetMacro(TopologyFaceFloor, vtkIdType);
   ///@}
 
   ///@{
@@ -339,7 +368,7 @@ protected:
   double MinimumTriangleQuality = 0.05;
   int MaximumValence = 64;
   bool BoundaryConstraints = true;
-  double BoundaryWeight = 1000.0;
+  double BoundaryWeight = 1.0;
   bool LockBoundary = false;
   bool PreserveTopology = true;
   int NumberOfThreads = 0;
@@ -352,6 +381,13 @@ protected:
   double MeanVertexCost = 0.0;
   vtkIdType NumberOfVirtualPairs = 0;
   vtkIdType NumberOfVirtualCollapses = 0;
+  bool TargetNotReached = false;
+  vtkIdType MinimumComponentFaces = 0;
+  vtkIdType NumberOfDroppedComponents = 0;
+  vtkIdType NumberOfComponentsAtStop = 0;
+  vtkIdType NumberOfClosedComponentsAtStop = 0;
+  vtkIdType NumberOfHandlesAtStop = 0;
+  vtkIdType TopologyFaceFloor = 0;
   vtkIdType NumberOfFeatureEdges = 0;
   vtkIdType NumberOfLineCorners = 0;
 
