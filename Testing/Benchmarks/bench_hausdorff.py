@@ -175,6 +175,8 @@ def run_um(ref, cmp_, direction, repeats, threads):
         f.SetNumberOfFaceSamples(0)
         f.SetFaceSampleDensity(0.0)
         f.SetNumberOfThreads(threads)
+        # Distances only: the VTK peer computes no feature measures (they are timed apart).
+        f.ComputeFeatureMeasuresOff()
         t = time.perf_counter()
         f.Update()
         dt = time.perf_counter() - t

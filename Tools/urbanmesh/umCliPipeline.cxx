@@ -220,7 +220,8 @@ int commandPipeline(int argc, char** argv, int first)
   }
 
   vtkSmartPointer<vtkPolyData> distances;
-  const CompareStats stats = runCompare(mesh, decimated, o, r, &distances);
+  // The marked mesh is the reconstruction plus IsFeature: the feature measures can use it.
+  const CompareStats stats = runCompare(marked, decimated, o, r, &distances);
   records.push_back(r);
 
   save(decimated, out, "decimated mesh");

@@ -27,7 +27,9 @@ void addCompareOptions(Options& o)
      "sample the reference (ref), the compared mesh (cmp) or both")
     .add("face-samples", "N", "0", "extra area-uniform samples per sampled mesh (0: vertices only)")
     .add("face-density", "X", "0", "when --face-samples is 0: samples per square input unit")
-    .add("seed", "N", "1", "seed of the face samples");
+    .add("seed", "N", "1", "seed of the face samples")
+    .flag("no-features",
+      "skip the feature measures (crease recall, feature-vertex error, normal deviation)");
 }
 
 void configureCompare(vtkHausdorffCompare* f, const Options& o)
@@ -39,6 +41,7 @@ void configureCompare(vtkHausdorffCompare* f, const Options& o)
   f->SetNumberOfFaceSamples(o.integer64("face-samples", 0, VTK_ID_MAX));
   f->SetFaceSampleDensity(o.number("face-density", 0.0, 1e300));
   f->SetSeed(o.integer("seed", 0, VTK_INT_MAX));
+  f->SetComputeFeatureMeasures(!o.isSet("no-features"));
   f->SetNumberOfThreads(threads(o));
 }
 
@@ -84,6 +87,23 @@ CompareStats runCompare(vtkPolyData* reference, vtkPolyData* compared, const Opt
   column("ReferenceFaces", s.referenceFaces);
   column("ComparedFaces", s.comparedFaces);
   column("CompressionRatio", s.compression);
+  s.features = column("FeatureSpacing", s.featureSpacing);
+  column("CreaseRecall", s.creaseRecall);
+  column("CreaseRecallWide", s.creaseRecallWide);
+  column("CreaseSamples", s.creaseSamples);
+  column("BoundaryRecall", s.boundaryRecall);
+  column("BoundarySamples", s.boundarySamples);
+  column("FeatureRecall", s.featureRecall);
+  column("FeatureVertices", s.featureVertices);
+  column("FeatureErrorMean", s.featureErrorMean);
+  column("FeatureErrorP95", s.featureErrorP95);
+  column("FeatureErrorMax", s.featureErrorMax);
+  column("CreaseVertexErrorMean", s.creaseVertexErrorMean);
+  column("CreaseVertexErrorP95", s.creaseVertexErrorP95);
+  column("CreaseVertexErrorMax", s.creaseVertexErrorMax);
+  column("CreaseVertices", s.creaseVertices);
+  column("NormalDeviationMean", s.normalDeviationMean);
+  column("NormalDeviationP95", s.normalDeviationP95);
   record = meter.stop("Hausdorff " + fmt(s.hausdorff));
   if (withDistances)
   {
@@ -123,6 +143,41 @@ std::string formatCompare(const CompareStats& s)
     row("compared -> reference", s.cmpToRefSamples, s.cmpToRefMean, s.cmpToRefRms, s.cmpToRefMax);
   }
   os << "Hausdorff distance: " << fmt(s.hausdorff) << " (" << pct(s.hausdorff) << " of diagonal)\n";
+  if (s.features)
+  {
+    // NaN (nothing to measure, e.g. no IsFeature array) prints as "nan": said, not hidden.
+    auto count = [](double n) { return thousands(static_cast<long long>(n)); };
+    os << "features (s = " << fmt(s.featureSpacing) << ", the reference's mean edge length unless"
+       << " given):\n";
+    os << "  crease recall      " << fmt(s.creaseRecall, 3) << " of " << count(s.creaseSamples)
+       << " crest samples within 0.25 s (" << fmt(s.creaseRecallWide, 3) << " within 0.5 s)\n";
+    auto recall = [&](const char* name, double value, double n, const char* what,
+                    const char* none) {
+      os << name;
+      if (n > 0)
+      {
+        os << fmt(value, 3) << " of " << count(n) << " " << what << "\n";
+      }
+      else
+      {
+        os << none << "\n";
+      }
+    };
+    recall("  boundary recall    ", s.boundaryRecall, s.boundarySamples, "samples",
+      "(the reference has no boundary)");
+    recall("  IsFeature recall   ", s.featureRecall, s.featureVertices, "vertices",
+      "(no IsFeature vertices in the reference)");
+    if (s.featureVertices > 0)
+    {
+      os << "  IsFeature error    mean " << fmt(s.featureErrorMean) << "  p95 "
+       << fmt(s.featureErrorP95) << "  max " << fmt(s.featureErrorMax) << "\n";
+    }
+    os << "  crest-vertex error mean " << fmt(s.creaseVertexErrorMean) << "  p95 "
+       << fmt(s.creaseVertexErrorP95) << "  max " << fmt(s.creaseVertexErrorMax) << " ("
+       << count(s.creaseVertices) << " vertices)\n";
+    os << "  normal deviation   mean " << fmt(s.normalDeviationMean, 3) << " deg  p95 "
+       << fmt(s.normalDeviationP95, 3) << " deg\n";
+  }
   return os.str();
 }
 } // namespace umCli

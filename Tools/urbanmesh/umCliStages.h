@@ -42,6 +42,13 @@ struct CompareStats
   double refToCmpSamples = 0, refToCmpMean = 0, refToCmpRms = 0, refToCmpMax = 0;
   double cmpToRefSamples = 0, cmpToRefMean = 0, cmpToRefRms = 0, cmpToRefMax = 0;
   double hausdorff = 0, diagonal = 0, referenceFaces = 0, comparedFaces = 0, compression = 0;
+  // Feature measures (absent with --no-features).
+  bool features = false;
+  double featureSpacing = 0, creaseRecall = 0, creaseRecallWide = 0, creaseSamples = 0;
+  double boundaryRecall = 0, boundarySamples = 0, featureRecall = 0, featureVertices = 0;
+  double featureErrorMean = 0, featureErrorP95 = 0, featureErrorMax = 0;
+  double creaseVertexErrorMean = 0, creaseVertexErrorP95 = 0, creaseVertexErrorMax = 0;
+  double creaseVertices = 0, normalDeviationMean = 0, normalDeviationP95 = 0;
 };
 
 /// Runs the comparison; `withDistances` gets the sampled surface with its `Distance` array
