@@ -15,7 +15,8 @@ namespace umCli
 {
 namespace
 {
-const std::vector<std::string> penalties = { "none", "additive", "multiplicative", "lock" };
+// Indexed by vtkFeaturePreservingDecimate::PenaltyType (NONE ... LINES).
+const std::vector<std::string> penalties = { "none", "additive", "multiplicative", "lock", "lines" };
 
 /// The face budget. --target is VTK's TargetReduction, the fraction removed, while the word
 /// reads as what is kept (--target 0.05 kept 95%): it still works, for old scripts, with a
@@ -80,8 +81,10 @@ void addDecimateOptions(Options& o)
     .add("target", "F", "",
       "deprecated name of --reduction (it reads backwards: --target 0.05 keeps 95%); warns")
     .add("max-error", "E", "", "also stop when the cheapest collapse costs more than E (a quadric error: squared input units)")
-    .add("penalty", "none|additive|multiplicative|lock", penalties[d->GetFeaturePenalty()],
-      "protection of feature vertices (none when the input has no feature array and this is not given)")
+    .add("penalty", "none|additive|multiplicative|lock|lines", penalties[d->GetFeaturePenalty()],
+      "protection of feature vertices (none when the input has no feature array and this is not "
+      "given); lines: crease edges between feature vertices become constraints, their vertices "
+      "slide along the crease, line ends stay")
     .add("penalty-scale", "X", fmt(d->GetPenaltyScale()), "additive: added cost of moving a feature vertex, in mean vertex costs")
     .add("feature-weight", "X", fmt(d->GetFeatureWeight()), "multiplicative: factor (>= 1) on a feature vertex's cost")
     .add("feature-array", "NAME", "IsFeature", "point array marking features (non-zero)")
