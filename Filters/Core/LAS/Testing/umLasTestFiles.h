@@ -1,0 +1,177 @@
+// Test helpers: a synthetic cloud with every attribute, and LAS files built byte by byte from
+// the specification's offsets (independently of umLasWriter), for every version and format.
+#pragma once
+
+#include "umLas.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace umLasTest
+{
+inline std::string tempPath(const std::string& name)
+{
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir && *dir ? dir : "/tmp") + "/um_las_test_" + name;
+}
+
+/// A cloud of `n` points on a 1 mm grid around (85000, 446000, 0) (RD New-like), attributes
+/// varied per point; classes 2 (ground) and 6 (building) alternate with others.
+inline um::las::PointCloud syntheticCloud(std::size_t n, bool gps, bool rgb, bool extended)
+{
+  um::las::PointCloud pc;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    pc.xyz.push_back(85000.0 + 0.001 * double((i * 7919) % 100000));
+    pc.xyz.push_back(446000.0 + 0.001 * double((i * 104729) % 100000));
+    pc.xyz.push_back(-5.0 + 0.001 * double((i * 31) % 40000));
+    const int classes[] = { 2, 6, 1, 6, 9, 2, 6, 17 };
+    int c = classes[i % 8];
+    if (extended && i % 11 == 0)
+    {
+      c = 64 + int(i % 100); // needs the 8-bit class of formats 6-10
+    }
+    pc.classification.push_back(std::uint8_t(c));
+    pc.intensity.push_back(std::uint16_t((i * 37) % 65536));
+    const int maxRet = extended ? 15 : 7;
+    const int nr = 1 + int(i % maxRet);
+    pc.numberOfReturns.push_back(std::uint8_t(nr));
+    pc.returnNumber.push_back(std::uint8_t(1 + int(i % nr)));
+    if (gps)
+    {
+      pc.gpsTime.push_back(1.0e8 + 0.000001 * double(i * 12345));
+    }
+    if (rgb)
+    {
+      pc.rgb.push_back(std::uint16_t((i * 3) % 65536));
+      pc.rgb.push_back(std::uint16_t((i * 5 + 1) % 65536));
+      pc.rgb.push_back(std::uint16_t((i * 7 + 2) % 65536));
+    }
+  }
+  return pc;
+}
+
+template <typename T>
+inline void put(std::vector<unsigned char>& b, std::size_t at, T v)
+{
+  if (b.size() < at + sizeof(T))
+  {
+    b.resize(at + sizeof(T), 0);
+  }
+  std::memcpy(b.data() + at, &v, sizeof(T));
+}
+
+/// The byte image of a LAS 1.`minor` file, point format `format`, records of `recordLength`
+/// (>= the format's size; the rest is extra bytes, filled with 0xAB), scale 0.01, offset
+/// (1000, 2000, 300). Point i: X=i*3, Y=-i, Z=i*2, intensity 100+i, class (i*5)%32 (or %256
+/// for 6-10), return 1 + i%2 of 2, GPS 1000+i/4, RGB (i, 2i, 3i). A GeoTIFF keys VLR names
+/// EPSG:28992+5709.
+inline std::vector<unsigned char> rawLas(int minor, int format, int recordLength, std::uint32_t n)
+{
+  const int headerSize = minor >= 4 ? 375 : minor == 3 ? 235 : 227;
+  std::vector<unsigned char> b(headerSize, 0);
+  std::memcpy(b.data(), "LASF", 4);
+  b[24] = 1;
+  b[25] = std::uint8_t(minor);
+  put<std::uint16_t>(b, 94, std::uint16_t(headerSize));
+  // VLR: GeoKeyDirectory with 3 keys
+  std::vector<std::uint16_t> keys = { 1, 1, 0, 3, 1024, 0, 1, 1, 3072, 0, 1, 28992, 4096, 0, 1,
+    5709 };
+  std::vector<unsigned char> vlr(54, 0);
+  std::memcpy(vlr.data() + 2, "LASF_Projection", 15);
+  put<std::uint16_t>(vlr, 18, 34735);
+  put<std::uint16_t>(vlr, 20, std::uint16_t(2 * keys.size()));
+  for (std::uint16_t k : keys)
+  {
+    put<std::uint16_t>(vlr, vlr.size(), k);
+  }
+  b.insert(b.end(), vlr.begin(), vlr.end());
+  const std::uint32_t offsetToPoints = std::uint32_t(b.size());
+  put<std::uint32_t>(b, 96, offsetToPoints);
+  put<std::uint32_t>(b, 100, 1);
+  b[104] = std::uint8_t(format);
+  put<std::uint16_t>(b, 105, std::uint16_t(recordLength));
+  const bool extended = format >= 6;
+  put<std::uint32_t>(b, 107, extended ? 0u : n);
+  const double scale = 0.01, off[3] = { 1000, 2000, 300 };
+  for (int a = 0; a < 3; ++a)
+  {
+    put<double>(b, 131 + 8 * a, scale);
+    put<double>(b, 155 + 8 * a, off[a]);
+  }
+  put<double>(b, 179, off[0] + 0.03 * n); // max x
+  put<double>(b, 187, off[0]);            // min x
+  put<double>(b, 195, off[1]);
+  put<double>(b, 203, off[1] - 0.01 * n);
+  put<double>(b, 211, off[2] + 0.02 * n);
+  put<double>(b, 219, off[2]);
+  if (minor >= 4)
+  {
+    put<std::uint64_t>(b, 247, n);
+  }
+  const bool gps = format == 1 || format >= 3;
+  const bool rgb = format == 2 || format == 3 || format == 5 || format == 7 || format == 8 ||
+    format == 10;
+  for (std::uint32_t i = 0; i < n; ++i)
+  {
+    std::vector<unsigned char> r(recordLength, 0xAB);
+    put<std::int32_t>(r, 0, std::int32_t(i * 3));
+    put<std::int32_t>(r, 4, -std::int32_t(i));
+    put<std::int32_t>(r, 8, std::int32_t(i * 2));
+    put<std::uint16_t>(r, 12, std::uint16_t(100 + i));
+    const int rn = 1 + int(i % 2), nr = 2;
+    if (extended)
+    {
+      r[14] = std::uint8_t(rn | (nr << 4));
+      r[15] = 0;
+      r[16] = std::uint8_t((i * 5) % 256);
+      r[17] = 0;
+      put<std::int16_t>(r, 18, 0);
+      put<std::uint16_t>(r, 20, 0);
+      put<double>(r, 22, 1000.0 + i / 4.0);
+      if (rgb)
+      {
+        put<std::uint16_t>(r, 30, std::uint16_t(i));
+        put<std::uint16_t>(r, 32, std::uint16_t(2 * i));
+        put<std::uint16_t>(r, 34, std::uint16_t(3 * i));
+      }
+      if (format == 8 || format == 10)
+      {
+        put<std::uint16_t>(r, 36, 7);
+      }
+    }
+    else
+    {
+      // high bits set (synthetic/keypoint/withheld flags): must not leak into the class
+      r[14] = std::uint8_t(rn | (nr << 3));
+      r[15] = std::uint8_t(((i * 5) % 32) | 0xE0);
+      r[16] = 0;
+      r[17] = 0;
+      put<std::uint16_t>(r, 18, 0);
+      if (gps)
+      {
+        put<double>(r, 20, 1000.0 + i / 4.0);
+      }
+      if (rgb)
+      {
+        const int at = gps ? 28 : 20;
+        put<std::uint16_t>(r, at, std::uint16_t(i));
+        put<std::uint16_t>(r, at + 2, std::uint16_t(2 * i));
+        put<std::uint16_t>(r, at + 4, std::uint16_t(3 * i));
+      }
+    }
+    b.insert(b.end(), r.begin(), r.end());
+  }
+  return b;
+}
+
+inline void writeBytes(const std::string& path, const std::vector<unsigned char>& b)
+{
+  std::ofstream f(path, std::ios::binary | std::ios::trunc);
+  f.write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+}
+} // namespace umLasTest
