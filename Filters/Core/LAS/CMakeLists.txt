@@ -10,3 +10,18 @@ um_add_gtest(um_las_tests
 # Benchmark (not a test): read throughput of a LAS file, see Documentation/LASReader.md.
 add_executable(um_las_bench Bench/umLasBench.cxx)
 target_link_libraries(um_las_bench PRIVATE um_las)
+
+# Independent check: @loaders.gl/las (npm, installed by the test into the build folder) must read
+# the LAS 1.2 files we write from a shared scan to our points and classes. Skips (77) offline.
+if(URBANMESH_CORE_TESTS)
+  add_executable(um_las_interop_files Testing/umLasInteropFiles.cxx)
+  target_link_libraries(um_las_interop_files PRIVATE um_las)
+  add_test(NAME um_las_loaders_gl
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Testing/run_loaders_gl_check.sh
+      $<TARGET_FILE:um_las_interop_files>
+      ${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply
+      ${CMAKE_BINARY_DIR}/npm-las
+      ${CMAKE_CURRENT_BINARY_DIR}/loaders_gl)
+  set_tests_properties(um_las_loaders_gl PROPERTIES
+    LABELS "core;interop" SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

@@ -1,0 +1,177 @@
+// Makes the files of the @loaders.gl/las comparison (test tool, not installed):
+//   um_las_interop_files <scan.ply> <out dir>
+// reads a binary little-endian PLY scan (x y z as float or double, other vertex properties
+// skipped), gives every point synthetic LAS attributes (class 2 below the lowest metre, 1 for
+// every 13th point, 6 otherwise; intensity, GPS time, RGB from the index), writes it as LAS 1.2
+// in point formats 0-3 (f0.las ... f3.las), checks that our reader gives the scan back to the
+// scale step, and writes what our reader read as fN.ref for the node script:
+//   uint64 n, then n x (float64 x, y, z, uint8 class, uint16 intensity, uint16 r, g, b).
+#include "umLas.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+std::vector<double> readPlyXyz(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    throw std::runtime_error("cannot open " + path);
+  }
+  std::string line;
+  std::size_t count = 0, stride = 0;
+  int offs[3] = { -1, -1, -1 };
+  bool dbl[3] = {};
+  bool inVertex = false, binaryLE = false;
+  while (std::getline(in, line) && line != "end_header")
+  {
+    std::istringstream s(line);
+    std::string w, type, name;
+    s >> w;
+    if (w == "format")
+    {
+      s >> type;
+      binaryLE = type == "binary_little_endian";
+    }
+    else if (w == "element")
+    {
+      s >> name;
+      inVertex = name == "vertex";
+      if (inVertex)
+      {
+        s >> count;
+      }
+    }
+    else if (w == "property" && inVertex)
+    {
+      s >> type >> name;
+      const std::size_t size = (type == "double" || type == "float64") ? 8
+        : (type == "float" || type == "float32" || type == "int" || type == "uint" ||
+            type == "int32" || type == "uint32")
+        ? 4
+        : (type == "short" || type == "ushort" || type == "int16" || type == "uint16") ? 2
+                                                                                       : 1;
+      const int axis = name == "x" ? 0 : name == "y" ? 1 : name == "z" ? 2 : -1;
+      if (axis >= 0)
+      {
+        offs[axis] = int(stride);
+        dbl[axis] = size == 8;
+      }
+      stride += size;
+    }
+  }
+  if (!binaryLE || offs[0] < 0 || offs[1] < 0 || offs[2] < 0 || count == 0)
+  {
+    throw std::runtime_error(path + ": not a binary little-endian PLY with x y z");
+  }
+  std::vector<char> rec(stride);
+  std::vector<double> xyz;
+  for (std::size_t i = 0; i < count && in.read(rec.data(), std::streamsize(stride)); ++i)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (dbl[a])
+      {
+        double v;
+        std::memcpy(&v, rec.data() + offs[a], 8);
+        xyz.push_back(v);
+      }
+      else
+      {
+        float v;
+        std::memcpy(&v, rec.data() + offs[a], 4);
+        xyz.push_back(v);
+      }
+    }
+  }
+  if (xyz.size() != 3 * count)
+  {
+    throw std::runtime_error(path + ": truncated PLY");
+  }
+  return xyz;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  using namespace um::las;
+  if (argc != 3)
+  {
+    std::fprintf(stderr, "usage: um_las_interop_files <scan.ply> <out dir>\n");
+    return 2;
+  }
+  try
+  {
+    PointCloud pc;
+    pc.xyz = readPlyXyz(argv[1]);
+    const std::size_t n = pc.size();
+    double zlo = 1e300;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      zlo = std::min(zlo, pc.xyz[3 * i + 2]);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const std::uint8_t c = i % 13 == 0 ? 1 : pc.xyz[3 * i + 2] < zlo + 1.0 ? 2 : 6;
+      pc.classification.push_back(c);
+      pc.intensity.push_back(std::uint16_t((i * 37) % 65536));
+      pc.returnNumber.push_back(std::uint8_t(1 + i % 3));
+      pc.numberOfReturns.push_back(3);
+      pc.gpsTime.push_back(100000.0 + 0.001 * double(i));
+      for (int k = 0; k < 3; ++k)
+      {
+        pc.rgb.push_back(std::uint16_t((i * (k + 3) * 257) % 65536));
+      }
+    }
+    for (int f = 0; f <= 3; ++f)
+    {
+      const std::string las = std::string(argv[2]) + "/f" + std::to_string(f) + ".las";
+      WriteOptions wo;
+      wo.pointFormat = f;
+      wo.crs = "EPSG:28992";
+      writeLas(las, pc, wo);
+      const LasFile back = readLas(las);
+      if (back.points.size() != n || back.header.versionMinor != 2)
+      {
+        std::fprintf(stderr, "%s: read back %zu of %zu points\n", las.c_str(), back.points.size(), n);
+        return 1;
+      }
+      std::ofstream ref(std::string(argv[2]) + "/f" + std::to_string(f) + ".ref", std::ios::binary);
+      const std::uint64_t count = n;
+      ref.write(reinterpret_cast<const char*>(&count), 8);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          const double v = back.points.xyz[3 * i + a];
+          if (std::abs(v - pc.xyz[3 * i + a]) > 0.0005 + 1e-9)
+          {
+            std::fprintf(stderr, "%s: point %zu axis %d is %.6f, the scan has %.6f\n", las.c_str(),
+              i, a, v, pc.xyz[3 * i + a]);
+            return 1;
+          }
+          ref.write(reinterpret_cast<const char*>(&v), 8);
+        }
+        ref.write(reinterpret_cast<const char*>(&back.points.classification[i]), 1);
+        ref.write(reinterpret_cast<const char*>(&back.points.intensity[i]), 2);
+        const std::uint16_t none[3] = { 0, 0, 0 };
+        const std::uint16_t* rgb = back.points.rgb.empty() ? none : &back.points.rgb[3 * i];
+        ref.write(reinterpret_cast<const char*>(rgb), 6);
+      }
+      std::printf("%s: %zu points, format %d\n", las.c_str(), n, f);
+    }
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "um_las_interop_files: %s\n", e.what());
+    return 1;
+  }
+}
