@@ -77,6 +77,12 @@ message(STATUS "UrbanMesh flavour: ${URBANMESH_FLAVOR_USED} (VTK ${VTK_VERSION})
 set(URBANMESH_CORE_TESTS ${BUILD_TESTING})
 add_subdirectory(Filters/Core)
 
+# Known before vtk_module_build, which adds the module's tests: Filters/Testing adds its Python
+# tests only when URBANMESH_HAVE_PYTHON is on (set below it was too late, they never ran).
+if(TARGET VTK::WrappingPythonCore AND TARGET Python3::Module)
+  set(URBANMESH_HAVE_PYTHON ON)
+  set(URBANMESH_PYTHON_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+endif()
 # The VTK module UrbanMesh::Filters.
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"

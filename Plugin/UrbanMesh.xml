@@ -300,4 +300,39 @@
     </SourceProxy>
 
   </ProxyGroup>
+  <!-- ======================================================== LAS reader (sources) -->
+  <ProxyGroup name="sources">
+    <SourceProxy name="UrbanMeshLASReader" class="vtkUrbanMeshLASReader" label="LAS Point Cloud Reader">
+      <Documentation
+        short_help="Reads LiDAR point clouds from LAS 1.0-1.4 files."
+        long_help="Reads LAS 1.0-1.4 (point formats 0-10) with a class filter, a bounds filter and recentring; LAZ files are refused with a conversion hint.">
+        Reads the points of a LAS file as vertices with the point arrays Classification,
+        Intensity, ReturnNumber, NumberOfReturns, GpsTime and RGB (where the point format has
+        them). The field data hold the CRS of the file and the Offset subtracted from the points.
+        LAZ (compressed) files are not decoded yet: the reader says how to convert them.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The .las file.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="Classes" command="SetClasses" number_of_elements="1" default_values="">
+        <Documentation>Classes to keep, e.g. "6" (buildings) or "2,6" (ground and buildings); empty keeps every class. Applied while reading, so memory follows the kept points.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Recentre" command="SetRecentre" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Store float points relative to the centre of the file's bounds (rounded to whole units, kept in the field data Offset), so that national grid coordinates keep their millimetres. Off: absolute double points.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UseBounds" label="Use Bounds" command="SetUseBounds" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep only the points inside Bounds.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Bounds" command="SetBounds" number_of_elements="6" default_values="0 0 0 0 0 0">
+        <Documentation>xmin xmax ymin ymax zmin zmax in the file's (absolute) coordinates, inclusive.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="UseBounds" value="1"/></Hints>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="las laz" file_description="LAS LiDAR point cloud (UrbanMesh)"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

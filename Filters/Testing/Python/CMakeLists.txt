@@ -21,3 +21,13 @@ foreach(name TestWrappedFilters)
   set_tests_properties(UrbanMeshFiltersPython-${name} PROPERTIES
     LABELS "UrbanMesh;python" ENVIRONMENT "${URBANMESH_PYTHON_ENV}")
 endforeach()
+# The LAS reader: wrapped, and (ParaView flavour) OpenDataFile through the plugin's ReaderFactory.
+set(_las_args "")
+if(URBANMESH_HAVE_PARAVIEW)
+  set(_las_args --plugin
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/UrbanMesh/UrbanMesh.so")
+endif()
+add_test(NAME UrbanMeshFiltersPython-TestLASReader
+  COMMAND "${_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestLASReader.py" ${_las_args})
+set_tests_properties(UrbanMeshFiltersPython-TestLASReader PROPERTIES
+  LABELS "UrbanMesh;python" ENVIRONMENT "${URBANMESH_PYTHON_ENV}")
