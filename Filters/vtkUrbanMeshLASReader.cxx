@@ -64,8 +64,8 @@ bool ParseClasses(const char* text, std::vector<int>& classes, std::string& bad)
   return true;
 }
 
-template <typename ArrayT, typename T>
-vtkSmartPointer<ArrayT> MakeArray(const char* name, const std::vector<T>& values, int components)
+template <typename ArrayT, typename Vec>
+vtkSmartPointer<ArrayT> MakeArray(const char* name, const Vec& values, int components)
 {
   auto array = vtkSmartPointer<ArrayT>::New();
   array->SetName(name);
@@ -73,7 +73,7 @@ vtkSmartPointer<ArrayT> MakeArray(const char* name, const std::vector<T>& values
   array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
   if (!values.empty())
   {
-    std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(T));
+    std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(typename Vec::value_type));
   }
   return array;
 }

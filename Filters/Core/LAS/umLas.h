@@ -19,6 +19,7 @@
 //      (the LAS 1.1+ reading; LAS 1.0 files using all 8 bits lose the top 3).
 #pragma once
 
+#include "umScratchVector.h"
 #include "umTypes.h"
 
 #include <array>
@@ -79,16 +80,22 @@ struct Header
   std::string crs;
 };
 
+/// The arrays of a PointCloud: std::vectors whose resize() does not zero-fill and whose large
+/// blocks are on huge pages (um::ScratchVec). Why: the first touch of the output memory, not
+/// the decoding, was most of a read on this project's VM (a page fault per 4 KB).
+template <class T>
+using Array = ScratchVec<T>;
+
 /// Per-point data; the attribute vectors are empty when the format lacks them.
 struct PointCloud
 {
-  std::vector<double> xyz; ///< x0 y0 z0 x1 ..., absolute, scale and offset applied
-  std::vector<std::uint8_t> classification;
-  std::vector<std::uint16_t> intensity;
-  std::vector<std::uint8_t> returnNumber;
-  std::vector<std::uint8_t> numberOfReturns;
-  std::vector<double> gpsTime;     ///< formats 1, 3-10
-  std::vector<std::uint16_t> rgb;  ///< r0 g0 b0 r1 ..., formats 2, 3, 5, 7, 8, 10
+  Array<double> xyz; ///< x0 y0 z0 x1 ..., absolute, scale and offset applied
+  Array<std::uint8_t> classification;
+  Array<std::uint16_t> intensity;
+  Array<std::uint8_t> returnNumber;
+  Array<std::uint8_t> numberOfReturns;
+  Array<double> gpsTime;     ///< formats 1, 3-10
+  Array<std::uint16_t> rgb;  ///< r0 g0 b0 r1 ..., formats 2, 3, 5, 7, 8, 10
   std::size_t size() const { return xyz.size() / 3; }
 };
 

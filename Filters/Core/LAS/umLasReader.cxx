@@ -423,9 +423,30 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
   std::vector<unsigned char> buffer(chunk * hd.recordLength);
   PointCloud& pc = result.points;
   // Unfiltered, every record is kept: size once (the count was checked against the file size).
+  // Filtered, room for every record is reserved but only address space: the arrays' large
+  // blocks are mapped directly (um::ScratchVec), a page becomes resident when a kept point is
+  // written to it, and shrinkScratch() gives back the rest; so no reallocation copies, and the
+  // resident memory follows the kept points.
   if (!filtered)
   {
     resizeAll(pc, static_cast<std::size_t>(hd.pointCount), traits);
+  }
+  else
+  {
+    const std::size_t all = static_cast<std::size_t>(hd.pointCount);
+    pc.xyz.reserve(3 * all);
+    pc.classification.reserve(all);
+    pc.intensity.reserve(all);
+    pc.returnNumber.reserve(all);
+    pc.numberOfReturns.reserve(all);
+    if (traits.gpsTimeOffset >= 0)
+    {
+      pc.gpsTime.reserve(all);
+    }
+    if (traits.rgbOffset >= 0)
+    {
+      pc.rgb.reserve(3 * all);
+    }
   }
   std::size_t kept = 0;
   std::uint64_t done = 0;
@@ -445,14 +466,14 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
   }
   if (filtered)
   {
-    resizeAll(pc, kept, traits);
-    pc.xyz.shrink_to_fit();
-    pc.classification.shrink_to_fit();
-    pc.intensity.shrink_to_fit();
-    pc.returnNumber.shrink_to_fit();
-    pc.numberOfReturns.shrink_to_fit();
-    pc.gpsTime.shrink_to_fit();
-    pc.rgb.shrink_to_fit();
+    // The pages beyond the kept points go back to the system (no copy).
+    shrinkScratch(pc.xyz, 3 * kept);
+    shrinkScratch(pc.classification, kept);
+    shrinkScratch(pc.intensity, kept);
+    shrinkScratch(pc.returnNumber, kept);
+    shrinkScratch(pc.numberOfReturns, kept);
+    shrinkScratch(pc.gpsTime, pc.gpsTime.empty() ? 0 : kept);
+    shrinkScratch(pc.rgb, pc.rgb.empty() ? 0 : 3 * kept);
   }
   return result;
 }

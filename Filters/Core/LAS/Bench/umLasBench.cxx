@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -90,13 +91,15 @@ int main(int argc, char** argv)
           ro.classes.push_back(std::atoi(item.c_str()));
         }
       }
-      std::vector<double> rates;
+      std::vector<double> rates, cpuRates;
       std::size_t points = 0, kept = 0;
       int format = 0;
       for (int r = 0; r < repeats; ++r)
       {
         const auto t0 = std::chrono::steady_clock::now();
+        const std::clock_t c0 = std::clock();
         const LasFile f = readLas(argv[2], ro);
+        const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
         const double s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         points = f.header.pointCount;
@@ -105,12 +108,17 @@ int main(int argc, char** argv)
         if (r > 0)
         {
           rates.push_back(double(points) / s / 1e6);
+          cpuRates.push_back(double(points) / cpu / 1e6);
         }
       }
       std::sort(rates.begin(), rates.end());
-      std::printf("%s: %zu points (format %d), %zu kept; warm read median %.1f, best %.1f M points/s "
-                  "over %zu runs\n",
-        argv[2], points, format, kept, rates[rates.size() / 2], rates.back(), rates.size());
+      std::sort(cpuRates.begin(), cpuRates.end());
+      // Wall time is what a user waits; CPU time (user + system of this process) is what the
+      // reader costs when the machine is shared.
+      std::printf("%s: %zu points (format %d), %zu kept; warm read, %zu runs: wall median %.1f "
+                  "(best %.1f), CPU median %.1f M points/s\n",
+        argv[2], points, format, kept, rates.size(), rates[rates.size() / 2], rates.back(),
+        cpuRates[cpuRates.size() / 2]);
       return 0;
     }
     std::fprintf(stderr,

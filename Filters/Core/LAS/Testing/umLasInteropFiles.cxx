@@ -110,7 +110,8 @@ int main(int argc, char** argv)
   try
   {
     PointCloud pc;
-    pc.xyz = readPlyXyz(argv[1]);
+    const std::vector<double> scan = readPlyXyz(argv[1]);
+    pc.xyz.assign(scan.begin(), scan.end());
     const std::size_t n = pc.size();
     double zlo = 1e300;
     for (std::size_t i = 0; i < n; ++i)
