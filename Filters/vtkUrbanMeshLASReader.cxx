@@ -150,7 +150,7 @@ int vtkUrbanMeshLASReader::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro("Cannot read LAS: " << e.what());
+    vtkErrorMacro(<< e.what()); // the core's message names the file and the problem
     return 0;
   }
   const um::las::PointCloud& pc = file.points;

@@ -11,6 +11,7 @@ add_library(urbanmesh_cli STATIC
   umCliFormats.h
   umCliIO.cxx
   umCliIO.h
+  umCliLas.cxx
   umCliOff.cxx
   umCliOptions.cxx
   umCliOptions.h
@@ -34,6 +35,7 @@ target_include_directories(urbanmesh_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(urbanmesh_cli PUBLIC
   UrbanMesh::Filters
   um_synthetic
+  um_las
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel
@@ -216,6 +218,34 @@ foreach(bad empty.ply empty.xyz nan.xyz nopoints.off garbage.ply badcols.txt bad
 endforeach()
 umcli_test(NAME read.nanpoints REQUIRES cli_badfiles
   ARGS info bad/nanpart.txt MATCH "points: 2\n" "warning: dropped 1 points with NaN")
+
+# LAS input (issue 19): files made from a shared scan by the core's um_las_interop_files (classes
+# 1, 2 and 6; marked.laz carries laszip's compression bit). --classes on convert and pipeline.
+if(TARGET um_las_interop_files AND EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00717.ply")
+  add_test(NAME cli.las.setup
+    COMMAND $<TARGET_FILE:um_las_interop_files> "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00717.ply" lasdata
+    WORKING_DIRECTORY "${_cli_dir}")
+  set_tests_properties(cli.las.setup PROPERTIES LABELS cli FIXTURES_SETUP cli_las)
+  umcli_test(NAME las.info REQUIRES cli_las ARGS info lasdata/f3.las
+    MATCH "points: [1-9]" "Classification\\(1\\)" "GpsTime\\(1\\)" "RGB\\(3\\)")
+  umcli_test(NAME las.convert_classes REQUIRES cli_las SETUP cli_las_b6
+    ARGS convert lasdata/f3.las -o las_b6.las --classes 6 FILES las_b6.las
+    MATCH "wrote las_b6.las: [1-9][0-9,]* points")
+  # Only class 6 was kept: asking las_b6.las for classes 1 and 2 finds none.
+  umcli_test(NAME las.only_classes_kept REQUIRES cli_las_b6 EXPECT error
+    ARGS convert las_b6.las -o las_none.las --classes 1,2 ABSENT las_none.las
+    MATCH "none of the [0-9]+ points of 'las_b6.las' is of class 1,2")
+  umcli_test(NAME las.pipeline REQUIRES cli_las
+    ARGS pipeline lasdata/f3.las --classes 6 --depth 6 --threads 2 -o las_pipe/b_decimated.ply
+      --no-intermediate
+    FILES las_pipe/b_decimated.ply MATCH "input: lasdata/f3.las" "Hausdorff distance")
+  umcli_test(NAME las.laz REQUIRES cli_las EXPECT error
+    ARGS convert lasdata/marked.laz -o laz_out.ply ABSENT laz_out.ply
+    MATCH "is LAZ \\(compressed LAS\\).*cannot decode yet.*laszip.*pdal translate")
+  umcli_test(NAME las.classes_not_las REQUIRES cli_default EXPECT error
+    ARGS convert urbanmesh-output/building_scan.ply -o las_x.ply --classes 6 ABSENT las_x.ply
+    MATCH "--classes selects LiDAR classes of a .las input")
+endif()
 
 # The format table against the readers, writers, help and errors (GoogleTest, label "cli").
 if(URBANMESH_CORE_TESTS)

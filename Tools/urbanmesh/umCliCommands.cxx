@@ -238,12 +238,14 @@ int commandConvert(int argc, char** argv, int first)
   Options o("convert", "urbanmesh convert IN -o OUT",
     "Reads any supported input and writes it in the format of OUT's extension.");
   o.add("output", "OUT", "", "output (" + extensionList(Listed::Writable) + ")", "o");
+  o.add("classes", "LIST", "", "LAS input: keep only these classes (6 buildings; 2,6)");
   o.addCommon(true);
   if (handleCommon(o, argc, argv, first))
   {
     return 0;
   }
   needInputs(o, 1, "one input");
+  setLasClasses(o, o.positional()[0]);
   const std::string out = outputOf(o);
   auto data = readPolyData(o.positional()[0]);
   writePolyData(data, out, o.isSet("ascii"));

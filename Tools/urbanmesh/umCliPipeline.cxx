@@ -2,6 +2,7 @@
 // a summary table. Without an input it runs on a synthetic building scan made in code.
 #include "umCliCommands.h"
 
+#include "umCliFormats.h"
 #include "umCliIO.h"
 #include "umCliOptions.h"
 #include "umCliProgress.h"
@@ -83,7 +84,8 @@ int commandPipeline(int argc, char** argv, int first)
     .add("spacing", "X", "0.1", "synthetic input: sample spacing (m)")
     .add("noise", "X", "0.01", "synthetic input: normal noise standard deviation (m)")
     .add("synthetic-seed", "N", "1", "synthetic input: random seed")
-    .flag("no-intermediate", "write only OUT");
+    .flag("no-intermediate", "write only OUT")
+    .add("classes", "LIST", "", "LAS input: keep only these classes (6 buildings; 2,6)");
   addReconstructOptions(o);
   {
     // Four of features' options, declared as features declares them (one default, one help);
@@ -178,6 +180,7 @@ int commandPipeline(int argc, char** argv, int first)
   else
   {
     inputName = o.positional()[0];
+    setLasClasses(o, inputName);
     StageMeter meter("read");
     input = readPolyData(inputName);
     records.push_back(meter.stop(thousands(input->GetNumberOfPoints()) + " points, " +

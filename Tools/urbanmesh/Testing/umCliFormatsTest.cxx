@@ -173,9 +173,9 @@ TEST(umCliFormats, EveryReadOnlyFormatIsRead)
 {
   for (const Format& f : formats())
   {
-    if (!f.read || f.write)
+    if (!f.read || f.write || std::string(f.extension) == ".laz")
     {
-      continue;
+      continue; // .laz (binary, refused with a message) is tested by the cli.las tests
     }
     // Every read-only row is a text cloud: 7 columns (Semantic3D), with the .pts count line.
     const std::string path = (scratch() / (std::string("cloud") + f.extension)).string();
@@ -237,7 +237,12 @@ TEST(umCliFormats, ExtensionsOutsideTheTableAreRefused)
     }
     const std::string error = errorOf([&] { readPolyData(path); });
     const Format* f = findFormat(ext);
-    if (f && f->read)
+    if (f && f->read && (std::string(ext) == ".las" || std::string(ext) == ".laz"))
+    {
+      // binary LAS: the table's reader refuses a text file by its signature
+      EXPECT_NE(error.find("no 'LASF' signature"), std::string::npos) << ext << ": " << error;
+    }
+    else if (f && f->read)
     {
       EXPECT_EQ(error, "") << ext;
     }

@@ -6,12 +6,16 @@
 // in point formats 0-3 (f0.las ... f3.las), checks that our reader gives the scan back to the
 // scale step, and writes what our reader read as fN.ref for the node script:
 //   uint64 n, then n x (float64 x, y, z, uint8 class, uint16 intensity, uint16 r, g, b).
+// Also marked.laz: f0.las with laszip's compression bit set in the point format, the way LAZ
+// files announce themselves, for the tests of the "LAZ is not supported yet" message.
 #include "umLas.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -109,6 +113,7 @@ int main(int argc, char** argv)
   }
   try
   {
+    std::filesystem::create_directories(argv[2]);
     PointCloud pc;
     const std::vector<double> scan = readPlyXyz(argv[1]);
     pc.xyz.assign(scan.begin(), scan.end());
@@ -167,6 +172,13 @@ int main(int argc, char** argv)
         ref.write(reinterpret_cast<const char*>(rgb), 6);
       }
       std::printf("%s: %zu points, format %d\n", las.c_str(), n, f);
+    }
+    {
+      std::ifstream in(std::string(argv[2]) + "/f0.las", std::ios::binary);
+      std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      bytes[104] = char(bytes[104] | 0x80);
+      std::ofstream(std::string(argv[2]) + "/marked.laz", std::ios::binary)
+        .write(bytes.data(), std::streamsize(bytes.size()));
     }
     return 0;
   }

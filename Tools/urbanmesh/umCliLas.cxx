@@ -1,0 +1,170 @@
+// LAS point clouds: read through vtkUrbanMeshLASReader (absolute double coordinates, so PLY and
+// VTP outputs keep the file's millimetres), written by the um_las core writer. .laz is read by
+// the same function: the reader recognises LAZ and refuses it with the conversion message.
+#include "umCliFormats.h"
+#include "umCliIO.h"
+#include "umCliOptions.h"
+#include "umCliVtkRun.h"
+
+#include "umLas.h"
+#include "vtkUrbanMeshLASReader.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace umCli
+{
+namespace
+{
+std::string& classesSetting()
+{
+  static std::string classes;
+  return classes;
+}
+
+// The first component of `name` as integers clamped to [0, top], or empty when absent.
+template <class Vec>
+void copyArray(vtkPolyData* data, const char* name, int components, double top, double factor,
+  Vec& out)
+{
+  vtkDataArray* a = data->GetPointData()->GetArray(name);
+  if (!a || a->GetNumberOfComponents() < components)
+  {
+    return;
+  }
+  const vtkIdType n = data->GetNumberOfPoints();
+  out.resize(static_cast<std::size_t>(n) * components);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < components; ++c)
+    {
+      const double v = a->GetComponent(i, c) * factor;
+      out[std::size_t(i) * components + c] = static_cast<typename Vec::value_type>(
+        std::isfinite(v) ? std::min(std::max(std::round(v), 0.0), top) : 0.0);
+    }
+  }
+}
+} // namespace
+
+void setLasClasses(const Options& options, const std::string& input)
+{
+  classesSetting().clear();
+  if (!options.given("classes"))
+  {
+    return;
+  }
+  const std::string ext = extensionOf(input);
+  if (ext != ".las" && ext != ".laz")
+  {
+    throw UsageError("--classes selects LiDAR classes of a .las input, not of " + inQuotes(input));
+  }
+  std::string list;
+  for (double c : options.numbers("classes", 0, 255))
+  {
+    if (c != std::floor(c))
+    {
+      throw UsageError("--classes: " + std::to_string(c) + " is not a class number (0-255)");
+    }
+    list += (list.empty() ? "" : ",") + std::to_string(static_cast<int>(c));
+  }
+  classesSetting() = list;
+}
+
+vtkSmartPointer<vtkPolyData> readLas(const std::string& path)
+{
+  vtkNew<vtkUrbanMeshLASReader> reader;
+  reader->RecentreOff();
+  reader->SetClasses(classesSetting().c_str());
+  vtkSmartPointer<vtkPolyData> data;
+  try
+  {
+    data = runReader(reader.Get(), path);
+  }
+  catch (const RunError& e)
+  {
+    // The reader's messages start with the quoted path, which runReader also names.
+    std::string what = e.what();
+    const std::string twice = inQuotes(path) + ": " + inQuotes(path) + ": ";
+    const std::size_t at = what.find(twice);
+    if (at != std::string::npos)
+    {
+      what.erase(at, inQuotes(path).size() + 2);
+    }
+    throw RunError(what);
+  }
+  if (data->GetNumberOfPoints() == 0 && !classesSetting().empty() &&
+    reader->GetHeaderPointCount() > 0)
+  {
+    throw RunError("none of the " + std::to_string(reader->GetHeaderPointCount()) +
+      " points of " + inQuotes(path) + " is of class " + classesSetting());
+  }
+  return data;
+}
+
+void writeLas(vtkPolyData* data, const std::string& file, const std::string& shownPath, bool)
+{
+  um::las::PointCloud pc;
+  const vtkIdType n = data->GetNumberOfPoints();
+  // Points read with Recentre (ParaView) are relative to the field data Offset: add it back.
+  double offset[3] = { 0, 0, 0 };
+  if (auto* o = vtkDataArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("Offset")))
+  {
+    if (o->GetNumberOfComponents() == 3 && o->GetNumberOfTuples() == 1)
+    {
+      o->GetTuple(0, offset);
+    }
+  }
+  pc.xyz.resize(3 * static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    data->GetPoint(i, p);
+    for (int a = 0; a < 3; ++a)
+    {
+      pc.xyz[3 * std::size_t(i) + a] = p[a] + offset[a];
+    }
+  }
+  copyArray(data, "Classification", 1, 255, 1, pc.classification);
+  copyArray(data, "Intensity", 1, 65535, 1, pc.intensity);
+  copyArray(data, "ReturnNumber", 1, 15, 1, pc.returnNumber);
+  copyArray(data, "NumberOfReturns", 1, 15, 1, pc.numberOfReturns);
+  copyArray(data, "GpsTime", 1, 1e300, 1, pc.gpsTime);
+  if (vtkDataArray* rgb = data->GetPointData()->GetArray("RGB"))
+  {
+    // 8-bit colours (PLY) spread over LAS's 16 bits: 255 -> 65535.
+    copyArray(data, "RGB", 3, 65535, vtkUnsignedCharArray::SafeDownCast(rgb) ? 257.0 : 1.0, pc.rgb);
+  }
+  if (!pc.gpsTime.empty())
+  {
+    vtkDataArray* g = data->GetPointData()->GetArray("GpsTime");
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      pc.gpsTime[std::size_t(i)] = g->GetComponent(i, 0); // not rounded: a time in seconds
+    }
+  }
+  um::las::WriteOptions options;
+  if (auto* crs = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("CRS")))
+  {
+    if (crs->GetNumberOfValues() > 0)
+    {
+      options.crs = crs->GetValue(0);
+    }
+  }
+  try
+  {
+    um::las::writeLas(file, pc, options);
+  }
+  catch (const std::exception& e)
+  {
+    throw RunError("cannot write " + inQuotes(shownPath) + ": " + e.what());
+  }
+}
+} // namespace umCli
