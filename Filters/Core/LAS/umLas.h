@@ -24,6 +24,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -135,6 +136,21 @@ Header readLasHeader(const std::string& path);
 /// @return header and kept points
 /// @throws LasError for bad input, Aborted if progress asked to stop
 LasFile readLas(const std::string& path, const ReadOptions& options = ReadOptions());
+
+/// Receives the kept points of one chunk (at most ReadOptions::chunkPoints; never empty). The
+/// cloud is reused for the next chunk: copy what must outlive the call.
+using ChunkSink = std::function<void(const PointCloud& chunk)>;
+
+/// Streams a LAS file chunk by chunk through `sink` without storing it: for files larger than
+/// memory, or for a consumer that reduces (counts, grids, writes elsewhere). Memory is one chunk.
+///
+/// @param[in] path     the file
+/// @param[in] options  class and bounds filters, chunk size, progress
+/// @param[in] sink     called once per chunk that kept points, in file order
+/// @return the header
+/// @throws LasError for bad input (possibly after some chunks were delivered, if the file
+///         changes while it is read), Aborted if progress asked to stop
+Header streamLas(const std::string& path, const ReadOptions& options, const ChunkSink& sink);
 
 /// An origin to subtract before storing float32 coordinates: the centre of the header bounds
 /// rounded to whole units (so that origin + float keeps the scale step for extents up to ~100 km

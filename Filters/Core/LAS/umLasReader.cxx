@@ -368,6 +368,29 @@ void resizeAll(PointCloud& pc, std::size_t n, const FormatTraits& t)
     pc.rgb.resize(3 * n);
   }
 }
+Filter makeFilter(const ReadOptions& options)
+{
+  Filter filter;
+  for (int c : options.classes)
+  {
+    if (c < 0 || c > 255)
+    {
+      throw LasError("class " + std::to_string(c) + " is outside 0-255");
+    }
+    filter.byClass = true;
+    filter.keepClass[c] = true;
+  }
+  if (options.useBounds)
+  {
+    filter.byBounds = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      filter.lo[a] = options.boundsMin[a];
+      filter.hi[a] = options.boundsMax[a];
+    }
+  }
+  return filter;
+}
 } // namespace
 
 Header readLasHeader(const std::string& path)
@@ -395,25 +418,7 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
   hd = parseHeader(file);
   const FormatTraits traits = formatTraits(hd.pointFormat);
 
-  Filter filter;
-  for (int c : options.classes)
-  {
-    if (c < 0 || c > 255)
-    {
-      throw LasError("class " + std::to_string(c) + " is outside 0-255");
-    }
-    filter.byClass = true;
-    filter.keepClass[c] = true;
-  }
-  if (options.useBounds)
-  {
-    filter.byBounds = true;
-    for (int a = 0; a < 3; ++a)
-    {
-      filter.lo[a] = options.boundsMin[a];
-      filter.hi[a] = options.boundsMax[a];
-    }
-  }
+  const Filter filter = makeFilter(options);
   const bool filtered = filter.byClass || filter.byBounds;
   const DecodeFn fn = filtered ? pickDecode<true>(traits) : pickDecode<false>(traits);
 
@@ -476,6 +481,40 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
     shrinkScratch(pc.rgb, pc.rgb.empty() ? 0 : 3 * kept);
   }
   return result;
+}
+
+Header streamLas(const std::string& path, const ReadOptions& options, const ChunkSink& sink)
+{
+  io::File file(path, "rb");
+  const Header hd = parseHeader(file);
+  const FormatTraits traits = formatTraits(hd.pointFormat);
+  const Filter filter = makeFilter(options);
+  const bool filtered = filter.byClass || filter.byBounds;
+  const DecodeFn fn = filtered ? pickDecode<true>(traits) : pickDecode<false>(traits);
+  const std::size_t chunk = static_cast<std::size_t>(std::max<std::uint64_t>(
+    1, std::min<std::uint64_t>(options.chunkPoints, hd.pointCount)));
+  std::vector<unsigned char> buffer(chunk * hd.recordLength);
+  // One chunk-sized cloud, reused: its memory is touched once, whatever the file's size.
+  PointCloud pc;
+  std::uint64_t done = 0;
+  reportProgress(options.progress, 0.0);
+  while (done < hd.pointCount)
+  {
+    const std::size_t n =
+      static_cast<std::size_t>(std::min<std::uint64_t>(chunk, hd.pointCount - done));
+    file.readAt(hd.offsetToPoints + done * hd.recordLength, buffer.data(), n * hd.recordLength,
+      "point records " + std::to_string(done + 1) + "-" + std::to_string(done + n));
+    resizeAll(pc, n, traits);
+    const std::size_t kept = fn(buffer.data(), n, hd.recordLength, traits, hd, filter, pc, 0);
+    resizeAll(pc, kept, traits); // shrinking keeps the capacity
+    done += n;
+    if (kept > 0)
+    {
+      sink(pc);
+    }
+    reportProgress(options.progress, double(done) / double(hd.pointCount));
+  }
+  return hd;
 }
 } // namespace las
 } // namespace um

@@ -1,6 +1,7 @@
 // LAS read throughput (a benchmark, not a test).
 //   um_las_bench replicate <in.las> <out.las> <points>   tiles the cloud with x/y offsets
 //   um_las_bench read <file.las> [repeats] [class,class...]
+//   um_las_bench stream <file.las> [repeats] [class,class...]   streamLas(), nothing stored
 // "read" reads the file `repeats` times (default 5; the first warms the page cache) and prints
 // the median and best M points/s of the warm runs.
 #include "umLas.h"
@@ -78,7 +79,7 @@ int main(int argc, char** argv)
       std::printf("%s: %zu points, format %d\n", argv[3], out.size(), wo.pointFormat);
       return 0;
     }
-    if (mode == "read" && argc >= 3)
+    if ((mode == "read" || mode == "stream") && argc >= 3)
     {
       const int repeats = argc > 3 ? std::max(2, std::atoi(argv[3])) : 5;
       ReadOptions ro;
@@ -98,13 +99,24 @@ int main(int argc, char** argv)
       {
         const auto t0 = std::chrono::steady_clock::now();
         const std::clock_t c0 = std::clock();
-        const LasFile f = readLas(argv[2], ro);
+        std::size_t streamed = 0;
+        Header hd;
+        if (mode == "stream")
+        {
+          hd = streamLas(argv[2], ro, [&streamed](const PointCloud& c) { streamed += c.size(); });
+        }
+        else
+        {
+          const LasFile f = readLas(argv[2], ro);
+          hd = f.header;
+          streamed = f.points.size();
+        }
         const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
         const double s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        points = f.header.pointCount;
-        kept = f.points.size();
-        format = f.header.pointFormat;
+        points = hd.pointCount;
+        kept = streamed;
+        format = hd.pointFormat;
         if (r > 0)
         {
           rates.push_back(double(points) / s / 1e6);
@@ -123,7 +135,7 @@ int main(int argc, char** argv)
     }
     std::fprintf(stderr,
       "usage: um_las_bench replicate <in.las> <out.las> <points>\n"
-      "       um_las_bench read <file.las> [repeats] [classes]\n");
+      "       um_las_bench read|stream <file.las> [repeats] [classes]\n");
     return 2;
   }
   catch (const std::exception& e)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -274,4 +275,44 @@ TEST(LasHandBuilt, EveryVersionAndPointFormat)
       }
     }
   }
+}
+
+TEST(LasFilters, StreamingGivesTheSamePointsAsReading)
+{
+  const PointCloud in = umLasTest::syntheticCloud(20000, true, true, true);
+  const std::string path = umLasTest::tempPath("stream.las");
+  writeLas(path, in);
+  for (std::size_t chunk : { std::size_t(1), std::size_t(777), std::size_t(1) << 16 })
+  {
+    for (bool byClass : { false, true })
+    {
+      ReadOptions ro;
+      ro.chunkPoints = chunk;
+      if (byClass)
+      {
+        ro.classes = { 6, 17 };
+      }
+      const LasFile whole = readLas(path, ro);
+      std::vector<double> xyz, gps;
+      std::vector<int> cls, rgb;
+      std::size_t calls = 0;
+      const Header h = streamLas(path, ro, [&](const PointCloud& c) {
+        ++calls;
+        EXPECT_GT(c.size(), 0u);
+        EXPECT_LE(c.size(), chunk);
+        xyz.insert(xyz.end(), c.xyz.begin(), c.xyz.end());
+        gps.insert(gps.end(), c.gpsTime.begin(), c.gpsTime.end());
+        cls.insert(cls.end(), c.classification.begin(), c.classification.end());
+        rgb.insert(rgb.end(), c.rgb.begin(), c.rgb.end());
+      });
+      EXPECT_EQ(h.pointCount, in.size());
+      ASSERT_EQ(xyz.size(), whole.points.xyz.size());
+      EXPECT_TRUE(std::equal(xyz.begin(), xyz.end(), whole.points.xyz.begin()));
+      EXPECT_TRUE(std::equal(gps.begin(), gps.end(), whole.points.gpsTime.begin()));
+      EXPECT_TRUE(std::equal(cls.begin(), cls.end(), whole.points.classification.begin()));
+      EXPECT_TRUE(std::equal(rgb.begin(), rgb.end(), whole.points.rgb.begin()));
+      EXPECT_GE(calls, (whole.points.size() + chunk - 1) / chunk);
+    }
+  }
+  std::remove(path.c_str());
 }
