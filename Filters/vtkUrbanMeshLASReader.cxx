@@ -7,7 +7,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -17,6 +16,8 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
 
@@ -24,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <type_traits>
 
 vtkStandardNewMacro(vtkUrbanMeshLASReader);
 
@@ -64,17 +66,13 @@ bool ParseClasses(const char* text, std::vector<int>& classes, std::string& bad)
   return true;
 }
 
-template <typename ArrayT, typename Vec>
-vtkSmartPointer<ArrayT> MakeArray(const char* name, const Vec& values, int components)
+template <typename ArrayT>
+vtkSmartPointer<ArrayT> MakeArray(const char* name, int components, vtkIdType tuples)
 {
   auto array = vtkSmartPointer<ArrayT>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
-  if (!values.empty())
-  {
-    std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(typename Vec::value_type));
-  }
+  array->SetNumberOfTuples(tuples);
   return array;
 }
 } // namespace
@@ -139,10 +137,89 @@ int vtkUrbanMeshLASReader::RequestData(
   // The read is the whole cost; the copy into VTK arrays the last 10%.
   options.progress = vtkUrbanMeshConvert::Progress(this, 0.0, 0.9);
 
-  um::las::LasFile file;
+  // The header first (its count sizes the arrays, its bounds give the origin), then the records
+  // streamed chunk by chunk straight into the VTK arrays: the only full-size memory is the
+  // output's. Filtered reads allocate for every record, but a page becomes resident only when a
+  // kept point is written to it (large allocations are fresh mappings), and the arrays are
+  // shrunk to the kept points at the end: the resident memory follows the kept points.
+  um::las::Header header;
   try
   {
-    file = um::las::readLas(this->FileName, options);
+    header = um::las::readLasHeader(this->FileName);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what()); // the core's message names the file and the problem
+    return 0;
+  }
+  const um::las::FormatTraits traits = um::las::formatTraits(header.pointFormat);
+  const vtkIdType all = static_cast<vtkIdType>(header.pointCount);
+  const bool hasGps = traits.gpsTimeOffset >= 0;
+  const bool hasRgb = traits.rgbOffset >= 0;
+  std::array<double, 3> origin{ { 0, 0, 0 } };
+  if (this->Recentre)
+  {
+    origin = um::las::suggestedOrigin(header);
+  }
+
+  vtkNew<vtkPoints> points;
+  if (this->Recentre)
+  {
+    points->SetDataTypeToFloat();
+  }
+  else
+  {
+    points->SetDataTypeToDouble();
+  }
+  points->SetNumberOfPoints(all);
+  auto classification = MakeArray<vtkUnsignedCharArray>("Classification", 1, all);
+  auto intensity = MakeArray<vtkUnsignedShortArray>("Intensity", 1, all);
+  auto returnNumber = MakeArray<vtkUnsignedCharArray>("ReturnNumber", 1, all);
+  auto numberOfReturns = MakeArray<vtkUnsignedCharArray>("NumberOfReturns", 1, all);
+  auto gpsTime = MakeArray<vtkDoubleArray>("GpsTime", 1, hasGps ? all : 0);
+  auto rgb = MakeArray<vtkUnsignedShortArray>("RGB", 3, hasRgb ? all : 0);
+
+  vtkIdType n = 0; // points stored so far
+  float* floatXyz = this->Recentre ? static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0) : nullptr;
+  double* doubleXyz = this->Recentre ? nullptr : static_cast<vtkDoubleArray*>(points->GetData())->GetPointer(0);
+  auto sink = [&](const um::las::PointCloud& c) {
+    const std::size_t m = c.size();
+    if (n + static_cast<vtkIdType>(m) > all)
+    {
+      throw um::las::LasError("the file changed while it was read");
+    }
+    if (floatXyz)
+    {
+      float* dst = floatXyz + 3 * n;
+      for (std::size_t i = 0; i < m; ++i)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          dst[3 * i + k] = static_cast<float>(c.xyz[3 * i + k] - origin[k]);
+        }
+      }
+    }
+    else
+    {
+      std::memcpy(doubleXyz + 3 * n, c.xyz.data(), 3 * m * sizeof(double));
+    }
+    std::memcpy(classification->GetPointer(n), c.classification.data(), m);
+    std::memcpy(intensity->GetPointer(n), c.intensity.data(), 2 * m);
+    std::memcpy(returnNumber->GetPointer(n), c.returnNumber.data(), m);
+    std::memcpy(numberOfReturns->GetPointer(n), c.numberOfReturns.data(), m);
+    if (hasGps)
+    {
+      std::memcpy(gpsTime->GetPointer(n), c.gpsTime.data(), 8 * m);
+    }
+    if (hasRgb)
+    {
+      std::memcpy(rgb->GetPointer(3 * n), c.rgb.data(), 6 * m);
+    }
+    n += static_cast<vtkIdType>(m);
+  };
+  try
+  {
+    um::las::streamLas(this->FileName, options, sink);
   }
   catch (const um::Aborted&)
   {
@@ -150,70 +227,80 @@ int vtkUrbanMeshLASReader::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< e.what()); // the core's message names the file and the problem
+    vtkErrorMacro(<< e.what());
     return 0;
   }
-  const um::las::PointCloud& pc = file.points;
-  const vtkIdType n = static_cast<vtkIdType>(pc.size());
-  this->CRS = file.header.crs;
-  this->HeaderPointCount = static_cast<vtkIdType>(file.header.pointCount);
-  this->PointFormat = file.header.pointFormat;
-
-  vtkNew<vtkPoints> points;
-  if (this->Recentre)
+  if (n < all)
   {
-    const std::array<double, 3> origin = um::las::suggestedOrigin(file.header);
-    points->SetDataTypeToFloat();
+    // Resize() reallocates to the kept size (for large blocks without copying the pages).
+    points->GetData()->Resize(n);
     points->SetNumberOfPoints(n);
-    float* dst = static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0);
-    for (vtkIdType i = 0; i < 3 * n; ++i)
+    for (vtkDataArray* array : { static_cast<vtkDataArray*>(classification),
+           static_cast<vtkDataArray*>(intensity), static_cast<vtkDataArray*>(returnNumber),
+           static_cast<vtkDataArray*>(numberOfReturns) })
     {
-      dst[i] = static_cast<float>(pc.xyz[i] - origin[i % 3]);
+      array->Resize(n);
+      array->SetNumberOfTuples(n);
     }
-    for (int a = 0; a < 3; ++a)
+    if (hasGps)
     {
-      this->Offset[a] = origin[a];
+      gpsTime->Resize(n);
+      gpsTime->SetNumberOfTuples(n);
+    }
+    if (hasRgb)
+    {
+      rgb->Resize(n);
+      rgb->SetNumberOfTuples(n);
     }
   }
-  else
+  this->CRS = header.crs;
+  this->HeaderPointCount = all;
+  this->PointFormat = header.pointFormat;
+  for (int k = 0; k < 3; ++k)
   {
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(n);
-    if (n > 0)
-    {
-      std::memcpy(static_cast<vtkDoubleArray*>(points->GetData())->GetPointer(0), pc.xyz.data(),
-        pc.xyz.size() * sizeof(double));
-    }
+    this->Offset[k] = origin[k];
   }
   this->UpdateProgress(0.95);
 
-  // One vertex cell per point, built from offsets and connectivity directly.
-  vtkNew<vtkIdTypeArray> offsets, connectivity;
-  offsets->SetNumberOfValues(n + 1);
-  connectivity->SetNumberOfValues(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    offsets->SetValue(i, i);
-    connectivity->SetValue(i, i);
-  }
-  offsets->SetValue(n, n);
+  // One vertex cell per point, built from offsets and connectivity directly; 32-bit ids when
+  // they fit (half the memory of vtkIdType, and this array is as large as the points).
   vtkNew<vtkCellArray> verts;
-  verts->SetData(offsets, connectivity);
+  auto fillVerts = [&](auto offsets, auto connectivity) {
+    offsets->SetNumberOfValues(n + 1);
+    connectivity->SetNumberOfValues(n);
+    auto* o = offsets->GetPointer(0);
+    auto* c = connectivity->GetPointer(0);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      o[i] = static_cast<typename std::remove_pointer<decltype(o)>::type>(i);
+      c[i] = static_cast<typename std::remove_pointer<decltype(c)>::type>(i);
+    }
+    o[n] = static_cast<typename std::remove_pointer<decltype(o)>::type>(n);
+    verts->SetData(offsets, connectivity);
+  };
+  if (n < VTK_INT_MAX)
+  {
+    fillVerts(vtkSmartPointer<vtkTypeInt32Array>::New(), vtkSmartPointer<vtkTypeInt32Array>::New());
+  }
+  else
+  {
+    fillVerts(vtkSmartPointer<vtkTypeInt64Array>::New(), vtkSmartPointer<vtkTypeInt64Array>::New());
+  }
 
   output->SetPoints(points);
   output->SetVerts(verts);
   vtkPointData* pd = output->GetPointData();
-  pd->AddArray(MakeArray<vtkUnsignedCharArray>("Classification", pc.classification, 1));
-  pd->AddArray(MakeArray<vtkUnsignedShortArray>("Intensity", pc.intensity, 1));
-  pd->AddArray(MakeArray<vtkUnsignedCharArray>("ReturnNumber", pc.returnNumber, 1));
-  pd->AddArray(MakeArray<vtkUnsignedCharArray>("NumberOfReturns", pc.numberOfReturns, 1));
-  if (!pc.gpsTime.empty())
+  pd->AddArray(classification);
+  pd->AddArray(intensity);
+  pd->AddArray(returnNumber);
+  pd->AddArray(numberOfReturns);
+  if (hasGps)
   {
-    pd->AddArray(MakeArray<vtkDoubleArray>("GpsTime", pc.gpsTime, 1));
+    pd->AddArray(gpsTime);
   }
-  if (!pc.rgb.empty())
+  if (hasRgb)
   {
-    pd->AddArray(MakeArray<vtkUnsignedShortArray>("RGB", pc.rgb, 3));
+    pd->AddArray(rgb);
   }
   pd->SetActiveScalars("Classification");
 

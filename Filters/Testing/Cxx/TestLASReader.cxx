@@ -134,6 +134,24 @@ int TestLASReader(int, char*[])
   reader->SetClasses("6");
   reader->Update();
   Check(reader->GetOutput()->GetNumberOfPoints() == vtkIdType(n / 3), "class 6: a third");
+  {
+    // Filtered, the arrays were allocated for every record and shrunk: sizes and values agree.
+    vtkPolyData* six = reader->GetOutput();
+    vtkPointData* spd = six->GetPointData();
+    bool ok = six->GetNumberOfVerts() == six->GetNumberOfPoints();
+    for (int k = 0; k < spd->GetNumberOfArrays(); ++k)
+    {
+      ok = ok && spd->GetArray(k)->GetNumberOfTuples() == six->GetNumberOfPoints();
+    }
+    for (vtkIdType i = 0; i < six->GetNumberOfPoints(); ++i)
+    {
+      const std::size_t src = 3 * std::size_t(i); // every third point of the cloud is class 6
+      ok = ok && spd->GetArray("Classification")->GetTuple1(i) == 6 &&
+        spd->GetArray("GpsTime")->GetTuple1(i) == cloud.gpsTime[src] &&
+        std::abs(six->GetPoint(i)[2] - cloud.xyz[3 * src + 2]) < 1e-9;
+    }
+    Check(ok, "class 6: arrays of the kept points");
+  }
   reader->SetClasses("2, 6");
   reader->Update();
   Check(reader->GetOutput()->GetNumberOfPoints() == vtkIdType(2 * n / 3), "classes 2 and 6");
