@@ -171,11 +171,12 @@
         </EnumerationDomain>
         <Documentation>How feature vertices are protected: Additive adds Penalty Scale times the mean vertex cost (thesis eq. 4.5); Multiplicative multiplies their cost by Feature Weight; Lock never moves nor removes them; None ignores the mask.</Documentation>
       </IntVectorProperty>
-      <StringVectorProperty name="FeatureMask" label="Feature Mask" command="SetInputArrayToProcess" number_of_elements="5" element_types="0 0 0 0 2">
+      <StringVectorProperty name="FeatureMask" label="Feature Mask" command="SetInputArrayToProcess" number_of_elements="5" element_types="0 0 0 0 2" default_values="0;0;0;0;IsFeature" default_values_delimiter=";">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
-        <Documentation>Point array whose non-zero values mark feature vertices (IsFeature, the active scalars of Structure Tensor Features, is picked by default). Needed unless Feature Penalty is None.</Documentation>
+        <Documentation>Point array whose non-zero values mark feature vertices. Default IsFeature (written by Structure Tensor Features), by name: another array is never picked for you (an input without IsFeature is an error unless Feature Penalty is None).</Documentation>
+        <Hints><NoDefault/></Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="PenaltyScale" label="Penalty Scale" command="SetPenaltyScale" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" max="1000"/>
@@ -196,11 +197,12 @@
         <DoubleRangeDomain name="range" min="1" max="1e6"/>
         <Documentation>Multiplicative: the factor on a feature vertex's cost.</Documentation>
       </DoubleVectorProperty>
-      <StringVectorProperty name="LockedArrayName" label="Locked Array" command="SetLockedArrayName" number_of_elements="1" default_values="" panel_visibility="advanced">
+      <StringVectorProperty name="LockedArrayName" label="Locked Array" command="SetLockedArrayName" number_of_elements="1" default_values="(none)" panel_visibility="advanced">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array" none_string="(none)">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
-        <Documentation>Optional point array whose non-zero values lock vertices: they keep their position and survive. (none): no locked vertices.</Documentation>
+        <Documentation>Optional point array whose non-zero values lock vertices: they keep their position and survive. Default (none): no locked vertices (never the input's active scalars, which would lock every feature vertex).</Documentation>
+        <Hints><NoDefault/></Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="VirtualPairDistance" label="Virtual Pair Distance" command="SetVirtualPairDistance" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>

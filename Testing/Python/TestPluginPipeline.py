@@ -29,14 +29,22 @@ for name in ("PoissonSurface", "StructureTensorFeatures", "FeaturePreservingDeci
 scan = PLYReader(FileNames=[args.input])
 surface = PoissonSurface(Input=scan, Depth=7, TrimDistance=1.5)
 features = StructureTensorFeatures(Input=surface)
-decimated = FeaturePreservingDecimate(Input=features, TargetReduction=0.9)
+# Updated before the decimator is made, as in the GUI (Apply, then the next filter): array-list
+# domains fill their defaults from the input's arrays only when it has data information.
+features.UpdatePipeline()
+# 3%: a small budget is only reachable when nothing but the feature penalty holds vertices back
+# (with every feature vertex locked, as a Locked Array taken from the active scalars did, the
+# decimation stops far above it).
+decimated = FeaturePreservingDecimate(Input=features, TargetReduction=0.97)
 compare = HausdorffCompare(Reference=surface, Compared=decimated)
 compare.UpdatePipeline()
 
 faces = surface.GetDataInformation().GetNumberOfCells()
 kept = decimated.GetDataInformation().GetNumberOfCells()
 check(faces > 1000, "Poisson surface has faces (%d)" % faces)
-check(abs(kept - 0.1 * faces) <= 2, "decimated to 10%% (%d of %d)" % (kept, faces))
+target = 0.03 * faces
+check(abs(kept - target) <= max(2, 0.01 * target),
+      "decimated to 3%% within 1%% (%d of %d, target %.0f)" % (kept, faces, target))
 mask = features.PointData["IsFeature"]
 check(mask is not None and mask.GetRange()[1] == 1, "features marked")
 table = sm.Fetch(compare, idx=2)
