@@ -32,6 +32,14 @@ if(URBANMESH_PVPYTHON)
     COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginPipeline.py"
       --plugin "${plugin}" --input "${scan}")
 endif()
+if(URBANMESH_PVPYTHON AND URBANMESH_HAVE_PYTHON)
+  # Every property default a proxy really gets, against the wrapped VTK class and the docs.
+  add_test(NAME UrbanMeshPlugin-pvpython-Defaults
+    COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginDefaults.py"
+      --plugin "${plugin}" --docs "${PROJECT_SOURCE_DIR}/Documentation")
+  set_tests_properties(UrbanMeshPlugin-pvpython-Defaults PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${URBANMESH_PYTHON_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+endif()
 if(URBANMESH_PARAVIEW AND URBANMESH_PVPYTHON)
   # The GUI itself: loads the plugin, applies the whole pipeline, saves a screenshot; then the
   # screenshot is checked not to be empty (many distinct colours, not only the background).

@@ -4,9 +4,10 @@ vtk_add_test_cxx(UrbanMeshFiltersCxxTests tests
   TestHausdorffCompare.cxx
   TestFeaturePreservingDecimate.cxx
   TestStructureTensorFeatures.cxx
-  TestPoissonSurface.cxx)
+  TestPoissonSurface.cxx
+  TestDefaults.cxx)
 vtk_test_cxx_executable(UrbanMeshFiltersCxxTests tests DISABLE_FLOATING_POINT_EXCEPTIONS)
-target_link_libraries(UrbanMeshFiltersCxxTests PRIVATE um_synthetic)
+target_link_libraries(UrbanMeshFiltersCxxTests PRIVATE um_synthetic UrbanMeshCore)
 
 # Regression image tests against baselines committed in Testing/Data/Baseline. They are added by
 # hand (not vtk_add_test_cxx) so that a missing baseline fails instead of passing silently.

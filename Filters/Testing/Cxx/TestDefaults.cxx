@@ -1,0 +1,252 @@
+// One source for each default: every option of the four VTK filters must start at the default of
+// its core options struct (the plugin XML is compared with these same getters by
+// Testing/Python/TestPluginDefaults.py). A property with no core counterpart is listed with the
+// reason and its value is still checked, so the list cannot go stale silently; and every
+// property the class prints in PrintSelf must be listed, so a new property cannot be forgotten.
+#include "vtkFeaturePreservingDecimate.h"
+#include "vtkHausdorffCompare.h"
+#include "vtkPoissonSurface.h"
+#include "vtkStructureTensorFeatures.h"
+
+#include "vtkDataObject.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include "umDecimate.h"
+#include "umHausdorff.h"
+#include "umNormalEstimation.h"
+#include "umScreenedPoisson.h"
+#include "umStructureTensorFeatures.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct Checker
+{
+  std::string Filter;
+  std::set<std::string> Seen;
+  int Failures = 0;
+
+  template <typename A, typename B>
+  void Same(const std::string& name, const A& vtkValue, const B& coreValue)
+  {
+    this->Seen.insert(name);
+    if (!(vtkValue == static_cast<A>(coreValue)))
+    {
+      std::cerr << "FAILED: " << this->Filter << "::" << name << " is " << vtkValue
+                << " in the VTK class, " << coreValue << " in the core options\n";
+      ++this->Failures;
+    }
+  }
+
+  // No core counterpart: the reason is part of the record, the value is still checked.
+  template <typename A>
+  void AdapterOnly(const std::string& name, const A& vtkValue, const A& expected, const char* why)
+  {
+    this->Seen.insert(name);
+    if (!(vtkValue == expected))
+    {
+      std::cerr << "FAILED: " << this->Filter << "::" << name << " is " << vtkValue
+                << ", expected " << expected << " (" << why << ")\n";
+      ++this->Failures;
+    }
+  }
+
+  void Result(const std::string& name) { this->Seen.insert(name); }
+
+  // Every "Name:" line that PrintSelf writes at its own indent and the superclass does not.
+  void AllPrintedAreListed(vtkObject* filter)
+  {
+    vtkNew<vtkPolyDataAlgorithm> base;
+    auto names = [](vtkObject* o)
+    {
+      std::ostringstream os;
+      o->PrintSelf(os, vtkIndent());
+      std::set<std::string> out;
+      std::istringstream in(os.str());
+      for (std::string line; std::getline(in, line);)
+      {
+        const auto colon = line.find(':');
+        if (!line.empty() && line[0] != ' ' && colon != std::string::npos)
+        {
+          out.insert(line.substr(0, colon));
+        }
+      }
+      return out;
+    };
+    const std::set<std::string> inherited = names(base);
+    for (const std::string& name : names(filter))
+    {
+      if (!inherited.count(name) && !this->Seen.count(name))
+      {
+        std::cerr << "FAILED: " << this->Filter << " prints " << name
+                  << " but TestDefaults does not compare it with the core\n";
+        ++this->Failures;
+      }
+    }
+  }
+};
+
+int Orientation(um::NormalOrientation o)
+{
+  switch (o)
+  {
+    case um::NormalOrientation::Up:
+      return vtkPoissonSurface::UP;
+    case um::NormalOrientation::Viewpoint:
+      return vtkPoissonSurface::VIEWPOINT;
+    case um::NormalOrientation::Propagate:
+      return vtkPoissonSurface::PROPAGATE;
+  }
+  return -1;
+}
+
+int Poisson()
+{
+  vtkNew<vtkPoissonSurface> f;
+  const um::PoissonOptions p;
+  const um::NormalOptions n;
+  Checker c{ "vtkPoissonSurface" };
+  c.Same("Depth", f->GetDepth(), p.depth);
+  c.Same("SamplesPerNode", f->GetSamplesPerNode(), p.samplesPerNode);
+  c.Same("PointWeight", f->GetPointWeight(), p.pointWeight);
+  c.Same("Scale", f->GetScale(), p.scale);
+  c.Same("OutputNormals", f->GetOutputNormals(), p.outputNormals);
+  c.Same("NumberOfThreads", f->GetNumberOfThreads(), p.threads);
+  c.Same("NumberOfThreads (normals)", f->GetNumberOfThreads(), n.threads);
+  c.Same("NormalNeighbours", f->GetNormalNeighbours(), n.neighbours);
+  c.Same("NormalOrientation", f->GetNormalOrientation(), Orientation(n.orientation));
+  const double* vp = f->GetViewpoint();
+  c.Same("Viewpoint", um::Vec3(vp[0], vp[1], vp[2]), n.viewpoint);
+  c.AdapterOnly("UseInputNormals", f->GetUseInputNormals(), true,
+    "the core takes whatever normals it is given; using the input's is the adapter's choice");
+  c.AdapterOnly("RepairNormals", f->GetRepairNormals(), true,
+    "the adapter decides whether given normals go through um::orientNormals");
+  c.AdapterOnly("NormalsArrayName", std::string(f->GetNormalsArrayName()), std::string("Normals"),
+    "a VTK array lookup; the core sees normals as a vector");
+  c.AdapterOnly("TrimDistance", f->GetTrimDistance(), 0.0,
+    "um::trimBySampleDistance has no default distance: the adapter calls it only when > 0");
+  c.AllPrintedAreListed(f);
+  return c.Failures;
+}
+
+int Features()
+{
+  vtkNew<vtkStructureTensorFeatures> f;
+  const um::FeatureOptions o;
+  Checker c{ "vtkStructureTensorFeatures" };
+  c.Same("NumberOfScales", f->GetNumberOfScales(), static_cast<int>(o.scales.size()));
+  for (int i = 0; i < f->GetNumberOfScales() && i < static_cast<int>(o.scales.size()); ++i)
+  {
+    c.Same("Scales", f->GetScale(i), o.scales[i]);
+  }
+  c.Same("MeanSpacing", f->GetMeanSpacing(), o.meanSpacing);
+  c.Same("SpacingNeighbours", f->GetSpacingNeighbours(), o.spacingNeighbours);
+  c.Same("K", f->GetK(), o.k);
+  c.Same("ThresholdMode", f->GetThresholdMode(),
+    o.mode == um::ThresholdMode::Relative ? vtkStructureTensorFeatures::RELATIVE
+                                          : vtkStructureTensorFeatures::ABSOLUTE);
+  c.Same("GradientThreshold", f->GetGradientThreshold(), o.gradientThreshold);
+  c.Same("ResponseThreshold", f->GetResponseThreshold(), o.responseThreshold);
+  c.Same("RelativeGradientThreshold", f->GetRelativeGradientThreshold(),
+    o.relativeGradientThreshold);
+  c.Same("RelativeResponseThreshold", f->GetRelativeResponseThreshold(),
+    o.relativeResponseThreshold);
+  c.Same("NumberOfThreads", f->GetNumberOfThreads(), o.threads);
+  c.Result("UsedMeanSpacing");
+  c.Result("NumberOfFeatures");
+  c.AllPrintedAreListed(f);
+  return c.Failures;
+}
+
+int Decimate()
+{
+  vtkNew<vtkFeaturePreservingDecimate> f;
+  const um::DecimateOptions o;
+  Checker c{ "vtkFeaturePreservingDecimate" };
+  c.Same("TargetReduction", f->GetTargetReduction(), o.targetReduction);
+  c.Same("TargetNumberOfFaces", f->GetTargetNumberOfFaces(), o.targetFaces);
+  c.Same("MaximumError", f->GetMaximumError(), o.maxError);
+  int penalty = -1;
+  switch (o.penalty)
+  {
+    case um::FeaturePenalty::Additive:
+      penalty = vtkFeaturePreservingDecimate::ADDITIVE;
+      break;
+    case um::FeaturePenalty::Multiplicative:
+      penalty = vtkFeaturePreservingDecimate::MULTIPLICATIVE;
+      break;
+    case um::FeaturePenalty::Lock:
+      penalty = vtkFeaturePreservingDecimate::LOCK;
+      break;
+  }
+  c.Same("FeaturePenalty", f->GetFeaturePenalty(), penalty);
+  c.Same("PenaltyScale", f->GetPenaltyScale(), o.penaltyScale);
+  c.Same("PenaltyReference", f->GetPenaltyReference(),
+    o.penaltyReference == um::PenaltyReference::Current
+      ? vtkFeaturePreservingDecimate::CURRENT_COST
+      : vtkFeaturePreservingDecimate::INPUT_COST);
+  c.Same("FeatureSnap", f->GetFeatureSnap(), o.featureSnap);
+  c.Same("FeatureWeight", f->GetFeatureWeight(), o.featureWeight);
+  c.Same("LockedArrayName", f->GetLockedArrayName() == nullptr, o.lockedMask.empty());
+  c.Same("VirtualPairDistance", f->GetVirtualPairDistance(), o.virtualPairDistance);
+  c.Same("AreaWeighting", f->GetAreaWeighting(), o.areaWeighting);
+  c.Same("PreventNonManifold", f->GetPreventNonManifold(), o.preventNonManifold);
+  c.Same("MaximumNormalDeviation", f->GetMaximumNormalDeviation(), o.maxNormalDeviationDeg);
+  c.Same("MinimumTriangleQuality", f->GetMinimumTriangleQuality(), o.minTriangleQuality);
+  c.Same("MaximumValence", f->GetMaximumValence(), o.maxValence);
+  c.Same("BoundaryConstraints", f->GetBoundaryConstraints(), o.boundaryConstraints);
+  c.Same("BoundaryWeight", f->GetBoundaryWeight(), o.boundaryWeight);
+  c.Same("LockBoundary", f->GetLockBoundary(), o.lockBoundary);
+  c.Same("PreserveTopology", f->GetPreserveTopology(), o.preserveTopology);
+  c.Same("NumberOfThreads", f->GetNumberOfThreads(), o.threads);
+  vtkInformation* mask = f->GetInputArrayInformation(0);
+  c.AdapterOnly("FeatureMask", std::string(mask->Get(vtkDataObject::FIELD_NAME())),
+    std::string("IsFeature"), "the array name; the core takes the mask as bytes");
+  c.AdapterOnly("FeatureMask association", mask->Get(vtkDataObject::FIELD_ASSOCIATION()),
+    static_cast<int>(vtkDataObject::FIELD_ASSOCIATION_POINTS), "one mask value per vertex");
+  c.Result("NumberOfCollapses");
+  c.Result("MeanVertexCost");
+  c.Result("NumberOfVirtualPairs");
+  c.Result("NumberOfVirtualCollapses");
+  c.AllPrintedAreListed(f);
+  return c.Failures;
+}
+
+int Hausdorff()
+{
+  vtkNew<vtkHausdorffCompare> f;
+  const um::DistanceOptions o;
+  Checker c{ "vtkHausdorffCompare" };
+  c.Same("NumberOfFaceSamples", f->GetNumberOfFaceSamples(), o.faceSamples);
+  c.Same("FaceSampleDensity", f->GetFaceSampleDensity(), o.faceSampleDensity);
+  c.Same("Seed", static_cast<std::uint64_t>(f->GetSeed()), o.seed);
+  c.Same("NumberOfThreads", f->GetNumberOfThreads(), o.threads);
+  c.AdapterOnly("Direction", f->GetDirection(), static_cast<int>(vtkHausdorffCompare::SYMMETRIC),
+    "the core has one call per direction (oneSidedDistance, hausdorffDistance): the thesis "
+    "samples the reference only, but both directions bound the Hausdorff distance");
+  c.Result("Hausdorff");
+  c.Result("CompressionRatio");
+  c.AllPrintedAreListed(f);
+  return c.Failures;
+}
+} // namespace
+
+int TestDefaults(int, char*[])
+{
+  const int failures = Poisson() + Features() + Decimate() + Hausdorff();
+  if (failures)
+  {
+    std::cerr << failures << " defaults disagree\n";
+    return EXIT_FAILURE;
+  }
+  std::cout << "VTK class defaults agree with the core options\n";
+  return EXIT_SUCCESS;
+}
