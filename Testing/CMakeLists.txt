@@ -1,6 +1,17 @@
 # Project-level tests: the ParaView plugin in pvbatch (LoadPlugin and PV_PLUGIN_PATH), pvpython
 # and the ParaView GUI under Xvfb; the macro that builds the whole pipeline.
 add_subdirectory(Benchmarks)
+# Deterministic outputs: the data of every file `urbanmesh pipeline` writes has the md5 stored in
+# Python/DeterministicPipeline.md5, in both flavours and with 1 or 2 threads.
+if(Python3_EXECUTABLE)
+  add_test(NAME UrbanMesh-DeterministicPipeline
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestDeterministicPipeline.py"
+      --exe "$<TARGET_FILE:urbanmesh>"
+      --expected "${CMAKE_CURRENT_SOURCE_DIR}/Python/DeterministicPipeline.md5"
+      --workdir "${CMAKE_BINARY_DIR}/Testing/Temporary/DeterministicPipeline")
+  set_tests_properties(UrbanMesh-DeterministicPipeline PROPERTIES
+    LABELS "UrbanMesh;determinism" TIMEOUT 300)
+endif()
 if(NOT URBANMESH_HAVE_PARAVIEW)
   add_subdirectory(PCL)
   return()
