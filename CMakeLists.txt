@@ -73,6 +73,17 @@ else()
 endif()
 message(STATUS "UrbanMesh flavour: ${URBANMESH_FLAVOR_USED} (VTK ${VTK_VERSION})")
 
+# The robustness suite (Testing/Fuzz) runs in a separate build with our own code instrumented by
+# ASan and UBSan; VTK, ParaView and the system libraries are used as installed, uninstrumented.
+option(URBANMESH_SANITIZE "Instrument UrbanMesh's code with -fsanitize=address,undefined" OFF)
+if(URBANMESH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -D_GLIBCXX_ASSERTIONS)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+set(URBANMESH_FUZZ_SCALE "1" CACHE STRING
+  "Multiplies the case budget of the fuzz tests (Testing/Fuzz); 1 is the CI budget")
+
 # The VTK-free algorithms and their GoogleTest suites.
 set(URBANMESH_CORE_TESTS ${BUILD_TESTING})
 add_subdirectory(Filters/Core)

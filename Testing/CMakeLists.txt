@@ -1,6 +1,7 @@
 # Project-level tests: the ParaView plugin in pvbatch (LoadPlugin and PV_PLUGIN_PATH), pvpython
 # and the ParaView GUI under Xvfb; the macro that builds the whole pipeline.
 add_subdirectory(Benchmarks)
+add_subdirectory(Fuzz)
 # Deterministic outputs: the data of every file `urbanmesh pipeline` writes has the md5 stored in
 # Python/DeterministicPipeline.md5, in both flavours and with 1 or 2 threads.
 if(Python3_EXECUTABLE)
