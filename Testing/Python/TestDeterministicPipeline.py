@@ -22,6 +22,7 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 PIPELINE = ["pipeline", "--depth", "6", "-q"]
 OUTPUTS = ["building_scan.ply", "building_reconstructed.ply", "building_features.vtp",
            "building_decimated.ply", "building_distances.vtp"]
+DIGESTED = {}  # path -> the arrays that went into its digest (printed on a mismatch)
 
 
 def array_digest(h, arr):
@@ -47,6 +48,7 @@ def data_digest(path):
     reader.Update()
     poly = reader.GetOutput()
     h = hashlib.md5()
+    names = []
     if poly.GetPoints() is not None:
         array_digest(h, poly.GetPoints().GetData())
     for label, cells in (("verts", poly.GetVerts()), ("polys", poly.GetPolys()),
@@ -60,6 +62,8 @@ def data_digest(path):
         for arr in sorted(arrays, key=lambda a: a.GetName() or ""):
             h.update(label.encode() + b" ")
             array_digest(h, arr)
+            names.append("%s:%s" % (label, arr.GetName()))
+    DIGESTED[path] = names
     return h.hexdigest(), poly.GetNumberOfPoints(), poly.GetNumberOfCells()
 
 
@@ -103,7 +107,9 @@ def main():
         digest, points, cells = two[name]
         print("%-28s %s  %7d points %7d cells" % (name, digest, points, cells))
         if digest != expected.get(name):
-            print("FAILED: %s: md5 %s, expected %s" % (name, digest, expected.get(name)))
+            print("FAILED: %s: md5 %s, expected %s (arrays hashed: %s)" % (
+                name, digest, expected.get(name),
+                ", ".join(DIGESTED[os.path.join(a.workdir, "threads-2", "urbanmesh-output", name)])))
             bad += 1
         if one[name][0] != digest:
             print("FAILED: %s differs between 1 and 2 threads (%s)" % (name, one[name][0]))
