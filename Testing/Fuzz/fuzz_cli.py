@@ -161,7 +161,30 @@ PLY_WORDS = [b"float", b"double", b"uchar", b"int", b"uint", b"char", b"short", 
              b"end_header", b"property", b"element"]
 
 
+VALUES = [b"nan", b"inf", b"-inf", b"1e30", b"-1e30", b"1e-30", b"0", b"5419358.5", b"1e7"]
+
+
+def mutate_values(data, rng):
+    """Keeps the file well-formed but changes a few coordinates (NaN, Inf, huge, tiny, UTM-sized,
+    coincident), so that most of these cases reach the filters instead of the readers' checks."""
+    data = bytearray(data)
+    end = data.find(b"end_header\n")
+    if end >= 0 and b"binary" in data[:end]:
+        body = end + len(b"end_header\n")
+        for _ in range(rng.randint(1, 5)):
+            at = body + 4 * rng.randrange(max(1, (len(data) - body) // 4 - 1))
+            data[at:at + 4] = struct.pack("<f", float(rng.choice(VALUES)))
+        return bytes(data)
+    numbers = list(re.finditer(rb"-?[0-9]+\.[0-9]*(e-?[0-9]+)?", bytes(data)))
+    for m in sorted(rng.sample(numbers, min(len(numbers), rng.randint(1, 5))),
+                    key=lambda m: -m.start()):
+        data[m.start():m.end()] = rng.choice(VALUES)
+    return bytes(data)
+
+
 def mutate(data, rng):
+    if rng.random() < 0.4:
+        return mutate_values(data, rng)
     data = bytearray(data)
     for _ in range(rng.randint(1, 3)):
         kind = rng.randrange(10)
