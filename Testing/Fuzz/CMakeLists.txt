@@ -21,12 +21,13 @@ math(EXPR _core_cases "${_core_cases} * ${URBANMESH_FUZZ_SCALE}")
 math(EXPR _cli_cases "${_cli_cases} * ${URBANMESH_FUZZ_SCALE}")
 
 # Sanitizer reports must fail a case whatever the exit code the tool would give: exit 86 and
-# the report text (fuzz_cli.py looks for it). A failed huge allocation returns null as malloc
+# the report text (fuzz_cli.py looks for it); UBSan aborts, so that um_fuzz_cores' signal handler
+# names the failing case. A failed huge allocation returns null as malloc
 # does (the code must then report an error), instead of ASan's out-of-memory abort. Leaks are
 # reported too, except inside VTK's readers (lsan.supp).
 set(_san_env
   "ASAN_OPTIONS=exitcode=86:abort_on_error=0:allocator_may_return_null=1:detect_leaks=1:strict_string_checks=1"
-  "UBSAN_OPTIONS=exitcode=86:print_stacktrace=1:halt_on_error=1"
+  "UBSAN_OPTIONS=exitcode=86:print_stacktrace=1:halt_on_error=1:abort_on_error=1"
   "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 
 add_test(NAME fuzz.cores

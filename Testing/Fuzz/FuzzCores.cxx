@@ -7,7 +7,7 @@
 // below and the meshes of --corpus DIR/*.off).
 //
 //   um_fuzz_cores [--cases N] [--seed S] [--only K] [--regression K] [--time-limit SEC]
-//                 [--corpus DIR] [--verbose]
+//                 [--corpus DIR] [--kind decimate|poisson|normals|features|hausdorff] [--verbose]
 //
 // Case K of seed S is the same whatever N, so `--seed S --only K` replays one failing case.
 #include "umDecimate.h"
@@ -65,6 +65,13 @@ void OnAlarm(int sig)
   (void)!write(2, msg, std::strlen(msg));
   SayCurrentCase();
   _exit(3);
+}
+
+// Adds what the current case holds to the name a crash or a limit prints.
+void Describe(const std::string& what)
+{
+  const std::size_t n = std::strlen(CurrentCase);
+  std::snprintf(CurrentCase + n, sizeof CurrentCase - n, ": %s", what.c_str());
 }
 
 void OnCrash(int sig)
@@ -569,6 +576,7 @@ void DecimateCase(Rng& r, std::string& what)
   um::DecimateOptions o = RandomDecimateOptions(m, r);
   what += ", target " + std::to_string(o.targetReduction) + " valence " + std::to_string(o.maxValence) +
     " partitions " + std::to_string(o.partitions);
+  Describe(what);
   RunDecimate(m, o, r, r.Coin(0.25));
 }
 
@@ -587,6 +595,7 @@ void PoissonCase(Rng& r, std::string& what)
   std::string badProgress;
   o.progress = RangeChecked(badProgress);
   what += ", depth " + std::to_string(o.depth);
+  Describe(what);
   um::PoissonResult out = um::reconstructScreenedPoisson(pts, normals, o);
   Expect(badProgress.empty(), "poisson: " + badProgress);
   CheckMesh(out.mesh, "poisson");
@@ -612,6 +621,7 @@ void NormalsCase(Rng& r, std::string& what)
   o.threads = static_cast<int>(r.Int(1, 2));
   std::string badProgress;
   o.progress = RangeChecked(badProgress);
+  Describe(what);
   if (r.Coin(0.5))
   {
     const std::vector<Vec3> n = um::estimateNormals(pts, o);
@@ -657,6 +667,7 @@ void FeaturesCase(Rng& r, std::string& what)
   o.threads = static_cast<int>(r.Int(1, 2));
   std::string badProgress;
   o.progress = RangeChecked(badProgress);
+  Describe(what);
   const um::FeatureResult out = um::computeStructureTensorFeatures(pts, o);
   Expect(badProgress.empty(), "features: " + badProgress);
   const std::size_t n = pts.size();
@@ -684,6 +695,7 @@ void HausdorffCase(Rng& r, std::string& what)
   o.storeClosestPoints = r.Coin(0.3);
   std::string badProgress;
   o.progress = RangeChecked(badProgress);
+  Describe(what);
   const um::HausdorffDistance d = um::hausdorffDistance(a, b, o);
   Expect(badProgress.empty(), "hausdorff: " + badProgress);
   for (const um::OneSidedDistance* s : { &d.aToB, &d.bToA })
@@ -740,6 +752,17 @@ void Regression(int k, std::string& what)
       o.targetFaces = 2450 - 12;
       o.partitions = 8;
       RunDecimate(m, o, r, false);
+      break;
+    }
+    case 3:
+    {
+      // Found by this suite (2026-12-19, open): a collinear soup scaled to 1e30 against a grid
+      // scaled twice; the BVH's SAH binning turns a NaN centroid offset into bin index INT_MIN
+      // (umTriangleBVH.cxx binsOf: _mm_cvttps_epi32 clamped from above only) and writes outside
+      // its bins. It is random case 2584 of seed 20261219, kept here whatever the budget.
+      Rng replay(Mix(20261219, 2584));
+      HausdorffCase(replay, what);
+      what = "BVH bin index of a NaN centroid offset: " + what;
       break;
     }
     default:
@@ -808,6 +831,7 @@ int main(int argc, char* argv[])
   unsigned timeLimit = 30;
   std::string corpus;
   bool verbose = false;
+  std::string onlyKind; // --kind decimate|poisson|normals|features|hausdorff
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -831,11 +855,13 @@ int main(int argc, char* argv[])
       corpus = next();
     else if (a == "--verbose")
       verbose = true;
+    else if (a == "--kind")
+      onlyKind = next();
     else if (a == "--regression")
       regression = std::stol(next());
     else
     {
-      std::cerr << "usage: um_fuzz_cores [--cases N] [--seed S] [--only K] [--time-limit SEC] [--corpus DIR] [--regression K] [--verbose]\n";
+      std::cerr << "usage: um_fuzz_cores [--cases N] [--seed S] [--only K] [--time-limit SEC] [--corpus DIR] [--regression K] [--kind KIND] [--verbose]\n";
       return 2;
     }
   }
@@ -855,6 +881,8 @@ int main(int argc, char* argv[])
     std::string what;
     const auto caseStart = std::chrono::steady_clock::now();
     std::snprintf(CurrentCase, sizeof CurrentCase, "%s", label.c_str());
+    if (verbose)
+      std::cout << "start " << label << std::endl;
     alarm(5 * timeLimit);
     itimerval cpu{};
     cpu.it_value.tv_sec = static_cast<time_t>(timeLimit);
@@ -903,15 +931,25 @@ int main(int argc, char* argv[])
   }
   if (only == -1)
   {
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < 4; ++k)
       run("regression " + std::to_string(k), [k](std::string& what) { Regression(k, what); });
     for (const std::string& path : CorpusMeshes(corpus))
-      for (int variant = 0; variant < 4; ++variant)
+      for (int variant = 0; variant < 5; ++variant)
         run("corpus " + path + " variant " + std::to_string(variant), [&path, variant](std::string& what) {
           what = path;
           const TriangleMesh m = ReadOff(path);
           Rng r(static_cast<std::uint64_t>(variant) + 7);
-          um::DecimateOptions o; // the defaults first, then random options
+          if (variant == 4) // the distances of the mesh to a copy of itself, moved by one unit
+          {
+            TriangleMesh moved = m;
+            for (Vec3& p : moved.points)
+              p += Vec3(1, 0, 0);
+            Describe(what + " (hausdorff)");
+            const um::HausdorffDistance d = um::hausdorffDistance(m, moved, um::DistanceOptions());
+            Expect(!(d.hausdorff < 0) && d.hausdorff == d.hausdorff, "hausdorff: NaN distance");
+            return;
+          }
+          um::DecimateOptions o; // the defaults first, then random options, then Hausdorff
           if (variant > 0)
             o = RandomDecimateOptions(m, r);
           RunDecimate(m, o, r, variant == 1);
@@ -922,6 +960,8 @@ int main(int argc, char* argv[])
   {
     const std::uint64_t caseSeed = Mix(seed, static_cast<std::uint64_t>(k));
     const char* kind = kinds[caseSeed % 7];
+    if (!onlyKind.empty() && onlyKind != kind)
+      continue;
     const std::string label = std::string(kind) + " case " + std::to_string(k) + " (replay: --seed " +
       std::to_string(seed) + " --only " + std::to_string(k) + ")";
     run(label, [caseSeed, kind](std::string& what) {
