@@ -9,8 +9,8 @@ target_link_libraries(um_fuzz_cores PRIVATE UrbanMeshCore um_synthetic)
 set(_corpus "${PROJECT_SOURCE_DIR}/Testing/Data/Fuzz")
 set(_seed 20261219)
 if(URBANMESH_SANITIZE)
-  # 2,000 + 800 cases took 145 s of CPU in this build (and the build 198 s): the budget below
-  # keeps the build and the run within about 6 minutes on 2 cores.
+  # Measured in this build (machine shared, so CPU times): the 4,019 core cases 165 s of CPU,
+  # 1,287 CLI cases about 95 s, the cold build of both targets 194 s: about 5 minutes on 2 cores.
   set(_core_cases 4000)
   set(_cli_cases 1200)
 else()
