@@ -1,6 +1,18 @@
 # Project-level tests: the ParaView plugin in pvbatch (LoadPlugin and PV_PLUGIN_PATH), pvpython
 # and the ParaView GUI under Xvfb; the macro that builds the whole pipeline.
 add_subdirectory(Benchmarks)
+add_subdirectory(Fuzz)
+# Deterministic outputs: the data of every file `urbanmesh pipeline` writes has the md5 stored in
+# Python/DeterministicPipeline.md5, in both flavours and with 1 or 2 threads.
+if(Python3_EXECUTABLE)
+  add_test(NAME UrbanMesh-DeterministicPipeline
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestDeterministicPipeline.py"
+      --exe "$<TARGET_FILE:urbanmesh>"
+      --expected "${CMAKE_CURRENT_SOURCE_DIR}/Python/DeterministicPipeline.md5"
+      --workdir "${CMAKE_BINARY_DIR}/Testing/Temporary/DeterministicPipeline")
+  set_tests_properties(UrbanMesh-DeterministicPipeline PROPERTIES
+    LABELS "UrbanMesh;determinism" TIMEOUT 300)
+endif()
 if(NOT URBANMESH_HAVE_PARAVIEW)
   add_subdirectory(PCL)
   return()
@@ -31,6 +43,14 @@ if(URBANMESH_PVPYTHON)
   add_test(NAME UrbanMeshPlugin-pvpython-LoadPlugin
     COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginPipeline.py"
       --plugin "${plugin}" --input "${scan}")
+endif()
+if(URBANMESH_PVPYTHON AND URBANMESH_HAVE_PYTHON)
+  # Every property default a proxy really gets, against the wrapped VTK class and the docs.
+  add_test(NAME UrbanMeshPlugin-pvpython-Defaults
+    COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginDefaults.py"
+      --plugin "${plugin}" --docs "${PROJECT_SOURCE_DIR}/Documentation")
+  set_tests_properties(UrbanMeshPlugin-pvpython-Defaults PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${URBANMESH_PYTHON_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 endif()
 if(URBANMESH_PARAVIEW AND URBANMESH_PVPYTHON)
   # The GUI itself: loads the plugin, applies the whole pipeline, saves a screenshot; then the
