@@ -184,9 +184,12 @@ struct Range
   int Depth = 0;
 };
 
+// Clamped on both sides: a centroid range of inf or a 0 * inf scale gives NaN, which converts to
+// INT_MIN (SSE) or is undefined (scalar); found by the fuzz suite (regression case 3).
 inline int binOf(float c, float lo, float scale)
 {
-  return std::min(kBins - 1, static_cast<int>((c - lo) * scale));
+  const float t = (c - lo) * scale;
+  return t >= 0.0f ? std::min(kBins - 1, static_cast<int>(std::min(t, float(kBins)))) : 0;
 }
 
 /// Bins of the three axes for one ref (same arithmetic as binOf).
@@ -201,7 +204,7 @@ inline void binsOf(const Ref& ref, const FBox& cent, const float* scale4, int* o
   _mm_store_si128(reinterpret_cast<__m128i*>(idx), _mm_cvttps_epi32(t));
   for (int k = 0; k < 3; ++k)
   {
-    out[k] = std::min(kBins - 1, idx[k]);
+    out[k] = std::max(0, std::min(kBins - 1, idx[k]));
   }
 #else
   for (int k = 0; k < 3; ++k)
