@@ -14,6 +14,8 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include "umDecimate.h"
+#include "umFeatureLines.h"
+#include "umFeatureMeasures.h"
 #include "umHausdorff.h"
 #include "umNormalEstimation.h"
 #include "umScreenedPoisson.h"
@@ -98,6 +100,8 @@ int Orientation(um::NormalOrientation o)
 {
   switch (o)
   {
+    case um::NormalOrientation::Auto:
+      return vtkPoissonSurface::AUTO;
     case um::NormalOrientation::Up:
       return vtkPoissonSurface::UP;
     case um::NormalOrientation::Viewpoint:
@@ -125,6 +129,7 @@ int Poisson()
   c.Same("NormalOrientation", f->GetNormalOrientation(), Orientation(n.orientation));
   const double* vp = f->GetViewpoint();
   c.Same("Viewpoint", um::Vec3(vp[0], vp[1], vp[2]), n.viewpoint);
+  c.Same("UseViewpoint", f->GetUseViewpoint(), n.viewpointKnown);
   c.AdapterOnly("UseInputNormals", f->GetUseInputNormals(), true,
     "the core takes whatever normals it is given; using the input's is the adapter's choice");
   c.AdapterOnly("RepairNormals", f->GetRepairNormals(), true,
@@ -160,8 +165,18 @@ int Features()
   c.Same("RelativeResponseThreshold", f->GetRelativeResponseThreshold(),
     o.relativeResponseThreshold);
   c.Same("NumberOfThreads", f->GetNumberOfThreads(), o.threads);
+  const um::FeatureLineOptions l;
+  c.Same("CreaseAngle", f->GetCreaseAngle(), l.creaseAngle);
+  c.Same("CreaseScale", f->GetCreaseScale(), l.creaseScale);
+  c.Same("MinimumLineLength", f->GetMinimumLineLength(), l.minLineLength);
+  c.Same("CornerAngle", f->GetCornerAngle(), l.cornerAngle);
+  c.AdapterOnly("ExtractFeatureLines", f->GetExtractFeatureLines(), vtkTypeBool(1),
+    "whether the adapter calls um::extractFeatureLines for output port 1");
   c.Result("UsedMeanSpacing");
   c.Result("NumberOfFeatures");
+  c.Result("NumberOfFeatureLines");
+  c.Result("NumberOfFeatureLineEdges");
+  c.Result("NumberOfCorners");
   c.AllPrintedAreListed(f);
   return c.Failures;
 }
@@ -186,6 +201,9 @@ int Decimate()
     case um::FeaturePenalty::Lock:
       penalty = vtkFeaturePreservingDecimate::LOCK;
       break;
+    case um::FeaturePenalty::Lines:
+      penalty = vtkFeaturePreservingDecimate::LINES;
+      break;
   }
   c.Same("FeaturePenalty", f->GetFeaturePenalty(), penalty);
   c.Same("PenaltyScale", f->GetPenaltyScale(), o.penaltyScale);
@@ -207,6 +225,14 @@ int Decimate()
   c.Same("LockBoundary", f->GetLockBoundary(), o.lockBoundary);
   c.Same("PreserveTopology", f->GetPreserveTopology(), o.preserveTopology);
   c.Same("NumberOfThreads", f->GetNumberOfThreads(), o.threads);
+  c.Same("FeatureEdgeWeight", f->GetFeatureEdgeWeight(), o.featureEdgeWeight);
+  c.Same("LockLineEnds", f->GetLockLineEnds(), o.lockLineEnds);
+  c.AdapterOnly("FeatureAngle", f->GetFeatureAngle(), 30.0,
+    "the adapter derives feature edges from the mask when no FeatureLines input is given");
+  c.AdapterOnly("MinimumLineEdges", f->GetMinimumLineEdges(), 5,
+    "the adapter's filter of the feature edges it derives from the mask");
+  c.AdapterOnly("MinimumComponentFaces", f->GetMinimumComponentFaces(), vtkIdType(0),
+    "the adapter calls um::dropSmallComponents before decimating only when > 1");
   vtkInformation* mask = f->GetInputArrayInformation(0);
   c.AdapterOnly("FeatureMask", std::string(mask->Get(vtkDataObject::FIELD_NAME())),
     std::string("IsFeature"), "the array name; the core takes the mask as bytes");
@@ -216,6 +242,12 @@ int Decimate()
   c.Result("MeanVertexCost");
   c.Result("NumberOfVirtualPairs");
   c.Result("NumberOfVirtualCollapses");
+  for (const char* result : { "NumberOfFeatureEdges", "NumberOfLineCorners", "TargetNotReached",
+         "NumberOfComponentsAtStop", "NumberOfClosedComponentsAtStop", "NumberOfHandlesAtStop",
+         "TopologyFaceFloor", "NumberOfDroppedComponents" })
+  {
+    c.Result(result);
+  }
   c.AllPrintedAreListed(f);
   return c.Failures;
 }
@@ -232,6 +264,18 @@ int Hausdorff()
   c.AdapterOnly("Direction", f->GetDirection(), static_cast<int>(vtkHausdorffCompare::SYMMETRIC),
     "the core has one call per direction (oneSidedDistance, hausdorffDistance): the thesis "
     "samples the reference only, but both directions bound the Hausdorff distance");
+  const um::FeatureMeasureOptions m;
+  c.Same("Spacing", f->GetSpacing(), m.spacing);
+  c.Same("ReferenceCreaseAngle", f->GetReferenceCreaseAngle(), m.referenceCreaseAngle);
+  c.Same("ComparedCreaseAngle", f->GetComparedCreaseAngle(), m.comparedCreaseAngle);
+  c.Same("CreaseAngleRadius", f->GetCreaseAngleRadius(), m.angleRadius);
+  c.Same("RecallTolerance", f->GetRecallTolerance(), m.recallTolerance);
+  c.AdapterOnly("ComputeFeatureMeasures", f->GetComputeFeatureMeasures(), vtkTypeBool(1),
+    "whether the adapter calls the um_measures core at all");
+  c.AdapterOnly("FeatureArrayName", std::string(f->GetFeatureArrayName()), std::string("IsFeature"),
+    "a VTK array lookup; the core takes the marked vertices as bytes");
+  c.Result("CreaseRecall");
+  c.Result("NormalDeviationMean");
   c.Result("Hausdorff");
   c.Result("CompressionRatio");
   c.AllPrintedAreListed(f);
