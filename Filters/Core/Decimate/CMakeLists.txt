@@ -1,6 +1,6 @@
 add_library(um_decimate STATIC
   umDecimate.cxx umDecimateSetup.cxx umDecimateBoundary.cxx umDecimateVirtual.cxx
-  umDecimateInitialCosts.cxx umDecimateLegality.cxx umDecimateLines.cxx umDecimateCollapse.cxx umDecimateCompact.cxx
+  umDecimateInitialCosts.cxx umDecimateLegality.cxx umDecimateLines.cxx umDecimateLindstromTurk.cxx umDecimateCollapse.cxx umDecimateCompact.cxx
   umDecimate.h umDecimator.h umDecimateRecords.h umDecimateQuadric.h umDecimateCost.h)
 target_include_directories(um_decimate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_decimate PUBLIC um_common)

@@ -104,7 +104,8 @@ int Decimator::partitionCount(std::size_t target) const
       }
     }
   }
-  if (P <= 1 || NV < static_cast<std::size_t>(P) * 64 || LiveFaces <= target || Virtual)
+  // LT: the two-ring refresh of a collapse reaches past a lane's frozen border: serial.
+  if (P <= 1 || NV < static_cast<std::size_t>(P) * 64 || LiveFaces <= target || Virtual || LT)
   {
     return 1;
   }

@@ -38,9 +38,34 @@ enum class PenaltyReference
   Input
 };
 
+/// Cost and placement policy of a collapse (umDecimateCost.h).
+enum class DecimateCost
+{
+  /// Garland-Heckbert 1997: quadrics of the input planes accumulated in the vertices.
+  GarlandHeckbert,
+  /// Lindstrom-Turk 1998 (memoryless): the cost of a pair from the CURRENT faces around its two
+  /// ends (volume, boundary and shape terms), the placement by LT's ordered linear constraints
+  /// (boundary preservation, volume preservation, volume + boundary optimisation, link
+  /// centroid). After a collapse every pair at a neighbour of the survivor is re-costed.
+  /// Serial: the parallel phase is off (partitions treated as 1). Queue keys, maxError and
+  /// meanVertexCost-based penalties are in its units (length^6).
+  LindstromTurk
+};
+
 /// Options of decimate(). Defaults are those of vtkFeaturePreservingDecimate.
 struct DecimateOptions
 {
+  /// Cost policy. LindstromTurk: see DecimateCost; its weights below (CGAL's defaults).
+  DecimateCost cost = DecimateCost::GarlandHeckbert;
+  /// LindstromTurk: weight of the volume term (sum over the current faces around the pair of
+  /// the squared volume of the tetrahedron the moved vertex makes with the face).
+  double ltVolumeWeight = 0.5;
+  /// LindstromTurk: weight of the boundary term (squared area swept by the boundary edges at
+  /// the pair, times the squared edge length).
+  double ltBoundaryWeight = 0.5;
+  /// LindstromTurk: weight of the shape term (squared distances to the link vertices, times
+  /// the edge length^4); 0 uses the link centroid only for what the constraints leave free.
+  double ltShapeWeight = 0;
   /// Fraction of the input faces to remove, in [0,1).
   double targetReduction = 0.9;
   /// >= 0: stop at this many faces instead (overrides targetReduction).

@@ -299,6 +299,12 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
         VNbrRaw.push_back(c);
       });
   }
+  if (LT)
+  {
+    // Memoryless costs: the pairs around every neighbour changed too.
+    ltRefresh(u);
+    return;
+  }
   // Neighbours take the new pair if cheaper, or re-evaluate (from the cache) when their
   // cheapest pair involved u or w and got more expensive.
   float best = std::numeric_limits<float>::infinity();

@@ -127,6 +127,12 @@ void Decimator::validateInput()
     throw Error(
       "decimate: penaltyScale, featureWeight, boundaryWeight must be finite (weights >= 0)");
   }
+  const auto weightOk = [](double w) { return std::isfinite(w) && w >= 0; };
+  if (!weightOk(Opt.ltVolumeWeight) || !weightOk(Opt.ltBoundaryWeight) ||
+    !weightOk(Opt.ltShapeWeight))
+  {
+    throw Error("decimate: the Lindstrom-Turk weights must be finite and >= 0");
+  }
 }
 
 void Decimator::buildTopology()

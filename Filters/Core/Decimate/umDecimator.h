@@ -61,6 +61,7 @@ public:
     , PlainKeys(opt.featureMask.empty() || opt.penalty == FeaturePenalty::Lock ||
         opt.penalty == FeaturePenalty::Lines)
     , Lines(opt.penalty == FeaturePenalty::Lines && !opt.featureEdges.empty())
+    , LT(opt.cost == DecimateCost::LindstromTurk)
   {
   }
   Decimator(const Decimator&) = default;
@@ -219,7 +220,17 @@ private:
     {
       std::swap(a, b);
     }
-    const double raw = PairCost::pairCost(V[a], V[b], Opt, p);
+    double raw;
+    if (LT)
+    {
+      LindstromTurkCost::Region R;
+      ltRegion(a, b, R);
+      raw = LindstromTurkCost::pairCost(V[a], V[b], R, Opt, p);
+    }
+    else
+    {
+      raw = PairCost::pairCost(V[a], V[b], Opt, p);
+    }
     if (rawOut)
     {
       *rawOut = raw;
@@ -241,7 +252,13 @@ private:
   // Whether the input's boundary is searched (constraint planes or locks), and whether the
   // boundary vertices get constraint planes.
   bool boundaryPlanes() const { return Opt.boundaryConstraints && Opt.boundaryWeight > 0; }
-  bool searchBoundary() const { return boundaryPlanes() || Opt.lockBoundary; }
+  // (LT: its boundary terms read the kBoundary flags.)
+  bool searchBoundary() const { return boundaryPlanes() || Opt.lockBoundary || LT; }
+  // DecimateCost::LindstromTurk (umDecimateLindstromTurk.cxx): the current faces around a and
+  // b summed into R; after a collapse at u, the cached costs of every pair at a neighbour of u
+  // and the queue entries of the neighbours and of their neighbours.
+  void ltRegion(std::int32_t a, std::int32_t b, LindstromTurkCost::Region& R) const;
+  void ltRefresh(std::int32_t u);
   // Queue key of the pair (a,b) from its cached unpenalised cost.
   float keyOf(float raw, std::int32_t a, std::int32_t b) const
   {
@@ -473,6 +490,10 @@ private:
   const bool PlainKeys;
   // FeaturePenalty::Lines with feature edges: FE, kLine and kCorner are in use.
   const bool Lines;
+  // DecimateCost::LindstromTurk: memoryless costs (evalPair), two-ring refresh (collapse).
+  const bool LT;
+  std::vector<std::int32_t> LtTouched;
+  std::vector<std::pair<std::int32_t, float>> LtDone;
   // The feature edges in working vertex ids (buildTopology(); freed by markFeatureLines()).
   std::vector<std::array<std::int32_t, 2>> LineEdges;
   std::vector<std::int32_t> LineCarry; // collapse(): opposite vertices of killed feature edges

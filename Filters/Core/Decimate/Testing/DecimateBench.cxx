@@ -1,4 +1,4 @@
-// um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix] [--move] [--quality Q] [--normal DEG] [--boundary-weight W] [--partitions P] [--area-weighting A]
+// um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix] [--move] [--quality Q] [--normal DEG] [--boundary-weight W] [--partitions P] [--area-weighting A] [--cost gh|lt]
 //                   [--virtual-pairs D (also turns the link condition and topology check off)]
 //                   [--mask points.u8 (one byte per input point, non-zero: feature; the default
 //                    Additive penalty then applies, as with vtkStructureTensorFeatures' IsFeature)]
@@ -166,6 +166,9 @@ int main(int argc, char** argv)
     }
     else if (a == "--move")
       moveInput = true; // hand decimate() a copy by rvalue, as the VTK filter does
+    else if (a == "--cost" && i + 1 < argc)
+      base.cost = std::string(argv[++i]) == "lt" ? um::DecimateCost::LindstromTurk
+                                                 : um::DecimateCost::GarlandHeckbert;
     else if (a == "--area-weighting" && i + 1 < argc)
       base.areaWeighting = std::stod(argv[++i]);
     else if (a == "--mask" && i + 1 < argc)
