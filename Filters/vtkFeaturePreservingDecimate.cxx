@@ -253,6 +253,8 @@ int vtkFeaturePreservingDecimate::RequestData(
     options.lockedMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(locked));
   }
   options.penaltyScale = this->PenaltyScale;
+  options.cost = this->CostFunction == LINDSTROM_TURK ? um::DecimateCost::LindstromTurk
+                                                      : um::DecimateCost::GarlandHeckbert;
   options.featureSnap = this->FeatureSnap;
   options.penaltyReference = this->PenaltyReference == INPUT_COST ? um::PenaltyReference::Input
                                                                    : um::PenaltyReference::Current;
@@ -330,6 +332,8 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeaturePenalty: " << penalties[this->FeaturePenalty] << "\n";
   os << indent << "PenaltyScale: " << this->PenaltyScale << "\n";
   os << indent << "FeatureSnap: " << this->FeatureSnap << "\n";
+  os << indent << "CostFunction: "
+     << (this->CostFunction == LINDSTROM_TURK ? "LindstromTurk" : "GarlandHeckbert") << "\n";
   os << indent << "PenaltyReference: "
      << (this->PenaltyReference == INPUT_COST ? "InputCost" : "CurrentCost") << "\n";
   os << indent << "FeatureWeight: " << this->FeatureWeight << "\n";

@@ -153,6 +153,27 @@ public:
   vtkBooleanMacro(FeatureSnap, bool);
   ///@}
 
+  enum CostFunctionType
+  {
+    GARLAND_HECKBERT = 0,
+    LINDSTROM_TURK = 1
+  };
+
+  ///@{
+  /**
+   * Cost and placement of a collapse. GARLAND_HECKBERT (default): quadrics of the input planes
+   * accumulated in the vertices. LINDSTROM_TURK: memoryless, from the current faces around the
+   * edge (volume and boundary terms, CGAL's default weights), LT's volume-preserving placement;
+   * lower mean distance at small budgets, about 10x slower (serial; the parallel phase is off).
+   * MaximumError is then in LT's units (a squared volume). Works with every FeaturePenalty,
+   * LINES included.
+   */
+  vtkSetClampMacro(CostFunction, int, GARLAND_HECKBERT, LINDSTROM_TURK);
+  vtkGetMacro(CostFunction, int);
+  void SetCostFunctionToGarlandHeckbert() { this->SetCostFunction(GARLAND_HECKBERT); }
+  void SetCostFunctionToLindstromTurk() { this->SetCostFunction(LINDSTROM_TURK); }
+  ///@}
+
   enum PenaltyReferenceType
   {
     INPUT_COST = 0,
@@ -329,6 +350,7 @@ protected:
   int FeaturePenalty = ADDITIVE;
   double PenaltyScale = 1.0;
   int PenaltyReference = CURRENT_COST;
+  int CostFunction = GARLAND_HECKBERT;
   bool FeatureSnap = true;
   double FeatureWeight = 10.0;
   char* LockedArrayName = nullptr;

@@ -168,6 +168,13 @@
       <DoubleVectorProperty name="MaximumError" label="Maximum Error" command="SetMaximumError" number_of_elements="1" default_values="-1" panel_visibility="advanced">
         <Documentation>When 0 or more, also stop once the cheapest collapse costs more than this (a quadric error: squared input units). -1: off.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="CostFunction" label="Cost Function" command="SetCostFunction" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Garland-Heckbert (quadrics)"/>
+          <Entry value="1" text="Lindstrom-Turk (memoryless)"/>
+        </EnumerationDomain>
+        <Documentation>Cost and placement of a collapse. Garland-Heckbert (default): the quadrics of the input planes accumulated in the vertices, fast and parallel. Lindstrom-Turk: from the current faces around the edge (volume and boundary terms), with its volume-preserving placement; lower mean distance at small budgets, about 10x slower (serial). Maximum Error is then a squared volume. Works with every Feature Penalty, Lines included.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="FeaturePenalty" label="Feature Penalty" command="SetFeaturePenalty" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="None (plain QEM)"/>

@@ -7,6 +7,7 @@ target_link_libraries(um_decimate PUBLIC um_common)
 
 um_add_gtest(um_decimate_tests SOURCES Testing/TestDecimate.cxx LIBS um_decimate)
 um_add_gtest(um_decimate_lines_tests SOURCES Testing/TestDecimateLines.cxx LIBS um_decimate)
+um_add_gtest(um_decimate_lt_tests SOURCES Testing/TestDecimateLindstromTurk.cxx LIBS um_decimate)
 
 # Benchmark (not a test): um_decimate_bench [mesh.ply] [fraction ...]
 add_executable(um_decimate_bench Testing/DecimateBench.cxx)

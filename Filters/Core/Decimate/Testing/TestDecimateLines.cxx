@@ -376,3 +376,33 @@ TEST(DecimateLines, LineEndsStayUnlessFreed)
     EXPECT_EQ(endsKept, lockEnds);
   }
 }
+
+TEST(DecimateLines, LindstromTurkCostKeepsCornersAndLines)
+{
+  LineSetup s;
+  s.roughenWalls(0.01);
+  um::DecimateOptions opt = linesOptions(s, 0.05);
+  opt.cost = um::DecimateCost::LindstromTurk;
+  const um::DecimateResult r = um::decimate(s.mesh, opt);
+  const um::TriangleMesh& out = r.mesh;
+  EXPECT_LT(out.triangles.size(), s.mesh.triangles.size() / 10);
+  EXPECT_EQ(umtest::edgeStats(out).nonManifold, 0u);
+  EXPECT_EQ(umtest::orientationConflicts(out), 0u);
+  std::set<std::int32_t> kept;
+  for (std::size_t i = 0; i < out.points.size(); ++i)
+    if (r.sourceA[i] == r.sourceB[i] && out.points[i] == s.mesh.points[r.sourceA[i]])
+      kept.insert(r.sourceA[i]);
+  for (std::size_t v = 0; v < s.mesh.points.size(); ++v)
+    if (s.degree[v] != 0 && s.degree[v] != 2)
+      EXPECT_TRUE(kept.count(static_cast<std::int32_t>(v))) << "corner " << v << " lost";
+  for (std::size_t i = 0; i < out.points.size(); ++i)
+  {
+    if (s.degree[r.sourceA[i]] == 0)
+      continue;
+    double best = 1e300;
+    for (const auto& e : s.creases)
+      best = std::min(best, distanceToSegment(out.points[i], s.mesh.points[e[0]], s.mesh.points[e[1]]));
+    EXPECT_LE(best, 1e-9 * s.diag) << "output vertex " << i;
+  }
+  EXPECT_LE(creaseMidpointError(s.mesh, s.creases, out), 1e-9 * s.diag);
+}
