@@ -253,8 +253,9 @@ int vtkFeaturePreservingDecimate::RequestData(
     options.lockedMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(locked));
   }
   options.penaltyScale = this->PenaltyScale;
-  options.cost = this->CostFunction == LINDSTROM_TURK ? um::DecimateCost::LindstromTurk
-                                                      : um::DecimateCost::GarlandHeckbert;
+  options.cost = this->CostFunction == GARLAND_HECKBERT ? um::DecimateCost::GarlandHeckbert
+                                                        : um::DecimateCost::LindstromTurk;
+  options.ltTwoRing = this->CostFunction != LINDSTROM_TURK_LAZY;
   options.featureSnap = this->FeatureSnap;
   options.penaltyReference = this->PenaltyReference == INPUT_COST ? um::PenaltyReference::Input
                                                                    : um::PenaltyReference::Current;
@@ -333,7 +334,10 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PenaltyScale: " << this->PenaltyScale << "\n";
   os << indent << "FeatureSnap: " << this->FeatureSnap << "\n";
   os << indent << "CostFunction: "
-     << (this->CostFunction == LINDSTROM_TURK ? "LindstromTurk" : "GarlandHeckbert") << "\n";
+     << (this->CostFunction == LINDSTROM_TURK        ? "LindstromTurk"
+            : this->CostFunction == LINDSTROM_TURK_LAZY ? "LindstromTurkLazy"
+                                                        : "GarlandHeckbert")
+     << "\n";
   os << indent << "PenaltyReference: "
      << (this->PenaltyReference == INPUT_COST ? "InputCost" : "CurrentCost") << "\n";
   os << indent << "FeatureWeight: " << this->FeatureWeight << "\n";

@@ -156,7 +156,8 @@ public:
   enum CostFunctionType
   {
     GARLAND_HECKBERT = 0,
-    LINDSTROM_TURK = 1
+    LINDSTROM_TURK = 1,
+    LINDSTROM_TURK_LAZY = 2
   };
 
   ///@{
@@ -164,14 +165,17 @@ public:
    * Cost and placement of a collapse. GARLAND_HECKBERT (default): quadrics of the input planes
    * accumulated in the vertices. LINDSTROM_TURK: memoryless, from the current faces around the
    * edge (volume and boundary terms, CGAL's default weights), LT's volume-preserving placement;
-   * lower mean distance at small budgets, about 10x slower (serial; the parallel phase is off).
-   * MaximumError is then in LT's units (a squared volume). Works with every FeaturePenalty,
-   * LINES included.
+   * lower mean distance at small budgets, 10-20x slower (serial; the parallel phase is off).
+   * LINDSTROM_TURK_LAZY: the same costs, but after a collapse only the survivor's pairs are
+   * re-costed, others when they reach the top of the queue (a pair that became cheaper is
+   * found late); parallel, about 3x GH's time. MaximumError is then in LT's units (a squared
+   * volume). Both work with every FeaturePenalty, LINES included.
    */
-  vtkSetClampMacro(CostFunction, int, GARLAND_HECKBERT, LINDSTROM_TURK);
+  vtkSetClampMacro(CostFunction, int, GARLAND_HECKBERT, LINDSTROM_TURK_LAZY);
   vtkGetMacro(CostFunction, int);
   void SetCostFunctionToGarlandHeckbert() { this->SetCostFunction(GARLAND_HECKBERT); }
   void SetCostFunctionToLindstromTurk() { this->SetCostFunction(LINDSTROM_TURK); }
+  void SetCostFunctionToLindstromTurkLazy() { this->SetCostFunction(LINDSTROM_TURK_LAZY); }
   ///@}
 
   enum PenaltyReferenceType

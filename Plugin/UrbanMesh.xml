@@ -172,8 +172,9 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Garland-Heckbert (quadrics)"/>
           <Entry value="1" text="Lindstrom-Turk (memoryless)"/>
+          <Entry value="2" text="Lindstrom-Turk, lazy updates"/>
         </EnumerationDomain>
-        <Documentation>Cost and placement of a collapse. Garland-Heckbert (default): the quadrics of the input planes accumulated in the vertices, fast and parallel. Lindstrom-Turk: from the current faces around the edge (volume and boundary terms), with its volume-preserving placement; lower mean distance at small budgets, about 10x slower (serial). Maximum Error is then a squared volume. Works with every Feature Penalty, Lines included.</Documentation>
+        <Documentation>Cost and placement of a collapse. Garland-Heckbert (default): the quadrics of the input planes accumulated in the vertices, fast and parallel. Lindstrom-Turk: from the current faces around the edge (volume and boundary terms), with its volume-preserving placement; lower mean distance at small budgets, 10-20x slower (serial). Lindstrom-Turk, lazy updates: the same costs, re-priced when they reach the top of the queue instead of around every collapse; parallel, about 3x Garland-Heckbert's time. Maximum Error is then a squared volume. All work with every Feature Penalty, Lines included.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FeaturePenalty" label="Feature Penalty" command="SetFeaturePenalty" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">

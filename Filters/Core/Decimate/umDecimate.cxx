@@ -104,8 +104,10 @@ int Decimator::partitionCount(std::size_t target) const
       }
     }
   }
-  // LT: the two-ring refresh of a collapse reaches past a lane's frozen border: serial.
-  if (P <= 1 || NV < static_cast<std::size_t>(P) * 64 || LiveFaces <= target || Virtual || LT)
+  // Exact LT: the two-ring refresh of a collapse reaches past a lane's frozen border: serial.
+  // (Lazy LT reads only the faces around non-frozen vertices, which are all of their lane.)
+  if (P <= 1 || NV < static_cast<std::size_t>(P) * 64 || LiveFaces <= target || Virtual ||
+    (LT && Opt.ltTwoRing))
   {
     return 1;
   }

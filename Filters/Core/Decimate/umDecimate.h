@@ -66,6 +66,11 @@ struct DecimateOptions
   /// LindstromTurk: weight of the shape term (squared distances to the link vertices, times
   /// the edge length^4); 0 uses the link centroid only for what the constraints leave free.
   double ltShapeWeight = 0;
+  /// LindstromTurk: true re-costs every pair at a neighbour of the survivor after a collapse
+  /// (exact LT); false re-costs only the survivor's pairs and re-prices a pair lazily when it
+  /// reaches the top of the queue (a pair whose cost fell stays too deep: an approximation,
+  /// faster).
+  bool ltTwoRing = true;
   /// Fraction of the input faces to remove, in [0,1).
   double targetReduction = 0.9;
   /// >= 0: stop at this many faces instead (overrides targetReduction).

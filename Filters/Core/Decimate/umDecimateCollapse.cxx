@@ -299,7 +299,7 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
         VNbrRaw.push_back(c);
       });
   }
-  if (LT)
+  if (LT && Opt.ltTwoRing)
   {
     // Memoryless costs: the pairs around every neighbour changed too.
     ltRefresh(u);
@@ -412,6 +412,31 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
       blockPair(u, w);
       recompute(u);
       continue;
+    }
+    if (LT && !Opt.ltTwoRing)
+    {
+      // Lazy LT: the cached cost may predate a collapse next to the pair. If it rose, store
+      // the current one and let u take its cheapest pair again.
+      const float now = static_cast<float>(raw);
+      if (keyOf(now, u, w) > top.key)
+      {
+        ++StatRekey;
+        walk(u,
+          [&](std::int32_t, std::int32_t f, std::int32_t k)
+          {
+            Face& fc = F[f];
+            if (fc.v[(k + 1) % 3] == w)
+            {
+              fc.cost[k] = gateLine(f, k, now);
+            }
+            else if (fc.v[(k + 2) % 3] == w)
+            {
+              fc.cost[(k + 2) % 3] = gateLine(f, (k + 2) % 3, now);
+            }
+          });
+        recompute(u);
+        continue;
+      }
     }
     const bool penalised = ((V[u].flags | V[w].flags) & kFeature) != 0;
     // The key with the current Penalty where the queue key may be stale (a penalised pair not

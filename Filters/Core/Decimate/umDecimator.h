@@ -223,6 +223,17 @@ private:
     double raw;
     if (LT)
     {
+      if (((V[a].flags & kLocked) && (V[b].flags & kLocked)) ||
+        ((V[a].flags | V[b].flags) & kFrozen))
+      {
+        // Not collapsible; and a frozen end's faces may belong to another lane (parallel
+        // phase): not read.
+        if (rawOut)
+        {
+          *rawOut = kInf;
+        }
+        return kInf;
+      }
       LindstromTurkCost::Region R;
       ltRegion(a, b, R);
       raw = LindstromTurkCost::pairCost(V[a], V[b], R, Opt, p);

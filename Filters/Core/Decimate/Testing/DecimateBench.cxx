@@ -1,4 +1,4 @@
-// um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix] [--move] [--quality Q] [--normal DEG] [--boundary-weight W] [--partitions P] [--area-weighting A] [--cost gh|lt]
+// um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix] [--move] [--quality Q] [--normal DEG] [--boundary-weight W] [--partitions P] [--area-weighting A] [--cost gh|lt|lt-lazy]
 //                   [--virtual-pairs D (also turns the link condition and topology check off)]
 //                   [--mask points.u8 (one byte per input point, non-zero: feature; the default
 //                    Additive penalty then applies, as with vtkStructureTensorFeatures' IsFeature)]
@@ -167,8 +167,11 @@ int main(int argc, char** argv)
     else if (a == "--move")
       moveInput = true; // hand decimate() a copy by rvalue, as the VTK filter does
     else if (a == "--cost" && i + 1 < argc)
-      base.cost = std::string(argv[++i]) == "lt" ? um::DecimateCost::LindstromTurk
-                                                 : um::DecimateCost::GarlandHeckbert;
+    {
+      const std::string c = argv[++i];
+      base.cost = c == "gh" ? um::DecimateCost::GarlandHeckbert : um::DecimateCost::LindstromTurk;
+      base.ltTwoRing = c != "lt-lazy";
+    }
     else if (a == "--area-weighting" && i + 1 < argc)
       base.areaWeighting = std::stod(argv[++i]);
     else if (a == "--mask" && i + 1 < argc)

@@ -126,3 +126,23 @@ TEST(DecimateLindstromTurk, BadWeightsAreRefused)
   opt.ltBoundaryWeight = std::nan("");
   EXPECT_THROW(um::decimate(in, opt), um::Error);
 }
+
+TEST(DecimateLindstromTurk, LazyUpdatesKeepTheVolumeAndIgnoreTheThreadCount)
+{
+  // Lazy updates take the parallel phase: 4 ranges with frozen borders, then the serial pass.
+  const um::TriangleMesh in = bumpySphere();
+  const double v0 = signedVolume(in);
+  um::DecimateOptions opt = ltOptions(0.05);
+  opt.ltTwoRing = false;
+  opt.partitions = 4;
+  opt.threads = 1;
+  const um::DecimateResult a = um::decimate(in, opt);
+  opt.threads = 3;
+  const um::DecimateResult b = um::decimate(in, opt);
+  EXPECT_EQ(a.mesh.triangles, b.mesh.triangles);
+  EXPECT_EQ(a.mesh.points, b.mesh.points);
+  EXPECT_LE(a.mesh.triangles.size(), in.triangles.size() / 20 + 1);
+  EXPECT_LT(std::abs(signedVolume(a.mesh) - v0) / v0, 0.005);
+  EXPECT_EQ(umtest::edgeStats(a.mesh).nonManifold, 0u);
+  EXPECT_EQ(umtest::orientationConflicts(a.mesh), 0u);
+}

@@ -1,0 +1,195 @@
+"""Steering figures for CostFunction LINDSTROM_TURK (issue 16 step 3), not the official measures.
+
+2026-12-19_decimate_lines_measure.py with two more methods: ltm (CostFunction LINDSTROM_TURK,
+FeaturePenalty NONE), ltm-lines (LINDSTROM_TURK + LINES), ltl and ltl-lines (the same with
+LINDSTROM_TURK_LAZY); CGAL LT outputs already in --work
+are reused. The rest as written there:
+
+Reconstructs each scan as Examples/Evaluation/evaluate.py does (trimmed vtkPoissonSurface,
+vtkStructureTensorFeatures), then decimates to each budget with LINES (feature edges derived in
+the filter from IsFeature and FeatureAngle), plain QEM (NONE), the thesis' ADDITIVE,
+vtkQuadricDecimation and CGAL LT, and prints: faces, mean distance input vertices -> output
+(% of the diagonal), the IsFeature vertices' mean distance, and a crease recall: input edges
+with a dihedral angle above 30 deg, sampled every half spacing, within 0.25 spacing of an
+output edge with a dihedral angle above 20 deg (per edge, so Poisson's spread creases count
+less than the official measure will).
+
+    PYTHONPATH=<build>/lib/python3/dist-packages LD_LIBRARY_PATH=<build>/lib \\
+      pvpython 2026-12-19_decimate_lines_measure.py --cgal <build>/bin/cgal_decimate scan.ply ...
+"""
+import argparse
+import os
+import sys
+import time
+import types
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "Examples", "Evaluation"))
+import evaluate  # noqa: E402
+
+from scipy.spatial import cKDTree  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkDataObject  # noqa: E402
+from vtkmodules.vtkFiltersCore import vtkQuadricDecimation  # noqa: E402
+from vtkmodules.vtkIOPLY import vtkPLYReader  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter  # noqa: E402
+
+
+def arrays(poly):
+    pts = vtk_to_numpy(poly.GetPoints().GetData()).astype(np.float64)
+    conn = vtk_to_numpy(poly.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    return pts, conn
+
+
+def sharp_edges(pts, tris, deg):
+    """(a, b) of the edges with two faces whose normals differ by more than deg."""
+    n = np.cross(pts[tris[:, 1]] - pts[tris[:, 0]], pts[tris[:, 2]] - pts[tris[:, 0]])
+    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
+    e = np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]])
+    f = np.tile(np.arange(len(tris)), 3)
+    e.sort(axis=1)
+    key = e[:, 0].astype(np.int64) * (len(pts) + 1) + e[:, 1]
+    order = np.argsort(key, kind="stable")
+    key, e, f = key[order], e[order], f[order]
+    uniq, start, count = np.unique(key, return_index=True, return_counts=True)
+    two = start[count == 2]
+    dots = np.einsum("ij,ij->i", n[f[two]], n[f[two + 1]])
+    sharp = two[dots < np.cos(np.radians(deg))]
+    return e[sharp]
+
+
+def sample_edges(pts, edges, step):
+    out = []
+    for a, b in edges:
+        pa, pb = pts[a], pts[b]
+        k = max(1, int(np.ceil(np.linalg.norm(pb - pa) / step)))
+        t = (np.arange(k) + 0.5) / k
+        out.append(pa + t[:, None] * (pb - pa))
+    return np.concatenate(out) if out else np.zeros((0, 3))
+
+
+def crease_recall(in_pts, in_tris, out_poly, spacing):
+    src = sample_edges(in_pts, sharp_edges(in_pts, in_tris, 30), 0.5 * spacing)
+    op, ot = arrays(out_poly)
+    dst = sample_edges(op, sharp_edges(op, ot, 20), 0.05 * spacing)
+    if len(src) == 0:
+        return float("nan"), 0
+    if len(dst) == 0:
+        return 0.0, len(src)
+    d, _ = cKDTree(dst).query(src)
+    return float(np.mean(d <= 0.25 * spacing)), len(src)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("scans", nargs="+")
+    ap.add_argument("--cgal", default="")
+    ap.add_argument("--budgets", type=float, nargs="+", default=[0.05, 0.03, 0.01])
+    ap.add_argument("--feature-angle", type=float, default=30)
+    ap.add_argument("--edge-weight", type=float, default=10)
+    ap.add_argument("--min-edges", type=int, default=5)
+    ap.add_argument("--free-ends", action="store_true", help="LockLineEnds off")
+    ap.add_argument("--work", default="/tmp/um_lines_measure")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--methods", nargs="+",
+                    default=["ltm", "ltm-lines", "lines", "qem", "vtkqd", "lt"])
+    args = ap.parse_args()
+    import urbanmesh
+
+    os.makedirs(args.work, exist_ok=True)
+    for scan in args.scans:
+        name = os.path.splitext(os.path.basename(scan))[0]
+        cache = os.path.join(args.work, name + "_input.vtp")
+        if os.path.exists(cache):
+            r = vtkXMLPolyDataReader()
+            r.SetFileName(cache)
+            r.Update()
+            mesh = r.GetOutput()
+            spacing = float(open(cache + ".spacing").read())
+        else:
+            ns = types.SimpleNamespace(depth=0, trim_factor=2.5, threads=args.threads)
+            mesh, info = evaluate.reconstruct(scan, ns)
+            spacing = info["mesh_spacing"]
+            w = vtkXMLPolyDataWriter()
+            w.SetInputData(mesh)
+            w.SetFileName(cache)
+            w.Write()
+            open(cache + ".spacing", "w").write(repr(spacing))
+        in_ply = os.path.join(args.work, name + "_input.ply")
+        if not os.path.exists(in_ply):
+            evaluate.write_geometry_ply(mesh, in_ply)
+        faces0 = mesh.GetNumberOfPolys()
+        is_feature = vtk_to_numpy(mesh.GetPointData().GetArray("IsFeature")) != 0
+        in_pts, in_tris = arrays(mesh)
+        print("== %s: %d faces, %d feature vertices, spacing %.4f" % (
+            name, faces0, int(is_feature.sum()), spacing), flush=True)
+        for budget in args.budgets:
+            target = int(round(budget * faces0))
+            for method in args.methods:
+                if method in ("lines", "qem", "additive", "ltm", "ltm-lines", "ltl", "ltl-lines"):
+                    d = urbanmesh.vtkFeaturePreservingDecimate()
+                    d.SetInputData(mesh)
+                    d.SetTargetNumberOfFaces(target)
+                    d.SetNumberOfThreads(args.threads)
+                    d.SetInputArrayToProcess(
+                        0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, "IsFeature")
+                    if method.startswith("ltm"):
+                        d.SetCostFunctionToLindstromTurk()
+                    if method.startswith("ltl"):
+                        d.SetCostFunctionToLindstromTurkLazy()
+                    if method in ("lines", "ltm-lines", "ltl-lines"):
+                        d.SetFeaturePenaltyToLines()
+                        d.SetFeatureAngle(args.feature_angle)
+                        d.SetFeatureEdgeWeight(args.edge_weight)
+                        d.SetMinimumLineEdges(args.min_edges)
+                        d.SetLockLineEnds(not args.free_ends)
+                    elif method in ("qem", "ltm", "ltl"):
+                        d.SetFeaturePenaltyToNone()
+                    else:
+                        d.SetFeaturePenaltyToAdditive()
+                    t0 = time.perf_counter()
+                    d.Update()
+                    extra_t = " %.2f s" % (time.perf_counter() - t0)
+                    out = d.GetOutput()
+                    extra = extra_t + (" edges %d corners %d" % (d.GetNumberOfFeatureEdges(),
+                                                       d.GetNumberOfLineCorners())
+                             if method.endswith("lines") else "")
+                elif method == "vtkqd":
+                    d = vtkQuadricDecimation()
+                    d.SetInputData(mesh)
+                    d.SetTargetReduction(1.0 - float(target) / faces0)
+                    d.Update()
+                    out = d.GetOutput()
+                    extra = ""
+                else:
+                    if not args.cgal:
+                        continue
+                    out_ply = os.path.join(args.work, "%s_lt_%g.ply" % (name, budget))
+                    if not os.path.exists(out_ply):
+                        evaluate.run_cgal_budget(args.cgal, "lt", in_ply, out_ply, target)
+                    r = vtkPLYReader()
+                    r.SetFileName(out_ply)
+                    r.Update()
+                    out = r.GetOutput()
+                    extra = ""
+                m = evaluate.compare(mesh, is_feature, 0.5 * spacing, out, args.threads)
+                c = urbanmesh.vtkHausdorffCompare()
+                c.SetReferenceData(mesh)
+                c.SetComparedData(out)
+                c.SetDirectionToReferenceToCompared()
+                c.SetNumberOfThreads(args.threads)
+                c.Update()
+                dist = vtk_to_numpy(c.GetOutput(0).GetPointData().GetArray("Distance"))
+                diag = m["diag"]
+                recall, nsamp = crease_recall(in_pts, in_tris, out, spacing)
+                print("%-8s %4.1f%% faces %7d  mean %.5f%%  feat-mean %.5f%%  crease %.3f (%d "
+                      "samples)%s" % (method, 100 * budget, out.GetNumberOfPolys(),
+                                      100 * dist.mean() / diag,
+                                      100 * dist[is_feature].mean() / diag, recall, nsamp,
+                                      extra), flush=True)
+
+
+if __name__ == "__main__":
+    main()
