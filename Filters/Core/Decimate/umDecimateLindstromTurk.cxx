@@ -15,6 +15,7 @@ void Decimator::ltRegion(std::int32_t a, std::int32_t b, LindstromTurkCost::Regi
   R.vol.setZero();
   R.bnd.setZero();
   const bool onBoundary = ((V[a].flags | V[b].flags) & kBoundary) != 0;
+  const bool shapeTerm = Opt.ltShapeWeight > 0;
   // Directed edges of the region at a or b (boundary search only; boundary vertices are few).
   thread_local std::vector<std::array<std::int32_t, 2>> edges;
   edges.clear();
@@ -36,7 +37,10 @@ void Decimator::ltRegion(std::int32_t a, std::int32_t b, LindstromTurkCost::Regi
       {
         const Vec3& px = V[x].p;
         R.linkSum += px;
-        R.linkSq += px.squaredNorm();
+        if (shapeTerm)
+        {
+          R.linkSq += px.squaredNorm();
+        }
         ++R.linkCount;
       }
       if (onBoundary)
@@ -49,16 +53,32 @@ void Decimator::ltRegion(std::int32_t a, std::int32_t b, LindstromTurkCost::Regi
       }
     }
   };
-  walkConst(a, [&](std::int32_t, std::int32_t f, std::int32_t) { addFace(f); });
-  walkConst(b,
-    [&](std::int32_t, std::int32_t f, std::int32_t k)
+  // The two corner lists in lockstep: they are independent chains of cache misses (most of
+  // the time of an LT evaluation), so stepping both at once overlaps them.
+  std::int32_t ca = V[a].head, cb = V[b].head;
+  while (ca >= 0 || cb >= 0)
+  {
+    if (ca >= 0)
     {
-      const Face& fc = F[f];
-      if (fc.v[(k + 1) % 3] != a && fc.v[(k + 2) % 3] != a)
+      const std::int32_t f = ca / 3;
+      ca = nextOf(ca);
+      if (!dead(f))
       {
         addFace(f);
       }
-    });
+    }
+    if (cb >= 0)
+    {
+      const std::int32_t f = cb / 3;
+      const std::int32_t k = cb - 3 * f;
+      cb = nextOf(cb);
+      const Face& fc = F[f];
+      if (!dead(f) && fc.v[(k + 1) % 3] != a && fc.v[(k + 2) % 3] != a)
+      {
+        addFace(f);
+      }
+    }
+  }
   for (const auto& e : edges)
   {
     bool twin = false;
