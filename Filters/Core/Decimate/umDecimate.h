@@ -300,6 +300,10 @@ struct DecimateResult
 ///         pairs than the memory cap; um::Aborted when the progress callback asks to stop.
 ///         Faces with a repeated index are ignored; unreferenced points are dropped.
 ///
+/// \bug DecimateCost::LindstromTurk with ltTwoRing (exact) is serial and 10-20x GH's time;
+///      with ltTwoRing false a pair whose cost fell after a collapse next to it keeps its older,
+///      higher key until something re-costs it. Virtual pairs keep the LT cost of their last
+///      evaluation at either end (not re-costed around a collapse).
 /// \bug The normal and quality checks are local: distant parts may still self-intersect.
 /// \bug Virtual pairs need the link condition and the topology check off: the output is then
 ///      not guaranteed manifold; their candidate set is fixed on the input and capped.
