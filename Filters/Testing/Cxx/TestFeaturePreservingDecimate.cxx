@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <sstream>
 
 using namespace urbanmesh_test;
 
@@ -85,8 +86,59 @@ vtkSmartPointer<vtkPolyData> Sphere(int resolution)
 }
 }
 
+double SignedVolume(vtkPolyData* mesh)
+{
+  double v = 0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, n, ids);
+    if (n != 3)
+    {
+      continue;
+    }
+    double a[3], b[3], d[3];
+    mesh->GetPoint(ids[0], a);
+    mesh->GetPoint(ids[1], b);
+    mesh->GetPoint(ids[2], d);
+    v += (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) +
+           a[2] * (b[0] * d[1] - b[1] * d[0])) /
+      6.0;
+  }
+  return v;
+}
+
 int TestFeaturePreservingDecimate(int, char*[])
 {
+  // CostFunction: both Lindstrom-Turk modes reach the target on a sphere and keep its volume
+  // (LT's volume-preserving placement); the value is clamped and printed.
+  {
+    vtkSmartPointer<vtkPolyData> sphere = Sphere(64);
+    const double v0 = SignedVolume(sphere);
+    for (int mode : { vtkFeaturePreservingDecimate::LINDSTROM_TURK,
+           vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY })
+    {
+      vtkNew<vtkFeaturePreservingDecimate> d;
+      d->SetInputData(sphere);
+      d->SetFeaturePenaltyToNone();
+      d->SetCostFunction(mode);
+      d->SetTargetReduction(0.9);
+      d->Update();
+      vtkPolyData* out = d->GetOutput();
+      UM_CHECK(out->GetNumberOfPolys() <= sphere->GetNumberOfPolys() / 10 + 1);
+      UM_CHECK(std::abs(SignedVolume(out) - v0) < 0.005 * std::abs(v0));
+    }
+    vtkNew<vtkFeaturePreservingDecimate> d;
+    UM_CHECK(d->GetCostFunction() == vtkFeaturePreservingDecimate::GARLAND_HECKBERT);
+    d->SetCostFunction(7);
+    UM_CHECK(d->GetCostFunction() == vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY);
+    d->SetCostFunctionToLindstromTurk();
+    std::ostringstream os;
+    d->Print(os);
+    UM_CHECK(os.str().find("CostFunction: LindstromTurk") != std::string::npos);
+  }
+
   // A subdivided cube goes down to its 8 corners and 12 triangles, exactly in place.
   {
     vtkNew<vtkFeaturePreservingDecimate> d;
