@@ -387,6 +387,20 @@ DecimateResult Decimator::run()
   }
   const int partitions = partitionCount(target);
   reportProgress(Opt.progress, 0.05);
+  if (LT)
+  {
+    LF.resize(NF);
+    parallelFor(
+      NF,
+      [&](std::size_t f)
+      {
+        if (!dead(static_cast<std::int32_t>(f)))
+        {
+          ltFace(static_cast<std::int32_t>(f));
+        }
+      },
+      Opt.threads, 16384);
+  }
   initialCosts(partitions <= 1);
   reportProgress(Opt.progress, 0.1);
   const auto tInit = std::chrono::steady_clock::now();

@@ -213,6 +213,10 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
     }
   }
   V[u].p = p;
+  if (LT)
+  {
+    walk(u, [&](std::int32_t, std::int32_t f, std::int32_t) { ltFace(f); });
+  }
   PairCost::merge(V[u].q, V[w].q);
   V[u].flags |= V[w].flags & (kFeature | kBoundary | kLocked | kOnLine);
   V[w].flags |= kDead;

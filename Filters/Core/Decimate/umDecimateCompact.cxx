@@ -44,6 +44,10 @@ void Decimator::compact()
     {
       FE[j] = FE[liveF[j]];
     }
+    if (LT)
+    {
+      LF[j] = LF[liveF[j]];
+    }
   }
   for (std::size_t i = 0; i < nv; ++i)
   {

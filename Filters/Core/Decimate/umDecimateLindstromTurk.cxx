@@ -53,6 +53,53 @@ void Decimator::ltRegion(std::int32_t a, std::int32_t b, LindstromTurkCost::Regi
       }
     }
   };
+  if (!onBoundary && !shapeTerm)
+  {
+    // From the per-face data alone: the link sum is the faces' corner sums less the corners
+    // at a and b.
+    double na = 0, nb = 0;
+    int nf = 0;
+    auto addCached = [&](std::int32_t f, bool hasA, bool hasB)
+    {
+      const SharedData::LtFace& d = LF[f];
+      R.vol.addPlane(d.n, -d.L, 1.0);
+      R.sumN += d.n;
+      R.sumL += d.L;
+      R.linkSum += d.s;
+      na += hasA;
+      nb += hasB;
+      ++nf;
+    };
+    std::int32_t ca = V[a].head, cb = V[b].head;
+    while (ca >= 0 || cb >= 0)
+    {
+      if (ca >= 0)
+      {
+        const std::int32_t f = ca / 3;
+        const std::int32_t k = ca - 3 * f;
+        ca = nextOf(ca);
+        const Face& fc = F[f];
+        if (!dead(f))
+        {
+          addCached(f, true, fc.v[(k + 1) % 3] == b || fc.v[(k + 2) % 3] == b);
+        }
+      }
+      if (cb >= 0)
+      {
+        const std::int32_t f = cb / 3;
+        const std::int32_t k = cb - 3 * f;
+        cb = nextOf(cb);
+        const Face& fc = F[f];
+        if (!dead(f) && fc.v[(k + 1) % 3] != a && fc.v[(k + 2) % 3] != a)
+        {
+          addCached(f, false, true);
+        }
+      }
+    }
+    R.linkSum -= na * V[a].p + nb * V[b].p;
+    R.linkCount = 3 * nf - static_cast<int>(na + nb);
+    return;
+  }
   // The two corner lists in lockstep: they are independent chains of cache misses (most of
   // the time of an LT evaluation), so stepping both at once overlaps them.
   std::int32_t ca = V[a].head, cb = V[b].head;

@@ -200,6 +200,16 @@ struct SharedData
   // face f as a feature edge; both faces of an edge carry it, and relabelling a face on
   // collapse carries it to the survivor.
   std::vector<std::uint8_t> FE;
+  // DecimateCost::LindstromTurk only (else empty): per face, from the current positions, its
+  // cross product n, L = n . p0 and the sum of its corner positions (refreshed around the
+  // survivor of each collapse), so that gathering a region reads the faces, not their vertices.
+  struct LtFace
+  {
+    Vec3 n;
+    double L;
+    Vec3 s;
+  };
+  std::vector<LtFace> LF;
 };
 } // namespace detail
 } // namespace um

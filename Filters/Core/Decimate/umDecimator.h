@@ -57,6 +57,7 @@ public:
     , VE(sh.VE)
     , VHead(sh.VHead)
     , FE(sh.FE)
+    , LF(sh.LF)
     , Virtual(opt.virtualPairDistance > 0)
     , PlainKeys(opt.featureMask.empty() || opt.penalty == FeaturePenalty::Lock ||
         opt.penalty == FeaturePenalty::Lines)
@@ -270,6 +271,17 @@ private:
   // and the queue entries of the neighbours and of their neighbours.
   void ltRegion(std::int32_t a, std::int32_t b, LindstromTurkCost::Region& R) const;
   void ltRefresh(std::int32_t u);
+  void ltFace(std::int32_t f)
+  {
+    const Face& fc = F[f];
+    const Vec3& p0 = V[fc.v[0]].p;
+    const Vec3& p1 = V[fc.v[1]].p;
+    const Vec3& p2 = V[fc.v[2]].p;
+    SharedData::LtFace& d = LF[f];
+    d.n = (p1 - p0).cross(p2 - p0);
+    d.L = d.n.dot(p0);
+    d.s = p0 + p1 + p2;
+  }
   // Queue key of the pair (a,b) from its cached unpenalised cost.
   float keyOf(float raw, std::int32_t a, std::int32_t b) const
   {
@@ -495,6 +507,7 @@ private:
   std::vector<VirtualEntry>& VE;
   std::vector<std::int32_t>& VHead;
   std::vector<std::uint8_t>& FE;
+  std::vector<SharedData::LtFace>& LF;
   // Virtual pairs on: serial only (no parallel phase), no link/topology checks (validated).
   const bool Virtual;
   // No vertex is penalised (no feature mask, or features locked): keyOf() is the cost.
