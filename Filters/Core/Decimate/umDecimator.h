@@ -16,7 +16,8 @@
 // umDecimateBoundary.cxx (boundary search, constraint planes), umDecimateVirtual.cxx (virtual
 // pairs), umDecimateInitialCosts.cxx (initial costs, refresh, queue build),
 // umDecimateLegality.cxx (the safety checks, one function a rule), umDecimateLines.cxx
-// (FeaturePenalty::Lines: feature edges, their planes, rule and carry-over), umDecimateCollapse.cxx
+// (FeaturePenalty::Lines: feature edges, their planes, rule and carry-over),
+// umDecimateLindstromTurk.cxx (DecimateCost::LindstromTurk: regions, refresh), umDecimateCollapse.cxx
 // (heap, collapse, the greedy loop), umDecimateCompact.cxx and umDecimate.cxx (parallel phase,
 // output, run). Cost and placement: umDecimateCost.h.
 #pragma once
