@@ -254,6 +254,9 @@ int vtkFeaturePreservingDecimate::RequestData(
     options.lockedMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(locked));
   }
   options.penaltyScale = this->PenaltyScale;
+  options.cost = this->CostFunction == GARLAND_HECKBERT ? um::DecimateCost::GarlandHeckbert
+                                                        : um::DecimateCost::LindstromTurk;
+  options.ltTwoRing = this->CostFunction != LINDSTROM_TURK_LAZY;
   options.featureSnap = this->FeatureSnap;
   options.penaltyReference = this->PenaltyReference == INPUT_COST ? um::PenaltyReference::Input
                                                                    : um::PenaltyReference::Current;
@@ -371,6 +374,11 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeaturePenalty: " << penalties[this->FeaturePenalty] << "\n";
   os << indent << "PenaltyScale: " << this->PenaltyScale << "\n";
   os << indent << "FeatureSnap: " << this->FeatureSnap << "\n";
+  os << indent << "CostFunction: "
+     << (this->CostFunction == LINDSTROM_TURK        ? "LindstromTurk"
+            : this->CostFunction == LINDSTROM_TURK_LAZY ? "LindstromTurkLazy"
+                                                        : "GarlandHeckbert")
+     << "\n";
   os << indent << "PenaltyReference: "
      << (this->PenaltyReference == INPUT_COST ? "InputCost" : "CurrentCost") << "\n";
   os << indent << "FeatureWeight: " << this->FeatureWeight << "\n";

@@ -104,7 +104,10 @@ int Decimator::partitionCount(std::size_t target) const
       }
     }
   }
-  if (P <= 1 || NV < static_cast<std::size_t>(P) * 64 || LiveFaces <= target || Virtual)
+  // Exact LT: the two-ring refresh of a collapse reaches past a lane's frozen border: serial.
+  // (Lazy LT reads only the faces around non-frozen vertices, which are all of their lane.)
+  if (P <= 1 || NV < static_cast<std::size_t>(P) * 64 || LiveFaces <= target || Virtual ||
+    (LT && Opt.ltTwoRing))
   {
     return 1;
   }
@@ -384,6 +387,20 @@ DecimateResult Decimator::run()
   }
   const int partitions = partitionCount(target);
   reportProgress(Opt.progress, 0.05);
+  if (LT)
+  {
+    LF.resize(NF);
+    parallelFor(
+      NF,
+      [&](std::size_t f)
+      {
+        if (!dead(static_cast<std::int32_t>(f)))
+        {
+          ltFace(static_cast<std::int32_t>(f));
+        }
+      },
+      Opt.threads, 16384);
+  }
   initialCosts(partitions <= 1);
   reportProgress(Opt.progress, 0.1);
   const auto tInit = std::chrono::steady_clock::now();

@@ -38,9 +38,39 @@ enum class PenaltyReference
   Input
 };
 
+/// Cost and placement policy of a collapse (umDecimateCost.h).
+enum class DecimateCost
+{
+  /// Garland-Heckbert 1997: quadrics of the input planes accumulated in the vertices.
+  GarlandHeckbert,
+  /// Lindstrom-Turk 1998 (memoryless): the cost of a pair from the CURRENT faces around its two
+  /// ends (volume, boundary and shape terms), the placement by LT's ordered linear constraints
+  /// (boundary preservation, volume preservation, volume + boundary optimisation, link
+  /// centroid). After a collapse every pair at a neighbour of the survivor is re-costed.
+  /// Serial: the parallel phase is off (partitions treated as 1). Queue keys, maxError and
+  /// meanVertexCost-based penalties are in its units (length^6).
+  LindstromTurk
+};
+
 /// Options of decimate(). Defaults are those of vtkFeaturePreservingDecimate.
 struct DecimateOptions
 {
+  /// Cost policy. LindstromTurk: see DecimateCost; its weights below (CGAL's defaults).
+  DecimateCost cost = DecimateCost::GarlandHeckbert;
+  /// LindstromTurk: weight of the volume term (sum over the current faces around the pair of
+  /// the squared volume of the tetrahedron the moved vertex makes with the face).
+  double ltVolumeWeight = 0.5;
+  /// LindstromTurk: weight of the boundary term (squared area swept by the boundary edges at
+  /// the pair, times the squared edge length).
+  double ltBoundaryWeight = 0.5;
+  /// LindstromTurk: weight of the shape term (squared distances to the link vertices, times
+  /// the edge length^4); 0 uses the link centroid only for what the constraints leave free.
+  double ltShapeWeight = 0;
+  /// LindstromTurk: true re-costs every pair at a neighbour of the survivor after a collapse
+  /// (exact LT); false re-costs only the survivor's pairs and re-prices a pair lazily when it
+  /// reaches the top of the queue (a pair whose cost fell stays too deep: an approximation,
+  /// faster).
+  bool ltTwoRing = true;
   /// Fraction of the input faces to remove, in [0,1).
   double targetReduction = 0.9;
   /// >= 0: stop at this many faces instead (overrides targetReduction).
@@ -273,6 +303,10 @@ struct DecimateResult
 ///         pairs than the memory cap; um::Aborted when the progress callback asks to stop.
 ///         Faces with a repeated index are ignored; unreferenced points are dropped.
 ///
+/// \bug DecimateCost::LindstromTurk with ltTwoRing (exact) is serial and 10-20x GH's time;
+///      with ltTwoRing false a pair whose cost fell after a collapse next to it keeps its older,
+///      higher key until something re-costs it. Virtual pairs keep the LT cost of their last
+///      evaluation at either end (not re-costed around a collapse).
 /// \bug The normal and quality checks are local: distant parts may still self-intersect.
 /// \bug Virtual pairs need the link condition and the topology check off: the output is then
 ///      not guaranteed manifold; their candidate set is fixed on the input and capped.

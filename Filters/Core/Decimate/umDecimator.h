@@ -16,7 +16,8 @@
 // umDecimateBoundary.cxx (boundary search, constraint planes), umDecimateVirtual.cxx (virtual
 // pairs), umDecimateInitialCosts.cxx (initial costs, refresh, queue build),
 // umDecimateLegality.cxx (the safety checks, one function a rule), umDecimateLines.cxx
-// (FeaturePenalty::Lines: feature edges, their planes, rule and carry-over), umDecimateCollapse.cxx
+// (FeaturePenalty::Lines: feature edges, their planes, rule and carry-over),
+// umDecimateLindstromTurk.cxx (DecimateCost::LindstromTurk: regions, refresh), umDecimateCollapse.cxx
 // (heap, collapse, the greedy loop), umDecimateCompact.cxx and umDecimate.cxx (parallel phase,
 // output, run). Cost and placement: umDecimateCost.h.
 #pragma once
@@ -57,10 +58,12 @@ public:
     , VE(sh.VE)
     , VHead(sh.VHead)
     , FE(sh.FE)
+    , LF(sh.LF)
     , Virtual(opt.virtualPairDistance > 0)
     , PlainKeys(opt.featureMask.empty() || opt.penalty == FeaturePenalty::Lock ||
         opt.penalty == FeaturePenalty::Lines)
     , Lines(opt.penalty == FeaturePenalty::Lines && !opt.featureEdges.empty())
+    , LT(opt.cost == DecimateCost::LindstromTurk)
   {
   }
   Decimator(const Decimator&) = default;
@@ -219,7 +222,28 @@ private:
     {
       std::swap(a, b);
     }
-    const double raw = PairCost::pairCost(V[a], V[b], Opt, p);
+    double raw;
+    if (LT)
+    {
+      if (((V[a].flags & kLocked) && (V[b].flags & kLocked)) ||
+        ((V[a].flags | V[b].flags) & kFrozen))
+      {
+        // Not collapsible; and a frozen end's faces may belong to another lane (parallel
+        // phase): not read.
+        if (rawOut)
+        {
+          *rawOut = kInf;
+        }
+        return kInf;
+      }
+      LindstromTurkCost::Region R;
+      ltRegion(a, b, R);
+      raw = LindstromTurkCost::pairCost(V[a], V[b], R, Opt, p);
+    }
+    else
+    {
+      raw = PairCost::pairCost(V[a], V[b], Opt, p);
+    }
     if (rawOut)
     {
       *rawOut = raw;
@@ -241,7 +265,24 @@ private:
   // Whether the input's boundary is searched (constraint planes or locks), and whether the
   // boundary vertices get constraint planes.
   bool boundaryPlanes() const { return Opt.boundaryConstraints && Opt.boundaryWeight > 0; }
-  bool searchBoundary() const { return boundaryPlanes() || Opt.lockBoundary; }
+  // (LT: its boundary terms read the kBoundary flags.)
+  bool searchBoundary() const { return boundaryPlanes() || Opt.lockBoundary || LT; }
+  // DecimateCost::LindstromTurk (umDecimateLindstromTurk.cxx): the current faces around a and
+  // b summed into R; after a collapse at u, the cached costs of every pair at a neighbour of u
+  // and the queue entries of the neighbours and of their neighbours.
+  void ltRegion(std::int32_t a, std::int32_t b, LindstromTurkCost::Region& R) const;
+  void ltRefresh(std::int32_t u);
+  void ltFace(std::int32_t f)
+  {
+    const Face& fc = F[f];
+    const Vec3& p0 = V[fc.v[0]].p;
+    const Vec3& p1 = V[fc.v[1]].p;
+    const Vec3& p2 = V[fc.v[2]].p;
+    SharedData::LtFace& d = LF[f];
+    d.n = (p1 - p0).cross(p2 - p0);
+    d.L = d.n.dot(p0);
+    d.s = p0 + p1 + p2;
+  }
   // Queue key of the pair (a,b) from its cached unpenalised cost.
   float keyOf(float raw, std::int32_t a, std::int32_t b) const
   {
@@ -467,12 +508,17 @@ private:
   std::vector<VirtualEntry>& VE;
   std::vector<std::int32_t>& VHead;
   std::vector<std::uint8_t>& FE;
+  std::vector<SharedData::LtFace>& LF;
   // Virtual pairs on: serial only (no parallel phase), no link/topology checks (validated).
   const bool Virtual;
   // No vertex is penalised (no feature mask, or features locked): keyOf() is the cost.
   const bool PlainKeys;
   // FeaturePenalty::Lines with feature edges: FE, kLine and kCorner are in use.
   const bool Lines;
+  // DecimateCost::LindstromTurk: memoryless costs (evalPair), two-ring refresh (collapse).
+  const bool LT;
+  std::vector<std::int32_t> LtTouched;
+  std::vector<std::pair<std::int32_t, float>> LtDone;
   // The feature edges in working vertex ids (buildTopology(); freed by markFeatureLines()).
   std::vector<std::array<std::int32_t, 2>> LineEdges;
   std::vector<std::int32_t> LineCarry; // collapse(): opposite vertices of killed feature edges
