@@ -58,6 +58,11 @@ GH_LIKE_BUDGETS = [0.05, 0.03, 0.01]
 QUICK_SCAN = "ahn3_00717.ply"
 QUICK_BUDGETS = [0.15, 0.05]
 
+def compare(reference, is_feature, feature_radius, compared, threads):
+    """One comparison with a fresh Comparer (the steering scripts in Testing/Benchmarks call it)."""
+    return Comparer(reference, is_feature, feature_radius, threads).measure(compared)
+
+
 def log(*args):
     print(*args, flush=True)
 

@@ -128,7 +128,8 @@ def main():
         for budget in args.budgets:
             target = int(round(budget * faces0))
             for method in args.methods:
-                if method in ("lines", "qem", "additive", "ltm", "ltm-lines", "ltl", "ltl-lines"):
+                if method in ("lines", "qem", "additive", "ltm", "ltm-lines", "ltl", "ltl-lines",
+                              "ltl-additive", "ltl-linesfree"):
                     d = urbanmesh.vtkFeaturePreservingDecimate()
                     d.SetInputData(mesh)
                     d.SetTargetNumberOfFaces(target)
@@ -139,12 +140,12 @@ def main():
                         d.SetCostFunctionToLindstromTurk()
                     if method.startswith("ltl"):
                         d.SetCostFunctionToLindstromTurkLazy()
-                    if method in ("lines", "ltm-lines", "ltl-lines"):
+                    if method in ("lines", "ltm-lines", "ltl-lines", "ltl-linesfree"):
                         d.SetFeaturePenaltyToLines()
                         d.SetFeatureAngle(args.feature_angle)
                         d.SetFeatureEdgeWeight(args.edge_weight)
                         d.SetMinimumLineEdges(args.min_edges)
-                        d.SetLockLineEnds(not args.free_ends)
+                        d.SetLockLineEnds(not args.free_ends and method != "ltl-linesfree")
                     elif method in ("qem", "ltm", "ltl"):
                         d.SetFeaturePenaltyToNone()
                     else:
@@ -155,7 +156,7 @@ def main():
                     out = d.GetOutput()
                     extra = extra_t + (" edges %d corners %d" % (d.GetNumberOfFeatureEdges(),
                                                        d.GetNumberOfLineCorners())
-                             if method.endswith("lines") else "")
+                             if "lines" in method else "")
                 elif method == "vtkqd":
                     d = vtkQuadricDecimation()
                     d.SetInputData(mesh)
