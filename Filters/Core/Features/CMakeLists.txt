@@ -1,6 +1,8 @@
 add_library(um_features STATIC
   umStructureTensorFeatures.cxx umStructureTensorFeatures.h
-  umFeatureLines.cxx umFeatureLines.h)
+  umFeatureLines.cxx umFeatureLines.h umFeatureLinesInternal.h
+  umFeatureLinesCrease.cxx umFeatureLinesThinning.cxx umFeatureLinesGraph.cxx
+  umFeatureLinesCleanup.cxx umFeatureLinesChains.cxx)
 target_include_directories(um_features PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_features PUBLIC um_common)
 
