@@ -1,6 +1,8 @@
 # Screened Poisson surface reconstruction and normal estimation (VTK-free core).
 add_library(um_poisson STATIC
-  umNormalEstimation.cxx umNormalEstimation.h
+  umNormalEstimation.cxx umNormalEstimation.h umNormalEstimationInternal.h
+  umNormalNeighbours.cxx umNormalPCA.cxx umNormalVotes.cxx umNormalRules.cxx
+  umNormalPatches.cxx umNormalPropagation.cxx
   umScreenedPoisson.cxx umScreenedPoisson.h
   umPoissonOctree.cxx umPoissonStencils.cxx umPoissonSolve.cxx umPoissonExtract.cxx
   umPoissonTrim.cxx
