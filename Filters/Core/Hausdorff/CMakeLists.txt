@@ -1,5 +1,7 @@
 # um_hausdorff: exact mesh-to-mesh (Hausdorff) distances through a triangle BVH.
-add_library(um_hausdorff STATIC umTriangleBVH.cxx umHausdorff.cxx)
+add_library(um_hausdorff STATIC
+  umTriangleBVHBuild.cxx umTriangleBVHSplit.cxx umTriangleBVHQuery.cxx umTriangleBVHInternal.h
+  umHausdorff.cxx)
 target_include_directories(um_hausdorff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_hausdorff PUBLIC um_common)
 
