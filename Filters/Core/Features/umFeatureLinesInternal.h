@@ -26,6 +26,7 @@ struct VertexFaces
   const std::int32_t* end(std::int32_t v) const { return faces.data() + offset[v + 1]; }
 };
 
+/// A triangle with a repeated index: no normal, no face of the adjacency.
 inline bool degenerate(const Tri& t)
 {
   return t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
@@ -34,8 +35,7 @@ inline bool degenerate(const Tri& t)
 /// Vertex -> incident faces of `tris` for `nv` points (umFeatureLinesCrease.cxx).
 VertexFaces buildVertexFaces(std::size_t nv, const std::vector<Tri>& tris);
 
-/// Sorted distinct neighbours of v.
-// inline: called for every vertex of every walk, thinning and search step
+/// Sorted distinct neighbours of v (inline: called per vertex in steps 2, 3, 4 and 4b).
 inline void neighbours(std::int32_t v, const VertexFaces& vf, const std::vector<Tri>& tris,
   std::vector<std::int32_t>& out)
 {
