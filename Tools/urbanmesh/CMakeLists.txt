@@ -17,6 +17,8 @@ add_library(urbanmesh_cli STATIC
   umCliOptions.h
   umCliPipeline.cxx
   umCliPly.cxx
+  umCliPlyCheck.cxx
+  umCliPlyCheck.h
   umCliProgress.cxx
   umCliProgress.h
   umCliStageCompare.cxx
@@ -259,5 +261,12 @@ if(URBANMESH_CORE_TESTS)
   vtk_module_autoinit(TARGETS umCliFormatsTest
     MODULES UrbanMesh::Filters VTK::CommonCore VTK::IOPLY VTK::IOXML VTK::IOGeometry VTK::IOLegacy)
   gtest_discover_tests(umCliFormatsTest DISCOVERY_MODE PRE_TEST TEST_PREFIX "cli."
+    WORKING_DIRECTORY "${_cli_dir}" PROPERTIES LABELS cli)
+  # The PLY walk and the VTP guard on hand-made good and bad files.
+  add_executable(umCliPlyCheckTest Testing/umCliPlyCheckTest.cxx)
+  target_link_libraries(umCliPlyCheckTest PRIVATE urbanmesh_cli GTest::gtest GTest::gtest_main)
+  vtk_module_autoinit(TARGETS umCliPlyCheckTest
+    MODULES UrbanMesh::Filters VTK::CommonCore VTK::IOPLY VTK::IOXML VTK::IOGeometry VTK::IOLegacy)
+  gtest_discover_tests(umCliPlyCheckTest DISCOVERY_MODE PRE_TEST TEST_PREFIX "cli."
     WORKING_DIRECTORY "${_cli_dir}" PROPERTIES LABELS cli)
 endif()

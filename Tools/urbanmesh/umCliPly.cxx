@@ -1,8 +1,9 @@
-// PLY: reading through vtkPLYReader after checking the header against the file's size, and the
+// PLY: reading through vtkPLYReader after a full check of the file (umCliPlyCheck.h), and the
 // tool's own writer (binary little-endian or ASCII).
 #include "umCliAtomicWrite.h"
 #include "umCliFormats.h"
 #include "umCliOptions.h"
+#include "umCliPlyCheck.h"
 #include "umCliVtkRun.h"
 
 #include "vtkCellArray.h"
@@ -16,148 +17,10 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <vector>
-
-namespace fs = std::filesystem;
 
 namespace umCli
 {
-namespace
-{
-int plyTypeSize(const std::string& type)
-{
-  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
-  {
-    return 1;
-  }
-  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
-  {
-    return 2;
-  }
-  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
-    type == "float32")
-  {
-    return 4;
-  }
-  if (type == "double" || type == "float64")
-  {
-    return 8;
-  }
-  return 0;
-}
-
-/// Checks a PLY header against the file's size: vtkPLYReader notices neither a truncated file
-/// (it fills in zeros and prints to stderr) nor counts far beyond the file (it allocates them).
-void checkPly(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  std::string format;
-  struct Element
-  {
-    std::string name;
-    long long count = 0;
-    long long minSize = 0;
-  };
-  std::vector<Element> elements;
-  bool ended = false;
-  for (int n = 0; n < 100000 && std::getline(in, line); ++n)
-  {
-    if (!line.empty() && line.back() == '\r')
-    {
-      line.pop_back();
-    }
-    std::istringstream words(line);
-    std::string key;
-    words >> key;
-    if (key == "format")
-    {
-      words >> format;
-    }
-    else if (key == "element")
-    {
-      Element e;
-      words >> e.name >> e.count;
-      if (!words || e.count < 0)
-      {
-        throw RunError("cannot read " + inQuotes(path) + ": bad PLY header line '" + line + "'");
-      }
-      elements.push_back(e);
-    }
-    else if (key == "property" && !elements.empty())
-    {
-      std::string type;
-      words >> type;
-      if (type == "list")
-      {
-        std::string countType, itemType;
-        words >> countType >> itemType;
-        const int items = elements.back().name == "face" ? 3 : 0;
-        elements.back().minSize += plyTypeSize(countType) + items * plyTypeSize(itemType);
-      }
-      else
-      {
-        elements.back().minSize += plyTypeSize(type);
-      }
-    }
-    else if (key == "end_header")
-    {
-      ended = true;
-      break;
-    }
-  }
-  if (!ended)
-  {
-    throw RunError("cannot read " + inQuotes(path) + ": PLY header without end_header");
-  }
-  const long long body = static_cast<long long>(fs::file_size(path)) - static_cast<long long>(in.tellg());
-  if (format == "ascii")
-  {
-    long long needed = 0;
-    for (const Element& e : elements)
-    {
-      needed += e.count;
-    }
-    long long lines = 0;
-    std::string l;
-    while (lines < needed && std::getline(in, l))
-    {
-      if (l.find_first_not_of(" \t\r") != std::string::npos)
-      {
-        ++lines;
-      }
-    }
-    if (lines < needed)
-    {
-      throw RunError("cannot read " + inQuotes(path) + ": truncated ASCII PLY (" +
-        std::to_string(lines) + " of " + std::to_string(needed) + " element lines)");
-    }
-  }
-  else
-  {
-    long long needed = 0;
-    for (const Element& e : elements)
-    {
-      needed += e.count * e.minSize;
-    }
-    if (body < needed)
-    {
-      std::string counts;
-      for (const Element& e : elements)
-      {
-        counts += (counts.empty() ? "" : ", ") + std::to_string(e.count) + " " + e.name;
-      }
-      throw RunError("cannot read " + inQuotes(path) + ": truncated PLY (the header announces " +
-        counts + ": at least " + std::to_string(needed) + " bytes, the file has " +
-        std::to_string(body) + ")");
-    }
-  }
-}
-} // namespace
-
 vtkSmartPointer<vtkPolyData> readPly(const std::string& path)
 {
   vtkNew<vtkPLYReader> reader;
@@ -165,7 +28,12 @@ vtkSmartPointer<vtkPolyData> readPly(const std::string& path)
   {
     throw RunError("cannot read " + inQuotes(path) + ": not a PLY file");
   }
-  checkPly(path);
+  // vtkPLYReader trusts the file: a bad one must not reach it.
+  const std::string problem = plyProblem(path);
+  if (!problem.empty())
+  {
+    throw RunError("cannot read " + inQuotes(path) + ": " + problem);
+  }
   return runReader(reader.Get(), path);
 }
 

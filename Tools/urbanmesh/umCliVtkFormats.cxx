@@ -1,6 +1,7 @@
 // The formats VTK reads and writes itself: OBJ, VTK XML polydata (.vtp), legacy VTK (.vtk).
 #include "umCliFormats.h"
 #include "umCliOptions.h"
+#include "umCliPlyCheck.h"
 #include "umCliVtkRun.h"
 
 #include "vtkNew.h"
@@ -32,6 +33,12 @@ vtkSmartPointer<vtkPolyData> readVtp(const std::string& path)
   if (!reader->CanReadFile(path.c_str()))
   {
     throw RunError("cannot read " + inQuotes(path) + ": not a VTK XML polydata (.vtp) file");
+  }
+  // vtkXMLPolyDataReader allocates the counts of the XML header before reading any data.
+  const std::string problem = vtpProblem(path);
+  if (!problem.empty())
+  {
+    throw RunError("cannot read " + inQuotes(path) + ": " + problem);
   }
   return runReader(reader.Get(), path);
 }
