@@ -758,7 +758,7 @@ void Regression(int k, std::string& what)
     {
       // Found by this suite (2026-12-19, open): a collinear soup scaled to 1e30 against a grid
       // scaled twice; the BVH's SAH binning turns a NaN centroid offset into bin index INT_MIN
-      // (umTriangleBVH.cxx binsOf: _mm_cvttps_epi32 clamped from above only) and writes outside
+      // (umTriangleBVHInternal.h binsOf: _mm_cvttps_epi32 clamped from above only) and writes outside
       // its bins. It is random case 2584 of seed 20261219, kept here whatever the budget.
       Rng replay(Mix(20261219, 2584));
       HausdorffCase(replay, what);

@@ -29,7 +29,13 @@ void upSeeds(const std::vector<Vec3>& local, const std::vector<Vec3>& normals, d
   auto keyOf = [&](long long cx, long long cy) {
     return (static_cast<std::uint64_t>(cx) << 32) ^ (static_cast<std::uint64_t>(cy) & 0xffffffffu);
   };
-  auto cellOf = [&](double v) { return static_cast<long long>(std::floor(v / cell)); };
+  // Clamped: a point near 1e30 with a small spacing gives a cell index beyond long long (found
+  // by fuzz.cli, Testing/Data/Fuzz/poisson_far_point_1e30.xyz); +-1 neighbours must not overflow.
+  auto cellOf = [&](double v) {
+    const double c = std::floor(v / cell);
+    constexpr double kMax = 1e15;
+    return static_cast<long long>(c > -kMax ? (c < kMax ? c : kMax) : -kMax);
+  };
   std::unordered_map<std::uint64_t, double> top;
   top.reserve(n / 4 + 16);
   for (std::size_t i = 0; i < n; ++i)
