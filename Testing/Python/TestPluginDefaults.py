@@ -104,7 +104,7 @@ def parse_doc_default(cell):
         return [1.0]
     if re.match(r"^off\b", text, re.I):
         return [0.0]
-    m = re.match(r"^[A-Za-z][\w ]*\((-?[0-9]+)\)", text)
+    m = re.match(r"^[A-Za-z][\w -]*\((-?[0-9]+)\)", text)
     if m:
         return [float(m.group(1))]
     m = re.match(r"^`([^`]+)`", text)

@@ -17,6 +17,8 @@ namespace
 {
 // Indexed by vtkFeaturePreservingDecimate::PenaltyType (NONE ... LINES).
 const std::vector<std::string> penalties = { "none", "additive", "multiplicative", "lock", "lines" };
+// Indexed by vtkFeaturePreservingDecimate::CostFunctionType (GARLAND_HECKBERT, LINDSTROM_TURK, _LAZY).
+const std::vector<std::string> costs = { "gh", "lt", "lt-lazy" };
 
 /// The face budget. --target is VTK's TargetReduction, the fraction removed, while the word
 /// reads as what is kept (--target 0.05 kept 95%): it still works, for old scripts, with a
@@ -85,6 +87,9 @@ void addDecimateOptions(Options& o)
       "protection of feature vertices (none when the input has no feature array and this is not "
       "given); lines: crease edges between feature vertices become constraints, their vertices "
       "slide along the crease, line ends stay")
+    .add("cost", "gh|lt|lt-lazy", costs[d->GetCostFunction()],
+      "cost and placement: Garland-Heckbert quadrics (fastest), Lindstrom-Turk (memoryless, "
+      "volume-preserving; lower error, serial) or its lazy variant (nearly the same error, parallel)")
     .add("penalty-scale", "X", fmt(d->GetPenaltyScale()), "additive: added cost of moving a feature vertex, in mean vertex costs")
     .add("feature-weight", "X", fmt(d->GetFeatureWeight()), "multiplicative: factor (>= 1) on a feature vertex's cost")
     .add("feature-array", "NAME", "IsFeature", "point array marking features (non-zero)")
@@ -117,6 +122,7 @@ void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
     f->SetMaximumError(o.number("max-error", 0.0, 1e300));
   }
   o.choice("penalty", penalties);
+  f->SetCostFunction(o.choice("cost", costs));
   f->SetPenaltyScale(o.number("penalty-scale", 0.0, 1e300));
   f->SetFeatureWeight(o.number("feature-weight", 1.0, 1e300));
   f->SetVirtualPairDistance(o.number("virtual-pairs", 0.0, 1e300));

@@ -225,6 +225,10 @@ int Decimate()
   c.Same("LockBoundary", f->GetLockBoundary(), o.lockBoundary);
   c.Same("PreserveTopology", f->GetPreserveTopology(), o.preserveTopology);
   c.Same("NumberOfThreads", f->GetNumberOfThreads(), o.threads);
+  c.Same("CostFunction", f->GetCostFunction(),
+    o.cost == um::DecimateCost::GarlandHeckbert ? vtkFeaturePreservingDecimate::GARLAND_HECKBERT
+      : o.ltTwoRing                             ? vtkFeaturePreservingDecimate::LINDSTROM_TURK
+                                                : vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY);
   c.Same("FeatureEdgeWeight", f->GetFeatureEdgeWeight(), o.featureEdgeWeight);
   c.Same("LockLineEnds", f->GetLockLineEnds(), o.lockLineEnds);
   c.AdapterOnly("FeatureAngle", f->GetFeatureAngle(), 30.0,
