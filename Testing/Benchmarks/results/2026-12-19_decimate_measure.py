@@ -1,9 +1,9 @@
-"""Steering figures for CostFunction LINDSTROM_TURK (issue 16 step 3), not the official measures.
-
-2026-12-19_decimate_lines_measure.py with two more methods: ltm (CostFunction LINDSTROM_TURK,
-FeaturePenalty NONE), ltm-lines (LINDSTROM_TURK + LINES), ltl and ltl-lines (the same with
-LINDSTROM_TURK_LAZY); CGAL LT outputs already in --work
-are reused. The rest as written there:
+"""Steering figures for the decimation modes of 19 December 2026 (issue 16 steps 3), not the
+official measures (Examples/Evaluation has those). Methods: lines (GH + LINES), qem (GH, NONE),
+additive (GH + the thesis' ADDITIVE), ltm / ltl (CostFunction LINDSTROM_TURK / _LAZY, NONE),
+ltm-lines / ltl-lines (+ LINES), ltl-additive, ltl-linesfree (LINES with LockLineEnds off),
+vtkqd, lt (CGAL; outputs already in --work are reused). Used for
+2026-12-19_decimate_lines.md and 2026-12-19_decimate_lt.md.
 
 Reconstructs each scan as Examples/Evaluation/evaluate.py does (trimmed vtkPoissonSurface,
 vtkStructureTensorFeatures), then decimates to each budget with LINES (feature edges derived in
@@ -15,7 +15,7 @@ output edge with a dihedral angle above 20 deg (per edge, so Poisson's spread cr
 less than the official measure will).
 
     PYTHONPATH=<build>/lib/python3/dist-packages LD_LIBRARY_PATH=<build>/lib \\
-      pvpython 2026-12-19_decimate_lines_measure.py --cgal <build>/bin/cgal_decimate scan.ply ...
+      pvpython 2026-12-19_decimate_measure.py --cgal <build>/bin/cgal_decimate scan.ply ...
 """
 import argparse
 import os
