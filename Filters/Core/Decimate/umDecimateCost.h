@@ -71,37 +71,60 @@ struct GarlandHeckbertCost
   static double pairCost(
     const Vertex& va, const Vertex& vb, const DecimateOptions& opt, Vec3& p)
   {
-    const std::uint8_t fa = va.flags, fb = vb.flags;
-    const Quadric Q = sum(va.q, vb.q);
-    if (((fa & kLocked) && (fb & kLocked)) || ((fa | fb) & kFrozen))
+    if (blocked(va, vb))
     {
       return kInf;
     }
+    const Quadric Q = sum(va.q, vb.q);
+    double cost;
+    if (ruledPlacement(va, vb, Q, opt, p, cost))
+    {
+      return cost;
+    }
+    return optimalPlacement(Q, va.p, vb.p, p);
+  }
+
+  // A pair that may not collapse whatever it costs: two locked ends, or a frozen end.
+  static bool blocked(const Vertex& va, const Vertex& vb)
+  {
+    const std::uint8_t fa = va.flags, fb = vb.flags;
+    return ((fa & kLocked) && (fb & kLocked)) || ((fa | fb) & kFrozen);
+  }
+
+  // The placement rules every cost policy shares (see pairCost()): a locked end, a line end,
+  // two line ends (the segment), the feature snap. True with p and its cost under Q when one
+  // applies; false leaves the free placement to the policy.
+  static bool ruledPlacement(const Vertex& va, const Vertex& vb, const Quadric& Q,
+    const DecimateOptions& opt, Vec3& p, double& cost)
+  {
+    const std::uint8_t fa = va.flags, fb = vb.flags;
     if (fa & kLocked)
     {
       p = va.p;
-      return std::max(0.0, Q.eval(p));
     }
-    if (fb & kLocked)
+    else if (fb & kLocked)
     {
       p = vb.p;
-      return std::max(0.0, Q.eval(p));
     }
-    if ((fa | fb) & kOnLine)
+    else if ((fa | fb) & kOnLine)
     {
-      if ((fa ^ fb) & kOnLine)
+      if (!((fa ^ fb) & kOnLine))
       {
-        p = (fa & kOnLine) ? va.p : vb.p;
-        return std::max(0.0, Q.eval(p));
+        cost = segmentPlacement(Q, va.p, vb.p, p);
+        return true;
       }
-      return segmentPlacement(Q, va.p, vb.p, p);
+      p = (fa & kOnLine) ? va.p : vb.p;
     }
-    if (opt.featureSnap && ((fa ^ fb) & kFeature))
+    else if (opt.featureSnap && ((fa ^ fb) & kFeature))
     {
       p = (fa & kFeature) ? va.p : vb.p;
-      return std::max(0.0, Q.eval(p));
     }
-    return optimalPlacement(Q, va.p, vb.p, p);
+    else
+    {
+      return false;
+    }
+    cost = std::max(0.0, Q.eval(p));
+    return true;
   }
 
   // Queue key of a pair with a feature end (kFeature) from its unpenalised cost: thesis eq. 4.5
@@ -291,36 +314,16 @@ struct LindstromTurkCost
   static double pairCost(const Vertex& va, const Vertex& vb, const Region& R,
     const DecimateOptions& opt, Vec3& p)
   {
-    const std::uint8_t fa = va.flags, fb = vb.flags;
-    if (((fa & kLocked) && (fb & kLocked)) || ((fa | fb) & kFrozen))
+    if (GarlandHeckbertCost::blocked(va, vb))
     {
       return kInf;
     }
     const double l2 = (va.p - vb.p).squaredNorm();
     const Quadric Q = costQuadric(R, opt, l2, true);
-    if (fa & kLocked)
+    double cost;
+    if (GarlandHeckbertCost::ruledPlacement(va, vb, Q, opt, p, cost))
     {
-      p = va.p;
-      return std::max(0.0, Q.eval(p));
-    }
-    if (fb & kLocked)
-    {
-      p = vb.p;
-      return std::max(0.0, Q.eval(p));
-    }
-    if ((fa | fb) & kOnLine)
-    {
-      if ((fa ^ fb) & kOnLine)
-      {
-        p = (fa & kOnLine) ? va.p : vb.p;
-        return std::max(0.0, Q.eval(p));
-      }
-      return segmentPlacement(Q, va.p, vb.p, p);
-    }
-    if (opt.featureSnap && ((fa ^ fb) & kFeature))
-    {
-      p = (fa & kFeature) ? va.p : vb.p;
-      return std::max(0.0, Q.eval(p));
+      return cost;
     }
     const Vec3 mid = 0.5 * (va.p + vb.p);
     if (placement(R, opt, l2, p) && (p - mid).squaredNorm() <= 16.0 * l2)
