@@ -1,5 +1,7 @@
 #include "vtkFeaturePreservingDecimate.h"
 
+#include "umDisjointSets.h"
+
 #include "vtkUrbanMeshConvert.h"
 
 #include "vtkCellArray.h"
@@ -105,24 +107,13 @@ std::vector<std::array<std::int32_t, 2>> FeatureEdgesFromMask(const um::Triangle
     i = j;
   }
   // Pieces: union-find over the edges' vertices.
-  std::vector<std::int32_t> parent(mesh.points.size());
-  for (std::size_t v = 0; v < parent.size(); ++v)
-  {
-    parent[v] = static_cast<std::int32_t>(v);
-  }
-  const auto root = [&](std::int32_t v)
-  {
-    while (parent[v] != v)
-    {
-      v = parent[v] = parent[parent[v]];
-    }
-    return v;
-  };
+  um::DisjointSets<std::int32_t> pieces(mesh.points.size());
   for (const auto& e : edges)
   {
-    parent[root(e[0])] = root(e[1]);
+    pieces.join(e[0], e[1]);
   }
-  std::vector<std::int32_t> size(parent.size(), 0);
+  const auto root = [&](std::int32_t v) { return pieces.find(v); };
+  std::vector<std::int32_t> size(mesh.points.size(), 0);
   for (const auto& e : edges)
   {
     ++size[root(e[0])];

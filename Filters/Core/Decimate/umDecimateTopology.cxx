@@ -1,5 +1,7 @@
 #include "umDecimateTopology.h"
 
+#include "umDisjointSets.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -10,33 +12,6 @@ namespace um
 {
 namespace
 {
-struct UnionFind
-{
-  std::vector<std::int32_t> parent;
-  explicit UnionFind(std::size_t n)
-    : parent(n)
-  {
-    std::iota(parent.begin(), parent.end(), 0);
-  }
-  std::int32_t find(std::int32_t x)
-  {
-    while (parent[x] != x)
-    {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  }
-  void join(std::int32_t a, std::int32_t b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a != b)
-    {
-      parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-};
 
 // Fewest faces of a component of Euler characteristic chi with b boundary loops of 3 edges (see
 // surfaceTopology()): capping every loop with a fan of 3 faces gives a closed surface.
@@ -71,7 +46,7 @@ SurfaceTopology surfaceTopology(const TriangleMesh& mesh)
   {
     return t;
   }
-  UnionFind comp(nv);
+  DisjointSets<std::int32_t> comp(nv);
   std::vector<std::pair<std::int32_t, std::int32_t>> edges;
   edges.reserve(3 * tris.size());
   for (const Tri& f : tris)
@@ -103,7 +78,7 @@ SurfaceTopology surfaceTopology(const TriangleMesh& mesh)
       ++cv[comp.find(static_cast<std::int32_t>(v))];
     }
   }
-  UnionFind loops(nv);
+  DisjointSets<std::int32_t> loops(nv);
   std::vector<char> onBoundary(nv, 0);
   for (std::size_t i = 0; i < edges.size();)
   {
@@ -160,7 +135,7 @@ std::size_t dropSmallComponents(TriangleMesh& mesh, std::size_t minFaces)
       return 0; // left to decimate() to report
     }
   }
-  UnionFind comp(mesh.points.size());
+  DisjointSets<std::int32_t> comp(mesh.points.size());
   for (const Tri& f : mesh.triangles)
   {
     comp.join(f[0], f[1]);

@@ -352,22 +352,30 @@ DecodeFn pickDecode(const FormatTraits& t)
            : (c ? decode<false, false, true, Filtered> : decode<false, false, false, Filtered>);
 }
 
-void resizeAll(PointCloud& pc, std::size_t n, const FormatTraits& t)
+// Calls f(array, values per point) for every point array the format fills.
+template <typename F>
+void eachArray(PointCloud& pc, const FormatTraits& t, F&& f)
 {
-  pc.xyz.resize(3 * n);
-  pc.classification.resize(n);
-  pc.intensity.resize(n);
-  pc.returnNumber.resize(n);
-  pc.numberOfReturns.resize(n);
+  f(pc.xyz, 3);
+  f(pc.classification, 1);
+  f(pc.intensity, 1);
+  f(pc.returnNumber, 1);
+  f(pc.numberOfReturns, 1);
   if (t.gpsTimeOffset >= 0)
   {
-    pc.gpsTime.resize(n);
+    f(pc.gpsTime, 1);
   }
   if (t.rgbOffset >= 0)
   {
-    pc.rgb.resize(3 * n);
+    f(pc.rgb, 3);
   }
 }
+
+void resizeAll(PointCloud& pc, std::size_t n, const FormatTraits& t)
+{
+  eachArray(pc, t, [n](auto& a, std::size_t k) { a.resize(k * n); });
+}
+
 Filter makeFilter(const ReadOptions& options)
 {
   Filter filter;
@@ -439,19 +447,7 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
   else
   {
     const std::size_t all = static_cast<std::size_t>(hd.pointCount);
-    pc.xyz.reserve(3 * all);
-    pc.classification.reserve(all);
-    pc.intensity.reserve(all);
-    pc.returnNumber.reserve(all);
-    pc.numberOfReturns.reserve(all);
-    if (traits.gpsTimeOffset >= 0)
-    {
-      pc.gpsTime.reserve(all);
-    }
-    if (traits.rgbOffset >= 0)
-    {
-      pc.rgb.reserve(3 * all);
-    }
+    eachArray(pc, traits, [all](auto& a, std::size_t k) { a.reserve(k * all); });
   }
   std::size_t kept = 0;
   std::uint64_t done = 0;
@@ -472,13 +468,7 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
   if (filtered)
   {
     // The pages beyond the kept points go back to the system (no copy).
-    shrinkScratch(pc.xyz, 3 * kept);
-    shrinkScratch(pc.classification, kept);
-    shrinkScratch(pc.intensity, kept);
-    shrinkScratch(pc.returnNumber, kept);
-    shrinkScratch(pc.numberOfReturns, kept);
-    shrinkScratch(pc.gpsTime, pc.gpsTime.empty() ? 0 : kept);
-    shrinkScratch(pc.rgb, pc.rgb.empty() ? 0 : 3 * kept);
+    eachArray(pc, traits, [kept](auto& a, std::size_t k) { shrinkScratch(a, k * kept); });
   }
   return result;
 }

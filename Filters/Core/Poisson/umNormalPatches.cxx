@@ -2,6 +2,8 @@
 // sign or flips as a whole, so a correct normal is never flipped alone.
 #include "umNormalEstimationInternal.h"
 
+#include "umDisjointSets.h"
+
 #include <limits>
 #include <utility>
 
@@ -11,41 +13,6 @@ namespace detail
 {
 namespace normals
 {
-namespace
-{
-// Union-find with path halving; the root of a set is its smallest index (deterministic).
-struct DisjointSets
-{
-  explicit DisjointSets(std::size_t n)
-    : Parent(n)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      Parent[i] = static_cast<std::uint32_t>(i);
-    }
-  }
-  std::uint32_t find(std::uint32_t i)
-  {
-    while (Parent[i] != i)
-    {
-      Parent[i] = Parent[Parent[i]];
-      i = Parent[i];
-    }
-    return i;
-  }
-  void unite(std::uint32_t a, std::uint32_t b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a != b)
-    {
-      Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-  std::vector<std::uint32_t> Parent;
-};
-} // namespace
-
 // Step 4 of orientNormals().
 void settlePatches(const std::vector<Vec3>& local, std::vector<Vec3>& normals,
   const Adjacency& adj, const std::vector<char>& trusted, const std::vector<char>& seed,
@@ -61,7 +28,7 @@ void settlePatches(const std::vector<Vec3>& local, std::vector<Vec3>& normals,
     return;
   }
   {
-    DisjointSets sets(n);
+    DisjointSets<std::uint32_t> sets(n);
     for (std::size_t i = 0; i < n; ++i)
     {
       if (!trusted[i])
@@ -74,7 +41,7 @@ void settlePatches(const std::vector<Vec3>& local, std::vector<Vec3>& normals,
         if (j > i && trusted[j] && normals[i].dot(normals[j]) >= 0.5 &&
           offSheet(local[i], normals[i], local[j], normals[j]) < 0.5)
         {
-          sets.unite(static_cast<std::uint32_t>(i), j);
+          sets.join(static_cast<std::uint32_t>(i), j);
         }
       }
     }
