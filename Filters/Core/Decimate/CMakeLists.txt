@@ -1,6 +1,7 @@
 add_library(um_decimate STATIC
   umDecimate.cxx umDecimateSetup.cxx umDecimateBoundary.cxx umDecimateVirtual.cxx
   umDecimateInitialCosts.cxx umDecimateLegality.cxx umDecimateLines.cxx umDecimateLindstromTurk.cxx umDecimateCollapse.cxx umDecimateCompact.cxx
+  umDecimateChain.cxx umDecimateChain.h
   umDecimateTopology.cxx umDecimateTopology.h
   umDecimate.h umDecimator.h umDecimateRecords.h umDecimateQuadric.h umDecimateCost.h)
 target_include_directories(um_decimate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -10,6 +11,8 @@ um_add_gtest(um_decimate_tests SOURCES Testing/TestDecimate.cxx Testing/TestDeci
   LIBS um_decimate)
 um_add_gtest(um_decimate_lines_tests SOURCES Testing/TestDecimateLines.cxx LIBS um_decimate)
 um_add_gtest(um_decimate_lt_tests SOURCES Testing/TestDecimateLindstromTurk.cxx LIBS um_decimate)
+um_add_gtest(um_decimate_chain_tests SOURCES Testing/TestDecimateChain.cxx
+  LIBS um_decimate um_synthetic)
 
 # Benchmark (not a test): um_decimate_bench [mesh.ply] [fraction ...]
 add_executable(um_decimate_bench Testing/DecimateBench.cxx)

@@ -15,7 +15,8 @@ namespace um
 {
 namespace detail
 {
-void Decimator::buildOutput()
+// The live state as a clean mesh (see DecimateResult) into out's mesh and source arrays.
+void Decimator::buildOutput(DecimateResult& res) const
 {
   std::vector<std::int32_t> map(NV, -1);
   for (std::size_t f = 0; f < NF; ++f)
@@ -45,11 +46,11 @@ void Decimator::buildOutput()
       }
     }
   }
-  TriangleMesh& out = Res.mesh;
+  TriangleMesh& out = res.mesh;
   out.points.resize(n);
-  Res.sourceA.resize(n);
-  Res.sourceB.resize(n);
-  Res.sourceT.resize(n);
+  res.sourceA.resize(n);
+  res.sourceB.resize(n);
+  res.sourceT.resize(n);
   for (std::size_t v = 0; v < NV; ++v)
   {
     const std::int32_t i = map[v];
@@ -59,9 +60,9 @@ void Decimator::buildOutput()
     }
     const bool original = SrcA[v] == SrcB[v] && SrcT[v] == 0.f;
     out.points[i] = original ? In.points[SrcA[v]] : Vec3(V[v].p + Center);
-    Res.sourceA[i] = SrcA[v];
-    Res.sourceB[i] = SrcB[v];
-    Res.sourceT[i] = SrcT[v];
+    res.sourceA[i] = SrcA[v];
+    res.sourceB[i] = SrcB[v];
+    res.sourceT[i] = SrcT[v];
   }
   out.triangles.clear();
   out.triangles.reserve(LiveFaces);
@@ -356,6 +357,11 @@ void Decimator::parallelRound(std::size_t target, int P, bool shifted, double fr
 
 DecimateResult Decimator::run()
 {
+  return std::move(runStops({ Stop{ Opt.targetFaces, Opt.targetReduction, Opt.maxError } }).front());
+}
+
+std::vector<DecimateResult> Decimator::runStops(const std::vector<Stop>& stops)
+{
   const auto tStart = std::chrono::steady_clock::now();
   validateInput();
   reportProgress(Opt.progress, 0.0);
@@ -375,17 +381,16 @@ DecimateResult Decimator::run()
   {
     buildVirtualPairs();
   }
-  std::size_t target;
-  if (Opt.targetFaces >= 0)
+  std::vector<std::size_t> targets;
+  for (const Stop& s : stops)
   {
-    target = static_cast<std::size_t>(Opt.targetFaces);
+    targets.push_back(s.targetFaces >= 0
+        ? static_cast<std::size_t>(s.targetFaces)
+        : static_cast<std::size_t>(
+            std::ceil(static_cast<double>(inputTriangles) * (1.0 - s.targetReduction))));
   }
-  else
-  {
-    target = static_cast<std::size_t>(
-      std::ceil(static_cast<double>(inputTriangles) * (1.0 - Opt.targetReduction)));
-  }
-  const int partitions = partitionCount(target);
+  // The parallel phase must not pass the first stop: its lanes aim at it.
+  const int partitions = partitionCount(targets.front());
   reportProgress(Opt.progress, 0.05);
   if (LT)
   {
@@ -405,10 +410,10 @@ DecimateResult Decimator::run()
   reportProgress(Opt.progress, 0.1);
   const auto tInit = std::chrono::steady_clock::now();
 
-  ProgRemove = LiveFaces > target ? LiveFaces - target : 0;
+  ProgRemove = LiveFaces > targets.back() ? LiveFaces - targets.back() : 0;
   ProgStart = LiveFaces;
-  bool stoppedByError = false;
-  parallelPhase(target, partitions);
+  MaxError = stops.front().maxError;
+  parallelPhase(targets.front(), partitions);
   const auto tPar = std::chrono::steady_clock::now();
   // The lanes may remove a few faces more than asked (2 per collapse): clamped, as in the loop.
   reportProgress(Opt.progress,
@@ -417,28 +422,42 @@ DecimateResult Decimator::run()
         (ProgRemove ? std::min(1.0,
                         double(ProgStart - std::min(ProgStart, LiveFaces)) / double(ProgRemove))
                     : 1.0));
-  for (int pass = 0;; ++pass)
+  std::vector<DecimateResult> results;
+  results.reserve(stops.size());
+  for (std::size_t s = 0; s < stops.size(); ++s)
   {
-    const std::size_t collapsesBefore = Res.collapses;
-    Blocked = 0;
-    stoppedByError = collapseLoop(target, true);
-    // Queue exhausted with pairs blocked: refresh every cost and retry, while it helps.
-    if (LiveFaces <= target || stoppedByError || Blocked == 0 ||
-      (pass > 0 && Res.collapses == collapsesBefore) || pass >= 8)
+    const std::size_t target = targets[s];
+    MaxError = stops[s].maxError;
+    for (int pass = 0;; ++pass)
     {
-      break;
+      const std::size_t collapsesBefore = Res.collapses;
+      Blocked = 0;
+      const bool stoppedByError = collapseLoop(target, true);
+      // Queue exhausted with pairs blocked: refresh every cost and retry, while it helps.
+      if (LiveFaces <= target || stoppedByError || Blocked == 0 ||
+        (pass > 0 && Res.collapses == collapsesBefore) || pass >= 8)
+      {
+        break;
+      }
+      refreshAllCosts();
+      ++Res.refreshPasses;
     }
-    refreshAllCosts();
-    ++Res.refreshPasses;
+    Res.targetNotReached = LiveFaces > target;
+    Res.additivePenalty = Penalty;
+    if (s + 1 < stops.size())
+    {
+      // A snapshot: the counters so far and a compact copy of the live mesh; the run goes on.
+      DecimateResult snap = Res;
+      buildOutput(snap);
+      results.push_back(std::move(snap));
+    }
   }
-  Res.targetNotReached = LiveFaces > target;
-  Res.additivePenalty = Penalty;
   const auto tLoop = std::chrono::steady_clock::now();
   // The queue is not read again: freeing it before the output arrays exist takes it off the
   // peak.
   ScratchVec<HeapEntry>().swap(H);
   ScratchVec<std::int32_t>().swap(HPos);
-  buildOutput();
+  buildOutput(Res);
   if (std::getenv("UM_DECIMATE_STATS"))
   {
     const auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
@@ -456,8 +475,9 @@ DecimateResult Decimator::run()
         Res.virtualCollapses);
     }
   }
+  results.push_back(std::move(Res));
   reportProgress(Opt.progress, 1.0);
-  return std::move(Res);
+  return results;
 }
 } // namespace detail
 

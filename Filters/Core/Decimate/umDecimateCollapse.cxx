@@ -391,7 +391,7 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
       __builtin_prefetch(rec);
       __builtin_prefetch(rec + 64);
     }
-    if (Opt.maxError >= 0 && top.key > Opt.maxError)
+    if (MaxError >= 0 && top.key > MaxError)
     {
       return true;
     }

@@ -68,6 +68,18 @@ public:
   }
   Decimator(const Decimator&) = default;
   DecimateResult run();
+  // Where a run stops and is taken: a face target (targetFaces >= 0, else from targetReduction,
+  // as DecimateOptions) and a queue-key bound (maxError, < 0: none).
+  struct Stop
+  {
+    std::int64_t targetFaces;
+    double targetReduction;
+    double maxError;
+  };
+  // One collapse sequence through stops of non-increasing face target: the parallel phase aims
+  // at the first stop, each stop's result is a copy of the state when it is reached (the last
+  // one takes the state itself). run() is runStops() with the one stop of the options.
+  std::vector<DecimateResult> runStops(const std::vector<Stop>& stops);
   // The caller's triangle list, freed once the working topology is built (decimate(&&)).
   std::vector<Tri>* ReleaseTriangles = nullptr;
 
@@ -482,7 +494,7 @@ private:
         break;
     }
   }
-  void buildOutput();
+  void buildOutput(DecimateResult& out) const;
   bool collapseLoop(std::size_t target, bool report);
   int partitionCount(std::size_t target) const;
   void blockFrozenPairs();
@@ -552,6 +564,8 @@ private:
   std::int32_t nextOf(std::int32_t c) const { return F[c / 3].next[c % 3]; }
   bool dead(std::int32_t f) const { return F[f].v[0] < 0; }
   ScratchVec<HeapEntry> H;
+  // The stop's maxError (collapseLoop(): >= 0, stop before a key above it).
+  double MaxError = -1;
   // A lane of parallel round 2 stops before any pair keyed above this (see parallelPhase()).
   float KeyLimit = std::numeric_limits<float>::infinity();
   std::uint32_t Stamp = 0;
