@@ -1,5 +1,6 @@
 set(classes
   vtkFeaturePreservingDecimate
+  vtkFeaturePreservingLODChain
   vtkHausdorffCompare
   vtkPoissonSurface
   vtkStructureTensorFeatures

@@ -135,19 +135,10 @@ int vtkFeaturePreservingDecimate::FillInputPortInformation(int port, vtkInformat
   return 1;
 }
 
-int vtkFeaturePreservingDecimate::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** inputVector,
+  um::TriangleMesh& mesh, um::DecimateOptions& options, std::size_t& inputFaces)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  this->NumberOfCollapses = 0;
-  this->MeanVertexCost = 0;
-  this->NumberOfVirtualPairs = 0;
-  this->NumberOfVirtualCollapses = 0;
-  this->NumberOfFeatureEdges = 0;
-  this->NumberOfLineCorners = 0;
-
-  um::TriangleMesh mesh;
   std::string error;
   if (!vtkUrbanMeshConvert::ToTriangleMesh(input, mesh, error, this->NumberOfThreads))
   {
@@ -155,8 +146,8 @@ int vtkFeaturePreservingDecimate::RequestData(
     return 0;
   }
   const vtkIdType nPoints = input->GetNumberOfPoints();
+  inputFaces = mesh.triangles.size();
 
-  um::DecimateOptions options;
   options.targetReduction = this->TargetReduction;
   options.targetFaces = this->TargetNumberOfFaces;
   options.maxError = this->MaximumError;
@@ -285,6 +276,28 @@ int vtkFeaturePreservingDecimate::RequestData(
         std::ceil(static_cast<double>(before) * (1.0 - this->TargetReduction)));
     }
   }
+  return 1;
+}
+
+int vtkFeaturePreservingDecimate::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->NumberOfCollapses = 0;
+  this->MeanVertexCost = 0;
+  this->NumberOfVirtualPairs = 0;
+  this->NumberOfVirtualCollapses = 0;
+  this->NumberOfFeatureEdges = 0;
+  this->NumberOfLineCorners = 0;
+
+  um::TriangleMesh mesh;
+  um::DecimateOptions options;
+  std::size_t inputFaces = 0;
+  if (!this->PrepareDecimation(inputVector, mesh, options, inputFaces))
+  {
+    return 0;
+  }
 
   um::DecimateResult result;
   try
@@ -302,29 +315,7 @@ int vtkFeaturePreservingDecimate::RequestData(
   }
   mesh = um::TriangleMesh(); // release the input copy before building the output
 
-  vtkSmartPointer<vtkPolyData> decimated =
-    vtkUrbanMeshConvert::NewPolyData(result.mesh, vtkUrbanMeshConvert::PointDataType(input));
-  output->ShallowCopy(decimated);
-
-  // Moved vertices get their data interpolated along the collapsed edge.
-  vtkPointData* inPD = input->GetPointData();
-  vtkPointData* outPD = output->GetPointData();
-  const vtkIdType nOut = output->GetNumberOfPoints();
-  outPD->InterpolateAllocate(inPD, nOut);
-  for (vtkIdType i = 0; i < nOut; ++i)
-  {
-    const auto a = static_cast<vtkIdType>(result.sourceA[i]);
-    const auto b = static_cast<vtkIdType>(result.sourceB[i]);
-    const double t = result.sourceT[i];
-    if (a == b || t == 0.0)
-    {
-      outPD->CopyData(inPD, a, i);
-    }
-    else
-    {
-      outPD->InterpolateEdge(inPD, i, a, b, t);
-    }
-  }
+  FillOutput(input, result, output);
   this->NumberOfCollapses = static_cast<vtkIdType>(result.collapses);
   this->MeanVertexCost = result.meanVertexCost;
   this->NumberOfVirtualPairs = static_cast<vtkIdType>(result.virtualPairs);
@@ -353,6 +344,34 @@ int vtkFeaturePreservingDecimate::RequestData(
       << "pieces from the input.");
   }
   return 1;
+}
+
+void vtkFeaturePreservingDecimate::FillOutput(
+  vtkPolyData* input, const um::DecimateResult& result, vtkPolyData* output)
+{
+  vtkSmartPointer<vtkPolyData> decimated =
+    vtkUrbanMeshConvert::NewPolyData(result.mesh, vtkUrbanMeshConvert::PointDataType(input));
+  output->ShallowCopy(decimated);
+
+  // Moved vertices get their data interpolated along the collapsed edge.
+  vtkPointData* inPD = input->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  const vtkIdType nOut = output->GetNumberOfPoints();
+  outPD->InterpolateAllocate(inPD, nOut);
+  for (vtkIdType i = 0; i < nOut; ++i)
+  {
+    const auto a = static_cast<vtkIdType>(result.sourceA[i]);
+    const auto b = static_cast<vtkIdType>(result.sourceB[i]);
+    const double t = result.sourceT[i];
+    if (a == b || t == 0.0)
+    {
+      outPD->CopyData(inPD, a, i);
+    }
+    else
+    {
+      outPD->InterpolateEdge(inPD, i, a, b, t);
+    }
+  }
 }
 
 void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)

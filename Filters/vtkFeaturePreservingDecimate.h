@@ -32,6 +32,15 @@
 #include "UrbanMeshFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <cstddef> // for std::size_t
+
+namespace um
+{
+struct TriangleMesh;
+struct DecimateOptions;
+struct DecimateResult;
+}
+
 class URBANMESHFILTERS_EXPORT vtkFeaturePreservingDecimate : public vtkPolyDataAlgorithm
 {
 public:
@@ -376,6 +385,14 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  // Shared with vtkFeaturePreservingLODChain (one option mapping): input 0 as a core mesh (small
+  // pieces dropped, MinimumComponentFaces), every property as core options, the feature mask,
+  // lines and locks checked; inputFaces: the faces before dropping. 0 after a vtkErrorMacro.
+  int PrepareDecimation(vtkInformationVector** inputVector, um::TriangleMesh& mesh,
+    um::DecimateOptions& options, std::size_t& inputFaces);
+  // A core result as `output`, input 0's point data interpolated onto its vertices.
+  static void FillOutput(vtkPolyData* input, const um::DecimateResult& result, vtkPolyData* output);
 
   double TargetReduction = 0.9;
   vtkIdType TargetNumberOfFaces = -1;

@@ -3,6 +3,7 @@ vtk_add_test_cxx(UrbanMeshFiltersCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestHausdorffCompare.cxx
   TestFeaturePreservingDecimate.cxx
+  TestFeaturePreservingLODChain.cxx
   TestStructureTensorFeatures.cxx
   TestPoissonSurface.cxx
   TestLASReader.cxx
