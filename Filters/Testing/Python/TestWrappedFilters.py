@@ -65,6 +65,21 @@ check(abs(compare.GetCompressionRatio() - faces / surface.GetNumberOfPolys()) < 
 table = compare.GetOutputDataObject(2)
 check(table.GetColumnByName("ReferenceToCompared_RMS") is not None, "statistics table")
 
+# The LOD chain: the decimator's properties, one block a level, its distances as field data.
+lod = urbanmesh.vtkFeaturePreservingLODChain()
+check(isinstance(lod, urbanmesh.vtkFeaturePreservingDecimate), "the LOD chain is a decimator")
+lod.SetInputConnection(features.GetOutputPort())
+lod.SetNumberOfLevels(2)
+lod.SetLevel(0, 0.2)
+lod.SetLevel(1, 0.05)
+lod.Update()
+blocks = lod.GetOutput()
+check(blocks.GetNumberOfBlocks() == 2, "one block a level")
+check(blocks.GetBlock(0).GetNumberOfPolys() == faces, "the first level is the 20% decimation")
+check(blocks.GetBlock(1).GetNumberOfPolys() < faces, "the second level is coarser")
+mean = [blocks.GetBlock(i).GetFieldData().GetArray("InputToLevelMean").GetValue(0) for i in (0, 1)]
+check(0 < mean[0] < mean[1] < 0.1, "mean distances to the input grow level by level")
+
 # Bad input: an error event, no exception, no crash.
 errors = []
 decimate2 = urbanmesh.vtkFeaturePreservingDecimate()
