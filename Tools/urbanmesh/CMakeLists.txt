@@ -12,6 +12,7 @@ add_library(urbanmesh_cli STATIC
   umCliIO.cxx
   umCliIO.h
   umCliLas.cxx
+  umCliLod.cxx
   umCliOff.cxx
   umCliOptions.cxx
   umCliOptions.h
@@ -89,7 +90,7 @@ endfunction()
 
 # --help of the tool and of every subcommand.
 umcli_test(NAME help EXPECT ok ARGS --help MATCH "Commands:" "pipeline")
-foreach(cmd pipeline reconstruct features decimate compare convert info)
+foreach(cmd pipeline reconstruct features decimate lod compare convert info)
   umcli_test(NAME help.${cmd} EXPECT ok ARGS ${cmd} --help MATCH "Usage: urbanmesh ${cmd}" "--threads N")
 endforeach()
 umcli_test(NAME help.short EXPECT ok ARGS decimate -h MATCH "--penalty")
@@ -117,6 +118,24 @@ umcli_test(NAME decimate.virtualpairs REQUIRES cli_default
   ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_vp.ply --reduction 0.8
        --virtual-pairs 0.05 --allow-non-manifold --no-preserve-topology
   FILES dec_vp.ply MATCH "virtual pairs merged")
+# Levels of detail from one run: one file a level (extension from the prefix or --format), the
+# table of faces and distances; bad levels fail before any work.
+umcli_test(NAME lod REQUIRES cli_default
+  ARGS lod urbanmesh-output/building_features.vtp lod_out --levels 0.2,0.05 --threads 2
+  FILES lod_out_keep0.2.ply lod_out_keep0.05.ply
+  MATCH "keep +faces +mean +RMS +max +Hausdorff" "0.05 +[0-9,]+ +[0-9.e-]+ " "lod_out_keep0.05.ply")
+umcli_test(NAME lod.vtp REQUIRES cli_default
+  ARGS lod urbanmesh-output/building_reconstructed.ply lod_vtp.vtp --levels 0.1 --no-errors
+  FILES lod_vtp_keep0.1.vtp MATCH "feature penalty none" "0.1 +[0-9,]+ +- +- +- +- +lod_vtp_keep0.1.vtp")
+umcli_test(NAME error.lod.twice REQUIRES cli_default EXPECT error
+  ARGS lod urbanmesh-output/building_reconstructed.ply lod_twice --levels 0.1,0.1
+  ABSENT lod_twice_keep0.1.ply MATCH "0.1 is given twice")
+umcli_test(NAME error.lod.format REQUIRES cli_default EXPECT error
+  ARGS lod urbanmesh-output/building_reconstructed.ply lod_fmt --format xyz
+  ABSENT lod_fmt_keep0.1.xyz MATCH "not a mesh format")
+umcli_test(NAME error.lod.range REQUIRES cli_default EXPECT error
+  ARGS lod urbanmesh-output/building_reconstructed.ply lod_range --levels 0.1,1.5
+  ABSENT lod_range_keep0.1.ply)
 umcli_test(NAME features REQUIRES cli_default SETUP cli_features
   ARGS features urbanmesh-output/building_reconstructed.ply -o feat.vtp --scales 1,2 --threads 1
   FILES feat.vtp MATCH "feature points")

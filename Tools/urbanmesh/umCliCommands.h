@@ -10,6 +10,7 @@ int commandPipeline(int argc, char** argv, int first);
 int commandReconstruct(int argc, char** argv, int first);
 int commandFeatures(int argc, char** argv, int first);
 int commandDecimate(int argc, char** argv, int first);
+int commandLod(int argc, char** argv, int first);
 int commandCompare(int argc, char** argv, int first);
 int commandConvert(int argc, char** argv, int first);
 int commandInfo(int argc, char** argv, int first);

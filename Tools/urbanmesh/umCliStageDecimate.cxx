@@ -71,18 +71,21 @@ std::string keptLine(long long before, long long after)
     thousands(after) + ")";
 }
 
-void addDecimateOptions(Options& o)
+void addDecimateOptions(Options& o, bool budget)
 {
   vtkNew<vtkFeaturePreservingDecimate> d;
-  // The budget: one of --keep, --reduction, --faces (--target: the old name of --reduction).
-  o.add("keep", "F", fmt(1.0 - d->GetTargetReduction()),
-     "fraction of the faces to KEEP, in (0,1]: 0.05 keeps 5% (used when no other budget is given)")
-    .add("reduction", "F", "",
-      "fraction of the faces to REMOVE, in [0,1) (VTK's TargetReduction): 0.95 keeps 5%")
-    .add("faces", "N", "", "number of faces (triangles) to keep")
-    .add("target", "F", "",
-      "deprecated name of --reduction (it reads backwards: --target 0.05 keeps 95%); warns")
-    .add("max-error", "E", "", "also stop when the cheapest collapse costs more than E (a quadric error: squared input units)")
+  if (budget)
+  {
+    // The budget: one of --keep, --reduction, --faces (--target: the old name of --reduction).
+    o.add("keep", "F", fmt(1.0 - d->GetTargetReduction()),
+       "fraction of the faces to KEEP, in (0,1]: 0.05 keeps 5% (used when no other budget is given)")
+      .add("reduction", "F", "",
+        "fraction of the faces to REMOVE, in [0,1) (VTK's TargetReduction): 0.95 keeps 5%")
+      .add("faces", "N", "", "number of faces (triangles) to keep")
+      .add("target", "F", "",
+        "deprecated name of --reduction (it reads backwards: --target 0.05 keeps 95%); warns");
+  }
+  o.add("max-error", "E", "", "also stop when the cheapest collapse costs more than E (a quadric error: squared input units)")
     .add("penalty", "none|additive|multiplicative|lock|lines", penalties[d->GetFeaturePenalty()],
       "protection of feature vertices (none when the input has no feature array and this is not "
       "given); lines: crease edges between feature vertices become constraints, their vertices "
@@ -116,7 +119,10 @@ void addDecimateOptions(Options& o)
 
 void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
 {
-  setBudget(f, o);
+  if (o.declared("keep"))
+  {
+    setBudget(f, o); // `urbanmesh lod` has levels instead
+  }
   if (o.given("max-error"))
   {
     f->SetMaximumError(o.number("max-error", 0.0, 1e300));
@@ -144,14 +150,13 @@ void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
   f->SetNumberOfThreads(threads(o));
 }
 
-vtkSmartPointer<vtkPolyData> runDecimate(
-  vtkPolyData* mesh, const Options& o, StageRecord& record, std::string& note)
+int prepareDecimate(
+  vtkFeaturePreservingDecimate* f, vtkPolyData* mesh, const Options& o, std::string& note)
 {
   if (!hasSurface(mesh))
   {
     throw RunError("decimate: the input has no faces (a point cloud? run reconstruct first)");
   }
-  vtkNew<vtkFeaturePreservingDecimate> f;
   configureDecimate(f, o);
   const std::string featureArray = o.str("feature-array");
   int penalty = o.choice("penalty", penalties);
@@ -179,6 +184,14 @@ vtkSmartPointer<vtkPolyData> runDecimate(
     f->SetLockedArrayName(o.str("locked-array").c_str());
   }
   f->SetInputData(mesh);
+  return penalty;
+}
+
+vtkSmartPointer<vtkPolyData> runDecimate(
+  vtkPolyData* mesh, const Options& o, StageRecord& record, std::string& note)
+{
+  vtkNew<vtkFeaturePreservingDecimate> f;
+  const int penalty = prepareDecimate(f, mesh, o, note);
   StageMeter meter("decimate");
   auto out = runStage(f, "decimate");
   std::string detail = thousands(countTriangles(out)) + " faces (penalty " + penalties[penalty];

@@ -28,7 +28,7 @@ int threads(const Options& options)
   return options.integer("threads", 0, 1024);
 }
 
-vtkSmartPointer<vtkPolyData> runStage(vtkAlgorithm* filter, const std::string& name, int port)
+void updateStage(vtkAlgorithm* filter, const std::string& name)
 {
   watch(filter);
   Progress::instance().attach(filter, name);
@@ -49,6 +49,11 @@ vtkSmartPointer<vtkPolyData> runStage(vtkAlgorithm* filter, const std::string& n
   {
     throw RunError(name + ": " + error);
   }
+}
+
+vtkSmartPointer<vtkPolyData> runStage(vtkAlgorithm* filter, const std::string& name, int port)
+{
+  updateStage(filter, name);
   vtkPolyData* out = vtkPolyData::SafeDownCast(filter->GetOutputDataObject(port));
   if (!out)
   {

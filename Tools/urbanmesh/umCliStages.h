@@ -16,7 +16,8 @@ namespace umCli
 {
 void addReconstructOptions(Options& options);
 void addFeaturesOptions(Options& options);
-void addDecimateOptions(Options& options);
+/// budget false: without --keep/--reduction/--faces/--target (`urbanmesh lod` has --levels).
+void addDecimateOptions(Options& options, bool budget = true);
 void addCompareOptions(Options& options);
 
 /// Checks the values of the given stages' options (throws UsageError) before any work.

@@ -1,6 +1,7 @@
 // urbanmesh: command-line front end of the UrbanMesh filters.
 //   urbanmesh pipeline [IN] [-o OUT] [options]
 //   urbanmesh reconstruct|features|decimate IN -o OUT [options]
+//   urbanmesh lod IN OUT_PREFIX [--levels F,F,...] [options]
 //   urbanmesh compare REF CMP [options] [-o OUT]
 // main(): diagnostics set-up, dispatch to a subcommand, and the one-line error policy:
 // every failure prints exactly one "urbanmesh: error: ..." line on stderr and exits non-zero
@@ -36,6 +37,7 @@ const Command commands[] = {
   { "reconstruct", "screened Poisson surface of a point cloud", umCli::commandReconstruct },
   { "features", "mark corners, edges and boundaries (IsFeature)", umCli::commandFeatures },
   { "decimate", "feature-preserving quadric decimation", umCli::commandDecimate },
+  { "lod", "levels of detail from one decimation run, one file a level", umCli::commandLod },
   { "compare", "Hausdorff / mean / RMS distances between two surfaces", umCli::commandCompare },
   { "convert", "read any supported format, write another", umCli::commandConvert },
   { "info", "points, faces, bounds and arrays of inputs", umCli::commandInfo },
