@@ -321,6 +321,36 @@
     </SourceProxy>
 
     <!-- ================================================================ Hausdorff Compare -->
+    <!-- Every property of Feature Preserving Decimate (base proxy: its defaults are those of the
+         decimator), plus the levels; the face budget properties are hidden (the levels give it). -->
+    <SourceProxy name="FeaturePreservingLODChain" class="vtkFeaturePreservingLODChain" label="Feature Preserving LOD Chain" base_proxygroup="filters" base_proxyname="FeaturePreservingDecimate">
+      <Documentation
+        short_help="Levels of detail from one feature-preserving decimation run."
+        long_help="Decimates once with the properties of Feature Preserving Decimate and takes a snapshot of the collapse sequence at each level: one block a level, each a further decimation of the finer ones.">
+        Decimates the mesh once, with every property of Feature Preserving Decimate, and outputs
+        a multiblock with one block a level (Levels: fractions of the faces to keep). The levels
+        are snapshots of one collapse sequence: a coarser level is a further decimation of every
+        finer one, and the chain costs about one decimation to its smallest level. Each block's
+        field data holds its KeepFraction and its distances to the input (InputToLevelMean, RMS,
+        Max, and the symmetric Hausdorff).
+      </Documentation>
+      <DoubleVectorProperty name="Levels" label="Levels" command="SetLevel" set_number_command="SetNumberOfLevels" use_index="1" repeat_command="1" number_of_elements_per_command="1" number_of_elements="3" default_values="0.1 0.03 0.01">
+        <DoubleRangeDomain name="range" min="0.000001" max="1"/>
+        <Documentation>Fractions of the input faces to keep, one a level, in (0, 1], any order (the blocks follow it). The first level visited (the largest fraction) is exactly Feature Preserving Decimate at that budget.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ComputeErrors" label="Compute Errors" command="SetComputeErrors" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Measure each level's distances to the input (exact point-to-triangle, vertices only) into its field data. Off saves one distance query of the input's vertices a level.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TargetReduction" label="Target Reduction" command="SetTargetReduction" number_of_elements="1" default_values="0.9" override="1" panel_visibility="never">
+        <DoubleRangeDomain name="range" min="0" max="0.999"/>
+        <Documentation>Not used: the Levels give the budgets.</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="TargetNumberOfFaces" label="Target Number Of Faces" command="SetTargetNumberOfFaces" number_of_elements="1" default_values="-1" override="1" panel_visibility="never">
+        <Documentation>Not used: the Levels give the budgets.</Documentation>
+      </IdTypeVectorProperty>
+    </SourceProxy>
+
     <SourceProxy name="HausdorffCompare" class="vtkHausdorffCompare" label="Hausdorff Compare">
       <Documentation
         short_help="Distances between an original and a simplified surface."

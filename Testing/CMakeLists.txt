@@ -44,6 +44,12 @@ if(URBANMESH_PVPYTHON)
     COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginPipeline.py"
       --plugin "${plugin}" --input "${scan}")
 endif()
+if(URBANMESH_PVPYTHON)
+  # The LOD chain proxy: XML defaults, nested manifold levels, growing errors, 1 vs 2 threads.
+  add_test(NAME UrbanMeshPlugin-pvpython-LODChain
+    COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginLODChain.py"
+      --plugin "${plugin}" --input "${scan}")
+endif()
 if(URBANMESH_PVPYTHON AND URBANMESH_HAVE_PYTHON)
   # Every property default a proxy really gets, against the wrapped VTK class and the docs.
   add_test(NAME UrbanMeshPlugin-pvpython-Defaults

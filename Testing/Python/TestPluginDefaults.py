@@ -38,7 +38,11 @@ INTENDED = {
     # ParaView's array list offers "(none)" for no array; the class treats "(none)" like its
     # nullptr default (see vtkFeaturePreservingDecimate::RequestData). Compared as "no array".
     ("FeaturePreservingDecimate", "LockedArrayName"): "none-equivalent",
+    ("FeaturePreservingLODChain", "LockedArrayName"): "none-equivalent",
 }
+# The page documenting a proxy, when it is not Documentation/<proxy>.md: the LOD chain is a
+# section of the decimator's page (it has every decimator property plus its own table).
+DOC_PAGE = {"FeaturePreservingLODChain": "FeaturePreservingDecimate"}
 
 
 def same_number(a, b):
@@ -138,7 +142,7 @@ def _is_number(s):
 def check_proxy(pxy, what):
     name = pxy.GetXMLName()
     obj = getattr(urbanmesh, pxy.SMProxy.GetVTKClassName())()
-    docs = doc_defaults(name)
+    docs = doc_defaults(DOC_PAGE.get(name, name))
     it = pxy.SMProxy.NewPropertyIterator()
     it.Begin()
     checked = 0
@@ -158,7 +162,8 @@ def check_proxy(pxy, what):
             fail("%s %s.%s: proxy %r, VTK class %r" % (what, name, key, got, want))
         label = pv_name(prop)
         if label not in docs:
-            fail("%s.%s (%s) has no row in Documentation/%s.md" % (name, key, label, name))
+            fail("%s.%s (%s) has no row in Documentation/%s.md" % (name, key, label,
+                                                                  DOC_PAGE.get(name, name)))
             continue
         documented = parse_doc_default(docs[label])
         if documented is None:
@@ -190,6 +195,7 @@ for what, source in (("on IsFeature scalars:", features), ("on other scalars:", 
     count += check_proxy(PoissonSurface(Input=source), what)
     count += check_proxy(StructureTensorFeatures(Input=source), what)
     count += check_proxy(FeaturePreservingDecimate(Input=source), what)
+    count += check_proxy(FeaturePreservingLODChain(Input=source), what)
     count += check_proxy(HausdorffCompare(Reference=source, Compared=source), what)
 print("%d property defaults compared" % count)
 if failures:
