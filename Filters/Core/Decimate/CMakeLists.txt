@@ -19,3 +19,12 @@ add_executable(um_decimate_bench Testing/DecimateBench.cxx)
 target_link_libraries(um_decimate_bench PRIVATE um_decimate)
 target_compile_definitions(um_decimate_bench PRIVATE
   URBANMESH_SHARED_DEFAULT="${URBANMESH_SHARED_DIR}")
+
+# Benchmark (not a test): um_decimate_chain_bench [mesh.ply] [--levels F,F,...] [--repeat N]
+# (Testing/Benchmarks/bench_lod_chain.sh runs it on the d11 and d10 meshes).
+if(TARGET um_hausdorff)
+  add_executable(um_decimate_chain_bench Testing/DecimateChainBench.cxx)
+  target_link_libraries(um_decimate_chain_bench PRIVATE um_decimate um_hausdorff)
+  target_compile_definitions(um_decimate_chain_bench PRIVATE
+    URBANMESH_SHARED_DEFAULT="${URBANMESH_SHARED_DIR}")
+endif()
