@@ -55,8 +55,10 @@ struct LodLevel
 ///         whatever decimate() throws; um::Aborted when the progress callback asks to stop
 ///
 /// \bug The levels after the first visited are not what decimate() alone gives at their target
-///      (see above): on the benchmark scans a chain level is within a fraction of a per cent of
-///      an independent run's mean distance (Testing/Benchmarks/results/2026-12-20_lod_chain.md).
+///      (see above): on the benchmark scans their mean distance was within 1% of an independent
+///      run's, their maximum up to 27% higher (Testing/Benchmarks/results/2026-12-20_lod_chain.md).
+/// \bug The parallel phase runs once, to the first level: the rest is the serial global queue
+///      (a chain 0.1/0.03/0.01 took 1.02-1.16x one decimate() to 0.01 on 1.5M faces, 2 threads).
 /// \bug Memory: the peak holds the decimator's working state and every level already taken.
 std::vector<DecimateResult> decimateChain(
   const TriangleMesh& input, const std::vector<LodLevel>& levels, const DecimateOptions& options);

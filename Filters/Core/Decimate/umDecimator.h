@@ -19,7 +19,8 @@
 // (FeaturePenalty::Lines: feature edges, their planes, rule and carry-over),
 // umDecimateLindstromTurk.cxx (DecimateCost::LindstromTurk: regions, refresh), umDecimateCollapse.cxx
 // (heap, collapse, the greedy loop), umDecimateCompact.cxx and umDecimate.cxx (parallel phase,
-// output, run). Cost and placement: umDecimateCost.h.
+// output, run and its stops), umDecimateChain.cxx (decimateChain(): levels as stops). Cost and
+// placement: umDecimateCost.h.
 #pragma once
 
 #include "umDecimate.h"
