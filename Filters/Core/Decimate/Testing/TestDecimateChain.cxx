@@ -180,7 +180,8 @@ TEST(DecimateChain, SnapshotsDoNotChangeTheSequence)
   expectSame(one[0], um::decimate(s, opt));
 }
 
-// The project rule: the same levels whatever the thread count (parallel phase on).
+// The project rule: the same levels whatever the thread count (parallel phase on, and the
+// additive penalty's running reference, which the lanes track apart).
 TEST(DecimateChain, IdenticalForAnyThreadCount)
 {
   const TriangleMesh s = jitteredSphere();
@@ -188,6 +189,9 @@ TEST(DecimateChain, IdenticalForAnyThreadCount)
   {
     DecimateOptions opt;
     opt.partitions = partitions;
+    opt.featureMask.assign(s.points.size(), 0);
+    for (std::size_t i = 0; i < s.points.size(); i += 5)
+      opt.featureMask[i] = 1;
     opt.threads = 1;
     const auto a = um::decimateChain(s, std::vector<double>{ 0.1, 0.03, 0.01 }, opt);
     for (const int threads : { 2, 5 })
