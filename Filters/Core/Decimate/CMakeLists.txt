@@ -16,3 +16,10 @@ add_executable(um_decimate_bench Testing/DecimateBench.cxx)
 target_link_libraries(um_decimate_bench PRIVATE um_decimate)
 target_compile_definitions(um_decimate_bench PRIVATE
   URBANMESH_SHARED_DEFAULT="${URBANMESH_SHARED_DIR}")
+
+# umtest::readPly (Testing/umDecimateTestUtil.h) is the shared bench/test PLY reader.
+foreach(target um_decimate_tests um_decimate_lines_tests um_decimate_lt_tests um_decimate_bench)
+  if(TARGET ${target})
+    target_link_libraries(${target} PRIVATE um_test_ply)
+  endif()
+endforeach()

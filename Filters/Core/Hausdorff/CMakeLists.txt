@@ -11,6 +11,6 @@ um_add_gtest(um_hausdorff_tests
 
 # Benchmark (not a test): ahn3_02533 Poisson d11 vs d10 from the shared data.
 add_executable(um_hausdorff_bench Bench/umHausdorffBench.cxx)
-target_link_libraries(um_hausdorff_bench PRIVATE um_hausdorff)
+target_link_libraries(um_hausdorff_bench PRIVATE um_hausdorff um_test_ply)
 target_compile_definitions(um_hausdorff_bench PRIVATE
   UM_SHARED_DIR="${URBANMESH_SHARED_DIR}")

@@ -15,4 +15,4 @@ um_add_gtest(um_poisson_tests
   LIBS um_poisson)
 
 add_executable(um_poisson_bench Bench/umPoissonBench.cxx)
-target_link_libraries(um_poisson_bench PRIVATE um_poisson)
+target_link_libraries(um_poisson_bench PRIVATE um_poisson um_test_ply)

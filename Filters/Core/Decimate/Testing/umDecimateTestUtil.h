@@ -1,7 +1,8 @@
-// Test/bench helpers of the decimation core: a minimal binary PLY reader, mesh generators and
+// Test/bench helpers of the decimation core: a PLY reader (the shared one), mesh generators and
 // mesh checks. Test code only.
 #pragma once
 
+#include "umTestPly.h"
 #include "umTypes.h"
 
 #include <Eigen/Geometry>
@@ -21,165 +22,10 @@
 
 namespace umtest
 {
-// Binary little-endian PLY: vertex element with float (or double) x y z (other scalar vertex
-// properties are skipped), face element with a list (uchar/int count, int/uint indices).
+// The shared bench/test PLY reader (Common/Testing/umTestPly.h): points and fanned faces.
 inline um::TriangleMesh readPly(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    throw um::Error("cannot open " + path);
-  }
-  std::string line;
-  std::size_t nv = 0, nf = 0;
-  struct Prop
-  {
-    std::string type, name, countType, itemType;
-    bool list = false;
-  };
-  std::vector<Prop> vprops, fprops;
-  std::vector<Prop>* cur = nullptr;
-  bool binaryLE = false;
-  while (std::getline(in, line))
-  {
-    if (!line.empty() && line.back() == '\r')
-    {
-      line.pop_back();
-    }
-    std::istringstream s(line);
-    std::string w;
-    s >> w;
-    if (w == "format")
-    {
-      std::string f;
-      s >> f;
-      binaryLE = f == "binary_little_endian";
-    }
-    else if (w == "element")
-    {
-      std::string e;
-      std::size_t n;
-      s >> e >> n;
-      if (e == "vertex")
-      {
-        nv = n;
-        cur = &vprops;
-      }
-      else if (e == "face")
-      {
-        nf = n;
-        cur = &fprops;
-      }
-      else
-      {
-        cur = nullptr;
-      }
-    }
-    else if (w == "property" && cur)
-    {
-      Prop p;
-      s >> p.type;
-      if (p.type == "list")
-      {
-        p.list = true;
-        s >> p.countType >> p.itemType >> p.name;
-      }
-      else
-      {
-        s >> p.name;
-      }
-      cur->push_back(p);
-    }
-    else if (w == "end_header")
-    {
-      break;
-    }
-  }
-  if (!binaryLE)
-  {
-    throw um::Error("only binary_little_endian PLY supported: " + path);
-  }
-  auto size = [](const std::string& t) -> std::size_t
-  {
-    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
-      return 1;
-    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
-      return 2;
-    if (t == "double" || t == "float64")
-      return 8;
-    return 4;
-  };
-  std::size_t vstride = 0;
-  int off[3] = { -1, -1, -1 };
-  bool dbl = false;
-  for (const Prop& p : vprops)
-  {
-    const int axis = p.name == "x" ? 0 : p.name == "y" ? 1 : p.name == "z" ? 2 : -1;
-    if (axis >= 0)
-    {
-      off[axis] = static_cast<int>(vstride);
-      dbl = size(p.type) == 8;
-    }
-    vstride += size(p.type);
-  }
-  um::TriangleMesh m;
-  m.points.resize(nv);
-  std::vector<char> buf(vstride * std::min<std::size_t>(nv, 65536));
-  for (std::size_t b = 0; b < nv; b += 65536)
-  {
-    const std::size_t n = std::min<std::size_t>(65536, nv - b);
-    in.read(buf.data(), static_cast<std::streamsize>(n * vstride));
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        const char* src = buf.data() + i * vstride + off[a];
-        if (dbl)
-        {
-          double d;
-          std::memcpy(&d, src, 8);
-          m.points[b + i][a] = d;
-        }
-        else
-        {
-          float f;
-          std::memcpy(&f, src, 4);
-          m.points[b + i][a] = f;
-        }
-      }
-    }
-  }
-  if (fprops.size() != 1 || !fprops[0].list)
-  {
-    throw um::Error("face element must have exactly one list property: " + path);
-  }
-  const std::size_t cs = size(fprops[0].countType), is = size(fprops[0].itemType);
-  m.triangles.reserve(nf);
-  for (std::size_t f = 0; f < nf; ++f)
-  {
-    std::uint32_t cnt = 0;
-    in.read(reinterpret_cast<char*>(&cnt), static_cast<std::streamsize>(cs));
-    std::int32_t idx[64];
-    if (cnt > 64)
-    {
-      throw um::Error("polygon too large in " + path);
-    }
-    for (std::uint32_t k = 0; k < cnt; ++k)
-    {
-      std::int32_t v = 0;
-      in.read(reinterpret_cast<char*>(&v), static_cast<std::streamsize>(is));
-      idx[k] = v;
-    }
-    for (std::uint32_t k = 2; k < cnt; ++k)
-    {
-      m.triangles.push_back({ idx[0], idx[k - 1], idx[k] });
-    }
-  }
-  if (!in)
-  {
-    throw um::Error("truncated PLY: " + path);
-  }
-  return m;
+  return um::readTestPlyMesh(path);
 }
 
 inline void writePlyAscii(const std::string& path, const um::TriangleMesh& m)

@@ -1,9 +1,10 @@
-// um_features_bench [file.ply ...] [--threads N] [--scales a,b,c] [--dump prefix]: time, peak RSS (VmHWM) and class counts of
-// um::computeStructureTensorFeatures on binary little-endian PLY vertices (float x y z first;
-// further vertex properties and faces are skipped). Default files: the shared seed-scale mesh
-// ahn3_02533_poisson_d11.ply and the point cloud city3d/ahn3_02533.ply. Not a test.
+// um_features_bench [file.ply ...] [--threads N] [--scales a,b,c] [--dump prefix]: time, peak RSS
+// (VmHWM) and class counts of um::computeStructureTensorFeatures on the vertices of PLY files
+// (faces are ignored). Default files: the shared seed-scale mesh ahn3_02533_poisson_d11.ply and
+// the point cloud city3d/ahn3_02533.ply. Not a test.
 // VmHWM is the process' peak, so its bytes/point figure only means something for the first file.
 #include "umStructureTensorFeatures.h"
+#include "umTestPly.h"
 
 #include <sys/resource.h>
 
@@ -18,81 +19,6 @@
 
 namespace
 {
-std::size_t propertySize(const std::string& t)
-{
-  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
-    return 1;
-  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
-    return 2;
-  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
-    t == "float32")
-    return 4;
-  if (t == "double" || t == "float64")
-    return 8;
-  return 0;
-}
-
-/// Reads the vertex positions of a binary little-endian PLY whose vertex element comes first
-/// and starts with float x, y, z.
-bool readPlyVertices(const std::string& path, std::vector<um::Vec3>& pts)
-{
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    return false;
-  std::string line;
-  std::size_t nv = 0, stride = 0;
-  bool inVertex = false, binaryLE = false;
-  std::vector<std::string> props;
-  while (std::getline(in, line))
-  {
-    if (!line.empty() && line.back() == '\r')
-      line.pop_back();
-    std::istringstream ls(line);
-    std::string w;
-    ls >> w;
-    if (w == "format")
-    {
-      std::string f;
-      ls >> f;
-      binaryLE = f == "binary_little_endian";
-    }
-    else if (w == "element")
-    {
-      std::string name;
-      ls >> name;
-      inVertex = name == "vertex";
-      if (inVertex)
-        ls >> nv;
-    }
-    else if (w == "property" && inVertex)
-    {
-      std::string t, name;
-      ls >> t >> name;
-      if (t == "list")
-        return false;
-      stride += propertySize(t);
-      props.push_back(t + " " + name);
-    }
-    else if (w == "end_header")
-      break;
-  }
-  if (!binaryLE || props.size() < 3 || props[0] != "float x" || props[1] != "float y" ||
-    props[2] != "float z")
-    return false;
-  std::vector<char> buf(nv * stride);
-  in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-  if (static_cast<std::size_t>(in.gcount()) != buf.size())
-    return false;
-  pts.resize(nv);
-  for (std::size_t i = 0; i < nv; ++i)
-  {
-    float xyz[3];
-    std::memcpy(xyz, buf.data() + i * stride, sizeof xyz);
-    pts[i] = um::Vec3(xyz[0], xyz[1], xyz[2]);
-  }
-  return true;
-}
-
 double cpuSeconds()
 {
   rusage ru{};
@@ -143,9 +69,13 @@ int main(int argc, char** argv)
   for (const std::string& f : files)
   {
     std::vector<um::Vec3> pts;
-    if (!readPlyVertices(f, pts))
+    try
     {
-      std::fprintf(stderr, "cannot read %s\n", f.c_str());
+      pts = um::readTestPly(f).mesh.points;
+    }
+    catch (const std::exception& e)
+    {
+      std::fprintf(stderr, "cannot read %s: %s\n", f.c_str(), e.what());
       rc = 1;
       continue;
     }

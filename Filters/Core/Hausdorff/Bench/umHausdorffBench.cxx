@@ -10,6 +10,7 @@
 // samples, and the peak RSS (VmHWM).
 #include "umHausdorff.h"
 #include "umPointTriangle.h"
+#include "umTestPly.h"
 
 #include <algorithm>
 #include <array>
@@ -55,213 +56,6 @@ using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b)
 {
   return std::chrono::duration<double>(b - a).count();
-}
-
-int typeSize(const std::string& t)
-{
-  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
-    return 1;
-  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
-    return 2;
-  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32")
-    return 4;
-  if (t == "double" || t == "float64")
-    return 8;
-  throw std::runtime_error("PLY: unknown type " + t);
-}
-
-enum class PlyType
-{
-  I8,
-  U8,
-  I16,
-  U16,
-  I32,
-  U32,
-  F32,
-  F64
-};
-
-PlyType typeCode(const std::string& t)
-{
-  if (t == "char" || t == "int8")
-    return PlyType::I8;
-  if (t == "uchar" || t == "uint8")
-    return PlyType::U8;
-  if (t == "short" || t == "int16")
-    return PlyType::I16;
-  if (t == "ushort" || t == "uint16")
-    return PlyType::U16;
-  if (t == "int" || t == "int32")
-    return PlyType::I32;
-  if (t == "uint" || t == "uint32")
-    return PlyType::U32;
-  if (t == "float" || t == "float32")
-    return PlyType::F32;
-  if (t == "double" || t == "float64")
-    return PlyType::F64;
-  throw std::runtime_error("PLY: unknown type " + t);
-}
-
-template <class T>
-double get(const char* p)
-{
-  T v;
-  std::memcpy(&v, p, sizeof(T));
-  return static_cast<double>(v);
-}
-
-double readAs(const char* p, PlyType t)
-{
-  switch (t)
-  {
-    case PlyType::I8:
-      return get<std::int8_t>(p);
-    case PlyType::U8:
-      return get<std::uint8_t>(p);
-    case PlyType::I16:
-      return get<std::int16_t>(p);
-    case PlyType::U16:
-      return get<std::uint16_t>(p);
-    case PlyType::I32:
-      return get<std::int32_t>(p);
-    case PlyType::U32:
-      return get<std::uint32_t>(p);
-    case PlyType::F32:
-      return get<float>(p);
-    default:
-      return get<double>(p);
-  }
-}
-
-/// Minimal binary little-endian PLY reader: vertex x y z (any scalar types), face index lists
-/// (triangles; polygons are fanned). Other elements are skipped if they have fixed size.
-um::TriangleMesh readPly(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw std::runtime_error("cannot open " + path);
-  std::string line;
-  std::getline(in, line);
-  if (line.rfind("ply", 0) != 0)
-    throw std::runtime_error(path + ": not a PLY file");
-  struct Prop
-  {
-    std::string name, type, countType; // countType non-empty for lists
-  };
-  struct Element
-  {
-    std::string name;
-    std::size_t count = 0;
-    std::vector<Prop> props;
-  };
-  std::vector<Element> elements;
-  while (std::getline(in, line))
-  {
-    if (!line.empty() && line.back() == '\r')
-      line.pop_back();
-    std::istringstream ls(line);
-    std::string kw;
-    ls >> kw;
-    if (kw == "format")
-    {
-      std::string f;
-      ls >> f;
-      if (f != "binary_little_endian")
-        throw std::runtime_error(path + ": only binary_little_endian PLY is supported");
-    }
-    else if (kw == "element")
-    {
-      Element e;
-      ls >> e.name >> e.count;
-      elements.push_back(e);
-    }
-    else if (kw == "property")
-    {
-      Prop p;
-      std::string t;
-      ls >> t;
-      if (t == "list")
-        ls >> p.countType >> p.type >> p.name;
-      else
-        p.type = t, ls >> p.name;
-      elements.back().props.push_back(p);
-    }
-    else if (kw == "end_header")
-      break;
-  }
-  um::TriangleMesh mesh;
-  std::vector<char> buf;
-  for (const Element& e : elements)
-  {
-    if (e.name == "vertex")
-    {
-      std::size_t stride = 0;
-      int ox = -1, oy = -1, oz = -1;
-      std::string tx, ty, tz;
-      for (const Prop& p : e.props)
-      {
-        if (!p.countType.empty())
-          throw std::runtime_error("PLY: list property in vertex");
-        if (p.name == "x")
-          ox = static_cast<int>(stride), tx = p.type;
-        if (p.name == "y")
-          oy = static_cast<int>(stride), ty = p.type;
-        if (p.name == "z")
-          oz = static_cast<int>(stride), tz = p.type;
-        stride += typeSize(p.type);
-      }
-      if (ox < 0 || oy < 0 || oz < 0)
-        throw std::runtime_error("PLY: vertex without x y z");
-      buf.resize(stride * e.count);
-      in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-      mesh.points.resize(e.count);
-      const PlyType cx = typeCode(tx), cy = typeCode(ty), cz = typeCode(tz);
-      for (std::size_t i = 0; i < e.count; ++i)
-      {
-        const char* r = buf.data() + i * stride;
-        mesh.points[i] = um::Vec3(readAs(r + ox, cx), readAs(r + oy, cy), readAs(r + oz, cz));
-      }
-    }
-    else if (e.name == "face")
-    {
-      if (e.props.size() != 1 || e.props[0].countType.empty())
-        throw std::runtime_error("PLY: face element must be a single list property");
-      const Prop& p = e.props[0];
-      const int cs = typeSize(p.countType), is = typeSize(p.type);
-      const PlyType ct = typeCode(p.countType), it = typeCode(p.type);
-      mesh.triangles.reserve(e.count);
-      char tmp[8];
-      std::vector<char> idx;
-      for (std::size_t f = 0; f < e.count; ++f)
-      {
-        in.read(tmp, cs);
-        const auto k = static_cast<std::size_t>(readAs(tmp, ct));
-        idx.resize(k * is);
-        in.read(idx.data(), static_cast<std::streamsize>(idx.size()));
-        for (std::size_t j = 2; j < k; ++j)
-        {
-          mesh.triangles.push_back(um::Tri{ static_cast<std::int32_t>(readAs(idx.data(), it)),
-            static_cast<std::int32_t>(readAs(idx.data() + (j - 1) * is, it)),
-            static_cast<std::int32_t>(readAs(idx.data() + j * is, it)) });
-        }
-      }
-    }
-    else
-    {
-      std::size_t stride = 0;
-      for (const Prop& p : e.props)
-      {
-        if (!p.countType.empty())
-          throw std::runtime_error("PLY: cannot skip element with a list: " + e.name);
-        stride += typeSize(p.type);
-      }
-      in.ignore(static_cast<std::streamsize>(stride * e.count));
-    }
-    if (!in)
-      throw std::runtime_error(path + ": truncated");
-  }
-  return mesh;
 }
 
 std::string peakRss()
@@ -415,7 +209,7 @@ int main(int argc, char** argv)
       double wall() const { return seconds(W, Clock::now()); }
     };
     Timer t;
-    um::TriangleMesh A = readPly(pathA);
+    um::TriangleMesh A = um::readTestPlyMesh(pathA);
     if (shuffle)
     {
       std::vector<std::int32_t> perm(A.points.size());
@@ -448,7 +242,7 @@ int main(int argc, char** argv)
       pathB = "A vertex-clustered (cell " + std::to_string(h) + ")";
     }
     else
-      B = readPly(pathB);
+      B = um::readTestPlyMesh(pathB);
     std::printf("A: %s  %zu points, %zu triangles\nB: %s  %zu points, %zu triangles\n",
       pathA.c_str(), A.points.size(), A.triangles.size(), pathB.c_str(), B.points.size(),
       B.triangles.size());

@@ -1,10 +1,11 @@
-// um_poisson_bench: times screened Poisson on a binary little-endian PLY point cloud
-// (float x y z nx ny nz [+ uchar properties], no faces).
+// um_poisson_bench: times screened Poisson on a PLY point cloud (x y z, optional nx ny nz; other
+// properties and elements are skipped).
 // usage: um_poisson_bench file.ply [depth=10] [samplesPerNode=1.5] [threads=0] [out.ply]
 //        [--estimate-normals] [--pointWeight w] [--check] [--trim maxDistance]
 // Input normals are repaired with um::orientNormals (Up) unless --estimate-normals.
 #include "umNormalEstimation.h"
 #include "umScreenedPoisson.h"
+#include "umTestPly.h"
 #include "../Testing/umPoissonTestUtil.h"
 
 #include <chrono>
@@ -19,92 +20,6 @@
 
 namespace
 {
-bool readPly(const std::string& path, std::vector<um::Vec3>& pts, std::vector<um::Vec3>& nrm)
-{
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    return false;
-  }
-  std::string line;
-  std::size_t count = 0;
-  std::vector<std::pair<std::string, int>> props; // name, size in bytes
-  bool inVertex = false;
-  while (std::getline(in, line))
-  {
-    if (!line.empty() && line.back() == '\r')
-    {
-      line.pop_back();
-    }
-    std::istringstream ls(line);
-    std::string w;
-    ls >> w;
-    if (w == "format" && line.find("binary_little_endian") == std::string::npos)
-    {
-      std::cerr << "only binary_little_endian PLY is supported\n";
-      return false;
-    }
-    if (w == "element")
-    {
-      std::string name;
-      ls >> name;
-      inVertex = name == "vertex";
-      if (inVertex)
-      {
-        ls >> count;
-      }
-    }
-    else if (w == "property" && inVertex)
-    {
-      std::string type, name;
-      ls >> type >> name;
-      const int size = (type == "float" || type == "float32" || type == "int" || type == "uint")
-        ? 4
-        : (type == "double" ? 8 : (type == "uchar" || type == "char" || type == "uint8") ? 1 : 2);
-      props.push_back({ name, size });
-    }
-    else if (w == "end_header")
-    {
-      break;
-    }
-  }
-  int stride = 0, off[6] = { -1, -1, -1, -1, -1, -1 };
-  const char* names[6] = { "x", "y", "z", "nx", "ny", "nz" };
-  for (auto& p : props)
-  {
-    for (int k = 0; k < 6; ++k)
-    {
-      if (p.first == names[k])
-      {
-        off[k] = stride;
-      }
-    }
-    stride += p.second;
-  }
-  std::vector<char> buf(count * stride);
-  in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-  if (!in)
-  {
-    return false;
-  }
-  pts.resize(count);
-  nrm.resize(count);
-  for (std::size_t i = 0; i < count; ++i)
-  {
-    float v[6] = { 0, 0, 0, 0, 0, 0 };
-    for (int k = 0; k < 6; ++k)
-    {
-      if (off[k] >= 0)
-      {
-        std::memcpy(&v[k], &buf[i * stride + off[k]], 4);
-      }
-    }
-    pts[i] = um::Vec3(v[0], v[1], v[2]);
-    nrm[i] = um::Vec3(v[3], v[4], v[5]);
-  }
-  return true;
-}
-
 long peakRssKb()
 {
   std::ifstream s("/proc/self/status");
@@ -175,9 +90,16 @@ int main(int argc, char** argv)
     }
   }
   std::vector<um::Vec3> pts, nrm;
-  if (!readPly(pos[0], pts, nrm))
+  try
   {
-    std::cerr << "cannot read " << pos[0] << "\n";
+    um::TestPly ply = um::readTestPly(pos[0]);
+    pts = std::move(ply.mesh.points);
+    nrm = std::move(ply.normals);
+    nrm.resize(pts.size(), um::Vec3::Zero()); // no normals in the file: repaired/estimated below
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "cannot read " << pos[0] << ": " << e.what() << "\n";
     return 1;
   }
   um::PoissonOptions opt;
