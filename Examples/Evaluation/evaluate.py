@@ -45,6 +45,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing",
+                                "Benchmarks"))
+import um_process_stats  # noqa: E402
 from eval_measure import Comparer, mean_spacing, read_ply, write_geometry_ply  # noqa: E402
 from eval_report import (METHODS, METHOD_ORDER, check, plot, write_csv,  # noqa: E402
                          write_markdown, assessment)
@@ -65,17 +68,6 @@ def compare(reference, is_feature, feature_radius, compared, threads):
 
 def log(*args):
     print(*args, flush=True)
-
-
-def proc_status_kb(key):
-    try:
-        with open("/proc/self/status") as f:
-            for line in f:
-                if line.startswith(key + ":"):
-                    return int(line.split()[1])
-    except OSError:
-        pass
-    return -1
 
 
 # ---------------------------------------------------------------------------------------------
@@ -111,16 +103,12 @@ def run_worker(spec):
             dec.SetInputArrayToProcess(
                 0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, "IsFeature")
     dec.SetInputData(mesh)
-    try:  # reset VmHWM to the current RSS (Linux >= 4.0) so that it measures this call
-        with open("/proc/self/clear_refs", "w") as f:
-            f.write("5")
-    except OSError:
-        pass
-    rss0 = proc_status_kb("VmRSS")
+    um_process_stats.reset_peak()  # VmHWM := current RSS, so that it measures this call
+    rss0 = um_process_stats.rss_kb()
     t0 = time.perf_counter()
     dec.Update()
     seconds = time.perf_counter() - t0
-    hwm = proc_status_kb("VmHWM")
+    hwm = um_process_stats.peak_rss_kb()
     out = dec.GetOutput()
     size = write_geometry_ply(out, spec["output"])
     return {"faces": out.GetNumberOfPolys(), "seconds": seconds, "peak_rss_kb": hwm,

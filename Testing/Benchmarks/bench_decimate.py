@@ -57,6 +57,8 @@ import sys
 import tempfile
 import time
 
+import um_process_stats
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "meshes"))
 METHODS = ["um", "um+feat", "vtkQD", "vtkPro", "cgalLT", "cgalGH"]
@@ -64,14 +66,6 @@ METHODS = ["um", "um+feat", "vtkQD", "vtkPro", "cgalLT", "cgalGH"]
 
 def log(*a):
     print(*a, flush=True)
-
-
-def status_kb(key):
-    with open("/proc/self/status") as f:
-        for line in f:
-            if line.startswith(key + ":"):
-                return int(line.split()[1])
-    return -1
 
 
 def read_ply(path):
@@ -101,7 +95,7 @@ def worker(method, inp, budget, out):
     f0 = mesh.GetNumberOfPolys()
     reduction = 1.0 - budget / float(f0)
     extra = {}
-    rss_before = status_kb("VmRSS")
+    rss_before = um_process_stats.rss_kb()
     if method in ("um", "um+feat"):
         import urbanmesh
         src = mesh
@@ -150,7 +144,7 @@ def worker(method, inp, budget, out):
         res = dec.GetOutput()
     else:
         raise SystemExit("unknown method " + method)
-    peak = status_kb("VmHWM")
+    peak = um_process_stats.peak_rss_kb()
     write_ply(res, out)
     rec = dict(method=method, in_faces=f0, out_faces=res.GetNumberOfPolys(), secs=secs,
                peak_kb=peak, rss_before_kb=rss_before)

@@ -10,10 +10,10 @@ xvfb-run -a). Default mesh: ../shared/data/meshes/ahn3_02533_poisson_d11.ply (74
 """
 import argparse
 import os
-import resource
 import sys
 import time
 
+import um_process_stats
 import urbanmesh
 from vtkmodules.vtkCommonCore import vtkIdList
 from vtkmodules.vtkFiltersCore import vtkFeatureEdges, vtkPolyDataNormals
@@ -37,7 +37,7 @@ mesh = reader.GetOutput()
 n = mesh.GetNumberOfPoints()
 if n == 0:
     sys.exit("bench_features: cannot read " + args.mesh)
-rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+rss0 = um_process_stats.peak_rss_kb() / 1024.0
 
 features = urbanmesh.vtkStructureTensorFeatures()
 features.SetInputData(mesh)
@@ -45,7 +45,7 @@ features.SetNumberOfThreads(args.threads)
 t0 = time.perf_counter()
 features.Update()
 elapsed = time.perf_counter() - t0
-rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+rss1 = um_process_stats.peak_rss_kb() / 1024.0
 marked = features.GetOutput().GetPointData().GetArray("IsFeature")
 ours = {i for i in range(n) if marked.GetValue(i)}
 print("mesh %s: %d vertices, %d faces" % (os.path.basename(args.mesh), n, mesh.GetNumberOfPolys()))

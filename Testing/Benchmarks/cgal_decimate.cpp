@@ -12,6 +12,8 @@
 //
 // Face budget -> edge threshold: every interior collapse removes 3 edges and 2 faces, so
 // stopping when the edge count drops below E0 - 1.5 (F0 - target) lands on the face budget.
+#include "umProcessStats.h"
+
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
@@ -42,21 +44,6 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 namespace
 {
-long procStatusKb(const char* key)
-{
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  const std::string k = std::string(key) + ":";
-  while (std::getline(f, line))
-  {
-    if (line.compare(0, k.size(), k) == 0)
-    {
-      return std::atol(line.c_str() + k.size());
-    }
-  }
-  return -1;
-}
-
 double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b)
 {
   return std::chrono::duration<double>(b - a).count();
@@ -118,7 +105,7 @@ int main(int argc, char** argv)
     threshold = 0;
   }
   SMS::Count_stop_predicate<Mesh> stop(static_cast<std::size_t>(threshold));
-  const long rssBefore = procStatusKb("VmRSS");
+  const long rssBefore = um::residentKiB();
 
   auto t3 = std::chrono::steady_clock::now();
   int removed = 0;
@@ -154,6 +141,6 @@ int main(int argc, char** argv)
               "peak_rss_kb=%ld rss_before_kb=%ld\n",
     method.c_str(), f0, e0, threshold, removed, static_cast<long long>(mesh.number_of_faces()),
     wasMesh ? 1 : 0, seconds(t0, t1), seconds(t1, t2), seconds(t3, t4), seconds(t4, t5),
-    procStatusKb("VmHWM"), rssBefore);
+    um::peakResidentKiB(), rssBefore);
   return 0;
 }

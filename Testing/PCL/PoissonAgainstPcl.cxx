@@ -15,6 +15,7 @@
 // about one cell on average.
 #include "umHausdorff.h"
 #include "umKdTree.h"
+#include "umProcessStats.h"
 #include "umScreenedPoisson.h"
 #include "umTriangleBVH.h"
 
@@ -33,20 +34,6 @@
 
 namespace
 {
-double PeakMB()
-{
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-  {
-    if (line.rfind("VmHWM:", 0) == 0)
-    {
-      return std::stod(line.substr(6)) / 1024.0;
-    }
-  }
-  return -1;
-}
-
 um::TriangleMesh FromPcl(const pcl::PolygonMesh& mesh)
 {
   pcl::PointCloud<pcl::PointXYZ> cloud;
@@ -135,7 +122,7 @@ int main(int argc, char* argv[])
     ours = um::reconstructScreenedPoisson(points, normals, options).mesh;
     tOurs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("urbanmesh: depth %d spn %.2f: %zu vertices, %zu faces, %.2f s, peak %.0f MB\n",
-      depth, spn, ours.points.size(), ours.triangles.size(), tOurs, PeakMB());
+      depth, spn, ours.points.size(), ours.triangles.size(), tOurs, um::peakResidentKiB() / 1024.0);
   }
   if (check || backend == "pcl")
   {
@@ -159,7 +146,7 @@ int main(int argc, char* argv[])
     theirs = FromPcl(mesh);
     tTheirs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("pcl:       depth %d spn %.2f: %zu vertices, %zu faces, %.2f s, peak %.0f MB\n",
-      depth, spn, theirs.points.size(), theirs.triangles.size(), tTheirs, PeakMB());
+      depth, spn, theirs.points.size(), theirs.triangles.size(), tTheirs, um::peakResidentKiB() / 1024.0);
   }
   if (!check)
   {

@@ -1,18 +1,17 @@
 #include "umCliProgress.h"
 
+#include "umProcessStats.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
 #include "vtkSmartPointer.h"
 
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
 namespace umCli
 {
@@ -27,22 +26,10 @@ void onProgress(vtkObject*, unsigned long, void* clientData, void* callData)
   }
 }
 
-double readStatusMiB(const char* key)
+/// KiB to MiB, keeping "unknown" (-1) as -1.
+double mib(long kib)
 {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  const std::size_t n = std::char_traits<char>::length(key);
-  while (std::getline(status, line))
-  {
-    if (line.compare(0, n, key) == 0)
-    {
-      std::istringstream is(line.substr(n));
-      double kib = 0;
-      is >> kib;
-      return kib / 1024.0;
-    }
-  }
-  return -1.0;
+  return kib < 0 ? -1.0 : static_cast<double>(kib) / 1024.0;
 }
 } // namespace
 
@@ -121,36 +108,19 @@ void Progress::finish()
 
 double currentRssMiB()
 {
-  return readStatusMiB("VmRSS:");
+  return mib(um::residentKiB());
 }
 
 double peakRssMiB()
 {
-  const double hwm = readStatusMiB("VmHWM:");
-  if (hwm >= 0)
-  {
-    return hwm;
-  }
-  struct rusage usage;
-  if (getrusage(RUSAGE_SELF, &usage) == 0)
-  {
-    return static_cast<double>(usage.ru_maxrss) / 1024.0; // KiB on Linux
-  }
-  return -1.0;
+  return mib(um::peakResidentKiB());
 }
 
 StageMeter::StageMeter(std::string name)
   : Name(std::move(name))
 {
-  // Writing 5 to clear_refs resets VmHWM to the current RSS (Linux >= 4.0): the peak read at
-  // the end is then this stage's peak.
-  std::ofstream clear("/proc/self/clear_refs");
-  if (clear)
-  {
-    clear << "5";
-    clear.flush();
-    this->Reset = static_cast<bool>(clear);
-  }
+  // VmHWM reset to the current RSS: the peak read at the end is then this stage's peak.
+  this->Reset = um::resetPeakResident();
   this->Start = std::chrono::steady_clock::now();
 }
 

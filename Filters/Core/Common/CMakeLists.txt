@@ -8,5 +8,5 @@ target_link_libraries(um_test_ply PUBLIC um_common)
 
 um_add_gtest(um_common_tests
   SOURCES Testing/TestParallel.cxx Testing/TestKdTree.cxx Testing/TestRadixSort.cxx Testing/TestScratchVector.cxx
-    Testing/TestSyntheticBuilding.cxx Testing/TestTestPly.cxx
+    Testing/TestSyntheticBuilding.cxx Testing/TestTestPly.cxx Testing/TestProcessStats.cxx
   LIBS um_synthetic um_test_ply)

@@ -5,6 +5,7 @@
 
 #include "umKdTree.h"
 #include "umParallel.h"
+#include "umProcessStats.h"
 
 #include <algorithm>
 #include <chrono>
@@ -26,18 +27,8 @@ namespace poisson
 {
 ProcessMemory processMemory()
 {
-  long rss = 0, hwm = 0;
-  if (FILE* st = std::fopen("/proc/self/status", "r"))
-  {
-    char line[256];
-    while (std::fgets(line, sizeof line, st))
-    {
-      std::sscanf(line, "VmRSS: %ld", &rss);
-      std::sscanf(line, "VmHWM: %ld", &hwm);
-    }
-    std::fclose(st);
-  }
-  return { rss / 1024.0, hwm / 1024.0 };
+  const long rss = residentKiB(), hwm = peakResidentKiB();
+  return { rss > 0 ? rss / 1024.0 : 0.0, hwm > 0 ? hwm / 1024.0 : 0.0 };
 }
 } // namespace poisson
 } // namespace detail

@@ -8,6 +8,7 @@
 #include "umDecimateTestUtil.h"
 #include "umKdTree.h"
 #include "umParallel.h"
+#include "umProcessStats.h"
 
 #include <chrono>
 #include <cstdio>
@@ -25,19 +26,6 @@ double cpuSeconds()
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-long vmHWMkB()
-{
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-  {
-    if (line.rfind("VmHWM:", 0) == 0)
-    {
-      return std::stol(line.substr(6));
-    }
-  }
-  return -1;
 }
 } // namespace
 
@@ -194,7 +182,7 @@ int main(int argc, char** argv)
     auto t0 = std::chrono::steady_clock::now();
     um::TriangleMesh mesh = umtest::readPly(path);
     auto t1 = std::chrono::steady_clock::now();
-    const long rssRead = vmHWMkB();
+    const long rssRead = um::peakResidentKiB();
     std::printf("input %s: %zu points, %zu faces, read %.2f s, VmHWM after read %.1f MB\n",
       path.c_str(), mesh.points.size(), mesh.triangles.size(),
       std::chrono::duration<double>(t1 - t0).count(), rssRead / 1024.0);
@@ -245,8 +233,8 @@ int main(int argc, char** argv)
                   "VmHWM %.1f MB (%.1f B/input face over the input's read peak)\n",
         k, std::chrono::duration<double>(e - s).count(), cpu, mesh.triangles.size(),
         r.mesh.triangles.size(), std::ceil(mesh.triangles.size() * k), r.mesh.points.size(),
-        r.collapses, vmHWMkB() / 1024.0,
-        (vmHWMkB() - rssRead) * 1024.0 / double(mesh.triangles.size()));
+        r.collapses, um::peakResidentKiB() / 1024.0,
+        (um::peakResidentKiB() - rssRead) * 1024.0 / double(mesh.triangles.size()));
       std::printf("  non-manifold edges %zu, boundary edges %zu, orientation conflicts %zu, "
                   "rejected link %zu topo %zu normal %zu quality %zu, meanVertexCost %.3g\n",
         st.nonManifold, st.boundary, umtest::orientationConflicts(r.mesh), r.rejectedLink,

@@ -3,10 +3,9 @@
 // (faces are ignored). Default files: the shared seed-scale mesh ahn3_02533_poisson_d11.ply and
 // the point cloud city3d/ahn3_02533.ply. Not a test.
 // VmHWM is the process' peak, so its bytes/point figure only means something for the first file.
+#include "umProcessStats.h"
 #include "umStructureTensorFeatures.h"
 #include "umTestPly.h"
-
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -16,26 +15,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-namespace
-{
-double cpuSeconds()
-{
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
-}
-
-long peakRssKb()
-{
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0)
-      return std::atol(line.c_str() + 6);
-  return -1;
-}
-} // namespace
 
 int main(int argc, char** argv)
 {
@@ -71,7 +50,7 @@ int main(int argc, char** argv)
     std::vector<um::Vec3> pts;
     try
     {
-      pts = um::readTestPly(f).mesh.points;
+      pts = um::readTestPly(f, {}, false).mesh.points;
     }
     catch (const std::exception& e)
     {
@@ -79,7 +58,7 @@ int main(int argc, char** argv)
       rc = 1;
       continue;
     }
-    const long rssBefore = peakRssKb();
+    const long rssBefore = um::peakResidentKiB();
     um::FeatureOptions o;
     o.threads = threads;
     o.scales = scales;
@@ -90,20 +69,20 @@ int main(int argc, char** argv)
         f, std::chrono::duration<double>(std::chrono::steady_clock::now() - tp0).count());
       return true;
     };
-    const double cpu0 = cpuSeconds();
+    const double cpu0 = um::cpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     um::FeatureResult r = um::computeStructureTensorFeatures(pts, o);
     const double sec =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double cpu = cpuSeconds() - cpu0;
+    const double cpu = um::cpuSeconds() - cpu0;
     std::size_t c[4] = { 0, 0, 0, 0 };
     for (auto v : r.featureClass)
       ++c[v];
     std::printf("%s\n  points %zu  meanSpacing %.4g  time %.3f s (cpu %.3f s)  VmHWM %ld kB (%ld kB after "
                 "reading; %.0f bytes/point)\n  none %zu  boundary %zu  edge %zu  corner %zu  "
                 "(features %.2f%%)\n",
-      f.c_str(), pts.size(), r.meanSpacing, sec, cpu, peakRssKb(), rssBefore,
-      1024.0 * double(peakRssKb()) / double(pts.size()), c[0], c[1], c[2], c[3],
+      f.c_str(), pts.size(), r.meanSpacing, sec, cpu, um::peakResidentKiB(), rssBefore,
+      1024.0 * double(um::peakResidentKiB()) / double(pts.size()), c[0], c[1], c[2], c[3],
       100.0 * double(c[1] + c[2] + c[3]) / double(pts.size()));
     if (!dumpPrefix.empty())
     {

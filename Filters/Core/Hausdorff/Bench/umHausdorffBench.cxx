@@ -10,6 +10,7 @@
 // samples, and the peak RSS (VmHWM).
 #include "umHausdorff.h"
 #include "umPointTriangle.h"
+#include "umProcessStats.h"
 #include "umTestPly.h"
 
 #include <algorithm>
@@ -42,30 +43,14 @@ static void printCounters(const char* label)
 #else
 static void printCounters(const char*) {}
 #endif
-#include <sys/resource.h>
 
 namespace
 {
-double cpuSeconds()
-{
-  rusage u;
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
+using um::cpuSeconds;
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b)
 {
   return std::chrono::duration<double>(b - a).count();
-}
-
-std::string peakRss()
-{
-  std::ifstream s("/proc/self/status");
-  std::string line;
-  while (std::getline(s, line))
-    if (line.rfind("VmHWM:", 0) == 0)
-      return line.substr(6);
-  return "?";
 }
 
 void printStats(const char* label, const um::DistanceStats& s, double diag)
@@ -340,7 +325,7 @@ int main(int argc, char** argv)
       std::printf("brute-force check of %zu samples each way: max |error| = %.3g, %.3g (%s)\n",
         check, e1, e2, t.str().c_str());
     }
-    std::printf("peak RSS (VmHWM): %s\n", peakRss().c_str());
+    std::printf("peak RSS (VmHWM): %ld kB\n", um::peakResidentKiB());
   }
   catch (const std::exception& e)
   {

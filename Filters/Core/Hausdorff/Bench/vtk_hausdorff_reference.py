@@ -6,12 +6,17 @@ as um_hausdorff_bench. Run with /usr/bin/python3 (needs `import vtk`):
 Prints user CPU and wall time of one Update() (both directions), the Hausdorff distance and the
 per-direction max/mean of the "Distance" arrays, to compare with the bench's stats.
 """
+import os
 import resource
 import sys
 import time
 
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "..",
+                                "Testing", "Benchmarks"))
+import um_process_stats  # noqa: E402
 
 shared = sys.argv[1] if len(sys.argv) > 1 else "/work/shared"
 d = shared + "/data/meshes/"
@@ -43,4 +48,4 @@ a = vtk_to_numpy(f.GetOutput(0).GetPointData().GetArray("Distance"))
 b = vtk_to_numpy(f.GetOutput(1).GetPointData().GetArray("Distance"))
 print("A->B max %.6g mean %.6g" % (a.max(), a.mean()))
 print("B->A max %.6g mean %.6g" % (b.max(), b.mean()))
-print("maxrss MB", resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
+print("maxrss MB", um_process_stats.peak_rss_kb() / 1024)

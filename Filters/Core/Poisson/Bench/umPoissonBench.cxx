@@ -4,6 +4,7 @@
 //        [--estimate-normals] [--pointWeight w] [--check] [--trim maxDistance]
 // Input normals are repaired with um::orientNormals (Up) unless --estimate-normals.
 #include "umNormalEstimation.h"
+#include "umProcessStats.h"
 #include "umScreenedPoisson.h"
 #include "umTestPly.h"
 #include "../Testing/umPoissonTestUtil.h"
@@ -20,20 +21,6 @@
 
 namespace
 {
-long peakRssKb()
-{
-  std::ifstream s("/proc/self/status");
-  std::string line;
-  while (std::getline(s, line))
-  {
-    if (line.rfind("VmHWM:", 0) == 0)
-    {
-      return std::atol(line.c_str() + 6);
-    }
-  }
-  return -1;
-}
-
 void writePly(const std::string& path, const um::TriangleMesh& m)
 {
   std::ofstream o(path, std::ios::binary);
@@ -128,7 +115,7 @@ int main(int argc, char** argv)
     std::printf("file %s points %zu depth %d samplesPerNode %.2f threads %d\n", pos[0].c_str(),
       pts.size(), opt.depth, opt.samplesPerNode, opt.threads);
     std::printf("normals %.2f s  poisson %.2f s  total %.2f s  peak RSS %.1f MB\n", tn, tp,
-      tn + tp, peakRssKb() / 1024.0);
+      tn + tp, um::peakResidentKiB() / 1024.0);
     std::printf("vertices %zu faces %zu maxDepthUsed %d iso %.6f\n", r.mesh.points.size(),
       r.mesh.triangles.size(), r.maxDepthUsed, r.isoValue);
     if (check)
