@@ -2,6 +2,7 @@
 // mesh checks. Test code only.
 #pragma once
 
+#include "umIcosphere.h"
 #include "umTestPly.h"
 #include "umTypes.h"
 
@@ -223,44 +224,9 @@ um::TriangleMesh grid(int nx, int ny, double sx, double sy, H&& height)
   return m;
 }
 
-// Icosphere of radius 1 after `levels` subdivisions (20 * 4^levels faces).
+// The shared test icosphere (Common/umIcosphere.h): radius 1, 20 * 4^levels faces.
 inline um::TriangleMesh icosphere(int levels)
 {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  um::TriangleMesh m;
-  m.points = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t }, { 0, 1, t },
-    { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
-  for (auto& p : m.points)
-    p.normalize();
-  m.triangles = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 },
-    { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 },
-    { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
-  for (int l = 0; l < levels; ++l)
-  {
-    std::unordered_map<std::uint64_t, std::int32_t> mid;
-    auto midpoint = [&](std::int32_t a, std::int32_t b)
-    {
-      const std::uint64_t k = edgeKey(a, b);
-      auto it = mid.find(k);
-      if (it != mid.end())
-        return it->second;
-      const auto i = static_cast<std::int32_t>(m.points.size());
-      m.points.push_back((m.points[a] + m.points[b]).normalized());
-      mid.emplace(k, i);
-      return i;
-    };
-    std::vector<um::Tri> next;
-    for (const auto& f : m.triangles)
-    {
-      const std::int32_t a = midpoint(f[0], f[1]), b = midpoint(f[1], f[2]),
-                         c = midpoint(f[2], f[0]);
-      next.push_back({ f[0], a, c });
-      next.push_back({ f[1], b, a });
-      next.push_back({ f[2], c, b });
-      next.push_back({ a, b, c });
-    }
-    m.triangles.swap(next);
-  }
-  return m;
+  return um::makeIcosphere(levels);
 }
 } // namespace umtest

@@ -1,10 +1,10 @@
 // Meshes generated in code for the Hausdorff tests (known answers).
 #pragma once
 
+#include "umIcosphere.h"
 #include "umTypes.h"
 
 #include <cmath>
-#include <map>
 #include <random>
 #include <utility>
 
@@ -37,71 +37,16 @@ inline TriangleMesh grid(int n, double z, double size = 1.0)
   return m;
 }
 
-/// Regular icosahedron with its 12 vertices on the unit sphere, outward-oriented faces.
+/// The shared test icosphere (Common/umIcosphere.h): the regular icosahedron on the unit sphere.
 inline TriangleMesh icosahedron()
 {
-  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  TriangleMesh m;
-  const double v[12][3] = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t },
-    { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 },
-    { -t, 0, 1 } };
-  for (const auto& p : v)
-  {
-    m.points.push_back(Vec3(p[0], p[1], p[2]).normalized());
-  }
-  const int f[20][3] = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 },
-    { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 },
-    { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 },
-    { 9, 8, 1 } };
-  for (const auto& t3 : f)
-  {
-    m.triangles.push_back(Tri{ t3[0], t3[1], t3[2] });
-  }
-  return m;
+  return um::makeIcosphere(0);
 }
 
-/// One 1-to-4 subdivision; new midpoints are projected onto the unit sphere when `project`.
-inline TriangleMesh subdivide(const TriangleMesh& in, bool project = true)
-{
-  TriangleMesh m;
-  m.points = in.points;
-  std::map<std::pair<std::int32_t, std::int32_t>, std::int32_t> mids;
-  auto mid = [&](std::int32_t a, std::int32_t b) {
-    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-    auto it = mids.find(key);
-    if (it != mids.end())
-    {
-      return it->second;
-    }
-    Vec3 p = 0.5 * (m.points[a] + m.points[b]);
-    if (project)
-    {
-      p.normalize();
-    }
-    m.points.push_back(p);
-    const auto id = static_cast<std::int32_t>(m.points.size() - 1);
-    mids.emplace(key, id);
-    return id;
-  };
-  for (const Tri& t : in.triangles)
-  {
-    const std::int32_t ab = mid(t[0], t[1]), bc = mid(t[1], t[2]), ca = mid(t[2], t[0]);
-    m.triangles.push_back(Tri{ t[0], ab, ca });
-    m.triangles.push_back(Tri{ ab, t[1], bc });
-    m.triangles.push_back(Tri{ ca, bc, t[2] });
-    m.triangles.push_back(Tri{ ab, bc, ca });
-  }
-  return m;
-}
-
+/// The icosahedron subdivided `levels` times on the unit sphere (20 * 4^levels triangles).
 inline TriangleMesh sphere(int levels)
 {
-  TriangleMesh m = icosahedron();
-  for (int i = 0; i < levels; ++i)
-  {
-    m = subdivide(m, true);
-  }
-  return m;
+  return um::makeIcosphere(levels);
 }
 
 inline TriangleMesh translated(TriangleMesh m, const Vec3& t)
