@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what a flavour needs (apt, idempotent), then configures and builds it.
 #   scripts/setup.sh [paraview|vtk]      (default: paraview, or $URBANMESH_FLAVOR)
+#   scripts/setup.sh format              only clang-format, for scripts/format.sh (no build)
 # Builds into build-<flavour>/ at the top of the repository and prints its path last.
 # ParaView's SDK and stock VTK 9.1 + PCL cannot be installed together on Debian 12
 # (python3-paraview conflicts with python3-vtk9): choosing a flavour switches the machine.
@@ -21,8 +22,13 @@ case "$flavour" in
     want=("${common[@]}" libvtk9-dev python3-vtk9 python3-numpy libpcl-dev libcgal-dev)
     remove=(python3-paraview)
     cmake_flavour=VTK ;;
+  format)
+    # scripts/format.sh only: neither the builds nor CI need it.
+    want=(clang-format)
+    remove=()
+    cmake_flavour="" ;;
   *)
-    echo "setup.sh: unknown flavour '$flavour' (paraview or vtk)" >&2; exit 2 ;;
+    echo "setup.sh: unknown flavour '$flavour' (paraview, vtk or format)" >&2; exit 2 ;;
 esac
 
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
@@ -36,6 +42,11 @@ if ((${#missing[@]} || ${#present[@]})); then
   # apt does not resolve the ParaView/VTK conflict alone: the removals are named (pkg-).
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q \
     "${want[@]}" "${present[@]/%/-}" >&2
+fi
+
+if [ "$flavour" = format ]; then
+  command -v clang-format
+  exit 0
 fi
 
 build="$here/build-$flavour"

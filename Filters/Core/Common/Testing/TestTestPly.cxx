@@ -68,14 +68,17 @@ void putBinary(std::string& out, const std::string& t, double v, bool big)
 std::string plyFile(Format f, const std::vector<Element>& elements)
 {
   std::string s = "ply\nformat ";
-  s += f == Format::Ascii ? "ascii" : f == Format::Little ? "binary_little_endian" : "binary_big_endian";
+  s += f == Format::Ascii ? "ascii"
+    : f == Format::Little ? "binary_little_endian"
+                          : "binary_big_endian";
   s += " 1.0\ncomment written by TestTestPly\n";
   for (const Element& e : elements)
   {
     s += "element " + e.name + " " + std::to_string(e.rows.size()) + "\n";
     for (const Prop& p : e.props)
-      s += p.countType.empty() ? "property " + p.type + " " + p.name + "\n"
-                               : "property list " + p.countType + " " + p.type + " " + p.name + "\n";
+      s += p.countType.empty()
+        ? "property " + p.type + " " + p.name + "\n"
+        : "property list " + p.countType + " " + p.type + " " + p.name + "\n";
   }
   s += "end_header\n";
   for (const Element& e : elements)
@@ -235,8 +238,10 @@ TEST(TestPly, SkipsOtherElementsAndFaceProperties)
       plyFile(f, { before, squareVertices("float"), face, after })));
     expectSquare(p);
     EXPECT_TRUE(p.normals.empty());
-    const um::TestPly points = um::readTestPly(writeFile("skip" + std::to_string(int(f)),
-      plyFile(f, { before, squareVertices("float"), face, after })), {}, false);
+    const um::TestPly points =
+      um::readTestPly(writeFile("skip" + std::to_string(int(f)),
+                        plyFile(f, { before, squareVertices("float"), face, after })),
+        {}, false);
     EXPECT_EQ(points.mesh.points, p.mesh.points);
     EXPECT_TRUE(points.mesh.triangles.empty());
     EXPECT_EQ(points.polygons, 0u);
@@ -253,8 +258,8 @@ TEST(TestPly, TrianglesAndPolygonsMixed)
   EXPECT_EQ(p.polygons, 3u);
   const std::vector<um::Tri> want = { { 0, 1, 2 }, { 0, 2, 4 }, { 0, 4, 3 }, { 0, 3, 1 } };
   EXPECT_EQ(p.mesh.triangles, want); // the two-corner face gives no triangle
-  EXPECT_EQ(um::readTestPlyMesh(writeFile("mixed", plyFile(Format::Ascii, { v, f }))).triangles,
-    want);
+  EXPECT_EQ(
+    um::readTestPlyMesh(writeFile("mixed", plyFile(Format::Ascii, { v, f }))).triangles, want);
 }
 
 TEST(TestPly, CrLfHeader)
@@ -282,8 +287,8 @@ TEST(TestPly, RefusesBadFiles)
   unknown.replace(unknown.find("float z"), 7, "half z");
   EXPECT_THROW(um::readTestPly(writeFile("half", unknown)), um::Error);
   Element outside{ "face", { { "int", "vertex_indices", "uchar" } }, { { 3, 0, 1, 4 } } };
-  EXPECT_THROW(um::readTestPly(writeFile("outside",
-                 plyFile(Format::Little, { squareVertices("float"), outside }))),
+  EXPECT_THROW(um::readTestPly(writeFile(
+                 "outside", plyFile(Format::Little, { squareVertices("float"), outside }))),
     um::Error);
   std::string word = plyFile(Format::Ascii, { squareVertices("float") });
   word.replace(word.rfind("1"), 1, "one");

@@ -14,9 +14,9 @@ namespace um
 /// What readTestPly gives back.
 struct TestPly
 {
-  TriangleMesh mesh;          ///< vertex x y z; faces fanned into triangles
-  std::vector<Vec3> normals;  ///< vertex nx ny nz, empty unless the vertex has all three
-  std::size_t polygons = 0;   ///< faces as written in the file (before fanning)
+  TriangleMesh mesh;         ///< vertex x y z; faces fanned into triangles
+  std::vector<Vec3> normals; ///< vertex nx ny nz, empty unless the vertex has all three
+  std::size_t polygons = 0;  ///< faces as written in the file (before fanning)
   /// The vertex properties asked for by name, one value a vertex, as float; a name the file
   /// does not have is absent from the map.
   std::map<std::string, std::vector<float>> extra;
