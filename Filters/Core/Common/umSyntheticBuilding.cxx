@@ -120,7 +120,34 @@ TriangleMesh makeSyntheticBuilding(const BuildingShape& s)
   // Roof planes.
   b.quad(Vec3(0, 0, H), Vec3(W, 0, H), Vec3(W, D / 2, R), Vec3(0, D / 2, R));
   b.quad(Vec3(W, D, H), Vec3(0, D, H), Vec3(0, D / 2, R), Vec3(W, D / 2, R));
+  if (s.floor)
+  {
+    b.quad(Vec3(0, 0, 0), Vec3(0, D, 0), Vec3(W, D, 0), Vec3(W, 0, 0)); // facing -z
+  }
   return b.mesh;
+}
+
+namespace
+{
+std::vector<std::array<double, 2>> asArrays(const std::vector<std::pair<double, double>>& spans)
+{
+  std::vector<std::array<double, 2>> out;
+  for (const auto& sp : spans)
+  {
+    out.push_back({ sp.first, sp.second });
+  }
+  return out;
+}
+} // namespace
+
+std::vector<std::array<double, 2>> windowColumnSpans(const BuildingShape& s)
+{
+  return asArrays(windowSpans(s.width, s.windowColumns, s.windowWidth));
+}
+
+std::vector<std::array<double, 2>> windowRowSpans(const BuildingShape& s)
+{
+  return asArrays(windowSpans(s.wallHeight, s.windowRows, s.windowHeight));
 }
 
 PointCloud sampleSurface(const TriangleMesh& mesh, double spacing, double noise, std::uint64_t seed)

@@ -21,10 +21,11 @@ struct BuildingShape
   double windowWidth = 1.2;
   double windowHeight = 1.4;
   double recess = 0.25;     ///< depth of the window recess into the wall
+  bool floor = false;       ///< close the building with a floor face at z = 0
 };
 
-/// The building's surface as a closed triangle mesh (walls with recessed windows on both long
-/// walls, two gable walls, a two-sided pitched roof, no floor). Outward-facing triangles.
+/// The building's surface as a triangle mesh (walls with recessed windows on both long walls, two
+/// gable walls, a two-sided pitched roof, a floor only if shape.floor). Outward-facing triangles.
 TriangleMesh makeSyntheticBuilding(const BuildingShape& shape = BuildingShape());
 
 /// A scan of a surface: points and unit normals.
@@ -41,6 +42,11 @@ struct PointCloud
 /// @param noise   standard deviation of the normal noise (0: exact)
 /// @param seed    random seed
 PointCloud sampleSurface(const TriangleMesh& mesh, double spacing, double noise, std::uint64_t seed);
+
+/// The window openings as [start, end] intervals: along x (the columns, the same on both long
+/// walls; `windowColumns` windows evenly spread over the width) and along z (the rows).
+std::vector<std::array<double, 2>> windowColumnSpans(const BuildingShape& shape);
+std::vector<std::array<double, 2>> windowRowSpans(const BuildingShape& shape);
 
 /// The sharp edges of the building made by makeSyntheticBuilding, as segments (pairs of points):
 /// the ground truth of feature tests.

@@ -8,11 +8,11 @@ target_link_libraries(um_features PUBLIC um_common)
 
 um_add_gtest(um_features_tests
   SOURCES Testing/TestStructureTensorFeatures.cxx
-  LIBS um_features)
+  LIBS um_features um_synthetic)
 
 um_add_gtest(um_feature_lines_tests
   SOURCES Testing/TestFeatureLines.cxx
-  LIBS um_features)
+  LIBS um_features um_synthetic)
 if(TARGET um_feature_lines_tests)
   target_include_directories(um_feature_lines_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Testing)
 endif()

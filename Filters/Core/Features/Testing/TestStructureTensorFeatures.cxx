@@ -115,7 +115,7 @@ bool sameOutputs(const um::FeatureResult& a, const um::FeatureResult& b)
 }
 } // namespace
 
-// Measured (h = 0.05, 84k points, default options): clean precision 1.000 recall 0.979
+// Measured (h = 0.05, 78k points, default options): clean precision 1.000 recall 0.979
 // coverage 1.000; the bounds leave margin for platform rounding.
 TEST(StructureTensorFeatures, SyntheticBuildingClean)
 {
@@ -126,7 +126,7 @@ TEST(StructureTensorFeatures, SyntheticBuildingClean)
 }
 
 // Corner class on the clean building: every segment end is a true corner (3 faces meet).
-// Measured: 493 Corner points, 0.905 of them within 2.5 mean spacings of a true corner, all
+// Measured: 484 Corner points, 0.913 of them within 2.5 mean spacings of a true corner, all
 // 58 distinct true corners have at least one.
 TEST(StructureTensorFeatures, SyntheticBuildingCornerClass)
 {
@@ -191,7 +191,7 @@ TEST(StructureTensorFeatures, SyntheticBuildingSmallNoise)
   EXPECT_GE(sc.coverage, 0.97);
 }
 
-// Jitter +-0.1 h and normal noise 0.05 h: measured precision 0.989 recall 0.835 coverage 0.911.
+// Jitter +-0.1 h and normal noise 0.05 h: measured precision 0.988 recall 0.837 coverage 0.912.
 TEST(StructureTensorFeatures, SyntheticBuildingNoisy)
 {
   const Scores sc = runBuilding("jitter 0.1h noise 0.05h", noisy());
@@ -201,9 +201,9 @@ TEST(StructureTensorFeatures, SyntheticBuildingNoisy)
 }
 
 // Irregular sampling (jitter +-0.5 h, noise 0.1 h), like airborne scans: the default scales
-// (1, 1.5, 2) fail (measured recall 0.006: the confidence of flat areas is as noisy as at the
+// (1, 1.5, 2) fail (measured recall 0.004: the confidence of flat areas is as noisy as at the
 // creases); scales (2, 3, 4) recover the creases with a band about twice as wide: measured
-// precision 0.963 within 3 mean spacings, recall 0.741.
+// precision 0.966 within 3 mean spacings, recall 0.739.
 TEST(StructureTensorFeatures, IrregularSamplingWithWiderScales)
 {
   umtest::SampleNoise n;

@@ -1,8 +1,10 @@
-// Synthetic test geometry for the feature tests: a closed gable-roofed box with recessed window
-// openings, sampled on per-face regular grids (optionally jittered and noisy), with its known
-// sharp edges as segments. Generated in code, no data file.
+// Synthetic test geometry for the feature tests: the shared synthetic building (a gable-roofed box
+// with recessed window openings, Common/umSyntheticBuilding.h) sampled on per-face regular grids
+// (optionally jittered and noisy), with its known sharp edges as segments. Generated in code, no
+// data file.
 #pragma once
 
+#include "umSyntheticBuilding.h"
 #include "umTypes.h"
 
 #include <Eigen/Geometry>
@@ -95,37 +97,51 @@ inline void sampleFace(Sampled& out, const Vec3& o, const Vec3& u, const Vec3& v
   }
 }
 
-/// A closed building: box [0,L]x[0,W]x[0,H] with floor, gable roof (ridge along x, pitch in
-/// degrees), 3 recessed windows (w x hw, depth D) in each long wall.
-inline Sampled makeBuilding(double h, const SampleNoise& noise = SampleNoise(),
-  std::uint64_t seed = 1)
+/// The shared synthetic building (Common/umSyntheticBuilding.h) in the proportions of the feature
+/// tests: 7.2 x 5 x 4 m, gable roof of 35 degrees (ridge along x), one row of 3 windows of
+/// 1.2 x 1.4 m recessed 0.3 m in each long wall, closed by a floor. The width puts the evenly
+/// spread windows' edges on multiples of 0.6 m, so the tests' 0.05 m sampling grids meet them.
+inline um::BuildingShape featureTestBuilding()
 {
-  const double L = 8, W = 5, H = 4, pitch = 35.0 * 3.14159265358979 / 180.0;
-  const double rise = 0.5 * W * std::tan(pitch), slope = 0.5 * W / std::cos(pitch);
-  const double wz0 = 1.3, wz1 = 2.7, D = 0.3;
-  const double wx[3][2] = { { 1.0, 2.2 }, { 3.4, 4.6 }, { 5.8, 7.0 } };
+  um::BuildingShape b;
+  b.width = 7.2;
+  b.depth = 5;
+  b.wallHeight = 4;
+  b.roofHeight = 0.5 * b.depth * std::tan(35.0 * 3.14159265358979 / 180.0);
+  b.windowColumns = 3;
+  b.windowRows = 1;
+  b.windowWidth = 1.2;
+  b.windowHeight = 1.4;
+  b.recess = 0.3;
+  b.floor = true;
+  return b;
+}
+
+/// The planar faces of the building `shape` (floor, long walls with their window recesses, gable
+/// pentagons, roof slopes) sampled on per-face grids of spacing h, with the building's known sharp
+/// edges (um::syntheticBuildingEdges).
+inline Sampled makeBuilding(double h, const SampleNoise& noise = SampleNoise(),
+  std::uint64_t seed = 1, const um::BuildingShape& shape = featureTestBuilding())
+{
+  const double L = shape.width, W = shape.depth, H = shape.wallHeight, D = shape.recess;
+  const double rise = shape.roofHeight, slope = std::hypot(0.5 * W, rise);
+  const auto cols = um::windowColumnSpans(shape), rows = um::windowRowSpans(shape);
   Sampled s;
   s.spacing = h;
   Rng rng(seed);
   const Vec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
   auto all = [](double, double) { return true; };
-  auto seg = [&](const Vec3& a, const Vec3& b) { s.edges.push_back({ a, b }); };
 
-  // Floor and its 4 edges; vertical box edges.
-  sampleFace(s, Vec3(0, 0, 0), X, Y, L, W, all, noise, rng);
-  seg(Vec3(0, 0, 0), Vec3(L, 0, 0));
-  seg(Vec3(0, W, 0), Vec3(L, W, 0));
-  seg(Vec3(0, 0, 0), Vec3(0, W, 0));
-  seg(Vec3(L, 0, 0), Vec3(L, W, 0));
-  for (double x : { 0.0, L })
-    for (double y : { 0.0, W })
-      seg(Vec3(x, y, 0), Vec3(x, y, H));
+  if (shape.floor)
+    sampleFace(s, Vec3(0, 0, 0), X, Y, L, W, all, noise, rng);
 
   // Long walls y=0 (recess towards +y) and y=W (recess towards -y), with window holes.
-  auto inHole = [&](double a, double b) {
-    for (const auto& w : wx)
-      if (a > w[0] && a < w[1] && b > wz0 && b < wz1)
-        return true;
+  auto inHole = [&](double a, double b)
+  {
+    for (const auto& c : cols)
+      for (const auto& r : rows)
+        if (a > c[0] && a < c[1] && b > r[0] && b < r[1])
+          return true;
     return false;
   };
   for (int side = 0; side < 2; ++side)
@@ -134,48 +150,39 @@ inline Sampled makeBuilding(double h, const SampleNoise& noise = SampleNoise(),
     const double in = side == 0 ? 1.0 : -1.0; // inward direction
     sampleFace(s, Vec3(0, y, 0), X, Z, L, H, [&](double a, double b) { return !inHole(a, b); },
       noise, rng);
-    seg(Vec3(0, y, H), Vec3(L, y, H)); // eave
-    for (const auto& w : wx)
+    for (const auto& c : cols)
     {
-      const double x0 = w[0], x1 = w[1], yb = y + in * D;
-      // back face, sides x=x0, x=x1 (depth along Y), sill z=wz0 and lintel z=wz1.
-      sampleFace(s, Vec3(x0, yb, wz0), X, Z, x1 - x0, wz1 - wz0, all, noise, rng);
-      for (double x : { x0, x1 })
-        sampleFace(s, Vec3(x, y, wz0), in * Y, Z, D, wz1 - wz0, all, noise, rng);
-      for (double z : { wz0, wz1 })
-        sampleFace(s, Vec3(x0, y, z), X, in * Y, x1 - x0, D, all, noise, rng);
-      for (double yy : { y, yb })
+      for (const auto& r : rows)
       {
-        seg(Vec3(x0, yy, wz0), Vec3(x1, yy, wz0));
-        seg(Vec3(x0, yy, wz1), Vec3(x1, yy, wz1));
-        seg(Vec3(x0, yy, wz0), Vec3(x0, yy, wz1));
-        seg(Vec3(x1, yy, wz0), Vec3(x1, yy, wz1));
+        const double x0 = c[0], x1 = c[1], z0 = r[0], z1 = r[1], yb = y + in * D;
+        // back face, sides x=x0, x=x1 (depth along Y), sill z=z0 and lintel z=z1.
+        sampleFace(s, Vec3(x0, yb, z0), X, Z, x1 - x0, z1 - z0, all, noise, rng);
+        for (double x : { x0, x1 })
+          sampleFace(s, Vec3(x, y, z0), in * Y, Z, D, z1 - z0, all, noise, rng);
+        for (double z : { z0, z1 })
+          sampleFace(s, Vec3(x0, y, z), X, in * Y, x1 - x0, D, all, noise, rng);
       }
-      for (double x : { x0, x1 })
-        for (double z : { wz0, wz1 })
-          seg(Vec3(x, y, z), Vec3(x, yb, z));
     }
   }
 
   // Gable walls x=0, x=L: pentagon (0,0),(W,0),(W,H),(W/2,H+rise),(0,H) in (y,z).
-  auto pentagon = [&](double a, double b) {
+  auto pentagon = [&](double a, double b)
+  {
     if (b <= H)
       return true;
     const double top = H + rise * (1.0 - std::abs(a - 0.5 * W) / (0.5 * W));
     return b < top;
   };
   for (double x : { 0.0, L })
-  {
     sampleFace(s, Vec3(x, 0, 0), Y, Z, W, H + rise, pentagon, noise, rng);
-    seg(Vec3(x, 0, H), Vec3(x, 0.5 * W, H + rise));
-    seg(Vec3(x, W, H), Vec3(x, 0.5 * W, H + rise));
-  }
 
   // Roof slopes, from each eave up to the ridge.
   const Vec3 up0 = Vec3(0, 0.5 * W, rise).normalized(), up1 = Vec3(0, -0.5 * W, rise).normalized();
   sampleFace(s, Vec3(0, 0, H), X, up0, L, slope, all, noise, rng);
   sampleFace(s, Vec3(0, W, H), X, up1, L, slope, all, noise, rng);
-  seg(Vec3(0, 0.5 * W, H + rise), Vec3(L, 0.5 * W, H + rise));
+
+  for (const auto& e : um::syntheticBuildingEdges(shape))
+    s.edges.push_back({ e[0], e[1] });
   return s;
 }
 
