@@ -3,8 +3,13 @@ output with the input through urbanmesh.vtkHausdorffCompare (distances both ways
 measures)."""
 import math
 import os
+import sys
 
 from eval_report import FEATURE_COLUMNS
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing",
+                                "Benchmarks"))
+from um_vtk_io import read_ply  # noqa: E402,F401  (evaluate.py and eval_render.py import it here)
 
 
 def write_geometry_ply(poly, path):
@@ -28,19 +33,6 @@ def write_geometry_ply(poly, path):
     if w.Write() != 1:
         raise RuntimeError("cannot write " + path)
     return os.path.getsize(path)
-
-
-def read_ply(path):
-    from vtkmodules.vtkIOPLY import vtkPLYReader
-
-    r = vtkPLYReader()
-    r.SetFileName(path)
-    r.Update()
-    from vtkmodules.vtkCommonDataModel import vtkPolyData
-
-    out = vtkPolyData()
-    out.ShallowCopy(r.GetOutput())
-    return out
 
 
 def mean_spacing(cloud, neighbours=6, max_samples=20000):

@@ -58,6 +58,7 @@ import tempfile
 import time
 
 import um_process_stats
+from um_vtk_io import read_ply
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "meshes"))
@@ -66,17 +67,6 @@ METHODS = ["um", "um+feat", "vtkQD", "vtkPro", "cgalLT", "cgalGH"]
 
 def log(*a):
     print(*a, flush=True)
-
-
-def read_ply(path):
-    from vtkmodules.vtkIOPLY import vtkPLYReader
-    from vtkmodules.vtkCommonDataModel import vtkPolyData
-    r = vtkPLYReader()
-    r.SetFileName(path)
-    r.Update()
-    out = vtkPolyData()
-    out.ShallowCopy(r.GetOutput())
-    return out
 
 
 def write_ply(pd, path):

@@ -35,9 +35,11 @@ from vtkmodules.vtkCommonCore import vtkPoints, vtkIdList
 from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkCellArray
 from vtkmodules.vtkFiltersCore import vtkDelaunay2D, vtkQuadricDecimation, vtkCleanPolyData
 from vtkmodules.vtkFiltersModeling import vtkLoopSubdivisionFilter, vtkHausdorffDistancePointSetFilter
-from vtkmodules.vtkIOPLY import vtkPLYReader, vtkPLYWriter
+from vtkmodules.vtkIOPLY import vtkPLYWriter
 from vtkmodules.util.numpy_support import vtk_to_numpy, numpy_to_vtk
 import numpy as np
+
+from um_vtk_io import read_ply
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_SCAN = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "data", "city3d",
@@ -46,15 +48,6 @@ DEFAULT_SCAN = os.path.normpath(os.path.join(HERE, "..", "..", "..", "shared", "
 
 def log(*a):
     print(*a, flush=True)
-
-
-def read_ply(path):
-    r = vtkPLYReader()
-    r.SetFileName(path)
-    r.Update()
-    out = vtkPolyData()
-    out.ShallowCopy(r.GetOutput())
-    return out
 
 
 def write_ply(pd, path):

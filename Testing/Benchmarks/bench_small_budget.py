@@ -40,23 +40,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 EVAL_DIR = os.path.normpath(os.path.join(HERE, "..", "..", "Examples", "Evaluation"))
 sys.path.insert(0, EVAL_DIR)
 import evaluate  # noqa: E402  (reconstruct(), run_cgal_budget(), find_cgal(): the same steps)
+from um_vtk_io import read_vtp  # noqa: E402
 
 
 def log(*a):
     print(*a, flush=True)
-
-
-def read_vtp(path):
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
-
-    r = vtkXMLPolyDataReader()
-    r.SetFileName(path)
-    r.Update()
-    from vtkmodules.vtkCommonDataModel import vtkPolyData
-
-    m = vtkPolyData()
-    m.ShallowCopy(r.GetOutput())
-    return m
 
 
 def write_vtp(mesh, path):

@@ -7,23 +7,11 @@
 
 namespace umCli
 {
-bool parseDouble(const std::string& text, double& value)
+namespace
 {
-  if (text.empty())
-  {
-    return false;
-  }
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (*begin == '+')
-  {
-    ++begin;
-  }
-  auto result = std::from_chars(begin, end, value);
-  return result.ec == std::errc() && result.ptr == end && std::isfinite(value);
-}
-
-bool parseInteger(const std::string& text, long long& value)
+// std::from_chars over the whole text (a leading '+' allowed, nothing after the number).
+template <class T>
+bool parseWhole(const std::string& text, T& value)
 {
   if (text.empty())
   {
@@ -37,6 +25,17 @@ bool parseInteger(const std::string& text, long long& value)
   }
   auto result = std::from_chars(begin, end, value);
   return result.ec == std::errc() && result.ptr == end;
+}
+} // namespace
+
+bool parseDouble(const std::string& text, double& value)
+{
+  return parseWhole(text, value) && std::isfinite(value);
+}
+
+bool parseInteger(const std::string& text, long long& value)
+{
+  return parseWhole(text, value);
 }
 
 Options::Options(std::string command, std::string usage, std::string description)

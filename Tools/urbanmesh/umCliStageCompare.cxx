@@ -19,6 +19,47 @@ namespace umCli
 namespace
 {
 const std::vector<std::string> directions = { "ref", "cmp", "symmetric" };
+
+// The columns of vtkHausdorffCompare's statistics table (output 2), each with its field and,
+// for the first column of an optional group, the flag that says the group is there.
+struct Column
+{
+  const char* name;
+  double CompareStats::*value;
+  bool CompareStats::*present;
+};
+const Column kColumns[] = {
+  { "ReferenceToCompared_Samples", &CompareStats::refToCmpSamples, &CompareStats::refToCmp },
+  { "ReferenceToCompared_Mean", &CompareStats::refToCmpMean, nullptr },
+  { "ReferenceToCompared_RMS", &CompareStats::refToCmpRms, nullptr },
+  { "ReferenceToCompared_Max", &CompareStats::refToCmpMax, nullptr },
+  { "ComparedToReference_Samples", &CompareStats::cmpToRefSamples, &CompareStats::cmpToRef },
+  { "ComparedToReference_Mean", &CompareStats::cmpToRefMean, nullptr },
+  { "ComparedToReference_RMS", &CompareStats::cmpToRefRms, nullptr },
+  { "ComparedToReference_Max", &CompareStats::cmpToRefMax, nullptr },
+  { "Hausdorff", &CompareStats::hausdorff, nullptr },
+  { "ReferenceDiagonal", &CompareStats::diagonal, nullptr },
+  { "ReferenceFaces", &CompareStats::referenceFaces, nullptr },
+  { "ComparedFaces", &CompareStats::comparedFaces, nullptr },
+  { "CompressionRatio", &CompareStats::compression, nullptr },
+  { "FeatureSpacing", &CompareStats::featureSpacing, &CompareStats::features },
+  { "CreaseRecall", &CompareStats::creaseRecall, nullptr },
+  { "CreaseRecallWide", &CompareStats::creaseRecallWide, nullptr },
+  { "CreaseSamples", &CompareStats::creaseSamples, nullptr },
+  { "BoundaryRecall", &CompareStats::boundaryRecall, nullptr },
+  { "BoundarySamples", &CompareStats::boundarySamples, nullptr },
+  { "FeatureRecall", &CompareStats::featureRecall, nullptr },
+  { "FeatureVertices", &CompareStats::featureVertices, nullptr },
+  { "FeatureErrorMean", &CompareStats::featureErrorMean, nullptr },
+  { "FeatureErrorP95", &CompareStats::featureErrorP95, nullptr },
+  { "FeatureErrorMax", &CompareStats::featureErrorMax, nullptr },
+  { "CreaseVertexErrorMean", &CompareStats::creaseVertexErrorMean, nullptr },
+  { "CreaseVertexErrorP95", &CompareStats::creaseVertexErrorP95, nullptr },
+  { "CreaseVertexErrorMax", &CompareStats::creaseVertexErrorMax, nullptr },
+  { "CreaseVertices", &CompareStats::creaseVertices, nullptr },
+  { "NormalDeviationMean", &CompareStats::normalDeviationMean, nullptr },
+  { "NormalDeviationP95", &CompareStats::normalDeviationP95, nullptr },
+};
 } // namespace
 
 void addCompareOptions(Options& o)
@@ -64,46 +105,20 @@ CompareStats runCompare(vtkPolyData* reference, vtkPolyData* compared, const Opt
   StageMeter meter("compare");
   auto sampled = runStage(f, "compare", direction == 1 ? 1 : 0);
   vtkTable* table = vtkTable::SafeDownCast(f->GetOutputDataObject(2));
-  auto column = [table](const std::string& name, double& value) {
-    vtkAbstractArray* a = table ? table->GetColumnByName(name.c_str()) : nullptr;
-    if (a && a->GetNumberOfTuples() > 0)
-    {
-      value = a->GetVariantValue(0).ToDouble();
-      return true;
-    }
-    return false;
-  };
   CompareStats s;
-  s.refToCmp = column("ReferenceToCompared_Samples", s.refToCmpSamples);
-  column("ReferenceToCompared_Mean", s.refToCmpMean);
-  column("ReferenceToCompared_RMS", s.refToCmpRms);
-  column("ReferenceToCompared_Max", s.refToCmpMax);
-  s.cmpToRef = column("ComparedToReference_Samples", s.cmpToRefSamples);
-  column("ComparedToReference_Mean", s.cmpToRefMean);
-  column("ComparedToReference_RMS", s.cmpToRefRms);
-  column("ComparedToReference_Max", s.cmpToRefMax);
-  column("Hausdorff", s.hausdorff);
-  column("ReferenceDiagonal", s.diagonal);
-  column("ReferenceFaces", s.referenceFaces);
-  column("ComparedFaces", s.comparedFaces);
-  column("CompressionRatio", s.compression);
-  s.features = column("FeatureSpacing", s.featureSpacing);
-  column("CreaseRecall", s.creaseRecall);
-  column("CreaseRecallWide", s.creaseRecallWide);
-  column("CreaseSamples", s.creaseSamples);
-  column("BoundaryRecall", s.boundaryRecall);
-  column("BoundarySamples", s.boundarySamples);
-  column("FeatureRecall", s.featureRecall);
-  column("FeatureVertices", s.featureVertices);
-  column("FeatureErrorMean", s.featureErrorMean);
-  column("FeatureErrorP95", s.featureErrorP95);
-  column("FeatureErrorMax", s.featureErrorMax);
-  column("CreaseVertexErrorMean", s.creaseVertexErrorMean);
-  column("CreaseVertexErrorP95", s.creaseVertexErrorP95);
-  column("CreaseVertexErrorMax", s.creaseVertexErrorMax);
-  column("CreaseVertices", s.creaseVertices);
-  column("NormalDeviationMean", s.normalDeviationMean);
-  column("NormalDeviationP95", s.normalDeviationP95);
+  for (const Column& c : kColumns)
+  {
+    vtkAbstractArray* a = table ? table->GetColumnByName(c.name) : nullptr;
+    const bool found = a && a->GetNumberOfTuples() > 0;
+    if (found)
+    {
+      s.*c.value = a->GetVariantValue(0).ToDouble();
+    }
+    if (c.present)
+    {
+      s.*c.present = found;
+    }
+  }
   record = meter.stop("Hausdorff " + fmt(s.hausdorff));
   if (withDistances)
   {

@@ -12,6 +12,19 @@ namespace detail
 {
 namespace bvh
 {
+namespace
+{
+// The two children of r split at mid, one level deeper (their boxes are the caller's).
+void setChildRanges(const Range& r, std::uint32_t mid, Range& left, Range& right)
+{
+  left.Begin = r.Begin;
+  left.End = mid;
+  right.Begin = mid;
+  right.End = r.End;
+  left.Depth = right.Depth = r.Depth + 1;
+}
+} // namespace
+
 bool splitRange(std::vector<Ref>& refs, const Range& r, int leafSize, Range& left, Range& right)
 {
   const std::uint32_t count = r.End - r.Begin;
@@ -171,11 +184,7 @@ bool splitRange(std::vector<Ref>& refs, const Range& r, int leafSize, Range& lef
     left.Box = boxOf(data, r.Begin, mid, &left.Cent);
     right.Box = boxOf(data, mid, r.End, &right.Cent);
   }
-  left.Begin = r.Begin;
-  left.End = mid;
-  right.Begin = mid;
-  right.End = r.End;
-  left.Depth = right.Depth = r.Depth + 1;
+  setChildRanges(r, mid, left, right);
   return true;
 }
 
@@ -240,11 +249,7 @@ bool splitMorton(const std::vector<Ref>& refs, const std::vector<std::uint64_t>&
   {
     right.Box.grow(refs[i].Box);
   }
-  left.Begin = r.Begin;
-  left.End = mid;
-  right.Begin = mid;
-  right.End = r.End;
-  left.Depth = right.Depth = r.Depth + 1;
+  setChildRanges(r, mid, left, right);
   return true;
 }
 } // namespace bvh

@@ -16,34 +16,7 @@ using namespace urbanmesh_test;
 
 namespace
 {
-// Fibonacci points on the sphere of radius r, with outward normals; `upperOnly` keeps z > 0.
-vtkSmartPointer<vtkPolyData> SpherePoints(int n, double r, bool upperOnly)
-{
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
-  for (int i = 0; i < n; ++i)
-  {
-    const double z = 1.0 - 2.0 * (i + 0.5) / n;
-    if (upperOnly && z <= 0)
-    {
-      continue;
-    }
-    const double rho = std::sqrt(1 - z * z);
-    const double a = golden * i;
-    const double p[3] = { rho * std::cos(a), rho * std::sin(a), z };
-    pts->InsertNextPoint(r * p[0], r * p[1], r * p[2]);
-    normals->InsertNextTuple(p);
-  }
-  out->SetPoints(pts);
-  out->GetPointData()->SetNormals(normals);
-  return out;
-}
-
+// The scene as a point cloud: double points, float "Normals".
 vtkSmartPointer<vtkPolyData> SceneCloud(const umscene::Scene& scene)
 {
   auto out = vtkSmartPointer<vtkPolyData>::New();
@@ -60,6 +33,27 @@ vtkSmartPointer<vtkPolyData> SceneCloud(const umscene::Scene& scene)
   out->SetPoints(pts);
   out->GetPointData()->SetNormals(normals);
   return out;
+}
+
+// Fibonacci points on the sphere of radius r, with outward normals; `upperOnly` keeps z > 0.
+vtkSmartPointer<vtkPolyData> SpherePoints(int n, double r, bool upperOnly)
+{
+  umscene::Scene sphere;
+  const double golden = 3.14159265358979323846 * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i)
+  {
+    const double z = 1.0 - 2.0 * (i + 0.5) / n;
+    if (upperOnly && z <= 0)
+    {
+      continue;
+    }
+    const double rho = std::sqrt(1 - z * z);
+    const double a = golden * i;
+    const umscene::P3 p = { rho * std::cos(a), rho * std::sin(a), z };
+    sphere.points.push_back({ r * p[0], r * p[1], r * p[2] });
+    sphere.normals.push_back(p);
+  }
+  return SceneCloud(sphere);
 }
 
 // mean |radius - r| of the vertices, and how many are more than 5% off
