@@ -28,3 +28,10 @@ if(TARGET um_hausdorff)
   target_compile_definitions(um_decimate_chain_bench PRIVATE
     URBANMESH_SHARED_DEFAULT="${URBANMESH_SHARED_DIR}")
 endif()
+# umtest::readPly (Testing/umDecimateTestUtil.h) is the shared bench/test PLY reader.
+foreach(target um_decimate_tests um_decimate_lines_tests um_decimate_lt_tests um_decimate_chain_tests
+    um_decimate_bench um_decimate_chain_bench)
+  if(TARGET ${target})
+    target_link_libraries(${target} PRIVATE um_test_ply)
+  endif()
+endforeach()
