@@ -9,7 +9,11 @@ flavour="${1:-${URBANMESH_FLAVOR:-paraview}}"
 flavour="$(echo "$flavour" | tr '[:upper:]' '[:lower:]')"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-common=(build-essential cmake libeigen3-dev libnanoflann-dev libgtest-dev xvfb xauth)
+common=(build-essential cmake libeigen3-dev libnanoflann-dev libgtest-dev xvfb xauth
+        nlohmann-json3-dev libdraco-dev libproj-dev)
+# The browser check of the web output (ctest label "browser") needs chromium; node/npm (Node 18+)
+# are used by the interop tests when present (they install their npm packages themselves).
+common+=(chromium)
 case "$flavour" in
   paraview)
     want=("${common[@]}" paraview paraview-dev python3-paraview qtbase5-dev qttools5-dev
