@@ -7,7 +7,10 @@ add_library(urbanmesh_cli STATIC
   umCliCommands.h
   umCliDiagnostics.cxx
   umCliDiagnostics.h
+  umCliExport.cxx
+  umCliExport.h
   umCliFormats.cxx
+  umCliGlb.cxx
   umCliFormats.h
   umCliIO.cxx
   umCliIO.h
@@ -38,6 +41,11 @@ target_link_libraries(urbanmesh_cli PUBLIC
   UrbanMesh::Filters
   um_synthetic
   um_las
+  um_web
+  um_decimate
+  um_hausdorff
+  nlohmann_json::nlohmann_json
+  VTK::FiltersCore
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel

@@ -13,6 +13,7 @@ int commandDecimate(int argc, char** argv, int first);
 int commandCompare(int argc, char** argv, int first);
 int commandConvert(int argc, char** argv, int first);
 int commandInfo(int argc, char** argv, int first);
+int commandExport(int argc, char** argv, int first); // umCliExport.cxx
 
 /// Applies --threads/--quiet and handles --help (prints it, returns true: exit 0).
 class Options;

@@ -26,6 +26,8 @@ const std::vector<Format>& formats()
       readLas, writeLas, false, false },
     { ".laz", "compressed LAS: recognised, not decoded yet (the error says how to convert)",
       readLas, nullptr, false, false },
+    { ".glb", "glTF 2.0 binary, Draco-compressed when built with it; coordinates kept (export)",
+      nullptr, writeGlbFile, true, false },
   };
   return table;
 }

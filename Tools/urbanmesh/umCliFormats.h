@@ -79,6 +79,9 @@ void writeLegacyVtk(
 // writer; .laz gets the reader's "not supported yet, convert with ..." message.
 vtkSmartPointer<vtkPolyData> readLas(const std::string& path);
 void writeLas(vtkPolyData* data, const std::string& file, const std::string& shownPath, bool ascii);
+// umCliGlb.cxx: glTF binary through vtkUrbanMeshGLTFWriter (Draco when built in).
+void writeGlbFile(
+  vtkPolyData* data, const std::string& file, const std::string& shownPath, bool ascii);
 class Options;
 /// --classes of convert and pipeline: the classes readLas() keeps from now on (none given: all).
 /// Throws UsageError for a bad list or an input that is not .las/.laz.

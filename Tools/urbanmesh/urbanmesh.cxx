@@ -39,6 +39,7 @@ const Command commands[] = {
   { "compare", "Hausdorff / mean / RMS distances between two surfaces", umCli::commandCompare },
   { "convert", "read any supported format, write another", umCli::commandConvert },
   { "info", "points, faces, bounds and arrays of inputs", umCli::commandInfo },
+  { "export", "levels of detail as .glb (Draco) and a 3D Tiles tileset.json", umCli::commandExport },
 };
 
 void printHelp()

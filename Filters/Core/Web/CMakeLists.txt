@@ -9,6 +9,12 @@ if(NOT nlohmann_json_FOUND)
 endif()
 find_package(draco CONFIG QUIET)
 find_package(PROJ CONFIG QUIET)
+# um_web is static: its users (the VTK module, the CLI) link these too, from other directories.
+foreach(t nlohmann_json::nlohmann_json draco::draco PROJ::proj)
+  if(TARGET ${t})
+    set_target_properties(${t} PROPERTIES IMPORTED_GLOBAL TRUE)
+  endif()
+endforeach()
 
 add_library(um_web STATIC
   umGlb.cxx umGlbDraco.cxx umGlbInternal.h umTileset.cxx umTilesetProj.cxx)

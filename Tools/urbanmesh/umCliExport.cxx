@@ -1,0 +1,382 @@
+// The export command: levels by makeLevels(), their Hausdorff errors against the input, one
+// .glb per level (origin dropped, kept in the tileset's root transform) and tileset.json.
+#include "umCliExport.h"
+
+#include "umCliCommands.h"
+#include "umCliDiagnostics.h"
+#include "umCliFormats.h"
+#include "umCliIO.h"
+#include "umCliOptions.h"
+#include "umCliProgress.h"
+
+#include "umGlb.h"
+#include "umGlbReader.h"
+#include "umHausdorff.h"
+#include "umKdTree.h"
+#include "umTileset.h"
+#include "umTriangleBVH.h"
+
+#include "vtkCellArray.h"
+#include "vtkFloatArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <sys/stat.h>
+
+namespace umCli
+{
+std::vector<um::TriangleMesh> makeLevels(
+  const um::TriangleMesh& input, const std::vector<double>& keep, const um::DecimateOptions& options)
+{
+  std::vector<um::TriangleMesh> levels;
+  for (double k : keep)
+  {
+    if (k >= 1.0)
+    {
+      levels.push_back(input);
+      continue;
+    }
+    um::DecimateOptions o = options;
+    o.targetReduction = 1.0 - k;
+    levels.push_back(um::decimate(input, o).mesh);
+  }
+  return levels;
+}
+
+um::DecimateOptions defaultExportDecimateOptions(int threads)
+{
+  um::DecimateOptions o; // the core's defaults are vtkFeaturePreservingDecimate's
+  // No featureMask: plain QEM, as the filter with FeaturePenalty NONE (a plain mesh has no marks).
+  o.threads = threads;
+  return o;
+}
+
+namespace
+{
+um::TriangleMesh toMesh(vtkPolyData* data)
+{
+  vtkSmartPointer<vtkPolyData> tris = data;
+  if (data->GetNumberOfStrips() > 0 || data->GetPolys()->GetMaxCellSize() > 3)
+  {
+    vtkNew<vtkTriangleFilter> t;
+    t->SetInputData(data);
+    t->PassVertsOff();
+    t->PassLinesOff();
+    t->Update();
+    tris = t->GetOutput();
+  }
+  um::TriangleMesh m;
+  m.points.resize(tris->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < tris->GetNumberOfPoints(); ++i)
+  {
+    tris->GetPoint(i, m.points[i].data());
+  }
+  vtkCellArray* polys = tris->GetPolys();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    if (npts == 3)
+    {
+      m.triangles.push_back({ static_cast<std::int32_t>(ids[0]), static_cast<std::int32_t>(ids[1]),
+        static_cast<std::int32_t>(ids[2]) });
+    }
+  }
+  return m;
+}
+
+vtkSmartPointer<vtkPolyData> toPolyData(const um::TriangleMesh& m, int pointType)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataType(pointType);
+  points->SetNumberOfPoints(static_cast<vtkIdType>(m.points.size()));
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+  {
+    points->SetPoint(static_cast<vtkIdType>(i), m.points[i].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const um::Tri& t : m.triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(points);
+  pd->SetPolys(polys);
+  return pd;
+}
+
+double maxNearest(const std::vector<um::Vec3>& from, const um::KdTree& to)
+{
+  std::vector<std::uint32_t> idx;
+  std::vector<double> d2;
+  double worst = 0;
+  for (const um::Vec3& p : from)
+  {
+    to.knn(p, 1, idx, d2);
+    worst = std::max(worst, d2.empty() ? INFINITY : std::sqrt(d2[0]));
+  }
+  return worst;
+}
+
+long long fileSize(const std::string& path)
+{
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 ? static_cast<long long>(st.st_size) : -1;
+}
+} // namespace
+
+int commandExport(int argc, char** argv, int first)
+{
+  Options o("export", "urbanmesh export IN OUTDIR [--lod F,F,...] [--draco] [--epsg N] [options]",
+    "Levels of detail of a mesh for the web: one glTF binary (.glb) per level and a 3D Tiles 1.1\n"
+    "tileset.json in which each coarser level is the parent of the finer one (REPLACE), each with\n"
+    "its geometric error: the Hausdorff distance (vertices both ways) of the level to the input.\n"
+    "Positions are float32 about the input's bounding-box centre, which the root transform holds\n"
+    "(--epsg: on the globe, through PROJ). Files: OUTDIR/lod0.glb (coarsest) ... and tileset.json.");
+  o.add("lod", "F,F,...", "0.1,0.03,0.01", "fractions of the faces to keep, one level each (1: the input)");
+  o.flag("draco", "Draco-compress the glb files (KHR_draco_mesh_compression)");
+  o.add("tolerance", "M", "0.0005", "largest position error Draco may make, in the mesh's units");
+  o.add("draco-speed", "S", "3", "Draco encoder speed 0 (smallest files) ... 10 (fastest)");
+  o.add("shift", "X,Y,Z", "0,0,0", "added to the input's coordinates first (put a recentred scan back at its grid position)");
+  o.add("epsg", "N", "0", "projected CRS of the input (28992 RD New, 326xx UTM): put the tileset on the globe");
+  o.flag("ply", "also write each level as binary PLY (lodK.ply), e.g. to compare sizes");
+  o.flag("verify", "read every glb back (own reader, Draco's decoder) and print its largest position error");
+  o.addCommon(false);
+  if (handleCommon(o, argc, argv, first))
+  {
+    return 0;
+  }
+  if (o.positional().size() != 2)
+  {
+    throw UsageError("urbanmesh export needs an input mesh and an output folder (got " +
+      std::to_string(o.positional().size()) + " arguments; see urbanmesh export --help)");
+  }
+  std::vector<double> keep = o.numbers("lod", 1e-6, 1.0);
+  if (keep.empty())
+  {
+    throw UsageError("--lod needs at least one fraction");
+  }
+  // Finest first, so the tree is built from the leaf up; duplicates would make empty levels.
+  std::sort(keep.begin(), keep.end(), std::greater<double>());
+  if (std::adjacent_find(keep.begin(), keep.end()) != keep.end())
+  {
+    throw UsageError("--lod lists a fraction twice");
+  }
+  const bool draco = o.isSet("draco");
+  if (draco && !um::glbHasDraco())
+  {
+    throw RunError("--draco: this urbanmesh was built without Draco (install libdraco-dev and rebuild)");
+  }
+  const double tolerance = o.number("tolerance", 1e-9, 1e6);
+  const int dracoSpeed = o.integer("draco-speed", 0, 10);
+  const std::vector<double> shiftList = o.numbers("shift", -1e9, 1e9);
+  if (shiftList.size() != 3)
+  {
+    throw UsageError("--shift needs three numbers X,Y,Z");
+  }
+  const um::Vec3 shift(shiftList[0], shiftList[1], shiftList[2]);
+  const int epsg = o.integer("epsg", 0, 999999);
+  if (epsg && !um::tilesetHasProj())
+  {
+    throw RunError("--epsg: this urbanmesh was built without PROJ (install libproj-dev and rebuild)");
+  }
+  const int threads = o.integer("threads", 0, 1024);
+  const std::string in = o.positional()[0];
+  std::string dir = o.positional()[1];
+  while (dir.size() > 1 && dir.back() == '/')
+  {
+    dir.pop_back();
+  }
+  struct stat st;
+  if (stat(dir.c_str(), &st) == 0)
+  {
+    if (!S_ISDIR(st.st_mode))
+    {
+      throw RunError("output folder " + inQuotes(dir) + " exists and is not a folder");
+    }
+  }
+  else if (mkdir(dir.c_str(), 0777) != 0)
+  {
+    throw RunError("cannot create the output folder " + inQuotes(dir) + " (does its parent exist?)");
+  }
+
+  StageRecord records[4];
+  StageMeter readMeter("read");
+  vtkSmartPointer<vtkPolyData> data = readPolyData(in);
+  const int pointType = data->GetPoints()->GetDataType();
+  const um::TriangleMesh input = toMesh(data);
+  data = nullptr;
+  if (input.triangles.empty())
+  {
+    throw RunError(inQuotes(in) + " has no faces: export needs a surface mesh");
+  }
+  records[0] = readMeter.stop(thousands(static_cast<long long>(input.triangles.size())) + " faces");
+
+  StageMeter decimateMeter("decimate");
+  std::vector<um::TriangleMesh> levels;
+  try
+  {
+    levels = makeLevels(input, keep, defaultExportDecimateOptions(threads));
+  }
+  catch (const um::Error& e)
+  {
+    throw RunError(std::string("decimation failed: ") + e.what());
+  }
+  records[1] = decimateMeter.stop(std::to_string(levels.size()) + " levels");
+
+  // Geometric errors: the symmetric vertex-sampled Hausdorff distance of each level to the input.
+  StageMeter errorMeter("errors");
+  std::vector<double> errors(levels.size(), 0.0);
+  {
+    const um::TriangleBVH inputBVH(input, 4, threads);
+    um::DistanceOptions d;
+    d.threads = threads;
+    for (std::size_t i = 0; i < levels.size(); ++i)
+    {
+      const double toInput = um::oneSidedDistance(levels[i], inputBVH, d).stats.max;
+      const double fromInput = um::oneSidedDistance(input, levels[i], d).stats.max;
+      errors[i] = std::max(toInput, fromInput);
+    }
+  }
+  records[2] = errorMeter.stop();
+
+  // Write: the scene's origin (input bbox centre) leaves the glbs and goes into the transform.
+  StageMeter writeMeter("write");
+  // Decimated and measured unshifted (the same meshes either way); the files get the shift.
+  um::Vec3 lo = input.points[0], hi = lo;
+  for (const um::Vec3& p : input.points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const um::Vec3 origin = 0.5 * (lo + hi) + shift;
+  std::vector<um::TriangleMesh> unshifted;
+  if (o.isSet("ply"))
+  {
+    unshifted = levels;
+  }
+  for (um::TriangleMesh& level : levels)
+  {
+    for (um::Vec3& p : level.points)
+    {
+      p += shift;
+    }
+  }
+  um::GlbOptions g;
+  g.draco = draco;
+  g.positionTolerance = tolerance;
+  g.dracoSpeed = dracoSpeed;
+  g.originMode = um::GlbOrigin::Dropped;
+  g.origin = origin;
+  g.generator = "UrbanMesh urbanmesh export";
+  const std::size_t n = levels.size();
+  std::vector<std::string> names(n);
+  std::vector<long long> glbBytes(n), plyBytes(n, -1);
+  std::vector<double> decodedError(n, -1);
+  um::Tile root;
+  try
+  {
+    // Level k of the files is keep[n-1-k]: lod0 the coarsest.
+    um::Tile* parent = nullptr;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const std::size_t i = n - 1 - k;
+      names[i] = "lod" + std::to_string(k);
+      um::GlbMesh mesh;
+      mesh.mesh = levels[i];
+      const um::GlbResult r = um::writeGlb(mesh, g, dir + "/" + names[i] + ".glb");
+      glbBytes[i] = static_cast<long long>(r.bytes);
+      um::Tile tile;
+      tile.box = um::boxAround(levels[i].points, origin);
+      // A parent's error may not be below its child's (3D Tiles); measured errors almost always
+      // grow with coarseness, the max() only guards the rare exception.
+      tile.geometricError = errors[i];
+      for (std::size_t j = 0; j < i; ++j)
+      {
+        tile.geometricError = std::max(tile.geometricError, errors[j]);
+      }
+      tile.contentUri = names[i] + ".glb";
+      if (!parent)
+      {
+        root = tile;
+        parent = &root;
+      }
+      else
+      {
+        parent->children.push_back(tile);
+        parent = &parent->children.back();
+      }
+      if (o.isSet("ply"))
+      {
+        const std::string ply = dir + "/" + names[i] + ".ply";
+        writePolyData(toPolyData(unshifted[i], pointType), ply, false);
+        plyBytes[i] = fileSize(ply);
+      }
+      if (o.isSet("verify"))
+      {
+        const um::glbread::ReadGlb back = um::glbread::readGlbFile(dir + "/" + names[i] + ".glb");
+        std::vector<um::Vec3> world = back.points;
+        for (um::Vec3& p : world)
+        {
+          p += origin;
+        }
+        const um::KdTree levelTree(levels[i].points), backTree(world);
+        decodedError[i] = std::max(maxNearest(world, levelTree), maxNearest(levels[i].points, backTree));
+        if (back.indices.size() != 3 * levels[i].triangles.size())
+        {
+          throw RunError(names[i] + ".glb reads back with " + std::to_string(back.indices.size() / 3) +
+            " triangles instead of " + std::to_string(levels[i].triangles.size()));
+        }
+      }
+    }
+    um::TilesetOptions t;
+    t.rootTransform = epsg ? um::localFrameToEcef(epsg, origin) : um::translationTransform(origin);
+    t.generator = g.generator;
+    um::writeTileset(root, t, dir + "/tileset.json");
+  }
+  catch (const um::Error& e)
+  {
+    throw RunError(e.what());
+  }
+  records[3] = writeMeter.stop(dir + "/tileset.json");
+
+  std::printf("%-6s %8s %10s %12s %12s", "level", "keep", "faces", "error [m]", "glb [bytes]");
+  if (o.isSet("ply"))
+  {
+    std::printf(" %12s %7s", "ply [bytes]", "ply/glb");
+  }
+  if (o.isSet("verify"))
+  {
+    std::printf(" %14s", "decoded [m]");
+  }
+  std::printf("\n");
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const std::size_t i = n - 1 - k;
+    std::printf("%-6s %8.4g %10s %12.4g %12lld", names[i].c_str(), keep[i],
+      thousands(static_cast<long long>(levels[i].triangles.size())).c_str(), errors[i], glbBytes[i]);
+    if (o.isSet("ply"))
+    {
+      std::printf(" %12lld %7.2f", plyBytes[i], static_cast<double>(plyBytes[i]) / glbBytes[i]);
+    }
+    if (o.isSet("verify"))
+    {
+      std::printf(" %14.3e", decodedError[i]);
+    }
+    std::printf("\n");
+  }
+  printStageTable(records, 4);
+  std::cout << "origin: " << origin.x() << " " << origin.y() << " " << origin.z()
+            << (epsg ? " (EPSG:" + std::to_string(epsg) + ", on the globe)" : std::string(" (no CRS)"))
+            << "\nwrote " << dir << "/tileset.json and " << n << " glb files" << (draco ? " (Draco)" : "")
+            << "\n";
+  return 0;
+}
+} // namespace umCli
