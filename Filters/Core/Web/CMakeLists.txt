@@ -49,12 +49,22 @@ add_executable(um_web_files Testing/umWebFiles.cxx)
 target_link_libraries(um_web_files PRIVATE um_web um_synthetic nlohmann_json::nlohmann_json)
 
 # Independent checks (npm packages installed by the test into the build folder): gltf-validator
-# on every glb, draco3dgltf decoding the Draco ones to our positions, the tileset's structure.
-# Skips (77) offline.
+# on every glb, draco3dgltf decoding the Draco ones to our positions, the tileset's structure;
+# and the browser check (label "browser": three.js in headless Chromium, skipped without it).
+# Both skip (77) offline. The scripts are reused by the CLI's export tests.
+set(UM_WEB_TESTING_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Testing" CACHE INTERNAL "")
+set(UM_WEB_NPM_PREFIX "${CMAKE_BINARY_DIR}/npm-web" CACHE INTERNAL "")
 if(URBANMESH_CORE_TESTS)
   add_test(NAME um_web_node
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Testing/run_web_checks.sh
-      ${CMAKE_BINARY_DIR}/npm-web ${CMAKE_CURRENT_BINARY_DIR}/web_files $<TARGET_FILE:um_web_files>)
+      ${UM_WEB_NPM_PREFIX} ${CMAKE_CURRENT_BINARY_DIR}/web_files $<TARGET_FILE:um_web_files>)
   set_tests_properties(um_web_node PROPERTIES
-    LABELS "core;interop" SKIP_RETURN_CODE 77 TIMEOUT 600 FIXTURES_SETUP um_web_files)
+    LABELS "core;interop" SKIP_RETURN_CODE 77 TIMEOUT 600)
+  add_test(NAME um_web_browser
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/Testing/run_browser_check.sh
+      ${UM_WEB_NPM_PREFIX} ${CMAKE_CURRENT_BINARY_DIR}/web_files_browser
+      ${CMAKE_CURRENT_BINARY_DIR}/web_browser.png $<TARGET_FILE:um_web_files>)
+  set_tests_properties(um_web_browser PROPERTIES
+    LABELS "core;browser" SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK npm_web)
+  set_tests_properties(um_web_node PROPERTIES RESOURCE_LOCK npm_web)
 endif()

@@ -1,0 +1,62 @@
+// Loads every glb of /__list with three.js, frames them in a row, renders once and POSTs the
+// result (loaded files, errors, the canvas as PNG) to /__report.
+import * as THREE from 'three';
+import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
+
+const report = async (body) => {
+  await fetch('/__report', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) });
+};
+
+try {
+  const files = await (await fetch('/__list')).json();
+  const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+  renderer.setSize(800, 600);
+  document.body.appendChild(renderer.domElement);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xdfe7f0);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x303030, 0.9));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+  sun.position.set(1, 2, 1.5);
+  scene.add(sun);
+  const draco = new DRACOLoader();
+  draco.setDecoderPath('/three/examples/jsm/libs/draco/');
+  const loader = new GLTFLoader();
+  loader.setDRACOLoader(draco);
+  const loaded = [];
+  let x = 0;
+  for (const name of files) {
+    try {
+      const gltf = await loader.loadAsync('/files/' + name);
+      const object = gltf.scene;
+      // Each file at its own real-world offset: centre it, then place it in the row.
+      const box = new THREE.Box3().setFromObject(object);
+      const size = box.getSize(new THREE.Vector3());
+      const centre = box.getCenter(new THREE.Vector3());
+      const s = 1 / Math.max(size.x, size.y, size.z, 1e-9);
+      const holder = new THREE.Group();
+      object.position.sub(centre);
+      holder.add(object);
+      holder.scale.setScalar(s);
+      holder.position.set(x, 0, 0);
+      x += 1.2;
+      scene.add(holder);
+      let triangles = 0;
+      object.traverse((o) => { if (o.isMesh) triangles += o.geometry.index ? o.geometry.index.count / 3 : o.geometry.attributes.position.count / 3; });
+      loaded.push({ name, triangles, size: [size.x, size.y, size.z] });
+    } catch (e) {
+      window.umErrors.push(`${name}: ${e && e.message ? e.message : e}`);
+    }
+  }
+  const camera = new THREE.PerspectiveCamera(35, 800 / 600, 0.01, 1000);
+  const mid = Math.max(0, x - 1.2) / 2;
+  const distance = Math.max(2.2, x * 0.9);
+  camera.position.set(mid, 0.7 * distance, 0.9 * distance);
+  camera.lookAt(mid, 0, 0);
+  renderer.render(scene, camera);
+  await report({ files, loaded, errors: window.umErrors, png: renderer.domElement.toDataURL('image/png'),
+    renderer: renderer.getContext().getParameter(renderer.getContext().VERSION) });
+} catch (e) {
+  window.umErrors.push('viewer: ' + (e && e.stack ? e.stack : e));
+  await report({ files: [], loaded: [], errors: window.umErrors, png: null });
+}
