@@ -257,6 +257,41 @@ if(TARGET um_las_interop_files AND EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/a
     MATCH "--classes selects LiDAR classes of a .las input")
 endif()
 
+# Web export (issue 18): levels of the pipeline's reconstructed building as Draco glbs and a
+# tileset on the globe; then the node checks (gltf-validator, draco3dgltf, tileset schema) and
+# the browser check (label "browser", skipped without chromium) on its folder.
+umcli_test(NAME export.draco REQUIRES cli_default SETUP cli_export
+  ARGS export urbanmesh-output/building_reconstructed.ply export_out --lod 0.3,0.1 --draco
+       --epsg 28992 --shift 85000,446000,0 --verify --ply --threads 2
+  FILES export_out/tileset.json export_out/lod0.glb export_out/lod1.glb export_out/lod1.ply
+  MATCH "lod0 +0.1 " "lod1 +0.3 " "decoded \\[m\\]" "EPSG:28992, on the globe")
+umcli_test(NAME export.plain REQUIRES cli_default
+  ARGS export urbanmesh-output/building_reconstructed.ply export_plain --lod 1,0.2
+  FILES export_plain/tileset.json export_plain/lod0.glb export_plain/lod1.glb MATCH "no CRS")
+umcli_test(NAME convert.glb REQUIRES cli_default
+  ARGS convert urbanmesh-output/building_reconstructed.ply -o converted.glb FILES converted.glb)
+umcli_test(NAME error.export.args EXPECT error ARGS export only_one.ply
+  MATCH "needs an input mesh and an output folder")
+umcli_test(NAME error.export.lod REQUIRES cli_default EXPECT error
+  ARGS export urbanmesh-output/building_reconstructed.ply export_dup --lod 0.1,0.1 MATCH "twice")
+umcli_test(NAME error.export.cloud REQUIRES cli_default EXPECT error
+  ARGS export urbanmesh-output/building_scan.ply export_cloud ABSENT export_cloud/tileset.json
+  MATCH "no faces")
+umcli_test(NAME error.export.epsg REQUIRES cli_default EXPECT error
+  ARGS export urbanmesh-output/building_reconstructed.ply export_badcrs --epsg 999999
+  ABSENT export_badcrs/tileset.json export_badcrs/lod0.glb MATCH "EPSG:999999")
+if(UM_WEB_TESTING_DIR)
+  add_test(NAME cli.export.node
+    COMMAND bash ${UM_WEB_TESTING_DIR}/run_web_checks.sh ${UM_WEB_NPM_PREFIX} ${_cli_dir}/export_out)
+  set_tests_properties(cli.export.node PROPERTIES LABELS "cli;interop" SKIP_RETURN_CODE 77
+    TIMEOUT 600 FIXTURES_REQUIRED cli_export RESOURCE_LOCK npm_web)
+  add_test(NAME cli.export.browser
+    COMMAND bash ${UM_WEB_TESTING_DIR}/run_browser_check.sh ${UM_WEB_NPM_PREFIX}
+      ${_cli_dir}/export_out ${_cli_dir}/export_browser.png)
+  set_tests_properties(cli.export.browser PROPERTIES LABELS "cli;browser" SKIP_RETURN_CODE 77
+    TIMEOUT 600 FIXTURES_REQUIRED cli_export RESOURCE_LOCK npm_web)
+endif()
+
 # The format table against the readers, writers, help and errors (GoogleTest, label "cli").
 if(URBANMESH_CORE_TESTS)
   find_package(GTest REQUIRED)

@@ -187,6 +187,17 @@ int commandExport(int argc, char** argv, int first)
   {
     throw RunError("--epsg: this urbanmesh was built without PROJ (install libproj-dev and rebuild)");
   }
+  if (epsg)
+  {
+    try
+    {
+      um::checkEpsg(epsg);
+    }
+    catch (const um::Error& e)
+    {
+      throw RunError(std::string("--epsg: ") + e.what());
+    }
+  }
   const int threads = o.integer("threads", 0, 1024);
   const std::string in = o.positional()[0];
   std::string dir = o.positional()[1];
@@ -281,6 +292,17 @@ int commandExport(int argc, char** argv, int first)
   std::vector<long long> glbBytes(n), plyBytes(n, -1);
   std::vector<double> decodedError(n, -1);
   um::Tile root;
+  um::TilesetOptions t;
+  t.generator = g.generator;
+  try
+  {
+    // Before any file is written: a CRS PROJ does not know leaves nothing behind.
+    t.rootTransform = epsg ? um::localFrameToEcef(epsg, origin) : um::translationTransform(origin);
+  }
+  catch (const um::Error& e)
+  {
+    throw RunError(std::string("--epsg: ") + e.what());
+  }
   try
   {
     // Level k of the files is keep[n-1-k]: lod0 the coarsest.
@@ -336,9 +358,6 @@ int commandExport(int argc, char** argv, int first)
         }
       }
     }
-    um::TilesetOptions t;
-    t.rootTransform = epsg ? um::localFrameToEcef(epsg, origin) : um::translationTransform(origin);
-    t.generator = g.generator;
     um::writeTileset(root, t, dir + "/tileset.json");
   }
   catch (const um::Error& e)

@@ -83,6 +83,9 @@ bool tilesetHasProj();
 ///      grows with the square of the distance from the origin (cm at 1 km for RD).
 Transform4 localFrameToEcef(int epsg, const Vec3& origin);
 
+/// Throws um::Error unless PROJ can transform `epsg` to ECEF (check it before long work).
+void checkEpsg(int epsg);
+
 /// PROJ's transform of one point from `epsg` to ECEF (used by localFrameToEcef and the tests).
 Vec3 projectedToEcef(int epsg, const Vec3& p);
 } // namespace um

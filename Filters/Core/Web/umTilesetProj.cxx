@@ -29,6 +29,8 @@ public:
   explicit ToEcef(int epsg)
     : Context(proj_context_create())
   {
+    // Errors come back as um::Error; PROJ's own log would add lines to stderr.
+    proj_log_level(Context, PJ_LOG_NONE);
     const std::string from = "EPSG:" + std::to_string(epsg);
     PJ* raw = proj_create_crs_to_crs(Context, from.c_str(), "EPSG:4978", nullptr);
     if (raw)
@@ -39,9 +41,9 @@ public:
     }
     if (!Transformation)
     {
-      const std::string why = proj_context_errno_string(Context, proj_context_errno(Context));
       proj_context_destroy(Context);
-      throw Error("EPSG:" + std::to_string(epsg) + " cannot be transformed to ECEF by PROJ (" + why + ")");
+      throw Error("EPSG:" + std::to_string(epsg) +
+        " is not a CRS PROJ knows or can transform to ECEF (EPSG:4978)");
     }
   }
   ~ToEcef()
@@ -76,6 +78,11 @@ Vec3 projectedToEcef(int epsg, const Vec3& p)
   return ToEcef(epsg)(p);
 }
 
+void checkEpsg(int epsg)
+{
+  const ToEcef f(epsg);
+}
+
 Transform4 localFrameToEcef(int epsg, const Vec3& origin)
 {
   const ToEcef f(epsg);
@@ -99,6 +106,11 @@ Transform4 localFrameToEcef(int epsg, const Vec3& origin)
   return m;
 }
 #else
+void checkEpsg(int)
+{
+  throw Error("this UrbanMesh was built without PROJ (install libproj-dev and reconfigure)");
+}
+
 Vec3 projectedToEcef(int, const Vec3&)
 {
   throw Error("this UrbanMesh was built without PROJ (install libproj-dev and reconfigure)");
