@@ -19,6 +19,15 @@ if(BUILD_TESTING)
       set_tests_properties(UrbanMeshExample-pvpython PROPERTIES
         ENVIRONMENT "PV_PLUGIN_PATH=${URBANMESH_PLUGIN_DIR}/UrbanMesh")
       list(APPEND example_tests UrbanMeshExample-pvpython)
+      set(_mesh "${URBANMESH_SHARED_DIR}/data/meshes/ahn3_02533_poisson_d10.ply")
+      if(TARGET um_web AND EXISTS "${_mesh}")
+        add_test(NAME UrbanMeshExample-pvpython-glb
+          COMMAND "${URBANMESH_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/pvpython_gltf_export.py"
+            "${_mesh}" "${out}/example_pvpython.glb")
+        set_tests_properties(UrbanMeshExample-pvpython-glb PROPERTIES
+          ENVIRONMENT "PV_PLUGIN_PATH=${URBANMESH_PLUGIN_DIR}/UrbanMesh")
+        list(APPEND example_tests UrbanMeshExample-pvpython-glb)
+      endif()
     endif()
   elseif(URBANMESH_HAVE_PYTHON)
     add_test(NAME UrbanMeshExample-vtkmodules

@@ -434,4 +434,46 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="writers">
+    <WriterProxy name="UrbanMeshGLTFWriter" class="vtkUrbanMeshGLTFWriter" label="glTF binary (UrbanMesh)">
+      <Documentation
+        short_help="Writes a surface as glTF 2.0 binary (.glb), Draco-compressed by default."
+        long_help="Writes the triangles of a surface as .glb with float32 positions about the bounding-box centre (kept in the node, so UTM/RD coordinates keep millimetres), optionally normals, vertex colours and Draco or KHR_mesh_quantization.">
+        glTF is y-up: the surface's z becomes glTF's y. A field-data Offset (from the LAS reader's
+        recentring) is added back, so the file is at the real coordinates.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The surface to write (polygons are triangulated; vertices and lines are ignored).</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" panel_visibility="never">
+        <Documentation>The .glb file.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Draco" command="SetDraco" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Draco mesh compression (KHR_draco_mesh_compression); an error when this build has no Draco.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PositionTolerance" label="Position Tolerance" command="SetPositionTolerance" number_of_elements="1" default_values="0.0005">
+        <DoubleRangeDomain name="range" min="1e-9"/>
+        <Documentation>Largest position error Draco may make (distance, in the units of the points).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Quantize" command="SetQuantize" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Without Draco: KHR_mesh_quantization (uint16 positions with a step of the largest extent / 65535, int8 normals).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="WriteNormals" label="Write Normals" command="SetWriteNormals" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Write the point normals when the surface has them.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="ColorArrayName" label="Color Array" command="SetColorArrayName" number_of_elements="1" default_values="">
+        <Documentation>Point array written as vertex colours: 3/4-component unsigned char as RGB, any other array (component 0) through a blue-white-red map over Color Range. Empty: no colours.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="ColorRange" label="Color Range" command="SetColorRange" number_of_elements="2" default_values="0 0">
+        <Documentation>Range of a scalar colour array; min &gt;= max: the array's range.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <WriterFactory extensions="glb" file_description="glTF binary (UrbanMesh)"/>
+      </Hints>
+    </WriterProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

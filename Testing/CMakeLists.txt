@@ -13,6 +13,22 @@ if(Python3_EXECUTABLE)
   set_tests_properties(UrbanMesh-DeterministicPipeline PROPERTIES
     LABELS "UrbanMesh;determinism" TIMEOUT 300)
 endif()
+# The glb writer through the Python wrapping: /usr/bin/python3 with stock VTK, pvpython with
+# ParaView's VTK.
+if(URBANMESH_HAVE_PYTHON AND TARGET um_web)
+  if(URBANMESH_HAVE_PARAVIEW)
+    find_program(URBANMESH_PVPYTHON pvpython)
+    set(_gltf_python "${URBANMESH_PVPYTHON}")
+  else()
+    set(_gltf_python "${Python3_EXECUTABLE}")
+  endif()
+  if(_gltf_python)
+    add_test(NAME UrbanMesh-GLTFWriter-Python
+      COMMAND "${_gltf_python}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestGLTFWriter.py")
+    set_tests_properties(UrbanMesh-GLTFWriter-Python PROPERTIES LABELS "UrbanMesh;web" ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/${URBANMESH_PYTHON_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+  endif()
+endif()
 if(NOT URBANMESH_HAVE_PARAVIEW)
   add_subdirectory(PCL)
   return()
@@ -50,6 +66,14 @@ if(URBANMESH_PVPYTHON AND URBANMESH_HAVE_PYTHON)
     COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginDefaults.py"
       --plugin "${plugin}" --docs "${PROJECT_SOURCE_DIR}/Documentation")
   set_tests_properties(UrbanMeshPlugin-pvpython-Defaults PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${URBANMESH_PYTHON_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+endif()
+if(URBANMESH_PVPYTHON AND URBANMESH_HAVE_PYTHON AND TARGET um_web)
+  # The glb writer proxy: defaults against the class, SaveData by extension (File > Save Data).
+  add_test(NAME UrbanMeshPlugin-pvpython-GLTFWriter
+    COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestGLTFWriterPlugin.py"
+      --plugin "${plugin}" --out "${out}/plugin_writer.glb")
+  set_tests_properties(UrbanMeshPlugin-pvpython-GLTFWriter PROPERTIES LABELS "UrbanMesh;web" ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/${URBANMESH_PYTHON_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 endif()
 if(URBANMESH_PARAVIEW AND URBANMESH_PVPYTHON)
