@@ -14,10 +14,7 @@
 
 vtkStandardNewMacro(vtkUrbanMeshGLTFWriter);
 
-vtkUrbanMeshGLTFWriter::vtkUrbanMeshGLTFWriter()
-  : Draco(um::glbHasDraco())
-{
-}
+vtkUrbanMeshGLTFWriter::vtkUrbanMeshGLTFWriter() = default;
 
 vtkUrbanMeshGLTFWriter::~vtkUrbanMeshGLTFWriter()
 {

@@ -41,7 +41,7 @@ public:
   ///@}
 
   ///@{
-  /// Draco mesh compression (default on when this build has Draco). Off: plain float32.
+  /// Draco mesh compression (default on; an error when this build has no Draco). Off: float32.
   vtkSetMacro(Draco, bool);
   vtkGetMacro(Draco, bool);
   vtkBooleanMacro(Draco, bool);
@@ -91,7 +91,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   char* FileName = nullptr;
-  bool Draco;
+  bool Draco = true;
   double PositionTolerance = 0.0005;
   bool Quantize = false;
   bool WriteNormals = true;

@@ -69,7 +69,7 @@ tmp = tempfile.mkdtemp(prefix="gltfwriter")
 
 # Plain float32: read back here.
 writer = urbanmesh.vtkUrbanMeshGLTFWriter()
-check(writer.GetDraco() in (0, 1, True, False), "Draco default readable")
+check(bool(writer.GetDraco()), "Draco is on by default")
 writer.SetInputData(mesh)
 writer.DracoOff()
 plain = os.path.join(tmp, "plain.glb")

@@ -349,8 +349,22 @@ int commandExport(int argc, char** argv, int first)
         {
           p += origin;
         }
-        const um::KdTree levelTree(levels[i].points), backTree(world);
-        decodedError[i] = std::max(maxNearest(world, levelTree), maxNearest(levels[i].points, backTree));
+        // Against the points the triangles use (the glb leaves unused ones out).
+        std::vector<char> used(levels[i].points.size(), 0);
+        for (const um::Tri& tri : levels[i].triangles)
+        {
+          used[tri[0]] = used[tri[1]] = used[tri[2]] = 1;
+        }
+        std::vector<um::Vec3> usedPoints;
+        for (std::size_t p = 0; p < used.size(); ++p)
+        {
+          if (used[p])
+          {
+            usedPoints.push_back(levels[i].points[p]);
+          }
+        }
+        const um::KdTree levelTree(usedPoints), backTree(world);
+        decodedError[i] = std::max(maxNearest(world, levelTree), maxNearest(usedPoints, backTree));
         if (back.indices.size() != 3 * levels[i].triangles.size())
         {
           throw RunError(names[i] + ".glb reads back with " + std::to_string(back.indices.size() / 3) +

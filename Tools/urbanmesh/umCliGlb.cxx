@@ -9,11 +9,14 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUrbanMeshGLTFWriter.h"
 
+#include "umGlb.h"
+
 namespace umCli
 {
 void writeGlbFile(vtkPolyData* data, const std::string& file, const std::string& shownPath, bool)
 {
   vtkNew<vtkUrbanMeshGLTFWriter> writer;
+  writer->SetDraco(um::glbHasDraco());
   auto* rgb = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetArray("RGB"));
   if (rgb && rgb->GetNumberOfComponents() >= 3)
   {

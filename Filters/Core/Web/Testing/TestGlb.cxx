@@ -235,6 +235,32 @@ TEST(Glb, BadInputThrows)
   }
 }
 
+TEST(Glb, UnusedPointsAndRepeatedIndicesAreLeftOut)
+{
+  um::GlbMesh m = utmBuilding();
+  const std::size_t n = m.mesh.points.size();
+  m.mesh.points.insert(m.mesh.points.begin(), m.mesh.points[0] + Vec3(100, 0, 0)); // unused, first
+  for (um::Tri& t : m.mesh.triangles)
+  {
+    for (std::int32_t& i : t)
+    {
+      ++i;
+    }
+  }
+  m.mesh.triangles.push_back({ 1, 1, 2 });
+  const um::glbread::ReadGlb g = um::glbread::readGlb(um::encodeGlb(m, um::GlbOptions()));
+  ASSERT_EQ(g.points.size(), n);
+  ASSERT_EQ(g.indices.size(), 3 * (m.mesh.triangles.size() - 1));
+  for (std::size_t f = 0; f + 1 < m.mesh.triangles.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(g.indices[3 * f + k] + 1, static_cast<std::uint32_t>(m.mesh.triangles[f][k]));
+    }
+  }
+  EXPECT_LT((g.points[0] - m.mesh.points[1]).norm(), 1e-3);
+}
+
 TEST(Glb, ScalarColoursSpanTheMap)
 {
   const auto c = um::scalarColors({ 0.0, 0.5, 1.0, NAN });
