@@ -399,8 +399,9 @@ std::vector<std::uint8_t> encodeGlb(const GlbMesh& mesh, const GlbOptions& optio
   doc["nodes"] = { node };
   doc["scenes"] = { { { "nodes", { 0 } } } };
   doc["scene"] = 0;
+  const bool grey = d.colors.empty(); // glTF multiplies COLOR_0 by the base colour
   doc["materials"] = { { { "pbrMetallicRoughness",
-                           { { "baseColorFactor", { 0.8, 0.8, 0.8, 1.0 } },
+                           { { "baseColorFactor", grey ? json{ 0.8, 0.8, 0.8, 1.0 } : json{ 1.0, 1.0, 1.0, 1.0 } },
                              { "metallicFactor", 0.0 }, { "roughnessFactor", 1.0 } } },
     { "doubleSided", true } } };
   std::vector<std::uint8_t> out = container(doc, bin.bytes);

@@ -43,7 +43,8 @@ struct GlbOptions
   /// make: sets its quantisation bits (sqrt(3) * step/2 <= tolerance).
   double positionTolerance = 0.0005;
   int dracoNormalBits = 10;
-  /// Draco encoder speed 0 (best compression) ... 10 (fastest); decoding speed is the same.
+  /// Draco encoder speed 0 (best compression) ... 10 (fastest); its decoding-speed hint is set
+  /// to the same value.
   int dracoSpeed = 3;
   /// KHR_mesh_quantization: positions as uint16 with the dequantisation in the node (scale and
   /// translation), normals as normalised int8. Ignored with draco; positionTolerance does not
@@ -70,7 +71,7 @@ struct GlbResult
 /// Axes: glTF is y-up, the input z-up: a point p is stored as (px-ox, pz-oz, -(py-oy)) and the
 /// node translation (NodeTranslation) is (ox, oz, -oy); 3D Tiles viewers rotate y-up back to
 /// z-up, so the same file serves three.js and a tileset. One mesh, one primitive (triangles),
-/// one matte grey material (baseColor replaced by COLOR_0 when colours are given). Indices are
+/// one matte material: grey, or white times COLOR_0 when colours are given. Indices are
 /// uint16 when there are at most 65535 points, else uint32.
 ///
 /// @param mesh     triangles with in-range indices; faces with a repeated index and points no
