@@ -260,6 +260,8 @@ endif()
 # Web export (issue 18): levels of the pipeline's reconstructed building as Draco glbs and a
 # tileset on the globe; then the node checks (gltf-validator, draco3dgltf, tileset schema) and
 # the browser check (label "browser", skipped without chromium) on its folder.
+umcli_test(NAME help.export EXPECT ok ARGS export --help
+  MATCH "Usage: urbanmesh export" "--threads N" "--lod F,F,...")
 umcli_test(NAME export.draco REQUIRES cli_default SETUP cli_export
   ARGS export urbanmesh-output/building_reconstructed.ply export_out --lod 0.3,0.1 --draco
        --epsg 28992 --shift 85000,446000,0 --verify --ply --threads 2
