@@ -9,6 +9,7 @@ add_library(urbanmesh_cli STATIC
   umCliDiagnostics.h
   umCliExport.cxx
   umCliExport.h
+  umCliExportLevels.cxx
   umCliFormats.cxx
   umCliGlb.cxx
   umCliFormats.h
