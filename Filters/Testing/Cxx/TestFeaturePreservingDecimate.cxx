@@ -341,6 +341,8 @@ int TestFeaturePreservingDecimate(int, char*[])
     errors->Watch(v);
     v->SetInputData(cubes);
     v->SetFeaturePenaltyToNone();
+    // Garland-Heckbert virtual pairs (the cost they were written for; LINES refuses them).
+    v->SetCostFunctionToGarlandHeckbert();
     v->SetTargetNumberOfFaces(20);
     v->SetVirtualPairDistance(0.15);
     UM_CHECK(v->GetVirtualPairDistance() == 0.15);

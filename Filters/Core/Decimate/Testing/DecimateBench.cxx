@@ -143,6 +143,11 @@ int main(int argc, char** argv)
   int threads = 0;
   std::string outPrefix, evalPath, maskPath;
   um::DecimateOptions base;
+  // The bench's reference mode stays Garland-Heckbert with the Additive penalty (a --mask is
+  // read; figures in the results files compare with it); --cost picks the others.
+  base.cost = um::DecimateCost::GarlandHeckbert;
+  base.penalty = um::FeaturePenalty::Additive;
+  base.lockLineEnds = true;
   bool moveInput = false, eval = true;
   for (int i = 1; i < argc; ++i)
   {

@@ -20,6 +20,20 @@ using um::DecimateResult;
 using um::TriangleMesh;
 using um::Vec3;
 
+// The defaults until 20 December 2026 (Garland-Heckbert cost, Additive penalty, line ends
+// locked): the tests that use it assert properties of that mode (exact corners and planes from
+// accumulated quadrics, the penalty on a feature mask, virtual pairs, which Lines refuses), so
+// they keep testing it now that the default is Lindstrom-Turk lazy with Lines.
+DecimateOptions ghAdditive()
+{
+  DecimateOptions opt;
+  opt.cost = um::DecimateCost::GarlandHeckbert;
+  opt.ltTwoRing = true;
+  opt.penalty = um::FeaturePenalty::Additive;
+  opt.lockLineEnds = true;
+  return opt;
+}
+
 bool samePoint(const Vec3& a, const Vec3& b)
 {
   return a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
@@ -131,7 +145,7 @@ TEST(Decimate, NormalCodeKeepsDirection)
 TEST(Decimate, CubeToCorners)
 {
   const TriangleMesh cube = umtest::subdividedCube(8); // 768 faces, coordinates exact in binary
-  DecimateOptions opt;
+  DecimateOptions opt = ghAdditive(); // LT places the corners 1 ulp off
   opt.targetFaces = 12;
   const DecimateResult r = um::decimate(cube, opt);
   expectClean(r.mesh);
@@ -182,7 +196,7 @@ TEST(Decimate, BoundarySearchSameWithAndWithoutVirtualPairs)
     {
       SCOPED_TRACE(std::string("constraints ") + (constraints ? "on" : "off") + ", lock " +
         (lock ? "on" : "off"));
-      DecimateOptions opt;
+      DecimateOptions opt = ghAdditive(); // virtual pairs: not with Lines
       opt.targetReduction = 0.5;
       opt.boundaryConstraints = constraints;
       opt.lockBoundary = lock;
@@ -203,7 +217,7 @@ TEST(Decimate, PlanarGridKeepsBoundary)
   const TriangleMesh g = umtest::grid(n, n, 3.0, 2.0, [](double, double) { return 0.0; });
   for (const bool quality : { true, false })
   {
-    DecimateOptions opt;
+    DecimateOptions opt = ghAdditive(); // maxError in GH units (squared distance)
     opt.targetFaces = 2;
     opt.maxError = 1e-12; // only collapses that do not change the shape
     if (!quality)
@@ -493,7 +507,7 @@ TEST(Decimate, PenalisedVerticesSurviveMoreOften)
   for (um::FeaturePenalty mode :
     { um::FeaturePenalty::Additive, um::FeaturePenalty::Multiplicative })
   {
-    DecimateOptions opt;
+    DecimateOptions opt = ghAdditive(); // Lines ignores the mask
     opt.targetReduction = 0.6;
     opt.featureMask = mask;
     opt.penalty = mode;
@@ -510,7 +524,7 @@ TEST(Decimate, PenalisedVerticesSurviveMoreOften)
   }
   // A large additive penalty keeps nearly all feature points while there are other collapses.
   {
-    DecimateOptions opt;
+    DecimateOptions opt = ghAdditive(); // Lines ignores the mask
     opt.targetReduction = 0.3;
     opt.featureMask = mask;
     opt.penaltyScale = 1e6;
@@ -519,7 +533,7 @@ TEST(Decimate, PenalisedVerticesSurviveMoreOften)
     EXPECT_GT(feat, 0.95) << "plain " << plain;
   }
   // Without a mask, the same halves survive alike.
-  DecimateOptions none;
+  DecimateOptions none = ghAdditive();
   none.targetReduction = 0.6;
   const DecimateResult r0 = um::decimate(g, none);
   const auto [a, b] = survival(g, r0, mask);
@@ -659,7 +673,7 @@ TEST(Decimate, AreaWeighting)
   for (double w : { 0.0, 0.5, 1.0 })
   {
     SCOPED_TRACE("areaWeighting " + std::to_string(w));
-    DecimateOptions opt;
+    DecimateOptions opt = ghAdditive(); // areaWeighting weights GH's quadrics only
     opt.targetReduction = 0.9;
     opt.areaWeighting = w;
     const DecimateResult r = um::decimate(g, opt);
@@ -727,7 +741,7 @@ TEST(Decimate, Deterministic)
   const std::vector<std::uint8_t> mask = everyNth(s.points.size(), 5);
   for (const int partitions : { 1, 4 })
   {
-    DecimateOptions opt;
+    DecimateOptions opt = ghAdditive(); // with the mask read (Lines ignores it)
     opt.targetReduction = 0.9;
     opt.featureMask = mask;
     opt.partitions = partitions;
@@ -996,7 +1010,7 @@ std::size_t components(const TriangleMesh& m)
 
 DecimateOptions virtualOptions(double t)
 {
-  DecimateOptions opt;
+  DecimateOptions opt = ghAdditive(); // Lines refuses virtual pairs
   opt.virtualPairDistance = t;
   opt.preventNonManifold = false;
   opt.preserveTopology = false;
@@ -1022,7 +1036,7 @@ void expectSame(const DecimateResult& a, const DecimateResult& b)
 TEST(Decimate, VirtualPairsNeedSafeguardsOff)
 {
   const TriangleMesh g = twoCubes(0.1);
-  DecimateOptions opt;
+  DecimateOptions opt = ghAdditive(); // Lines refuses virtual pairs
   opt.virtualPairDistance = 0.15;
   EXPECT_THROW(um::decimate(g, opt), um::Error); // both on (defaults)
   opt.preventNonManifold = false;

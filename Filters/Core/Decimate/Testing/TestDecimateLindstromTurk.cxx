@@ -33,6 +33,7 @@ um::DecimateOptions ltOptions(double keep)
 {
   um::DecimateOptions opt;
   opt.cost = um::DecimateCost::LindstromTurk;
+  opt.ltTwoRing = true; // exact LT (serial); the lazy default has its own test below
   opt.targetReduction = 1 - keep;
   return opt;
 }

@@ -202,6 +202,12 @@ um::DecimateOptions linesOptions(const LineSetup& s, double keep)
   um::DecimateOptions opt;
   opt.penalty = um::FeaturePenalty::Lines;
   opt.featureEdges = s.creases;
+  // Written for the Garland-Heckbert cost with locked line ends (the defaults until 20 December
+  // 2026); LindstromTurkCostKeepsCornersAndLines and LineEndsStayUnlessFreed set their own. With
+  // the LT cost, LineVertexNeverCollapsesAcrossItsLine sees output creases (> 30 deg) off the
+  // input lines on the roughened walls.
+  opt.cost = um::DecimateCost::GarlandHeckbert;
+  opt.lockLineEnds = true;
   opt.targetReduction = 1 - keep;
   return opt;
 }
@@ -383,6 +389,7 @@ TEST(DecimateLines, LindstromTurkCostKeepsCornersAndLines)
   s.roughenWalls(0.01);
   um::DecimateOptions opt = linesOptions(s, 0.05);
   opt.cost = um::DecimateCost::LindstromTurk;
+  opt.ltTwoRing = true; // exact LT, which it was written for
   const um::DecimateResult r = um::decimate(s.mesh, opt);
   const um::TriangleMesh& out = r.mesh;
   EXPECT_LT(out.triangles.size(), s.mesh.triangles.size() / 10);

@@ -189,6 +189,10 @@ TEST(DecimateTopology, DefaultBoundaryWeightLetsJaggedRimsShrink)
   ASSERT_EQ(um::surfaceTopology(cut).boundaryLoops, 1u);
   um::DecimateOptions opt;
   EXPECT_EQ(opt.boundaryWeight, 1.0);
+  // boundaryWeight weights GH's boundary planes (LT has its own boundary term): written for
+  // the Garland-Heckbert cost, the default until 20 December 2026.
+  opt.cost = um::DecimateCost::GarlandHeckbert;
+  opt.penalty = um::FeaturePenalty::Additive;
   opt.targetFaces = static_cast<std::int64_t>(cut.triangles.size() / 30);
   const um::DecimateResult soft = um::decimate(cut, opt);
   opt.boundaryWeight = 1000;
