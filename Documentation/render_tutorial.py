@@ -287,10 +287,11 @@ def compare_stats(compared, label):
 
 
 report("HausdorffCompare: Direction Symmetric, vertices only (defaults)")
-compare = compare_stats(decimated, "compare, feature penalty Additive")
+compare = compare_stats(decimated, "compare, defaults (Lindstrom-Turk lazy, Feature Penalty Lines)")
 
 # Plain QEM on the same mesh and face target, for comparison (no picture).
 plain = FeaturePreservingDecimate(Input=features, TargetReduction=args.target,
+                                  CostFunction="Garland-Heckbert (quadrics)",
                                   FeaturePenalty="None (plain QEM)", LockedArray="(none)")
 plain.UpdatePipeline()
 compare_plain = compare_stats(plain, "compare, FeaturePenalty None (plain QEM)")

@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -156,7 +157,17 @@ int vtkFeaturePreservingDecimate::RequestData(
   }
   const vtkIdType nPoints = input->GetNumberOfPoints();
 
+  if (this->VirtualPairDistance > 0 && this->CostFunction == LINDSTROM_TURK_LAZY)
+  {
+    // Seen on two cubes 0.1 apart (20 faces): the lazy LT queue never empties (a core bug).
+    vtkErrorMacro("VirtualPairDistance > 0 needs CostFunction GARLAND_HECKBERT or "
+                  "LINDSTROM_TURK: with LINDSTROM_TURK_LAZY the decimation does not end.");
+    return 0;
+  }
   um::DecimateOptions options;
+  // NONE: no mask, so no penalty (the core has no "none"; its default, Lines, would refuse
+  // virtual pairs). The branches below set the other modes.
+  options.penalty = um::FeaturePenalty::Additive;
   options.targetReduction = this->TargetReduction;
   options.targetFaces = this->TargetNumberOfFaces;
   options.maxError = this->MaximumError;
@@ -197,7 +208,18 @@ int vtkFeaturePreservingDecimate::RequestData(
       // No selection (e.g. a pvpython proxy made before its input ran): the documented default.
       mask = input->GetPointData()->GetAbstractArray("IsFeature");
     }
-    if (!mask)
+    const char* selected = unnamed ? "IsFeature" : selection->Get(vtkDataObject::FIELD_NAME());
+    if (!mask && this->FeaturePenalty == LINES && std::string(selected) == "IsFeature")
+    {
+      // LINES (the default) on a mesh with no feature mask (not run through
+      // vtkStructureTensorFeatures): the creases are the edges sharper than FeatureAngle.
+      // A mask named otherwise that is missing stays an error (a typo must not go unnoticed).
+      options.penalty = um::FeaturePenalty::Lines;
+      options.featureEdges = FeatureEdgesFromMask(mesh,
+        std::vector<std::uint8_t>(mesh.points.size(), 1), this->FeatureAngle,
+        this->MinimumLineEdges);
+    }
+    else if (!mask)
     {
       vtkInformation* info = this->GetInputArrayInformation(0);
       const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
@@ -209,21 +231,24 @@ int vtkFeaturePreservingDecimate::RequestData(
            "or set FeaturePenalty to NONE for plain QEM.");
       return 0;
     }
-    if (!CheckMask(mask, nPoints, "The feature mask", error))
+    else
     {
-      vtkErrorMacro(<< error << ".");
-      return 0;
-    }
-    options.featureMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(mask));
-    options.penalty = this->FeaturePenalty == ADDITIVE ? um::FeaturePenalty::Additive
-      : this->FeaturePenalty == MULTIPLICATIVE       ? um::FeaturePenalty::Multiplicative
-      : this->FeaturePenalty == LOCK                 ? um::FeaturePenalty::Lock
-                                                     : um::FeaturePenalty::Lines;
-    if (this->FeaturePenalty == LINES)
-    {
-      options.featureEdges = FeatureEdgesFromMask(
-        mesh, options.featureMask, this->FeatureAngle, this->MinimumLineEdges);
-      options.featureMask.clear();
+      if (!CheckMask(mask, nPoints, "The feature mask", error))
+      {
+        vtkErrorMacro(<< error << ".");
+        return 0;
+      }
+      options.featureMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(mask));
+      options.penalty = this->FeaturePenalty == ADDITIVE ? um::FeaturePenalty::Additive
+        : this->FeaturePenalty == MULTIPLICATIVE       ? um::FeaturePenalty::Multiplicative
+        : this->FeaturePenalty == LOCK                 ? um::FeaturePenalty::Lock
+                                                       : um::FeaturePenalty::Lines;
+      if (this->FeaturePenalty == LINES)
+      {
+        options.featureEdges = FeatureEdgesFromMask(
+          mesh, options.featureMask, this->FeatureAngle, this->MinimumLineEdges);
+        options.featureMask.clear();
+      }
     }
   }
   // "(none)" is what ParaView's array list offers for no selection.

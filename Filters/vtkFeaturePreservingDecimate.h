@@ -1,19 +1,23 @@
 /**
  * @class   vtkFeaturePreservingDecimate
- * @brief   quadric edge-collapse decimation that keeps marked feature vertices
+ * @brief   edge-collapse decimation that keeps creases and marked feature vertices
  *
- * Garland-Heckbert quadric error metric edge collapse (thesis chapter 4.4, Algorithm 1) in which
- * feature vertices carry a penalty: with FeaturePenalty ADDITIVE (default, thesis eq. 4.5) the cost
- * of a collapse that moves or removes a feature vertex is its quadric cost plus PenaltyScale times
- * the mean vertex cost of the mesh; MULTIPLICATIVE multiplies it by FeatureWeight; LOCK never
- * moves nor removes feature vertices; NONE is plain QEM; LINES simplifies feature lines as curves:
- * their vertices slide along the lines and merge only with their neighbours on them, the line
- * ends and junctions stay, every other vertex is plain QEM. The lines come from the optional
- * second input (port 1, "FeatureLines": a vtkPolyData of line or polyline cells whose point ids
- * index input 0's points); without it they are the mesh edges whose two ends are features and
- * whose dihedral angle exceeds FeatureAngle. The feature mask is the input array to
- * process 0 (point data; default `IsFeature`, as written by vtkStructureTensorFeatures); any
- * non-zero value marks a feature. With a penalty other than NONE, the array must exist and be a
+ * Edge-collapse decimation with a choice of cost (CostFunction: Lindstrom-Turk with lazy updates
+ * by default, exact Lindstrom-Turk, or Garland-Heckbert quadrics as in thesis chapter 4.4,
+ * Algorithm 1) and of feature protection (FeaturePenalty). LINES (default) simplifies feature
+ * lines as curves: their vertices slide along the lines and merge only with their neighbours on
+ * them, junctions stay (line ends too with LockLineEnds), every other vertex is plain
+ * decimation. The lines come from the optional second input (port 1, "FeatureLines": a
+ * vtkPolyData of line or polyline cells whose point ids index input 0's points); without it they
+ * are the mesh edges whose two ends are features and whose dihedral angle exceeds FeatureAngle,
+ * and on an input without the default `IsFeature` array, every edge sharper than FeatureAngle.
+ * ADDITIVE is the thesis' penalty (eq. 4.5): the cost of a collapse that moves or removes a
+ * feature vertex is its cost plus PenaltyScale times the mean vertex cost of the mesh;
+ * MULTIPLICATIVE multiplies it by FeatureWeight; LOCK never moves nor removes feature vertices;
+ * NONE is plain decimation. The thesis' mode is GARLAND_HECKBERT with ADDITIVE. The feature mask
+ * is the input array to process 0 (point data; default `IsFeature`, as written by
+ * vtkStructureTensorFeatures); any non-zero value marks a feature. With ADDITIVE,
+ * MULTIPLICATIVE or LOCK (or LINES with another array selected), the array must exist and be a
  * single-component numeric array, otherwise the filter reports an error.
  *
  * Safeguards, on by default, each switchable: the link condition (no non-manifold output), a
@@ -75,7 +79,8 @@ public:
 
   ///@{
   /**
-   * How feature vertices are protected. Default ADDITIVE (thesis eq. 4.5).
+   * How features are protected. Default LINES (crease lines simplified as curves); ADDITIVE
+   * is the thesis' penalty (eq. 4.5).
    */
   vtkSetClampMacro(FeaturePenalty, int, NONE, LINES);
   vtkGetMacro(FeaturePenalty, int);
@@ -99,7 +104,8 @@ public:
   /**
    * LINES without a FeatureLines input: a mesh edge whose two ends are feature vertices (the
    * feature mask) is a feature edge when the normals of its two faces differ by more than this
-   * many degrees. Default 30.
+   * many degrees. Without the feature mask (no `IsFeature` array on the input, the default
+   * selection), every edge sharper than this is. Default 30.
    */
   vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
   vtkGetMacro(FeatureAngle, double);
@@ -116,9 +122,9 @@ public:
 
   ///@{
   /**
-   * LINES: a line end (a vertex with one feature edge) never moves (on, default), or may slide
-   * into its neighbour on the line so that lines shorten from their ends (off); junctions
-   * always stay.
+   * LINES: a line end (a vertex with one feature edge) never moves (on), or may slide into its
+   * neighbour on the line so that lines shorten from their ends (off, default: locked ends cost
+   * mean distance at small budgets); junctions always stay.
    */
   vtkSetMacro(LockLineEnds, bool);
   vtkGetMacro(LockLineEnds, bool);
@@ -162,14 +168,15 @@ public:
 
   ///@{
   /**
-   * Cost and placement of a collapse. GARLAND_HECKBERT (default): quadrics of the input planes
-   * accumulated in the vertices. LINDSTROM_TURK: memoryless, from the current faces around the
-   * edge (volume and boundary terms, CGAL's default weights), LT's volume-preserving placement;
-   * lower mean distance at small budgets, 10-20x slower (serial; the parallel phase is off).
-   * LINDSTROM_TURK_LAZY: the same costs, but after a collapse only the survivor's pairs are
-   * re-costed, others when they reach the top of the queue (a pair that became cheaper is
-   * found late); parallel, about 3x GH's time. MaximumError is then in LT's units (a squared
-   * volume). Both work with every FeaturePenalty, LINES included.
+   * Cost and placement of a collapse. GARLAND_HECKBERT: quadrics of the input planes
+   * accumulated in the vertices (the thesis; fastest). LINDSTROM_TURK: memoryless, from the
+   * current faces around the edge (volume and boundary terms, CGAL's default weights), LT's
+   * volume-preserving placement; lower mean distance at small budgets, 10-20x slower (serial;
+   * the parallel phase is off). LINDSTROM_TURK_LAZY (default): the same costs, but after a
+   * collapse only the survivor's pairs are re-costed, others when they reach the top of the
+   * queue (a pair that became cheaper is found late); parallel, about 3x GH's time. MaximumError
+   * is then in LT's units (a squared volume). Both work with every FeaturePenalty, LINES
+   * included.
    */
   vtkSetClampMacro(CostFunction, int, GARLAND_HECKBERT, LINDSTROM_TURK_LAZY);
   vtkGetMacro(CostFunction, int);
@@ -218,7 +225,8 @@ public:
    * Garland-Heckbert virtual pairs: vertices closer than this (input positions) are also
    * collapse candidates even when no edge joins them; contracting such a pair merges them and
    * joins separate parts of the mesh. Default 0 (edges only). A value > 0 needs
-   * PreventNonManifoldOff() and PreserveTopologyOff() (otherwise RequestData reports an error);
+   * PreventNonManifoldOff(), PreserveTopologyOff() and a FeaturePenalty other than LINES (the
+   * default) (otherwise RequestData reports an error);
    * the output may then be non-manifold. It also makes the decimation serial after the initial
    * costs, and is refused when it gives more than 16 candidate pairs per vertex on average
    * (about 512 bytes per vertex).
@@ -380,10 +388,10 @@ protected:
   double TargetReduction = 0.9;
   vtkIdType TargetNumberOfFaces = -1;
   double MaximumError = -1;
-  int FeaturePenalty = ADDITIVE;
+  int FeaturePenalty = LINES;
   double PenaltyScale = 1.0;
   int PenaltyReference = CURRENT_COST;
-  int CostFunction = GARLAND_HECKBERT;
+  int CostFunction = LINDSTROM_TURK_LAZY;
   bool FeatureSnap = true;
   double FeatureWeight = 10.0;
   char* LockedArrayName = nullptr;
@@ -400,7 +408,7 @@ protected:
   int NumberOfThreads = 0;
   double FeatureAngle = 30.0;
   int MinimumLineEdges = 5;
-  bool LockLineEnds = true;
+  bool LockLineEnds = false;
   double FeatureEdgeWeight = 10.0;
 
   vtkIdType NumberOfCollapses = 0;

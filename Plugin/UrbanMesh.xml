@@ -174,8 +174,8 @@
     <!-- ===================================================== Feature Preserving Decimate -->
     <SourceProxy name="FeaturePreservingDecimate" class="vtkFeaturePreservingDecimate" label="Feature Preserving Decimate">
       <Documentation
-        short_help="Quadric decimation that keeps feature vertices."
-        long_help="Garland-Heckbert quadric edge collapse in which feature vertices carry a penalty (thesis eq. 4.5), with manifold, flip, quality, boundary and topology safeguards.">
+        short_help="Edge-collapse decimation that keeps creases and feature vertices."
+        long_help="Edge collapse with a Lindstrom-Turk (default, lazy updates) or Garland-Heckbert cost, in which crease lines are simplified as curves (default) or feature vertices carry a penalty (the thesis' Garland-Heckbert + Additive mode, eq. 4.5), with manifold, flip, quality, boundary and topology safeguards.">
         Decimates a triangle mesh by quadric edge collapse. Vertices marked in the Feature Mask
         array (default IsFeature, from Structure Tensor Features) cost more to move or remove
         (Additive: plus the mean vertex cost, thesis eq. 4.5), so facades keep their triangles and
@@ -191,7 +191,7 @@
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
         <Hints><Optional/></Hints>
-        <Documentation>Optional, Feature Penalty Lines: line or polyline cells along the creases whose point ids index the mesh's points. Without it the feature edges are the mesh edges between two feature vertices whose dihedral angle exceeds Feature Angle.</Documentation>
+        <Documentation>Optional, Feature Penalty Lines: line or polyline cells along the creases whose point ids index the mesh's points. Without it the feature edges are the mesh edges between two feature vertices whose dihedral angle exceeds Feature Angle (every edge sharper than Feature Angle when the input has no IsFeature array).</Documentation>
       </InputProperty>
       <DoubleVectorProperty name="TargetReduction" label="Target Reduction" command="SetTargetReduction" number_of_elements="1" default_values="0.9">
         <DoubleRangeDomain name="range" min="0" max="0.999"/>
@@ -203,15 +203,15 @@
       <DoubleVectorProperty name="MaximumError" label="Maximum Error" command="SetMaximumError" number_of_elements="1" default_values="-1" panel_visibility="advanced">
         <Documentation>When 0 or more, also stop once the cheapest collapse costs more than this (a quadric error: squared input units). -1: off.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="CostFunction" label="Cost Function" command="SetCostFunction" number_of_elements="1" default_values="0" panel_visibility="advanced">
+      <IntVectorProperty name="CostFunction" label="Cost Function" command="SetCostFunction" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Garland-Heckbert (quadrics)"/>
           <Entry value="1" text="Lindstrom-Turk (memoryless)"/>
           <Entry value="2" text="Lindstrom-Turk, lazy updates"/>
         </EnumerationDomain>
-        <Documentation>Cost and placement of a collapse. Garland-Heckbert (default): the quadrics of the input planes accumulated in the vertices, fast and parallel. Lindstrom-Turk: from the current faces around the edge (volume and boundary terms), with its volume-preserving placement; lower mean distance at small budgets, 10-20x slower (serial). Lindstrom-Turk, lazy updates: the same costs, re-priced when they reach the top of the queue instead of around every collapse; parallel, about 3x Garland-Heckbert's time. Maximum Error is then a squared volume. All work with every Feature Penalty, Lines included.</Documentation>
+        <Documentation>Cost and placement of a collapse. Garland-Heckbert: the quadrics of the input planes accumulated in the vertices, fast and parallel (the thesis). Lindstrom-Turk: from the current faces around the edge (volume and boundary terms), with its volume-preserving placement; lower mean distance at small budgets, 10-20x slower (serial). Lindstrom-Turk, lazy updates (default): the same costs, re-priced when they reach the top of the queue instead of around every collapse; parallel, about 3x Garland-Heckbert's time. Maximum Error is then a squared volume. All work with every Feature Penalty, Lines included.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="FeaturePenalty" label="Feature Penalty" command="SetFeaturePenalty" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="FeaturePenalty" label="Feature Penalty" command="SetFeaturePenalty" number_of_elements="1" default_values="4">
         <EnumerationDomain name="enum">
           <Entry value="0" text="None (plain QEM)"/>
           <Entry value="1" text="Additive (thesis)"/>
@@ -219,19 +219,19 @@
           <Entry value="3" text="Lock"/>
           <Entry value="4" text="Lines"/>
         </EnumerationDomain>
-        <Documentation>How feature vertices are protected: Additive adds Penalty Scale times the mean vertex cost (thesis eq. 4.5); Multiplicative multiplies their cost by Feature Weight; Lock never moves nor removes them; Lines simplifies the feature lines as curves (their vertices slide along them, line ends and junctions stay, the rest is plain QEM); None ignores the mask.</Documentation>
+        <Documentation>How features are protected: Lines (default) simplifies the feature lines as curves (their vertices slide along them, junctions stay, line ends too with Lock Line Ends, the rest is plain decimation); Additive adds Penalty Scale times the mean vertex cost to feature vertices (thesis eq. 4.5); Multiplicative multiplies their cost by Feature Weight; Lock never moves nor removes them; None ignores the mask.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FeatureAngle" label="Feature Angle" command="SetFeatureAngle" number_of_elements="1" default_values="30" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>Lines without a Feature Lines input: a mesh edge between two feature vertices is a feature edge when the normals of its two faces differ by more than this (degrees).</Documentation>
+        <Documentation>Lines without a Feature Lines input: a mesh edge between two feature vertices is a feature edge when the normals of its two faces differ by more than this (degrees); on an input without IsFeature, every edge sharper than this.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MinimumLineEdges" label="Minimum Line Edges" command="SetMinimumLineEdges" number_of_elements="1" default_values="5" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1"/>
         <Documentation>Lines without a Feature Lines input: connected pieces of fewer feature edges than this are dropped (their ends would be corners, which never move).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="LockLineEnds" label="Lock Line Ends" command="SetLockLineEnds" number_of_elements="1" default_values="1" panel_visibility="advanced">
+      <IntVectorProperty name="LockLineEnds" label="Lock Line Ends" command="SetLockLineEnds" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Lines: a line end never moves (on), or may slide into its neighbour on the line so that lines shorten from their ends (off). Junctions always stay.</Documentation>
+        <Documentation>Lines: a line end never moves (on), or may slide into its neighbour on the line so that lines shorten from their ends (off, default: locked ends cost mean distance at small budgets). Junctions always stay.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FeatureEdgeWeight" label="Feature Edge Weight" command="SetFeatureEdgeWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
@@ -241,7 +241,7 @@
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
-        <Documentation>Point array whose non-zero values mark feature vertices. Default IsFeature (written by Structure Tensor Features), by name: another array is never picked for you (an input without IsFeature is an error unless Feature Penalty is None).</Documentation>
+        <Documentation>Point array whose non-zero values mark feature vertices. Default IsFeature (written by Structure Tensor Features), by name: another array is never picked for you (an input without IsFeature is an error with Additive, Multiplicative and Lock; Lines then takes every edge sharper than Feature Angle).</Documentation>
         <Hints><NoDefault/></Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="PenaltyScale" label="Penalty Scale" command="SetPenaltyScale" number_of_elements="1" default_values="1">
@@ -272,7 +272,7 @@
       </StringVectorProperty>
       <DoubleVectorProperty name="VirtualPairDistance" label="Virtual Pair Distance" command="SetVirtualPairDistance" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Garland-Heckbert virtual pairs: vertices closer than this (input positions) may merge even without an edge, which joins nearby separate parts. 0 (default): edges only. A value &gt; 0 needs Prevent Non Manifold and Preserve Topology both off (the filter reports an error otherwise), so the output may be non-manifold; the decimation then runs serially after the initial costs, and a distance giving more than 16 candidate pairs per vertex on average is refused (memory).</Documentation>
+        <Documentation>Garland-Heckbert virtual pairs: vertices closer than this (input positions) may merge even without an edge, which joins nearby separate parts. 0 (default): edges only. A value &gt; 0 needs Prevent Non Manifold and Preserve Topology both off and a Feature Penalty other than Lines (the filter reports an error otherwise), so the output may be non-manifold; the decimation then runs serially after the initial costs, and a distance giving more than 16 candidate pairs per vertex on average is refused (memory).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="AreaWeighting" label="Area Weighting" command="SetAreaWeighting" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>

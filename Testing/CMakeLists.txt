@@ -51,6 +51,12 @@ if(URBANMESH_PVPYTHON AND URBANMESH_HAVE_PYTHON)
       --plugin "${plugin}" --docs "${PROJECT_SOURCE_DIR}/Documentation")
   set_tests_properties(UrbanMeshPlugin-pvpython-Defaults PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/${URBANMESH_PYTHON_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+  # The decimator's XML defaults give the default mode (LT lazy + Lines + free line ends).
+  add_test(NAME UrbanMeshPlugin-pvpython-DecimateDefault
+    COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginDecimateDefault.py"
+      --plugin "${plugin}" --input "${scan}")
+  set_tests_properties(UrbanMeshPlugin-pvpython-DecimateDefault PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${URBANMESH_PYTHON_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 endif()
 if(URBANMESH_PARAVIEW AND URBANMESH_PVPYTHON)
   # The GUI itself: loads the plugin, applies the whole pipeline, saves a screenshot; then the

@@ -93,6 +93,8 @@ foreach(cmd pipeline reconstruct features decimate compare convert info)
   umcli_test(NAME help.${cmd} EXPECT ok ARGS ${cmd} --help MATCH "Usage: urbanmesh ${cmd}" "--threads N")
 endforeach()
 umcli_test(NAME help.short EXPECT ok ARGS decimate -h MATCH "--penalty")
+umcli_test(NAME help.defaults EXPECT ok ARGS decimate --help
+  MATCH "default: lines" "default: lt-lazy" "--lock-line-ends +lines: line ends never move")
 umcli_test(NAME help.budget EXPECT ok ARGS decimate --help
   MATCH "--keep F +fraction of the faces to KEEP" "--reduction F +fraction of the faces to REMOVE")
 
@@ -107,16 +109,22 @@ umcli_test(NAME pipeline.default SETUP cli_default
         "urbanmesh-output/building_decimated.ply")
 
 # Single stages on the pipeline's generated files.
+# No IsFeature: the default Lines mode takes the edges sharper than 30 degrees as creases; with
+# another feature array named and missing, the penalty falls back to none.
 umcli_test(NAME decimate.nofeatures REQUIRES cli_default
   ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_nofeat.ply --keep 0.2
-  FILES dec_nofeat.ply MATCH "feature penalty none")
+  FILES dec_nofeat.ply MATCH "feature lines from the edges sharper than 30 degrees" "penalty lines")
+umcli_test(NAME decimate.nofeatures.named REQUIRES cli_default
+  ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_nofeat_named.ply --keep 0.2
+       --feature-array Marks
+  FILES dec_nofeat_named.ply MATCH "feature penalty none")
 umcli_test(NAME decimate.features REQUIRES cli_default
   ARGS decimate urbanmesh-output/building_features.vtp -o dec_feat.obj --faces 500 --penalty lock
   FILES dec_feat.obj MATCH "penalty lock")
 umcli_test(NAME decimate.virtualpairs REQUIRES cli_default
   ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_vp.ply --reduction 0.8
        --virtual-pairs 0.05 --allow-non-manifold --no-preserve-topology
-  FILES dec_vp.ply MATCH "virtual pairs merged")
+  FILES dec_vp.ply MATCH "virtual pairs merged" "virtual pairs: feature penalty none, cost gh")
 umcli_test(NAME features REQUIRES cli_default SETUP cli_features
   ARGS features urbanmesh-output/building_reconstructed.ply -o feat.vtp --scales 1,2 --threads 1
   FILES feat.vtp MATCH "feature points")
@@ -202,6 +210,10 @@ umcli_test(NAME error.cloud REQUIRES cli_default EXPECT error
 umcli_test(NAME error.penalty REQUIRES cli_default EXPECT error
   ARGS decimate urbanmesh-output/building_reconstructed.ply -o pen.ply --penalty additive
   ABSENT pen.ply MATCH "IsFeature")
+umcli_test(NAME error.virtualpairs.lines REQUIRES cli_default EXPECT error
+  ARGS decimate urbanmesh-output/building_reconstructed.ply -o vpl.ply --virtual-pairs 0.05
+       --allow-non-manifold --no-preserve-topology --penalty lines
+  ABSENT vpl.ply MATCH "does not combine with --penalty lines")
 umcli_test(NAME error.virtualpairs REQUIRES cli_default EXPECT error
   ARGS decimate urbanmesh-output/building_reconstructed.ply -o vp.ply --virtual-pairs 0.05
        --allow-non-manifold

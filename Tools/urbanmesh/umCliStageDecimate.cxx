@@ -84,19 +84,24 @@ void addDecimateOptions(Options& o)
       "deprecated name of --reduction (it reads backwards: --target 0.05 keeps 95%); warns")
     .add("max-error", "E", "", "also stop when the cheapest collapse costs more than E (a quadric error: squared input units)")
     .add("penalty", "none|additive|multiplicative|lock|lines", penalties[d->GetFeaturePenalty()],
-      "protection of feature vertices (none when the input has no feature array and this is not "
-      "given); lines: crease edges between feature vertices become constraints, their vertices "
-      "slide along the crease, line ends stay")
+      "protection of features; lines: crease edges between feature vertices (every edge sharper "
+      "than " + fmt(d->GetFeatureAngle()) + " degrees when the input has no feature array) become constraints, their vertices "
+      "slide along the crease, junctions stay; additive: the thesis' penalty (eq. 4.5; with "
+      "--cost gh the thesis' mode); the others need the feature array (none when it is missing "
+      "and --penalty is not given)")
+    .flag("lock-line-ends", "lines: line ends never move (default: they may slide along their line)")
     .add("cost", "gh|lt|lt-lazy", costs[d->GetCostFunction()],
-      "cost and placement: Garland-Heckbert quadrics (fastest), Lindstrom-Turk (memoryless, "
-      "volume-preserving; lower error, serial) or its lazy variant (nearly the same error, parallel)")
+      "cost and placement: Garland-Heckbert quadrics (fastest; the thesis), Lindstrom-Turk "
+      "(memoryless, volume-preserving; lower error, serial) or its lazy variant (nearly the same "
+      "error, parallel)")
     .add("penalty-scale", "X", fmt(d->GetPenaltyScale()), "additive: added cost of moving a feature vertex, in mean vertex costs")
     .add("feature-weight", "X", fmt(d->GetFeatureWeight()), "multiplicative: factor (>= 1) on a feature vertex's cost")
     .add("feature-array", "NAME", "IsFeature", "point array marking features (non-zero)")
     .add("locked-array", "NAME", "", "point array whose non-zero vertices never move")
     .add("virtual-pairs", "D", fmt(d->GetVirtualPairDistance()),
       "also merge unconnected vertices closer than D (input units), joining nearby parts "
-      "(needs --allow-non-manifold --no-preserve-topology; 0: edges only)")
+      "(needs --allow-non-manifold --no-preserve-topology; the defaults then become --penalty "
+      "none --cost gh, as lines and lt-lazy refuse them; 0: edges only)")
     .add("max-normal-deviation", "DEG", fmt(d->GetMaximumNormalDeviation()),
       "refuse collapses rotating a face normal by more degrees (0: off)")
     .add("min-quality", "Q", fmt(d->GetMinimumTriangleQuality()),
@@ -123,6 +128,7 @@ void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
   }
   o.choice("penalty", penalties);
   f->SetCostFunction(o.choice("cost", costs));
+  f->SetLockLineEnds(o.isSet("lock-line-ends"));
   f->SetPenaltyScale(o.number("penalty-scale", 0.0, 1e300));
   f->SetFeatureWeight(o.number("feature-weight", 1.0, 1e300));
   f->SetVirtualPairDistance(o.number("virtual-pairs", 0.0, 1e300));
@@ -156,7 +162,42 @@ vtkSmartPointer<vtkPolyData> runDecimate(
   const std::string featureArray = o.str("feature-array");
   int penalty = o.choice("penalty", penalties);
   vtkDataArray* mask = mesh->GetPointData()->GetArray(featureArray.c_str());
-  if (penalty != vtkFeaturePreservingDecimate::NONE && !mask)
+  if (f->GetVirtualPairDistance() > 0)
+  {
+    // Virtual pairs are Garland-Heckbert's (1997); the default LINES and lt-lazy refuse them.
+    if (penalty == vtkFeaturePreservingDecimate::LINES && o.given("penalty"))
+    {
+      throw UsageError("--virtual-pairs does not combine with --penalty lines");
+    }
+    if (f->GetCostFunction() == vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY &&
+      o.given("cost"))
+    {
+      throw UsageError("--virtual-pairs does not combine with --cost lt-lazy");
+    }
+    std::string changed;
+    if (penalty == vtkFeaturePreservingDecimate::LINES)
+    {
+      penalty = vtkFeaturePreservingDecimate::NONE;
+      changed = "feature penalty none";
+    }
+    if (f->GetCostFunction() == vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY)
+    {
+      f->SetCostFunctionToGarlandHeckbert();
+      changed += std::string(changed.empty() ? "" : ", ") + "cost gh";
+    }
+    if (!changed.empty())
+    {
+      note = "decimate: virtual pairs: " + changed + " (give --penalty and --cost to choose)";
+    }
+  }
+  if (penalty == vtkFeaturePreservingDecimate::LINES && !mask && featureArray == "IsFeature")
+  {
+    // The filter then takes every edge sharper than its FeatureAngle as a crease.
+    note = "decimate: the input has no 'IsFeature' point array: feature lines from the edges "
+           "sharper than " + fmt(f->GetFeatureAngle()) +
+      " degrees (run urbanmesh features first for lines between feature points)";
+  }
+  else if (penalty != vtkFeaturePreservingDecimate::NONE && !mask)
   {
     if (o.given("penalty"))
     {

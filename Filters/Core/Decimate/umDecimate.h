@@ -56,7 +56,11 @@ enum class DecimateCost
 struct DecimateOptions
 {
   /// Cost policy. LindstromTurk: see DecimateCost; its weights below (CGAL's defaults).
-  DecimateCost cost = DecimateCost::GarlandHeckbert;
+  /// Default: LindstromTurk with the lazy update (ltTwoRing false), penalty Lines and free line
+  /// ends, the combination with the best crease recall at a mean distance close to CGAL LT's
+  /// (Documentation/FeaturePreservingDecimate.md, "Which mode"). GarlandHeckbert with Additive
+  /// is the thesis' mode (the default until 20 December 2026).
+  DecimateCost cost = DecimateCost::LindstromTurk;
   /// LindstromTurk: weight of the volume term (sum over the current faces around the pair of
   /// the squared volume of the tetrahedron the moved vertex makes with the face).
   double ltVolumeWeight = 0.5;
@@ -69,8 +73,8 @@ struct DecimateOptions
   /// LindstromTurk: true re-costs every pair at a neighbour of the survivor after a collapse
   /// (exact LT); false re-costs only the survivor's pairs and re-prices a pair lazily when it
   /// reaches the top of the queue (a pair whose cost fell stays too deep: an approximation,
-  /// faster).
-  bool ltTwoRing = true;
+  /// faster, parallel; the default).
+  bool ltTwoRing = false;
   /// Fraction of the input faces to remove, in [0,1).
   double targetReduction = 0.9;
   /// >= 0: stop at this many faces instead (overrides targetReduction).
@@ -83,8 +87,9 @@ struct DecimateOptions
   std::vector<std::uint8_t> featureMask;
   /// How a pair with a feature endpoint is penalised. A pair (v1,v2) is penalised once (not
   /// twice) when v1 OR v2 is a feature vertex. After a collapse the merged vertex is a feature
-  /// vertex when either endpoint was one.
-  FeaturePenalty penalty = FeaturePenalty::Additive;
+  /// vertex when either endpoint was one. Default Lines (featureMask is then not read; with no
+  /// featureEdges it is the plain cost, no penalty).
+  FeaturePenalty penalty = FeaturePenalty::Lines;
   /// Additive: penalty = penaltyScale * reference cost (see penaltyReference; with
   /// PenaltyReference::Input and 1.0 this is thesis eq. 4.5 literally).
   double penaltyScale = 1.0;
@@ -113,10 +118,10 @@ struct DecimateOptions
   std::vector<std::array<std::int32_t, 2>> featureEdges;
   /// FeaturePenalty::Lines: weight of the feature edges' constraint planes (>= 0).
   double featureEdgeWeight = 10;
-  /// FeaturePenalty::Lines: true: a line end (one feature edge) is a corner (locked). false: it
-  /// is a line vertex that may merge into its neighbour on the line (the line shortens from its
-  /// ends); only junctions (three or more feature edges) are corners.
-  bool lockLineEnds = true;
+  /// FeaturePenalty::Lines: true: a line end (one feature edge) is a corner (locked). false
+  /// (default): it is a line vertex that may merge into its neighbour on the line (the line
+  /// shortens from its ends); only junctions (three or more feature edges) are corners.
+  bool lockLineEnds = false;
 
   /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
   /// with one locked endpoint collapses onto it; a pair of two locked vertices never collapses.
@@ -126,7 +131,8 @@ struct DecimateOptions
   /// (Euclidean distance, strictly) that shares no edge is also a candidate. Contracting one
   /// merges the two vertices (optimal placement of Q1+Q2, same cost, feature and lock rules as an
   /// edge) and removes no face: it joins separate parts, so the output may be non-manifold.
-  /// Needs preventNonManifold = false and preserveTopology = false (um::Error otherwise), and
+  /// Needs preventNonManifold = false, preserveTopology = false and a penalty other than Lines
+  /// (the default) (um::Error otherwise), and
   /// turns the parallel phase off (partitions is treated as 1). See decimate(), "Virtual pairs".
   /// 0 (default): mesh edges only.
   double virtualPairDistance = 0;

@@ -130,6 +130,8 @@ int TestFeaturePreservingDecimate(int, char*[])
       UM_CHECK(std::abs(SignedVolume(out) - v0) < 0.005 * std::abs(v0));
     }
     vtkNew<vtkFeaturePreservingDecimate> d;
+    UM_CHECK(d->GetCostFunction() == vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY);
+    d->SetCostFunction(-3);
     UM_CHECK(d->GetCostFunction() == vtkFeaturePreservingDecimate::GARLAND_HECKBERT);
     d->SetCostFunction(7);
     UM_CHECK(d->GetCostFunction() == vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY);
@@ -224,6 +226,41 @@ int TestFeaturePreservingDecimate(int, char*[])
           UM_CHECK(std::abs(std::abs(c) - 0.5) < 1e-9);
         }
       }
+    }
+    // The defaults (LINES, Lindstrom-Turk lazy, free line ends) on the cube without IsFeature:
+    // the creases are the edges sharper than FeatureAngle, the same 96 and 8 corners. A named
+    // mask that is missing stays an error.
+    {
+      vtkSmartPointer<vtkPolyData> bare = SubdividedCube(3);
+      vtkNew<vtkFeaturePreservingDecimate> d;
+      d->SetInputData(bare);
+      d->SetTargetNumberOfFaces(12);
+      d->Update();
+      UM_CHECK(d->GetFeaturePenalty() == vtkFeaturePreservingDecimate::LINES);
+      UM_CHECK(d->GetNumberOfFeatureEdges() == 96);
+      UM_CHECK(d->GetNumberOfLineCorners() == 8);
+      UM_CHECK(d->GetOutput()->GetNumberOfPolys() == 12);
+      vtkNew<ErrorCounter> missing;
+      missing->Watch(d);
+      d->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "NoSuchArray");
+      d->Update();
+      UM_CHECK(missing->Errors == 1);
+    }
+    // A sphere has no crease: with the defaults and no IsFeature nothing breaks, no line is
+    // found, the target is reached and the surface stays closed.
+    {
+      vtkSmartPointer<vtkPolyData> round = Sphere(48);
+      vtkNew<ErrorCounter> none;
+      vtkNew<vtkFeaturePreservingDecimate> d;
+      none->Watch(d);
+      d->SetInputData(round);
+      d->Update();
+      UM_CHECK(none->Errors == 0);
+      UM_CHECK(d->GetNumberOfFeatureEdges() == 0);
+      UM_CHECK(std::abs(d->GetOutput()->GetNumberOfPolys() - round->GetNumberOfPolys() / 10) <= 2);
+      vtkIdType nonManifold, boundary;
+      EdgeCounts(d->GetOutput(), nonManifold, boundary);
+      UM_CHECK(nonManifold == 0 && boundary == 0);
     }
     // Lines whose point ids do not index the mesh are refused.
     vtkNew<ErrorCounter> errors;
@@ -364,6 +401,12 @@ int TestFeaturePreservingDecimate(int, char*[])
     UM_CHECK(errors->Errors == 0);
     UM_CHECK(v->GetNumberOfVirtualPairs() == 0 && v->GetNumberOfVirtualCollapses() == 0);
     UM_CHECK(Regions(v->GetOutput()) == 2);
+    // With the lazy LT cost the decimation of this input never ended: refused, one error.
+    v->SetCostFunctionToLindstromTurkLazy();
+    v->SetVirtualPairDistance(0.15);
+    v->Update();
+    UM_CHECK(errors->Errors == 1);
+    UM_CHECK(errors->Last.find("LINDSTROM_TURK_LAZY") != std::string::npos);
     errors->Reset();
   }
 

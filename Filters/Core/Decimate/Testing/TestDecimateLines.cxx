@@ -387,29 +387,43 @@ TEST(DecimateLines, LindstromTurkCostKeepsCornersAndLines)
 {
   LineSetup s;
   s.roughenWalls(0.01);
-  um::DecimateOptions opt = linesOptions(s, 0.05);
-  opt.cost = um::DecimateCost::LindstromTurk;
-  opt.ltTwoRing = true; // exact LT, which it was written for
-  const um::DecimateResult r = um::decimate(s.mesh, opt);
-  const um::TriangleMesh& out = r.mesh;
-  EXPECT_LT(out.triangles.size(), s.mesh.triangles.size() / 10);
-  EXPECT_EQ(umtest::edgeStats(out).nonManifold, 0u);
-  EXPECT_EQ(umtest::orientationConflicts(out), 0u);
-  std::set<std::int32_t> kept;
-  for (std::size_t i = 0; i < out.points.size(); ++i)
-    if (r.sourceA[i] == r.sourceB[i] && out.points[i] == s.mesh.points[r.sourceA[i]])
-      kept.insert(r.sourceA[i]);
-  for (std::size_t v = 0; v < s.mesh.points.size(); ++v)
-    if (s.degree[v] != 0 && s.degree[v] != 2)
-      EXPECT_TRUE(kept.count(static_cast<std::int32_t>(v))) << "corner " << v << " lost";
-  for (std::size_t i = 0; i < out.points.size(); ++i)
+  // Exact LT with locked line ends, and the defaults (LT lazy, free line ends) given the lines.
+  um::DecimateOptions exact = linesOptions(s, 0.05);
+  exact.cost = um::DecimateCost::LindstromTurk;
+  exact.ltTwoRing = true;
+  um::DecimateOptions defaults;
+  EXPECT_EQ(defaults.cost, um::DecimateCost::LindstromTurk);
+  EXPECT_FALSE(defaults.ltTwoRing);
+  EXPECT_EQ(defaults.penalty, um::FeaturePenalty::Lines);
+  EXPECT_FALSE(defaults.lockLineEnds);
+  defaults.featureEdges = s.creases;
+  defaults.targetReduction = 0.95;
+  for (const um::DecimateOptions* opt : { &exact, &defaults })
   {
-    if (s.degree[r.sourceA[i]] == 0)
-      continue;
-    double best = 1e300;
-    for (const auto& e : s.creases)
-      best = std::min(best, distanceToSegment(out.points[i], s.mesh.points[e[0]], s.mesh.points[e[1]]));
-    EXPECT_LE(best, 1e-9 * s.diag) << "output vertex " << i;
+    SCOPED_TRACE(opt == &exact ? "exact LT, line ends locked" : "defaults");
+    const um::DecimateResult r = um::decimate(s.mesh, *opt);
+    const um::TriangleMesh& out = r.mesh;
+    EXPECT_LT(out.triangles.size(), s.mesh.triangles.size() / 10);
+    EXPECT_EQ(umtest::edgeStats(out).nonManifold, 0u);
+    EXPECT_EQ(umtest::orientationConflicts(out), 0u);
+    EXPECT_GT(r.lineCorners, 0u);
+    std::set<std::int32_t> kept;
+    for (std::size_t i = 0; i < out.points.size(); ++i)
+      if (r.sourceA[i] == r.sourceB[i] && out.points[i] == s.mesh.points[r.sourceA[i]])
+        kept.insert(r.sourceA[i]);
+    // Junctions always stay; line ends only when locked.
+    for (std::size_t v = 0; v < s.mesh.points.size(); ++v)
+      if (s.degree[v] >= 3 || (opt->lockLineEnds && s.degree[v] == 1))
+        EXPECT_TRUE(kept.count(static_cast<std::int32_t>(v))) << "corner " << v << " lost";
+    for (std::size_t i = 0; i < out.points.size(); ++i)
+    {
+      if (s.degree[r.sourceA[i]] == 0)
+        continue;
+      double best = 1e300;
+      for (const auto& e : s.creases)
+        best = std::min(best, distanceToSegment(out.points[i], s.mesh.points[e[0]], s.mesh.points[e[1]]));
+      EXPECT_LE(best, 1e-9 * s.diag) << "output vertex " << i;
+    }
+    EXPECT_LE(creaseMidpointError(s.mesh, s.creases, out), 1e-9 * s.diag);
   }
-  EXPECT_LE(creaseMidpointError(s.mesh, s.creases, out), 1e-9 * s.diag);
 }
