@@ -25,7 +25,7 @@ for spec in ahn3_00303:9 ahn3_00717:9 dales3d_00017:10 dales3d_00052:10 vaihinge
   "$um" reconstruct "$data/$name.ply" -o "$mesh" --depth "$depth" --trim 1.0 -q >/dev/null
   for target in 0.9 0.97; do
     for w in 1 0.5; do
-      "$um" decimate "$mesh" -o "$work/${name}_${target}_$w.ply" --penalty none \
+      "$um" decimate "$mesh" -o "$work/${name}_${target}_$w.ply" --penalty none --cost gh \
         --reduction "$target" --area-weighting "$w" -q >/dev/null
     done
     read -r m1 x1 faces <<<"$(stats "$mesh" "$work/${name}_${target}_1.ply")"

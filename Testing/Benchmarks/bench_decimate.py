@@ -4,9 +4,10 @@
 Inputs (seed-scale Poisson meshes of the real scan ahn3_02533, see ../shared/data/README.md):
   meshes/ahn3_02533_poisson_d11.ply (1.485M faces) and meshes/ahn3_02533_poisson_d10.ply (412k),
 each decimated to 10% and 3% of its faces (--quick: the d10 mesh only) by:
-  um        vtkFeaturePreservingDecimate, FeaturePenalty NONE (plain QEM), TargetNumberOfFaces
+  um        vtkFeaturePreservingDecimate, Garland-Heckbert, FeaturePenalty NONE (plain QEM),
+            TargetNumberOfFaces
   um+feat   vtkStructureTensorFeatures on the input mesh, then vtkFeaturePreservingDecimate with
-            the default FeaturePenalty ADDITIVE (time = features + decimation, both printed)
+            Garland-Heckbert + ADDITIVE, the thesis' mode (time = features + decimation)
   vtkQD     vtkQuadricDecimation, TargetReduction = 1 - budget / input faces
   vtkPro    vtkDecimatePro, same TargetReduction, PreserveTopology OFF (so it can reach the
             target; with it on it stops far above the budget), splitting on (default)
@@ -122,8 +123,13 @@ def worker(method, inp, budget, out):
         dec = urbanmesh.vtkFeaturePreservingDecimate()
         dec.SetInputData(src)
         dec.SetTargetNumberOfFaces(budget)
+        # Garland-Heckbert (the default until 20 December 2026): "um" is plain QEM, "um+feat"
+        # the thesis' Additive penalty; the figures in results/ compare with those.
+        dec.SetCostFunctionToGarlandHeckbert()
         if method == "um":
             dec.SetFeaturePenaltyToNone()
+        else:
+            dec.SetFeaturePenaltyToAdditive()
         dec.Update()
         t2 = time.perf_counter()
         res = dec.GetOutput()

@@ -145,6 +145,7 @@ def run_um(mesh, target, setters, threads):
     d = urbanmesh.vtkFeaturePreservingDecimate()
     d.SetInputData(mesh)
     d.SetFeaturePenaltyToNone()
+    d.SetCostFunctionToGarlandHeckbert()  # plain QEM, as measured in results/ (a setter may change it)
     d.SetTargetNumberOfFaces(target)
     d.SetNumberOfThreads(threads)
     d.GlobalWarningDisplayOff()  # the target-not-reached warning: its figures are printed
