@@ -10,14 +10,15 @@
  * decimation. The lines come from the optional second input (port 1, "FeatureLines": a
  * vtkPolyData of line or polyline cells whose point ids index input 0's points); without it they
  * are the mesh edges whose two ends are features and whose dihedral angle exceeds FeatureAngle,
- * and on an input without the default `IsFeature` array, every edge sharper than FeatureAngle.
+ * and on an input without the default `IsFeature` array there are none (the plain cost: lines
+ * from the dihedral angle alone followed the noise of Poisson surfaces).
  * ADDITIVE is the thesis' penalty (eq. 4.5): the cost of a collapse that moves or removes a
  * feature vertex is its cost plus PenaltyScale times the mean vertex cost of the mesh;
  * MULTIPLICATIVE multiplies it by FeatureWeight; LOCK never moves nor removes feature vertices;
  * NONE is plain decimation. The thesis' mode is GARLAND_HECKBERT with ADDITIVE. The feature mask
  * is the input array to process 0 (point data; default `IsFeature`, as written by
  * vtkStructureTensorFeatures); any non-zero value marks a feature. With ADDITIVE,
- * MULTIPLICATIVE or LOCK (or LINES with another array selected), the array must exist and be a
+ * MULTIPLICATIVE or LOCK (or LINES with an array other than `IsFeature` selected), the array must exist and be a
  * single-component numeric array, otherwise the filter reports an error.
  *
  * Safeguards, on by default, each switchable: the link condition (no non-manifold output), a
@@ -104,8 +105,7 @@ public:
   /**
    * LINES without a FeatureLines input: a mesh edge whose two ends are feature vertices (the
    * feature mask) is a feature edge when the normals of its two faces differ by more than this
-   * many degrees. Without the feature mask (no `IsFeature` array on the input, the default
-   * selection), every edge sharper than this is. Default 30.
+   * many degrees. Default 30.
    */
   vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
   vtkGetMacro(FeatureAngle, double);

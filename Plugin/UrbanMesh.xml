@@ -191,7 +191,7 @@
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
         <Hints><Optional/></Hints>
-        <Documentation>Optional, Feature Penalty Lines: line or polyline cells along the creases whose point ids index the mesh's points. Without it the feature edges are the mesh edges between two feature vertices whose dihedral angle exceeds Feature Angle (every edge sharper than Feature Angle when the input has no IsFeature array).</Documentation>
+        <Documentation>Optional, Feature Penalty Lines: line or polyline cells along the creases whose point ids index the mesh's points. Without it the feature edges are the mesh edges between two feature vertices whose dihedral angle exceeds Feature Angle; on an input without IsFeature there are none (the plain cost).</Documentation>
       </InputProperty>
       <DoubleVectorProperty name="TargetReduction" label="Target Reduction" command="SetTargetReduction" number_of_elements="1" default_values="0.9">
         <DoubleRangeDomain name="range" min="0" max="0.999"/>
@@ -223,7 +223,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="FeatureAngle" label="Feature Angle" command="SetFeatureAngle" number_of_elements="1" default_values="30" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>Lines without a Feature Lines input: a mesh edge between two feature vertices is a feature edge when the normals of its two faces differ by more than this (degrees); on an input without IsFeature, every edge sharper than this.</Documentation>
+        <Documentation>Lines without a Feature Lines input: a mesh edge between two feature vertices is a feature edge when the normals of its two faces differ by more than this (degrees).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MinimumLineEdges" label="Minimum Line Edges" command="SetMinimumLineEdges" number_of_elements="1" default_values="5" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1"/>
@@ -241,7 +241,7 @@
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
           <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
         </ArrayListDomain>
-        <Documentation>Point array whose non-zero values mark feature vertices. Default IsFeature (written by Structure Tensor Features), by name: another array is never picked for you (an input without IsFeature is an error with Additive, Multiplicative and Lock; Lines then takes every edge sharper than Feature Angle).</Documentation>
+        <Documentation>Point array whose non-zero values mark feature vertices. Default IsFeature (written by Structure Tensor Features), by name: another array is never picked for you (an input without IsFeature is an error with Additive, Multiplicative and Lock; Lines then decimates without lines).</Documentation>
         <Hints><NoDefault/></Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="PenaltyScale" label="Penalty Scale" command="SetPenaltyScale" number_of_elements="1" default_values="1">

@@ -3,7 +3,7 @@ default mode (Lindstrom-Turk with lazy updates, Feature Penalty Lines, free line
 proxy's output equals, point for point and face for face, the wrapped VTK class configured
 explicitly that way, and differs from the thesis' mode (Garland-Heckbert + Additive). Checked on
 a real scan through Poisson Surface and Structure Tensor Features (lines from IsFeature), and on
-the Poisson surface alone (no IsFeature: the lines are the edges sharper than Feature Angle)."""
+the Poisson surface alone (no IsFeature: no lines, the plain cost)."""
 import argparse
 import sys
 

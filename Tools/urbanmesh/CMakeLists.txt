@@ -109,11 +109,11 @@ umcli_test(NAME pipeline.default SETUP cli_default
         "urbanmesh-output/building_decimated.ply")
 
 # Single stages on the pipeline's generated files.
-# No IsFeature: the default Lines mode takes the edges sharper than 30 degrees as creases; with
+# No IsFeature: the default Lines mode runs without lines (the plain cost); with
 # another feature array named and missing, the penalty falls back to none.
 umcli_test(NAME decimate.nofeatures REQUIRES cli_default
   ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_nofeat.ply --keep 0.2
-  FILES dec_nofeat.ply MATCH "feature lines from the edges sharper than 30 degrees" "penalty lines")
+  FILES dec_nofeat.ply MATCH "no feature lines" "penalty lines")
 umcli_test(NAME decimate.nofeatures.named REQUIRES cli_default
   ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_nofeat_named.ply --keep 0.2
        --feature-array Marks

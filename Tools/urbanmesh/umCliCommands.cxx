@@ -164,8 +164,8 @@ int commandDecimate(int argc, char** argv, int first)
   Options o("decimate", "urbanmesh decimate IN -o OUT [--keep F | --reduction F | --faces N] [options]",
     "Feature-preserving edge-collapse decimation (vtkFeaturePreservingDecimate); by default\n"
     "Lindstrom-Turk cost (lazy) with feature lines: the creases between feature vertices (a\n"
-    "non-zero --feature-array value, from `urbanmesh features`, written as .vtp) or, without that\n"
-    "array, every edge sharper than 30 degrees. The thesis' mode: --cost gh --penalty additive.");
+    "non-zero --feature-array value, from `urbanmesh features`, written as .vtp); without that\n"
+    "array, no lines. The thesis' mode: --cost gh --penalty additive.");
   o.add("output", "OUT", "", "output mesh (" + extensionList(Listed::WritableMesh) + ")", "o");
   addDecimateOptions(o);
   o.addCommon(true);

@@ -84,8 +84,8 @@ void addDecimateOptions(Options& o)
       "deprecated name of --reduction (it reads backwards: --target 0.05 keeps 95%); warns")
     .add("max-error", "E", "", "also stop when the cheapest collapse costs more than E (a quadric error: squared input units)")
     .add("penalty", "none|additive|multiplicative|lock|lines", penalties[d->GetFeaturePenalty()],
-      "protection of features; lines: crease edges between feature vertices (every edge sharper "
-      "than " + fmt(d->GetFeatureAngle()) + " degrees when the input has no feature array) become constraints, their vertices "
+      "protection of features; lines: crease edges between feature vertices (none when the "
+      "input has no feature array) become constraints, their vertices "
       "slide along the crease, junctions stay; additive: the thesis' penalty (eq. 4.5; with "
       "--cost gh the thesis' mode); the others need the feature array (none when it is missing "
       "and --penalty is not given)")
@@ -192,10 +192,9 @@ vtkSmartPointer<vtkPolyData> runDecimate(
   }
   if (penalty == vtkFeaturePreservingDecimate::LINES && !mask && featureArray == "IsFeature")
   {
-    // The filter then takes every edge sharper than its FeatureAngle as a crease.
-    note = "decimate: the input has no 'IsFeature' point array: feature lines from the edges "
-           "sharper than " + fmt(f->GetFeatureAngle()) +
-      " degrees (run urbanmesh features first for lines between feature points)";
+    // The filter then decimates without lines (the plain cost).
+    note = "decimate: the input has no 'IsFeature' point array: no feature lines (run urbanmesh "
+           "features first for lines between feature points)";
   }
   else if (penalty != vtkFeaturePreservingDecimate::NONE && !mask)
   {

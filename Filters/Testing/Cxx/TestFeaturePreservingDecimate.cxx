@@ -228,20 +228,29 @@ int TestFeaturePreservingDecimate(int, char*[])
       }
     }
     // The defaults (LINES, Lindstrom-Turk lazy, free line ends) on the cube without IsFeature:
-    // the creases are the edges sharper than FeatureAngle, the same 96 and 8 corners. A named
+    // no error, no lines (the plain cost), and still the 12 triangles on the corners. A named
     // mask that is missing stays an error.
     {
       vtkSmartPointer<vtkPolyData> bare = SubdividedCube(3);
       vtkNew<vtkFeaturePreservingDecimate> d;
+      vtkNew<ErrorCounter> missing;
+      missing->Watch(d);
       d->SetInputData(bare);
       d->SetTargetNumberOfFaces(12);
       d->Update();
+      UM_CHECK(missing->Errors == 0);
       UM_CHECK(d->GetFeaturePenalty() == vtkFeaturePreservingDecimate::LINES);
-      UM_CHECK(d->GetNumberOfFeatureEdges() == 96);
-      UM_CHECK(d->GetNumberOfLineCorners() == 8);
-      UM_CHECK(d->GetOutput()->GetNumberOfPolys() == 12);
-      vtkNew<ErrorCounter> missing;
-      missing->Watch(d);
+      UM_CHECK(d->GetNumberOfFeatureEdges() == 0);
+      UM_CHECK(d->GetOutput()->GetNumberOfPolys() == 12 && d->GetOutput()->GetNumberOfPoints() == 8);
+      for (vtkIdType i = 0; i < d->GetOutput()->GetNumberOfPoints(); ++i)
+      {
+        double p[3];
+        d->GetOutput()->GetPoint(i, p);
+        for (double c : p)
+        {
+          UM_CHECK(std::abs(std::abs(c) - 0.5) < 1e-9);
+        }
+      }
       d->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "NoSuchArray");
       d->Update();
       UM_CHECK(missing->Errors == 1);
