@@ -5,14 +5,18 @@ import os
 
 # key -> (label, kind, options)
 METHODS = {
-    "um": ("UrbanMesh", "vtk", {"penalty": "additive", "scale": 1.0}),
-    "um10": ("UrbanMesh x10", "vtk", {"penalty": "additive", "scale": 10.0}),
-    "qem": ("UrbanMesh QEM", "vtk", {"penalty": "none"}),
+    # The filter's defaults: Lindstrom-Turk lazy, FeaturePenalty LINES, free line ends (the
+    # lines derived from IsFeature and FeatureAngle 30).
+    "umdef": ("UrbanMesh default", "vtk", {"penalty": "default"}),
+    # The thesis' mode (the defaults until 20 December 2026): Garland-Heckbert + ADDITIVE.
+    "um": ("UrbanMesh thesis", "vtk", {"penalty": "additive", "scale": 1.0, "cost": "gh"}),
+    "um10": ("UrbanMesh thesis x10", "vtk", {"penalty": "additive", "scale": 10.0, "cost": "gh"}),
+    "qem": ("UrbanMesh QEM", "vtk", {"penalty": "none", "cost": "gh"}),
     "gh": ("GH (VTK)", "vtk", {}),
     "cgal-lt": ("LT (CGAL)", "cgal", {"policy": "lt"}),
     "cgal-gh": ("GH (CGAL)", "cgal", {"policy": "gh"}),
 }
-METHOD_ORDER = ["gh", "cgal-gh", "cgal-lt", "qem", "um", "um10"]
+METHOD_ORDER = ["gh", "cgal-gh", "cgal-lt", "qem", "um", "um10", "umdef"]
 
 # The feature measures of vtkHausdorffCompare (input -> output): row key -> Statistics column.
 FEATURE_COLUMNS = {
@@ -70,17 +74,17 @@ def assessment(rows):
     idx = {(r["model"], r["budget"], r["key"]): r for r in good}
     for model in list(dict.fromkeys(r["model"] for r in good)):
         for budget in sorted({r["budget"] for r in good if r["model"] == model}, reverse=True):
-            um = idx.get((model, budget, "um"))
+            um = idx.get((model, budget, "umdef")) or idx.get((model, budget, "um"))
             gh = idx.get((model, budget, "gh"))
             lt = idx.get((model, budget, "cgal-lt"))
             qem = idx.get((model, budget, "qem"))
             if not um or not gh:
                 continue
-            s = "- %s at %g: crease recall UrbanMesh %.2f, QEM %s, GH %.2f" % (
-                model, budget, um["crease_recall"],
+            s = "- %s at %g: crease recall %s %.2f, QEM %s, GH %.2f" % (
+                model, budget, um["method"], um["crease_recall"],
                 "%.2f" % qem["crease_recall"] if qem else "-", gh["crease_recall"])
             if lt:
-                s += ", LT %.2f; UrbanMesh mean %.2fx LT's, feature-vertex error %.2fx LT's, " \
+                s += ", LT %.2f; mean %.2fx LT's, feature-vertex error %.2fx LT's, " \
                      "normal deviation %.2fx LT's" % (
                          lt["crease_recall"], _ratio(um["r2c_mean"], lt["r2c_mean"]),
                          _ratio(um["isfeature_err_mean"], lt["isfeature_err_mean"]),
@@ -101,7 +105,7 @@ def versus_lt(rows):
     IsFeature error and normal deviation as multiples of LT's (the issue 16 goals' terms)."""
     good = ok_rows(rows)
     idx = {(r["model"], r["budget"], r["key"]): r for r in good}
-    ours = [k for k in ("qem", "um", "um10") if any(r["key"] == k for r in good)]
+    ours = [k for k in ("qem", "um", "um10", "umdef") if any(r["key"] == k for r in good)]
     head = ("| scan | budget | crease recall LT | " + " | ".join(
         "crease recall %s" % METHODS[k][0] for k in ours) + " | " + " | ".join(
         "%s mean / IsFeature error / normal dev. (x LT)" % METHODS[k][0] for k in ours) + " |")
@@ -189,7 +193,7 @@ def write_markdown(rows, infos, path, cgal, args):
     if not cgal:
         out += ["", "CGAL peers skipped: cgal_decimate (Testing/Benchmarks) not found."]
     out += ["", "## Against Lindstrom-Turk (CGAL)", ""] + versus_lt(rows)
-    out += ["", "## Assessment (UrbanMesh = ADDITIVE penalty, PenaltyScale 1)", ""]
+    out += ["", "## Assessment (UrbanMesh default, else the thesis' ADDITIVE mode, against the peers)", ""]
     out += assessment(rows) or ["(no UrbanMesh/GH pairs)"]
     out += ["", "Time: the decimation call only (VTK: Update(); CGAL: soup-to-mesh + simplify of "
             "the last run: cgal_decimate's budget is corrected until it lands within 0.5%%). "
@@ -269,14 +273,14 @@ def check(rows, cgal):
                 problems.append("%s: %s = %r (not in [0, 1])" % (where, k, r[k]))
     idx = {(r["model"], r["budget"], r["key"]): r for r in good}
     for (model, budget, key), r in idx.items():
-        if key != "um":
+        if key not in ("um", "umdef"):
             continue
         gh = idx.get((model, budget, "gh"))
         if gh is None:
             problems.append("%s at %g: no GH result to compare with" % (model, budget))
         elif r["retention"] < gh["retention"]:
-            problems.append("%s at %g: UrbanMesh retention %.4f < GH's %.4f" % (
-                model, budget, r["retention"], gh["retention"]))
-    if not any(r["key"] == "um" for r in good):
+            problems.append("%s at %g: %s retention %.4f < GH's %.4f" % (
+                model, budget, r["method"], r["retention"], gh["retention"]))
+    if not any(r["key"] in ("um", "umdef") for r in good):
         problems.append("no UrbanMesh result")
     return problems

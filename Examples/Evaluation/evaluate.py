@@ -5,9 +5,11 @@ For every scan (default: every *.ply in ../shared/data/city3d/) it
      from the scan's point spacing, printed),
   2. marks feature vertices with urbanmesh.vtkStructureTensorFeatures,
   3. decimates that SAME mesh to every face budget (fractions of the input faces) with
-       UrbanMesh         vtkFeaturePreservingDecimate, ADDITIVE penalty (thesis eq. 4.5)
-       UrbanMesh x10     the same with PenaltyScale 10
-       UrbanMesh QEM     the same with FeaturePenalty NONE (plain quadric edge collapse)
+       UrbanMesh default vtkFeaturePreservingDecimate with its defaults (Lindstrom-Turk lazy,
+                         FeaturePenalty LINES from IsFeature, free line ends)
+       UrbanMesh thesis  the same filter, Garland-Heckbert + ADDITIVE penalty (thesis eq. 4.5)
+       UrbanMesh thesis x10  the same with PenaltyScale 10
+       UrbanMesh QEM     Garland-Heckbert with FeaturePenalty NONE (plain quadric edge collapse)
        GH (VTK)          vtkQuadricDecimation
        LT (CGAL), GH (CGAL)  through Testing/Benchmarks' cgal_decimate, when it is built
      each in its own subprocess (time = the decimation call only; peak memory = VmHWM of that
@@ -103,13 +105,16 @@ def run_worker(spec):
         dec = urbanmesh.vtkFeaturePreservingDecimate()
         dec.SetTargetNumberOfFaces(target)
         dec.SetNumberOfThreads(int(spec.get("threads", 0)))
+        if opts.get("cost") == "gh":
+            dec.SetCostFunctionToGarlandHeckbert()
         if opts["penalty"] == "none":
             dec.SetFeaturePenaltyToNone()
-        else:
+        elif opts["penalty"] == "additive":
             dec.SetFeaturePenaltyToAdditive()
             dec.SetPenaltyScale(opts["scale"])
-            dec.SetInputArrayToProcess(
-                0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, "IsFeature")
+        # "default": every other setting as the class has it (LT lazy, LINES, free line ends).
+        dec.SetInputArrayToProcess(
+            0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, "IsFeature")
     dec.SetInputData(mesh)
     try:  # reset VmHWM to the current RSS (Linux >= 4.0) so that it measures this call
         with open("/proc/self/clear_refs", "w") as f:
