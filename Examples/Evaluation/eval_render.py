@@ -16,7 +16,7 @@ def render(spec):
 
     panels = [("input (features red), %d faces" % spec["input_faces"], spec["input"], True)]
     panels += [(label, path, False) for label, path in spec["outputs"]]
-    size = 420
+    size = spec.get("size", 420)
     win = vtkRenderWindow()
     win.SetOffScreenRendering(1)
     win.SetSize(size * len(panels), size)
@@ -51,7 +51,7 @@ def render(spec):
             mapper.ScalarVisibilityOff()
             actor.GetProperty().SetColor(0.85, 0.85, 0.85)
             # edges show the triangle density; beyond ~8000 faces at this size they only blacken
-            actor.GetProperty().SetEdgeVisibility(poly.GetNumberOfPolys() <= 8000)
+            actor.GetProperty().SetEdgeVisibility(spec.get("edges", poly.GetNumberOfPolys() <= 8000))
             actor.GetProperty().SetEdgeColor(0.15, 0.15, 0.3)
             actor.GetProperty().SetLineWidth(0.6)
         ren = vtkRenderer()
@@ -71,7 +71,7 @@ def render(spec):
             camera.Azimuth(30)
             camera.OrthogonalizeViewUp()
             ren.ResetCamera()
-            camera.Zoom(1.3)
+            camera.Zoom(spec.get("zoom", 1.3))  # "zoom" > 1.3: a close-up of the scene's centre
         else:
             ren.SetActiveCamera(camera)
         win.AddRenderer(ren)
