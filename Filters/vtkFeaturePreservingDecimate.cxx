@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -148,6 +149,16 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
   const vtkIdType nPoints = input->GetNumberOfPoints();
   inputFaces = mesh.triangles.size();
 
+  if (this->VirtualPairDistance > 0 && this->CostFunction == LINDSTROM_TURK_LAZY)
+  {
+    // Seen on two cubes 0.1 apart (20 faces): the lazy LT queue never empties (a core bug).
+    vtkErrorMacro("VirtualPairDistance > 0 needs CostFunction GARLAND_HECKBERT or "
+                  "LINDSTROM_TURK: with LINDSTROM_TURK_LAZY the decimation does not end.");
+    return 0;
+  }
+  // NONE: no mask, so no penalty (the core has no "none"; its default, Lines, would refuse
+  // virtual pairs). The branches below set the other modes.
+  options.penalty = um::FeaturePenalty::Additive;
   options.targetReduction = this->TargetReduction;
   options.targetFaces = this->TargetNumberOfFaces;
   options.maxError = this->MaximumError;
@@ -188,7 +199,18 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
       // No selection (e.g. a pvpython proxy made before its input ran): the documented default.
       mask = input->GetPointData()->GetAbstractArray("IsFeature");
     }
-    if (!mask)
+    const char* selected = unnamed ? "IsFeature" : selection->Get(vtkDataObject::FIELD_NAME());
+    if (!mask && this->FeaturePenalty == LINES && std::string(selected) == "IsFeature")
+    {
+      // LINES (the default) on a mesh with no feature mask (not run through
+      // vtkStructureTensorFeatures): no lines, the plain cost. Lines from the dihedral angle
+      // alone were tried: on a Poisson surface (ahn3_00717, depth 8, 5%) its noise gave 5,719
+      // edges and 1,875 corners at 30 degrees, the target was missed (4,099 faces for 1,544)
+      // and the mean distance was 2.7x the plain cost's; 60 degrees still 1.4x. A mask named
+      // otherwise that is missing stays an error (a typo must not go unnoticed).
+      options.penalty = um::FeaturePenalty::Lines;
+    }
+    else if (!mask)
     {
       vtkInformation* info = this->GetInputArrayInformation(0);
       const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
@@ -200,21 +222,24 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
            "or set FeaturePenalty to NONE for plain QEM.");
       return 0;
     }
-    if (!CheckMask(mask, nPoints, "The feature mask", error))
+    else
     {
-      vtkErrorMacro(<< error << ".");
-      return 0;
-    }
-    options.featureMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(mask));
-    options.penalty = this->FeaturePenalty == ADDITIVE ? um::FeaturePenalty::Additive
-      : this->FeaturePenalty == MULTIPLICATIVE       ? um::FeaturePenalty::Multiplicative
-      : this->FeaturePenalty == LOCK                 ? um::FeaturePenalty::Lock
-                                                     : um::FeaturePenalty::Lines;
-    if (this->FeaturePenalty == LINES)
-    {
-      options.featureEdges = FeatureEdgesFromMask(
-        mesh, options.featureMask, this->FeatureAngle, this->MinimumLineEdges);
-      options.featureMask.clear();
+      if (!CheckMask(mask, nPoints, "The feature mask", error))
+      {
+        vtkErrorMacro(<< error << ".");
+        return 0;
+      }
+      options.featureMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(mask));
+      options.penalty = this->FeaturePenalty == ADDITIVE ? um::FeaturePenalty::Additive
+        : this->FeaturePenalty == MULTIPLICATIVE       ? um::FeaturePenalty::Multiplicative
+        : this->FeaturePenalty == LOCK                 ? um::FeaturePenalty::Lock
+                                                       : um::FeaturePenalty::Lines;
+      if (this->FeaturePenalty == LINES)
+      {
+        options.featureEdges = FeatureEdgesFromMask(
+          mesh, options.featureMask, this->FeatureAngle, this->MinimumLineEdges);
+        options.featureMask.clear();
+      }
     }
   }
   // "(none)" is what ParaView's array list offers for no selection.
