@@ -149,13 +149,6 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
   const vtkIdType nPoints = input->GetNumberOfPoints();
   inputFaces = mesh.triangles.size();
 
-  if (this->VirtualPairDistance > 0 && this->CostFunction == LINDSTROM_TURK_LAZY)
-  {
-    // Seen on two cubes 0.1 apart (20 faces): the lazy LT queue never empties (a core bug).
-    vtkErrorMacro("VirtualPairDistance > 0 needs CostFunction GARLAND_HECKBERT or "
-                  "LINDSTROM_TURK: with LINDSTROM_TURK_LAZY the decimation does not end.");
-    return 0;
-  }
   // NONE: no mask, so no penalty (the core has no "none"; its default, Lines, would refuse
   // virtual pairs). The branches below set the other modes.
   options.penalty = um::FeaturePenalty::Additive;

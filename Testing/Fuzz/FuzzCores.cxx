@@ -567,13 +567,10 @@ um::DecimateOptions RandomDecimateOptions(const TriangleMesh& m, Rng& r)
   o.partitions = static_cast<int>(r.Pick(std::vector<long>{ -1, 1, 2, 4, 8, 16 }));
   o.threads = static_cast<int>(r.Int(1, 3));
   // Drawn last so that the draws above stay those of earlier seeds. Every cost (the default is
-  // LT lazy since 20 December 2026), but not LT lazy with virtual pairs: on two cubes 0.1 apart
-  // that decimation never ended (the VTK filter refuses the combination; a core bug to fix).
+  // LT lazy since 20 December 2026), with virtual pairs too.
   const long cost = r.Int(0, 2);
   o.cost = cost == 0 ? um::DecimateCost::GarlandHeckbert : um::DecimateCost::LindstromTurk;
   o.ltTwoRing = cost == 1;
-  if (o.virtualPairDistance > 0 && cost == 2)
-    o.cost = um::DecimateCost::GarlandHeckbert;
   return o;
 }
 

@@ -134,7 +134,7 @@ umcli_test(NAME decimate.features REQUIRES cli_default
 umcli_test(NAME decimate.virtualpairs REQUIRES cli_default
   ARGS decimate urbanmesh-output/building_reconstructed.ply -o dec_vp.ply --reduction 0.8
        --virtual-pairs 0.05 --allow-non-manifold --no-preserve-topology
-  FILES dec_vp.ply MATCH "virtual pairs merged" "virtual pairs: feature penalty none, cost gh")
+  FILES dec_vp.ply MATCH "virtual pairs merged" "virtual pairs: feature penalty none \\(")
 # Levels of detail from one run: one file a level (extension from the prefix or --format), the
 # table of faces and distances; bad levels fail before any work.
 umcli_test(NAME lod REQUIRES cli_default

@@ -103,8 +103,8 @@ void addDecimateOptions(Options& o, bool budget)
     .add("locked-array", "NAME", "", "point array whose non-zero vertices never move")
     .add("virtual-pairs", "D", fmt(d->GetVirtualPairDistance()),
       "also merge unconnected vertices closer than D (input units), joining nearby parts "
-      "(needs --allow-non-manifold --no-preserve-topology; the defaults then become --penalty "
-      "none --cost gh, as lines and lt-lazy refuse them; 0: edges only)")
+      "(needs --allow-non-manifold --no-preserve-topology; the default penalty then becomes "
+      "none, as lines refuses them; 0: edges only)")
     .add("max-normal-deviation", "DEG", fmt(d->GetMaximumNormalDeviation()),
       "refuse collapses rotating a face normal by more degrees (0: off)")
     .add("min-quality", "Q", fmt(d->GetMinimumTriangleQuality()),
@@ -169,30 +169,15 @@ int prepareDecimate(
   vtkDataArray* mask = mesh->GetPointData()->GetArray(featureArray.c_str());
   if (f->GetVirtualPairDistance() > 0)
   {
-    // Virtual pairs are Garland-Heckbert's (1997); the default LINES and lt-lazy refuse them.
+    // Virtual pairs are Garland-Heckbert's (1997); the default LINES refuses them.
     if (penalty == vtkFeaturePreservingDecimate::LINES && o.given("penalty"))
     {
       throw UsageError("--virtual-pairs does not combine with --penalty lines");
     }
-    if (f->GetCostFunction() == vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY &&
-      o.given("cost"))
-    {
-      throw UsageError("--virtual-pairs does not combine with --cost lt-lazy");
-    }
-    std::string changed;
     if (penalty == vtkFeaturePreservingDecimate::LINES)
     {
       penalty = vtkFeaturePreservingDecimate::NONE;
-      changed = "feature penalty none";
-    }
-    if (f->GetCostFunction() == vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY)
-    {
-      f->SetCostFunctionToGarlandHeckbert();
-      changed += std::string(changed.empty() ? "" : ", ") + "cost gh";
-    }
-    if (!changed.empty())
-    {
-      note = "decimate: virtual pairs: " + changed + " (give --penalty and --cost to choose)";
+      note = "decimate: virtual pairs: feature penalty none (give --penalty to choose)";
     }
   }
   if (penalty == vtkFeaturePreservingDecimate::LINES && !mask && featureArray == "IsFeature")

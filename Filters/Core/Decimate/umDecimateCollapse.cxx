@@ -438,6 +438,19 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
               fc.cost[(k + 2) % 3] = gateLine(f, (k + 2) % 3, now);
             }
           });
+        if (Virtual)
+        {
+          // A virtual pair's cost is cached on the pair, not on faces: store it there too, or
+          // recompute() would pick the stale cheaper cost again and the loop would not end.
+          walkVirtual(u,
+            [&](std::int32_t e, std::int32_t x)
+            {
+              if (x == w)
+              {
+                setVirtualCost(e, now);
+              }
+            });
+        }
         recompute(u);
         continue;
       }

@@ -410,13 +410,14 @@ int TestFeaturePreservingDecimate(int, char*[])
     UM_CHECK(errors->Errors == 0);
     UM_CHECK(v->GetNumberOfVirtualPairs() == 0 && v->GetNumberOfVirtualCollapses() == 0);
     UM_CHECK(Regions(v->GetOutput()) == 2);
-    // With the lazy LT cost the decimation of this input never ended: refused, one error.
+    // With the lazy LT cost the decimation of this input once never ended (a stale virtual
+    // pair cost): it ends and joins the parts.
     v->SetCostFunctionToLindstromTurkLazy();
     v->SetVirtualPairDistance(0.15);
     v->Update();
-    UM_CHECK(errors->Errors == 1);
-    UM_CHECK(errors->Last.find("LINDSTROM_TURK_LAZY") != std::string::npos);
-    errors->Reset();
+    UM_CHECK(errors->Errors == 0);
+    UM_CHECK(v->GetOutput()->GetNumberOfPolys() == 20);
+    UM_CHECK(Regions(v->GetOutput()) == 1);
   }
 
   errors->Watch(d);

@@ -1063,6 +1063,22 @@ TEST(Decimate, VirtualPairsNeedSafeguardsOff)
   EXPECT_THROW(um::decimate(g, opt), um::Error);
 }
 
+TEST(Decimate, VirtualPairsEndWithLazyLindstromTurk)
+{
+  // The lazy LT re-key used to update the faces' cached costs only, so a virtual pair kept its
+  // stale lower cost and was popped again forever: the run must end and join the parts.
+  const TriangleMesh g = twoCubes(0.1);
+  DecimateOptions o = virtualOptions(0.15);
+  o.cost = DecimateCost::LindstromTurk;
+  o.ltTwoRing = false;
+  const DecimateResult r = um::decimate(g, o);
+  expectClean(r.mesh);
+  expectSourcesConsistent(g, r);
+  EXPECT_EQ(r.mesh.triangles.size(), 20u);
+  EXPECT_GT(r.virtualCollapses, 0u);
+  EXPECT_EQ(components(r.mesh), 1u);
+}
+
 TEST(Decimate, VirtualPairsJoinSeparateParts)
 {
   const TriangleMesh g = twoCubes(0.1);
