@@ -1,7 +1,5 @@
 #include "vtkFeaturePreservingDecimate.h"
 
-#include "umDisjointSets.h"
-
 #include "vtkUrbanMeshConvert.h"
 
 #include "vtkCellArray.h"
@@ -13,6 +11,7 @@
 #include "vtkPolyData.h"
 
 #include "umDecimate.h"
+#include "umDecimateFeatureEdges.h"
 #include "umDecimateTopology.h"
 
 #include <algorithm>
@@ -60,69 +59,6 @@ bool CheckMask(vtkAbstractArray* array, vtkIdType nPoints, const char* what, std
   return true;
 }
 
-// The mesh edges whose two ends are marked and whose two faces' normals differ by more than
-// `angleDeg`, in connected pieces of at least `minEdges` edges (shorter ones are specks whose
-// ends would all be corners): a stand-in for the features core's line extraction.
-std::vector<std::array<std::int32_t, 2>> FeatureEdgesFromMask(const um::TriangleMesh& mesh,
-  const std::vector<std::uint8_t>& mask, double angleDeg, int minEdges)
-{
-  struct Half
-  {
-    std::int32_t a, b, f;
-  };
-  std::vector<Half> halves;
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
-  {
-    const um::Tri& t = mesh.triangles[f];
-    for (int k = 0; k < 3; ++k)
-    {
-      const std::int32_t a = t[k], b = t[(k + 1) % 3];
-      if (a != b && mask[a] && mask[b])
-      {
-        halves.push_back({ std::min(a, b), std::max(a, b), static_cast<std::int32_t>(f) });
-      }
-    }
-  }
-  std::sort(halves.begin(), halves.end(),
-    [](const Half& x, const Half& y) { return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.f < y.f; });
-  const auto normal = [&](std::int32_t f)
-  {
-    const um::Tri& t = mesh.triangles[f];
-    const um::Vec3& p = mesh.points[t[0]];
-    return (mesh.points[t[1]] - p).cross(mesh.points[t[2]] - p).normalized();
-  };
-  const double cosMax = std::cos(angleDeg * M_PI / 180.0);
-  std::vector<std::array<std::int32_t, 2>> edges;
-  for (std::size_t i = 0; i + 1 < halves.size();)
-  {
-    std::size_t j = i + 1;
-    while (j < halves.size() && halves[j].a == halves[i].a && halves[j].b == halves[i].b)
-    {
-      ++j;
-    }
-    if (j - i == 2 && normal(halves[i].f).dot(normal(halves[i + 1].f)) < cosMax)
-    {
-      edges.push_back({ halves[i].a, halves[i].b });
-    }
-    i = j;
-  }
-  // Pieces: union-find over the edges' vertices.
-  um::DisjointSets<std::int32_t> pieces(mesh.points.size());
-  for (const auto& e : edges)
-  {
-    pieces.join(e[0], e[1]);
-  }
-  const auto root = [&](std::int32_t v) { return pieces.find(v); };
-  std::vector<std::int32_t> size(mesh.points.size(), 0);
-  for (const auto& e : edges)
-  {
-    ++size[root(e[0])];
-  }
-  edges.erase(std::remove_if(edges.begin(), edges.end(),
-                [&](const std::array<std::int32_t, 2>& e) { return size[root(e[0])] < minEdges; }),
-    edges.end());
-  return edges;
-}
 }
 
 int vtkFeaturePreservingDecimate::FillInputPortInformation(int port, vtkInformation* info)
@@ -197,7 +133,9 @@ int vtkFeaturePreservingDecimate::RequestData(
       // No selection (e.g. a pvpython proxy made before its input ran): the documented default.
       mask = input->GetPointData()->GetAbstractArray("IsFeature");
     }
-    if (!mask)
+    const bool maskUnused =
+      this->FeaturePenalty == LINES && this->FeatureEdgeMask == FEATURE_EDGES_ALL_SHARP;
+    if (!mask && !maskUnused)
     {
       vtkInformation* info = this->GetInputArrayInformation(0);
       const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
@@ -209,20 +147,28 @@ int vtkFeaturePreservingDecimate::RequestData(
            "or set FeaturePenalty to NONE for plain QEM.");
       return 0;
     }
-    if (!CheckMask(mask, nPoints, "The feature mask", error))
+    if (mask && !CheckMask(mask, nPoints, "The feature mask", error))
     {
       vtkErrorMacro(<< error << ".");
       return 0;
     }
-    options.featureMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(mask));
+    if (mask)
+    {
+      options.featureMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(mask));
+    }
     options.penalty = this->FeaturePenalty == ADDITIVE ? um::FeaturePenalty::Additive
       : this->FeaturePenalty == MULTIPLICATIVE       ? um::FeaturePenalty::Multiplicative
       : this->FeaturePenalty == LOCK                 ? um::FeaturePenalty::Lock
                                                      : um::FeaturePenalty::Lines;
     if (this->FeaturePenalty == LINES)
     {
-      options.featureEdges = FeatureEdgesFromMask(
-        mesh, options.featureMask, this->FeatureAngle, this->MinimumLineEdges);
+      um::FeatureEdgeOptions fe;
+      fe.angleDeg = this->FeatureAngle;
+      fe.minEdges = this->MinimumLineEdges;
+      fe.mask = this->FeatureEdgeMask == FEATURE_EDGES_ALL_SHARP ? um::FeatureEdgeMask::None
+        : this->FeatureEdgeMask == FEATURE_EDGES_ONE_END         ? um::FeatureEdgeMask::One
+                                                                 : um::FeatureEdgeMask::Both;
+      options.featureEdges = um::dihedralFeatureEdges(mesh, options.featureMask, fe);
       options.featureMask.clear();
     }
   }
@@ -388,6 +334,7 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "MinimumLineEdges: " << this->MinimumLineEdges << "\n";
+  os << indent << "FeatureEdgeMask: " << this->FeatureEdgeMask << "\n";
   os << indent << "LockLineEnds: " << this->LockLineEnds << "\n";
   os << indent << "FeatureEdgeWeight: " << this->FeatureEdgeWeight << "\n";
   os << indent << "NumberOfFeatureEdges: " << this->NumberOfFeatureEdges << "\n";

@@ -114,6 +114,26 @@ public:
   vtkGetMacro(MinimumLineEdges, int);
   ///@}
 
+  enum FeatureEdgeMaskType
+  {
+    FEATURE_EDGES_BOTH_ENDS = 0,
+    FEATURE_EDGES_ONE_END = 1,
+    FEATURE_EDGES_ALL_SHARP = 2
+  };
+  ///@{
+  /**
+   * LINES without a FeatureLines input: which ends of an edge sharper than FeatureAngle the
+   * feature mask must mark for it to be a feature edge: BOTH_ENDS (default), ONE_END, or
+   * ALL_SHARP (the mask is not read and need not exist: every sharp edge; more crease recall
+   * for more mean distance, see um::dihedralFeatureEdges).
+   */
+  vtkSetClampMacro(FeatureEdgeMask, int, FEATURE_EDGES_BOTH_ENDS, FEATURE_EDGES_ALL_SHARP);
+  vtkGetMacro(FeatureEdgeMask, int);
+  void SetFeatureEdgeMaskToBothEnds() { this->SetFeatureEdgeMask(FEATURE_EDGES_BOTH_ENDS); }
+  void SetFeatureEdgeMaskToOneEnd() { this->SetFeatureEdgeMask(FEATURE_EDGES_ONE_END); }
+  void SetFeatureEdgeMaskToAllSharp() { this->SetFeatureEdgeMask(FEATURE_EDGES_ALL_SHARP); }
+  ///@}
+
   ///@{
   /**
    * LINES: a line end (a vertex with one feature edge) never moves (on, default), or may slide
@@ -401,6 +421,7 @@ protected:
   double FeatureAngle = 30.0;
   int MinimumLineEdges = 5;
   bool LockLineEnds = true;
+  int FeatureEdgeMask = FEATURE_EDGES_BOTH_ENDS;
   double FeatureEdgeWeight = 10.0;
 
   vtkIdType NumberOfCollapses = 0;

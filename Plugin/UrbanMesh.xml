@@ -229,6 +229,14 @@
         <IntRangeDomain name="range" min="1"/>
         <Documentation>Lines without a Feature Lines input: connected pieces of fewer feature edges than this are dropped (their ends would be corners, which never move).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FeatureEdgeMask" label="Feature Edge Mask" command="SetFeatureEdgeMask" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Both Ends"/>
+          <Entry value="1" text="One End"/>
+          <Entry value="2" text="All Sharp"/>
+        </EnumerationDomain>
+        <Documentation>Lines without a Feature Lines input: which ends of an edge sharper than Feature Angle the feature mask must mark for it to be a feature edge. All Sharp does not read the mask (every sharp edge: more crease recall, more mean distance at the same face count).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="LockLineEnds" label="Lock Line Ends" command="SetLockLineEnds" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Lines: a line end never moves (on), or may slide into its neighbour on the line so that lines shorten from their ends (off). Junctions always stay.</Documentation>

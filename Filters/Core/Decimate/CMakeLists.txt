@@ -1,7 +1,7 @@
 add_library(um_decimate STATIC
   umDecimate.cxx umDecimateSetup.cxx umDecimateBoundary.cxx umDecimateVirtual.cxx
   umDecimateInitialCosts.cxx umDecimateLegality.cxx umDecimateLines.cxx umDecimateLindstromTurk.cxx umDecimateCollapse.cxx umDecimateCompact.cxx
-  umDecimateTopology.cxx umDecimateTopology.h
+  umDecimateTopology.cxx umDecimateTopology.h umDecimateFeatureEdges.cxx umDecimateFeatureEdges.h
   umDecimate.h umDecimator.h umDecimateRecords.h umDecimateQuadric.h umDecimateCost.h)
 target_include_directories(um_decimate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_decimate PUBLIC um_common)
@@ -10,6 +10,8 @@ um_add_gtest(um_decimate_tests SOURCES Testing/TestDecimate.cxx Testing/TestDeci
   LIBS um_decimate)
 um_add_gtest(um_decimate_lines_tests SOURCES Testing/TestDecimateLines.cxx LIBS um_decimate)
 um_add_gtest(um_decimate_lt_tests SOURCES Testing/TestDecimateLindstromTurk.cxx LIBS um_decimate)
+um_add_gtest(um_decimate_feature_edges_tests SOURCES Testing/TestDecimateFeatureEdges.cxx
+  LIBS um_decimate)
 
 # Benchmark (not a test): um_decimate_bench [mesh.ply] [fraction ...]
 add_executable(um_decimate_bench Testing/DecimateBench.cxx)
