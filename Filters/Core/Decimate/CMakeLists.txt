@@ -11,7 +11,7 @@ um_add_gtest(um_decimate_tests SOURCES Testing/TestDecimate.cxx Testing/TestDeci
 um_add_gtest(um_decimate_lines_tests SOURCES Testing/TestDecimateLines.cxx LIBS um_decimate)
 um_add_gtest(um_decimate_lt_tests SOURCES Testing/TestDecimateLindstromTurk.cxx LIBS um_decimate)
 um_add_gtest(um_decimate_feature_edges_tests SOURCES Testing/TestDecimateFeatureEdges.cxx
-  LIBS um_decimate)
+  Testing/TestDecimateLinesRelease.cxx LIBS um_decimate)
 
 # Benchmark (not a test): um_decimate_bench [mesh.ply] [fraction ...]
 add_executable(um_decimate_bench Testing/DecimateBench.cxx)

@@ -426,6 +426,16 @@ DecimateResult Decimator::run()
     if (LiveFaces <= target || stoppedByError || Blocked == 0 ||
       (pass > 0 && Res.collapses == collapsesBefore) || pass >= 8)
     {
+      if (Lines && Opt.releaseBlockedLines && !Res.linesReleased && LiveFaces > target &&
+        !stoppedByError)
+      {
+        // The line rules hold the target off: drop them and go on (new passes).
+        releaseLines();
+        refreshAllCosts();
+        ++Res.refreshPasses;
+        pass = -1;
+        continue;
+      }
       break;
     }
     refreshAllCosts();

@@ -117,6 +117,13 @@ struct DecimateOptions
   /// is a line vertex that may merge into its neighbour on the line (the line shortens from its
   /// ends); only junctions (three or more feature edges) are corners.
   bool lockLineEnds = true;
+  /// FeaturePenalty::Lines: true (default): when the queue runs dry above the face target
+  /// with the line rules in force (locked corners, line vertices that may not leave their
+  /// lines), the rules are dropped (DecimateResult::linesReleased) and the decimation goes on
+  /// as FeaturePenalty::None to the target; the lines simplified so far stay as they are.
+  /// false: it stops there (targetNotReached). Why: many feature edges at a small budget (every
+  /// sharp edge of a Poisson mesh at 1%) lock more corners than the target has vertices.
+  bool releaseBlockedLines = true;
 
   /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
   /// with one locked endpoint collapses onto it; a pair of two locked vertices never collapses.
@@ -228,6 +235,9 @@ struct DecimateResult
   std::size_t rejectedLine = 0;     ///< FeaturePenalty::Lines rules
   /// FeaturePenalty::Lines: feature edges found in the mesh, line vertices and corners.
   std::size_t lineEdges = 0, lineVertices = 0, lineCorners = 0;
+  /// FeaturePenalty::Lines: the line rules were dropped to reach the face target
+  /// (DecimateOptions::releaseBlockedLines).
+  bool linesReleased = false;
   /// True when the queue ran out (or maxError stopped it) before the face target was reached.
   bool targetNotReached = false;
   /// Number of refresh passes (all costs recomputed after the queue ran dry with blocked pairs).

@@ -219,6 +219,10 @@ void Decimator::collapse(std::int32_t u, std::int32_t w, const Vec3& p)
   }
   PairCost::merge(V[u].q, V[w].q);
   V[u].flags |= V[w].flags & (kFeature | kBoundary | kLocked | kOnLine);
+  if ((V[u].flags & kLineLock) && (V[w].flags & kLocked) && !(V[w].flags & kLineLock))
+  {
+    V[u].flags &= static_cast<std::uint8_t>(~kLineLock); // u took a lock that is not the lines'
+  }
   V[w].flags |= kDead;
   heapRemove(w);
   V[w].partner = -1;

@@ -71,7 +71,7 @@ void Decimator::markFeatureLines()
     }
     else
     {
-      V[v].flags |= kCorner | kLocked;
+      V[v].flags |= kCorner | ((V[v].flags & kLocked) ? 0 : kLineLock) | kLocked;
       ++Res.lineCorners;
     }
   }
@@ -100,6 +100,24 @@ void Decimator::markFeatureLines()
       }
     }
   }
+}
+
+// The queue ran dry above the face target with the line rules in force (DecimateOptions::
+// releaseBlockedLines): every vertex leaves its line and the corners the lines locked are
+// unlocked, so the rest of the decimation is that of FeaturePenalty::None. The feature edges
+// stay marked (FE) but no rule reads them without kOnLine.
+void Decimator::releaseLines()
+{
+  for (std::size_t v = 0; v < NV; ++v)
+  {
+    std::uint8_t& fl = V[v].flags;
+    if (fl & kLineLock)
+    {
+      fl = static_cast<std::uint8_t>(fl & ~(kLocked | kLineLock));
+    }
+    fl = static_cast<std::uint8_t>(fl & ~kOnLine);
+  }
+  Res.linesReleased = true;
 }
 
 // After u took w's faces (collapse()): an edge (u, x) is a feature edge when any face slot of it

@@ -28,6 +28,9 @@ constexpr std::uint8_t kFrozen = 16;
 constexpr std::uint8_t kLine = 32;
 constexpr std::uint8_t kCorner = 64;
 constexpr std::uint8_t kOnLine = kLine | kCorner;
+// A corner whose kLocked comes from the lines alone (not lockedMask, lockBoundary): what
+// Decimator::releaseLines() unlocks.
+constexpr std::uint8_t kLineLock = 128;
 constexpr double kPenaltyStep = 1.25; // see trackCost()
 // Memory cap of the virtual pairs: candidate pairs per working vertex, on average (32 bytes per
 // pair, so at most 512 bytes per vertex).

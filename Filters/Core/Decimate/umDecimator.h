@@ -407,6 +407,7 @@ private:
     return slot >= 0 && (FE[f] >> slot & 1);
   }
   void carryLines(std::int32_t u, std::uint32_t base, std::uint32_t nn);
+  void releaseLines();
   void virtualCosts();
   void initialCosts(bool withQueue);
   void recompute(std::int32_t v);

@@ -230,24 +230,39 @@ def stl_lines(name, mesh, args):
     return lines, np.array(edges, dtype=np.int64).reshape(-1, 2)
 
 
-def edge_lines(method, pts, tris, is_feature):
-    """ltl-edges:MASK:ANGLE:MIN[:chain]: the input edges above ANGLE deg whose ends are IsFeature
+def edge_lines(method, pts, tris, is_feature, target=0):
+    """ltl-edges:MASK:ANGLE:MIN[:chain][:budgetB]: the input edges above ANGLE deg whose ends are IsFeature
     (MASK both), one end (one) or any (none), in pieces of >= MIN edges, as 2-point lines for
     the decimator's FeatureLines input; chain: cut at junctions first (no edge at a vertex of
-    three or more of them)."""
+    three or more of them); budgetB: only the sharpest of them, as many as keep at most
+    B * (face target) edges in pieces of >= MIN."""
     from vtkmodules.util.numpy_support import numpy_to_vtkIdTypeArray
     from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
     spec = method.split(":")
     _, mask, angle, mn = spec[:4]
-    chain = len(spec) > 4
+    chain = "chain" in spec[4:]
+    share = [float(x[6:]) for x in spec[4:] if x.startswith("budget")]
     e, ang = edge_dihedrals(pts, tris)
     keep = ang > float(angle)
     if mask == "both":
         keep &= is_feature[e[:, 0]] & is_feature[e[:, 1]]
     elif mask == "one":
         keep &= is_feature[e[:, 0]] | is_feature[e[:, 1]]
-    e = e[keep]
+    e, ang = e[keep], ang[keep]
+    if share and target:
+        # the sharpest edges first: the most k whose pieces >= MIN keep <= share * target edges
+        order = np.argsort(-ang, kind="stable")
+        cap = share[0] * target
+        lo, hi = 0, len(order)
+        while lo < hi:
+            k = (lo + hi + 1) // 2
+            sub = e[order[:k]]
+            if np.sum(pieces(len(pts), sub) >= int(mn)) <= cap:
+                lo = k
+            else:
+                hi = k - 1
+        e = e[np.sort(order[:lo])]
     if chain:
         # cut at junctions: drop the edges at vertices of three or more, keep the chains
         deg = np.bincount(e.reshape(-1), minlength=len(pts))
@@ -291,7 +306,8 @@ def decimate(method, mesh, lines, target, args):
         if method == "ltl-stl":
             d.SetInputData(1, lines["stl"] if isinstance(lines, dict) else lines)
         elif method.startswith("ltl-edges"):
-            d.SetInputData(1, lines[method])
+            d.SetInputData(1, lines[method] if "budget" not in method else
+                           edge_lines(method, *lines["_mesh"], target))
     for kv in args.set:
         k, v = kv.split("=", 1)
         getattr(d, "Set" + k)(parse_value(v))
@@ -335,6 +351,7 @@ def main():
                 if not isinstance(lines, dict):
                     lines = {"stl": lines}
                 lines[method] = edge_lines(method, in_pts, in_tris, is_feature)
+                lines["_mesh"] = (in_pts, in_tris, is_feature)
         cl = None
         if args.classify:
             cl = Classifier(in_pts, in_tris, is_feature, spacing, stl_edges,
