@@ -165,6 +165,13 @@ int vtkFeaturePreservingDecimate::RequestData(
       um::FeatureEdgeOptions fe;
       fe.angleDeg = this->FeatureAngle;
       fe.minEdges = this->MinimumLineEdges;
+      if (this->LineEdgeBudget > 0)
+      {
+        const double targetFaces = this->TargetNumberOfFaces >= 0
+          ? static_cast<double>(this->TargetNumberOfFaces)
+          : (1.0 - this->TargetReduction) * static_cast<double>(mesh.triangles.size());
+        fe.maxEdges = static_cast<std::size_t>(std::max(1.0, this->LineEdgeBudget * targetFaces));
+      }
       fe.mask = this->FeatureEdgeMask == FEATURE_EDGES_ALL_SHARP ? um::FeatureEdgeMask::None
         : this->FeatureEdgeMask == FEATURE_EDGES_ONE_END         ? um::FeatureEdgeMask::One
                                                                  : um::FeatureEdgeMask::Both;
@@ -335,6 +342,7 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "MinimumLineEdges: " << this->MinimumLineEdges << "\n";
   os << indent << "FeatureEdgeMask: " << this->FeatureEdgeMask << "\n";
+  os << indent << "LineEdgeBudget: " << this->LineEdgeBudget << "\n";
   os << indent << "LockLineEnds: " << this->LockLineEnds << "\n";
   os << indent << "FeatureEdgeWeight: " << this->FeatureEdgeWeight << "\n";
   os << indent << "NumberOfFeatureEdges: " << this->NumberOfFeatureEdges << "\n";

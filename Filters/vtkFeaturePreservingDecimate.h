@@ -136,6 +136,16 @@ public:
 
   ///@{
   /**
+   * LINES without a FeatureLines input: > 0 keeps at most this many feature edges per face of
+   * the target (the sharpest ones, um::FeatureEdgeOptions::maxEdges), so that the lines do not
+   * hold most of a small budget. Default 0 (no cap).
+   */
+  vtkSetClampMacro(LineEdgeBudget, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(LineEdgeBudget, double);
+  ///@}
+
+  ///@{
+  /**
    * LINES: a line end (a vertex with one feature edge) never moves (on, default), or may slide
    * into its neighbour on the line so that lines shorten from their ends (off); junctions
    * always stay.
@@ -422,6 +432,7 @@ protected:
   int MinimumLineEdges = 5;
   bool LockLineEnds = true;
   int FeatureEdgeMask = FEATURE_EDGES_BOTH_ENDS;
+  double LineEdgeBudget = 0;
   double FeatureEdgeWeight = 10.0;
 
   vtkIdType NumberOfCollapses = 0;

@@ -55,6 +55,7 @@ std::vector<std::array<std::int32_t, 2>> dihedralFeatureEdges(const TriangleMesh
   };
   const double cosMax = std::cos(options.angleDeg * M_PI / 180.0);
   std::vector<std::array<std::int32_t, 2>> edges;
+  std::vector<double> cosines; // of the dihedral angle, per edge
   for (std::size_t i = 0; i + 1 < halves.size();)
   {
     std::size_t j = i + 1;
@@ -62,26 +63,69 @@ std::vector<std::array<std::int32_t, 2>> dihedralFeatureEdges(const TriangleMesh
     {
       ++j;
     }
-    if (j - i == 2 && normal(halves[i].f).dot(normal(halves[i + 1].f)) < cosMax)
+    const double c = j - i == 2 ? normal(halves[i].f).dot(normal(halves[i + 1].f)) : 1.0;
+    if (j - i == 2 && c < cosMax)
     {
       edges.push_back({ halves[i].a, halves[i].b });
+      cosines.push_back(c);
     }
     i = j;
   }
-  DisjointSets<std::int32_t> pieces(mesh.points.size());
-  for (const auto& e : edges)
+  // The edges of `subset` (indices into edges) in pieces of >= minEdges, in increasing order.
+  const auto longPieces = [&](std::vector<std::size_t> subset)
   {
-    pieces.join(e[0], e[1]);
-  }
-  std::vector<std::int32_t> size(mesh.points.size(), 0);
-  for (const auto& e : edges)
+    std::sort(subset.begin(), subset.end());
+    DisjointSets<std::int32_t> pieces(mesh.points.size());
+    for (const std::size_t e : subset)
+    {
+      pieces.join(edges[e][0], edges[e][1]);
+    }
+    std::vector<std::int32_t> size(mesh.points.size(), 0);
+    for (const std::size_t e : subset)
+    {
+      ++size[pieces.find(edges[e][0])];
+    }
+    subset.erase(std::remove_if(subset.begin(), subset.end(),
+                   [&](std::size_t e) { return size[pieces.find(edges[e][0])] < options.minEdges; }),
+      subset.end());
+    return subset;
+  };
+  std::vector<std::size_t> all(edges.size());
+  for (std::size_t i = 0; i < all.size(); ++i)
   {
-    ++size[pieces.find(e[0])];
+    all[i] = i;
   }
-  edges.erase(std::remove_if(edges.begin(), edges.end(),
-                [&](const std::array<std::int32_t, 2>& e)
-                { return size[pieces.find(e[0])] < options.minEdges; }),
-    edges.end());
-  return edges;
+  std::vector<std::size_t> kept = longPieces(all);
+  if (options.maxEdges > 0 && kept.size() > options.maxEdges)
+  {
+    // Sharpest first; the count in long pieces grows with k almost always (joining pieces can
+    // lift a short one over minEdges), so a bisection on k finds the largest k that fits.
+    std::stable_sort(
+      all.begin(), all.end(), [&](std::size_t x, std::size_t y) { return cosines[x] < cosines[y]; });
+    std::size_t lo = 0, hi = all.size();
+    std::vector<std::size_t> best;
+    while (lo < hi)
+    {
+      const std::size_t k = (lo + hi + 1) / 2;
+      std::vector<std::size_t> sub = longPieces(std::vector<std::size_t>(all.begin(), all.begin() + k));
+      if (sub.size() <= options.maxEdges)
+      {
+        lo = k;
+        best.swap(sub);
+      }
+      else
+      {
+        hi = k - 1;
+      }
+    }
+    kept.swap(best);
+  }
+  std::vector<std::array<std::int32_t, 2>> out;
+  out.reserve(kept.size());
+  for (const std::size_t e : kept)
+  {
+    out.push_back(edges[e]);
+  }
+  return out;
 }
 } // namespace um

@@ -6,6 +6,7 @@
 #include "umTypes.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -27,10 +28,14 @@ struct FeatureEdgeOptions
   int minEdges = 5;
   /// Which ends the mask must mark.
   FeatureEdgeMask mask = FeatureEdgeMask::Both;
+  /// > 0: at most this many feature edges, the sharpest: the largest number k such that the
+  /// k sharpest edges (ties by edge) leave at most maxEdges in pieces of >= minEdges. 0: all.
+  std::size_t maxEdges = 0;
 };
 
 /// The sharp edges of `mesh` (exactly two faces, normals more than angleDeg apart) whose ends the
-/// mask marks as options.mask asks, in connected pieces of at least minEdges of them.
+/// mask marks as options.mask asks, in connected pieces of at least minEdges of them; with
+/// maxEdges, only the sharpest of them.
 ///
 /// Why a choice of mask: on Poisson meshes of LiDAR scans the detector's mask covers about a
 /// tenth of the sharp edges (8% of the crease samples on dales3d_00017); a crease the mask misses

@@ -94,3 +94,36 @@ TEST(DecimateFeatureEdges, ShortPiecesAreDropped)
   o.minEdges = 4 * kN + 4;
   EXPECT_EQ(um::dihedralFeatureEdges(m, mask, o).size(), 4u * kN + 4u);
 }
+
+// A grid with two ridges along y: at x = 1/3 the slope goes from 0 to 1 (45 degrees), at
+// x = 2/3 from 1 to tan(80 deg) (35 degrees); 30 mesh edges each.
+TEST(DecimateFeatureEdges, MaxEdgesKeepsTheSharpest)
+{
+  const double s2 = std::tan(80.0 * M_PI / 180.0);
+  const um::TriangleMesh m = umtest::grid(30, 30, 1.0, 1.0,
+    [&](double x, double)
+    {
+      const double a = 1.0 / 3, b = 2.0 / 3;
+      return x <= a ? 0.0 : x <= b ? x - a : (b - a) + s2 * (x - b);
+    });
+  um::FeatureEdgeOptions o;
+  o.mask = um::FeatureEdgeMask::None;
+  o.angleDeg = 20;
+  o.minEdges = 1;
+  EXPECT_EQ(um::dihedralFeatureEdges(m, {}, o).size(), 60u);
+  o.maxEdges = 45; // room for the 45-degree ridge only
+  const auto sharp = um::dihedralFeatureEdges(m, {}, o);
+  EXPECT_GE(sharp.size(), 30u);
+  EXPECT_LE(sharp.size(), 45u);
+  std::size_t onFirst = 0;
+  for (const auto& e : sharp)
+  {
+    onFirst += std::abs(m.points[e[0]].x() - 1.0 / 3) < 1e-9 && std::abs(m.points[e[1]].x() - 1.0 / 3) < 1e-9;
+  }
+  EXPECT_EQ(onFirst, 30u);
+  // minEdges counts after the cap: pieces of the 35-degree ridge shorter than 20 are dropped.
+  o.minEdges = 20;
+  EXPECT_EQ(um::dihedralFeatureEdges(m, {}, o).size(), 30u);
+  o.maxEdges = 60;
+  EXPECT_EQ(um::dihedralFeatureEdges(m, {}, o).size(), 60u);
+}
