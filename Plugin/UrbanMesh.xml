@@ -237,6 +237,10 @@
         </EnumerationDomain>
         <Documentation>Lines without a Feature Lines input: which ends of an edge sharper than Feature Angle the feature mask must mark for it to be a feature edge. All Sharp does not read the mask (every sharp edge: more crease recall, more mean distance at the same face count).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="LineEdgeBudget" label="Line Edge Budget" command="SetLineEdgeBudget" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Lines without a Feature Lines input: more than 0 keeps at most this many feature edges per face of the target, the sharpest ones, so that the lines do not hold most of a small budget. 0: no cap.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="LockLineEnds" label="Lock Line Ends" command="SetLockLineEnds" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Lines: a line end never moves (on), or may slide into its neighbour on the line so that lines shorten from their ends (off). Junctions always stay.</Documentation>
