@@ -14,6 +14,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include "umDecimate.h"
+#include "umDecimateFeatureEdges.h"
 #include "umFeatureLines.h"
 #include "umFeatureMeasures.h"
 #include "umHausdorff.h"
@@ -235,6 +236,13 @@ int Decimate()
     "the adapter derives feature edges from the mask when no FeatureLines input is given");
   c.AdapterOnly("MinimumLineEdges", f->GetMinimumLineEdges(), 5,
     "the adapter's filter of the feature edges it derives from the mask");
+  const um::FeatureEdgeOptions fe;
+  c.Same("FeatureEdgeMask", f->GetFeatureEdgeMask(),
+    fe.mask == um::FeatureEdgeMask::Both  ? vtkFeaturePreservingDecimate::FEATURE_EDGES_BOTH_ENDS
+      : fe.mask == um::FeatureEdgeMask::One ? vtkFeaturePreservingDecimate::FEATURE_EDGES_ONE_END
+                                            : vtkFeaturePreservingDecimate::FEATURE_EDGES_ALL_SHARP);
+  c.AdapterOnly("LineEdgeBudget", f->GetLineEdgeBudget(), 0.0,
+    "the adapter turns it into FeatureEdgeOptions::maxEdges (0: no cap) with the face target");
   c.AdapterOnly("MinimumComponentFaces", f->GetMinimumComponentFaces(), vtkIdType(0),
     "the adapter calls um::dropSmallComponents before decimating only when > 1");
   vtkInformation* mask = f->GetInputArrayInformation(0);
