@@ -250,6 +250,42 @@ def edge_lines(method, pts, tris, is_feature, target=0):
     elif mask == "one":
         keep &= is_feature[e[:, 0]] | is_feature[e[:, 1]]
     e, ang = e[keep], ang[keep]
+    if share and target and "bypiece" in spec[4:]:
+        # the largest pieces first, whole, while they fit in share * target edges
+        size = pieces(len(pts), e)
+        parent = {}
+        roots = np.zeros(len(e), np.int64)
+        # piece id per edge: the smallest vertex reachable (recomputed with a small union-find)
+        par = np.arange(len(pts))
+
+        def find(x):
+            while par[x] != x:
+                par[x] = par[par[x]]
+                x = par[x]
+            return x
+
+        for a, b in e:
+            ra, rb = find(a), find(b)
+            if ra != rb:
+                par[max(ra, rb)] = min(ra, rb)
+        roots = np.array([find(a) for a, _ in e])
+        order = np.lexsort((roots, -size))
+        cap = share[0] * target
+        keep = np.zeros(len(e), bool)
+        used = 0
+        i = 0
+        while i < len(order):
+            j = i
+            while j < len(order) and roots[order[j]] == roots[order[i]]:
+                j += 1
+            n = j - i
+            if n < int(mn) or used + n > cap:
+                break
+            keep[order[i:j]] = True
+            used += n
+            i = j
+        e = e[keep]
+        share = []
     if share and target:
         # the sharpest edges first: the most k whose pieces >= MIN keep <= share * target edges
         order = np.argsort(-ang, kind="stable")
