@@ -129,6 +129,36 @@ public:
   vtkGetMacro(MinimumLineEdges, int);
   ///@}
 
+  enum FeatureEdgeMaskType
+  {
+    FEATURE_EDGES_BOTH_ENDS = 0,
+    FEATURE_EDGES_ONE_END = 1,
+    FEATURE_EDGES_ALL_SHARP = 2
+  };
+  ///@{
+  /**
+   * LINES without a FeatureLines input: which ends of an edge sharper than FeatureAngle the
+   * feature mask must mark for it to be a feature edge: BOTH_ENDS (default), ONE_END, or
+   * ALL_SHARP (the mask is not read and need not exist: every sharp edge; more crease recall
+   * for more mean distance, see um::dihedralFeatureEdges).
+   */
+  vtkSetClampMacro(FeatureEdgeMask, int, FEATURE_EDGES_BOTH_ENDS, FEATURE_EDGES_ALL_SHARP);
+  vtkGetMacro(FeatureEdgeMask, int);
+  void SetFeatureEdgeMaskToBothEnds() { this->SetFeatureEdgeMask(FEATURE_EDGES_BOTH_ENDS); }
+  void SetFeatureEdgeMaskToOneEnd() { this->SetFeatureEdgeMask(FEATURE_EDGES_ONE_END); }
+  void SetFeatureEdgeMaskToAllSharp() { this->SetFeatureEdgeMask(FEATURE_EDGES_ALL_SHARP); }
+  ///@}
+
+  ///@{
+  /**
+   * LINES without a FeatureLines input: > 0 keeps at most this many feature edges per face of
+   * the target (the sharpest ones, um::FeatureEdgeOptions::maxEdges), so that the lines do not
+   * hold most of a small budget. Default 0 (no cap).
+   */
+  vtkSetClampMacro(LineEdgeBudget, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(LineEdgeBudget, double);
+  ///@}
+
   ///@{
   /**
    * LINES: a line end (a vertex with one feature edge) never moves (on), or may slide into its
@@ -426,6 +456,8 @@ protected:
   double FeatureAngle = 30.0;
   int MinimumLineEdges = 5;
   bool LockLineEnds = false;
+  int FeatureEdgeMask = FEATURE_EDGES_BOTH_ENDS;
+  double LineEdgeBudget = 0;
   double FeatureEdgeWeight = 10.0;
 
   vtkIdType NumberOfCollapses = 0;
