@@ -175,9 +175,19 @@ struct WriteOptions
   /// Written as a WKT VLR, or as a GeoTIFF keys VLR when it is "EPSG:<n>" (empty: none).
   std::string crs;
   std::string software = "UrbanMesh";
+  /// LAZ (compressed, LASzip 2.x items, formats 0-3 only) or plain LAS.
+  enum class Compression
+  {
+    ByExtension, ///< LAZ when the path ends in ".laz" (any case)
+    None,
+    Laz
+  };
+  Compression compression = Compression::ByExtension;
+  /// Points per LAZ chunk (LASzip's default): readers decode, and can seek to, one at a time.
+  std::uint32_t lazChunkPoints = 50000;
 };
 
-/// Writes an uncompressed LAS file (to `path`.part, renamed on success: no half output).
+/// Writes a LAS or LAZ file (to `path`.part, renamed on success: no half output).
 /// Missing attributes are written as 0 (returns as 1 of 1).
 ///
 /// @param[in] path     the output
@@ -185,7 +195,8 @@ struct WriteOptions
 /// @param[in] options  format, scale, offset, CRS
 /// @return the point format written
 /// @throws LasError if a coordinate does not fit the int32 grid of scale/offset, a value does
-///         not fit the format (class > 31 in 0-3...), sizes disagree, or the file cannot be written
+///         not fit the format (class > 31 in 0-3...), sizes disagree, LAZ of formats 6-8 is
+///         asked for, or the file cannot be written
 int writeLas(const std::string& path, const PointCloud& points,
   const WriteOptions& options = WriteOptions());
 } // namespace las

@@ -2,11 +2,13 @@
 // Layouts from the ASPRS LAS 1.0-1.4 specifications (all little endian).
 #include "umLas.h"
 #include "umLasIO.h"
+#include "umLaz.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 
 namespace um
 {
@@ -35,10 +37,7 @@ FormatTraits formatTraits(int f)
 
 std::string lazNotSupportedMessage(const std::string& path)
 {
-  return "'" + path +
-    "' is LAZ (compressed LAS), which UrbanMesh cannot decode yet; convert it to LAS first, "
-    "e.g. 'laszip -i in.laz -o out.las' (LAStools) or 'pdal translate in.laz out.las' on a "
-    "machine that has them";
+  return laz::unsupportedMessage(path, "a compressor this reader does not know");
 }
 
 namespace
@@ -105,6 +104,7 @@ struct VlrScan
   std::string wkt;
   std::string geoKeys;
   bool laszip = false;
+  std::vector<unsigned char> laszipPayload;
 
   void look(io::File& file, const char* userId, std::uint16_t recordId, std::uint64_t payloadAt,
     std::uint64_t payloadSize)
@@ -113,6 +113,12 @@ struct VlrScan
     if (user == "laszip encoded" && recordId == 22204)
     {
       laszip = true;
+      // a real one has 34 + 6 per item bytes (a handful of items)
+      if (payloadSize <= 65535)
+      {
+        laszipPayload.resize(static_cast<std::size_t>(payloadSize));
+        file.readAt(payloadAt, laszipPayload.data(), laszipPayload.size(), "the LASzip VLR");
+      }
       return;
     }
     if (user != "LASF_Projection" || (recordId != 34735 && recordId != 2112))
@@ -145,7 +151,14 @@ void check(bool ok, const std::string& path, const std::string& what)
   }
 }
 
-Header parseHeader(io::File& file)
+// What a LAZ file adds to the header: where its chunks are and how they are coded.
+struct LazLayout
+{
+  laz::Vlr vlr;
+  laz::Chunks chunks;
+};
+
+Header parseHeader(io::File& file, LazLayout* lazOut = nullptr)
 {
   const std::string& path = file.path();
   const std::uint64_t size = file.size();
@@ -198,8 +211,11 @@ Header parseHeader(io::File& file)
     // LAS 1.3 has one EVLR-like block: the waveform data packets (start at 227, no count).
     hd.evlrCount = 0;
   }
-  // Bits 6 and 7 of the format byte mark LAZ (laszip sets them; the format is the low bits).
+  // Bit 7 of the format byte marks LAZ (bit 6 alone: an older convention; the format is the low
+  // bits). Both set was an experimental LASzip compression that nothing writes any more.
   hd.compressed = (rawFormat & 0xC0) != 0;
+  check((rawFormat & 0xC0) != 0xC0, path,
+    "the point format byte has both compression bits set (an old, unsupported LAZ variant)");
   hd.pointFormat = rawFormat & 0x3F;
 
   // VLRs lie between the header and the point data.
@@ -246,7 +262,10 @@ Header parseHeader(io::File& file)
   hd.crs = !scan.wkt.empty() ? scan.wkt : scan.geoKeys;
   if (hd.compressed)
   {
-    throw LasError(lazNotSupportedMessage(path));
+    check(scan.laszip, path,
+      "the point format says LAZ (compressed) but the file has no LASzip VLR "
+      "(user id 'laszip encoded', record 22204)");
+    check(!scan.laszipPayload.empty(), path, "the LASzip VLR is empty or too large");
   }
 
   const FormatTraits traits = formatTraits(hd.pointFormat); // throws for an unknown format
@@ -255,7 +274,7 @@ Header parseHeader(io::File& file)
       std::to_string(hd.pointFormat) + " needs (" + std::to_string(traits.minRecordLength) +
       " bytes)");
   const std::uint64_t available = size - hd.offsetToPoints;
-  check(hd.pointCount <= available / hd.recordLength, path,
+  check(hd.compressed || hd.pointCount <= available / hd.recordLength, path,
     "truncated: the header says " + std::to_string(hd.pointCount) + " points of " +
       std::to_string(hd.recordLength) + " bytes but only " + std::to_string(available) +
       " bytes of point data follow");
@@ -269,8 +288,90 @@ Header parseHeader(io::File& file)
     check(std::isfinite(std::abs(hd.scale[a]) * 2147483648.0 + std::abs(hd.offset[a])), path,
       std::string("the ") + axis + " scale and offset give non-finite coordinates");
   }
+  if (hd.compressed)
+  {
+    LazLayout layout;
+    layout.vlr = laz::parseVlr(scan.laszipPayload, path);
+    layout.chunks = laz::readChunks(file, hd, layout.vlr);
+    if (lazOut)
+    {
+      *lazOut = std::move(layout);
+    }
+  }
   return hd;
 }
+
+// The point records in file order, `n` at a time: read as they are (LAS) or decoded chunk by
+// chunk (LAZ; one chunk's compressed bytes in memory at a time).
+class RecordSource
+{
+public:
+  RecordSource(io::File& file, const Header& hd, LazLayout* laz)
+    : File(file)
+    , Hd(hd)
+    , Laz(laz)
+  {
+  }
+
+  void read(std::uint64_t done, std::size_t n, unsigned char* out)
+  {
+    if (!this->Laz)
+    {
+      this->File.readAt(this->Hd.offsetToPoints + done * this->Hd.recordLength, out,
+        n * this->Hd.recordLength,
+        "point records " + std::to_string(done + 1) + "-" + std::to_string(done + n));
+      return;
+    }
+    const laz::Chunks& c = this->Laz->chunks;
+    while (n > 0)
+    {
+      if (this->Left == 0)
+      {
+        this->checkChunk();
+        if (this->Chunk >= c.start.size())
+        {
+          throw LasError("'" + this->File.path() + "': the LAZ chunks hold fewer points than the header says");
+        }
+        this->Bytes.resize(static_cast<std::size_t>(c.bytes[this->Chunk]));
+        this->File.readAt(c.start[this->Chunk], this->Bytes.data(), this->Bytes.size(),
+          "LAZ chunk " + std::to_string(this->Chunk + 1));
+        this->Dec.reset(new laz::ChunkDecoder(this->Laz->vlr.items, this->Bytes.data(), this->Bytes.size()));
+        this->Left = c.points[this->Chunk];
+        ++this->Chunk;
+      }
+      const std::size_t m = static_cast<std::size_t>(std::min<std::uint64_t>(n, this->Left));
+      for (std::size_t i = 0; i < m; ++i, out += this->Hd.recordLength)
+      {
+        this->Dec->next(out);
+      }
+      this->checkChunk();
+      n -= m;
+      this->Left -= m;
+    }
+  }
+
+private:
+  // A valid chunk's stream ends within its bytes; a decoder that reads on means the table lied
+  // about the chunk's size or its data is cut or corrupt. (A few bytes of slack for encoders
+  // that end their streams short.)
+  void checkChunk()
+  {
+    if (this->Dec && this->Dec->overrun() > 4)
+    {
+      throw LasError("'" + this->File.path() + "': LAZ chunk " + std::to_string(this->Chunk) +
+        " of " + std::to_string(this->Laz->chunks.start.size()) +
+        " is truncated or corrupt (its points need more bytes than the chunk table gives it)");
+    }
+  }
+
+  io::File& File;
+  const Header& Hd;
+  LazLayout* Laz;
+  std::size_t Chunk = 0;
+  std::uint64_t Left = 0;
+  std::vector<std::uint8_t> Bytes;
+  std::unique_ptr<laz::ChunkDecoder> Dec;
+};
 
 struct Filter
 {
@@ -423,8 +524,10 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
   io::File file(path, "rb");
   LasFile result;
   Header& hd = result.header;
-  hd = parseHeader(file);
+  LazLayout laz;
+  hd = parseHeader(file, &laz);
   const FormatTraits traits = formatTraits(hd.pointFormat);
+  RecordSource source(file, hd, hd.compressed ? &laz : nullptr);
 
   const Filter filter = makeFilter(options);
   const bool filtered = filter.byClass || filter.byBounds;
@@ -440,13 +543,27 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
   // blocks are mapped directly (um::ScratchVec), a page becomes resident when a kept point is
   // written to it, and shrinkScratch() gives back the rest; so no reallocation copies, and the
   // resident memory follows the kept points.
-  if (!filtered)
+  // LAZ grows the same way: its point count cannot be checked against the file size (a
+  // compressed point can take less than a byte), so nothing is sized before points are decoded;
+  // the reservation is capped at 4096 points per compressed byte.
+  const bool grow = filtered || hd.compressed;
+  if (!grow)
   {
     resizeAll(pc, static_cast<std::size_t>(hd.pointCount), traits);
   }
   else
   {
-    const std::size_t all = static_cast<std::size_t>(hd.pointCount);
+    std::uint64_t bound = hd.pointCount;
+    if (hd.compressed)
+    {
+      std::uint64_t bytes = 0;
+      for (std::uint64_t b : laz.chunks.bytes)
+      {
+        bytes += b;
+      }
+      bound = std::min<std::uint64_t>(bound, bytes * 4096 + 1);
+    }
+    const std::size_t all = static_cast<std::size_t>(bound);
     eachArray(pc, traits, [all](auto& a, std::size_t k) { a.reserve(k * all); });
   }
   std::size_t kept = 0;
@@ -455,9 +572,8 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
   while (done < hd.pointCount)
   {
     const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(chunk, hd.pointCount - done));
-    file.readAt(hd.offsetToPoints + done * hd.recordLength, buffer.data(), n * hd.recordLength,
-      "point records " + std::to_string(done + 1) + "-" + std::to_string(done + n));
-    if (filtered)
+    source.read(done, n, buffer.data());
+    if (grow)
     {
       resizeAll(pc, kept + n, traits);
     }
@@ -465,7 +581,7 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
     done += n;
     reportProgress(options.progress, double(done) / double(hd.pointCount));
   }
-  if (filtered)
+  if (grow)
   {
     // The pages beyond the kept points go back to the system (no copy).
     eachArray(pc, traits, [kept](auto& a, std::size_t k) { shrinkScratch(a, k * kept); });
@@ -476,8 +592,10 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
 Header streamLas(const std::string& path, const ReadOptions& options, const ChunkSink& sink)
 {
   io::File file(path, "rb");
-  const Header hd = parseHeader(file);
+  LazLayout laz;
+  const Header hd = parseHeader(file, &laz);
   const FormatTraits traits = formatTraits(hd.pointFormat);
+  RecordSource source(file, hd, hd.compressed ? &laz : nullptr);
   const Filter filter = makeFilter(options);
   const bool filtered = filter.byClass || filter.byBounds;
   const DecodeFn fn = filtered ? pickDecode<true>(traits) : pickDecode<false>(traits);
@@ -492,8 +610,7 @@ Header streamLas(const std::string& path, const ReadOptions& options, const Chun
   {
     const std::size_t n =
       static_cast<std::size_t>(std::min<std::uint64_t>(chunk, hd.pointCount - done));
-    file.readAt(hd.offsetToPoints + done * hd.recordLength, buffer.data(), n * hd.recordLength,
-      "point records " + std::to_string(done + 1) + "-" + std::to_string(done + n));
+    source.read(done, n, buffer.data());
     resizeAll(pc, n, traits);
     const std::size_t kept = fn(buffer.data(), n, hd.recordLength, traits, hd, filter, pc, 0);
     resizeAll(pc, kept, traits); // shrinking keeps the capacity

@@ -1,13 +1,18 @@
-// LAS writing: uncompressed, LAS 1.2 for point formats 0-3 and LAS 1.4 for 6-8.
+// LAS writing: LAS 1.2 for point formats 0-3 and LAS 1.4 for 6-8; LAZ (formats 0-3) as LASzip
+// 2.x writes it: the LASzip VLR, an int64 pointing to the chunk table, chunks of
+// WriteOptions::lazChunkPoints records, the chunk table last.
 // Why these two versions: 1.2 is what most readers (also @loaders.gl/las) take; formats 6-8
 // exist only from 1.4, which also lifts the 32-bit point count.
 #include "umLas.h"
 #include "umLasIO.h"
+#include "umLaz.h"
 
+#include <cctype>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 
 namespace um
 {
@@ -133,6 +138,26 @@ int writeLas(const std::string& path, const PointCloud& pc, const WriteOptions& 
   }
   const FormatTraits t = formatTraits(format);
   const bool v14 = t.extended;
+  bool lazOut = options.compression == WriteOptions::Compression::Laz;
+  if (options.compression == WriteOptions::Compression::ByExtension && path.size() >= 4)
+  {
+    std::string ext = path.substr(path.size() - 4);
+    for (char& c : ext)
+    {
+      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    lazOut = ext == ".laz";
+  }
+  if (lazOut && format > 3)
+  {
+    fail(path, "LAZ of point format " + std::to_string(format) +
+        " (the layered LAS 1.4 compressor) is not implemented; write .las, or keep classes "
+        "below 32 and returns below 8 so that format 0-3 holds the points");
+  }
+  if (lazOut && options.lazChunkPoints == 0)
+  {
+    fail(path, "the LAZ chunk size must be at least 1 point");
+  }
   const int maxClass = v14 ? 255 : 31;
   const int maxReturn = v14 ? 15 : 7;
 
@@ -167,13 +192,32 @@ int writeLas(const std::string& path, const PointCloud& pc, const WriteOptions& 
   bool wkt = false;
   crs = crsVlr(options.crs, wkt);
   const std::uint16_t headerSize = v14 ? 375 : 227;
-  const std::uint32_t offsetToPoints = headerSize + std::uint32_t(crs.size());
+  laz::Vlr lazVlr;
+  std::vector<unsigned char> lazRecord;
+  if (lazOut)
+  {
+    lazVlr.chunkSize = options.lazChunkPoints;
+    lazVlr.items = laz::itemsOfFormat(format, 0);
+    lazRecord = laz::vlrRecord(lazVlr);
+  }
+  const std::uint32_t offsetToPoints =
+    headerSize + std::uint32_t(crs.size()) + std::uint32_t(lazRecord.size());
   std::uint64_t byReturn[15] = {};
   try
   {
     io::File file(part, "wb");
-    std::vector<unsigned char> head(offsetToPoints, 0);
+    // LAZ: the chunk table's offset follows the header and VLRs.
+    std::vector<unsigned char> head(offsetToPoints + (lazOut ? 8 : 0), 0);
     file.write(head.data(), head.size());
+    std::unique_ptr<laz::ChunkEncoder> encoder;
+    std::vector<std::uint64_t> chunkBytes;
+    std::vector<std::uint8_t> coded;
+    std::uint32_t inChunk = 0;
+    std::uint64_t written = head.size();
+    if (lazOut)
+    {
+      encoder.reset(new laz::ChunkEncoder(lazVlr.items));
+    }
     const std::size_t chunk = 1 << 16;
     std::vector<unsigned char> buf(chunk * t.minRecordLength);
     bool first = true;
@@ -234,7 +278,38 @@ int writeLas(const std::string& path, const PointCloud& pc, const WriteOptions& 
           std::memcpy(r + t.rgbOffset, pc.rgb.data() + 3 * i, 6);
         }
       }
-      file.write(buf.data(), m * t.minRecordLength);
+      if (!lazOut)
+      {
+        file.write(buf.data(), m * t.minRecordLength);
+        continue;
+      }
+      for (std::size_t j = 0; j < m; ++j)
+      {
+        encoder->add(buf.data() + j * t.minRecordLength);
+        if (++inChunk == options.lazChunkPoints)
+        {
+          coded.clear();
+          encoder->finish(coded);
+          file.write(coded.data(), coded.size());
+          chunkBytes.push_back(coded.size());
+          written += coded.size();
+          inChunk = 0;
+        }
+      }
+    }
+    if (lazOut)
+    {
+      if (inChunk > 0)
+      {
+        coded.clear();
+        encoder->finish(coded);
+        file.write(coded.data(), coded.size());
+        chunkBytes.push_back(coded.size());
+        written += coded.size();
+      }
+      const std::vector<std::uint8_t> table = laz::chunkTable(chunkBytes);
+      file.write(table.data(), table.size());
+      io::put<std::int64_t>(head.data() + offsetToPoints, std::int64_t(written));
     }
     file.close();
 
@@ -248,8 +323,8 @@ int writeLas(const std::string& path, const PointCloud& pc, const WriteOptions& 
     std::memcpy(h + 58, options.software.data(), std::min<std::size_t>(31, options.software.size()));
     io::put<std::uint16_t>(h + 94, headerSize);
     io::put<std::uint32_t>(h + 96, offsetToPoints);
-    io::put<std::uint32_t>(h + 100, crs.empty() ? 0 : 1);
-    h[104] = std::uint8_t(format);
+    io::put<std::uint32_t>(h + 100, (crs.empty() ? 0 : 1) + (lazOut ? 1 : 0));
+    h[104] = std::uint8_t(format | (lazOut ? 0x80 : 0)); // bit 7: LAZ
     io::put<std::uint16_t>(h + 105, t.minRecordLength);
     // Formats 6-10 keep the legacy counts at zero (LAS 1.4); 0-3 in 1.2 need them below 2^32.
     if (!v14)
@@ -283,6 +358,7 @@ int writeLas(const std::string& path, const PointCloud& pc, const WriteOptions& 
       }
     }
     std::copy(crs.begin(), crs.end(), head.begin() + headerSize);
+    std::copy(lazRecord.begin(), lazRecord.end(), head.begin() + headerSize + crs.size());
     io::File again(part, "r+b");
     again.write(head.data(), head.size());
     again.close();

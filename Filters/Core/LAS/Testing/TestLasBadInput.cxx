@@ -136,19 +136,22 @@ TEST(LasBadInput, EachProblemHasItsMessage)
     "cannot open"));
 }
 
-TEST(LasBadInput, LazGetsTheConversionMessage)
+TEST(LasBadInput, LazMarksWithoutLaszipData)
 {
   auto b = good();
-  b[104] = 3 | 0x80; // laszip's compression bit
+  b[104] = 3 | 0x80; // laszip's compression bit, but no LASzip VLR
   std::string e = errorOf(b, "x.laz");
-  EXPECT_TRUE(mentions(e, "is LAZ (compressed LAS)")) << e;
-  EXPECT_TRUE(mentions(e, "laszip -i in.laz -o out.las"));
-  EXPECT_TRUE(mentions(e, "pdal translate"));
+  EXPECT_TRUE(mentions(e, "no LASzip VLR")) << e;
 
-  b = good(); // no bits, but laszip's VLR
+  b = good();
+  b[104] = 3 | 0xC0; // both bits: an old experimental variant
+  EXPECT_TRUE(mentions(errorOf(b), "both compression bits")) << errorOf(b);
+
+  b = good(); // no bits, but a VLR named laszip's that holds something else
   std::memcpy(b.data() + 227 + 2, "laszip encoded\0", 16);
   umLasTest::put<std::uint16_t>(b, 227 + 18, 22204);
-  EXPECT_TRUE(mentions(errorOf(b), "is LAZ (compressed LAS)"));
+  e = errorOf(b);
+  EXPECT_TRUE(mentions(e, "LASzip VLR") || mentions(e, "LAZ")) << e;
 }
 
 // Random mutations of valid files of several formats: each must read or throw LasError.

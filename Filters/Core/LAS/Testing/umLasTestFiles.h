@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -167,6 +168,92 @@ inline std::vector<unsigned char> rawLas(int minor, int format, int recordLength
     b.insert(b.end(), r.begin(), r.end());
   }
   return b;
+}
+
+// A cloud that exercises the LAZ predictors: runs of equal points and jumps, all 32 classes,
+// every (return, number of returns) pair, scan-line GPS times with repeats, big jumps and
+// interleaved sequences, grey and coloured RGB with single-byte changes.
+inline um::las::PointCloud lazCloud(std::size_t n, bool gps, bool rgb)
+{
+  um::las::PointCloud pc;
+  std::mt19937 rng(7);
+  double x = 120000.0, y = 480000.0, z = 10.0;
+  double t = 3.0e5, dt = 1e-5;
+  double tOther = 9.0e8;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const unsigned r = rng();
+    if (i % 97 == 0)
+    {
+      x += 500.0 * (double(r % 1000) / 1000.0 - 0.5); // a jump
+    }
+    else if (i % 5 != 0)
+    {
+      x += 0.001 * double(int(r % 200) - 50);
+      y += 0.001 * double(int((r >> 8) % 100) - 50);
+      z += 0.001 * double(int((r >> 16) % 600) - 300);
+    }
+    pc.xyz.push_back(x);
+    pc.xyz.push_back(y);
+    pc.xyz.push_back(z);
+    pc.classification.push_back(std::uint8_t(i % 37 < 32 ? i % 37 : (i % 3 == 0 ? 6 : 2)));
+    pc.intensity.push_back(std::uint16_t(i % 7 == 0 ? 65535 : (r >> 4) % 3000));
+    const int nr = 1 + int((i / 3) % 7);
+    pc.numberOfReturns.push_back(std::uint8_t(nr));
+    pc.returnNumber.push_back(std::uint8_t(1 + int(i % std::size_t(nr))));
+    if (gps)
+    {
+      if (i % 400 == 399)
+      {
+        t += 1.0e4; // a new sequence far away
+      }
+      else if (i % 3 != 0)
+      {
+        t += dt * double(1 + (i % 11 == 0 ? 7 : 0)); // multiples of the step
+      }
+      if (i % 50 == 25)
+      {
+        tOther += 0.5;
+        pc.gpsTime.push_back(tOther); // another, interleaved sequence
+      }
+      else if (i % 123 == 0)
+      {
+        pc.gpsTime.push_back(t - 0.25); // backwards
+      }
+      else
+      {
+        pc.gpsTime.push_back(t);
+      }
+    }
+    if (rgb)
+    {
+      std::uint16_t c[3];
+      if (i % 4 == 0)
+      {
+        c[0] = c[1] = c[2] = std::uint16_t((i * 257) % 65536); // grey
+      }
+      else
+      {
+        c[0] = std::uint16_t((i * 3) % 65536);
+        c[1] = std::uint16_t(i % 9 == 0 ? 0xFF00 : (i * 5 + 1) % 65536);
+        c[2] = std::uint16_t((r >> 3) % 65536);
+      }
+      pc.rgb.insert(pc.rgb.end(), c, c + 3);
+    }
+  }
+  return pc;
+}
+
+/// The little-endian value at `at` (0 past the end).
+template <typename T>
+inline T get(const std::vector<unsigned char>& b, std::size_t at)
+{
+  T v{};
+  if (at + sizeof(T) <= b.size())
+  {
+    std::memcpy(&v, b.data() + at, sizeof(T));
+  }
+  return v;
 }
 
 inline void writeBytes(const std::string& path, const std::vector<unsigned char>& b)
