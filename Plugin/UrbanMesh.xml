@@ -403,16 +403,17 @@
   <ProxyGroup name="sources">
     <SourceProxy name="UrbanMeshLASReader" class="vtkUrbanMeshLASReader" label="LAS Point Cloud Reader">
       <Documentation
-        short_help="Reads LiDAR point clouds from LAS 1.0-1.4 files."
-        long_help="Reads LAS 1.0-1.4 (point formats 0-10) with a class filter, a bounds filter and recentring; LAZ files are refused with a conversion hint.">
+        short_help="Reads LiDAR point clouds from LAS 1.0-1.4 and LAZ files."
+        long_help="Reads LAS 1.0-1.4 (point formats 0-10) and LAZ (point formats 0-3) with a class filter, a bounds filter and recentring; LAZ of formats 6-10 is refused with a conversion hint.">
         Reads the points of a LAS file as vertices with the point arrays Classification,
         Intensity, ReturnNumber, NumberOfReturns, GpsTime and RGB (where the point format has
         them). The field data hold the CRS of the file and the Offset subtracted from the points.
-        LAZ (compressed) files are not decoded yet: the reader says how to convert them.
+        LAZ (compressed) files of point formats 0-3 are decoded chunk by chunk with the same
+        filters; for LAZ of formats 6-10 (LAS 1.4) the reader says how to convert it.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0" panel_visibility="never">
         <FileListDomain name="files"/>
-        <Documentation>The .las file.</Documentation>
+        <Documentation>The .las or .laz file.</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="Classes" command="SetClasses" number_of_elements="1" default_values="">
         <Documentation>Classes to keep, e.g. "6" (buildings) or "2,6" (ground and buildings); empty keeps every class. Applied while reading, so memory follows the kept points.</Documentation>

@@ -222,7 +222,8 @@ umcli_test(NAME read.nanpoints REQUIRES cli_badfiles
   ARGS info bad/nanpart.txt MATCH "points: 2\n" "warning: dropped 1 points with NaN")
 
 # LAS input (issue 19): files made from a shared scan by the core's um_las_interop_files (classes
-# 1, 2 and 6; marked.laz carries laszip's compression bit). --classes on convert and pipeline.
+# 1, 2 and 6; f3.laz: f3.las compressed; marked.laz carries laszip's compression bit without
+# LASzip's VLR). --classes on convert and pipeline, from LAS and LAZ, to LAS and LAZ.
 if(TARGET um_las_interop_files AND EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00717.ply")
   add_test(NAME cli.las.setup
     COMMAND $<TARGET_FILE:um_las_interop_files> "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00717.ply" lasdata
@@ -243,7 +244,15 @@ if(TARGET um_las_interop_files AND EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/a
     FILES las_pipe/b_decimated.ply MATCH "input: lasdata/f3.las" "Hausdorff distance")
   umcli_test(NAME las.laz REQUIRES cli_las EXPECT error
     ARGS convert lasdata/marked.laz -o laz_out.ply ABSENT laz_out.ply
-    MATCH "is LAZ \\(compressed LAS\\).*cannot decode yet.*laszip.*pdal translate")
+    MATCH "marked.laz.*no LASzip VLR")
+  umcli_test(NAME las.laz_info REQUIRES cli_las ARGS info lasdata/f3.laz
+    MATCH "points: [1-9]" "Classification\\(1\\)" "GpsTime\\(1\\)" "RGB\\(3\\)")
+  umcli_test(NAME las.laz_write REQUIRES cli_las SETUP cli_laz_b6
+    ARGS convert lasdata/f3.laz -o laz_b6.laz --classes 6 FILES laz_b6.laz
+    MATCH "wrote laz_b6.laz: [1-9][0-9,]* points")
+  umcli_test(NAME las.laz_only_classes_kept REQUIRES cli_laz_b6 EXPECT error
+    ARGS convert laz_b6.laz -o laz_none.las --classes 1,2 ABSENT laz_none.las
+    MATCH "none of the [0-9]+ points of 'laz_b6.laz' is of class 1,2")
   umcli_test(NAME las.classes_not_las REQUIRES cli_default EXPECT error
     ARGS convert urbanmesh-output/building_scan.ply -o las_x.ply --classes 6 ABSENT las_x.ply
     MATCH "--classes selects LiDAR classes of a .las input")

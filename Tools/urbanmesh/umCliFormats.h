@@ -75,10 +75,11 @@ vtkSmartPointer<vtkPolyData> readLegacyVtk(const std::string& path);
 void writeLegacyVtk(
   vtkPolyData* data, const std::string& file, const std::string& shownPath, bool ascii);
 
-// umCliLas.cxx: LAS through vtkUrbanMeshLASReader (absolute double coordinates) and the um_las
-// writer; .laz gets the reader's "not supported yet, convert with ..." message.
+// umCliLas.cxx: LAS and LAZ through vtkUrbanMeshLASReader (absolute double coordinates) and the
+// um_las writer (LAZ of point formats 0-3; 6-10 get the "convert with ..." message).
 vtkSmartPointer<vtkPolyData> readLas(const std::string& path);
 void writeLas(vtkPolyData* data, const std::string& file, const std::string& shownPath, bool ascii);
+void writeLaz(vtkPolyData* data, const std::string& file, const std::string& shownPath, bool ascii);
 class Options;
 /// --classes of convert and pipeline: the classes readLas() keeps from now on (none given: all).
 /// Throws UsageError for a bad list or an input that is not .las/.laz.

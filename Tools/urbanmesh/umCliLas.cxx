@@ -1,6 +1,6 @@
-// LAS point clouds: read through vtkUrbanMeshLASReader (absolute double coordinates, so PLY and
-// VTP outputs keep the file's millimetres), written by the um_las core writer. .laz is read by
-// the same function: the reader recognises LAZ and refuses it with the conversion message.
+// LAS and LAZ point clouds: read through vtkUrbanMeshLASReader (absolute double coordinates, so
+// PLY and VTP outputs keep the file's millimetres; LAZ of formats 0-3 decoded, 6-10 refused with
+// the conversion message), written by the um_las core writer (LAZ: formats 0-3).
 #include "umCliFormats.h"
 #include "umCliIO.h"
 #include "umCliOptions.h"
@@ -109,7 +109,10 @@ vtkSmartPointer<vtkPolyData> readLas(const std::string& path)
   return data;
 }
 
-void writeLas(vtkPolyData* data, const std::string& file, const std::string& shownPath, bool)
+namespace
+{
+void writeLasOrLaz(
+  vtkPolyData* data, const std::string& file, const std::string& shownPath, bool laz)
 {
   um::las::PointCloud pc;
   const vtkIdType n = data->GetNumberOfPoints();
@@ -151,6 +154,9 @@ void writeLas(vtkPolyData* data, const std::string& file, const std::string& sho
     }
   }
   um::las::WriteOptions options;
+  // by the shown name's extension: `file` is a temporary name
+  options.compression =
+    laz ? um::las::WriteOptions::Compression::Laz : um::las::WriteOptions::Compression::None;
   if (auto* crs = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("CRS")))
   {
     if (crs->GetNumberOfValues() > 0)
@@ -166,5 +172,16 @@ void writeLas(vtkPolyData* data, const std::string& file, const std::string& sho
   {
     throw RunError("cannot write " + inQuotes(shownPath) + ": " + e.what());
   }
+}
+} // namespace
+
+void writeLas(vtkPolyData* data, const std::string& file, const std::string& shownPath, bool)
+{
+  writeLasOrLaz(data, file, shownPath, false);
+}
+
+void writeLaz(vtkPolyData* data, const std::string& file, const std::string& shownPath, bool)
+{
+  writeLasOrLaz(data, file, shownPath, true);
 }
 } // namespace umCli

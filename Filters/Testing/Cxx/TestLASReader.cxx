@@ -1,6 +1,6 @@
 // vtkUrbanMeshLASReader: a file written by the core writer in RD New coordinates comes back with
 // its points (recentred float32 + Offset, or absolute doubles), every attribute array, the CRS,
-// the class and bounds filters; bad and LAZ files give one error and an empty output.
+// the class and bounds filters, also from LAZ; bad files give one error and an empty output.
 #include "vtkUrbanMeshLASReader.h"
 
 #include "UrbanMeshTestUtilities.h"
@@ -186,18 +186,39 @@ int TestLASReader(int, char*[])
     "truncated file: " + errors->Last);
   Check(reader->GetOutput()->GetNumberOfPoints() == 0, "no half output");
 
-  // LAZ: the conversion message.
+  // LAZ: the same cloud compressed reads to the same arrays; a LAZ mark without LASzip data
+  // gives one error.
+  const std::string laz = dir + "/TestLASReader.laz";
+  um::las::writeLas(laz, cloud, wo);
+  errors->Reset();
+  reader->SetFileName(laz.c_str());
+  reader->SetClasses("6");
+  reader->Update();
+  {
+    vtkPolyData* six = reader->GetOutput();
+    vtkPointData* spd = six->GetPointData();
+    bool ok = errors->Errors == 0 && six->GetNumberOfPoints() == vtkIdType(n / 3);
+    for (vtkIdType i = 0; ok && i < six->GetNumberOfPoints(); ++i)
+    {
+      const std::size_t src = 3 * std::size_t(i);
+      ok = spd->GetArray("GpsTime")->GetTuple1(i) == cloud.gpsTime[src] &&
+        spd->GetArray("RGB")->GetComponent(i, 1) == cloud.rgb[3 * src + 1] &&
+        std::abs(six->GetPoint(i)[0] - cloud.xyz[3 * src]) < 1e-9;
+    }
+    Check(ok, "LAZ, class 6: the points and arrays of the LAS");
+  }
+  reader->SetClasses(nullptr);
   std::ifstream src(path, std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(src)), std::istreambuf_iterator<char>());
   bytes[104] = char(bytes[104] | 0x80);
-  const std::string laz = dir + "/TestLASReader.laz";
-  std::ofstream(laz, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  const std::string marked = dir + "/TestLASReader-marked.laz";
+  std::ofstream(marked, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
   errors->Reset();
-  reader->SetFileName(laz.c_str());
+  reader->SetFileName(marked.c_str());
   reader->Update();
-  Check(errors->Errors == 1 && errors->Last.find("LAZ (compressed LAS)") != std::string::npos &&
-      errors->Last.find("pdal translate") != std::string::npos,
-    "LAZ message: " + errors->Last);
+  Check(errors->Errors == 1 && errors->Last.find("no LASzip VLR") != std::string::npos &&
+      reader->GetOutput()->GetNumberOfPoints() == 0,
+    "LAZ mark without LASzip VLR: " + errors->Last);
 
   errors->Reset();
   reader->SetFileName((dir + "/does-not-exist.las").c_str());
@@ -207,5 +228,6 @@ int TestLASReader(int, char*[])
   std::remove(path.c_str());
   std::remove(bad.c_str());
   std::remove(laz.c_str());
+  std::remove(marked.c_str());
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -6,8 +6,8 @@
 // in point formats 0-3 (f0.las ... f3.las), checks that our reader gives the scan back to the
 // scale step, and writes what our reader read as fN.ref for the node script:
 //   uint64 n, then n x (float64 x, y, z, uint8 class, uint16 intensity, uint16 r, g, b).
-// Also marked.laz: f0.las with laszip's compression bit set in the point format, the way LAZ
-// files announce themselves, for the tests of the "LAZ is not supported yet" message.
+// Also f3.laz (the cloud of f3.las compressed, for the CLI's LAZ tests) and marked.laz: f0.las
+// with laszip's compression bit set in the point format but no LASzip VLR (a bad LAZ).
 #include "umLas.h"
 #include "umPlyXyz.h"
 
@@ -92,6 +92,10 @@ int main(int argc, char** argv)
         ref.write(reinterpret_cast<const char*>(rgb), 6);
       }
       std::printf("%s: %zu points, format %d\n", las.c_str(), n, f);
+      if (f == 3)
+      {
+        writeLas(std::string(argv[2]) + "/f3.laz", pc, wo);
+      }
     }
     {
       std::ifstream in(std::string(argv[2]) + "/f0.las", std::ios::binary);
