@@ -42,4 +42,13 @@ build="$here/build-$flavour"
 jobs="$(nproc 2>/dev/null || echo 2)"
 cmake -S "$here" -B "$build" -DURBANMESH_FLAVOR="$cmake_flavour" -DCMAKE_BUILD_TYPE=Release >&2
 cmake --build "$build" -j "$jobs" >&2
+# The npm packages of the interop tests (um_las_loaders_gl, um_laz_perf), pinned, into the build
+# folder where the tests look for them. The tests install them on first use as well and skip
+# (ctest SKIP) without node, npm or network.
+if command -v npm >/dev/null; then
+  npm install --prefix "$build/npm-las" --no-audit --no-fund "@loaders.gl/las@4.5.1" >/dev/null 2>&1 ||
+    echo "setup.sh: npm: @loaders.gl/las not installed (offline?); um_las_loaders_gl will skip" >&2
+  npm install --prefix "$build/npm-laz" --no-audit --no-fund "laz-perf@0.0.7" >/dev/null 2>&1 ||
+    echo "setup.sh: npm: laz-perf not installed (offline?); um_laz_perf will skip" >&2
+fi
 echo "$build"

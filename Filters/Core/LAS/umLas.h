@@ -152,6 +152,17 @@ using ChunkSink = std::function<void(const PointCloud& chunk)>;
 ///         changes while it is read), Aborted if progress asked to stop
 Header streamLas(const std::string& path, const ReadOptions& options, const ChunkSink& sink);
 
+/// Receives `count` raw point records of `recordLength` bytes each (as stored in LAS, as decoded
+/// from LAZ): every field, also those PointCloud does not carry (scan angle, user data, point
+/// source id, extra bytes). The buffer is reused for the next call.
+using RecordSink =
+  std::function<void(const unsigned char* records, std::size_t count, std::size_t recordLength)>;
+
+/// Streams the raw point records of a LAS or LAZ file, in file order, `chunkPoints` at a time
+/// (no filters): for tools that convert or compare records.
+/// @throws LasError as readLas()
+Header streamRecords(const std::string& path, std::size_t chunkPoints, const RecordSink& sink);
+
 /// An origin to subtract before storing float32 coordinates: the centre of the header bounds
 /// rounded to whole units (so that origin + float keeps the scale step for extents up to ~100 km
 /// at 1 mm).

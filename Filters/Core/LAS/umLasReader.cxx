@@ -623,5 +623,25 @@ Header streamLas(const std::string& path, const ReadOptions& options, const Chun
   }
   return hd;
 }
+
+Header streamRecords(const std::string& path, std::size_t chunkPoints, const RecordSink& sink)
+{
+  io::File file(path, "rb");
+  LazLayout laz;
+  const Header hd = parseHeader(file, &laz);
+  RecordSource source(file, hd, hd.compressed ? &laz : nullptr);
+  const std::size_t chunk = static_cast<std::size_t>(
+    std::max<std::uint64_t>(1, std::min<std::uint64_t>(chunkPoints, hd.pointCount)));
+  std::vector<unsigned char> buffer(chunk * hd.recordLength);
+  for (std::uint64_t done = 0; done < hd.pointCount;)
+  {
+    const std::size_t n =
+      static_cast<std::size_t>(std::min<std::uint64_t>(chunk, hd.pointCount - done));
+    source.read(done, n, buffer.data());
+    sink(buffer.data(), n, hd.recordLength);
+    done += n;
+  }
+  return hd;
+}
 } // namespace las
 } // namespace um

@@ -1,6 +1,7 @@
 // Decodes every NAME.laz of a folder with laz-perf (an independent LAZ implementation, WASM) and
 // compares each decoded record byte for byte with the records of NAME.las (the same cloud
-// written uncompressed by us), and the point count and format with the LAS header.
+// written uncompressed), the point count and format with the LAS header, and, when NAME.ours
+// exists (our decoder's records of NAME.laz), with ours too.
 //   node compare_laz_perf.mjs <node_modules dir> <dir>
 // Exit 0: all equal; 1: a difference or a decode error; 77: laz-perf is not installed.
 import { readFileSync, readdirSync, existsSync } from 'node:fs';
@@ -70,11 +71,23 @@ for (const name of readdirSync(dir).filter((f) => f.endsWith('.laz')).sort()) {
     }
   }
   if (differing) bad.push(`${differing} records differ, the first is record ${first}`);
+  const oursName = name.replace(/\.laz$/, '.ours');
+  let ours = '';
+  if (existsSync(path.join(dir, oursName))) {
+    const o = readFileSync(path.join(dir, oursName));
+    if (Buffer.compare(o, got.records) !== 0) {
+      let i = 0;
+      while (i < got.count && Buffer.compare(o.subarray(i * recLen, (i + 1) * recLen), got.records.subarray(i * recLen, (i + 1) * recLen)) === 0) i++;
+      bad.push(`our decoder's records differ from laz-perf's (${o.length} vs ${got.records.length} bytes, first difference in record ${i})`);
+    } else {
+      ours = ' and to our decoder\'s';
+    }
+  }
   if (bad.length) {
     failures++;
     console.log(`${name}: MISMATCH\n  ${bad.join('\n  ')}`);
   } else {
-    console.log(`${name}: laz-perf decodes ${count} records of format ${format}, byte-identical to ${lasName}`);
+    console.log(`${name}: laz-perf decodes ${count} records of format ${format}, byte-identical to ${lasName}${ours}`);
   }
 }
 if (files === 0) {

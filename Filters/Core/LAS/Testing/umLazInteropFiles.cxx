@@ -5,8 +5,11 @@
 // return pair, GPS time sequences, grey and coloured RGB; 120000 points, so chunks of 50000 and
 // a partial last one; once more with chunks of 1000), writes NAME_fN.las and NAME_fN.laz for
 // point formats 0-3 from the same cloud, and checks that our reader reads each .laz to exactly
-// the points it reads from the .las. node (compare_laz_perf.mjs) then checks that laz-perf
-// decodes every .laz to the .las records byte for byte. Prints one line per pair.
+// the points it reads from the .las, and writes our decoded records as NAME_fN.ours. node
+// (compare_laz_perf.mjs) then checks that laz-perf decodes every .laz byte for byte to the .las
+// records and to ours. Prints one line per pair.
+//   um_laz_interop_files --records <in.laz> <out>   writes our decoded records of any LAZ file
+//                                                   (for LAZ files made elsewhere)
 #include "umLas.h"
 #include "umLasTestFiles.h"
 #include "umPlyXyz.h"
@@ -14,6 +17,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 using namespace um::las;
@@ -53,6 +57,19 @@ PointCloud scanCloud(const std::string& ply)
   return pc;
 }
 
+// Our decoded records of `laz`, as one file.
+void writeRecords(const std::string& laz, const std::string& out)
+{
+  std::ofstream f(out, std::ios::binary | std::ios::trunc);
+  streamRecords(laz, 1 << 16, [&f](const unsigned char* r, std::size_t n, std::size_t len) {
+    f.write(reinterpret_cast<const char*>(r), std::streamsize(n * len));
+  });
+  if (!f)
+  {
+    throw std::runtime_error("cannot write " + out);
+  }
+}
+
 // Writes the pair, checks our reader; false on a difference.
 bool pair(const std::string& base, PointCloud pc, int f, std::uint32_t chunk)
 {
@@ -74,6 +91,7 @@ bool pair(const std::string& base, PointCloud pc, int f, std::uint32_t chunk)
   const LasFile z = readLas(base + ".laz");
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const LasFile l = readLas(base + ".las");
+  writeRecords(base + ".laz", base + ".ours");
   const bool ok = same(z.points, l.points) && z.points.size() == pc.size();
   std::printf("%s.laz: %zu points, format %d, chunks of %u, %ju bytes (LAS %ju): our decoder %s "
               "(%.1f M points/s)\n",
@@ -93,6 +111,11 @@ int main(int argc, char** argv)
   }
   try
   {
+    if (std::string(argv[1]) == "--records" && argc == 4)
+    {
+      writeRecords(argv[2], argv[3]);
+      return 0;
+    }
     const std::string dir = argv[1];
     std::filesystem::create_directories(dir);
     bool ok = true;
