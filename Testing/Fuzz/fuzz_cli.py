@@ -352,7 +352,7 @@ def main():
     corpus, extra_commands = {}, {}
     if a.corpus and os.path.isdir(a.corpus):
         for fn in sorted(os.listdir(a.corpus)):
-            if fn.rsplit(".", 1)[-1] in ("ply", "off", "obj", "xyz", "vtp", "vtk", "txt", "pts"):
+            if fn.rsplit(".", 1)[-1] in ("ply", "off", "obj", "xyz", "vtp", "vtk", "txt", "pts", "las", "laz"):
                 with open(os.path.join(a.corpus, fn), "rb") as f:
                     corpus[fn] = f.read()
                 # NAME.cmd: the commands that once failed on it, one a line, {in} for the file.
