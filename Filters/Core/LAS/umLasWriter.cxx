@@ -148,12 +148,7 @@ int writeLas(const std::string& path, const PointCloud& pc, const WriteOptions& 
     }
     lazOut = ext == ".laz";
   }
-  if (lazOut && format > 3)
-  {
-    fail(path, "LAZ of point format " + std::to_string(format) +
-        " (the layered LAS 1.4 compressor) is not implemented; write .las, or keep classes "
-        "below 32 and returns below 8 so that format 0-3 holds the points");
-  }
+
   if (lazOut && options.lazChunkPoints == 0)
   {
     fail(path, "the LAZ chunk size must be at least 1 point");
@@ -198,6 +193,13 @@ int writeLas(const std::string& path, const PointCloud& pc, const WriteOptions& 
   {
     lazVlr.chunkSize = options.lazChunkPoints;
     lazVlr.items = laz::itemsOfFormat(format, 0);
+    if (v14) // the layered compressor of LASzip 3.x
+    {
+      lazVlr.compressor = 3;
+      lazVlr.versionMajor = 3;
+      lazVlr.versionMinor = 4;
+      lazVlr.revision = 3;
+    }
     lazRecord = laz::vlrRecord(lazVlr);
   }
   const std::uint32_t offsetToPoints =

@@ -25,7 +25,7 @@ void check(bool ok, const std::string& path, const std::string& what)
 std::string unsupportedMessage(const std::string& path, const std::string& why)
 {
   return "'" + path + "' is LAZ compressed with " + why +
-    "; UrbanMesh decodes LAZ of point formats 0-3 (LASzip 2.x items); convert it first, e.g. "
+    "; UrbanMesh decodes LAZ of point formats 0-3 and 6-8; convert it first, e.g. "
     "'laszip -i in.laz -o out.las' (LAStools) or 'pdal translate in.laz out.las'";
 }
 
@@ -62,7 +62,7 @@ std::vector<unsigned char> vlrRecord(const Vlr& v)
   std::memcpy(r.data() + 2, user, sizeof(user) - 1);
   io::put<std::uint16_t>(r.data() + 18, 22204);
   io::put<std::uint16_t>(r.data() + 20, std::uint16_t(r.size() - 54));
-  const char desc[] = "UrbanMesh LAZ (LASzip 2.2 items)";
+  const char desc[] = "UrbanMesh LAZ";
   std::memcpy(r.data() + 22, desc, std::min<std::size_t>(31, sizeof(desc) - 1));
   unsigned char* p = r.data() + 54;
   io::put<std::uint16_t>(p, v.compressor);
@@ -87,13 +87,22 @@ std::vector<unsigned char> vlrRecord(const Vlr& v)
 Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
 {
   const std::string& path = file.path();
-  if (vlr.compressor == 3 || hd.pointFormat >= 6)
+  const bool layered = hd.pointFormat >= 6;
+  if (layered && (vlr.compressor != 3 || (hd.pointFormat != 6 && hd.pointFormat != 7 &&
+                                          hd.pointFormat != 8)))
   {
     throw LasError(unsupportedMessage(path,
-      "the layered LAS 1.4 compressor (point format " + std::to_string(hd.pointFormat) +
-        ", LASzip 3.x), which is not implemented yet"));
+      "point format " + std::to_string(hd.pointFormat) + " and compressor " +
+        std::to_string(vlr.compressor) +
+        " (of LAS 1.4, only point formats 6-8 with the layered compressor 3 are decoded)"));
   }
-  if (vlr.compressor != 1 && vlr.compressor != 2)
+  if (!layered && vlr.compressor == 3)
+  {
+    throw LasError(unsupportedMessage(path,
+      "the layered compressor for point format " + std::to_string(hd.pointFormat) +
+        " (only formats 6-8 use it)"));
+  }
+  if (vlr.compressor != 1 && vlr.compressor != 2 && vlr.compressor != 3)
   {
     throw LasError(unsupportedMessage(path,
       "an unknown compressor (" + std::to_string(vlr.compressor) + ", LASzip " +
@@ -120,9 +129,14 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
   check(itemBytes >= t.minRecordLength, path,
     "the LASzip items do not hold point format " + std::to_string(hd.pointFormat));
   const bool hasGps = std::any_of(vlr.items.begin(), vlr.items.end(),
-    [](const Item& i) { return i.type == Item::GpsTime11; });
-  const bool hasRgb = std::any_of(
-    vlr.items.begin(), vlr.items.end(), [](const Item& i) { return i.type == Item::Rgb12; });
+    [](const Item& i) { return i.type == Item::GpsTime11 || i.type == Item::Point14; });
+  const bool hasRgb = std::any_of(vlr.items.begin(), vlr.items.end(), [](const Item& i) {
+    return i.type == Item::Rgb12 || i.type == Item::Rgb14 || i.type == Item::RgbNir14;
+  });
+  const bool hasNir = std::any_of(
+    vlr.items.begin(), vlr.items.end(), [](const Item& i) { return i.type == Item::RgbNir14; });
+  check(hasNir == (hd.pointFormat == 8 || hd.pointFormat == 10), path,
+    "the LASzip items do not match point format " + std::to_string(hd.pointFormat));
   check(hasGps == (t.gpsTimeOffset >= 0) && hasRgb == (t.rgbOffset >= 0), path,
     "the LASzip items do not match point format " + std::to_string(hd.pointFormat));
 
@@ -137,7 +151,7 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
   {
     return c;
   }
-  if (vlr.compressor == 1) // pointwise: one stream, no chunk table
+  if (vlr.compressor == 1 && !layered) // pointwise: one stream, no chunk table
   {
     c.start.push_back(hd.offsetToPoints);
     c.bytes.push_back(dataEnd - hd.offsetToPoints);

@@ -4,6 +4,7 @@
 // make the same decisions in the same order.
 #include "umLazItems.h"
 
+#include "umLaz14.h"
 #include "umLazCoder.h"
 
 #include <array>
@@ -899,6 +900,19 @@ struct RecordCoder
 std::vector<Item> itemsOfFormat(int f, int extraBytes)
 {
   std::vector<Item> items;
+  if (f >= 6)
+  {
+    items.push_back({ Item::Point14, 30, 3 });
+    if (f == 7)
+    {
+      items.push_back({ Item::Rgb14, 6, 3 });
+    }
+    if (f == 8)
+    {
+      items.push_back({ Item::RgbNir14, 8, 3 });
+    }
+    return items;
+  }
   items.push_back({ Item::Point10, 20, 2 });
   if (f == 1 || f == 3)
   {
@@ -917,6 +931,28 @@ std::vector<Item> itemsOfFormat(int f, int extraBytes)
 
 std::string unsupportedItems(const std::vector<Item>& items)
 {
+  if (!items.empty() && items[0].type == Item::Point14)
+  {
+    if (items[0].size != 30 || items[0].version != 3)
+    {
+      return "item POINT14 version " + std::to_string(items[0].version) + " (only version 3 is decoded)";
+    }
+    if (items.size() > 2)
+    {
+      return "extra bytes (BYTE14) or waveforms in a layered LAS 1.4 file, which are not implemented";
+    }
+    if (items.size() == 2)
+    {
+      const Item& c = items[1];
+      if (!((c.type == Item::Rgb14 && c.size == 6) || (c.type == Item::RgbNir14 && c.size == 8)) ||
+        c.version != 3)
+      {
+        return "item " + std::to_string(c.type) + " version " + std::to_string(c.version) +
+          " after POINT14 (RGB14 or RGBNIR14 version 3 are decoded; extra bytes are not)";
+      }
+    }
+    return std::string();
+  }
   int points = 0, gps = 0, rgb = 0, bytes = 0;
   for (const Item& it : items)
   {
@@ -956,7 +992,7 @@ std::string unsupportedItems(const std::vector<Item>& items)
       case Item::Rgb14:
       case Item::RgbNir14:
       case Item::Byte14:
-        return "the layered LAS 1.4 compressor (point formats 6-10), which is not implemented";
+        return "LAS 1.4 items (POINT14, RGB14, BYTE14) mixed with others";
       case Item::Wavepacket13:
       case Item::Wavepacket14:
         return "waveform packets (point formats 4, 5, 9, 10), which are not implemented";
@@ -973,11 +1009,16 @@ std::string unsupportedItems(const std::vector<Item>& items)
 struct ChunkDecoder::Impl
 {
   Impl(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
-    : Coder(items, true)
+    : Coder(items[0].type == Item::Point14 ? std::vector<Item>{ { Item::Point10, 20, 2 } } : items, true)
     , Data(data)
     , Size(size)
   {
+    if (items[0].type == Item::Point14)
+    {
+      this->Layered.reset(new Layered14Decoder(items, data, size));
+    }
   }
+  std::unique_ptr<Layered14Decoder> Layered;
   RecordCoder Coder;
   const std::uint8_t* Data;
   std::size_t Size;
@@ -994,6 +1035,11 @@ ChunkDecoder::~ChunkDecoder() = default;
 void ChunkDecoder::next(std::uint8_t* record)
 {
   Impl& p = *this->P;
+  if (p.Layered)
+  {
+    p.Layered->next(record);
+    return;
+  }
   if (!p.Dec)
   {
     // The first record is raw, the range-coded stream follows it.
@@ -1018,6 +1064,10 @@ void ChunkDecoder::next(std::uint8_t* record)
 
 std::size_t ChunkDecoder::overrun() const
 {
+  if (this->P->Layered)
+  {
+    return this->P->Layered->overrun();
+  }
   return this->P->RawOverrun + (this->P->Dec ? this->P->Dec->overrun() : 0);
 }
 
@@ -1026,8 +1076,13 @@ struct ChunkEncoder::Impl
   explicit Impl(const std::vector<Item>& items)
     : Items(items)
   {
+    if (items[0].type == Item::Point14)
+    {
+      this->Layered.reset(new Layered14Encoder(items));
+    }
   }
   std::vector<Item> Items;
+  std::unique_ptr<Layered14Encoder> Layered;
   std::unique_ptr<RecordCoder> Coder;
   std::vector<std::uint8_t> Raw;    // the first record
   std::vector<std::uint8_t> Coded;  // the range coder's output
@@ -1043,6 +1098,11 @@ ChunkEncoder::~ChunkEncoder() = default;
 void ChunkEncoder::add(const std::uint8_t* record)
 {
   Impl& p = *this->P;
+  if (p.Layered)
+  {
+    p.Layered->add(record);
+    return;
+  }
   if (!p.Coder)
   {
     p.Coder.reset(new RecordCoder(p.Items, false));
@@ -1058,6 +1118,11 @@ void ChunkEncoder::add(const std::uint8_t* record)
 void ChunkEncoder::finish(std::vector<std::uint8_t>& out)
 {
   Impl& p = *this->P;
+  if (p.Layered)
+  {
+    p.Layered->finish(out);
+    return;
+  }
   if (!p.Coder)
   {
     return;

@@ -1,9 +1,9 @@
 // LAZ: the range coder and the integer coder round-trip every kind of value; LAZ files of
-// formats 0-3 written by us read back to exactly the points of the same cloud written as LAS
-// (several chunks, the last one partial, every class, multiple returns, GPS time sequences,
+// formats 0-3 and 6-8 written by us read back to exactly the points of the same cloud written as
+// LAS (several chunks, the last one partial, every class, multiple returns, GPS time sequences,
 // colours); bad LAZ gives one LasError (a lying chunk table, a truncated chunk, an unknown
-// compressor or item version, no LASzip VLR, the layered 1.4 compressor), and a mutation fuzz of
-// LAZ files never crashes or hangs. The independent check against laz-perf is um_laz_perf.
+// compressor or item version, no LASzip VLR, a compressor that does not fit the format), and a
+// mutation fuzz of LAZ files never crashes or hangs. The check against laz-perf is um_laz_perf.
 #include "umLas.h"
 #include "umLasTestFiles.h"
 #include "umLazCoder.h"
@@ -71,7 +71,16 @@ struct LazPair
 
 LazPair writePair(int f, std::size_t n, std::uint32_t chunk)
 {
-  const PointCloud pc = umLasTest::lazCloud(n, f == 1 || f == 3, f >= 2);
+  PointCloud pc = umLasTest::lazCloud(n, f == 1 || f == 3 || f >= 6, f == 2 || f == 3 || f >= 7);
+  if (f >= 6) // the extended fields: classes above 31, up to 15 returns
+  {
+    for (std::size_t i = 3; i < n; i += 7)
+    {
+      pc.classification[i] = std::uint8_t(32 + (i * 13) % 224);
+      pc.numberOfReturns[i] = std::uint8_t(8 + i % 8);
+      pc.returnNumber[i] = std::uint8_t(1 + (i / 7) % pc.numberOfReturns[i]);
+    }
+  }
   WriteOptions wo;
   wo.pointFormat = f;
   wo.lazChunkPoints = chunk;
@@ -226,9 +235,9 @@ TEST(LazIntegerCoder, ValuesAndExtremesRoundTrip)
   }
 }
 
-TEST(LazFile, FormatsZeroToThreeReadBackExactly)
+TEST(LazFile, EveryFormatReadsBackExactly)
 {
-  for (int f = 0; f <= 3; ++f)
+  for (int f : { 0, 1, 2, 3, 6, 7, 8 })
   {
     for (std::uint32_t chunk : { 1u, 1000u, 50000u })
     {
@@ -275,31 +284,21 @@ TEST(LazFile, FormatsZeroToThreeReadBackExactly)
   }
 }
 
-TEST(LazFile, EmptyCloudAndWriterLimits)
+TEST(LazFile, EmptyCloudAndExtendedFieldsByTheirFormat)
 {
   PointCloud none;
   const std::string path = umLasTest::tempPath("empty.laz");
   writeLas(path, none);
   EXPECT_EQ(readLas(path).points.size(), 0u);
+  // a class above 31 makes the writer choose format 6: LAS 1.4 and the layered compressor
+  PointCloud ext = umLasTest::lazCloud(100, false, false);
+  ext.classification[3] = 64;
+  EXPECT_EQ(writeLas(path, ext), 6);
+  const LasFile back = readLas(path);
+  EXPECT_EQ(back.header.versionMinor, 4);
+  EXPECT_TRUE(back.header.compressed);
+  EXPECT_EQ(back.points.classification, ext.classification);
   std::remove(path.c_str());
-  PointCloud ext = umLasTest::lazCloud(10, false, false);
-  ext.classification[3] = 64; // needs format 6
-  std::string what;
-  try
-  {
-    writeLas(path, ext);
-  }
-  catch (const LasError& e)
-  {
-    what = e.what();
-  }
-  EXPECT_TRUE(mentions(what, "LAZ of point format 6")) << what;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  EXPECT_EQ(f, nullptr); // no half output
-  if (f)
-  {
-    std::fclose(f);
-  }
 }
 
 TEST(LazBadInput, EachProblemHasItsMessage)
@@ -356,11 +355,11 @@ TEST(LazBadInput, EachProblemHasItsMessage)
   b[vlr + 2] = 'X';
   EXPECT_TRUE(mentions(errorOf(b), "no LASzip VLR")) << errorOf(b);
 
-  b = good; // the layered compressor of formats 6-8
+  b = good; // the layered compressor of formats 6-8 on format 3
   umLasTest::put<std::uint16_t>(b, payload, 3);
   {
     const std::string e = errorOf(b);
-    EXPECT_TRUE(mentions(e, "layered LAS 1.4 compressor")) << e;
+    EXPECT_TRUE(mentions(e, "layered compressor for point format 3")) << e;
     EXPECT_TRUE(mentions(e, "pdal translate")) << e;
   }
 
@@ -376,12 +375,12 @@ TEST(LazBadInput, MutationFuzz)
   std::mt19937 rng(23);
   const std::string path = umLasTest::tempPath("fuzz.laz");
   std::vector<std::vector<unsigned char>> bases;
-  for (int f = 0; f <= 3; ++f)
+  for (int f : { 0, 1, 2, 3, 6, 7, 8 })
   {
     bases.push_back(writePair(f, 700, 200).laz);
   }
   int cases = 0, read = 0, refused = 0;
-  for (int round = 0; round < 1200; ++round)
+  for (int round = 0; round < 1400; ++round)
   {
     std::vector<unsigned char> b = bases[round % bases.size()];
     const int edits = 1 + int(rng() % 3);

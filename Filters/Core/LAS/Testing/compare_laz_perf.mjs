@@ -47,7 +47,8 @@ for (const name of readdirSync(dir).filter((f) => f.endsWith('.laz')).sort()) {
   if (!existsSync(path.join(dir, lasName))) continue;
   files++;
   const las = readFileSync(path.join(dir, lasName));
-  const offset = las.readUInt32LE(96), recLen = las.readUInt16LE(105), count = las.readUInt32LE(107);
+  const offset = las.readUInt32LE(96), recLen = las.readUInt16LE(105);
+  const count = las[25] >= 4 ? Number(las.readBigUInt64LE(247)) : las.readUInt32LE(107);
   const format = las[104] & 0x3f;
   let got;
   try {

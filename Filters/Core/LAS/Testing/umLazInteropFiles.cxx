@@ -77,9 +77,24 @@ bool pair(const std::string& base, PointCloud pc, int f, std::uint32_t chunk)
   {
     pc.gpsTime.clear();
   }
-  if (f < 2)
+  if (f < 2 || f == 6)
   {
     pc.rgb.clear();
+  }
+  if (f >= 6) // the extended fields: classes above 31, up to 15 returns
+  {
+    for (std::size_t i = 0; i < pc.size(); ++i)
+    {
+      if (i % 7 == 3)
+      {
+        pc.classification[i] = std::uint8_t(32 + (i * 13) % 224);
+      }
+      if (i % 11 == 5)
+      {
+        pc.numberOfReturns[i] = std::uint8_t(8 + i % 8);
+        pc.returnNumber[i] = std::uint8_t(1 + (i / 11) % pc.numberOfReturns[i]);
+      }
+    }
   }
   WriteOptions wo;
   wo.pointFormat = f;
@@ -123,17 +138,18 @@ int main(int argc, char** argv)
     {
       const PointCloud pc = scanCloud(argv[a]);
       const std::string name = std::filesystem::path(argv[a]).stem().string();
-      for (int f = 0; f <= 3; ++f)
+      for (int f : { 0, 1, 2, 3, 6, 7, 8 })
       {
         ok = pair(dir + "/" + name + "_f" + std::to_string(f), pc, f, 50000) && ok;
       }
     }
     const PointCloud synth = umLasTest::lazCloud(120000, true, true);
-    for (int f = 0; f <= 3; ++f)
+    for (int f : { 0, 1, 2, 3, 6, 7, 8 })
     {
       ok = pair(dir + "/synthetic_f" + std::to_string(f), synth, f, 50000) && ok;
     }
     ok = pair(dir + "/synthetic_c1000_f3", synth, 3, 1000) && ok;
+    ok = pair(dir + "/synthetic_c1000_f7", synth, 7, 1000) && ok;
     return ok ? 0 : 1;
   }
   catch (const std::exception& e)

@@ -1,0 +1,50 @@
+// The layered LAZ compressor of LAS 1.4 point formats 6-8 (LASzip 3.x, compressor 3, items
+// POINT14, RGB14, RGBNIR14 version 3). A chunk is its first record raw, the chunk's point count,
+// the byte size of every layer, then the layers: each field group is its own range-coded stream
+// (x/y and the return and channel changes; z; class; flags; intensity; scan angle; user data;
+// point source id; GPS time; RGB; NIR), so a reader can skip what it does not need and a field
+// that never changes in the chunk costs nothing (its layer is empty). Contexts are kept per
+// scanner channel (up to 4), seeded from the previous channel's last point.
+// Internal to um_las (used by ChunkDecoder/ChunkEncoder).
+#pragma once
+
+#include "umLazItems.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace um
+{
+namespace las
+{
+namespace laz
+{
+class Layered14Decoder
+{
+public:
+  Layered14Decoder(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size);
+  ~Layered14Decoder();
+  void next(std::uint8_t* record);
+  std::size_t overrun() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> P;
+};
+
+class Layered14Encoder
+{
+public:
+  explicit Layered14Encoder(const std::vector<Item>& items);
+  ~Layered14Encoder();
+  void add(const std::uint8_t* record);
+  void finish(std::vector<std::uint8_t>& out);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> P;
+};
+} // namespace laz
+} // namespace las
+} // namespace um
