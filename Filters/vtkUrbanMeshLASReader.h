@@ -1,6 +1,6 @@
 /**
  * @class   vtkUrbanMeshLASReader
- * @brief   reads LiDAR point clouds from LAS 1.0-1.4 files (point formats 0-10) and LAZ (0-3)
+ * @brief   reads LiDAR point clouds from LAS 1.0-1.4 files (point formats 0-10) and LAZ (0-3, 6-8)
  *
  * A reader (a source) on the VTK-free um::las core: the records are streamed in chunks and the
  * class and bounds filters are applied while reading, so memory follows the kept points. The
@@ -18,12 +18,11 @@
  *
  * A missing or bad file (wrong signature, truncated, a point count larger than the file, a record
  * shorter than its format, an unknown format, zero scale...) gives one vtkErrorMacro and an empty
- * output. LAZ (compressed) files of point formats 0-3 are decoded chunk by chunk with the same
- * filters; LAZ of formats 6-10 (the layered LAS 1.4 compressor) gives one error saying how to
- * convert it.
+ * output. LAZ (compressed) files of point formats 0-3 and 6-8 are decoded chunk by chunk with
+ * the same filters; other LAZ gives one error saying how to convert it.
  *
- * \bug LAZ of point formats 4-10 is not decoded; waveform packets, extra bytes and NIR are not
- *      read.
+ * \bug LAZ of point formats 4, 5, 9, 10 is not decoded; waveform packets, extra bytes and NIR
+ *      are not read.
  */
 #ifndef vtkUrbanMeshLASReader_h
 #define vtkUrbanMeshLASReader_h

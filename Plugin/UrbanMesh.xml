@@ -404,12 +404,12 @@
     <SourceProxy name="UrbanMeshLASReader" class="vtkUrbanMeshLASReader" label="LAS Point Cloud Reader">
       <Documentation
         short_help="Reads LiDAR point clouds from LAS 1.0-1.4 and LAZ files."
-        long_help="Reads LAS 1.0-1.4 (point formats 0-10) and LAZ (point formats 0-3) with a class filter, a bounds filter and recentring; LAZ of formats 6-10 is refused with a conversion hint.">
+        long_help="Reads LAS 1.0-1.4 (point formats 0-10) and LAZ (point formats 0-3 and 6-8) with a class filter, a bounds filter and recentring; other LAZ is refused with a conversion hint.">
         Reads the points of a LAS file as vertices with the point arrays Classification,
         Intensity, ReturnNumber, NumberOfReturns, GpsTime and RGB (where the point format has
         them). The field data hold the CRS of the file and the Offset subtracted from the points.
-        LAZ (compressed) files of point formats 0-3 are decoded chunk by chunk with the same
-        filters; for LAZ of formats 6-10 (LAS 1.4) the reader says how to convert it.
+        LAZ (compressed) files of point formats 0-3 and 6-8 are decoded chunk by chunk with the
+        same filters; for other LAZ (waveform formats) the reader says how to convert it.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0" panel_visibility="never">
         <FileListDomain name="files"/>

@@ -24,7 +24,7 @@ const std::vector<Format>& formats()
     { ".asc", "text cloud, as .txt", readTextCloud, nullptr, false, false },
     { ".las", "LiDAR LAS 1.0-1.4, formats 0-10 (--classes); written 1.2 (0-3) or 1.4 (6-7)",
       readLas, writeLas, false, false },
-    { ".laz", "compressed LAS (LASzip items v2), formats 0-3 (--classes); written 1.2 (0-3)",
+    { ".laz", "compressed LAS (LASzip), formats 0-3, 6-8 (--classes); written as .las",
       readLas, writeLaz, false, false },
   };
   return table;

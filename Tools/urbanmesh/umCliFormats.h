@@ -76,7 +76,7 @@ void writeLegacyVtk(
   vtkPolyData* data, const std::string& file, const std::string& shownPath, bool ascii);
 
 // umCliLas.cxx: LAS and LAZ through vtkUrbanMeshLASReader (absolute double coordinates) and the
-// um_las writer (LAZ of point formats 0-3; 6-10 get the "convert with ..." message).
+// um_las writer (LAZ of point formats 0-3 and 6-8; others get the "convert with ..." message).
 vtkSmartPointer<vtkPolyData> readLas(const std::string& path);
 void writeLas(vtkPolyData* data, const std::string& file, const std::string& shownPath, bool ascii);
 void writeLaz(vtkPolyData* data, const std::string& file, const std::string& shownPath, bool ascii);

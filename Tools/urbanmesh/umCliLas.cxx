@@ -1,6 +1,6 @@
 // LAS and LAZ point clouds: read through vtkUrbanMeshLASReader (absolute double coordinates, so
-// PLY and VTP outputs keep the file's millimetres; LAZ of formats 0-3 decoded, 6-10 refused with
-// the conversion message), written by the um_las core writer (LAZ: formats 0-3).
+// PLY and VTP outputs keep the file's millimetres; LAZ of formats 0-3 and 6-8 decoded, others
+// refused with the conversion message), written by the um_las core writer.
 #include "umCliFormats.h"
 #include "umCliIO.h"
 #include "umCliOptions.h"

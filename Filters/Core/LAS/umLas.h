@@ -11,10 +11,12 @@
 // origin first: suggestedOrigin() gives one (the header bounds' centre rounded to whole units),
 // which the VTK reader keeps as field data so that nothing is lost.
 //
-// LAZ (compressed LAS) is recognised (the point format's compression bits or the laszip VLR) and
-// refused with one message saying how to convert it.
+// LAZ (compressed LAS, recognised by the point format's compression bits) of point formats 0-3
+// (LASzip 2.x items) and 6-8 (the layered LAS 1.4 compressor) is decoded chunk by chunk by our
+// own implementation of the LAZ specification (umLaz*.h), and written for .laz paths.
 //
-// \bug LAZ is not decoded yet. Waveform packets (formats 4, 5, 9, 10) and extra bytes are
+// \bug LAZ of formats 4, 5, 9, 10 (waveforms), layered LAZ with extra bytes and LASzip's item
+//      version 4 are refused with a message. Waveform packets and extra bytes are
 //      skipped, NIR (8, 10) is not returned. In formats 0-5 the classification is the low 5 bits
 //      (the LAS 1.1+ reading; LAS 1.0 files using all 8 bits lose the top 3).
 #pragma once
@@ -74,7 +76,7 @@ struct Header
   std::array<double, 3> max{ { 0, 0, 0 } };
   std::string systemId;
   std::string software;
-  bool compressed = false; ///< LAZ: refused by readLas()
+  bool compressed = false; ///< LAZ
   /// The CRS: the OGC WKT of the WKT VLR (2112) if present, else from the GeoTIFF keys VLR
   /// (34735): "EPSG:<horizontal>[+<vertical>]" when the keys name EPSG codes, otherwise
   /// "GeoTIFF keys: id=value ..." so that nothing is silently dropped. Empty if none.
@@ -126,12 +128,12 @@ struct LasFile
 ///
 /// @param[in] path  the file
 /// @return the header, its CRS filled in
-/// @throws LasError for a missing, truncated, inconsistent or compressed (LAZ) file
+/// @throws LasError for a missing, truncated or inconsistent file, or LAZ this reader cannot decode
 Header readLasHeader(const std::string& path);
 
 /// Reads a LAS file, streaming, keeping the points that pass the filters.
 ///
-/// @param[in] path     the file (.las; .laz gives the LAZ message)
+/// @param[in] path     the file (LAS or LAZ, whatever its extension)
 /// @param[in] options  class and bounds filters, chunk size, progress
 /// @return header and kept points
 /// @throws LasError for bad input, Aborted if progress asked to stop
@@ -168,7 +170,7 @@ Header streamRecords(const std::string& path, std::size_t chunkPoints, const Rec
 /// at 1 mm).
 std::array<double, 3> suggestedOrigin(const Header& header);
 
-/// The one message for LAZ input (names the file and how to convert it).
+/// The message for LAZ input this reader cannot decode (names the file and how to convert it).
 std::string lazNotSupportedMessage(const std::string& path);
 
 /// Options of writeLas().
@@ -186,7 +188,7 @@ struct WriteOptions
   /// Written as a WKT VLR, or as a GeoTIFF keys VLR when it is "EPSG:<n>" (empty: none).
   std::string crs;
   std::string software = "UrbanMesh";
-  /// LAZ (compressed, LASzip 2.x items, formats 0-3 only) or plain LAS.
+  /// LAZ (compressed: formats 0-3 as LASzip 2.x, 6-8 with the layered compressor) or plain LAS.
   enum class Compression
   {
     ByExtension, ///< LAZ when the path ends in ".laz" (any case)
@@ -206,8 +208,8 @@ struct WriteOptions
 /// @param[in] options  format, scale, offset, CRS
 /// @return the point format written
 /// @throws LasError if a coordinate does not fit the int32 grid of scale/offset, a value does
-///         not fit the format (class > 31 in 0-3...), sizes disagree, LAZ of formats 6-8 is
-///         asked for, or the file cannot be written
+///         not fit the format (class > 31 in 0-3...), sizes disagree, or the file cannot be
+///         written
 int writeLas(const std::string& path, const PointCloud& points,
   const WriteOptions& options = WriteOptions());
 } // namespace las

@@ -599,13 +599,16 @@ struct Layered14Decoder::Impl
     }
     c.GpsChanged = gpsChanged;
     c.Last.pack(rec);
+    // The context of the items after POINT14 (version 3): the channel on a point that changes
+    // it, else 0 (what LASzip's v3 coders do; version 4 passes the channel always).
+    const int itemContext = channelChanged ? int(sc) : 0;
     if (S.HasRgb)
     {
-      decodeRgb(rec + 30, int(sc));
+      decodeRgb(rec + 30, itemContext);
     }
     if (S.HasNir)
     {
-      decodeNir(rec + 36, int(sc));
+      decodeNir(rec + 36, itemContext);
     }
   }
 
@@ -918,6 +921,7 @@ struct Layered14Encoder::Impl
       (n != lastN ? 4u : 0u) | (angleChanged ? 8u : 0u) | (gpsChanged ? 16u : 0u) |
       (sourceChanged ? 32u : 0u) | (int(sc) != S->LastChannel ? 64u : 0u);
     Encoder& xy = *Enc[XY];
+    const int itemContext = int(sc) != S->LastChannel ? int(sc) : 0; // see the decoder
     xy.encodeSymbol(prev.Changed[stream], cv);
     if (int(sc) != S->LastChannel)
     {
@@ -994,11 +998,11 @@ struct Layered14Encoder::Impl
     c.Last = p;
     if (HasRgb)
     {
-      encodeRgb(rec + 30, int(sc));
+      encodeRgb(rec + 30, itemContext);
     }
     if (HasNir)
     {
-      encodeNir(rec + 36, int(sc));
+      encodeNir(rec + 36, itemContext);
     }
   }
 

@@ -5,7 +5,7 @@
 #   bench_laz.sh <build dir> [scan.ply] [points] [repeats]
 # The files: the scan (default the largest AHN3 tile of the shared data) with synthetic
 # attributes as um_laz_interop_files makes them, tiled to `points` (default 3,000,000) by
-# um_las_bench replicate, as LAZ point formats 0 and 3 (chunks of 50,000). laz-perf is installed
+# um_las_bench replicate, as LAZ point formats 0, 3 and 7 (chunks of 50,000). laz-perf is installed
 # into <build dir>/npm-laz if missing (as the um_laz_perf test does).
 set -euo pipefail
 build="$1"
@@ -23,7 +23,7 @@ fi
 "$bin/um_laz_interop_files" "$work/src" "$scan" >/dev/null
 name="$(basename "$scan" .ply)"
 rows=()
-for f in 0 3; do
+for f in 0 3 7; do
   file="$work/bench_f$f.laz"
   "$bin/um_las_bench" replicate "$work/src/${name}_f$f.las" "$file" "$points" >/dev/null
   size=$(stat -c %s "$file")

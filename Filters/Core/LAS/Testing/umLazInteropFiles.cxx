@@ -4,7 +4,10 @@
 // them) and for a synthetic cloud made to exercise the LAZ predictors (all 32 classes, every
 // return pair, GPS time sequences, grey and coloured RGB; 120000 points, so chunks of 50000 and
 // a partial last one; once more with chunks of 1000), writes NAME_fN.las and NAME_fN.laz for
-// point formats 0-3 from the same cloud, and checks that our reader reads each .laz to exactly
+// point formats 0-3 and 6-8 from the same cloud (6-8 with classes above 31 and up to 15
+// returns); fields_fN.las/.laz vary also the fields PointCloud does not carry (flags, scan
+// angle, user data, source id, scanner channel, NIR), compressed from the records by our chunk
+// encoder; and checks that our reader reads each .laz to exactly
 // the points it reads from the .las, and writes our decoded records as NAME_fN.ours. node
 // (compare_laz_perf.mjs) then checks that laz-perf decodes every .laz byte for byte to the .las
 // records and to ours. Prints one line per pair.
@@ -12,12 +15,16 @@
 //                                                   (for LAZ files made elsewhere)
 #include "umLas.h"
 #include "umLasTestFiles.h"
+#include "umLaz.h"
 #include "umPlyXyz.h"
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <iterator>
+#include <random>
 #include <string>
 
 using namespace um::las;
@@ -68,6 +75,110 @@ void writeRecords(const std::string& laz, const std::string& out)
   {
     throw std::runtime_error("cannot write " + out);
   }
+}
+
+std::vector<unsigned char> readFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<unsigned char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The fields PointCloud does not carry (scan direction, edge, flags, scan angle, user data,
+// point source id; 6-8 also the scanner channel and NIR) varied in the records of our LAS file
+// `las` (in runs, as in real scans), then the same records compressed into `laz` by our chunk
+// encoder: LAS and LAZ of every field, for the byte-exact comparison.
+bool fieldsPair(const std::string& base, int f)
+{
+  PointCloud pc = umLasTest::lazCloud(60000, f == 1 || f == 3 || f >= 6, f == 2 || f == 3 || f >= 7);
+  WriteOptions wo;
+  wo.pointFormat = f;
+  wo.compression = WriteOptions::Compression::None;
+  writeLas(base + ".las", pc, wo);
+  std::vector<unsigned char> b = readFile(base + ".las");
+  const std::uint32_t otp = umLasTest::get<std::uint32_t>(b, 96);
+  const std::uint16_t len = umLasTest::get<std::uint16_t>(b, 105);
+  const std::size_t n = pc.size();
+  std::mt19937 rng(std::uint32_t(f) + 5);
+  unsigned run = 0, flags = 0, user = 0, channel = 0, nir = 0;
+  int angle = 0, source = 1;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    unsigned char* r = b.data() + otp + i * len;
+    if (run == 0)
+    {
+      run = 1 + rng() % 400;
+      flags = rng();
+      user = rng() % 7 == 0 ? rng() : user;
+      source = rng() % 3 == 0 ? int(rng() % 65536) : source;
+      channel = rng() % 4 == 0 ? rng() % 4 : channel;
+    }
+    --run;
+    angle = rng() % 5 == 0 ? angle + int(rng() % 5) - 2 : angle;
+    nir = rng() % 3 == 0 ? (nir + rng() % 300) % 65536 : nir;
+    if (f <= 3)
+    {
+      r[14] = std::uint8_t((r[14] & 0x3F) | ((flags & 3) << 6));
+      r[15] = std::uint8_t((r[15] & 0x1F) | ((flags >> 2) & 0xE0));
+      r[16] = std::uint8_t(std::int8_t(std::max(-90, std::min(90, angle))));
+      r[17] = std::uint8_t(user);
+      umLasTest::put<std::uint16_t>(b, otp + i * len + 18, std::uint16_t(source));
+    }
+    else
+    {
+      r[15] = std::uint8_t((flags & 0x0F) | (channel << 4) | (flags & 0xC0));
+      r[17] = std::uint8_t(user);
+      umLasTest::put<std::int16_t>(b, otp + i * len + 18, std::int16_t(angle * 100));
+      umLasTest::put<std::uint16_t>(b, otp + i * len + 20, std::uint16_t(source));
+      if (f == 8)
+      {
+        umLasTest::put<std::uint16_t>(b, otp + i * len + 36, std::uint16_t(nir));
+      }
+    }
+  }
+  umLasTest::writeBytes(base + ".las", b);
+  // The LAZ: header and VLRs of the LAS, LASzip's VLR, the chunks, the chunk table.
+  laz::Vlr v;
+  v.items = laz::itemsOfFormat(f, 0);
+  if (f >= 6)
+  {
+    v.compressor = 3;
+    v.versionMajor = 3;
+    v.versionMinor = 4;
+    v.revision = 3;
+  }
+  const std::vector<unsigned char> vlr = laz::vlrRecord(v);
+  std::vector<std::uint8_t> out(b.begin(), b.begin() + otp);
+  out.insert(out.end(), vlr.begin(), vlr.end());
+  out[104] = std::uint8_t(out[104] | 0x80);
+  umLasTest::put<std::uint32_t>(out, 100, umLasTest::get<std::uint32_t>(b, 100) + 1);
+  umLasTest::put<std::uint32_t>(out, 96, otp + std::uint32_t(vlr.size()));
+  const std::size_t tableOffsetAt = out.size();
+  out.resize(out.size() + 8, 0);
+  laz::ChunkEncoder enc(v.items);
+  std::vector<std::uint64_t> sizes;
+  std::size_t chunkStart = out.size();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    enc.add(b.data() + otp + i * len);
+    if ((i + 1) % v.chunkSize == 0 || i + 1 == n)
+    {
+      enc.finish(out);
+      sizes.push_back(out.size() - chunkStart);
+      chunkStart = out.size();
+    }
+  }
+  umLasTest::put<std::int64_t>(out, tableOffsetAt, std::int64_t(out.size()));
+  const std::vector<std::uint8_t> table = laz::chunkTable(sizes);
+  out.insert(out.end(), table.begin(), table.end());
+  umLasTest::writeBytes(base + ".laz", out);
+  writeRecords(base + ".laz", base + ".ours");
+  const std::vector<unsigned char> ours = readFile(base + ".ours");
+  const bool ok = ours.size() == n * len && std::equal(ours.begin(), ours.end(), b.begin() + otp);
+  std::printf("%s.laz: %zu points, format %d, every field varied (flags, scan angle, user data, "
+              "source id%s): our decoder %s\n",
+    base.c_str(), n, f, f == 8 ? ", scanner channel, NIR" : f >= 6 ? ", scanner channel" : "",
+    ok ? "gives the LAS records byte for byte" : "DIFFERS from the LAS records");
+  return ok;
 }
 
 // Writes the pair, checks our reader; false on a difference.
@@ -150,6 +261,10 @@ int main(int argc, char** argv)
     }
     ok = pair(dir + "/synthetic_c1000_f3", synth, 3, 1000) && ok;
     ok = pair(dir + "/synthetic_c1000_f7", synth, 7, 1000) && ok;
+    for (int f : { 0, 1, 2, 3, 6, 7, 8 })
+    {
+      ok = fieldsPair(dir + "/fields_f" + std::to_string(f), f) && ok;
+    }
     return ok ? 0 : 1;
   }
   catch (const std::exception& e)
