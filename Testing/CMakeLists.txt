@@ -64,6 +64,23 @@ if(URBANMESH_PARAVIEW AND URBANMESH_PVPYTHON)
       -DPLUGIN=${plugin} -DINPUT=${scan} -DSHOT=${shot}
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunParaViewGUI.cmake")
   set_tests_properties(UrbanMeshPlugin-ParaViewGUI PROPERTIES TIMEOUT 300)
+  # File > Open of a .las and a .laz (issue 19): made from the scan at test time by the core's
+  # um_las_interop_files (f3.las, f3.laz), opened through the reader factory, shown, checked.
+  if(TARGET um_las_interop_files)
+    add_test(NAME UrbanMeshPlugin-ParaViewGUI-OpenLAS-setup
+      COMMAND um_las_interop_files "${scan}" "${out}/gui_las")
+    set_tests_properties(UrbanMeshPlugin-ParaViewGUI-OpenLAS-setup PROPERTIES
+      FIXTURES_SETUP gui_las)
+    add_test(NAME UrbanMeshPlugin-ParaViewGUI-OpenLAS
+      COMMAND "${CMAKE_COMMAND}"
+        -DPARAVIEW=${URBANMESH_PARAVIEW} -DPVPYTHON=${URBANMESH_PVPYTHON}
+        -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/Python/GuiOpenLas.py
+        -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckScreenshot.py
+        -DPLUGIN=${plugin} -DINPUT=${out}/gui_las/f3.las -DSHOT=${out}/UrbanMeshGUI-las.png
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/RunParaViewGUI.cmake")
+    set_tests_properties(UrbanMeshPlugin-ParaViewGUI-OpenLAS PROPERTIES
+      TIMEOUT 300 FIXTURES_REQUIRED gui_las)
+  endif()
 endif()
 get_property(_tests DIRECTORY PROPERTY TESTS)
 foreach(t IN LISTS _tests)
