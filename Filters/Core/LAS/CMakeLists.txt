@@ -1,5 +1,5 @@
 # um_las: LAS 1.0-1.4 and LAZ (formats 0-3) reader and writer (streaming, VTK-free).
-add_library(um_las STATIC umLasReader.cxx umLasWriter.cxx umLaz.cxx umLazItems.cxx umLaz14.cxx)
+add_library(um_las STATIC umLasReader.cxx umLasWriter.cxx umLaz.cxx umLazItems.cxx umLaz14Decoder.cxx umLaz14Encoder.cxx)
 target_include_directories(um_las PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_las PUBLIC um_common)
 

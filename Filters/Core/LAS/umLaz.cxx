@@ -31,7 +31,8 @@ std::string unsupportedMessage(const std::string& path, const std::string& why)
 
 Vlr parseVlr(const std::vector<unsigned char>& d, const std::string& path)
 {
-  check(d.size() >= 34, path, "the LASzip VLR is too short (" + std::to_string(d.size()) + " bytes)");
+  check(
+    d.size() >= 34, path, "the LASzip VLR is too short (" + std::to_string(d.size()) + " bytes)");
   Vlr v;
   v.compressor = io::get<std::uint16_t>(d.data());
   v.coder = io::get<std::uint16_t>(d.data() + 2);
@@ -43,7 +44,8 @@ Vlr parseVlr(const std::vector<unsigned char>& d, const std::string& path)
   v.specialEvlrCount = io::get<std::int64_t>(d.data() + 16);
   v.specialEvlrOffset = io::get<std::int64_t>(d.data() + 24);
   const std::uint16_t n = io::get<std::uint16_t>(d.data() + 32);
-  check(d.size() >= 34 + 6 * std::size_t(n), path,
+  check(d.size() >= 34 + 6 * std::size_t(n),
+    path,
     "the LASzip VLR lists " + std::to_string(n) + " items but holds only " +
       std::to_string((d.size() - 34) / 6));
   for (std::uint16_t i = 0; i < n; ++i)
@@ -88,8 +90,8 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
 {
   const std::string& path = file.path();
   const bool layered = hd.pointFormat >= 6;
-  if (layered && (vlr.compressor != 3 || (hd.pointFormat != 6 && hd.pointFormat != 7 &&
-                                          hd.pointFormat != 8)))
+  if (layered &&
+    (vlr.compressor != 3 || (hd.pointFormat != 6 && hd.pointFormat != 7 && hd.pointFormat != 8)))
   {
     throw LasError(unsupportedMessage(path,
       "point format " + std::to_string(hd.pointFormat) + " and compressor " +
@@ -110,7 +112,8 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
   }
   if (vlr.coder != 0)
   {
-    throw LasError(unsupportedMessage(path, "an unknown coder (" + std::to_string(vlr.coder) + ")"));
+    throw LasError(
+      unsupportedMessage(path, "an unknown coder (" + std::to_string(vlr.coder) + ")"));
   }
   const std::string why = unsupportedItems(vlr.items);
   if (!why.empty())
@@ -123,29 +126,34 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
     itemBytes += it.size;
   }
   const FormatTraits t = formatTraits(hd.pointFormat);
-  check(itemBytes == hd.recordLength, path,
-    "the LASzip items make records of " + std::to_string(itemBytes) +
-      " bytes, the header says " + std::to_string(hd.recordLength));
-  check(itemBytes >= t.minRecordLength, path,
+  check(itemBytes == hd.recordLength,
+    path,
+    "the LASzip items make records of " + std::to_string(itemBytes) + " bytes, the header says " +
+      std::to_string(hd.recordLength));
+  check(itemBytes >= t.minRecordLength,
+    path,
     "the LASzip items do not hold point format " + std::to_string(hd.pointFormat));
-  const bool hasGps = std::any_of(vlr.items.begin(), vlr.items.end(),
+  const bool hasGps = std::any_of(vlr.items.begin(),
+    vlr.items.end(),
     [](const Item& i) { return i.type == Item::GpsTime11 || i.type == Item::Point14; });
-  const bool hasRgb = std::any_of(vlr.items.begin(), vlr.items.end(), [](const Item& i) {
-    return i.type == Item::Rgb12 || i.type == Item::Rgb14 || i.type == Item::RgbNir14;
-  });
+  const bool hasRgb = std::any_of(vlr.items.begin(),
+    vlr.items.end(),
+    [](const Item& i)
+    { return i.type == Item::Rgb12 || i.type == Item::Rgb14 || i.type == Item::RgbNir14; });
   const bool hasNir = std::any_of(
     vlr.items.begin(), vlr.items.end(), [](const Item& i) { return i.type == Item::RgbNir14; });
-  check(hasNir == (hd.pointFormat == 8 || hd.pointFormat == 10), path,
+  check(hasNir == (hd.pointFormat == 8 || hd.pointFormat == 10),
+    path,
     "the LASzip items do not match point format " + std::to_string(hd.pointFormat));
-  check(hasGps == (t.gpsTimeOffset >= 0) && hasRgb == (t.rgbOffset >= 0), path,
+  check(hasGps == (t.gpsTimeOffset >= 0) && hasRgb == (t.rgbOffset >= 0),
+    path,
     "the LASzip items do not match point format " + std::to_string(hd.pointFormat));
 
   const std::uint64_t size = file.size();
   // Where the chunks end: the EVLRs (LAS 1.4) or the file's end.
-  const std::uint64_t dataEnd = hd.evlrCount > 0 && hd.evlrStart > hd.offsetToPoints &&
-      hd.evlrStart <= size
-    ? hd.evlrStart
-    : size;
+  const std::uint64_t dataEnd =
+    hd.evlrCount > 0 && hd.evlrStart > hd.offsetToPoints && hd.evlrStart <= size ? hd.evlrStart
+                                                                                 : size;
   Chunks c;
   if (hd.pointCount == 0)
   {
@@ -160,7 +168,8 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
   }
   check(vlr.chunkSize > 0, path, "the LASzip VLR gives a chunk size of 0");
   unsigned char b[8];
-  check(std::uint64_t(hd.offsetToPoints) + 8 <= dataEnd, path,
+  check(std::uint64_t(hd.offsetToPoints) + 8 <= dataEnd,
+    path,
     "truncated: the file ends before the LAZ chunk table offset");
   file.readAt(hd.offsetToPoints, b, 8, "the LAZ chunk table offset");
   std::int64_t tableAt = io::get<std::int64_t>(b);
@@ -171,7 +180,8 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
     tableAt = io::get<std::int64_t>(b);
   }
   const std::uint64_t firstChunk = std::uint64_t(hd.offsetToPoints) + 8;
-  check(tableAt >= std::int64_t(firstChunk) && std::uint64_t(tableAt) + 8 <= size, path,
+  check(tableAt >= std::int64_t(firstChunk) && std::uint64_t(tableAt) + 8 <= size,
+    path,
     "the LAZ chunk table offset (" + std::to_string(tableAt) +
       ") lies outside the point data (truncated file?)");
   unsigned char th[8];
@@ -183,18 +193,20 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
   if (!variable)
   {
     const std::uint64_t expect = (hd.pointCount + vlr.chunkSize - 1) / vlr.chunkSize;
-    check(count == expect, path,
+    check(count == expect,
+      path,
       "the LAZ chunk table lists " + std::to_string(count) + " chunks, " +
         std::to_string(hd.pointCount) + " points in chunks of " + std::to_string(vlr.chunkSize) +
         " need " + std::to_string(expect));
   }
-  check(count > 0 && count <= hd.pointCount, path,
+  check(count > 0 && count <= hd.pointCount,
+    path,
     "the LAZ chunk table lists " + std::to_string(count) + " chunks for " +
       std::to_string(hd.pointCount) + " points");
   // The table's bytes: from after its 8-byte head to the EVLRs or the end.
   const std::uint64_t tableEnd = std::max<std::uint64_t>(dataEnd, std::uint64_t(tableAt) + 8);
-  std::vector<std::uint8_t> table(static_cast<std::size_t>(
-    std::min<std::uint64_t>(tableEnd - std::uint64_t(tableAt) - 8, 16 * std::uint64_t(count) + 64)));
+  std::vector<std::uint8_t> table(static_cast<std::size_t>(std::min<std::uint64_t>(
+    tableEnd - std::uint64_t(tableAt) - 8, 16 * std::uint64_t(count) + 64)));
   file.readAt(std::uint64_t(tableAt) + 8, table.data(), table.size(), "the LAZ chunk table");
   Decoder dec(table.data(), table.data() + table.size());
   IntegerCoder ic(32, 2, true);
@@ -215,13 +227,15 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
     }
     prevBytes = static_cast<std::uint32_t>(ic.decompress(dec, std::int32_t(prevBytes), 1));
     const std::string which = "chunk " + std::to_string(i + 1) + " of " + std::to_string(count);
-    check(n > 0 && points + n <= hd.pointCount, path,
+    check(n > 0 && points + n <= hd.pointCount,
+      path,
       "the LAZ chunk table does not match the header: " + which + " has " + std::to_string(n) +
         " points, beyond the header's " + std::to_string(hd.pointCount));
-    check(at + prevBytes <= std::uint64_t(tableAt), path,
-      "the LAZ chunk table does not match the file: " + which + " (" +
-        std::to_string(prevBytes) + " bytes at " + std::to_string(at) +
-        ") runs past the chunk table at " + std::to_string(tableAt));
+    check(at + prevBytes <= std::uint64_t(tableAt),
+      path,
+      "the LAZ chunk table does not match the file: " + which + " (" + std::to_string(prevBytes) +
+        " bytes at " + std::to_string(at) + ") runs past the chunk table at " +
+        std::to_string(tableAt));
     check(prevBytes > 0, path, "the LAZ chunk table gives " + which + " 0 bytes");
     c.start.push_back(at);
     c.bytes.push_back(prevBytes);
@@ -229,7 +243,8 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
     at += prevBytes;
     points += n;
   }
-  check(points == hd.pointCount, path,
+  check(points == hd.pointCount,
+    path,
     "the LAZ chunk table holds " + std::to_string(points) + " points, the header says " +
       std::to_string(hd.pointCount));
   return c;

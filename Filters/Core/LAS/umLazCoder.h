@@ -29,7 +29,122 @@ constexpr std::uint32_t kBitMaxCount = 1u << kBitShift;
 constexpr std::uint32_t kSymShift = 15; // symbol model distributions have 15 bits
 constexpr std::uint32_t kSymMaxCount = 1u << kSymShift;
 
-/// Adaptive binary model: starts at p(0) = 1/2, re-estimated after 4, 5, 6, ... up to every 64 bits.
+/// Little-endian field access and the wrap-around int32 arithmetic the format's predictions use.
+template<typename T>
+T load(const std::uint8_t* p)
+{
+  T v;
+  std::memcpy(&v, p, sizeof(T));
+  return v;
+}
+template<typename T>
+void store(std::uint8_t* p, T v)
+{
+  std::memcpy(p, &v, sizeof(T));
+}
+inline std::int32_t wrapAdd(std::int32_t a, std::int32_t b)
+{
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b));
+}
+inline std::int32_t wrapSub(std::int32_t a, std::int32_t b)
+{
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) - static_cast<std::uint32_t>(b));
+}
+inline std::int32_t wrapMul(std::int32_t a, std::int32_t b)
+{
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) * static_cast<std::uint32_t>(b));
+}
+
+// The running median of the last five values, updated the way the format defines it (an
+// insertion that alternately drops the largest and the smallest value).
+class Median5
+{
+public:
+  std::int32_t get() const { return this->V[2]; }
+  void add(std::int32_t v)
+  {
+    std::int32_t* a = this->V;
+    if (this->High)
+    {
+      if (v < a[2])
+      {
+        a[4] = a[3];
+        a[3] = a[2];
+        if (v < a[0])
+        {
+          a[2] = a[1];
+          a[1] = a[0];
+          a[0] = v;
+        }
+        else if (v < a[1])
+        {
+          a[2] = a[1];
+          a[1] = v;
+        }
+        else
+        {
+          a[2] = v;
+        }
+      }
+      else
+      {
+        if (v < a[3])
+        {
+          a[4] = a[3];
+          a[3] = v;
+        }
+        else
+        {
+          a[4] = v;
+        }
+        this->High = false;
+      }
+    }
+    else
+    {
+      if (a[2] < v)
+      {
+        a[0] = a[1];
+        a[1] = a[2];
+        if (a[4] < v)
+        {
+          a[2] = a[3];
+          a[3] = a[4];
+          a[4] = v;
+        }
+        else if (a[3] < v)
+        {
+          a[2] = a[3];
+          a[3] = v;
+        }
+        else
+        {
+          a[2] = v;
+        }
+      }
+      else
+      {
+        if (a[1] < v)
+        {
+          a[0] = a[1];
+          a[1] = v;
+        }
+        else
+        {
+          a[0] = v;
+        }
+        this->High = true;
+      }
+    }
+  }
+
+private:
+  std::int32_t V[5] = { 0, 0, 0, 0, 0 };
+  bool High = true;
+};
+
+/// Adaptive binary model: starts at p(0) = 1/2, re-estimated after 4, 5, 6, ... up to every 64
+/// bits.
 struct BitModel
 {
   std::uint32_t updateCycle = 4;
@@ -522,8 +637,8 @@ public:
 
   void compress(Encoder& enc, std::int32_t pred, std::int32_t real, std::uint32_t context)
   {
-    std::int32_t corr =
-      static_cast<std::int32_t>(static_cast<std::uint32_t>(real) - static_cast<std::uint32_t>(pred));
+    std::int32_t corr = static_cast<std::int32_t>(
+      static_cast<std::uint32_t>(real) - static_cast<std::uint32_t>(pred));
     if (corr < this->CorrMin)
     {
       corr = static_cast<std::int32_t>(static_cast<std::uint32_t>(corr) + this->CorrRange);
@@ -533,8 +648,8 @@ public:
       corr = static_cast<std::int32_t>(static_cast<std::uint32_t>(corr) - this->CorrRange);
     }
     // k: the smallest with c in [-(2^k - 1), 2^k]
-    std::uint32_t c1 = corr <= 0 ? 0u - static_cast<std::uint32_t>(corr)
-                                 : static_cast<std::uint32_t>(corr) - 1u;
+    std::uint32_t c1 =
+      corr <= 0 ? 0u - static_cast<std::uint32_t>(corr) : static_cast<std::uint32_t>(corr) - 1u;
     std::uint32_t k = 0;
     while (c1)
     {

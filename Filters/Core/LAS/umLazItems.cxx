@@ -1,11 +1,10 @@
-// LAZ item coders for point formats 0-3. The prediction rules, contexts and model sizes are
-// those of the LAZ specification (LASzip "pointwise chunked", items POINT10/GPSTIME11/RGB12/BYTE
-// version 2); the encoder and decoder of each item are written side by side so that they visibly
-// make the same decisions in the same order.
+// LAZ chunks of point formats 0-3 (LASzip "pointwise chunked": the item coders of
+// umLazItems10.h in one range-coded stream) and 6-8 (the layered coder of umLaz14.h); the item
+// lists both accept.
 #include "umLazItems.h"
 
 #include "umLaz14.h"
-#include "umLazCoder.h"
+#include "umLazItems10.h"
 
 #include <array>
 #include <cmath>
@@ -19,779 +18,7 @@ namespace laz
 {
 namespace
 {
-template <typename T>
-T load(const std::uint8_t* p)
-{
-  T v;
-  std::memcpy(&v, p, sizeof(T));
-  return v;
-}
-template <typename T>
-void store(std::uint8_t* p, T v)
-{
-  std::memcpy(p, &v, sizeof(T));
-}
-inline std::int32_t wrapAdd(std::int32_t a, std::int32_t b)
-{
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b));
-}
-inline std::int32_t wrapSub(std::int32_t a, std::int32_t b)
-{
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) - static_cast<std::uint32_t>(b));
-}
-inline std::int32_t wrapMul(std::int32_t a, std::int32_t b)
-{
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) * static_cast<std::uint32_t>(b));
-}
-
-// Which of the 16 return contexts (m) and 8 return levels (l) a (number of returns n, return r)
-// pair belongs to: the tables of the LAZ specification.
-constexpr std::uint8_t kReturnMap[8][8] = {
-  { 15, 14, 13, 12, 11, 10, 9, 8 },
-  { 14, 0, 1, 3, 6, 10, 10, 9 },
-  { 13, 1, 2, 4, 7, 11, 11, 10 },
-  { 12, 3, 4, 5, 8, 12, 12, 11 },
-  { 11, 6, 7, 8, 9, 13, 13, 12 },
-  { 10, 10, 11, 12, 13, 14, 14, 13 },
-  { 9, 10, 11, 12, 13, 14, 15, 14 },
-  { 8, 9, 10, 11, 12, 13, 14, 15 },
-};
-constexpr std::uint8_t kReturnLevel[8][8] = {
-  { 0, 1, 2, 3, 4, 5, 6, 7 },
-  { 1, 0, 1, 2, 3, 4, 5, 6 },
-  { 2, 1, 0, 1, 2, 3, 4, 5 },
-  { 3, 2, 1, 0, 1, 2, 3, 4 },
-  { 4, 3, 2, 1, 0, 1, 2, 3 },
-  { 5, 4, 3, 2, 1, 0, 1, 2 },
-  { 6, 5, 4, 3, 2, 1, 0, 1 },
-  { 7, 6, 5, 4, 3, 2, 1, 0 },
-};
-
-// The running median of the last five values, updated the way the format defines it (an
-// insertion that alternately drops the largest and the smallest value).
-class Median5
-{
-public:
-  std::int32_t get() const { return this->V[2]; }
-  void add(std::int32_t v)
-  {
-    std::int32_t* a = this->V;
-    if (this->High)
-    {
-      if (v < a[2])
-      {
-        a[4] = a[3];
-        a[3] = a[2];
-        if (v < a[0])
-        {
-          a[2] = a[1];
-          a[1] = a[0];
-          a[0] = v;
-        }
-        else if (v < a[1])
-        {
-          a[2] = a[1];
-          a[1] = v;
-        }
-        else
-        {
-          a[2] = v;
-        }
-      }
-      else
-      {
-        if (v < a[3])
-        {
-          a[4] = a[3];
-          a[3] = v;
-        }
-        else
-        {
-          a[4] = v;
-        }
-        this->High = false;
-      }
-    }
-    else
-    {
-      if (a[2] < v)
-      {
-        a[0] = a[1];
-        a[1] = a[2];
-        if (a[4] < v)
-        {
-          a[2] = a[3];
-          a[3] = a[4];
-          a[4] = v;
-        }
-        else if (a[3] < v)
-        {
-          a[2] = a[3];
-          a[3] = v;
-        }
-        else
-        {
-          a[2] = v;
-        }
-      }
-      else
-      {
-        if (a[1] < v)
-        {
-          a[0] = a[1];
-          a[1] = v;
-        }
-        else
-        {
-          a[0] = v;
-        }
-        this->High = true;
-      }
-    }
-  }
-
-private:
-  std::int32_t V[5] = { 0, 0, 0, 0, 0 };
-  bool High = true;
-};
-
-// 256 models selected by the previous value of a byte, made when first used.
-class ModelsByByte
-{
-public:
-  explicit ModelsByByte(bool decoding)
-    : Decoding(decoding)
-  {
-  }
-  SymbolModel& operator[](std::uint8_t b)
-  {
-    if (!this->M[b])
-    {
-      this->M[b].reset(new SymbolModel(256, this->Decoding));
-    }
-    return *this->M[b];
-  }
-
-private:
-  bool Decoding;
-  std::array<std::unique_ptr<SymbolModel>, 256> M;
-};
-
-// ---- POINT10 v2: x y z int32, intensity u16, bit byte, class, scan angle, user data, source id
-class Point10Coder
-{
-public:
-  explicit Point10Coder(bool decoding)
-    : Changed(64, decoding)
-    , ScanAngle{ { SymbolModel(256, decoding), SymbolModel(256, decoding) } }
-    , BitByte(decoding)
-    , Classification(decoding)
-    , UserData(decoding)
-    , Intensity(16, 4, decoding)
-    , SourceId(16, 1, decoding)
-    , Dx(32, 2, decoding)
-    , Dy(32, 22, decoding)
-    , Z(32, 20, decoding)
-  {
-  }
-
-  void first(const std::uint8_t* item)
-  {
-    std::memcpy(this->Last, item, 20);
-    // The prediction of an unchanged intensity is the last one of the return context; the raw
-    // first record sets none.
-    store<std::uint16_t>(this->Last + 12, 0);
-  }
-
-  void encode(Encoder& enc, const std::uint8_t* item)
-  {
-    std::uint8_t* L = this->Last;
-    const unsigned r = item[14] & 7, n = (item[14] >> 3) & 7;
-    const unsigned m = kReturnMap[n][r], l = kReturnLevel[n][r];
-    const std::uint16_t intensity = load<std::uint16_t>(item + 12);
-    const std::uint16_t sourceId = load<std::uint16_t>(item + 18);
-    const unsigned changed = (unsigned(L[14] != item[14]) << 5) |
-      (unsigned(this->LastIntensity[m] != intensity) << 4) | (unsigned(L[15] != item[15]) << 3) |
-      (unsigned(L[16] != item[16]) << 2) | (unsigned(L[17] != item[17]) << 1) |
-      unsigned(load<std::uint16_t>(L + 18) != sourceId);
-    enc.encodeSymbol(this->Changed, changed);
-    if (changed & 32)
-    {
-      enc.encodeSymbol(this->BitByte[L[14]], item[14]);
-    }
-    if (changed & 16)
-    {
-      this->Intensity.compress(enc, this->LastIntensity[m], intensity, m < 3 ? m : 3);
-      this->LastIntensity[m] = intensity;
-    }
-    if (changed & 8)
-    {
-      enc.encodeSymbol(this->Classification[L[15]], item[15]);
-    }
-    if (changed & 4)
-    {
-      enc.encodeSymbol(this->ScanAngle[(item[14] >> 6) & 1], std::uint8_t(item[16] - L[16]));
-    }
-    if (changed & 2)
-    {
-      enc.encodeSymbol(this->UserData[L[17]], item[17]);
-    }
-    if (changed & 1)
-    {
-      this->SourceId.compress(enc, load<std::uint16_t>(L + 18), sourceId, 0);
-    }
-    this->coordinates(&enc, nullptr, item, n, m, l);
-    std::memcpy(L, item, 20);
-  }
-
-  void decode(Decoder& dec, std::uint8_t* item)
-  {
-    std::uint8_t* L = this->Last;
-    const unsigned changed = dec.decodeSymbol(this->Changed);
-    if (changed & 32)
-    {
-      L[14] = static_cast<std::uint8_t>(dec.decodeSymbol(this->BitByte[L[14]]));
-    }
-    const unsigned r = L[14] & 7, n = (L[14] >> 3) & 7;
-    const unsigned m = kReturnMap[n][r], l = kReturnLevel[n][r];
-    if (changed & 16)
-    {
-      this->LastIntensity[m] = static_cast<std::uint16_t>(
-        this->Intensity.decompress(dec, this->LastIntensity[m], m < 3 ? m : 3));
-    }
-    store<std::uint16_t>(L + 12, this->LastIntensity[m]);
-    if (changed & 8)
-    {
-      L[15] = static_cast<std::uint8_t>(dec.decodeSymbol(this->Classification[L[15]]));
-    }
-    if (changed & 4)
-    {
-      L[16] = static_cast<std::uint8_t>(dec.decodeSymbol(this->ScanAngle[(L[14] >> 6) & 1]) + L[16]);
-    }
-    if (changed & 2)
-    {
-      L[17] = static_cast<std::uint8_t>(dec.decodeSymbol(this->UserData[L[17]]));
-    }
-    if (changed & 1)
-    {
-      store<std::uint16_t>(L + 18,
-        static_cast<std::uint16_t>(this->SourceId.decompress(dec, load<std::uint16_t>(L + 18), 0)));
-    }
-    this->coordinates(nullptr, &dec, L, n, m, l);
-    std::memcpy(item, L, 20);
-  }
-
-private:
-  // x and y: the difference to the last point, predicted by the median of the last five
-  // differences of the return context; z: the last height of the return level. Later contexts
-  // use the k (bit count) of the earlier correctors: a big jump in x likely means one in y, z.
-  // Encoding reads `item` and leaves Last alone; decoding updates Last (passed as `item`).
-  void coordinates(Encoder* enc, Decoder* dec, const std::uint8_t* item, unsigned n, unsigned m,
-    unsigned l)
-  {
-    std::uint8_t* L = this->Last;
-    const std::uint32_t single = n == 1 ? 1 : 0;
-    std::int32_t median = this->XMedian[m].get();
-    std::int32_t diff;
-    if (enc)
-    {
-      diff = wrapSub(load<std::int32_t>(item), load<std::int32_t>(this->Last));
-      this->Dx.compress(*enc, median, diff, single);
-    }
-    else
-    {
-      diff = this->Dx.decompress(*dec, median, single);
-      store<std::int32_t>(L, wrapAdd(load<std::int32_t>(L), diff));
-    }
-    this->XMedian[m].add(diff);
-
-    std::uint32_t k = this->Dx.k();
-    median = this->YMedian[m].get();
-    const std::uint32_t yContext = single + (k < 20 ? (k & ~1u) : 20);
-    if (enc)
-    {
-      diff = wrapSub(load<std::int32_t>(item + 4), load<std::int32_t>(this->Last + 4));
-      this->Dy.compress(*enc, median, diff, yContext);
-    }
-    else
-    {
-      diff = this->Dy.decompress(*dec, median, yContext);
-      store<std::int32_t>(L + 4, wrapAdd(load<std::int32_t>(L + 4), diff));
-    }
-    this->YMedian[m].add(diff);
-
-    k = (this->Dx.k() + this->Dy.k()) / 2;
-    const std::uint32_t zContext = single + (k < 18 ? (k & ~1u) : 18);
-    if (enc)
-    {
-      const std::int32_t z = load<std::int32_t>(item + 8);
-      this->Z.compress(*enc, this->LastHeight[l], z, zContext);
-      this->LastHeight[l] = z;
-    }
-    else
-    {
-      const std::int32_t z = this->Z.decompress(*dec, this->LastHeight[l], zContext);
-      store<std::int32_t>(L + 8, z);
-      this->LastHeight[l] = z;
-    }
-  }
-
-  std::uint8_t Last[20] = {};
-  std::uint16_t LastIntensity[16] = {};
-  Median5 XMedian[16];
-  Median5 YMedian[16];
-  std::int32_t LastHeight[8] = {};
-  SymbolModel Changed;
-  std::array<SymbolModel, 2> ScanAngle;
-  ModelsByByte BitByte;
-  ModelsByByte Classification;
-  ModelsByByte UserData;
-  IntegerCoder Intensity;
-  IntegerCoder SourceId;
-  IntegerCoder Dx;
-  IntegerCoder Dy;
-  IntegerCoder Z;
-};
-
-// ---- GPSTIME11 v2: the double's bits as int64. Up to four sequences of times (interleaved
-// flight lines) are tracked; a difference is coded as a multiple of the sequence's last one.
-constexpr std::uint32_t kMulti = 500;
-constexpr std::int32_t kMultiMinus = -10;
-constexpr std::uint32_t kMultiUnchanged = kMulti - kMultiMinus + 1; // 511
-constexpr std::uint32_t kMultiCodeFull = kMulti - kMultiMinus + 2;  // 512
-constexpr std::uint32_t kMultiTotal = kMulti - kMultiMinus + 6;     // 516
-
-class GpsTimeCoder
-{
-public:
-  explicit GpsTimeCoder(bool decoding)
-    : Multi(kMultiTotal, decoding)
-    , ZeroDiff(6, decoding)
-    , Ic(32, 9, decoding)
-  {
-  }
-
-  void first(const std::uint8_t* item)
-  {
-    this->Time[0] = load<std::int64_t>(item);
-  }
-
-  void encode(Encoder& enc, const std::uint8_t* item)
-  {
-    const std::int64_t t = load<std::int64_t>(item);
-    for (;;) // repeats once after switching to another sequence
-    {
-      const std::int64_t d64 = static_cast<std::int64_t>(
-        static_cast<std::uint64_t>(t) - static_cast<std::uint64_t>(this->Time[this->Last]));
-      const bool fits = d64 == static_cast<std::int64_t>(static_cast<std::int32_t>(d64));
-      const std::int32_t d = static_cast<std::int32_t>(d64);
-      std::int32_t& lastDiff = this->Diff[this->Last];
-      std::int32_t& extreme = this->Extreme[this->Last];
-      if (lastDiff == 0)
-      {
-        if (t == this->Time[this->Last])
-        {
-          enc.encodeSymbol(this->ZeroDiff, 0);
-          return;
-        }
-        if (fits)
-        {
-          enc.encodeSymbol(this->ZeroDiff, 1);
-          this->Ic.compress(enc, 0, d, 0);
-          lastDiff = d;
-          extreme = 0;
-          this->Time[this->Last] = t;
-          return;
-        }
-        const int other = this->otherSequence(t);
-        if (other > 0)
-        {
-          enc.encodeSymbol(this->ZeroDiff, std::uint32_t(other + 2));
-          this->Last = (this->Last + other) & 3;
-          continue;
-        }
-        enc.encodeSymbol(this->ZeroDiff, 2);
-        this->newSequence(enc, t);
-        return;
-      }
-      if (t == this->Time[this->Last])
-      {
-        enc.encodeSymbol(this->Multi, kMultiUnchanged);
-        return;
-      }
-      if (fits)
-      {
-        const float f = static_cast<float>(d) / static_cast<float>(lastDiff);
-        // rounded to nearest as the format does (+-0.5 then truncation); far values clipped
-        // before the conversion, they take the extreme codes anyway
-        const std::int32_t multi = f >= 1e6f ? 1000000
-          : f <= -1e6f                       ? -1000000
-          : f >= 0                           ? static_cast<std::int32_t>(f + 0.5f)
-                                             : static_cast<std::int32_t>(f - 0.5f);
-        if (multi == 1)
-        {
-          enc.encodeSymbol(this->Multi, 1);
-          this->Ic.compress(enc, lastDiff, d, 1);
-          extreme = 0;
-        }
-        else if (multi > 0)
-        {
-          if (multi < std::int32_t(kMulti))
-          {
-            enc.encodeSymbol(this->Multi, std::uint32_t(multi));
-            this->Ic.compress(enc, wrapMul(multi, lastDiff), d, multi < 10 ? 2 : 3);
-          }
-          else
-          {
-            enc.encodeSymbol(this->Multi, kMulti);
-            this->Ic.compress(enc, wrapMul(kMulti, lastDiff), d, 4);
-            this->countExtreme(d);
-          }
-        }
-        else if (multi < 0)
-        {
-          if (multi > kMultiMinus)
-          {
-            enc.encodeSymbol(this->Multi, std::uint32_t(std::int32_t(kMulti) - multi));
-            this->Ic.compress(enc, wrapMul(multi, lastDiff), d, 5);
-          }
-          else
-          {
-            enc.encodeSymbol(this->Multi, std::uint32_t(std::int32_t(kMulti) - kMultiMinus));
-            this->Ic.compress(enc, wrapMul(kMultiMinus, lastDiff), d, 6);
-            this->countExtreme(d);
-          }
-        }
-        else
-        {
-          enc.encodeSymbol(this->Multi, 0);
-          this->Ic.compress(enc, 0, d, 7);
-          this->countExtreme(d);
-        }
-        this->Time[this->Last] = t;
-        return;
-      }
-      const int other = this->otherSequence(t);
-      if (other > 0)
-      {
-        enc.encodeSymbol(this->Multi, kMultiCodeFull + std::uint32_t(other));
-        this->Last = (this->Last + other) & 3;
-        continue;
-      }
-      enc.encodeSymbol(this->Multi, kMultiCodeFull);
-      this->newSequence(enc, t);
-      return;
-    }
-  }
-
-  void decode(Decoder& dec, std::uint8_t* item)
-  {
-    for (;;)
-    {
-      std::int32_t& lastDiff = this->Diff[this->Last];
-      if (lastDiff == 0)
-      {
-        const std::uint32_t s = dec.decodeSymbol(this->ZeroDiff);
-        if (s == 1)
-        {
-          lastDiff = this->Ic.decompress(dec, 0, 0);
-          this->Time[this->Last] = wrapAdd64(this->Time[this->Last], lastDiff);
-          this->Extreme[this->Last] = 0;
-        }
-        else if (s == 2)
-        {
-          this->readNewSequence(dec);
-        }
-        else if (s > 2)
-        {
-          this->Last = (this->Last + s - 2) & 3;
-          continue;
-        }
-        break;
-      }
-      const std::uint32_t s = dec.decodeSymbol(this->Multi);
-      if (s == 1)
-      {
-        this->Time[this->Last] =
-          wrapAdd64(this->Time[this->Last], this->Ic.decompress(dec, lastDiff, 1));
-        this->Extreme[this->Last] = 0;
-      }
-      else if (s < kMultiUnchanged)
-      {
-        std::int32_t d;
-        if (s == 0)
-        {
-          d = this->Ic.decompress(dec, 0, 7);
-          this->countExtreme(d);
-        }
-        else if (s < kMulti)
-        {
-          d = this->Ic.decompress(dec, wrapMul(std::int32_t(s), lastDiff), s < 10 ? 2 : 3);
-        }
-        else if (s == kMulti)
-        {
-          d = this->Ic.decompress(dec, wrapMul(kMulti, lastDiff), 4);
-          this->countExtreme(d);
-        }
-        else
-        {
-          const std::int32_t multi = std::int32_t(kMulti) - std::int32_t(s);
-          if (multi > kMultiMinus)
-          {
-            d = this->Ic.decompress(dec, wrapMul(multi, lastDiff), 5);
-          }
-          else
-          {
-            d = this->Ic.decompress(dec, wrapMul(kMultiMinus, lastDiff), 6);
-            this->countExtreme(d);
-          }
-        }
-        this->Time[this->Last] = wrapAdd64(this->Time[this->Last], d);
-      }
-      else if (s == kMultiCodeFull)
-      {
-        this->readNewSequence(dec);
-      }
-      else if (s > kMultiCodeFull)
-      {
-        this->Last = (this->Last + s - kMultiCodeFull) & 3;
-        continue;
-      }
-      break;
-    }
-    store<std::int64_t>(item, this->Time[this->Last]);
-  }
-
-private:
-  static std::int64_t wrapAdd64(std::int64_t a, std::int32_t d)
-  {
-    return static_cast<std::int64_t>(static_cast<std::uint64_t>(a) + static_cast<std::uint64_t>(
-      static_cast<std::int64_t>(d)));
-  }
-  // after more than three extreme multipliers in a row the difference itself is the new base
-  void countExtreme(std::int32_t d)
-  {
-    if (++this->Extreme[this->Last] > 3)
-    {
-      this->Diff[this->Last] = d;
-      this->Extreme[this->Last] = 0;
-    }
-  }
-  // the first of the other three sequences whose last time is within int32 of t, 0 if none
-  int otherSequence(std::int64_t t) const
-  {
-    for (int i = 1; i < 4; ++i)
-    {
-      const std::int64_t d = static_cast<std::int64_t>(static_cast<std::uint64_t>(t) -
-        static_cast<std::uint64_t>(this->Time[(this->Last + i) & 3]));
-      if (d == static_cast<std::int64_t>(static_cast<std::int32_t>(d)))
-      {
-        return i;
-      }
-    }
-    return 0;
-  }
-  void newSequence(Encoder& enc, std::int64_t t)
-  {
-    this->Ic.compress(enc, static_cast<std::int32_t>(this->Time[this->Last] >> 32),
-      static_cast<std::int32_t>(t >> 32), 8);
-    enc.writeInt(static_cast<std::uint32_t>(t));
-    this->Next = (this->Next + 1) & 3;
-    this->Last = this->Next;
-    this->Diff[this->Last] = 0;
-    this->Extreme[this->Last] = 0;
-    this->Time[this->Last] = t;
-  }
-  void readNewSequence(Decoder& dec)
-  {
-    this->Next = (this->Next + 1) & 3;
-    const std::int32_t high =
-      this->Ic.decompress(dec, static_cast<std::int32_t>(this->Time[this->Last] >> 32), 8);
-    const std::uint64_t low = dec.readInt();
-    this->Time[this->Next] =
-      static_cast<std::int64_t>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(high)) << 32) | low);
-    this->Last = this->Next;
-    this->Diff[this->Last] = 0;
-    this->Extreme[this->Last] = 0;
-  }
-
-  unsigned Last = 0;
-  unsigned Next = 0;
-  std::int64_t Time[4] = { 0, 0, 0, 0 };
-  std::int32_t Diff[4] = { 0, 0, 0, 0 };
-  std::int32_t Extreme[4] = { 0, 0, 0, 0 };
-  SymbolModel Multi;
-  SymbolModel ZeroDiff;
-  IntegerCoder Ic;
-};
-
-// ---- RGB12 v2: which bytes changed, red's change predicts green's and blue's.
-inline int fold8(int v)
-{
-  return v < 0 ? v + 256 : v > 255 ? v - 256 : v;
-}
-inline int clamp8(int v)
-{
-  return v <= 0 ? 0 : v >= 255 ? 255 : v;
-}
-
-class RgbCoder
-{
-public:
-  explicit RgbCoder(bool decoding)
-    : Used(128, decoding)
-    , Diff{ { SymbolModel(256, decoding), SymbolModel(256, decoding), SymbolModel(256, decoding),
-        SymbolModel(256, decoding), SymbolModel(256, decoding), SymbolModel(256, decoding) } }
-  {
-  }
-
-  void first(const std::uint8_t* item)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      this->Last[c] = load<std::uint16_t>(item + 2 * c);
-    }
-  }
-
-  void encode(Encoder& enc, const std::uint8_t* item)
-  {
-    const int r = load<std::uint16_t>(item), g = load<std::uint16_t>(item + 2),
-              b = load<std::uint16_t>(item + 4);
-    const int lr = this->Last[0], lg = this->Last[1], lb = this->Last[2];
-    unsigned sym = unsigned((lr & 0xFF) != (r & 0xFF)) | (unsigned((lr & 0xFF00) != (r & 0xFF00)) << 1) |
-      (unsigned((lg & 0xFF) != (g & 0xFF)) << 2) | (unsigned((lg & 0xFF00) != (g & 0xFF00)) << 3) |
-      (unsigned((lb & 0xFF) != (b & 0xFF)) << 4) | (unsigned((lb & 0xFF00) != (b & 0xFF00)) << 5);
-    const bool grey = (r & 0xFF) == (g & 0xFF) && (r & 0xFF) == (b & 0xFF) &&
-      (r & 0xFF00) == (g & 0xFF00) && (r & 0xFF00) == (b & 0xFF00);
-    sym |= unsigned(!grey) << 6;
-    enc.encodeSymbol(this->Used, sym);
-    int diffLow = 0, diffHigh = 0;
-    if (sym & 1)
-    {
-      diffLow = (r & 0xFF) - (lr & 0xFF);
-      enc.encodeSymbol(this->Diff[0], std::uint32_t(fold8(diffLow)));
-    }
-    if (sym & 2)
-    {
-      diffHigh = (r >> 8) - (lr >> 8);
-      enc.encodeSymbol(this->Diff[1], std::uint32_t(fold8(diffHigh)));
-    }
-    if (sym & 64)
-    {
-      if (sym & 4)
-      {
-        const int corr = (g & 0xFF) - clamp8(diffLow + (lg & 0xFF));
-        enc.encodeSymbol(this->Diff[2], std::uint32_t(fold8(corr)));
-      }
-      if (sym & 16)
-      {
-        diffLow = (diffLow + (g & 0xFF) - (lg & 0xFF)) / 2;
-        const int corr = (b & 0xFF) - clamp8(diffLow + (lb & 0xFF));
-        enc.encodeSymbol(this->Diff[4], std::uint32_t(fold8(corr)));
-      }
-      if (sym & 8)
-      {
-        const int corr = (g >> 8) - clamp8(diffHigh + (lg >> 8));
-        enc.encodeSymbol(this->Diff[3], std::uint32_t(fold8(corr)));
-      }
-      if (sym & 32)
-      {
-        diffHigh = (diffHigh + (g >> 8) - (lg >> 8)) / 2;
-        const int corr = (b >> 8) - clamp8(diffHigh + (lb >> 8));
-        enc.encodeSymbol(this->Diff[5], std::uint32_t(fold8(corr)));
-      }
-    }
-    this->Last[0] = std::uint16_t(r);
-    this->Last[1] = std::uint16_t(g);
-    this->Last[2] = std::uint16_t(b);
-  }
-
-  void decode(Decoder& dec, std::uint8_t* item)
-  {
-    const int lr = this->Last[0], lg = this->Last[1], lb = this->Last[2];
-    const unsigned sym = dec.decodeSymbol(this->Used);
-    int r, g, b;
-    r = (sym & 1) ? std::uint8_t(dec.decodeSymbol(this->Diff[0]) + (lr & 0xFF)) : (lr & 0xFF);
-    r |= (sym & 2) ? std::uint8_t(dec.decodeSymbol(this->Diff[1]) + (lr >> 8)) << 8 : (lr & 0xFF00);
-    if (sym & 64)
-    {
-      int diff = (r & 0xFF) - (lr & 0xFF);
-      g = (sym & 4) ? std::uint8_t(dec.decodeSymbol(this->Diff[2]) + clamp8(diff + (lg & 0xFF)))
-                    : (lg & 0xFF);
-      if (sym & 16)
-      {
-        const std::uint32_t corr = dec.decodeSymbol(this->Diff[4]);
-        diff = (diff + (g & 0xFF) - (lg & 0xFF)) / 2;
-        b = std::uint8_t(corr + clamp8(diff + (lb & 0xFF)));
-      }
-      else
-      {
-        b = lb & 0xFF;
-      }
-      diff = (r >> 8) - (lr >> 8);
-      g |= (sym & 8) ? std::uint8_t(dec.decodeSymbol(this->Diff[3]) + clamp8(diff + (lg >> 8))) << 8
-                     : (lg & 0xFF00);
-      if (sym & 32)
-      {
-        const std::uint32_t corr = dec.decodeSymbol(this->Diff[5]);
-        diff = (diff + (g >> 8) - (lg >> 8)) / 2;
-        b |= std::uint8_t(corr + clamp8(diff + (lb >> 8))) << 8;
-      }
-      else
-      {
-        b |= lb & 0xFF00;
-      }
-    }
-    else
-    {
-      g = b = r;
-    }
-    this->Last[0] = std::uint16_t(r);
-    this->Last[1] = std::uint16_t(g);
-    this->Last[2] = std::uint16_t(b);
-    std::memcpy(item, this->Last, 6);
-  }
-
-private:
-  std::uint16_t Last[3] = { 0, 0, 0 };
-  SymbolModel Used;
-  std::array<SymbolModel, 6> Diff;
-};
-
-// ---- BYTE v2: every extra byte as its difference to the previous record's.
-class BytesCoder
-{
-public:
-  BytesCoder(std::size_t n, bool decoding)
-    : Last(n, 0)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      this->Models.emplace_back(256, decoding);
-    }
-  }
-  void first(const std::uint8_t* item) { std::memcpy(this->Last.data(), item, this->Last.size()); }
-  void encode(Encoder& enc, const std::uint8_t* item)
-  {
-    for (std::size_t i = 0; i < this->Last.size(); ++i)
-    {
-      enc.encodeSymbol(this->Models[i], std::uint8_t(item[i] - this->Last[i]));
-      this->Last[i] = item[i];
-    }
-  }
-  void decode(Decoder& dec, std::uint8_t* item)
-  {
-    for (std::size_t i = 0; i < this->Last.size(); ++i)
-    {
-      this->Last[i] = std::uint8_t(this->Last[i] + dec.decodeSymbol(this->Models[i]));
-      item[i] = this->Last[i];
-    }
-  }
-
-private:
-  std::vector<std::uint8_t> Last;
-  std::vector<SymbolModel> Models;
-};
+using namespace items10;
 
 // The coders of one record, fixed to formats 0-3 (+ extra bytes): no virtual calls per item.
 struct RecordCoder
@@ -851,7 +78,7 @@ struct RecordCoder
   }
 
   // Items are coded in the order of the item list, which is the record's byte order.
-  template <class Coder, class Rec>
+  template<class Coder, class Rec>
   void each(Coder& c, Rec rec, bool decode)
   {
     for (int i = 0; i < this->Count; ++i)
@@ -864,20 +91,36 @@ struct RecordCoder
   {
     switch (which)
     {
-      case 0: this->Point->encode(e, p); break;
-      case 1: this->Gps->encode(e, p); break;
-      case 2: this->Rgb->encode(e, p); break;
-      default: this->Bytes->encode(e, p); break;
+      case 0:
+        this->Point->encode(e, p);
+        break;
+      case 1:
+        this->Gps->encode(e, p);
+        break;
+      case 2:
+        this->Rgb->encode(e, p);
+        break;
+      default:
+        this->Bytes->encode(e, p);
+        break;
     }
   }
   void one(Decoder& d, std::uint8_t* p, int which, bool)
   {
     switch (which)
     {
-      case 0: this->Point->decode(d, p); break;
-      case 1: this->Gps->decode(d, p); break;
-      case 2: this->Rgb->decode(d, p); break;
-      default: this->Bytes->decode(d, p); break;
+      case 0:
+        this->Point->decode(d, p);
+        break;
+      case 1:
+        this->Gps->decode(d, p);
+        break;
+      case 2:
+        this->Rgb->decode(d, p);
+        break;
+      default:
+        this->Bytes->decode(d, p);
+        break;
     }
   }
 
@@ -935,11 +178,13 @@ std::string unsupportedItems(const std::vector<Item>& items)
   {
     if (items[0].size != 30 || items[0].version != 3)
     {
-      return "item POINT14 version " + std::to_string(items[0].version) + " (only version 3 is decoded)";
+      return "item POINT14 version " + std::to_string(items[0].version) +
+        " (only version 3 is decoded)";
     }
     if (items.size() > 2)
     {
-      return "extra bytes (BYTE14) or waveforms in a layered LAS 1.4 file, which are not implemented";
+      return "extra bytes (BYTE14) or waveforms in a layered LAS 1.4 file, which are not "
+             "implemented";
     }
     if (items.size() == 2)
     {
@@ -996,7 +241,8 @@ std::string unsupportedItems(const std::vector<Item>& items)
       case Item::Wavepacket13:
       case Item::Wavepacket14:
         return "waveform packets (point formats 4, 5, 9, 10), which are not implemented";
-      default: return "unknown item type " + std::to_string(it.type);
+      default:
+        return "unknown item type " + std::to_string(it.type);
     }
   }
   if (points != 1 || gps > 1 || rgb > 1 || bytes > 1)
@@ -1009,7 +255,8 @@ std::string unsupportedItems(const std::vector<Item>& items)
 struct ChunkDecoder::Impl
 {
   Impl(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
-    : Coder(items[0].type == Item::Point14 ? std::vector<Item>{ { Item::Point10, 20, 2 } } : items, true)
+    : Coder(items[0].type == Item::Point14 ? std::vector<Item>{ { Item::Point10, 20, 2 } } : items,
+        true)
     , Data(data)
     , Size(size)
   {
@@ -1026,7 +273,9 @@ struct ChunkDecoder::Impl
   std::size_t RawOverrun = 0;
 };
 
-ChunkDecoder::ChunkDecoder(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
+ChunkDecoder::ChunkDecoder(const std::vector<Item>& items,
+  const std::uint8_t* data,
+  std::size_t size)
   : P(new Impl(items, data, size))
 {
 }
@@ -1084,8 +333,8 @@ struct ChunkEncoder::Impl
   std::vector<Item> Items;
   std::unique_ptr<Layered14Encoder> Layered;
   std::unique_ptr<RecordCoder> Coder;
-  std::vector<std::uint8_t> Raw;    // the first record
-  std::vector<std::uint8_t> Coded;  // the range coder's output
+  std::vector<std::uint8_t> Raw;   // the first record
+  std::vector<std::uint8_t> Coded; // the range coder's output
   std::unique_ptr<Encoder> Enc;
 };
 

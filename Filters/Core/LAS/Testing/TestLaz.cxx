@@ -121,13 +121,15 @@ TEST(LazRangeCoder, EveryOperationRoundTrips)
     {
       const std::uint32_t m = (r >> 3) % 8;
       const std::uint32_t s = sizes[m];
-      const std::uint32_t v = (rng() % 4 == 0) ? rng() % s : std::min<std::uint32_t>(s - 1, rng() % 3);
+      const std::uint32_t v =
+        (rng() % 4 == 0) ? rng() % s : std::min<std::uint32_t>(s - 1, rng() % 3);
       ops.push_back({ 1, m, v });
     }
     else if (kind == 2)
     {
       const std::uint32_t bits = 1 + rng() % 32;
-      ops.push_back({ 2, bits, bits == 32 ? std::uint32_t(rng()) : std::uint32_t(rng()) & ((1u << bits) - 1) });
+      ops.push_back(
+        { 2, bits, bits == 32 ? std::uint32_t(rng()) : std::uint32_t(rng()) & ((1u << bits) - 1) });
     }
     else if (kind == 3)
     {
@@ -151,11 +153,21 @@ TEST(LazRangeCoder, EveryOperationRoundTrips)
     {
       switch (o.kind)
       {
-        case 0: enc.encodeBit(bit, o.b); break;
-        case 1: enc.encodeSymbol(models[o.a], o.b); break;
-        case 2: enc.writeBits(o.a, o.b); break;
-        case 3: enc.writeShort(o.b); break;
-        default: enc.writeInt(o.b); break;
+        case 0:
+          enc.encodeBit(bit, o.b);
+          break;
+        case 1:
+          enc.encodeSymbol(models[o.a], o.b);
+          break;
+        case 2:
+          enc.writeBits(o.a, o.b);
+          break;
+        case 3:
+          enc.writeShort(o.b);
+          break;
+        default:
+          enc.writeInt(o.b);
+          break;
       }
     }
     enc.done();
@@ -173,11 +185,21 @@ TEST(LazRangeCoder, EveryOperationRoundTrips)
     std::uint32_t v = 0;
     switch (o.kind)
     {
-      case 0: v = dec.decodeBit(bit); break;
-      case 1: v = dec.decodeSymbol(models[o.a]); break;
-      case 2: v = dec.readBits(o.a); break;
-      case 3: v = dec.readShort(); break;
-      default: v = dec.readInt(); break;
+      case 0:
+        v = dec.decodeBit(bit);
+        break;
+      case 1:
+        v = dec.decodeSymbol(models[o.a]);
+        break;
+      case 2:
+        v = dec.readBits(o.a);
+        break;
+      case 3:
+        v = dec.readShort();
+        break;
+      default:
+        v = dec.readInt();
+        break;
     }
     wrong += v != o.b;
   }
@@ -187,7 +209,11 @@ TEST(LazRangeCoder, EveryOperationRoundTrips)
   double rawBits = 0;
   for (const Op& o : ops)
   {
-    rawBits += o.kind == 0 ? 1 : o.kind == 1 ? std::log2(double(sizes[o.a])) : o.kind == 2 ? o.a : o.kind == 3 ? 16 : 32;
+    rawBits += o.kind == 0 ? 1
+      : o.kind == 1        ? std::log2(double(sizes[o.a]))
+      : o.kind == 2        ? o.a
+      : o.kind == 3        ? 16
+                           : 32;
   }
   EXPECT_LT(8.0 * double(bytes.size()), rawBits);
 }
@@ -205,7 +231,8 @@ TEST(LazIntegerCoder, ValuesAndExtremesRoundTrip)
     for (int i = 0; i < 50000; ++i)
     {
       std::int64_t p = lo + std::int64_t(rng() % std::uint64_t(hi - lo + 1));
-      std::int64_t v = i % 3 == 0 ? p + int(rng() % 21) - 10 : lo + std::int64_t(rng() % std::uint64_t(hi - lo + 1));
+      std::int64_t v = i % 3 == 0 ? p + int(rng() % 21) - 10
+                                  : lo + std::int64_t(rng() % std::uint64_t(hi - lo + 1));
       if (i % 101 == 0)
       {
         v = i % 2 ? hi : lo; // the ends of the range, INT32_MIN / MAX included
@@ -256,10 +283,13 @@ TEST(LazFile, EveryFormatReadsBackExactly)
       ro.classes = { 2, 6 };
       ro.chunkPoints = 333;
       PointCloud a, b;
-      auto append = [](PointCloud& into) {
-        return [&into](const PointCloud& c) {
+      auto append = [](PointCloud& into)
+      {
+        return [&into](const PointCloud& c)
+        {
           into.xyz.insert(into.xyz.end(), c.xyz.begin(), c.xyz.end());
-          into.classification.insert(into.classification.end(), c.classification.begin(), c.classification.end());
+          into.classification.insert(
+            into.classification.end(), c.classification.begin(), c.classification.end());
           into.gpsTime.insert(into.gpsTime.end(), c.gpsTime.begin(), c.gpsTime.end());
         };
       };
@@ -389,11 +419,21 @@ TEST(LazBadInput, MutationFuzz)
       const std::size_t at = rng() % b.size();
       switch (rng() % 5)
       {
-        case 0: b[at] = std::uint8_t(rng()); break;
-        case 1: b[at] ^= std::uint8_t(1u << (rng() % 8)); break;
-        case 2: b[at] = 0xFF; break;
-        case 3: b[at] = 0; break;
-        default: b.resize(rng() % b.size()); break;
+        case 0:
+          b[at] = std::uint8_t(rng());
+          break;
+        case 1:
+          b[at] ^= std::uint8_t(1u << (rng() % 8));
+          break;
+        case 2:
+          b[at] = 0xFF;
+          break;
+        case 3:
+          b[at] = 0;
+          break;
+        default:
+          b.resize(rng() % b.size());
+          break;
       }
     }
     umLasTest::writeBytes(path, b);
@@ -413,6 +453,6 @@ TEST(LazBadInput, MutationFuzz)
   EXPECT_EQ(read + refused, cases);
   EXPECT_GT(refused, 0);
   EXPECT_GT(read, 0);
-  std::printf("[ fuzz ] %d mutated LAZ files: %d read, %d refused with a LasError\n", cases, read,
-    refused);
+  std::printf(
+    "[ fuzz ] %d mutated LAZ files: %d read, %d refused with a LasError\n", cases, read, refused);
 }

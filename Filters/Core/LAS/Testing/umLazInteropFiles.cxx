@@ -51,7 +51,9 @@ PointCloud scanCloud(const std::string& ply)
   }
   for (std::size_t i = 0; i < n; ++i)
   {
-    pc.classification.push_back(std::uint8_t(i % 13 == 0 ? 1 : pc.xyz[3 * i + 2] < zlo + 1.0 ? 2 : 6));
+    pc.classification.push_back(std::uint8_t(i % 13 == 0 ? 1
+        : pc.xyz[3 * i + 2] < zlo + 1.0                  ? 2
+                                                         : 6));
     pc.intensity.push_back(std::uint16_t((i * 37) % 65536));
     pc.returnNumber.push_back(std::uint8_t(1 + i % 3));
     pc.numberOfReturns.push_back(3);
@@ -68,9 +70,10 @@ PointCloud scanCloud(const std::string& ply)
 void writeRecords(const std::string& laz, const std::string& out)
 {
   std::ofstream f(out, std::ios::binary | std::ios::trunc);
-  streamRecords(laz, 1 << 16, [&f](const unsigned char* r, std::size_t n, std::size_t len) {
-    f.write(reinterpret_cast<const char*>(r), std::streamsize(n * len));
-  });
+  streamRecords(laz,
+    1 << 16,
+    [&f](const unsigned char* r, std::size_t n, std::size_t len)
+    { f.write(reinterpret_cast<const char*>(r), std::streamsize(n * len)); });
   if (!f)
   {
     throw std::runtime_error("cannot write " + out);
@@ -80,7 +83,8 @@ void writeRecords(const std::string& laz, const std::string& out)
 std::vector<unsigned char> readFile(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
-  return std::vector<unsigned char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return std::vector<unsigned char>(
+    (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 // The fields PointCloud does not carry (scan direction, edge, flags, scan angle, user data,
@@ -89,7 +93,8 @@ std::vector<unsigned char> readFile(const std::string& path)
 // encoder: LAS and LAZ of every field, for the byte-exact comparison.
 bool fieldsPair(const std::string& base, int f)
 {
-  PointCloud pc = umLasTest::lazCloud(60000, f == 1 || f == 3 || f >= 6, f == 2 || f == 3 || f >= 7);
+  PointCloud pc =
+    umLasTest::lazCloud(60000, f == 1 || f == 3 || f >= 6, f == 2 || f == 3 || f >= 7);
   WriteOptions wo;
   wo.pointFormat = f;
   wo.compression = WriteOptions::Compression::None;
@@ -176,7 +181,12 @@ bool fieldsPair(const std::string& base, int f)
   const bool ok = ours.size() == n * len && std::equal(ours.begin(), ours.end(), b.begin() + otp);
   std::printf("%s.laz: %zu points, format %d, every field varied (flags, scan angle, user data, "
               "source id%s): our decoder %s\n",
-    base.c_str(), n, f, f == 8 ? ", scanner channel, NIR" : f >= 6 ? ", scanner channel" : "",
+    base.c_str(),
+    n,
+    f,
+    f == 8     ? ", scanner channel, NIR"
+      : f >= 6 ? ", scanner channel"
+               : "",
     ok ? "gives the LAS records byte for byte" : "DIFFERS from the LAS records");
   return ok;
 }
@@ -221,9 +231,14 @@ bool pair(const std::string& base, PointCloud pc, int f, std::uint32_t chunk)
   const bool ok = same(z.points, l.points) && z.points.size() == pc.size();
   std::printf("%s.laz: %zu points, format %d, chunks of %u, %ju bytes (LAS %ju): our decoder %s "
               "(%.1f M points/s)\n",
-    base.c_str(), pc.size(), f, chunk, std::uintmax_t(std::filesystem::file_size(base + ".laz")),
+    base.c_str(),
+    pc.size(),
+    f,
+    chunk,
+    std::uintmax_t(std::filesystem::file_size(base + ".laz")),
     std::uintmax_t(std::filesystem::file_size(base + ".las")),
-    ok ? "gives the LAS points" : "DIFFERS from the LAS", s > 0 ? double(pc.size()) / s / 1e6 : 0.0);
+    ok ? "gives the LAS points" : "DIFFERS from the LAS",
+    s > 0 ? double(pc.size()) / s / 1e6 : 0.0);
   return ok;
 }
 } // namespace
