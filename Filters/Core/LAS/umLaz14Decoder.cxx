@@ -15,21 +15,21 @@ using namespace layered;
 struct Layered14Decoder::Impl
 {
   Impl(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
-    : S(true, items.size() > 1, items.size() > 1 && items[1].type == Item::RgbNir14)
+    : I(items)
+    , S(true, I.HasRgb, I.HasNir, I.Bytes)
     , Data(data)
     , Size(size)
+    , Dec(LayerCount + I.Bytes)
+    , Valid(LayerCount + I.Bytes, false)
   {
-    S.RecordSize = 0;
-    for (const Item& it : items)
-    {
-      S.RecordSize += it.size;
-    }
+    S.RecordSize = I.RecordSize;
   }
+  Items14 I;
   State14 S;
   const std::uint8_t* Data;
   std::size_t Size;
-  std::unique_ptr<Decoder> Dec[LayerCount];
-  bool Valid[LayerCount] = {};
+  std::vector<std::unique_ptr<Decoder>> Dec; ///< by Layer, then the byte layers
+  std::vector<bool> Valid;
   std::size_t Overrun = 0;
   std::vector<std::uint8_t> Empty = std::vector<std::uint8_t>(1, 0);
 
@@ -66,10 +66,17 @@ struct Layered14Decoder::Impl
       c.Last = load<std::uint16_t>(rec + 36);
       S.NirLastChannel = sc;
     }
+    if (I.Bytes)
+    {
+      ByteChannel& c = *S.ByteCh[sc];
+      c.Have = true;
+      std::memcpy(c.Last.data(), rec + I.BytesAt, I.Bytes);
+      S.ByteLastChannel = sc;
+    }
     // the chunk's point count, the layer sizes, the layers
     std::size_t at = n + 4;
-    const int layers = Gps + 1 + (S.HasRgb ? 1 : 0) + (S.HasNir ? 1 : 0);
-    std::uint32_t sizes[LayerCount] = {};
+    const int layers = int(I.Order.size());
+    std::vector<std::uint32_t> sizes(I.Order.size(), 0);
     if (at + 4 * std::size_t(layers) > Size)
     {
       Overrun += 1000;
@@ -79,14 +86,14 @@ struct Layered14Decoder::Impl
     {
       for (int l = 0; l < layers; ++l)
       {
-        sizes[l] = load<std::uint32_t>(Data + at + 4 * l);
+        sizes[std::size_t(l)] = load<std::uint32_t>(Data + at + 4 * std::size_t(l));
       }
       at += 4 * std::size_t(layers);
     }
     for (int l = 0; l < layers; ++l)
     {
-      const int which = l <= Gps ? l : (l == Gps + 1 ? Rgb : Nir);
-      std::size_t len = sizes[l];
+      const int which = I.Order[std::size_t(l)];
+      std::size_t len = sizes[std::size_t(l)];
       if (len > Size - at)
       {
         Overrun += 1000; // the layer runs past the chunk
@@ -97,7 +104,7 @@ struct Layered14Decoder::Impl
                                : new Decoder(Empty.data(), Empty.data()));
       at += len;
     }
-    for (int l = 0; l < LayerCount; ++l)
+    for (std::size_t l = 0; l < Dec.size(); ++l)
     {
       if (!Dec[l])
       {
@@ -316,6 +323,10 @@ struct Layered14Decoder::Impl
     {
       decodeNir(rec + 36, itemContext);
     }
+    if (I.Bytes)
+    {
+      decodeBytes(rec + I.BytesAt, itemContext);
+    }
   }
 
   // The last colour of the new channel, or of the previous one for a channel's first point.
@@ -381,6 +392,30 @@ struct Layered14Decoder::Impl
     lastp[1] = std::uint16_t(g);
     lastp[2] = std::uint16_t(b);
     std::memcpy(out, lastp, 6);
+  }
+
+  void decodeBytes(std::uint8_t* out, int sc)
+  {
+    ByteChannel& c = *S.ByteCh[sc];
+    std::uint8_t* lastp = S.ByteCh[S.ByteLastChannel]->Last.data();
+    if (sc != S.ByteLastChannel)
+    {
+      S.ByteLastChannel = sc;
+      if (!c.Have)
+      {
+        c.Have = true;
+        std::memcpy(c.Last.data(), lastp, I.Bytes);
+        lastp = c.Last.data();
+      }
+    }
+    for (std::size_t b = 0; b < I.Bytes; ++b)
+    {
+      if (Valid[LayerCount + b])
+      {
+        lastp[b] = std::uint8_t(lastp[b] + Dec[LayerCount + b]->decodeSymbol(c.Models[b]));
+      }
+      out[b] = lastp[b];
+    }
   }
 
   void decodeNir(std::uint8_t* out, int sc)

@@ -16,29 +16,31 @@ struct Layered14Encoder::Impl
 {
   explicit Impl(const std::vector<Item>& items)
     : Items(items)
+    , I(items)
+    , Bufs(LayerCount + I.Bytes)
+    , Enc(LayerCount + I.Bytes)
+    , Valid(LayerCount + I.Bytes, false)
   {
-    for (const Item& it : items)
-    {
-      RecordSize += it.size;
-    }
-    HasRgb = items.size() > 1;
-    HasNir = HasRgb && items[1].type == Item::RgbNir14;
+    RecordSize = I.RecordSize;
+    HasRgb = I.HasRgb;
+    HasNir = I.HasNir;
   }
   std::vector<Item> Items;
   std::size_t RecordSize = 0;
   bool HasRgb = false, HasNir = false;
   std::unique_ptr<State14> S;
   std::vector<std::uint8_t> Raw;
-  std::vector<std::uint8_t> Bufs[LayerCount];
-  std::unique_ptr<Encoder> Enc[LayerCount];
-  bool Valid[LayerCount] = {};
+  Items14 I;
+  std::vector<std::vector<std::uint8_t>> Bufs; ///< by Layer, then the byte layers
+  std::vector<std::unique_ptr<Encoder>> Enc;
+  std::vector<bool> Valid;
   std::uint32_t Count = 0;
 
   void start(const std::uint8_t* rec)
   {
-    S.reset(new State14(false, HasRgb, HasNir));
+    S.reset(new State14(false, HasRgb, HasNir, I.Bytes));
     Raw.assign(rec, rec + RecordSize);
-    for (int l = 0; l < LayerCount; ++l)
+    for (std::size_t l = 0; l < Bufs.size(); ++l)
     {
       Bufs[l].clear();
       Enc[l].reset(new Encoder(Bufs[l]));
@@ -65,6 +67,13 @@ struct Layered14Encoder::Impl
       c.Have = true;
       c.Last = load<std::uint16_t>(rec + 36);
       S->NirLastChannel = sc;
+    }
+    if (I.Bytes)
+    {
+      ByteChannel& c = *S->ByteCh[sc];
+      c.Have = true;
+      std::memcpy(c.Last.data(), rec + I.BytesAt, I.Bytes);
+      S->ByteLastChannel = sc;
     }
     Count = 1;
   }
@@ -295,6 +304,33 @@ struct Layered14Encoder::Impl
     {
       encodeNir(rec + 36, itemContext);
     }
+    if (I.Bytes)
+    {
+      encodeBytes(rec + I.BytesAt, itemContext);
+    }
+  }
+
+  void encodeBytes(const std::uint8_t* in, int sc)
+  {
+    ByteChannel& c = *S->ByteCh[sc];
+    std::uint8_t* lastp = S->ByteCh[S->ByteLastChannel]->Last.data();
+    if (!c.Have)
+    {
+      c.Have = true;
+      std::memcpy(c.Last.data(), lastp, I.Bytes);
+      lastp = c.Last.data();
+    }
+    for (std::size_t b = 0; b < I.Bytes; ++b)
+    {
+      const std::uint8_t diff = std::uint8_t(in[b] - lastp[b]);
+      Enc[LayerCount + b]->encodeSymbol(c.Models[b], diff);
+      if (diff)
+      {
+        Valid[LayerCount + b] = true;
+        lastp[b] = in[b];
+      }
+    }
+    S->ByteLastChannel = sc;
   }
 
   void encodeRgb(const std::uint8_t* in, int sc)
@@ -394,22 +430,22 @@ struct Layered14Encoder::Impl
     {
       return;
     }
-    const int layers = Gps + 1 + (HasRgb ? 1 : 0) + (HasNir ? 1 : 0);
-    auto which = [](int l) { return l <= Gps ? l : (l == Gps + 1 ? int(Rgb) : int(Nir)); };
+    const int layers = int(I.Order.size());
+    auto which = [this](int l) { return std::size_t(I.Order[std::size_t(l)]); };
     out.insert(out.end(), Raw.begin(), Raw.end());
     std::uint8_t b4[4];
     store(b4, Count);
     out.insert(out.end(), b4, b4 + 4);
     for (int l = 0; l < layers; ++l)
     {
-      const int w = which(l);
+      const std::size_t w = which(l);
       Enc[w]->done();
       store(b4, std::uint32_t(Valid[w] ? Bufs[w].size() : 0));
       out.insert(out.end(), b4, b4 + 4);
     }
     for (int l = 0; l < layers; ++l)
     {
-      const int w = which(l);
+      const std::size_t w = which(l);
       if (Valid[w])
       {
         out.insert(out.end(), Bufs[w].begin(), Bufs[w].end());

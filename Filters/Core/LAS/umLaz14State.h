@@ -214,10 +214,62 @@ struct NirChannel
   std::vector<SymbolModel> Diff;
 };
 
+// BYTE14: each extra byte its own layer, coded as the difference to the channel's last.
+struct ByteChannel
+{
+  ByteChannel(std::size_t n, bool d)
+    : Last(n, 0)
+    , Models(n, SymbolModel(256, d))
+  {
+  }
+  bool Have = false;
+  std::vector<std::uint8_t> Last;
+  std::vector<SymbolModel> Models;
+};
+
+// What the item list holds: RGB (7, 8), NIR (8), extra bytes (BYTE14), and where.
+struct Items14
+{
+  explicit Items14(const std::vector<Item>& items)
+  {
+    for (const Item& it : items)
+    {
+      HasRgb = HasRgb || it.type == Item::Rgb14 || it.type == Item::RgbNir14;
+      HasNir = HasNir || it.type == Item::RgbNir14;
+      if (it.type == Item::Byte14)
+      {
+        Bytes = it.size;
+      }
+      RecordSize += it.size;
+    }
+    BytesAt = 30 + (HasNir ? 8 : HasRgb ? 6 : 0);
+    Order.clear();
+    for (int l = 0; l <= Gps; ++l)
+    {
+      Order.push_back(l);
+    }
+    if (HasRgb)
+    {
+      Order.push_back(Rgb);
+    }
+    if (HasNir)
+    {
+      Order.push_back(Nir);
+    }
+    for (std::size_t b = 0; b < Bytes; ++b)
+    {
+      Order.push_back(int(LayerCount + b));
+    }
+  }
+  bool HasRgb = false, HasNir = false;
+  std::size_t Bytes = 0, BytesAt = 30, RecordSize = 0;
+  std::vector<int> Order; ///< the layers in the order of the chunk: point, RGB, NIR, bytes
+};
+
 // Everything of one chunk; `decoding` builds the decoders' model tables.
 struct State14
 {
-  explicit State14(bool d, bool rgb, bool nir)
+  State14(bool d, bool rgb, bool nir, std::size_t bytes = 0)
     : HasRgb(rgb)
     , HasNir(nir)
   {
@@ -226,9 +278,12 @@ struct State14
       Ch.emplace_back(new Channel14(d));
       RgbCh.emplace_back(new RgbChannel(d));
       NirCh.emplace_back(new NirChannel(d));
+      ByteCh.emplace_back(new ByteChannel(bytes, d));
     }
   }
   bool HasRgb, HasNir;
+  std::vector<std::unique_ptr<ByteChannel>> ByteCh;
+  int ByteLastChannel = -1;
   std::vector<std::unique_ptr<Channel14>> Ch;
   std::vector<std::unique_ptr<RgbChannel>> RgbCh;
   std::vector<std::unique_ptr<NirChannel>> NirCh;

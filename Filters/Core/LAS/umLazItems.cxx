@@ -154,6 +154,10 @@ std::vector<Item> itemsOfFormat(int f, int extraBytes)
     {
       items.push_back({ Item::RgbNir14, 8, 3 });
     }
+    if (extraBytes > 0)
+    {
+      items.push_back({ Item::Byte14, std::uint16_t(extraBytes), 3 });
+    }
     return items;
   }
   items.push_back({ Item::Point10, 20, 2 });
@@ -181,20 +185,31 @@ std::string unsupportedItems(const std::vector<Item>& items)
       return "item POINT14 version " + std::to_string(items[0].version) +
         " (only version 3 is decoded)";
     }
-    if (items.size() > 2)
+    // POINT14 [RGB14 | RGBNIR14] [BYTE14], all version 3
+    std::size_t k = 1;
+    if (k < items.size() && (items[k].type == Item::Rgb14 || items[k].type == Item::RgbNir14))
     {
-      return "extra bytes (BYTE14) or waveforms in a layered LAS 1.4 file, which are not "
-             "implemented";
-    }
-    if (items.size() == 2)
-    {
-      const Item& c = items[1];
-      if (!((c.type == Item::Rgb14 && c.size == 6) || (c.type == Item::RgbNir14 && c.size == 8)) ||
-        c.version != 3)
+      const Item& c = items[k];
+      if (c.version != 3 || c.size != (c.type == Item::Rgb14 ? 6 : 8))
       {
-        return "item " + std::to_string(c.type) + " version " + std::to_string(c.version) +
-          " after POINT14 (RGB14 or RGBNIR14 version 3 are decoded; extra bytes are not)";
+        return "item " + std::string(c.type == Item::Rgb14 ? "RGB14" : "RGBNIR14") + " version " +
+          std::to_string(c.version) + " (only version 3 is decoded)";
       }
+      ++k;
+    }
+    if (k < items.size() && items[k].type == Item::Byte14)
+    {
+      if (items[k].version != 3 || items[k].size == 0)
+      {
+        return "item BYTE14 version " + std::to_string(items[k].version) +
+          " (only version 3 is decoded)";
+      }
+      ++k;
+    }
+    if (k != items.size())
+    {
+      return "item " + std::to_string(items[k].type) +
+        " in a layered LAS 1.4 file (waveforms are not implemented)";
     }
     return std::string();
   }

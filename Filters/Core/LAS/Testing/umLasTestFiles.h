@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
+#include <unistd.h>
 #include <fstream>
 #include <random>
 #include <string>
@@ -14,10 +16,13 @@
 
 namespace umLasTest
 {
+/// A scratch file name, unique per process: builds of other checkouts run these tests at the
+/// same time on the same machine.
 inline std::string tempPath(const std::string& name)
 {
   const char* dir = std::getenv("TMPDIR");
-  return std::string(dir && *dir ? dir : "/tmp") + "/um_las_test_" + name;
+  return std::string(dir && *dir ? dir : "/tmp") + "/um_las_test_" + std::to_string(getpid()) +
+    "_" + name;
 }
 
 /// A cloud of `n` points on a 1 mm grid around (85000, 446000, 0) (RD New-like), attributes

@@ -140,10 +140,27 @@ bool fieldsPair(const std::string& base, int f)
       }
     }
   }
+  // Three extra bytes after the standard fields (the BYTE items): a counter, a run-wise value,
+  // a constant.
+  {
+    const std::uint16_t wide = std::uint16_t(len + 3);
+    std::vector<unsigned char> w(b.begin(), b.begin() + otp);
+    umLasTest::put<std::uint16_t>(w, 105, wide);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const unsigned char* r = b.data() + otp + i * len;
+      w.insert(w.end(), r, r + len);
+      w.push_back(std::uint8_t(i));
+      w.push_back(std::uint8_t((i / 300) * 37));
+      w.push_back(0x5A);
+    }
+    b.swap(w);
+  }
+  const std::uint16_t rec = std::uint16_t(len + 3);
   umLasTest::writeBytes(base + ".las", b);
   // The LAZ: header and VLRs of the LAS, LASzip's VLR, the chunks, the chunk table.
   laz::Vlr v;
-  v.items = laz::itemsOfFormat(f, 0);
+  v.items = laz::itemsOfFormat(f, 3);
   if (f >= 6)
   {
     v.compressor = 3;
@@ -164,7 +181,7 @@ bool fieldsPair(const std::string& base, int f)
   std::size_t chunkStart = out.size();
   for (std::size_t i = 0; i < n; ++i)
   {
-    enc.add(b.data() + otp + i * len);
+    enc.add(b.data() + otp + i * rec);
     if ((i + 1) % v.chunkSize == 0 || i + 1 == n)
     {
       enc.finish(out);
@@ -178,9 +195,9 @@ bool fieldsPair(const std::string& base, int f)
   umLasTest::writeBytes(base + ".laz", out);
   writeRecords(base + ".laz", base + ".ours");
   const std::vector<unsigned char> ours = readFile(base + ".ours");
-  const bool ok = ours.size() == n * len && std::equal(ours.begin(), ours.end(), b.begin() + otp);
+  const bool ok = ours.size() == n * rec && std::equal(ours.begin(), ours.end(), b.begin() + otp);
   std::printf("%s.laz: %zu points, format %d, every field varied (flags, scan angle, user data, "
-              "source id%s): our decoder %s\n",
+              "source id%s, 3 extra bytes): our decoder %s\n",
     base.c_str(),
     n,
     f,
