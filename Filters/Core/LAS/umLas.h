@@ -15,8 +15,8 @@
 // (LASzip 2.x items) and 6-8 (the layered LAS 1.4 compressor) is decoded chunk by chunk by our
 // own implementation of the LAZ specification (umLaz*.h), and written for .laz paths.
 //
-// \bug LAZ of formats 4, 5, 9, 10 (waveforms) and LASzip's layered item version 4 are refused
-//      with a message. Waveform packets and extra bytes are
+// \bug LAZ of formats 4, 5, 9, 10 (waveforms) is refused with a message; layered item version 4
+//      is decoded, not written. Waveform packets and extra bytes are
 //      skipped, NIR (8, 10) is not returned. In formats 0-5 the classification is the low 5 bits
 //      (the LAS 1.1+ reading; LAS 1.0 files using all 8 bits lose the top 3).
 #pragma once

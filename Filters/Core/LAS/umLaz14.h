@@ -5,6 +5,7 @@
 // point source id; GPS time; RGB; NIR), so a reader can skip what it does not need and a field
 // that never changes in the chunk costs nothing (its layer is empty). Contexts are kept per
 // scanner channel (up to 4), seeded from the previous channel's last point.
+// Decoding also takes LASzip's item version 4 (its channel contexts); encoding writes version 3.
 // Internal to um_las (used by ChunkDecoder/ChunkEncoder); the code is in umLaz14State.h,
 // umLaz14Decoder.cxx and umLaz14Encoder.cxx.
 #pragma once

@@ -312,9 +312,11 @@ struct Layered14Decoder::Impl
     }
     c.GpsChanged = gpsChanged;
     c.Last.pack(rec);
-    // The context of the items after POINT14 (version 3): the channel on a point that changes
-    // it, else 0 (what LASzip's v3 coders do; version 4 passes the channel always).
-    const int itemContext = channelChanged ? int(sc) : 0;
+    // The context of the items after POINT14: version 3 passes the channel only on a point that
+    // changes it, else 0 (LASzip's v3 coders, laz-perf); version 4 always the point's channel, and
+    // on a switch to a channel seen before predicts from that channel's last item (v3: from the
+    // previous channel's). Checked on a LASzip-written v4 file (all four channels, RGB, bytes).
+    const int itemContext = (I.Version >= 4 || channelChanged) ? int(sc) : 0;
     if (S.HasRgb)
     {
       decodeRgb(rec + 30, itemContext);
@@ -346,6 +348,10 @@ struct Layered14Decoder::Impl
       {
         c.Have = true;
         std::memcpy(c.Last, lastp, 6);
+        lastp = c.Last;
+      }
+      else if (I.Version >= 4)
+      {
         lastp = c.Last;
       }
     }
@@ -407,6 +413,10 @@ struct Layered14Decoder::Impl
         std::memcpy(c.Last.data(), lastp, I.Bytes);
         lastp = c.Last.data();
       }
+      else if (I.Version >= 4)
+      {
+        lastp = c.Last.data();
+      }
     }
     for (std::size_t b = 0; b < I.Bytes; ++b)
     {
@@ -434,6 +444,10 @@ struct Layered14Decoder::Impl
       {
         c.Have = true;
         c.Last = *lastp;
+        lastp = &c.Last;
+      }
+      else if (I.Version >= 4)
+      {
         lastp = &c.Last;
       }
     }

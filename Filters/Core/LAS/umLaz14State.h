@@ -232,6 +232,7 @@ struct Items14
 {
   explicit Items14(const std::vector<Item>& items)
   {
+    Version = items.empty() ? 3 : items[0].version;
     for (const Item& it : items)
     {
       HasRgb = HasRgb || it.type == Item::Rgb14 || it.type == Item::RgbNir14;
@@ -262,6 +263,7 @@ struct Items14
     }
   }
   bool HasRgb = false, HasNir = false;
+  int Version = 3;
   std::size_t Bytes = 0, BytesAt = 30, RecordSize = 0;
   std::vector<int> Order; ///< the layers in the order of the chunk: point, RGB, NIR, bytes
 };

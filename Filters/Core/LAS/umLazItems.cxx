@@ -180,29 +180,29 @@ std::string unsupportedItems(const std::vector<Item>& items)
 {
   if (!items.empty() && items[0].type == Item::Point14)
   {
-    if (items[0].size != 30 || items[0].version != 3)
+    if (items[0].size != 30 || (items[0].version != 3 && items[0].version != 4))
     {
       return "item POINT14 version " + std::to_string(items[0].version) +
-        " (only version 3 is decoded)";
+        " (versions 3 and 4 are decoded)";
     }
     // POINT14 [RGB14 | RGBNIR14] [BYTE14], all version 3
     std::size_t k = 1;
     if (k < items.size() && (items[k].type == Item::Rgb14 || items[k].type == Item::RgbNir14))
     {
       const Item& c = items[k];
-      if (c.version != 3 || c.size != (c.type == Item::Rgb14 ? 6 : 8))
+      if ((c.version != 3 && c.version != 4) || c.size != (c.type == Item::Rgb14 ? 6 : 8))
       {
         return "item " + std::string(c.type == Item::Rgb14 ? "RGB14" : "RGBNIR14") + " version " +
-          std::to_string(c.version) + " (only version 3 is decoded)";
+          std::to_string(c.version) + " (versions 3 and 4 are decoded)";
       }
       ++k;
     }
     if (k < items.size() && items[k].type == Item::Byte14)
     {
-      if (items[k].version != 3 || items[k].size == 0)
+      if ((items[k].version != 3 && items[k].version != 4) || items[k].size == 0)
       {
         return "item BYTE14 version " + std::to_string(items[k].version) +
-          " (only version 3 is decoded)";
+          " (versions 3 and 4 are decoded)";
       }
       ++k;
     }
