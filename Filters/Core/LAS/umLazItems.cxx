@@ -1,0 +1,402 @@
+// LAZ chunks of point formats 0-3 (LASzip "pointwise chunked": the item coders of
+// umLazItems10.h in one range-coded stream) and 6-8 (the layered coder of umLaz14.h); the item
+// lists both accept.
+#include "umLazItems.h"
+
+#include "umLaz14.h"
+#include "umLazItems10.h"
+
+#include <array>
+#include <cmath>
+#include <cstring>
+
+namespace um
+{
+namespace las
+{
+namespace laz
+{
+namespace
+{
+using namespace items10;
+
+// The coders of one record, fixed to formats 0-3 (+ extra bytes): no virtual calls per item.
+struct RecordCoder
+{
+  RecordCoder(const std::vector<Item>& items, bool decoding)
+  {
+    std::size_t at = 0;
+    for (const Item& it : items)
+    {
+      switch (it.type)
+      {
+        case Item::Point10:
+          this->Point.reset(new Point10Coder(decoding));
+          this->PointAt = at;
+          break;
+        case Item::GpsTime11:
+          this->Gps.reset(new GpsTimeCoder(decoding));
+          this->GpsAt = at;
+          break;
+        case Item::Rgb12:
+          this->Rgb.reset(new RgbCoder(decoding));
+          this->RgbAt = at;
+          break;
+        default: // Byte
+          this->Bytes.reset(new BytesCoder(it.size, decoding));
+          this->BytesAt = at;
+          break;
+      }
+      if (this->Count < 4)
+      {
+        const int which = it.type == Item::Point10 ? 0
+          : it.type == Item::GpsTime11             ? 1
+          : it.type == Item::Rgb12                 ? 2
+                                                   : 3;
+        this->Slots[this->Count++] = { at, which };
+      }
+      at += it.size;
+    }
+    this->Size = at;
+  }
+
+  void first(const std::uint8_t* rec)
+  {
+    this->Point->first(rec + this->PointAt);
+    if (this->Gps)
+    {
+      this->Gps->first(rec + this->GpsAt);
+    }
+    if (this->Rgb)
+    {
+      this->Rgb->first(rec + this->RgbAt);
+    }
+    if (this->Bytes)
+    {
+      this->Bytes->first(rec + this->BytesAt);
+    }
+  }
+
+  // Items are coded in the order of the item list, which is the record's byte order.
+  template<class Coder, class Rec>
+  void each(Coder& c, Rec rec, bool decode)
+  {
+    for (int i = 0; i < this->Count; ++i)
+    {
+      this->one(c, rec + this->Slots[i].at, this->Slots[i].which, decode);
+    }
+  }
+
+  void one(Encoder& e, const std::uint8_t* p, int which, bool)
+  {
+    switch (which)
+    {
+      case 0:
+        this->Point->encode(e, p);
+        break;
+      case 1:
+        this->Gps->encode(e, p);
+        break;
+      case 2:
+        this->Rgb->encode(e, p);
+        break;
+      default:
+        this->Bytes->encode(e, p);
+        break;
+    }
+  }
+  void one(Decoder& d, std::uint8_t* p, int which, bool)
+  {
+    switch (which)
+    {
+      case 0:
+        this->Point->decode(d, p);
+        break;
+      case 1:
+        this->Gps->decode(d, p);
+        break;
+      case 2:
+        this->Rgb->decode(d, p);
+        break;
+      default:
+        this->Bytes->decode(d, p);
+        break;
+    }
+  }
+
+  std::unique_ptr<Point10Coder> Point;
+  std::unique_ptr<GpsTimeCoder> Gps;
+  std::unique_ptr<RgbCoder> Rgb;
+  std::unique_ptr<BytesCoder> Bytes;
+  std::size_t PointAt = 0, GpsAt = 0, RgbAt = 0, BytesAt = 0;
+  std::size_t Size = 0;
+  struct Slot
+  {
+    std::size_t at;
+    int which;
+  };
+  Slot Slots[4] = {};
+  int Count = 0;
+};
+} // namespace
+
+std::vector<Item> itemsOfFormat(int f, int extraBytes)
+{
+  std::vector<Item> items;
+  if (f >= 6)
+  {
+    items.push_back({ Item::Point14, 30, 3 });
+    if (f == 7)
+    {
+      items.push_back({ Item::Rgb14, 6, 3 });
+    }
+    if (f == 8)
+    {
+      items.push_back({ Item::RgbNir14, 8, 3 });
+    }
+    if (extraBytes > 0)
+    {
+      items.push_back({ Item::Byte14, std::uint16_t(extraBytes), 3 });
+    }
+    return items;
+  }
+  items.push_back({ Item::Point10, 20, 2 });
+  if (f == 1 || f == 3)
+  {
+    items.push_back({ Item::GpsTime11, 8, 2 });
+  }
+  if (f == 2 || f == 3)
+  {
+    items.push_back({ Item::Rgb12, 6, 2 });
+  }
+  if (extraBytes > 0)
+  {
+    items.push_back({ Item::Byte, std::uint16_t(extraBytes), 2 });
+  }
+  return items;
+}
+
+std::string unsupportedItems(const std::vector<Item>& items)
+{
+  if (!items.empty() && items[0].type == Item::Point14)
+  {
+    if (items[0].size != 30 || (items[0].version != 3 && items[0].version != 4))
+    {
+      return "item POINT14 version " + std::to_string(items[0].version) +
+        " (versions 3 and 4 are decoded)";
+    }
+    // POINT14 [RGB14 | RGBNIR14] [BYTE14], all version 3
+    std::size_t k = 1;
+    if (k < items.size() && (items[k].type == Item::Rgb14 || items[k].type == Item::RgbNir14))
+    {
+      const Item& c = items[k];
+      if ((c.version != 3 && c.version != 4) || c.size != (c.type == Item::Rgb14 ? 6 : 8))
+      {
+        return "item " + std::string(c.type == Item::Rgb14 ? "RGB14" : "RGBNIR14") + " version " +
+          std::to_string(c.version) + " (versions 3 and 4 are decoded)";
+      }
+      ++k;
+    }
+    if (k < items.size() && items[k].type == Item::Byte14)
+    {
+      if ((items[k].version != 3 && items[k].version != 4) || items[k].size == 0)
+      {
+        return "item BYTE14 version " + std::to_string(items[k].version) +
+          " (versions 3 and 4 are decoded)";
+      }
+      ++k;
+    }
+    if (k != items.size())
+    {
+      return "item " + std::to_string(items[k].type) +
+        " in a layered LAS 1.4 file (waveforms are not implemented)";
+    }
+    return std::string();
+  }
+  int points = 0, gps = 0, rgb = 0, bytes = 0;
+  for (const Item& it : items)
+  {
+    const std::string v = " version " + std::to_string(it.version);
+    switch (it.type)
+    {
+      case Item::Point10:
+        if (it.size != 20 || it.version != 2)
+        {
+          return "item POINT10" + v + " of " + std::to_string(it.size) +
+            " bytes (only version 2, written by LASzip 2.0 and later, is decoded)";
+        }
+        ++points;
+        break;
+      case Item::GpsTime11:
+        if (it.size != 8 || it.version != 2)
+        {
+          return "item GPSTIME11" + v + " (only version 2 is decoded)";
+        }
+        ++gps;
+        break;
+      case Item::Rgb12:
+        if (it.size != 6 || it.version != 2)
+        {
+          return "item RGB12" + v + " (only version 2 is decoded)";
+        }
+        ++rgb;
+        break;
+      case Item::Byte:
+        if (it.version != 2 || it.size == 0)
+        {
+          return "item BYTE" + v + " (only version 2 is decoded)";
+        }
+        ++bytes;
+        break;
+      case Item::Point14:
+      case Item::Rgb14:
+      case Item::RgbNir14:
+      case Item::Byte14:
+        return "LAS 1.4 items (POINT14, RGB14, BYTE14) mixed with others";
+      case Item::Wavepacket13:
+      case Item::Wavepacket14:
+        return "waveform packets (point formats 4, 5, 9, 10), which are not implemented";
+      default:
+        return "unknown item type " + std::to_string(it.type);
+    }
+  }
+  if (points != 1 || gps > 1 || rgb > 1 || bytes > 1)
+  {
+    return "an item list that is not one of point formats 0-3";
+  }
+  return std::string();
+}
+
+struct ChunkDecoder::Impl
+{
+  Impl(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
+    : Coder(items[0].type == Item::Point14 ? std::vector<Item>{ { Item::Point10, 20, 2 } } : items,
+        true)
+    , Data(data)
+    , Size(size)
+  {
+    if (items[0].type == Item::Point14)
+    {
+      this->Layered.reset(new Layered14Decoder(items, data, size));
+    }
+  }
+  std::unique_ptr<Layered14Decoder> Layered;
+  RecordCoder Coder;
+  const std::uint8_t* Data;
+  std::size_t Size;
+  std::unique_ptr<Decoder> Dec;
+  std::size_t RawOverrun = 0;
+};
+
+ChunkDecoder::ChunkDecoder(const std::vector<Item>& items,
+  const std::uint8_t* data,
+  std::size_t size)
+  : P(new Impl(items, data, size))
+{
+}
+ChunkDecoder::~ChunkDecoder() = default;
+
+void ChunkDecoder::next(std::uint8_t* record)
+{
+  Impl& p = *this->P;
+  if (p.Layered)
+  {
+    p.Layered->next(record);
+    return;
+  }
+  if (!p.Dec)
+  {
+    // The first record is raw, the range-coded stream follows it.
+    const std::size_t n = p.Coder.Size;
+    if (p.Size >= n)
+    {
+      std::memcpy(record, p.Data, n);
+    }
+    else
+    {
+      std::memset(record, 0, n);
+      std::memcpy(record, p.Data, p.Size);
+      p.RawOverrun = n - p.Size;
+    }
+    p.Coder.first(record);
+    const std::size_t start = std::min(n, p.Size);
+    p.Dec.reset(new Decoder(p.Data + start, p.Data + p.Size));
+    return;
+  }
+  p.Coder.each(*p.Dec, record, true);
+}
+
+std::size_t ChunkDecoder::overrun() const
+{
+  if (this->P->Layered)
+  {
+    return this->P->Layered->overrun();
+  }
+  return this->P->RawOverrun + (this->P->Dec ? this->P->Dec->overrun() : 0);
+}
+
+struct ChunkEncoder::Impl
+{
+  explicit Impl(const std::vector<Item>& items)
+    : Items(items)
+  {
+    if (items[0].type == Item::Point14)
+    {
+      this->Layered.reset(new Layered14Encoder(items));
+    }
+  }
+  std::vector<Item> Items;
+  std::unique_ptr<Layered14Encoder> Layered;
+  std::unique_ptr<RecordCoder> Coder;
+  std::vector<std::uint8_t> Raw;   // the first record
+  std::vector<std::uint8_t> Coded; // the range coder's output
+  std::unique_ptr<Encoder> Enc;
+};
+
+ChunkEncoder::ChunkEncoder(const std::vector<Item>& items)
+  : P(new Impl(items))
+{
+}
+ChunkEncoder::~ChunkEncoder() = default;
+
+void ChunkEncoder::add(const std::uint8_t* record)
+{
+  Impl& p = *this->P;
+  if (p.Layered)
+  {
+    p.Layered->add(record);
+    return;
+  }
+  if (!p.Coder)
+  {
+    p.Coder.reset(new RecordCoder(p.Items, false));
+    p.Raw.assign(record, record + p.Coder->Size);
+    p.Coder->first(record);
+    p.Coded.clear();
+    p.Enc.reset(new Encoder(p.Coded));
+    return;
+  }
+  p.Coder->each(*p.Enc, record, false);
+}
+
+void ChunkEncoder::finish(std::vector<std::uint8_t>& out)
+{
+  Impl& p = *this->P;
+  if (p.Layered)
+  {
+    p.Layered->finish(out);
+    return;
+  }
+  if (!p.Coder)
+  {
+    return;
+  }
+  p.Enc->done();
+  out.insert(out.end(), p.Raw.begin(), p.Raw.end());
+  out.insert(out.end(), p.Coded.begin(), p.Coded.end());
+  p.Enc.reset();
+  p.Coder.reset();
+}
+} // namespace laz
+} // namespace las
+} // namespace um
