@@ -1069,7 +1069,7 @@ TEST(Decimate, VirtualPairsEndWithLazyLindstromTurk)
   // stale lower cost and was popped again forever: the run must end and join the parts.
   const TriangleMesh g = twoCubes(0.1);
   DecimateOptions o = virtualOptions(0.15);
-  o.cost = DecimateCost::LindstromTurk;
+  o.cost = um::DecimateCost::LindstromTurk;
   o.ltTwoRing = false;
   const DecimateResult r = um::decimate(g, o);
   expectClean(r.mesh);
