@@ -143,7 +143,7 @@ umcli_test(NAME lod REQUIRES cli_default
   MATCH "keep +faces +mean +RMS +max +Hausdorff" "0.05 +[0-9,]+ +[0-9.e-]+ " "lod_out_keep0.05.ply")
 umcli_test(NAME lod.vtp REQUIRES cli_default
   ARGS lod urbanmesh-output/building_reconstructed.ply lod_vtp.vtp --levels 0.1 --no-errors
-  FILES lod_vtp_keep0.1.vtp MATCH "feature penalty none" "0.1 +[0-9,]+ +- +- +- +- +lod_vtp_keep0.1.vtp")
+  FILES lod_vtp_keep0.1.vtp MATCH "no 'IsFeature' point array: no feature lines" "0.1 +[0-9,]+ +- +- +- +- +lod_vtp_keep0.1.vtp")
 umcli_test(NAME error.lod.twice REQUIRES cli_default EXPECT error
   ARGS lod urbanmesh-output/building_reconstructed.ply lod_twice --levels 0.1,0.1
   ABSENT lod_twice_keep0.1.ply MATCH "0.1 is given twice")

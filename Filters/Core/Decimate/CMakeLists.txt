@@ -32,6 +32,7 @@ if(TARGET um_hausdorff)
 endif()
 # umtest::readPly (Testing/umDecimateTestUtil.h) is the shared bench/test PLY reader.
 foreach(target um_decimate_tests um_decimate_lines_tests um_decimate_lt_tests um_decimate_chain_tests
+    um_decimate_feature_edges_tests
     um_decimate_bench um_decimate_chain_bench)
   if(TARGET ${target})
     target_link_libraries(${target} PRIVATE um_test_ply)

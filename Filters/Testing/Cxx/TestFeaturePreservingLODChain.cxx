@@ -192,6 +192,7 @@ int TestFeaturePreservingLODChain(int, char*[])
     plain->DeepCopy(sphere);
     plain->GetPointData()->RemoveArray("IsFeature");
     c->SetInputData(plain);
+    c->SetFeaturePenaltyToAdditive(); // the default LINES decimates without lines instead
     c->Update();
     UM_CHECK(errors->Errors == 1);
     UM_CHECK(errors->Last.find("IsFeature") != std::string::npos);
