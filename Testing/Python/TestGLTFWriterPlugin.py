@@ -28,7 +28,8 @@ def check(ok, what):
 
 sphere = Sphere(Center=[85123.456, 446789.012, 10.0], Radius=5.0, ThetaResolution=24, PhiResolution=16)
 sphere.UpdatePipeline()
-proxy = sm.writers.UrbanMeshGLTFWriter(Input=sphere, FileName=args.out)
+# The Python name comes from the proxy's label ("glTF binary (UrbanMesh)").
+proxy = sm.writers.glTFbinaryUrbanMesh(Input=sphere, FileName=args.out)
 cls = urbanmesh.vtkUrbanMeshGLTFWriter()
 defaults = {
     "Draco": int(cls.GetDraco()),

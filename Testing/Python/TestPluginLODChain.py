@@ -53,7 +53,11 @@ for i in range(3):
     block = one.GetBlock(i)
     n = block.GetNumberOfPolys()
     check(n < last_faces, "level %d nested: %d faces after %d" % (i, n, last_faces))
-    check(n <= int(levels[i] * faces) + 1, "level %d at its budget (%d of %d)" % (i, n, faces))
+    # At 1% this surface's topology (12 pieces, 50 handles, kept by PreserveTopology) holds
+    # about 650 faces whatever the cost: then the level must say so (TargetNotReached).
+    stopped = block.GetFieldData().GetArray("TargetNotReached").GetValue(0) != 0
+    check(n <= int(levels[i] * faces) + 1 or (stopped and n < last_faces),
+          "level %d at its budget or flagged (%d of %d)" % (i, n, faces))
     edges = vtkFeatureEdges()
     edges.SetInputData(block)
     edges.BoundaryEdgesOff()
