@@ -18,7 +18,7 @@ if(TARGET um_feature_lines_tests)
 endif()
 
 # Benchmark (not a test): time, peak RSS and class counts on the shared seed-scale data.
-add_executable(um_features_bench Benchmark/umFeaturesBench.cxx)
+add_executable(um_features_bench Bench/umFeaturesBench.cxx)
 target_include_directories(um_features_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/Testing)
 target_link_libraries(um_features_bench PRIVATE um_features um_test_ply)
 target_compile_definitions(um_features_bench PRIVATE
