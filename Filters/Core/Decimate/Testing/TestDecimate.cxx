@@ -39,16 +39,7 @@ bool samePoint(const Vec3& a, const Vec3& b)
   return a.x() == b.x() && a.y() == b.y() && a.z() == b.z();
 }
 
-// Euler characteristic V - E + F of the used part of a mesh.
-long euler(const TriangleMesh& m)
-{
-  std::set<std::int32_t> used;
-  for (const auto& t : m.triangles)
-    used.insert(t.begin(), t.end());
-  const auto st = umtest::edgeStats(m);
-  return static_cast<long>(used.size()) - static_cast<long>(st.edges) +
-    static_cast<long>(m.triangles.size());
-}
+using umtest::euler;
 
 void expectClean(const TriangleMesh& m)
 {

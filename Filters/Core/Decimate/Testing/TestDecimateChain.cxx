@@ -40,15 +40,7 @@ void expectSame(const DecimateResult& a, const DecimateResult& b)
   EXPECT_EQ(a.targetNotReached, b.targetNotReached);
 }
 
-long euler(const TriangleMesh& m)
-{
-  std::set<std::int32_t> used;
-  for (const auto& t : m.triangles)
-    used.insert(t.begin(), t.end());
-  const auto st = umtest::edgeStats(m);
-  return static_cast<long>(used.size()) - static_cast<long>(st.edges) +
-    static_cast<long>(m.triangles.size());
-}
+using umtest::euler;
 
 // The guarantees decimate() gives, checked on one level: clean, manifold, consistently oriented,
 // same topology as the input, no face turned over (the sphere's faces face outwards).

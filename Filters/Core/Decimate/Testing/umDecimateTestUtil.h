@@ -15,6 +15,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -77,6 +78,17 @@ inline EdgeStats edgeStats(const um::TriangleMesh& m)
     i = j;
   }
   return s;
+}
+
+// Euler characteristic V - E + F of the used part of a mesh.
+inline long euler(const um::TriangleMesh& m)
+{
+  std::set<std::int32_t> used;
+  for (const auto& t : m.triangles)
+    used.insert(t.begin(), t.end());
+  const auto st = edgeStats(m);
+  return static_cast<long>(used.size()) - static_cast<long>(st.edges) +
+    static_cast<long>(m.triangles.size());
 }
 
 // Directed edges used twice in the same direction (inconsistent orientation / folds).
