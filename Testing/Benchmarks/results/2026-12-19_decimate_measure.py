@@ -18,6 +18,7 @@ less than the official measure will).
       pvpython 2026-12-19_decimate_measure.py --cgal <build>/bin/cgal_decimate scan.ply ...
 """
 import argparse
+import importlib.util
 import os
 import sys
 import time
@@ -37,49 +38,14 @@ from vtkmodules.vtkIOPLY import vtkPLYReader  # noqa: E402
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter  # noqa: E402
 
 
-def arrays(poly):
-    pts = vtk_to_numpy(poly.GetPoints().GetData()).astype(np.float64)
-    conn = vtk_to_numpy(poly.GetPolys().GetConnectivityArray()).reshape(-1, 3)
-    return pts, conn
-
-
-def sharp_edges(pts, tris, deg):
-    """(a, b) of the edges with two faces whose normals differ by more than deg."""
-    n = np.cross(pts[tris[:, 1]] - pts[tris[:, 0]], pts[tris[:, 2]] - pts[tris[:, 0]])
-    n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
-    e = np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]])
-    f = np.tile(np.arange(len(tris)), 3)
-    e.sort(axis=1)
-    key = e[:, 0].astype(np.int64) * (len(pts) + 1) + e[:, 1]
-    order = np.argsort(key, kind="stable")
-    key, e, f = key[order], e[order], f[order]
-    uniq, start, count = np.unique(key, return_index=True, return_counts=True)
-    two = start[count == 2]
-    dots = np.einsum("ij,ij->i", n[f[two]], n[f[two + 1]])
-    sharp = two[dots < np.cos(np.radians(deg))]
-    return e[sharp]
-
-
-def sample_edges(pts, edges, step):
-    out = []
-    for a, b in edges:
-        pa, pb = pts[a], pts[b]
-        k = max(1, int(np.ceil(np.linalg.norm(pb - pa) / step)))
-        t = (np.arange(k) + 0.5) / k
-        out.append(pa + t[:, None] * (pb - pa))
-    return np.concatenate(out) if out else np.zeros((0, 3))
-
-
-def crease_recall(in_pts, in_tris, out_poly, spacing):
-    src = sample_edges(in_pts, sharp_edges(in_pts, in_tris, 30), 0.5 * spacing)
-    op, ot = arrays(out_poly)
-    dst = sample_edges(op, sharp_edges(op, ot, 20), 0.05 * spacing)
-    if len(src) == 0:
-        return float("nan"), 0
-    if len(dst) == 0:
-        return 0.0, len(src)
-    d, _ = cKDTree(dst).query(src)
-    return float(np.mean(d <= 0.25 * spacing)), len(src)
+# The mesh arrays and the crease recall are the crease script's (its superset of this one's
+# measures, same definitions), loaded by path since the dated names are no module names.
+_spec = importlib.util.spec_from_file_location(
+    "crease_measure", os.path.join(HERE, "2026-12-20_crease_measure.py"))
+_crease = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_crease)
+arrays, sharp_edges, sample_edges, crease_recall = (
+    _crease.arrays, _crease.sharp_edges, _crease.sample_edges, _crease.crease_recall)
 
 
 def main():
@@ -136,6 +102,8 @@ def main():
                     d.SetNumberOfThreads(args.threads)
                     d.SetInputArrayToProcess(
                         0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, "IsFeature")
+                    # Every cost set explicitly: the filter's default became LT lazy on 20 Dec.
+                    d.SetCostFunctionToGarlandHeckbert()
                     if method.startswith("ltm"):
                         d.SetCostFunctionToLindstromTurk()
                     if method.startswith("ltl"):
