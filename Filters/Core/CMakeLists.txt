@@ -42,7 +42,7 @@ if(NOT URBANMESH_SHARED_DIR)
 endif()
 
 add_subdirectory(Common)
-foreach(component Hausdorff Measures Decimate Features Poisson LAS)
+foreach(component Hausdorff Measures Decimate Features Poisson LAS Tiles)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

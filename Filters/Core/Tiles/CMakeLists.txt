@@ -1,0 +1,14 @@
+# um_tiles: the out-of-core tiled pipeline's core (tiling, streaming split, exact crop, seam zip,
+# streamed PLY). VTK-free; the per-tile stages themselves are the other core modules.
+add_library(um_tiles STATIC
+  umTiling.cxx umTiling.h
+  umTileSplit.cxx umTileSplit.h
+  umTileCrop.cxx umTileCrop.h
+  umTileSeam.cxx umTileSeam.h
+  umTileMeshIO.cxx umTileMeshIO.h)
+target_include_directories(um_tiles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(um_tiles PUBLIC um_common um_las)
+
+um_add_gtest(um_tiles_tests
+  SOURCES Testing/TestTiling.cxx Testing/TestTileCrop.cxx Testing/TestTileSeam.cxx
+  LIBS um_tiles um_decimate)
