@@ -12,3 +12,10 @@ target_link_libraries(um_tiles PUBLIC um_common um_las)
 um_add_gtest(um_tiles_tests
   SOURCES Testing/TestTiling.cxx Testing/TestTileCrop.cxx Testing/TestTileSeam.cxx
   LIBS um_tiles um_decimate)
+
+# The pipeline driver (Poisson, features, decimation per tile, seam pass) and its executable.
+add_library(um_tiled_pipeline STATIC umTiledPipeline.cxx umTiledPipeline.h)
+target_include_directories(um_tiled_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(um_tiled_pipeline PUBLIC um_tiles um_poisson um_features um_decimate)
+add_executable(um_tiles_pipeline Bench/umTilesPipeline.cxx)
+target_link_libraries(um_tiles_pipeline PRIVATE um_tiled_pipeline)

@@ -1,0 +1,99 @@
+// The tiled, bounded-memory pipeline: split -> per tile (Poisson on core +
+// margin, exact crop at the core, features, decimation with the seam vertices
+// locked) -> seam pass (zip the seams, re-decimate a band around them to the
+// global budget) -> per-tile meshes and one merged mesh streamed to disk.
+// VTK-free; `urbanmesh pipeline --tile-size` and um_tiles_pipeline drive it.
+// How to run it and what it measured: Documentation/TiledPipeline.md.
+#pragma once
+
+#include "umDecimate.h"
+#include "umNormalEstimation.h"
+#include "umScreenedPoisson.h"
+#include "umStructureTensorFeatures.h"
+#include "umTileSeam.h"
+#include "umTileSplit.h"
+
+#include <functional>
+#include <string>
+
+namespace um {
+namespace tiles {
+/// Options of runTiledPipeline(). Stage options are the core modules' (their
+/// defaults are the VTK filters'); the budget fields of `decimate` are ignored
+/// (see keep / targetFaces).
+struct TiledPipelineOptions {
+  TilingOptions tiling;
+  std::string scratchDir; ///< existing folder for the split and the pieces
+                          ///< (caller removes it)
+  std::string
+      tileDir; ///< "": no per-tile meshes; else tile_<i>_<j>.ply written there
+  std::string
+      merged; ///< "": no merged mesh; else its path (binary PLY, doubles)
+
+  bool useInputNormals = true; ///< use the file's normals when it has them
+  bool repairNormals =
+      true; ///< orientNormals() on given normals (as vtkPoissonSurface)
+  NormalOptions normals;
+  PoissonOptions poisson;
+  double trimDistance = 0; ///< > 0: trimBySampleDistance() before the crop
+  bool features =
+      true; ///< structure-tensor features -> DecimateOptions::featureMask
+  FeatureOptions featureOptions;
+  DecimateOptions decimate;
+
+  /// The one global budget over the scene: keep this fraction of the cropped
+  /// Poisson faces (targetFaces < 0), or this many faces.
+  double keep = 0.1;
+  std::int64_t targetFaces = -1;
+  /// Seam band half-width (input units); < 0: max(4 cells, 3 cells /
+  /// sqrt(keep)), with the finest Poisson cell of a tile (tile + 2 margins) *
+  /// scale / 2^depth.
+  double bandWidth = -1;
+  /// Weld tolerance of the zip; < 0: half a finest cell.
+  double weldTolerance = -1;
+  /// Tiles whose core + margin holds fewer points are skipped (with a log
+  /// line).
+  std::int64_t minTilePoints = 50;
+  std::function<void(const std::string &)> log;
+};
+
+/// Figures of one run.
+struct TiledPipelineReport {
+  SplitResult split;
+  int tilesRun = 0, tilesSkipped = 0;
+  double cellSize = 0, bandWidth = 0, weldTolerance = 0;
+  std::int64_t croppedFaces =
+      0; ///< Poisson faces inside the cores (the budget's base)
+  std::int64_t targetFaces = 0;     ///< global target
+  std::int64_t tileFaces = 0;       ///< after the per-tile decimations
+  std::int64_t interiorFaces = 0;   ///< of those, outside the seam bands
+  std::int64_t bandFacesBefore = 0; ///< in the bands after the zip
+  std::int64_t bandFacesAfter = 0;  ///< after the seam pass
+  std::int64_t finalFaces = 0, finalVertices = 0;
+  ZipReport zip;
+  double secondsSplit = 0, secondsTiles = 0, secondsSeams = 0, secondsWrite = 0;
+  double secondsPoisson = 0, secondsFeatures = 0, secondsDecimate = 0;
+  std::int64_t largestTilePoints = 0;
+};
+
+/// Runs the tiled pipeline on a point file. Memory: one tile's stages at a time
+/// plus the seam bands of the whole scene (see \bug); the scene itself is never
+/// held.
+///
+/// @throws um::Error on bad input (nothing is written to `merged` then;
+/// per-tile meshes are
+///         written atomically, one by one)
+/// \bug The seam bands of every tile are held together in memory for the seam
+/// pass (a share of
+///      about 4 * bandWidth / tileSize of the decimated faces); a streaming
+///      seam pass per shifted tile would bound that too.
+/// \bug A seam next to a skipped tile, or where one tile trimmed a surface its
+/// neighbour kept,
+///      stays open (counted in ZipReport::seamBoundaryEdges).
+TiledPipelineReport runTiledPipeline(const std::string &input,
+                                     const TiledPipelineOptions &options);
+
+/// Peak resident memory of this process (VmHWM), MiB; 0 where /proc is missing.
+double peakResidentMiB();
+} // namespace tiles
+} // namespace um
