@@ -31,6 +31,8 @@ add_library(urbanmesh_cli STATIC
   umCliTextFormats.cxx
   umCliTextTokens.cxx
   umCliTextTokens.h
+  umCliTiles.cxx
+  umCliTiles.h
   umCliVtkFormats.cxx
   umCliVtkRun.h)
 target_include_directories(urbanmesh_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -38,6 +40,7 @@ target_link_libraries(urbanmesh_cli PUBLIC
   UrbanMesh::Filters
   um_synthetic
   um_las
+  um_tiled_pipeline
   VTK::CommonCore
   VTK::CommonDataModel
   VTK::CommonExecutionModel
@@ -247,6 +250,29 @@ if(TARGET um_las_interop_files AND EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/a
   umcli_test(NAME las.classes_not_las REQUIRES cli_default EXPECT error
     ARGS convert urbanmesh-output/building_scan.ply -o las_x.ply --classes 6 ABSENT las_x.ply
     MATCH "--classes selects LiDAR classes of a .las input")
+endif()
+
+# Tiled pipeline (issue 17): 2 x 2 tiles of a shared scan; the merged mesh is checked by numpy.
+if(EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply")
+  add_test(NAME cli.tiles.pipeline
+    COMMAND ${CMAKE_COMMAND} "-DEXE=$<TARGET_FILE:urbanmesh>"
+      "-DIN=${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply"
+      "-DCHECK=${PROJECT_SOURCE_DIR}/Testing/Benchmarks/check_tiled_mesh.py" -DPYTHON=/usr/bin/python3
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/Testing/umCliTiles.cmake"
+    WORKING_DIRECTORY "${_cli_dir}")
+  set_tests_properties(cli.tiles.pipeline PROPERTIES LABELS cli TIMEOUT 300)
+  # Tiles far smaller than the spacing: every tile has a handful of points; one error, no output.
+  umcli_test(NAME tiles.tiny EXPECT error
+    ARGS pipeline "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply" --tile-size 0.5
+      --tile-margin 0.05 --depth 8 --merged -o tiles_tiny/out.ply
+    ABSENT tiles_tiny/out.ply MATCH "no tile could be reconstructed")
+  umcli_test(NAME tiles.band EXPECT error
+    ARGS pipeline "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply" --tile-size 2 --depth 3
+      --merged -o tiles_band/out.ply
+    ABSENT tiles_band/out.ply MATCH "seam band .* does not fit")
+  umcli_test(NAME tiles.missing EXPECT error
+    ARGS pipeline no-such-scan.ply --tile-size 20 --merged -o tiles_missing/out.ply
+    ABSENT tiles_missing/out.ply MATCH "does not exist")
 endif()
 
 # The format table against the readers, writers, help and errors (GoogleTest, label "cli").

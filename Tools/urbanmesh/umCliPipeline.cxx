@@ -7,6 +7,7 @@
 #include "umCliOptions.h"
 #include "umCliProgress.h"
 #include "umCliStages.h"
+#include "umCliTiles.h"
 
 #include "umSyntheticBuilding.h"
 
@@ -102,10 +103,15 @@ int commandPipeline(int argc, char** argv, int first)
   }
   addDecimateOptions(o);
   addCompareOptions(o);
+  addTilesOptions(o);
   o.addCommon(true);
   if (handleCommon(o, argc, argv, first))
   {
     return 0;
+  }
+  if (tilesRequested(o))
+  {
+    return runTiledPipeline(o);
   }
   if (o.positional().size() > 1)
   {

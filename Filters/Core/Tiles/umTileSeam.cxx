@@ -502,7 +502,7 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
   report.seamBoundaryEdges = countSeamBoundaryEdges(mesh, tiling);
   report.openSeamEdges = report.seamBoundaryEdges;
   for (int pass = 0;
-       pass < 4 && options.trimUnmatched && report.seamBoundaryEdges > 0;
+       pass < 1000 && options.trimUnmatched && report.seamBoundaryEdges > 0;
        ++pass) {
     std::unordered_set<std::uint64_t> open;
     for (const auto &kv : edgeUses(mesh))

@@ -79,7 +79,7 @@ std::size_t countSeamBoundaryEdges(const TriangleMesh &mesh,
 ///            cross)
 ///   trimUnmatched: faces at the seam edges still open are removed (repeated
 ///   while a removal
-///            leaves a new open seam edge, at most 4 times)
+///            leaves a new open seam edge)
 ///
 /// @param[in,out] mesh        vertices and faces of the pieces (global
 /// coordinates)

@@ -57,6 +57,23 @@ TiledPipelineReport runTiledPipeline(const std::string &input,
   if (!(o.keep > 0 && o.keep <= 1) && o.targetFaces < 0)
     throw Error("tiled pipeline: keep must be in (0, 1]");
   TiledPipelineReport r;
+  if (o.tiling.tileSize > 0) {
+    // The band check of below, before a pass over the input.
+    const double size = o.tiling.tileSize,
+                 margin = o.tiling.margin < 0 ? 0.1 * size : o.tiling.margin;
+    const double cell =
+        (size + 2 * margin) * o.poisson.scale / std::pow(2.0, o.poisson.depth);
+    const double band =
+        o.bandWidth > 0
+            ? o.bandWidth
+            : cell *
+                  std::max(4.0,
+                           3.0 / std::sqrt(o.targetFaces >= 0 ? 0.1 : o.keep));
+    if (band * 2 >= size)
+      throw Error("tiled pipeline: the seam band (" + std::to_string(band) +
+                  " each side) does not fit a tile of " + std::to_string(size) +
+                  ": use larger tiles or a finer depth");
+  }
   auto t0 = Clock::now();
   r.split = splitIntoTiles(input, o.scratchDir, o.tiling);
   r.secondsSplit = since(t0);
@@ -95,7 +112,7 @@ TiledPipelineReport runTiledPipeline(const std::string &input,
     const std::int64_t n = r.split.pointsInTile[k];
     r.largestTilePoints = std::max(r.largestTilePoints, n);
     if (r.split.files[k].empty() || n < o.minTilePoints) {
-      if (n > 0)
+      if (n > 0 && r.tilesSkipped < 10)
         log("tile (" + std::to_string(i) + "," + std::to_string(j) +
             "): skipped, " + std::to_string(n) + " points (fewer than " +
             std::to_string(o.minTilePoints) + " with the margin)");
@@ -239,6 +256,9 @@ TiledPipelineReport runTiledPipeline(const std::string &input,
     log(s.str());
   }
   r.secondsTiles = since(t0);
+  if (r.tilesSkipped >= 10)
+    log(std::to_string(r.tilesSkipped) +
+        " tiles skipped in all (empty or too few points)");
   if (r.tilesRun == 0)
     throw Error("tiled pipeline: no tile could be reconstructed (" +
                 std::to_string(r.split.points) +

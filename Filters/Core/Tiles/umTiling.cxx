@@ -75,7 +75,7 @@ Tiling makeTiling(const Bounds2 &b, std::int64_t pointCount,
   }
   const double nx = std::max(1.0, std::ceil(w / size));
   const double ny = std::max(1.0, std::ceil(h / size));
-  if (nx * ny > 1e6) {
+  if (nx * ny > 2e5) {
     throw Error("tiling: " + std::to_string(nx * ny) + " tiles of " +
                 std::to_string(size) +
                 " m: too many (is the tile size in the scene's units?)");
