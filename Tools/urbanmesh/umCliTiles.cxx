@@ -18,37 +18,43 @@
 
 namespace fs = std::filesystem;
 
-namespace umCli {
-void addTilesOptions(Options &o) {
+namespace umCli
+{
+void addTilesOptions(Options& o)
+{
   o.add("tile-size", "M", "",
-        "tiled mode: square tiles of M (input units) processed one after "
-        "another; memory is set by the tile, not the scene")
-      .add("tile-points", "N", "",
-           "tiled mode: tile size chosen for about N points per tile")
-      .add("tile-margin", "M", "",
-           "tiled mode: overlap reconstructed around each tile (default 10% of "
-           "the tile)")
-      .add("tile-dir", "DIR", "",
-           "tiled mode: folder of the per-tile meshes (default PREFIX_tiles "
-           "next to OUT)")
-      .flag("merged", "tiled mode: also write OUT, all tiles welded into one "
-                      "mesh (binary PLY, streamed)");
+     "tiled mode: square tiles of M (input units) processed one after "
+     "another; memory is set by the tile, not the scene")
+    .add("tile-points", "N", "", "tiled mode: tile size chosen for about N points per tile")
+    .add("tile-margin", "M", "",
+      "tiled mode: overlap reconstructed around each tile (default 10% of "
+      "the tile)")
+    .add("tile-dir", "DIR", "",
+      "tiled mode: folder of the per-tile meshes (default PREFIX_tiles "
+      "next to OUT)")
+    .flag("merged",
+      "tiled mode: also write OUT, all tiles welded into one "
+      "mesh (binary PLY, streamed)");
 }
 
-bool tilesRequested(const Options &o) {
+bool tilesRequested(const Options& o)
+{
   return o.given("tile-size") || o.given("tile-points");
 }
 
-int runTiledPipeline(const Options &o) {
-  if (o.positional().empty()) {
-    throw UsageError(
-        "the tiled pipeline needs an input point file (.ply, .xyz, .las)");
+int runTiledPipeline(const Options& o)
+{
+  if (o.positional().empty())
+  {
+    throw UsageError("the tiled pipeline needs an input point file (.ply, .xyz, .las)");
   }
-  if (o.given("tile-size") && o.given("tile-points")) {
+  if (o.given("tile-size") && o.given("tile-points"))
+  {
     throw UsageError("give only one of --tile-size, --tile-points");
   }
   const std::string input = o.positional()[0];
-  if (!fs::exists(input)) {
+  if (!fs::exists(input))
+  {
     throw RunError("'" + input + "' does not exist");
   }
   um::tiles::TiledPipelineOptions t;
@@ -61,23 +67,19 @@ int runTiledPipeline(const Options &o) {
 
   std::string out = o.str("output");
   if (!o.given("output"))
-    out = (fs::path("urbanmesh-output") /
-           (fs::path(input).stem().string() + "_decimated.ply"))
-              .string();
+    out = (fs::path("urbanmesh-output") / (fs::path(input).stem().string() + "_decimated.ply"))
+            .string();
   const bool merged = o.isSet("merged");
   if (merged && fs::path(out).extension() != ".ply")
-    throw UsageError(
-        "the tiled pipeline writes its merged mesh as .ply (got '" + out +
-        "')");
+    throw UsageError("the tiled pipeline writes its merged mesh as .ply (got '" + out + "')");
   std::string stem = fs::path(out).stem().string();
   const std::string suffix = "_decimated";
   if (stem.size() > suffix.size() &&
-      stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
+    stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
     stem.resize(stem.size() - suffix.size());
   const fs::path outDir = fs::path(out).parent_path();
-  const std::string tileDir = o.given("tile-dir")
-                                  ? o.str("tile-dir")
-                                  : (outDir / (stem + "_tiles")).string();
+  const std::string tileDir =
+    o.given("tile-dir") ? o.str("tile-dir") : (outDir / (stem + "_tiles")).string();
   std::error_code ec;
   if (!outDir.empty())
     fs::create_directories(outDir, ec);
@@ -93,14 +95,14 @@ int runTiledPipeline(const Options &o) {
   t.poisson.pointWeight = o.number("point-weight", 0.0, 1000.0);
   t.poisson.scale = o.number("scale", 1.0, 10.0);
   t.trimDistance = o.number("trim", 0.0, 1e300);
-  const int orient =
-      o.choice("orientation", {"up", "viewpoint", "propagate", "auto"});
-  const um::NormalOrientation orientations[] = {
-      um::NormalOrientation::Up, um::NormalOrientation::Viewpoint,
-      um::NormalOrientation::Propagate, um::NormalOrientation::Auto};
+  const int orient = o.choice("orientation", { "up", "viewpoint", "propagate", "auto" });
+  const um::NormalOrientation orientations[] = { um::NormalOrientation::Up,
+    um::NormalOrientation::Viewpoint, um::NormalOrientation::Propagate,
+    um::NormalOrientation::Auto };
   t.normals.orientation = orientations[orient];
   t.normals.neighbours = o.integer("neighbours", 3, 256);
-  if (o.isSet("viewpoint")) {
+  if (o.isSet("viewpoint"))
+  {
     const std::vector<double> vp = o.numbers("viewpoint", -1e300, 1e300);
     if (vp.size() != 3)
       throw UsageError("option --viewpoint needs three numbers X,Y,Z");
@@ -112,20 +114,20 @@ int runTiledPipeline(const Options &o) {
   t.poisson.threads = t.featureOptions.threads = t.decimate.threads = threads;
   const std::vector<double> scales = o.numbers("scales", 1e-6, 1e6);
   t.featureOptions.scales = scales;
-  t.featureOptions.mode = o.choice("mode", {"relative", "absolute"}) == 0
-                              ? um::ThresholdMode::Relative
-                              : um::ThresholdMode::Absolute;
+  t.featureOptions.mode = o.choice("mode", { "relative", "absolute" }) == 0
+    ? um::ThresholdMode::Relative
+    : um::ThresholdMode::Absolute;
   t.featureOptions.meanSpacing = o.number("feature-spacing", 0.0, 1e300);
   t.featureOptions.k = o.number("k", 0.0, 1.0);
-  const int penalty = o.choice(
-      "penalty", {"none", "additive", "multiplicative", "lock", "lines"});
+  const int penalty =
+    o.choice("penalty", { "none", "additive", "multiplicative", "lock", "lines" });
   if (penalty == 4)
     throw UsageError("--penalty lines is not available in the tiled pipeline "
                      "yet (use additive or lock)");
   t.features = penalty != 0;
-  t.decimate.penalty = penalty == 2   ? um::FeaturePenalty::Multiplicative
-                       : penalty == 3 ? um::FeaturePenalty::Lock
-                                      : um::FeaturePenalty::Additive;
+  t.decimate.penalty = penalty == 2 ? um::FeaturePenalty::Multiplicative
+    : penalty == 3                  ? um::FeaturePenalty::Lock
+                                    : um::FeaturePenalty::Additive;
   t.decimate.penaltyScale = o.number("penalty-scale", 0.0, 1e300);
   t.decimate.featureWeight = o.number("feature-weight", 1.0, 1e300);
   // The one global budget.
@@ -139,51 +141,47 @@ int runTiledPipeline(const Options &o) {
   else
     t.keep = o.fraction("keep", 1e-6, 1.0);
 
-  const fs::path scratch = fs::temp_directory_path() /
-                           ("urbanmesh-tiles-" + std::to_string(::getpid()));
+  const fs::path scratch =
+    fs::temp_directory_path() / ("urbanmesh-tiles-" + std::to_string(::getpid()));
   fs::create_directories(scratch, ec);
   t.scratchDir = scratch.string();
   const bool quiet = o.isSet("quiet");
-  t.log = [quiet](const std::string &s) {
+  t.log = [quiet](const std::string& s)
+  {
     if (!quiet)
       std::cout << s << std::endl;
   };
   std::cout << "input: " << input << " (tiled)\n";
   const auto t0 = std::chrono::steady_clock::now();
   um::tiles::TiledPipelineReport r;
-  try {
+  try
+  {
     r = um::tiles::runTiledPipeline(input, t);
-  } catch (const std::exception &e) {
+  }
+  catch (const std::exception& e)
+  {
     fs::remove_all(scratch, ec);
     throw RunError(e.what());
   }
   fs::remove_all(scratch, ec);
-  const double secs =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-          .count();
-  const auto &g = r.split.tiling;
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto& g = r.split.tiling;
   std::printf("\n== urbanmesh pipeline (tiled) summary ==\n");
-  std::printf("tiling: origin %.6f %.6f size %.9g margin %.9g nx %d ny %d\n",
-              g.originX, g.originY, g.size, g.margin, g.nx, g.ny);
-  std::printf(
-      "tiles: %d reconstructed, %d skipped; largest tile %s points of %s\n",
-      r.tilesRun, r.tilesSkipped, thousands(r.largestTilePoints).c_str(),
-      thousands(r.split.points).c_str());
+  std::printf("tiling: origin %.6f %.6f size %.9g margin %.9g nx %d ny %d\n", g.originX, g.originY,
+    g.size, g.margin, g.nx, g.ny);
+  std::printf("tiles: %d reconstructed, %d skipped; largest tile %s points of %s\n", r.tilesRun,
+    r.tilesSkipped, thousands(r.largestTilePoints).c_str(), thousands(r.split.points).c_str());
   std::printf("faces before: %s\nfaces after:  %s\n%s (target %s)\n",
-              thousands(r.croppedFaces).c_str(),
-              thousands(r.finalFaces).c_str(),
-              keptLine(r.croppedFaces, r.finalFaces).c_str(),
-              thousands(r.targetFaces).c_str());
+    thousands(r.croppedFaces).c_str(), thousands(r.finalFaces).c_str(),
+    keptLine(r.croppedFaces, r.finalFaces).c_str(), thousands(r.targetFaces).c_str());
   std::printf("seams: %zu vertices welded, %zu gaps closed (%zu triangles), "
               "%zu unmatched seam "
               "faces trimmed, %zu seam boundary edges left\n",
-              r.zip.welded, r.zip.loops, r.zip.gapTriangles, r.zip.trimmedFaces,
-              r.zip.seamBoundaryEdges);
+    r.zip.welded, r.zip.loops, r.zip.gapTriangles, r.zip.trimmedFaces, r.zip.seamBoundaryEdges);
   std::printf("total %.2f s (%.3g s per million points), peak memory of the "
               "process %.0f MiB\n",
-              secs,
-              secs / std::max(1e-9, static_cast<double>(r.split.points) / 1e6),
-              um::tiles::peakResidentMiB());
+    secs, secs / std::max(1e-9, static_cast<double>(r.split.points) / 1e6),
+    um::tiles::peakResidentMiB());
   std::cout << "\nwrote:\n";
   if (merged)
     std::cout << "  " << out << " (merged mesh)\n";

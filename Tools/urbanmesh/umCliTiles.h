@@ -5,11 +5,12 @@
 
 #include "umCliOptions.h"
 
-namespace umCli {
+namespace umCli
+{
 /// Declares --tile-size, --tile-points, --tile-margin, --tile-dir, --merged.
-void addTilesOptions(Options &options);
+void addTilesOptions(Options& options);
 /// True when the user asked for tiles.
-bool tilesRequested(const Options &options);
+bool tilesRequested(const Options& options);
 /// Runs the tiled pipeline with the pipeline's options; returns the exit code.
-int runTiledPipeline(const Options &options);
+int runTiledPipeline(const Options& options);
 } // namespace umCli

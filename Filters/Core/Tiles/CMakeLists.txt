@@ -19,3 +19,7 @@ target_include_directories(um_tiled_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_tiled_pipeline PUBLIC um_tiles um_poisson um_features um_decimate)
 add_executable(um_tiles_pipeline Bench/umTilesPipeline.cxx)
 target_link_libraries(um_tiles_pipeline PRIVATE um_tiled_pipeline)
+
+um_add_gtest(um_tiled_pipeline_tests
+  SOURCES Testing/TestTiledPipeline.cxx
+  LIBS um_tiled_pipeline um_synthetic)

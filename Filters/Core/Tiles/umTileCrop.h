@@ -9,20 +9,23 @@
 #include <cstdint>
 #include <vector>
 
-namespace um {
-namespace tiles {
+namespace um
+{
+namespace tiles
+{
 /// Bits of CropResult::onPlane.
-enum CropPlane : std::uint8_t {
+enum CropPlane : std::uint8_t
+{
   OnMinX = 1,
   OnMaxX = 2,
   OnMinY = 4,
   OnMaxY = 8
 };
 
-struct CropResult {
-  TriangleMesh mesh; ///< the part inside; only used vertices, triangulated
-  std::vector<std::uint8_t>
-      onPlane; ///< per vertex: CropPlane bits of the planes it lies on
+struct CropResult
+{
+  TriangleMesh mesh;                 ///< the part inside; only used vertices, triangulated
+  std::vector<std::uint8_t> onPlane; ///< per vertex: CropPlane bits of the planes it lies on
   /// per vertex: the input vertex it is (>= 0), or -1 for a vertex made by a
   /// cut
   std::vector<std::int32_t> source;
@@ -44,7 +47,7 @@ struct CropResult {
 /// @return the cropped mesh, which vertices lie on which plane, and where they
 /// come from \bug Triangles lying in a cut plane are kept on both sides
 /// (neighbours then share them).
-CropResult cropToRectangle(const TriangleMesh &mesh, double minX, double maxX,
-                           double minY, double maxY);
+CropResult cropToRectangle(
+  const TriangleMesh& mesh, double minX, double maxX, double minY, double maxY);
 } // namespace tiles
 } // namespace um

@@ -4,68 +4,80 @@
 #include <cstring>
 #include <limits>
 
-namespace um {
-namespace tiles {
-namespace {
-std::FILE *openOrThrow(const std::string &path, const char *mode) {
-  std::FILE *f = std::fopen(path.c_str(), mode);
+namespace um
+{
+namespace tiles
+{
+namespace
+{
+std::FILE* openOrThrow(const std::string& path, const char* mode)
+{
+  std::FILE* f = std::fopen(path.c_str(), mode);
   if (!f)
     throw Error("'" + path + "': cannot open (" + std::strerror(errno) + ")");
   return f;
 }
 
-void writeAll(std::FILE *f, const void *data, std::size_t bytes,
-              const std::string &path) {
+void writeAll(std::FILE* f, const void* data, std::size_t bytes, const std::string& path)
+{
   if (bytes && std::fwrite(data, 1, bytes, f) != bytes)
     throw Error("'" + path + "': write failed (" + std::strerror(errno) + ")");
 }
 
-void readAll(std::FILE *f, void *data, std::size_t bytes,
-             const std::string &path) {
+void readAll(std::FILE* f, void* data, std::size_t bytes, const std::string& path)
+{
   if (bytes && std::fread(data, 1, bytes, f) != bytes)
     throw Error("'" + path + "': truncated piece file");
 }
 
-void closeOrThrow(std::FILE *f, const std::string &path) {
+void closeOrThrow(std::FILE* f, const std::string& path)
+{
   if (std::fclose(f) != 0)
     throw Error("'" + path + "': write failed (" + std::strerror(errno) + ")");
 }
 
-void append(std::FILE *out, const std::string &from,
-            const std::string &outPath) {
-  std::FILE *in = openOrThrow(from, "rb");
+void append(std::FILE* out, const std::string& from, const std::string& outPath)
+{
+  std::FILE* in = openOrThrow(from, "rb");
   std::vector<char> buf(1 << 20);
   std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), in)) > 0) {
-    if (std::fwrite(buf.data(), 1, n, out) != n) {
+  while ((n = std::fread(buf.data(), 1, buf.size(), in)) > 0)
+  {
+    if (std::fwrite(buf.data(), 1, n, out) != n)
+    {
       std::fclose(in);
-      throw Error("'" + outPath + "': write failed (" + std::strerror(errno) +
-                  ")");
+      throw Error("'" + outPath + "': write failed (" + std::strerror(errno) + ")");
     }
   }
   std::fclose(in);
 }
 } // namespace
 
-void writePiece(const std::string &path, const Piece &p) {
-  std::FILE *f = openOrThrow(path, "wb");
-  const std::uint64_t n[2] = {p.mesh.points.size(), p.mesh.triangles.size()};
-  try {
+void writePiece(const std::string& path, const Piece& p)
+{
+  std::FILE* f = openOrThrow(path, "wb");
+  const std::uint64_t n[2] = { p.mesh.points.size(), p.mesh.triangles.size() };
+  try
+  {
     writeAll(f, n, sizeof(n), path);
     writeAll(f, p.mesh.points.data(), n[0] * sizeof(Vec3), path);
     writeAll(f, p.mesh.triangles.data(), n[1] * sizeof(Tri), path);
     writeAll(f, p.tag.data(), p.tag.size() * sizeof(std::int32_t), path);
-  } catch (...) {
+  }
+  catch (...)
+  {
     std::fclose(f);
     throw;
   }
   closeOrThrow(f, path);
 }
 
-Piece readPiece(const std::string &path) {
-  std::FILE *f = openOrThrow(path, "rb");
+Piece readPiece(const std::string& path)
+{
+  std::FILE* f = openOrThrow(path, "rb");
   Piece p;
-  try {
+  try
+  {
     std::uint64_t n[2];
     readAll(f, n, sizeof(n), path);
     if (n[0] > (1ull << 31) || n[1] > (1ull << 32))
@@ -76,7 +88,9 @@ Piece readPiece(const std::string &path) {
     readAll(f, p.mesh.points.data(), n[0] * sizeof(Vec3), path);
     readAll(f, p.mesh.triangles.data(), n[1] * sizeof(Tri), path);
     readAll(f, p.tag.data(), n[0] * sizeof(std::int32_t), path);
-  } catch (...) {
+  }
+  catch (...)
+  {
     std::fclose(f);
     throw;
   }
@@ -84,18 +98,24 @@ Piece readPiece(const std::string &path) {
   return p;
 }
 
-PlyStreamWriter::PlyStreamWriter(const std::string &path) : Path(path) {
+PlyStreamWriter::PlyStreamWriter(const std::string& path)
+  : Path(path)
+{
   this->V = openOrThrow(path + ".vertices.part", "wb");
-  try {
+  try
+  {
     this->F = openOrThrow(path + ".faces.part", "wb");
-  } catch (...) {
+  }
+  catch (...)
+  {
     std::fclose(this->V);
     std::remove((path + ".vertices.part").c_str());
     throw;
   }
 }
 
-PlyStreamWriter::~PlyStreamWriter() {
+PlyStreamWriter::~PlyStreamWriter()
+{
   if (this->V)
     std::fclose(this->V);
   if (this->F)
@@ -106,62 +126,64 @@ PlyStreamWriter::~PlyStreamWriter() {
     std::remove((this->Path + ".part").c_str());
 }
 
-std::int64_t PlyStreamWriter::addVertex(const Vec3 &p) {
+std::int64_t PlyStreamWriter::addVertex(const Vec3& p)
+{
   writeAll(this->V, p.data(), 3 * sizeof(double), this->Path);
   return this->NumVertices++;
 }
 
-void PlyStreamWriter::addFace(std::int64_t a, std::int64_t b, std::int64_t c) {
-  if (a < 0 || b < 0 || c < 0 || a >= this->NumVertices ||
-      b >= this->NumVertices || c >= this->NumVertices ||
-      this->NumVertices > std::numeric_limits<std::int32_t>::max())
+void PlyStreamWriter::addFace(std::int64_t a, std::int64_t b, std::int64_t c)
+{
+  if (a < 0 || b < 0 || c < 0 || a >= this->NumVertices || b >= this->NumVertices ||
+    c >= this->NumVertices || this->NumVertices > std::numeric_limits<std::int32_t>::max())
     throw Error("'" + this->Path + "': face index out of range");
   unsigned char rec[13];
   rec[0] = 3;
-  const std::int32_t ids[3] = {static_cast<std::int32_t>(a),
-                               static_cast<std::int32_t>(b),
-                               static_cast<std::int32_t>(c)};
+  const std::int32_t ids[3] = { static_cast<std::int32_t>(a), static_cast<std::int32_t>(b),
+    static_cast<std::int32_t>(c) };
   std::memcpy(rec + 1, ids, 12);
   writeAll(this->F, rec, sizeof(rec), this->Path);
   ++this->NumFaces;
 }
 
-void PlyStreamWriter::finish() {
+void PlyStreamWriter::finish()
+{
   closeOrThrow(this->V, this->Path);
   this->V = nullptr;
   closeOrThrow(this->F, this->Path);
   this->F = nullptr;
   const std::string part = this->Path + ".part";
-  std::FILE *out = openOrThrow(part, "wb");
-  try {
-    const std::string header =
-        "ply\nformat binary_little_endian 1.0\ncomment UrbanMesh tiled "
-        "pipeline\n"
-        "element vertex " +
-        std::to_string(this->NumVertices) +
-        "\nproperty double x\nproperty double y\nproperty double z\nelement "
-        "face " +
-        std::to_string(this->NumFaces) +
-        "\nproperty list uchar int vertex_indices\nend_header\n";
+  std::FILE* out = openOrThrow(part, "wb");
+  try
+  {
+    const std::string header = "ply\nformat binary_little_endian 1.0\ncomment UrbanMesh tiled "
+                               "pipeline\n"
+                               "element vertex " +
+      std::to_string(this->NumVertices) +
+      "\nproperty double x\nproperty double y\nproperty double z\nelement "
+      "face " +
+      std::to_string(this->NumFaces) + "\nproperty list uchar int vertex_indices\nend_header\n";
     writeAll(out, header.data(), header.size(), part);
     append(out, this->Path + ".vertices.part", part);
     append(out, this->Path + ".faces.part", part);
-  } catch (...) {
+  }
+  catch (...)
+  {
     std::fclose(out);
     throw;
   }
   closeOrThrow(out, part);
   if (std::rename(part.c_str(), this->Path.c_str()) != 0)
-    throw Error("'" + this->Path + "': cannot rename into place (" +
-                std::strerror(errno) + ")");
+    throw Error("'" + this->Path + "': cannot rename into place (" + std::strerror(errno) + ")");
   this->Done = true;
 }
 
-void writePly(const std::string &path, const TriangleMesh &mesh) {
+void writePly(const std::string& path, const TriangleMesh& mesh)
+{
   PlyStreamWriter w(path);
-  for (const Vec3 &p : mesh.points)
+  for (const Vec3& p : mesh.points)
     w.addVertex(p);
-  for (const Tri &t : mesh.triangles)
+  for (const Tri& t : mesh.triangles)
     w.addFace(t[0], t[1], t[2]);
   w.finish();
 }

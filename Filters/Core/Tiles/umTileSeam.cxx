@@ -8,27 +8,36 @@
 #include <unordered_map>
 #include <unordered_set>
 
-namespace um {
-namespace tiles {
-namespace {
-std::uint64_t edgeKey(std::int32_t a, std::int32_t b) {
+namespace um
+{
+namespace tiles
+{
+namespace
+{
+std::uint64_t edgeKey(std::int32_t a, std::int32_t b)
+{
   if (a > b)
     std::swap(a, b);
   return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
 }
 
-struct EdgeUse {
+struct EdgeUse
+{
   int count = 0;
   std::int32_t from = 0, to = 0; // as in the first face that used it
 };
 
-std::unordered_map<std::uint64_t, EdgeUse> edgeUses(const TriangleMesh &m) {
+std::unordered_map<std::uint64_t, EdgeUse> edgeUses(const TriangleMesh& m)
+{
   std::unordered_map<std::uint64_t, EdgeUse> e;
   e.reserve(m.triangles.size() * 2);
-  for (const Tri &t : m.triangles) {
-    for (int k = 0; k < 3; ++k) {
-      EdgeUse &u = e[edgeKey(t[k], t[(k + 1) % 3])];
-      if (u.count++ == 0) {
+  for (const Tri& t : m.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      EdgeUse& u = e[edgeKey(t[k], t[(k + 1) % 3])];
+      if (u.count++ == 0)
+      {
         u.from = t[k];
         u.to = t[(k + 1) % 3];
       }
@@ -38,61 +47,64 @@ std::unordered_map<std::uint64_t, EdgeUse> edgeUses(const TriangleMesh &m) {
 }
 
 /// The seam planes of a vertex as plane values (NaN when not on one).
-struct PlaneOf {
+struct PlaneOf
+{
   double x = std::numeric_limits<double>::quiet_NaN();
   double y = std::numeric_limits<double>::quiet_NaN();
   int bits = 0;
 };
 
-PlaneOf planeOf(const Tiling &t, const Vec3 &p) {
+PlaneOf planeOf(const Tiling& t, const Vec3& p)
+{
   PlaneOf r;
   r.bits = seamPlanes(t, p, &r.x, &r.y);
   return r;
 }
 
-bool commonPlane(const PlaneOf &a, const PlaneOf &b) {
+bool commonPlane(const PlaneOf& a, const PlaneOf& b)
+{
   return ((a.bits & 1) && (b.bits & 1) && a.x == b.x) ||
-         ((a.bits & 2) && (b.bits & 2) && a.y == b.y);
+    ((a.bits & 2) && (b.bits & 2) && a.y == b.y);
 }
 
 // Ear clipping of one loop; new triangles go to `out`, their edges into
 // `edges`.
-bool fillLoop(const std::vector<std::int32_t> &loop,
-              const std::vector<Vec3> &pts,
-              std::unordered_set<std::uint64_t> &edges, std::vector<Tri> &out) {
+bool fillLoop(const std::vector<std::int32_t>& loop, const std::vector<Vec3>& pts,
+  std::unordered_set<std::uint64_t>& edges, std::vector<Tri>& out)
+{
   std::vector<std::int32_t> v = loop;
   Vec3 n = Vec3::Zero();
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const Vec3 &a = pts[v[i]];
-    const Vec3 &b = pts[v[(i + 1) % v.size()]];
+  for (std::size_t i = 0; i < v.size(); ++i)
+  {
+    const Vec3& a = pts[v[i]];
+    const Vec3& b = pts[v[(i + 1) % v.size()]];
     n += a.cross(b);
   }
   if (n.norm() == 0)
     n = Vec3(0, 0, 1);
   n.normalize();
-  Vec3 u =
-      std::abs(n.x()) < 0.9 ? n.cross(Vec3(1, 0, 0)) : n.cross(Vec3(0, 1, 0));
+  Vec3 u = std::abs(n.x()) < 0.9 ? n.cross(Vec3(1, 0, 0)) : n.cross(Vec3(0, 1, 0));
   u.normalize();
   const Vec3 w = n.cross(u);
-  auto p2 = [&](std::int32_t id) {
-    return Eigen::Vector2d(pts[id].dot(u), pts[id].dot(w));
-  };
-  auto cross2 = [](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
-    return a.x() * b.y() - a.y() * b.x();
-  };
+  auto p2 = [&](std::int32_t id) { return Eigen::Vector2d(pts[id].dot(u), pts[id].dot(w)); };
+  auto cross2 = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+  { return a.x() * b.y() - a.y() * b.x(); };
   std::size_t start = 0;
-  while (v.size() > 3) {
+  while (v.size() > 3)
+  {
     const std::size_t m = v.size();
     const bool full = m <= 64;
     std::size_t best = m, fallback = m;
     double bestLen = 1e300, fallbackLen = 1e300;
-    for (std::size_t s = 0; s < m; ++s) {
+    for (std::size_t s = 0; s < m; ++s)
+    {
       const std::size_t i = (start + s) % m;
       const std::int32_t a = v[(i + m - 1) % m], b = v[i], c = v[(i + 1) % m];
       if (a == c || edges.count(edgeKey(a, c)))
         continue;
       const double len = (pts[a] - pts[c]).squaredNorm();
-      if (len < fallbackLen) {
+      if (len < fallbackLen)
+      {
         fallbackLen = len;
         fallback = i;
       }
@@ -101,19 +113,19 @@ bool fillLoop(const std::vector<std::int32_t> &loop,
       if (!(area > 0))
         continue;
       bool empty = true;
-      for (std::size_t k = 0; k < m && empty; ++k) {
+      for (std::size_t k = 0; k < m && empty; ++k)
+      {
         const std::int32_t q = v[k];
-        if (q == a || q == b || q == c || pts[q] == pts[a] ||
-            pts[q] == pts[b] || pts[q] == pts[c])
+        if (q == a || q == b || q == c || pts[q] == pts[a] || pts[q] == pts[b] || pts[q] == pts[c])
           continue;
         const Eigen::Vector2d Q = p2(q);
-        if (cross2(B - A, Q - A) > 0 && cross2(C - B, Q - B) > 0 &&
-            cross2(A - C, Q - C) > 0)
+        if (cross2(B - A, Q - A) > 0 && cross2(C - B, Q - B) > 0 && cross2(A - C, Q - C) > 0)
           empty = false;
       }
       if (!empty)
         continue;
-      if (len < bestLen) {
+      if (len < bestLen)
+      {
         bestLen = len;
         best = i;
       }
@@ -124,14 +136,14 @@ bool fillLoop(const std::vector<std::int32_t> &loop,
     if (i >= m)
       return false; // every diagonal is already an edge: leave the rest open
     const std::int32_t a = v[(i + m - 1) % m], b = v[i], c = v[(i + 1) % m];
-    out.push_back(Tri{a, b, c});
+    out.push_back(Tri{ a, b, c });
     edges.insert(edgeKey(a, b));
     edges.insert(edgeKey(b, c));
     edges.insert(edgeKey(a, c));
     v.erase(v.begin() + static_cast<std::ptrdiff_t>(i));
     start = i % v.size();
   }
-  out.push_back(Tri{v[0], v[1], v[2]});
+  out.push_back(Tri{ v[0], v[1], v[2] });
   edges.insert(edgeKey(v[0], v[1]));
   edges.insert(edgeKey(v[1], v[2]));
   edges.insert(edgeKey(v[0], v[2]));
@@ -139,16 +151,19 @@ bool fillLoop(const std::vector<std::int32_t> &loop,
 }
 } // namespace
 
-int seamPlanes(const Tiling &t, const Vec3 &p, double *x, double *y) {
+int seamPlanes(const Tiling& t, const Vec3& p, double* x, double* y)
+{
   int bits = 0;
   const long i = std::lround((p.x() - t.originX) / t.size);
-  if (i >= 1 && i <= t.nx - 1 && p.x() == t.planeX(static_cast<int>(i))) {
+  if (i >= 1 && i <= t.nx - 1 && p.x() == t.planeX(static_cast<int>(i)))
+  {
     bits |= 1;
     if (x)
       *x = t.planeX(static_cast<int>(i));
   }
   const long j = std::lround((p.y() - t.originY) / t.size);
-  if (j >= 1 && j <= t.ny - 1 && p.y() == t.planeY(static_cast<int>(j))) {
+  if (j >= 1 && j <= t.ny - 1 && p.y() == t.planeY(static_cast<int>(j)))
+  {
     bits |= 2;
     if (y)
       *y = t.planeY(static_cast<int>(j));
@@ -156,28 +171,28 @@ int seamPlanes(const Tiling &t, const Vec3 &p, double *x, double *y) {
   return bits;
 }
 
-std::size_t countSeamBoundaryEdges(const TriangleMesh &mesh,
-                                   const Tiling &tiling) {
+std::size_t countSeamBoundaryEdges(const TriangleMesh& mesh, const Tiling& tiling)
+{
   std::size_t n = 0;
-  for (const auto &kv : edgeUses(mesh)) {
+  for (const auto& kv : edgeUses(mesh))
+  {
     if (kv.second.count == 1 &&
-        commonPlane(planeOf(tiling, mesh.points[kv.second.from]),
-                    planeOf(tiling, mesh.points[kv.second.to])))
+      commonPlane(
+        planeOf(tiling, mesh.points[kv.second.from]), planeOf(tiling, mesh.points[kv.second.to])))
       ++n;
   }
   return n;
 }
 
-ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
-                   const Tiling &tiling, const ZipOptions &options,
-                   std::vector<std::vector<std::uint8_t> *> keep,
-                   std::vector<std::int32_t> *newIndex) {
+ZipReport zipSeams(TriangleMesh& mesh, std::vector<int>& vertexTile, const Tiling& tiling,
+  const ZipOptions& options, std::vector<std::vector<std::uint8_t>*> keep,
+  std::vector<std::int32_t>* newIndex)
+{
   ZipReport report;
   const std::size_t nv = mesh.points.size();
   if (vertexTile.size() != nv)
-    throw Error("zipSeams: vertexTile has " +
-                std::to_string(vertexTile.size()) + " entries for " +
-                std::to_string(nv) + " vertices");
+    throw Error("zipSeams: vertexTile has " + std::to_string(vertexTile.size()) + " entries for " +
+      std::to_string(nv) + " vertices");
 
   // 1. Seam boundary vertices.
   std::vector<std::int32_t> seam;
@@ -186,13 +201,15 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
   {
     std::vector<char> isSeam(nv, 0);
     seamDegree.assign(nv, 0);
-    for (const auto &kv : edgeUses(mesh)) {
-      const EdgeUse &e = kv.second;
+    for (const auto& kv : edgeUses(mesh))
+    {
+      const EdgeUse& e = kv.second;
       if (e.count != 1)
         continue;
       const PlaneOf a = planeOf(tiling, mesh.points[e.from]),
                     b = planeOf(tiling, mesh.points[e.to]);
-      if (commonPlane(a, b)) {
+      if (commonPlane(a, b))
+      {
         isSeam[e.from] = isSeam[e.to] = 1;
         ++seamDegree[e.from];
         ++seamDegree[e.to];
@@ -210,14 +227,16 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
   std::vector<std::int32_t> rep(nv);
   for (std::size_t i = 0; i < nv; ++i)
     rep[i] = static_cast<std::int32_t>(i);
-  if (!seam.empty() && options.weldTolerance > 0) {
+  if (!seam.empty() && options.weldTolerance > 0)
+  {
     std::vector<Vec3> sp(seam.size());
     for (std::size_t k = 0; k < seam.size(); ++k)
       sp[k] = mesh.points[seam[k]];
     KdTree tree(sp);
     // best[k]: per other tile, the nearest candidate (tile, index in seam,
     // squared distance)
-    struct Cand {
+    struct Cand
+    {
       int tile;
       std::size_t k;
       double d2;
@@ -225,12 +244,15 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
     // Union-find over seam indices; each group remembers its tiles.
     std::vector<std::size_t> parent(seam.size());
     std::vector<std::vector<int>> groupTiles(seam.size());
-    for (std::size_t k = 0; k < seam.size(); ++k) {
+    for (std::size_t k = 0; k < seam.size(); ++k)
+    {
       parent[k] = k;
-      groupTiles[k] = {vertexTile[seam[k]]};
+      groupTiles[k] = { vertexTile[seam[k]] };
     }
-    auto find = [&](std::size_t k) {
-      while (parent[k] != k) {
+    auto find = [&](std::size_t k)
+    {
+      while (parent[k] != k)
+      {
         parent[k] = parent[parent[k]];
         k = parent[k];
       }
@@ -240,43 +262,42 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
     // left alone (where a trimmed border meets the seam, jagged by a cell),
     // four times the tolerance.
     std::vector<std::size_t> members(seam.size(), 1);
-    for (int round = 0; round < 2; ++round) {
-      const double radius = round == 0
-                                ? options.weldTolerance
-                                : options.endFactor * options.weldTolerance;
-      auto active = [&](std::size_t k) {
-        return round == 0 ||
-               (seamDegree[seam[k]] == 1 && members[find(k)] == 1);
-      };
+    for (int round = 0; round < 2; ++round)
+    {
+      const double radius =
+        round == 0 ? options.weldTolerance : options.endFactor * options.weldTolerance;
+      auto active = [&](std::size_t k)
+      { return round == 0 || (seamDegree[seam[k]] == 1 && members[find(k)] == 1); };
       std::vector<std::vector<Cand>> best(seam.size());
       std::vector<std::pair<std::uint32_t, double>> found;
-      for (std::size_t k = 0; k < seam.size(); ++k) {
+      for (std::size_t k = 0; k < seam.size(); ++k)
+      {
         if (!active(k))
           continue;
         tree.radius(sp[k], radius, found);
-        for (const auto &f : found) {
+        for (const auto& f : found)
+        {
           const std::size_t q = f.first;
           if (!active(q) || vertexTile[seam[q]] == vertexTile[seam[k]] ||
-              !commonPlane(planes[seam[q]], planes[seam[k]]))
+            !commonPlane(planes[seam[q]], planes[seam[k]]))
             continue;
-          auto it =
-              std::find_if(best[k].begin(), best[k].end(), [&](const Cand &c) {
-                return c.tile == vertexTile[seam[q]];
-              });
+          auto it = std::find_if(best[k].begin(), best[k].end(),
+            [&](const Cand& c) { return c.tile == vertexTile[seam[q]]; });
           if (it == best[k].end())
-            best[k].push_back({vertexTile[seam[q]], q, f.second});
+            best[k].push_back({ vertexTile[seam[q]], q, f.second });
           else if (f.second < it->d2 || (f.second == it->d2 && q < it->k))
-            *it = {vertexTile[seam[q]], q, f.second};
+            *it = { vertexTile[seam[q]], q, f.second };
         }
       }
-      for (std::size_t k = 0; k < seam.size(); ++k) {
-        for (const Cand &c : best[k]) {
+      for (std::size_t k = 0; k < seam.size(); ++k)
+      {
+        for (const Cand& c : best[k])
+        {
           if (c.k < k)
             continue; // each pair once
-          const auto &back = best[c.k];
-          auto it = std::find_if(back.begin(), back.end(), [&](const Cand &b) {
-            return b.tile == vertexTile[seam[k]];
-          });
+          const auto& back = best[c.k];
+          auto it = std::find_if(
+            back.begin(), back.end(), [&](const Cand& b) { return b.tile == vertexTile[seam[k]]; });
           if (it == back.end() || it->k != k)
             continue;
           std::size_t ra = find(k), rb = find(c.k);
@@ -291,25 +312,23 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
           if (rb < ra)
             std::swap(ra, rb);
           parent[rb] = ra;
-          groupTiles[ra].insert(groupTiles[ra].end(), groupTiles[rb].begin(),
-                                groupTiles[rb].end());
+          groupTiles[ra].insert(groupTiles[ra].end(), groupTiles[rb].begin(), groupTiles[rb].end());
           members[ra] += members[rb];
         }
       }
     }
     // Representative: the member on most planes, then the lowest index.
-    std::vector<std::size_t> chosen(seam.size(),
-                                    std::numeric_limits<std::size_t>::max());
-    auto bitsOf = [&](std::size_t k) {
-      return __builtin_popcount(static_cast<unsigned>(planes[seam[k]].bits));
-    };
-    for (std::size_t k = 0; k < seam.size(); ++k) {
+    std::vector<std::size_t> chosen(seam.size(), std::numeric_limits<std::size_t>::max());
+    auto bitsOf = [&](std::size_t k)
+    { return __builtin_popcount(static_cast<unsigned>(planes[seam[k]].bits)); };
+    for (std::size_t k = 0; k < seam.size(); ++k)
+    {
       const std::size_t r = find(k);
-      if (chosen[r] == std::numeric_limits<std::size_t>::max() ||
-          bitsOf(k) > bitsOf(chosen[r]))
+      if (chosen[r] == std::numeric_limits<std::size_t>::max() || bitsOf(k) > bitsOf(chosen[r]))
         chosen[r] = k;
     }
-    for (std::size_t k = 0; k < seam.size(); ++k) {
+    for (std::size_t k = 0; k < seam.size(); ++k)
+    {
       rep[seam[k]] = seam[chosen[find(k)]];
     }
   }
@@ -324,9 +343,10 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
     std::vector<Vec3> pts(static_cast<std::size_t>(next));
     std::vector<int> tiles(static_cast<std::size_t>(next));
     std::vector<std::vector<std::uint8_t>> kept(
-        keep.size(), std::vector<std::uint8_t>(static_cast<std::size_t>(next)));
+      keep.size(), std::vector<std::uint8_t>(static_cast<std::size_t>(next)));
     std::vector<PlaneOf> pl(static_cast<std::size_t>(next));
-    for (std::size_t i = 0; i < nv; ++i) {
+    for (std::size_t i = 0; i < nv; ++i)
+    {
       if (newId[i] < 0)
         continue;
       pts[newId[i]] = mesh.points[i];
@@ -338,17 +358,18 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
     // A welded vertex keeps a lock or feature flag if any member had it.
     for (std::size_t i = 0; i < nv; ++i)
       for (std::size_t a = 0; a < keep.size(); ++a)
-        kept[a][newId[rep[i]]] =
-            std::max(kept[a][newId[rep[i]]], (*keep[a])[i]);
+        kept[a][newId[rep[i]]] = std::max(kept[a][newId[rep[i]]], (*keep[a])[i]);
     std::vector<Tri> tris;
     tris.reserve(mesh.triangles.size());
-    for (Tri t : mesh.triangles) {
-      for (std::int32_t &v : t)
+    for (Tri t : mesh.triangles)
+    {
+      for (std::int32_t& v : t)
         v = newId[rep[v]];
       if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
         tris.push_back(t);
     }
-    if (newIndex) {
+    if (newIndex)
+    {
       newIndex->resize(nv);
       for (std::size_t i = 0; i < nv; ++i)
         (*newIndex)[i] = newId[rep[i]];
@@ -371,41 +392,41 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
   const auto uses = edgeUses(mesh);
   std::unordered_set<std::uint64_t> edges;
   edges.reserve(uses.size() * 2);
-  std::unordered_map<std::uint64_t, std::int32_t>
-      faceOf; // directed half-edge -> face
+  std::unordered_map<std::uint64_t, std::int32_t> faceOf; // directed half-edge -> face
   faceOf.reserve(mesh.triangles.size() * 3);
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const Tri &t = mesh.triangles[f];
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+  {
+    const Tri& t = mesh.triangles[f];
     for (int k = 0; k < 3; ++k)
       faceOf[(static_cast<std::uint64_t>(t[k]) << 32) |
-             static_cast<std::uint32_t>(t[(k + 1) % 3])] =
-          static_cast<std::int32_t>(f);
+        static_cast<std::uint32_t>(t[(k + 1) % 3])] = static_cast<std::int32_t>(f);
   }
-  auto directed = [](std::int32_t a, std::int32_t b) {
-    return (static_cast<std::uint64_t>(a) << 32) |
-           static_cast<std::uint32_t>(b);
-  };
-  std::vector<std::uint64_t>
-      loopEdges; // v -> u for a boundary half-edge u -> v
+  auto directed = [](std::int32_t a, std::int32_t b)
+  { return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b); };
+  std::vector<std::uint64_t> loopEdges; // v -> u for a boundary half-edge u -> v
   std::unordered_map<std::int32_t, std::vector<std::int32_t>> out;
-  for (const auto &kv : uses) {
+  for (const auto& kv : uses)
+  {
     edges.insert(kv.first);
-    const EdgeUse &e = kv.second;
-    if (e.count == 1 && commonPlane(planes[e.from], planes[e.to])) {
+    const EdgeUse& e = kv.second;
+    if (e.count == 1 && commonPlane(planes[e.from], planes[e.to]))
+    {
       loopEdges.push_back(directed(e.to, e.from));
       out[e.to].push_back(e.from);
     }
   }
   std::sort(loopEdges.begin(),
-            loopEdges.end()); // deterministic whatever the hash map's order
-  for (auto &kv : out)
+    loopEdges.end()); // deterministic whatever the hash map's order
+  for (auto& kv : out)
     std::sort(kv.second.begin(), kv.second.end());
   // The boundary edge after u -> v around v's own fan (turning through the
   // faces).
-  auto fanSuccessor = [&](std::int32_t u, std::int32_t v) -> std::int32_t {
+  auto fanSuccessor = [&](std::int32_t u, std::int32_t v) -> std::int32_t
+  {
     auto it = faceOf.find(directed(v, u));
-    for (int guard = 0; it != faceOf.end() && guard < 4096; ++guard) {
-      const Tri &t = mesh.triangles[it->second];
+    for (int guard = 0; it != faceOf.end() && guard < 4096; ++guard)
+    {
+      const Tri& t = mesh.triangles[it->second];
       const int k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
       const std::int32_t p = t[(k + 2) % 3]; // the half-edge p -> v ends at v
       auto twin = faceOf.find(directed(v, p));
@@ -415,17 +436,16 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
     }
     return -1;
   };
-  auto normalAt = [&](std::int32_t v) {
+  auto normalAt = [&](std::int32_t v)
+  {
     Vec3 n = Vec3::Zero();
-    for (const Tri &t :
-         mesh.triangles) // rare (tile corners): a scan is acceptable
+    for (const Tri& t : mesh.triangles) // rare (tile corners): a scan is acceptable
       if (t[0] == v || t[1] == v || t[2] == v)
-        n += (mesh.points[t[1]] - mesh.points[t[0]])
-                 .cross(mesh.points[t[2]] - mesh.points[t[0]]);
+        n += (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
     return n;
   };
-  auto choose = [&](std::int32_t u, std::int32_t v,
-                    const std::vector<std::int32_t> &cands) {
+  auto choose = [&](std::int32_t u, std::int32_t v, const std::vector<std::int32_t>& cands)
+  {
     if (cands.size() == 1)
       return cands[0];
     const std::int32_t fan = fanSuccessor(u, v);
@@ -443,14 +463,15 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
     const Vec3 e2 = n.cross(e1);
     std::int32_t best = cands[0];
     double bestTurn = 1e300;
-    for (std::int32_t w : cands) {
+    for (std::int32_t w : cands)
+    {
       const Vec3 d = mesh.points[w] - mesh.points[v];
       double a = std::atan2(d.dot(e2), d.dot(e1)); // CCW from the way back
-      double cw =
-          a <= 0 ? -a : 2 * M_PI - a; // clockwise turn from the way back
+      double cw = a <= 0 ? -a : 2 * M_PI - a;      // clockwise turn from the way back
       if (w == u)
         cw = 2 * M_PI;
-      if (cw < bestTurn) {
+      if (cw < bestTurn)
+      {
         bestTurn = cw;
         best = w;
       }
@@ -459,17 +480,20 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
   };
   std::unordered_set<std::uint64_t> used;
   std::vector<Tri> added;
-  for (std::uint64_t first : loopEdges) {
+  for (std::uint64_t first : loopEdges)
+  {
     if (used.count(first))
       continue;
     const auto s = static_cast<std::int32_t>(first >> 32);
     std::int32_t prev = s, cur = static_cast<std::int32_t>(first & 0xffffffffu);
     used.insert(first);
-    std::vector<std::int32_t> loop{s};
+    std::vector<std::int32_t> loop{ s };
     bool closed = false;
     std::vector<std::int32_t> cands;
-    while (loop.size() < 1000000) {
-      if (cur == s) {
+    while (loop.size() < 1000000)
+    {
+      if (cur == s)
+      {
         closed = true;
         break;
       }
@@ -487,7 +511,8 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
       prev = cur;
       cur = next;
     }
-    if (!closed || loop.size() < 3) {
+    if (!closed || loop.size() < 3)
+    {
       ++report.openChains;
       continue;
     }
@@ -501,21 +526,20 @@ ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
   mesh.triangles.insert(mesh.triangles.end(), added.begin(), added.end());
   report.seamBoundaryEdges = countSeamBoundaryEdges(mesh, tiling);
   report.openSeamEdges = report.seamBoundaryEdges;
-  for (int pass = 0;
-       pass < 1000 && options.trimUnmatched && report.seamBoundaryEdges > 0;
-       ++pass) {
+  for (int pass = 0; pass < 1000 && options.trimUnmatched && report.seamBoundaryEdges > 0; ++pass)
+  {
     std::unordered_set<std::uint64_t> open;
-    for (const auto &kv : edgeUses(mesh))
+    for (const auto& kv : edgeUses(mesh))
       if (kv.second.count == 1 &&
-          commonPlane(planeOf(tiling, mesh.points[kv.second.from]),
-                      planeOf(tiling, mesh.points[kv.second.to])))
+        commonPlane(
+          planeOf(tiling, mesh.points[kv.second.from]), planeOf(tiling, mesh.points[kv.second.to])))
         open.insert(kv.first);
     std::vector<Tri> kept;
     kept.reserve(mesh.triangles.size());
-    for (const Tri &t : mesh.triangles) {
-      const bool drop = open.count(edgeKey(t[0], t[1])) ||
-                        open.count(edgeKey(t[1], t[2])) ||
-                        open.count(edgeKey(t[2], t[0]));
+    for (const Tri& t : mesh.triangles)
+    {
+      const bool drop = open.count(edgeKey(t[0], t[1])) || open.count(edgeKey(t[1], t[2])) ||
+        open.count(edgeKey(t[2], t[0]));
       if (drop)
         ++report.trimmedFaces;
       else

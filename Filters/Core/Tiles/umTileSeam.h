@@ -10,10 +10,13 @@
 #include <cstdint>
 #include <vector>
 
-namespace um {
-namespace tiles {
+namespace um
+{
+namespace tiles
+{
 /// Options of zipSeams().
-struct ZipOptions {
+struct ZipOptions
+{
   /// Vertices of different tiles on the same seam plane closer than this are
   /// welded (mutual nearest neighbours, never two of one tile). About half the
   /// finest Poisson cell.
@@ -29,18 +32,15 @@ struct ZipOptions {
 };
 
 /// What zipSeams() did.
-struct ZipReport {
-  std::size_t seamVertices =
-      0; ///< boundary vertices on an interior seam plane, before
-  std::size_t welded = 0;       ///< vertices removed by welding
-  std::size_t loops = 0;        ///< gaps closed
-  std::size_t gapTriangles = 0; ///< triangles added to close them
-  std::size_t openChains =
-      0; ///< seam boundary chains left open (no partner across)
-  std::size_t unfilledLoops =
-      0; ///< closed loops the ear clipping could not finish
-  std::size_t openSeamEdges =
-      0; ///< seam boundary edges after the zip, before trimUnmatched
+struct ZipReport
+{
+  std::size_t seamVertices = 0;      ///< boundary vertices on an interior seam plane, before
+  std::size_t welded = 0;            ///< vertices removed by welding
+  std::size_t loops = 0;             ///< gaps closed
+  std::size_t gapTriangles = 0;      ///< triangles added to close them
+  std::size_t openChains = 0;        ///< seam boundary chains left open (no partner across)
+  std::size_t unfilledLoops = 0;     ///< closed loops the ear clipping could not finish
+  std::size_t openSeamEdges = 0;     ///< seam boundary edges after the zip, before trimUnmatched
   std::size_t trimmedFaces = 0;      ///< faces removed by trimUnmatched
   std::size_t seamBoundaryEdges = 0; ///< boundary edges on a seam plane, after
 };
@@ -48,13 +48,11 @@ struct ZipReport {
 /// True when p lies exactly on an interior plane of `tiling` (x =
 /// planeX(1..nx-1) or y = planeY(1..ny-1)); `planes` gets bit 0 for an x plane,
 /// bit 1 for a y plane.
-int seamPlanes(const Tiling &tiling, const Vec3 &p, double *x = nullptr,
-               double *y = nullptr);
+int seamPlanes(const Tiling& tiling, const Vec3& p, double* x = nullptr, double* y = nullptr);
 
 /// Boundary edges (used by one face) whose two endpoints lie on one interior
 /// seam plane.
-std::size_t countSeamBoundaryEdges(const TriangleMesh &mesh,
-                                   const Tiling &tiling);
+std::size_t countSeamBoundaryEdges(const TriangleMesh& mesh, const Tiling& tiling);
 
 /// Welds and zips the seams of a mesh made of tile pieces cut by
 /// cropToRectangle().
@@ -93,9 +91,8 @@ std::size_t countSeamBoundaryEdges(const TriangleMesh &mesh,
 /// @return counts; remaining seam boundary edges are chains with no partner
 /// across the seam
 ///         (a surface one tile kept and its neighbour trimmed)
-ZipReport zipSeams(TriangleMesh &mesh, std::vector<int> &vertexTile,
-                   const Tiling &tiling, const ZipOptions &options,
-                   std::vector<std::vector<std::uint8_t> *> keep = {},
-                   std::vector<std::int32_t> *newIndex = nullptr);
+ZipReport zipSeams(TriangleMesh& mesh, std::vector<int>& vertexTile, const Tiling& tiling,
+  const ZipOptions& options, std::vector<std::vector<std::uint8_t>*> keep = {},
+  std::vector<std::int32_t>* newIndex = nullptr);
 } // namespace tiles
 } // namespace um

@@ -12,10 +12,13 @@
 #include <string>
 #include <vector>
 
-namespace um {
-namespace tiles {
+namespace um
+{
+namespace tiles
+{
 /// One point of a scratch file (binary, host byte order, 40 bytes).
-struct TilePoint {
+struct TilePoint
+{
   double x, y, z;
   float nx, ny, nz;
   float pad = 0;
@@ -23,10 +26,11 @@ struct TilePoint {
 
 /// Receives the points of one chunk (reused for the next: copy what must
 /// outlive the call).
-using PointChunkSink = std::function<void(const std::vector<TilePoint> &chunk)>;
+using PointChunkSink = std::function<void(const std::vector<TilePoint>& chunk)>;
 
 /// What streamPoints() found in a file's header.
-struct PointFileInfo {
+struct PointFileInfo
+{
   bool hasNormals = false;
   bool hasBounds = false; ///< LAS: the header's bounds (no bounds pass needed)
   Bounds2 bounds;
@@ -37,23 +41,21 @@ struct PointFileInfo {
 /// `chunkPoints`. Non-finite points are skipped (counted in `skipped`).
 /// @return what the header said
 /// @throws um::Error for a missing, unsupported, malformed or truncated file
-PointFileInfo streamPoints(const std::string &path, const PointChunkSink &sink,
-                           std::size_t chunkPoints = 1 << 16,
-                           std::int64_t *skipped = nullptr);
+PointFileInfo streamPoints(const std::string& path, const PointChunkSink& sink,
+  std::size_t chunkPoints = 1 << 16, std::int64_t* skipped = nullptr);
 
 /// Result of splitIntoTiles().
-struct SplitResult {
+struct SplitResult
+{
   Tiling tiling;
   Bounds2 bounds;
   bool hasNormals = false;
   std::int64_t points = 0;                ///< finite input points
   std::int64_t skipped = 0;               ///< non-finite points dropped
   std::vector<std::int64_t> pointsInTile; ///< per tile, core + margin
-  std::vector<std::int64_t>
-      pointsInCore; ///< per tile, core only (sums to points)
-  std::vector<std::string>
-      files;      ///< per tile scratch file ("" when the tile is empty)
-  int passes = 0; ///< reads of the input (1 with LAS bounds, else 2)
+  std::vector<std::int64_t> pointsInCore; ///< per tile, core only (sums to points)
+  std::vector<std::string> files;         ///< per tile scratch file ("" when the tile is empty)
+  int passes = 0;                         ///< reads of the input (1 with LAS bounds, else 2)
 };
 
 /// Splits `input` into scratch files `scratchDir`/tile_<i>_<j>.bin, one per
@@ -68,12 +70,10 @@ struct SplitResult {
 /// @throws um::Error on bad input or a write failure (scratch files may remain;
 /// callers own
 ///         scratchDir)
-SplitResult
-splitIntoTiles(const std::string &input, const std::string &scratchDir,
-               const TilingOptions &options,
-               const ProgressCallback &progress = ProgressCallback());
+SplitResult splitIntoTiles(const std::string& input, const std::string& scratchDir,
+  const TilingOptions& options, const ProgressCallback& progress = ProgressCallback());
 
 /// Reads one scratch file written by splitIntoTiles().
-std::vector<TilePoint> readTileFile(const std::string &path);
+std::vector<TilePoint> readTileFile(const std::string& path);
 } // namespace tiles
 } // namespace um

@@ -16,28 +16,27 @@
 #include <functional>
 #include <string>
 
-namespace um {
-namespace tiles {
+namespace um
+{
+namespace tiles
+{
 /// Options of runTiledPipeline(). Stage options are the core modules' (their
 /// defaults are the VTK filters'); the budget fields of `decimate` are ignored
 /// (see keep / targetFaces).
-struct TiledPipelineOptions {
+struct TiledPipelineOptions
+{
   TilingOptions tiling;
   std::string scratchDir; ///< existing folder for the split and the pieces
                           ///< (caller removes it)
-  std::string
-      tileDir; ///< "": no per-tile meshes; else tile_<i>_<j>.ply written there
-  std::string
-      merged; ///< "": no merged mesh; else its path (binary PLY, doubles)
+  std::string tileDir;    ///< "": no per-tile meshes; else tile_<i>_<j>.ply written there
+  std::string merged;     ///< "": no merged mesh; else its path (binary PLY, doubles)
 
   bool useInputNormals = true; ///< use the file's normals when it has them
-  bool repairNormals =
-      true; ///< orientNormals() on given normals (as vtkPoissonSurface)
+  bool repairNormals = true;   ///< orientNormals() on given normals (as vtkPoissonSurface)
   NormalOptions normals;
   PoissonOptions poisson;
   double trimDistance = 0; ///< > 0: trimBySampleDistance() before the crop
-  bool features =
-      true; ///< structure-tensor features -> DecimateOptions::featureMask
+  bool features = true;    ///< structure-tensor features -> DecimateOptions::featureMask
   FeatureOptions featureOptions;
   DecimateOptions decimate;
 
@@ -54,16 +53,16 @@ struct TiledPipelineOptions {
   /// Tiles whose core + margin holds fewer points are skipped (with a log
   /// line).
   std::int64_t minTilePoints = 50;
-  std::function<void(const std::string &)> log;
+  std::function<void(const std::string&)> log;
 };
 
 /// Figures of one run.
-struct TiledPipelineReport {
+struct TiledPipelineReport
+{
   SplitResult split;
   int tilesRun = 0, tilesSkipped = 0;
   double cellSize = 0, bandWidth = 0, weldTolerance = 0;
-  std::int64_t croppedFaces =
-      0; ///< Poisson faces inside the cores (the budget's base)
+  std::int64_t croppedFaces = 0;    ///< Poisson faces inside the cores (the budget's base)
   std::int64_t targetFaces = 0;     ///< global target
   std::int64_t tileFaces = 0;       ///< after the per-tile decimations
   std::int64_t interiorFaces = 0;   ///< of those, outside the seam bands
@@ -90,8 +89,7 @@ struct TiledPipelineReport {
 /// \bug A seam next to a skipped tile, or where one tile trimmed a surface its
 /// neighbour kept,
 ///      stays open (counted in ZipReport::seamBoundaryEdges).
-TiledPipelineReport runTiledPipeline(const std::string &input,
-                                     const TiledPipelineOptions &options);
+TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipelineOptions& options);
 
 /// Peak resident memory of this process (VmHWM), MiB; 0 where /proc is missing.
 double peakResidentMiB();

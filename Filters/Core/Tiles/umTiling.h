@@ -8,10 +8,13 @@
 #include <cstdint>
 #include <vector>
 
-namespace um {
-namespace tiles {
+namespace um
+{
+namespace tiles
+{
 /// Axis-aligned x-y bounds (z is carried along but not tiled).
-struct Bounds2 {
+struct Bounds2
+{
   double minX = 1e300, minY = 1e300, maxX = -1e300, maxY = -1e300;
   double minZ = 1e300, maxZ = -1e300;
   bool empty() const { return minX > maxX; }
@@ -27,7 +30,8 @@ struct Bounds2 {
 /// Origins are whole metres and sizes multiples of 1/64 m, so the cut planes
 /// originX + i*size are exact in double and in float32 once a tile's own origin
 /// is subtracted (two neighbours then compute the same plane bit for bit).
-struct Tiling {
+struct Tiling
+{
   double originX = 0, originY = 0;
   double size = 1;
   double margin = 0;
@@ -42,16 +46,16 @@ struct Tiling {
   /// Appends to `out` (cleared first) every tile whose core + margin holds (x,
   /// y), closed intervals, so a point exactly on a margin edge goes to the
   /// tile.
-  void tilesWithMargin(double x, double y, std::vector<int> &out) const;
+  void tilesWithMargin(double x, double y, std::vector<int>& out) const;
 };
 
 /// Options of makeTiling(): give `tileSize` (> 0), or `pointsPerTile` (> 0) and
 /// the point count.
-struct TilingOptions {
-  double tileSize = 0; ///< metres; 0: from pointsPerTile
-  std::int64_t pointsPerTile =
-      0;              ///< target points per tile core (uniform density assumed)
-  double margin = -1; ///< metres; < 0: 10% of the tile size
+struct TilingOptions
+{
+  double tileSize = 0;            ///< metres; 0: from pointsPerTile
+  std::int64_t pointsPerTile = 0; ///< target points per tile core (uniform density assumed)
+  double margin = -1;             ///< metres; < 0: 10% of the tile size
 };
 
 /// The tiling covering `bounds`.
@@ -59,7 +63,6 @@ struct TilingOptions {
 /// @param pointCount  points in the scene (for pointsPerTile)
 /// @throws um::Error on empty bounds, no size and no budget, or more than 1e6
 /// tiles
-Tiling makeTiling(const Bounds2 &bounds, std::int64_t pointCount,
-                  const TilingOptions &options);
+Tiling makeTiling(const Bounds2& bounds, std::int64_t pointCount, const TilingOptions& options);
 } // namespace tiles
 } // namespace um

@@ -19,8 +19,10 @@
 
 namespace fs = std::filesystem;
 
-int main(int argc, char **argv) {
-  if (argc < 2) {
+int main(int argc, char** argv)
+{
+  if (argc < 2)
+  {
     std::cerr << "usage: um_tiles_pipeline IN [--tile-size M | --tile-points "
                  "N] [--tile-margin M] "
                  "[--depth D] [--keep F | --faces N] [--trim D] "
@@ -31,10 +33,13 @@ int main(int argc, char **argv) {
   }
   um::tiles::TiledPipelineOptions o;
   std::string input, scratch;
-  for (int a = 1; a < argc; ++a) {
+  for (int a = 1; a < argc; ++a)
+  {
     const std::string k = argv[a];
-    auto next = [&]() -> std::string {
-      if (a + 1 >= argc) {
+    auto next = [&]() -> std::string
+    {
+      if (a + 1 >= argc)
+      {
         std::cerr << "um_tiles_pipeline: error: " << k << " needs a value\n";
         std::exit(2);
       }
@@ -56,10 +61,12 @@ int main(int argc, char **argv) {
       o.targetFaces = std::stoll(next());
     else if (k == "--trim")
       o.trimDistance = std::stod(next());
-    else if (k == "--threads") {
+    else if (k == "--threads")
+    {
       const int n = std::stoi(next());
       o.poisson.threads = o.decimate.threads = o.featureOptions.threads = n;
-    } else if (k == "--no-features")
+    }
+    else if (k == "--no-features")
       o.features = false;
     else if (k == "--tiles-dir")
       o.tileDir = next();
@@ -69,7 +76,8 @@ int main(int argc, char **argv) {
       scratch = next();
     else if (!k.empty() && k[0] != '-' && input.empty())
       input = k;
-    else {
+    else
+    {
       std::cerr << "um_tiles_pipeline: error: unknown argument '" << k << "'\n";
       return 2;
     }
@@ -78,68 +86,56 @@ int main(int argc, char **argv) {
     o.tiling.pointsPerTile = 1000000;
   const bool ownScratch = scratch.empty();
   if (ownScratch)
-    scratch =
-        (fs::temp_directory_path() / ("um_tiles_" + std::to_string(::getpid())))
-            .string();
+    scratch = (fs::temp_directory_path() / ("um_tiles_" + std::to_string(::getpid()))).string();
   fs::create_directories(scratch);
   if (!o.tileDir.empty())
     fs::create_directories(o.tileDir);
   o.scratchDir = scratch;
-  o.log = [](const std::string &s) { std::cout << s << std::endl; };
+  o.log = [](const std::string& s) { std::cout << s << std::endl; };
   const auto t0 = std::chrono::steady_clock::now();
   int rc = 0;
-  try {
-    const um::tiles::TiledPipelineReport r =
-        um::tiles::runTiledPipeline(input, o);
+  try
+  {
+    const um::tiles::TiledPipelineReport r = um::tiles::runTiledPipeline(input, o);
     const double secs =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-            .count();
-    const auto &t = r.split.tiling;
-    std::printf("tiling: origin %.3f %.3f size %.6g margin %.6g nx %d ny %d\n",
-                t.originX, t.originY, t.size, t.margin, t.nx, t.ny);
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const auto& t = r.split.tiling;
+    std::printf("tiling: origin %.3f %.3f size %.6g margin %.6g nx %d ny %d\n", t.originX,
+      t.originY, t.size, t.margin, t.nx, t.ny);
+    std::printf("points %lld, tiles run %d, skipped %d, largest tile %lld points\n",
+      static_cast<long long>(r.split.points), r.tilesRun, r.tilesSkipped,
+      static_cast<long long>(r.largestTilePoints));
     std::printf(
-        "points %lld, tiles run %d, skipped %d, largest tile %lld points\n",
-        static_cast<long long>(r.split.points), r.tilesRun, r.tilesSkipped,
-        static_cast<long long>(r.largestTilePoints));
-    std::printf("cell %.4g, band %.4g, weld tolerance %.4g\n", r.cellSize,
-                r.bandWidth, r.weldTolerance);
+      "cell %.4g, band %.4g, weld tolerance %.4g\n", r.cellSize, r.bandWidth, r.weldTolerance);
     std::printf("faces: cropped %lld, target %lld, after tiles %lld (interior "
                 "%lld), band %lld -> %lld, "
                 "final %lld (budget error %+.3f%%), vertices %lld\n",
-                static_cast<long long>(r.croppedFaces),
-                static_cast<long long>(r.targetFaces),
-                static_cast<long long>(r.tileFaces),
-                static_cast<long long>(r.interiorFaces),
-                static_cast<long long>(r.bandFacesBefore),
-                static_cast<long long>(r.bandFacesAfter),
-                static_cast<long long>(r.finalFaces),
-                100.0 *
-                    (static_cast<double>(r.finalFaces) -
-                     static_cast<double>(r.targetFaces)) /
-                    static_cast<double>(std::max<long long>(1, r.targetFaces)),
-                static_cast<long long>(r.finalVertices));
+      static_cast<long long>(r.croppedFaces), static_cast<long long>(r.targetFaces),
+      static_cast<long long>(r.tileFaces), static_cast<long long>(r.interiorFaces),
+      static_cast<long long>(r.bandFacesBefore), static_cast<long long>(r.bandFacesAfter),
+      static_cast<long long>(r.finalFaces),
+      100.0 * (static_cast<double>(r.finalFaces) - static_cast<double>(r.targetFaces)) /
+        static_cast<double>(std::max<long long>(1, r.targetFaces)),
+      static_cast<long long>(r.finalVertices));
     std::printf("zip: %zu seam vertices, %zu welded, %zu loops closed by %zu "
                 "triangles, %zu open "
                 "chains, %zu unfilled loops, %zu open seam edges -> %zu faces "
                 "trimmed, %zu seam boundary edges left\n",
-                r.zip.seamVertices, r.zip.welded, r.zip.loops,
-                r.zip.gapTriangles, r.zip.openChains, r.zip.unfilledLoops,
-                r.zip.openSeamEdges, r.zip.trimmedFaces,
-                r.zip.seamBoundaryEdges);
+      r.zip.seamVertices, r.zip.welded, r.zip.loops, r.zip.gapTriangles, r.zip.openChains,
+      r.zip.unfilledLoops, r.zip.openSeamEdges, r.zip.trimmedFaces, r.zip.seamBoundaryEdges);
     std::printf("time: split %.2f s, tiles %.2f s (poisson %.2f, features "
                 "%.2f, decimate %.2f), "
                 "seams %.2f s, write %.2f s, total %.2f s = %.3f s per million "
                 "points\n",
-                r.secondsSplit, r.secondsTiles, r.secondsPoisson,
-                r.secondsFeatures, r.secondsDecimate, r.secondsSeams,
-                r.secondsWrite, secs,
-                secs / (static_cast<double>(r.split.points) / 1e6));
-  } catch (const std::exception &e) {
+      r.secondsSplit, r.secondsTiles, r.secondsPoisson, r.secondsFeatures, r.secondsDecimate,
+      r.secondsSeams, r.secondsWrite, secs, secs / (static_cast<double>(r.split.points) / 1e6));
+  }
+  catch (const std::exception& e)
+  {
     std::cerr << "um_tiles_pipeline: error: " << e.what() << "\n";
     rc = 1;
   }
-  std::printf("peak resident memory (VmHWM) %.0f MiB\n",
-              um::tiles::peakResidentMiB());
+  std::printf("peak resident memory (VmHWM) %.0f MiB\n", um::tiles::peakResidentMiB());
   if (ownScratch)
     fs::remove_all(scratch);
   return rc;

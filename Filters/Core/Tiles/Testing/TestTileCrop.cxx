@@ -10,46 +10,52 @@
 using namespace um;
 using namespace um::tiles;
 
-namespace {
+namespace
+{
 /// A tilted plane z = 0.3 x + 0.2 y over [x0,x1] x [y0,y1] as an n x n grid of
 /// quads.
-TriangleMesh tiltedGrid(double x0, double x1, double y0, double y1, int n) {
+TriangleMesh tiltedGrid(double x0, double x1, double y0, double y1, int n)
+{
   TriangleMesh m;
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
+    for (int i = 0; i <= n; ++i)
+    {
       const double x = x0 + (x1 - x0) * i / n, y = y0 + (y1 - y0) * j / n;
       m.points.emplace_back(x, y, 0.3 * x + 0.2 * y);
     }
   auto id = [&](int i, int j) { return j * (n + 1) + i; };
   for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    for (int i = 0; i < n; ++i)
+    {
+      m.triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      m.triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
     }
   return m;
 }
 
-double area(const TriangleMesh &m) {
+double area(const TriangleMesh& m)
+{
   double a = 0;
-  for (const Tri &t : m.triangles)
-    a += 0.5 * (m.points[t[1]] - m.points[t[0]])
-                   .cross(m.points[t[2]] - m.points[t[0]])
-                   .norm();
+  for (const Tri& t : m.triangles)
+    a += 0.5 * (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).norm();
   return a;
 }
 } // namespace
 
-TEST(TileCrop, CutVerticesLieExactlyOnThePlanes) {
+TEST(TileCrop, CutVerticesLieExactlyOnThePlanes)
+{
   // Grid lines never fall on the cut planes (17 cells over 3.7 m).
   const TriangleMesh m = tiltedGrid(-1.3, 2.4, -0.9, 2.8, 17);
   const double x0 = 0, x1 = 1.5, y0 = 0.25, y1 = 2.0;
   const CropResult r = cropToRectangle(m, x0, x1, y0, y1);
   ASSERT_FALSE(r.mesh.triangles.empty());
   std::size_t cuts = 0;
-  for (std::size_t i = 0; i < r.mesh.points.size(); ++i) {
-    const Vec3 &p = r.mesh.points[i];
+  for (std::size_t i = 0; i < r.mesh.points.size(); ++i)
+  {
+    const Vec3& p = r.mesh.points[i];
     EXPECT_TRUE(p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1);
-    if (r.source[i] < 0) {
+    if (r.source[i] < 0)
+    {
       ++cuts;
       EXPECT_NE(r.onPlane[i], 0) << "a cut vertex off every plane";
       // And on the surface: z is the plane's.
@@ -64,13 +70,15 @@ TEST(TileCrop, CutVerticesLieExactlyOnThePlanes) {
   // Every boundary edge of the crop lies on one cut plane (the input extends
   // past all four).
   std::map<std::pair<int, int>, int> uses;
-  for (const Tri &t : r.mesh.triangles)
+  for (const Tri& t : r.mesh.triangles)
     for (int k = 0; k < 3; ++k)
-      ++uses[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+      ++uses[{ std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]) }];
   std::size_t boundary = 0;
-  for (const auto &u : uses) {
+  for (const auto& u : uses)
+  {
     EXPECT_LE(u.second, 2);
-    if (u.second == 1) {
+    if (u.second == 1)
+    {
       ++boundary;
       EXPECT_NE(r.onPlane[u.first.first] & r.onPlane[u.first.second], 0);
     }
@@ -81,7 +89,8 @@ TEST(TileCrop, CutVerticesLieExactlyOnThePlanes) {
   EXPECT_NEAR(area(r.mesh), expected, 1e-9);
 }
 
-TEST(TileCrop, TwoNeighboursTileTheInputWithoutOverlap) {
+TEST(TileCrop, TwoNeighboursTileTheInputWithoutOverlap)
+{
   const TriangleMesh m = tiltedGrid(-0.5, 2.5, -0.5, 1.5, 13);
   const CropResult a = cropToRectangle(m, 0, 1, 0, 1);
   const CropResult b = cropToRectangle(m, 1, 2, 0, 1);
@@ -95,9 +104,8 @@ TEST(TileCrop, TwoNeighboursTileTheInputWithoutOverlap) {
   for (std::size_t i = 0; i < b.mesh.points.size(); ++i)
     if (b.onPlane[i] & OnMinX)
       sb.push_back(b.mesh.points[i]);
-  auto less = [](const Vec3 &p, const Vec3 &q) {
-    return p.y() < q.y() || (p.y() == q.y() && p.z() < q.z());
-  };
+  auto less = [](const Vec3& p, const Vec3& q)
+  { return p.y() < q.y() || (p.y() == q.y() && p.z() < q.z()); };
   std::sort(sa.begin(), sa.end(), less);
   std::sort(sb.begin(), sb.end(), less);
   ASSERT_EQ(sa.size(), sb.size());

@@ -15,79 +15,89 @@
 using namespace um;
 using namespace um::tiles;
 
-namespace {
+namespace
+{
 /// UV sphere of radius 1 at the origin, rotated about z by `turn` radians.
-TriangleMesh uvSphere(int slices, int stacks, double turn) {
+TriangleMesh uvSphere(int slices, int stacks, double turn)
+{
   TriangleMesh m;
   m.points.emplace_back(0, 0, 1);
   for (int j = 1; j < stacks; ++j)
-    for (int i = 0; i < slices; ++i) {
+    for (int i = 0; i < slices; ++i)
+    {
       const double th = M_PI * j / stacks, ph = 2 * M_PI * i / slices + turn;
-      m.points.emplace_back(std::sin(th) * std::cos(ph),
-                            std::sin(th) * std::sin(ph), std::cos(th));
+      m.points.emplace_back(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
     }
   m.points.emplace_back(0, 0, -1);
   const int south = static_cast<int>(m.points.size()) - 1;
   auto id = [&](int j, int i) { return 1 + (j - 1) * slices + (i % slices); };
   for (int i = 0; i < slices; ++i)
-    m.triangles.push_back({0, id(1, i), id(1, i + 1)});
+    m.triangles.push_back({ 0, id(1, i), id(1, i + 1) });
   for (int j = 1; j + 1 < stacks; ++j)
-    for (int i = 0; i < slices; ++i) {
-      m.triangles.push_back({id(j, i), id(j + 1, i), id(j + 1, i + 1)});
-      m.triangles.push_back({id(j, i), id(j + 1, i + 1), id(j, i + 1)});
+    for (int i = 0; i < slices; ++i)
+    {
+      m.triangles.push_back({ id(j, i), id(j + 1, i), id(j + 1, i + 1) });
+      m.triangles.push_back({ id(j, i), id(j + 1, i + 1), id(j, i + 1) });
     }
   for (int i = 0; i < slices; ++i)
-    m.triangles.push_back({south, id(stacks - 1, i + 1), id(stacks - 1, i)});
+    m.triangles.push_back({ south, id(stacks - 1, i + 1), id(stacks - 1, i) });
   return m;
 }
 
 /// A terrain z = 0.3 sin(x) cos(0.7 y) over the square, as an n x n grid.
-TriangleMesh terrain(double x0, double x1, double y0, double y1, int n) {
+TriangleMesh terrain(double x0, double x1, double y0, double y1, int n)
+{
   TriangleMesh m;
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
+    for (int i = 0; i <= n; ++i)
+    {
       const double x = x0 + (x1 - x0) * i / n, y = y0 + (y1 - y0) * j / n;
       m.points.emplace_back(x, y, 0.3 * std::sin(x) * std::cos(0.7 * y));
     }
   auto id = [&](int i, int j) { return j * (n + 1) + i; };
   for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-      m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    for (int i = 0; i < n; ++i)
+    {
+      m.triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      m.triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
     }
   return m;
 }
 
-void append(TriangleMesh &all, std::vector<int> &tileOf,
-            const TriangleMesh &part, int tile) {
+void append(TriangleMesh& all, std::vector<int>& tileOf, const TriangleMesh& part, int tile)
+{
   const auto base = static_cast<std::int32_t>(all.points.size());
   all.points.insert(all.points.end(), part.points.begin(), part.points.end());
   tileOf.insert(tileOf.end(), part.points.size(), tile);
-  for (Tri t : part.triangles) {
-    for (auto &v : t)
+  for (Tri t : part.triangles)
+  {
+    for (auto& v : t)
       v += base;
     all.triangles.push_back(t);
   }
 }
 
-struct EdgeStats {
+struct EdgeStats
+{
   std::size_t boundary = 0, nonManifold = 0, badOrientation = 0;
 };
 
-EdgeStats edgeStats(const TriangleMesh &m) {
+EdgeStats edgeStats(const TriangleMesh& m)
+{
   std::map<std::pair<int, int>, int> directed;
-  for (const Tri &t : m.triangles)
+  for (const Tri& t : m.triangles)
     for (int k = 0; k < 3; ++k)
-      ++directed[{t[k], t[(k + 1) % 3]}];
+      ++directed[{ t[k], t[(k + 1) % 3] }];
   EdgeStats s;
   std::set<std::pair<int, int>> seen;
-  for (const auto &d : directed) {
-    const auto key = std::make_pair(std::min(d.first.first, d.first.second),
-                                    std::max(d.first.first, d.first.second));
+  for (const auto& d : directed)
+  {
+    const auto key = std::make_pair(
+      std::min(d.first.first, d.first.second), std::max(d.first.first, d.first.second));
     if (!seen.insert(key).second)
       continue;
     const int fwd = d.second;
-    const auto it = directed.find({d.first.second, d.first.first});
+    const auto it = directed.find({ d.first.second, d.first.first });
     const int back = it == directed.end() ? 0 : it->second;
     if (fwd + back == 1)
       ++s.boundary;
@@ -99,16 +109,18 @@ EdgeStats edgeStats(const TriangleMesh &m) {
   return s;
 }
 
-std::size_t duplicatePositions(const TriangleMesh &m) {
+std::size_t duplicatePositions(const TriangleMesh& m)
+{
   std::set<std::array<double, 3>> seen;
   std::size_t dup = 0;
-  for (const Vec3 &p : m.points)
-    dup += !seen.insert({p.x(), p.y(), p.z()}).second;
+  for (const Vec3& p : m.points)
+    dup += !seen.insert({ p.x(), p.y(), p.z() }).second;
   return dup;
 }
 } // namespace
 
-TEST(TileSeam, TwoHalfSpheresFromDifferentTessellationsZipClosed) {
+TEST(TileSeam, TwoHalfSpheresFromDifferentTessellationsZipClosed)
+{
   Tiling t;
   t.originX = -4;
   t.originY = -2;
@@ -141,7 +153,8 @@ TEST(TileSeam, TwoHalfSpheresFromDifferentTessellationsZipClosed) {
   EXPECT_EQ(V - 3 * F / 2 + F, 2);
 }
 
-TEST(TileSeam, FourTerrainTilesMeetAtTheCornerWithoutCracks) {
+TEST(TileSeam, FourTerrainTilesMeetAtTheCornerWithoutCracks)
+{
   Tiling t;
   t.originX = 0;
   t.originY = 0;
@@ -150,14 +163,14 @@ TEST(TileSeam, FourTerrainTilesMeetAtTheCornerWithoutCracks) {
   t.ny = 2;
   TriangleMesh all;
   std::vector<int> tileOf;
-  const int res[4] = {23, 29, 31, 19};
-  for (int k = 0; k < 4; ++k) {
+  const int res[4] = { 23, 29, 31, 19 };
+  for (int k = 0; k < 4; ++k)
+  {
     const int i = k % 2, j = k / 2;
     // Each tile's own surface over its core plus a margin, as a separate solve
     // would give.
     const double x0 = t.planeX(i), y0 = t.planeY(j);
-    const TriangleMesh m =
-        terrain(x0 - 1.1, x0 + 6.3, y0 - 0.9, y0 + 6.2, res[k]);
+    const TriangleMesh m = terrain(x0 - 1.1, x0 + 6.3, y0 - 0.9, y0 + 6.2, res[k]);
     append(all, tileOf, cropToRectangle(m, x0, x0 + 5, y0, y0 + 5).mesh, k);
   }
   EXPECT_GT(countSeamBoundaryEdges(all, t), 100u);
@@ -172,25 +185,27 @@ TEST(TileSeam, FourTerrainTilesMeetAtTheCornerWithoutCracks) {
   // What stays open is the scene's outer border only: every boundary vertex on
   // it.
   std::map<std::pair<int, int>, int> uses;
-  for (const Tri &f : all.triangles)
+  for (const Tri& f : all.triangles)
     for (int k = 0; k < 3; ++k)
-      ++uses[{std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3])}];
-  for (const auto &u : uses)
+      ++uses[{ std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3]) }];
+  for (const auto& u : uses)
     if (u.second == 1)
-      for (int v : {u.first.first, u.first.second}) {
-        const Vec3 &p = all.points[v];
-        EXPECT_TRUE(p.x() == 0 || p.x() == 10 || p.y() == 0 || p.y() == 10)
-            << p.transpose();
+      for (int v : { u.first.first, u.first.second })
+      {
+        const Vec3& p = all.points[v];
+        EXPECT_TRUE(p.x() == 0 || p.x() == 10 || p.y() == 0 || p.y() == 10) << p.transpose();
       }
 }
 
-TEST(TileSeam, LockedSeamVerticesSurviveDecimation) {
+TEST(TileSeam, LockedSeamVerticesSurviveDecimation)
+{
   const CropResult a = cropToRectangle(uvSphere(60, 30, 0.02), -4, 0, -2, 2);
   DecimateOptions o;
   o.targetReduction = 0.8;
   o.lockedMask.resize(a.mesh.points.size());
   std::size_t locked = 0;
-  for (std::size_t i = 0; i < a.mesh.points.size(); ++i) {
+  for (std::size_t i = 0; i < a.mesh.points.size(); ++i)
+  {
     o.lockedMask[i] = (a.onPlane[i] & OnMaxX) ? 1 : 0;
     locked += o.lockedMask[i];
   }
@@ -198,17 +213,17 @@ TEST(TileSeam, LockedSeamVerticesSurviveDecimation) {
   const DecimateResult d = decimate(a.mesh, o);
   EXPECT_LT(d.mesh.triangles.size(), a.mesh.triangles.size() / 4);
   std::set<std::array<double, 3>> out;
-  for (const Vec3 &p : d.mesh.points)
-    out.insert({p.x(), p.y(), p.z()});
+  for (const Vec3& p : d.mesh.points)
+    out.insert({ p.x(), p.y(), p.z() });
   for (std::size_t i = 0; i < a.mesh.points.size(); ++i)
-    if (o.lockedMask[i]) {
-      const Vec3 &p = a.mesh.points[i];
-      EXPECT_TRUE(out.count({p.x(), p.y(), p.z()}))
-          << "locked vertex " << i << " lost";
+    if (o.lockedMask[i])
+    {
+      const Vec3& p = a.mesh.points[i];
+      EXPECT_TRUE(out.count({ p.x(), p.y(), p.z() })) << "locked vertex " << i << " lost";
     }
   // Still exactly on the seam plane: as many seam vertices as before.
   std::size_t onSeam = 0;
-  for (const Vec3 &p : d.mesh.points)
+  for (const Vec3& p : d.mesh.points)
     onSeam += p.x() == 0.0;
   EXPECT_EQ(onSeam, locked);
 }

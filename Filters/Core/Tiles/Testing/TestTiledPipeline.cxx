@@ -1,0 +1,107 @@
+// The whole tiled pipeline on a synthetic building scan cut into 2 x 2 tiles: the seams close,
+// the global face budget is met within 1%, the merged file holds what the report says, and bad
+// input leaves no merged file.
+#include "umTiledPipeline.h"
+
+#include "umSyntheticBuilding.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace um::tiles;
+
+namespace
+{
+struct TempDir
+{
+  fs::path path;
+  explicit TempDir(const std::string& name)
+    : path(fs::temp_directory_path() / (name + "_" + std::to_string(::getpid())))
+  {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+/// The building (12 x 8 m) shifted to UTM-size coordinates, as x y z nx ny nz text.
+std::string writeScan(const fs::path& dir)
+{
+  const um::PointCloud scan = um::sampleSurface(um::makeSyntheticBuilding(), 0.12, 0.005, 7);
+  const std::string path = (dir / "scan.xyz").string();
+  std::ofstream f(path);
+  f.precision(12);
+  for (std::size_t i = 0; i < scan.points.size(); ++i)
+  {
+    const um::Vec3& p = scan.points[i];
+    const um::Vec3& n = scan.normals[i];
+    f << p.x() + 85000.3 << " " << p.y() + 445000.2 << " " << p.z() << " " << n.x() << " " << n.y()
+      << " " << n.z() << "\n";
+  }
+  return path;
+}
+
+TiledPipelineOptions smallRun(const fs::path& dir)
+{
+  TiledPipelineOptions o;
+  o.tiling.tileSize = 7;
+  o.tiling.margin = 1.5;
+  o.scratchDir = dir.string();
+  o.merged = (dir / "merged.ply").string();
+  o.poisson.depth = 7;
+  o.keep = 0.2;
+  o.poisson.threads = o.decimate.threads = o.featureOptions.threads = 2;
+  return o;
+}
+} // namespace
+
+TEST(TiledPipeline, SyntheticBuildingInFourTilesMeetsTheBudgetWithClosedSeams)
+{
+  TempDir dir("um_tiled_pipeline");
+  const std::string scan = writeScan(dir.path);
+  const TiledPipelineOptions o = smallRun(dir.path);
+  const TiledPipelineReport r = runTiledPipeline(scan, o);
+  EXPECT_EQ(r.split.tiling.nx, 2);
+  EXPECT_EQ(r.split.tiling.ny, 2);
+  EXPECT_EQ(r.tilesRun, 4);
+  EXPECT_GT(r.zip.seamVertices, 0u);
+  EXPECT_EQ(r.zip.seamBoundaryEdges, 0u);
+  EXPECT_EQ(r.targetFaces, std::llround(0.2 * static_cast<double>(r.croppedFaces)));
+  EXPECT_LE(std::abs(static_cast<double>(r.finalFaces - r.targetFaces)), 0.01 * r.targetFaces);
+  // The merged file's header agrees with the report (and the per-tile scratch is gone).
+  std::ifstream f(o.merged, std::ios::binary);
+  ASSERT_TRUE(f.good());
+  std::string line, header;
+  while (std::getline(f, line) && line != "end_header")
+    header += line + "\n";
+  EXPECT_NE(header.find("element vertex " + std::to_string(r.finalVertices) + "\n"), std::string::npos);
+  EXPECT_NE(header.find("element face " + std::to_string(r.finalFaces) + "\n"), std::string::npos);
+  const auto bytes = fs::file_size(o.merged);
+  EXPECT_EQ(bytes, header.size() + std::string("end_header\n").size() + 24 * r.finalVertices + 13 * r.finalFaces);
+  for (const auto& e : fs::directory_iterator(dir.path))
+    EXPECT_EQ(e.path().extension() == ".bin" || e.path().extension() == ".piece", false) << e.path();
+}
+
+TEST(TiledPipeline, BadInputLeavesNoMergedMesh)
+{
+  TempDir dir("um_tiled_pipeline_bad");
+  TiledPipelineOptions o = smallRun(dir.path);
+  EXPECT_THROW(runTiledPipeline((dir.path / "missing.ply").string(), o), um::Error);
+  // A handful of points: every tile is skipped, an error, nothing written.
+  const std::string few = (dir.path / "few.xyz").string();
+  {
+    std::ofstream f(few);
+    for (int i = 0; i < 20; ++i)
+      f << 85000 + 0.7 * i << " " << 445000 + 0.3 * i << " 1 0 0 1\n";
+  }
+  EXPECT_THROW(runTiledPipeline(few, o), um::Error);
+  EXPECT_FALSE(fs::exists(o.merged));
+  EXPECT_FALSE(fs::exists(o.merged + ".part"));
+}
