@@ -6,7 +6,7 @@ copy is cut short). Written by streaming, one copy at a time: memory is one scan
 district. Output: binary little-endian PLY, double x y z, float nx ny nz.
 
   make_district.py OUT.ply POINTS [--origin 85000 445000] [--gap 6] [--seed 1]
-                   [--scans DIR] [--row-width M]
+                   [--scans DIR] [--row-width M] [--only SCAN.ply]
 
 vaihingen_00000.ply (float32 UTM, quantised) is left out on purpose."""
 import argparse
@@ -50,11 +50,12 @@ def main():
     ap.add_argument("--gap", type=float, default=6.0, help="metres between neighbouring copies")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--row-width", type=float, default=0, help="0: square district")
+    ap.add_argument("--only", default="", help="use this one scan (file name) for every copy")
     ap.add_argument("--scans", default=os.path.join(os.path.dirname(__file__), "../../../shared/data/city3d"))
     a = ap.parse_args()
     total = int(a.points)
     rng = np.random.default_rng(a.seed)
-    scans = [read_scan(os.path.join(a.scans, s)) for s in SCANS]
+    scans = [read_scan(os.path.join(a.scans, s)) for s in ([a.only] if a.only else SCANS)]
     mean_pts = np.mean([len(s[0]) for s in scans])
     mean_area = np.mean([(np.ptp(s[0][:, 0]) + a.gap) * (np.ptp(s[0][:, 1]) + a.gap) for s in scans])
     row_width = a.row_width or math.sqrt(total / mean_pts * mean_area)

@@ -41,6 +41,15 @@ void Reconstructor::normalise(const std::vector<Vec3>& points, const std::vector
     throw Error("reconstructScreenedPoisson: all points are identical");
   }
   worldScale = extent * std::max(1.0, opt.scale);
+  if (opt.cubeSize > 0)
+  {
+    centre = opt.cubeCentre;
+    worldScale = opt.cubeSize;
+    if ((hi - centre).maxCoeff() > 0.5 * worldScale || (centre - lo).maxCoeff() > 0.5 * worldScale)
+    {
+      throw Error("reconstructScreenedPoisson: a sample lies outside the given cube");
+    }
+  }
   const std::size_t n = points.size();
   P.resize(n);
   Nrm.resize(n);

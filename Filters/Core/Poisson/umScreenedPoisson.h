@@ -41,6 +41,11 @@ struct PoissonOptions
   int cgIterations = 60;
   /// > 0. Relative residual at which the conjugate gradients of an adaptive level stop.
   double cgTolerance = 1e-5;
+  /// > 0: the reconstruction cube is this edge length (input units) around cubeCentre instead
+  /// of the samples' bounding cube * scale (then ignored); every sample must lie inside. Lets
+  /// neighbouring tiles put their octree cells on one lattice (Filters/Core/Tiles).
+  double cubeSize = 0;
+  Vec3 cubeCentre = Vec3::Zero();
 };
 
 /// Output of reconstructScreenedPoisson(); the per-vertex arrays are in step with mesh.points.

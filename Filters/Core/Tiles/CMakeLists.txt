@@ -11,7 +11,8 @@ target_link_libraries(um_tiles PUBLIC um_common um_las)
 
 um_add_gtest(um_tiles_tests
   SOURCES Testing/TestTiling.cxx Testing/TestTileCrop.cxx Testing/TestTileSeam.cxx
-  LIBS um_tiles um_decimate)
+    Testing/TestPoissonLattice.cxx
+  LIBS um_tiles um_decimate um_poisson)
 
 # The pipeline driver (Poisson, features, decimation per tile, seam pass) and its executable.
 add_library(um_tiled_pipeline STATIC umTiledPipeline.cxx umTiledPipeline.h)

@@ -91,8 +91,33 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
       << t.originY << "), " << r.split.passes << " read(s) of the input";
     log(s.str());
   }
-  const double cube = (t.size + 2 * t.margin) * o.poisson.scale;
+  double cube = (t.size + 2 * t.margin) * o.poisson.scale;
   r.cellSize = cube / std::pow(2.0, o.poisson.depth);
+  PoissonOptions poisson = o.poisson;
+  if (o.alignLattice)
+  {
+    // cell = size / k, k even (so the cut planes at 0 and size are lattice planes), and the
+    // cube 2^depth cells, at least as large as the tile with its margins times scale.
+    const double res = std::pow(2.0, o.poisson.depth);
+    auto k = static_cast<long>(std::floor(t.size * res / cube));
+    k -= k % 2;
+    const double alignedCube = k >= 2 ? res * t.size / static_cast<double>(k) : 0;
+    if (k >= 2 && r.split.bounds.maxZ - r.split.bounds.minZ < 0.98 * alignedCube)
+    {
+      cube = alignedCube;
+      r.cellSize = t.size / static_cast<double>(k);
+      poisson.cubeSize = cube;
+      // The same centre for every tile in its own coordinates: the lattices coincide globally.
+      poisson.cubeCentre =
+        Vec3(0.5 * t.size, 0.5 * t.size, 0.5 * (r.split.bounds.minZ + r.split.bounds.maxZ));
+      r.latticeAligned = true;
+    }
+    else
+    {
+      log("tiles: the Poisson lattice is not aligned across tiles (the scene is taller than a "
+          "tile's cube, or the depth is too small)");
+    }
+  }
   const double keepForTiles = o.targetFaces >= 0 ? -1 : o.keep;
   r.bandWidth = o.bandWidth > 0
     ? o.bandWidth
@@ -141,7 +166,17 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
       normals = estimateNormals(points, o.normals);
     else if (o.repairNormals)
       orientNormals(points, normals, o.normals);
-    PoissonResult rec = reconstructScreenedPoisson(points, normals, o.poisson);
+    PoissonResult rec = reconstructScreenedPoisson(points, normals, poisson);
+    if (r.latticeAligned)
+    {
+      // Lattice vertices on a cut plane come back within rounding of it: put them on it.
+      const double eps = 1e-9 * cube;
+      for (Vec3& p : rec.mesh.points)
+        for (int a = 0; a < 2; ++a)
+          for (double c : { 0.0, t.size })
+            if (std::abs(p[a] - c) < eps)
+              p[a] = c;
+    }
     if (o.trimDistance > 0)
       trimBySampleDistance(rec, o.trimDistance);
     points = {};

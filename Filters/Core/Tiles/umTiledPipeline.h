@@ -50,6 +50,12 @@ struct TiledPipelineOptions
   double bandWidth = -1;
   /// Weld tolerance of the zip; < 0: half a finest cell.
   double weldTolerance = -1;
+  /// Put every tile's Poisson octree on one global lattice whose planes include the cut planes
+  /// (PoissonOptions::cubeSize/cubeCentre; the cell is tile / k for an even k, as close to
+  /// (tile + 2 margins) * scale / 2^depth as allowed): both sides of a seam then sample the
+  /// implicit function at the same nodes and cut on lattice faces, so their polylines nearly
+  /// coincide. Falls back to per-tile cubes when the scene is taller than the cube.
+  bool alignLattice = true;
   /// Tiles whose core + margin holds fewer points are skipped (with a log
   /// line).
   std::int64_t minTilePoints = 50;
@@ -62,6 +68,7 @@ struct TiledPipelineReport
   SplitResult split;
   int tilesRun = 0, tilesSkipped = 0;
   double cellSize = 0, bandWidth = 0, weldTolerance = 0;
+  bool latticeAligned = false;
   std::int64_t croppedFaces = 0;    ///< Poisson faces inside the cores (the budget's base)
   std::int64_t targetFaces = 0;     ///< global target
   std::int64_t tileFaces = 0;       ///< after the per-tile decimations

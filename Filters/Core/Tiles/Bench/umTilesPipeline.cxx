@@ -66,6 +66,8 @@ int main(int argc, char** argv)
       const int n = std::stoi(next());
       o.poisson.threads = o.decimate.threads = o.featureOptions.threads = n;
     }
+    else if (k == "--no-align")
+      o.alignLattice = false;
     else if (k == "--no-features")
       o.features = false;
     else if (k == "--tiles-dir")
@@ -105,8 +107,9 @@ int main(int argc, char** argv)
     std::printf("points %lld, tiles run %d, skipped %d, largest tile %lld points\n",
       static_cast<long long>(r.split.points), r.tilesRun, r.tilesSkipped,
       static_cast<long long>(r.largestTilePoints));
-    std::printf(
-      "cell %.4g, band %.4g, weld tolerance %.4g\n", r.cellSize, r.bandWidth, r.weldTolerance);
+    std::printf("cell %.4g (%s), band %.4g, weld tolerance %.4g\n", r.cellSize,
+      r.latticeAligned ? "one lattice for all tiles" : "per-tile cubes", r.bandWidth,
+      r.weldTolerance);
     std::printf("faces: cropped %lld, target %lld, after tiles %lld (interior "
                 "%lld), band %lld -> %lld, "
                 "final %lld (budget error %+.3f%%), vertices %lld\n",
