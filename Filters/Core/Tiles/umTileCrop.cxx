@@ -94,6 +94,19 @@ CropResult cropToRectangle(
   }
   CropResult r;
   std::vector<std::int32_t> remap(m.points.size(), -1);
+  // A triangle lying in a max plane belongs to the neighbour across it (whose min plane it is
+  // in), so the two tiles never both keep it.
+  std::vector<Tri> kept;
+  kept.reserve(m.triangles.size());
+  for (const Tri& t : m.triangles)
+  {
+    const Vec3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+    if ((a.x() == maxX && b.x() == maxX && c.x() == maxX) ||
+      (a.y() == maxY && b.y() == maxY && c.y() == maxY))
+      continue;
+    kept.push_back(t);
+  }
+  m.triangles.swap(kept);
   for (Tri& t : m.triangles)
   {
     for (std::int32_t& v : t)

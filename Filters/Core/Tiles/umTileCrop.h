@@ -43,10 +43,11 @@ struct CropResult
 /// plane's coordinate assigned exactly. Triangles that clip to fewer than three
 /// corners, or to a sliver with two corners at one position, are dropped.
 ///
+/// Triangles lying in the maxX or maxY plane are dropped (the neighbour across keeps them, as
+/// lying in its minX / minY plane), so adjacent tiles never both keep one.
+///
 /// @param mesh  input triangles (indices into points)
-/// @return the cropped mesh, which vertices lie on which plane, and where they
-/// come from \bug Triangles lying in a cut plane are kept on both sides
-/// (neighbours then share them).
+/// @return the cropped mesh, which vertices lie on which plane, and where they come from
 CropResult cropToRectangle(
   const TriangleMesh& mesh, double minX, double maxX, double minY, double maxY);
 } // namespace tiles

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <set>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -70,7 +72,8 @@ bool commonPlane(const PlaneOf& a, const PlaneOf& b)
 // Ear clipping of one loop; new triangles go to `out`, their edges into
 // `edges`.
 bool fillLoop(const std::vector<std::int32_t>& loop, const std::vector<Vec3>& pts,
-  std::unordered_set<std::uint64_t>& edges, std::vector<Tri>& out)
+  std::unordered_set<std::uint64_t>& edges, std::vector<Tri>& out,
+  std::set<std::array<std::int32_t, 3>>& made)
 {
   std::vector<std::int32_t> v = loop;
   Vec3 n = Vec3::Zero();
@@ -101,6 +104,10 @@ bool fillLoop(const std::vector<std::int32_t>& loop, const std::vector<Vec3>& pt
       const std::size_t i = (start + s) % m;
       const std::int32_t a = v[(i + m - 1) % m], b = v[i], c = v[(i + 1) % m];
       if (a == c || edges.count(edgeKey(a, c)))
+        continue;
+      std::array<std::int32_t, 3> tri{ a, b, c };
+      std::sort(tri.begin(), tri.end());
+      if (made.count(tri))
         continue;
       const double len = (pts[a] - pts[c]).squaredNorm();
       if (len < fallbackLen)
@@ -136,6 +143,9 @@ bool fillLoop(const std::vector<std::int32_t>& loop, const std::vector<Vec3>& pt
     if (i >= m)
       return false; // every diagonal is already an edge: leave the rest open
     const std::int32_t a = v[(i + m - 1) % m], b = v[i], c = v[(i + 1) % m];
+    std::array<std::int32_t, 3> key{ a, b, c };
+    std::sort(key.begin(), key.end());
+    made.insert(key);
     out.push_back(Tri{ a, b, c });
     edges.insert(edgeKey(a, b));
     edges.insert(edgeKey(b, c));
@@ -143,6 +153,12 @@ bool fillLoop(const std::vector<std::int32_t>& loop, const std::vector<Vec3>& pt
     v.erase(v.begin() + static_cast<std::ptrdiff_t>(i));
     start = i % v.size();
   }
+  // The last three may close a triangle another loop made already (two gaps meeting at a tile
+  // corner): never add a face twice.
+  std::array<std::int32_t, 3> key{ v[0], v[1], v[2] };
+  std::sort(key.begin(), key.end());
+  if (!made.insert(key).second)
+    return true;
   out.push_back(Tri{ v[0], v[1], v[2] });
   edges.insert(edgeKey(v[0], v[1]));
   edges.insert(edgeKey(v[1], v[2]));
@@ -368,6 +384,30 @@ ZipReport zipSeams(TriangleMesh& mesh, std::vector<int>& vertexTile, const Tilin
       if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
         tris.push_back(t);
     }
+    {
+      // Two tiles may both have a face lying in the seam plane (a locked decimation can make
+      // one from three seam vertices); welded, they coincide. Both go: the gap fill below then
+      // closes what they covered once.
+      std::map<std::array<std::int32_t, 3>, int> count;
+      for (const Tri& t : tris)
+      {
+        std::array<std::int32_t, 3> key{ t[0], t[1], t[2] };
+        std::sort(key.begin(), key.end());
+        ++count[key];
+      }
+      std::vector<Tri> unique;
+      unique.reserve(tris.size());
+      for (const Tri& t : tris)
+      {
+        std::array<std::int32_t, 3> key{ t[0], t[1], t[2] };
+        std::sort(key.begin(), key.end());
+        if (count[key] == 1)
+          unique.push_back(t);
+        else
+          ++report.duplicateFaces;
+      }
+      tris.swap(unique);
+    }
     if (newIndex)
     {
       newIndex->resize(nv);
@@ -480,6 +520,13 @@ ZipReport zipSeams(TriangleMesh& mesh, std::vector<int>& vertexTile, const Tilin
   };
   std::unordered_set<std::uint64_t> used;
   std::vector<Tri> added;
+  std::set<std::array<std::int32_t, 3>> made; // every face, so none is added twice
+  for (const Tri& t : mesh.triangles)
+  {
+    std::array<std::int32_t, 3> key{ t[0], t[1], t[2] };
+    std::sort(key.begin(), key.end());
+    made.insert(key);
+  }
   for (std::uint64_t first : loopEdges)
   {
     if (used.count(first))
@@ -517,7 +564,7 @@ ZipReport zipSeams(TriangleMesh& mesh, std::vector<int>& vertexTile, const Tilin
       continue;
     }
     const std::size_t before = added.size();
-    if (fillLoop(loop, mesh.points, edges, added))
+    if (fillLoop(loop, mesh.points, edges, added, made))
       ++report.loops;
     else
       ++report.unfilledLoops;

@@ -41,6 +41,7 @@ struct ZipReport
   std::size_t openChains = 0;        ///< seam boundary chains left open (no partner across)
   std::size_t unfilledLoops = 0;     ///< closed loops the ear clipping could not finish
   std::size_t openSeamEdges = 0;     ///< seam boundary edges after the zip, before trimUnmatched
+  std::size_t duplicateFaces = 0; ///< faces two tiles both had in a seam plane, removed
   std::size_t trimmedFaces = 0;      ///< faces removed by trimUnmatched
   std::size_t seamBoundaryEdges = 0; ///< boundary edges on a seam plane, after
 };
@@ -54,43 +55,31 @@ int seamPlanes(const Tiling& tiling, const Vec3& p, double* x = nullptr, double*
 /// seam plane.
 std::size_t countSeamBoundaryEdges(const TriangleMesh& mesh, const Tiling& tiling);
 
-/// Welds and zips the seams of a mesh made of tile pieces cut by
-/// cropToRectangle().
+/// Welds and zips the seams of a mesh made of tile pieces cut by cropToRectangle().
 ///
 /// Algorithm:
-///   S <- vertices of boundary edges whose endpoints lie on one interior seam
-///   plane weld: for each v in S and each other tile T, w = nearest vertex of T
-///   in S on a common
-///         plane within weldTolerance; weld v and w when v is also w's nearest
-///         in tile(v), unless the two groups already hold a vertex of a common
-///         tile; the group takes the position of its member on the most planes
-///         (so it stays on them exactly)
-///   loops <- the remaining seam boundary edges, reversed, chained (a gap
-///   between two welds
-///            is one closed loop: a stretch of one tile's cut and the other's
-///            back)
-///   chain ends still alone: welded likewise to chain ends within endFactor *
-///   weldTolerance each loop: ear clipping in the plane of its Newell normal
-///   (best ear first; no diagonal
-///            that is already a mesh edge; a loop with no valid ear still
-///            closes, so the seam is closed topologically even where two cuts
-///            cross)
-///   trimUnmatched: faces at the seam edges still open are removed (repeated
-///   while a removal
-///            leaves a new open seam edge)
+///   S <- vertices of boundary edges whose endpoints lie on one interior seam plane
+///   weld: for each v in S and each other tile T, w = nearest vertex of T in S on a common
+///         plane within weldTolerance; weld v and w when v is also w's nearest in tile(v),
+///         unless the two groups already hold a vertex of a common tile; the group takes the
+///         position of its member on the most planes (so it stays on them exactly)
+///   chain ends still alone: welded likewise to chain ends within endFactor * weldTolerance
+///   loops <- the remaining seam boundary edges, reversed, chained (a gap between two welds
+///            is one closed loop: a stretch of one tile's cut and the other's back; where
+///            gaps meet at a weld, each loop leaves by the other tile's edge)
+///   each loop: ear clipping in the plane of its Newell normal (best ear first; no diagonal
+///            that is already a mesh edge; a loop with no valid ear still closes, so the
+///            seam is closed topologically even where two cuts cross)
+///   trimUnmatched: faces at the seam edges still open are removed, repeated while a
+///            removal leaves a new open seam edge
 ///
-/// @param[in,out] mesh        vertices and faces of the pieces (global
-/// coordinates)
-/// @param[in,out] vertexTile  per vertex, the tile it comes from; welded
-/// vertices are removed
+/// @param[in,out] mesh        vertices and faces of the pieces (global coordinates)
+/// @param[in,out] vertexTile  per vertex, the tile it comes from; welded vertices are removed
 ///                            from both arrays (and from `keep`)
-/// @param[in,out] keep        optional per-vertex values carried along (e.g.
-/// locks), or nullptr
-/// @param[out] newIndex      optional: per input vertex, its index after
-/// welding
-/// @return counts; remaining seam boundary edges are chains with no partner
-/// across the seam
-///         (a surface one tile kept and its neighbour trimmed)
+/// @param[in,out] keep        optional per-vertex values carried along (e.g. locks)
+/// @param[out]    newIndex    optional: per input vertex, its index after welding
+/// @return counts; seam boundary edges left are chains with no partner across the seam
+///         that trimUnmatched could not remove
 ZipReport zipSeams(TriangleMesh& mesh, std::vector<int>& vertexTile, const Tiling& tiling,
   const ZipOptions& options, std::vector<std::vector<std::uint8_t>*> keep = {},
   std::vector<std::int32_t>* newIndex = nullptr);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -31,6 +32,7 @@ struct SeamMesh
   TriangleMesh mesh;
   std::vector<int> tile;
   std::vector<std::uint8_t> locked, feature;
+  std::vector<Tri> context; ///< ring faces (also in the pieces), indices before the zip
 };
 
 std::string tileName(int i, int j)
@@ -250,18 +252,34 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
       for (std::int32_t v : tri)
         (faceInBand[f] ? usedByBand : usedByInterior)[v] = 1;
     }
+    // The ring: interior faces at the band's rim go to the seam pass too, all their vertices
+    // locked, as context: the decimator's link condition then sees both sides of the rim and
+    // never makes a band face that repeats an interior one. They are written from the piece.
+    std::vector<char> faceInRing(dec.mesh.triangles.size(), 0);
+    std::vector<std::uint8_t> inRing(ov, 0);
+    for (std::size_t f = 0; f < dec.mesh.triangles.size(); ++f)
+    {
+      const Tri& tri = dec.mesh.triangles[f];
+      if (faceInBand[f])
+        continue;
+      for (std::int32_t v : tri)
+        faceInRing[f] = faceInRing[f] || (usedByBand[v] && usedByInterior[v]);
+      if (faceInRing[f])
+        for (std::int32_t v : tri)
+          inRing[v] = 1;
+    }
     const Vec3 shift(ox, oy, 0);
     std::vector<std::int32_t> seamId(ov, -1), pieceId(ov, -1);
     Piece piece;
     for (std::size_t v = 0; v < ov; ++v)
     {
       const Vec3 g = dec.mesh.points[v] + shift;
-      if (usedByBand[v])
+      if (usedByBand[v] || inRing[v])
       {
         seamId[v] = static_cast<std::int32_t>(seam.mesh.points.size());
         seam.mesh.points.push_back(g);
         seam.tile.push_back(k);
-        seam.locked.push_back(usedByInterior[v]); // the band's rim: shared with the piece
+        seam.locked.push_back(inRing[v]); // shared with the piece: never moves
         seam.feature.push_back(feat[v]);
       }
       if (usedByInterior[v])
@@ -274,9 +292,11 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
     for (std::size_t f = 0; f < dec.mesh.triangles.size(); ++f)
     {
       const Tri& tri = dec.mesh.triangles[f];
-      if (faceInBand[f])
+      if (faceInBand[f] || faceInRing[f])
         seam.mesh.triangles.push_back({ seamId[tri[0]], seamId[tri[1]], seamId[tri[2]] });
-      else
+      if (faceInRing[f])
+        seam.context.push_back(seam.mesh.triangles.back());
+      if (!faceInBand[f])
         piece.mesh.triangles.push_back({ pieceId[tri[0]], pieceId[tri[1]], pieceId[tri[2]] });
     }
     r.interiorFaces += static_cast<std::int64_t>(piece.mesh.triangles.size());
@@ -309,10 +329,13 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
   r.targetFaces = o.targetFaces >= 0
     ? o.targetFaces
     : static_cast<std::int64_t>(std::llround(o.keep * static_cast<double>(r.croppedFaces)));
-  const std::int64_t bandTarget = std::max<std::int64_t>(0, r.targetFaces - r.interiorFaces);
+  const auto contextFaces = static_cast<std::int64_t>(seam.context.size());
+  r.bandFacesBefore -= contextFaces;
+  const std::int64_t bandTarget =
+    std::max<std::int64_t>(0, r.targetFaces - r.interiorFaces) + contextFaces;
   TriangleMesh seamOut;
   std::vector<std::int32_t> seamToOut(seam.mesh.points.size(), -1);
-  if (bandTarget < r.bandFacesBefore && !seam.mesh.triangles.empty())
+  if (bandTarget < r.bandFacesBefore + contextFaces && !seam.mesh.triangles.empty())
   {
     DecimateOptions d = o.decimate;
     d.targetFaces = bandTarget;
@@ -335,6 +358,32 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
     if (seam.locked[v] && seamToOut[v] < 0)
       throw Error("tiled pipeline: the seam pass lost a locked rim vertex "
                   "(internal error)");
+  {
+    // Drop the context faces again (their vertices were locked, so they came through as they were).
+    std::set<std::array<std::int32_t, 3>> context;
+    for (const Tri& f : seam.context)
+    {
+      std::array<std::int32_t, 3> key{ seamToOut[zipIndex[f[0]]], seamToOut[zipIndex[f[1]]],
+        seamToOut[zipIndex[f[2]]] };
+      std::sort(key.begin(), key.end());
+      context.insert(key);
+    }
+    std::vector<Tri> kept;
+    kept.reserve(seamOut.triangles.size());
+    for (const Tri& f : seamOut.triangles)
+    {
+      std::array<std::int32_t, 3> key{ f[0], f[1], f[2] };
+      std::sort(key.begin(), key.end());
+      auto it = context.find(key);
+      if (it != context.end())
+        context.erase(it);
+      else
+        kept.push_back(f);
+    }
+    if (!context.empty())
+      throw Error("tiled pipeline: the seam pass changed a context face (internal error)");
+    seamOut.triangles.swap(kept);
+  }
   r.bandFacesAfter = static_cast<std::int64_t>(seamOut.triangles.size());
   r.secondsSeams = since(t0);
   seam.mesh = TriangleMesh();

@@ -61,7 +61,7 @@ struct TilingOptions
 /// The tiling covering `bounds`.
 /// @param bounds      scene bounds (non-empty)
 /// @param pointCount  points in the scene (for pointsPerTile)
-/// @throws um::Error on empty bounds, no size and no budget, or more than 1e6
+/// @throws um::Error on empty bounds, no size and no budget, or more than 200000
 /// tiles
 Tiling makeTiling(const Bounds2& bounds, std::int64_t pointCount, const TilingOptions& options);
 } // namespace tiles

@@ -125,7 +125,8 @@ int main(int argc, char** argv)
                 "chains, %zu unfilled loops, %zu open seam edges -> %zu faces "
                 "trimmed, %zu seam boundary edges left\n",
       r.zip.seamVertices, r.zip.welded, r.zip.loops, r.zip.gapTriangles, r.zip.openChains,
-      r.zip.unfilledLoops, r.zip.openSeamEdges, r.zip.trimmedFaces, r.zip.seamBoundaryEdges);
+      r.zip.unfilledLoops, r.zip.duplicateFaces, r.zip.openSeamEdges, r.zip.trimmedFaces,
+      r.zip.seamBoundaryEdges);
     std::printf("time: split %.2f s, tiles %.2f s (poisson %.2f, features "
                 "%.2f, decimate %.2f), "
                 "seams %.2f s, write %.2f s, total %.2f s = %.3f s per million "

@@ -45,7 +45,8 @@ TEST(PoissonLattice, GivenCubePutsTheVerticesOnItsLattice)
   double radius = 0;
   for (const Vec3& v : r.mesh.points)
   {
-    const int on = onLattice(v.x(), -1.5, cell) + onLattice(v.y(), -1.75, cell) + onLattice(v.z(), -2, cell);
+    const int on =
+      onLattice(v.x(), -1.5, cell) + onLattice(v.y(), -1.75, cell) + onLattice(v.z(), -2, cell);
     lattice += on >= 2; // an edge vertex: two coordinates on lattice planes
     radius += (v - Vec3(0.31, 0.17, 0.05)).norm();
   }
@@ -57,7 +58,9 @@ TEST(PoissonLattice, GivenCubePutsTheVerticesOnItsLattice)
   const PoissonResult q = reconstructScreenedPoisson(p, n, d);
   std::size_t other = 0;
   for (const Vec3& v : q.mesh.points)
-    other += onLattice(v.x(), -1.5, cell) + onLattice(v.y(), -1.75, cell) + onLattice(v.z(), -2, cell) >= 2;
+    other +=
+      onLattice(v.x(), -1.5, cell) + onLattice(v.y(), -1.75, cell) + onLattice(v.z(), -2, cell) >=
+      2;
   EXPECT_LT(other, q.mesh.points.size() / 10);
 }
 

@@ -112,3 +112,26 @@ TEST(TileCrop, TwoNeighboursTileTheInputWithoutOverlap)
   for (std::size_t i = 0; i < sa.size(); ++i)
     EXPECT_EQ(sa[i], sb[i]);
 }
+
+TEST(TileCrop, ATriangleInACutPlaneIsKeptByOneTileOnly)
+{
+  // A vertical triangle in the plane x = 1 and one crossing it.
+  TriangleMesh m;
+  m.points = { Vec3(1, 0.2, 0), Vec3(1, 0.8, 0), Vec3(1, 0.5, 1), Vec3(0.5, 0.5, 0),
+    Vec3(1.5, 0.6, 0.1) };
+  m.triangles = { { 0, 1, 2 }, { 3, 4, 2 } };
+  const CropResult a = cropToRectangle(m, 0, 1, 0, 1);
+  const CropResult b = cropToRectangle(m, 1, 2, 0, 1);
+  auto inPlane = [](const CropResult& r)
+  {
+    int n = 0;
+    for (const Tri& t : r.mesh.triangles)
+      n += r.mesh.points[t[0]].x() == 1 && r.mesh.points[t[1]].x() == 1 &&
+        r.mesh.points[t[2]].x() == 1;
+    return n;
+  };
+  EXPECT_EQ(inPlane(a), 0);
+  EXPECT_EQ(inPlane(b), 1);
+  EXPECT_GE(a.mesh.triangles.size(), 1u); // the crossing one, cut
+  EXPECT_GE(b.mesh.triangles.size(), 2u);
+}

@@ -81,12 +81,15 @@ TEST(TiledPipeline, SyntheticBuildingInFourTilesMeetsTheBudgetWithClosedSeams)
   std::string line, header;
   while (std::getline(f, line) && line != "end_header")
     header += line + "\n";
-  EXPECT_NE(header.find("element vertex " + std::to_string(r.finalVertices) + "\n"), std::string::npos);
+  EXPECT_NE(
+    header.find("element vertex " + std::to_string(r.finalVertices) + "\n"), std::string::npos);
   EXPECT_NE(header.find("element face " + std::to_string(r.finalFaces) + "\n"), std::string::npos);
   const auto bytes = fs::file_size(o.merged);
-  EXPECT_EQ(bytes, header.size() + std::string("end_header\n").size() + 24 * r.finalVertices + 13 * r.finalFaces);
+  EXPECT_EQ(bytes,
+    header.size() + std::string("end_header\n").size() + 24 * r.finalVertices + 13 * r.finalFaces);
   for (const auto& e : fs::directory_iterator(dir.path))
-    EXPECT_EQ(e.path().extension() == ".bin" || e.path().extension() == ".piece", false) << e.path();
+    EXPECT_EQ(e.path().extension() == ".bin" || e.path().extension() == ".piece", false)
+      << e.path();
 }
 
 TEST(TiledPipeline, BadInputLeavesNoMergedMesh)
