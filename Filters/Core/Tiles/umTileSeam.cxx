@@ -210,6 +210,25 @@ ZipReport zipSeams(TriangleMesh& mesh, std::vector<int>& vertexTile, const Tilin
     throw Error("zipSeams: vertexTile has " + std::to_string(vertexTile.size()) + " entries for " +
       std::to_string(nv) + " vertices");
 
+  // 0. Faces lying in a seam plane (a locked decimation makes them from three seam vertices, on
+  // either side) are fins across the gap, not surface: they go, and the gap fill below makes
+  // the plane's faces anew from both cuts, so no plane edge collects faces of both tiles.
+  {
+    std::vector<Tri> kept;
+    kept.reserve(mesh.triangles.size());
+    for (const Tri& t : mesh.triangles)
+    {
+      const PlaneOf a = planeOf(tiling, mesh.points[t[0]]), b = planeOf(tiling, mesh.points[t[1]]),
+                    c = planeOf(tiling, mesh.points[t[2]]);
+      const bool inX = (a.bits & 1) && (b.bits & 1) && (c.bits & 1) && a.x == b.x && b.x == c.x;
+      const bool inY = (a.bits & 2) && (b.bits & 2) && (c.bits & 2) && a.y == b.y && b.y == c.y;
+      if (inX || inY)
+        ++report.duplicateFaces;
+      else
+        kept.push_back(t);
+    }
+    mesh.triangles.swap(kept);
+  }
   // 1. Seam boundary vertices.
   std::vector<std::int32_t> seam;
   std::vector<PlaneOf> planes(nv);

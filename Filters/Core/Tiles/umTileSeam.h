@@ -41,7 +41,7 @@ struct ZipReport
   std::size_t openChains = 0;        ///< seam boundary chains left open (no partner across)
   std::size_t unfilledLoops = 0;     ///< closed loops the ear clipping could not finish
   std::size_t openSeamEdges = 0;     ///< seam boundary edges after the zip, before trimUnmatched
-  std::size_t duplicateFaces = 0; ///< faces two tiles both had in a seam plane, removed
+  std::size_t duplicateFaces = 0; ///< faces lying in a seam plane, removed before the weld (and after it, two tiles' faces that coincide)
   std::size_t trimmedFaces = 0;      ///< faces removed by trimUnmatched
   std::size_t seamBoundaryEdges = 0; ///< boundary edges on a seam plane, after
 };
@@ -58,6 +58,7 @@ std::size_t countSeamBoundaryEdges(const TriangleMesh& mesh, const Tiling& tilin
 /// Welds and zips the seams of a mesh made of tile pieces cut by cropToRectangle().
 ///
 /// Algorithm:
+///   faces lying in a seam plane are removed (fins across the gap; the fill remakes them)
 ///   S <- vertices of boundary edges whose endpoints lie on one interior seam plane
 ///   weld: for each v in S and each other tile T, w = nearest vertex of T in S on a common
 ///         plane within weldTolerance; weld v and w when v is also w's nearest in tile(v),

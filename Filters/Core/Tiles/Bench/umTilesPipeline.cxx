@@ -122,7 +122,7 @@ int main(int argc, char** argv)
       static_cast<long long>(r.finalVertices));
     std::printf("zip: %zu seam vertices, %zu welded, %zu loops closed by %zu "
                 "triangles, %zu open "
-                "chains, %zu unfilled loops, %zu duplicate in-plane faces dropped, %zu open seam "
+                "chains, %zu unfilled loops, %zu in-plane faces dropped, %zu open seam "
                 "edges -> %zu faces "
                 "trimmed, %zu seam boundary edges left\n",
       r.zip.seamVertices, r.zip.welded, r.zip.loops, r.zip.gapTriangles, r.zip.openChains,
