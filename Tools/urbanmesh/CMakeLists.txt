@@ -336,6 +336,8 @@ if(UM_WEB_TESTING_DIR)
       ${_cli_dir}/export_out ${_cli_dir}/export_browser.png)
   set_tests_properties(cli.export.browser PROPERTIES LABELS "cli;browser" SKIP_RETURN_CODE 77
     TIMEOUT 600 FIXTURES_REQUIRED cli_export RESOURCE_LOCK npm_web)
+endif()
+
 # Tiled pipeline (issue 17): 2 x 2 tiles of a shared scan; the merged mesh is checked by numpy.
 if(EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply")
   add_test(NAME cli.tiles.pipeline
