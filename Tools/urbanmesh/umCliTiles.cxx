@@ -121,12 +121,10 @@ int runTiledPipeline(const Options& o)
   t.featureOptions.k = o.number("k", 0.0, 1.0);
   const int penalty =
     o.choice("penalty", { "none", "additive", "multiplicative", "lock", "lines" });
-  if (penalty == 4)
-    throw UsageError("--penalty lines is not available in the tiled pipeline "
-                     "yet (use additive or lock)");
   t.features = penalty != 0;
   t.decimate.penalty = penalty == 2 ? um::FeaturePenalty::Multiplicative
     : penalty == 3                  ? um::FeaturePenalty::Lock
+    : penalty == 4                  ? um::FeaturePenalty::Lines
                                     : um::FeaturePenalty::Additive;
   t.decimate.penaltyScale = o.number("penalty-scale", 0.0, 1e300);
   t.decimate.featureWeight = o.number("feature-weight", 1.0, 1e300);

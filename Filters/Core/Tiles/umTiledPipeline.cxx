@@ -1,5 +1,6 @@
 #include "umTiledPipeline.h"
 
+#include "umDecimateFeatureEdges.h"
 #include "umTileCrop.h"
 #include "umTileMeshIO.h"
 #include "umTileSeam.h"
@@ -21,6 +22,20 @@ namespace tiles
 {
 namespace
 {
+// The feature rule of one decimation: Lines gets the mesh's own crease lines (edges sharper than
+// 30 degrees between marked vertices, as vtkFeaturePreservingDecimate derives them), the other
+// penalties the mask itself.
+void setFeatures(DecimateOptions& d, const TriangleMesh& mesh, const std::vector<std::uint8_t>& mask)
+{
+  d.featureMask = mask;
+  if (d.penalty == FeaturePenalty::Lines)
+  {
+    d.featureEdges = mask.empty() ? std::vector<std::array<std::int32_t, 2>>()
+                                  : dihedralFeatureEdges(mesh, mask, FeatureEdgeOptions());
+    d.featureMask.clear();
+  }
+}
+
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t)
 {
@@ -214,7 +229,7 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
       isFeature = computeStructureTensorFeatures(crop.mesh.points, o.featureOptions).isFeature;
     r.secondsFeatures += since(tp);
     tp = Clock::now();
-    d.featureMask = isFeature;
+    setFeatures(d, crop.mesh, isFeature);
     d.targetFaces = keepForTiles > 0
       ? static_cast<std::int64_t>(std::llround(keepForTiles * static_cast<double>(cropped)))
       : -1;
@@ -340,7 +355,7 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
     DecimateOptions d = o.decimate;
     d.targetFaces = bandTarget;
     d.lockedMask = seam.locked;
-    d.featureMask = o.features ? seam.feature : std::vector<std::uint8_t>();
+    setFeatures(d, seam.mesh, o.features ? seam.feature : std::vector<std::uint8_t>());
     DecimateResult dec = decimate(seam.mesh, d);
     for (std::size_t v = 0; v < dec.mesh.points.size(); ++v)
       if (dec.sourceA[v] == dec.sourceB[v] &&
