@@ -20,11 +20,14 @@
 #include "vtkFloatArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkPolyData.h"
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
+#include <memory>
 #include <cstdio>
 #include <iostream>
 #include <sys/stat.h>
@@ -104,77 +107,116 @@ long long fileSize(const std::string& path)
   struct stat st;
   return stat(path.c_str(), &st) == 0 ? static_cast<long long>(st.st_size) : -1;
 }
+
+/// Each level point's colour: the colour of the nearest input point (decimation moves points).
+std::vector<std::array<std::uint8_t, 3>> nearestColors(const um::KdTree& inputTree,
+  const std::vector<std::array<std::uint8_t, 3>>& colors, const std::vector<um::Vec3>& points)
+{
+  std::vector<std::array<std::uint8_t, 3>> out(points.size());
+  std::vector<std::uint32_t> idx;
+  std::vector<double> d2;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    inputTree.knn(points[i], 1, idx, d2);
+    out[i] = idx.empty() ? std::array<std::uint8_t, 3>{ 128, 128, 128 } : colors[idx[0]];
+  }
+  return out;
+}
 } // namespace
 
-int commandExport(int argc, char** argv, int first)
+WebInput webInputFrom(vtkPolyData* data)
 {
-  Options o("export", "urbanmesh export IN OUTDIR [--lod F,F,...] [--draco] [--epsg N] [options]",
-    "Levels of detail of a mesh for the web: one glTF binary (.glb) per level and a 3D Tiles 1.1\n"
-    "tileset.json in which each coarser level is the parent of the finer one (REPLACE), each with\n"
-    "its geometric error: the Hausdorff distance (vertices both ways) of the level to the input.\n"
-    "Positions are float32 about the input's bounding-box centre, which the root transform holds\n"
-    "(--epsg: on the globe, through PROJ). Files: OUTDIR/lod0.glb (coarsest) ... and tileset.json.");
-  o.add("lod", "F,F,...", "0.1,0.03,0.01", "fractions of the faces to keep, one level each (1: the input)");
-  o.flag("draco", "Draco-compress the glb files (KHR_draco_mesh_compression)");
-  o.add("tolerance", "M", "0.0005", "largest position error Draco may make, in the mesh's units");
-  o.add("draco-speed", "S", "3", "Draco encoder speed 0 (smallest files) ... 10 (fastest)");
-  o.add("shift", "X,Y,Z", "0,0,0", "added to the input's coordinates first (put a recentred scan back at its grid position)");
-  o.add("epsg", "N", "0", "projected CRS of the input (28992 RD New, 326xx UTM): put the tileset on the globe");
-  o.flag("ply", "also write each level as binary PLY (lodK.ply), e.g. to compare sizes");
-  o.flag("verify", "read every glb back (own reader, Draco's decoder) and print its largest position error");
-  o.addCommon(false);
-  if (handleCommon(o, argc, argv, first))
+  WebInput w;
+  w.pointType = data->GetPoints() ? data->GetPoints()->GetDataType() : VTK_FLOAT;
+  w.hasNormals = data->GetPointData()->GetNormals() != nullptr;
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetArray("RGB"));
+  if (rgb && rgb->GetNumberOfComponents() >= 3 && rgb->GetNumberOfTuples() == data->GetNumberOfPoints())
   {
-    return 0;
+    w.colors.resize(static_cast<std::size_t>(data->GetNumberOfPoints()));
+    for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        w.colors[i][k] = rgb->GetValue(i * rgb->GetNumberOfComponents() + k);
+      }
+    }
   }
-  if (o.positional().size() != 2)
+  // The triangle filter keeps point order: the colours stay aligned.
+  w.mesh = toMesh(data);
+  return w;
+}
+
+void addWebOptions(Options& o, const std::string& p, const std::string& lodDefault)
+{
+  o.add(p + "lod", "F,F,...", lodDefault, "fractions of the faces to keep, one level each (1: the mesh itself)");
+  o.flag(p + "draco", "Draco-compress the glb files (KHR_draco_mesh_compression)");
+  o.add(p + "tolerance", "M", "0.001", "largest position error Draco may make (float32 rounding included), in the mesh's units");
+  o.add(p + "draco-speed", "S", "3", "Draco encoder speed 0 (smallest files) ... 10 (fastest)");
+  o.add(p + "normals", "MODE", "auto", "vertex normals computed on each level: auto (when the input has normals), on, off");
+  o.flag(p + "no-colors", "leave out the input's RGB colours (kept by default, nearest input point)");
+  o.add(p + "shift", "X,Y,Z", "0,0,0", "added to the input's coordinates first (put a recentred scan back at its grid position)");
+  o.add(p + "epsg", "N", "0", "projected CRS of the input (28992 RD New, 326xx UTM): put the tileset on the globe");
+  o.flag(p + "ply", "also write each level as binary PLY (lodK.ply), e.g. to compare sizes");
+  o.flag(p + "verify", "read every glb back (own reader, Draco's decoder) and print its largest position error");
+}
+
+WebSettings readWebSettings(const Options& o, const std::string& p)
+{
+  WebSettings s;
+  s.keep = o.numbers(p + "lod", 1e-6, 1.0);
+  if (s.keep.empty())
   {
-    throw UsageError("urbanmesh export needs an input mesh and an output folder (got " +
-      std::to_string(o.positional().size()) + " arguments; see urbanmesh export --help)");
-  }
-  std::vector<double> keep = o.numbers("lod", 1e-6, 1.0);
-  if (keep.empty())
-  {
-    throw UsageError("--lod needs at least one fraction");
+    throw UsageError("--" + p + "lod needs at least one fraction");
   }
   // Finest first, so the tree is built from the leaf up; duplicates would make empty levels.
-  std::sort(keep.begin(), keep.end(), std::greater<double>());
-  if (std::adjacent_find(keep.begin(), keep.end()) != keep.end())
+  std::sort(s.keep.begin(), s.keep.end(), std::greater<double>());
+  if (std::adjacent_find(s.keep.begin(), s.keep.end()) != s.keep.end())
   {
-    throw UsageError("--lod lists a fraction twice");
+    throw UsageError("--" + p + "lod lists a fraction twice");
   }
-  const bool draco = o.isSet("draco");
-  if (draco && !um::glbHasDraco())
+  s.draco = o.isSet(p + "draco");
+  if (s.draco && !um::glbHasDraco())
   {
-    throw RunError("--draco: this urbanmesh was built without Draco (install libdraco-dev and rebuild)");
+    throw RunError("--" + p + "draco: this urbanmesh was built without Draco (install libdraco-dev and rebuild)");
   }
-  const double tolerance = o.number("tolerance", 1e-9, 1e6);
-  const int dracoSpeed = o.integer("draco-speed", 0, 10);
-  const std::vector<double> shiftList = o.numbers("shift", -1e9, 1e9);
+  s.tolerance = o.number(p + "tolerance", 1e-9, 1e6);
+  s.dracoSpeed = o.integer(p + "draco-speed", 0, 10);
+  s.normals = o.str(p + "normals");
+  if (s.normals != "auto" && s.normals != "on" && s.normals != "off")
+  {
+    throw UsageError("--" + p + "normals must be auto, on or off (got " + inQuotes(s.normals) + ")");
+  }
+  s.colors = !o.isSet(p + "no-colors");
+  const std::vector<double> shiftList = o.numbers(p + "shift", -1e9, 1e9);
   if (shiftList.size() != 3)
   {
-    throw UsageError("--shift needs three numbers X,Y,Z");
+    throw UsageError("--" + p + "shift needs three numbers X,Y,Z");
   }
-  const um::Vec3 shift(shiftList[0], shiftList[1], shiftList[2]);
-  const int epsg = o.integer("epsg", 0, 999999);
-  if (epsg && !um::tilesetHasProj())
+  s.shift = um::Vec3(shiftList[0], shiftList[1], shiftList[2]);
+  s.epsg = o.integer(p + "epsg", 0, 999999);
+  if (s.epsg && !um::tilesetHasProj())
   {
-    throw RunError("--epsg: this urbanmesh was built without PROJ (install libproj-dev and rebuild)");
+    throw RunError("--" + p + "epsg: this urbanmesh was built without PROJ (install libproj-dev and rebuild)");
   }
-  if (epsg)
+  if (s.epsg)
   {
     try
     {
-      um::checkEpsg(epsg);
+      um::checkEpsg(s.epsg);
     }
     catch (const um::Error& e)
     {
-      throw RunError(std::string("--epsg: ") + e.what());
+      throw RunError("--" + p + "epsg: " + e.what());
     }
   }
-  const int threads = o.integer("threads", 0, 1024);
-  const std::string in = o.positional()[0];
-  std::string dir = o.positional()[1];
+  s.ply = o.isSet(p + "ply");
+  s.verify = o.isSet(p + "verify");
+  s.threads = o.integer("threads", 0, 1024);
+  return s;
+}
+
+std::string prepareWebFolder(std::string dir)
+{
   while (dir.size() > 1 && dir.back() == '/')
   {
     dir.pop_back();
@@ -191,19 +233,27 @@ int commandExport(int argc, char** argv, int first)
   {
     throw RunError("cannot create the output folder " + inQuotes(dir) + " (does its parent exist?)");
   }
+  return dir;
+}
 
-  StageRecord records[4];
-  StageMeter readMeter("read");
-  vtkSmartPointer<vtkPolyData> data = readPolyData(in);
-  const int pointType = data->GetPoints()->GetDataType();
-  const um::TriangleMesh input = toMesh(data);
-  data = nullptr;
+
+void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
+  std::vector<StageRecord>& records, const um::TriangleMesh* reference)
+{
+  const um::TriangleMesh& input = in.mesh;
+  const um::TriangleMesh& ref = reference ? *reference : input;
+  const std::vector<double>& keep = s.keep;
+  const int threads = s.threads;
+  const int pointType = in.pointType;
+  const bool draco = s.draco;
+  const double tolerance = s.tolerance;
+  const int dracoSpeed = s.dracoSpeed;
+  const um::Vec3 shift = s.shift;
+  const int epsg = s.epsg;
   if (input.triangles.empty())
   {
-    throw RunError(inQuotes(in) + " has no faces: export needs a surface mesh");
+    throw RunError("nothing to export: the mesh has no faces");
   }
-  records[0] = readMeter.stop(thousands(static_cast<long long>(input.triangles.size())) + " faces");
-
   StageMeter decimateMeter("decimate");
   std::vector<um::TriangleMesh> levels;
   try
@@ -214,23 +264,23 @@ int commandExport(int argc, char** argv, int first)
   {
     throw RunError(std::string("decimation failed: ") + e.what());
   }
-  records[1] = decimateMeter.stop(std::to_string(levels.size()) + " levels");
+  records.push_back(decimateMeter.stop(std::to_string(levels.size()) + " levels"));
 
   // Geometric errors: the symmetric vertex-sampled Hausdorff distance of each level to the input.
   StageMeter errorMeter("errors");
   std::vector<double> errors(levels.size(), 0.0);
   {
-    const um::TriangleBVH inputBVH(input, 4, threads);
+    const um::TriangleBVH inputBVH(ref, 4, threads);
     um::DistanceOptions d;
     d.threads = threads;
     for (std::size_t i = 0; i < levels.size(); ++i)
     {
       const double toInput = um::oneSidedDistance(levels[i], inputBVH, d).stats.max;
-      const double fromInput = um::oneSidedDistance(input, levels[i], d).stats.max;
+      const double fromInput = um::oneSidedDistance(ref, levels[i], d).stats.max;
       errors[i] = std::max(toInput, fromInput);
     }
   }
-  records[2] = errorMeter.stop();
+  records.push_back(errorMeter.stop());
 
   // Write: the scene's origin (input bbox centre) leaves the glbs and goes into the transform.
   StageMeter writeMeter("write");
@@ -243,9 +293,20 @@ int commandExport(int argc, char** argv, int first)
   }
   const um::Vec3 origin = 0.5 * (lo + hi) + shift;
   std::vector<um::TriangleMesh> unshifted;
-  if (o.isSet("ply"))
+  if (s.ply)
   {
     unshifted = levels;
+  }
+  const bool withNormals = s.normals == "on" || (s.normals == "auto" && in.hasNormals);
+  std::unique_ptr<um::KdTree> colorTree;
+  std::vector<std::vector<um::Vec3>> unshiftedPoints(levels.size());
+  if (s.colors && !in.colors.empty())
+  {
+    colorTree = std::make_unique<um::KdTree>(input.points);
+    for (std::size_t i = 0; i < levels.size(); ++i)
+    {
+      unshiftedPoints[i] = levels[i].points;
+    }
   }
   for (um::TriangleMesh& level : levels)
   {
@@ -287,6 +348,14 @@ int commandExport(int argc, char** argv, int first)
       names[i] = "lod" + std::to_string(k);
       um::GlbMesh mesh;
       mesh.mesh = levels[i];
+      if (withNormals)
+      {
+        mesh.normals = um::vertexNormals(levels[i]);
+      }
+      if (colorTree)
+      {
+        mesh.colors = nearestColors(*colorTree, in.colors, unshiftedPoints[i]);
+      }
       const um::GlbResult r = um::writeGlb(mesh, g, dir + "/" + names[i] + ".glb");
       glbBytes[i] = static_cast<long long>(r.bytes);
       um::Tile tile;
@@ -309,13 +378,13 @@ int commandExport(int argc, char** argv, int first)
         parent->children.push_back(tile);
         parent = &parent->children.back();
       }
-      if (o.isSet("ply"))
+      if (s.ply)
       {
         const std::string ply = dir + "/" + names[i] + ".ply";
         writePolyData(toPolyData(unshifted[i], pointType), ply, false);
         plyBytes[i] = fileSize(ply);
       }
-      if (o.isSet("verify"))
+      if (s.verify)
       {
         const um::glbread::ReadGlb back = um::glbread::readGlbFile(dir + "/" + names[i] + ".glb");
         std::vector<um::Vec3> world = back.points;
@@ -352,14 +421,14 @@ int commandExport(int argc, char** argv, int first)
   {
     throw RunError(e.what());
   }
-  records[3] = writeMeter.stop(dir + "/tileset.json");
+  records.push_back(writeMeter.stop(dir + "/tileset.json"));
 
   std::printf("%-6s %8s %10s %12s %12s", "level", "keep", "faces", "error [m]", "glb [bytes]");
-  if (o.isSet("ply"))
+  if (s.ply)
   {
     std::printf(" %12s %7s", "ply [bytes]", "ply/glb");
   }
-  if (o.isSet("verify"))
+  if (s.verify)
   {
     std::printf(" %14s", "decoded [m]");
   }
@@ -369,21 +438,61 @@ int commandExport(int argc, char** argv, int first)
     const std::size_t i = n - 1 - k;
     std::printf("%-6s %8.4g %10s %12.4g %12lld", names[i].c_str(), keep[i],
       thousands(static_cast<long long>(levels[i].triangles.size())).c_str(), errors[i], glbBytes[i]);
-    if (o.isSet("ply"))
+    if (s.ply)
     {
       std::printf(" %12lld %7.2f", plyBytes[i], static_cast<double>(plyBytes[i]) / glbBytes[i]);
     }
-    if (o.isSet("verify"))
+    if (s.verify)
     {
       std::printf(" %14.3e", decodedError[i]);
     }
     std::printf("\n");
   }
-  printStageTable(records, 4);
   std::cout << "origin: " << origin.x() << " " << origin.y() << " " << origin.z()
             << (epsg ? " (EPSG:" + std::to_string(epsg) + ", on the globe)" : std::string(" (no CRS)"))
             << "\nwrote " << dir << "/tileset.json and " << n << " glb files" << (draco ? " (Draco)" : "")
-            << "\n";
+            << (withNormals ? ", normals" : "") << (colorTree ? ", colours" : "") << "\n";
+}
+
+int commandExport(int argc, char** argv, int first)
+{
+  Options o("export", "urbanmesh export IN OUTDIR [--lod F,F,...] [--draco] [--epsg N] [options]",
+    "Levels of detail of a mesh for the web: one glTF binary (.glb) per level and a 3D Tiles 1.1\n"
+    "tileset.json in which each coarser level is the parent of the finer one (REPLACE), each with\n"
+    "its geometric error: the Hausdorff distance (vertices both ways) of the level to the input.\n"
+    "Positions are float32 about the input's bounding-box centre, which the root transform holds\n"
+    "(--epsg: on the globe, through PROJ). Normals (computed on each level) when the input has\n"
+    "them, RGB colours when it has an RGB array. Files: OUTDIR/lod0.glb (coarsest) ... and\n"
+    "tileset.json.");
+  addWebOptions(o, "", "0.1,0.03,0.01");
+  o.addCommon(false);
+  if (handleCommon(o, argc, argv, first))
+  {
+    return 0;
+  }
+  if (o.positional().size() != 2)
+  {
+    throw UsageError("urbanmesh export needs an input mesh and an output folder (got " +
+      std::to_string(o.positional().size()) + " arguments; see urbanmesh export --help)");
+  }
+  const WebSettings s = readWebSettings(o, "");
+  const std::string in = o.positional()[0];
+  const std::string dir = prepareWebFolder(o.positional()[1]);
+
+  std::vector<StageRecord> records;
+  StageMeter readMeter("read");
+  WebInput input;
+  {
+    vtkSmartPointer<vtkPolyData> data = readPolyData(in);
+    input = webInputFrom(data);
+  }
+  if (input.mesh.triangles.empty())
+  {
+    throw RunError(inQuotes(in) + " has no faces: export needs a surface mesh");
+  }
+  records.push_back(readMeter.stop(thousands(static_cast<long long>(input.mesh.triangles.size())) + " faces"));
+  exportWeb(input, s, dir, records);
+  printStageTable(records.data(), static_cast<int>(records.size()));
   return 0;
 }
 } // namespace umCli

@@ -1,15 +1,25 @@
-// urbanmesh export: levels of detail of a mesh as .glb files and a 3D Tiles 1.1 tileset.json.
+// urbanmesh export: levels of detail of a mesh as .glb files and a 3D Tiles 1.1 tileset.json;
+// the same writer serves `urbanmesh pipeline --tiles`.
 #pragma once
 
+#include "umCliProgress.h"
 #include "umDecimate.h"
 
+#include "vtkSmartPointer.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
 #include <vector>
+
+class vtkPolyData;
 
 namespace umCli
 {
-/// The levels of detail of `input`, one per fraction of faces kept, in the order of `keep`.
-/// For now one um::decimate per level from the input; the LOD chain (um::decimateChain, one
-/// pass for all levels) replaces this body at merge. A fraction of 1 is the input itself.
+class Options;
+
+/// The levels of detail of `input`, one per fraction of faces kept, in the order of `keep`,
+/// snapshots of one um::decimateChain run. A fraction of 1 is the input itself.
 /// @param input    triangle mesh
 /// @param keep     fractions of the faces to keep, each in (0, 1]
 /// @param options  decimation options; targetReduction is set per level
@@ -20,4 +30,47 @@ std::vector<um::TriangleMesh> makeLevels(
 /// The options `urbanmesh decimate` uses by default (vtkFeaturePreservingDecimate's defaults)
 /// for a mesh without feature marks: no feature penalty.
 um::DecimateOptions defaultExportDecimateOptions(int threads);
+
+/// A mesh to export, with what the glbs can carry from it.
+struct WebInput
+{
+  um::TriangleMesh mesh;
+  std::vector<std::array<std::uint8_t, 3>> colors; ///< empty or one per point (an "RGB" array)
+  bool hasNormals = false;                         ///< the data had point normals
+  int pointType = 0;                               ///< VTK type of the points (for --ply)
+};
+
+/// Triangulates `data` and takes its "RGB" colours (3 unsigned chars) and whether it has normals.
+WebInput webInputFrom(vtkPolyData* data);
+
+/// What the export writes. normals: "auto" (computed for each level when the input had
+/// normals), "on" (always computed), "off".
+struct WebSettings
+{
+  std::vector<double> keep;
+  bool draco = false;
+  double tolerance = 0.001;
+  int dracoSpeed = 3;
+  um::Vec3 shift = um::Vec3::Zero();
+  int epsg = 0;
+  bool ply = false, verify = false;
+  std::string normals = "auto";
+  bool colors = true;
+  int threads = 0;
+};
+
+/// Declares export's options on `o`, each name after `prefix` ("" for export, "tiles-" for the
+/// pipeline), --lod with default `lodDefault`.
+void addWebOptions(Options& o, const std::string& prefix, const std::string& lodDefault);
+/// Reads and checks them (UsageError/RunError with one readable line).
+WebSettings readWebSettings(const Options& o, const std::string& prefix);
+/// Creates `dir` or accepts an existing folder; RunError otherwise.
+std::string prepareWebFolder(std::string dir);
+
+/// Makes the levels, measures their errors (symmetric vertex Hausdorff against `reference`, or
+/// against the input when null), writes dir/lodK.glb and dir/tileset.json and prints a table.
+/// Adds its stages (decimate, errors, write) to `records`.
+/// @throws RunError on any failure (no tileset.json is left half-written)
+void exportWeb(const WebInput& input, const WebSettings& s, const std::string& dir,
+  std::vector<StageRecord>& records, const um::TriangleMesh* reference = nullptr);
 } // namespace umCli

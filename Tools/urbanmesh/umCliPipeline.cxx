@@ -1,6 +1,7 @@
 // `urbanmesh pipeline`: reconstruct (for point clouds) -> features -> decimate -> compare, with
 // a summary table. Without an input it runs on a synthetic building scan made in code.
 #include "umCliCommands.h"
+#include "umCliExport.h"
 
 #include "umCliFormats.h"
 #include "umCliIO.h"
@@ -85,7 +86,9 @@ int commandPipeline(int argc, char** argv, int first)
     .add("noise", "X", "0.01", "synthetic input: normal noise standard deviation (m)")
     .add("synthetic-seed", "N", "1", "synthetic input: random seed")
     .flag("no-intermediate", "write only OUT")
-    .add("classes", "LIST", "", "LAS input: keep only these classes (6 buildings; 2,6)");
+    .add("classes", "LIST", "", "LAS input: keep only these classes (6 buildings; 2,6)")
+    .add("tiles", "DIR", "", "also export the decimated mesh as a 3D Tiles set (as urbanmesh export; the --tiles-* options are export's)");
+  addWebOptions(o, "tiles-", "1");
   addReconstructOptions(o);
   {
     // Four of features' options, declared as features declares them (one default, one help);
@@ -128,6 +131,15 @@ int commandPipeline(int argc, char** argv, int first)
   const bool intermediate = !o.isSet("no-intermediate");
   const std::string prefix = basePrefix(out);
   const bool ascii = o.isSet("ascii");
+  // Checked before any stage runs: a bad --tiles-* option costs nothing.
+  const bool tiles = o.given("tiles");
+  WebSettings tileSettings;
+  std::string tileDir;
+  if (tiles)
+  {
+    tileSettings = readWebSettings(o, "tiles-");
+    tileDir = prepareWebFolder(o.str("tiles"));
+  }
 
   // The features stage reads its options from a view of the pipeline's (--feature-spacing).
   Options fo("pipeline", "", "");
@@ -235,6 +247,21 @@ int commandPipeline(int argc, char** argv, int first)
   }
   writes.result = std::to_string(written.size()) + " files";
   records.push_back(writes);
+  if (tiles)
+  {
+    // The decimated mesh (or a chain of it, --tiles-lod) as export writes it; errors against the
+    // mesh before decimation, so a tile's geometric error is the pipeline's Hausdorff distance.
+    std::cout << "\n== 3D Tiles (" << tileDir << ") ==\n";
+    std::vector<StageRecord> tileRecords;
+    const WebInput reference = webInputFrom(marked);
+    exportWeb(webInputFrom(decimated), tileSettings, tileDir, tileRecords, &reference.mesh);
+    for (StageRecord& t : tileRecords)
+    {
+      t.name = t.name == "decimate" ? "tiles lod" : "tiles " + t.name;
+      records.push_back(t);
+    }
+    written.push_back(tileDir + "/tileset.json (3D Tiles)");
+  }
 
   const long long before = countTriangles(mesh);
   const long long after = countTriangles(decimated);

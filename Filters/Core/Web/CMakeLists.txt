@@ -17,7 +17,7 @@ foreach(t nlohmann_json::nlohmann_json draco::draco PROJ::proj)
 endforeach()
 
 add_library(um_web STATIC
-  umGlb.cxx umGlbDraco.cxx umGlbInternal.h umTileset.cxx umTilesetProj.cxx)
+  umGlb.cxx umGlbDraco.cxx umGlbNormals.cxx umGlbInternal.h umTileset.cxx umTilesetProj.cxx)
 target_include_directories(um_web PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_web PUBLIC um_common PRIVATE nlohmann_json::nlohmann_json)
 if(TARGET draco::draco)

@@ -40,8 +40,9 @@ struct GlbOptions
   /// when the library was built without Draco (libdraco-dev missing at configure time).
   bool draco = false;
   /// Largest position error (distance, in the units of the input: metres for UTM/RD) Draco may
-  /// make: sets its quantisation bits (sqrt(3) * step/2 <= tolerance).
-  double positionTolerance = 0.0005;
+  /// make, float32 rounding included: sets its quantisation step (sqrt(3) * step/2 <= tolerance
+  /// less the float32 slack), exactly, not rounded to a whole number of bits. 1 mm: the web goal.
+  double positionTolerance = 0.001;
   int dracoNormalBits = 10;
   /// Draco encoder speed 0 (best compression) ... 10 (fastest); its decoding-speed hint is set
   /// to the same value.
@@ -93,6 +94,13 @@ GlbResult writeGlb(const GlbMesh& mesh, const GlbOptions& options, const std::st
 
 /// True when this build has Draco.
 bool glbHasDraco();
+
+/// Unit vertex normals of `mesh` (z-up input axes, as GlbMesh::normals wants them): the
+/// area-weighted mean of the normals of the faces around each point, (0,0,1) for a point no
+/// face uses or whose faces cancel. Faces are taken as oriented (counter-clockwise outward).
+/// @param mesh  triangles with in-range indices
+/// @return one normal per point
+std::vector<std::array<float, 3>> vertexNormals(const TriangleMesh& mesh);
 
 /// One scalar per point mapped to colours (a blue-white-red diverging map over [lo, hi]; lo >=
 /// hi: the range of the values). NaN values become grey.

@@ -72,8 +72,12 @@ DracoData encodeDraco(const LocalData& data, const GlbOptions& options)
     mesh.SetFace(draco::FaceIndex(static_cast<std::uint32_t>(f)), face);
   }
 
-  // Draco quantises each axis over the largest extent: the distance error is at most
-  // sqrt(3) * step/2 with step = range/(2^bits-1).
+  // Draco quantises the three axes on one cubic grid: the distance error is at most
+  // sqrt(3) * step/2. The step is set to exactly what the tolerance allows (explicit origin and
+  // range) instead of range/(2^bits-1) for the next whole number of bits, which would waste up
+  // to one bit per coordinate (on average ~0.3 bit: 2-3% of a coarse level's bytes). The
+  // float32 rounding of the positions themselves (half an ulp per axis at the largest local
+  // coordinate) is taken off the tolerance first, so the bound holds for the decoded floats.
   float lo[3] = { INFINITY, INFINITY, INFINITY }, hi[3] = { -INFINITY, -INFINITY, -INFINITY };
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -84,14 +88,31 @@ DracoData encodeDraco(const LocalData& data, const GlbOptions& options)
     }
   }
   const double range = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-9f });
-  const double tolerance = std::max(options.positionTolerance, 1e-9);
-  int bits = static_cast<int>(std::ceil(std::log2(range * std::sqrt(3.0) / (2 * tolerance) + 1)));
-  bits = std::clamp(bits, 8, 30);
+  double largest = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    largest = std::max({ largest, std::abs(double(lo[k])), std::abs(double(hi[k])) });
+  }
+  // Rounding to float32 (stored positions) and back from the grid (decoder): 2 half-ulps a axis.
+  const double floatSlack = std::sqrt(3.0) * 2 * largest * std::ldexp(1.0, -24);
+  const double tolerance = std::max(options.positionTolerance - floatSlack, 0.5 * options.positionTolerance);
+  double step = std::max(2 * tolerance / std::sqrt(3.0), 1e-12);
+  int bits = static_cast<int>(std::ceil(std::log2(range / step + 1)));
+  if (bits < 8 || bits > 30)
+  {
+    bits = std::clamp(bits, 8, 30);
+    step = range / static_cast<double>((1u << bits) - 1);
+  }
   out.positionBits = bits;
-  out.positionStep = range / static_cast<double>((1u << bits) - 1);
+  out.positionStep = step;
+  // The grid's range, in float, must cover the data: rounded up by one float step.
+  const float gridRange = std::nextafter(
+    static_cast<float>(step * static_cast<double>((1u << bits) - 1)), INFINITY);
+  out.positionStep = gridRange / static_cast<double>((1u << bits) - 1);
 
   draco::Encoder encoder;
-  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, bits);
+  encoder.SetAttributeExplicitQuantization(
+    draco::GeometryAttribute::POSITION, bits, 3, lo, gridRange);
   encoder.SetAttributeQuantization(
     draco::GeometryAttribute::NORMAL, std::clamp(options.dracoNormalBits, 4, 16));
   const int speed = std::clamp(options.dracoSpeed, 0, 10);
