@@ -50,16 +50,16 @@ def ply_range(path):
     return max(hi[k] - lo[k] for k in range(3))
 
 
-settings = [("0.0005", "3", "defaults (tolerance 0.5 mm, speed 3)"),
-            ("0.001", "3", "tolerance 1 mm, speed 3"),
-            ("0.001", "0", "tolerance 1 mm, speed 0")]
+settings = [("0.001", "3", "off", "defaults (tolerance 1 mm, speed 3, no normals: the input has none)"),
+            ("0.001", "3", "on", "tolerance 1 mm, speed 3, --normals on (computed on each level)"),
+            ("0.0005", "3", "off", "tolerance 0.5 mm (the former default), speed 3")]
 print("mesh: %s (%d bytes)\n" % (args.mesh, os.path.getsize(args.mesh)))
-for tolerance, speed, label in settings:
-    out = os.path.join(args.work, "tol%s_speed%s" % (tolerance, speed))
+for tolerance, speed, normals, label in settings:
+    out = os.path.join(args.work, "tol%s_speed%s_normals%s" % (tolerance, speed, normals))
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(args.work, exist_ok=True)
     cmd = [args.exe, "export", args.mesh, out, "--lod", args.lod, "--draco", "--tolerance", tolerance,
-           "--draco-speed", speed, "--shift", "85000,446000,0", "--epsg", "28992", "--ply", "--verify",
+           "--draco-speed", speed, "--normals", normals, "--shift", "85000,446000,0", "--epsg", "28992", "--ply", "--verify",
            "--threads", args.threads, "-q"]
     start = time.time()
     run = subprocess.run(cmd, capture_output=True, text=True)

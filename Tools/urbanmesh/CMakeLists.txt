@@ -311,6 +311,37 @@ umcli_test(NAME export.draco REQUIRES cli_default SETUP cli_export
 umcli_test(NAME export.plain REQUIRES cli_default
   ARGS export urbanmesh-output/building_reconstructed.ply export_plain --lod 1,0.2
   FILES export_plain/tileset.json export_plain/lod0.glb export_plain/lod1.glb MATCH "no CRS")
+umcli_test(NAME export.normals REQUIRES cli_default
+  ARGS export urbanmesh-output/building_reconstructed.ply export_normals --lod 0.2 --draco
+       --normals on --verify FILES export_normals/tileset.json export_normals/lod0.glb
+  MATCH "Draco\\), normals")
+# A coloured tetrahedron with normals (as a LAS-RGB or coloured PLY mesh reads): both reach the glb.
+file(WRITE "${_cli_dir}/rgb_tetra.ply" "ply\nformat ascii 1.0\nelement vertex 4\n"
+  "property float x\nproperty float y\nproperty float z\n"
+  "property float nx\nproperty float ny\nproperty float nz\n"
+  "property uchar red\nproperty uchar green\nproperty uchar blue\n"
+  "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
+  "0 0 0 -1 -1 -1 255 0 0\n1 0 0 1 0 0 0 255 0\n0 1 0 0 1 0 0 0 255\n0 0 1 0 0 1 255 255 0\n"
+  "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+umcli_test(NAME export.colors SETUP cli_export_colors
+  ARGS export rgb_tetra.ply export_colors --lod 1 --draco --verify
+  FILES export_colors/tileset.json export_colors/lod0.glb MATCH "\\(Draco\\), normals, colours")
+umcli_test(NAME export.colors.off
+  ARGS export rgb_tetra.ply export_nocolors --lod 1 --normals off --no-colors
+  FILES export_nocolors/lod0.glb MATCH "and 1 glb files[^,]")
+umcli_test(NAME error.export.normals REQUIRES cli_default EXPECT error
+  ARGS export urbanmesh-output/building_reconstructed.ply export_badnormals --normals maybe
+  ABSENT export_badnormals/tileset.json MATCH "must be auto, on or off")
+# pipeline --tiles: the decimated mesh and a coarser level of it, through export's writer.
+umcli_test(NAME pipeline.tiles SETUP cli_tiles
+  ARGS pipeline -o tiles_run/building_decimated.ply --no-intermediate --tiles tiles_run/tiles
+       --tiles-lod 1,0.3 --tiles-draco --tiles-verify --threads 2
+  FILES tiles_run/building_decimated.ply tiles_run/tiles/tileset.json tiles_run/tiles/lod0.glb
+        tiles_run/tiles/lod1.glb
+  MATCH "== 3D Tiles" "lod0 +0.3 " "lod1 +1 " "tiles lod" "tileset.json \\(3D Tiles\\)")
+umcli_test(NAME error.pipeline.tiles EXPECT error
+  ARGS pipeline -o tiles_bad/b_decimated.ply --tiles tiles_bad/tiles --tiles-lod 0.5,0.5
+  ABSENT tiles_bad/b_decimated.ply tiles_bad/tiles/tileset.json MATCH "--tiles-lod lists a fraction twice")
 umcli_test(NAME convert.glb REQUIRES cli_default
   ARGS convert urbanmesh-output/building_reconstructed.ply -o converted.glb FILES converted.glb)
 umcli_test(NAME error.export.args EXPECT error ARGS export only_one.ply
@@ -328,6 +359,14 @@ if(UM_WEB_TESTING_DIR)
     COMMAND bash ${UM_WEB_TESTING_DIR}/run_web_checks.sh ${UM_WEB_NPM_PREFIX} ${_cli_dir}/export_out)
   set_tests_properties(cli.export.node PROPERTIES LABELS "cli;interop" SKIP_RETURN_CODE 77
     TIMEOUT 600 FIXTURES_REQUIRED cli_export RESOURCE_LOCK npm_web)
+  add_test(NAME cli.pipeline.tiles.node
+    COMMAND bash ${UM_WEB_TESTING_DIR}/run_web_checks.sh ${UM_WEB_NPM_PREFIX} ${_cli_dir}/tiles_run/tiles)
+  set_tests_properties(cli.pipeline.tiles.node PROPERTIES LABELS "cli;interop" SKIP_RETURN_CODE 77
+    TIMEOUT 600 FIXTURES_REQUIRED cli_tiles RESOURCE_LOCK npm_web)
+  add_test(NAME cli.export.colors.node
+    COMMAND bash ${UM_WEB_TESTING_DIR}/run_web_checks.sh ${UM_WEB_NPM_PREFIX} ${_cli_dir}/export_colors)
+  set_tests_properties(cli.export.colors.node PROPERTIES LABELS "cli;interop" SKIP_RETURN_CODE 77
+    TIMEOUT 600 FIXTURES_REQUIRED cli_export_colors RESOURCE_LOCK npm_web)
   add_test(NAME cli.export.browser
     COMMAND bash ${UM_WEB_TESTING_DIR}/run_browser_check.sh ${UM_WEB_NPM_PREFIX}
       ${_cli_dir}/export_out ${_cli_dir}/export_browser.png)

@@ -153,6 +153,7 @@ void addWebOptions(Options& o, const std::string& p, const std::string& lodDefau
   o.add(p + "tolerance", "M", "0.001", "largest position error Draco may make (float32 rounding included), in the mesh's units");
   o.add(p + "draco-speed", "S", "3", "Draco encoder speed 0 (smallest files) ... 10 (fastest)");
   o.add(p + "normals", "MODE", "auto", "vertex normals computed on each level: auto (when the input has normals), on, off");
+  o.add(p + "normal-bits", "B", "10", "Draco quantisation of the normals (octahedral, 4 ... 16 bits)");
   o.flag(p + "no-colors", "leave out the input's RGB colours (kept by default, nearest input point)");
   o.add(p + "shift", "X,Y,Z", "0,0,0", "added to the input's coordinates first (put a recentred scan back at its grid position)");
   o.add(p + "epsg", "N", "0", "projected CRS of the input (28992 RD New, 326xx UTM): put the tileset on the globe");
@@ -186,6 +187,7 @@ WebSettings readWebSettings(const Options& o, const std::string& p)
   {
     throw UsageError("--" + p + "normals must be auto, on or off (got " + inQuotes(s.normals) + ")");
   }
+  s.normalBits = o.integer(p + "normal-bits", 4, 16);
   s.colors = !o.isSet(p + "no-colors");
   const std::vector<double> shiftList = o.numbers(p + "shift", -1e9, 1e9);
   if (shiftList.size() != 3)
@@ -319,6 +321,7 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
   g.draco = draco;
   g.positionTolerance = tolerance;
   g.dracoSpeed = dracoSpeed;
+  g.dracoNormalBits = s.normalBits;
   g.originMode = um::GlbOrigin::Dropped;
   g.origin = origin;
   g.generator = "UrbanMesh urbanmesh export";

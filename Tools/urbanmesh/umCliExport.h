@@ -55,6 +55,7 @@ struct WebSettings
   int epsg = 0;
   bool ply = false, verify = false;
   std::string normals = "auto";
+  int normalBits = 10;
   bool colors = true;
   int threads = 0;
 };

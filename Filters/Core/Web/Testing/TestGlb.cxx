@@ -271,3 +271,90 @@ TEST(Glb, ScalarColoursSpanTheMap)
   EXPECT_EQ(c[3][0], 128);
 }
 } // namespace
+
+// The Draco step is what the tolerance allows (not the finer step of the next whole bit), and
+// the decoded positions still keep the tolerance.
+TEST(Glb, DracoStepIsTheTolerance)
+{
+  if (!um::glbHasDraco())
+  {
+    GTEST_SKIP() << "built without Draco";
+  }
+  const um::GlbMesh m = utmBuilding();
+  um::GlbOptions o;
+  o.draco = true;
+  o.positionTolerance = 0.001;
+  um::GlbResult r;
+  const auto bytes = um::encodeGlb(m, o, &r);
+  const double allowed = 2 * o.positionTolerance / std::sqrt(3.0);
+  EXPECT_LE(r.positionStep, allowed);
+  EXPECT_GE(r.positionStep, 0.99 * allowed);
+  const um::glbread::ReadGlb g = um::glbread::readGlb(bytes);
+  EXPECT_LE(maxNearest(g.points, m.mesh.points), o.positionTolerance);
+  EXPECT_LE(maxNearest(m.mesh.points, g.points), o.positionTolerance);
+}
+
+// Vertex normals of a closed box point outwards along the diagonal at its corners.
+TEST(Glb, VertexNormalsOfABox)
+{
+  um::TriangleMesh box;
+  for (int i = 0; i < 8; ++i)
+  {
+    box.points.push_back(Vec3(i & 1 ? 2 : 0, i & 2 ? 2 : 0, i & 4 ? 2 : 0));
+  }
+  // Counter-clockwise seen from outside.
+  const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
+    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  for (const auto& q : quads)
+  {
+    box.triangles.push_back({ q[0], q[1], q[2] });
+    box.triangles.push_back({ q[0], q[2], q[3] });
+  }
+  const auto n = um::vertexNormals(box);
+  ASSERT_EQ(n.size(), 8u);
+  const Vec3 centre(1, 1, 1);
+  for (int i = 0; i < 8; ++i)
+  {
+    const Vec3 v(n[i][0], n[i][1], n[i][2]);
+    EXPECT_NEAR(v.norm(), 1.0, 1e-6);
+    // The corner's faces split differently per corner: outward within 40 degrees of the diagonal.
+    EXPECT_GT(v.dot((box.points[i] - centre).normalized()), std::cos(40 * M_PI / 180)) << i;
+  }
+}
+
+// Normals survive Draco next to the positions (octahedral, 10 bits: within a few degrees).
+TEST(Glb, DracoKeepsComputedNormals)
+{
+  if (!um::glbHasDraco())
+  {
+    GTEST_SKIP() << "built without Draco";
+  }
+  um::GlbMesh m = utmBuilding();
+  m.normals = um::vertexNormals(m.mesh);
+  um::GlbOptions o;
+  o.draco = true;
+  const auto bytes = um::encodeGlb(m, o);
+  const um::glbread::ReadGlb g = um::glbread::readGlb(bytes);
+  ASSERT_EQ(g.normals.size(), g.points.size());
+  um::KdTree tree(m.mesh.points);
+  std::vector<std::uint32_t> idx;
+  std::vector<double> d2;
+  double worst = 1;
+  for (std::size_t i = 0; i < g.points.size(); ++i)
+  {
+    // The building has coincident points (a seam at each crease): the best of those within the
+    // tolerance.
+    tree.knn(g.points[i], 8, idx, d2);
+    double best = -1;
+    for (std::size_t j = 0; j < idx.size(); ++j)
+    {
+      if (d2[j] <= 2e-3 * 2e-3)
+      {
+        const Vec3 want(m.normals[idx[j]][0], m.normals[idx[j]][1], m.normals[idx[j]][2]);
+        best = std::max(best, want.dot(g.normals[i].normalized()));
+      }
+    }
+    worst = std::min(worst, best);
+  }
+  EXPECT_GT(worst, std::cos(3 * M_PI / 180));
+}
