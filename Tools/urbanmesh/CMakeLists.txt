@@ -305,9 +305,9 @@ umcli_test(NAME help.export EXPECT ok ARGS export --help
   MATCH "Usage: urbanmesh export" "--threads N" "--lod F,F,...")
 umcli_test(NAME export.draco REQUIRES cli_default SETUP cli_export
   ARGS export urbanmesh-output/building_reconstructed.ply export_out --lod 0.3,0.1 --draco
-       --epsg 28992 --shift 85000,446000,0 --verify --ply --threads 2
+       --epsg 28992 --shift 85000,446000,0 --verify --ply --threads 2 --normals on
   FILES export_out/tileset.json export_out/lod0.glb export_out/lod1.glb export_out/lod1.ply
-  MATCH "lod0 +0.1 " "lod1 +0.3 " "decoded \\[m\\]" "EPSG:28992, on the globe")
+  MATCH "lod0 +0.1 " "lod1 +0.3 " "decoded \\[m\\]" "EPSG:28992, on the globe" "\\(Draco\\), normals")
 umcli_test(NAME export.plain REQUIRES cli_default
   ARGS export urbanmesh-output/building_reconstructed.ply export_plain --lod 1,0.2
   FILES export_plain/tileset.json export_plain/lod0.glb export_plain/lod1.glb MATCH "no CRS")
