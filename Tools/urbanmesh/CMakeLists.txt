@@ -271,6 +271,17 @@ if(TARGET um_las_interop_files AND EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/a
   set_tests_properties(cli.las.setup PROPERTIES LABELS cli FIXTURES_SETUP cli_las)
   umcli_test(NAME las.info REQUIRES cli_las ARGS info lasdata/f3.las
     MATCH "points: [1-9]" "Classification\\(1\\)" "GpsTime\\(1\\)" "RGB\\(3\\)")
+  # pipeline --tiles from a LAS scan: the tiles take the scan's 16-bit RGB (nearest point).
+  umcli_test(NAME pipeline.tiles.las REQUIRES cli_las SETUP cli_tiles_las
+    ARGS pipeline lasdata/f3.las -o tiles_las/f3_decimated.ply --no-intermediate
+         --tiles tiles_las/tiles --tiles-draco --threads 2
+    FILES tiles_las/tiles/tileset.json tiles_las/tiles/lod0.glb MATCH "\\(Draco\\), colours")
+  if(UM_WEB_TESTING_DIR)
+    add_test(NAME cli.pipeline.tiles.las.node
+      COMMAND bash ${UM_WEB_TESTING_DIR}/run_web_checks.sh ${UM_WEB_NPM_PREFIX} ${_cli_dir}/tiles_las/tiles)
+    set_tests_properties(cli.pipeline.tiles.las.node PROPERTIES LABELS "cli;interop"
+      SKIP_RETURN_CODE 77 TIMEOUT 600 FIXTURES_REQUIRED cli_tiles_las RESOURCE_LOCK npm_web)
+  endif()
   umcli_test(NAME las.convert_classes REQUIRES cli_las SETUP cli_las_b6
     ARGS convert lasdata/f3.las -o las_b6.las --classes 6 FILES las_b6.las
     MATCH "wrote las_b6.las: [1-9][0-9,]* points")

@@ -17,6 +17,7 @@
 #include "umTriangleBVH.h"
 
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
@@ -124,25 +125,64 @@ std::vector<std::array<std::uint8_t, 3>> nearestColors(const um::KdTree& inputTr
 }
 } // namespace
 
+namespace
+{
+/// An "RGB" point array as sRGB bytes: unsigned char as is; wider types (LAS: 16 bits a channel)
+/// divided by 257, unless every value fits a byte (8-bit colours stored in 16 bits).
+std::vector<std::array<std::uint8_t, 3>> rgbBytes(vtkPolyData* data)
+{
+  std::vector<std::array<std::uint8_t, 3>> out;
+  vtkDataArray* rgb = data->GetPointData()->GetArray("RGB");
+  if (!rgb || rgb->GetNumberOfComponents() < 3 || rgb->GetNumberOfTuples() != data->GetNumberOfPoints())
+  {
+    return out;
+  }
+  double scale = 1;
+  if (!vtkUnsignedCharArray::SafeDownCast(rgb))
+  {
+    double hi = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      hi = std::max(hi, rgb->GetRange(k)[1]);
+    }
+    scale = hi > 255 ? 1.0 / 257 : 1.0;
+  }
+  out.resize(static_cast<std::size_t>(rgb->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < rgb->GetNumberOfTuples(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      out[i][k] = static_cast<std::uint8_t>(
+        std::clamp(std::lround(rgb->GetComponent(i, k) * scale), 0L, 255L));
+    }
+  }
+  return out;
+}
+} // namespace
+
 WebInput webInputFrom(vtkPolyData* data)
 {
   WebInput w;
   w.pointType = data->GetPoints() ? data->GetPoints()->GetDataType() : VTK_FLOAT;
   w.hasNormals = data->GetPointData()->GetNormals() != nullptr;
-  auto* rgb = vtkUnsignedCharArray::SafeDownCast(data->GetPointData()->GetArray("RGB"));
-  if (rgb && rgb->GetNumberOfComponents() >= 3 && rgb->GetNumberOfTuples() == data->GetNumberOfPoints())
-  {
-    w.colors.resize(static_cast<std::size_t>(data->GetNumberOfPoints()));
-    for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        w.colors[i][k] = rgb->GetValue(i * rgb->GetNumberOfComponents() + k);
-      }
-    }
-  }
+  w.colors = rgbBytes(data);
   // The triangle filter keeps point order: the colours stay aligned.
   w.mesh = toMesh(data);
+  return w;
+}
+
+WebInput webColorSource(vtkPolyData* data)
+{
+  WebInput w;
+  w.colors = rgbBytes(data);
+  if (!w.colors.empty())
+  {
+    w.mesh.points.resize(w.colors.size());
+    for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+    {
+      data->GetPoint(i, w.mesh.points[i].data());
+    }
+  }
   return w;
 }
 
@@ -240,7 +280,7 @@ std::string prepareWebFolder(std::string dir)
 
 
 void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
-  std::vector<StageRecord>& records, const um::TriangleMesh* reference)
+  std::vector<StageRecord>& records, const um::TriangleMesh* reference, const WebInput* colorSource)
 {
   const um::TriangleMesh& input = in.mesh;
   const um::TriangleMesh& ref = reference ? *reference : input;
@@ -302,9 +342,11 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
   const bool withNormals = s.normals == "on" || (s.normals == "auto" && in.hasNormals);
   std::unique_ptr<um::KdTree> colorTree;
   std::vector<std::vector<um::Vec3>> unshiftedPoints(levels.size());
-  if (s.colors && !in.colors.empty())
+  const WebInput* colors = !in.colors.empty() ? &in
+    : colorSource && !colorSource->colors.empty() ? colorSource : nullptr;
+  if (s.colors && colors)
   {
-    colorTree = std::make_unique<um::KdTree>(input.points);
+    colorTree = std::make_unique<um::KdTree>(colors->mesh.points);
     for (std::size_t i = 0; i < levels.size(); ++i)
     {
       unshiftedPoints[i] = levels[i].points;
@@ -357,7 +399,7 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
       }
       if (colorTree)
       {
-        mesh.colors = nearestColors(*colorTree, in.colors, unshiftedPoints[i]);
+        mesh.colors = nearestColors(*colorTree, colors->colors, unshiftedPoints[i]);
       }
       const um::GlbResult r = um::writeGlb(mesh, g, dir + "/" + names[i] + ".glb");
       glbBytes[i] = static_cast<long long>(r.bytes);

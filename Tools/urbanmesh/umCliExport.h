@@ -40,8 +40,11 @@ struct WebInput
   int pointType = 0;                               ///< VTK type of the points (for --ply)
 };
 
-/// Triangulates `data` and takes its "RGB" colours (3 unsigned chars) and whether it has normals.
+/// Triangulates `data` and takes its "RGB" colours (unsigned char, or 16-bit as LAS: /257) and
+/// whether it has normals.
 WebInput webInputFrom(vtkPolyData* data);
+/// The points and "RGB" colours of any data (a point cloud too); no colours: empty.
+WebInput webColorSource(vtkPolyData* data);
 
 /// What the export writes. normals: "auto" (computed for each level when the input had
 /// normals), "on" (always computed), "off".
@@ -70,8 +73,11 @@ std::string prepareWebFolder(std::string dir);
 
 /// Makes the levels, measures their errors (symmetric vertex Hausdorff against `reference`, or
 /// against the input when null), writes dir/lodK.glb and dir/tileset.json and prints a table.
+/// Colours: the input's, else `colorSource`'s (e.g. the scan a mesh was reconstructed from),
+/// nearest point.
 /// Adds its stages (decimate, errors, write) to `records`.
 /// @throws RunError on any failure (no tileset.json is left half-written)
 void exportWeb(const WebInput& input, const WebSettings& s, const std::string& dir,
-  std::vector<StageRecord>& records, const um::TriangleMesh* reference = nullptr);
+  std::vector<StageRecord>& records, const um::TriangleMesh* reference = nullptr,
+  const WebInput* colorSource = nullptr);
 } // namespace umCli

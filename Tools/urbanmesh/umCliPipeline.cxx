@@ -254,7 +254,9 @@ int commandPipeline(int argc, char** argv, int first)
     std::cout << "\n== 3D Tiles (" << tileDir << ") ==\n";
     std::vector<StageRecord> tileRecords;
     const WebInput reference = webInputFrom(marked);
-    exportWeb(webInputFrom(decimated), tileSettings, tileDir, tileRecords, &reference.mesh);
+    // Reconstruction and decimation drop a scan's RGB: the tiles take it from the input.
+    const WebInput scanColors = webColorSource(input);
+    exportWeb(webInputFrom(decimated), tileSettings, tileDir, tileRecords, &reference.mesh, &scanColors);
     for (StageRecord& t : tileRecords)
     {
       t.name = t.name == "decimate" ? "tiles lod" : "tiles " + t.name;
