@@ -48,7 +48,8 @@ public:
   ///@}
 
   ///@{
-  /// Largest position error Draco may make, in the units of the points (default 0.0005).
+  /// Largest position error Draco may make, in the units of the points (default 0.001: 1 mm in
+  /// metres, the same as `urbanmesh export`).
   vtkSetClampMacro(PositionTolerance, double, 1e-9, 1e9);
   vtkGetMacro(PositionTolerance, double);
   ///@}
@@ -92,7 +93,7 @@ protected:
 
   char* FileName = nullptr;
   bool Draco = true;
-  double PositionTolerance = 0.0005;
+  double PositionTolerance = 0.001;
   bool Quantize = false;
   bool WriteNormals = true;
   char* ColorArrayName = nullptr;

@@ -496,7 +496,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>Draco mesh compression (KHR_draco_mesh_compression); an error when this build has no Draco.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="PositionTolerance" label="Position Tolerance" command="SetPositionTolerance" number_of_elements="1" default_values="0.0005">
+      <DoubleVectorProperty name="PositionTolerance" label="Position Tolerance" command="SetPositionTolerance" number_of_elements="1" default_values="0.001">
         <DoubleRangeDomain name="range" min="1e-9"/>
         <Documentation>Largest position error Draco may make (distance, in the units of the points).</Documentation>
       </DoubleVectorProperty>
