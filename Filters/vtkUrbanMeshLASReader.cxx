@@ -21,6 +21,10 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
 
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -66,12 +70,34 @@ bool ParseClasses(const char* text, std::vector<int>& classes, std::string& bad)
   return true;
 }
 
+// An array of `tuples` uninitialised tuples. A large one gets a block of whole 2 MB pages marked
+// for transparent huge pages, adopted by the array (freed by it with free()): the output arrays
+// are fresh memory the size of the file, and their first touch on 4 KB pages was most of the
+// read's time (a page fault per 4 KB, expensive in a VM); on 2 MB pages it faults 512x less.
 template <typename ArrayT>
 vtkSmartPointer<ArrayT> MakeArray(const char* name, int components, vtkIdType tuples)
 {
+  using T = typename ArrayT::ValueType;
   auto array = vtkSmartPointer<ArrayT>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
+#ifdef __linux__
+  constexpr std::size_t hugePage = std::size_t(2) << 20;
+  const std::size_t values = static_cast<std::size_t>(tuples) * components;
+  const std::size_t bytes = values * sizeof(T);
+  if (bytes >= hugePage / 2)
+  {
+    const std::size_t rounded = (bytes + hugePage - 1) & ~(hugePage - 1);
+    void* block = nullptr;
+    if (posix_memalign(&block, hugePage, rounded) == 0)
+    {
+      madvise(block, rounded, MADV_HUGEPAGE); // a hint: refused, only the speed changes
+      array->SetArray(static_cast<T*>(block), static_cast<vtkIdType>(values), 0,
+        vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+      return array;
+    }
+  }
+#endif
   array->SetNumberOfTuples(tuples);
   return array;
 }
@@ -165,13 +191,12 @@ int vtkUrbanMeshLASReader::RequestData(
   vtkNew<vtkPoints> points;
   if (this->Recentre)
   {
-    points->SetDataTypeToFloat();
+    points->SetData(MakeArray<vtkFloatArray>("Points", 3, all));
   }
   else
   {
-    points->SetDataTypeToDouble();
+    points->SetData(MakeArray<vtkDoubleArray>("Points", 3, all));
   }
-  points->SetNumberOfPoints(all);
   auto classification = MakeArray<vtkUnsignedCharArray>("Classification", 1, all);
   auto intensity = MakeArray<vtkUnsignedShortArray>("Intensity", 1, all);
   auto returnNumber = MakeArray<vtkUnsignedCharArray>("ReturnNumber", 1, all);
@@ -266,8 +291,6 @@ int vtkUrbanMeshLASReader::RequestData(
   // they fit (half the memory of vtkIdType, and this array is as large as the points).
   vtkNew<vtkCellArray> verts;
   auto fillVerts = [&](auto offsets, auto connectivity) {
-    offsets->SetNumberOfValues(n + 1);
-    connectivity->SetNumberOfValues(n);
     auto* o = offsets->GetPointer(0);
     auto* c = connectivity->GetPointer(0);
     for (vtkIdType i = 0; i < n; ++i)
@@ -280,11 +303,13 @@ int vtkUrbanMeshLASReader::RequestData(
   };
   if (n < VTK_INT_MAX)
   {
-    fillVerts(vtkSmartPointer<vtkTypeInt32Array>::New(), vtkSmartPointer<vtkTypeInt32Array>::New());
+    fillVerts(MakeArray<vtkTypeInt32Array>("Offsets", 1, n + 1),
+      MakeArray<vtkTypeInt32Array>("Connectivity", 1, n));
   }
   else
   {
-    fillVerts(vtkSmartPointer<vtkTypeInt64Array>::New(), vtkSmartPointer<vtkTypeInt64Array>::New());
+    fillVerts(MakeArray<vtkTypeInt64Array>("Offsets", 1, n + 1),
+      MakeArray<vtkTypeInt64Array>("Connectivity", 1, n));
   }
 
   output->SetPoints(points);
