@@ -293,6 +293,17 @@ if(TARGET um_las_interop_files AND EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/a
   umcli_test(NAME las.laz_only_classes_kept REQUIRES cli_laz_b6 EXPECT error
     ARGS convert laz_b6.laz -o laz_none.las --classes 1,2 ABSENT laz_none.las
     MATCH "none of the [0-9]+ points of 'laz_b6.laz' is of class 1,2")
+  # --bounds crops while reading: the west part of f3.las (x to -2330) has points, and none of
+  # them lies east of -2329 (the whole file does: x reaches -2312).
+  umcli_test(NAME las.bounds REQUIRES cli_las SETUP cli_las_west
+    ARGS convert lasdata/f3.las -o las_west.las --bounds -3000,-2330,-3000,0,-100,100
+    FILES las_west.las MATCH "wrote las_west.las: [1-9][0-9,]* points")
+  umcli_test(NAME las.bounds_kept REQUIRES cli_las_west EXPECT error
+    ARGS convert las_west.las -o las_east.las --bounds -2329,0,-3000,0,-100,100 ABSENT las_east.las
+    MATCH "none of the [0-9]+ points of 'las_west.las' lies inside --bounds")
+  umcli_test(NAME las.bounds_bad REQUIRES cli_las EXPECT error
+    ARGS convert lasdata/f3.las -o las_bad.las --bounds 1,2,3 ABSENT las_bad.las
+    MATCH "--bounds needs six numbers")
   umcli_test(NAME las.classes_not_las REQUIRES cli_default EXPECT error
     ARGS convert urbanmesh-output/building_scan.ply -o las_x.ply --classes 6 ABSENT las_x.ply
     MATCH "--classes selects LiDAR classes of a .las input")

@@ -240,6 +240,7 @@ int commandConvert(int argc, char** argv, int first)
     "Reads any supported input and writes it in the format of OUT's extension.");
   o.add("output", "OUT", "", "output (" + extensionList(Listed::Writable) + ")", "o");
   o.add("classes", "LIST", "", "LAS input: keep only these classes (6 buildings; 2,6)");
+  o.add("bounds", "X0,X1,Y0,Y1,Z0,Z1", "", "LAS input: keep only the points in this box (file coordinates)");
   o.addCommon(true);
   if (handleCommon(o, argc, argv, first))
   {

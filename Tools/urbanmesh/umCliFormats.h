@@ -84,8 +84,9 @@ void writeGlbFile(
   vtkPolyData* data, const std::string& file, const std::string& shownPath, bool ascii);
 void writeLaz(vtkPolyData* data, const std::string& file, const std::string& shownPath, bool ascii);
 class Options;
-/// --classes of convert and pipeline: the classes readLas() keeps from now on (none given: all).
-/// Throws UsageError for a bad list or an input that is not .las/.laz.
+/// --classes and --bounds of convert and pipeline: the classes and the box (file coordinates,
+/// inclusive) readLas() keeps from now on (none given: all). Throws UsageError for a bad list
+/// or an input that is not .las/.laz.
 void setLasClasses(const Options& options, const std::string& input);
 
 /// "'path'": how messages name files.

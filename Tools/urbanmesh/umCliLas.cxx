@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace umCli
 {
@@ -28,6 +29,13 @@ std::string& classesSetting()
 {
   static std::string classes;
   return classes;
+}
+
+// --bounds: xmin,xmax,ymin,ymax,zmin,zmax in file coordinates; empty when not given.
+std::vector<double>& boundsSetting()
+{
+  static std::vector<double> bounds;
+  return bounds;
 }
 
 // The first component of `name` as integers clamped to [0, top], or empty when absent.
@@ -57,12 +65,36 @@ void copyArray(vtkPolyData* data, const char* name, int components, double top, 
 void setLasClasses(const Options& options, const std::string& input)
 {
   classesSetting().clear();
+  boundsSetting().clear();
+  const std::string ext = extensionOf(input);
+  const bool las = ext == ".las" || ext == ".laz";
+  if (options.given("bounds"))
+  {
+    if (!las)
+    {
+      throw UsageError("--bounds crops a .las/.laz input while reading, not " + inQuotes(input));
+    }
+    std::vector<double> b = options.numbers("bounds", -1e300, 1e300);
+    if (b.size() != 6)
+    {
+      throw UsageError("--bounds needs six numbers XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX (got " +
+        std::to_string(b.size()) + ")");
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      if (!(b[2 * a] <= b[2 * a + 1]))
+      {
+        throw UsageError("--bounds: the minimum of " + std::string(1, "xyz"[a]) +
+          " is above its maximum");
+      }
+    }
+    boundsSetting() = b;
+  }
   if (!options.given("classes"))
   {
     return;
   }
-  const std::string ext = extensionOf(input);
-  if (ext != ".las" && ext != ".laz")
+  if (!las)
   {
     throw UsageError("--classes selects LiDAR classes of a .las input, not of " + inQuotes(input));
   }
@@ -83,6 +115,12 @@ vtkSmartPointer<vtkPolyData> readLas(const std::string& path)
   vtkNew<vtkUrbanMeshLASReader> reader;
   reader->RecentreOff();
   reader->SetClasses(classesSetting().c_str());
+  const std::vector<double>& bounds = boundsSetting();
+  if (!bounds.empty())
+  {
+    reader->UseBoundsOn();
+    reader->SetBounds(bounds.data());
+  }
   vtkSmartPointer<vtkPolyData> data;
   try
   {
@@ -100,11 +138,16 @@ vtkSmartPointer<vtkPolyData> readLas(const std::string& path)
     }
     throw RunError(what);
   }
-  if (data->GetNumberOfPoints() == 0 && !classesSetting().empty() &&
+  if (data->GetNumberOfPoints() == 0 && (!classesSetting().empty() || !bounds.empty()) &&
     reader->GetHeaderPointCount() > 0)
   {
+    std::string why = classesSetting().empty() ? "" : "is of class " + classesSetting();
+    if (!bounds.empty())
+    {
+      why += std::string(why.empty() ? "" : " and ") + "lies inside --bounds";
+    }
     throw RunError("none of the " + std::to_string(reader->GetHeaderPointCount()) +
-      " points of " + inQuotes(path) + " is of class " + classesSetting());
+      " points of " + inQuotes(path) + " " + why);
   }
   return data;
 }

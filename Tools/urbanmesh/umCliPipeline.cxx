@@ -85,7 +85,8 @@ int commandPipeline(int argc, char** argv, int first)
     .add("noise", "X", "0.01", "synthetic input: normal noise standard deviation (m)")
     .add("synthetic-seed", "N", "1", "synthetic input: random seed")
     .flag("no-intermediate", "write only OUT")
-    .add("classes", "LIST", "", "LAS input: keep only these classes (6 buildings; 2,6)");
+    .add("classes", "LIST", "", "LAS input: keep only these classes (6 buildings; 2,6)")
+    .add("bounds", "X0,X1,Y0,Y1,Z0,Z1", "", "LAS input: keep only the points in this box (file coordinates)");
   addReconstructOptions(o);
   {
     // Four of features' options, declared as features declares them (one default, one help);
