@@ -304,6 +304,17 @@ if(TARGET um_las_interop_files AND EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/a
   umcli_test(NAME las.bounds_bad REQUIRES cli_las EXPECT error
     ARGS convert lasdata/f3.las -o las_bad.las --bounds 1,2,3 ABSENT las_bad.las
     MATCH "--bounds needs six numbers")
+  # The CRS of the LAS (EPSG:28992 GeoTIFF keys) goes with the mesh into a VTP and from there
+  # becomes the export's --epsg default; --epsg 0 overrides it.
+  umcli_test(NAME las.pipeline_vtp_crs REQUIRES cli_las SETUP cli_las_vtp
+    ARGS pipeline lasdata/f3.las --classes 6 --depth 6 --threads 2 -o las_crs/b.vtp
+      --no-intermediate FILES las_crs/b.vtp MATCH "input: lasdata/f3.las")
+  umcli_test(NAME las.export_epsg_from_crs REQUIRES cli_las_vtp
+    ARGS export las_crs/b.vtp las_crs_export --lod 0.3 FILES las_crs_export/tileset.json
+    MATCH "CRS: EPSG:28992 from the input" "EPSG:28992, on the globe")
+  umcli_test(NAME las.export_epsg_zero REQUIRES cli_las_vtp
+    ARGS export las_crs/b.vtp las_crs_export0 --lod 0.3 --epsg 0
+    FILES las_crs_export0/tileset.json MATCH "no CRS")
   umcli_test(NAME las.classes_not_las REQUIRES cli_default EXPECT error
     ARGS convert urbanmesh-output/building_scan.ply -o las_x.ply --classes 6 ABSENT las_x.ply
     MATCH "--classes selects LiDAR classes of a .las input")

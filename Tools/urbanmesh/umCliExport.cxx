@@ -156,7 +156,7 @@ int commandExport(int argc, char** argv, int first)
     throw UsageError("--shift needs three numbers X,Y,Z");
   }
   const um::Vec3 shift(shiftList[0], shiftList[1], shiftList[2]);
-  const int epsg = o.integer("epsg", 0, 999999);
+  int epsg = o.integer("epsg", 0, 999999);
   if (epsg && !um::tilesetHasProj())
   {
     throw RunError("--epsg: this urbanmesh was built without PROJ (install libproj-dev and rebuild)");
@@ -195,6 +195,21 @@ int commandExport(int argc, char** argv, int first)
   StageRecord records[4];
   StageMeter readMeter("read");
   vtkSmartPointer<vtkPolyData> data = readPolyData(in);
+  if (!o.given("epsg") && epsgOfCrs(data) != 0)
+  {
+    // The CRS a LAS scan carried into the mesh (field data CRS) places it, unless --epsg says.
+    const int fromInput = epsgOfCrs(data);
+    try
+    {
+      um::checkEpsg(fromInput);
+      epsg = fromInput;
+      std::cout << "CRS: EPSG:" << epsg << " from the input (--epsg 0: not on the globe)\n";
+    }
+    catch (const um::Error& e)
+    {
+      std::cout << "CRS: the input's EPSG:" << fromInput << " is not used (" << e.what() << ")\n";
+    }
+  }
   const int pointType = data->GetPoints()->GetDataType();
   const um::TriangleMesh input = toMesh(data);
   data = nullptr;

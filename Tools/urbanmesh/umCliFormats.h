@@ -89,6 +89,10 @@ class Options;
 /// or an input that is not .las/.laz.
 void setLasClasses(const Options& options, const std::string& input);
 
+/// The horizontal EPSG code of the field data `CRS` the LAS reader sets ("EPSG:28992+5709",
+/// or the WKT of a projected CRS with an EPSG identifier); 0 when there is none.
+int epsgOfCrs(vtkPolyData* data);
+
 /// "'path'": how messages name files.
 inline std::string inQuotes(const std::string& path)
 {

@@ -227,4 +227,63 @@ void writeLaz(vtkPolyData* data, const std::string& file, const std::string& sho
 {
   writeLasOrLaz(data, file, shownPath, true);
 }
+
+int epsgOfCrs(vtkPolyData* data)
+{
+  auto* crs = data
+    ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("CRS"))
+    : nullptr;
+  if (!crs || crs->GetNumberOfValues() == 0)
+  {
+    return 0;
+  }
+  const std::string text = crs->GetValue(0);
+  auto digits = [](const std::string& t, std::size_t at) {
+    long v = 0;
+    std::size_t k = at;
+    while (k < t.size() && t[k] >= '0' && t[k] <= '9' && v < 1000000)
+    {
+      v = 10 * v + (t[k++] - '0');
+    }
+    return k > at && v < 1000000 ? static_cast<int>(v) : 0;
+  };
+  if (text.compare(0, 5, "EPSG:") == 0)
+  {
+    return digits(text, 5); // "EPSG:28992+5709": the horizontal code
+  }
+  // WKT of a projected CRS: its own identifier is the EPSG authority at bracket depth 1 (the
+  // last one; those of its datum, units etc. are deeper).
+  const bool projected = text.compare(0, 6, "PROJCS") == 0 || text.compare(0, 7, "PROJCRS") == 0 ||
+    text.compare(0, 12, "PROJECTEDCRS") == 0;
+  if (!projected)
+  {
+    return 0;
+  }
+  int depth = 0;
+  int found = 0;
+  for (std::size_t i = 0; i < text.size(); ++i)
+  {
+    const char c = text[i];
+    if (c == '[' || c == '(')
+    {
+      ++depth;
+    }
+    else if (c == ']' || c == ')')
+    {
+      --depth;
+    }
+    else if (depth == 1)
+    {
+      for (const char* key : { "AUTHORITY[\"EPSG\",\"", "ID[\"EPSG\"," })
+      {
+        const std::size_t len = std::char_traits<char>::length(key);
+        if (text.compare(i, len, key) == 0)
+        {
+          found = digits(text, i + len);
+        }
+      }
+    }
+  }
+  return found;
+}
 } // namespace umCli

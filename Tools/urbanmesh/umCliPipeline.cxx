@@ -10,6 +10,8 @@
 
 #include "umSyntheticBuilding.h"
 
+#include "vtkAbstractArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -154,7 +156,12 @@ int commandPipeline(int argc, char** argv, int first)
   StageRecord writes;
   writes.name = "write";
   writes.peakIsStage = true;
+  vtkSmartPointer<vtkAbstractArray> inputCrs; // a LAS input's CRS, passed on to VTP outputs
   auto save = [&](vtkPolyData* data, const std::string& path, const std::string& what) {
+    if (inputCrs && !data->GetFieldData()->GetAbstractArray("CRS"))
+    {
+      data->GetFieldData()->AddArray(inputCrs);
+    }
     StageMeter meter("write");
     writePolyData(data, path, ascii);
     const StageRecord w = meter.stop();
@@ -184,6 +191,7 @@ int commandPipeline(int argc, char** argv, int first)
     setLasClasses(o, inputName);
     StageMeter meter("read");
     input = readPolyData(inputName);
+    inputCrs = input->GetFieldData()->GetAbstractArray("CRS");
     records.push_back(meter.stop(thousands(input->GetNumberOfPoints()) + " points, " +
       thousands(countTriangles(input)) + " faces"));
   }
