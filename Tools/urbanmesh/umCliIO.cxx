@@ -8,6 +8,8 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -32,6 +34,33 @@ namespace
 vtkSmartPointer<vtkPolyData> dropNonFinite(vtkPolyData* input, vtkIdType& dropped)
 {
   const vtkIdType n = input->GetNumberOfPoints();
+  // A count first, on the raw array where it is float or double: clouds (20M-point LAS tiles)
+  // almost never hold a NaN, and the id list of every point was most of their read stage.
+  vtkDataArray* raw = input->GetPoints()->GetData();
+  auto countBad = [&](const auto* v) {
+    vtkIdType bad = 0;
+    for (vtkIdType i = 0; i < 3 * n; ++i)
+    {
+      bad += !std::isfinite(v[i]);
+    }
+    return bad;
+  };
+  if (auto* f = vtkFloatArray::SafeDownCast(raw))
+  {
+    if (countBad(f->GetPointer(0)) == 0)
+    {
+      dropped = 0;
+      return input;
+    }
+  }
+  else if (auto* d = vtkDoubleArray::SafeDownCast(raw))
+  {
+    if (countBad(d->GetPointer(0)) == 0)
+    {
+      dropped = 0;
+      return input;
+    }
+  }
   vtkNew<vtkIdList> keep;
   double p[3];
   for (vtkIdType i = 0; i < n; ++i)
