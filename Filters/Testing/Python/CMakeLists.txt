@@ -26,6 +26,10 @@ set(_las_args "")
 if(URBANMESH_HAVE_PARAVIEW)
   set(_las_args --plugin
     "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-5.11/plugins/UrbanMesh/UrbanMesh.so")
+  if(TARGET um_las_interop_files AND EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply")
+    list(APPEND _las_args --interop $<TARGET_FILE:um_las_interop_files>
+      --scan "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply")
+  endif()
 endif()
 add_test(NAME UrbanMeshFiltersPython-TestLASReader
   COMMAND "${_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestLASReader.py" ${_las_args})

@@ -1,5 +1,7 @@
 """vtkUrbanMeshLASReader from Python, and (given --plugin, under pvpython) ParaView's
-OpenDataFile('x.las') through the plugin's ReaderFactory hint, with the XML defaults.
+OpenDataFile('x.las') through the plugin's ReaderFactory hint, with the XML defaults; given
+--interop and --scan also OpenDataFile('x.laz'): a LAZ (point format 3) made from a scan by the
+core's um_las_interop_files must read through the plugin to the points of its LAS twin.
 
 The LAS 1.2 file (point format 1) is built here byte by byte with struct, independently of the
 C++ writer: 600 points, class 6 for every third point, 2 otherwise."""
@@ -36,9 +38,42 @@ def check(ok, what):
         sys.exit(1)
 
 
+def check_laz(simple, interop, scan):
+    import subprocess
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from paraview import servermanager
+    folder = tempfile.mkdtemp(prefix="um_laz_py_")
+    subprocess.run([interop, scan, folder], check=True, stdout=subprocess.DEVNULL)
+    clouds = {}
+    for ext in ("las", "laz"):
+        src = simple.OpenDataFile(os.path.join(folder, "f3." + ext))
+        check(src is not None, "OpenDataFile found no reader for .%s" % ext)
+        check(src.GetXMLName() == "UrbanMeshLASReader", ".%s reader is %s" % (ext, src.GetXMLName()))
+        src.Recentre = 0
+        src.UpdatePipeline()
+        data = servermanager.Fetch(src)
+        clouds[ext] = (vtk_to_numpy(data.GetPoints().GetData()).copy(),
+                       vtk_to_numpy(data.GetPointData().GetArray("Classification")).copy(),
+                       vtk_to_numpy(data.GetPointData().GetArray("RGB")).copy())
+        src.Classes = "6"
+        src.UpdatePipeline()
+        clouds[ext + "6"] = src.GetDataInformation().GetNumberOfPoints()
+        simple.Delete(src)
+    las, laz = clouds["las"], clouds["laz"]
+    check(len(las[0]) > 1000 and las[0].shape == laz[0].shape, "f3.laz: %s points, f3.las: %s"
+          % (laz[0].shape, las[0].shape))
+    check((las[0] == laz[0]).all(), "f3.laz points differ from f3.las")
+    check((las[1] == laz[1]).all() and (las[2] == laz[2]).all(), "f3.laz classes/RGB differ")
+    check(0 < clouds["laz6"] == clouds["las6"] < len(las[0]), "Classes 6 of f3.laz: %d, of f3.las: %d"
+          % (clouds["laz6"], clouds["las6"]))
+    print("OpenDataFile('f3.laz') through the plugin: %d points, as f3.las: ok" % len(laz[0]))
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--plugin", help="UrbanMesh.so: also test OpenDataFile in ParaView")
+    parser.add_argument("--interop", help="um_las_interop_files: with --plugin, also a .laz")
+    parser.add_argument("--scan", help="PLY scan for --interop")
     args = parser.parse_args()
     path = os.path.join(tempfile.mkdtemp(prefix="um_las_py_"), "cloud.las")
     write_las(path)
@@ -76,6 +111,8 @@ def main():
         src.UpdatePipeline()
         check(src.GetDataInformation().GetNumberOfPoints() == N // 3, "Classes 6 in ParaView")
         print("OpenDataFile('cloud.las') through the plugin: ok")
+        if args.interop and args.scan and os.path.exists(args.scan):
+            check_laz(simple, args.interop, args.scan)
     os.remove(path)
 
 
