@@ -7,6 +7,8 @@
 #include "umCliOptions.h"
 
 #include "vtkCellArray.h"
+#include "vtkFieldData.h"
+#include "vtkStringArray.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -279,4 +281,31 @@ TEST(umCliFormats, ReadmeMatchesTheTable)
     table.insert(std::string(f.extension) + (f.read ? " read" : "") + (f.write ? " write" : ""));
   }
   EXPECT_EQ(readme, table);
+}
+
+// The export's --epsg default: the EPSG code of a LAS reader's field data CRS.
+TEST(CliCrs, EpsgOfTheLasCrs)
+{
+  auto withCrs = [](const std::string& text) {
+    auto data = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkStringArray> crs;
+    crs->SetName("CRS");
+    crs->InsertNextValue(text);
+    data->GetFieldData()->AddArray(crs);
+    return epsgOfCrs(data);
+  };
+  EXPECT_EQ(withCrs("EPSG:28992"), 28992);
+  EXPECT_EQ(withCrs("EPSG:28992+5709"), 28992);
+  // WKT1: the projected CRS's own AUTHORITY, not its datum's or unit's.
+  EXPECT_EQ(withCrs("PROJCS[\"Amersfoort / RD New\",GEOGCS[\"Amersfoort\",DATUM[\"Amersfoort\","
+                    "AUTHORITY[\"EPSG\",\"6289\"]],AUTHORITY[\"EPSG\",\"4289\"]],"
+                    "UNIT[\"metre\",1,AUTHORITY[\"EPSG\",\"9001\"]],AUTHORITY[\"EPSG\",\"28992\"]]"),
+    28992);
+  EXPECT_EQ(withCrs("PROJCRS[\"WGS 84 / UTM zone 31N\",BASEGEOGCRS[\"WGS 84\",ID[\"EPSG\",4326]],"
+                    "ID[\"EPSG\",32631]]"),
+    32631);
+  EXPECT_EQ(withCrs("GEOGCS[\"WGS 84\",AUTHORITY[\"EPSG\",\"4326\"]]"), 0); // not projected
+  EXPECT_EQ(withCrs("GeoTIFF keys: 1024=1 3072=tag34737"), 0);
+  EXPECT_EQ(withCrs(""), 0);
+  EXPECT_EQ(epsgOfCrs(vtkSmartPointer<vtkPolyData>::New()), 0); // no CRS array
 }
