@@ -520,7 +520,7 @@ int commandExport(int argc, char** argv, int first)
     throw UsageError("urbanmesh export needs an input mesh and an output folder (got " +
       std::to_string(o.positional().size()) + " arguments; see urbanmesh export --help)");
   }
-  const WebSettings s = readWebSettings(o, "");
+  WebSettings s = readWebSettings(o, "");
   const std::string in = o.positional()[0];
   const std::string dir = prepareWebFolder(o.positional()[1]);
 
@@ -529,6 +529,21 @@ int commandExport(int argc, char** argv, int first)
   WebInput input;
   {
     vtkSmartPointer<vtkPolyData> data = readPolyData(in);
+    if (!o.given("epsg") && epsgOfCrs(data) != 0)
+    {
+      // The CRS a LAS scan carried into the mesh (field data CRS) places it, unless --epsg says.
+      const int fromInput = epsgOfCrs(data);
+      try
+      {
+        um::checkEpsg(fromInput);
+        s.epsg = fromInput;
+        std::cout << "CRS: EPSG:" << s.epsg << " from the input (--epsg 0: not on the globe)\n";
+      }
+      catch (const um::Error& e)
+      {
+        std::cout << "CRS: the input's EPSG:" << fromInput << " is not used (" << e.what() << ")\n";
+      }
+    }
     input = webInputFrom(data);
   }
   if (input.mesh.triangles.empty())

@@ -84,9 +84,14 @@ void writeGlbFile(
   vtkPolyData* data, const std::string& file, const std::string& shownPath, bool ascii);
 void writeLaz(vtkPolyData* data, const std::string& file, const std::string& shownPath, bool ascii);
 class Options;
-/// --classes of convert and pipeline: the classes readLas() keeps from now on (none given: all).
-/// Throws UsageError for a bad list or an input that is not .las/.laz.
+/// --classes and --bounds of convert and pipeline: the classes and the box (file coordinates,
+/// inclusive) readLas() keeps from now on (none given: all). Throws UsageError for a bad list
+/// or an input that is not .las/.laz.
 void setLasClasses(const Options& options, const std::string& input);
+
+/// The horizontal EPSG code of the field data `CRS` the LAS reader sets ("EPSG:28992+5709",
+/// or the WKT of a projected CRS with an EPSG identifier); 0 when there is none.
+int epsgOfCrs(vtkPolyData* data);
 
 /// "'path'": how messages name files.
 inline std::string inQuotes(const std::string& path)

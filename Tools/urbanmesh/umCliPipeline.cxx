@@ -12,6 +12,8 @@
 
 #include "umSyntheticBuilding.h"
 
+#include "vtkAbstractArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -88,6 +90,7 @@ int commandPipeline(int argc, char** argv, int first)
     .add("synthetic-seed", "N", "1", "synthetic input: random seed")
     .flag("no-intermediate", "write only OUT")
     .add("classes", "LIST", "", "LAS input: keep only these classes (6 buildings; 2,6)")
+    .add("bounds", "X0,X1,Y0,Y1,Z0,Z1", "", "LAS input: keep only the points in this box (file coordinates)")
     .add("tiles", "DIR", "", "also export the decimated mesh as a 3D Tiles set (as urbanmesh export; the --tiles-* options are export's)");
   addWebOptions(o, "tiles-", "1");
   addReconstructOptions(o);
@@ -171,7 +174,12 @@ int commandPipeline(int argc, char** argv, int first)
   StageRecord writes;
   writes.name = "write";
   writes.peakIsStage = true;
+  vtkSmartPointer<vtkAbstractArray> inputCrs; // a LAS input's CRS, passed on to VTP outputs
   auto save = [&](vtkPolyData* data, const std::string& path, const std::string& what) {
+    if (inputCrs && !data->GetFieldData()->GetAbstractArray("CRS"))
+    {
+      data->GetFieldData()->AddArray(inputCrs);
+    }
     StageMeter meter("write");
     writePolyData(data, path, ascii);
     const StageRecord w = meter.stop();
@@ -201,6 +209,7 @@ int commandPipeline(int argc, char** argv, int first)
     setLasClasses(o, inputName);
     StageMeter meter("read");
     input = readPolyData(inputName);
+    inputCrs = input->GetFieldData()->GetAbstractArray("CRS");
     records.push_back(meter.stop(thousands(input->GetNumberOfPoints()) + " points, " +
       thousands(countTriangles(input)) + " faces"));
   }
