@@ -15,7 +15,8 @@ um_add_gtest(um_tiles_tests
   LIBS um_tiles um_decimate um_poisson)
 
 # The pipeline driver (Poisson, features, decimation per tile, seam pass) and its executable.
-add_library(um_tiled_pipeline STATIC umTiledPipeline.cxx umTiledPipeline.h)
+add_library(um_tiled_pipeline STATIC umTiledPipeline.cxx umTiledPipeline.h
+  umTiledPipelineStages.cxx umTiledPipelineStages.h)
 target_include_directories(um_tiled_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_tiled_pipeline PUBLIC um_tiles um_poisson um_features um_decimate)
 add_executable(um_tiles_pipeline Bench/umTilesPipeline.cxx)

@@ -1,0 +1,652 @@
+#include "umTiledPipelineStages.h"
+
+#include "umTileCrop.h"
+#include "umTileMeshIO.h"
+#include "umTileSeam.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <string>
+#include <type_traits>
+
+namespace um
+{
+namespace tiles
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t)
+{
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string tileName(int i, int j)
+{
+  return "tile_" + std::to_string(i) + "_" + std::to_string(j);
+}
+
+double defaultBand(double cell, const TiledPipelineOptions& o)
+{
+  return o.bandWidth > 0 ? o.bandWidth
+                         : cell * std::max(4.0, 3.0 / std::sqrt(o.targetFaces >= 0 ? 0.1 : o.keep));
+}
+
+// Bytes in, bytes out: plain values and vectors of them, host byte order (the processes of one
+// run share a machine or an architecture).
+class ByteWriter
+{
+public:
+  template <class T> void put(const T& v)
+  {
+    static_assert(std::is_trivially_copyable<T>::value, "plain values only");
+    this->Bytes.append(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T> void putVector(const std::vector<T>& v)
+  {
+    this->put<std::uint64_t>(v.size());
+    if (!v.empty())
+      this->Bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void putString(const std::string& s)
+  {
+    this->put<std::uint64_t>(s.size());
+    this->Bytes += s;
+  }
+  std::string Bytes;
+};
+
+class ByteReader
+{
+public:
+  ByteReader(const std::string& bytes, std::string what)
+    : Bytes(bytes)
+    , What(std::move(what))
+  {
+  }
+  template <class T> T get()
+  {
+    T v;
+    this->take(&v, sizeof(T));
+    return v;
+  }
+  template <class T> std::vector<T> getVector()
+  {
+    const auto n = this->get<std::uint64_t>();
+    if (n > (this->Bytes.size() - this->Pos) / sizeof(T))
+      throw Error(this->What + ": truncated");
+    std::vector<T> v(n);
+    this->take(v.data(), n * sizeof(T));
+    return v;
+  }
+  std::string getString()
+  {
+    const auto n = this->get<std::uint64_t>();
+    if (n > this->Bytes.size() - this->Pos)
+      throw Error(this->What + ": truncated");
+    std::string s = this->Bytes.substr(this->Pos, n);
+    this->Pos += n;
+    return s;
+  }
+  void expectEnd() const
+  {
+    if (this->Pos != this->Bytes.size())
+      throw Error(this->What + ": trailing bytes");
+  }
+
+private:
+  void take(void* out, std::size_t n)
+  {
+    if (n > this->Bytes.size() - this->Pos)
+      throw Error(this->What + ": truncated");
+    if (n)
+      std::memcpy(out, this->Bytes.data() + this->Pos, n);
+    this->Pos += n;
+  }
+  const std::string& Bytes;
+  std::string What;
+  std::size_t Pos = 0;
+};
+
+const std::uint32_t TileRunMagic = 0x554d5452; // "UMTR"
+const std::uint32_t SplitMagic = 0x554d5350;   // "UMSP"
+} // namespace
+
+void checkTiledOptions(const TiledPipelineOptions& o)
+{
+  if (!(o.keep > 0 && o.keep <= 1) && o.targetFaces < 0)
+    throw Error("tiled pipeline: keep must be in (0, 1]");
+  if (o.tiling.tileSize > 0)
+  {
+    // The band check of planTiles(), before a pass over the input.
+    const double size = o.tiling.tileSize,
+                 margin = o.tiling.margin < 0 ? 0.1 * size : o.tiling.margin;
+    const double cell = (size + 2 * margin) * o.poisson.scale / std::pow(2.0, o.poisson.depth);
+    const double band = defaultBand(cell, o);
+    if (band * 2 >= size)
+      throw Error("tiled pipeline: the seam band (" + std::to_string(band) +
+        " each side) does not fit a tile of " + std::to_string(size) +
+        ": use larger tiles or a finer depth");
+  }
+}
+
+TiledPlan planTiles(const SplitResult& split, const TiledPipelineOptions& o,
+  const std::function<void(const std::string&)>& log)
+{
+  TiledPlan p;
+  p.split = split;
+  const Tiling& t = split.tiling;
+  p.cube = (t.size + 2 * t.margin) * o.poisson.scale;
+  p.cellSize = p.cube / std::pow(2.0, o.poisson.depth);
+  p.poisson = o.poisson;
+  if (o.alignLattice)
+  {
+    // cell = size / k, k even (so the cut planes at 0 and size are lattice planes), and the
+    // cube 2^depth cells, at least as large as the tile with its margins times scale.
+    const double res = std::pow(2.0, o.poisson.depth);
+    auto k = static_cast<long>(std::floor(t.size * res / p.cube));
+    k -= k % 2;
+    const double alignedCube = k >= 2 ? res * t.size / static_cast<double>(k) : 0;
+    if (k >= 2 && split.bounds.maxZ - split.bounds.minZ < 0.98 * alignedCube)
+    {
+      p.cube = alignedCube;
+      p.cellSize = t.size / static_cast<double>(k);
+      p.poisson.cubeSize = p.cube;
+      // The same centre for every tile in its own coordinates: the lattices coincide globally.
+      p.poisson.cubeCentre =
+        Vec3(0.5 * t.size, 0.5 * t.size, 0.5 * (split.bounds.minZ + split.bounds.maxZ));
+      p.latticeAligned = true;
+    }
+    else if (log)
+    {
+      log("tiles: the Poisson lattice is not aligned across tiles (the scene is taller than a "
+          "tile's cube, or the depth is too small)");
+    }
+  }
+  p.bandWidth = defaultBand(p.cellSize, o);
+  p.weldTolerance = o.weldTolerance > 0 ? o.weldTolerance : 0.5 * p.cellSize;
+  if (p.bandWidth * 2 >= t.size)
+    throw Error("tiled pipeline: the seam band (" + std::to_string(p.bandWidth) +
+      " m each side) does not fit a tile of " + std::to_string(t.size) +
+      " m: use larger tiles or a finer depth");
+  return p;
+}
+
+TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& o)
+{
+  TileRun r;
+  const SplitResult& split = plan.split;
+  const Tiling& t = split.tiling;
+  const int i = k % t.nx, j = k / t.nx;
+  const std::int64_t n = split.pointsInTile[k];
+  if (split.files[k].empty() || n < o.minTilePoints)
+  {
+    r.status = TileRun::SkippedFewPoints;
+    return r;
+  }
+  const auto tt = Clock::now();
+  const double ox = t.planeX(i), oy = t.planeY(j);
+  std::vector<Vec3> points, normals;
+  {
+    const std::vector<TilePoint> raw = readTileFile(split.files[k]);
+    points.reserve(raw.size());
+    for (const TilePoint& p : raw)
+    {
+      points.emplace_back(p.x - ox, p.y - oy, p.z);
+      if (split.hasNormals && o.useInputNormals)
+        normals.emplace_back(p.nx, p.ny, p.nz);
+    }
+  }
+  std::remove(split.files[k].c_str());
+  auto tp = Clock::now();
+  if (normals.empty())
+    normals = estimateNormals(points, o.normals);
+  else if (o.repairNormals)
+    orientNormals(points, normals, o.normals);
+  PoissonResult rec = reconstructScreenedPoisson(points, normals, plan.poisson);
+  if (plan.latticeAligned)
+  {
+    // Lattice vertices on a cut plane come back within rounding of it: put them on it.
+    const double eps = 1e-9 * plan.cube;
+    for (Vec3& p : rec.mesh.points)
+      for (int a = 0; a < 2; ++a)
+        for (double c : { 0.0, t.size })
+          if (std::abs(p[a] - c) < eps)
+            p[a] = c;
+  }
+  if (o.trimDistance > 0)
+    trimBySampleDistance(rec, o.trimDistance);
+  points = {};
+  normals = {};
+  CropResult crop = cropToRectangle(rec.mesh, 0, t.size, 0, t.size);
+  rec = PoissonResult();
+  r.secondsPoisson = since(tp);
+  const auto cropped = static_cast<std::int64_t>(crop.mesh.triangles.size());
+  if (cropped == 0)
+  {
+    r.status = TileRun::SkippedNoFaces;
+    r.seconds = since(tt);
+    return r;
+  }
+  r.croppedFaces = cropped;
+  // Seam sides of this tile (the scene's outer border is no seam).
+  const bool left = i > 0, right = i < t.nx - 1, bottom = j > 0, top = j < t.ny - 1;
+  const std::size_t nv = crop.mesh.points.size();
+  DecimateOptions d = o.decimate;
+  d.lockedMask.assign(nv, 0);
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    const std::uint8_t b = crop.onPlane[v];
+    d.lockedMask[v] = ((b & OnMinX) && left) || ((b & OnMaxX) && right) ||
+        ((b & OnMinY) && bottom) || ((b & OnMaxY) && top)
+      ? 1
+      : 0;
+  }
+  tp = Clock::now();
+  std::vector<std::uint8_t> isFeature;
+  if (o.features && nv >= 10)
+    isFeature = computeStructureTensorFeatures(crop.mesh.points, o.featureOptions).isFeature;
+  r.secondsFeatures = since(tp);
+  tp = Clock::now();
+  d.featureMask = isFeature;
+  if (o.targetFaces < 0)
+    d.targetFaces = static_cast<std::int64_t>(std::llround(o.keep * static_cast<double>(cropped)));
+  else
+  {
+    // An absolute target: share it by the points of the cores.
+    d.targetFaces = static_cast<std::int64_t>(std::llround(static_cast<double>(o.targetFaces) *
+      static_cast<double>(split.pointsInCore[k]) / static_cast<double>(split.points)));
+  }
+  DecimateResult dec = decimate(crop.mesh, d);
+  r.secondsDecimate = since(tp);
+  const std::size_t ov = dec.mesh.points.size();
+  std::vector<std::uint8_t> feat(ov, 0);
+  if (!isFeature.empty())
+    for (std::size_t v = 0; v < ov; ++v)
+      feat[v] = isFeature[dec.sourceA[v]] | isFeature[dec.sourceB[v]];
+  r.tileFaces = static_cast<std::int64_t>(dec.mesh.triangles.size());
+
+  // Band: faces with a vertex closer than bandWidth to a seam side.
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::uint8_t> inBand(ov);
+  for (std::size_t v = 0; v < ov; ++v)
+  {
+    const Vec3& p = dec.mesh.points[v];
+    const double dist = std::min({ left ? p.x() : inf, right ? t.size - p.x() : inf,
+      bottom ? p.y() : inf, top ? t.size - p.y() : inf });
+    inBand[v] = dist < plan.bandWidth;
+  }
+  std::vector<std::uint8_t> usedByBand(ov, 0), usedByInterior(ov, 0);
+  std::vector<char> faceInBand(dec.mesh.triangles.size());
+  for (std::size_t f = 0; f < dec.mesh.triangles.size(); ++f)
+  {
+    const Tri& tri = dec.mesh.triangles[f];
+    faceInBand[f] = inBand[tri[0]] || inBand[tri[1]] || inBand[tri[2]];
+    for (std::int32_t v : tri)
+      (faceInBand[f] ? usedByBand : usedByInterior)[v] = 1;
+  }
+  // The ring: interior faces at the band's rim go to the seam pass too, all their vertices
+  // locked, as context: the decimator's link condition then sees both sides of the rim and
+  // never makes a band face that repeats an interior one. They are written from the piece.
+  std::vector<char> faceInRing(dec.mesh.triangles.size(), 0);
+  std::vector<std::uint8_t> inRing(ov, 0);
+  for (std::size_t f = 0; f < dec.mesh.triangles.size(); ++f)
+  {
+    const Tri& tri = dec.mesh.triangles[f];
+    if (faceInBand[f])
+      continue;
+    for (std::int32_t v : tri)
+      faceInRing[f] = faceInRing[f] || (usedByBand[v] && usedByInterior[v]);
+    if (faceInRing[f])
+      for (std::int32_t v : tri)
+        inRing[v] = 1;
+  }
+  const Vec3 shift(ox, oy, 0);
+  std::vector<std::int32_t> seamId(ov, -1), pieceId(ov, -1);
+  SeamPart& seam = r.seam;
+  Piece piece;
+  for (std::size_t v = 0; v < ov; ++v)
+  {
+    const Vec3 g = dec.mesh.points[v] + shift;
+    if (usedByBand[v] || inRing[v])
+    {
+      seamId[v] = static_cast<std::int32_t>(seam.mesh.points.size());
+      seam.mesh.points.push_back(g);
+      seam.locked.push_back(inRing[v]); // shared with the piece: never moves
+      seam.feature.push_back(feat[v]);
+    }
+    if (usedByInterior[v])
+    {
+      pieceId[v] = static_cast<std::int32_t>(piece.mesh.points.size());
+      piece.mesh.points.push_back(g);
+      piece.tag.push_back(seamId[v]); // local to the part; appendSeamPart() shifts it
+    }
+  }
+  for (std::size_t f = 0; f < dec.mesh.triangles.size(); ++f)
+  {
+    const Tri& tri = dec.mesh.triangles[f];
+    if (faceInBand[f] || faceInRing[f])
+      seam.mesh.triangles.push_back({ seamId[tri[0]], seamId[tri[1]], seamId[tri[2]] });
+    if (faceInRing[f])
+      seam.context.push_back(seam.mesh.triangles.back());
+    if (!faceInBand[f])
+      piece.mesh.triangles.push_back({ pieceId[tri[0]], pieceId[tri[1]], pieceId[tri[2]] });
+  }
+  r.interiorFaces = static_cast<std::int64_t>(piece.mesh.triangles.size());
+  r.pieceFile = o.scratchDir + "/" + tileName(i, j) + ".piece";
+  writePiece(r.pieceFile, piece);
+  r.status = TileRun::Run;
+  r.seconds = since(tt);
+  return r;
+}
+
+std::string describeTileRun(const TiledPlan& plan, int k, const TileRun& r)
+{
+  const Tiling& t = plan.split.tiling;
+  const int i = k % t.nx, j = k / t.nx;
+  std::ostringstream s;
+  s << "tile (" << i << "," << j << "): " << plan.split.pointsInTile[k] << " points, "
+    << r.croppedFaces << " faces in the core -> " << r.tileFaces << " (" << r.interiorFaces
+    << " interior), " << std::fixed;
+  s.precision(1);
+  s << r.seconds << " s, peak " << peakResidentMiB() << " MiB";
+  return s.str();
+}
+
+void writeTileRun(const std::string& path, const TileRun& r)
+{
+  ByteWriter w;
+  w.put(TileRunMagic);
+  w.put(r.status);
+  w.put(r.croppedFaces);
+  w.put(r.tileFaces);
+  w.put(r.interiorFaces);
+  w.putString(r.pieceFile);
+  w.putVector(r.seam.mesh.points);
+  w.putVector(r.seam.mesh.triangles);
+  w.putVector(r.seam.locked);
+  w.putVector(r.seam.feature);
+  w.putVector(r.seam.context);
+  for (double s : { r.secondsPoisson, r.secondsFeatures, r.secondsDecimate, r.seconds })
+    w.put(s);
+  const std::string part = path + ".part";
+  std::FILE* f = std::fopen(part.c_str(), "wb");
+  if (!f)
+    throw Error("'" + part + "': cannot open (" + std::strerror(errno) + ")");
+  const bool ok = std::fwrite(w.Bytes.data(), 1, w.Bytes.size(), f) == w.Bytes.size();
+  if (std::fclose(f) != 0 || !ok || std::rename(part.c_str(), path.c_str()) != 0)
+  {
+    std::remove(part.c_str());
+    throw Error("'" + path + "': write failed (" + std::strerror(errno) + ")");
+  }
+}
+
+TileRun readTileRun(const std::string& path)
+{
+  std::ifstream f(path, std::ios::binary);
+  if (!f)
+    throw Error("'" + path + "': cannot open the tile result");
+  const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  ByteReader in(bytes, "'" + path + "'");
+  if (in.get<std::uint32_t>() != TileRunMagic)
+    throw Error("'" + path + "': not a tile result");
+  TileRun r;
+  r.status = in.get<std::int32_t>();
+  r.croppedFaces = in.get<std::int64_t>();
+  r.tileFaces = in.get<std::int64_t>();
+  r.interiorFaces = in.get<std::int64_t>();
+  r.pieceFile = in.getString();
+  r.seam.mesh.points = in.getVector<Vec3>();
+  r.seam.mesh.triangles = in.getVector<Tri>();
+  r.seam.locked = in.getVector<std::uint8_t>();
+  r.seam.feature = in.getVector<std::uint8_t>();
+  r.seam.context = in.getVector<Tri>();
+  r.secondsPoisson = in.get<double>();
+  r.secondsFeatures = in.get<double>();
+  r.secondsDecimate = in.get<double>();
+  r.seconds = in.get<double>();
+  in.expectEnd();
+  const auto nv = static_cast<std::int32_t>(r.seam.mesh.points.size());
+  if (r.seam.locked.size() != r.seam.mesh.points.size() ||
+    r.seam.feature.size() != r.seam.mesh.points.size())
+    throw Error("'" + path + "': inconsistent tile result");
+  for (const auto* faces : { &r.seam.mesh.triangles, &r.seam.context })
+    for (const Tri& tri : *faces)
+      for (std::int32_t v : tri)
+        if (v < 0 || v >= nv)
+          throw Error("'" + path + "': face index out of range");
+  return r;
+}
+
+std::string serializeSplit(const SplitResult& s)
+{
+  ByteWriter w;
+  w.put(SplitMagic);
+  w.put(s.tiling);
+  w.put(s.bounds);
+  w.put<std::uint8_t>(s.hasNormals);
+  w.put(s.points);
+  w.put(s.skipped);
+  w.put<std::int32_t>(s.passes);
+  w.putVector(s.pointsInTile);
+  w.putVector(s.pointsInCore);
+  w.put<std::uint64_t>(s.files.size());
+  for (const std::string& f : s.files)
+    w.putString(f);
+  return w.Bytes;
+}
+
+SplitResult deserializeSplit(const std::string& bytes)
+{
+  ByteReader in(bytes, "split");
+  if (in.get<std::uint32_t>() != SplitMagic)
+    throw Error("split: not a serialized split");
+  SplitResult s;
+  s.tiling = in.get<Tiling>();
+  s.bounds = in.get<Bounds2>();
+  s.hasNormals = in.get<std::uint8_t>() != 0;
+  s.points = in.get<std::int64_t>();
+  s.skipped = in.get<std::int64_t>();
+  s.passes = in.get<std::int32_t>();
+  s.pointsInTile = in.getVector<std::int64_t>();
+  s.pointsInCore = in.getVector<std::int64_t>();
+  const auto files = in.get<std::uint64_t>();
+  const auto count = static_cast<std::uint64_t>(s.tiling.count());
+  if (files != count || s.pointsInTile.size() != count || s.pointsInCore.size() != count)
+    throw Error("split: inconsistent tile counts");
+  for (std::uint64_t k = 0; k < files; ++k)
+    s.files.push_back(in.getString());
+  in.expectEnd();
+  return s;
+}
+
+void appendSeamPart(SeamMesh& seam, int k, const SeamPart& part)
+{
+  const auto base = static_cast<std::int32_t>(seam.mesh.points.size());
+  if (seam.partBegin.size() <= static_cast<std::size_t>(k))
+    seam.partBegin.resize(k + 1, -1);
+  seam.partBegin[k] = base;
+  seam.mesh.points.insert(seam.mesh.points.end(), part.mesh.points.begin(), part.mesh.points.end());
+  seam.tile.insert(seam.tile.end(), part.mesh.points.size(), k);
+  seam.locked.insert(seam.locked.end(), part.locked.begin(), part.locked.end());
+  seam.feature.insert(seam.feature.end(), part.feature.begin(), part.feature.end());
+  for (const Tri& tri : part.mesh.triangles)
+    seam.mesh.triangles.push_back({ tri[0] + base, tri[1] + base, tri[2] + base });
+  for (const Tri& tri : part.context)
+    seam.context.push_back({ tri[0] + base, tri[1] + base, tri[2] + base });
+}
+
+void finishTiledPipeline(const TiledPlan& plan, SeamMesh& seam,
+  const std::vector<std::string>& pieceFiles, const TileTotals& totals,
+  const TiledPipelineOptions& o, TiledPipelineReport& r)
+{
+  const Tiling& t = plan.split.tiling;
+  r.tilesRun = totals.tilesRun;
+  r.tilesSkipped = totals.tilesSkipped;
+  r.croppedFaces = totals.croppedFaces;
+  r.tileFaces = totals.tileFaces;
+  r.interiorFaces = totals.interiorFaces;
+  if (r.tilesRun == 0)
+    throw Error("tiled pipeline: no tile could be reconstructed (" +
+      std::to_string(plan.split.points) + " points; every tile has fewer than " +
+      std::to_string(o.minTilePoints) + " or no faces)");
+
+  // Seam pass: zip, then re-decimate the bands to the global budget.
+  auto t0 = Clock::now();
+  ZipOptions zo;
+  zo.weldTolerance = plan.weldTolerance;
+  std::vector<std::int32_t> zipIndex;
+  r.zip = zipSeams(seam.mesh, seam.tile, t, zo, { &seam.locked, &seam.feature }, &zipIndex);
+  r.bandFacesBefore = static_cast<std::int64_t>(seam.mesh.triangles.size());
+  r.targetFaces = o.targetFaces >= 0
+    ? o.targetFaces
+    : static_cast<std::int64_t>(std::llround(o.keep * static_cast<double>(r.croppedFaces)));
+  const auto contextFaces = static_cast<std::int64_t>(seam.context.size());
+  r.bandFacesBefore -= contextFaces;
+  const std::int64_t bandTarget =
+    std::max<std::int64_t>(0, r.targetFaces - r.interiorFaces) + contextFaces;
+  TriangleMesh seamOut;
+  std::vector<std::int32_t> seamToOut(seam.mesh.points.size(), -1);
+  if (bandTarget < r.bandFacesBefore + contextFaces && !seam.mesh.triangles.empty())
+  {
+    DecimateOptions d = o.decimate;
+    d.targetFaces = bandTarget;
+    d.lockedMask = seam.locked;
+    d.featureMask = o.features ? seam.feature : std::vector<std::uint8_t>();
+    DecimateResult dec = decimate(seam.mesh, d);
+    for (std::size_t v = 0; v < dec.mesh.points.size(); ++v)
+      if (dec.sourceA[v] == dec.sourceB[v] &&
+        dec.mesh.points[v] == seam.mesh.points[dec.sourceA[v]])
+        seamToOut[dec.sourceA[v]] = static_cast<std::int32_t>(v);
+    seamOut = std::move(dec.mesh);
+  }
+  else
+  {
+    seamOut = seam.mesh;
+    for (std::size_t v = 0; v < seamToOut.size(); ++v)
+      seamToOut[v] = static_cast<std::int32_t>(v);
+  }
+  for (std::size_t v = 0; v < seam.locked.size(); ++v)
+    if (seam.locked[v] && seamToOut[v] < 0)
+      throw Error("tiled pipeline: the seam pass lost a locked rim vertex "
+                  "(internal error)");
+  {
+    // Drop the context faces again (their vertices were locked, so they came through as they were).
+    std::set<std::array<std::int32_t, 3>> context;
+    for (const Tri& f : seam.context)
+    {
+      std::array<std::int32_t, 3> key{ seamToOut[zipIndex[f[0]]], seamToOut[zipIndex[f[1]]],
+        seamToOut[zipIndex[f[2]]] };
+      std::sort(key.begin(), key.end());
+      context.insert(key);
+    }
+    std::vector<Tri> kept;
+    kept.reserve(seamOut.triangles.size());
+    for (const Tri& f : seamOut.triangles)
+    {
+      std::array<std::int32_t, 3> key{ f[0], f[1], f[2] };
+      std::sort(key.begin(), key.end());
+      auto it = context.find(key);
+      if (it != context.end())
+        context.erase(it);
+      else
+        kept.push_back(f);
+    }
+    if (!context.empty())
+      throw Error("tiled pipeline: the seam pass changed a context face (internal error)");
+    seamOut.triangles.swap(kept);
+  }
+  r.bandFacesAfter = static_cast<std::int64_t>(seamOut.triangles.size());
+  r.secondsSeams = since(t0);
+  seam.mesh = TriangleMesh();
+
+  // Outputs: the merged mesh streamed (seam faces first, then each piece, rim
+  // vertices shared), and per tile its piece plus the seam faces whose centroid
+  // lies in its core.
+  t0 = Clock::now();
+  std::vector<std::vector<std::int32_t>> seamFacesOf(o.tileDir.empty() ? 0 : t.count());
+  if (!o.tileDir.empty())
+    for (std::size_t f = 0; f < seamOut.triangles.size(); ++f)
+    {
+      const Tri& tri = seamOut.triangles[f];
+      const Vec3 c = (seamOut.points[tri[0]] + seamOut.points[tri[1]] + seamOut.points[tri[2]]) / 3;
+      seamFacesOf[t.coreTile(c.x(), c.y())].push_back(static_cast<std::int32_t>(f));
+    }
+  std::unique_ptr<PlyStreamWriter> merged;
+  if (!o.merged.empty())
+  {
+    merged.reset(new PlyStreamWriter(o.merged));
+    for (const Vec3& p : seamOut.points)
+      merged->addVertex(p);
+    for (const Tri& tri : seamOut.triangles)
+      merged->addFace(tri[0], tri[1], tri[2]);
+  }
+  r.finalFaces = static_cast<std::int64_t>(seamOut.triangles.size());
+  r.finalVertices = static_cast<std::int64_t>(seamOut.points.size());
+  for (int k = 0; k < t.count(); ++k)
+  {
+    const int i = k % t.nx, j = k / t.nx;
+    Piece piece;
+    if (!pieceFiles[k].empty())
+    {
+      piece = readPiece(pieceFiles[k]);
+      std::remove(pieceFiles[k].c_str());
+    }
+    // Piece vertex -> seam output vertex (rim) or -1.
+    std::vector<std::int32_t> rim(piece.mesh.points.size(), -1);
+    for (std::size_t v = 0; v < rim.size(); ++v)
+      if (piece.tag[v] >= 0)
+        rim[v] = seamToOut[zipIndex[piece.tag[v] + seam.partBegin.at(k)]];
+    if (merged)
+    {
+      std::vector<std::int64_t> id(piece.mesh.points.size());
+      for (std::size_t v = 0; v < id.size(); ++v)
+        id[v] = rim[v] >= 0 ? rim[v] : merged->addVertex(piece.mesh.points[v]);
+      for (const Tri& tri : piece.mesh.triangles)
+        merged->addFace(id[tri[0]], id[tri[1]], id[tri[2]]);
+    }
+    r.finalFaces += static_cast<std::int64_t>(piece.mesh.triangles.size());
+    for (std::int32_t x : rim)
+      r.finalVertices += x < 0;
+    if (!o.tileDir.empty() && (!piece.mesh.triangles.empty() || !seamFacesOf[k].empty()))
+    {
+      TriangleMesh out = piece.mesh;
+      std::vector<std::int32_t> local(seamOut.points.size(), -1);
+      for (std::size_t v = 0; v < rim.size(); ++v)
+        if (rim[v] >= 0)
+          local[rim[v]] = static_cast<std::int32_t>(v);
+      for (std::int32_t f : seamFacesOf[k])
+      {
+        Tri tri = seamOut.triangles[f];
+        for (std::int32_t& v : tri)
+        {
+          if (local[v] < 0)
+          {
+            local[v] = static_cast<std::int32_t>(out.points.size());
+            out.points.push_back(seamOut.points[v]);
+          }
+          v = local[v];
+        }
+        out.triangles.push_back(tri);
+      }
+      writePly(o.tileDir + "/" + tileName(i, j) + ".ply", out);
+    }
+  }
+  if (merged)
+  {
+    merged->finish();
+  }
+  r.secondsWrite = since(t0);
+}
+} // namespace tiles
+} // namespace um

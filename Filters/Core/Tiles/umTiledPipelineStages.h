@@ -1,0 +1,117 @@
+// The tiled pipeline (umTiledPipeline.h) as separate stages, so that the tiles of one scene
+// can run in different processes: plan (split + sizes, once) -> runTile() per tile, in any
+// process and any order -> appendSeamPart() in tile order -> finishTiledPipeline() (seam pass
+// and outputs, once). runTiledPipeline() is these stages in one process; the MPI driver
+// (vtkUrbanMeshTiledPipeline) runs the tiles round-robin over ranks, moves each tile's seam
+// part through a file and reduces the face counts of the budget. Whatever process runs a tile,
+// its result is the same bytes, and the seam pass sees the parts in tile order: the output
+// does not depend on how tiles were spread. VTK-free C++17.
+#pragma once
+
+#include "umTiledPipeline.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace um
+{
+namespace tiles
+{
+/// What every process needs to run any tile: the split and the sizes derived from it.
+struct TiledPlan
+{
+  SplitResult split;
+  PoissonOptions poisson; ///< the options' Poisson, with the global lattice when aligned
+  double cube = 0;        ///< Poisson cube edge of a tile
+  double cellSize = 0, bandWidth = 0, weldTolerance = 0;
+  bool latticeAligned = false;
+};
+
+/// The part of one tile that goes to the seam pass: its band faces and the ring of interior
+/// faces at the band's rim (locked context), global coordinates, indices local to the part.
+struct SeamPart
+{
+  TriangleMesh mesh;
+  std::vector<std::uint8_t> locked, feature;
+  std::vector<Tri> context; ///< ring faces (also in the tile's piece)
+};
+
+/// Result of runTile() on one tile.
+struct TileRun
+{
+  enum Status : std::int32_t
+  {
+    Run = 0,
+    SkippedFewPoints = 1, ///< empty, or fewer than minTilePoints with the margin
+    SkippedNoFaces = 2    ///< reconstructed, but no face inside the core
+  };
+  std::int32_t status = SkippedFewPoints;
+  std::int64_t croppedFaces = 0;  ///< Poisson faces in the core (the budget's base)
+  std::int64_t tileFaces = 0;     ///< after the tile's decimation
+  std::int64_t interiorFaces = 0; ///< of those, outside the band (written to the piece)
+  std::string pieceFile;          ///< scratchDir/tile_<i>_<j>.piece, "" unless Run
+  SeamPart seam;
+  double secondsPoisson = 0, secondsFeatures = 0, secondsDecimate = 0, seconds = 0;
+};
+
+/// The checks runTiledPipeline() makes before reading the input.
+/// @throws um::Error for a keep out of (0, 1] or a seam band that does not fit a tile
+void checkTiledOptions(const TiledPipelineOptions& options);
+
+/// The sizes of the run (lattice, band, weld tolerance) from a split; the same in every
+/// process given the same split and options.
+/// @throws um::Error when the band does not fit a tile
+TiledPlan planTiles(const SplitResult& split, const TiledPipelineOptions& options,
+  const std::function<void(const std::string&)>& log = {});
+
+/// Runs tile k = j * nx + i: reads and removes its scratch file, Poisson on core + margin,
+/// exact crop, features, decimation with seam vertices locked, band split; writes the
+/// interior to the piece file. Depends only on (plan, k, options), never on other tiles.
+/// @throws um::Error on a read or write failure
+TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& options);
+
+/// One log line of a run tile (the serial driver's wording).
+std::string describeTileRun(const TiledPlan& plan, int k, const TileRun& run);
+
+/// Writes / reads a TileRun (status, counts, piece path, seam part; host byte order) for a
+/// process that did not run the tile. Throws um::Error on failure.
+void writeTileRun(const std::string& path, const TileRun& run);
+TileRun readTileRun(const std::string& path);
+
+/// A SplitResult as bytes and back (to send the split from the process that made it).
+std::string serializeSplit(const SplitResult& split);
+SplitResult deserializeSplit(const std::string& bytes);
+
+/// The seam pass's input, collected over the tiles.
+struct SeamMesh
+{
+  TriangleMesh mesh;
+  std::vector<int> tile;
+  std::vector<std::uint8_t> locked, feature;
+  std::vector<Tri> context; ///< ring faces, indices before the zip
+  std::vector<std::int32_t> partBegin; ///< per tile, its part's first vertex (piece tags are
+                                       ///< local to the part)
+};
+
+/// Appends tile k's seam part (call in increasing k: the zip is then the same whatever process
+/// ran which tile).
+void appendSeamPart(SeamMesh& seam, int k, const SeamPart& part);
+
+/// Sums over all tiles: the global budget's inputs.
+struct TileTotals
+{
+  std::int64_t croppedFaces = 0, tileFaces = 0, interiorFaces = 0;
+  int tilesRun = 0, tilesSkipped = 0;
+};
+
+/// Seam pass (zip, band re-decimation to the global budget) and outputs (merged mesh, per-tile
+/// meshes); reads and removes the piece files. Fills the report's seam, budget and output
+/// figures.
+/// @param pieceFiles  per tile, its piece ("" for a skipped tile)
+/// @throws um::Error when no tile ran, or on an internal error or a write failure
+void finishTiledPipeline(const TiledPlan& plan, SeamMesh& seam,
+  const std::vector<std::string>& pieceFiles, const TileTotals& totals,
+  const TiledPipelineOptions& options, TiledPipelineReport& report);
+} // namespace tiles
+} // namespace um
