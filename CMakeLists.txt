@@ -31,7 +31,7 @@ set(URBANMESH_SHARED_DIR "${_default_shared}" CACHE PATH "The project's shared/ 
 # VTK modules every flavour needs; test-only ones are optional so a missing one skips its tests.
 set(URBANMESH_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersGeneral
-  FiltersModeling FiltersSources FiltersPoints IOCore IOPLY IOXML IOGeometry IOLegacy)
+  FiltersModeling FiltersSources FiltersPoints IOCore IOPLY IOXML IOGeometry IOLegacy ParallelCore)
 set(URBANMESH_VTK_OPTIONAL_COMPONENTS
   TestingCore TestingRendering RenderingCore RenderingOpenGL2 InteractionStyle
   RenderingFreeType WrappingPythonCore Python)

@@ -1,0 +1,327 @@
+#include "vtkUrbanMeshTiledPipeline.h"
+
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObjectFactory.h"
+
+#include "umTileSeam.h"
+#include "umTiledPipelineStages.h"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+vtkStandardNewMacro(vtkUrbanMeshTiledPipeline);
+
+namespace
+{
+std::string str(const char* s)
+{
+  return s ? std::string(s) : std::string();
+}
+
+std::string runFile(const std::string& scratch, int k)
+{
+  return scratch + "/tile_" + std::to_string(k) + ".run";
+}
+} // namespace
+
+vtkUrbanMeshTiledPipeline::vtkUrbanMeshTiledPipeline()
+{
+  // The defaults are the core's (and so the CLI's tiled mode).
+  const um::tiles::TiledPipelineOptions o;
+  this->Depth = o.poisson.depth;
+  this->Keep = o.keep;
+  this->TargetFaces = o.targetFaces;
+  this->TrimDistance = o.trimDistance;
+  this->Features = o.features;
+  this->SetController(vtkMultiProcessController::GetGlobalController());
+}
+
+vtkUrbanMeshTiledPipeline::~vtkUrbanMeshTiledPipeline()
+{
+  this->SetInputFileName(nullptr);
+  this->SetOutputFileName(nullptr);
+  this->SetTileDirectory(nullptr);
+  this->SetScratchDirectory(nullptr);
+  this->SetController(nullptr);
+}
+
+vtkCxxSetObjectMacro(vtkUrbanMeshTiledPipeline, Controller, vtkMultiProcessController);
+
+int vtkUrbanMeshTiledPipeline::Execute()
+{
+  namespace t = um::tiles;
+  vtkMultiProcessController* c = this->Controller;
+  const int n = c ? c->GetNumberOfProcesses() : 1;
+  const int rank = c ? c->GetLocalProcessId() : 0;
+  const bool parallel = c && n > 1;
+  this->NumberOfProcesses = parallel ? n : 1;
+  this->ParallelMode = parallel ? "mpi (" + std::to_string(n) + " processes, " +
+      c->GetClassName() + ")"
+    : !c                       ? "single process (no vtkMultiProcessController)"
+                               : "single process (" + std::string(c->GetClassName()) +
+                                 " with 1 process)";
+  this->TilesRun = this->TilesRunHere = this->TilesSkipped = 0;
+  this->CroppedFaces = this->GlobalTargetFaces = this->FinalFaces = this->FinalVertices = 0;
+  this->SeamBoundaryEdges = 0;
+
+  t::TiledPipelineOptions o;
+  o.tiling.tileSize = this->TileSize;
+  o.tiling.pointsPerTile = this->TilePoints;
+  o.tiling.margin = this->TileMargin;
+  o.merged = str(this->OutputFileName);
+  o.tileDir = str(this->TileDirectory);
+  o.poisson.depth = this->Depth;
+  o.keep = this->Keep;
+  o.targetFaces = this->TargetFaces;
+  o.trimDistance = this->TrimDistance;
+  o.features = this->Features;
+  o.poisson.threads = o.featureOptions.threads = o.decimate.threads = this->Threads;
+  if (this->Verbose)
+    o.log = [rank](const std::string& s) { std::cout << "[rank " << rank << "] " << s << std::endl; };
+  auto log = [&](const std::string& s)
+  {
+    if (o.log)
+      o.log(s);
+  };
+  log(this->ParallelMode);
+
+  // Collectives every process calls in the same order, whatever failed where.
+  auto anyFailed = [&](bool failedHere)
+  {
+    int mine = failedHere ? 1 : 0, all = mine;
+    if (parallel)
+      c->AllReduce(&mine, &all, 1, vtkCommunicator::MAX_OP);
+    return all != 0;
+  };
+  auto broadcast = [&](std::string& s)
+  {
+    if (!parallel)
+      return;
+    long long size = static_cast<long long>(s.size());
+    c->Broadcast(&size, 1, 0);
+    s.resize(static_cast<std::size_t>(size));
+    if (size > 0)
+      c->Broadcast(&s[0], size, 0);
+  };
+  std::string error, scratch, splitBytes;
+  auto cleanup = [&]()
+  {
+    if (rank == 0 && !scratch.empty())
+    {
+      std::error_code ec;
+      fs::remove_all(scratch, ec);
+    }
+  };
+
+  // 1. Rank 0 checks and splits; every process gets the split.
+  t::TiledPlan plan;
+  if (rank == 0)
+  {
+    try
+    {
+      const std::string input = str(this->InputFileName);
+      if (input.empty())
+        throw um::Error("no InputFileName");
+      if (!fs::is_regular_file(input))
+        throw um::Error("'" + input + "' does not exist");
+      if (this->TileSize <= 0 && this->TilePoints <= 0)
+        throw um::Error("set TileSize or TilePoints");
+      if (o.merged.empty() && o.tileDir.empty())
+        throw um::Error("set OutputFileName or TileDirectory (nothing would be written)");
+      if (!o.merged.empty() && fs::path(o.merged).extension() != ".ply")
+        throw um::Error("the merged mesh is written as .ply (got '" + o.merged + "')");
+      t::checkTiledOptions(o);
+      std::error_code ec;
+      if (!o.merged.empty() && fs::path(o.merged).has_parent_path())
+        fs::create_directories(fs::path(o.merged).parent_path(), ec);
+      if (!o.tileDir.empty())
+      {
+        fs::create_directories(o.tileDir, ec);
+        if (!fs::is_directory(o.tileDir))
+          throw um::Error("cannot create the tile folder '" + o.tileDir + "'");
+      }
+      fs::path parent = str(this->ScratchDirectory);
+      if (parent.empty())
+        parent = !o.merged.empty() ? fs::absolute(o.merged).parent_path() : fs::absolute(o.tileDir);
+      const fs::path dir = parent /
+        (".urbanmesh_tiles_" + std::to_string(::getpid()) + "_" +
+          std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+      if (!fs::create_directories(dir, ec))
+        throw um::Error("cannot create the scratch folder '" + dir.string() + "'");
+      scratch = fs::absolute(dir).string();
+      o.scratchDir = scratch;
+      const t::SplitResult split = t::splitIntoTiles(input, scratch, o.tiling);
+      std::ostringstream s;
+      s << "split: " << split.points << " points into " << split.tiling.nx << " x "
+        << split.tiling.ny << " tiles of " << split.tiling.size << " (margin "
+        << split.tiling.margin << ")";
+      log(s.str());
+      plan = t::planTiles(split, o, log);
+      splitBytes = t::serializeSplit(split);
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
+    }
+  }
+  if (anyFailed(!error.empty()))
+  {
+    if (!error.empty())
+      vtkErrorMacro(<< error);
+    cleanup();
+    return 0;
+  }
+  broadcast(scratch);
+  broadcast(splitBytes);
+  o.scratchDir = scratch;
+  if (rank != 0)
+  {
+    try
+    {
+      plan = t::planTiles(t::deserializeSplit(splitBytes), o);
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
+    }
+  }
+  const t::Tiling& tiling = plan.split.tiling;
+  this->TilesX = tiling.nx;
+  this->TilesY = tiling.ny;
+  this->OriginX = tiling.originX;
+  this->OriginY = tiling.originY;
+  this->TileEdge = tiling.size;
+
+  // 2. Tile k on rank k mod n; its result (seam part, counts) to a file for rank 0.
+  long long local[5] = { 0, 0, 0, 0, 0 }; // cropped, tile, interior faces; tiles run, skipped
+  if (error.empty())
+  {
+    try
+    {
+      for (int k = rank; k < tiling.count(); k += (parallel ? n : 1))
+      {
+        const t::TileRun run = t::runTile(plan, k, o);
+        t::writeTileRun(runFile(scratch, k), run);
+        if (run.status == t::TileRun::Run)
+        {
+          local[0] += run.croppedFaces;
+          local[1] += run.tileFaces;
+          local[2] += run.interiorFaces;
+          ++local[3];
+          log(t::describeTileRun(plan, k, run));
+        }
+        else
+          ++local[4];
+      }
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
+    }
+  }
+  if (anyFailed(!error.empty()))
+  {
+    if (!error.empty())
+      vtkErrorMacro(<< "rank " << rank << ": " << error);
+    cleanup();
+    return 0;
+  }
+  this->TilesRunHere = static_cast<int>(local[3]);
+  // The global budget's counts, summed over the processes.
+  long long global[5] = { local[0], local[1], local[2], local[3], local[4] };
+  if (parallel)
+    c->AllReduce(local, global, 5, vtkCommunicator::SUM_OP);
+
+  // 3. Rank 0: the seam parts in tile order, the seam pass, the outputs.
+  long long figures[5] = { 0, 0, 0, 0, 0 }; // ok, final faces, vertices, target, seam edges
+  if (rank == 0)
+  {
+    try
+    {
+      t::TileTotals totals;
+      totals.croppedFaces = global[0];
+      totals.tileFaces = global[1];
+      totals.interiorFaces = global[2];
+      totals.tilesRun = static_cast<int>(global[3]);
+      totals.tilesSkipped = static_cast<int>(global[4]);
+      t::SeamMesh seam;
+      std::vector<std::string> pieceFiles(tiling.count());
+      long long fromFiles[3] = { 0, 0, 0 };
+      for (int k = 0; k < tiling.count(); ++k)
+      {
+        const std::string path = runFile(scratch, k);
+        const t::TileRun run = t::readTileRun(path);
+        std::remove(path.c_str());
+        if (run.status != t::TileRun::Run)
+          continue;
+        fromFiles[0] += run.croppedFaces;
+        fromFiles[1] += run.tileFaces;
+        fromFiles[2] += run.interiorFaces;
+        pieceFiles[k] = run.pieceFile;
+        t::appendSeamPart(seam, k, run.seam);
+      }
+      if (fromFiles[0] != global[0] || fromFiles[1] != global[1] || fromFiles[2] != global[2])
+        throw um::Error("the tile results disagree with the reduced counts (internal error)");
+      t::TiledPipelineReport report;
+      t::finishTiledPipeline(plan, seam, pieceFiles, totals, o, report);
+      std::ostringstream s;
+      s << "seams: " << report.zip.welded << " welded, " << report.zip.gapTriangles
+        << " gap triangles, " << report.zip.seamBoundaryEdges << " seam boundary edges; faces "
+        << report.finalFaces << " (target " << report.targetFaces << ")";
+      log(s.str());
+      figures[0] = 1;
+      figures[1] = report.finalFaces;
+      figures[2] = report.finalVertices;
+      figures[3] = report.targetFaces;
+      figures[4] = static_cast<long long>(report.zip.seamBoundaryEdges);
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
+      vtkErrorMacro(<< error);
+    }
+    cleanup();
+  }
+  if (parallel)
+    c->Broadcast(figures, 5, 0);
+  this->TilesRun = static_cast<int>(global[3]);
+  this->TilesSkipped = static_cast<int>(global[4]);
+  this->CroppedFaces = static_cast<vtkIdType>(global[0]);
+  this->FinalFaces = static_cast<vtkIdType>(figures[1]);
+  this->FinalVertices = static_cast<vtkIdType>(figures[2]);
+  this->GlobalTargetFaces = static_cast<vtkIdType>(figures[3]);
+  this->SeamBoundaryEdges = static_cast<vtkIdType>(figures[4]);
+  return figures[0] ? 1 : 0;
+}
+
+void vtkUrbanMeshTiledPipeline::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  auto show = [](const char* s) { return s ? s : "(none)"; };
+  os << indent << "InputFileName: " << show(this->InputFileName) << "\n";
+  os << indent << "OutputFileName: " << show(this->OutputFileName) << "\n";
+  os << indent << "TileDirectory: " << show(this->TileDirectory) << "\n";
+  os << indent << "ScratchDirectory: " << show(this->ScratchDirectory) << "\n";
+  os << indent << "TileSize: " << this->TileSize << "\n";
+  os << indent << "TilePoints: " << this->TilePoints << "\n";
+  os << indent << "TileMargin: " << this->TileMargin << "\n";
+  os << indent << "Depth: " << this->Depth << "\n";
+  os << indent << "Keep: " << this->Keep << "\n";
+  os << indent << "TargetFaces: " << this->TargetFaces << "\n";
+  os << indent << "TrimDistance: " << this->TrimDistance << "\n";
+  os << indent << "Features: " << this->Features << "\n";
+  os << indent << "Threads: " << this->Threads << "\n";
+  os << indent << "Verbose: " << this->Verbose << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
+  os << indent << "ParallelMode: " << this->ParallelMode << "\n";
+  os << indent << "FinalFaces: " << this->FinalFaces << "\n";
+}

@@ -1,0 +1,192 @@
+/**
+ * @class   vtkUrbanMeshTiledPipeline
+ * @brief   The tiled, bounded-memory UrbanMesh pipeline over the processes of a
+ *          vtkMultiProcessController (pvbatch under mpirun), file in, files out.
+ *
+ * Runs the core's tiled pipeline (Filters/Core/Tiles/umTiledPipelineStages.h) on a point file
+ * (.ply, .xyz/.txt/.pts, .las): rank 0 splits the input into tiles; tile k runs on rank
+ * k mod N (a rule of the tile id, never of timing); each tile's seam part goes back to rank 0
+ * through a file in the scratch folder; the face counts of the global budget are summed by
+ * an AllReduce; rank 0 zips the seams, re-decimates the seam bands to the budget and writes
+ * the merged mesh and the per-tile meshes. Every tile's result depends only on the tile, and
+ * rank 0 assembles the seam parts in tile order, so the output is the same bytes for any N
+ * (and the same as `urbanmesh pipeline --tile-size` with the same options).
+ *
+ * Call Execute() on every process (pvbatch --symmetric). With no controller, a dummy one or one
+ * process, it runs everything in this process (GetParallelMode() says which).
+ *
+ * Options and their defaults are those of the CLI's tiled mode (um::tiles::TiledPipelineOptions).
+ *
+ * \bug The scratch folder must be visible to every process under the same path (one machine or
+ *      a shared file system): the split's tile files and the tile results go through it.
+ * \bug No progress events and no abort: it is a file-to-file driver, not a pipeline stage.
+ */
+#ifndef vtkUrbanMeshTiledPipeline_h
+#define vtkUrbanMeshTiledPipeline_h
+
+#include "UrbanMeshFiltersModule.h" // for export macro
+#include "vtkObject.h"
+
+#include <string> // for the parallel mode
+
+class vtkMultiProcessController;
+
+class URBANMESHFILTERS_EXPORT vtkUrbanMeshTiledPipeline : public vtkObject
+{
+public:
+  static vtkUrbanMeshTiledPipeline* New();
+  vtkTypeMacro(vtkUrbanMeshTiledPipeline, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Input point file (.ply, .xyz, .txt, .pts, .las). Required.
+  vtkSetStringMacro(InputFileName);
+  vtkGetStringMacro(InputFileName);
+  ///@}
+
+  ///@{
+  /// Merged mesh (binary PLY, doubles); nullptr or "": not written. Default: none.
+  vtkSetStringMacro(OutputFileName);
+  vtkGetStringMacro(OutputFileName);
+  ///@}
+
+  ///@{
+  /// Folder of the per-tile meshes tile_<i>_<j>.ply (created); nullptr or "": none. Default none.
+  vtkSetStringMacro(TileDirectory);
+  vtkGetStringMacro(TileDirectory);
+  ///@}
+
+  ///@{
+  /// Parent of the scratch folder (a fresh subfolder is made and removed there); must be seen by
+  /// every process. nullptr or "": the folder of OutputFileName, else of TileDirectory.
+  vtkSetStringMacro(ScratchDirectory);
+  vtkGetStringMacro(ScratchDirectory);
+  ///@}
+
+  ///@{
+  /// Tile edge (input units); 0: chosen from TilePoints. Default 0.
+  vtkSetClampMacro(TileSize, double, 0.0, 1e7);
+  vtkGetMacro(TileSize, double);
+  ///@}
+
+  ///@{
+  /// Points per tile core when TileSize is 0. Default 0 (one of the two must be set).
+  vtkSetClampMacro(TilePoints, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(TilePoints, vtkIdType);
+  ///@}
+
+  ///@{
+  /// Overlap reconstructed around each tile; < 0: 10% of the tile. Default -1.
+  vtkSetClampMacro(TileMargin, double, -1.0, 1e7);
+  vtkGetMacro(TileMargin, double);
+  ///@}
+
+  ///@{
+  /// Poisson octree depth of a tile (its cube is the tile with margins). Default 8.
+  vtkSetClampMacro(Depth, int, 1, 12);
+  vtkGetMacro(Depth, int);
+  ///@}
+
+  ///@{
+  /// The global budget: keep this fraction of the cropped Poisson faces. Default 0.1.
+  vtkSetClampMacro(Keep, double, 1e-6, 1.0);
+  vtkGetMacro(Keep, double);
+  ///@}
+
+  ///@{
+  /// The global budget as a face count; < 0: use Keep. Default -1.
+  vtkSetClampMacro(TargetFaces, vtkIdType, -1, VTK_ID_MAX);
+  vtkGetMacro(TargetFaces, vtkIdType);
+  ///@}
+
+  ///@{
+  /// > 0: Poisson faces farther than this from every sample are removed. Default 0.
+  vtkSetClampMacro(TrimDistance, double, 0.0, 1e300);
+  vtkGetMacro(TrimDistance, double);
+  ///@}
+
+  ///@{
+  /// Structure-tensor features protect the decimation. Default on.
+  vtkSetMacro(Features, bool);
+  vtkGetMacro(Features, bool);
+  vtkBooleanMacro(Features, bool);
+  ///@}
+
+  ///@{
+  /// Worker threads of each process; 0: all cores. Results do not depend on it. Default 0.
+  vtkSetClampMacro(Threads, int, 0, 1024);
+  vtkGetMacro(Threads, int);
+  ///@}
+
+  ///@{
+  /// One line per stage and tile on stdout, prefixed by the rank. Default off.
+  vtkSetMacro(Verbose, bool);
+  vtkGetMacro(Verbose, bool);
+  vtkBooleanMacro(Verbose, bool);
+  ///@}
+
+  ///@{
+  /// The processes to spread tiles over; default the global controller (may be nullptr).
+  void SetController(vtkMultiProcessController* controller);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
+  /// Runs the pipeline; call it on every process of the controller.
+  /// @return 1 on success, 0 on failure: the same on every process
+  int Execute();
+
+  ///@{
+  /// Figures of the last Execute() (the same on every process, except TilesRunHere).
+  vtkGetMacro(NumberOfProcesses, int);
+  vtkGetMacro(TilesRun, int);
+  vtkGetMacro(TilesRunHere, int);
+  vtkGetMacro(TilesSkipped, int);
+  vtkGetMacro(CroppedFaces, vtkIdType);
+  vtkGetMacro(GlobalTargetFaces, vtkIdType);
+  vtkGetMacro(FinalFaces, vtkIdType);
+  vtkGetMacro(FinalVertices, vtkIdType);
+  vtkGetMacro(SeamBoundaryEdges, vtkIdType);
+  vtkGetMacro(TilesX, int);
+  vtkGetMacro(TilesY, int);
+  vtkGetMacro(OriginX, double);
+  vtkGetMacro(OriginY, double);
+  vtkGetMacro(TileEdge, double);
+  ///@}
+
+  /// "mpi (N processes)", or "single process (...)" and why.
+  std::string GetParallelMode() const { return this->ParallelMode; }
+
+protected:
+  vtkUrbanMeshTiledPipeline();
+  ~vtkUrbanMeshTiledPipeline() override;
+
+  char* InputFileName = nullptr;
+  char* OutputFileName = nullptr;
+  char* TileDirectory = nullptr;
+  char* ScratchDirectory = nullptr;
+  double TileSize = 0;
+  vtkIdType TilePoints = 0;
+  double TileMargin = -1;
+  int Depth;
+  double Keep;
+  vtkIdType TargetFaces;
+  double TrimDistance;
+  bool Features;
+  int Threads = 0;
+  bool Verbose = false;
+  vtkMultiProcessController* Controller = nullptr;
+
+  int NumberOfProcesses = 1;
+  int TilesRun = 0, TilesRunHere = 0, TilesSkipped = 0;
+  vtkIdType CroppedFaces = 0, GlobalTargetFaces = 0, FinalFaces = 0, FinalVertices = 0;
+  vtkIdType SeamBoundaryEdges = 0;
+  int TilesX = 0, TilesY = 0;
+  double OriginX = 0, OriginY = 0, TileEdge = 0;
+  std::string ParallelMode;
+
+private:
+  vtkUrbanMeshTiledPipeline(const vtkUrbanMeshTiledPipeline&) = delete;
+  void operator=(const vtkUrbanMeshTiledPipeline&) = delete;
+};
+
+#endif
