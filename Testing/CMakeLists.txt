@@ -39,6 +39,21 @@ if(URBANMESH_PVBATCH)
       --plugin "${plugin}" --input "${scan}"
       --macro "${PROJECT_SOURCE_DIR}/Plugin/Macros/UrbanMeshPipeline.py")
 endif()
+# The tiled pipeline with its tiles spread over MPI ranks (vtkUrbanMeshTiledPipeline through
+# Examples/Python/pvbatch_tiled_pipeline.py): the outputs of pvbatch alone and of mpirun -np 2
+# and 4 pvbatch --symmetric must be the same bytes, with closed seams.
+find_program(URBANMESH_MPIRUN NAMES mpirun mpiexec HINTS "${MPIEXEC_EXECUTABLE}")
+if(URBANMESH_PVBATCH AND URBANMESH_MPIRUN AND URBANMESH_HAVE_PYTHON AND Python3_EXECUTABLE)
+  add_test(NAME UrbanMesh-pvbatch-TiledPipelineMPI
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestTiledPipelineMPI.py"
+      --pvbatch "${URBANMESH_PVBATCH}" --mpirun "${URBANMESH_MPIRUN}"
+      --script "${PROJECT_SOURCE_DIR}/Examples/Python/pvbatch_tiled_pipeline.py"
+      --check "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/check_tiled_mesh.py"
+      --input "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply"
+      --workdir "${out}/TiledPipelineMPI" --ranks 2 4)
+  set_tests_properties(UrbanMesh-pvbatch-TiledPipelineMPI PROPERTIES LABELS "mpi" TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${URBANMESH_PYTHON_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+endif()
 if(URBANMESH_PVPYTHON)
   add_test(NAME UrbanMeshPlugin-pvpython-LoadPlugin
     COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginPipeline.py"
