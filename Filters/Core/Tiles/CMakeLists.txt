@@ -23,5 +23,5 @@ add_executable(um_tiles_pipeline Bench/umTilesPipeline.cxx)
 target_link_libraries(um_tiles_pipeline PRIVATE um_tiled_pipeline)
 
 um_add_gtest(um_tiled_pipeline_tests
-  SOURCES Testing/TestTiledPipeline.cxx
+  SOURCES Testing/TestTiledPipeline.cxx Testing/TestTiledPipelineStages.cxx
   LIBS um_tiled_pipeline um_synthetic)

@@ -1,0 +1,150 @@
+// The stages of the tiled pipeline run as another process would run them: the split through
+// its bytes, the tiles in reverse order, each result through a TileRun file, the totals summed
+// separately. The merged mesh must be the same bytes as runTiledPipeline()'s: the contract the
+// MPI driver (vtkUrbanMeshTiledPipeline) relies on for outputs that do not depend on the ranks.
+#include "umTiledPipelineStages.h"
+
+#include "umSyntheticBuilding.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace um::tiles;
+
+namespace
+{
+struct ScratchDir
+{
+  fs::path path;
+  explicit ScratchDir(const std::string& name)
+    : path(fs::temp_directory_path() / (name + "_" + std::to_string(::getpid())))
+  {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~ScratchDir() { fs::remove_all(path); }
+};
+
+std::string writeBuildingScan(const fs::path& dir)
+{
+  const um::PointCloud scan = um::sampleSurface(um::makeSyntheticBuilding(), 0.12, 0.005, 7);
+  const std::string path = (dir / "scan.xyz").string();
+  std::ofstream f(path);
+  f.precision(12);
+  for (std::size_t i = 0; i < scan.points.size(); ++i)
+  {
+    const um::Vec3& p = scan.points[i];
+    const um::Vec3& n = scan.normals[i];
+    f << p.x() + 85000.3 << " " << p.y() + 445000.2 << " " << p.z() << " " << n.x() << " "
+      << n.y() << " " << n.z() << "\n";
+  }
+  return path;
+}
+
+std::string bytesOf(const fs::path& path)
+{
+  std::ifstream f(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
+TiledPipelineOptions options(const fs::path& scratch, const fs::path& merged)
+{
+  TiledPipelineOptions o;
+  o.tiling.tileSize = 7;
+  o.tiling.margin = 1.5;
+  o.scratchDir = scratch.string();
+  o.merged = merged.string();
+  o.poisson.depth = 7;
+  o.keep = 0.2;
+  o.poisson.threads = o.decimate.threads = o.featureOptions.threads = 2;
+  return o;
+}
+} // namespace
+
+TEST(TiledPipelineStages, TilesInAnyOrderThroughFilesGiveTheSerialBytes)
+{
+  ScratchDir dir("um_tiled_stages");
+  const std::string scan = writeBuildingScan(dir.path);
+  fs::create_directories(dir.path / "serial");
+  fs::create_directories(dir.path / "staged");
+  const TiledPipelineReport serial =
+    runTiledPipeline(scan, options(dir.path / "serial", dir.path / "serial.ply"));
+  ASSERT_EQ(serial.split.tiling.count(), 4);
+
+  TiledPipelineOptions o = options(dir.path / "staged", dir.path / "staged.ply");
+  const SplitResult made = splitIntoTiles(scan, o.scratchDir, o.tiling);
+  const TiledPlan plan = planTiles(deserializeSplit(serializeSplit(made)), o);
+  EXPECT_EQ(plan.split.files, made.files);
+  EXPECT_EQ(plan.split.pointsInCore, made.pointsInCore);
+  const int count = plan.split.tiling.count();
+  TileTotals totals;
+  for (int k = count - 1; k >= 0; --k)
+  {
+    const TileRun run = runTile(plan, k, o);
+    writeTileRun(o.scratchDir + "/run_" + std::to_string(k), run);
+    if (run.status == TileRun::Run)
+    {
+      totals.croppedFaces += run.croppedFaces;
+      totals.tileFaces += run.tileFaces;
+      totals.interiorFaces += run.interiorFaces;
+      ++totals.tilesRun;
+    }
+    else
+      ++totals.tilesSkipped;
+  }
+  SeamMesh seam;
+  std::vector<std::string> pieces(count);
+  for (int k = 0; k < count; ++k)
+  {
+    const TileRun run = readTileRun(o.scratchDir + "/run_" + std::to_string(k));
+    if (run.status != TileRun::Run)
+      continue;
+    pieces[k] = run.pieceFile;
+    appendSeamPart(seam, k, run.seam);
+  }
+  TiledPipelineReport staged;
+  finishTiledPipeline(plan, seam, pieces, totals, o, staged);
+
+  EXPECT_EQ(staged.targetFaces, serial.targetFaces);
+  EXPECT_EQ(staged.finalFaces, serial.finalFaces);
+  EXPECT_EQ(staged.zip.seamBoundaryEdges, 0u);
+  const std::string a = bytesOf(dir.path / "serial.ply"), b = bytesOf(dir.path / "staged.ply");
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == b) << "the staged merged mesh differs from the serial one";
+}
+
+TEST(TiledPipelineStages, DamagedTileResultsAndSplitsAreRejected)
+{
+  ScratchDir dir("um_tiled_stages_bad");
+  TileRun run;
+  run.status = TileRun::Run;
+  run.seam.mesh.points = { um::Vec3(0, 0, 0), um::Vec3(1, 0, 0), um::Vec3(0, 1, 0) };
+  run.seam.mesh.triangles = { { 0, 1, 2 } };
+  run.seam.locked = run.seam.feature = { 0, 0, 0 };
+  const std::string path = (dir.path / "run").string();
+  writeTileRun(path, run);
+  EXPECT_EQ(readTileRun(path).seam.mesh.triangles.size(), 1u);
+  const std::string bytes = bytesOf(path);
+  std::ofstream(path, std::ios::binary) << bytes.substr(0, bytes.size() - 9);
+  EXPECT_THROW(readTileRun(path), um::Error);
+  run.seam.mesh.triangles = { { 0, 1, 3 } };
+  writeTileRun(path, run);
+  EXPECT_THROW(readTileRun(path), um::Error);
+  EXPECT_THROW(readTileRun((dir.path / "none").string()), um::Error);
+
+  SplitResult split;
+  split.tiling.nx = 2;
+  split.pointsInTile = split.pointsInCore = { 1, 2 };
+  split.files = { "a", "b" };
+  const std::string s = serializeSplit(split);
+  EXPECT_EQ(deserializeSplit(s).files, split.files);
+  EXPECT_THROW(deserializeSplit(s.substr(0, s.size() - 1)), um::Error);
+  EXPECT_THROW(deserializeSplit("nonsense"), um::Error);
+}
