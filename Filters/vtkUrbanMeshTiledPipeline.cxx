@@ -201,14 +201,17 @@ int vtkUrbanMeshTiledPipeline::Execute()
   this->OriginY = tiling.originY;
   this->TileEdge = tiling.size;
 
-  // 2. Tile k on rank k mod n; its result (seam part, counts) to a file for rank 0.
+  // 2. Each tile on the rank assignTiles() gives it (by points, not timing); its result (seam part, counts) to a file for rank 0.
   long long local[5] = { 0, 0, 0, 0, 0 }; // cropped, tile, interior faces; tiles run, skipped
   if (error.empty())
   {
     try
     {
-      for (int k = rank; k < tiling.count(); k += (parallel ? n : 1))
+      const std::vector<int> owner = t::assignTiles(plan.split, parallel ? n : 1);
+      for (int k = 0; k < tiling.count(); ++k)
       {
+        if (owner[k] != rank)
+          continue;
         const t::TileRun run = t::runTile(plan, k, o);
         t::writeTileRun(runFile(scratch, k), run);
         if (run.status == t::TileRun::Run)

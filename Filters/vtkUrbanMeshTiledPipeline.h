@@ -4,8 +4,9 @@
  *          vtkMultiProcessController (pvbatch under mpirun), file in, files out.
  *
  * Runs the core's tiled pipeline (Filters/Core/Tiles/umTiledPipelineStages.h) on a point file
- * (.ply, .xyz/.txt/.pts, .las): rank 0 splits the input into tiles; tile k runs on rank
- * k mod N (a rule of the tile id, never of timing); each tile's seam part goes back to rank 0
+ * (.ply, .xyz/.txt/.pts, .las): rank 0 splits the input into tiles; each tile runs on the rank
+ * um::tiles::assignTiles() gives it (largest tiles first, to the least loaded rank by points: a
+ * rule of the split, never of timing); each tile's seam part goes back to rank 0
  * through a file in the scratch folder; the face counts of the global budget are summed by
  * an AllReduce; rank 0 zips the seams, re-decimates the seam bands to the budget and writes
  * the merged mesh and the per-tile meshes. Every tile's result depends only on the tile, and

@@ -6,7 +6,7 @@
       [--threads T] [--no-features] [--quiet]
 
 writes OUTDIR/merged.ply (all tiles welded, binary PLY) and OUTDIR/tiles/tile_<i>_<j>.ply.
-Tile k runs on rank k mod N; the output is the same bytes for every N (vtkUrbanMeshTiledPipeline).
+Tiles go to ranks by their points (largest first, to the least loaded rank); the output is the same bytes for every N (vtkUrbanMeshTiledPipeline).
 --symmetric is needed: without it pvbatch runs the script on rank 0 only. Also runs without
 mpirun (one process). Exit status 0 on success, 1 when the pipeline failed, 2 for bad usage."""
 import argparse

@@ -350,6 +350,25 @@ TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& o)
   return r;
 }
 
+std::vector<int> assignTiles(const SplitResult& split, int processes)
+{
+  const int count = split.tiling.count();
+  processes = std::max(1, processes);
+  std::vector<int> order(count), owner(count, 0);
+  for (int k = 0; k < count; ++k)
+    order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+    [&](int a, int b) { return split.pointsInTile[a] > split.pointsInTile[b]; });
+  std::vector<std::int64_t> load(processes, 0);
+  for (int k : order)
+  {
+    const int p = static_cast<int>(std::min_element(load.begin(), load.end()) - load.begin());
+    owner[k] = p;
+    load[p] += split.pointsInTile[k];
+  }
+  return owner;
+}
+
 std::string describeTileRun(const TiledPlan& plan, int k, const TileRun& r)
 {
   const Tiling& t = plan.split.tiling;

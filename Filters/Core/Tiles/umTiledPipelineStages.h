@@ -2,7 +2,7 @@
 // can run in different processes: plan (split + sizes, once) -> runTile() per tile, in any
 // process and any order -> appendSeamPart() in tile order -> finishTiledPipeline() (seam pass
 // and outputs, once). runTiledPipeline() is these stages in one process; the MPI driver
-// (vtkUrbanMeshTiledPipeline) runs the tiles round-robin over ranks, moves each tile's seam
+// (vtkUrbanMeshTiledPipeline) spreads the tiles over ranks (assignTiles()), moves each tile's seam
 // part through a file and reduces the face counts of the budget. Whatever process runs a tile,
 // its result is the same bytes, and the seam pass sees the parts in tile order: the output
 // does not depend on how tiles were spread. VTK-free C++17.
@@ -70,6 +70,12 @@ TiledPlan planTiles(const SplitResult& split, const TiledPipelineOptions& option
 /// interior to the piece file. Depends only on (plan, k, options), never on other tiles.
 /// @throws um::Error on a read or write failure
 TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& options);
+
+/// Which process runs each tile: the largest tiles (points with the margin) first, each to the
+/// process with the fewest points so far (ties: the lower tile id, the lower process), so the
+/// rule depends only on the split and the process count, never on timing.
+/// @return per tile, its process in [0, processes)
+std::vector<int> assignTiles(const SplitResult& split, int processes);
 
 /// One log line of a run tile (the serial driver's wording).
 std::string describeTileRun(const TiledPlan& plan, int k, const TileRun& run);

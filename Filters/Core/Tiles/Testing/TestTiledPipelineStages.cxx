@@ -148,3 +148,26 @@ TEST(TiledPipelineStages, DamagedTileResultsAndSplitsAreRejected)
   EXPECT_THROW(deserializeSplit(s.substr(0, s.size() - 1)), um::Error);
   EXPECT_THROW(deserializeSplit("nonsense"), um::Error);
 }
+
+TEST(TiledPipelineStages, AssignTilesBalancesPointsAndDependsOnlyOnTheSplit)
+{
+  SplitResult split;
+  split.tiling.nx = 3;
+  split.tiling.ny = 2;
+  split.pointsInTile = { 10, 90, 40, 40, 0, 20 };
+  const std::vector<int> one = assignTiles(split, 1);
+  EXPECT_EQ(one, std::vector<int>(6, 0));
+  // By hand: tile 1 (90) -> 0; 2 (40) -> 1; 3 (40) -> 1; 5 (20) -> 1 (80 < 90); 0 (10) -> 0;
+  // 4 (0) -> 0 (100 = 100: the lower process).
+  const std::vector<int> two = assignTiles(split, 2);
+  EXPECT_EQ(two, (std::vector<int>{ 0, 0, 1, 1, 0, 1 }));
+  std::int64_t load[2] = { 0, 0 };
+  for (int k = 0; k < 6; ++k)
+    load[two[k]] += split.pointsInTile[k];
+  EXPECT_EQ(load[0], 100);
+  EXPECT_EQ(load[1], 100);
+  EXPECT_EQ(assignTiles(split, 2), two);
+  const std::vector<int> many = assignTiles(split, 8);
+  for (int p : many)
+    EXPECT_TRUE(p >= 0 && p < 8);
+}
