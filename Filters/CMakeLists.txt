@@ -4,7 +4,8 @@ set(classes
   vtkHausdorffCompare
   vtkPoissonSurface
   vtkStructureTensorFeatures
-  vtkUrbanMeshLASReader)
+  vtkUrbanMeshLASReader
+  vtkUrbanMeshTiledPipeline)
 # The glb writer needs the core's um_web (nlohmann-json3-dev; Draco optional).
 set(_web_libs)
 if(TARGET um_web)
@@ -20,4 +21,5 @@ vtk_module_add_module(UrbanMesh::Filters
   PRIVATE_HEADERS vtkUrbanMeshConvert.h)
 # The VTK-free core is static and private: BUILD_INTERFACE keeps it out of the install export.
 vtk_module_link(UrbanMesh::Filters PRIVATE "$<BUILD_INTERFACE:UrbanMeshCore>" "$<BUILD_INTERFACE:um_las>"
-  ${_web_libs})
+  ${_web_libs}
+  "$<BUILD_INTERFACE:um_tiled_pipeline>")
