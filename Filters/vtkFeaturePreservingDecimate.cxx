@@ -26,8 +26,7 @@ vtkStandardNewMacro(vtkFeaturePreservingDecimate);
 vtkFeaturePreservingDecimate::vtkFeaturePreservingDecimate()
 {
   this->SetNumberOfInputPorts(2);
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "IsFeature");
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "IsFeature");
 }
 
 vtkFeaturePreservingDecimate::~vtkFeaturePreservingDecimate()
@@ -91,9 +90,8 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
   options.targetReduction = this->TargetReduction;
   options.targetFaces = this->TargetNumberOfFaces;
   options.maxError = this->MaximumError;
-  vtkPolyData* lines = this->GetNumberOfInputConnections(1) > 0
-    ? vtkPolyData::GetData(inputVector[1], 0)
-    : nullptr;
+  vtkPolyData* lines =
+    this->GetNumberOfInputConnections(1) > 0 ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
   if (this->FeaturePenalty == LINES && lines)
   {
     // The feature lines' consecutive point ids are the feature edges.
@@ -167,9 +165,9 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
         options.featureMask = vtkUrbanMeshConvert::ToMask(vtkDataArray::SafeDownCast(mask));
       }
       options.penalty = this->FeaturePenalty == ADDITIVE ? um::FeaturePenalty::Additive
-        : this->FeaturePenalty == MULTIPLICATIVE       ? um::FeaturePenalty::Multiplicative
-        : this->FeaturePenalty == LOCK                 ? um::FeaturePenalty::Lock
-                                                       : um::FeaturePenalty::Lines;
+        : this->FeaturePenalty == MULTIPLICATIVE         ? um::FeaturePenalty::Multiplicative
+        : this->FeaturePenalty == LOCK                   ? um::FeaturePenalty::Lock
+                                                         : um::FeaturePenalty::Lines;
       if (this->FeaturePenalty == LINES)
       {
         um::FeatureEdgeOptions fe;
@@ -197,8 +195,8 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
     vtkAbstractArray* locked = input->GetPointData()->GetAbstractArray(this->LockedArrayName);
     if (!locked)
     {
-      vtkErrorMacro("The locked-vertex point array '" << this->LockedArrayName
-                                                      << "' was not found.");
+      vtkErrorMacro(
+        "The locked-vertex point array '" << this->LockedArrayName << "' was not found.");
       return 0;
     }
     if (!CheckMask(locked, nPoints, "The locked-vertex array", error))
@@ -214,7 +212,7 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
   options.ltTwoRing = this->CostFunction != LINDSTROM_TURK_LAZY;
   options.featureSnap = this->FeatureSnap;
   options.penaltyReference = this->PenaltyReference == INPUT_COST ? um::PenaltyReference::Input
-                                                                   : um::PenaltyReference::Current;
+                                                                  : um::PenaltyReference::Current;
   options.featureWeight = this->FeatureWeight;
   options.virtualPairDistance = this->VirtualPairDistance;
   options.areaWeighting = this->AreaWeighting;
@@ -238,8 +236,8 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
       um::dropSmallComponents(mesh, static_cast<std::size_t>(this->MinimumComponentFaces)));
     if (mesh.triangles.empty())
     {
-      vtkErrorMacro("Every piece of the input has fewer than " << this->MinimumComponentFaces
-                                                               << " faces (MinimumComponentFaces).");
+      vtkErrorMacro("Every piece of the input has fewer than "
+        << this->MinimumComponentFaces << " faces (MinimumComponentFaces).");
       return 0;
     }
     if (this->NumberOfDroppedComponents > 0 && options.targetFaces < 0)
@@ -310,8 +308,8 @@ int vtkFeaturePreservingDecimate::RequestData(
     vtkWarningMacro("Face target not reached: stopped at "
       << result.mesh.triangles.size() << " faces, no valid collapse left. The output has "
       << topo.components << " connected pieces (" << topo.closedComponents
-      << " closed, the smallest " << topo.smallestComponentFaces << " faces) and "
-      << topo.genus << " handles, which PreserveTopology and PreventNonManifold keep; a surface "
+      << " closed, the smallest " << topo.smallestComponentFaces << " faces) and " << topo.genus
+      << " handles, which PreserveTopology and PreventNonManifold keep; a surface "
       << "with that topology needs about " << topo.minimumFaces
       << " faces or more. Turn PreventNonManifold off to let handles close, or remove small "
       << "pieces from the input.");
@@ -358,12 +356,13 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PenaltyScale: " << this->PenaltyScale << "\n";
   os << indent << "FeatureSnap: " << this->FeatureSnap << "\n";
   os << indent << "CostFunction: "
-     << (this->CostFunction == LINDSTROM_TURK        ? "LindstromTurk"
+     << (this->CostFunction == LINDSTROM_TURK           ? "LindstromTurk"
             : this->CostFunction == LINDSTROM_TURK_LAZY ? "LindstromTurkLazy"
                                                         : "GarlandHeckbert")
      << "\n";
-  os << indent << "PenaltyReference: "
-     << (this->PenaltyReference == INPUT_COST ? "InputCost" : "CurrentCost") << "\n";
+  os << indent
+     << "PenaltyReference: " << (this->PenaltyReference == INPUT_COST ? "InputCost" : "CurrentCost")
+     << "\n";
   os << indent << "FeatureWeight: " << this->FeatureWeight << "\n";
   os << indent << "LockedArrayName: " << (this->LockedArrayName ? this->LockedArrayName : "(none)")
      << "\n";

@@ -18,8 +18,8 @@
  * NONE is plain decimation. The thesis' mode is GARLAND_HECKBERT with ADDITIVE. The feature mask
  * is the input array to process 0 (point data; default `IsFeature`, as written by
  * vtkStructureTensorFeatures); any non-zero value marks a feature. With ADDITIVE,
- * MULTIPLICATIVE or LOCK (or LINES with an array other than `IsFeature` selected), the array must exist and be a
- * single-component numeric array, otherwise the filter reports an error.
+ * MULTIPLICATIVE or LOCK (or LINES with an array other than `IsFeature` selected), the array must
+ * exist and be a single-component numeric array, otherwise the filter reports an error.
  *
  * Safeguards, on by default, each switchable: the link condition (no non-manifold output), a
  * maximum rotation of face normals (no flips), a minimum triangle quality (no needles or
@@ -397,9 +397,9 @@ public:
    * After an update: whether the face target was missed (no valid collapse left, or
    * MaximumError), and then the output's topology that the safety checks keep (0 when the
    * target was reached): its connected components, the closed ones, the handles (summed genus)
-   * and an estimate of the fewest faces a surface with that topology can have (um::surfaceTopology).
-   * A target below that estimate needs PreventNonManifold off (handles may then close) or
-   * fewer pieces in the input; a warning says so.
+   * and an estimate of the fewest faces a surface with that topology can have
+   * (um::surfaceTopology). A target below that estimate needs PreventNonManifold off (handles may
+   * then close) or fewer pieces in the input; a warning says so.
    */
   vtkGetMacro(TargetNotReached, bool);
   vtkGetMacro(NumberOfComponentsAtStop, vtkIdType);

@@ -172,7 +172,8 @@ int vtkHausdorffCompare::RequestData(
   // Progress shares: each distance direction one part, the feature measures two.
   const double parts = (doRef ? 1 : 0) + (doCmp ? 1 : 0) + (doFeatures ? 2 : 0);
   double done = 0;
-  auto stage = [&](double share) {
+  auto stage = [&](double share)
+  {
     const um::ProgressCallback cb =
       vtkUrbanMeshConvert::Progress(this, done / parts, (done + share) / parts);
     done += share;
@@ -204,8 +205,7 @@ int vtkHausdorffCompare::RequestData(
       fo.retentionTolerances = { 0.1, 0.25, 0.5 };
       fo.threads = this->NumberOfThreads;
       const bool reuse = this->Cache && this->Cache->Reference == reference &&
-        this->Cache->ReferenceTime == reference->GetMTime() &&
-        this->Cache->Marks == markArray &&
+        this->Cache->ReferenceTime == reference->GetMTime() && this->Cache->Marks == markArray &&
         this->Cache->MarksTime == (markArray ? markArray->GetMTime() : 0) &&
         this->Cache->Spacing == this->Spacing && this->Cache->Angle == this->ReferenceCreaseAngle &&
         this->Cache->Radius == this->CreaseAngleRadius;
@@ -244,7 +244,8 @@ int vtkHausdorffCompare::RequestData(
 
   outReference->ShallowCopy(reference);
   outCompared->ShallowCopy(compared);
-  auto attach = [](vtkPolyData* out, const um::OneSidedDistance& d) {
+  auto attach = [](vtkPolyData* out, const um::OneSidedDistance& d)
+  {
     vtkNew<vtkDoubleArray> distance;
     distance->SetName("Distance");
     const vtkIdType n = out->GetNumberOfPoints();
@@ -260,7 +261,8 @@ int vtkHausdorffCompare::RequestData(
   const double diagonal = Diagonal(refMesh);
   const double relative = diagonal > 0 ? 1.0 / diagonal : 0.0;
   vtkNew<vtkFieldData> field;
-  auto addStats = [&](const std::string& prefix, const um::DistanceStats& s) {
+  auto addStats = [&](const std::string& prefix, const um::DistanceStats& s)
+  {
     AddColumn(table, field, prefix + "_Samples", static_cast<double>(s.samples));
     AddColumn(table, field, prefix + "_Min", s.min);
     AddColumn(table, field, prefix + "_Max", s.max);
@@ -300,7 +302,8 @@ int vtkHausdorffCompare::RequestData(
   if (doFeatures)
   {
     AddColumn(table, field, "FeatureSpacing", fm.spacing);
-    auto addRecall = [&](const std::string& name, const um::Recall& r, const char* count) {
+    auto addRecall = [&](const std::string& name, const um::Recall& r, const char* count)
+    {
       AddColumn(table, field, name + "Recall", r.recall);
       AddColumn(table, field, name + "RecallWide", r.wideRecall);
       AddColumn(table, field, count, static_cast<double>(r.samples));
@@ -308,8 +311,9 @@ int vtkHausdorffCompare::RequestData(
     addRecall("Crease", fm.crease, "CreaseSamples");
     addRecall("Boundary", fm.boundary, "BoundarySamples");
     addRecall("Feature", fm.marked, "FeatureVertices");
-    auto addError = [&](const std::string& name, const um::ValueSummary& v,
-                      const std::vector<double>& retention) {
+    auto addError =
+      [&](const std::string& name, const um::ValueSummary& v, const std::vector<double>& retention)
+    {
       AddColumn(table, field, name + "ErrorMean", v.mean);
       AddColumn(table, field, name + "ErrorP95", v.p95);
       AddColumn(table, field, name + "ErrorMax", v.max);
@@ -329,8 +333,7 @@ int vtkHausdorffCompare::RequestData(
     AddColumn(
       table, field, "ReferenceBoundaryEdges", static_cast<double>(fm.referenceBoundaryEdges));
     AddColumn(table, field, "ComparedCreaseEdges", static_cast<double>(fm.comparedCreaseEdges));
-    AddColumn(
-      table, field, "ComparedBoundaryEdges", static_cast<double>(fm.comparedBoundaryEdges));
+    AddColumn(table, field, "ComparedBoundaryEdges", static_cast<double>(fm.comparedBoundaryEdges));
     this->CreaseRecall = fm.crease.recall;
     this->FeatureRecall = fm.marked.recall;
     this->FeatureErrorMean = fm.markedError.mean;
@@ -358,7 +361,8 @@ void vtkHausdorffCompare::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComparedCreaseAngle: " << this->ComparedCreaseAngle << "\n";
   os << indent << "CreaseAngleRadius: " << this->CreaseAngleRadius << "\n";
   os << indent << "RecallTolerance: " << this->RecallTolerance << "\n";
-  os << indent << "FeatureArrayName: " << (this->FeatureArrayName ? this->FeatureArrayName : "(none)")
+  os << indent
+     << "FeatureArrayName: " << (this->FeatureArrayName ? this->FeatureArrayName : "(none)")
      << "\n";
   os << indent << "CreaseRecall: " << this->CreaseRecall << "\n";
   os << indent << "NormalDeviationMean: " << this->NormalDeviationMean << "\n";

@@ -150,7 +150,8 @@ int vtkPoissonSurface::RequestData(
     vtkUrbanMeshConvert::NewPolyData(result.mesh, vtkUrbanMeshConvert::PointDataType(input));
   output->ShallowCopy(mesh);
   const vtkIdType n = output->GetNumberOfPoints();
-  auto floatArray = [&](const char* name, const std::vector<float>& values) {
+  auto floatArray = [&](const char* name, const std::vector<float>& values)
+  {
     if (values.size() != static_cast<std::size_t>(n))
     {
       return;
@@ -191,7 +192,8 @@ void vtkPoissonSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Scale: " << this->Scale << "\n";
   os << indent << "OutputNormals: " << this->OutputNormals << "\n";
   os << indent << "UseInputNormals: " << this->UseInputNormals << "\n";
-  os << indent << "NormalsArrayName: " << (this->NormalsArrayName ? this->NormalsArrayName : "(none)")
+  os << indent
+     << "NormalsArrayName: " << (this->NormalsArrayName ? this->NormalsArrayName : "(none)")
      << "\n";
   os << indent << "RepairNormals: " << this->RepairNormals << "\n";
   os << indent << "NormalOrientation: " << orientations[this->NormalOrientation] << "\n";

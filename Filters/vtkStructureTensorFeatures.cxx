@@ -149,14 +149,16 @@ int vtkStructureTensorFeatures::RequestData(
   }
 
   const vtkIdType n = input->GetNumberOfPoints();
-  auto floatArray = [&](const char* name, const std::vector<float>& values) {
+  auto floatArray = [&](const char* name, const std::vector<float>& values)
+  {
     vtkNew<vtkFloatArray> a;
     a->SetName(name);
     a->SetNumberOfValues(n);
     std::copy(values.begin(), values.end(), a->GetPointer(0));
     output->GetPointData()->AddArray(a);
   };
-  auto byteArray = [&](const char* name, const std::vector<std::uint8_t>& values) {
+  auto byteArray = [&](const char* name, const std::vector<std::uint8_t>& values)
+  {
     vtkNew<vtkUnsignedCharArray> a;
     a->SetName(name);
     a->SetNumberOfValues(n);
@@ -183,7 +185,8 @@ int vtkStructureTensorFeatures::RequestData(
   // Active scalars: the mask, so that ParaView's array selection of the decimator picks it.
   output->GetPointData()->SetActiveScalars("IsFeature");
 
-  auto fieldValue = [&](const char* name, double v) {
+  auto fieldValue = [&](const char* name, double v)
+  {
     vtkNew<vtkDoubleArray> a;
     a->SetName(name);
     a->InsertNextValue(v);
@@ -201,8 +204,8 @@ int vtkStructureTensorFeatures::RequestData(
   }
 
   this->UsedMeanSpacing = result.meanSpacing;
-  this->NumberOfFeatures = static_cast<vtkIdType>(
-    std::count_if(result.isFeature.begin(), result.isFeature.end(), [](std::uint8_t v) { return v != 0; }));
+  this->NumberOfFeatures = static_cast<vtkIdType>(std::count_if(
+    result.isFeature.begin(), result.isFeature.end(), [](std::uint8_t v) { return v != 0; }));
   return 1;
 }
 
@@ -278,8 +281,8 @@ bool vtkStructureTensorFeatures::RequestFeatureLines(
 
   this->NumberOfFeatureLines = static_cast<vtkIdType>(r.lines.size());
   this->NumberOfFeatureLineEdges = static_cast<vtkIdType>(r.edges.size());
-  this->NumberOfCorners = static_cast<vtkIdType>(
-    std::count(r.isCorner.begin(), r.isCorner.end(), std::uint8_t(1)));
+  this->NumberOfCorners =
+    static_cast<vtkIdType>(std::count(r.isCorner.begin(), r.isCorner.end(), std::uint8_t(1)));
   return true;
 }
 

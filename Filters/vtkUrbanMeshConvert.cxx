@@ -109,8 +109,7 @@ bool OnlyTriangles(vtkPolyData* input)
 }
 }
 
-bool ToTriangleMesh(
-  vtkPolyData* input, um::TriangleMesh& mesh, std::string& error, int threads)
+bool ToTriangleMesh(vtkPolyData* input, um::TriangleMesh& mesh, std::string& error, int threads)
 {
   mesh = um::TriangleMesh();
   if (!input)
@@ -239,7 +238,8 @@ int PointDataType(vtkPointSet* input)
 um::ProgressCallback Progress(vtkAlgorithm* algorithm, double begin, double end)
 {
   const std::thread::id owner = std::this_thread::get_id();
-  return [algorithm, begin, end, owner](double f) {
+  return [algorithm, begin, end, owner](double f)
+  {
     if (std::this_thread::get_id() == owner)
     {
       algorithm->UpdateProgress(begin + f * (end - begin));

@@ -55,7 +55,8 @@ void vtkUrbanMeshGLTFWriter::WriteData()
     : nullptr;
   if (offset && offset->GetNumberOfComponents() == 3 && offset->GetNumberOfTuples() == 1)
   {
-    const um::Vec3 o(offset->GetComponent(0, 0), offset->GetComponent(0, 1), offset->GetComponent(0, 2));
+    const um::Vec3 o(
+      offset->GetComponent(0, 0), offset->GetComponent(0, 1), offset->GetComponent(0, 2));
     for (um::Vec3& p : mesh.mesh.points)
     {
       p += o;
@@ -73,7 +74,8 @@ void vtkUrbanMeshGLTFWriter::WriteData()
       {
         double v[3];
         normals->GetTuple(i, v);
-        mesh.normals[i] = { static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]) };
+        mesh.normals[i] = { static_cast<float>(v[0]), static_cast<float>(v[1]),
+          static_cast<float>(v[2]) };
       }
     }
   }
@@ -82,7 +84,8 @@ void vtkUrbanMeshGLTFWriter::WriteData()
     vtkDataArray* colors = pd->GetArray(this->ColorArrayName);
     if (!colors)
     {
-      vtkErrorMacro("no point array '" << this->ColorArrayName << "' to colour " << this->FileName << " with");
+      vtkErrorMacro(
+        "no point array '" << this->ColorArrayName << "' to colour " << this->FileName << " with");
       return;
     }
     auto* bytes = vtkUnsignedCharArray::SafeDownCast(colors);
@@ -141,7 +144,9 @@ void vtkUrbanMeshGLTFWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PositionTolerance: " << this->PositionTolerance << "\n";
   os << indent << "Quantize: " << this->Quantize << "\n";
   os << indent << "WriteNormals: " << this->WriteNormals << "\n";
-  os << indent << "ColorArrayName: " << (this->ColorArrayName ? this->ColorArrayName : "(none)") << "\n";
+  os << indent << "ColorArrayName: " << (this->ColorArrayName ? this->ColorArrayName : "(none)")
+     << "\n";
   os << indent << "ColorRange: " << this->ColorRange[0] << " " << this->ColorRange[1] << "\n";
-  os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2] << "\n";
+  os << indent << "Origin: " << this->Origin[0] << " " << this->Origin[1] << " " << this->Origin[2]
+     << "\n";
 }

@@ -205,9 +205,12 @@ int vtkUrbanMeshLASReader::RequestData(
   auto rgb = MakeArray<vtkUnsignedShortArray>("RGB", 3, hasRgb ? all : 0);
 
   vtkIdType n = 0; // points stored so far
-  float* floatXyz = this->Recentre ? static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0) : nullptr;
-  double* doubleXyz = this->Recentre ? nullptr : static_cast<vtkDoubleArray*>(points->GetData())->GetPointer(0);
-  auto sink = [&](const um::las::PointCloud& c) {
+  float* floatXyz =
+    this->Recentre ? static_cast<vtkFloatArray*>(points->GetData())->GetPointer(0) : nullptr;
+  double* doubleXyz =
+    this->Recentre ? nullptr : static_cast<vtkDoubleArray*>(points->GetData())->GetPointer(0);
+  auto sink = [&](const um::las::PointCloud& c)
+  {
     const std::size_t m = c.size();
     if (n + static_cast<vtkIdType>(m) > all)
     {
@@ -260,9 +263,9 @@ int vtkUrbanMeshLASReader::RequestData(
     // Resize() reallocates to the kept size (for large blocks without copying the pages).
     points->GetData()->Resize(n);
     points->SetNumberOfPoints(n);
-    for (vtkDataArray* array : { static_cast<vtkDataArray*>(classification),
-           static_cast<vtkDataArray*>(intensity), static_cast<vtkDataArray*>(returnNumber),
-           static_cast<vtkDataArray*>(numberOfReturns) })
+    for (vtkDataArray* array :
+      { static_cast<vtkDataArray*>(classification), static_cast<vtkDataArray*>(intensity),
+        static_cast<vtkDataArray*>(returnNumber), static_cast<vtkDataArray*>(numberOfReturns) })
     {
       array->Resize(n);
       array->SetNumberOfTuples(n);
@@ -290,7 +293,8 @@ int vtkUrbanMeshLASReader::RequestData(
   // One vertex cell per point, built from offsets and connectivity directly; 32-bit ids when
   // they fit (half the memory of vtkIdType, and this array is as large as the points).
   vtkNew<vtkCellArray> verts;
-  auto fillVerts = [&](auto offsets, auto connectivity) {
+  auto fillVerts = [&](auto offsets, auto connectivity)
+  {
     auto* o = offsets->GetPointer(0);
     auto* c = connectivity->GetPointer(0);
     for (vtkIdType i = 0; i < n; ++i)
@@ -348,12 +352,11 @@ void vtkUrbanMeshLASReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "Classes: " << (this->Classes ? this->Classes : "(all)") << "\n";
   os << indent << "UseBounds: " << this->UseBounds << "\n";
-  os << indent << "Bounds: " << this->Bounds[0] << " " << this->Bounds[1] << " "
-     << this->Bounds[2] << " " << this->Bounds[3] << " " << this->Bounds[4] << " "
-     << this->Bounds[5] << "\n";
+  os << indent << "Bounds: " << this->Bounds[0] << " " << this->Bounds[1] << " " << this->Bounds[2]
+     << " " << this->Bounds[3] << " " << this->Bounds[4] << " " << this->Bounds[5] << "\n";
   os << indent << "Recentre: " << this->Recentre << "\n";
-  os << indent << "Offset: " << this->Offset[0] << " " << this->Offset[1] << " "
-     << this->Offset[2] << "\n";
+  os << indent << "Offset: " << this->Offset[0] << " " << this->Offset[1] << " " << this->Offset[2]
+     << "\n";
   os << indent << "CRS: " << this->CRS << "\n";
   os << indent << "HeaderPointCount: " << this->HeaderPointCount << "\n";
   os << indent << "PointFormat: " << this->PointFormat << "\n";

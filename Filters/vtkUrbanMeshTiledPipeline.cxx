@@ -64,11 +64,10 @@ int vtkUrbanMeshTiledPipeline::Execute()
   const int rank = c ? c->GetLocalProcessId() : 0;
   const bool parallel = c && n > 1;
   this->NumberOfProcesses = parallel ? n : 1;
-  this->ParallelMode = parallel ? "mpi (" + std::to_string(n) + " processes, " +
-      c->GetClassName() + ")"
-    : !c                       ? "single process (no vtkMultiProcessController)"
-                               : "single process (" + std::string(c->GetClassName()) +
-                                 " with 1 process)";
+  this->ParallelMode = parallel
+    ? "mpi (" + std::to_string(n) + " processes, " + c->GetClassName() + ")"
+    : !c ? "single process (no vtkMultiProcessController)"
+         : "single process (" + std::string(c->GetClassName()) + " with 1 process)";
   this->TilesRun = this->TilesRunHere = this->TilesSkipped = 0;
   this->CroppedFaces = this->GlobalTargetFaces = this->FinalFaces = this->FinalVertices = 0;
   this->SeamBoundaryEdges = 0;
@@ -86,7 +85,8 @@ int vtkUrbanMeshTiledPipeline::Execute()
   o.features = this->Features;
   o.poisson.threads = o.featureOptions.threads = o.decimate.threads = this->Threads;
   if (this->Verbose)
-    o.log = [rank](const std::string& s) { std::cout << "[rank " << rank << "] " << s << std::endl; };
+    o.log = [rank](const std::string& s)
+    { std::cout << "[rank " << rank << "] " << s << std::endl; };
   auto log = [&](const std::string& s)
   {
     if (o.log)
@@ -201,7 +201,8 @@ int vtkUrbanMeshTiledPipeline::Execute()
   this->OriginY = tiling.originY;
   this->TileEdge = tiling.size;
 
-  // 2. Each tile on the rank assignTiles() gives it (by points, not timing); its result (seam part, counts) to a file for rank 0.
+  // 2. Each tile on the rank assignTiles() gives it (by points, not timing); its result (seam part,
+  // counts) to a file for rank 0.
   long long local[5] = { 0, 0, 0, 0, 0 }; // cropped, tile, interior faces; tiles run, skipped
   if (error.empty())
   {

@@ -41,7 +41,8 @@ int main(int argc, char* argv[])
   compare->SetReferenceConnection(surface->GetOutputPort());
   compare->SetComparedConnection(decimate->GetOutputPort());
   compare->Update();
-  if (surface->GetOutput()->GetNumberOfPolys() == 0 || decimate->GetOutput()->GetNumberOfPolys() == 0)
+  if (surface->GetOutput()->GetNumberOfPolys() == 0 ||
+    decimate->GetOutput()->GetNumberOfPolys() == 0)
   {
     std::cerr << "the pipeline produced no surface" << std::endl;
     return EXIT_FAILURE;

@@ -3,8 +3,8 @@
 // estimateNormals()/orientNormals(), computeStructureTensorFeatures() and hausdorffDistance().
 // A case passes when the call returns a result that keeps the function's contract, or throws
 // um::Error; any other exception, a broken contract, a sanitizer report, a crash or a case that
-// takes more than --time-limit seconds of CPU time (or five times that in wall time) fails. Cases that once failed come first (the regression list
-// below and the meshes of --corpus DIR/*.off).
+// takes more than --time-limit seconds of CPU time (or five times that in wall time) fails. Cases
+// that once failed come first (the regression list below and the meshes of --corpus DIR/*.off).
 //
 //   um_fuzz_cores [--cases N] [--seed S] [--only K] [--regression K] [--time-limit SEC]
 //                 [--corpus DIR] [--kind decimate|poisson|normals|features|hausdorff] [--verbose]
@@ -60,8 +60,9 @@ void SayCurrentCase()
 // load of a shared machine.
 void OnAlarm(int sig)
 {
-  const char* msg = sig == SIGPROF ? "\nfuzz: CPU TIME LIMIT exceeded (a quadratic path or a busy loop?)"
-                                   : "\nfuzz: WALL TIME LIMIT exceeded (a hang or a deadlock?)";
+  const char* msg = sig == SIGPROF
+    ? "\nfuzz: CPU TIME LIMIT exceeded (a quadratic path or a busy loop?)"
+    : "\nfuzz: WALL TIME LIMIT exceeded (a hang or a deadlock?)";
   (void)!write(2, msg, std::strlen(msg));
   SayCurrentCase();
   _exit(3);
@@ -91,10 +92,16 @@ struct Rng
   }
   // Own mappings (not std::uniform_*_distribution), so a seed means the same case everywhere.
   double Uni(double a, double b) { return a + (b - a) * ((G() >> 11) * 0x1.0p-53); }
-  long Int(long a, long b) { return a + static_cast<long>(G() % static_cast<std::uint64_t>(b - a + 1)); }
+  long Int(long a, long b)
+  {
+    return a + static_cast<long>(G() % static_cast<std::uint64_t>(b - a + 1));
+  }
   bool Coin(double p) { return Uni(0, 1) < p; }
   template <typename T>
-  const T& Pick(const std::vector<T>& v) { return v[static_cast<std::size_t>(Int(0, static_cast<long>(v.size()) - 1))]; }
+  const T& Pick(const std::vector<T>& v)
+  {
+    return v[static_cast<std::size_t>(Int(0, static_cast<long>(v.size()) - 1))];
+  }
 };
 
 std::uint64_t Mix(std::uint64_t a, std::uint64_t b)
@@ -128,12 +135,14 @@ TriangleMesh Grid(int nx, int ny, double noise, Rng& r)
 // A closed sphere: an octahedron with every face cut into n*n triangles, pushed onto the sphere.
 TriangleMesh Sphere(int n)
 {
-  const Vec3 c[6] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
-  const int f[8][3] = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 }, { 1, 2, 5 },
-    { 3, 1, 5 }, { 0, 3, 5 } };
+  const Vec3 c[6] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 },
+    { 0, 0, -1 } };
+  const int f[8][3] = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 },
+    { 1, 2, 5 }, { 3, 1, 5 }, { 0, 3, 5 } };
   TriangleMesh m;
   std::vector<std::pair<Vec3, std::int32_t>> seen; // exact positions shared along face borders
-  auto vertex = [&](const Vec3& p) {
+  auto vertex = [&](const Vec3& p)
+  {
     const Vec3 q = p.normalized();
     for (const auto& s : seen)
       if ((s.first - q).squaredNorm() < 1e-20)
@@ -145,7 +154,8 @@ TriangleMesh Sphere(int n)
   for (const auto& t : f)
   {
     const Vec3 &a = c[t[0]], &b = c[t[1]], &d = c[t[2]];
-    auto at = [&](int i, int j) { return vertex(a + (b - a) * (double(i) / n) + (d - a) * (double(j) / n)); };
+    auto at = [&](int i, int j)
+    { return vertex(a + (b - a) * (double(i) / n) + (d - a) * (double(j) / n)); };
     for (int j = 0; j < n; ++j)
       for (int i = 0; i + j < n; ++i)
       {
@@ -164,7 +174,8 @@ TriangleMesh Soup(int points, int triangles, Rng& r)
     m.points.emplace_back(r.Uni(-1, 1), r.Uni(-1, 1), r.Uni(-1, 1));
   for (int t = 0; t < triangles && points > 0; ++t)
     m.triangles.push_back({ static_cast<std::int32_t>(r.Int(0, points - 1)),
-      static_cast<std::int32_t>(r.Int(0, points - 1)), static_cast<std::int32_t>(r.Int(0, points - 1)) });
+      static_cast<std::int32_t>(r.Int(0, points - 1)),
+      static_cast<std::int32_t>(r.Int(0, points - 1)) });
   return m;
 }
 
@@ -229,7 +240,8 @@ TriangleMesh RandomMesh(Rng& r, std::string& what)
       what = "two spheres and a grid";
       TriangleMesh m = Sphere(static_cast<int>(r.Int(1, 8)));
       Append(m, Sphere(static_cast<int>(r.Int(1, 8))), Vec3(r.Uni(0, 3), 0, 0));
-      Append(m, Grid(static_cast<int>(r.Int(1, 10)), static_cast<int>(r.Int(1, 10)), 0, r), Vec3(0, 0, -2));
+      Append(m, Grid(static_cast<int>(r.Int(1, 10)), static_cast<int>(r.Int(1, 10)), 0, r),
+        Vec3(0, 0, -2));
       return m;
     }
   }
@@ -260,8 +272,9 @@ void Mutate(TriangleMesh& m, Rng& r, std::string& what)
         break;
       }
       case 1:
-        m.points[anyPoint()][static_cast<int>(r.Int(0, 2))] =
-          r.Coin(0.5) ? std::numeric_limits<double>::quiet_NaN() : std::numeric_limits<double>::infinity();
+        m.points[anyPoint()][static_cast<int>(r.Int(0, 2))] = r.Coin(0.5)
+          ? std::numeric_limits<double>::quiet_NaN()
+          : std::numeric_limits<double>::infinity();
         what += " +nan";
         break;
       case 2:
@@ -429,7 +442,8 @@ void Expect(bool ok, const std::string& what)
 
 um::ProgressCallback RangeChecked(std::string& bad)
 {
-  return [&bad](double f) {
+  return [&bad](double f)
+  {
     if (!(f >= 0 && f <= 1) && bad.empty())
       bad = "progress " + std::to_string(f) + " out of [0,1]";
     return true;
@@ -500,7 +514,8 @@ void RunDecimate(const TriangleMesh& in, um::DecimateOptions o, Rng& r, bool che
   std::vector<char> onFace(in.points.size(), 0);
   for (const auto& t : in.triangles)
     if (ValidFace(t, in.points.size()) &&
-      ((in.points[t[1]] - in.points[t[0]]).cross(in.points[t[2]] - in.points[t[0]])).squaredNorm() > 0)
+      ((in.points[t[1]] - in.points[t[0]]).cross(in.points[t[2]] - in.points[t[0]])).squaredNorm() >
+        0)
       onFace[t[0]] = onFace[t[1]] = onFace[t[2]] = 1;
   std::vector<char> kept(in.points.size(), 0);
   for (std::size_t i = 0; i < np; ++i)
@@ -540,8 +555,8 @@ um::DecimateOptions RandomDecimateOptions(const TriangleMesh& m, Rng& r)
     if (r.Coin(0.03))
       o.featureMask.resize(n + 1); // wrong size: an um::Error
   }
-  o.penalty = r.Pick(std::vector<um::FeaturePenalty>{ um::FeaturePenalty::Additive,
-    um::FeaturePenalty::Multiplicative, um::FeaturePenalty::Lock });
+  o.penalty = r.Pick(std::vector<um::FeaturePenalty>{
+    um::FeaturePenalty::Additive, um::FeaturePenalty::Multiplicative, um::FeaturePenalty::Lock });
   o.penaltyScale = r.Pick(std::vector<double>{ 0, 1, 2, 1000 });
   o.penaltyReference = r.Coin(0.5) ? um::PenaltyReference::Current : um::PenaltyReference::Input;
   o.featureWeight = r.Pick(std::vector<double>{ 1, 10, 1e6 });
@@ -579,8 +594,8 @@ void DecimateCase(Rng& r, std::string& what)
   TriangleMesh m = RandomMesh(r, what);
   Mutate(m, r, what);
   um::DecimateOptions o = RandomDecimateOptions(m, r);
-  what += ", target " + std::to_string(o.targetReduction) + " valence " + std::to_string(o.maxValence) +
-    " partitions " + std::to_string(o.partitions);
+  what += ", target " + std::to_string(o.targetReduction) + " valence " +
+    std::to_string(o.maxValence) + " partitions " + std::to_string(o.partitions);
   Describe(what);
   RunDecimate(m, o, r, r.Coin(0.25));
 }
@@ -608,8 +623,8 @@ void PoissonCase(Rng& r, std::string& what)
   Expect(!o.outputNormals || out.normals.size() == out.mesh.points.size(), "poisson: normals size");
   if (r.Coin(0.5))
   {
-    um::trimBySampleDistance(out, r.Uni(0, 0.5),
-      r.Coin(0.5) ? um::TrimRule::AnyVertexFar : um::TrimRule::AllVerticesFar);
+    um::trimBySampleDistance(
+      out, r.Uni(0, 0.5), r.Coin(0.5) ? um::TrimRule::AnyVertexFar : um::TrimRule::AllVerticesFar);
     CheckMesh(out.mesh, "poisson trim");
   }
 }
@@ -680,7 +695,8 @@ void FeaturesCase(Rng& r, std::string& what)
       out.response.size() == n && out.eigenvalues.size() == n,
     "features: arrays not one value per point");
   for (std::size_t i = 0; i < n; ++i)
-    Expect(out.isFeature[i] <= 1 && out.featureClass[i] <= 3 && (out.isFeature[i] != 0) == (out.featureClass[i] != 0),
+    Expect(out.isFeature[i] <= 1 && out.featureClass[i] <= 3 &&
+        (out.isFeature[i] != 0) == (out.featureClass[i] != 0),
       "features: IsFeature/FeatureClass out of range or disagreeing at point " + std::to_string(i));
 }
 
@@ -720,7 +736,8 @@ void Regression(int k, std::string& what)
   {
     case 0:
     {
-      what = "d616a3c: a 10k-face sphere with every point at one place (quadratic before MaximumValence)";
+      what = "d616a3c: a 10k-face sphere with every point at one place (quadratic before "
+             "MaximumValence)";
       TriangleMesh m = Sphere(36); // 10,368 faces
       for (Vec3& p : m.points)
         p = Vec3(1, 2, 3);
@@ -763,8 +780,8 @@ void Regression(int k, std::string& what)
     {
       // Found by this suite (2026-12-19, open): a collinear soup scaled to 1e30 against a grid
       // scaled twice; the BVH's SAH binning turns a NaN centroid offset into bin index INT_MIN
-      // (umTriangleBVHInternal.h binsOf: _mm_cvttps_epi32 clamped from above only) and writes outside
-      // its bins. It is random case 2584 of seed 20261219, kept here whatever the budget.
+      // (umTriangleBVHInternal.h binsOf: _mm_cvttps_epi32 clamped from above only) and writes
+      // outside its bins. It is random case 2584 of seed 20261219, kept here whatever the budget.
       Rng replay(Mix(20261219, 2584));
       HausdorffCase(replay, what);
       what = "BVH bin index of a NaN centroid offset: " + what;
@@ -783,7 +800,8 @@ TriangleMesh ReadOff(const std::string& path)
   for (std::string t; f >> t;)
     tok.push_back(t);
   std::size_t at = 0;
-  auto next = [&]() -> const std::string& {
+  auto next = [&]() -> const std::string&
+  {
     if (at >= tok.size())
       throw std::runtime_error(path + ": truncated OFF file");
     return tok[at++];
@@ -840,7 +858,8 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    auto next = [&]() -> std::string {
+    auto next = [&]() -> std::string
+    {
       if (i + 1 >= argc)
       {
         std::cerr << "um_fuzz_cores: " << a << " needs a value\n";
@@ -866,7 +885,8 @@ int main(int argc, char* argv[])
       regression = std::stol(next());
     else
     {
-      std::cerr << "usage: um_fuzz_cores [--cases N] [--seed S] [--only K] [--time-limit SEC] [--corpus DIR] [--regression K] [--kind KIND] [--verbose]\n";
+      std::cerr << "usage: um_fuzz_cores [--cases N] [--seed S] [--only K] [--time-limit SEC] "
+                   "[--corpus DIR] [--regression K] [--kind KIND] [--verbose]\n";
       return 2;
     }
   }
@@ -882,7 +902,8 @@ int main(int argc, char* argv[])
   int failures = 0;
   const auto start = std::chrono::steady_clock::now();
   std::map<std::string, std::pair<long, double>> perKind; // cases, seconds
-  auto run = [&](const std::string& label, const std::function<void(std::string&)>& body) {
+  auto run = [&](const std::string& label, const std::function<void(std::string&)>& body)
+  {
     std::string what;
     const auto caseStart = std::chrono::steady_clock::now();
     std::snprintf(CurrentCase, sizeof CurrentCase, "%s", label.c_str());
@@ -917,7 +938,8 @@ int main(int argc, char* argv[])
     catch (const std::exception& e)
     {
       ++failures;
-      std::cerr << "FAILED " << label << " (" << what << "): unexpected exception: " << e.what() << "\n";
+      std::cerr << "FAILED " << label << " (" << what << "): unexpected exception: " << e.what()
+                << "\n";
     }
     alarm(0);
     itimerval off{};
@@ -940,54 +962,62 @@ int main(int argc, char* argv[])
       run("regression " + std::to_string(k), [k](std::string& what) { Regression(k, what); });
     for (const std::string& path : CorpusMeshes(corpus))
       for (int variant = 0; variant < 5; ++variant)
-        run("corpus " + path + " variant " + std::to_string(variant), [&path, variant](std::string& what) {
-          what = path;
-          const TriangleMesh m = ReadOff(path);
-          Rng r(static_cast<std::uint64_t>(variant) + 7);
-          if (variant == 4) // the distances of the mesh to a copy of itself, moved by one unit
+        run("corpus " + path + " variant " + std::to_string(variant),
+          [&path, variant](std::string& what)
           {
-            TriangleMesh moved = m;
-            for (Vec3& p : moved.points)
-              p += Vec3(1, 0, 0);
-            Describe(what + " (hausdorff)");
-            const um::HausdorffDistance d = um::hausdorffDistance(m, moved, um::DistanceOptions());
-            Expect(!(d.hausdorff < 0) && d.hausdorff == d.hausdorff, "hausdorff: NaN distance");
-            return;
-          }
-          um::DecimateOptions o; // the defaults first, then random options, then Hausdorff
-          if (variant > 0)
-            o = RandomDecimateOptions(m, r);
-          RunDecimate(m, o, r, variant == 1);
-        });
+            what = path;
+            const TriangleMesh m = ReadOff(path);
+            Rng r(static_cast<std::uint64_t>(variant) + 7);
+            if (variant == 4) // the distances of the mesh to a copy of itself, moved by one unit
+            {
+              TriangleMesh moved = m;
+              for (Vec3& p : moved.points)
+                p += Vec3(1, 0, 0);
+              Describe(what + " (hausdorff)");
+              const um::HausdorffDistance d =
+                um::hausdorffDistance(m, moved, um::DistanceOptions());
+              Expect(!(d.hausdorff < 0) && d.hausdorff == d.hausdorff, "hausdorff: NaN distance");
+              return;
+            }
+            um::DecimateOptions o; // the defaults first, then random options, then Hausdorff
+            if (variant > 0)
+              o = RandomDecimateOptions(m, r);
+            RunDecimate(m, o, r, variant == 1);
+          });
   }
-  const char* kinds[] = { "decimate", "decimate", "decimate", "poisson", "normals", "features", "hausdorff" };
+  const char* kinds[] = { "decimate", "decimate", "decimate", "poisson", "normals", "features",
+    "hausdorff" };
   for (long k = only < 0 ? 0 : only; k < (only == -2 ? 0 : only < 0 ? cases : only + 1); ++k)
   {
     const std::uint64_t caseSeed = Mix(seed, static_cast<std::uint64_t>(k));
     const char* kind = kinds[caseSeed % 7];
     if (!onlyKind.empty() && onlyKind != kind)
       continue;
-    const std::string label = std::string(kind) + " case " + std::to_string(k) + " (replay: --seed " +
-      std::to_string(seed) + " --only " + std::to_string(k) + ")";
-    run(label, [caseSeed, kind](std::string& what) {
-      Rng r(caseSeed);
-      const std::string k(kind);
-      if (k == "decimate")
-        DecimateCase(r, what);
-      else if (k == "poisson")
-        PoissonCase(r, what);
-      else if (k == "normals")
-        NormalsCase(r, what);
-      else if (k == "features")
-        FeaturesCase(r, what);
-      else
-        HausdorffCase(r, what);
-    });
+    const std::string label = std::string(kind) + " case " + std::to_string(k) +
+      " (replay: --seed " + std::to_string(seed) + " --only " + std::to_string(k) + ")";
+    run(label,
+      [caseSeed, kind](std::string& what)
+      {
+        Rng r(caseSeed);
+        const std::string k(kind);
+        if (k == "decimate")
+          DecimateCase(r, what);
+        else if (k == "poisson")
+          PoissonCase(r, what);
+        else if (k == "normals")
+          NormalsCase(r, what);
+        else if (k == "features")
+          FeaturesCase(r, what);
+        else
+          HausdorffCase(r, what);
+      });
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("um_fuzz_cores: %ld cases in %.1f s (seed %llu): %ld results, %ld clean errors, %d failed\n",
-    stats.cases, seconds, static_cast<unsigned long long>(seed), stats.results, stats.errors, failures);
+  std::printf(
+    "um_fuzz_cores: %ld cases in %.1f s (seed %llu): %ld results, %ld clean errors, %d failed\n",
+    stats.cases, seconds, static_cast<unsigned long long>(seed), stats.results, stats.errors,
+    failures);
   for (const auto& k : perKind)
     std::printf("  %-11s %6ld cases %8.1f s\n", k.first.c_str(), k.second.first, k.second.second);
   return failures ? 1 : 0;

@@ -63,7 +63,8 @@ int main(int argc, char* argv[])
   harris.setNumberOfThreads(2);
   pcl::PointCloud<pcl::PointXYZI> keypoints;
   harris.compute(keypoints);
-  const double tHarris = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double tHarris =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::vector<um::Vec3> marked, keys;
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -81,7 +82,8 @@ int main(int argc, char* argv[])
   std::printf("structure tensor: %zu features (%.1f%%), %.2f s\n", marked.size(),
     100.0 * marked.size() / points.size(), tOurs);
   std::printf("PCL HarrisKeypoint3D (radius %.2f x spacing, non-max suppression): %zu keypoints, "
-              "%.2f s\n", factor, keys.size(), tHarris);
+              "%.2f s\n",
+    factor, keys.size(), tHarris);
   if (marked.empty() || keys.empty())
   {
     return 0;

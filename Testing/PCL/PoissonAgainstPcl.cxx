@@ -47,8 +47,9 @@ um::TriangleMesh FromPcl(const pcl::PolygonMesh& mesh)
   {
     for (std::size_t k = 1; k + 1 < poly.vertices.size(); ++k)
     {
-      out.triangles.push_back({ static_cast<std::int32_t>(poly.vertices[0]),
-        static_cast<std::int32_t>(poly.vertices[k]), static_cast<std::int32_t>(poly.vertices[k + 1]) });
+      out.triangles.push_back(
+        { static_cast<std::int32_t>(poly.vertices[0]), static_cast<std::int32_t>(poly.vertices[k]),
+          static_cast<std::int32_t>(poly.vertices[k + 1]) });
     }
   }
   return out;
@@ -146,7 +147,8 @@ int main(int argc, char* argv[])
     theirs = FromPcl(mesh);
     tTheirs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("pcl:       depth %d spn %.2f: %zu vertices, %zu faces, %.2f s, peak %.0f MB\n",
-      depth, spn, theirs.points.size(), theirs.triangles.size(), tTheirs, um::peakResidentKiB() / 1024.0);
+      depth, spn, theirs.points.size(), theirs.triangles.size(), tTheirs,
+      um::peakResidentKiB() / 1024.0);
   }
   if (!check)
   {
@@ -172,7 +174,8 @@ int main(int argc, char* argv[])
   }
   const double diagonal = (hi - lo).norm();
   bool ok = !ours.triangles.empty() && !theirs.triangles.empty();
-  auto compare = [&](const char* name, const um::TriangleMesh& from, const um::TriangleMesh& to) {
+  auto compare = [&](const char* name, const um::TriangleMesh& from, const um::TriangleMesh& to)
+  {
     std::vector<um::Vec3> near;
     for (const um::Vec3& v : from.points)
     {

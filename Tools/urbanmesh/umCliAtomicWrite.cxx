@@ -23,7 +23,8 @@ void writeAtomically(const std::string& path, const std::function<void(const std
 {
   const fs::path target(path);
   const std::string tmp = (target.parent_path() /
-    ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) + target.extension().string()))
+    ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) +
+      target.extension().string()))
                             .string();
   if (tmp.size() + 1 > sizeof(pendingTemporary))
   {
@@ -40,8 +41,8 @@ void writeAtomically(const std::string& path, const std::function<void(const std
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0)
     {
-      throw RunError("cannot rename the temporary file to " + inQuotes(path) + ": " +
-        std::strerror(errno));
+      throw RunError(
+        "cannot rename the temporary file to " + inQuotes(path) + ": " + std::strerror(errno));
     }
     pendingTemporary[0] = '\0';
   }

@@ -130,10 +130,10 @@ int commandFeatures(int argc, char** argv, int first)
 {
   Options o("features", "urbanmesh features IN -o OUT [options]",
     "Marks corners, edges and boundaries (vtkStructureTensorFeatures): point arrays IsFeature,\n"
-    "FeatureClass, FeatureResponse... Only " + extensionList(Listed::WritableAllArrays) +
-      " keep them.");
-  o.add("output", "OUT", "", "output (" + extensionList(Listed::WritableAllArrays) +
-      " keep the feature arrays)", "o");
+    "FeatureClass, FeatureResponse... Only " +
+      extensionList(Listed::WritableAllArrays) + " keep them.");
+  o.add("output", "OUT", "",
+    "output (" + extensionList(Listed::WritableAllArrays) + " keep the feature arrays)", "o");
   addFeaturesOptions(o);
   o.addCommon(true);
   if (handleCommon(o, argc, argv, first))
@@ -161,7 +161,8 @@ int commandFeatures(int argc, char** argv, int first)
 
 int commandDecimate(int argc, char** argv, int first)
 {
-  Options o("decimate", "urbanmesh decimate IN -o OUT [--keep F | --reduction F | --faces N] [options]",
+  Options o("decimate",
+    "urbanmesh decimate IN -o OUT [--keep F | --reduction F | --faces N] [options]",
     "Feature-preserving edge-collapse decimation (vtkFeaturePreservingDecimate); by default\n"
     "Lindstrom-Turk cost (lazy) with feature lines: the creases between feature vertices (a\n"
     "non-zero --feature-array value, from `urbanmesh features`, written as .vtp); without that\n"
@@ -240,7 +241,8 @@ int commandConvert(int argc, char** argv, int first)
     "Reads any supported input and writes it in the format of OUT's extension.");
   o.add("output", "OUT", "", "output (" + extensionList(Listed::Writable) + ")", "o");
   o.add("classes", "LIST", "", "LAS input: keep only these classes (6 buildings; 2,6)");
-  o.add("bounds", "X0,X1,Y0,Y1,Z0,Z1", "", "LAS input: keep only the points in this box (file coordinates)");
+  o.add("bounds", "X0,X1,Y0,Y1,Z0,Z1", "",
+    "LAS input: keep only the points in this box (file coordinates)");
   o.addCommon(true);
   if (handleCommon(o, argc, argv, first))
   {
@@ -275,17 +277,18 @@ int commandInfo(int argc, char** argv, int first)
     double b[6];
     data->GetBounds(b);
     std::cout << path << "\n  points: " << data->GetNumberOfPoints()
-              << "\n  faces: " << countTriangles(data) << "\n  polygons: " << data->GetNumberOfPolys()
-              << "\n  bounds: [" << b[0] << ", " << b[1] << "] x [" << b[2] << ", " << b[3]
-              << "] x [" << b[4] << ", " << b[5] << "]\n  normals: "
-              << (data->GetPointData()->GetNormals() ? "yes" : "no") << "\n  point arrays:";
+              << "\n  faces: " << countTriangles(data)
+              << "\n  polygons: " << data->GetNumberOfPolys() << "\n  bounds: [" << b[0] << ", "
+              << b[1] << "] x [" << b[2] << ", " << b[3] << "] x [" << b[4] << ", " << b[5]
+              << "]\n  normals: " << (data->GetPointData()->GetNormals() ? "yes" : "no")
+              << "\n  point arrays:";
     for (int i = 0; i < data->GetPointData()->GetNumberOfArrays(); ++i)
     {
       vtkDataArray* a = data->GetPointData()->GetArray(i);
       if (a)
       {
-        std::cout << " " << (a->GetName() ? a->GetName() : "?") << "("
-                  << a->GetNumberOfComponents() << ")";
+        std::cout << " " << (a->GetName() ? a->GetName() : "?") << "(" << a->GetNumberOfComponents()
+                  << ")";
       }
     }
     std::cout << "\n";

@@ -126,8 +126,8 @@ std::string oneLine(const std::string& vtkMessage)
   std::replace(s.begin(), s.end(), '\n', ' ');
   std::replace(s.begin(), s.end(), '\r', ' ');
   std::replace(s.begin(), s.end(), '\t', ' ');
-  s.erase(std::unique(s.begin(), s.end(), [](char a, char b) { return a == ' ' && b == ' '; }),
-    s.end());
+  s.erase(
+    std::unique(s.begin(), s.end(), [](char a, char b) { return a == ' ' && b == ' '; }), s.end());
   while (!s.empty() && (s.back() == ' ' || s.back() == '.'))
   {
     s.pop_back();

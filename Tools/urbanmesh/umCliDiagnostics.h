@@ -34,6 +34,7 @@ std::string lastGenericWarning();
 /// Messages that reached the output window (from objects without observers, e.g. executives).
 std::string lastOutputWindowError();
 
-/// Reduces a VTK message ("ERROR: In file, line N\nvtkClass (0x..): text\n\n") to "text" on one line.
+/// Reduces a VTK message ("ERROR: In file, line N\nvtkClass (0x..): text\n\n") to "text" on one
+/// line.
 std::string oneLine(const std::string& vtkMessage);
 } // namespace umCli

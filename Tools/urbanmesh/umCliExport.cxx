@@ -133,7 +133,8 @@ std::vector<std::array<std::uint8_t, 3>> rgbBytes(vtkPolyData* data)
 {
   std::vector<std::array<std::uint8_t, 3>> out;
   vtkDataArray* rgb = data->GetPointData()->GetArray("RGB");
-  if (!rgb || rgb->GetNumberOfComponents() < 3 || rgb->GetNumberOfTuples() != data->GetNumberOfPoints())
+  if (!rgb || rgb->GetNumberOfComponents() < 3 ||
+    rgb->GetNumberOfTuples() != data->GetNumberOfPoints())
   {
     return out;
   }
@@ -188,17 +189,25 @@ WebInput webColorSource(vtkPolyData* data)
 
 void addWebOptions(Options& o, const std::string& p, const std::string& lodDefault)
 {
-  o.add(p + "lod", "F,F,...", lodDefault, "fractions of the faces to keep, one level each (1: the mesh itself)");
+  o.add(p + "lod", "F,F,...", lodDefault,
+    "fractions of the faces to keep, one level each (1: the mesh itself)");
   o.flag(p + "draco", "Draco-compress the glb files (KHR_draco_mesh_compression)");
-  o.add(p + "tolerance", "M", "0.001", "largest position error Draco may make (float32 rounding included), in the mesh's units");
+  o.add(p + "tolerance", "M", "0.001",
+    "largest position error Draco may make (float32 rounding included), in the mesh's units");
   o.add(p + "draco-speed", "S", "3", "Draco encoder speed 0 (smallest files) ... 10 (fastest)");
-  o.add(p + "normals", "MODE", "auto", "vertex normals computed on each level: auto (when the input has normals), on, off");
-  o.add(p + "normal-bits", "B", "10", "Draco quantisation of the normals (octahedral, 4 ... 16 bits)");
-  o.flag(p + "no-colors", "leave out the input's RGB colours (kept by default, nearest input point)");
-  o.add(p + "shift", "X,Y,Z", "0,0,0", "added to the input's coordinates first (put a recentred scan back at its grid position)");
-  o.add(p + "epsg", "N", "0", "projected CRS of the input (28992 RD New, 326xx UTM): put the tileset on the globe");
+  o.add(p + "normals", "MODE", "auto",
+    "vertex normals computed on each level: auto (when the input has normals), on, off");
+  o.add(
+    p + "normal-bits", "B", "10", "Draco quantisation of the normals (octahedral, 4 ... 16 bits)");
+  o.flag(
+    p + "no-colors", "leave out the input's RGB colours (kept by default, nearest input point)");
+  o.add(p + "shift", "X,Y,Z", "0,0,0",
+    "added to the input's coordinates first (put a recentred scan back at its grid position)");
+  o.add(p + "epsg", "N", "0",
+    "projected CRS of the input (28992 RD New, 326xx UTM): put the tileset on the globe");
   o.flag(p + "ply", "also write each level as binary PLY (lodK.ply), e.g. to compare sizes");
-  o.flag(p + "verify", "read every glb back (own reader, Draco's decoder) and print its largest position error");
+  o.flag(p + "verify",
+    "read every glb back (own reader, Draco's decoder) and print its largest position error");
 }
 
 WebSettings readWebSettings(const Options& o, const std::string& p)
@@ -218,14 +227,16 @@ WebSettings readWebSettings(const Options& o, const std::string& p)
   s.draco = o.isSet(p + "draco");
   if (s.draco && !um::glbHasDraco())
   {
-    throw RunError("--" + p + "draco: this urbanmesh was built without Draco (install libdraco-dev and rebuild)");
+    throw RunError("--" + p +
+      "draco: this urbanmesh was built without Draco (install libdraco-dev and rebuild)");
   }
   s.tolerance = o.number(p + "tolerance", 1e-9, 1e6);
   s.dracoSpeed = o.integer(p + "draco-speed", 0, 10);
   s.normals = o.str(p + "normals");
   if (s.normals != "auto" && s.normals != "on" && s.normals != "off")
   {
-    throw UsageError("--" + p + "normals must be auto, on or off (got " + inQuotes(s.normals) + ")");
+    throw UsageError(
+      "--" + p + "normals must be auto, on or off (got " + inQuotes(s.normals) + ")");
   }
   s.normalBits = o.integer(p + "normal-bits", 4, 16);
   s.colors = !o.isSet(p + "no-colors");
@@ -238,7 +249,8 @@ WebSettings readWebSettings(const Options& o, const std::string& p)
   s.epsg = o.integer(p + "epsg", 0, 999999);
   if (s.epsg && !um::tilesetHasProj())
   {
-    throw RunError("--" + p + "epsg: this urbanmesh was built without PROJ (install libproj-dev and rebuild)");
+    throw RunError(
+      "--" + p + "epsg: this urbanmesh was built without PROJ (install libproj-dev and rebuild)");
   }
   if (s.epsg)
   {
@@ -273,11 +285,11 @@ std::string prepareWebFolder(std::string dir)
   }
   else if (mkdir(dir.c_str(), 0777) != 0)
   {
-    throw RunError("cannot create the output folder " + inQuotes(dir) + " (does its parent exist?)");
+    throw RunError(
+      "cannot create the output folder " + inQuotes(dir) + " (does its parent exist?)");
   }
   return dir;
 }
-
 
 void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
   std::vector<StageRecord>& records, const um::TriangleMesh* reference, const WebInput* colorSource)
@@ -342,8 +354,9 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
   const bool withNormals = s.normals == "on" || (s.normals == "auto" && in.hasNormals);
   std::unique_ptr<um::KdTree> colorTree;
   std::vector<std::vector<um::Vec3>> unshiftedPoints(levels.size());
-  const WebInput* colors = !in.colors.empty() ? &in
-    : colorSource && !colorSource->colors.empty() ? colorSource : nullptr;
+  const WebInput* colors = !in.colors.empty()     ? &in
+    : colorSource && !colorSource->colors.empty() ? colorSource
+                                                  : nullptr;
   if (s.colors && colors)
   {
     colorTree = std::make_unique<um::KdTree>(colors->mesh.points);
@@ -455,8 +468,9 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
         decodedError[i] = std::max(maxNearest(world, levelTree), maxNearest(usedPoints, backTree));
         if (back.indices.size() != 3 * levels[i].triangles.size())
         {
-          throw RunError(names[i] + ".glb reads back with " + std::to_string(back.indices.size() / 3) +
-            " triangles instead of " + std::to_string(levels[i].triangles.size()));
+          throw RunError(names[i] + ".glb reads back with " +
+            std::to_string(back.indices.size() / 3) + " triangles instead of " +
+            std::to_string(levels[i].triangles.size()));
         }
       }
     }
@@ -482,7 +496,8 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
   {
     const std::size_t i = n - 1 - k;
     std::printf("%-6s %8.4g %10s %12.4g %12lld", names[i].c_str(), keep[i],
-      thousands(static_cast<long long>(levels[i].triangles.size())).c_str(), errors[i], glbBytes[i]);
+      thousands(static_cast<long long>(levels[i].triangles.size())).c_str(), errors[i],
+      glbBytes[i]);
     if (s.ply)
     {
       std::printf(" %12lld %7.2f", plyBytes[i], static_cast<double>(plyBytes[i]) / glbBytes[i]);
@@ -494,9 +509,11 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
     std::printf("\n");
   }
   std::cout << "origin: " << origin.x() << " " << origin.y() << " " << origin.z()
-            << (epsg ? " (EPSG:" + std::to_string(epsg) + ", on the globe)" : std::string(" (no CRS)"))
-            << "\nwrote " << dir << "/tileset.json and " << n << " glb files" << (draco ? " (Draco)" : "")
-            << (withNormals ? ", normals" : "") << (colorTree ? ", colours" : "") << "\n";
+            << (epsg ? " (EPSG:" + std::to_string(epsg) + ", on the globe)"
+                     : std::string(" (no CRS)"))
+            << "\nwrote " << dir << "/tileset.json and " << n << " glb files"
+            << (draco ? " (Draco)" : "") << (withNormals ? ", normals" : "")
+            << (colorTree ? ", colours" : "") << "\n";
 }
 
 int commandExport(int argc, char** argv, int first)
@@ -550,7 +567,8 @@ int commandExport(int argc, char** argv, int first)
   {
     throw RunError(inQuotes(in) + " has no faces: export needs a surface mesh");
   }
-  records.push_back(readMeter.stop(thousands(static_cast<long long>(input.mesh.triangles.size())) + " faces"));
+  records.push_back(
+    readMeter.stop(thousands(static_cast<long long>(input.mesh.triangles.size())) + " faces"));
   exportWeb(input, s, dir, records);
   printStageTable(records.data(), static_cast<int>(records.size()));
   return 0;

@@ -24,8 +24,8 @@ class Options;
 /// @param keep     fractions of the faces to keep, each in (0, 1]
 /// @param options  decimation options; targetReduction is set per level
 /// @throws um::Error from the decimator
-std::vector<um::TriangleMesh> makeLevels(
-  const um::TriangleMesh& input, const std::vector<double>& keep, const um::DecimateOptions& options);
+std::vector<um::TriangleMesh> makeLevels(const um::TriangleMesh& input,
+  const std::vector<double>& keep, const um::DecimateOptions& options);
 
 /// The options `urbanmesh decimate` uses by default (vtkFeaturePreservingDecimate's defaults)
 /// for a mesh without feature marks: no feature penalty.

@@ -4,8 +4,8 @@
 
 namespace umCli
 {
-std::vector<um::TriangleMesh> makeLevels(
-  const um::TriangleMesh& input, const std::vector<double>& keep, const um::DecimateOptions& options)
+std::vector<um::TriangleMesh> makeLevels(const um::TriangleMesh& input,
+  const std::vector<double>& keep, const um::DecimateOptions& options)
 {
   // Every level below 1 from ONE run (um::decimateChain), so a coarser level only removes what
   // the finer one had and the chain costs about one decimation; keep >= 1 is the input itself.

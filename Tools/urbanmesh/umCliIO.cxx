@@ -37,7 +37,8 @@ vtkSmartPointer<vtkPolyData> dropNonFinite(vtkPolyData* input, vtkIdType& droppe
   // A count first, on the raw array where it is float or double: clouds (20M-point LAS tiles)
   // almost never hold a NaN, and the id list of every point was most of their read stage.
   vtkDataArray* raw = input->GetPoints()->GetData();
-  auto countBad = [&](const auto* v) {
+  auto countBad = [&](const auto* v)
+  {
     vtkIdType bad = 0;
     for (vtkIdType i = 0; i < 3 * n; ++i)
     {
@@ -110,7 +111,8 @@ long long countTriangles(vtkPolyData* data)
     return 0;
   }
   long long n = 0;
-  auto count = [&n](vtkCellArray* cells, bool strips) {
+  auto count = [&n](vtkCellArray* cells, bool strips)
+  {
     auto it = vtk::TakeSmartPointer(cells->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
     {
@@ -155,8 +157,8 @@ vtkSmartPointer<vtkPolyData> readPolyData(const std::string& path)
   const Format* format = findFormat(ext);
   if (!format || !format->read)
   {
-    throw RunError("unsupported input extension '" + ext + "' of " + inQuotes(path) + " (read: " +
-      extensionList(Listed::Readable) + ")");
+    throw RunError("unsupported input extension '" + ext + "' of " + inQuotes(path) +
+      " (read: " + extensionList(Listed::Readable) + ")");
   }
   vtkSmartPointer<vtkPolyData> data = format->read(path);
   if (!data || data->GetNumberOfPoints() == 0)
@@ -199,8 +201,8 @@ void checkOutputPath(const std::string& path, bool createDirectory)
   const Format* format = findFormat(ext);
   if (!format || !format->write)
   {
-    throw RunError("unsupported output extension '" + ext + "' of " + inQuotes(path) + " (write: " +
-      extensionList(Listed::Writable) + ")");
+    throw RunError("unsupported output extension '" + ext + "' of " + inQuotes(path) +
+      " (write: " + extensionList(Listed::Writable) + ")");
   }
   fs::path dir = fs::path(path).parent_path();
   if (dir.empty())
@@ -233,8 +235,7 @@ void writePolyData(vtkPolyData* data, const std::string& path, bool ascii)
 {
   checkOutputPath(path);
   const Format* format = findFormat(extensionOf(path));
-  writeAtomically(path, [&](const std::string& temporary) {
-    format->write(data, temporary, path, ascii);
-  });
+  writeAtomically(
+    path, [&](const std::string& temporary) { format->write(data, temporary, path, ascii); });
 }
 } // namespace umCli

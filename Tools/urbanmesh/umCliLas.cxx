@@ -40,8 +40,8 @@ std::vector<double>& boundsSetting()
 
 // The first component of `name` as integers clamped to [0, top], or empty when absent.
 template <class Vec>
-void copyArray(vtkPolyData* data, const char* name, int components, double top, double factor,
-  Vec& out)
+void copyArray(
+  vtkPolyData* data, const char* name, int components, double top, double factor, Vec& out)
 {
   vtkDataArray* a = data->GetPointData()->GetArray(name);
   if (!a || a->GetNumberOfComponents() < components)
@@ -84,8 +84,8 @@ void setLasClasses(const Options& options, const std::string& input)
     {
       if (!(b[2 * a] <= b[2 * a + 1]))
       {
-        throw UsageError("--bounds: the minimum of " + std::string(1, "xyz"[a]) +
-          " is above its maximum");
+        throw UsageError(
+          "--bounds: the minimum of " + std::string(1, "xyz"[a]) + " is above its maximum");
       }
     }
     boundsSetting() = b;
@@ -146,8 +146,8 @@ vtkSmartPointer<vtkPolyData> readLas(const std::string& path)
     {
       why += std::string(why.empty() ? "" : " and ") + "lies inside --bounds";
     }
-    throw RunError("none of the " + std::to_string(reader->GetHeaderPointCount()) +
-      " points of " + inQuotes(path) + " " + why);
+    throw RunError("none of the " + std::to_string(reader->GetHeaderPointCount()) + " points of " +
+      inQuotes(path) + " " + why);
   }
   return data;
 }
@@ -230,15 +230,15 @@ void writeLaz(vtkPolyData* data, const std::string& file, const std::string& sho
 
 int epsgOfCrs(vtkPolyData* data)
 {
-  auto* crs = data
-    ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("CRS"))
-    : nullptr;
+  auto* crs =
+    data ? vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("CRS")) : nullptr;
   if (!crs || crs->GetNumberOfValues() == 0)
   {
     return 0;
   }
   const std::string text = crs->GetValue(0);
-  auto digits = [](const std::string& t, std::size_t at) {
+  auto digits = [](const std::string& t, std::size_t at)
+  {
     long v = 0;
     std::size_t k = at;
     while (k < t.size() && t[k] >= '0' && t[k] <= '9' && v < 1000000)

@@ -62,8 +62,8 @@ int commandLod(int argc, char** argv, int first)
   o.add("levels", "F,F,...", "0.1,0.03,0.01",
      "fractions of the faces to KEEP, each in (0,1], any order (files and table follow it)")
     .add("format", "EXT", "ply",
-      "output format when OUT_PREFIX has no mesh extension (" + extensionList(Listed::WritableMesh) +
-        ")")
+      "output format when OUT_PREFIX has no mesh extension (" +
+        extensionList(Listed::WritableMesh) + ")")
     .flag("no-errors", "skip the distances to the input (faster)");
   addDecimateOptions(o, false);
   o.addCommon(true);
@@ -160,9 +160,8 @@ int commandLod(int argc, char** argv, int first)
   }
   double b[6];
   mesh->GetBounds(b);
-  const double diagonal =
-    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-      (b[5] - b[4]) * (b[5] - b[4]));
+  const double diagonal = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   std::printf("%-8s %12s %12s %12s %12s %12s  %s\n", "keep", "faces", "mean", "RMS", "max",
     "Hausdorff", "file");
   for (std::size_t i = 0; i < levels.size(); ++i)

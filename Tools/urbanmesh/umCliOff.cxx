@@ -53,7 +53,8 @@ vtkSmartPointer<vtkPolyData> readOff(const std::string& path)
     {
       fail("not an OFF file (no OFF header)");
     }
-    if (keyword.find_first_not_of("STCNOF") != std::string::npos || keyword.find('4') != std::string::npos)
+    if (keyword.find_first_not_of("STCNOF") != std::string::npos ||
+      keyword.find('4') != std::string::npos)
     {
       fail("unsupported OFF variant '" + keyword + "'");
     }

@@ -52,7 +52,8 @@ Options& Options::add(const std::string& name, const std::string& placeholder,
   return *this;
 }
 
-Options& Options::flag(const std::string& name, const std::string& help, const std::string& shortName)
+Options& Options::flag(
+  const std::string& name, const std::string& help, const std::string& shortName)
 {
   this->Specs.push_back({ name, shortName, "", "", help });
   return *this;
@@ -141,8 +142,8 @@ void Options::parse(int argc, char** argv, int first)
     }
     if (!s)
     {
-      throw UsageError("unknown option '" + shown + "' for '" + where + "' (see " + where +
-        " --help)");
+      throw UsageError(
+        "unknown option '" + shown + "' for '" + where + "' (see " + where + " --help)");
     }
     if (s->placeholder.empty())
     {
@@ -225,8 +226,8 @@ long long Options::integer64(const std::string& name, long long min, long long m
   }
   if (value < min || value > max)
   {
-    throw UsageError("option --" + name + ": " + text + " is out of range [" +
-      std::to_string(min) + ", " + std::to_string(max) + "]");
+    throw UsageError("option --" + name + ": " + text + " is out of range [" + std::to_string(min) +
+      ", " + std::to_string(max) + "]");
   }
   return value;
 }

@@ -51,7 +51,8 @@ public:
   Options& add(const std::string& name, const std::string& placeholder,
     const std::string& defaultValue, const std::string& help, const std::string& shortName = "");
   /// Declares a flag (no value).
-  Options& flag(const std::string& name, const std::string& help, const std::string& shortName = "");
+  Options& flag(
+    const std::string& name, const std::string& help, const std::string& shortName = "");
   /// Declares the options every subcommand has (--threads, --quiet, --ascii, --help).
   Options& addCommon(bool withOutputFormat);
 

@@ -62,7 +62,8 @@ std::string basePrefix(const std::string& out)
   fs::path p(out);
   std::string stem = p.stem().string();
   const std::string suffix = "_decimated";
-  if (stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
+  if (stem.size() > suffix.size() &&
+    stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0)
   {
     stem.resize(stem.size() - suffix.size());
   }
@@ -90,8 +91,11 @@ int commandPipeline(int argc, char** argv, int first)
     .add("synthetic-seed", "N", "1", "synthetic input: random seed")
     .flag("no-intermediate", "write only OUT")
     .add("classes", "LIST", "", "LAS input: keep only these classes (6 buildings; 2,6)")
-    .add("bounds", "X0,X1,Y0,Y1,Z0,Z1", "", "LAS input: keep only the points in this box (file coordinates)")
-    .add("tiles", "DIR", "", "also export the decimated mesh as a 3D Tiles set (as urbanmesh export; the --tiles-* options are export's)");
+    .add("bounds", "X0,X1,Y0,Y1,Z0,Z1", "",
+      "LAS input: keep only the points in this box (file coordinates)")
+    .add("tiles", "DIR", "",
+      "also export the decimated mesh as a 3D Tiles set (as urbanmesh export; the --tiles-* "
+      "options are export's)");
   addWebOptions(o, "tiles-", "1");
   addReconstructOptions(o);
   {
@@ -175,7 +179,8 @@ int commandPipeline(int argc, char** argv, int first)
   writes.name = "write";
   writes.peakIsStage = true;
   vtkSmartPointer<vtkAbstractArray> inputCrs; // a LAS input's CRS, passed on to VTP outputs
-  auto save = [&](vtkPolyData* data, const std::string& path, const std::string& what) {
+  auto save = [&](vtkPolyData* data, const std::string& path, const std::string& what)
+  {
     if (inputCrs && !data->GetFieldData()->GetAbstractArray("CRS"))
     {
       data->GetFieldData()->AddArray(inputCrs);
@@ -194,9 +199,9 @@ int commandPipeline(int argc, char** argv, int first)
   {
     StageMeter meter("input");
     input = syntheticScan(spacing, noise, static_cast<std::uint64_t>(seed));
-    records.push_back(meter.stop("synthetic building scan, " +
-      thousands(input->GetNumberOfPoints()) + " points (spacing " + fmt(spacing) + ", noise " +
-      fmt(noise) + ")"));
+    records.push_back(
+      meter.stop("synthetic building scan, " + thousands(input->GetNumberOfPoints()) +
+        " points (spacing " + fmt(spacing) + ", noise " + fmt(noise) + ")"));
     inputName = "synthetic building scan";
     if (intermediate)
     {
@@ -271,7 +276,8 @@ int commandPipeline(int argc, char** argv, int first)
     const WebInput reference = webInputFrom(marked);
     // Reconstruction and decimation drop a scan's RGB: the tiles take it from the input.
     const WebInput scanColors = webColorSource(input);
-    exportWeb(webInputFrom(decimated), tileSettings, tileDir, tileRecords, &reference.mesh, &scanColors);
+    exportWeb(
+      webInputFrom(decimated), tileSettings, tileDir, tileRecords, &reference.mesh, &scanColors);
     for (StageRecord& t : tileRecords)
     {
       t.name = t.name == "decimate" ? "tiles lod" : "tiles " + t.name;
@@ -284,7 +290,8 @@ int commandPipeline(int argc, char** argv, int first)
   const long long after = countTriangles(decimated);
   std::cout << "\n== urbanmesh pipeline summary ==\n";
   std::cout << "faces before: " << thousands(before) << "\nfaces after:  " << thousands(after)
-            << "\n" << keptLine(before, after) << "\n";
+            << "\n"
+            << keptLine(before, after) << "\n";
   std::cout << formatCompare(stats) << "\n";
   printStageTable(records.data(), static_cast<int>(records.size()));
   double total = 0;

@@ -110,7 +110,8 @@ void writePly(vtkPolyData* data, const std::string& file, const std::string& sho
   }
   std::fprintf(f, "element face %lld\nproperty list uchar int vertex_indices\nend_header\n", faces);
   std::vector<char> record;
-  auto put = [&record](const void* v, std::size_t size) {
+  auto put = [&record](const void* v, std::size_t size)
+  {
     const char* c = static_cast<const char*>(v);
     record.insert(record.end(), c, c + size);
   };

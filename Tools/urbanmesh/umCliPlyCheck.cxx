@@ -263,8 +263,9 @@ private:
         if (w.size() != 3 || w[2] != "1.0" ||
           (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
         {
-          fail(at() + ": the format is not 'ascii', 'binary_little_endian' or "
-                      "'binary_big_endian' 1.0");
+          fail(at() +
+            ": the format is not 'ascii', 'binary_little_endian' or "
+            "'binary_big_endian' 1.0");
         }
         format = w[1];
         continue;
@@ -532,8 +533,7 @@ private:
             asciiValue(w[k++], *p.type, where);
             continue;
           }
-          const long long count =
-            static_cast<long long>(asciiValue(w[k++], *p.countType, where));
+          const long long count = static_cast<long long>(asciiValue(w[k++], *p.countType, where));
           checkList(e, r, p, count, vertsOfFace, where);
           if (static_cast<long long>(w.size() - k) < count)
           {
@@ -557,8 +557,7 @@ private:
         if (k != w.size())
         {
           fail(where0 + " (element " + quoted(e.name) + " record " + std::to_string(r + 1) +
-            "): " + std::to_string(w.size()) + " values, the header declares " +
-            std::to_string(k));
+            "): " + std::to_string(w.size()) + " values, the header declares " + std::to_string(k));
         }
       }
     }
@@ -612,8 +611,8 @@ private:
         if (have / size < e.count)
         {
           fail("the file ends in element " + quoted(e.name) + " after " +
-            std::to_string(have / size) + " of its " + std::to_string(e.count) +
-            " records (of " + std::to_string(size) + " bytes)");
+            std::to_string(have / size) + " of its " + std::to_string(e.count) + " records (of " +
+            std::to_string(size) + " bytes)");
         }
         Pos += static_cast<std::size_t>(e.count * size);
         continue;
@@ -638,7 +637,8 @@ private:
           const bool indices = e.name == "face" && p.name == "vertex_indices";
           if (static_cast<long long>(Data.size() - Pos) / p.type->size < count)
           {
-            fail(where + ": a list of " + std::to_string(count) + " values past the end of the file");
+            fail(
+              where + ": a list of " + std::to_string(count) + " values past the end of the file");
           }
           if (indices)
           {
@@ -681,8 +681,8 @@ bool attribute(const std::string& tag, const std::string& name, std::string& val
   std::size_t at = 0;
   while ((at = tag.find(name, at)) != std::string::npos)
   {
-    const bool wordStart = at > 0 && (tag[at - 1] == ' ' || tag[at - 1] == '\t' ||
-                                       tag[at - 1] == '\n' || tag[at - 1] == '\r');
+    const bool wordStart = at > 0 &&
+      (tag[at - 1] == ' ' || tag[at - 1] == '\t' || tag[at - 1] == '\n' || tag[at - 1] == '\r');
     std::size_t i = at + name.size();
     while (i < tag.size() && (tag[i] == ' ' || tag[i] == '\t'))
     {
@@ -752,8 +752,8 @@ std::string vtpProblem(const std::string& path)
   const bool compressed = attribute(fileTag, "compressor", compressor) && !compressor.empty();
   // Each point or cell takes at least one byte of text or of raw data; compressed, a cell's
   // 4-byte offset takes at least 4/1032 bytes (a point's 12-byte coordinates less).
-  const long long file = static_cast<long long>(
-    std::ifstream(path, std::ios::binary | std::ios::ate).tellg());
+  const long long file =
+    static_cast<long long>(std::ifstream(path, std::ios::binary | std::ios::ate).tellg());
   const long long limit = compressed ? 258 * std::max(file, size) : std::max(file, size);
   int piece = 0;
   for (std::size_t at = data.find("<Piece"); at != std::string::npos;
@@ -761,7 +761,8 @@ std::string vtpProblem(const std::string& path)
   {
     ++piece;
     const std::size_t close = data.find('>', at);
-    const std::string tag = data.substr(at, close == std::string::npos ? std::string::npos : close - at);
+    const std::string tag =
+      data.substr(at, close == std::string::npos ? std::string::npos : close - at);
     for (const char* name :
       { "NumberOfPoints", "NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys" })
     {
@@ -771,7 +772,8 @@ std::string vtpProblem(const std::string& path)
         continue;
       }
       long long count = 0;
-      const std::string where = "piece " + std::to_string(piece) + ": " + name + "=" + quoted(value);
+      const std::string where =
+        "piece " + std::to_string(piece) + ": " + name + "=" + quoted(value);
       if (!parseCount(value, count))
       {
         return where + " is not a non-negative integer";

@@ -128,8 +128,7 @@ StageRecord StageMeter::stop(const std::string& result)
 {
   StageRecord r;
   r.name = this->Name;
-  r.seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
   r.peakMiB = peakRssMiB();
   r.peakIsStage = this->Reset;
   r.result = result;

@@ -42,9 +42,10 @@ struct StageRecord
 {
   std::string name;
   double seconds = 0.0;
-  double peakMiB = 0.0; ///< peak resident set during the stage (VmHWM after a reset), or of the process
+  double peakMiB =
+    0.0; ///< peak resident set during the stage (VmHWM after a reset), or of the process
   bool peakIsStage = false; ///< false when the kernel could not reset VmHWM: peak of the process
-  std::string result;   ///< what the stage made, e.g. "12,345 faces"
+  std::string result;       ///< what the stage made, e.g. "12,345 faces"
 };
 
 class StageMeter

@@ -137,10 +137,11 @@ std::string formatCompare(const CompareStats& s)
      << thousands(static_cast<long long>(s.comparedFaces)) << ", compression ratio "
      << fmt(s.compression, 4) << " (compared/reference)\n";
   os << "reference bounding-box diagonal: " << fmt(s.diagonal, 6) << "\n";
-  std::snprintf(line, sizeof(line), "%-22s %10s %12s %12s %12s\n", "distance", "samples", "mean",
-    "RMS", "max");
+  std::snprintf(
+    line, sizeof(line), "%-22s %10s %12s %12s %12s\n", "distance", "samples", "mean", "RMS", "max");
   os << line;
-  auto row = [&](const char* name, double n, double mean, double rms, double max) {
+  auto row = [&](const char* name, double n, double mean, double rms, double max)
+  {
     std::snprintf(line, sizeof(line), "%-22s %10s %12s %12s %12s\n", name,
       thousands(static_cast<long long>(n)).c_str(), fmt(mean).c_str(), fmt(rms).c_str(),
       fmt(max).c_str());
@@ -166,8 +167,8 @@ std::string formatCompare(const CompareStats& s)
        << " given):\n";
     os << "  crease recall      " << fmt(s.creaseRecall, 3) << " of " << count(s.creaseSamples)
        << " crest samples within 0.25 s (" << fmt(s.creaseRecallWide, 3) << " within 0.5 s)\n";
-    auto recall = [&](const char* name, double value, double n, const char* what,
-                    const char* none) {
+    auto recall = [&](const char* name, double value, double n, const char* what, const char* none)
+    {
       os << name;
       if (n > 0)
       {
@@ -185,7 +186,7 @@ std::string formatCompare(const CompareStats& s)
     if (s.featureVertices > 0)
     {
       os << "  IsFeature error    mean " << fmt(s.featureErrorMean) << "  p95 "
-       << fmt(s.featureErrorP95) << "  max " << fmt(s.featureErrorMax) << "\n";
+         << fmt(s.featureErrorP95) << "  max " << fmt(s.featureErrorMax) << "\n";
     }
     os << "  crest-vertex error mean " << fmt(s.creaseVertexErrorMean) << "  p95 "
        << fmt(s.creaseVertexErrorP95) << "  max " << fmt(s.creaseVertexErrorMax) << " ("

@@ -16,8 +16,10 @@ namespace umCli
 namespace
 {
 // Indexed by vtkFeaturePreservingDecimate::PenaltyType (NONE ... LINES).
-const std::vector<std::string> penalties = { "none", "additive", "multiplicative", "lock", "lines" };
-// Indexed by vtkFeaturePreservingDecimate::CostFunctionType (GARLAND_HECKBERT, LINDSTROM_TURK, _LAZY).
+const std::vector<std::string> penalties = { "none", "additive", "multiplicative", "lock",
+  "lines" };
+// Indexed by vtkFeaturePreservingDecimate::CostFunctionType (GARLAND_HECKBERT, LINDSTROM_TURK,
+// _LAZY).
 const std::vector<std::string> costs = { "gh", "lt", "lt-lazy" };
 
 /// The face budget. --target is VTK's TargetReduction, the fraction removed, while the word
@@ -78,27 +80,33 @@ void addDecimateOptions(Options& o, bool budget)
   {
     // The budget: one of --keep, --reduction, --faces (--target: the old name of --reduction).
     o.add("keep", "F", fmt(1.0 - d->GetTargetReduction()),
-       "fraction of the faces to KEEP, in (0,1]: 0.05 keeps 5% (used when no other budget is given)")
+       "fraction of the faces to KEEP, in (0,1]: 0.05 keeps 5% (used when no other budget is "
+       "given)")
       .add("reduction", "F", "",
         "fraction of the faces to REMOVE, in [0,1) (VTK's TargetReduction): 0.95 keeps 5%")
       .add("faces", "N", "", "number of faces (triangles) to keep")
       .add("target", "F", "",
         "deprecated name of --reduction (it reads backwards: --target 0.05 keeps 95%); warns");
   }
-  o.add("max-error", "E", "", "also stop when the cheapest collapse costs more than E (a quadric error: squared input units)")
+  o.add("max-error", "E", "",
+     "also stop when the cheapest collapse costs more than E (a quadric error: squared input "
+     "units)")
     .add("penalty", "none|additive|multiplicative|lock|lines", penalties[d->GetFeaturePenalty()],
       "protection of features; lines: crease edges between feature vertices (none when the "
       "input has no feature array) become constraints, their vertices "
       "slide along the crease, junctions stay; additive: the thesis' penalty (eq. 4.5; with "
       "--cost gh the thesis' mode); the others need the feature array (none when it is missing "
       "and --penalty is not given)")
-    .flag("lock-line-ends", "lines: line ends never move (default: they may slide along their line)")
+    .flag(
+      "lock-line-ends", "lines: line ends never move (default: they may slide along their line)")
     .add("cost", "gh|lt|lt-lazy", costs[d->GetCostFunction()],
       "cost and placement: Garland-Heckbert quadrics (fastest; the thesis), Lindstrom-Turk "
       "(memoryless, volume-preserving; lower error, serial) or its lazy variant (nearly the same "
       "error, parallel)")
-    .add("penalty-scale", "X", fmt(d->GetPenaltyScale()), "additive: added cost of moving a feature vertex, in mean vertex costs")
-    .add("feature-weight", "X", fmt(d->GetFeatureWeight()), "multiplicative: factor (>= 1) on a feature vertex's cost")
+    .add("penalty-scale", "X", fmt(d->GetPenaltyScale()),
+      "additive: added cost of moving a feature vertex, in mean vertex costs")
+    .add("feature-weight", "X", fmt(d->GetFeatureWeight()),
+      "multiplicative: factor (>= 1) on a feature vertex's cost")
     .add("feature-array", "NAME", "IsFeature", "point array marking features (non-zero)")
     .add("locked-array", "NAME", "", "point array whose non-zero vertices never move")
     .add("virtual-pairs", "D", fmt(d->GetVirtualPairDistance()),
@@ -108,7 +116,8 @@ void addDecimateOptions(Options& o, bool budget)
     .add("max-normal-deviation", "DEG", fmt(d->GetMaximumNormalDeviation()),
       "refuse collapses rotating a face normal by more degrees (0: off)")
     .add("min-quality", "Q", fmt(d->GetMinimumTriangleQuality()),
-      "refuse collapses making a triangle of lower quality, a fraction: 4 sqrt(3) area / sum of squared "
+      "refuse collapses making a triangle of lower quality, a fraction: 4 sqrt(3) area / sum of "
+      "squared "
       "edges, 1 equilateral, 0 degenerate (0: off)")
     .add("max-valence", "N", std::to_string(d->GetMaximumValence()),
       "refuse collapses leaving a vertex with more faces (0: no limit)")
@@ -198,8 +207,7 @@ int prepareDecimate(
       "' point array: feature penalty none (run urbanmesh features first, or give --penalty)";
   }
   f->SetFeaturePenalty(penalty);
-  f->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, featureArray.c_str());
+  f->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, featureArray.c_str());
   if (!o.str("locked-array").empty())
   {
     if (!mesh->GetPointData()->GetArray(o.str("locked-array").c_str()))

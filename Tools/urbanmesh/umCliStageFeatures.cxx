@@ -28,7 +28,8 @@ void addFeaturesOptions(Options& o)
   o.add("scales", "A,B,C", scales, "neighbourhood radii in units of the mean spacing")
     .add("mode", "relative|absolute", modes[d->GetThresholdMode()],
       "threshold mode (relative is unit-free)")
-    .add("spacing", "X", fmt(d->GetMeanSpacing()), "mean point spacing in input units; 0 measures it")
+    .add(
+      "spacing", "X", fmt(d->GetMeanSpacing()), "mean point spacing in input units; 0 measures it")
     .add("k", "X", fmt(d->GetK()), "K of the response e0 e1 e2 - K (e0+e1+e2)^3")
     .add("gradient-threshold", "X", fmt(d->GetGradientThreshold()),
       "absolute mode: threshold on the confidence gradient (per input unit)")

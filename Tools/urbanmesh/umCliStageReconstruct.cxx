@@ -27,14 +27,17 @@ void addReconstructOptions(Options& o)
   o.add("depth", "N", std::to_string(d->GetDepth()), "maximum octree depth (1-12)")
     .add("samples-per-node", "X", fmt(d->GetSamplesPerNode()),
       "minimum samples per octree node (larger smooths noise)")
-    .add("point-weight", "X", fmt(d->GetPointWeight()), "screening weight (Kazhdan-Hoppe alpha; 0: unscreened)")
-    .add("scale", "X", fmt(d->GetScale()), "ratio of the reconstruction cube to the bounding cube of the input (1-10)")
+    .add("point-weight", "X", fmt(d->GetPointWeight()),
+      "screening weight (Kazhdan-Hoppe alpha; 0: unscreened)")
+    .add("scale", "X", fmt(d->GetScale()),
+      "ratio of the reconstruction cube to the bounding cube of the input (1-10)")
     .add("trim", "D", fmt(d->GetTrimDistance()),
       "remove faces farther than D from every sample (input units); 0 keeps all")
     .add("orientation", "auto|up|viewpoint|propagate", orientations[d->GetNormalOrientation()],
       "orientation rule of estimated or repaired normals (auto: viewpoint when --viewpoint is "
       "given, up for airborne or closed clouds, else propagation)")
-    .add("viewpoint", "X,Y,Z", vec3(d->GetViewpoint()), "scanner position (input coordinates) for --orientation viewpoint, and for auto when given")
+    .add("viewpoint", "X,Y,Z", vec3(d->GetViewpoint()),
+      "scanner position (input coordinates) for --orientation viewpoint, and for auto when given")
     .add("neighbours", "N", std::to_string(d->GetNormalNeighbours()),
       "neighbours for PCA normals (3-256)")
     .flag("ignore-normals", "estimate normals even when the input has them")
@@ -73,7 +76,8 @@ vtkSmartPointer<vtkPolyData> runReconstruct(
   const long long faces = countTriangles(out);
   if (faces == 0)
   {
-    throw RunError("reconstruct: the reconstruction has no faces (too few points, or --trim too small?)");
+    throw RunError(
+      "reconstruct: the reconstruction has no faces (too few points, or --trim too small?)");
   }
   record = meter.stop(thousands(faces) + " faces");
   return out;

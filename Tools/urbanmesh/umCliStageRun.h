@@ -32,8 +32,8 @@ void updateStage(vtkAlgorithm* filter, const std::string& name);
 /// Configures a decimator (configureDecimate()), checks and sets its feature and locked arrays
 /// from the options and sets `mesh` as its input; returns the feature penalty used (NONE when
 /// --penalty was not given and the mesh has no feature array: `note` says so).
-int prepareDecimate(
-  vtkFeaturePreservingDecimate* filter, vtkPolyData* mesh, const Options& options, std::string& note);
+int prepareDecimate(vtkFeaturePreservingDecimate* filter, vtkPolyData* mesh, const Options& options,
+  std::string& note);
 
 /// Set `filter` from the options; throw UsageError on a bad value.
 void configureReconstruct(vtkPoissonSurface* filter, const Options& options);

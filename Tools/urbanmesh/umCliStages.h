@@ -21,7 +21,8 @@ void addDecimateOptions(Options& options, bool budget = true);
 void addCompareOptions(Options& options);
 
 /// Checks the values of the given stages' options (throws UsageError) before any work.
-void checkOptions(const Options& options, bool reconstruct, bool features, bool decimate, bool compare);
+void checkOptions(
+  const Options& options, bool reconstruct, bool features, bool decimate, bool compare);
 
 /// Screened Poisson reconstruction of a point cloud.
 vtkSmartPointer<vtkPolyData> runReconstruct(

@@ -64,7 +64,8 @@ vtkSmartPointer<vtkPolyData> readTextCloud(const std::string& path)
       columns = static_cast<int>(values.size());
       if (columns != 3 && columns != 4 && columns != 6 && columns != 7)
       {
-        throw RunError(inQuotes(path) + ": " + std::to_string(columns) + " columns; expected 3, 4, 6 or 7");
+        throw RunError(
+          inQuotes(path) + ": " + std::to_string(columns) + " columns; expected 3, 4, 6 or 7");
       }
     }
     if (static_cast<int>(values.size()) != columns)

@@ -68,8 +68,8 @@ bool LineReader::next(const char*& begin, const char*& end)
     {
       this->Buffer.resize(this->Buffer.size() * 2);
     }
-    const std::size_t got = std::fread(
-      this->Buffer.data() + this->Size, 1, this->Buffer.size() - this->Size, this->File);
+    const std::size_t got =
+      std::fread(this->Buffer.data() + this->Size, 1, this->Buffer.size() - this->Size, this->File);
     this->Size += got;
     if (got == 0)
     {

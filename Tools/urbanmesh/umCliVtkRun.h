@@ -49,8 +49,8 @@ vtkSmartPointer<vtkPolyData> runReader(Reader* reader, const std::string& path)
 
 /// Writes `data` to `file` with `writer`; messages name `shownPath`.
 template <class Writer>
-void runWriter(Writer* writer, vtkPolyData* data, const std::string& file,
-  const std::string& shownPath)
+void runWriter(
+  Writer* writer, vtkPolyData* data, const std::string& file, const std::string& shownPath)
 {
   watch(writer);
   clearErrors();

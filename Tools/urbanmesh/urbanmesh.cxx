@@ -32,7 +32,9 @@ struct Command
 };
 
 const Command commands[] = {
-  { "pipeline", "reconstruct -> features -> decimate -> compare, with a summary (default input: a synthetic building)",
+  { "pipeline",
+    "reconstruct -> features -> decimate -> compare, with a summary (default input: a synthetic "
+    "building)",
     umCli::commandPipeline },
   { "reconstruct", "screened Poisson surface of a point cloud", umCli::commandReconstruct },
   { "features", "mark corners, edges and boundaries (IsFeature)", umCli::commandFeatures },
@@ -41,7 +43,8 @@ const Command commands[] = {
   { "compare", "Hausdorff / mean / RMS distances between two surfaces", umCli::commandCompare },
   { "convert", "read any supported format, write another", umCli::commandConvert },
   { "info", "points, faces, bounds and arrays of inputs", umCli::commandInfo },
-  { "export", "levels of detail as .glb (Draco) and a 3D Tiles tileset.json", umCli::commandExport },
+  { "export", "levels of detail as .glb (Draco) and a 3D Tiles tileset.json",
+    umCli::commandExport },
 };
 
 void printHelp()
@@ -123,7 +126,8 @@ int main(int argc, char** argv)
     }
     if (!name.empty() && name[0] == '-')
     {
-      throw umCli::UsageError("unknown option '" + name + "' before a command (see urbanmesh --help)");
+      throw umCli::UsageError(
+        "unknown option '" + name + "' before a command (see urbanmesh --help)");
     }
     throw umCli::UsageError("unknown command '" + name + "' (see urbanmesh --help)");
   }

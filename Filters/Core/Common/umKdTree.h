@@ -29,8 +29,8 @@ public:
   /// k nearest neighbours of q (q itself included when it is in the set), nearest first.
   /// @param[out] idx   indices, resized to the number found (min(k, size())).
   /// @param[out] dist2 squared distances, same order.
-  void knn(const Vec3& q, std::size_t k, std::vector<std::uint32_t>& idx,
-    std::vector<double>& dist2) const
+  void knn(
+    const Vec3& q, std::size_t k, std::vector<std::uint32_t>& idx, std::vector<double>& dist2) const
   {
     idx.resize(k);
     dist2.resize(k);
@@ -41,8 +41,8 @@ public:
 
   /// All points strictly within `radius` of q, sorted by distance when `sorted`.
   /// @param[out] out pairs (index, squared distance).
-  void radius(const Vec3& q, double radius,
-    std::vector<std::pair<std::uint32_t, double>>& out, bool sorted = true) const
+  void radius(const Vec3& q, double radius, std::vector<std::pair<std::uint32_t, double>>& out,
+    bool sorted = true) const
   {
     out.clear();
     nanoflann::SearchParams params;
@@ -62,8 +62,9 @@ private:
       return false;
     }
   };
-  using IndexType = nanoflann::KDTreeSingleIndexAdaptor<
-    nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>, PointsAdaptor, 3, std::uint32_t>;
+  using IndexType =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+      PointsAdaptor, 3, std::uint32_t>;
 
   PointsAdaptor Adaptor;
   IndexType Index;

@@ -62,7 +62,8 @@ void parallelChunks(std::size_t n, std::size_t grain, Fn&& fn, int threads = 0)
   std::atomic<std::size_t> next{ 0 };
   std::exception_ptr error;
   std::mutex errorMutex;
-  auto worker = [&]() {
+  auto worker = [&]()
+  {
     for (;;)
     {
       const std::size_t c = next.fetch_add(1);
@@ -108,7 +109,8 @@ void parallelFor(std::size_t n, Fn&& fn, int threads = 0, std::size_t grain = 10
 {
   parallelChunks(
     n, grain,
-    [&](std::size_t, std::size_t b, std::size_t e) {
+    [&](std::size_t, std::size_t b, std::size_t e)
+    {
       for (std::size_t i = b; i < e; ++i)
       {
         fn(i);
@@ -130,8 +132,8 @@ void parallelFor(std::size_t n, Fn&& fn, int threads = 0, std::size_t grain = 10
 /// @param threads  worker threads (0: default)
 /// @return init for an empty range, else the fold of the chunks' partials
 template <class T, class Partial, class Combine>
-T parallelReduce(std::size_t n, std::size_t grain, T init, Partial&& partial, Combine&& combine,
-  int threads = 0)
+T parallelReduce(
+  std::size_t n, std::size_t grain, T init, Partial&& partial, Combine&& combine, int threads = 0)
 {
   std::vector<T> part(chunkCount(n, grain), init);
   parallelChunks(

@@ -41,8 +41,8 @@ void radixSortImpl(std::uint64_t* key, T* pay, std::size_t n, int firstBit, int 
     {
       kp[i] = { key[i], pay[i] };
     }
-    std::stable_sort(kp.begin(), kp.end(),
-      [&](const auto& a, const auto& b) { return below(a.first, b.first); });
+    std::stable_sort(
+      kp.begin(), kp.end(), [&](const auto& a, const auto& b) { return below(a.first, b.first); });
     for (std::size_t i = 0; i < n; ++i)
     {
       key[i] = kp[i].first;

@@ -59,8 +59,8 @@ inline void* allocateHuge(std::size_t bytes)
 {
   const std::size_t rounded = hugeRounded(bytes);
 #ifdef __linux__
-  void* map = mmap(nullptr, rounded + kHugePage, PROT_READ | PROT_WRITE,
-    MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  void* map =
+    mmap(nullptr, rounded + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (map == MAP_FAILED)
   {
     throw std::bad_alloc();

@@ -47,11 +47,12 @@ std::vector<std::pair<double, double>> windowSpans(double length, int count, dou
 
 // A long wall in local (u along the wall, v up) coordinates; `origin`, `uDir`, `outward` place it.
 // The wall is cut by the window lines into a grid; window cells are recessed boxes.
-void wallWithWindows(Builder& b, const BuildingShape& s, const Vec3& origin, const Vec3& uDir,
-  const Vec3& outward)
+void wallWithWindows(
+  Builder& b, const BuildingShape& s, const Vec3& origin, const Vec3& uDir, const Vec3& outward)
 {
   const Vec3 up(0, 0, 1);
-  auto P = [&](double u, double v, double w) { return Vec3(origin + u * uDir + v * up - w * outward); };
+  auto P = [&](double u, double v, double w)
+  { return Vec3(origin + u * uDir + v * up - w * outward); };
   const auto cols = windowSpans(s.width, s.windowColumns, s.windowWidth);
   const auto rows = windowSpans(s.wallHeight, s.windowRows, s.windowHeight);
   std::vector<double> us{ 0.0 }, vs{ 0.0 };
@@ -75,7 +76,8 @@ void wallWithWindows(Builder& b, const BuildingShape& s, const Vec3& origin, con
       const double u0 = us[i], u1 = us[i + 1], v0 = vs[j], v1 = vs[j + 1];
       // Counter-clockwise seen from outside: u x v must point along `outward`.
       const bool ccw = uDir.cross(up).dot(outward) > 0;
-      auto face = [&](const Vec3& a, const Vec3& bb, const Vec3& c, const Vec3& d) {
+      auto face = [&](const Vec3& a, const Vec3& bb, const Vec3& c, const Vec3& d)
+      {
         if (ccw)
           b.quad(a, bb, c, d);
         else

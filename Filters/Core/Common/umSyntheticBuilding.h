@@ -12,16 +12,16 @@ namespace um
 /// Shape of the synthetic building (metres).
 struct BuildingShape
 {
-  double width = 12.0;      ///< along x
-  double depth = 8.0;       ///< along y
-  double wallHeight = 6.0;  ///< eaves height
-  double roofHeight = 3.0;  ///< ridge above the eaves (gable roof, ridge along x)
-  int windowColumns = 4;    ///< windows per long wall and storey
-  int windowRows = 2;       ///< storeys of windows
+  double width = 12.0;     ///< along x
+  double depth = 8.0;      ///< along y
+  double wallHeight = 6.0; ///< eaves height
+  double roofHeight = 3.0; ///< ridge above the eaves (gable roof, ridge along x)
+  int windowColumns = 4;   ///< windows per long wall and storey
+  int windowRows = 2;      ///< storeys of windows
   double windowWidth = 1.2;
   double windowHeight = 1.4;
-  double recess = 0.25;     ///< depth of the window recess into the wall
-  bool floor = false;       ///< close the building with a floor face at z = 0
+  double recess = 0.25; ///< depth of the window recess into the wall
+  bool floor = false;   ///< close the building with a floor face at z = 0
 };
 
 /// The building's surface as a triangle mesh (walls with recessed windows on both long walls, two
@@ -41,7 +41,8 @@ struct PointCloud
 /// @param spacing mean distance between samples
 /// @param noise   standard deviation of the normal noise (0: exact)
 /// @param seed    random seed
-PointCloud sampleSurface(const TriangleMesh& mesh, double spacing, double noise, std::uint64_t seed);
+PointCloud sampleSurface(
+  const TriangleMesh& mesh, double spacing, double noise, std::uint64_t seed);
 
 /// The window openings as [start, end] intervals: along x (the columns, the same on both long
 /// walls; `windowColumns` windows evenly spread over the width) and along z (the rows).
@@ -50,5 +51,6 @@ std::vector<std::array<double, 2>> windowRowSpans(const BuildingShape& shape);
 
 /// The sharp edges of the building made by makeSyntheticBuilding, as segments (pairs of points):
 /// the ground truth of feature tests.
-std::vector<std::array<Vec3, 2>> syntheticBuildingEdges(const BuildingShape& shape = BuildingShape());
+std::vector<std::array<Vec3, 2>> syntheticBuildingEdges(
+  const BuildingShape& shape = BuildingShape());
 } // namespace um

@@ -155,8 +155,7 @@ void Decimator::parallelPhase(std::size_t target, int P)
     if (!keys.empty())
     {
       const std::size_t rank = std::min(keys.size() - 1, (LiveFaces - target) / 2);
-      std::nth_element(
-        keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(rank), keys.end());
+      std::nth_element(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(rank), keys.end());
       parallelRound(target, P, true, 1.0, keys[rank], &best);
       refreshCosts(true);
     }
@@ -292,8 +291,7 @@ void Decimator::parallelRound(std::size_t target, int P, bool shifted, double fr
       const std::size_t vb = (c * NV + P - 1) / P, ve = ((c + 1) * NV + P - 1) / P;
       for (std::size_t si = vb; si < ve; ++si)
       {
-        const auto v =
-          static_cast<std::int32_t>((static_cast<std::int64_t>(si) - shift + n) % n);
+        const auto v = static_cast<std::int32_t>((static_cast<std::int64_t>(si) - shift + n) % n);
         // A vertex whose cheapest pair is not below the limit stays out: with the borders
         // frozen its key is no lower, so it would never be popped; should a collapse next to
         // it make it cheaper, offer() enters it then.
@@ -357,7 +355,8 @@ void Decimator::parallelRound(std::size_t target, int P, bool shifted, double fr
 
 DecimateResult Decimator::run()
 {
-  return std::move(runStops({ Stop{ Opt.targetFaces, Opt.targetReduction, Opt.maxError } }).front());
+  return std::move(
+    runStops({ Stop{ Opt.targetFaces, Opt.targetReduction, Opt.maxError } }).front());
 }
 
 std::vector<DecimateResult> Decimator::runStops(const std::vector<Stop>& stops)
@@ -419,9 +418,9 @@ std::vector<DecimateResult> Decimator::runStops(const std::vector<Stop>& stops)
   reportProgress(Opt.progress,
     0.1 +
       0.85 *
-        (ProgRemove ? std::min(1.0,
-                        double(ProgStart - std::min(ProgStart, LiveFaces)) / double(ProgRemove))
-                    : 1.0));
+        (ProgRemove
+            ? std::min(1.0, double(ProgStart - std::min(ProgStart, LiveFaces)) / double(ProgRemove))
+            : 1.0));
   std::vector<DecimateResult> results;
   results.reserve(stops.size());
   for (std::size_t s = 0; s < stops.size(); ++s)

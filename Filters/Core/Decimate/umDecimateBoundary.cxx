@@ -23,8 +23,8 @@ bool Decimator::closedFan(std::int32_t v) const
 // The exact boundary test of v (an edge at v with one face): marks v kBoundary (and kLocked with
 // lockBoundary) and adds its boundary constraint planes, after its face planes. Returns whether
 // v is a boundary vertex. cnt, cntN: scratch.
-bool Decimator::markBoundary(std::int32_t v, std::vector<std::pair<std::int32_t, std::int32_t>>& cnt,
-  std::vector<std::int32_t>& cntN)
+bool Decimator::markBoundary(std::int32_t v,
+  std::vector<std::pair<std::int32_t, std::int32_t>>& cnt, std::vector<std::int32_t>& cntN)
 {
   const bool boundary = boundaryPlanes();
   Quadric& Q = V[v].q;

@@ -21,15 +21,15 @@ std::vector<DecimateResult> decimateChain(
   {
     if (!(std::isfinite(l.keepFraction) && l.keepFraction > 0 && l.keepFraction <= 1))
     {
-      throw Error("decimateChain: keep fraction " + std::to_string(l.keepFraction) +
-        " is not in (0,1]");
+      throw Error(
+        "decimateChain: keep fraction " + std::to_string(l.keepFraction) + " is not in (0,1]");
     }
   }
   // Visit order: decreasing keep fraction (stable, so equal fractions stay in given order).
   std::vector<std::size_t> order(levels.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b)
-    { return levels[a].keepFraction > levels[b].keepFraction; });
+  std::stable_sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b) { return levels[a].keepFraction > levels[b].keepFraction; });
   std::vector<detail::Decimator::Stop> stops;
   for (const std::size_t i : order)
   {

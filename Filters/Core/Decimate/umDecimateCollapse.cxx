@@ -117,12 +117,11 @@ void Decimator::heapRemove(std::int32_t v)
 // Cheapest pair of v from the cached face-edge costs (ties: lower vertex index).
 void Decimator::bestFromCache(std::int32_t v, float& bk, std::int32_t& bp) const
 {
-  walkConst(v,
-    [&](std::int32_t, std::int32_t f, std::int32_t k) { considerCorner(v, F[f], k, bk, bp); });
+  walkConst(
+    v, [&](std::int32_t, std::int32_t f, std::int32_t k) { considerCorner(v, F[f], k, bk, bp); });
   if (Virtual)
   {
-    walkVirtualConst(
-      v, [&](std::int32_t e, std::int32_t x) { considerVirtual(v, e, x, bk, bp); });
+    walkVirtualConst(v, [&](std::int32_t e, std::int32_t x) { considerVirtual(v, e, x, bk, bp); });
   }
 }
 
@@ -138,12 +137,12 @@ void Decimator::recompute(std::int32_t v)
   ++StatRecompute;
   float best = std::numeric_limits<float>::infinity();
   std::int32_t bp = -1;
-  walk(v, [&](std::int32_t, std::int32_t f, std::int32_t k) // also unlinks dead corners
+  walk(v,
+    [&](std::int32_t, std::int32_t f, std::int32_t k) // also unlinks dead corners
     { considerCorner(v, F[f], k, best, bp); });
   if (Virtual)
   {
-    walkVirtual(
-      v, [&](std::int32_t e, std::int32_t x) { considerVirtual(v, e, x, best, bp); });
+    walkVirtual(v, [&](std::int32_t e, std::int32_t x) { considerVirtual(v, e, x, best, bp); });
   }
   setCheapest(v, best, bp);
 }

@@ -28,8 +28,7 @@ void Decimator::compact()
   const std::size_t nv = liveV.size(), nf = liveF.size();
   // New vertex index by old one, in HPos (not in use between rounds).
   parallelFor(
-    nv, [&](std::size_t i) { HPos[liveV[i]] = static_cast<std::int32_t>(i); }, Opt.threads,
-    16384);
+    nv, [&](std::size_t i) { HPos[liveV[i]] = static_cast<std::int32_t>(i); }, Opt.threads, 16384);
   // Serial moves in increasing order: a record only moves down, onto one already moved or
   // dead (a parallel in-place move could overwrite a record another thread has yet to read).
   for (std::size_t j = 0; j < nf; ++j)
@@ -64,8 +63,8 @@ void Decimator::compact()
   NF = nf;
   const int nt = resolveThreads(Opt.threads);
   parallelChunks(
-    NV, (NV + nt - 1) / nt, [&](std::size_t, std::size_t vb, std::size_t ve)
-    { linkCorners(vb, ve); }, nt);
+    NV, (NV + nt - 1) / nt,
+    [&](std::size_t, std::size_t vb, std::size_t ve) { linkCorners(vb, ve); }, nt);
   shrinkScratch(V, nv);
   shrinkScratch(F, nf);
   if (Lines)

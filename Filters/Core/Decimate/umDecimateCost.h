@@ -68,8 +68,7 @@ struct GarlandHeckbertCost
   //   two line ends       -> the best point of the segment: it slides along its line
   //   featureSnap, exactly one feature end -> p = the feature end
   //   otherwise           -> optimalPlacement()
-  static double pairCost(
-    const Vertex& va, const Vertex& vb, const DecimateOptions& opt, Vec3& p)
+  static double pairCost(const Vertex& va, const Vertex& vb, const DecimateOptions& opt, Vec3& p)
   {
     if (blocked(va, vb))
     {
@@ -152,8 +151,8 @@ struct LindstromTurkCost
 {
   struct Region
   {
-    Quadric vol;   // sum over the faces t of (n_t . v - L_t)^2, n_t = 2 x area normal
-    Quadric bnd;   // sum over the boundary edges (s,t) of |e x (v - t)|^2, e = t - s
+    Quadric vol; // sum over the faces t of (n_t . v - L_t)^2, n_t = 2 x area normal
+    Quadric bnd; // sum over the boundary edges (s,t) of |e x (v - t)|^2, e = t - s
     Vec3 sumN = Vec3::Zero();
     double sumL = 0;
     Vec3 E = Vec3::Zero(), M = Vec3::Zero(); // sum of e, sum of s x t over the boundary edges
@@ -311,8 +310,8 @@ struct LindstromTurkCost
   // line and snap rules as GarlandHeckbertCost::pairCost(), priced by costQuadric(). A free
   // pair whose LT placement fails or lands more than 4 edge lengths from the midpoint takes
   // the cheapest of the two ends and the midpoint.
-  static double pairCost(const Vertex& va, const Vertex& vb, const Region& R,
-    const DecimateOptions& opt, Vec3& p)
+  static double pairCost(
+    const Vertex& va, const Vertex& vb, const Region& R, const DecimateOptions& opt, Vec3& p)
   {
     if (GarlandHeckbertCost::blocked(va, vb))
     {

@@ -45,8 +45,10 @@ std::vector<std::array<std::int32_t, 2>> dihedralFeatureEdges(const TriangleMesh
       }
     }
   }
-  std::sort(halves.begin(), halves.end(), [](const Half& x, const Half& y)
-    { return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.f < y.f; });
+  std::sort(halves.begin(), halves.end(),
+    [](const Half& x, const Half& y) {
+      return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.f < y.f;
+    });
   const auto normal = [&](std::int32_t f)
   {
     const Tri& t = mesh.triangles[f];
@@ -85,8 +87,9 @@ std::vector<std::array<std::int32_t, 2>> dihedralFeatureEdges(const TriangleMesh
     {
       ++size[pieces.find(edges[e][0])];
     }
-    subset.erase(std::remove_if(subset.begin(), subset.end(),
-                   [&](std::size_t e) { return size[pieces.find(edges[e][0])] < options.minEdges; }),
+    subset.erase(
+      std::remove_if(subset.begin(), subset.end(),
+        [&](std::size_t e) { return size[pieces.find(edges[e][0])] < options.minEdges; }),
       subset.end());
     return subset;
   };
@@ -100,14 +103,15 @@ std::vector<std::array<std::int32_t, 2>> dihedralFeatureEdges(const TriangleMesh
   {
     // Sharpest first; the count in long pieces grows with k almost always (joining pieces can
     // lift a short one over minEdges), so a bisection on k finds the largest k that fits.
-    std::stable_sort(
-      all.begin(), all.end(), [&](std::size_t x, std::size_t y) { return cosines[x] < cosines[y]; });
+    std::stable_sort(all.begin(), all.end(),
+      [&](std::size_t x, std::size_t y) { return cosines[x] < cosines[y]; });
     std::size_t lo = 0, hi = all.size();
     std::vector<std::size_t> best;
     while (lo < hi)
     {
       const std::size_t k = (lo + hi + 1) / 2;
-      std::vector<std::size_t> sub = longPieces(std::vector<std::size_t>(all.begin(), all.begin() + k));
+      std::vector<std::size_t> sub =
+        longPieces(std::vector<std::size_t>(all.begin(), all.begin() + k));
       if (sub.size() <= options.maxEdges)
       {
         lo = k;

@@ -181,7 +181,8 @@ void Decimator::refreshCosts(bool onlyBlocked)
         {
           continue;
         }
-        fc.cost[k] = gateLine(static_cast<std::int32_t>(fi), k, pairCost(fc.v[k], fc.v[(k + 1) % 3]));
+        fc.cost[k] =
+          gateLine(static_cast<std::int32_t>(fi), k, pairCost(fc.v[k], fc.v[(k + 1) % 3]));
       }
     },
     Opt.threads, 4096);

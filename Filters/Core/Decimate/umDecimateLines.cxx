@@ -12,8 +12,8 @@ namespace detail
 {
 // Marks the feature edges in the faces (FE), flags their vertices kLine (two feature edges, or
 // one without lockLineEnds) or kCorner | kLocked (another number) and adds the constraint
-// planes. A line vertex left with fewer feature edges by later collapses keeps kLine. Serial, in face order:
-// independent of the threads.
+// planes. A line vertex left with fewer feature edges by later collapses keeps kLine. Serial, in
+// face order: independent of the threads.
 void Decimator::markFeatureLines()
 {
   FE.assign(NF, 0);

@@ -76,8 +76,8 @@ inline void atomicMin(std::int32_t& x, std::int32_t m)
 {
 #if defined(__GNUC__) || defined(__clang__)
   std::int32_t cur = __atomic_load_n(&x, __ATOMIC_RELAXED);
-  while (m < cur &&
-    !__atomic_compare_exchange_n(&x, &cur, m, true, __ATOMIC_RELAXED, __ATOMIC_RELAXED))
+  while (
+    m < cur && !__atomic_compare_exchange_n(&x, &cur, m, true, __ATOMIC_RELAXED, __ATOMIC_RELAXED))
   {
   }
 #else

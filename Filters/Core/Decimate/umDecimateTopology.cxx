@@ -19,8 +19,10 @@ std::size_t minimumFaces(std::int64_t chi, std::int64_t b)
 {
   const double chiClosed = static_cast<double>(chi + b);
   const double vMin = std::ceil((7.0 + std::sqrt(std::max(0.0, 49.0 - 24.0 * chiClosed))) / 2.0);
-  const std::int64_t closed = std::max<std::int64_t>(4, 2 * (static_cast<std::int64_t>(vMin) - chi - b));
-  return static_cast<std::size_t>(std::max<std::int64_t>(std::max<std::int64_t>(b, 1), closed - 3 * b));
+  const std::int64_t closed =
+    std::max<std::int64_t>(4, 2 * (static_cast<std::int64_t>(vMin) - chi - b));
+  return static_cast<std::size_t>(
+    std::max<std::int64_t>(std::max<std::int64_t>(b, 1), closed - 3 * b));
 }
 bool validIndices(const TriangleMesh& mesh, const Tri& f)
 {

@@ -76,8 +76,8 @@ void Decimator::buildVirtualPairs()
   if (P > cap || 2 * P >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
   {
     std::ostringstream s;
-    s << "decimate: virtualPairDistance " << t << " gives more than "
-      << kMaxVirtualPairsPerVertex << " candidate pairs per vertex on average (" << NV
+    s << "decimate: virtualPairDistance " << t << " gives more than " << kMaxVirtualPairsPerVertex
+      << " candidate pairs per vertex on average (" << NV
       << " vertices), the memory limit: use a smaller distance";
     throw Error(s.str());
   }

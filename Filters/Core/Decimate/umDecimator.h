@@ -17,10 +17,10 @@
 // pairs), umDecimateInitialCosts.cxx (initial costs, refresh, queue build),
 // umDecimateLegality.cxx (the safety checks, one function a rule), umDecimateLines.cxx
 // (FeaturePenalty::Lines: feature edges, their planes, rule and carry-over),
-// umDecimateLindstromTurk.cxx (DecimateCost::LindstromTurk: regions, refresh), umDecimateCollapse.cxx
-// (heap, collapse, the greedy loop), umDecimateCompact.cxx and umDecimate.cxx (parallel phase,
-// output, run and its stops), umDecimateChain.cxx (decimateChain(): levels as stops). Cost and
-// placement: umDecimateCost.h.
+// umDecimateLindstromTurk.cxx (DecimateCost::LindstromTurk: regions, refresh),
+// umDecimateCollapse.cxx (heap, collapse, the greedy loop), umDecimateCompact.cxx and
+// umDecimate.cxx (parallel phase, output, run and its stops), umDecimateChain.cxx (decimateChain():
+// levels as stops). Cost and placement: umDecimateCost.h.
 #pragma once
 
 #include "umDecimate.h"
@@ -110,7 +110,7 @@ private:
   };
   WalkCursor walkStart(std::int32_t v) const { return { v, -1, V[v].head }; }
   // One step of a walk: unlinks the current corner if its face is dead, else calls fn(c, f, k).
-  template<class Fn>
+  template <class Fn>
   void walkStep(WalkCursor& x, Fn&& fn)
   {
     const std::int32_t n = nextOf(x.c);
@@ -134,7 +134,7 @@ private:
     x.c = n;
   }
   // fn(corner, face, slot) for every live corner of v, in list order; unlinks dead corners.
-  template<class Fn>
+  template <class Fn>
   void walk(std::int32_t v, Fn&& fn)
   {
     for (WalkCursor x = walkStart(v); x.c >= 0;)
@@ -145,7 +145,7 @@ private:
   // walk(a, fa) and walk(b, fb) advanced in lockstep: the two corner lists are independent
   // chains of dependent loads, so stepping both at once overlaps their cache misses. Each fn
   // sees its own list in the order walk() gives.
-  template<class FnA, class FnB>
+  template <class FnA, class FnB>
   void walkTwo(std::int32_t a, FnA&& fa, std::int32_t b, FnB&& fb)
   {
     WalkCursor xa = walkStart(a), xb = walkStart(b);
@@ -164,7 +164,7 @@ private:
     }
   }
   // Read-only walk (parallel init, no dead faces yet).
-  template<class Fn>
+  template <class Fn>
   void walkConst(std::int32_t v, Fn&& fn) const
   {
     for (std::int32_t c = V[v].head; c >= 0; c = nextOf(c))
@@ -178,7 +178,7 @@ private:
   }
 
   // Virtual pair entries of v (fn(entry, partner)); unlinks dead entries.
-  template<class Fn>
+  template <class Fn>
   void walkVirtual(std::int32_t v, Fn&& fn)
   {
     std::int32_t prev = -1;
@@ -205,7 +205,7 @@ private:
       e = n;
     }
   }
-  template<class Fn>
+  template <class Fn>
   void walkVirtualConst(std::int32_t v, Fn&& fn) const
   {
     for (std::int32_t e = VHead[v]; e >= 0; e = VE[e].next)
@@ -541,8 +541,9 @@ private:
   // parallel phase (never shared between threads). With PenaltyReference::Current it only grows:
   // after every unpenalised collapse, once penaltyScale * CostEst passes it, it is set 25% above
   // (trackCost()), where CostEst is an exponential moving average (weight Alpha) of the raw cost
-  // of the unpenalised collapses, starting at the input meanVertexCost. Heap keys of penalised pairs made with an
-  // older Penalty are therefore lower bounds, re-keyed lazily when they reach the top.
+  // of the unpenalised collapses, starting at the input meanVertexCost. Heap keys of penalised
+  // pairs made with an older Penalty are therefore lower bounds, re-keyed lazily when they reach
+  // the top.
   double Penalty = 0;
   double CostEst = 0;
   double Alpha = 0;
@@ -581,10 +582,10 @@ private:
   // What gatherRings() counts on the rings of the pair being checked.
   struct RingSummary
   {
-    std::size_t nu = 0, nw = 0; // distinct neighbours of u (w included), of w (u included)
-    std::size_t common = 0;     // neighbours of both (w, u excluded)
-    std::size_t shared = 0;     // faces holding both u and w
-    std::size_t remaining = 0;  // faces of the merged vertex
+    std::size_t nu = 0, nw = 0;       // distinct neighbours of u (w included), of w (u included)
+    std::size_t common = 0;           // neighbours of both (w, u excluded)
+    std::size_t shared = 0;           // faces holding both u and w
+    std::size_t remaining = 0;        // faces of the merged vertex
     std::int32_t opp[2] = { -1, -1 }; // vertices opposite the edge (the first two)
     std::size_t nOpp = 0;
     bool oppDistinct = true;

@@ -37,7 +37,8 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
   {
     for (std::int32_t v : t)
     {
-      checkOption(v >= 0 && std::size_t(v) < nv, "a triangle refers to a point that does not exist");
+      checkOption(
+        v >= 0 && std::size_t(v) < nv, "a triangle refers to a point that does not exist");
     }
   }
   auto finiteNonNeg = [](double x) { return std::isfinite(x) && x >= 0; };
@@ -53,7 +54,8 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
   checkOption(std::isfinite(options.weakCreaseFactor) && options.weakCreaseFactor > 0 &&
       options.weakCreaseFactor <= 1,
     "weakCreaseFactor must be in (0, 1]");
-  checkOption(options.maskDilation >= 0 && options.maskDilation <= 64, "maskDilation must be in [0, 64]");
+  checkOption(
+    options.maskDilation >= 0 && options.maskDilation <= 64, "maskDilation must be in [0, 64]");
   checkOption(finiteNonNeg(options.minLineLength), "minLineLength must be finite and >= 0");
   checkOption(options.minLineEdges >= 0, "minLineEdges must be >= 0");
   checkOption(finiteNonNeg(options.cornerAngle) && options.cornerAngle <= 180,
@@ -73,14 +75,16 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
   std::vector<double> chunkLength(chunkCount(nf, kGrain), 0.0);
   parallelChunks(
     nf, kGrain,
-    [&](std::size_t c, std::size_t b, std::size_t e) {
+    [&](std::size_t c, std::size_t b, std::size_t e)
+    {
       double sum = 0;
       for (std::size_t f = b; f < e; ++f)
       {
         const Vec3& p0 = points[triangles[f][0]];
         const Vec3& p1 = points[triangles[f][1]];
         const Vec3& p2 = points[triangles[f][2]];
-        normalArea[f] = degenerate(triangles[f]) ? Vec3::Zero() : Vec3(0.5 * (p1 - p0).cross(p2 - p0));
+        normalArea[f] =
+          degenerate(triangles[f]) ? Vec3::Zero() : Vec3(0.5 * (p1 - p0).cross(p2 - p0));
         sum += (p1 - p0).norm() + (p2 - p1).norm() + (p0 - p2).norm();
       }
       chunkLength[c] = sum;

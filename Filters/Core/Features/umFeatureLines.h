@@ -9,9 +9,9 @@
 //
 // Method (h = spacing, the mean mesh edge length unless given; r = creaseScale * h):
 //  1. Crease angle at scale. On Poisson meshes a crease is rounded over a few edges, so the
-//     dihedral angle of one edge says little. For each vertex v of the mask grown by maskDilation rings the
-//     area-weighted normal tensor T = sum_f A_f n_f n_f^T / sum_f A_f of the faces met by a
-//     breadth-first walk over the mesh from v that stays within distance r of v (so a thin wall's
+//     dihedral angle of one edge says little. For each vertex v of the mask grown by maskDilation
+//     rings the area-weighted normal tensor T = sum_f A_f n_f n_f^T / sum_f A_f of the faces met by
+//     a breadth-first walk over the mesh from v that stays within distance r of v (so a thin wall's
 //     other side is not reached) is decomposed, mu0 <= mu1 <= mu2; its eigenvector of mu0 is the
 //     crease direction t_v (for a crease-like tensor). The faces are split by the plane through
 //     v spanned by t_v and their mean normal (faces whose centroid lies within h/4 of the plane
@@ -130,7 +130,7 @@ struct FeatureLineResult
   /// Per input point: crease angle at scale (degrees, step 1) where it was computed (the mask
   /// grown by maskDilation rings; every point for an empty mask), 0 elsewhere.
   std::vector<float> creaseAngle;
-  double spacing = 0;               ///< h used, input unit
+  double spacing = 0;                ///< h used, input unit
   std::size_t candidateVertices = 0; ///< |S| before thinning
 };
 

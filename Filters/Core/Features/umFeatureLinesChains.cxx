@@ -16,7 +16,8 @@ void chainLines(const LineGraph& g, const std::vector<Vec3>& points,
   // Step 6 and 7: chains between nodes of degree != 2 (and loops), corners, polylines.
   std::vector<std::uint8_t> used(g.edge.size(), 0);
   std::vector<std::vector<std::int32_t>> chains; // vertex ids; a loop repeats its first id
-  auto walkChain = [&](std::int32_t startVertex, std::int32_t e) {
+  auto walkChain = [&](std::int32_t startVertex, std::int32_t e)
+  {
     std::vector<std::int32_t> chain{ startVertex };
     std::int32_t vtx = startVertex;
     while (e >= 0 && !used[e])
@@ -93,7 +94,8 @@ void chainLines(const LineGraph& g, const std::vector<Vec3>& points,
     {
       continue;
     }
-    auto at = [&](std::ptrdiff_t i) -> const Vec3& {
+    auto at = [&](std::ptrdiff_t i) -> const Vec3&
+    {
       const std::ptrdiff_t mm = static_cast<std::ptrdiff_t>(m);
       return points[chain[static_cast<std::size_t>(((i % mm) + mm) % mm)]];
     };
@@ -110,7 +112,8 @@ void chainLines(const LineGraph& g, const std::vector<Vec3>& points,
         la += (at(a) - at(a - 1)).norm();
         --a;
       }
-      while (lb < arm && (loop ? (b - std::ptrdiff_t(i)) < std::ptrdiff_t(m / 2) : b + 1 < std::ptrdiff_t(m)))
+      while (lb < arm &&
+        (loop ? (b - std::ptrdiff_t(i)) < std::ptrdiff_t(m / 2) : b + 1 < std::ptrdiff_t(m)))
       {
         lb += (at(b + 1) - at(b)).norm();
         ++b;
@@ -124,7 +127,8 @@ void chainLines(const LineGraph& g, const std::vector<Vec3>& points,
       }
     }
     // runs of sharp turns: keep the sharpest (smallest cosine, lowest index on ties)
-    auto markRuns = [&](const std::vector<std::uint8_t>& flag, bool sharpest) {
+    auto markRuns = [&](const std::vector<std::uint8_t>& flag, bool sharpest)
+    {
       std::size_t start = 0;
       if (loop)
       {
@@ -183,9 +187,9 @@ void chainLines(const LineGraph& g, const std::vector<Vec3>& points,
         sharp.push_back(i);
       }
     }
-    std::sort(sharp.begin(), sharp.end(), [&](std::size_t a, std::size_t b) {
-      return turnCos[a] < turnCos[b] || (turnCos[a] == turnCos[b] && a < b);
-    });
+    std::sort(sharp.begin(), sharp.end(),
+      [&](std::size_t a, std::size_t b)
+      { return turnCos[a] < turnCos[b] || (turnCos[a] == turnCos[b] && a < b); });
     std::vector<std::size_t> taken;
     for (std::size_t i : sharp)
     {
@@ -211,7 +215,7 @@ void chainLines(const LineGraph& g, const std::vector<Vec3>& points,
       for (std::size_t i = 0; i < m; ++i)
       {
         flag[i] = (i >= first && i < last && featureMask[chain[i]] == kDetectorCorner &&
-                  field.cornerLike[chain[i]])
+                    field.cornerLike[chain[i]])
           ? 1
           : 0;
       }
@@ -227,8 +231,8 @@ void chainLines(const LineGraph& g, const std::vector<Vec3>& points,
     if (loop)
     {
       c.pop_back();
-      const auto it = std::find_if(
-        c.begin(), c.end(), [&](std::int32_t v) { return result.isCorner[v] != 0; });
+      const auto it =
+        std::find_if(c.begin(), c.end(), [&](std::int32_t v) { return result.isCorner[v] != 0; });
       if (it != c.end())
       {
         std::rotate(c.begin(), it, c.end());

@@ -37,8 +37,8 @@ Walk walkFrom(const LineGraph& g, const std::vector<Vec3>& pts, std::int32_t sta
 }
 } // namespace
 
-void cutSpurs(LineGraph& g, const std::vector<Vec3>& points, const FeatureLineOptions& options,
-  double h)
+void cutSpurs(
+  LineGraph& g, const std::vector<Vec3>& points, const FeatureLineOptions& options, double h)
 {
   // Step 5a: cut short free branches off junctions, shortest first, until none is left.
   const double spurMax = options.spurLength * h;
@@ -79,8 +79,8 @@ void cutSpurs(LineGraph& g, const std::vector<Vec3>& points, const FeatureLineOp
   }
 }
 
-void dropShortPieces(LineGraph& g, const std::vector<Vec3>& points,
-  const FeatureLineOptions& options, double h)
+void dropShortPieces(
+  LineGraph& g, const std::vector<Vec3>& points, const FeatureLineOptions& options, double h)
 {
   std::vector<std::uint8_t> seen(g.vertexOf.size(), 0);
   std::vector<std::int32_t> stack, pieceEdges;

@@ -102,7 +102,7 @@ private:
 
 struct CreaseTensor
 {
-  float angle = 0;                 ///< degrees
+  float angle = 0;                  ///< degrees
   std::array<float, 3> direction{}; ///< eigenvector of the smallest eigenvalue
   bool cornerLike = false;
 };
@@ -218,7 +218,8 @@ CreaseField computeCreaseField(const std::vector<Vec3>& points, const std::vecto
       std::vector<std::uint8_t> next(grown);
       parallelFor(
         nv,
-        [&](std::size_t v) {
+        [&](std::size_t v)
+        {
           if (grown[v])
           {
             return;
@@ -256,7 +257,8 @@ CreaseField computeCreaseField(const std::vector<Vec3>& points, const std::vecto
     std::atomic<bool> stop{ false };
     parallelChunks(
       todo.size(), grain,
-      [&](std::size_t, std::size_t b, std::size_t e) {
+      [&](std::size_t, std::size_t b, std::size_t e)
+      {
         if (stop.load())
         {
           return;

@@ -15,7 +15,8 @@ LineGraph buildLineGraph(const std::vector<Vec3>& points, const std::vector<Tri>
   LineGraph g;
   g.nodeOf.assign(nv, -1);
   const double cosDev = std::cos(options.maxDirectionDeviation * kDeg);
-  auto follows = [&](std::int32_t v, const Vec3& d) {
+  auto follows = [&](std::int32_t v, const Vec3& d)
+  {
     if (field.cornerLike[v])
     {
       return true;
@@ -59,7 +60,8 @@ LineGraph buildLineGraph(const std::vector<Vec3>& points, const std::vector<Tri>
       g.incident[g.nodeOf[v]].push_back(static_cast<std::int32_t>(e));
     }
   }
-  auto findEdge = [&](std::int32_t a, std::int32_t b) -> std::int32_t {
+  auto findEdge = [&](std::int32_t a, std::int32_t b) -> std::int32_t
+  {
     if (g.nodeOf[a] < 0)
     {
       return -1;
@@ -125,7 +127,8 @@ void bridgeGaps(LineGraph& g, const std::vector<Vec3>& points, const std::vector
   {
     piece[i] = static_cast<std::int32_t>(i);
   }
-  auto findPiece = [&](std::int32_t i) {
+  auto findPiece = [&](std::int32_t i)
+  {
     while (piece[i] != i)
     {
       i = piece[i] = piece[piece[i]];
@@ -140,7 +143,8 @@ void bridgeGaps(LineGraph& g, const std::vector<Vec3>& points, const std::vector
       unite(g.nodeOf[g.edge[e][0]], g.nodeOf[g.edge[e][1]]);
     }
   }
-  auto nodeFor = [&](std::int32_t v) {
+  auto nodeFor = [&](std::int32_t v)
+  {
     if (g.nodeOf[v] < 0)
     {
       g.nodeOf[v] = static_cast<std::int32_t>(g.vertexOf.size());
@@ -194,7 +198,8 @@ void bridgeGaps(LineGraph& g, const std::vector<Vec3>& points, const std::vector
     queue.assign(1, v);
     parentOf.assign(1, { v, -1 });
     std::int32_t target = -1;
-    auto parent = [&](std::int32_t w) -> std::int32_t {
+    auto parent = [&](std::int32_t w) -> std::int32_t
+    {
       for (const auto& pw : parentOf)
       {
         if (pw.first == w)
@@ -222,8 +227,8 @@ void bridgeGaps(LineGraph& g, const std::vector<Vec3>& points, const std::vector
         if (onLine(w))
         {
           const auto& t = field.direction[w];
-          const bool parallel = field.cornerLike[w] ||
-            std::abs(d[0] * t[0] + d[1] * t[1] + d[2] * t[2]) >= cos45;
+          const bool parallel =
+            field.cornerLike[w] || std::abs(d[0] * t[0] + d[1] * t[1] + d[2] * t[2]) >= cos45;
           if (findPiece(g.nodeOf[w]) != own && off.dot(d) >= cos45 * off.norm() && parallel)
           {
             target = w;

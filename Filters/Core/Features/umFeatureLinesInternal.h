@@ -59,9 +59,9 @@ struct LineGraph
 {
   std::vector<std::array<std::int32_t, 2>> edge;
   std::vector<std::uint8_t> alive;
-  std::vector<std::int32_t> nodeOf;                  ///< per input point, -1 if not a node
-  std::vector<std::int32_t> vertexOf;                ///< per node
-  std::vector<std::vector<std::int32_t>> incident;   ///< per node: edge ids
+  std::vector<std::int32_t> nodeOf;                ///< per input point, -1 if not a node
+  std::vector<std::int32_t> vertexOf;              ///< per node
+  std::vector<std::vector<std::int32_t>> incident; ///< per node: edge ids
 
   int degree(std::int32_t node) const
   {
@@ -126,8 +126,8 @@ std::vector<std::uint8_t> selectCandidates(const CreaseField& field, const Verte
   const std::vector<Tri>& triangles, const FeatureLineOptions& options, FeatureLineResult& result);
 
 /// Step 3 (umFeatureLinesThinning.cxx): ordered homotopic thinning of S in place.
-void thinCandidates(std::vector<std::uint8_t>& inS, const CreaseField& field,
-  const VertexFaces& vf, const std::vector<Tri>& triangles, const FeatureLineResult& result);
+void thinCandidates(std::vector<std::uint8_t>& inS, const CreaseField& field, const VertexFaces& vf,
+  const std::vector<Tri>& triangles, const FeatureLineResult& result);
 
 /// Step 4 (umFeatureLinesGraph.cxx): mesh edges of thinned S that follow the crease direction,
 /// minus one edge of every full triangle.
@@ -141,13 +141,13 @@ void bridgeGaps(LineGraph& g, const std::vector<Vec3>& points, const std::vector
 
 /// Step 5a (umFeatureLinesCleanup.cxx): cuts free branches shorter than spurLength off
 /// junctions, shortest first, until none is left.
-void cutSpurs(LineGraph& g, const std::vector<Vec3>& points, const FeatureLineOptions& options,
-  double h);
+void cutSpurs(
+  LineGraph& g, const std::vector<Vec3>& points, const FeatureLineOptions& options, double h);
 
 /// Step 5b (umFeatureLinesCleanup.cxx): drops pieces shorter than minLineLength or with fewer
 /// than minLineEdges edges.
-void dropShortPieces(LineGraph& g, const std::vector<Vec3>& points,
-  const FeatureLineOptions& options, double h);
+void dropShortPieces(
+  LineGraph& g, const std::vector<Vec3>& points, const FeatureLineOptions& options, double h);
 
 /// Steps 6 and 7 (umFeatureLinesChains.cxx): chains the line graph, marks the corners and
 /// fills result.isCorner, result.lines, result.edges and result.edgeLine.

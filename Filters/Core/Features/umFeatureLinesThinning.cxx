@@ -31,16 +31,16 @@ bool removable(std::int32_t v, const std::vector<std::uint8_t>& inS, const Verte
   {
     parent[i] = static_cast<std::int32_t>(i);
   }
-  auto find = [&](std::int32_t i) {
+  auto find = [&](std::int32_t i)
+  {
     while (parent[i] != i)
     {
       i = parent[i] = parent[parent[i]];
     }
     return i;
   };
-  auto index = [&](std::int32_t w) {
-    return static_cast<std::int32_t>(std::lower_bound(nb.begin(), nb.end(), w) - nb.begin());
-  };
+  auto index = [&](std::int32_t w)
+  { return static_cast<std::int32_t>(std::lower_bound(nb.begin(), nb.end(), w) - nb.begin()); };
   std::size_t components = inCount;
   for (const std::int32_t* f = vf.begin(v); f != vf.end(v); ++f)
   {
@@ -103,8 +103,8 @@ std::vector<std::uint8_t> selectCandidates(const CreaseField& field, const Verte
 }
 
 // Weakest first (ties: lower id first), so what is left is the ridge of every band.
-void thinCandidates(std::vector<std::uint8_t>& inS, const CreaseField& field,
-  const VertexFaces& vf, const std::vector<Tri>& triangles, const FeatureLineResult& result)
+void thinCandidates(std::vector<std::uint8_t>& inS, const CreaseField& field, const VertexFaces& vf,
+  const std::vector<Tri>& triangles, const FeatureLineResult& result)
 {
   using Item = std::pair<float, std::int32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;

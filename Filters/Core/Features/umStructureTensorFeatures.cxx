@@ -150,8 +150,8 @@ FeatureResult computeStructureTensorFeatures(
   const std::size_t n = points.size();
   if (n < kMinFeaturePoints)
   {
-    throw Error("computeStructureTensorFeatures: " + std::to_string(n) +
-      " points, at least " + std::to_string(kMinFeaturePoints) + " needed");
+    throw Error("computeStructureTensorFeatures: " + std::to_string(n) + " points, at least " +
+      std::to_string(kMinFeaturePoints) + " needed");
   }
   if (n > std::numeric_limits<std::uint32_t>::max())
   {
@@ -239,7 +239,8 @@ FeatureResult computeStructureTensorFeatures(
   //    smallest scale containing it, bins are prefix-summed in ascending scale order.
   parallelChunks(
     n, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e) {
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
+    {
       Neighbours nb;
       std::vector<double> cnt(ns), sx(ns * 3), sxx(ns * 6);
       for (std::size_t i = b; i < e; ++i)
@@ -294,8 +295,8 @@ FeatureResult computeStructureTensorFeatures(
           }
           const Eigen::Vector3d mu(acc[1] / m, acc[2] / m, acc[3] / m);
           Eigen::Matrix3d cov;
-          cov << acc[4] / m, acc[5] / m, acc[6] / m, acc[5] / m, acc[7] / m, acc[8] / m,
-            acc[6] / m, acc[8] / m, acc[9] / m;
+          cov << acc[4] / m, acc[5] / m, acc[6] / m, acc[5] / m, acc[7] / m, acc[8] / m, acc[6] / m,
+            acc[8] / m, acc[9] / m;
           cov -= mu * mu.transpose();
           const Eigen::Vector3d l = eigenvaluesSym(cov);
           const double tr = l.sum();
@@ -323,7 +324,8 @@ FeatureResult computeStructureTensorFeatures(
   const double ridge = 0.1; // Tikhonov weight of the least-squares gradient, times trace(A)/3
   parallelChunks(
     n, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e) {
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
+    {
       Neighbours nb;
       for (std::size_t i = b; i < e; ++i)
       {
@@ -333,28 +335,30 @@ FeatureResult computeStructureTensorFeatures(
         Eigen::Vector3d gdir = Eigen::Vector3d::Zero();
         Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
         Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-        cache.visit(chunk, b, i, nb, [&](std::uint32_t j) {
-          const Eigen::Vector3d d = (pts[j] - pi) * invH;
-          const double q = d.squaredNorm();
-          if (!(q > 0) || !(q < gR2))
+        cache.visit(chunk, b, i, nb,
+          [&](std::uint32_t j)
           {
-            return; // self, duplicates, outside the gradient sphere
-          }
-          const double dist = std::sqrt(q);
-          const double dc = ci - res.confidence[j];
-          const double quot = dc / dist;
-          if (quot > gmax)
-          {
-            gmax = quot;
-            gdir = -d / dist; // from p_j towards p_i
-          }
-          if (lsq)
-          {
-            const double w = std::exp(-q * inv2s2);
-            A.noalias() += w * d * d.transpose();
-            rhs.noalias() -= (w * dc) * d; // (C_j - C_i) d
-          }
-        });
+            const Eigen::Vector3d d = (pts[j] - pi) * invH;
+            const double q = d.squaredNorm();
+            if (!(q > 0) || !(q < gR2))
+            {
+              return; // self, duplicates, outside the gradient sphere
+            }
+            const double dist = std::sqrt(q);
+            const double dc = ci - res.confidence[j];
+            const double quot = dc / dist;
+            if (quot > gmax)
+            {
+              gmax = quot;
+              gdir = -d / dist; // from p_j towards p_i
+            }
+            if (lsq)
+            {
+              const double w = std::exp(-q * inv2s2);
+              A.noalias() += w * d * d.transpose();
+              rhs.noalias() -= (w * dc) * d; // (C_j - C_i) d
+            }
+          });
         Eigen::Vector3d g = Eigen::Vector3d::Zero();
         if (gmax == -std::numeric_limits<double>::infinity())
         {
@@ -404,24 +408,27 @@ FeatureResult computeStructureTensorFeatures(
   const double mUnit = relative ? 1.0 : invH * invH;
   parallelChunks(
     n, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e) {
+    [&](std::size_t chunk, std::size_t b, std::size_t e)
+    {
       Neighbours nb;
       for (std::size_t i = b; i < e; ++i)
       {
         const Vec3& pi = pts[i];
         Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
         double wsum = 0;
-        cache.visit(chunk, b, i, nb, [&](std::uint32_t j) {
-          const double q = ((pts[j] - pi) * invH).squaredNorm();
-          if (!(q < gR2))
+        cache.visit(chunk, b, i, nb,
+          [&](std::uint32_t j)
           {
-            return;
-          }
-          const double w = std::exp(-q * inv2s2);
-          const Eigen::Vector3d g(grad[j][0], grad[j][1], grad[j][2]);
-          M.noalias() += w * g * g.transpose();
-          wsum += w;
-        });
+            const double q = ((pts[j] - pi) * invH).squaredNorm();
+            if (!(q < gR2))
+            {
+              return;
+            }
+            const double w = std::exp(-q * inv2s2);
+            const Eigen::Vector3d g(grad[j][0], grad[j][1], grad[j][2]);
+            M.noalias() += w * g * g.transpose();
+            wsum += w;
+          });
         if (relative && wsum > 0)
         {
           M /= wsum;
@@ -454,10 +461,10 @@ FeatureResult computeStructureTensorFeatures(
   res.usedResponseThreshold = tR;
   parallelFor(
     n,
-    [&](std::size_t i) {
+    [&](std::size_t i)
+    {
       const double R = res.response[i];
-      const bool feature =
-        res.gradient[i] >= tG && (relative ? std::abs(R) >= tR : R >= tR);
+      const bool feature = res.gradient[i] >= tG && (relative ? std::abs(R) >= tR : R >= tR);
       if (feature)
       {
         const auto& ev = res.eigenvalues[i];

@@ -56,7 +56,8 @@ DistanceStats statsImpl(const std::vector<double>& values, int threads, std::int
   std::vector<Partial> parts(chunkCount(n, kStatsChunk));
   parallelChunks(
     n, kStatsChunk,
-    [&](std::size_t c, std::size_t b, std::size_t e) {
+    [&](std::size_t c, std::size_t b, std::size_t e)
+    {
       Partial p;
       for (std::size_t i = b; i < e; ++i)
       {
@@ -176,7 +177,8 @@ void queryAll(const std::vector<Vec3>& pts, const TriangleBVH& to, int threads,
     const std::size_t b1 = std::min(n, b0 + kQueryBlock);
     parallelChunks(
       b1 - b0, kQueryGrain,
-      [&](std::size_t, std::size_t cb, std::size_t ce) {
+      [&](std::size_t, std::size_t cb, std::size_t ce)
+      {
         std::int32_t hint = -1; // restarts at every fixed chunk: thread-count independent
         for (std::size_t k = b0 + cb; k < b0 + ce; ++k)
         {
@@ -241,7 +243,8 @@ std::vector<Vec3> sampleFaces(
   const double n = static_cast<double>(count);
   parallelFor(
     count,
-    [&](std::size_t i) {
+    [&](std::size_t i)
+    {
       // Stratified in cumulative area: sample i lies in the i-th of `count` equal-area strata.
       const double target = (static_cast<double>(i) + uniform01(seed, i, 0)) / n * acc;
       std::size_t t =

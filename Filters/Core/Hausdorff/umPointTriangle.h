@@ -86,7 +86,8 @@ inline double closestPointOnTriangle(
     return closestPointOnTriangleEdges(p, a, b, c, closest);
   }
 
-  auto ratio = [](double num, double den) {
+  auto ratio = [](double num, double den)
+  {
     const double t = den > 0.0 ? num / den : 0.0;
     return std::min(1.0, std::max(0.0, t));
   };

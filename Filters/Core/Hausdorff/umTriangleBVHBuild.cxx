@@ -135,7 +135,8 @@ void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads, BVH
   std::vector<Ref> refs(n);
   parallelFor(
     n,
-    [&](std::size_t t) {
+    [&](std::size_t t)
+    {
       const Tri& tri = mesh.triangles[t];
       Ref& ref = refs[t];
       for (int v = 0; v < 3; ++v)
@@ -165,7 +166,8 @@ void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads, BVH
   {
     codes = mortonSort(refs, root.Cent);
   }
-  auto split = [&](const Range& r, Range& left, Range& right) {
+  auto split = [&](const Range& r, Range& left, Range& right)
+  {
     return morton ? splitMorton(refs, codes, r, leafSize, left, right)
                   : splitRange(refs, r, leafSize, left, right);
   };
@@ -174,9 +176,8 @@ void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads, BVH
   std::vector<int> subDepth(deferred.size(), 0);
   parallelFor(
     deferred.size(),
-    [&](std::size_t i) {
-      subDepth[i] = buildSerial(split, deferred[i].R, leafSize, -1, sub[i], nullptr, false);
-    },
+    [&](std::size_t i)
+    { subDepth[i] = buildSerial(split, deferred[i].R, leafSize, -1, sub[i], nullptr, false); },
     threads, 1);
   for (std::size_t i = 0; i < deferred.size(); ++i)
   {
@@ -237,7 +238,8 @@ void TriangleBVH::build(const TriangleMesh& mesh, int leafSize, int threads, BVH
   Verts.resize(3 * static_cast<std::size_t>(used));
   parallelFor(
     mesh.points.size(),
-    [&](std::size_t i) {
+    [&](std::size_t i)
+    {
       const std::uint32_t m = remap[i];
       if (m != std::numeric_limits<std::uint32_t>::max())
       {

@@ -104,7 +104,8 @@ bool splitRange(std::vector<Ref>& refs, const Range& r, int leafSize, Range& lef
     if (bestAxis >= 0)
     {
       // Partition (Hoare style, deterministic), growing the children's centroid boxes.
-      auto goesLeft = [&](const Ref& ref) {
+      auto goesLeft = [&](const Ref& ref)
+      {
         int bb[3];
         binsOf(ref, r.Cent, scale, bb);
         return bb[bestAxis] < bestBin;
@@ -176,10 +177,12 @@ bool splitRange(std::vector<Ref>& refs, const Range& r, int leafSize, Range& lef
       }
     }
     mid = r.Begin + count / 2;
-    std::nth_element(data + r.Begin, data + mid, data + r.End, [axis](const Ref& a, const Ref& b) {
-      const float ca = a.centroid(axis), cb = b.centroid(axis);
-      return ca < cb || (ca == cb && a.id() < b.id());
-    });
+    std::nth_element(data + r.Begin, data + mid, data + r.End,
+      [axis](const Ref& a, const Ref& b)
+      {
+        const float ca = a.centroid(axis), cb = b.centroid(axis);
+        return ca < cb || (ca == cb && a.id() < b.id());
+      });
     left.Cent = right.Cent = FBox{};
     left.Box = boxOf(data, r.Begin, mid, &left.Cent);
     right.Box = boxOf(data, mid, r.End, &right.Cent);

@@ -97,8 +97,8 @@ struct PointCloud
   Array<std::uint16_t> intensity;
   Array<std::uint8_t> returnNumber;
   Array<std::uint8_t> numberOfReturns;
-  Array<double> gpsTime;     ///< formats 1, 3-10
-  Array<std::uint16_t> rgb;  ///< r0 g0 b0 r1 ..., formats 2, 3, 5, 7, 8, 10
+  Array<double> gpsTime;    ///< formats 1, 3-10
+  Array<std::uint16_t> rgb; ///< r0 g0 b0 r1 ..., formats 2, 3, 5, 7, 8, 10
   std::size_t size() const { return xyz.size() / 3; }
 };
 
@@ -210,7 +210,7 @@ struct WriteOptions
 /// @throws LasError if a coordinate does not fit the int32 grid of scale/offset, a value does
 ///         not fit the format (class > 31 in 0-3...), sizes disagree, or the file cannot be
 ///         written
-int writeLas(const std::string& path, const PointCloud& points,
-  const WriteOptions& options = WriteOptions());
+int writeLas(
+  const std::string& path, const PointCloud& points, const WriteOptions& options = WriteOptions());
 } // namespace las
 } // namespace um

@@ -19,17 +19,28 @@ FormatTraits formatTraits(int f)
   // minRecordLength, extended, gpsTimeOffset, rgbOffset
   switch (f)
   {
-    case 0: return { 20, false, -1, -1 };
-    case 1: return { 28, false, 20, -1 };
-    case 2: return { 26, false, -1, 20 };
-    case 3: return { 34, false, 20, 28 };
-    case 4: return { 57, false, 20, -1 };
-    case 5: return { 63, false, 20, 28 };
-    case 6: return { 30, true, 22, -1 };
-    case 7: return { 36, true, 22, 30 };
-    case 8: return { 38, true, 22, 30 };
-    case 9: return { 59, true, 22, -1 };
-    case 10: return { 67, true, 22, 30 };
+    case 0:
+      return { 20, false, -1, -1 };
+    case 1:
+      return { 28, false, 20, -1 };
+    case 2:
+      return { 26, false, -1, 20 };
+    case 3:
+      return { 34, false, 20, 28 };
+    case 4:
+      return { 57, false, 20, -1 };
+    case 5:
+      return { 63, false, 20, 28 };
+    case 6:
+      return { 30, true, 22, -1 };
+    case 7:
+      return { 36, true, 22, 30 };
+    case 8:
+      return { 38, true, 22, 30 };
+    case 9:
+      return { 59, true, 22, -1 };
+    case 10:
+      return { 67, true, 22, 30 };
     default:
       throw LasError("unknown point data format " + std::to_string(f) + " (LAS knows 0-10)");
   }
@@ -237,8 +248,8 @@ Header parseHeader(io::File& file, LazLayout* lazOut = nullptr)
     check(at + 54 + len <= hd.offsetToPoints, path,
       "VLR " + std::to_string(i + 1) + " of " + std::to_string(hd.vlrCount) +
         " runs past the start of the point data");
-    scan.look(file, reinterpret_cast<const char*>(v + 2), io::get<std::uint16_t>(v + 18), at + 54,
-      len);
+    scan.look(
+      file, reinterpret_cast<const char*>(v + 2), io::get<std::uint16_t>(v + 18), at + 54, len);
     at += 54 + len;
   }
   if (hd.evlrCount > 0)
@@ -253,8 +264,8 @@ Header parseHeader(io::File& file, LazLayout* lazOut = nullptr)
       file.readAt(at, v, sizeof(v), "an EVLR header");
       const std::uint64_t len = io::get<std::uint64_t>(v + 20);
       check(len <= size - at - 60, path, which + " runs past the end of the file");
-      scan.look(file, reinterpret_cast<const char*>(v + 2), io::get<std::uint16_t>(v + 18),
-        at + 60, len);
+      scan.look(
+        file, reinterpret_cast<const char*>(v + 2), io::get<std::uint16_t>(v + 18), at + 60, len);
       at += 60 + len;
     }
   }
@@ -330,12 +341,14 @@ public:
         this->checkChunk();
         if (this->Chunk >= c.start.size())
         {
-          throw LasError("'" + this->File.path() + "': the LAZ chunks hold fewer points than the header says");
+          throw LasError(
+            "'" + this->File.path() + "': the LAZ chunks hold fewer points than the header says");
         }
         this->Bytes.resize(static_cast<std::size_t>(c.bytes[this->Chunk]));
         this->File.readAt(c.start[this->Chunk], this->Bytes.data(), this->Bytes.size(),
           "LAZ chunk " + std::to_string(this->Chunk + 1));
-        this->Dec.reset(new laz::ChunkDecoder(this->Laz->vlr.items, this->Bytes.data(), this->Bytes.size()));
+        this->Dec.reset(
+          new laz::ChunkDecoder(this->Laz->vlr.items, this->Bytes.data(), this->Bytes.size()));
         this->Left = c.points[this->Chunk];
         ++this->Chunk;
       }
@@ -534,8 +547,8 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
   const DecodeFn fn = filtered ? pickDecode<true>(traits) : pickDecode<false>(traits);
 
   // Never more records per chunk than the file has: the buffer stays within the file's size.
-  const std::size_t chunk = static_cast<std::size_t>(std::max<std::uint64_t>(
-    1, std::min<std::uint64_t>(options.chunkPoints, hd.pointCount)));
+  const std::size_t chunk = static_cast<std::size_t>(
+    std::max<std::uint64_t>(1, std::min<std::uint64_t>(options.chunkPoints, hd.pointCount)));
   std::vector<unsigned char> buffer(chunk * hd.recordLength);
   PointCloud& pc = result.points;
   // Unfiltered, every record is kept: size once (the count was checked against the file size).
@@ -571,7 +584,8 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
   reportProgress(options.progress, 0.0);
   while (done < hd.pointCount)
   {
-    const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(chunk, hd.pointCount - done));
+    const std::size_t n =
+      static_cast<std::size_t>(std::min<std::uint64_t>(chunk, hd.pointCount - done));
     source.read(done, n, buffer.data());
     if (grow)
     {
@@ -599,8 +613,8 @@ Header streamLas(const std::string& path, const ReadOptions& options, const Chun
   const Filter filter = makeFilter(options);
   const bool filtered = filter.byClass || filter.byBounds;
   const DecodeFn fn = filtered ? pickDecode<true>(traits) : pickDecode<false>(traits);
-  const std::size_t chunk = static_cast<std::size_t>(std::max<std::uint64_t>(
-    1, std::min<std::uint64_t>(options.chunkPoints, hd.pointCount)));
+  const std::size_t chunk = static_cast<std::size_t>(
+    std::max<std::uint64_t>(1, std::min<std::uint64_t>(options.chunkPoints, hd.pointCount)));
   std::vector<unsigned char> buffer(chunk * hd.recordLength);
   // One chunk-sized cloud, reused: its memory is touched once, whatever the file's size.
   PointCloud pc;

@@ -111,7 +111,8 @@ void checkSize(const std::string& path, const char* name, std::size_t have, std:
 {
   if (have != 0 && have != want)
   {
-    fail(path, std::string("the ") + name + " array has " + std::to_string(have) +
+    fail(path,
+      std::string("the ") + name + " array has " + std::to_string(have) +
         " values, the cloud needs " + std::to_string(want));
   }
 }
@@ -236,7 +237,8 @@ int writeLas(const std::string& path, const PointCloud& pc, const WriteOptions& 
           const double q = std::round((pc.xyz[3 * i + a] - offset[a]) / options.scale[a]);
           if (!(q >= -2147483648.0 && q <= 2147483647.0))
           {
-            fail(path, "point " + std::to_string(i) +
+            fail(path,
+              "point " + std::to_string(i) +
                 " does not fit the int32 grid of this scale and offset (use a coarser scale)");
           }
           io::put<std::int32_t>(r + 4 * a, std::int32_t(q));
@@ -250,7 +252,8 @@ int writeLas(const std::string& path, const PointCloud& pc, const WriteOptions& 
         const int nr = pc.numberOfReturns.empty() ? 1 : pc.numberOfReturns[i];
         if (c > maxClass || rn > maxReturn || nr > maxReturn)
         {
-          fail(path, "point " + std::to_string(i) + " has a class or return number that point format " +
+          fail(path,
+            "point " + std::to_string(i) + " has a class or return number that point format " +
               std::to_string(format) + " cannot hold (use 6-8)");
         }
         if (!pc.intensity.empty())
@@ -322,7 +325,8 @@ int writeLas(const std::string& path, const PointCloud& pc, const WriteOptions& 
     h[24] = 1;
     h[25] = v14 ? 4 : 2;
     std::memcpy(h + 26, "UrbanMesh", 9);
-    std::memcpy(h + 58, options.software.data(), std::min<std::size_t>(31, options.software.size()));
+    std::memcpy(
+      h + 58, options.software.data(), std::min<std::size_t>(31, options.software.size()));
     io::put<std::uint16_t>(h + 94, headerSize);
     io::put<std::uint32_t>(h + 96, offsetToPoints);
     io::put<std::uint32_t>(h + 100, (crs.empty() ? 0 : 1) + (lazOut ? 1 : 0));

@@ -44,8 +44,7 @@ Vlr parseVlr(const std::vector<unsigned char>& d, const std::string& path)
   v.specialEvlrCount = io::get<std::int64_t>(d.data() + 16);
   v.specialEvlrOffset = io::get<std::int64_t>(d.data() + 24);
   const std::uint16_t n = io::get<std::uint16_t>(d.data() + 32);
-  check(d.size() >= 34 + 6 * std::size_t(n),
-    path,
+  check(d.size() >= 34 + 6 * std::size_t(n), path,
     "the LASzip VLR lists " + std::to_string(n) + " items but holds only " +
       std::to_string((d.size() - 34) / 6));
   for (std::uint16_t i = 0; i < n; ++i)
@@ -126,27 +125,21 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
     itemBytes += it.size;
   }
   const FormatTraits t = formatTraits(hd.pointFormat);
-  check(itemBytes == hd.recordLength,
-    path,
+  check(itemBytes == hd.recordLength, path,
     "the LASzip items make records of " + std::to_string(itemBytes) + " bytes, the header says " +
       std::to_string(hd.recordLength));
-  check(itemBytes >= t.minRecordLength,
-    path,
+  check(itemBytes >= t.minRecordLength, path,
     "the LASzip items do not hold point format " + std::to_string(hd.pointFormat));
-  const bool hasGps = std::any_of(vlr.items.begin(),
-    vlr.items.end(),
+  const bool hasGps = std::any_of(vlr.items.begin(), vlr.items.end(),
     [](const Item& i) { return i.type == Item::GpsTime11 || i.type == Item::Point14; });
-  const bool hasRgb = std::any_of(vlr.items.begin(),
-    vlr.items.end(),
+  const bool hasRgb = std::any_of(vlr.items.begin(), vlr.items.end(),
     [](const Item& i)
     { return i.type == Item::Rgb12 || i.type == Item::Rgb14 || i.type == Item::RgbNir14; });
   const bool hasNir = std::any_of(
     vlr.items.begin(), vlr.items.end(), [](const Item& i) { return i.type == Item::RgbNir14; });
-  check(hasNir == (hd.pointFormat == 8 || hd.pointFormat == 10),
-    path,
+  check(hasNir == (hd.pointFormat == 8 || hd.pointFormat == 10), path,
     "the LASzip items do not match point format " + std::to_string(hd.pointFormat));
-  check(hasGps == (t.gpsTimeOffset >= 0) && hasRgb == (t.rgbOffset >= 0),
-    path,
+  check(hasGps == (t.gpsTimeOffset >= 0) && hasRgb == (t.rgbOffset >= 0), path,
     "the LASzip items do not match point format " + std::to_string(hd.pointFormat));
 
   const std::uint64_t size = file.size();
@@ -168,8 +161,7 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
   }
   check(vlr.chunkSize > 0, path, "the LASzip VLR gives a chunk size of 0");
   unsigned char b[8];
-  check(std::uint64_t(hd.offsetToPoints) + 8 <= dataEnd,
-    path,
+  check(std::uint64_t(hd.offsetToPoints) + 8 <= dataEnd, path,
     "truncated: the file ends before the LAZ chunk table offset");
   file.readAt(hd.offsetToPoints, b, 8, "the LAZ chunk table offset");
   std::int64_t tableAt = io::get<std::int64_t>(b);
@@ -180,8 +172,7 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
     tableAt = io::get<std::int64_t>(b);
   }
   const std::uint64_t firstChunk = std::uint64_t(hd.offsetToPoints) + 8;
-  check(tableAt >= std::int64_t(firstChunk) && std::uint64_t(tableAt) + 8 <= size,
-    path,
+  check(tableAt >= std::int64_t(firstChunk) && std::uint64_t(tableAt) + 8 <= size, path,
     "the LAZ chunk table offset (" + std::to_string(tableAt) +
       ") lies outside the point data (truncated file?)");
   unsigned char th[8];
@@ -193,14 +184,12 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
   if (!variable)
   {
     const std::uint64_t expect = (hd.pointCount + vlr.chunkSize - 1) / vlr.chunkSize;
-    check(count == expect,
-      path,
+    check(count == expect, path,
       "the LAZ chunk table lists " + std::to_string(count) + " chunks, " +
         std::to_string(hd.pointCount) + " points in chunks of " + std::to_string(vlr.chunkSize) +
         " need " + std::to_string(expect));
   }
-  check(count > 0 && count <= hd.pointCount,
-    path,
+  check(count > 0 && count <= hd.pointCount, path,
     "the LAZ chunk table lists " + std::to_string(count) + " chunks for " +
       std::to_string(hd.pointCount) + " points");
   // The table's bytes: from after its 8-byte head to the EVLRs or the end.
@@ -227,12 +216,10 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
     }
     prevBytes = static_cast<std::uint32_t>(ic.decompress(dec, std::int32_t(prevBytes), 1));
     const std::string which = "chunk " + std::to_string(i + 1) + " of " + std::to_string(count);
-    check(n > 0 && points + n <= hd.pointCount,
-      path,
+    check(n > 0 && points + n <= hd.pointCount, path,
       "the LAZ chunk table does not match the header: " + which + " has " + std::to_string(n) +
         " points, beyond the header's " + std::to_string(hd.pointCount));
-    check(at + prevBytes <= std::uint64_t(tableAt),
-      path,
+    check(at + prevBytes <= std::uint64_t(tableAt), path,
       "the LAZ chunk table does not match the file: " + which + " (" + std::to_string(prevBytes) +
         " bytes at " + std::to_string(at) + ") runs past the chunk table at " +
         std::to_string(tableAt));
@@ -243,8 +230,7 @@ Chunks readChunks(io::File& file, const Header& hd, const Vlr& vlr)
     at += prevBytes;
     points += n;
   }
-  check(points == hd.pointCount,
-    path,
+  check(points == hd.pointCount, path,
     "the LAZ chunk table holds " + std::to_string(points) + " points, the header says " +
       std::to_string(hd.pointCount));
   return c;

@@ -461,9 +461,8 @@ struct Layered14Decoder::Impl
   }
 };
 
-Layered14Decoder::Layered14Decoder(const std::vector<Item>& items,
-  const std::uint8_t* data,
-  std::size_t size)
+Layered14Decoder::Layered14Decoder(
+  const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
   : P(new Impl(items, data, size))
 {
 }

@@ -184,10 +184,8 @@ struct Layered14Encoder::Impl
   }
   static void newSequence(Channel14& c, Encoder& e, std::int64_t t)
   {
-    c.GpsC.compress(e,
-      std::int32_t(std::uint64_t(c.GpsTime[c.GpsSeq]) >> 32),
-      std::int32_t(std::uint64_t(t) >> 32),
-      8);
+    c.GpsC.compress(e, std::int32_t(std::uint64_t(c.GpsTime[c.GpsSeq]) >> 32),
+      std::int32_t(std::uint64_t(t) >> 32), 8);
     e.writeInt(std::uint32_t(std::uint64_t(t)));
     c.GpsNext = (c.GpsNext + 1) & 3;
     c.GpsSeq = c.GpsNext;

@@ -30,14 +30,14 @@ constexpr std::uint32_t kSymShift = 15; // symbol model distributions have 15 bi
 constexpr std::uint32_t kSymMaxCount = 1u << kSymShift;
 
 /// Little-endian field access and the wrap-around int32 arithmetic the format's predictions use.
-template<typename T>
+template <typename T>
 T load(const std::uint8_t* p)
 {
   T v;
   std::memcpy(&v, p, sizeof(T));
   return v;
 }
-template<typename T>
+template <typename T>
 void store(std::uint8_t* p, T v)
 {
   std::memcpy(p, &v, sizeof(T));

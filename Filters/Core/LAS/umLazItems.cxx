@@ -78,7 +78,7 @@ struct RecordCoder
   }
 
   // Items are coded in the order of the item list, which is the record's byte order.
-  template<class Coder, class Rec>
+  template <class Coder, class Rec>
   void each(Coder& c, Rec rec, bool decode)
   {
     for (int i = 0; i < this->Count; ++i)
@@ -288,9 +288,8 @@ struct ChunkDecoder::Impl
   std::size_t RawOverrun = 0;
 };
 
-ChunkDecoder::ChunkDecoder(const std::vector<Item>& items,
-  const std::uint8_t* data,
-  std::size_t size)
+ChunkDecoder::ChunkDecoder(
+  const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
   : P(new Impl(items, data, size))
 {
 }

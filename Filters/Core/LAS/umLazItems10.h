@@ -173,12 +173,8 @@ private:
   // differences of the return context; z: the last height of the return level. Later contexts
   // use the k (bit count) of the earlier correctors: a big jump in x likely means one in y, z.
   // Encoding reads `item` and leaves Last alone; decoding updates Last (passed as `item`).
-  void coordinates(Encoder* enc,
-    Decoder* dec,
-    const std::uint8_t* item,
-    unsigned n,
-    unsigned m,
-    unsigned l)
+  void coordinates(
+    Encoder* enc, Decoder* dec, const std::uint8_t* item, unsigned n, unsigned m, unsigned l)
   {
     std::uint8_t* L = this->Last;
     const std::uint32_t single = n == 1 ? 1 : 0;
@@ -481,10 +477,8 @@ private:
   }
   void newSequence(Encoder& enc, std::int64_t t)
   {
-    this->Ic.compress(enc,
-      static_cast<std::int32_t>(this->Time[this->Last] >> 32),
-      static_cast<std::int32_t>(t >> 32),
-      8);
+    this->Ic.compress(enc, static_cast<std::int32_t>(this->Time[this->Last] >> 32),
+      static_cast<std::int32_t>(t >> 32), 8);
     enc.writeInt(static_cast<std::uint32_t>(t));
     this->Next = (this->Next + 1) & 3;
     this->Last = this->Next;
@@ -530,12 +524,8 @@ class RgbCoder
 public:
   explicit RgbCoder(bool decoding)
     : Used(128, decoding)
-    , Diff{ { SymbolModel(256, decoding),
-        SymbolModel(256, decoding),
-        SymbolModel(256, decoding),
-        SymbolModel(256, decoding),
-        SymbolModel(256, decoding),
-        SymbolModel(256, decoding) } }
+    , Diff{ { SymbolModel(256, decoding), SymbolModel(256, decoding), SymbolModel(256, decoding),
+        SymbolModel(256, decoding), SymbolModel(256, decoding), SymbolModel(256, decoding) } }
   {
   }
 

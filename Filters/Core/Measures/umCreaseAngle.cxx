@@ -59,9 +59,9 @@ bool withinRadius(const TriangleMesh& mesh, const Tri& t, const Vec3& p, double 
     return true;
   }
   const Vec3 centre = (a + b + c) / 3.0;
-  const double reach =
-    std::sqrt(std::max((a - centre).squaredNorm(), std::max((b - centre).squaredNorm(),
-      (c - centre).squaredNorm()))) + std::sqrt(r2);
+  const double reach = std::sqrt(std::max((a - centre).squaredNorm(),
+                         std::max((b - centre).squaredNorm(), (c - centre).squaredNorm()))) +
+    std::sqrt(r2);
   if ((centre - p).squaredNorm() > reach * reach)
   {
     return false;
@@ -171,7 +171,8 @@ SharpEdgeSet classifyEdges(const TriangleMesh& mesh, const MeshTopology& topo,
   s.midpointAngle.assign(ne, 0.0);
   parallelChunks(
     ne, 256,
-    [&](std::size_t, std::size_t b, std::size_t e) {
+    [&](std::size_t, std::size_t b, std::size_t e)
+    {
       std::vector<std::int32_t> seeds(2);
       for (std::size_t i = b; i < e; ++i)
       {
@@ -267,7 +268,8 @@ std::vector<std::int32_t> creaseVertices(const TriangleMesh& mesh, const MeshTop
   std::vector<std::uint8_t> keep(nv, 0);
   parallelChunks(
     nv, 256,
-    [&](std::size_t, std::size_t b, std::size_t e) {
+    [&](std::size_t, std::size_t b, std::size_t e)
+    {
       std::vector<std::int32_t> seeds;
       for (std::size_t v = b; v < e; ++v)
       {
@@ -309,7 +311,8 @@ std::vector<Vec3> creaseSamples(const TriangleMesh& mesh, const MeshTopology& to
   std::vector<std::uint8_t> keep(all.size(), 0);
   parallelChunks(
     all.size(), 64,
-    [&](std::size_t, std::size_t b, std::size_t e) {
+    [&](std::size_t, std::size_t b, std::size_t e)
+    {
       std::vector<std::int32_t> seeds(2);
       for (std::size_t i = b; i < e; ++i)
       {

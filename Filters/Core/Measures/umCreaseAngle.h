@@ -45,10 +45,10 @@ CreaseAngle creaseAngleAt(const TriangleMesh& mesh, const MeshTopology& topo, co
 /// Kinds of the edges of a mesh for the crease measures.
 struct SharpEdgeSet
 {
-  std::vector<std::int32_t> sharp;     ///< interior edges whose angle at the midpoint >= threshold
-  std::vector<std::int32_t> boundary;  ///< edges with one face
+  std::vector<std::int32_t> sharp;    ///< interior edges whose angle at the midpoint >= threshold
+  std::vector<std::int32_t> boundary; ///< edges with one face
   std::vector<std::int32_t> nonManifold; ///< edges with three faces or more (also sharp)
-  std::vector<double> midpointAngle;   ///< per edge of the mesh (degrees; 0 for boundary ones)
+  std::vector<double> midpointAngle;     ///< per edge of the mesh (degrees; 0 for boundary ones)
 };
 
 /// Classifies every edge (parallel; the lists are in edge order whatever the thread count).
@@ -87,6 +87,5 @@ std::vector<Vec3> creaseSamples(const TriangleMesh& mesh, const MeshTopology& to
 /// where the angle at the vertex (its faces as seeds) reaches the threshold and passes the same
 /// local-maximum test as creaseSamples(). In vertex order.
 std::vector<std::int32_t> creaseVertices(const TriangleMesh& mesh, const MeshTopology& topo,
-  const SharpEdgeSet& edges, double thresholdDegrees, double radius, double shift,
-  int threads = 0);
+  const SharpEdgeSet& edges, double thresholdDegrees, double radius, double shift, int threads = 0);
 } // namespace um

@@ -60,8 +60,8 @@ Recall recallOf(const std::vector<double>& d, double tolerance, double wide)
   return r;
 }
 
-std::vector<double> retention(const std::vector<double>& d, const std::vector<double>& tolerances,
-  double spacing)
+std::vector<double> retention(
+  const std::vector<double>& d, const std::vector<double>& tolerances, double spacing)
 {
   std::vector<double> out;
   for (double t : tolerances)
@@ -153,8 +153,8 @@ ReferenceFeatures analyzeReference(const TriangleMesh& reference,
   validateMesh(reference, "featureMeasures: `reference`", true);
   if (!marked.empty() && marked.size() != reference.points.size())
   {
-    throw Error("featureMeasures: `marked` has " + std::to_string(marked.size()) +
-      " flags for " + std::to_string(reference.points.size()) + " reference points");
+    throw Error("featureMeasures: `marked` has " + std::to_string(marked.size()) + " flags for " +
+      std::to_string(reference.points.size()) + " reference points");
   }
   checkOptions(options);
   const int threads = options.threads;
@@ -203,8 +203,8 @@ ReferenceFeatures analyzeReference(const TriangleMesh& reference,
       r.markedPoints.push_back(reference.points[i]);
     }
   }
-  for (std::int32_t v : creaseVertices(reference, topo, edges, options.referenceCreaseAngle,
-         radius, options.crestShift * s, threads))
+  for (std::int32_t v : creaseVertices(reference, topo, edges, options.referenceCreaseAngle, radius,
+         options.crestShift * s, threads))
   {
     r.creaseVertexPoints.push_back(reference.points[static_cast<std::size_t>(v)]);
   }
@@ -221,8 +221,8 @@ ReferenceFeatures analyzeReference(const TriangleMesh& reference,
   return r;
 }
 
-FeatureMeasures featureMeasures(const ReferenceFeatures& ref, const TriangleMesh& compared,
-  const FeatureMeasureOptions& options)
+FeatureMeasures featureMeasures(
+  const ReferenceFeatures& ref, const TriangleMesh& compared, const FeatureMeasureOptions& options)
 {
   validateMesh(compared, "featureMeasures: `compared`", true);
   checkOptions(options);
@@ -327,8 +327,9 @@ FeatureMeasures featureMeasures(const TriangleMesh& reference, const TriangleMes
 {
   validateMesh(reference, "featureMeasures: `reference`", true);
   validateMesh(compared, "featureMeasures: `compared`", true);
-  const ReferenceFeatures ref =
-    analyzeReference(reference, marked, [&] {
+  const ReferenceFeatures ref = analyzeReference(reference, marked,
+    [&]
+    {
       FeatureMeasureOptions o = options;
       o.progress = part(options.progress, 0.0, 0.7);
       return o;

@@ -96,7 +96,7 @@ struct ReferenceFeatures
   double spacing = 0;              ///< s (model units)
   std::vector<Vec3> creaseSamples; ///< crest samples (and samples of non-manifold edges)
   std::vector<Vec3> boundarySamples;
-  std::vector<Vec3> markedPoints;  ///< positions of the marked vertices
+  std::vector<Vec3> markedPoints; ///< positions of the marked vertices
   std::vector<Vec3> creaseVertexPoints;
   bool hasMarks = false;
   /// Faces of positive area: centroid, unit normal, area.
@@ -116,8 +116,7 @@ ReferenceFeatures analyzeReference(const TriangleMesh& reference,
 /// angleRadius (times the reference's spacing), the tolerances, threads and progress.
 ///
 /// @throws um::Error / um::Aborted as featureMeasures()
-FeatureMeasures featureMeasures(
-  const ReferenceFeatures& reference, const TriangleMesh& compared,
+FeatureMeasures featureMeasures(const ReferenceFeatures& reference, const TriangleMesh& compared,
   const FeatureMeasureOptions& options);
 
 /// Feature measures of `compared` against `reference`.

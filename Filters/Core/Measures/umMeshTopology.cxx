@@ -19,7 +19,8 @@ MeshTopology buildTopology(const TriangleMesh& mesh, int threads)
   t.faceCentroid.resize(nf);
   parallelFor(
     nf,
-    [&](std::size_t f) {
+    [&](std::size_t f)
+    {
       const Tri& tri = mesh.triangles[f];
       const Vec3& a = mesh.points[static_cast<std::size_t>(tri[0])];
       const Vec3& b = mesh.points[static_cast<std::size_t>(tri[1])];
@@ -92,8 +93,8 @@ MeshTopology buildTopology(const TriangleMesh& mesh, int threads)
     t.edgeFaces.push_back({ static_cast<std::int32_t>(face[i]),
       j - i > 1 ? static_cast<std::int32_t>(face[i + 1]) : -1 });
     t.edgeFaceCount.push_back(static_cast<std::uint8_t>(std::min<std::size_t>(3, j - i)));
-    lengthSum += (mesh.points[static_cast<std::size_t>(a)] - mesh.points[static_cast<std::size_t>(b)])
-                   .norm();
+    lengthSum +=
+      (mesh.points[static_cast<std::size_t>(a)] - mesh.points[static_cast<std::size_t>(b)]).norm();
     i = j;
   }
   t.meanEdgeLength = t.edges.empty() ? 0.0 : lengthSum / static_cast<double>(t.edges.size());

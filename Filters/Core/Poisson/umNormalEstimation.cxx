@@ -45,7 +45,8 @@ void orientNormals(const std::vector<Vec3>& points, std::vector<Vec3>& normals,
   std::vector<char> valid(n, 1);
   parallelFor(
     n,
-    [&](std::size_t i) {
+    [&](std::size_t i)
+    {
       Vec3& nm = normals[i];
       const double len = nm.allFinite() ? nm.norm() : 0.0;
       if (len > 1e-30 && std::isfinite(len))
@@ -70,7 +71,8 @@ void orientNormals(const std::vector<Vec3>& points, std::vector<Vec3>& normals,
   // 3. the rule's seeds: where it is reliable, and which sign it wants there
   const Vec3 viewLocal = options.viewpoint - centre;
   std::vector<char> seed(n, 0);
-  const NormalOrientation rule = ruleSeeds(local, normals, spacing, options, viewLocal, seed, threads);
+  const NormalOrientation rule =
+    ruleSeeds(local, normals, spacing, options, viewLocal, seed, threads);
   rep.rule = rule;
   const RuleAgrees ruleAgrees{ rule, viewLocal, local, normals };
 

@@ -34,11 +34,11 @@ enum class NormalOrientation
 
 struct NormalOptions
 {
-  int neighbours = 16;                                   ///< k of the kNN neighbourhoods (>= 3)
+  int neighbours = 16; ///< k of the kNN neighbourhoods (>= 3)
   NormalOrientation orientation = NormalOrientation::Auto;
-  Vec3 viewpoint{ 0, 0, 0 };                             ///< for Viewpoint (and Auto, see below)
-  bool viewpointKnown = false;                           ///< Auto: the cloud is a scan from viewpoint
-  int threads = 0;                                       ///< 0: default thread count
+  Vec3 viewpoint{ 0, 0, 0 };   ///< for Viewpoint (and Auto, see below)
+  bool viewpointKnown = false; ///< Auto: the cloud is a scan from viewpoint
+  int threads = 0;             ///< 0: default thread count
   ProgressCallback progress;
   /// Given normals are ignored as a whole (all re-oriented by the rule) when more than this
   /// fraction of them disagrees with its neighbourhood: their signs carry no information then.

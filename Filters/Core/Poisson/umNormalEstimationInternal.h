@@ -4,8 +4,8 @@
 //   umNormalNeighbours.cxx   input checks, recentring, kNN graph, symmetric adjacency, spacing
 //   umNormalPCA.cxx          the PCA normal of a neighbourhood
 //   umNormalVotes.cxx        step 2: which given normals agree with their neighbourhood
-//   umNormalRules.cxx        step 3: the orientation rules' seeds (Up, Viewpoint, Auto), outward test
-//   umNormalPatches.cxx      step 4: trusted patches flipped only as a whole
+//   umNormalRules.cxx        step 3: the orientation rules' seeds (Up, Viewpoint, Auto), outward
+//   test umNormalPatches.cxx      step 4: trusted patches flipped only as a whole
 //   umNormalPropagation.cxx  steps 5, 6: the spanning-tree propagation, the unseeded parts
 // The driver is umNormalEstimation.cxx. Not an interface: the contract is umNormalEstimation.h.
 #pragma once
@@ -48,10 +48,11 @@ struct Adjacency
   std::uint32_t end(std::size_t i) const { return offset[i + 1]; }
 };
 
-Adjacency symmetric(const std::vector<std::uint32_t>& graph, std::size_t n, std::size_t k, int threads);
+Adjacency symmetric(
+  const std::vector<std::uint32_t>& graph, std::size_t n, std::size_t k, int threads);
 // Typical sample spacing: the median distance to the 4th nearest neighbour.
-double spacingOf(const std::vector<Vec3>& local, const std::vector<std::uint32_t>& graph,
-  std::size_t k);
+double spacingOf(
+  const std::vector<Vec3>& local, const std::vector<std::uint32_t>& graph, std::size_t k);
 
 // How far the two points are off each other's tangent plane, relative to their distance:
 // 0 for neighbours on one smooth sheet, large across a thin plate or a step.
@@ -203,9 +204,9 @@ bool outward(const std::vector<Vec3>& local, const std::vector<Vec3>& normals,
 
 // Step 4 of orientNormals(): trusted normals form patches (smooth, agreeing neighbours), each
 // flipped only as a whole, by the rule's seeds in it or by its neighbouring patches.
-void settlePatches(const std::vector<Vec3>& local, std::vector<Vec3>& normals,
-  const Adjacency& adj, const std::vector<char>& trusted, const std::vector<char>& seed,
-  const RuleAgrees& ruleAgrees, NormalReport& rep);
+void settlePatches(const std::vector<Vec3>& local, std::vector<Vec3>& normals, const Adjacency& adj,
+  const std::vector<char>& trusted, const std::vector<char>& seed, const RuleAgrees& ruleAgrees,
+  NormalReport& rep);
 
 // Step 6 of orientNormals(): each part still unoriented, from its highest point, signed by its
 // Up seeds' vote, the outward test (outwardTest) or up.

@@ -17,8 +17,8 @@ void checkPoints(const std::vector<Vec3>& points, const NormalOptions& options)
 {
   if (points.size() < 3)
   {
-    throw Error("normal estimation: at least 3 points are needed, got " +
-      std::to_string(points.size()));
+    throw Error(
+      "normal estimation: at least 3 points are needed, got " + std::to_string(points.size()));
   }
   if (!allFinite(points))
   {
@@ -59,7 +59,8 @@ std::vector<std::uint32_t> knnGraph(
   std::vector<std::uint32_t> graph(local.size() * k);
   parallelChunks(
     local.size(), 2048,
-    [&](std::size_t, std::size_t b, std::size_t e) {
+    [&](std::size_t, std::size_t b, std::size_t e)
+    {
       std::vector<std::uint32_t> idx;
       std::vector<double> d2;
       for (std::size_t i = b; i < e; ++i)
@@ -75,7 +76,8 @@ std::vector<std::uint32_t> knnGraph(
   return graph;
 }
 
-Adjacency symmetric(const std::vector<std::uint32_t>& graph, std::size_t n, std::size_t k, int threads)
+Adjacency symmetric(
+  const std::vector<std::uint32_t>& graph, std::size_t n, std::size_t k, int threads)
 {
   std::vector<std::uint32_t> deg(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
@@ -112,7 +114,8 @@ Adjacency symmetric(const std::vector<std::uint32_t>& graph, std::size_t n, std:
   std::vector<std::uint32_t> unique(n + 1, 0);
   parallelFor(
     n,
-    [&](std::size_t i) {
+    [&](std::size_t i)
+    {
       auto b = raw.begin() + deg[i], e = raw.begin() + deg[i + 1];
       std::sort(b, e);
       unique[i + 1] = static_cast<std::uint32_t>(std::unique(b, e) - b);
@@ -127,17 +130,18 @@ Adjacency symmetric(const std::vector<std::uint32_t>& graph, std::size_t n, std:
   a.list.resize(a.offset[n]);
   parallelFor(
     n,
-    [&](std::size_t i) {
-      std::copy(raw.begin() + deg[i], raw.begin() + deg[i] + unique[i + 1],
-        a.list.begin() + a.offset[i]);
+    [&](std::size_t i)
+    {
+      std::copy(
+        raw.begin() + deg[i], raw.begin() + deg[i] + unique[i + 1], a.list.begin() + a.offset[i]);
     },
     threads);
   return a;
 }
 
 // Typical sample spacing: the median distance to the 4th nearest neighbour.
-double spacingOf(const std::vector<Vec3>& local, const std::vector<std::uint32_t>& graph,
-  std::size_t k)
+double spacingOf(
+  const std::vector<Vec3>& local, const std::vector<std::uint32_t>& graph, std::size_t k)
 {
   const std::size_t n = local.size();
   const std::size_t col = std::min<std::size_t>(4, k - 1);

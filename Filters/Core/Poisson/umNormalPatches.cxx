@@ -14,9 +14,9 @@ namespace detail
 namespace normals
 {
 // Step 4 of orientNormals().
-void settlePatches(const std::vector<Vec3>& local, std::vector<Vec3>& normals,
-  const Adjacency& adj, const std::vector<char>& trusted, const std::vector<char>& seed,
-  const RuleAgrees& ruleAgrees, NormalReport& rep)
+void settlePatches(const std::vector<Vec3>& local, std::vector<Vec3>& normals, const Adjacency& adj,
+  const std::vector<char>& trusted, const std::vector<char>& seed, const RuleAgrees& ruleAgrees,
+  NormalReport& rep)
 {
   const std::size_t n = local.size();
   // 4. trusted normals form patches (smooth, agreeing neighbours). A patch is a unit: it keeps
@@ -92,9 +92,10 @@ void settlePatches(const std::vector<Vec3>& local, std::vector<Vec3>& normals,
         }
       }
     }
-    std::sort(links.begin(), links.end(), [](const Link& x, const Link& y) {
-      return x.p != y.p ? x.p < y.p : x.q != y.q ? x.q < y.q : x.e < y.e;
-    });
+    std::sort(links.begin(), links.end(),
+      [](const Link& x, const Link& y) {
+        return x.p != y.p ? x.p < y.p : x.q != y.q ? x.q < y.q : x.e < y.e;
+      });
     // reduce to one link per patch pair, as CSR over patches
     std::vector<Link> merged;
     for (const Link& l : links)
@@ -133,7 +134,8 @@ void settlePatches(const std::vector<Vec3>& local, std::vector<Vec3>& normals,
     std::vector<signed char> sign(patches, 0);
     using PItem = std::pair<double, std::pair<std::uint32_t, std::uint32_t>>; // |e|, (to, from)
     std::priority_queue<PItem> heap;
-    auto pushPatch = [&](std::uint32_t p) {
+    auto pushPatch = [&](std::uint32_t p)
+    {
       for (std::uint32_t a = pOff[p]; a < pOff[p + 1]; ++a)
       {
         if (!sign[pAdj[a].first] && std::abs(pAdj[a].second) >= minLink)

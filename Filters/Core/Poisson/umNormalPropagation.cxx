@@ -65,78 +65,78 @@ void orientParts(const std::vector<Vec3>& local, std::vector<Vec3>& normals, con
   const RuleAgrees& ruleAgrees, Propagation& prop, NormalReport& rep)
 {
   const std::size_t n = local.size();
-    // each part still unoriented: a consistent orientation from its highest point, then its
-    // sign by the vote of its Up seeds (a few wrong seeds, e.g. an underside close below a roof
-    // edge, are outvoted), or by the outward test (Auto), or up
-    std::vector<std::uint32_t> order;
-    for (std::size_t i = 0; i < n; ++i)
+  // each part still unoriented: a consistent orientation from its highest point, then its
+  // sign by the vote of its Up seeds (a few wrong seeds, e.g. an underside close below a roof
+  // edge, are outvoted), or by the outward test (Auto), or up
+  std::vector<std::uint32_t> order;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (!done[i])
     {
-      if (!done[i])
-      {
-        order.push_back(static_cast<std::uint32_t>(i));
-      }
+      order.push_back(static_cast<std::uint32_t>(i));
     }
-    std::stable_sort(order.begin(), order.end(),
-      [&](std::uint32_t a, std::uint32_t b) { return local[a].z() > local[b].z(); });
-    std::vector<char> inPart(n, 0);
-    std::vector<std::uint32_t> part, stack;
-    for (std::uint32_t s : order)
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [&](std::uint32_t a, std::uint32_t b) { return local[a].z() > local[b].z(); });
+  std::vector<char> inPart(n, 0);
+  std::vector<std::uint32_t> part, stack;
+  for (std::uint32_t s : order)
+  {
+    if (done[s])
     {
-      if (done[s])
+      continue;
+    }
+    part.clear();
+    stack.assign(1, s);
+    inPart[s] = 1;
+    while (!stack.empty())
+    {
+      const std::uint32_t i = stack.back();
+      stack.pop_back();
+      part.push_back(i);
+      for (std::uint32_t a = adj.begin(i); a < adj.end(i); ++a)
       {
-        continue;
-      }
-      part.clear();
-      stack.assign(1, s);
-      inPart[s] = 1;
-      while (!stack.empty())
-      {
-        const std::uint32_t i = stack.back();
-        stack.pop_back();
-        part.push_back(i);
-        for (std::uint32_t a = adj.begin(i); a < adj.end(i); ++a)
+        const std::uint32_t j = adj.list[a];
+        if (!done[j] && !inPart[j])
         {
-          const std::uint32_t j = adj.list[a];
-          if (!done[j] && !inPart[j])
-          {
-            inPart[j] = 1;
-            stack.push_back(j);
-          }
-        }
-      }
-      std::sort(part.begin(), part.end());
-      if (normals[s].z() < 0)
-      {
-        normals[s] = -normals[s];
-      }
-      prop.fromSeed(s);
-      long long votes = 0;
-      std::size_t voters = 0;
-      if (rule == NormalOrientation::Up)
-      {
-        for (std::uint32_t i : part)
-        {
-          if (seed[i])
-          {
-            votes += ruleAgrees(i) ? 1 : -1;
-            ++voters;
-          }
-        }
-      }
-      bool flip = votes < 0;
-      if (voters == 0 && outwardTest)
-      {
-        flip = !outward(local, normals, part);
-      }
-      rep.seeds += voters;
-      if (flip)
-      {
-        for (std::uint32_t i : part)
-        {
-          normals[i] = -normals[i];
+          inPart[j] = 1;
+          stack.push_back(j);
         }
       }
     }
+    std::sort(part.begin(), part.end());
+    if (normals[s].z() < 0)
+    {
+      normals[s] = -normals[s];
+    }
+    prop.fromSeed(s);
+    long long votes = 0;
+    std::size_t voters = 0;
+    if (rule == NormalOrientation::Up)
+    {
+      for (std::uint32_t i : part)
+      {
+        if (seed[i])
+        {
+          votes += ruleAgrees(i) ? 1 : -1;
+          ++voters;
+        }
+      }
+    }
+    bool flip = votes < 0;
+    if (voters == 0 && outwardTest)
+    {
+      flip = !outward(local, normals, part);
+    }
+    rep.seeds += voters;
+    if (flip)
+    {
+      for (std::uint32_t i : part)
+      {
+        normals[i] = -normals[i];
+      }
+    }
+  }
 }
 } // namespace normals
 } // namespace detail

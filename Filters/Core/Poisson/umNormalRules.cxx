@@ -31,7 +31,8 @@ void upSeeds(const std::vector<Vec3>& local, const std::vector<Vec3>& normals, d
   };
   // Clamped: a point near 1e30 with a small spacing gives a cell index beyond long long (found
   // by fuzz.cli, Testing/Data/Fuzz/poisson_far_point_1e30.xyz); +-1 neighbours must not overflow.
-  auto cellOf = [&](double v) {
+  auto cellOf = [&](double v)
+  {
     const double c = std::floor(v / cell);
     constexpr double kMax = 1e15;
     return static_cast<long long>(c > -kMax ? (c < kMax ? c : kMax) : -kMax);
@@ -53,7 +54,8 @@ void upSeeds(const std::vector<Vec3>& local, const std::vector<Vec3>& normals, d
   }
   parallelFor(
     n,
-    [&](std::size_t i) {
+    [&](std::size_t i)
+    {
       const Vec3& nm = normals[i];
       const double nz = std::abs(nm.z());
       if (nz < 0.5)
@@ -86,7 +88,8 @@ void viewpointSeeds(const std::vector<Vec3>& local, const std::vector<Vec3>& nor
 {
   parallelFor(
     local.size(),
-    [&](std::size_t i) {
+    [&](std::size_t i)
+    {
       const Vec3 v = viewLocal - local[i];
       const double len = v.norm();
       seed[i] = len > 0 && std::abs(normals[i].dot(v)) >= 0.3 * len;

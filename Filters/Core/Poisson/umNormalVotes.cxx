@@ -18,7 +18,8 @@ std::vector<char> trustedGiven(const std::vector<Vec3>& local, const std::vector
   // does each valid normal agree with its valid neighbours on the same sheet? Nearer
   // neighbours count more. Pass 1 with all of them, pass 2 with those that agreed in pass 1.
   const double invS2 = spacing > 0 ? 1.0 / (spacing * spacing) : 0.0;
-  auto vote = [&](std::size_t i, const std::vector<char>& voters) -> double {
+  auto vote = [&](std::size_t i, const std::vector<char>& voters) -> double
+  {
     double num = 0, den = 0;
     for (std::uint32_t a = adj.begin(i); a < adj.end(i); ++a)
     {

@@ -72,7 +72,8 @@ public:
     std::vector<ChunkOut> outs(chunkCount(leaves.size(), grain));
     parallelChunks(
       leaves.size(), grain,
-      [&](std::size_t ch, std::size_t b, std::size_t e) {
+      [&](std::size_t ch, std::size_t b, std::size_t e)
+      {
         std::vector<Seg> segs;
         std::vector<EdgeVertex> cache;
         ChunkOut& out = outs[ch];
@@ -159,7 +160,8 @@ public:
       all.size(), [&](std::size_t i) { mesh.points[i] = all[i].pos; }, threads, 8192);
     parallelFor(
       nch,
-      [&](std::size_t c) {
+      [&](std::size_t c)
+      {
         const ChunkOut& o = outs[c];
         const std::size_t base = pointBase[c];
         std::copy(o.centres.begin(), o.centres.end(), mesh.points.begin() + base);
@@ -245,7 +247,8 @@ private:
 
   /// Iso-segments of the face (level m, normal axis a, lower corner F), on its finest
   /// subdivision, oriented with the inside on the right seen from +a.
-  void faceSegments(int m, int a, const I3& F, std::vector<Seg>& segs, std::vector<EdgeVertex>& verts) const
+  void faceSegments(
+    int m, int a, const I3& F, std::vector<Seg>& segs, std::vector<EdgeVertex>& verts) const
   {
     const Level& L = lv[m];
     if (m < D)
@@ -302,10 +305,22 @@ private:
       int axis, lo;
       switch (k)
       {
-        case 0: axis = u; lo = 0; break;
-        case 1: axis = v; lo = 1; break;
-        case 2: axis = u; lo = 3; break;
-        default: axis = v; lo = 0; break;
+        case 0:
+          axis = u;
+          lo = 0;
+          break;
+        case 1:
+          axis = v;
+          lo = 1;
+          break;
+        case 2:
+          axis = u;
+          lo = 3;
+          break;
+        default:
+          axis = v;
+          lo = 0;
+          break;
       }
       const int hi = (k == 0) ? 1 : (k == 1) ? 2 : (k == 2) ? 2 : 3;
       const EdgeVertex ev = edgeVertex(m, axis, q[lo], val[lo], val[hi]);
@@ -394,7 +409,8 @@ private:
     // chain segments into closed loops (each vertex starts exactly one segment)
     std::sort(segs.begin(), segs.end(), [](const Seg& x, const Seg& y) { return x.a < y.a; });
     std::vector<char> used(segs.size(), 0);
-    auto findFrom = [&](u64 k) -> std::ptrdiff_t {
+    auto findFrom = [&](u64 k) -> std::ptrdiff_t
+    {
       auto it = std::lower_bound(
         segs.begin(), segs.end(), k, [](const Seg& s, u64 key) { return s.a < key; });
       if (it == segs.end() || it->a != k)
@@ -403,7 +419,8 @@ private:
       }
       return it - segs.begin();
     };
-    auto posOf = [&](u64 k) -> Vec3 {
+    auto posOf = [&](u64 k) -> Vec3
+    {
       for (const EdgeVertex& e : posCache)
       {
         if (e.key == k)

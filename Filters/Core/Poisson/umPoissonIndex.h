@@ -111,7 +111,8 @@ public:
     // keys are unique, so every key has its own slot: a race-free parallel fill
     parallelFor(
       keys.size(),
-      [&](std::size_t i) {
+      [&](std::size_t i)
+      {
         const std::int32_t b = Bricks.find(keys[i] >> 9);
         Dense[std::size_t(b) * 512 + (keys[i] & 511)] = static_cast<std::int32_t>(i);
       },

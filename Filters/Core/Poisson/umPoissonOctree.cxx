@@ -82,7 +82,8 @@ void Reconstructor::sampleDepths()
   std::vector<std::uint32_t> graph(n * k);
   parallelChunks(
     n, 2048,
-    [&](std::size_t, std::size_t b, std::size_t e) {
+    [&](std::size_t, std::size_t b, std::size_t e)
+    {
       std::vector<std::uint32_t> idx;
       std::vector<double> d2;
       for (std::size_t i = b; i < e; ++i)
@@ -101,7 +102,8 @@ void Reconstructor::sampleDepths()
   std::vector<double> smooth(n);
   parallelFor(
     n,
-    [&](std::size_t i) {
+    [&](std::size_t i)
+    {
       // harmonic mean of the neighbourhood: the mean of the areas per sample
       double a = 1.0 / rho[i];
       for (std::size_t j = 0; j < k; ++j)
@@ -164,7 +166,8 @@ void Reconstructor::buildNodes(Level& L)
     keys.resize(nc / 8 * 27);
     parallelFor(
       nc / 8,
-      [&](std::size_t g) {
+      [&](std::size_t g)
+      {
         const I3 c = demorton(L.cells[g * 8]); // lowest child: even coordinates
         u64* out = &keys[g * 27];
         for (int k = 0; k < 3; ++k)
@@ -182,7 +185,8 @@ void Reconstructor::buildNodes(Level& L)
     keys.resize(nc * 8);
     parallelFor(
       nc,
-      [&](std::size_t ci) {
+      [&](std::size_t ci)
+      {
         const I3 c = demorton(L.cells[ci]);
         u64* out = &keys[ci * 8];
         for (int k = 0; k < 2; ++k)
@@ -236,10 +240,11 @@ void Reconstructor::buildNodes(Level& L)
   L.combo.assign(n, 13);
   parallelFor(
     n,
-    [&](std::size_t i) {
+    [&](std::size_t i)
+    {
       const I3 c = demorton(L.nodes[i]);
-      L.combo[i] = static_cast<std::uint8_t>(boundaryCase(c[0], L.res) +
-        3 * boundaryCase(c[1], L.res) + 9 * boundaryCase(c[2], L.res));
+      L.combo[i] = static_cast<std::uint8_t>(
+        boundaryCase(c[0], L.res) + 3 * boundaryCase(c[1], L.res) + 9 * boundaryCase(c[2], L.res));
     },
     threads, 4096);
 }
@@ -248,8 +253,7 @@ void Reconstructor::buildNbr(Level& L)
 {
   L.nbr.resize(L.nActive * 27); // every entry is written below
   parallelFor(
-    L.nActive,
-    [&](std::size_t i) { neighbours27(L, i, demorton(L.nodes[i]), &L.nbr[i * 27]); },
+    L.nActive, [&](std::size_t i) { neighbours27(L, i, demorton(L.nodes[i]), &L.nbr[i * 27]); },
     threads, 2048);
 }
 
@@ -278,8 +282,8 @@ void Reconstructor::buildOctree()
       // children of the refined cells of the coarser level (Morton order is preserved)
       const Level& C = lv[d - 1];
       L.cells.clear();
-      L.cells.reserve(8 * static_cast<std::size_t>(
-                            std::count(C.refined.begin(), C.refined.end(), std::uint8_t(1))));
+      L.cells.reserve(8 *
+        static_cast<std::size_t>(std::count(C.refined.begin(), C.refined.end(), std::uint8_t(1))));
       for (std::size_t i = 0; i < C.cells.size(); ++i)
       {
         if (C.refined[i])
@@ -298,8 +302,9 @@ void Reconstructor::buildOctree()
       // refine the parents of the 3x3x3 neighbourhood (at depth d+1) of every sample deeper
       // than d: the sample's depth-(d+1) cell then has all its corner nodes active.
       std::vector<u64> mark;
-      mark.reserve(8 * static_cast<std::size_t>(std::count_if(
-                         sdepth.begin(), sdepth.end(), [d](int sd) { return sd > d; })));
+      mark.reserve(8 *
+        static_cast<std::size_t>(
+          std::count_if(sdepth.begin(), sdepth.end(), [d](int sd) { return sd > d; })));
       const int fres = 1 << (d + 1);
       for (std::size_t s = 0; s < P.size(); ++s)
       {

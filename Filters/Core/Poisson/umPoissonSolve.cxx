@@ -24,7 +24,8 @@ double dotN(const VA& a, const VB& b, std::size_t n, int threads)
 {
   return parallelReduce(
     n, 8192, 0.0,
-    [&](std::size_t s, std::size_t e) {
+    [&](std::size_t s, std::size_t e)
+    {
       double acc = 0;
       for (std::size_t i = s; i < e; ++i)
       {
@@ -59,7 +60,8 @@ struct Solver
     sval.resize(ns); // fully overwritten below
     parallelFor(
       ns,
-      [&](std::size_t s) {
+      [&](std::size_t s)
+      {
         double acc = 0;
         for (int c = 0; c < 8; ++c)
         {
@@ -71,7 +73,8 @@ struct Solver
     const std::size_t n = L.nActive;
     parallelFor(
       n,
-      [&](std::size_t i) {
+      [&](std::size_t i)
+      {
         const double* w = &st.L[L.combo[i] * 27];
         const std::int32_t* nb = &L.nbr[i * 27];
         double acc = 0;
@@ -106,7 +109,8 @@ struct Solver
     std::fill(p.begin() + na, p.end(), 0.0);
     parallelFor(
       na,
-      [&](std::size_t i) {
+      [&](std::size_t i)
+      {
         double d = st.L[L.combo[i] * 27 + 13];
         for (std::uint32_t e = S.start[i]; e < S.start[i + 1]; ++e)
         {
@@ -143,14 +147,16 @@ struct Solver
       const double alpha = rz / pq;
       parallelFor(
         na,
-        [&](std::size_t i) {
+        [&](std::size_t i)
+        {
           L.x[i] += alpha * p[i];
           r[i] -= alpha * q[i];
         },
         threads, 8192);
       const double rzNew = parallelReduce(
         na, 8192, 0.0,
-        [&](std::size_t s, std::size_t e) {
+        [&](std::size_t s, std::size_t e)
+        {
           double acc = 0;
           for (std::size_t i = s; i < e; ++i)
           {
@@ -179,7 +185,8 @@ void Reconstructor::prolong(int d, bool ghostsOnly)
   }
   parallelFor(
     L.nodes.size(),
-    [&](std::size_t m) {
+    [&](std::size_t m)
+    {
       if (ghostsOnly && L.active[m])
       {
         return;
@@ -259,7 +266,8 @@ void Reconstructor::solve()
       vnext.assign(L.nodes.size(), Vec3::Zero());
       parallelFor(
         L.nodes.size(),
-        [&](std::size_t m) {
+        [&](std::size_t m)
+        {
           Vec3 acc = Vec3::Zero();
           forCoarseParents(
             C, demorton(L.nodes[m]), [&](std::int32_t ci, double w) { acc += w * tot[ci]; });
@@ -281,7 +289,8 @@ void Reconstructor::solve()
       const double inv = 1.0 / (L.h * L.h * L.h);
       parallelFor(
         L.nActive,
-        [&](std::size_t i) {
+        [&](std::size_t i)
+        {
           const Vec3* g = &st.G[L.combo[i] * 27];
           const std::int32_t* nb = &L.nbr[i * 27];
           double acc = 0;
@@ -388,7 +397,8 @@ void Reconstructor::computeIso()
   using Sums = std::array<double, 2>;
   const Sums sums = parallelReduce(
     P.size(), 4096, Sums{ 0.0, 0.0 },
-    [&](std::size_t b, std::size_t e) {
+    [&](std::size_t b, std::size_t e)
+    {
       Sums acc{ 0.0, 0.0 };
       for (std::size_t i = b; i < e; ++i)
       {
@@ -397,7 +407,9 @@ void Reconstructor::computeIso()
       }
       return acc;
     },
-    [](const Sums& acc, const Sums& p) { return Sums{ acc[0] + p[0], acc[1] + p[1] }; },
+    [](const Sums& acc, const Sums& p) {
+      return Sums{ acc[0] + p[0], acc[1] + p[1] };
+    },
     threads);
   const double a = sums[0], w = sums[1];
   iso = w > 0 ? a / w : 0.0;

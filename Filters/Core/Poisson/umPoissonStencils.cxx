@@ -52,8 +52,7 @@ Stencils::Stencils(double h)
             {
               const int o = dx + 3 * dy + 9 * dz;
               L[combo * 27 + o] = s.K[cx][dx] * s.M[cy][dy] * s.M[cz][dz] +
-                s.M[cx][dx] * s.K[cy][dy] * s.M[cz][dz] +
-                s.M[cx][dx] * s.M[cy][dy] * s.K[cz][dz];
+                s.M[cx][dx] * s.K[cy][dy] * s.M[cz][dz] + s.M[cx][dx] * s.M[cy][dy] * s.K[cz][dz];
               G[combo * 27 + o] = Vec3(s.D[cx][dx] * s.M[cy][dy] * s.M[cz][dz],
                 s.M[cx][dx] * s.D[cy][dy] * s.M[cz][dz], s.M[cx][dx] * s.M[cy][dy] * s.D[cz][dz]);
             }
@@ -103,9 +102,8 @@ void Reconstructor::buildRhs()
   {
     auto& sp = splats[d];
     std::stable_sort(sp.begin(), sp.end(),
-      [](const std::pair<std::int32_t, Vec3>& a, const std::pair<std::int32_t, Vec3>& b) {
-        return a.first < b.first;
-      });
+      [](const std::pair<std::int32_t, Vec3>& a, const std::pair<std::int32_t, Vec3>& b)
+      { return a.first < b.first; });
     std::size_t w = 0;
     for (std::size_t r = 0; r < sp.size(); ++r)
     {
@@ -184,7 +182,8 @@ Screening Reconstructor::screening(const Level& L) const
   S.sampleW.resize(m);
   parallelFor(
     m,
-    [&](std::size_t q) {
+    [&](std::size_t q)
+    {
       const int s = static_cast<int>(inc[q]);
       const I3 c = cellAt(s, L.depth);
       const Vec3 t = P[s] * L.res - Vec3(c[0], c[1], c[2]);

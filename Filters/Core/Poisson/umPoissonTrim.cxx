@@ -62,7 +62,8 @@ void trimBySampleDistance(PoissonResult& result, double maxDistance, TrimRule ru
       v = order[v];
     }
   }
-  auto compact = [&](auto& arr) {
+  auto compact = [&](auto& arr)
+  {
     if (arr.size() != nv)
     {
       return;

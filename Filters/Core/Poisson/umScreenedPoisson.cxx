@@ -58,8 +58,8 @@ void validate(
   }
   if (normals.size() != points.size())
   {
-    throw Error("reconstructScreenedPoisson: " + std::to_string(normals.size()) +
-      " normals for " + std::to_string(points.size()) + " points");
+    throw Error("reconstructScreenedPoisson: " + std::to_string(normals.size()) + " normals for " +
+      std::to_string(points.size()) + " points");
   }
   if (!allFinite(points))
   {
@@ -72,8 +72,8 @@ void validate(
   }
   if (o.depth < 1 || o.depth > 12)
   {
-    throw Error("reconstructScreenedPoisson: depth must be in 1..12, got " +
-      std::to_string(o.depth));
+    throw Error(
+      "reconstructScreenedPoisson: depth must be in 1..12, got " + std::to_string(o.depth));
   }
   if (!(o.samplesPerNode > 0) || !std::isfinite(o.samplesPerNode))
   {
@@ -112,7 +112,8 @@ void perVertexArrays(const Reconstructor& R, bool outputNormals, PoissonResult& 
   }
   parallelChunks(
     nv, 2048,
-    [&](std::size_t, std::size_t b, std::size_t e) {
+    [&](std::size_t, std::size_t b, std::size_t e)
+    {
       std::vector<std::uint32_t> idx;
       std::vector<double> d2;
       std::vector<std::pair<std::uint32_t, double>> within;
@@ -152,7 +153,8 @@ PoissonResult reconstruct(
   reportProgress(options.progress, 0.0);
   const bool verbose = detail::poisson::verbose();
   auto tick = std::chrono::steady_clock::now();
-  auto stage = [&](const char* name) {
+  auto stage = [&](const char* name)
+  {
     if (verbose)
     {
       const auto now = std::chrono::steady_clock::now();

@@ -57,8 +57,8 @@ struct PoissonResult
   /// per vertex: number of input samples within one finest-cell width (the edge of a
   /// depth-`depth` cell of the reconstruction cube, in input units) of the vertex
   std::vector<float> sampleDensity;
-  double isoValue = 0;               ///< iso-value of the implicit function that was extracted
-  int maxDepthUsed = 0;              ///< deepest octree level that holds samples
+  double isoValue = 0;  ///< iso-value of the implicit function that was extracted
+  int maxDepthUsed = 0; ///< deepest octree level that holds samples
 };
 
 /// Screened Poisson surface reconstruction: the closed surface whose inside indicator's
@@ -112,7 +112,7 @@ PoissonResult reconstructScreenedPoisson(
 /// Which faces trimBySampleDistance() removes.
 enum class TrimRule
 {
-  AnyVertexFar, ///< remove a face if any of its vertices is farther than maxDistance (default)
+  AnyVertexFar,  ///< remove a face if any of its vertices is farther than maxDistance (default)
   AllVerticesFar ///< remove a face only if all three vertices are farther
 };
 

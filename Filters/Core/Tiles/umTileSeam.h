@@ -41,7 +41,8 @@ struct ZipReport
   std::size_t openChains = 0;        ///< seam boundary chains left open (no partner across)
   std::size_t unfilledLoops = 0;     ///< closed loops the ear clipping could not finish
   std::size_t openSeamEdges = 0;     ///< seam boundary edges after the zip, before trimUnmatched
-  std::size_t duplicateFaces = 0; ///< faces lying in a seam plane, removed before the weld (and after it, two tiles' faces that coincide)
+  std::size_t duplicateFaces = 0;    ///< faces lying in a seam plane, removed before the weld (and
+                                     ///< after it, two tiles' faces that coincide)
   std::size_t trimmedFaces = 0;      ///< faces removed by trimUnmatched
   std::size_t seamBoundaryEdges = 0; ///< boundary edges on a seam plane, after
 };

@@ -29,7 +29,8 @@ namespace
 // The feature rule of one decimation: Lines gets the mesh's own crease lines (edges sharper than
 // 30 degrees between marked vertices, as vtkFeaturePreservingDecimate derives them), the other
 // penalties the mask itself.
-void setFeatures(DecimateOptions& d, const TriangleMesh& mesh, const std::vector<std::uint8_t>& mask)
+void setFeatures(
+  DecimateOptions& d, const TriangleMesh& mesh, const std::vector<std::uint8_t>& mask)
 {
   d.featureMask = mask;
   if (d.penalty == FeaturePenalty::Lines)
@@ -62,12 +63,14 @@ double defaultBand(double cell, const TiledPipelineOptions& o)
 class ByteWriter
 {
 public:
-  template <class T> void put(const T& v)
+  template <class T>
+  void put(const T& v)
   {
     static_assert(std::is_trivially_copyable<T>::value, "plain values only");
     this->Bytes.append(reinterpret_cast<const char*>(&v), sizeof(T));
   }
-  template <class T> void putVector(const std::vector<T>& v)
+  template <class T>
+  void putVector(const std::vector<T>& v)
   {
     this->put<std::uint64_t>(v.size());
     if (!v.empty())
@@ -89,13 +92,15 @@ public:
     , What(std::move(what))
   {
   }
-  template <class T> T get()
+  template <class T>
+  T get()
   {
     T v;
     this->take(&v, sizeof(T));
     return v;
   }
-  template <class T> std::vector<T> getVector()
+  template <class T>
+  std::vector<T> getVector()
   {
     const auto n = this->get<std::uint64_t>();
     if (n > (this->Bytes.size() - this->Pos) / sizeof(T))
@@ -255,7 +260,7 @@ TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& o)
   }
   r.croppedFaces = cropped;
   // Seam sides of this tile (the scene's outer border is no seam).
-  const bool left = i > 0, right = i < t.nx - 1, bottom = j > 0, top = j < t.ny - 1;
+  const bool left = i > 0, right = i<t.nx - 1, bottom = j> 0, top = j < t.ny - 1;
   const std::size_t nv = crop.mesh.points.size();
   DecimateOptions d = o.decimate;
   d.lockedMask.assign(nv, 0);

@@ -95,7 +95,7 @@ struct SeamMesh
   TriangleMesh mesh;
   std::vector<int> tile;
   std::vector<std::uint8_t> locked, feature;
-  std::vector<Tri> context; ///< ring faces, indices before the zip
+  std::vector<Tri> context;            ///< ring faces, indices before the zip
   std::vector<std::int32_t> partBegin; ///< per tile, its part's first vertex (piece tags are
                                        ///< local to the part)
 };

@@ -201,7 +201,8 @@ std::vector<std::uint8_t> container(const json& doc, const std::vector<std::uint
   }
   std::vector<std::uint8_t> out;
   out.reserve(total);
-  auto u32 = [&out](std::uint32_t v) {
+  auto u32 = [&out](std::uint32_t v)
+  {
     for (int k = 0; k < 4; ++k)
     {
       out.push_back(static_cast<std::uint8_t>(v >> (8 * k)));
@@ -223,7 +224,8 @@ std::vector<std::uint8_t> container(const json& doc, const std::vector<std::uint
 }
 } // namespace
 
-std::vector<std::uint8_t> encodeGlb(const GlbMesh& mesh, const GlbOptions& options, GlbResult* result)
+std::vector<std::uint8_t> encodeGlb(
+  const GlbMesh& mesh, const GlbOptions& options, GlbResult* result)
 {
   check(mesh);
   Vec3 origin = options.origin;
@@ -320,7 +322,8 @@ std::vector<std::uint8_t> encodeGlb(const GlbMesh& mesh, const GlbOptions& optio
         qhi[i % 3] = std::max(qhi[i % 3], q[i]);
       }
       const std::vector<std::uint8_t> bytes = strided(q, 3, stride);
-      json pos = accessor(bin.add(bytes.data(), bytes.size(), stride, ARRAY_BUFFER), USHORT, n, "VEC3");
+      json pos =
+        accessor(bin.add(bytes.data(), bytes.size(), stride, ARRAY_BUFFER), USHORT, n, "VEC3");
       pos["min"] = qlo;
       pos["max"] = qhi;
       attributes["POSITION"] = accessors.size();
@@ -349,9 +352,9 @@ std::vector<std::uint8_t> encodeGlb(const GlbMesh& mesh, const GlbOptions& optio
     }
     else
     {
-      json pos = accessor(
-        bin.add(d.positions.data(), d.positions.size() * sizeof(float), 12, ARRAY_BUFFER), FLOAT,
-        n, "VEC3");
+      json pos =
+        accessor(bin.add(d.positions.data(), d.positions.size() * sizeof(float), 12, ARRAY_BUFFER),
+          FLOAT, n, "VEC3");
       pos["min"] = lo;
       pos["max"] = hi;
       attributes["POSITION"] = accessors.size();
@@ -359,9 +362,9 @@ std::vector<std::uint8_t> encodeGlb(const GlbMesh& mesh, const GlbOptions& optio
       if (!d.normals.empty())
       {
         attributes["NORMAL"] = accessors.size();
-        accessors.push_back(accessor(
-          bin.add(d.normals.data(), d.normals.size() * sizeof(float), 12, ARRAY_BUFFER), FLOAT, n,
-          "VEC3"));
+        accessors.push_back(
+          accessor(bin.add(d.normals.data(), d.normals.size() * sizeof(float), 12, ARRAY_BUFFER),
+            FLOAT, n, "VEC3"));
       }
     }
     if (!d.colors.empty())
@@ -400,10 +403,12 @@ std::vector<std::uint8_t> encodeGlb(const GlbMesh& mesh, const GlbOptions& optio
   doc["scenes"] = { { { "nodes", { 0 } } } };
   doc["scene"] = 0;
   const bool grey = d.colors.empty(); // glTF multiplies COLOR_0 by the base colour
-  doc["materials"] = { { { "pbrMetallicRoughness",
-                           { { "baseColorFactor", grey ? json{ 0.8, 0.8, 0.8, 1.0 } : json{ 1.0, 1.0, 1.0, 1.0 } },
-                             { "metallicFactor", 0.0 }, { "roughnessFactor", 1.0 } } },
-    { "doubleSided", true } } };
+  doc["materials"] = {
+    { { "pbrMetallicRoughness",
+        { { "baseColorFactor", grey ? json{ 0.8, 0.8, 0.8, 1.0 } : json{ 1.0, 1.0, 1.0, 1.0 } },
+          { "metallicFactor", 0.0 }, { "roughnessFactor", 1.0 } } },
+      { "doubleSided", true } }
+  };
   std::vector<std::uint8_t> out = container(doc, bin.bytes);
   r.bytes = out.size();
   if (result)
@@ -424,7 +429,8 @@ GlbResult writeGlb(const GlbMesh& mesh, const GlbOptions& options, const std::st
     {
       throw Error("glb: cannot write '" + path + "'");
     }
-    f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    f.write(
+      reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     f.close();
     if (!f)
     {
@@ -473,7 +479,8 @@ std::vector<std::array<std::uint8_t, 3>> scalarColors(
     const double a[3] = { 59, 76, 192 }, w[3] = { 221, 221, 221 }, b[3] = { 180, 4, 38 };
     for (int k = 0; k < 3; ++k)
     {
-      const double v = t < 0.5 ? a[k] + (w[k] - a[k]) * (t / 0.5) : w[k] + (b[k] - w[k]) * ((t - 0.5) / 0.5);
+      const double v =
+        t < 0.5 ? a[k] + (w[k] - a[k]) * (t / 0.5) : w[k] + (b[k] - w[k]) * ((t - 0.5) / 0.5);
       out[i][k] = static_cast<std::uint8_t>(std::lround(v));
     }
   }

@@ -17,8 +17,8 @@ namespace um
 struct GlbMesh
 {
   TriangleMesh mesh;
-  std::vector<std::array<float, 3>> normals;        ///< empty or one per point
-  std::vector<std::array<std::uint8_t, 3>> colors;  ///< empty or one per point (sRGB bytes)
+  std::vector<std::array<float, 3>> normals;       ///< empty or one per point
+  std::vector<std::array<std::uint8_t, 3>> colors; ///< empty or one per point (sRGB bytes)
 };
 
 /// Where the real-world offset goes.
@@ -59,12 +59,12 @@ struct GlbOptions
 /// What writeGlb()/encodeGlb() did.
 struct GlbResult
 {
-  Vec3 origin = Vec3::Zero();     ///< the offset used (z-up input coordinates)
-  std::size_t bytes = 0;          ///< size of the .glb
-  std::size_t points = 0;         ///< vertices in the file (Draco may split a few)
+  Vec3 origin = Vec3::Zero(); ///< the offset used (z-up input coordinates)
+  std::size_t bytes = 0;      ///< size of the .glb
+  std::size_t points = 0;     ///< vertices in the file (Draco may split a few)
   std::size_t triangles = 0;
-  double positionStep = 0;        ///< quantisation step of the positions (0: float32)
-  int dracoPositionBits = 0;      ///< 0 without Draco
+  double positionStep = 0;   ///< quantisation step of the positions (0: float32)
+  int dracoPositionBits = 0; ///< 0 without Draco
 };
 
 /// Encodes `mesh` as a .glb in memory.

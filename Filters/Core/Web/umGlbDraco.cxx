@@ -53,13 +53,13 @@ DracoData encodeDraco(const LocalData& data, const GlbOptions& options)
     false, data.positions.data(), 3 * sizeof(float));
   if (!data.normals.empty())
   {
-    out.normalId = addAttribute(mesh, draco::GeometryAttribute::NORMAL, 3, draco::DT_FLOAT32,
-      false, data.normals.data(), 3 * sizeof(float));
+    out.normalId = addAttribute(mesh, draco::GeometryAttribute::NORMAL, 3, draco::DT_FLOAT32, false,
+      data.normals.data(), 3 * sizeof(float));
   }
   if (!data.colors.empty())
   {
-    out.colorId = addAttribute(mesh, draco::GeometryAttribute::COLOR, 3, draco::DT_UINT8, true,
-      data.colors.data(), 3);
+    out.colorId = addAttribute(
+      mesh, draco::GeometryAttribute::COLOR, 3, draco::DT_UINT8, true, data.colors.data(), 3);
   }
   mesh.SetNumFaces(data.indices.size() / 3);
   for (std::size_t f = 0; f < data.indices.size() / 3; ++f)
@@ -95,7 +95,8 @@ DracoData encodeDraco(const LocalData& data, const GlbOptions& options)
   }
   // Rounding to float32 (stored positions) and back from the grid (decoder): 2 half-ulps a axis.
   const double floatSlack = std::sqrt(3.0) * 2 * largest * std::ldexp(1.0, -24);
-  const double tolerance = std::max(options.positionTolerance - floatSlack, 0.5 * options.positionTolerance);
+  const double tolerance =
+    std::max(options.positionTolerance - floatSlack, 0.5 * options.positionTolerance);
   double step = std::max(2 * tolerance / std::sqrt(3.0), 1e-12);
   int bits = static_cast<int>(std::ceil(std::log2(range / step + 1)));
   if (bits < 8 || bits > 30)
@@ -106,8 +107,8 @@ DracoData encodeDraco(const LocalData& data, const GlbOptions& options)
   out.positionBits = bits;
   out.positionStep = step;
   // The grid's range, in float, must cover the data: rounded up by one float step.
-  const float gridRange = std::nextafter(
-    static_cast<float>(step * static_cast<double>((1u << bits) - 1)), INFINITY);
+  const float gridRange =
+    std::nextafter(static_cast<float>(step * static_cast<double>((1u << bits) - 1)), INFINITY);
   out.positionStep = gridRange / static_cast<double>((1u << bits) - 1);
 
   draco::Encoder encoder;
@@ -134,8 +135,8 @@ DracoData encodeDraco(const LocalData& data, const GlbOptions& options)
   auto decoded = decoder.DecodeMeshFromBuffer(&in);
   if (!decoded.ok())
   {
-    throw Error(std::string("Draco could not decode its own output: ") +
-      decoded.status().error_msg());
+    throw Error(
+      std::string("Draco could not decode its own output: ") + decoded.status().error_msg());
   }
   const std::unique_ptr<draco::Mesh>& dm = decoded.value();
   out.points = dm->num_points();

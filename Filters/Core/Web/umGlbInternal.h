@@ -13,10 +13,10 @@ namespace glb
 /// The primitive's data in glTF axes (y up), relative to the origin, float32.
 struct LocalData
 {
-  std::vector<float> positions;           // 3 per point
-  std::vector<float> normals;             // 3 per point or empty
-  std::vector<std::uint8_t> colors;       // 3 per point or empty
-  std::vector<std::uint32_t> indices;     // 3 per triangle
+  std::vector<float> positions;       // 3 per point
+  std::vector<float> normals;         // 3 per point or empty
+  std::vector<std::uint8_t> colors;   // 3 per point or empty
+  std::vector<std::uint32_t> indices; // 3 per triangle
 };
 
 /// A Draco-encoded primitive and what the accessors must say about it.

@@ -12,7 +12,8 @@ std::vector<std::array<float, 3>> vertexNormals(const TriangleMesh& mesh)
   std::vector<Vec3> sum(mesh.points.size(), Vec3::Zero());
   for (const Tri& t : mesh.triangles)
   {
-    const Vec3 n = (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
+    const Vec3 n =
+      (mesh.points[t[1]] - mesh.points[t[0]]).cross(mesh.points[t[2]] - mesh.points[t[0]]);
     for (int k = 0; k < 3; ++k)
     {
       sum[t[k]] += n;

@@ -26,9 +26,9 @@ namespace glbread
 struct ReadGlb
 {
   nlohmann::json doc;
-  std::vector<Vec3> points;                       // world, z up
+  std::vector<Vec3> points; // world, z up
   std::vector<std::uint32_t> indices;
-  std::vector<Vec3> normals;                      // z up
+  std::vector<Vec3> normals; // z up
   std::vector<std::array<std::uint8_t, 3>> colors;
 };
 
@@ -38,7 +38,8 @@ inline std::uint32_t u32(const std::vector<std::uint8_t>& b, std::size_t at)
   {
     throw Error("glb reader: truncated");
   }
-  return b[at] | (b[at + 1] << 8) | (b[at + 2] << 16) | (static_cast<std::uint32_t>(b[at + 3]) << 24);
+  return b[at] | (b[at + 1] << 8) | (b[at + 2] << 16) |
+    (static_cast<std::uint32_t>(b[at + 3]) << 24);
 }
 
 /// Values of an accessor as doubles (normalised integer types mapped to [0,1] / [-1,1]).
@@ -69,13 +70,46 @@ inline std::vector<double> accessorValues(
       double x = 0;
       switch (ct)
       {
-        case 5126: { float f; std::memcpy(&f, p, 4); x = f; break; }
-        case 5125: { std::uint32_t u; std::memcpy(&u, p, 4); x = u; break; }
-        case 5123: { std::uint16_t u; std::memcpy(&u, p, 2); x = normalized ? u / 65535.0 : u; break; }
-        case 5122: { std::int16_t s; std::memcpy(&s, p, 2); x = normalized ? std::max(s / 32767.0, -1.0) : s; break; }
-        case 5121: x = normalized ? p[0] / 255.0 : p[0]; break;
-        case 5120: { std::int8_t s; std::memcpy(&s, p, 1); x = normalized ? std::max(s / 127.0, -1.0) : s; break; }
-        default: throw Error("glb reader: unknown component type");
+        case 5126:
+        {
+          float f;
+          std::memcpy(&f, p, 4);
+          x = f;
+          break;
+        }
+        case 5125:
+        {
+          std::uint32_t u;
+          std::memcpy(&u, p, 4);
+          x = u;
+          break;
+        }
+        case 5123:
+        {
+          std::uint16_t u;
+          std::memcpy(&u, p, 2);
+          x = normalized ? u / 65535.0 : u;
+          break;
+        }
+        case 5122:
+        {
+          std::int16_t s;
+          std::memcpy(&s, p, 2);
+          x = normalized ? std::max(s / 32767.0, -1.0) : s;
+          break;
+        }
+        case 5121:
+          x = normalized ? p[0] / 255.0 : p[0];
+          break;
+        case 5120:
+        {
+          std::int8_t s;
+          std::memcpy(&s, p, 1);
+          x = normalized ? std::max(s / 127.0, -1.0) : s;
+          break;
+        }
+        default:
+          throw Error("glb reader: unknown component type");
       }
       out[i * components + k] = x;
     }
@@ -127,7 +161,8 @@ inline ReadGlb readGlb(const std::vector<std::uint8_t>& b)
       throw Error("glb reader: Draco decoding failed");
     }
     const auto& m = decoded.value();
-    auto grab = [&](const char* name, std::vector<double>& out) {
+    auto grab = [&](const char* name, std::vector<double>& out)
+    {
       if (!ext["attributes"].contains(name))
       {
         return;
@@ -205,7 +240,8 @@ inline ReadGlb readGlb(const std::vector<std::uint8_t>& b)
 inline ReadGlb readGlbFile(const std::string& path)
 {
   std::ifstream f(path, std::ios::binary);
-  std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::vector<std::uint8_t> b(
+    (std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   return readGlb(b);
 }
 } // namespace glbread

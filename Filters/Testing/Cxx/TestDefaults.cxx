@@ -56,8 +56,8 @@ struct Checker
     this->Seen.insert(name);
     if (!(vtkValue == expected))
     {
-      std::cerr << "FAILED: " << this->Filter << "::" << name << " is " << vtkValue
-                << ", expected " << expected << " (" << why << ")\n";
+      std::cerr << "FAILED: " << this->Filter << "::" << name << " is " << vtkValue << ", expected "
+                << expected << " (" << why << ")\n";
       ++this->Failures;
     }
   }
@@ -161,10 +161,10 @@ int Features()
                                           : vtkStructureTensorFeatures::ABSOLUTE);
   c.Same("GradientThreshold", f->GetGradientThreshold(), o.gradientThreshold);
   c.Same("ResponseThreshold", f->GetResponseThreshold(), o.responseThreshold);
-  c.Same("RelativeGradientThreshold", f->GetRelativeGradientThreshold(),
-    o.relativeGradientThreshold);
-  c.Same("RelativeResponseThreshold", f->GetRelativeResponseThreshold(),
-    o.relativeResponseThreshold);
+  c.Same(
+    "RelativeGradientThreshold", f->GetRelativeGradientThreshold(), o.relativeGradientThreshold);
+  c.Same(
+    "RelativeResponseThreshold", f->GetRelativeResponseThreshold(), o.relativeResponseThreshold);
   c.Same("NumberOfThreads", f->GetNumberOfThreads(), o.threads);
   const um::FeatureLineOptions l;
   c.Same("CreaseAngle", f->GetCreaseAngle(), l.creaseAngle);
@@ -209,9 +209,8 @@ int Decimate()
   c.Same("FeaturePenalty", f->GetFeaturePenalty(), penalty);
   c.Same("PenaltyScale", f->GetPenaltyScale(), o.penaltyScale);
   c.Same("PenaltyReference", f->GetPenaltyReference(),
-    o.penaltyReference == um::PenaltyReference::Current
-      ? vtkFeaturePreservingDecimate::CURRENT_COST
-      : vtkFeaturePreservingDecimate::INPUT_COST);
+    o.penaltyReference == um::PenaltyReference::Current ? vtkFeaturePreservingDecimate::CURRENT_COST
+                                                        : vtkFeaturePreservingDecimate::INPUT_COST);
   c.Same("FeatureSnap", f->GetFeatureSnap(), o.featureSnap);
   c.Same("FeatureWeight", f->GetFeatureWeight(), o.featureWeight);
   c.Same("LockedArrayName", f->GetLockedArrayName() == nullptr, o.lockedMask.empty());
@@ -229,7 +228,7 @@ int Decimate()
   c.Same("CostFunction", f->GetCostFunction(),
     o.cost == um::DecimateCost::GarlandHeckbert ? vtkFeaturePreservingDecimate::GARLAND_HECKBERT
       : o.ltTwoRing                             ? vtkFeaturePreservingDecimate::LINDSTROM_TURK
-                                                : vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY);
+                    : vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY);
   c.Same("FeatureEdgeWeight", f->GetFeatureEdgeWeight(), o.featureEdgeWeight);
   c.Same("LockLineEnds", f->GetLockLineEnds(), o.lockLineEnds);
   c.AdapterOnly("FeatureAngle", f->GetFeatureAngle(), 30.0,
@@ -238,9 +237,10 @@ int Decimate()
     "the adapter's filter of the feature edges it derives from the mask");
   const um::FeatureEdgeOptions fe;
   c.Same("FeatureEdgeMask", f->GetFeatureEdgeMask(),
-    fe.mask == um::FeatureEdgeMask::Both  ? vtkFeaturePreservingDecimate::FEATURE_EDGES_BOTH_ENDS
-      : fe.mask == um::FeatureEdgeMask::One ? vtkFeaturePreservingDecimate::FEATURE_EDGES_ONE_END
-                                            : vtkFeaturePreservingDecimate::FEATURE_EDGES_ALL_SHARP);
+    fe.mask == um::FeatureEdgeMask::Both ? vtkFeaturePreservingDecimate::FEATURE_EDGES_BOTH_ENDS
+      : fe.mask == um::FeatureEdgeMask::One
+      ? vtkFeaturePreservingDecimate::FEATURE_EDGES_ONE_END
+      : vtkFeaturePreservingDecimate::FEATURE_EDGES_ALL_SHARP);
   c.AdapterOnly("LineEdgeBudget", f->GetLineEdgeBudget(), 0.0,
     "the adapter turns it into FeatureEdgeOptions::maxEdges (0: no cap) with the face target");
   c.AdapterOnly("MinimumComponentFaces", f->GetMinimumComponentFaces(), vtkIdType(0),

@@ -241,7 +241,8 @@ int TestFeaturePreservingDecimate(int, char*[])
       UM_CHECK(missing->Errors == 0);
       UM_CHECK(d->GetFeaturePenalty() == vtkFeaturePreservingDecimate::LINES);
       UM_CHECK(d->GetNumberOfFeatureEdges() == 0);
-      UM_CHECK(d->GetOutput()->GetNumberOfPolys() == 12 && d->GetOutput()->GetNumberOfPoints() == 8);
+      UM_CHECK(
+        d->GetOutput()->GetNumberOfPolys() == 12 && d->GetOutput()->GetNumberOfPoints() == 8);
       for (vtkIdType i = 0; i < d->GetOutput()->GetNumberOfPoints(); ++i)
       {
         double p[3];

@@ -27,8 +27,8 @@
 namespace
 {
 // Colours by a point array, or plain grey when `array` is null.
-void Show(vtkRenderer* renderer, vtkAlgorithm* source, int port, const char* array,
-  double lo, double hi, bool edges)
+void Show(vtkRenderer* renderer, vtkAlgorithm* source, int port, const char* array, double lo,
+  double hi, bool edges)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(source->GetOutputPort(port));
@@ -103,7 +103,8 @@ int main(int argc, char* argv[])
     reader->Update();
     if (reader->GetOutput()->GetNumberOfPoints() == 0)
     {
-      std::cerr << "cannot read the shared scan ahn3_00717.ply (pass -D <shared folder>)" << std::endl;
+      std::cerr << "cannot read the shared scan ahn3_00717.ply (pass -D <shared folder>)"
+                << std::endl;
       return EXIT_FAILURE;
     }
     poisson->SetInputConnection(reader->GetOutputPort());

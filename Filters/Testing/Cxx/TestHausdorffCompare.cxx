@@ -153,17 +153,19 @@ int TestHausdorffCompare(int, char*[])
   UM_CHECK(std::abs(h->GetComparedToReferenceRMS() - 0.25) < 1e-12);
   UM_CHECK(std::abs(h->GetCompressionRatio() - 1.0) < 1e-15);
   UM_CHECK(Column(h, "ReferenceFaces") == 1200 && Column(h, "ComparedFaces") == 1200);
-  UM_CHECK(std::abs(Column(h, "ReferenceToCompared_MaxRelative") -
-             0.25 / std::sqrt(13.0)) < 1e-12);
-  vtkDataArray* d = vtkPolyData::SafeDownCast(h->GetOutputDataObject(0))->GetPointData()->GetArray("Distance");
+  UM_CHECK(std::abs(Column(h, "ReferenceToCompared_MaxRelative") - 0.25 / std::sqrt(13.0)) < 1e-12);
+  vtkDataArray* d =
+    vtkPolyData::SafeDownCast(h->GetOutputDataObject(0))->GetPointData()->GetArray("Distance");
   UM_CHECK(d && d->GetNumberOfTuples() == a->GetNumberOfPoints());
   UM_CHECK(std::abs(d->GetRange()[0] - 0.25) < 1e-12 && std::abs(d->GetRange()[1] - 0.25) < 1e-12);
-  UM_CHECK(vtkPolyData::SafeDownCast(h->GetOutputDataObject(1))->GetPointData()->GetArray("Distance"));
+  UM_CHECK(
+    vtkPolyData::SafeDownCast(h->GetOutputDataObject(1))->GetPointData()->GetArray("Distance"));
 
   // One direction only: the other output has no Distance array.
   h->SetDirectionToReferenceToCompared();
   h->Update();
-  UM_CHECK(!vtkPolyData::SafeDownCast(h->GetOutputDataObject(1))->GetPointData()->GetArray("Distance"));
+  UM_CHECK(
+    !vtkPolyData::SafeDownCast(h->GetOutputDataObject(1))->GetPointData()->GetArray("Distance"));
   UM_CHECK(h->GetComparedToReferenceMax() == -1);
 
   // Identical meshes: zero, also with face samples.

@@ -81,7 +81,8 @@ int TestLASReader(int, char*[])
     Check(origin[a] == std::round(0.5 * (lo + hi)), "origin: the rounded bounds centre");
   }
   Check(origin[0] > 85000.0 && origin[1] > 446000.0, "origin in RD New");
-  vtkDataArray* offsetArray = vtkDataArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("Offset"));
+  vtkDataArray* offsetArray =
+    vtkDataArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("Offset"));
   Check(offsetArray && offsetArray->GetTuple3(0)[1] == origin[1], "Offset field data");
   auto* crs = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("CRS"));
   Check(crs && crs->GetValue(0) == "EPSG:28992+5709", "CRS field data");
@@ -98,8 +99,8 @@ int TestLASReader(int, char*[])
     }
   }
   // float32 of values below 50 m: a few micrometres, well under the 1 mm scale step
-  Check(worst < 1e-5, "recentred points + Offset give the coordinates (error " +
-      std::to_string(worst) + ")");
+  Check(worst < 1e-5,
+    "recentred points + Offset give the coordinates (error " + std::to_string(worst) + ")");
   vtkPointData* pd = out->GetPointData();
   const char* names[] = { "Classification", "Intensity", "ReturnNumber", "NumberOfReturns",
     "GpsTime", "RGB" };
@@ -223,7 +224,8 @@ int TestLASReader(int, char*[])
   errors->Reset();
   reader->SetFileName((dir + "/does-not-exist.las").c_str());
   reader->Update();
-  Check(errors->Errors == 1 && errors->Last.find("cannot open") != std::string::npos, "missing file");
+  Check(
+    errors->Errors == 1 && errors->Last.find("cannot open") != std::string::npos, "missing file");
 
   std::remove(path.c_str());
   std::remove(bad.c_str());

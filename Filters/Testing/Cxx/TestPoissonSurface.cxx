@@ -106,7 +106,8 @@ vtkIdType CountAbove(vtkDataArray* a, double limit)
 int TestDefaultOrientation()
 {
   int failures = 0;
-  auto check = [&](bool ok, const char* what) {
+  auto check = [&](bool ok, const char* what)
+  {
     if (!ok)
     {
       std::cerr << "FAILED: " << what << std::endl;
@@ -125,9 +126,9 @@ int TestDefaultOrientation()
     p->Update();
     vtkIdType bad;
     const double mean = MeanRadialError(p->GetOutput(), 1.0, bad);
-    std::cout << "defaults, sphere, " << (given ? "given" : "estimated") << " normals: mean radial error "
-              << mean << ", " << bad << " of " << p->GetOutput()->GetNumberOfPoints()
-              << " vertices > 5% off" << std::endl;
+    std::cout << "defaults, sphere, " << (given ? "given" : "estimated")
+              << " normals: mean radial error " << mean << ", " << bad << " of "
+              << p->GetOutput()->GetNumberOfPoints() << " vertices > 5% off" << std::endl;
     check(mean < 0.001 && bad == 0, "sphere within 0.001 mean radial error, no vertex 5% off");
   }
 
@@ -181,7 +182,8 @@ int TestDefaultOrientation()
     }
     const vtkIdType nv = out->GetNumberOfPoints();
     const double mean = nv ? sum / nv : 1e300;
-    std::cout << "defaults, facade scan, " << (given ? "given normals" : "estimated normals, viewpoint")
+    std::cout << "defaults, facade scan, "
+              << (given ? "given normals" : "estimated normals, viewpoint")
               << ": planar error mean " << mean << ", " << off << " of " << nv << " vertices > 0.05"
               << std::endl;
     check(nv > 10000 && mean < 0.008 && off < 0.07 * nv,
@@ -245,8 +247,8 @@ int TestPoissonSurface(int, char*[])
   {
     lowest = std::min(lowest, p->GetOutput()->GetPoint(i)[2]);
   }
-  std::cout << "half sphere: " << untrimmed << " faces untrimmed, " << trimmed << " trimmed, lowest z "
-            << lowest << std::endl;
+  std::cout << "half sphere: " << untrimmed << " faces untrimmed, " << trimmed
+            << " trimmed, lowest z " << lowest << std::endl;
   UM_CHECK(trimmed < untrimmed && lowest > -0.3 * r);
   // Every kept vertex is backed by samples (the trim rule removes faces with a far vertex).
   UM_CHECK(p->GetOutput()->GetPointData()->GetArray("SampleDistance")->GetRange()[1] <= 0.1 * r);
@@ -276,8 +278,8 @@ int TestPoissonSurface(int, char*[])
   p->SetInputData(zero);
   p->SetTrimDistance(0);
   p->Update();
-  std::cout << "zero/NaN normals: " << p->GetOutput()->GetNumberOfPolys() << " faces, max radial error "
-            << MaxRadialError(p->GetOutput(), r) << std::endl;
+  std::cout << "zero/NaN normals: " << p->GetOutput()->GetNumberOfPolys()
+            << " faces, max radial error " << MaxRadialError(p->GetOutput(), r) << std::endl;
   UM_CHECK(errors->Errors == 0 && MaxRadialError(p->GetOutput(), r) < 0.05 * r);
   vtkSmartPointer<vtkPolyData> three = SpherePoints(3, r, false);
   p->SetInputData(three);

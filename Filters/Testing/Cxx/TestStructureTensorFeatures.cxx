@@ -66,7 +66,8 @@ int TestFeatureLinesPort()
     }
   }
   // the cube spans [-0.5, 0.5]^3: an edge point has two coordinates at +-0.5
-  auto onCubeEdge = [&](vtkIdType v, double tol) {
+  auto onCubeEdge = [&](vtkIdType v, double tol)
+  {
     double x[3];
     mesh->GetPoint(v, x);
     int at = 0;
@@ -101,8 +102,8 @@ int TestFeatureLinesPort()
     {
       double x[3];
       mesh->GetPoint(v, x);
-      found = corner->GetValue(v) &&
-        vtkMath::Distance2BetweenPoints(x, cx) <= (2.5 / 32) * (2.5 / 32);
+      found =
+        corner->GetValue(v) && vtkMath::Distance2BetweenPoints(x, cx) <= (2.5 / 32) * (2.5 / 32);
     }
     cubeCorners += found ? 1 : 0;
   }

@@ -60,10 +60,10 @@ private:
 };
 
 /// A point cloud (vertex cells) with normals from the core's synthetic building scan.
-inline vtkSmartPointer<vtkPolyData> BuildingScan(double spacing, double noise, std::uint64_t seed = 3)
+inline vtkSmartPointer<vtkPolyData> BuildingScan(
+  double spacing, double noise, std::uint64_t seed = 3)
 {
-  const um::PointCloud cloud =
-    um::sampleSurface(um::makeSyntheticBuilding(), spacing, noise, seed);
+  const um::PointCloud cloud = um::sampleSurface(um::makeSyntheticBuilding(), spacing, noise, seed);
   auto out = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> pts;
   vtkNew<vtkFloatArray> normals;
@@ -114,14 +114,14 @@ inline long EulerCharacteristic(vtkPolyData* mesh)
     static_cast<long>(mesh->GetNumberOfPolys());
 }
 
-#define UM_CHECK(cond)                                                                            \
-  do                                                                                              \
-  {                                                                                               \
-    if (!(cond))                                                                                  \
-    {                                                                                             \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond << std::endl;          \
-      return EXIT_FAILURE;                                                                        \
-    }                                                                                             \
+#define UM_CHECK(cond)                                                                             \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(cond))                                                                                   \
+    {                                                                                              \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond << std::endl;           \
+      return EXIT_FAILURE;                                                                         \
+    }                                                                                              \
   } while (0)
 }
 

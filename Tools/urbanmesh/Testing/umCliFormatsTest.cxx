@@ -76,7 +76,8 @@ fs::path scratch()
 std::string run(const std::string& arguments)
 {
   std::string output;
-  std::FILE* pipe = popen((std::string("\"") + URBANMESH_EXE + "\" " + arguments + " 2>&1").c_str(), "r");
+  std::FILE* pipe =
+    popen((std::string("\"") + URBANMESH_EXE + "\" " + arguments + " 2>&1").c_str(), "r");
   if (!pipe)
   {
     return output;
@@ -149,7 +150,8 @@ TEST(umCliFormats, EveryWriterWritesAndEveryReaderReadsItBack)
     }
     for (bool ascii : { false, true })
     {
-      const std::string path = (scratch() / (std::string("cube") + (ascii ? "_a" : "") + f.extension)).string();
+      const std::string path =
+        (scratch() / (std::string("cube") + (ascii ? "_a" : "") + f.extension)).string();
       fs::remove(path);
       ASSERT_EQ(errorOf([&] { writePolyData(mesh, path, ascii); }), "") << path;
       ASSERT_TRUE(fs::exists(path)) << path;
@@ -207,7 +209,8 @@ TEST(umCliFormats, EveryExtensionIsInTheHelpAndTheErrors)
   const std::string readError = errorOf([&] { readPolyData(unknown); });
   const std::string writeError = errorOf([&] { checkOutputPath(unknown); });
   EXPECT_NE(readError.find("unsupported input extension '.stl'"), std::string::npos) << readError;
-  EXPECT_NE(writeError.find("unsupported output extension '.stl'"), std::string::npos) << writeError;
+  EXPECT_NE(writeError.find("unsupported output extension '.stl'"), std::string::npos)
+    << writeError;
   for (const Format& f : formats())
   {
     const std::string ext = f.extension;
@@ -250,7 +253,8 @@ TEST(umCliFormats, ExtensionsOutsideTheTableAreRefused)
     }
     else
     {
-      EXPECT_NE(error.find("unsupported input extension"), std::string::npos) << ext << ": " << error;
+      EXPECT_NE(error.find("unsupported input extension"), std::string::npos)
+        << ext << ": " << error;
     }
   }
 }
@@ -286,7 +290,8 @@ TEST(umCliFormats, ReadmeMatchesTheTable)
 // The export's --epsg default: the EPSG code of a LAS reader's field data CRS.
 TEST(CliCrs, EpsgOfTheLasCrs)
 {
-  auto withCrs = [](const std::string& text) {
+  auto withCrs = [](const std::string& text)
+  {
     auto data = vtkSmartPointer<vtkPolyData>::New();
     vtkNew<vtkStringArray> crs;
     crs->SetName("CRS");
@@ -297,9 +302,10 @@ TEST(CliCrs, EpsgOfTheLasCrs)
   EXPECT_EQ(withCrs("EPSG:28992"), 28992);
   EXPECT_EQ(withCrs("EPSG:28992+5709"), 28992);
   // WKT1: the projected CRS's own AUTHORITY, not its datum's or unit's.
-  EXPECT_EQ(withCrs("PROJCS[\"Amersfoort / RD New\",GEOGCS[\"Amersfoort\",DATUM[\"Amersfoort\","
-                    "AUTHORITY[\"EPSG\",\"6289\"]],AUTHORITY[\"EPSG\",\"4289\"]],"
-                    "UNIT[\"metre\",1,AUTHORITY[\"EPSG\",\"9001\"]],AUTHORITY[\"EPSG\",\"28992\"]]"),
+  EXPECT_EQ(
+    withCrs("PROJCS[\"Amersfoort / RD New\",GEOGCS[\"Amersfoort\",DATUM[\"Amersfoort\","
+            "AUTHORITY[\"EPSG\",\"6289\"]],AUTHORITY[\"EPSG\",\"4289\"]],"
+            "UNIT[\"metre\",1,AUTHORITY[\"EPSG\",\"9001\"]],AUTHORITY[\"EPSG\",\"28992\"]]"),
     28992);
   EXPECT_EQ(withCrs("PROJCRS[\"WGS 84 / UTM zone 31N\",BASEGEOGCRS[\"WGS 84\",ID[\"EPSG\",4326]],"
                     "ID[\"EPSG\",32631]]"),

@@ -35,7 +35,10 @@ const char* kTetraHeader = "ply\nformat ascii 1.0\ncomment a tetrahedron\nelemen
                            "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
 const char* kTetraBody = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
 
-std::string tetra() { return std::string(kTetraHeader) + kTetraBody; }
+std::string tetra()
+{
+  return std::string(kTetraHeader) + kTetraBody;
+}
 
 /// Bytes of `v` as `T` in little- or big-endian order.
 template <class T>
@@ -56,7 +59,8 @@ std::string bytes(T v, bool big)
 /// shorts after the faces.
 std::string binaryTetra(bool big, int badFaceCount = 3, int badIndex = -1, bool cut = false)
 {
-  std::string s = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+  std::string s = std::string("ply\nformat ") +
+    (big ? "binary_big_endian" : "binary_little_endian") +
     " 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
     "property double quality\nelement face 4\nproperty list uchar uint vertex_indices\n"
     "element edge 1\nproperty short a\nproperty short b\nend_header\n";
@@ -102,8 +106,8 @@ void expectRefused(const std::string& name, const std::string& content, const st
   EXPECT_THROW(readPly(file(name, content)), RunError) << name;
 }
 
-void expectRead(const std::string& name, const std::string& content, vtkIdType points,
-  vtkIdType faces)
+void expectRead(
+  const std::string& name, const std::string& content, vtkIdType points, vtkIdType faces)
 {
   const std::string path = file(name, content);
   EXPECT_EQ(plyProblem(path), "") << name;
@@ -123,8 +127,8 @@ void expectRead(const std::string& name, const std::string& content, vtkIdType p
 TEST(PlyCheck, GoodFilesAreAcceptedAndRead)
 {
   expectRead("ascii.ply", tetra(), 4, 4);
-  expectRead("crlf.ply", replaced(replaced(tetra(), "end_header\n", "end_header\r\n"),
-                           "ply\n", "ply\r\n"), 4, 4);
+  expectRead("crlf.ply",
+    replaced(replaced(tetra(), "end_header\n", "end_header\r\n"), "ply\n", "ply\r\n"), 4, 4);
   expectRead("little.ply", binaryTetra(false), 4, 4);
   expectRead("big.ply", binaryTetra(true), 4, 4);
   // Extra properties (normals, colours, unknown ones, a list on the vertices) and an element
@@ -168,13 +172,14 @@ TEST(PlyCheck, HeaderErrors)
   expectRefused("xlist.ply", replaced(tetra(), "property float x", "property list uchar float x"),
     "'x' of element 'vertex' is a list");
   expectRefused("between.ply",
-    replaced(tetra(), "element face", "element edge 0\nproperty int a\nelement edge2 1\n"
-                                      "property int a\nelement face"),
+    replaced(tetra(), "element face",
+      "element edge 0\nproperty int a\nelement edge2 1\n"
+      "property int a\nelement face"),
     "element 'edge2' comes before element 'face'");
-  expectRefused("noindices.ply", replaced(tetra(), "vertex_indices", "corners"),
-    "no 'vertex_indices' list");
-  expectRefused("floatindices.ply", replaced(tetra(), "uchar int", "uchar float"),
-    "not an integer type");
+  expectRefused(
+    "noindices.ply", replaced(tetra(), "vertex_indices", "corners"), "no 'vertex_indices' list");
+  expectRefused(
+    "floatindices.ply", replaced(tetra(), "uchar int", "uchar float"), "not an integer type");
   expectRefused("longline.ply", replaced(tetra(), "comment", "comment " + std::string(5000, 'a')),
     "longer than 4000 characters");
   expectRefused("control.ply", replaced(tetra(), "comment a", std::string("comment \x01", 9)),
@@ -186,10 +191,12 @@ TEST(PlyCheck, AsciiBodyErrors)
   expectRefused("short.ply", replaced(tetra(), "1 0 0\n", "1 0\n"), "the line ends before");
   expectRefused("long.ply", replaced(tetra(), "1 0 0\n", "1 0 0 7\n"), "4 values, the header");
   expectRefused("word.ply", replaced(tetra(), "1 0 0\n", "1 zero 0\n"), "'zero' is not a number");
-  expectRefused("fraction.ply", replaced(tetra(), "3 0 2 1", "3 0 2.5 1"),
-    "'2.5' is not an integer");
-  expectRefused("range.ply", replaced(tetra(), "3 0 2 1", "300 0 2 1"), "out of the range of uchar");
-  expectRefused("index.ply", replaced(tetra(), "3 0 2 1", "3 0 4 1"), "vertex index 4 is not in [0, 4)");
+  expectRefused(
+    "fraction.ply", replaced(tetra(), "3 0 2 1", "3 0 2.5 1"), "'2.5' is not an integer");
+  expectRefused(
+    "range.ply", replaced(tetra(), "3 0 2 1", "300 0 2 1"), "out of the range of uchar");
+  expectRefused(
+    "index.ply", replaced(tetra(), "3 0 2 1", "3 0 4 1"), "vertex index 4 is not in [0, 4)");
   expectRefused("negindex.ply", replaced(tetra(), "3 0 2 1", "3 0 -1 1"), "vertex index -1");
   expectRefused("twoverts.ply", replaced(tetra(), "3 0 2 1", "2 0 2 1"), "a face of 2 vertices");
   expectRefused("listshort.ply", replaced(tetra(), "3 0 2 1", "4 0 2 1"), "a list of 4 values");
@@ -221,7 +228,8 @@ TEST(VtpCheck, Counts)
   const std::string head = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\"";
   const std::string piece = "<Piece NumberOfPoints=\"3\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
                             "NumberOfStrips=\"0\" NumberOfPolys=\"POLYS\">";
-  auto vtp = [&](const std::string& polys, const std::string& attrs) {
+  auto vtp = [&](const std::string& polys, const std::string& attrs)
+  {
     return head + attrs + ">\n<PolyData>\n" + replaced(piece, "POLYS", polys) +
       "\n</Piece>\n</PolyData>\n</VTKFile>\n";
   };
@@ -235,5 +243,6 @@ TEST(VtpCheck, Counts)
     std::string::npos);
   // 1,000 cells need more than a 200-byte uncompressed file, not more than a compressed one.
   EXPECT_NE(vtpProblem(file("many.vtp", vtp("1000", ""))).find("can hold"), std::string::npos);
-  EXPECT_EQ(vtpProblem(file("manyz.vtp", vtp("1000", " compressor=\"vtkZLibDataCompressor\""))), "");
+  EXPECT_EQ(
+    vtpProblem(file("manyz.vtp", vtp("1000", " compressor=\"vtkZLibDataCompressor\""))), "");
 }

@@ -17,12 +17,14 @@ TEST(Parallel, ChunkedSumIsIdenticalForAnyThreadCount)
   {
     values[i] = 1.0 / (1.0 + static_cast<double>(i));
   }
-  auto sum = [&](int threads) {
+  auto sum = [&](int threads)
+  {
     const std::size_t grain = 1000;
     std::vector<double> partial(um::chunkCount(n, grain), 0.0);
     um::parallelChunks(
       n, grain,
-      [&](std::size_t c, std::size_t b, std::size_t e) {
+      [&](std::size_t c, std::size_t b, std::size_t e)
+      {
         for (std::size_t i = b; i < e; ++i)
         {
           partial[c] += values[i];
@@ -41,7 +43,8 @@ TEST(Parallel, ExceptionsReachTheCaller)
 {
   EXPECT_THROW(um::parallelFor(
                  5000,
-                 [](std::size_t i) {
+                 [](std::size_t i)
+                 {
                    if (i == 4321)
                    {
                      throw std::runtime_error("boom");
@@ -54,7 +57,8 @@ TEST(Parallel, ExceptionsReachTheCaller)
 TEST(Parallel, EmptyRangeCallsNothing)
 {
   int calls = 0;
-  um::parallelFor(0, [&](std::size_t) { ++calls; }, 2);
+  um::parallelFor(
+    0, [&](std::size_t) { ++calls; }, 2);
   EXPECT_EQ(calls, 0);
 }
 
@@ -115,10 +119,12 @@ TEST(Parallel, ReduceIsBitIdenticalWhateverTheThreads)
     values[i] = (i % 2 ? -1.0 : 1.0) * std::pow(1.37, static_cast<double>(i % 61)) / (1.0 + i);
   }
   const std::size_t grain = 1000;
-  auto sum = [&](int threads) {
+  auto sum = [&](int threads)
+  {
     return um::parallelReduce(
       n, grain, 0.0,
-      [&](std::size_t b, std::size_t e) {
+      [&](std::size_t b, std::size_t e)
+      {
         double acc = 0;
         for (std::size_t i = b; i < e; ++i)
         {
@@ -163,7 +169,8 @@ TEST(Parallel, ReduceFoldsInChunkOrder)
   {
     const Firsts firsts = um::parallelReduce(
       10, 3, Firsts{}, [](std::size_t b, std::size_t) { return Firsts{ b }; },
-      [](Firsts acc, const Firsts& p) {
+      [](Firsts acc, const Firsts& p)
+      {
         acc.insert(acc.end(), p.begin(), p.end());
         return acc;
       },
@@ -174,7 +181,8 @@ TEST(Parallel, ReduceFoldsInChunkOrder)
   int calls = 0;
   const double r = um::parallelReduce(
     0, 8, 42.0,
-    [&](std::size_t, std::size_t) {
+    [&](std::size_t, std::size_t)
+    {
       ++calls;
       return 1.0;
     },

@@ -70,8 +70,8 @@ TEST(RadixSort, PayloadFollowsKeysStably)
       std::vector<std::pair<std::uint64_t, std::int32_t>> ref(n);
       for (std::size_t i = 0; i < n; ++i)
         ref[i] = { k[i], p[i] };
-      std::stable_sort(ref.begin(), ref.end(),
-        [](const auto& a, const auto& b) { return a.first < b.first; });
+      std::stable_sort(
+        ref.begin(), ref.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
       um::radixSortByKey(k, p, threads);
       for (std::size_t i = 0; i < n; ++i)
       {

@@ -1,4 +1,6 @@
-// um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix] [--move] [--quality Q] [--normal DEG] [--boundary-weight W] [--partitions P] [--area-weighting A] [--cost gh|lt|lt-lazy]
+// um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix] [--move] [--quality
+// Q] [--normal DEG] [--boundary-weight W] [--partitions P] [--area-weighting A] [--cost
+// gh|lt|lt-lazy]
 //                   [--virtual-pairs D (also turns the link condition and topology check off)]
 //                   [--mask points.u8 (one byte per input point, non-zero: feature; the default
 //                    Additive penalty then applies, as with vtkStructureTensorFeatures' IsFeature)]
@@ -209,8 +211,8 @@ int main(int argc, char** argv)
             static_cast<std::streamsize>(base.featureMask.size())) ||
         mf.peek() != std::ifstream::traits_type::eof())
       {
-        throw std::runtime_error(maskPath + ": not one byte per input point (" +
-          std::to_string(mesh.points.size()) + ")");
+        throw std::runtime_error(
+          maskPath + ": not one byte per input point (" + std::to_string(mesh.points.size()) + ")");
       }
       std::size_t n = 0;
       for (const std::uint8_t m : base.featureMask)
@@ -229,7 +231,8 @@ int main(int argc, char** argv)
       opt.threads = threads;
       const double c0 = cpuSeconds();
       auto s = std::chrono::steady_clock::now();
-      um::DecimateResult r = moveInput ? um::decimate(um::TriangleMesh(mesh), opt) : um::decimate(mesh, opt);
+      um::DecimateResult r =
+        moveInput ? um::decimate(um::TriangleMesh(mesh), opt) : um::decimate(mesh, opt);
       auto e = std::chrono::steady_clock::now();
       const double cpu = cpuSeconds() - c0;
       const auto st = umtest::edgeStats(r.mesh);
@@ -245,8 +248,8 @@ int main(int argc, char** argv)
         st.nonManifold, st.boundary, umtest::orientationConflicts(r.mesh), r.rejectedLink,
         r.rejectedTopology, r.rejectedNormal, r.rejectedQuality, r.meanVertexCost);
       if (opt.virtualPairDistance > 0)
-        std::printf("  virtual pairs %zu, virtual contractions %zu\n", r.virtualPairs,
-          r.virtualCollapses);
+        std::printf(
+          "  virtual pairs %zu, virtual contractions %zu\n", r.virtualPairs, r.virtualCollapses);
       if (eval)
         evaluate(mesh, r.mesh);
       if (!outPrefix.empty())

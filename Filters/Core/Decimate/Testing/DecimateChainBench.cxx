@@ -86,14 +86,14 @@ int main(int argc, char** argv)
     t0 = std::chrono::steady_clock::now();
     const um::DecimateResult single = um::decimate(mesh, one);
     tOne.push_back(seconds(t0));
-    std::printf("run %d: chain %.3f s, decimate to %.3g %.3f s (%zu faces)\n", r + 1,
-      tChain.back(), smallest, tOne.back(), single.mesh.triangles.size());
+    std::printf("run %d: chain %.3f s, decimate to %.3g %.3f s (%zu faces)\n", r + 1, tChain.back(),
+      smallest, tOne.back(), single.mesh.triangles.size());
   }
   std::printf("\n| | median [s] | runs [s] |\n|---|---|---|\n");
-  std::printf("| chain of %zu levels | %.3f | %s |\n", levels.size(), median(tChain),
-    list(tChain).c_str());
-  std::printf("| one decimate() to %.3g | %.3f | %s |\n", smallest, median(tOne),
-    list(tOne).c_str());
+  std::printf(
+    "| chain of %zu levels | %.3f | %s |\n", levels.size(), median(tChain), list(tChain).c_str());
+  std::printf(
+    "| one decimate() to %.3g | %.3f | %s |\n", smallest, median(tOne), list(tOne).c_str());
   std::printf("| ratio chain / one | %.2f | |\n\n", median(tChain) / median(tOne));
 
   // Quality: input vertices to each level, chain and independent decimate() at the same target.

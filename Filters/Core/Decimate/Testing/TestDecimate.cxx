@@ -136,7 +136,7 @@ TEST(Decimate, NormalCodeKeepsDirection)
 TEST(Decimate, CubeToCorners)
 {
   const TriangleMesh cube = umtest::subdividedCube(8); // 768 faces, coordinates exact in binary
-  DecimateOptions opt = ghAdditive(); // LT places the corners 1 ulp off
+  DecimateOptions opt = ghAdditive();                  // LT places the corners 1 ulp off
   opt.targetFaces = 12;
   const DecimateResult r = um::decimate(cube, opt);
   expectClean(r.mesh);
@@ -542,8 +542,8 @@ TriangleMesh uvSphere(int nt, int np)
     for (int i = 0; i < nt; ++i)
     {
       const double th = 2 * M_PI * i / nt;
-      m.points.push_back(Vec3(std::sin(phi) * std::cos(th), std::sin(phi) * std::sin(th),
-        std::cos(phi)));
+      m.points.push_back(
+        Vec3(std::sin(phi) * std::cos(th), std::sin(phi) * std::sin(th), std::cos(phi)));
     }
   }
   m.points.push_back(Vec3(0, 0, -1));
@@ -591,15 +591,15 @@ TEST(Decimate, AdditivePenaltyTracksCurrentCost)
     um::PenaltyReference ref;
     double scale;
   };
-  for (const Case cs : { Case{ um::PenaltyReference::Current, 1.0 },
-         Case{ um::PenaltyReference::Current, 2.0 }, Case{ um::PenaltyReference::Input, 1.0 },
-         Case{ um::PenaltyReference::Input, 10.0 } })
+  for (const Case cs :
+    { Case{ um::PenaltyReference::Current, 1.0 }, Case{ um::PenaltyReference::Current, 2.0 },
+      Case{ um::PenaltyReference::Input, 1.0 }, Case{ um::PenaltyReference::Input, 10.0 } })
   {
     const um::PenaltyReference ref = cs.ref;
     for (const int partitions : { 1, 4 })
     {
-      SCOPED_TRACE("reference " + std::to_string(int(ref)) + " scale " +
-        std::to_string(cs.scale) + " partitions " + std::to_string(partitions));
+      SCOPED_TRACE("reference " + std::to_string(int(ref)) + " scale " + std::to_string(cs.scale) +
+        " partitions " + std::to_string(partitions));
       DecimateOptions opt;
       opt.targetReduction = 0.9;
       opt.featureMask = mask;
@@ -796,8 +796,8 @@ TEST(Decimate, BadInputThrows)
     }
     catch (const um::Error& e)
     {
-      EXPECT_NE(std::string(e.what()).find("triangle 70001 has point index " +
-                  std::to_string(big.points.size() + 3)),
+      EXPECT_NE(std::string(e.what()).find(
+                  "triangle 70001 has point index " + std::to_string(big.points.size() + 3)),
         std::string::npos)
         << e.what();
     }

@@ -188,8 +188,8 @@ TEST(DecimateChain, IdenticalForAnyThreadCount)
     const auto a = um::decimateChain(s, std::vector<double>{ 0.1, 0.03, 0.01 }, opt);
     for (const int threads : { 2, 5 })
     {
-      SCOPED_TRACE("partitions " + std::to_string(partitions) + " threads " +
-        std::to_string(threads));
+      SCOPED_TRACE(
+        "partitions " + std::to_string(partitions) + " threads " + std::to_string(threads));
       opt.threads = threads;
       const auto b = um::decimateChain(s, std::vector<double>{ 0.1, 0.03, 0.01 }, opt);
       ASSERT_EQ(a.size(), b.size());

@@ -118,7 +118,8 @@ TEST(DecimateFeatureEdges, MaxEdgesKeepsTheSharpest)
   std::size_t onFirst = 0;
   for (const auto& e : sharp)
   {
-    onFirst += std::abs(m.points[e[0]].x() - 1.0 / 3) < 1e-9 && std::abs(m.points[e[1]].x() - 1.0 / 3) < 1e-9;
+    onFirst += std::abs(m.points[e[0]].x() - 1.0 / 3) < 1e-9 &&
+      std::abs(m.points[e[1]].x() - 1.0 / 3) < 1e-9;
   }
   EXPECT_EQ(onFirst, 30u);
   // minEdges counts after the cap: pieces of the 35-degree ridge shorter than 20 are dropped.

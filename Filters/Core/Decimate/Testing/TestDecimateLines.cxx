@@ -40,9 +40,9 @@ struct WindowBox
   }
   // Grid on the rectangle o + s*u + t*v, s in [0,U], t in [0,V], cells of size h; skip(i,j)
   // leaves a cell out.
-  template<class Skip>
-  void grid(const Vec3& o, const Vec3& u, const Vec3& v, double U, double V, const Vec3& out,
-    Skip&& skip)
+  template <class Skip>
+  void grid(
+    const Vec3& o, const Vec3& u, const Vec3& v, double U, double V, const Vec3& out, Skip&& skip)
   {
     const int nu = static_cast<int>(std::lround(U / h)), nv = static_cast<int>(std::lround(V / h));
     for (int i = 0; i < nu; ++i)
@@ -51,7 +51,8 @@ struct WindowBox
         if (skip(i, j))
           continue;
         const Vec3 a = o + (i * h) * u + (j * h) * v, b = o + ((i + 1) * h) * u + (j * h) * v;
-        const Vec3 c = o + ((i + 1) * h) * u + ((j + 1) * h) * v, d = o + (i * h) * u + ((j + 1) * h) * v;
+        const Vec3 c = o + ((i + 1) * h) * u + ((j + 1) * h) * v,
+                   d = o + (i * h) * u + ((j + 1) * h) * v;
         quad(a, b, c, d, out);
       }
   }
@@ -147,8 +148,8 @@ double creaseMidpointError(const um::TriangleMesh& in,
     const Vec3 p = 0.5 * (in.points[e[0]] + in.points[e[1]]);
     double best = 1e300;
     for (const auto& t : out.triangles)
-      best = std::min(best,
-        umtest::pointTriangleDist2(p, out.points[t[0]], out.points[t[1]], out.points[t[2]]));
+      best = std::min(
+        best, umtest::pointTriangleDist2(p, out.points[t[0]], out.points[t[1]], out.points[t[2]]));
     worst = std::max(worst, std::sqrt(best));
   }
   return worst;
@@ -261,7 +262,8 @@ TEST(DecimateLines, CornersStayAndCreaseVerticesStayOnTheirLines)
     ++lineOut;
     double best = 1e300;
     for (const auto& e : s.creases)
-      best = std::min(best, distanceToSegment(out.points[i], s.mesh.points[e[0]], s.mesh.points[e[1]]));
+      best =
+        std::min(best, distanceToSegment(out.points[i], s.mesh.points[e[0]], s.mesh.points[e[1]]));
     EXPECT_LE(best, 1e-9 * s.diag) << "output vertex " << i;
   }
   // The lines were simplified, not frozen.
@@ -357,7 +359,8 @@ TEST(DecimateLines, LineEndsStayUnlessFreed)
 {
   // A tent roof (ridge y = 2, slopes 0.5) with part of its ridge, x in [1, 3], as a line with two
   // open ends.
-  um::TriangleMesh m = umtest::grid(32, 32, 4, 4, [](double, double y) { return 0.5 - 0.5 * std::abs(y - 2); });
+  um::TriangleMesh m =
+    umtest::grid(32, 32, 4, 4, [](double, double y) { return 0.5 - 0.5 * std::abs(y - 2); });
   const auto id = [](int i, int j) { return static_cast<std::int32_t>(j * 33 + i); };
   um::DecimateOptions opt;
   opt.penalty = um::FeaturePenalty::Lines;
@@ -421,7 +424,8 @@ TEST(DecimateLines, LindstromTurkCostKeepsCornersAndLines)
         continue;
       double best = 1e300;
       for (const auto& e : s.creases)
-        best = std::min(best, distanceToSegment(out.points[i], s.mesh.points[e[0]], s.mesh.points[e[1]]));
+        best = std::min(
+          best, distanceToSegment(out.points[i], s.mesh.points[e[0]], s.mesh.points[e[1]]));
       EXPECT_LE(best, 1e-9 * s.diag) << "output vertex " << i;
     }
     EXPECT_LE(creaseMidpointError(s.mesh, s.creases, out), 1e-9 * s.diag);

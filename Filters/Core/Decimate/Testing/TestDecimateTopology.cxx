@@ -106,7 +106,7 @@ TEST(DecimateTopology, SumsOverComponentsAndIgnoresRepeatedIndices)
   append(m, torus(10, 6), { 10, 0, 0 });
   append(m, torus(10, 6), { 20, 0, 0 });
   append(m, grid(3), { 0, 10, 0 });
-  m.triangles.push_back({ 0, 0, 1 }); // degenerate: ignored
+  m.triangles.push_back({ 0, 0, 1 });   // degenerate: ignored
   m.points.emplace_back(100, 100, 100); // unused point: no component
   const um::SurfaceTopology t = um::surfaceTopology(m);
   EXPECT_EQ(t.components, 4u);

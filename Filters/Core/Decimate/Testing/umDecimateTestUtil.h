@@ -208,7 +208,7 @@ inline um::TriangleMesh subdividedCube(int n)
 }
 
 // Grid over [0,sx]x[0,sy] with nx x ny cells, z = height(x,y).
-template<class H>
+template <class H>
 um::TriangleMesh grid(int nx, int ny, double sx, double sy, H&& height)
 {
   um::TriangleMesh m;

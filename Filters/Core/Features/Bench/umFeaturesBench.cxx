@@ -64,7 +64,8 @@ int main(int argc, char** argv)
     o.scales = scales;
     std::vector<std::pair<double, double>> phases; // (progress, seconds since start)
     const auto tp0 = std::chrono::steady_clock::now();
-    o.progress = [&](double f) {
+    o.progress = [&](double f)
+    {
       phases.emplace_back(
         f, std::chrono::duration<double>(std::chrono::steady_clock::now() - tp0).count());
       return true;
@@ -72,15 +73,15 @@ int main(int argc, char** argv)
     const double cpu0 = um::cpuSeconds();
     const auto t0 = std::chrono::steady_clock::now();
     um::FeatureResult r = um::computeStructureTensorFeatures(pts, o);
-    const double sec =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double cpu = um::cpuSeconds() - cpu0;
     std::size_t c[4] = { 0, 0, 0, 0 };
     for (auto v : r.featureClass)
       ++c[v];
-    std::printf("%s\n  points %zu  meanSpacing %.4g  time %.3f s (cpu %.3f s)  VmHWM %ld kB (%ld kB after "
-                "reading; %.0f bytes/point)\n  none %zu  boundary %zu  edge %zu  corner %zu  "
-                "(features %.2f%%)\n",
+    std::printf(
+      "%s\n  points %zu  meanSpacing %.4g  time %.3f s (cpu %.3f s)  VmHWM %ld kB (%ld kB after "
+      "reading; %.0f bytes/point)\n  none %zu  boundary %zu  edge %zu  corner %zu  "
+      "(features %.2f%%)\n",
       f.c_str(), pts.size(), r.meanSpacing, sec, cpu, um::peakResidentKiB(), rssBefore,
       1024.0 * double(um::peakResidentKiB()) / double(pts.size()), c[0], c[1], c[2], c[3],
       100.0 * double(c[1] + c[2] + c[3]) / double(pts.size()));

@@ -19,9 +19,9 @@ using umtest::Segment;
 
 struct LineScore
 {
-  double coverage = 0;        ///< share of crease samples (every h/2) with a line edge within tol
-  double worstCrease = 1;     ///< the same, for the worst crease longer than 5 h
-  double precision = 0;       ///< share of line edges whose midpoint is within tol of a crease
+  double coverage = 0;    ///< share of crease samples (every h/2) with a line edge within tol
+  double worstCrease = 1; ///< the same, for the worst crease longer than 5 h
+  double precision = 0;   ///< share of line edges whose midpoint is within tol of a crease
   std::size_t edges = 0, lines = 0, corners = 0;
 };
 
@@ -125,9 +125,8 @@ void expectWellFormed(const um::FeatureLineResult& r, const um::TriangleMesh& m)
   {
     int on = 0;
     for (int a = 0; a < 3; ++a)
-      on += lineEdges.count({ std::min(t[a], t[(a + 1) % 3]), std::max(t[a], t[(a + 1) % 3]) })
-        ? 1
-        : 0;
+      on +=
+        lineEdges.count({ std::min(t[a], t[(a + 1) % 3]), std::max(t[a], t[(a + 1) % 3]) }) ? 1 : 0;
     fullFaces += on == 3 ? 1 : 0;
   }
   EXPECT_EQ(fullFaces, 0u) << "faces with three line edges (a line two edges wide)";
@@ -148,8 +147,8 @@ std::size_t junctions(const um::FeatureLineResult& r)
   return j;
 }
 
-um::FeatureLineResult linesOf(const um::TriangleMesh& m, const um::FeatureLineOptions& o = {},
-  bool detectorMask = true)
+um::FeatureLineResult linesOf(
+  const um::TriangleMesh& m, const um::FeatureLineOptions& o = {}, bool detectorMask = true)
 {
   std::vector<std::uint8_t> mask;
   if (detectorMask)
@@ -166,9 +165,10 @@ void dump(const std::string& name, const um::TriangleMesh& m, const um::FeatureL
   const char* dir = std::getenv("UM_FEATURE_LINES_DUMP");
   if (!dir)
     return;
-  auto header = [&](std::ofstream& f) {
-    f << "# vtk DataFile Version 3.0\n" << name << "\nASCII\nDATASET POLYDATA\nPOINTS "
-      << m.points.size() << " double\n";
+  auto header = [&](std::ofstream& f)
+  {
+    f << "# vtk DataFile Version 3.0\n"
+      << name << "\nASCII\nDATASET POLYDATA\nPOINTS " << m.points.size() << " double\n";
     for (const Vec3& p : m.points)
       f << p[0] << " " << p[1] << " " << p[2] << "\n";
   };
@@ -177,7 +177,8 @@ void dump(const std::string& name, const um::TriangleMesh& m, const um::FeatureL
   mesh << "POLYGONS " << m.triangles.size() << " " << 4 * m.triangles.size() << "\n";
   for (const um::Tri& t : m.triangles)
     mesh << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
-  mesh << "POINT_DATA " << m.points.size() << "\nSCALARS CreaseAngle float 1\nLOOKUP_TABLE default\n";
+  mesh << "POINT_DATA " << m.points.size()
+       << "\nSCALARS CreaseAngle float 1\nLOOKUP_TABLE default\n";
   for (float a : r.creaseAngle)
     mesh << a << "\n";
   mesh << "SCALARS IsCorner int 1\nLOOKUP_TABLE default\n";
@@ -196,7 +197,8 @@ void dump(const std::string& name, const um::TriangleMesh& m, const um::FeatureL
       lines << " " << v;
     lines << "\n";
   }
-  lines << "CELL_DATA " << r.lines.size() << "\nSCALARS FeatureLineId int 1\nLOOKUP_TABLE default\n";
+  lines << "CELL_DATA " << r.lines.size()
+        << "\nSCALARS FeatureLineId int 1\nLOOKUP_TABLE default\n";
   for (std::size_t i = 0; i < r.lines.size(); ++i)
     lines << i << "\n";
 }
@@ -322,8 +324,8 @@ TEST(FeatureLines, SameResultForAnyThreadCount)
 TEST(FeatureLines, BadInput)
 {
   const um::TriangleMesh m = umtest::makeNoisyPlane(4, 1.0, 0, 0);
-  EXPECT_THROW(um::extractFeatureLines(m.points, m.triangles, std::vector<std::uint8_t>(3, 1)),
-    um::Error);
+  EXPECT_THROW(
+    um::extractFeatureLines(m.points, m.triangles, std::vector<std::uint8_t>(3, 1)), um::Error);
   std::vector<um::Tri> bad = m.triangles;
   bad[0][1] = static_cast<std::int32_t>(m.points.size());
   EXPECT_THROW(um::extractFeatureLines(m.points, bad, {}), um::Error);

@@ -248,8 +248,10 @@ TEST(StructureTensorFeatures, ScaleAndTranslationInvariance)
       same += r.featureClass[i] == ref.featureClass[i] ? 1 : 0;
     const double frac = double(same) / p.size();
     std::printf("[invariance %s] identical classes %zu / %zu (%.5f), meanSpacing ratio %.9f\n",
-      variant == 0 ? "x1000" : variant == 1 ? "+1e6" : "x1000+offset", same, p.size(), frac,
-      r.meanSpacing / ref.meanSpacing);
+      variant == 0     ? "x1000"
+        : variant == 1 ? "+1e6"
+                       : "x1000+offset",
+      same, p.size(), frac, r.meanSpacing / ref.meanSpacing);
     EXPECT_GE(frac, 0.999);
   }
 }
@@ -348,8 +350,8 @@ TEST(StructureTensorFeatures, DuplicatePointsTolerated)
   }
   EXPECT_EQ(finite, p.size());
   ASSERT_GT(detected, 0u);
-  std::printf("[duplicates] precision %.3f over %zu detections\n", double(near) / detected,
-    detected);
+  std::printf(
+    "[duplicates] precision %.3f over %zu detections\n", double(near) / detected, detected);
   EXPECT_GE(double(near) / detected, 0.9);
 }
 
@@ -419,7 +421,8 @@ TEST(StructureTensorFeatures, ProgressAndAbort)
   const Sampled s = umtest::makePlane(0.05, 1.0);
   std::vector<double> seen;
   um::FeatureOptions o;
-  o.progress = [&](double f) {
+  o.progress = [&](double f)
+  {
     seen.push_back(f);
     return true;
   };

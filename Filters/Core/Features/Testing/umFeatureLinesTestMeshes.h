@@ -21,7 +21,8 @@ inline um::TriangleMesh voxelSurface(
 {
   um::TriangleMesh m;
   std::unordered_map<std::int64_t, std::int32_t> ids;
-  auto vertex = [&](int i, int j, int k) {
+  auto vertex = [&](int i, int j, int k)
+  {
     const std::int64_t key = (std::int64_t(i) * (n[1] + 1) + j) * (n[2] + 1) + k;
     auto it = ids.find(key);
     if (it != ids.end())
@@ -31,9 +32,8 @@ inline um::TriangleMesh voxelSurface(
     ids.emplace(key, id);
     return id;
   };
-  auto at = [&](int i, int j, int k) {
-    return i >= 0 && j >= 0 && k >= 0 && i < n[0] && j < n[1] && k < n[2] && solid(i, j, k);
-  };
+  auto at = [&](int i, int j, int k)
+  { return i >= 0 && j >= 0 && k >= 0 && i < n[0] && j < n[1] && k < n[2] && solid(i, j, k); };
   for (int i = 0; i < n[0]; ++i)
     for (int j = 0; j < n[1]; ++j)
       for (int k = 0; k < n[2]; ++k)
@@ -95,14 +95,16 @@ inline BoxWithWindows makeBoxWithWindows(double h = 0.1, double recess = 0.3)
   b.h = h;
   const std::array<int, 3> n{ int(std::lround(L / h)), int(std::lround(W / h)),
     int(std::lround(H / h)) };
-  b.mesh = voxelSurface(n, h, [&](int i, int j, int k) {
-    const double x = (i + 0.5) * h, y = (j + 0.5) * h, z = (k + 0.5) * h;
-    if (z > z0 && z < z1 && (y < recess || y > W - recess))
-      for (const auto& w : wx)
-        if (x > w[0] && x < w[1])
-          return false;
-    return true;
-  });
+  b.mesh = voxelSurface(n, h,
+    [&](int i, int j, int k)
+    {
+      const double x = (i + 0.5) * h, y = (j + 0.5) * h, z = (k + 0.5) * h;
+      if (z > z0 && z < z1 && (y < recess || y > W - recess))
+        for (const auto& w : wx)
+          if (x > w[0] && x < w[1])
+            return false;
+      return true;
+    });
   using um::Vec3;
   auto seg = [&](const Vec3& a, const Vec3& c) { b.creases.push_back({ a, c }); };
   for (double x : { 0.0, L })
@@ -145,8 +147,8 @@ inline BoxWithWindows makeBoxWithWindows(double h = 0.1, double recess = 0.3)
 
 /// Uniform Laplacian smoothing (iterations x lambda), then Gaussian noise of sigma noise*h along
 /// the vertex normal: rounds each crease over about one or two edges, like a Poisson mesh.
-inline void roundAndRoughen(um::TriangleMesh& m, double h, int iterations, double noise,
-  std::uint64_t seed = 7)
+inline void roundAndRoughen(
+  um::TriangleMesh& m, double h, int iterations, double noise, std::uint64_t seed = 7)
 {
   const std::size_t nv = m.points.size();
   std::vector<std::vector<std::int32_t>> nb(nv);
@@ -179,8 +181,7 @@ inline void roundAndRoughen(um::TriangleMesh& m, double h, int iterations, doubl
     std::vector<um::Vec3> normal(nv, um::Vec3::Zero());
     for (const um::Tri& t : m.triangles)
     {
-      const um::Vec3 n =
-        (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]);
+      const um::Vec3 n = (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]);
       for (std::int32_t v : t)
         normal[v] += n;
     }
@@ -192,8 +193,8 @@ inline void roundAndRoughen(um::TriangleMesh& m, double h, int iterations, doubl
 
 /// A flat square grid mesh of (n x n) cells of size h in z = 0, with Gaussian noise of sigma
 /// noise*h along z and in-plane jitter of +-jitter*h.
-inline um::TriangleMesh makeNoisyPlane(int n, double h, double noise, double jitter,
-  std::uint64_t seed = 3)
+inline um::TriangleMesh makeNoisyPlane(
+  int n, double h, double noise, double jitter, std::uint64_t seed = 3)
 {
   um::TriangleMesh m;
   Rng rng(seed);

@@ -148,8 +148,8 @@ inline Sampled makeBuilding(double h, const SampleNoise& noise = SampleNoise(),
   {
     const double y = side == 0 ? 0.0 : W;
     const double in = side == 0 ? 1.0 : -1.0; // inward direction
-    sampleFace(s, Vec3(0, y, 0), X, Z, L, H, [&](double a, double b) { return !inHole(a, b); },
-      noise, rng);
+    sampleFace(
+      s, Vec3(0, y, 0), X, Z, L, H, [&](double a, double b) { return !inHole(a, b); }, noise, rng);
     for (const auto& c : cols)
     {
       for (const auto& r : rows)
@@ -202,14 +202,15 @@ inline double distanceToEdges(const Vec3& p, const std::vector<Segment>& edges)
 }
 
 /// A flat square [0,S]^2 in z=0 on the grid of spacing h.
-inline Sampled makePlane(double h, double S, const SampleNoise& noise = SampleNoise(),
-  std::uint64_t seed = 2)
+inline Sampled makePlane(
+  double h, double S, const SampleNoise& noise = SampleNoise(), std::uint64_t seed = 2)
 {
   Sampled s;
   s.spacing = h;
   Rng rng(seed);
-  sampleFace(s, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), S, S,
-    [](double, double) { return true; }, noise, rng);
+  sampleFace(
+    s, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), S, S, [](double, double) { return true; },
+    noise, rng);
   return s;
 }
 } // namespace umtest

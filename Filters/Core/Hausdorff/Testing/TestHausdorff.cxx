@@ -290,7 +290,8 @@ TEST(Hausdorff, ProgressAndAbort)
   DistanceOptions o = opts();
   o.faceSamples = 200000;
   std::vector<double> seen;
-  o.progress = [&](double f) {
+  o.progress = [&](double f)
+  {
     seen.push_back(f);
     return true;
   };
@@ -411,7 +412,8 @@ TEST(Hausdorff, SymmetricProgressIsMonotone)
   const TriangleMesh a = umtest::sphere(4), b = umtest::sphere(3);
   DistanceOptions o = opts();
   std::vector<double> seen;
-  o.progress = [&](double f) {
+  o.progress = [&](double f)
+  {
     seen.push_back(f);
     return true;
   };

@@ -36,7 +36,8 @@ int main(int argc, char** argv)
       const double dy = in.header.max[1] - in.header.min[1] + 1.0;
       const std::size_t side = std::size_t(std::ceil(std::sqrt(double(want) / double(n))));
       PointCloud out;
-      auto grow = [want](auto& v, const auto& src, std::size_t per) {
+      auto grow = [want](auto& v, const auto& src, std::size_t per)
+      {
         if (!src.empty())
         {
           v.reserve(want * per);

@@ -122,7 +122,8 @@ TEST(LasBadInput, EachProblemHasItsMessage)
   EXPECT_TRUE(mentions(errorOf(b), "EVLR 1 of 2 lies outside the file"));
 
   EXPECT_TRUE(mentions(
-    [] {
+    []
+    {
       try
       {
         readLas("/nonexistent/dir/x.las");
@@ -175,10 +176,18 @@ TEST(LasBadInput, MutationFuzz)
       const std::size_t at = rng() % span;
       switch (rng() % 4)
       {
-        case 0: b[at] = std::uint8_t(rng()); break;
-        case 1: b[at] ^= std::uint8_t(1u << (rng() % 8)); break;
-        case 2: b[at] = 0xFF; break;
-        default: b.resize(rng() % b.size()); break;
+        case 0:
+          b[at] = std::uint8_t(rng());
+          break;
+        case 1:
+          b[at] ^= std::uint8_t(1u << (rng() % 8));
+          break;
+        case 2:
+          b[at] = 0xFF;
+          break;
+        default:
+          b.resize(rng() % b.size());
+          break;
       }
       if (b.empty())
       {
@@ -202,6 +211,6 @@ TEST(LasBadInput, MutationFuzz)
   EXPECT_EQ(read + refused, cases);
   EXPECT_GT(refused, 0);
   EXPECT_GT(read, 0);
-  std::printf("[ fuzz ] %d mutated files: %d read, %d refused with a LasError\n", cases, read,
-    refused);
+  std::printf(
+    "[ fuzz ] %d mutated files: %d read, %d refused with a LasError\n", cases, read, refused);
 }

@@ -205,7 +205,8 @@ TEST(LasFilters, ProgressAndAbort)
   ReadOptions ro;
   ro.chunkPoints = 1000;
   std::vector<double> seen;
-  ro.progress = [&](double f) {
+  ro.progress = [&](double f)
+  {
     seen.push_back(f);
     return true;
   };
@@ -244,8 +245,8 @@ TEST(LasHandBuilt, EveryVersionAndPointFormat)
         EXPECT_EQ(f.header.crs, "EPSG:28992+5709");
         ASSERT_EQ(f.points.size(), n);
         const bool gps = format == 1 || format >= 3;
-        const bool rgb = format == 2 || format == 3 || format == 5 || format == 7 ||
-          format == 8 || format == 10;
+        const bool rgb =
+          format == 2 || format == 3 || format == 5 || format == 7 || format == 8 || format == 10;
         ASSERT_EQ(f.points.gpsTime.size(), gps ? n : 0u);
         ASSERT_EQ(f.points.rgb.size(), rgb ? 3 * n : 0u);
         for (std::uint32_t i = 0; i < n; ++i)
@@ -296,15 +297,17 @@ TEST(LasFilters, StreamingGivesTheSamePointsAsReading)
       std::vector<double> xyz, gps;
       std::vector<int> cls, rgb;
       std::size_t calls = 0;
-      const Header h = streamLas(path, ro, [&](const PointCloud& c) {
-        ++calls;
-        EXPECT_GT(c.size(), 0u);
-        EXPECT_LE(c.size(), chunk);
-        xyz.insert(xyz.end(), c.xyz.begin(), c.xyz.end());
-        gps.insert(gps.end(), c.gpsTime.begin(), c.gpsTime.end());
-        cls.insert(cls.end(), c.classification.begin(), c.classification.end());
-        rgb.insert(rgb.end(), c.rgb.begin(), c.rgb.end());
-      });
+      const Header h = streamLas(path, ro,
+        [&](const PointCloud& c)
+        {
+          ++calls;
+          EXPECT_GT(c.size(), 0u);
+          EXPECT_LE(c.size(), chunk);
+          xyz.insert(xyz.end(), c.xyz.begin(), c.xyz.end());
+          gps.insert(gps.end(), c.gpsTime.begin(), c.gpsTime.end());
+          cls.insert(cls.end(), c.classification.begin(), c.classification.end());
+          rgb.insert(rgb.end(), c.rgb.begin(), c.rgb.end());
+        });
       EXPECT_EQ(h.pointCount, in.size());
       ASSERT_EQ(xyz.size(), whole.points.xyz.size());
       EXPECT_TRUE(std::equal(xyz.begin(), xyz.end(), whole.points.xyz.begin()));

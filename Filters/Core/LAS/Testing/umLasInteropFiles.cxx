@@ -66,7 +66,8 @@ int main(int argc, char** argv)
       const LasFile back = readLas(las);
       if (back.points.size() != n || back.header.versionMinor != 2)
       {
-        std::fprintf(stderr, "%s: read back %zu of %zu points\n", las.c_str(), back.points.size(), n);
+        std::fprintf(
+          stderr, "%s: read back %zu of %zu points\n", las.c_str(), back.points.size(), n);
         return 1;
       }
       std::ofstream ref(std::string(argv[2]) + "/f" + std::to_string(f) + ".ref", std::ios::binary);
@@ -99,7 +100,8 @@ int main(int argc, char** argv)
     }
     {
       std::ifstream in(std::string(argv[2]) + "/f0.las", std::ios::binary);
-      std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      std::vector<char> bytes(
+        (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       bytes[104] = char(bytes[104] | 0x80);
       std::ofstream(std::string(argv[2]) + "/marked.laz", std::ios::binary)
         .write(bytes.data(), std::streamsize(bytes.size()));

@@ -120,8 +120,8 @@ inline std::vector<unsigned char> rawLas(int minor, int format, int recordLength
     put<std::uint64_t>(b, 247, n);
   }
   const bool gps = format == 1 || format >= 3;
-  const bool rgb = format == 2 || format == 3 || format == 5 || format == 7 || format == 8 ||
-    format == 10;
+  const bool rgb =
+    format == 2 || format == 3 || format == 5 || format == 7 || format == 8 || format == 10;
   for (std::uint32_t i = 0; i < n; ++i)
   {
     std::vector<unsigned char> r(recordLength, 0xAB);

@@ -70,8 +70,7 @@ PointCloud scanCloud(const std::string& ply)
 void writeRecords(const std::string& laz, const std::string& out)
 {
   std::ofstream f(out, std::ios::binary | std::ios::trunc);
-  streamRecords(laz,
-    1 << 16,
+  streamRecords(laz, 1 << 16,
     [&f](const unsigned char* r, std::size_t n, std::size_t len)
     { f.write(reinterpret_cast<const char*>(r), std::streamsize(n * len)); });
   if (!f)
@@ -198,9 +197,7 @@ bool fieldsPair(const std::string& base, int f)
   const bool ok = ours.size() == n * rec && std::equal(ours.begin(), ours.end(), b.begin() + otp);
   std::printf("%s.laz: %zu points, format %d, every field varied (flags, scan angle, user data, "
               "source id%s, 3 extra bytes): our decoder %s\n",
-    base.c_str(),
-    n,
-    f,
+    base.c_str(), n, f,
     f == 8     ? ", scanner channel, NIR"
       : f >= 6 ? ", scanner channel"
                : "",
@@ -248,11 +245,7 @@ bool pair(const std::string& base, PointCloud pc, int f, std::uint32_t chunk)
   const bool ok = same(z.points, l.points) && z.points.size() == pc.size();
   std::printf("%s.laz: %zu points, format %d, chunks of %u, %ju bytes (LAS %ju): our decoder %s "
               "(%.1f M points/s)\n",
-    base.c_str(),
-    pc.size(),
-    f,
-    chunk,
-    std::uintmax_t(std::filesystem::file_size(base + ".laz")),
+    base.c_str(), pc.size(), f, chunk, std::uintmax_t(std::filesystem::file_size(base + ".laz")),
     std::uintmax_t(std::filesystem::file_size(base + ".las")),
     ok ? "gives the LAS points" : "DIFFERS from the LAS",
     s > 0 ? double(pc.size()) / s / 1e6 : 0.0);

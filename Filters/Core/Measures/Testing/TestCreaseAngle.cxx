@@ -69,7 +69,8 @@ TEST(CreaseAngle, CrestSamplesLieOnTheCubeEdges)
   ASSERT_GT(crest.size(), 12u * 10u);
   // Crest samples lie on the cube edges or, on the diagonals that end there, within a quarter
   // spacing (the maximum test removes the rest of the band beside the crease).
-  auto edgeDistance = [](const um::Vec3& p) {
+  auto edgeDistance = [](const um::Vec3& p)
+  {
     double d = 1e9;
     for (int a = 0; a < 3; ++a)
     {

@@ -18,11 +18,11 @@ using um::Vec3;
 /// Options of box(): the surface of [lo, hi]^3 as a welded n x n grid per side.
 struct BoxOptions
 {
-  int n = 10;            ///< quads per side of each face
-  double lo = 0, hi = 1; ///< the box is [lo, hi]^3
+  int n = 10;                 ///< quads per side of each face
+  double lo = 0, hi = 1;      ///< the box is [lo, hi]^3
   bool flipDiagonals = false; ///< the other diagonal in every quad (a re-tessellation)
-  bool openTop = false;  ///< no face at z = hi (an open box: its rim is a boundary)
-  double fillet = 0;     ///< > 0: edges and corners rounded with this radius (model units)
+  bool openTop = false;       ///< no face at z = hi (an open box: its rim is a boundary)
+  double fillet = 0;          ///< > 0: edges and corners rounded with this radius (model units)
 };
 
 /// A box with outward-oriented triangles. With a fillet, every lattice point p of the surface
@@ -33,7 +33,8 @@ inline TriangleMesh box(const BoxOptions& o)
   TriangleMesh m;
   const int n = o.n;
   std::map<long, std::int32_t> ids;
-  auto point = [&](int i, int j, int k) {
+  auto point = [&](int i, int j, int k)
+  {
     const long key = (static_cast<long>(i) * (n + 1) + j) * (n + 1) + k;
     auto it = ids.find(key);
     if (it != ids.end())
@@ -44,8 +45,8 @@ inline TriangleMesh box(const BoxOptions& o)
     Vec3 p(o.lo + d * i / n, o.lo + d * j / n, o.lo + d * k / n);
     if (o.fillet > 0)
     {
-      const Vec3 c = p.cwiseMax(Vec3::Constant(o.lo + o.fillet))
-                       .cwiseMin(Vec3::Constant(o.hi - o.fillet));
+      const Vec3 c =
+        p.cwiseMax(Vec3::Constant(o.lo + o.fillet)).cwiseMin(Vec3::Constant(o.hi - o.fillet));
       const Vec3 r = p - c;
       if (r.norm() > 0)
       {
@@ -72,7 +73,8 @@ inline TriangleMesh box(const BoxOptions& o)
       {
         for (int b = 0; b < n; ++b)
         {
-          auto corner = [&](int da, int db) {
+          auto corner = [&](int da, int db)
+          {
             int c[3];
             c[axis] = side * n;
             c[u] = a + da;

@@ -25,8 +25,8 @@ void writePly(const std::string& path, const um::TriangleMesh& m)
 {
   std::ofstream o(path, std::ios::binary);
   o << "ply\nformat binary_little_endian 1.0\nelement vertex " << m.points.size()
-    << "\nproperty float x\nproperty float y\nproperty float z\nelement face "
-    << m.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+    << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << m.triangles.size()
+    << "\nproperty list uchar int vertex_indices\nend_header\n";
   for (const um::Vec3& p : m.points)
   {
     const float f[3] = { float(p.x()), float(p.y()), float(p.z()) };
@@ -114,8 +114,8 @@ int main(int argc, char** argv)
     const double tp = std::chrono::duration<double>(t2 - t1).count();
     std::printf("file %s points %zu depth %d samplesPerNode %.2f threads %d\n", pos[0].c_str(),
       pts.size(), opt.depth, opt.samplesPerNode, opt.threads);
-    std::printf("normals %.2f s  poisson %.2f s  total %.2f s  peak RSS %.1f MB\n", tn, tp,
-      tn + tp, um::peakResidentKiB() / 1024.0);
+    std::printf("normals %.2f s  poisson %.2f s  total %.2f s  peak RSS %.1f MB\n", tn, tp, tn + tp,
+      um::peakResidentKiB() / 1024.0);
     std::printf("vertices %zu faces %zu maxDepthUsed %d iso %.6f\n", r.mesh.points.size(),
       r.mesh.triangles.size(), r.maxDepthUsed, r.isoValue);
     if (check)

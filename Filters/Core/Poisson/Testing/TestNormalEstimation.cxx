@@ -129,8 +129,8 @@ TEST(PoissonNormals, UpFlipsDownPointingRoofNormals)
   {
     n[i] = -n[i]; // a third of the roof normals point down
   }
-  n[4] *= 7.0;                                             // not unit
-  n[5] = um::Vec3::Zero();                                 // missing
+  n[4] *= 7.0;                                                     // not unit
+  n[5] = um::Vec3::Zero();                                         // missing
   n[6] = um::Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0); // invalid
   um::orientNormals(c.points, n, um::NormalOptions{});
   for (std::size_t i = 0; i < n.size(); ++i)
@@ -178,8 +178,8 @@ TEST(PoissonNormals, BadInputThrows)
   std::vector<um::Vec3> p = c.points;
   p[3].x() = std::numeric_limits<double>::infinity();
   EXPECT_THROW(um::estimateNormals(p, um::NormalOptions{}), um::Error);
-  EXPECT_THROW(um::estimateNormals({ um::Vec3(0, 0, 0), um::Vec3(1, 0, 0) }, um::NormalOptions{}),
-    um::Error);
+  EXPECT_THROW(
+    um::estimateNormals({ um::Vec3(0, 0, 0), um::Vec3(1, 0, 0) }, um::NormalOptions{}), um::Error);
   um::NormalOptions o;
   o.neighbours = 2;
   EXPECT_THROW(um::estimateNormals(c.points, o), um::Error);

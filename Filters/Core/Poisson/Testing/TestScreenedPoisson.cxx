@@ -328,7 +328,8 @@ TEST(Poisson, ProgressAbortThrowsAborted)
   um::PoissonOptions o;
   o.depth = 5;
   int calls = 0;
-  o.progress = [&](double f) {
+  o.progress = [&](double f)
+  {
     ++calls;
     return f < 0.5;
   };

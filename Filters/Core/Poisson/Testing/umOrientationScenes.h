@@ -36,8 +36,8 @@ struct Box
 // Samples a rectangle {x[a] = c, lo[u] <= x[u] <= hi[u], lo[v] <= x[v] <= hi[v]} at the centres
 // of a grid of about `step` (never on its edges, so faces do not share points).
 template <class Keep>
-void sampleRect(Scene& s, int a, double c, const P3& lo, const P3& hi, const P3& n, double step,
-  Keep keep)
+void sampleRect(
+  Scene& s, int a, double c, const P3& lo, const P3& hi, const P3& n, double step, Keep keep)
 {
   const int u = (a + 1) % 3, v = (a + 2) % 3;
   const int nu = std::max(1, static_cast<int>(std::round((hi[u] - lo[u]) / step)));
@@ -72,18 +72,20 @@ inline Scene boxUnion(const std::vector<Box>& boxes, double step)
         P3 n{ 0, 0, 0 };
         n[a] = side ? 1 : -1;
         const double c = side ? boxes[b].hi[a] : boxes[b].lo[a];
-        sampleRect(s, a, c, boxes[b].lo, boxes[b].hi, n, step, [&](const P3& p) {
-          P3 out = p;
-          out[a] += 1e-6 * n[a];
-          for (std::size_t o = 0; o < boxes.size(); ++o)
+        sampleRect(s, a, c, boxes[b].lo, boxes[b].hi, n, step,
+          [&](const P3& p)
           {
-            if (o != b && boxes[o].contains(out))
+            P3 out = p;
+            out[a] += 1e-6 * n[a];
+            for (std::size_t o = 0; o < boxes.size(); ++o)
             {
-              return false;
+              if (o != b && boxes[o].contains(out))
+              {
+                return false;
+              }
             }
-          }
-          return true;
-        });
+            return true;
+          });
       }
     }
   }
@@ -130,16 +132,18 @@ inline Scene facadeScan(double step, const P3& viewpoint)
   const double depth = 0.3;
   const std::vector<Window> win = facadeWindows();
   Scene all;
-  sampleRect(all, 1, 0.0, { 0, 0, 0 }, { 12, 0, 7 }, { 0, -1, 0 }, step, [&](const P3& p) {
-    for (const Window& w : win)
+  sampleRect(all, 1, 0.0, { 0, 0, 0 }, { 12, 0, 7 }, { 0, -1, 0 }, step,
+    [&](const P3& p)
     {
-      if (p[0] > w.x0 && p[0] < w.x0 + w.w && p[2] > w.z0 && p[2] < w.z0 + w.h)
+      for (const Window& w : win)
       {
-        return false;
+        if (p[0] > w.x0 && p[0] < w.x0 + w.w && p[2] > w.z0 && p[2] < w.z0 + w.h)
+        {
+          return false;
+        }
       }
-    }
-    return true;
-  });
+      return true;
+    });
   auto any = [](const P3&) { return true; };
   for (const Window& w : win)
   {
@@ -155,8 +159,8 @@ inline Scene facadeScan(double step, const P3& viewpoint)
   {
     const P3& p = all.points[i];
     const P3& n = all.normals[i];
-    const double facing = n[0] * (viewpoint[0] - p[0]) + n[1] * (viewpoint[1] - p[1]) +
-      n[2] * (viewpoint[2] - p[2]);
+    const double facing =
+      n[0] * (viewpoint[0] - p[0]) + n[1] * (viewpoint[1] - p[1]) + n[2] * (viewpoint[2] - p[2]);
     if (facing > 0)
     {
       seen.points.push_back(p);
@@ -177,7 +181,8 @@ inline double facadeDistance(const P3& p)
   }
   for (const auto& z : { P3{ 1, 2.5, 0 }, P3{ 4, 5.5, 0 } })
   {
-    for (const auto& x : { P3{ 0, 1.5, 0 }, P3{ 2.7, 5.4, 0 }, P3{ 6.6, 9.3, 0 }, P3{ 10.5, 12, 0 } })
+    for (const auto& x :
+      { P3{ 0, 1.5, 0 }, P3{ 2.7, 5.4, 0 }, P3{ 6.6, 9.3, 0 }, P3{ 10.5, 12, 0 } })
     {
       rects.push_back({ { x[0], 0, z[0] }, { x[1], 0, z[1] } });
     }

@@ -65,8 +65,8 @@ inline Cloud box(const um::Vec3& lo, const um::Vec3& hi, double step)
 
 struct Topology
 {
-  bool closed = true;       ///< every undirected edge in exactly two faces
-  bool oriented = true;     ///< every directed edge exactly once
+  bool closed = true;         ///< every undirected edge in exactly two faces
+  bool oriented = true;       ///< every directed edge exactly once
   bool vertexManifold = true; ///< the faces around each vertex form one fan
   std::size_t boundaryEdges = 0, nonManifoldEdges = 0, degenerate = 0;
   double signedVolume = 0;

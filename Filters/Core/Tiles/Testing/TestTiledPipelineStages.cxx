@@ -42,8 +42,8 @@ std::string writeBuildingScan(const fs::path& dir)
   {
     const um::Vec3& p = scan.points[i];
     const um::Vec3& n = scan.normals[i];
-    f << p.x() + 85000.3 << " " << p.y() + 445000.2 << " " << p.z() << " " << n.x() << " "
-      << n.y() << " " << n.z() << "\n";
+    f << p.x() + 85000.3 << " " << p.y() + 445000.2 << " " << p.z() << " " << n.x() << " " << n.y()
+      << " " << n.z() << "\n";
   }
   return path;
 }

@@ -62,7 +62,9 @@ TEST(Glb, FloatRoundTripKeepsMillimetresAtUtmCoordinates)
     }
   }
   EXPECT_EQ(g.doc["asset"]["version"], "2.0");
-  EXPECT_EQ(g.doc["accessors"][g.doc["meshes"][0]["primitives"][0]["indices"].get<int>()]["componentType"], 5123);
+  EXPECT_EQ(
+    g.doc["accessors"][g.doc["meshes"][0]["primitives"][0]["indices"].get<int>()]["componentType"],
+    5123);
   Vec3 lo = m.mesh.points[0], hi = lo;
   for (const Vec3& p : m.mesh.points)
   {
@@ -199,11 +201,15 @@ TEST(Glb, DracoDecodesWithinTheTolerance)
   double areaIn = 0, areaOut = 0;
   for (const um::Tri& t : m.mesh.triangles)
   {
-    areaIn += 0.5 * (m.mesh.points[t[1]] - m.mesh.points[t[0]]).cross(m.mesh.points[t[2]] - m.mesh.points[t[0]]).norm();
+    areaIn += 0.5 *
+      (m.mesh.points[t[1]] - m.mesh.points[t[0]])
+        .cross(m.mesh.points[t[2]] - m.mesh.points[t[0]])
+        .norm();
   }
   for (std::size_t f = 0; f < g.indices.size(); f += 3)
   {
-    const Vec3 &a = g.points[g.indices[f]], &b = g.points[g.indices[f + 1]], &c = g.points[g.indices[f + 2]];
+    const Vec3 &a = g.points[g.indices[f]], &b = g.points[g.indices[f + 1]],
+               &c = g.points[g.indices[f + 2]];
     areaOut += 0.5 * (b - a).cross(c - a).norm();
   }
   EXPECT_NEAR(areaOut, areaIn, 1e-3 * areaIn);

@@ -53,7 +53,8 @@ TEST(Tileset, StructureOfAChain)
 
 TEST(Tileset, IdentityTransformIsNotWritten)
 {
-  const nlohmann::json doc = nlohmann::json::parse(um::tilesetJson(chain({ 1 }), um::TilesetOptions()));
+  const nlohmann::json doc =
+    nlohmann::json::parse(um::tilesetJson(chain({ 1 }), um::TilesetOptions()));
   EXPECT_FALSE(doc["root"].contains("transform"));
 }
 
@@ -85,13 +86,14 @@ TEST(Tileset, FrameOnTheGlobeMatchesProj)
   const Vec3 t(m[12], m[13], m[14]);
   EXPECT_NEAR(t.norm(), 6.364e6, 0.01e6); // on the ellipsoid near 52 degrees north
   // 52 N, 4.4 E.
-  const double lat = std::asin(t.z() / t.norm()) * 180 / M_PI, lon = std::atan2(t.y(), t.x()) * 180 / M_PI;
+  const double lat = std::asin(t.z() / t.norm()) * 180 / M_PI,
+               lon = std::atan2(t.y(), t.x()) * 180 / M_PI;
   EXPECT_NEAR(lat, 51.8, 0.3);
   EXPECT_NEAR(lon, 4.35, 0.3);
   // A point 150 m away in the grid, through the frame and through PROJ itself.
   const Vec3 local(120, -90, 25);
-  const Vec3 viaFrame = t + Vec3(m[0], m[1], m[2]) * local.x() + Vec3(m[4], m[5], m[6]) * local.y() +
-    Vec3(m[8], m[9], m[10]) * local.z();
+  const Vec3 viaFrame = t + Vec3(m[0], m[1], m[2]) * local.x() +
+    Vec3(m[4], m[5], m[6]) * local.y() + Vec3(m[8], m[9], m[10]) * local.z();
   const Vec3 viaProj = um::projectedToEcef(28992, origin + local);
   EXPECT_LT((viaFrame - viaProj).norm(), 0.01);
   // The up axis points away from the Earth's centre.

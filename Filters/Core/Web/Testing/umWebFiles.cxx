@@ -40,7 +40,8 @@ int main(int argc, char** argv)
     coloured.colors = um::scalarColors(height);
 
     nlohmann::json manifest = nlohmann::json::array();
-    auto write = [&](const std::string& name, const um::GlbMesh& mesh, um::GlbOptions o) {
+    auto write = [&](const std::string& name, const um::GlbMesh& mesh, um::GlbOptions o)
+    {
       const um::GlbResult r = um::writeGlb(mesh, o, dir + "/" + name + ".glb");
       std::ofstream f(dir + "/" + name + ".expected.f64", std::ios::binary);
       for (const um::Vec3& p : mesh.mesh.points)
@@ -48,11 +49,11 @@ int main(int argc, char** argv)
         f.write(reinterpret_cast<const char*>(p.data()), 3 * sizeof(double));
       }
       const double tol = o.draco ? o.positionTolerance : o.quantize ? 0.5 * r.positionStep : 1e-3;
-      manifest.push_back({ { "glb", name + ".glb" }, { "expected", name + ".expected.f64" },
-        { "draco", o.draco }, { "quantized", o.quantize },
-        { "originDropped", o.originMode == um::GlbOrigin::Dropped },
-        { "origin", { r.origin.x(), r.origin.y(), r.origin.z() } }, { "tolerance", tol + 1e-5 },
-        { "points", r.points }, { "triangles", r.triangles } });
+      manifest.push_back(
+        { { "glb", name + ".glb" }, { "expected", name + ".expected.f64" }, { "draco", o.draco },
+          { "quantized", o.quantize }, { "originDropped", o.originMode == um::GlbOrigin::Dropped },
+          { "origin", { r.origin.x(), r.origin.y(), r.origin.z() } }, { "tolerance", tol + 1e-5 },
+          { "points", r.points }, { "triangles", r.triangles } });
     };
     um::GlbOptions plain;
     write("plain", m, plain);
@@ -84,8 +85,8 @@ int main(int argc, char** argv)
     child.contentUri = "tile_child.glb";
     root.children.push_back(child);
     um::TilesetOptions to;
-    to.rootTransform = um::tilesetHasProj() ? um::localFrameToEcef(28992, shift)
-                                            : um::translationTransform(shift);
+    to.rootTransform =
+      um::tilesetHasProj() ? um::localFrameToEcef(28992, shift) : um::translationTransform(shift);
     um::writeTileset(root, to, dir + "/tileset.json");
     std::ofstream(dir + "/manifest.json") << manifest.dump(1) << '\n';
     std::cout << "wrote " << manifest.size() << " glb files and tileset.json to " << dir << '\n';
