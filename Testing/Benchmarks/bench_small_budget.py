@@ -6,7 +6,8 @@ every shared scan.
 For every scan (default: every *.ply in ../shared/data/city3d/) the trimmed mesh is rebuilt
 exactly as Examples/Evaluation/evaluate.py does (its reconstruct(): vtkPoissonSurface with the
 depth and TrimDistance chosen from the scan's spacing, then vtkStructureTensorFeatures) and
-cached in --cache (default /tmp/urbanmesh-smallbudget). Then, for every budget (default 5%, 3%,
+cached in --cache (default /tmp/urbanmesh-smallbudget); a PLY that already holds faces (e.g.
+../shared/data/meshes/*.ply) is decimated as it is. Then, for every budget (default 5%, 3%,
 1% of the input faces):
   um      vtkFeaturePreservingDecimate, FeaturePenalty NONE, TargetNumberOfFaces = budget
           (plus every --variant: the same with other settings, see below)
@@ -59,9 +60,23 @@ def write_vtp(mesh, path):
         raise RuntimeError("cannot write " + path)
 
 
+def ply_has_faces(path):
+    """True when the PLY header declares faces (a ready mesh such as ../shared/data/meshes/)."""
+    with open(path, "rb") as f:
+        head = f.read(4096).split(b"end_header")[0]
+    for line in head.splitlines():
+        w = line.split()
+        if len(w) == 3 and w[0] == b"element" and w[1] == b"face":
+            return int(w[2]) > 0
+    return False
+
+
 def trimmed_mesh(scan, args):
-    """The evaluation's trimmed reconstruction of `scan`, cached as <cache>/<name>.vtp/.ply."""
+    """The evaluation's trimmed reconstruction of `scan`, cached as <cache>/<name>.vtp/.ply; a PLY
+    that already holds faces is used as it is."""
     name = os.path.splitext(os.path.basename(scan))[0]
+    if ply_has_faces(scan):
+        return name, evaluate.read_ply(scan), scan
     vtp = os.path.join(args.cache, name + ".vtp")
     ply = os.path.join(args.cache, name + ".ply")
     if not (os.path.isfile(vtp) and os.path.isfile(ply)):
