@@ -3,7 +3,7 @@
 // input leaves no merged file.
 #include "umTiledPipeline.h"
 
-#include "umSyntheticBuilding.h"
+#include "umTilesTestScan.h"
 
 #include <gtest/gtest.h>
 
@@ -19,34 +19,7 @@ using namespace um::tiles;
 
 namespace
 {
-struct TempDir
-{
-  fs::path path;
-  explicit TempDir(const std::string& name)
-    : path(fs::temp_directory_path() / (name + "_" + std::to_string(::getpid())))
-  {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
-
-/// The building (12 x 8 m) shifted to UTM-size coordinates, as x y z nx ny nz text.
-std::string writeScan(const fs::path& dir)
-{
-  const um::PointCloud scan = um::sampleSurface(um::makeSyntheticBuilding(), 0.12, 0.005, 7);
-  const std::string path = (dir / "scan.xyz").string();
-  std::ofstream f(path);
-  f.precision(12);
-  for (std::size_t i = 0; i < scan.points.size(); ++i)
-  {
-    const um::Vec3& p = scan.points[i];
-    const um::Vec3& n = scan.normals[i];
-    f << p.x() + 85000.3 << " " << p.y() + 445000.2 << " " << p.z() << " " << n.x() << " " << n.y()
-      << " " << n.z() << "\n";
-  }
-  return path;
-}
+using umtest::ScratchDir;
 
 TiledPipelineOptions smallRun(const fs::path& dir)
 {
@@ -64,8 +37,8 @@ TiledPipelineOptions smallRun(const fs::path& dir)
 
 TEST(TiledPipeline, SyntheticBuildingInFourTilesMeetsTheBudgetWithClosedSeams)
 {
-  TempDir dir("um_tiled_pipeline");
-  const std::string scan = writeScan(dir.path);
+  ScratchDir dir("um_tiled_pipeline");
+  const std::string scan = umtest::writeBuildingScan(dir.path);
   const TiledPipelineOptions o = smallRun(dir.path);
   const TiledPipelineReport r = runTiledPipeline(scan, o);
   EXPECT_EQ(r.split.tiling.nx, 2);
@@ -94,7 +67,7 @@ TEST(TiledPipeline, SyntheticBuildingInFourTilesMeetsTheBudgetWithClosedSeams)
 
 TEST(TiledPipeline, BadInputLeavesNoMergedMesh)
 {
-  TempDir dir("um_tiled_pipeline_bad");
+  ScratchDir dir("um_tiled_pipeline_bad");
   TiledPipelineOptions o = smallRun(dir.path);
   EXPECT_THROW(runTiledPipeline((dir.path / "missing.ply").string(), o), um::Error);
   // A handful of points: every tile is skipped, an error, nothing written.

@@ -4,7 +4,7 @@
 // MPI driver (vtkUrbanMeshTiledPipeline) relies on for outputs that do not depend on the ranks.
 #include "umTiledPipelineStages.h"
 
-#include "umSyntheticBuilding.h"
+#include "umTilesTestScan.h"
 
 #include <gtest/gtest.h>
 
@@ -20,33 +20,7 @@ using namespace um::tiles;
 
 namespace
 {
-struct ScratchDir
-{
-  fs::path path;
-  explicit ScratchDir(const std::string& name)
-    : path(fs::temp_directory_path() / (name + "_" + std::to_string(::getpid())))
-  {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~ScratchDir() { fs::remove_all(path); }
-};
-
-std::string writeBuildingScan(const fs::path& dir)
-{
-  const um::PointCloud scan = um::sampleSurface(um::makeSyntheticBuilding(), 0.12, 0.005, 7);
-  const std::string path = (dir / "scan.xyz").string();
-  std::ofstream f(path);
-  f.precision(12);
-  for (std::size_t i = 0; i < scan.points.size(); ++i)
-  {
-    const um::Vec3& p = scan.points[i];
-    const um::Vec3& n = scan.normals[i];
-    f << p.x() + 85000.3 << " " << p.y() + 445000.2 << " " << p.z() << " " << n.x() << " " << n.y()
-      << " " << n.z() << "\n";
-  }
-  return path;
-}
+using umtest::ScratchDir;
 
 std::string bytesOf(const fs::path& path)
 {
@@ -71,7 +45,7 @@ TiledPipelineOptions options(const fs::path& scratch, const fs::path& merged)
 TEST(TiledPipelineStages, TilesInAnyOrderThroughFilesGiveTheSerialBytes)
 {
   ScratchDir dir("um_tiled_stages");
-  const std::string scan = writeBuildingScan(dir.path);
+  const std::string scan = umtest::writeBuildingScan(dir.path);
   fs::create_directories(dir.path / "serial");
   fs::create_directories(dir.path / "staged");
   const TiledPipelineReport serial =
