@@ -8,24 +8,13 @@ set -u
 tool="$1" prefix="$2" work="$3" scans="$4"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 package="laz-perf@0.0.7"
-if ! command -v node >/dev/null; then
-  echo "SKIP: node is not installed (the comparison needs Node 18+)"; exit 77
-fi
 shopt -s nullglob
 plys=("$scans"/*.ply)
 if [ ${#plys[@]} -eq 0 ]; then
   echo "SKIP: no shared scans in $scans"; exit 77
 fi
-if [ ! -f "$prefix/node_modules/laz-perf/package.json" ]; then
-  if ! command -v npm >/dev/null; then
-    echo "SKIP: npm is not installed, cannot install $package"; exit 77
-  fi
-  mkdir -p "$prefix"
-  if ! timeout 300 npm install --prefix "$prefix" --no-audit --no-fund "$package" >"$prefix/npm.log" 2>&1; then
-    echo "SKIP: 'npm install $package' failed (offline?); see $prefix/npm.log:"
-    tail -3 "$prefix/npm.log"; exit 77
-  fi
-fi
+. "$here/npm_package.sh"
+need_npm_package "$prefix" "$package" laz-perf/package.json
 rm -rf "$work" && mkdir -p "$work" || exit 1
 "$tool" "$work" "${plys[@]}" || exit 1
 node "$here/compare_laz_perf.mjs" "$prefix/node_modules" "$work"

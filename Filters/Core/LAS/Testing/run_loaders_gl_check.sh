@@ -7,22 +7,11 @@ set -u
 tool="$1" scan="$2" prefix="$3" work="$4"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 package="@loaders.gl/las@4.5.1"
-if ! command -v node >/dev/null; then
-  echo "SKIP: node is not installed (the comparison needs Node 18+)"; exit 77
-fi
 if [ ! -f "$scan" ]; then
   echo "SKIP: the shared scan $scan is missing"; exit 77
 fi
-if [ ! -d "$prefix/node_modules/@loaders.gl/las" ]; then
-  if ! command -v npm >/dev/null; then
-    echo "SKIP: npm is not installed, cannot install $package"; exit 77
-  fi
-  mkdir -p "$prefix"
-  if ! timeout 300 npm install --prefix "$prefix" --no-audit --no-fund "$package" >"$prefix/npm.log" 2>&1; then
-    echo "SKIP: 'npm install $package' failed (offline?); see $prefix/npm.log:"
-    tail -3 "$prefix/npm.log"; exit 77
-  fi
-fi
+. "$here/npm_package.sh"
+need_npm_package "$prefix" "$package" @loaders.gl/las
 rm -rf "$work" && mkdir -p "$work" || exit 1
 "$tool" "$scan" "$work" || exit 1
 node "$here/compare_loaders_gl.mjs" "$prefix/node_modules" "$work"
