@@ -22,30 +22,27 @@ import importlib.util
 import os
 import sys
 import time
-import types
 
-import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "Examples", "Evaluation"))
 import evaluate  # noqa: E402
 
-from scipy.spatial import cKDTree  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkDataObject  # noqa: E402
 from vtkmodules.vtkFiltersCore import vtkQuadricDecimation  # noqa: E402
 from vtkmodules.vtkIOPLY import vtkPLYReader  # noqa: E402
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter  # noqa: E402
 
 
-# The mesh arrays and the crease recall are the crease script's (its superset of this one's
-# measures, same definitions), loaded by path since the dated names are no module names.
+# The mesh arrays, the crease recall and the cached reconstruction are the crease script's (its
+# superset of this one's, same definitions), loaded by path since the dated names are no module
+# names.
 _spec = importlib.util.spec_from_file_location(
     "crease_measure", os.path.join(HERE, "2026-12-20_crease_measure.py"))
 _crease = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(_crease)
-arrays, sharp_edges, sample_edges, crease_recall = (
-    _crease.arrays, _crease.sharp_edges, _crease.sample_edges, _crease.crease_recall)
+arrays, sharp_edges, sample_edges, crease_recall, load_input = (_crease.arrays,
+    _crease.sharp_edges, _crease.sample_edges, _crease.crease_recall, _crease.load_input)
 
 
 def main():
@@ -66,26 +63,7 @@ def main():
 
     os.makedirs(args.work, exist_ok=True)
     for scan in args.scans:
-        name = os.path.splitext(os.path.basename(scan))[0]
-        cache = os.path.join(args.work, name + "_input.vtp")
-        if os.path.exists(cache):
-            r = vtkXMLPolyDataReader()
-            r.SetFileName(cache)
-            r.Update()
-            mesh = r.GetOutput()
-            spacing = float(open(cache + ".spacing").read())
-        else:
-            ns = types.SimpleNamespace(depth=0, trim_factor=2.5, threads=args.threads)
-            mesh, info = evaluate.reconstruct(scan, ns)
-            spacing = info["mesh_spacing"]
-            w = vtkXMLPolyDataWriter()
-            w.SetInputData(mesh)
-            w.SetFileName(cache)
-            w.Write()
-            open(cache + ".spacing", "w").write(repr(spacing))
-        in_ply = os.path.join(args.work, name + "_input.ply")
-        if not os.path.exists(in_ply):
-            evaluate.write_geometry_ply(mesh, in_ply)
+        name, mesh, spacing, in_ply = load_input(scan, args)
         faces0 = mesh.GetNumberOfPolys()
         is_feature = vtk_to_numpy(mesh.GetPointData().GetArray("IsFeature")) != 0
         in_pts, in_tris = arrays(mesh)
