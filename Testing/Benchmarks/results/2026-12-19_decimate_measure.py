@@ -20,55 +20,39 @@ less than the official measure will).
 import argparse
 import importlib.util
 import os
-import sys
 import time
 
+from vtkmodules.vtkCommonDataModel import vtkDataObject
+from vtkmodules.vtkFiltersCore import vtkQuadricDecimation
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "..", "Examples", "Evaluation"))
-import evaluate  # noqa: E402
-
-from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
-from vtkmodules.vtkCommonDataModel import vtkDataObject  # noqa: E402
-from vtkmodules.vtkFiltersCore import vtkQuadricDecimation  # noqa: E402
-from vtkmodules.vtkIOPLY import vtkPLYReader  # noqa: E402
 
 
-# The mesh arrays, the crease recall and the cached reconstruction are the crease script's (its
-# superset of this one's, same definitions), loaded by path since the dated names are no module
-# names.
+# The options, the cached reconstruction, the CGAL LT outputs and the table row (mean,
+# feat-mean, crease recall) are the crease script's (its superset of this one's, same
+# definitions), loaded by path since the dated names are no module names.
 _spec = importlib.util.spec_from_file_location(
     "crease_measure", os.path.join(HERE, "2026-12-20_crease_measure.py"))
 _crease = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(_crease)
-arrays, sharp_edges, sample_edges, crease_recall, load_input = (_crease.arrays,
-    _crease.sharp_edges, _crease.sample_edges, _crease.crease_recall, _crease.load_input)
+add_common_args, scan_input, print_scan_header, cgal_lt, print_row = (
+    _crease.add_common_args, _crease.scan_input, _crease.print_scan_header, _crease.cgal_lt,
+    _crease.print_row)
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("scans", nargs="+")
-    ap.add_argument("--cgal", default="")
-    ap.add_argument("--budgets", type=float, nargs="+", default=[0.05, 0.03, 0.01])
-    ap.add_argument("--feature-angle", type=float, default=30)
-    ap.add_argument("--edge-weight", type=float, default=10)
-    ap.add_argument("--min-edges", type=int, default=5)
+    add_common_args(ap, "/tmp/um_lines_measure",
+                    ["ltm", "ltm-lines", "lines", "qem", "vtkqd", "lt"])
     ap.add_argument("--free-ends", action="store_true", help="LockLineEnds off")
-    ap.add_argument("--work", default="/tmp/um_lines_measure")
-    ap.add_argument("--threads", type=int, default=2)
-    ap.add_argument("--methods", nargs="+",
-                    default=["ltm", "ltm-lines", "lines", "qem", "vtkqd", "lt"])
     args = ap.parse_args()
     import urbanmesh
 
     os.makedirs(args.work, exist_ok=True)
     for scan in args.scans:
-        name, mesh, spacing, in_ply = load_input(scan, args)
-        faces0 = mesh.GetNumberOfPolys()
-        is_feature = vtk_to_numpy(mesh.GetPointData().GetArray("IsFeature")) != 0
-        in_pts, in_tris = arrays(mesh)
-        print("== %s: %d faces, %d feature vertices, spacing %.4f" % (
-            name, faces0, int(is_feature.sum()), spacing), flush=True)
+        s = scan_input(scan, args)
+        mesh, faces0 = s.mesh, s.faces0
+        print_scan_header(s)
         for budget in args.budgets:
             target = int(round(budget * faces0))
             for method in args.methods:
@@ -111,31 +95,11 @@ def main():
                     out = d.GetOutput()
                     extra = ""
                 else:
-                    if not args.cgal:
+                    out = cgal_lt(s, budget, target, args)
+                    if out is None:
                         continue
-                    out_ply = os.path.join(args.work, "%s_lt_%g.ply" % (name, budget))
-                    if not os.path.exists(out_ply):
-                        evaluate.run_cgal_budget(args.cgal, "lt", in_ply, out_ply, target)
-                    r = vtkPLYReader()
-                    r.SetFileName(out_ply)
-                    r.Update()
-                    out = r.GetOutput()
                     extra = ""
-                m = evaluate.compare(mesh, is_feature, 0.5 * spacing, out, args.threads)
-                c = urbanmesh.vtkHausdorffCompare()
-                c.SetReferenceData(mesh)
-                c.SetComparedData(out)
-                c.SetDirectionToReferenceToCompared()
-                c.SetNumberOfThreads(args.threads)
-                c.Update()
-                dist = vtk_to_numpy(c.GetOutput(0).GetPointData().GetArray("Distance"))
-                diag = m["diag"]
-                recall, nsamp = crease_recall(in_pts, in_tris, out, spacing)
-                print("%-8s %4.1f%% faces %7d  mean %.5f%%  feat-mean %.5f%%  crease %.3f (%d "
-                      "samples)%s" % (method, 100 * budget, out.GetNumberOfPolys(),
-                                      100 * dist.mean() / diag,
-                                      100 * dist[is_feature].mean() / diag, recall, nsamp,
-                                      extra), flush=True)
+                print_row(method, budget, s, out, extra, args)
 
 
 if __name__ == "__main__":

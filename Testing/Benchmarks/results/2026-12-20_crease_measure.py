@@ -201,6 +201,68 @@ def load_input(scan, args):
     return name, mesh, spacing, in_ply
 
 
+def add_common_args(ap, work, methods):
+    """The options both steering scripts take (scans, budgets, the LINES settings, cache)."""
+    ap.add_argument("scans", nargs="+")
+    ap.add_argument("--cgal", default="")
+    ap.add_argument("--budgets", type=float, nargs="+", default=[0.05, 0.03, 0.01])
+    ap.add_argument("--feature-angle", type=float, default=30)
+    ap.add_argument("--edge-weight", type=float, default=10)
+    ap.add_argument("--min-edges", type=int, default=5)
+    ap.add_argument("--work", default=work)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--methods", nargs="+", default=methods)
+
+
+def scan_input(scan, args):
+    """The cached reconstruction of a scan with what the rows measure against."""
+    name, mesh, spacing, in_ply = load_input(scan, args)
+    s = types.SimpleNamespace(name=name, mesh=mesh, spacing=spacing, in_ply=in_ply)
+    s.faces0 = mesh.GetNumberOfPolys()
+    s.is_feature = vtk_to_numpy(mesh.GetPointData().GetArray("IsFeature")) != 0
+    s.in_pts, s.in_tris = arrays(mesh)
+    return s
+
+
+def print_scan_header(s):
+    print("== %s: %d faces, %d feature vertices, spacing %.4f" % (
+        s.name, s.faces0, int(s.is_feature.sum()), s.spacing), flush=True)
+
+
+def cgal_lt(s, budget, target, args):
+    """CGAL LT's output at this budget (reused from --work); None without --cgal."""
+    if not args.cgal:
+        return None
+    out_ply = os.path.join(args.work, "%s_lt_%g.ply" % (s.name, budget))
+    if not os.path.exists(out_ply):
+        evaluate.run_cgal_budget(args.cgal, "lt", s.in_ply, out_ply, target)
+    r = vtkPLYReader()
+    r.SetFileName(out_ply)
+    r.Update()
+    return r.GetOutput()
+
+
+def print_row(label, budget, s, out, extra, args):
+    """One table row: faces, mean and feature-vertex mean distance (% of the diagonal), crease
+    recall."""
+    import urbanmesh
+    m = evaluate.compare(s.mesh, s.is_feature, 0.5 * s.spacing, out, args.threads)
+    c = urbanmesh.vtkHausdorffCompare()
+    c.SetReferenceData(s.mesh)
+    c.SetComparedData(out)
+    c.SetDirectionToReferenceToCompared()
+    c.SetNumberOfThreads(args.threads)
+    c.Update()
+    dist = vtk_to_numpy(c.GetOutput(0).GetPointData().GetArray("Distance"))
+    diag = m["diag"]
+    recall, nsamp = crease_recall(s.in_pts, s.in_tris, out, s.spacing)
+    print("%-8s %4.1f%% faces %7d  mean %.5f%%  feat-mean %.5f%%  crease %.3f (%d "
+          "samples)%s" % (label, 100 * budget, out.GetNumberOfPolys(),
+                          100 * dist.mean() / diag,
+                          100 * dist[s.is_feature].mean() / diag, recall, nsamp,
+                          extra), flush=True)
+
+
 def stl_lines(name, mesh, args):
     """The structure-tensor feature lines (port 1) of the cached mesh, cached too."""
     import urbanmesh
@@ -357,31 +419,19 @@ def decimate(method, mesh, lines, target, args):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("scans", nargs="+")
-    ap.add_argument("--cgal", default="")
-    ap.add_argument("--budgets", type=float, nargs="+", default=[0.05, 0.03, 0.01])
-    ap.add_argument("--feature-angle", type=float, default=30)
-    ap.add_argument("--edge-weight", type=float, default=10)
-    ap.add_argument("--min-edges", type=int, default=5)
+    add_common_args(ap, "/tmp/um_crease", ["ltl-linesfree", "lt"])
     ap.add_argument("--set", nargs="*", default=[], help="NAME=VALUE: d.SetNAME(VALUE)")
     ap.add_argument("--label", default="", help="suffix of our methods' names in the table")
-    ap.add_argument("--work", default="/tmp/um_crease")
-    ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--classify", action="store_true")
-    ap.add_argument("--methods", nargs="+", default=["ltl-linesfree", "lt"])
     args = ap.parse_args()
-    import urbanmesh
 
     os.makedirs(args.work, exist_ok=True)
     for scan in args.scans:
-        name, mesh, spacing, in_ply = load_input(scan, args)
-        faces0 = mesh.GetNumberOfPolys()
-        is_feature = vtk_to_numpy(mesh.GetPointData().GetArray("IsFeature")) != 0
-        in_pts, in_tris = arrays(mesh)
-        lines, stl_edges = (stl_lines(name, mesh, args)
+        s = scan_input(scan, args)
+        in_pts, in_tris, is_feature = s.in_pts, s.in_tris, s.is_feature
+        lines, stl_edges = (stl_lines(s.name, s.mesh, args)
                             if args.classify or "ltl-stl" in args.methods else (None, None))
-        print("== %s: %d faces, %d feature vertices, spacing %.4f" % (
-            name, faces0, int(is_feature.sum()), spacing), flush=True)
+        print_scan_header(s)
         for method in args.methods:
             if method.startswith("ltl-edges"):
                 if not isinstance(lines, dict):
@@ -390,44 +440,23 @@ def main():
                 lines["_mesh"] = (in_pts, in_tris, is_feature)
         cl = None
         if args.classify:
-            cl = Classifier(in_pts, in_tris, is_feature, spacing, stl_edges,
+            cl = Classifier(in_pts, in_tris, is_feature, s.spacing, stl_edges,
                             args.feature_angle, args.min_edges)
             print("  %d structure-tensor line edges" % len(stl_edges))
         for budget in args.budgets:
-            target = int(round(budget * faces0))
+            target = int(round(budget * s.faces0))
             for method in args.methods:
                 if method == "lt":
-                    if not args.cgal:
+                    out = cgal_lt(s, budget, target, args)
+                    if out is None:
                         continue
-                    out_ply = os.path.join(args.work, "%s_lt_%g.ply" % (name, budget))
-                    if not os.path.exists(out_ply):
-                        evaluate.run_cgal_budget(args.cgal, "lt", in_ply, out_ply, target)
-                    r = vtkPLYReader()
-                    r.SetFileName(out_ply)
-                    r.Update()
-                    out = r.GetOutput()
                     extra, label = "", method
                 else:
-                    out, extra = decimate(method, mesh, lines, target, args)
+                    out, extra = decimate(method, s.mesh, lines, target, args)
                     label = method + args.label
-                m = evaluate.compare(mesh, is_feature, 0.5 * spacing, out, args.threads)
-                c = urbanmesh.vtkHausdorffCompare()
-                c.SetReferenceData(mesh)
-                c.SetComparedData(out)
-                c.SetDirectionToReferenceToCompared()
-                c.SetNumberOfThreads(args.threads)
-                c.Update()
-                dist = vtk_to_numpy(c.GetOutput(0).GetPointData().GetArray("Distance"))
-                diag = m["diag"]
-                recall, nsamp = crease_recall(in_pts, in_tris, out, spacing)
-                print("%-8s %4.1f%% faces %7d  mean %.5f%%  feat-mean %.5f%%  crease %.3f (%d "
-                      "samples)%s" % (label, 100 * budget, out.GetNumberOfPolys(),
-                                      100 * dist.mean() / diag,
-                                      100 * dist[is_feature].mean() / diag, recall, nsamp,
-                                      extra), flush=True)
+                print_row(label, budget, s, out, extra, args)
                 if cl is not None:
                     print(cl.table(out, label), flush=True)
-
 
 if __name__ == "__main__":
     main()
