@@ -2,7 +2,8 @@
 pvpython on an input that has IsFeature as its active scalars (the output of Structure Tensor
 Features, updated first, as the GUI does before the next filter is applied), and on one whose
 active scalars are another array, must equal the VTK class default (read through the wrapped
-class) and the default of the filter's page in Documentation/.
+class) and the default of the filter's page in Documentation/. The LAS reader and the glb writer
+are compared with their classes too (their pages have no per-property table of this form).
 
 Array-list domains fill a property from the input's arrays when the proxy is made; that is how
 Locked Array became IsFeature (every feature vertex locked). No property may differ from the
@@ -39,10 +40,19 @@ INTENDED = {
     # nullptr default (see vtkFeaturePreservingDecimate::RequestData). Compared as "no array".
     ("FeaturePreservingDecimate", "LockedArrayName"): "none-equivalent",
     ("FeaturePreservingLODChain", "LockedArrayName"): "none-equivalent",
+    # An empty string property of the XML against the class's nullptr: both mean "not given"
+    # (every class; no colours; the file comes from the dialog).
+    ("UrbanMeshLASReader", "Classes"): "none-equivalent",
+    ("UrbanMeshLASReader", "FileName"): "none-equivalent",
+    ("UrbanMeshGLTFWriter", "ColorArrayName"): "none-equivalent",
+    ("UrbanMeshGLTFWriter", "FileName"): "none-equivalent",
 }
 # The page documenting a proxy, when it is not Documentation/<proxy>.md: the LOD chain is a
 # section of the decimator's page (it has every decimator property plus its own table).
-DOC_PAGE = {"FeaturePreservingLODChain": "FeaturePreservingDecimate"}
+# None: no parameter table to compare (LASReader.md pairs UseBounds and Bounds in one row;
+# WebExport.md documents the CLI's options).
+DOC_PAGE = {"FeaturePreservingLODChain": "FeaturePreservingDecimate",
+            "UrbanMeshLASReader": None, "UrbanMeshGLTFWriter": None}
 
 
 def same_number(a, b):
@@ -142,7 +152,8 @@ def _is_number(s):
 def check_proxy(pxy, what):
     name = pxy.GetXMLName()
     obj = getattr(urbanmesh, pxy.SMProxy.GetVTKClassName())()
-    docs = doc_defaults(DOC_PAGE.get(name, name))
+    page = DOC_PAGE.get(name, name)
+    docs = doc_defaults(page) if page else None
     it = pxy.SMProxy.NewPropertyIterator()
     it.Begin()
     checked = 0
@@ -160,6 +171,8 @@ def check_proxy(pxy, what):
         checked += 1
         if not equal(name, key, got, want):
             fail("%s %s.%s: proxy %r, VTK class %r" % (what, name, key, got, want))
+        if docs is None:
+            continue
         label = pv_name(prop)
         if label not in docs:
             fail("%s.%s (%s) has no row in Documentation/%s.md" % (name, key, label,
@@ -197,6 +210,9 @@ for what, source in (("on IsFeature scalars:", features), ("on other scalars:", 
     count += check_proxy(FeaturePreservingDecimate(Input=source), what)
     count += check_proxy(FeaturePreservingLODChain(Input=source), what)
     count += check_proxy(HausdorffCompare(Reference=source, Compared=source), what)
+# The reader and the writer, by their XML names (paraview.simple names them by label).
+for group, xml_name in (("sources", "UrbanMeshLASReader"), ("writers", "UrbanMeshGLTFWriter")):
+    count += check_proxy(sm._getPyProxy(sm.CreateProxy(group, xml_name)), group + ":")
 print("%d property defaults compared" % count)
 if failures:
     print("%d failed" % len(failures))

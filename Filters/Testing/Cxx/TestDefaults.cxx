@@ -1,26 +1,40 @@
-// One source for each default: every option of the four VTK filters must start at the default of
-// its core options struct (the plugin XML is compared with these same getters by
+// One source for each default: every option of the VTK classes (the four filters, the LOD chain,
+// the LAS reader, the glb writer and the tiled pipeline) must start at the default of its core
+// options struct (the plugin XML is compared with these same getters by
 // Testing/Python/TestPluginDefaults.py). A property with no core counterpart is listed with the
 // reason and its value is still checked, so the list cannot go stale silently; and every
 // property the class prints in PrintSelf must be listed, so a new property cannot be forgotten.
 #include "vtkFeaturePreservingDecimate.h"
+#include "vtkFeaturePreservingLODChain.h"
 #include "vtkHausdorffCompare.h"
 #include "vtkPoissonSurface.h"
 #include "vtkStructureTensorFeatures.h"
+#include "vtkUrbanMeshLASReader.h"
+#include "vtkUrbanMeshTiledPipeline.h"
+#ifdef URBANMESH_HAVE_GLTF_WRITER
+#include "vtkUrbanMeshGLTFWriter.h"
+#endif
 
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkAlgorithm.h"
+#include "vtkObject.h"
 
 #include "umDecimate.h"
 #include "umDecimateFeatureEdges.h"
 #include "umFeatureLines.h"
 #include "umFeatureMeasures.h"
 #include "umHausdorff.h"
+#include "umLas.h"
 #include "umNormalEstimation.h"
 #include "umScreenedPoisson.h"
 #include "umStructureTensorFeatures.h"
+#include "umTiledPipeline.h"
+#ifdef URBANMESH_HAVE_GLTF_WRITER
+#include "umGlb.h"
+#endif
 
 #include <cstdlib>
 #include <iostream>
@@ -64,10 +78,15 @@ struct Checker
 
   void Result(const std::string& name) { this->Seen.insert(name); }
 
-  // Every "Name:" line that PrintSelf writes at its own indent and the superclass does not.
-  void AllPrintedAreListed(vtkObject* filter)
+  // Every "Name:" line that PrintSelf writes at its own indent and `base` (an instance of the
+  // VTK superclass it derives from; default vtkPolyDataAlgorithm) does not.
+  void AllPrintedAreListed(vtkObject* filter, vtkObject* base = nullptr)
   {
-    vtkNew<vtkPolyDataAlgorithm> base;
+    vtkNew<vtkPolyDataAlgorithm> polyDataAlgorithm;
+    if (!base)
+    {
+      base = polyDataAlgorithm;
+    }
     auto names = [](vtkObject* o)
     {
       std::ostringstream os;
@@ -182,11 +201,10 @@ int Features()
   return c.Failures;
 }
 
-int Decimate()
+// The decimator's properties, also those the LOD chain inherits.
+void DecimateProperties(Checker& c, vtkFeaturePreservingDecimate* f)
 {
-  vtkNew<vtkFeaturePreservingDecimate> f;
   const um::DecimateOptions o;
-  Checker c{ "vtkFeaturePreservingDecimate" };
   c.Same("TargetReduction", f->GetTargetReduction(), o.targetReduction);
   c.Same("TargetNumberOfFaces", f->GetTargetNumberOfFaces(), o.targetFaces);
   c.Same("MaximumError", f->GetMaximumError(), o.maxError);
@@ -260,9 +278,124 @@ int Decimate()
   {
     c.Result(result);
   }
+}
+
+int Decimate()
+{
+  vtkNew<vtkFeaturePreservingDecimate> f;
+  Checker c{ "vtkFeaturePreservingDecimate" };
+  DecimateProperties(c, f);
   c.AllPrintedAreListed(f);
   return c.Failures;
 }
+
+int LODChain()
+{
+  vtkNew<vtkFeaturePreservingLODChain> f;
+  Checker c{ "vtkFeaturePreservingLODChain" };
+  DecimateProperties(c, f);
+  std::ostringstream levels;
+  for (int i = 0; i < f->GetNumberOfLevels(); ++i)
+  {
+    levels << (i ? " " : "") << f->GetLevel(i);
+  }
+  c.AdapterOnly("Levels", levels.str(), std::string("0.1 0.03 0.01"),
+    "um::decimateChain takes the levels as an argument; `urbanmesh lod --levels` has the same");
+  c.AdapterOnly("ComputeErrors", f->GetComputeErrors(), true,
+    "the adapter measures each level against the input with um::oneSidedDistance");
+  c.AllPrintedAreListed(f);
+  return c.Failures;
+}
+
+std::string Join(const double* v, int n)
+{
+  std::ostringstream os;
+  for (int i = 0; i < n; ++i)
+  {
+    os << (i ? " " : "") << v[i];
+  }
+  return os.str();
+}
+
+int LASReader()
+{
+  vtkNew<vtkUrbanMeshLASReader> f;
+  const um::las::ReadOptions o;
+  Checker c{ "vtkUrbanMeshLASReader" };
+  c.Same("Classes", f->GetClasses() == nullptr, o.classes.empty());
+  c.Same("UseBounds", f->GetUseBounds(), o.useBounds);
+  const double core[6] = { o.boundsMin[0], o.boundsMax[0], o.boundsMin[1], o.boundsMax[1],
+    o.boundsMin[2], o.boundsMax[2] };
+  c.Same("Bounds", Join(f->GetBounds(), 6), Join(core, 6));
+  c.AdapterOnly("Recentre", f->GetRecentre(), true,
+    "the core reads absolute doubles; the adapter stores float32 points around an origin");
+  c.AdapterOnly("FileName", f->GetFileName() == nullptr, true, "no file until one is given");
+  for (const char* result : { "Offset", "CRS", "HeaderPointCount", "PointFormat" })
+  {
+    c.Result(result);
+  }
+  c.AllPrintedAreListed(f);
+  return c.Failures;
+}
+
+int TiledPipeline()
+{
+  vtkNew<vtkUrbanMeshTiledPipeline> f;
+  const um::tiles::TiledPipelineOptions o;
+  Checker c{ "vtkUrbanMeshTiledPipeline" };
+  c.Same("TileSize", f->GetTileSize(), o.tiling.tileSize);
+  c.Same("TilePoints", static_cast<std::int64_t>(f->GetTilePoints()), o.tiling.pointsPerTile);
+  c.Same("TileMargin", f->GetTileMargin(), o.tiling.margin);
+  c.Same("Depth", f->GetDepth(), o.poisson.depth);
+  c.Same("Keep", f->GetKeep(), o.keep);
+  c.Same("TargetFaces", static_cast<std::int64_t>(f->GetTargetFaces()), o.targetFaces);
+  c.Same("TrimDistance", f->GetTrimDistance(), o.trimDistance);
+  c.Same("Features", f->GetFeatures(), o.features);
+  c.Same("Threads", f->GetThreads(), o.poisson.threads);
+  c.Same("Threads (features)", f->GetThreads(), o.featureOptions.threads);
+  c.Same("Threads (decimate)", f->GetThreads(), o.decimate.threads);
+  c.AdapterOnly("Verbose", f->GetVerbose(), false, "the adapter's log of the core's stages");
+  c.AdapterOnly("InputFileName", f->GetInputFileName() == nullptr, true, "given by the caller");
+  c.AdapterOnly("OutputFileName", f->GetOutputFileName() == nullptr, true, "given by the caller");
+  c.AdapterOnly("TileDirectory", f->GetTileDirectory() == nullptr, true, "off unless given");
+  c.AdapterOnly("ScratchDirectory", f->GetScratchDirectory() == nullptr, true,
+    "next to the output unless given");
+  for (const char* result :
+    { "Controller", "ParallelMode", "NumberOfProcesses", "TilesRun", "TilesRunHere", "TilesSkipped",
+      "CroppedFaces", "GlobalTargetFaces", "FinalFaces", "FinalVertices", "SeamBoundaryEdges",
+      "TilesX", "TilesY", "OriginX", "OriginY", "TileEdge" })
+  {
+    c.Result(result);
+  }
+  vtkNew<vtkObject> base;
+  c.AllPrintedAreListed(f, base);
+  return c.Failures;
+}
+
+#ifdef URBANMESH_HAVE_GLTF_WRITER
+int GLTFWriter()
+{
+  vtkNew<vtkUrbanMeshGLTFWriter> f;
+  const um::GlbOptions o;
+  Checker c{ "vtkUrbanMeshGLTFWriter" };
+  c.AdapterOnly("Draco", f->GetDraco(), true,
+    "ParaView's export is for the web: compressed unless turned off, while um::writeGlb and "
+    "`urbanmesh export` write plain float32 unless asked (GlbOptions::draco false)");
+  c.Same("PositionTolerance", f->GetPositionTolerance(), o.positionTolerance);
+  c.Same("Quantize", f->GetQuantize(), o.quantize);
+  c.AdapterOnly("WriteNormals", f->GetWriteNormals(), true,
+    "whether the adapter fills GlbMesh::normals from the point data");
+  c.AdapterOnly("ColorArrayName", f->GetColorArrayName() == nullptr, true,
+    "whether the adapter fills GlbMesh::colors from a point array");
+  c.AdapterOnly("ColorRange", Join(f->GetColorRange(), 2), std::string("0 0"),
+    "the adapter's mapping of a scalar array to colours (0 0: the array's range)");
+  c.AdapterOnly("FileName", f->GetFileName() == nullptr, true, "given by the caller");
+  c.Result("Origin");
+  vtkNew<vtkAlgorithm> base;
+  c.AllPrintedAreListed(f, base);
+  return c.Failures;
+}
+#endif
 
 int Hausdorff()
 {
@@ -297,7 +430,11 @@ int Hausdorff()
 
 int TestDefaults(int, char*[])
 {
-  const int failures = Poisson() + Features() + Decimate() + Hausdorff();
+  int failures =
+    Poisson() + Features() + Decimate() + LODChain() + Hausdorff() + LASReader() + TiledPipeline();
+#ifdef URBANMESH_HAVE_GLTF_WRITER
+  failures += GLTFWriter();
+#endif
   if (failures)
   {
     std::cerr << failures << " defaults disagree\n";
