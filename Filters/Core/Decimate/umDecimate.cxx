@@ -238,12 +238,11 @@ void Decimator::parallelRound(std::size_t target, int P, bool shifted, double fr
   // faces across ranges are frozen (an OR of the same bit from any thread: the flags do not
   // depend on the order).
   const std::size_t faceGrain = 65536;
-  std::vector<std::size_t> partInterior(chunkCount(NF, faceGrain) * P, 0);
-  parallelChunks(
-    NF, faceGrain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e)
+  const std::vector<std::size_t> interior = parallelReduce(
+    NF, faceGrain, std::vector<std::size_t>(P, 0),
+    [&](std::size_t b, std::size_t e)
     {
-      std::size_t* cnt = &partInterior[chunk * P];
+      std::vector<std::size_t> cnt(P, 0);
       for (std::size_t f = b; f < e; ++f)
       {
         const Face& fc = F[f];
@@ -264,14 +263,18 @@ void Decimator::parallelRound(std::size_t target, int P, bool shifted, double fr
           }
         }
       }
+      return cnt;
+    },
+    [](std::vector<std::size_t> acc, const std::vector<std::size_t>& cnt)
+    {
+      for (std::size_t p = 0; p < acc.size(); ++p)
+      {
+        acc[p] += cnt[p];
+      }
+      return acc;
     },
     Opt.threads);
   blockFrozenPairs();
-  std::vector<std::size_t> interior(P, 0);
-  for (std::size_t i = 0; i < partInterior.size(); ++i)
-  {
-    interior[i % P] += partInterior[i];
-  }
   const double keep = static_cast<double>(target) / static_cast<double>(LiveFaces);
   struct LaneOut
   {

@@ -96,36 +96,33 @@ void Decimator::initialCosts(bool withQueue)
   // 2. Mean vertex cost: mean over vertices of their cheapest incident pair (per-chunk partial
   //    sums added in chunk order: independent of the thread count); HPos back to "no entry".
   const std::size_t grain = 4096;
-  std::vector<double> partSum(chunkCount(NV, grain), 0.0);
-  std::vector<std::size_t> partCnt(partSum.size(), 0);
-  parallelChunks(
-    NV, grain,
-    [&](std::size_t chunk, std::size_t b, std::size_t e)
+  struct CostSum
+  {
+    double sum = 0;
+    std::size_t count = 0;
+  };
+  const CostSum total = parallelReduce(
+    NV, grain, CostSum{},
+    [&](std::size_t b, std::size_t e)
     {
-      double sum = 0;
-      std::size_t cnt = 0;
+      CostSum part;
       for (std::size_t v = b; v < e; ++v)
       {
         const float m = bitsFloat(HPos[v]);
         HPos[v] = -1;
         if (m < std::numeric_limits<float>::infinity())
         {
-          sum += m;
-          ++cnt;
+          part.sum += m;
+          ++part.count;
         }
       }
-      partSum[chunk] = sum;
-      partCnt[chunk] = cnt;
+      return part;
+    },
+    [](const CostSum& acc, const CostSum& part) {
+      return CostSum{ acc.sum + part.sum, acc.count + part.count };
     },
     Opt.threads);
-  double s = 0;
-  std::size_t n = 0;
-  for (std::size_t c = 0; c < partSum.size(); ++c)
-  {
-    s += partSum[c];
-    n += partCnt[c];
-  }
-  Res.meanVertexCost = n ? s / static_cast<double>(n) : 0.0;
+  Res.meanVertexCost = total.count ? total.sum / static_cast<double>(total.count) : 0.0;
   Penalty = Opt.penalty == FeaturePenalty::Additive ? Opt.penaltyScale * Res.meanVertexCost : 0.0;
   Res.additivePenalty = Penalty;
   CostEst = Res.meanVertexCost;

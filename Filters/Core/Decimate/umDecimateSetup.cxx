@@ -240,10 +240,9 @@ void Decimator::buildTopology()
   {
     const std::size_t nt = In.triangles.size();
     ScratchVec<std::uint64_t> order(nt);
-    std::vector<std::size_t> partKept(chunkCount(nt, 65536), 0);
-    parallelChunks(
-      nt, 65536,
-      [&](std::size_t chunk, std::size_t b, std::size_t e)
+    NF = parallelReduce(
+      nt, 65536, std::size_t(0),
+      [&](std::size_t b, std::size_t e)
       {
         std::size_t kept = 0;
         for (std::size_t i = b; i < e; ++i)
@@ -258,14 +257,9 @@ void Decimator::buildTopology()
           }
           order[i] = k;
         }
-        partKept[chunk] = kept;
+        return kept;
       },
-      Opt.threads);
-    NF = 0;
-    for (std::size_t k : partKept)
-    {
-      NF += k;
-    }
+      [](std::size_t acc, std::size_t kept) { return acc + kept; }, Opt.threads);
     radixSort(order, Opt.threads, 32);
     F.resize(NF);
     // With the faces: their ancestor normals, and the mean face area of the quadric weights
@@ -273,10 +267,9 @@ void Decimator::buildTopology()
     // (independent of the threads). The corners are taken as the vertex records will hold
     // them (input point minus centre), so the products are those of the working positions.
     const std::size_t grain = 8192;
-    std::vector<double> partArea(chunkCount(NF, grain), 0.0);
-    parallelChunks(
-      NF, grain,
-      [&](std::size_t chunk, std::size_t b, std::size_t e)
+    const double areaSum = parallelReduce(
+      NF, grain, 0.0,
+      [&](std::size_t b, std::size_t e)
       {
         double sum = 0;
         for (std::size_t f = b; f < e; ++f)
@@ -292,14 +285,9 @@ void Decimator::buildTopology()
           fc.n0 = encodeNormal(c);
           sum += c.norm();
         }
-        partArea[chunk] = 0.5 * sum;
+        return 0.5 * sum;
       },
-      Opt.threads);
-    double areaSum = 0;
-    for (double a : partArea)
-    {
-      areaSum += a;
-    }
+      [](double acc, double area) { return acc + area; }, Opt.threads);
     MeanFaceArea = areaSum / static_cast<double>(NF);
   }
   if (Lines)

@@ -72,10 +72,9 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
   // Face normals scaled by area; spacing = mean edge length (chunk sums in chunk order).
   std::vector<Vec3> normalArea(nf);
   constexpr std::size_t kGrain = 4096;
-  std::vector<double> chunkLength(chunkCount(nf, kGrain), 0.0);
-  parallelChunks(
-    nf, kGrain,
-    [&](std::size_t c, std::size_t b, std::size_t e)
+  const double lengthSum = parallelReduce(
+    nf, kGrain, 0.0,
+    [&](std::size_t b, std::size_t e)
     {
       double sum = 0;
       for (std::size_t f = b; f < e; ++f)
@@ -87,18 +86,13 @@ FeatureLineResult extractFeatureLines(const std::vector<Vec3>& points,
           degenerate(triangles[f]) ? Vec3::Zero() : Vec3(0.5 * (p1 - p0).cross(p2 - p0));
         sum += (p1 - p0).norm() + (p2 - p1).norm() + (p0 - p2).norm();
       }
-      chunkLength[c] = sum;
+      return sum;
     },
-    threads);
+    [](double acc, double length) { return acc + length; }, threads);
   double h = options.spacing;
   if (!(h > 0))
   {
-    double sum = 0;
-    for (double s : chunkLength)
-    {
-      sum += s;
-    }
-    h = nf ? sum / (3.0 * nf) : 0.0;
+    h = nf ? lengthSum / (3.0 * nf) : 0.0;
   }
   result.spacing = h;
   if (!(h > 0) || nf == 0)

@@ -53,10 +53,9 @@ DistanceStats statsImpl(const std::vector<double>& values, int threads, std::int
     double Max = -std::numeric_limits<double>::infinity();
     std::size_t ArgMax = 0;
   };
-  std::vector<Partial> parts(chunkCount(n, kStatsChunk));
-  parallelChunks(
-    n, kStatsChunk,
-    [&](std::size_t c, std::size_t b, std::size_t e)
+  const Partial total = parallelReduce(
+    n, kStatsChunk, Partial{},
+    [&](std::size_t b, std::size_t e)
     {
       Partial p;
       for (std::size_t i = b; i < e; ++i)
@@ -71,21 +70,21 @@ DistanceStats statsImpl(const std::vector<double>& values, int threads, std::int
           p.ArgMax = i;
         }
       }
-      parts[c] = p;
+      return p;
+    },
+    [](Partial acc, const Partial& p)
+    {
+      acc.Sum += p.Sum;
+      acc.Sum2 += p.Sum2;
+      acc.Min = std::min(acc.Min, p.Min);
+      if (p.Max > acc.Max)
+      {
+        acc.Max = p.Max;
+        acc.ArgMax = p.ArgMax;
+      }
+      return acc;
     },
     threads);
-  Partial total;
-  for (const Partial& p : parts)
-  {
-    total.Sum += p.Sum;
-    total.Sum2 += p.Sum2;
-    total.Min = std::min(total.Min, p.Min);
-    if (p.Max > total.Max)
-    {
-      total.Max = p.Max;
-      total.ArgMax = p.ArgMax;
-    }
-  }
   s.samples = n;
   s.min = total.Min;
   s.max = total.Max;
