@@ -53,6 +53,37 @@ void Decimator::ltRegion(std::int32_t a, std::int32_t b, LindstromTurkCost::Regi
       }
     }
   };
+  // The live faces around a, then those around b without a, from the two corner lists in
+  // lockstep: they are independent chains of cache misses (most of the time of an LT
+  // evaluation), so stepping both at once overlaps them. fromA(f, k): face f with a at corner k.
+  auto walk = [&](auto&& fromA, auto&& fromB)
+  {
+    std::int32_t ca = V[a].head, cb = V[b].head;
+    while (ca >= 0 || cb >= 0)
+    {
+      if (ca >= 0)
+      {
+        const std::int32_t f = ca / 3;
+        const std::int32_t k = ca - 3 * f;
+        ca = nextOf(ca);
+        if (!dead(f))
+        {
+          fromA(f, k);
+        }
+      }
+      if (cb >= 0)
+      {
+        const std::int32_t f = cb / 3;
+        const std::int32_t k = cb - 3 * f;
+        cb = nextOf(cb);
+        const Face& fc = F[f];
+        if (!dead(f) && fc.v[(k + 1) % 3] != a && fc.v[(k + 2) % 3] != a)
+        {
+          fromB(f);
+        }
+      }
+    }
+  };
   if (!onBoundary && !shapeTerm)
   {
     // From the per-face data alone: the link sum is the faces' corner sums less the corners
@@ -70,62 +101,18 @@ void Decimator::ltRegion(std::int32_t a, std::int32_t b, LindstromTurkCost::Regi
       nb += hasB;
       ++nf;
     };
-    std::int32_t ca = V[a].head, cb = V[b].head;
-    while (ca >= 0 || cb >= 0)
-    {
-      if (ca >= 0)
+    walk(
+      [&](std::int32_t f, std::int32_t k)
       {
-        const std::int32_t f = ca / 3;
-        const std::int32_t k = ca - 3 * f;
-        ca = nextOf(ca);
         const Face& fc = F[f];
-        if (!dead(f))
-        {
-          addCached(f, true, fc.v[(k + 1) % 3] == b || fc.v[(k + 2) % 3] == b);
-        }
-      }
-      if (cb >= 0)
-      {
-        const std::int32_t f = cb / 3;
-        const std::int32_t k = cb - 3 * f;
-        cb = nextOf(cb);
-        const Face& fc = F[f];
-        if (!dead(f) && fc.v[(k + 1) % 3] != a && fc.v[(k + 2) % 3] != a)
-        {
-          addCached(f, false, true);
-        }
-      }
-    }
+        addCached(f, true, fc.v[(k + 1) % 3] == b || fc.v[(k + 2) % 3] == b);
+      },
+      [&](std::int32_t f) { addCached(f, false, true); });
     R.linkSum -= na * V[a].p + nb * V[b].p;
     R.linkCount = 3 * nf - static_cast<int>(na + nb);
     return;
   }
-  // The two corner lists in lockstep: they are independent chains of cache misses (most of
-  // the time of an LT evaluation), so stepping both at once overlaps them.
-  std::int32_t ca = V[a].head, cb = V[b].head;
-  while (ca >= 0 || cb >= 0)
-  {
-    if (ca >= 0)
-    {
-      const std::int32_t f = ca / 3;
-      ca = nextOf(ca);
-      if (!dead(f))
-      {
-        addFace(f);
-      }
-    }
-    if (cb >= 0)
-    {
-      const std::int32_t f = cb / 3;
-      const std::int32_t k = cb - 3 * f;
-      cb = nextOf(cb);
-      const Face& fc = F[f];
-      if (!dead(f) && fc.v[(k + 1) % 3] != a && fc.v[(k + 2) % 3] != a)
-      {
-        addFace(f);
-      }
-    }
-  }
+  walk([&](std::int32_t f, std::int32_t) { addFace(f); }, [&](std::int32_t f) { addFace(f); });
   for (const auto& e : edges)
   {
     bool twin = false;
