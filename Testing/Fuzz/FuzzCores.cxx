@@ -11,6 +11,7 @@
 //
 // Case K of seed S is the same whatever N, so `--seed S --only K` replays one failing case.
 #include "umDecimate.h"
+#include "umGridMesh.h"
 #include "umHausdorff.h"
 #include "umNormalEstimation.h"
 #include "umScreenedPoisson.h"
@@ -118,18 +119,7 @@ using um::Vec3;
 
 TriangleMesh Grid(int nx, int ny, double noise, Rng& r)
 {
-  TriangleMesh m;
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i)
-      m.points.emplace_back(i, j, noise * r.Uni(-1, 1));
-  auto id = [nx](int i, int j) { return static_cast<std::int32_t>(j * (nx + 1) + i); };
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i)
-    {
-      m.triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
-      m.triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
-    }
-  return m;
+  return um::makeGrid(nx, ny, [&](int i, int j) { return Vec3(i, j, noise * r.Uni(-1, 1)); });
 }
 
 // A closed sphere: an octahedron with every face cut into n*n triangles, pushed onto the sphere.

@@ -1,6 +1,7 @@
 // Meshes generated in code for the Hausdorff tests (known answers).
 #pragma once
 
+#include "umGridMesh.h"
 #include "umIcosphere.h"
 #include "umTypes.h"
 
@@ -17,24 +18,7 @@ using um::Vec3;
 /// n x n quads (2n^2 triangles) covering [0,size]^2 at height z.
 inline TriangleMesh grid(int n, double z, double size = 1.0)
 {
-  TriangleMesh m;
-  for (int j = 0; j <= n; ++j)
-  {
-    for (int i = 0; i <= n; ++i)
-    {
-      m.points.emplace_back(size * i / n, size * j / n, z);
-    }
-  }
-  auto id = [n](int i, int j) { return static_cast<std::int32_t>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      m.triangles.push_back(Tri{ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
-      m.triangles.push_back(Tri{ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
-    }
-  }
-  return m;
+  return um::makeGrid(n, n, [&](int i, int j) { return Vec3(size * i / n, size * j / n, z); });
 }
 
 /// The shared test icosphere (Common/umIcosphere.h): the regular icosahedron on the unit sphere.

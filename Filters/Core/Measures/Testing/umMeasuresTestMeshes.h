@@ -1,6 +1,7 @@
 // Meshes generated in code for the feature-measure tests (known creases, normals, offsets).
 #pragma once
 
+#include "umGridMesh.h"
 #include "umTypes.h"
 
 #include <Eigen/Geometry>
@@ -107,27 +108,14 @@ inline TriangleMesh box(const BoxOptions& o)
 /// y = 0.5, z = 0 (the x direction).
 inline TriangleMesh tiltedPlane(int n, double degrees)
 {
-  TriangleMesh m;
   const double a = degrees * 3.14159265358979323846 / 180.0;
   const Eigen::Matrix3d rot = Eigen::AngleAxisd(a, Vec3::UnitX()).toRotationMatrix();
-  for (int j = 0; j <= n; ++j)
-  {
-    for (int i = 0; i <= n; ++i)
+  return um::makeGrid(n, n,
+    [&](int i, int j)
     {
       const Vec3 p(static_cast<double>(i) / n, static_cast<double>(j) / n - 0.5, 0.0);
-      m.points.push_back(rot * p + Vec3(0, 0.5, 0));
-    }
-  }
-  auto id = [n](int i, int j) { return static_cast<std::int32_t>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      m.triangles.push_back(Tri{ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
-      m.triangles.push_back(Tri{ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
-    }
-  }
-  return m;
+      return Vec3(rot * p + Vec3(0, 0.5, 0));
+    });
 }
 
 /// Flags of the points of a box() that lie on its edges (two coordinates at lo or hi).

@@ -2,6 +2,8 @@
 // rectangle's.
 #include "umTileCrop.h"
 
+#include "umGridMesh.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,21 +18,12 @@ namespace
 /// quads.
 TriangleMesh tiltedGrid(double x0, double x1, double y0, double y1, int n)
 {
-  TriangleMesh m;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
+  return um::makeGrid(n, n,
+    [&](int i, int j)
     {
       const double x = x0 + (x1 - x0) * i / n, y = y0 + (y1 - y0) * j / n;
-      m.points.emplace_back(x, y, 0.3 * x + 0.2 * y);
-    }
-  auto id = [&](int i, int j) { return j * (n + 1) + i; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i)
-    {
-      m.triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
-      m.triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
-    }
-  return m;
+      return um::Vec3(x, y, 0.3 * x + 0.2 * y);
+    });
 }
 
 double area(const TriangleMesh& m)
