@@ -354,6 +354,18 @@ PointFileInfo streamText(const std::string& path, Emitter& out)
   return info;
 }
 
+/// The point count and, when the header has an extent, the bounds a LAS header declares.
+void takeHeader(PointFileInfo& info, const las::Header& h)
+{
+  info.declaredPoints = static_cast<std::int64_t>(h.pointCount);
+  if (h.max[0] > h.min[0] || h.max[1] > h.min[1])
+  {
+    info.hasBounds = true;
+    info.bounds.add(h.min[0], h.min[1], h.min[2]);
+    info.bounds.add(h.max[0], h.max[1], h.max[2]);
+  }
+}
+
 PointFileInfo streamLasFile(const std::string& path, Emitter& out)
 {
   PointFileInfo info;
@@ -368,13 +380,7 @@ PointFileInfo streamLasFile(const std::string& path, Emitter& out)
       }
     });
   out.flush();
-  info.declaredPoints = static_cast<std::int64_t>(h.pointCount);
-  if (h.max[0] > h.min[0] || h.max[1] > h.min[1])
-  {
-    info.hasBounds = true;
-    info.bounds.add(h.min[0], h.min[1], h.min[2]);
-    info.bounds.add(h.max[0], h.max[1], h.max[2]);
-  }
+  takeHeader(info, h);
   return info;
 }
 
@@ -386,13 +392,7 @@ PointFileInfo lasHeaderInfo(const std::string& path)
   {
     throw Error(las::lazNotSupportedMessage(path));
   }
-  info.declaredPoints = static_cast<std::int64_t>(h.pointCount);
-  if (h.max[0] > h.min[0] || h.max[1] > h.min[1])
-  {
-    info.hasBounds = true;
-    info.bounds.add(h.min[0], h.min[1], h.min[2]);
-    info.bounds.add(h.max[0], h.max[1], h.max[2]);
-  }
+  takeHeader(info, h);
   return info;
 }
 } // namespace

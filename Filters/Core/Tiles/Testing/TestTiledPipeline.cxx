@@ -23,15 +23,7 @@ using umtest::ScratchDir;
 
 TiledPipelineOptions smallRun(const fs::path& dir)
 {
-  TiledPipelineOptions o;
-  o.tiling.tileSize = 7;
-  o.tiling.margin = 1.5;
-  o.scratchDir = dir.string();
-  o.merged = (dir / "merged.ply").string();
-  o.poisson.depth = 7;
-  o.keep = 0.2;
-  o.poisson.threads = o.decimate.threads = o.featureOptions.threads = 2;
-  return o;
+  return umtest::smallTiledRun(dir, dir / "merged.ply");
 }
 } // namespace
 

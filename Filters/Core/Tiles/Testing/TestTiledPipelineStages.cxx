@@ -28,18 +28,6 @@ std::string bytesOf(const fs::path& path)
   return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
 }
 
-TiledPipelineOptions options(const fs::path& scratch, const fs::path& merged)
-{
-  TiledPipelineOptions o;
-  o.tiling.tileSize = 7;
-  o.tiling.margin = 1.5;
-  o.scratchDir = scratch.string();
-  o.merged = merged.string();
-  o.poisson.depth = 7;
-  o.keep = 0.2;
-  o.poisson.threads = o.decimate.threads = o.featureOptions.threads = 2;
-  return o;
-}
 } // namespace
 
 TEST(TiledPipelineStages, TilesInAnyOrderThroughFilesGiveTheSerialBytes)
@@ -49,10 +37,10 @@ TEST(TiledPipelineStages, TilesInAnyOrderThroughFilesGiveTheSerialBytes)
   fs::create_directories(dir.path / "serial");
   fs::create_directories(dir.path / "staged");
   const TiledPipelineReport serial =
-    runTiledPipeline(scan, options(dir.path / "serial", dir.path / "serial.ply"));
+    runTiledPipeline(scan, umtest::smallTiledRun(dir.path / "serial", dir.path / "serial.ply"));
   ASSERT_EQ(serial.split.tiling.count(), 4);
 
-  TiledPipelineOptions o = options(dir.path / "staged", dir.path / "staged.ply");
+  TiledPipelineOptions o = umtest::smallTiledRun(dir.path / "staged", dir.path / "staged.ply");
   const SplitResult made = splitIntoTiles(scan, o.scratchDir, o.tiling);
   const TiledPlan plan = planTiles(deserializeSplit(serializeSplit(made)), o);
   EXPECT_EQ(plan.split.files, made.files);

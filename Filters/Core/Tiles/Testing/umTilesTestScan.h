@@ -1,8 +1,9 @@
-// Fixtures of the tiled-pipeline tests: a scratch folder removed on exit, and the synthetic
-// building scan at UTM-size coordinates as x y z nx ny nz text.
+// Fixtures of the tiled-pipeline tests: a scratch folder removed on exit, the synthetic
+// building scan at UTM-size coordinates as x y z nx ny nz text, and the small run's options.
 #pragma once
 
 #include "umSyntheticBuilding.h"
+#include "umTiledPipeline.h"
 
 #include <filesystem>
 #include <fstream>
@@ -40,5 +41,20 @@ inline std::string writeBuildingScan(const std::filesystem::path& dir)
       << " " << n.z() << "\n";
   }
   return path;
+}
+
+/// The options of a fast run on that scan: 2 x 2 tiles of 7 m, depth 7, 20% of the faces kept.
+inline um::tiles::TiledPipelineOptions smallTiledRun(
+  const std::filesystem::path& scratch, const std::filesystem::path& merged)
+{
+  um::tiles::TiledPipelineOptions o;
+  o.tiling.tileSize = 7;
+  o.tiling.margin = 1.5;
+  o.scratchDir = scratch.string();
+  o.merged = merged.string();
+  o.poisson.depth = 7;
+  o.keep = 0.2;
+  o.poisson.threads = o.decimate.threads = o.featureOptions.threads = 2;
+  return o;
 }
 } // namespace umtest
