@@ -8,10 +8,8 @@
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCubeSource.h"
-#include "vtkElevationFilter.h"
 #include "vtkLinearSubdivisionFilter.h"
 #include "vtkPolyDataConnectivityFilter.h"
-#include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -70,19 +68,26 @@ int Regions(vtkPolyData* mesh)
   return c->GetNumberOfExtractedRegions();
 }
 
-vtkSmartPointer<vtkPolyData> Sphere(int resolution)
+// The unit cube (centre 0) decimated to its 12 triangles on its 8 corners, exactly in place.
+bool IsCornerCube(vtkPolyData* out)
 {
-  vtkNew<vtkSphereSource> s;
-  s->SetThetaResolution(resolution);
-  s->SetPhiResolution(resolution);
-  vtkNew<vtkElevationFilter> e; // a point array to be carried over
-  e->SetInputConnection(s->GetOutputPort());
-  e->SetLowPoint(0, 0, -0.5);
-  e->SetHighPoint(0, 0, 0.5);
-  e->Update();
-  vtkSmartPointer<vtkPolyData> out = vtkPolyData::SafeDownCast(e->GetOutput());
-  out->GetPointData()->SetNormals(nullptr);
-  return out;
+  if (out->GetNumberOfPolys() != 12 || out->GetNumberOfPoints() != 8)
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < 8; ++i)
+  {
+    double p[3];
+    out->GetPoint(i, p);
+    for (double c : p)
+    {
+      if (!(std::abs(std::abs(c) - 0.5) < 1e-9))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
 }
 }
 
@@ -114,7 +119,7 @@ int TestFeaturePreservingDecimate(int, char*[])
   // CostFunction: both Lindstrom-Turk modes reach the target on a sphere and keep its volume
   // (LT's volume-preserving placement); the value is clamped and printed.
   {
-    vtkSmartPointer<vtkPolyData> sphere = Sphere(64);
+    vtkSmartPointer<vtkPolyData> sphere = ElevatedSphere(64);
     const double v0 = SignedVolume(sphere);
     for (int mode : { vtkFeaturePreservingDecimate::LINDSTROM_TURK,
            vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY })
@@ -148,17 +153,7 @@ int TestFeaturePreservingDecimate(int, char*[])
     d->SetFeaturePenaltyToNone();
     d->SetTargetNumberOfFaces(12);
     d->Update();
-    vtkPolyData* out = d->GetOutput();
-    UM_CHECK(out->GetNumberOfPolys() == 12 && out->GetNumberOfPoints() == 8);
-    for (vtkIdType i = 0; i < 8; ++i)
-    {
-      double p[3];
-      out->GetPoint(i, p);
-      for (double c : p)
-      {
-        UM_CHECK(std::abs(std::abs(c) - 0.5) < 1e-9);
-      }
-    }
+    UM_CHECK(IsCornerCube(d->GetOutput()));
   }
 
   // LINES: the cube's 12 edges as feature lines, from the mask (every vertex a feature, dihedral
@@ -213,19 +208,9 @@ int TestFeaturePreservingDecimate(int, char*[])
       d->SetFeaturePenaltyToLines();
       d->SetTargetNumberOfFaces(12);
       d->Update();
-      vtkPolyData* out = d->GetOutput();
       UM_CHECK(d->GetNumberOfFeatureEdges() == 96);
       UM_CHECK(d->GetNumberOfLineCorners() == 8);
-      UM_CHECK(out->GetNumberOfPolys() == 12 && out->GetNumberOfPoints() == 8);
-      for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
-      {
-        double p[3];
-        out->GetPoint(i, p);
-        for (double c : p)
-        {
-          UM_CHECK(std::abs(std::abs(c) - 0.5) < 1e-9);
-        }
-      }
+      UM_CHECK(IsCornerCube(d->GetOutput()));
     }
     // The defaults (LINES, Lindstrom-Turk lazy, free line ends) on the cube without IsFeature:
     // no error, no lines (the plain cost), and still the 12 triangles on the corners. A named
@@ -241,17 +226,7 @@ int TestFeaturePreservingDecimate(int, char*[])
       UM_CHECK(missing->Errors == 0);
       UM_CHECK(d->GetFeaturePenalty() == vtkFeaturePreservingDecimate::LINES);
       UM_CHECK(d->GetNumberOfFeatureEdges() == 0);
-      UM_CHECK(
-        d->GetOutput()->GetNumberOfPolys() == 12 && d->GetOutput()->GetNumberOfPoints() == 8);
-      for (vtkIdType i = 0; i < d->GetOutput()->GetNumberOfPoints(); ++i)
-      {
-        double p[3];
-        d->GetOutput()->GetPoint(i, p);
-        for (double c : p)
-        {
-          UM_CHECK(std::abs(std::abs(c) - 0.5) < 1e-9);
-        }
-      }
+      UM_CHECK(IsCornerCube(d->GetOutput()));
       d->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "NoSuchArray");
       d->Update();
       UM_CHECK(missing->Errors == 1);
@@ -259,7 +234,7 @@ int TestFeaturePreservingDecimate(int, char*[])
     // A sphere has no crease: with the defaults and no IsFeature nothing breaks, no line is
     // found, the target is reached and the surface stays closed.
     {
-      vtkSmartPointer<vtkPolyData> round = Sphere(48);
+      vtkSmartPointer<vtkPolyData> round = ElevatedSphere(48);
       vtkNew<ErrorCounter> none;
       vtkNew<vtkFeaturePreservingDecimate> d;
       none->Watch(d);
@@ -320,7 +295,7 @@ int TestFeaturePreservingDecimate(int, char*[])
 
   // A closed sphere stays closed, manifold, of Euler characteristic 2; point data is carried;
   // the result does not depend on the thread count.
-  vtkSmartPointer<vtkPolyData> sphere = Sphere(80);
+  vtkSmartPointer<vtkPolyData> sphere = ElevatedSphere(80);
   vtkNew<vtkFeaturePreservingDecimate> d;
   d->SetInputData(sphere);
   d->SetFeaturePenaltyToNone();

@@ -8,11 +8,9 @@
 
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
-#include "vtkElevationFilter.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkMultiBlockDataSet.h"
-#include "vtkSphereSource.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -29,16 +27,7 @@ namespace
 // in IsFeature, so the default Additive penalty runs.
 vtkSmartPointer<vtkPolyData> MarkedSphere()
 {
-  vtkNew<vtkSphereSource> s;
-  s->SetThetaResolution(100);
-  s->SetPhiResolution(100);
-  vtkNew<vtkElevationFilter> e;
-  e->SetInputConnection(s->GetOutputPort());
-  e->SetLowPoint(0, 0, -0.5);
-  e->SetHighPoint(0, 0, 0.5);
-  e->Update();
-  vtkSmartPointer<vtkPolyData> out = vtkPolyData::SafeDownCast(e->GetOutput());
-  out->GetPointData()->SetNormals(nullptr);
+  vtkSmartPointer<vtkPolyData> out = ElevatedSphere(100);
   vtkNew<vtkUnsignedCharArray> mask;
   mask->SetName("IsFeature");
   mask->SetNumberOfTuples(out->GetNumberOfPoints());

@@ -8,6 +8,7 @@
 #include "vtkCleanPolyData.h"
 #include "vtkAlgorithm.h"
 #include "vtkCommand.h"
+#include "vtkElevationFilter.h"
 #include "vtkExecutive.h"
 #include "vtkFeatureEdges.h"
 #include "vtkFloatArray.h"
@@ -16,6 +17,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
 
 #include <cmath>
 #include <iostream>
@@ -58,6 +60,23 @@ private:
   };
   vtkNew<Swallower> Swallow;
 };
+
+/// vtkSphereSource at this theta and phi resolution without its normals, with an Elevation point
+/// array (z from -0.5 to 0.5) for the decimators to carry over.
+inline vtkSmartPointer<vtkPolyData> ElevatedSphere(int resolution)
+{
+  vtkNew<vtkSphereSource> s;
+  s->SetThetaResolution(resolution);
+  s->SetPhiResolution(resolution);
+  vtkNew<vtkElevationFilter> e;
+  e->SetInputConnection(s->GetOutputPort());
+  e->SetLowPoint(0, 0, -0.5);
+  e->SetHighPoint(0, 0, 0.5);
+  e->Update();
+  vtkSmartPointer<vtkPolyData> out = vtkPolyData::SafeDownCast(e->GetOutput());
+  out->GetPointData()->SetNormals(nullptr);
+  return out;
+}
 
 /// A point cloud (vertex cells) with normals from the core's synthetic building scan.
 inline vtkSmartPointer<vtkPolyData> BuildingScan(

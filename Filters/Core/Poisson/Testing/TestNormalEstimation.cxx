@@ -79,6 +79,16 @@ umtest::Cloud building(double step)
   }
   return c;
 }
+
+// estimateNormals() with 1 and with `threads` threads: the same normals, bit for bit.
+void expectThreadIndependent(const std::vector<um::Vec3>& points, um::NormalOptions o, int threads)
+{
+  o.threads = 1;
+  const std::vector<um::Vec3> a = um::estimateNormals(points, o);
+  o.threads = threads;
+  const std::vector<um::Vec3> b = um::estimateNormals(points, o);
+  EXPECT_EQ(a, b);
+}
 } // namespace
 
 TEST(PoissonNormals, PlaneAgreesWithTruth)
@@ -163,11 +173,7 @@ TEST(PoissonNormals, DeterministicAcrossThreads)
   const umtest::Cloud c = umtest::sphere(3000, um::Vec3(0, 0, 0), 1.0);
   um::NormalOptions o;
   o.orientation = um::NormalOrientation::Propagate;
-  o.threads = 1;
-  const std::vector<um::Vec3> a = um::estimateNormals(c.points, o);
-  o.threads = 2;
-  const std::vector<um::Vec3> b = um::estimateNormals(c.points, o);
-  EXPECT_EQ(a, b);
+  expectThreadIndependent(c.points, o, 2);
 }
 
 TEST(PoissonNormals, BadInputThrows)
@@ -292,12 +298,7 @@ TEST(PoissonNormalsDefaults, ExplicitUpDoesNotFlipUndersides)
 TEST(PoissonNormalsDefaults, DeterministicAcrossThreads)
 {
   const umtest::Cloud c = fromScene(umscene::eaveBalconyBuilding(0.15));
-  um::NormalOptions o;
-  o.threads = 1;
-  const std::vector<um::Vec3> a = um::estimateNormals(c.points, o);
-  o.threads = 3;
-  const std::vector<um::Vec3> b = um::estimateNormals(c.points, o);
-  EXPECT_EQ(a, b);
+  expectThreadIndependent(c.points, um::NormalOptions{}, 3);
 }
 
 TEST(PoissonNormalsDefaults, BadNormalsGetDefinedResults)
