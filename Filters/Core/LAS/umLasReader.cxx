@@ -513,6 +513,72 @@ Filter makeFilter(const ReadOptions& options)
   }
   return filter;
 }
+
+// An open file whose records are read chunk by chunk: the header, the records (read or
+// decoded), and one chunk's buffer, never of more records than the file has (so the buffer
+// stays within the file's size). What readLas(), streamLas() and streamRecords() share.
+struct ChunkedRecords
+{
+  ChunkedRecords(const std::string& path, std::size_t chunkPoints)
+    : File(path, "rb")
+    , Hd(parseHeader(this->File, &this->Laz))
+    , Source(this->File, this->Hd, this->Hd.compressed ? &this->Laz : nullptr)
+    , Chunk(static_cast<std::size_t>(
+        std::max<std::uint64_t>(1, std::min<std::uint64_t>(chunkPoints, this->Hd.pointCount))))
+    , Buffer(this->Chunk * this->Hd.recordLength)
+  {
+  }
+  ChunkedRecords(const ChunkedRecords&) = delete;
+  ChunkedRecords& operator=(const ChunkedRecords&) = delete;
+
+  // Reads the next chunk into Buffer; returns its record count, 0 once every record is read.
+  std::size_t next()
+  {
+    const std::size_t n = static_cast<std::size_t>(
+      std::min<std::uint64_t>(this->Chunk, this->Hd.pointCount - this->Done));
+    if (n > 0)
+    {
+      this->Source.read(this->Done, n, this->Buffer.data());
+      this->Done += n;
+    }
+    return n;
+  }
+  double fraction() const { return double(this->Done) / double(this->Hd.pointCount); }
+
+  io::File File;
+  LazLayout Laz; // filled by parseHeader() for LAZ
+  const Header Hd;
+  RecordSource Source;
+  const std::size_t Chunk;
+  std::vector<unsigned char> Buffer;
+  std::uint64_t Done = 0;
+};
+
+// Records to points for readLas() and streamLas(): the format's decode() with the options'
+// filters.
+struct PointDecoder
+{
+  PointDecoder(const Header& hd, const ReadOptions& options)
+    : Hd(hd)
+    , Traits(formatTraits(hd.pointFormat))
+    , Filt(makeFilter(options))
+    , Filtered(this->Filt.byClass || this->Filt.byBounds)
+    , Fn(this->Filtered ? pickDecode<true>(this->Traits) : pickDecode<false>(this->Traits))
+  {
+  }
+  // Decodes `n` records into `out` from index `kept` on; returns the new kept count.
+  std::size_t operator()(
+    const unsigned char* rec, std::size_t n, PointCloud& out, std::size_t kept) const
+  {
+    return this->Fn(rec, n, this->Hd.recordLength, this->Traits, this->Hd, this->Filt, out, kept);
+  }
+
+  const Header& Hd;
+  const FormatTraits Traits;
+  const Filter Filt;
+  const bool Filtered;
+  const DecodeFn Fn;
+};
 } // namespace
 
 Header readLasHeader(const std::string& path)
@@ -534,22 +600,12 @@ std::array<double, 3> suggestedOrigin(const Header& hd)
 
 LasFile readLas(const std::string& path, const ReadOptions& options)
 {
-  io::File file(path, "rb");
+  ChunkedRecords in(path, options.chunkPoints);
+  const PointDecoder decode(in.Hd, options);
   LasFile result;
-  Header& hd = result.header;
-  LazLayout laz;
-  hd = parseHeader(file, &laz);
-  const FormatTraits traits = formatTraits(hd.pointFormat);
-  RecordSource source(file, hd, hd.compressed ? &laz : nullptr);
-
-  const Filter filter = makeFilter(options);
-  const bool filtered = filter.byClass || filter.byBounds;
-  const DecodeFn fn = filtered ? pickDecode<true>(traits) : pickDecode<false>(traits);
-
-  // Never more records per chunk than the file has: the buffer stays within the file's size.
-  const std::size_t chunk = static_cast<std::size_t>(
-    std::max<std::uint64_t>(1, std::min<std::uint64_t>(options.chunkPoints, hd.pointCount)));
-  std::vector<unsigned char> buffer(chunk * hd.recordLength);
+  result.header = in.Hd;
+  const Header& hd = in.Hd;
+  const FormatTraits& traits = decode.Traits;
   PointCloud& pc = result.points;
   // Unfiltered, every record is kept: size once (the count was checked against the file size).
   // Filtered, room for every record is reserved but only address space: the arrays' large
@@ -559,7 +615,7 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
   // LAZ grows the same way: its point count cannot be checked against the file size (a
   // compressed point can take less than a byte), so nothing is sized before points are decoded;
   // the reservation is capped at 4096 points per compressed byte.
-  const bool grow = filtered || hd.compressed;
+  const bool grow = decode.Filtered || hd.compressed;
   if (!grow)
   {
     resizeAll(pc, static_cast<std::size_t>(hd.pointCount), traits);
@@ -570,7 +626,7 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
     if (hd.compressed)
     {
       std::uint64_t bytes = 0;
-      for (std::uint64_t b : laz.chunks.bytes)
+      for (std::uint64_t b : in.Laz.chunks.bytes)
       {
         bytes += b;
       }
@@ -580,20 +636,15 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
     eachArray(pc, traits, [all](auto& a, std::size_t k) { a.reserve(k * all); });
   }
   std::size_t kept = 0;
-  std::uint64_t done = 0;
   reportProgress(options.progress, 0.0);
-  while (done < hd.pointCount)
+  while (const std::size_t n = in.next())
   {
-    const std::size_t n =
-      static_cast<std::size_t>(std::min<std::uint64_t>(chunk, hd.pointCount - done));
-    source.read(done, n, buffer.data());
     if (grow)
     {
       resizeAll(pc, kept + n, traits);
     }
-    kept = fn(buffer.data(), n, hd.recordLength, traits, hd, filter, pc, kept);
-    done += n;
-    reportProgress(options.progress, double(done) / double(hd.pointCount));
+    kept = decode(in.Buffer.data(), n, pc, kept);
+    reportProgress(options.progress, in.fraction());
   }
   if (grow)
   {
@@ -605,57 +656,33 @@ LasFile readLas(const std::string& path, const ReadOptions& options)
 
 Header streamLas(const std::string& path, const ReadOptions& options, const ChunkSink& sink)
 {
-  io::File file(path, "rb");
-  LazLayout laz;
-  const Header hd = parseHeader(file, &laz);
-  const FormatTraits traits = formatTraits(hd.pointFormat);
-  RecordSource source(file, hd, hd.compressed ? &laz : nullptr);
-  const Filter filter = makeFilter(options);
-  const bool filtered = filter.byClass || filter.byBounds;
-  const DecodeFn fn = filtered ? pickDecode<true>(traits) : pickDecode<false>(traits);
-  const std::size_t chunk = static_cast<std::size_t>(
-    std::max<std::uint64_t>(1, std::min<std::uint64_t>(options.chunkPoints, hd.pointCount)));
-  std::vector<unsigned char> buffer(chunk * hd.recordLength);
+  ChunkedRecords in(path, options.chunkPoints);
+  const PointDecoder decode(in.Hd, options);
   // One chunk-sized cloud, reused: its memory is touched once, whatever the file's size.
   PointCloud pc;
-  std::uint64_t done = 0;
   reportProgress(options.progress, 0.0);
-  while (done < hd.pointCount)
+  while (const std::size_t n = in.next())
   {
-    const std::size_t n =
-      static_cast<std::size_t>(std::min<std::uint64_t>(chunk, hd.pointCount - done));
-    source.read(done, n, buffer.data());
-    resizeAll(pc, n, traits);
-    const std::size_t kept = fn(buffer.data(), n, hd.recordLength, traits, hd, filter, pc, 0);
-    resizeAll(pc, kept, traits); // shrinking keeps the capacity
-    done += n;
+    resizeAll(pc, n, decode.Traits);
+    const std::size_t kept = decode(in.Buffer.data(), n, pc, 0);
+    resizeAll(pc, kept, decode.Traits); // shrinking keeps the capacity
     if (kept > 0)
     {
       sink(pc);
     }
-    reportProgress(options.progress, double(done) / double(hd.pointCount));
+    reportProgress(options.progress, in.fraction());
   }
-  return hd;
+  return in.Hd;
 }
 
 Header streamRecords(const std::string& path, std::size_t chunkPoints, const RecordSink& sink)
 {
-  io::File file(path, "rb");
-  LazLayout laz;
-  const Header hd = parseHeader(file, &laz);
-  RecordSource source(file, hd, hd.compressed ? &laz : nullptr);
-  const std::size_t chunk = static_cast<std::size_t>(
-    std::max<std::uint64_t>(1, std::min<std::uint64_t>(chunkPoints, hd.pointCount)));
-  std::vector<unsigned char> buffer(chunk * hd.recordLength);
-  for (std::uint64_t done = 0; done < hd.pointCount;)
+  ChunkedRecords in(path, chunkPoints);
+  while (const std::size_t n = in.next())
   {
-    const std::size_t n =
-      static_cast<std::size_t>(std::min<std::uint64_t>(chunk, hd.pointCount - done));
-    source.read(done, n, buffer.data());
-    sink(buffer.data(), n, hd.recordLength);
-    done += n;
+    sink(in.Buffer.data(), n, in.Hd.recordLength);
   }
-  return hd;
+  return in.Hd;
 }
 } // namespace las
 } // namespace um
