@@ -135,14 +135,7 @@ struct Layered14Decoder::Impl
         }
         else if (s == 1)
         {
-          c.GpsNext = (c.GpsNext + 1) & 3;
-          const std::int32_t high =
-            c.GpsC.decompress(d, std::int32_t(std::uint64_t(c.GpsTime[c.GpsSeq]) >> 32), 8);
-          const std::uint64_t low = d.readInt();
-          c.GpsTime[c.GpsNext] = std::int64_t((std::uint64_t(std::uint32_t(high)) << 32) | low);
-          c.GpsSeq = c.GpsNext;
-          c.GpsDiff[c.GpsSeq] = 0;
-          c.GpsExtreme[c.GpsSeq] = 0;
+          newSequence(c, d);
         }
         else
         {
@@ -192,14 +185,7 @@ struct Layered14Decoder::Impl
       }
       else if (s == kCodeFull14)
       {
-        c.GpsNext = (c.GpsNext + 1) & 3;
-        const std::int32_t high =
-          c.GpsC.decompress(d, std::int32_t(std::uint64_t(c.GpsTime[c.GpsSeq]) >> 32), 8);
-        const std::uint64_t low = d.readInt();
-        c.GpsTime[c.GpsNext] = std::int64_t((std::uint64_t(std::uint32_t(high)) << 32) | low);
-        c.GpsSeq = c.GpsNext;
-        c.GpsDiff[c.GpsSeq] = 0;
-        c.GpsExtreme[c.GpsSeq] = 0;
+        newSequence(c, d);
       }
       else
       {
@@ -209,6 +195,19 @@ struct Layered14Decoder::Impl
       break;
     }
     c.Last.gps = c.GpsTime[c.GpsSeq];
+  }
+  // A time of a new sequence (the encoder's newSequence()): its high 32 bits predicted by the
+  // current sequence's, the low 32 raw.
+  static void newSequence(Channel14& c, Decoder& d)
+  {
+    c.GpsNext = (c.GpsNext + 1) & 3;
+    const std::int32_t high =
+      c.GpsC.decompress(d, std::int32_t(std::uint64_t(c.GpsTime[c.GpsSeq]) >> 32), 8);
+    const std::uint64_t low = d.readInt();
+    c.GpsTime[c.GpsNext] = std::int64_t((std::uint64_t(std::uint32_t(high)) << 32) | low);
+    c.GpsSeq = c.GpsNext;
+    c.GpsDiff[c.GpsSeq] = 0;
+    c.GpsExtreme[c.GpsSeq] = 0;
   }
 
   void next(std::uint8_t* rec)
@@ -355,48 +354,7 @@ struct Layered14Decoder::Impl
         lastp = c.Last;
       }
     }
-    Decoder& d = *Dec[Rgb];
-    const int lr = lastp[0], lg = lastp[1], lb = lastp[2];
-    const std::uint32_t sym = d.decodeSymbol(c.Used);
-    int r = (sym & 1) ? std::uint8_t(d.decodeSymbol(c.Diff[0]) + (lr & 0xFF)) : (lr & 0xFF);
-    r |= (sym & 2) ? std::uint8_t(d.decodeSymbol(c.Diff[1]) + (lr >> 8)) << 8 : (lr & 0xFF00);
-    int g, b;
-    if (sym & 64)
-    {
-      int diff = (r & 0xFF) - (lr & 0xFF);
-      g = (sym & 4) ? std::uint8_t(d.decodeSymbol(c.Diff[2]) + clamp8(diff + (lg & 0xFF)))
-                    : (lg & 0xFF);
-      if (sym & 16)
-      {
-        const std::uint32_t corr = d.decodeSymbol(c.Diff[4]);
-        diff = (diff + (g & 0xFF) - (lg & 0xFF)) / 2;
-        b = std::uint8_t(corr + clamp8(diff + (lb & 0xFF)));
-      }
-      else
-      {
-        b = lb & 0xFF;
-      }
-      diff = (r >> 8) - (lr >> 8);
-      g |= (sym & 8) ? std::uint8_t(d.decodeSymbol(c.Diff[3]) + clamp8(diff + (lg >> 8))) << 8
-                     : (lg & 0xFF00);
-      if (sym & 32)
-      {
-        const std::uint32_t corr = d.decodeSymbol(c.Diff[5]);
-        diff = (diff + (g >> 8) - (lg >> 8)) / 2;
-        b |= std::uint8_t(corr + clamp8(diff + (lb >> 8))) << 8;
-      }
-      else
-      {
-        b |= lb & 0xFF00;
-      }
-    }
-    else
-    {
-      g = b = r;
-    }
-    lastp[0] = std::uint16_t(r);
-    lastp[1] = std::uint16_t(g);
-    lastp[2] = std::uint16_t(b);
+    laz::decodeRgb(*Dec[Rgb], c.Used, c.Diff.data(), lastp);
     std::memcpy(out, lastp, 6);
   }
 

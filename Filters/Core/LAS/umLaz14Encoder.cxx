@@ -341,56 +341,8 @@ struct Layered14Encoder::Impl
       std::memcpy(c.Last, lastp, 6);
       lastp = c.Last;
     }
-    const int r = load<std::uint16_t>(in), g = load<std::uint16_t>(in + 2),
-              b = load<std::uint16_t>(in + 4);
-    const int lr = lastp[0], lg = lastp[1], lb = lastp[2];
-    std::uint32_t sym = std::uint32_t((lr & 0xFF) != (r & 0xFF)) |
-      (std::uint32_t((lr & 0xFF00) != (r & 0xFF00)) << 1) |
-      (std::uint32_t((lg & 0xFF) != (g & 0xFF)) << 2) |
-      (std::uint32_t((lg & 0xFF00) != (g & 0xFF00)) << 3) |
-      (std::uint32_t((lb & 0xFF) != (b & 0xFF)) << 4) |
-      (std::uint32_t((lb & 0xFF00) != (b & 0xFF00)) << 5);
-    const bool grey = (r & 0xFF) == (g & 0xFF) && (r & 0xFF) == (b & 0xFF) &&
-      (r & 0xFF00) == (g & 0xFF00) && (r & 0xFF00) == (b & 0xFF00);
-    sym |= std::uint32_t(!grey) << 6;
+    const std::uint32_t sym = laz::encodeRgb(*Enc[Rgb], c.Used, c.Diff.data(), lastp, in);
     Valid[Rgb] = Valid[Rgb] || sym != 0;
-    Encoder& e = *Enc[Rgb];
-    e.encodeSymbol(c.Used, sym);
-    int dl = 0, dh = 0;
-    if (sym & 1)
-    {
-      dl = (r & 0xFF) - (lr & 0xFF);
-      e.encodeSymbol(c.Diff[0], std::uint8_t(dl));
-    }
-    if (sym & 2)
-    {
-      dh = (r >> 8) - (lr >> 8);
-      e.encodeSymbol(c.Diff[1], std::uint8_t(dh));
-    }
-    if (sym & 64)
-    {
-      if (sym & 4)
-      {
-        e.encodeSymbol(c.Diff[2], std::uint8_t((g & 0xFF) - clamp8(dl + (lg & 0xFF))));
-      }
-      if (sym & 16)
-      {
-        dl = (dl + (g & 0xFF) - (lg & 0xFF)) / 2;
-        e.encodeSymbol(c.Diff[4], std::uint8_t((b & 0xFF) - clamp8(dl + (lb & 0xFF))));
-      }
-      if (sym & 8)
-      {
-        e.encodeSymbol(c.Diff[3], std::uint8_t((g >> 8) - clamp8(dh + (lg >> 8))));
-      }
-      if (sym & 32)
-      {
-        dh = (dh + (g >> 8) - (lg >> 8)) / 2;
-        e.encodeSymbol(c.Diff[5], std::uint8_t((b >> 8) - clamp8(dh + (lb >> 8))));
-      }
-    }
-    lastp[0] = std::uint16_t(r);
-    lastp[1] = std::uint16_t(g);
-    lastp[2] = std::uint16_t(b);
     S->RgbLastChannel = sc;
   }
 

@@ -6,6 +6,7 @@
 
 #include "umLaz14.h"
 #include "umLazCoder.h"
+#include "umLazRgb.h"
 
 #include <algorithm>
 #include <cstring>
@@ -24,10 +25,6 @@ inline std::int64_t addDiff(std::int64_t t, std::int32_t d)
 {
   return static_cast<std::int64_t>(
     static_cast<std::uint64_t>(t) + static_cast<std::uint64_t>(static_cast<std::int64_t>(d)));
-}
-inline int clamp8(int v)
-{
-  return v <= 0 ? 0 : v >= 255 ? 255 : v;
 }
 
 // Contexts of the 16 x 16 (number of returns, return number) pairs: 6 for x/y, 8 for z.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "umLazCoder.h"
+#include "umLazRgb.h"
 
 #include <array>
 #include <cstring>
@@ -30,16 +31,11 @@ inline constexpr std::uint8_t kReturnMap[8][8] = {
   { 9, 10, 11, 12, 13, 14, 15, 14 },
   { 8, 9, 10, 11, 12, 13, 14, 15 },
 };
-inline constexpr std::uint8_t kReturnLevel[8][8] = {
-  { 0, 1, 2, 3, 4, 5, 6, 7 },
-  { 1, 0, 1, 2, 3, 4, 5, 6 },
-  { 2, 1, 0, 1, 2, 3, 4, 5 },
-  { 3, 2, 1, 0, 1, 2, 3, 4 },
-  { 4, 3, 2, 1, 0, 1, 2, 3 },
-  { 5, 4, 3, 2, 1, 0, 1, 2 },
-  { 6, 5, 4, 3, 2, 1, 0, 1 },
-  { 7, 6, 5, 4, 3, 2, 1, 0 },
-};
+// The return level of the specification's table is the distance |n - r|.
+inline constexpr unsigned returnLevel(unsigned n, unsigned r)
+{
+  return n > r ? n - r : r - n;
+}
 
 // 256 models selected by the previous value of a byte, made when first used.
 class ModelsByByte
@@ -93,7 +89,7 @@ public:
   {
     std::uint8_t* L = this->Last;
     const unsigned r = item[14] & 7, n = (item[14] >> 3) & 7;
-    const unsigned m = kReturnMap[n][r], l = kReturnLevel[n][r];
+    const unsigned m = kReturnMap[n][r], l = returnLevel(n, r);
     const std::uint16_t intensity = load<std::uint16_t>(item + 12);
     const std::uint16_t sourceId = load<std::uint16_t>(item + 18);
     const unsigned changed = (unsigned(L[14] != item[14]) << 5) |
@@ -139,7 +135,7 @@ public:
       L[14] = static_cast<std::uint8_t>(dec.decodeSymbol(this->BitByte[L[14]]));
     }
     const unsigned r = L[14] & 7, n = (L[14] >> 3) & 7;
-    const unsigned m = kReturnMap[n][r], l = kReturnLevel[n][r];
+    const unsigned m = kReturnMap[n][r], l = returnLevel(n, r);
     if (changed & 16)
     {
       this->LastIntensity[m] = static_cast<std::uint16_t>(
@@ -510,15 +506,6 @@ private:
 };
 
 // ---- RGB12 v2: which bytes changed, red's change predicts green's and blue's.
-inline int fold8(int v)
-{
-  return v < 0 ? v + 256 : v > 255 ? v - 256 : v;
-}
-inline int clamp8(int v)
-{
-  return v <= 0 ? 0 : v >= 255 ? 255 : v;
-}
-
 class RgbCoder
 {
 public:
@@ -539,101 +526,12 @@ public:
 
   void encode(Encoder& enc, const std::uint8_t* item)
   {
-    const int r = load<std::uint16_t>(item), g = load<std::uint16_t>(item + 2),
-              b = load<std::uint16_t>(item + 4);
-    const int lr = this->Last[0], lg = this->Last[1], lb = this->Last[2];
-    unsigned sym = unsigned((lr & 0xFF) != (r & 0xFF)) |
-      (unsigned((lr & 0xFF00) != (r & 0xFF00)) << 1) | (unsigned((lg & 0xFF) != (g & 0xFF)) << 2) |
-      (unsigned((lg & 0xFF00) != (g & 0xFF00)) << 3) | (unsigned((lb & 0xFF) != (b & 0xFF)) << 4) |
-      (unsigned((lb & 0xFF00) != (b & 0xFF00)) << 5);
-    const bool grey = (r & 0xFF) == (g & 0xFF) && (r & 0xFF) == (b & 0xFF) &&
-      (r & 0xFF00) == (g & 0xFF00) && (r & 0xFF00) == (b & 0xFF00);
-    sym |= unsigned(!grey) << 6;
-    enc.encodeSymbol(this->Used, sym);
-    int diffLow = 0, diffHigh = 0;
-    if (sym & 1)
-    {
-      diffLow = (r & 0xFF) - (lr & 0xFF);
-      enc.encodeSymbol(this->Diff[0], std::uint32_t(fold8(diffLow)));
-    }
-    if (sym & 2)
-    {
-      diffHigh = (r >> 8) - (lr >> 8);
-      enc.encodeSymbol(this->Diff[1], std::uint32_t(fold8(diffHigh)));
-    }
-    if (sym & 64)
-    {
-      if (sym & 4)
-      {
-        const int corr = (g & 0xFF) - clamp8(diffLow + (lg & 0xFF));
-        enc.encodeSymbol(this->Diff[2], std::uint32_t(fold8(corr)));
-      }
-      if (sym & 16)
-      {
-        diffLow = (diffLow + (g & 0xFF) - (lg & 0xFF)) / 2;
-        const int corr = (b & 0xFF) - clamp8(diffLow + (lb & 0xFF));
-        enc.encodeSymbol(this->Diff[4], std::uint32_t(fold8(corr)));
-      }
-      if (sym & 8)
-      {
-        const int corr = (g >> 8) - clamp8(diffHigh + (lg >> 8));
-        enc.encodeSymbol(this->Diff[3], std::uint32_t(fold8(corr)));
-      }
-      if (sym & 32)
-      {
-        diffHigh = (diffHigh + (g >> 8) - (lg >> 8)) / 2;
-        const int corr = (b >> 8) - clamp8(diffHigh + (lb >> 8));
-        enc.encodeSymbol(this->Diff[5], std::uint32_t(fold8(corr)));
-      }
-    }
-    this->Last[0] = std::uint16_t(r);
-    this->Last[1] = std::uint16_t(g);
-    this->Last[2] = std::uint16_t(b);
+    encodeRgb(enc, this->Used, this->Diff.data(), this->Last, item);
   }
 
   void decode(Decoder& dec, std::uint8_t* item)
   {
-    const int lr = this->Last[0], lg = this->Last[1], lb = this->Last[2];
-    const unsigned sym = dec.decodeSymbol(this->Used);
-    int r, g, b;
-    r = (sym & 1) ? std::uint8_t(dec.decodeSymbol(this->Diff[0]) + (lr & 0xFF)) : (lr & 0xFF);
-    r |= (sym & 2) ? std::uint8_t(dec.decodeSymbol(this->Diff[1]) + (lr >> 8)) << 8 : (lr & 0xFF00);
-    if (sym & 64)
-    {
-      int diff = (r & 0xFF) - (lr & 0xFF);
-      g = (sym & 4) ? std::uint8_t(dec.decodeSymbol(this->Diff[2]) + clamp8(diff + (lg & 0xFF)))
-                    : (lg & 0xFF);
-      if (sym & 16)
-      {
-        const std::uint32_t corr = dec.decodeSymbol(this->Diff[4]);
-        diff = (diff + (g & 0xFF) - (lg & 0xFF)) / 2;
-        b = std::uint8_t(corr + clamp8(diff + (lb & 0xFF)));
-      }
-      else
-      {
-        b = lb & 0xFF;
-      }
-      diff = (r >> 8) - (lr >> 8);
-      g |= (sym & 8) ? std::uint8_t(dec.decodeSymbol(this->Diff[3]) + clamp8(diff + (lg >> 8))) << 8
-                     : (lg & 0xFF00);
-      if (sym & 32)
-      {
-        const std::uint32_t corr = dec.decodeSymbol(this->Diff[5]);
-        diff = (diff + (g >> 8) - (lg >> 8)) / 2;
-        b |= std::uint8_t(corr + clamp8(diff + (lb >> 8))) << 8;
-      }
-      else
-      {
-        b |= lb & 0xFF00;
-      }
-    }
-    else
-    {
-      g = b = r;
-    }
-    this->Last[0] = std::uint16_t(r);
-    this->Last[1] = std::uint16_t(g);
-    this->Last[2] = std::uint16_t(b);
+    decodeRgb(dec, this->Used, this->Diff.data(), this->Last);
     std::memcpy(item, this->Last, 6);
   }
 
