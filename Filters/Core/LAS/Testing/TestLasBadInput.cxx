@@ -14,27 +14,12 @@ using namespace um::las;
 
 namespace
 {
+using umLasTest::mentions;
+
 // The message of readLas() on `bytes`, or "" if it read.
 std::string errorOf(const std::vector<unsigned char>& bytes, const std::string& name = "bad.las")
 {
-  const std::string path = umLasTest::tempPath(name);
-  umLasTest::writeBytes(path, bytes);
-  std::string what;
-  try
-  {
-    readLas(path);
-  }
-  catch (const LasError& e)
-  {
-    what = e.what();
-  }
-  std::remove(path.c_str());
-  return what;
-}
-
-bool mentions(const std::string& s, const std::string& part)
-{
-  return s.find(part) != std::string::npos;
+  return umLasTest::errorOf(bytes, name);
 }
 
 std::vector<unsigned char> good()
@@ -160,57 +145,26 @@ TEST(LasBadInput, LazMarksWithoutLaszipData)
 TEST(LasBadInput, MutationFuzz)
 {
   std::mt19937 rng(19);
-  const std::string path = umLasTest::tempPath("fuzz.las");
-  int cases = 0, read = 0, refused = 0;
   const std::vector<std::vector<unsigned char>> bases = { umLasTest::rawLas(2, 3, 34, 50),
     umLasTest::rawLas(4, 7, 36, 50), umLasTest::rawLas(0, 0, 20, 50),
     umLasTest::rawLas(3, 5, 63, 20) };
-  for (int round = 0; round < 1500; ++round)
-  {
-    std::vector<unsigned char> b = bases[round % bases.size()];
-    const int edits = 1 + int(rng() % 4);
-    for (int e = 0; e < edits; ++e)
+  const umLasTest::FuzzCounts n = umLasTest::readMutations(
+    "fuzz.las", 1500, bases,
+    [&rng](std::vector<unsigned char>& b)
     {
-      // mostly in the header and the VLR, where the sizes and offsets are
-      const std::size_t span = (rng() % 4 == 0) ? b.size() : std::min<std::size_t>(b.size(), 400);
-      const std::size_t at = rng() % span;
-      switch (rng() % 4)
+      const int edits = 1 + int(rng() % 4);
+      for (int e = 0; e < edits && !b.empty(); ++e)
       {
-        case 0:
-          b[at] = std::uint8_t(rng());
-          break;
-        case 1:
-          b[at] ^= std::uint8_t(1u << (rng() % 8));
-          break;
-        case 2:
-          b[at] = 0xFF;
-          break;
-        default:
-          b.resize(rng() % b.size());
-          break;
+        // mostly in the header and the VLR, where the sizes and offsets are
+        const std::size_t span = (rng() % 4 == 0) ? b.size() : std::min<std::size_t>(b.size(), 400);
+        umLasTest::mutateAt(b, rng() % span, rng, false);
       }
-      if (b.empty())
-      {
-        break;
-      }
-    }
-    umLasTest::writeBytes(path, b);
-    ++cases;
-    try
-    {
-      const LasFile f = readLas(path);
-      ++read;
-      EXPECT_LE(f.points.size() * f.header.recordLength, b.size());
-    }
-    catch (const LasError&)
-    {
-      ++refused;
-    }
-  }
-  std::remove(path.c_str());
-  EXPECT_EQ(read + refused, cases);
-  EXPECT_GT(refused, 0);
-  EXPECT_GT(read, 0);
+    },
+    [](const std::vector<unsigned char>& b, const LasFile& f)
+    { EXPECT_LE(f.points.size() * f.header.recordLength, b.size()); });
+  EXPECT_EQ(n.read + n.refused, n.cases);
+  EXPECT_GT(n.refused, 0);
+  EXPECT_GT(n.read, 0);
   std::printf(
-    "[ fuzz ] %d mutated files: %d read, %d refused with a LasError\n", cases, read, refused);
+    "[ fuzz ] %d mutated files: %d read, %d refused with a LasError\n", n.cases, n.read, n.refused);
 }

@@ -13,41 +13,17 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <random>
 
 using namespace um::las;
 
 namespace
 {
-std::vector<unsigned char> readBytes(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  return std::vector<unsigned char>(
-    (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-bool mentions(const std::string& s, const std::string& part)
-{
-  return s.find(part) != std::string::npos;
-}
+using umLasTest::mentions;
 
 std::string errorOf(const std::vector<unsigned char>& bytes)
 {
-  const std::string path = umLasTest::tempPath("bad.laz");
-  umLasTest::writeBytes(path, bytes);
-  std::string what;
-  try
-  {
-    readLas(path);
-  }
-  catch (const LasError& e)
-  {
-    what = e.what();
-  }
-  std::remove(path.c_str());
-  return what;
+  return umLasTest::errorOf(bytes, "bad.laz");
 }
 
 void expectSame(const PointCloud& a, const PointCloud& b, const std::string& what)
@@ -71,27 +47,17 @@ struct LazPair
 
 LazPair writePair(int f, std::size_t n, std::uint32_t chunk)
 {
-  PointCloud pc = umLasTest::lazCloud(n, f == 1 || f == 3 || f >= 6, f == 2 || f == 3 || f >= 7);
-  if (f >= 6) // the extended fields: classes above 31, up to 15 returns
+  PointCloud pc = umLasTest::lazCloudOfFormat(n, f);
+  if (f >= 6)
   {
-    for (std::size_t i = 3; i < n; i += 7)
-    {
-      pc.classification[i] = std::uint8_t(32 + (i * 13) % 224);
-      pc.numberOfReturns[i] = std::uint8_t(8 + i % 8);
-      pc.returnNumber[i] = std::uint8_t(1 + (i / 7) % pc.numberOfReturns[i]);
-    }
+    umLasTest::useExtendedFields(pc, 7, 3);
   }
-  WriteOptions wo;
-  wo.pointFormat = f;
-  wo.lazChunkPoints = chunk;
-  wo.crs = "EPSG:28992";
   const std::string las = umLasTest::tempPath("pair.las");
   const std::string laz = umLasTest::tempPath("pair.laz");
-  writeLas(las, pc, wo);
-  writeLas(laz, pc, wo);
+  umLasTest::writeLasAndLaz(las, laz, pc, f, chunk);
   LazPair p;
   p.las = readLas(las);
-  p.laz = readBytes(laz);
+  p.laz = umLasTest::readBytes(laz);
   std::remove(las.c_str());
   std::remove(laz.c_str());
   return p;
@@ -403,56 +369,26 @@ TEST(LazBadInput, EachProblemHasItsMessage)
 TEST(LazBadInput, MutationFuzz)
 {
   std::mt19937 rng(23);
-  const std::string path = umLasTest::tempPath("fuzz.laz");
   std::vector<std::vector<unsigned char>> bases;
   for (int f : { 0, 1, 2, 3, 6, 7, 8 })
   {
     bases.push_back(writePair(f, 700, 200).laz);
   }
-  int cases = 0, read = 0, refused = 0;
-  for (int round = 0; round < 1400; ++round)
-  {
-    std::vector<unsigned char> b = bases[round % bases.size()];
-    const int edits = 1 + int(rng() % 3);
-    for (int e = 0; e < edits && !b.empty(); ++e)
+  const umLasTest::FuzzCounts n = umLasTest::readMutations(
+    "fuzz.laz", 1400, bases,
+    [&rng](std::vector<unsigned char>& b)
     {
-      const std::size_t at = rng() % b.size();
-      switch (rng() % 5)
+      const int edits = 1 + int(rng() % 3);
+      for (int e = 0; e < edits && !b.empty(); ++e)
       {
-        case 0:
-          b[at] = std::uint8_t(rng());
-          break;
-        case 1:
-          b[at] ^= std::uint8_t(1u << (rng() % 8));
-          break;
-        case 2:
-          b[at] = 0xFF;
-          break;
-        case 3:
-          b[at] = 0;
-          break;
-        default:
-          b.resize(rng() % b.size());
-          break;
+        umLasTest::mutateAt(b, rng() % b.size(), rng, true);
       }
-    }
-    umLasTest::writeBytes(path, b);
-    ++cases;
-    try
-    {
-      const LasFile f = readLas(path);
-      ++read;
-      EXPECT_LE(f.points.size(), std::size_t(700));
-    }
-    catch (const LasError&)
-    {
-      ++refused;
-    }
-  }
-  std::remove(path.c_str());
-  EXPECT_EQ(read + refused, cases);
-  EXPECT_GT(refused, 0);
-  EXPECT_GT(read, 0);
-  std::printf(
-    "[ fuzz ] %d mutated LAZ files: %d read, %d refused with a LasError\n", cases, read, refused);
+    },
+    [](const std::vector<unsigned char>&, const LasFile& f)
+    { EXPECT_LE(f.points.size(), std::size_t(700)); });
+  EXPECT_EQ(n.read + n.refused, n.cases);
+  EXPECT_GT(n.refused, 0);
+  EXPECT_GT(n.read, 0);
+  std::printf("[ fuzz ] %d mutated LAZ files: %d read, %d refused with a LasError\n", n.cases,
+    n.read, n.refused);
 }

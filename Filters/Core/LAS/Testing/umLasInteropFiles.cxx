@@ -9,19 +9,15 @@
 // Also f3.laz (the cloud of f3.las compressed, for the CLI's LAZ tests) and marked.laz: f0.las
 // with laszip's compression bit set in the point format but no LASzip VLR (a bad LAZ).
 #include "umLas.h"
+#include "umLasTestFiles.h"
 #include "umPlyXyz.h"
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <sstream>
 #include <string>
 #include <vector>
-
-using umLasTest::readPlyXyz;
 
 int main(int argc, char** argv)
 {
@@ -34,28 +30,8 @@ int main(int argc, char** argv)
   try
   {
     std::filesystem::create_directories(argv[2]);
-    PointCloud pc;
-    const std::vector<double> scan = readPlyXyz(argv[1]);
-    pc.xyz.assign(scan.begin(), scan.end());
+    const PointCloud pc = umLasTest::scanCloud(argv[1]);
     const std::size_t n = pc.size();
-    double zlo = 1e300;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      zlo = std::min(zlo, pc.xyz[3 * i + 2]);
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const std::uint8_t c = i % 13 == 0 ? 1 : pc.xyz[3 * i + 2] < zlo + 1.0 ? 2 : 6;
-      pc.classification.push_back(c);
-      pc.intensity.push_back(std::uint16_t((i * 37) % 65536));
-      pc.returnNumber.push_back(std::uint8_t(1 + i % 3));
-      pc.numberOfReturns.push_back(3);
-      pc.gpsTime.push_back(100000.0 + 0.001 * double(i));
-      for (int k = 0; k < 3; ++k)
-      {
-        pc.rgb.push_back(std::uint16_t((i * (k + 3) * 257) % 65536));
-      }
-    }
     for (int f = 0; f <= 3; ++f)
     {
       const std::string las = std::string(argv[2]) + "/f" + std::to_string(f) + ".las";
@@ -98,14 +74,9 @@ int main(int argc, char** argv)
         writeLas(std::string(argv[2]) + "/f3.laz", pc, wo);
       }
     }
-    {
-      std::ifstream in(std::string(argv[2]) + "/f0.las", std::ios::binary);
-      std::vector<char> bytes(
-        (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-      bytes[104] = char(bytes[104] | 0x80);
-      std::ofstream(std::string(argv[2]) + "/marked.laz", std::ios::binary)
-        .write(bytes.data(), std::streamsize(bytes.size()));
-    }
+    std::vector<unsigned char> bytes = umLasTest::readBytes(std::string(argv[2]) + "/f0.las");
+    bytes[104] = std::uint8_t(bytes[104] | 0x80);
+    umLasTest::writeBytes(std::string(argv[2]) + "/marked.laz", bytes);
     return 0;
   }
   catch (const std::exception& e)

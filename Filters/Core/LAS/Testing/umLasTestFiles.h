@@ -1,5 +1,7 @@
-// Test helpers: a synthetic cloud with every attribute, and LAS files built byte by byte from
-// the specification's offsets (independently of umLasWriter), for every version and format.
+// Test helpers: a synthetic cloud with every attribute, LAS files built byte by byte from the
+// specification's offsets (independently of umLasWriter), for every version and format, and the
+// file chores of the LAS tests and interop tools (scratch paths, bytes in and out, the error of
+// a bad file, a mutation fuzz).
 #pragma once
 
 #include "umLas.h"
@@ -10,6 +12,7 @@
 #include <cstdlib>
 #include <unistd.h>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 #include <vector>
@@ -265,5 +268,135 @@ inline void writeBytes(const std::string& path, const std::vector<unsigned char>
 {
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
   f.write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+}
+
+/// The bytes of a file (empty if it cannot be read).
+inline std::vector<unsigned char> readBytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<unsigned char>(
+    (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+inline bool mentions(const std::string& s, const std::string& part)
+{
+  return s.find(part) != std::string::npos;
+}
+
+/// The message of readLas() on `bytes` written to the scratch file `name`, or "" if it read.
+inline std::string errorOf(const std::vector<unsigned char>& bytes, const std::string& name)
+{
+  const std::string path = tempPath(name);
+  writeBytes(path, bytes);
+  std::string what;
+  try
+  {
+    um::las::readLas(path);
+  }
+  catch (const um::las::LasError& e)
+  {
+    what = e.what();
+  }
+  std::remove(path.c_str());
+  return what;
+}
+
+/// The cloud of lazCloud() with the attributes point format `f` holds.
+inline um::las::PointCloud lazCloudOfFormat(std::size_t n, int f)
+{
+  const um::las::FormatTraits t = um::las::formatTraits(f);
+  return lazCloud(n, t.gpsTimeOffset >= 0, t.rgbOffset >= 0);
+}
+
+/// What only formats 6-10 hold: classes above 31 (every 7th point from the 4th on) and up to
+/// 15 returns (every `every`-th point from `first` on).
+inline void useExtendedFields(um::las::PointCloud& pc, std::size_t every, std::size_t first)
+{
+  for (std::size_t i = 0; i < pc.size(); ++i)
+  {
+    if (i % 7 == 3)
+    {
+      pc.classification[i] = std::uint8_t(32 + (i * 13) % 224);
+    }
+    if (i % every == first)
+    {
+      pc.numberOfReturns[i] = std::uint8_t(8 + i % 8);
+      pc.returnNumber[i] = std::uint8_t(1 + (i / every) % pc.numberOfReturns[i]);
+    }
+  }
+}
+
+/// Writes `pc` twice, as LAS to `las` and as LAZ to `laz` (paths ending in .las and .laz):
+/// point format `f`, LAZ chunks of `chunk` points, CRS EPSG:28992.
+inline void writeLasAndLaz(const std::string& las, const std::string& laz,
+  const um::las::PointCloud& pc, int f, std::uint32_t chunk)
+{
+  um::las::WriteOptions wo;
+  wo.pointFormat = f;
+  wo.lazChunkPoints = chunk;
+  wo.crs = "EPSG:28992";
+  um::las::writeLas(las, pc, wo);
+  um::las::writeLas(laz, pc, wo);
+}
+
+/// One random edit of `b` at `at`: a random byte, a flipped bit, 0xFF, (if `withZero`) 0, or
+/// `b` cut to a random length.
+inline void mutateAt(
+  std::vector<unsigned char>& b, std::size_t at, std::mt19937& rng, bool withZero)
+{
+  const unsigned kinds = withZero ? 5 : 4;
+  const unsigned kind = rng() % kinds;
+  if (kind == kinds - 1)
+  {
+    b.resize(rng() % b.size());
+  }
+  else if (kind == 0)
+  {
+    b[at] = std::uint8_t(rng());
+  }
+  else if (kind == 1)
+  {
+    b[at] ^= std::uint8_t(1u << (rng() % 8));
+  }
+  else
+  {
+    b[at] = kind == 2 ? 0xFF : 0;
+  }
+}
+
+/// What a mutation fuzz counted: every case either read or was refused with a LasError.
+struct FuzzCounts
+{
+  int cases = 0, read = 0, refused = 0;
+};
+
+/// A mutation fuzz of readLas(): `rounds` times, a copy of the next of `bases` is changed by
+/// `mutate(bytes)`, written to the scratch file `name` and read; `check(bytes, file)` sees what
+/// read. Any exception but LasError escapes (a test failure).
+template <class Mutate, class Check>
+FuzzCounts readMutations(const std::string& name, int rounds,
+  const std::vector<std::vector<unsigned char>>& bases, Mutate mutate, Check check)
+{
+  const std::string path = tempPath(name);
+  FuzzCounts n;
+  for (int round = 0; round < rounds; ++round)
+  {
+    std::vector<unsigned char> b = bases[std::size_t(round) % bases.size()];
+    mutate(b);
+    writeBytes(path, b);
+    ++n.cases;
+    try
+    {
+      const um::las::LasFile f = um::las::readLas(path);
+      ++n.read;
+      check(b, f);
+    }
+    catch (const um::las::LasError&)
+    {
+      ++n.refused;
+    }
+  }
+  std::remove(path.c_str());
+  return n;
 }
 } // namespace umLasTest

@@ -23,7 +23,6 @@
 #include <filesystem>
 #include <fstream>
 #include <algorithm>
-#include <iterator>
 #include <random>
 #include <string>
 
@@ -36,34 +35,6 @@ bool same(const PointCloud& a, const PointCloud& b)
   return a.xyz == b.xyz && a.classification == b.classification && a.intensity == b.intensity &&
     a.returnNumber == b.returnNumber && a.numberOfReturns == b.numberOfReturns &&
     a.gpsTime == b.gpsTime && a.rgb == b.rgb;
-}
-
-PointCloud scanCloud(const std::string& ply)
-{
-  PointCloud pc;
-  const std::vector<double> xyz = umLasTest::readPlyXyz(ply);
-  pc.xyz.assign(xyz.begin(), xyz.end());
-  const std::size_t n = pc.size();
-  double zlo = 1e300;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    zlo = std::min(zlo, pc.xyz[3 * i + 2]);
-  }
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    pc.classification.push_back(std::uint8_t(i % 13 == 0 ? 1
-        : pc.xyz[3 * i + 2] < zlo + 1.0                  ? 2
-                                                         : 6));
-    pc.intensity.push_back(std::uint16_t((i * 37) % 65536));
-    pc.returnNumber.push_back(std::uint8_t(1 + i % 3));
-    pc.numberOfReturns.push_back(3);
-    pc.gpsTime.push_back(100000.0 + 0.001 * double(i));
-    for (int k = 0; k < 3; ++k)
-    {
-      pc.rgb.push_back(std::uint16_t((i * (k + 3) * 257) % 65536));
-    }
-  }
-  return pc;
 }
 
 // Our decoded records of `laz`, as one file.
@@ -79,26 +50,18 @@ void writeRecords(const std::string& laz, const std::string& out)
   }
 }
 
-std::vector<unsigned char> readFile(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  return std::vector<unsigned char>(
-    (std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 // The fields PointCloud does not carry (scan direction, edge, flags, scan angle, user data,
 // point source id; 6-8 also the scanner channel and NIR) varied in the records of our LAS file
 // `las` (in runs, as in real scans), then the same records compressed into `laz` by our chunk
 // encoder: LAS and LAZ of every field, for the byte-exact comparison.
 bool fieldsPair(const std::string& base, int f)
 {
-  PointCloud pc =
-    umLasTest::lazCloud(60000, f == 1 || f == 3 || f >= 6, f == 2 || f == 3 || f >= 7);
+  PointCloud pc = umLasTest::lazCloudOfFormat(60000, f);
   WriteOptions wo;
   wo.pointFormat = f;
   wo.compression = WriteOptions::Compression::None;
   writeLas(base + ".las", pc, wo);
-  std::vector<unsigned char> b = readFile(base + ".las");
+  std::vector<unsigned char> b = umLasTest::readBytes(base + ".las");
   const std::uint32_t otp = umLasTest::get<std::uint32_t>(b, 96);
   const std::uint16_t len = umLasTest::get<std::uint16_t>(b, 105);
   const std::size_t n = pc.size();
@@ -193,7 +156,7 @@ bool fieldsPair(const std::string& base, int f)
   out.insert(out.end(), table.begin(), table.end());
   umLasTest::writeBytes(base + ".laz", out);
   writeRecords(base + ".laz", base + ".ours");
-  const std::vector<unsigned char> ours = readFile(base + ".ours");
+  const std::vector<unsigned char> ours = umLasTest::readBytes(base + ".ours");
   const bool ok = ours.size() == n * rec && std::equal(ours.begin(), ours.end(), b.begin() + otp);
   std::printf("%s.laz: %zu points, format %d, every field varied (flags, scan angle, user data, "
               "source id%s, 3 extra bytes): our decoder %s\n",
@@ -216,27 +179,11 @@ bool pair(const std::string& base, PointCloud pc, int f, std::uint32_t chunk)
   {
     pc.rgb.clear();
   }
-  if (f >= 6) // the extended fields: classes above 31, up to 15 returns
+  if (f >= 6)
   {
-    for (std::size_t i = 0; i < pc.size(); ++i)
-    {
-      if (i % 7 == 3)
-      {
-        pc.classification[i] = std::uint8_t(32 + (i * 13) % 224);
-      }
-      if (i % 11 == 5)
-      {
-        pc.numberOfReturns[i] = std::uint8_t(8 + i % 8);
-        pc.returnNumber[i] = std::uint8_t(1 + (i / 11) % pc.numberOfReturns[i]);
-      }
-    }
+    umLasTest::useExtendedFields(pc, 11, 5);
   }
-  WriteOptions wo;
-  wo.pointFormat = f;
-  wo.lazChunkPoints = chunk;
-  wo.crs = "EPSG:28992";
-  writeLas(base + ".las", pc, wo);
-  writeLas(base + ".laz", pc, wo);
+  umLasTest::writeLasAndLaz(base + ".las", base + ".laz", pc, f, chunk);
   const auto t0 = std::chrono::steady_clock::now();
   const LasFile z = readLas(base + ".laz");
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -272,7 +219,7 @@ int main(int argc, char** argv)
     bool ok = true;
     for (int a = 2; a < argc; ++a)
     {
-      const PointCloud pc = scanCloud(argv[a]);
+      const PointCloud pc = umLasTest::scanCloud(argv[a]);
       const std::string name = std::filesystem::path(argv[a]).stem().string();
       for (int f : { 0, 1, 2, 3, 6, 7, 8 })
       {

@@ -1,6 +1,10 @@
-// Test helper: the coordinates of a binary little-endian PLY scan (the shared scans).
+// Test helper: the coordinates of a binary little-endian PLY scan (the shared scans), and the
+// scan as a LAS cloud with the synthetic attributes of the interop tools.
 #pragma once
 
+#include "umLas.h"
+
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -89,5 +93,36 @@ inline std::vector<double> readPlyXyz(const std::string& path)
     throw std::runtime_error(path + ": truncated PLY");
   }
   return xyz;
+}
+
+/// The points of the PLY scan `ply` in file order, with synthetic attributes: class 1 for every
+/// 13th point, 2 below the lowest metre, 6 otherwise; intensity, returns (1-3 of 3), GPS time
+/// and RGB from the index.
+inline um::las::PointCloud scanCloud(const std::string& ply)
+{
+  um::las::PointCloud pc;
+  const std::vector<double> xyz = readPlyXyz(ply);
+  pc.xyz.assign(xyz.begin(), xyz.end());
+  const std::size_t n = pc.size();
+  double zlo = 1e300;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    zlo = std::min(zlo, pc.xyz[3 * i + 2]);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    pc.classification.push_back(std::uint8_t(i % 13 == 0 ? 1
+        : pc.xyz[3 * i + 2] < zlo + 1.0                  ? 2
+                                                         : 6));
+    pc.intensity.push_back(std::uint16_t((i * 37) % 65536));
+    pc.returnNumber.push_back(std::uint8_t(1 + i % 3));
+    pc.numberOfReturns.push_back(3);
+    pc.gpsTime.push_back(100000.0 + 0.001 * double(i));
+    for (int k = 0; k < 3; ++k)
+    {
+      pc.rgb.push_back(std::uint16_t((i * (k + 3) * 257) % 65536));
+    }
+  }
+  return pc;
 }
 } // namespace umLasTest
