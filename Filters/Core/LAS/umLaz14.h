@@ -6,7 +6,7 @@
 // that never changes in the chunk costs nothing (its layer is empty). Contexts are kept per
 // scanner channel (up to 4), seeded from the previous channel's last point.
 // Decoding also takes LASzip's item version 4 (its channel contexts); encoding writes version 3.
-// Internal to um_las (used by ChunkDecoder/ChunkEncoder); the code is in umLaz14State.h,
+// Internal to um_las (the backends of ChunkDecoder/ChunkEncoder); the code is in umLaz14State.h,
 // umLaz14Decoder.cxx and umLaz14Encoder.cxx.
 #pragma once
 
@@ -22,31 +22,12 @@ namespace las
 {
 namespace laz
 {
-class Layered14Decoder
-{
-public:
-  Layered14Decoder(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size);
-  ~Layered14Decoder();
-  void next(std::uint8_t* record);
-  std::size_t overrun() const;
+/// The layered decoder of one chunk (umLaz14Decoder.cxx); `data` is kept, not copied.
+std::unique_ptr<ChunkDecoder::Backend> layered14Decoder(
+  const std::vector<Item>& items, const std::uint8_t* data, std::size_t size);
 
-private:
-  struct Impl;
-  std::unique_ptr<Impl> P;
-};
-
-class Layered14Encoder
-{
-public:
-  explicit Layered14Encoder(const std::vector<Item>& items);
-  ~Layered14Encoder();
-  void add(const std::uint8_t* record);
-  void finish(std::vector<std::uint8_t>& out);
-
-private:
-  struct Impl;
-  std::unique_ptr<Impl> P;
-};
+/// The layered encoder (umLaz14Encoder.cxx).
+std::unique_ptr<ChunkEncoder::Backend> layered14Encoder(const std::vector<Item>& items);
 } // namespace laz
 } // namespace las
 } // namespace um

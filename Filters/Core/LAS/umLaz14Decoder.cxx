@@ -9,12 +9,14 @@ namespace las
 {
 namespace laz
 {
+namespace
+{
 using namespace layered;
 
 // ------------------------------------------------------------------------------------ decoder
-struct Layered14Decoder::Impl
+struct Layered14Decoder final : ChunkDecoder::Backend
 {
-  Impl(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
+  Layered14Decoder(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
     : I(items)
     , S(true, I.HasRgb, I.HasNir, I.Bytes)
     , Data(data)
@@ -210,7 +212,7 @@ struct Layered14Decoder::Impl
     c.GpsExtreme[c.GpsSeq] = 0;
   }
 
-  void next(std::uint8_t* rec)
+  void next(std::uint8_t* rec) override
   {
     if (!Started)
     {
@@ -417,26 +419,24 @@ struct Layered14Decoder::Impl
     *lastp = std::uint16_t(v);
     store(out, *lastp);
   }
+
+  std::size_t overrun() const override
+  {
+    std::size_t o = Overrun;
+    for (const auto& d : Dec)
+    {
+      o += d ? d->overrun() : 0;
+    }
+    return o - Initial;
+  }
 };
 
-Layered14Decoder::Layered14Decoder(
+} // namespace
+
+std::unique_ptr<ChunkDecoder::Backend> layered14Decoder(
   const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
-  : P(new Impl(items, data, size))
 {
-}
-Layered14Decoder::~Layered14Decoder() = default;
-void Layered14Decoder::next(std::uint8_t* record)
-{
-  this->P->next(record);
-}
-std::size_t Layered14Decoder::overrun() const
-{
-  std::size_t o = this->P->Overrun;
-  for (const auto& d : this->P->Dec)
-  {
-    o += d ? d->overrun() : 0;
-  }
-  return o - this->P->Initial;
+  return std::unique_ptr<ChunkDecoder::Backend>(new Layered14Decoder(items, data, size));
 }
 } // namespace laz
 } // namespace las

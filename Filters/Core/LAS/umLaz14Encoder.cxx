@@ -9,12 +9,14 @@ namespace las
 {
 namespace laz
 {
+namespace
+{
 using namespace layered;
 
 // ------------------------------------------------------------------------------------ encoder
-struct Layered14Encoder::Impl
+struct Layered14Encoder final : ChunkEncoder::Backend
 {
-  explicit Impl(const std::vector<Item>& items)
+  explicit Layered14Encoder(const std::vector<Item>& items)
     : Items(items)
     , I(items)
     , Bufs(LayerCount + I.Bytes)
@@ -193,7 +195,7 @@ struct Layered14Encoder::Impl
     c.GpsExtreme[c.GpsSeq] = 0;
   }
 
-  void add(const std::uint8_t* rec)
+  void add(const std::uint8_t* rec) override
   {
     if (!S)
     {
@@ -374,7 +376,7 @@ struct Layered14Encoder::Impl
     S->NirLastChannel = sc;
   }
 
-  void finish(std::vector<std::uint8_t>& out)
+  void finish(std::vector<std::uint8_t>& out) override
   {
     if (!S)
     {
@@ -405,18 +407,11 @@ struct Layered14Encoder::Impl
   }
 };
 
-Layered14Encoder::Layered14Encoder(const std::vector<Item>& items)
-  : P(new Impl(items))
+} // namespace
+
+std::unique_ptr<ChunkEncoder::Backend> layered14Encoder(const std::vector<Item>& items)
 {
-}
-Layered14Encoder::~Layered14Encoder() = default;
-void Layered14Encoder::add(const std::uint8_t* record)
-{
-  this->P->add(record);
-}
-void Layered14Encoder::finish(std::vector<std::uint8_t>& out)
-{
-  this->P->finish(out);
+  return std::unique_ptr<ChunkEncoder::Backend>(new Layered14Encoder(items));
 }
 } // namespace laz
 } // namespace las

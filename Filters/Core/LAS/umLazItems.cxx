@@ -267,20 +267,47 @@ std::string unsupportedItems(const std::vector<Item>& items)
   return std::string();
 }
 
-struct ChunkDecoder::Impl
+namespace
 {
-  Impl(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
-    : Coder(items[0].type == Item::Point14 ? std::vector<Item>{ { Item::Point10, 20, 2 } } : items,
-        true)
+// Formats 0-3: the first record raw, then one range-coded stream of every item.
+struct PointwiseDecoder final : ChunkDecoder::Backend
+{
+  PointwiseDecoder(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
+    : Coder(items, true)
     , Data(data)
     , Size(size)
   {
-    if (items[0].type == Item::Point14)
-    {
-      this->Layered.reset(new Layered14Decoder(items, data, size));
-    }
   }
-  std::unique_ptr<Layered14Decoder> Layered;
+
+  void next(std::uint8_t* record) override
+  {
+    if (!this->Dec)
+    {
+      // The first record is raw, the range-coded stream follows it.
+      const std::size_t n = this->Coder.Size;
+      if (this->Size >= n)
+      {
+        std::memcpy(record, this->Data, n);
+      }
+      else
+      {
+        std::memset(record, 0, n);
+        std::memcpy(record, this->Data, this->Size);
+        this->RawOverrun = n - this->Size;
+      }
+      this->Coder.first(record);
+      const std::size_t start = std::min(n, this->Size);
+      this->Dec.reset(new Decoder(this->Data + start, this->Data + this->Size));
+      return;
+    }
+    this->Coder.each(*this->Dec, record, true);
+  }
+
+  std::size_t overrun() const override
+  {
+    return this->RawOverrun + (this->Dec ? this->Dec->overrun() : 0);
+  }
+
   RecordCoder Coder;
   const std::uint8_t* Data;
   std::size_t Size;
@@ -288,114 +315,63 @@ struct ChunkDecoder::Impl
   std::size_t RawOverrun = 0;
 };
 
-ChunkDecoder::ChunkDecoder(
-  const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
-  : P(new Impl(items, data, size))
+struct PointwiseEncoder final : ChunkEncoder::Backend
 {
-}
-ChunkDecoder::~ChunkDecoder() = default;
-
-void ChunkDecoder::next(std::uint8_t* record)
-{
-  Impl& p = *this->P;
-  if (p.Layered)
-  {
-    p.Layered->next(record);
-    return;
-  }
-  if (!p.Dec)
-  {
-    // The first record is raw, the range-coded stream follows it.
-    const std::size_t n = p.Coder.Size;
-    if (p.Size >= n)
-    {
-      std::memcpy(record, p.Data, n);
-    }
-    else
-    {
-      std::memset(record, 0, n);
-      std::memcpy(record, p.Data, p.Size);
-      p.RawOverrun = n - p.Size;
-    }
-    p.Coder.first(record);
-    const std::size_t start = std::min(n, p.Size);
-    p.Dec.reset(new Decoder(p.Data + start, p.Data + p.Size));
-    return;
-  }
-  p.Coder.each(*p.Dec, record, true);
-}
-
-std::size_t ChunkDecoder::overrun() const
-{
-  if (this->P->Layered)
-  {
-    return this->P->Layered->overrun();
-  }
-  return this->P->RawOverrun + (this->P->Dec ? this->P->Dec->overrun() : 0);
-}
-
-struct ChunkEncoder::Impl
-{
-  explicit Impl(const std::vector<Item>& items)
+  explicit PointwiseEncoder(const std::vector<Item>& items)
     : Items(items)
   {
-    if (items[0].type == Item::Point14)
-    {
-      this->Layered.reset(new Layered14Encoder(items));
-    }
   }
+
+  void add(const std::uint8_t* record) override
+  {
+    if (!this->Coder)
+    {
+      this->Coder.reset(new RecordCoder(this->Items, false));
+      this->Raw.assign(record, record + this->Coder->Size);
+      this->Coder->first(record);
+      this->Coded.clear();
+      this->Enc.reset(new Encoder(this->Coded));
+      return;
+    }
+    this->Coder->each(*this->Enc, record, false);
+  }
+
+  void finish(std::vector<std::uint8_t>& out) override
+  {
+    if (!this->Coder)
+    {
+      return;
+    }
+    this->Enc->done();
+    out.insert(out.end(), this->Raw.begin(), this->Raw.end());
+    out.insert(out.end(), this->Coded.begin(), this->Coded.end());
+    this->Enc.reset();
+    this->Coder.reset();
+  }
+
   std::vector<Item> Items;
-  std::unique_ptr<Layered14Encoder> Layered;
   std::unique_ptr<RecordCoder> Coder;
   std::vector<std::uint8_t> Raw;   // the first record
   std::vector<std::uint8_t> Coded; // the range coder's output
   std::unique_ptr<Encoder> Enc;
 };
+} // namespace
+
+ChunkDecoder::ChunkDecoder(
+  const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
+  : P(items[0].type == Item::Point14
+        ? layered14Decoder(items, data, size)
+        : std::unique_ptr<Backend>(new PointwiseDecoder(items, data, size)))
+{
+}
+ChunkDecoder::~ChunkDecoder() = default;
 
 ChunkEncoder::ChunkEncoder(const std::vector<Item>& items)
-  : P(new Impl(items))
+  : P(items[0].type == Item::Point14 ? layered14Encoder(items)
+                                     : std::unique_ptr<Backend>(new PointwiseEncoder(items)))
 {
 }
 ChunkEncoder::~ChunkEncoder() = default;
-
-void ChunkEncoder::add(const std::uint8_t* record)
-{
-  Impl& p = *this->P;
-  if (p.Layered)
-  {
-    p.Layered->add(record);
-    return;
-  }
-  if (!p.Coder)
-  {
-    p.Coder.reset(new RecordCoder(p.Items, false));
-    p.Raw.assign(record, record + p.Coder->Size);
-    p.Coder->first(record);
-    p.Coded.clear();
-    p.Enc.reset(new Encoder(p.Coded));
-    return;
-  }
-  p.Coder->each(*p.Enc, record, false);
-}
-
-void ChunkEncoder::finish(std::vector<std::uint8_t>& out)
-{
-  Impl& p = *this->P;
-  if (p.Layered)
-  {
-    p.Layered->finish(out);
-    return;
-  }
-  if (!p.Coder)
-  {
-    return;
-  }
-  p.Enc->done();
-  out.insert(out.end(), p.Raw.begin(), p.Raw.end());
-  out.insert(out.end(), p.Coded.begin(), p.Coded.end());
-  p.Enc.reset();
-  p.Coder.reset();
-}
 } // namespace laz
 } // namespace las
 } // namespace um

@@ -59,13 +59,21 @@ public:
   ChunkDecoder& operator=(const ChunkDecoder&) = delete;
 
   /// Writes the next record (the items' sizes summed) to `record`.
-  void next(std::uint8_t* record);
+  void next(std::uint8_t* record) { this->P->next(record); }
   /// Bytes the decoder needed past the chunk's end (non-zero: the chunk is truncated or corrupt).
-  std::size_t overrun() const;
+  std::size_t overrun() const { return this->P->overrun(); }
+
+  /// The decoder behind: pointwise for formats 0-3 (umLazItems.cxx), layered for 6-8
+  /// (umLaz14.h).
+  struct Backend
+  {
+    virtual ~Backend() = default;
+    virtual void next(std::uint8_t* record) = 0;
+    virtual std::size_t overrun() const = 0;
+  };
 
 private:
-  struct Impl;
-  std::unique_ptr<Impl> P;
+  std::unique_ptr<Backend> P;
 };
 
 /// Encodes records into one chunk.
@@ -77,13 +85,20 @@ public:
   ChunkEncoder(const ChunkEncoder&) = delete;
   ChunkEncoder& operator=(const ChunkEncoder&) = delete;
 
-  void add(const std::uint8_t* record);
+  void add(const std::uint8_t* record) { this->P->add(record); }
   /// Finishes the chunk, appends its bytes to `out` and starts a new one.
-  void finish(std::vector<std::uint8_t>& out);
+  void finish(std::vector<std::uint8_t>& out) { this->P->finish(out); }
+
+  /// The encoder behind, as ChunkDecoder's.
+  struct Backend
+  {
+    virtual ~Backend() = default;
+    virtual void add(const std::uint8_t* record) = 0;
+    virtual void finish(std::vector<std::uint8_t>& out) = 0;
+  };
 
 private:
-  struct Impl;
-  std::unique_ptr<Impl> P;
+  std::unique_ptr<Backend> P;
 };
 } // namespace laz
 } // namespace las
