@@ -79,49 +79,38 @@ struct RecordCoder
 
   // Items are coded in the order of the item list, which is the record's byte order.
   template <class Coder, class Rec>
-  void each(Coder& c, Rec rec, bool decode)
+  void each(Coder& c, Rec rec)
   {
     for (int i = 0; i < this->Count; ++i)
     {
-      this->one(c, rec + this->Slots[i].at, this->Slots[i].which, decode);
+      Rec p = rec + this->Slots[i].at;
+      switch (this->Slots[i].which)
+      {
+        case 0:
+          code(*this->Point, c, p);
+          break;
+        case 1:
+          code(*this->Gps, c, p);
+          break;
+        case 2:
+          code(*this->Rgb, c, p);
+          break;
+        default:
+          code(*this->Bytes, c, p);
+          break;
+      }
     }
   }
-
-  void one(Encoder& e, const std::uint8_t* p, int which, bool)
+  // The item's encoder or decoder side, by the coder's type.
+  template <class ItemCoder>
+  static void code(ItemCoder& item, Encoder& e, const std::uint8_t* p)
   {
-    switch (which)
-    {
-      case 0:
-        this->Point->encode(e, p);
-        break;
-      case 1:
-        this->Gps->encode(e, p);
-        break;
-      case 2:
-        this->Rgb->encode(e, p);
-        break;
-      default:
-        this->Bytes->encode(e, p);
-        break;
-    }
+    item.encode(e, p);
   }
-  void one(Decoder& d, std::uint8_t* p, int which, bool)
+  template <class ItemCoder>
+  static void code(ItemCoder& item, Decoder& d, std::uint8_t* p)
   {
-    switch (which)
-    {
-      case 0:
-        this->Point->decode(d, p);
-        break;
-      case 1:
-        this->Gps->decode(d, p);
-        break;
-      case 2:
-        this->Rgb->decode(d, p);
-        break;
-      default:
-        this->Bytes->decode(d, p);
-        break;
-    }
+    item.decode(d, p);
   }
 
   std::unique_ptr<Point10Coder> Point;
@@ -300,7 +289,7 @@ struct PointwiseDecoder final : ChunkDecoder::Backend
       this->Dec.reset(new Decoder(this->Data + start, this->Data + this->Size));
       return;
     }
-    this->Coder.each(*this->Dec, record, true);
+    this->Coder.each(*this->Dec, record);
   }
 
   std::size_t overrun() const override
@@ -333,7 +322,7 @@ struct PointwiseEncoder final : ChunkEncoder::Backend
       this->Enc.reset(new Encoder(this->Coded));
       return;
     }
-    this->Coder->each(*this->Enc, record, false);
+    this->Coder->each(*this->Enc, record);
   }
 
   void finish(std::vector<std::uint8_t>& out) override
