@@ -9,12 +9,14 @@ namespace las
 {
 namespace laz
 {
+namespace
+{
 using namespace layered;
 
 // ------------------------------------------------------------------------------------ encoder
-struct Layered14Encoder::Impl
+struct Layered14Encoder final : ChunkEncoder::Backend
 {
-  explicit Impl(const std::vector<Item>& items)
+  explicit Layered14Encoder(const std::vector<Item>& items)
     : Items(items)
     , I(items)
     , Bufs(LayerCount + I.Bytes)
@@ -193,7 +195,7 @@ struct Layered14Encoder::Impl
     c.GpsExtreme[c.GpsSeq] = 0;
   }
 
-  void add(const std::uint8_t* rec)
+  void add(const std::uint8_t* rec) override
   {
     if (!S)
     {
@@ -341,56 +343,8 @@ struct Layered14Encoder::Impl
       std::memcpy(c.Last, lastp, 6);
       lastp = c.Last;
     }
-    const int r = load<std::uint16_t>(in), g = load<std::uint16_t>(in + 2),
-              b = load<std::uint16_t>(in + 4);
-    const int lr = lastp[0], lg = lastp[1], lb = lastp[2];
-    std::uint32_t sym = std::uint32_t((lr & 0xFF) != (r & 0xFF)) |
-      (std::uint32_t((lr & 0xFF00) != (r & 0xFF00)) << 1) |
-      (std::uint32_t((lg & 0xFF) != (g & 0xFF)) << 2) |
-      (std::uint32_t((lg & 0xFF00) != (g & 0xFF00)) << 3) |
-      (std::uint32_t((lb & 0xFF) != (b & 0xFF)) << 4) |
-      (std::uint32_t((lb & 0xFF00) != (b & 0xFF00)) << 5);
-    const bool grey = (r & 0xFF) == (g & 0xFF) && (r & 0xFF) == (b & 0xFF) &&
-      (r & 0xFF00) == (g & 0xFF00) && (r & 0xFF00) == (b & 0xFF00);
-    sym |= std::uint32_t(!grey) << 6;
+    const std::uint32_t sym = laz::encodeRgb(*Enc[Rgb], c.Used, c.Diff.data(), lastp, in);
     Valid[Rgb] = Valid[Rgb] || sym != 0;
-    Encoder& e = *Enc[Rgb];
-    e.encodeSymbol(c.Used, sym);
-    int dl = 0, dh = 0;
-    if (sym & 1)
-    {
-      dl = (r & 0xFF) - (lr & 0xFF);
-      e.encodeSymbol(c.Diff[0], std::uint8_t(dl));
-    }
-    if (sym & 2)
-    {
-      dh = (r >> 8) - (lr >> 8);
-      e.encodeSymbol(c.Diff[1], std::uint8_t(dh));
-    }
-    if (sym & 64)
-    {
-      if (sym & 4)
-      {
-        e.encodeSymbol(c.Diff[2], std::uint8_t((g & 0xFF) - clamp8(dl + (lg & 0xFF))));
-      }
-      if (sym & 16)
-      {
-        dl = (dl + (g & 0xFF) - (lg & 0xFF)) / 2;
-        e.encodeSymbol(c.Diff[4], std::uint8_t((b & 0xFF) - clamp8(dl + (lb & 0xFF))));
-      }
-      if (sym & 8)
-      {
-        e.encodeSymbol(c.Diff[3], std::uint8_t((g >> 8) - clamp8(dh + (lg >> 8))));
-      }
-      if (sym & 32)
-      {
-        dh = (dh + (g >> 8) - (lg >> 8)) / 2;
-        e.encodeSymbol(c.Diff[5], std::uint8_t((b >> 8) - clamp8(dh + (lb >> 8))));
-      }
-    }
-    lastp[0] = std::uint16_t(r);
-    lastp[1] = std::uint16_t(g);
-    lastp[2] = std::uint16_t(b);
     S->RgbLastChannel = sc;
   }
 
@@ -422,7 +376,7 @@ struct Layered14Encoder::Impl
     S->NirLastChannel = sc;
   }
 
-  void finish(std::vector<std::uint8_t>& out)
+  void finish(std::vector<std::uint8_t>& out) override
   {
     if (!S)
     {
@@ -453,18 +407,11 @@ struct Layered14Encoder::Impl
   }
 };
 
-Layered14Encoder::Layered14Encoder(const std::vector<Item>& items)
-  : P(new Impl(items))
+} // namespace
+
+std::unique_ptr<ChunkEncoder::Backend> layered14Encoder(const std::vector<Item>& items)
 {
-}
-Layered14Encoder::~Layered14Encoder() = default;
-void Layered14Encoder::add(const std::uint8_t* record)
-{
-  this->P->add(record);
-}
-void Layered14Encoder::finish(std::vector<std::uint8_t>& out)
-{
-  this->P->finish(out);
+  return std::unique_ptr<ChunkEncoder::Backend>(new Layered14Encoder(items));
 }
 } // namespace laz
 } // namespace las

@@ -79,49 +79,38 @@ struct RecordCoder
 
   // Items are coded in the order of the item list, which is the record's byte order.
   template <class Coder, class Rec>
-  void each(Coder& c, Rec rec, bool decode)
+  void each(Coder& c, Rec rec)
   {
     for (int i = 0; i < this->Count; ++i)
     {
-      this->one(c, rec + this->Slots[i].at, this->Slots[i].which, decode);
+      Rec p = rec + this->Slots[i].at;
+      switch (this->Slots[i].which)
+      {
+        case 0:
+          code(*this->Point, c, p);
+          break;
+        case 1:
+          code(*this->Gps, c, p);
+          break;
+        case 2:
+          code(*this->Rgb, c, p);
+          break;
+        default:
+          code(*this->Bytes, c, p);
+          break;
+      }
     }
   }
-
-  void one(Encoder& e, const std::uint8_t* p, int which, bool)
+  // The item's encoder or decoder side, by the coder's type.
+  template <class ItemCoder>
+  static void code(ItemCoder& item, Encoder& e, const std::uint8_t* p)
   {
-    switch (which)
-    {
-      case 0:
-        this->Point->encode(e, p);
-        break;
-      case 1:
-        this->Gps->encode(e, p);
-        break;
-      case 2:
-        this->Rgb->encode(e, p);
-        break;
-      default:
-        this->Bytes->encode(e, p);
-        break;
-    }
+    item.encode(e, p);
   }
-  void one(Decoder& d, std::uint8_t* p, int which, bool)
+  template <class ItemCoder>
+  static void code(ItemCoder& item, Decoder& d, std::uint8_t* p)
   {
-    switch (which)
-    {
-      case 0:
-        this->Point->decode(d, p);
-        break;
-      case 1:
-        this->Gps->decode(d, p);
-        break;
-      case 2:
-        this->Rgb->decode(d, p);
-        break;
-      default:
-        this->Bytes->decode(d, p);
-        break;
-    }
+    item.decode(d, p);
   }
 
   std::unique_ptr<Point10Coder> Point;
@@ -267,20 +256,47 @@ std::string unsupportedItems(const std::vector<Item>& items)
   return std::string();
 }
 
-struct ChunkDecoder::Impl
+namespace
 {
-  Impl(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
-    : Coder(items[0].type == Item::Point14 ? std::vector<Item>{ { Item::Point10, 20, 2 } } : items,
-        true)
+// Formats 0-3: the first record raw, then one range-coded stream of every item.
+struct PointwiseDecoder final : ChunkDecoder::Backend
+{
+  PointwiseDecoder(const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
+    : Coder(items, true)
     , Data(data)
     , Size(size)
   {
-    if (items[0].type == Item::Point14)
-    {
-      this->Layered.reset(new Layered14Decoder(items, data, size));
-    }
   }
-  std::unique_ptr<Layered14Decoder> Layered;
+
+  void next(std::uint8_t* record) override
+  {
+    if (!this->Dec)
+    {
+      // The first record is raw, the range-coded stream follows it.
+      const std::size_t n = this->Coder.Size;
+      if (this->Size >= n)
+      {
+        std::memcpy(record, this->Data, n);
+      }
+      else
+      {
+        std::memset(record, 0, n);
+        std::memcpy(record, this->Data, this->Size);
+        this->RawOverrun = n - this->Size;
+      }
+      this->Coder.first(record);
+      const std::size_t start = std::min(n, this->Size);
+      this->Dec.reset(new Decoder(this->Data + start, this->Data + this->Size));
+      return;
+    }
+    this->Coder.each(*this->Dec, record);
+  }
+
+  std::size_t overrun() const override
+  {
+    return this->RawOverrun + (this->Dec ? this->Dec->overrun() : 0);
+  }
+
   RecordCoder Coder;
   const std::uint8_t* Data;
   std::size_t Size;
@@ -288,114 +304,63 @@ struct ChunkDecoder::Impl
   std::size_t RawOverrun = 0;
 };
 
-ChunkDecoder::ChunkDecoder(
-  const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
-  : P(new Impl(items, data, size))
+struct PointwiseEncoder final : ChunkEncoder::Backend
 {
-}
-ChunkDecoder::~ChunkDecoder() = default;
-
-void ChunkDecoder::next(std::uint8_t* record)
-{
-  Impl& p = *this->P;
-  if (p.Layered)
-  {
-    p.Layered->next(record);
-    return;
-  }
-  if (!p.Dec)
-  {
-    // The first record is raw, the range-coded stream follows it.
-    const std::size_t n = p.Coder.Size;
-    if (p.Size >= n)
-    {
-      std::memcpy(record, p.Data, n);
-    }
-    else
-    {
-      std::memset(record, 0, n);
-      std::memcpy(record, p.Data, p.Size);
-      p.RawOverrun = n - p.Size;
-    }
-    p.Coder.first(record);
-    const std::size_t start = std::min(n, p.Size);
-    p.Dec.reset(new Decoder(p.Data + start, p.Data + p.Size));
-    return;
-  }
-  p.Coder.each(*p.Dec, record, true);
-}
-
-std::size_t ChunkDecoder::overrun() const
-{
-  if (this->P->Layered)
-  {
-    return this->P->Layered->overrun();
-  }
-  return this->P->RawOverrun + (this->P->Dec ? this->P->Dec->overrun() : 0);
-}
-
-struct ChunkEncoder::Impl
-{
-  explicit Impl(const std::vector<Item>& items)
+  explicit PointwiseEncoder(const std::vector<Item>& items)
     : Items(items)
   {
-    if (items[0].type == Item::Point14)
-    {
-      this->Layered.reset(new Layered14Encoder(items));
-    }
   }
+
+  void add(const std::uint8_t* record) override
+  {
+    if (!this->Coder)
+    {
+      this->Coder.reset(new RecordCoder(this->Items, false));
+      this->Raw.assign(record, record + this->Coder->Size);
+      this->Coder->first(record);
+      this->Coded.clear();
+      this->Enc.reset(new Encoder(this->Coded));
+      return;
+    }
+    this->Coder->each(*this->Enc, record);
+  }
+
+  void finish(std::vector<std::uint8_t>& out) override
+  {
+    if (!this->Coder)
+    {
+      return;
+    }
+    this->Enc->done();
+    out.insert(out.end(), this->Raw.begin(), this->Raw.end());
+    out.insert(out.end(), this->Coded.begin(), this->Coded.end());
+    this->Enc.reset();
+    this->Coder.reset();
+  }
+
   std::vector<Item> Items;
-  std::unique_ptr<Layered14Encoder> Layered;
   std::unique_ptr<RecordCoder> Coder;
   std::vector<std::uint8_t> Raw;   // the first record
   std::vector<std::uint8_t> Coded; // the range coder's output
   std::unique_ptr<Encoder> Enc;
 };
+} // namespace
+
+ChunkDecoder::ChunkDecoder(
+  const std::vector<Item>& items, const std::uint8_t* data, std::size_t size)
+  : P(items[0].type == Item::Point14
+        ? layered14Decoder(items, data, size)
+        : std::unique_ptr<Backend>(new PointwiseDecoder(items, data, size)))
+{
+}
+ChunkDecoder::~ChunkDecoder() = default;
 
 ChunkEncoder::ChunkEncoder(const std::vector<Item>& items)
-  : P(new Impl(items))
+  : P(items[0].type == Item::Point14 ? layered14Encoder(items)
+                                     : std::unique_ptr<Backend>(new PointwiseEncoder(items)))
 {
 }
 ChunkEncoder::~ChunkEncoder() = default;
-
-void ChunkEncoder::add(const std::uint8_t* record)
-{
-  Impl& p = *this->P;
-  if (p.Layered)
-  {
-    p.Layered->add(record);
-    return;
-  }
-  if (!p.Coder)
-  {
-    p.Coder.reset(new RecordCoder(p.Items, false));
-    p.Raw.assign(record, record + p.Coder->Size);
-    p.Coder->first(record);
-    p.Coded.clear();
-    p.Enc.reset(new Encoder(p.Coded));
-    return;
-  }
-  p.Coder->each(*p.Enc, record, false);
-}
-
-void ChunkEncoder::finish(std::vector<std::uint8_t>& out)
-{
-  Impl& p = *this->P;
-  if (p.Layered)
-  {
-    p.Layered->finish(out);
-    return;
-  }
-  if (!p.Coder)
-  {
-    return;
-  }
-  p.Enc->done();
-  out.insert(out.end(), p.Raw.begin(), p.Raw.end());
-  out.insert(out.end(), p.Coded.begin(), p.Coded.end());
-  p.Enc.reset();
-  p.Coder.reset();
-}
 } // namespace laz
 } // namespace las
 } // namespace um
