@@ -69,6 +69,25 @@ bool commonPlane(const PlaneOf& a, const PlaneOf& b)
     ((a.bits & 2) && (b.bits & 2) && a.y == b.y);
 }
 
+// Removes the faces whose three vertices lie on one seam plane; returns how many.
+std::size_t dropInPlaneFaces(TriangleMesh& mesh, const Tiling& tiling)
+{
+  std::vector<Tri> kept;
+  kept.reserve(mesh.triangles.size());
+  for (const Tri& t : mesh.triangles)
+  {
+    const PlaneOf a = planeOf(tiling, mesh.points[t[0]]), b = planeOf(tiling, mesh.points[t[1]]),
+                  c = planeOf(tiling, mesh.points[t[2]]);
+    const bool inX = (a.bits & 1) && (b.bits & 1) && (c.bits & 1) && a.x == b.x && b.x == c.x;
+    const bool inY = (a.bits & 2) && (b.bits & 2) && (c.bits & 2) && a.y == b.y && b.y == c.y;
+    if (!inX && !inY)
+      kept.push_back(t);
+  }
+  const std::size_t dropped = mesh.triangles.size() - kept.size();
+  mesh.triangles.swap(kept);
+  return dropped;
+}
+
 // Ear clipping of one loop; new triangles go to `out`, their edges into
 // `edges`.
 bool fillLoop(const std::vector<std::int32_t>& loop, const std::vector<Vec3>& pts,
@@ -213,22 +232,7 @@ ZipReport zipSeams(TriangleMesh& mesh, std::vector<int>& vertexTile, const Tilin
   // 0. Faces lying in a seam plane (a locked decimation makes them from three seam vertices, on
   // either side) are fins across the gap, not surface: they go, and the gap fill below makes
   // the plane's faces anew from both cuts, so no plane edge collects faces of both tiles.
-  {
-    std::vector<Tri> kept;
-    kept.reserve(mesh.triangles.size());
-    for (const Tri& t : mesh.triangles)
-    {
-      const PlaneOf a = planeOf(tiling, mesh.points[t[0]]), b = planeOf(tiling, mesh.points[t[1]]),
-                    c = planeOf(tiling, mesh.points[t[2]]);
-      const bool inX = (a.bits & 1) && (b.bits & 1) && (c.bits & 1) && a.x == b.x && b.x == c.x;
-      const bool inY = (a.bits & 2) && (b.bits & 2) && (c.bits & 2) && a.y == b.y && b.y == c.y;
-      if (inX || inY)
-        ++report.duplicateFaces;
-      else
-        kept.push_back(t);
-    }
-    mesh.triangles.swap(kept);
-  }
+  report.duplicateFaces += dropInPlaneFaces(mesh, tiling);
   // 1. Seam boundary vertices.
   std::vector<std::int32_t> seam;
   std::vector<PlaneOf> planes(nv);
@@ -440,6 +444,10 @@ ZipReport zipSeams(TriangleMesh& mesh, std::vector<int>& vertexTile, const Tilin
       keep[a]->swap(kept[a]);
     planes.swap(pl);
   }
+  // A weld moves a vertex to its group's representative, which may lie on more planes (a
+  // tile corner): a face of one tile can then lie in a seam plane although it did not before,
+  // a fin that would give a third face to a plane edge. It goes too; the fill remakes it.
+  report.duplicateFaces += dropInPlaneFaces(mesh, tiling);
 
   // 3. Loops of the remaining seam boundary edges, reversed. A weld between two
   // gaps leaves a vertex with two fans (one per tile) and two loop edges out of

@@ -41,8 +41,9 @@ struct ZipReport
   std::size_t openChains = 0;        ///< seam boundary chains left open (no partner across)
   std::size_t unfilledLoops = 0;     ///< closed loops the ear clipping could not finish
   std::size_t openSeamEdges = 0;     ///< seam boundary edges after the zip, before trimUnmatched
-  std::size_t duplicateFaces = 0;    ///< faces lying in a seam plane, removed before the weld (and
-                                     ///< after it, two tiles' faces that coincide)
+  std::size_t duplicateFaces = 0;    ///< faces lying in a seam plane, removed before the weld and
+                                     ///< after it (a weld onto a tile corner can put a face there),
+                                     ///< and two tiles' faces that the weld made coincide
   std::size_t trimmedFaces = 0;      ///< faces removed by trimUnmatched
   std::size_t seamBoundaryEdges = 0; ///< boundary edges on a seam plane, after
 };
@@ -66,6 +67,8 @@ std::size_t countSeamBoundaryEdges(const TriangleMesh& mesh, const Tiling& tilin
 ///         unless the two groups already hold a vertex of a common tile; the group takes the
 ///         position of its member on the most planes (so it stays on them exactly)
 ///   chain ends still alone: welded likewise to chain ends within endFactor * weldTolerance
+///   faces that now lie in a seam plane (a member moved to a corner representative) and faces
+///         that now coincide are removed
 ///   loops <- the remaining seam boundary edges, reversed, chained (a gap between two welds
 ///            is one closed loop: a stretch of one tile's cut and the other's back; where
 ///            gaps meet at a weld, each loop leaves by the other tile's edge)

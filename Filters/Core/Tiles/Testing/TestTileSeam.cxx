@@ -227,3 +227,50 @@ TEST(TileSeam, LockedSeamVerticesSurviveDecimation)
     onSeam += p.x() == 0.0;
   EXPECT_EQ(onSeam, locked);
 }
+
+TEST(TileSeam, AWeldOntoATileCornerLeavesNoFinInTheSeamPlane)
+{
+  // Four solves of one terrain, each off by a few centimetres in z and tessellated its own way
+  // (as four Poisson tiles are). Near the corner, a tile's face may have one vertex on the
+  // corner line, one on the x plane and one on the y plane. When the y-plane vertex welds to a
+  // neighbour's corner vertex (nearer to it than the tile's own corner vertex is), the group
+  // takes the corner position and the face then lies in the x plane: a fin that, next to the
+  // gap fill's faces, gave a seam edge three faces (the non-manifold edges of the 10M district).
+  // These tessellations, from a scan of grid offsets, are ones where that happens.
+  Tiling t;
+  t.originX = 0;
+  t.originY = 0;
+  t.size = 5;
+  t.nx = 2;
+  t.ny = 2;
+  struct Case
+  {
+    int res[4];
+    int shift;
+  };
+  for (const Case& c : { Case{ { 25, 22, 30, 24 }, 11 }, Case{ { 21, 22, 26, 24 }, 38 },
+         Case{ { 37, 17, 42, 19 }, 11 } })
+  {
+    TriangleMesh all;
+    std::vector<int> tileOf;
+    for (int k = 0; k < 4; ++k)
+    {
+      const int i = k % 2, j = k / 2;
+      const double x0 = t.planeX(i), y0 = t.planeY(j);
+      TriangleMesh m = terrain(x0 - 1.1 - 0.0131 * c.shift * (k + 1), x0 + 6.3,
+        y0 - 0.9 - 0.0077 * c.shift * (3 - k), y0 + 6.2, c.res[k]);
+      for (Vec3& p : m.points)
+        p.z() += 0.03 * ((k * 7 + c.shift) % 5 - 2);
+      append(all, tileOf, cropToRectangle(m, x0, x0 + 5, y0, y0 + 5).mesh, k);
+    }
+    ZipOptions o;
+    o.weldTolerance = 0.1;
+    const ZipReport r = zipSeams(all, tileOf, t, o);
+    EXPECT_GT(r.welded, 0u);
+    EXPECT_EQ(r.seamBoundaryEdges, 0u);
+    const EdgeStats s = edgeStats(all);
+    EXPECT_EQ(s.nonManifold, 0u) << "case shift " << c.shift;
+    EXPECT_EQ(s.badOrientation, 0u) << "case shift " << c.shift;
+    EXPECT_EQ(duplicatePositions(all), 0u);
+  }
+}
