@@ -26,7 +26,7 @@ int main(int argc, char** argv)
     std::cerr << "usage: um_tiles_pipeline IN [--tile-size M | --tile-points "
                  "N] [--tile-margin M] "
                  "[--depth D] [--keep F | --faces N] [--trim D] "
-                 "[--samples-per-node X] "
+                 "[--samples-per-node X] [--scale S] "
                  "[--threads N] [--no-features] [--tiles-dir DIR] [--merged "
                  "OUT.ply] [--scratch DIR]\n";
     return 2;
@@ -53,6 +53,8 @@ int main(int argc, char** argv)
       o.tiling.margin = std::stod(next());
     else if (k == "--depth")
       o.poisson.depth = std::stoi(next());
+    else if (k == "--scale")
+      o.poisson.scale = std::stod(next()); // the cube over tile + margins: sets the finest cell
     else if (k == "--samples-per-node")
       o.poisson.samplesPerNode = std::stod(next());
     else if (k == "--keep")
