@@ -8,9 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
+#include <utility>
 
 using namespace um;
 using namespace um::tiles;
@@ -117,6 +119,41 @@ std::size_t duplicatePositions(const TriangleMesh& m)
     dup += !seen.insert({ p.x(), p.y(), p.z() }).second;
   return dup;
 }
+/// 2 x 2 tiles of 5 at the origin.
+Tiling twoByTwoTiles()
+{
+  Tiling t;
+  t.originX = 0;
+  t.originY = 0;
+  t.size = 5;
+  t.nx = 2;
+  t.ny = 2;
+  return t;
+}
+
+/// How one tile's solve of the terrain comes out: grid resolution, grid start moved out by
+/// (dx, dy), surface lifted by dz.
+struct TileSurface
+{
+  int res;
+  double dx = 0, dy = 0, dz = 0;
+};
+
+/// The four tiles' cropped pieces of one terrain, each its own surface over its core plus a
+/// margin, as four separate solves would give.
+void fourTerrainTiles(
+  const Tiling& t, const TileSurface (&s)[4], TriangleMesh& all, std::vector<int>& tileOf)
+{
+  for (int k = 0; k < 4; ++k)
+  {
+    const int i = k % 2, j = k / 2;
+    const double x0 = t.planeX(i), y0 = t.planeY(j);
+    TriangleMesh m = terrain(x0 - 1.1 - s[k].dx, x0 + 6.3, y0 - 0.9 - s[k].dy, y0 + 6.2, s[k].res);
+    for (Vec3& p : m.points)
+      p.z() += s[k].dz;
+    append(all, tileOf, cropToRectangle(m, x0, x0 + 5, y0, y0 + 5).mesh, k);
+  }
+}
 } // namespace
 
 TEST(TileSeam, TwoHalfSpheresFromDifferentTessellationsZipClosed)
@@ -155,24 +192,10 @@ TEST(TileSeam, TwoHalfSpheresFromDifferentTessellationsZipClosed)
 
 TEST(TileSeam, FourTerrainTilesMeetAtTheCornerWithoutCracks)
 {
-  Tiling t;
-  t.originX = 0;
-  t.originY = 0;
-  t.size = 5;
-  t.nx = 2;
-  t.ny = 2;
+  const Tiling t = twoByTwoTiles();
   TriangleMesh all;
   std::vector<int> tileOf;
-  const int res[4] = { 23, 29, 31, 19 };
-  for (int k = 0; k < 4; ++k)
-  {
-    const int i = k % 2, j = k / 2;
-    // Each tile's own surface over its core plus a margin, as a separate solve
-    // would give.
-    const double x0 = t.planeX(i), y0 = t.planeY(j);
-    const TriangleMesh m = terrain(x0 - 1.1, x0 + 6.3, y0 - 0.9, y0 + 6.2, res[k]);
-    append(all, tileOf, cropToRectangle(m, x0, x0 + 5, y0, y0 + 5).mesh, k);
-  }
+  fourTerrainTiles(t, { { 23 }, { 29 }, { 31 }, { 19 } }, all, tileOf);
   EXPECT_GT(countSeamBoundaryEdges(all, t), 100u);
   ZipOptions o;
   o.weldTolerance = 0.1;
@@ -235,42 +258,30 @@ TEST(TileSeam, AWeldOntoATileCornerLeavesNoFinInTheSeamPlane)
   // corner line, one on the x plane and one on the y plane. When the y-plane vertex welds to a
   // neighbour's corner vertex (nearer to it than the tile's own corner vertex is), the group
   // takes the corner position and the face then lies in the x plane: a fin that, next to the
-  // gap fill's faces, gave a seam edge three faces (the non-manifold edges of the 10M district).
+  // gap fill's faces, gave a seam edge more than two faces (the non-manifold edges of the 10M
+  // district).
   // These tessellations, from a scan of grid offsets, are ones where that happens.
-  Tiling t;
-  t.originX = 0;
-  t.originY = 0;
-  t.size = 5;
-  t.nx = 2;
-  t.ny = 2;
-  struct Case
+  const Tiling t = twoByTwoTiles();
+  for (const auto& c : { std::make_pair(std::array<int, 4>{ 25, 22, 30, 24 }, 11),
+         std::make_pair(std::array<int, 4>{ 21, 22, 26, 24 }, 38),
+         std::make_pair(std::array<int, 4>{ 37, 17, 42, 19 }, 11) })
   {
-    int res[4];
-    int shift;
-  };
-  for (const Case& c : { Case{ { 25, 22, 30, 24 }, 11 }, Case{ { 21, 22, 26, 24 }, 38 },
-         Case{ { 37, 17, 42, 19 }, 11 } })
-  {
+    const int shift = c.second;
+    TileSurface s[4];
+    for (int k = 0; k < 4; ++k)
+      s[k] = { c.first[k], 0.0131 * shift * (k + 1), 0.0077 * shift * (3 - k),
+        0.03 * ((k * 7 + shift) % 5 - 2) };
     TriangleMesh all;
     std::vector<int> tileOf;
-    for (int k = 0; k < 4; ++k)
-    {
-      const int i = k % 2, j = k / 2;
-      const double x0 = t.planeX(i), y0 = t.planeY(j);
-      TriangleMesh m = terrain(x0 - 1.1 - 0.0131 * c.shift * (k + 1), x0 + 6.3,
-        y0 - 0.9 - 0.0077 * c.shift * (3 - k), y0 + 6.2, c.res[k]);
-      for (Vec3& p : m.points)
-        p.z() += 0.03 * ((k * 7 + c.shift) % 5 - 2);
-      append(all, tileOf, cropToRectangle(m, x0, x0 + 5, y0, y0 + 5).mesh, k);
-    }
+    fourTerrainTiles(t, s, all, tileOf);
     ZipOptions o;
     o.weldTolerance = 0.1;
     const ZipReport r = zipSeams(all, tileOf, t, o);
     EXPECT_GT(r.welded, 0u);
     EXPECT_EQ(r.seamBoundaryEdges, 0u);
-    const EdgeStats s = edgeStats(all);
-    EXPECT_EQ(s.nonManifold, 0u) << "case shift " << c.shift;
-    EXPECT_EQ(s.badOrientation, 0u) << "case shift " << c.shift;
+    const EdgeStats e = edgeStats(all);
+    EXPECT_EQ(e.nonManifold, 0u) << "case shift " << shift;
+    EXPECT_EQ(e.badOrientation, 0u) << "case shift " << shift;
     EXPECT_EQ(duplicatePositions(all), 0u);
   }
 }
