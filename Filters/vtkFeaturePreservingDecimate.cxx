@@ -227,6 +227,7 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
   options.threads = this->NumberOfThreads;
   options.featureEdgeWeight = this->FeatureEdgeWeight;
   options.lockLineEnds = this->LockLineEnds;
+  options.lineApexRadius = this->LineApexRadius;
   options.progress = vtkUrbanMeshConvert::Progress(this);
   this->NumberOfDroppedComponents = 0;
   if (this->MinimumComponentFaces > 1)
@@ -261,6 +262,7 @@ int vtkFeaturePreservingDecimate::RequestData(
   this->NumberOfVirtualCollapses = 0;
   this->NumberOfFeatureEdges = 0;
   this->NumberOfLineCorners = 0;
+  this->NumberOfLineVerticesMoved = 0;
 
   um::TriangleMesh mesh;
   um::DecimateOptions options;
@@ -293,6 +295,7 @@ int vtkFeaturePreservingDecimate::RequestData(
   this->NumberOfVirtualCollapses = static_cast<vtkIdType>(result.virtualCollapses);
   this->NumberOfFeatureEdges = static_cast<vtkIdType>(result.lineEdges);
   this->NumberOfLineCorners = static_cast<vtkIdType>(result.lineCorners);
+  this->NumberOfLineVerticesMoved = static_cast<vtkIdType>(result.lineVerticesMoved);
   this->TargetNotReached = result.targetNotReached;
   this->NumberOfComponentsAtStop = this->NumberOfClosedComponentsAtStop = 0;
   this->NumberOfHandlesAtStop = this->TopologyFaceFloor = 0;
@@ -382,9 +385,11 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureEdgeMask: " << this->FeatureEdgeMask << "\n";
   os << indent << "LineEdgeBudget: " << this->LineEdgeBudget << "\n";
   os << indent << "LockLineEnds: " << this->LockLineEnds << "\n";
+  os << indent << "LineApexRadius: " << this->LineApexRadius << "\n";
   os << indent << "FeatureEdgeWeight: " << this->FeatureEdgeWeight << "\n";
   os << indent << "NumberOfFeatureEdges: " << this->NumberOfFeatureEdges << "\n";
   os << indent << "NumberOfLineCorners: " << this->NumberOfLineCorners << "\n";
+  os << indent << "NumberOfLineVerticesMoved: " << this->NumberOfLineVerticesMoved << "\n";
   os << indent << "NumberOfCollapses: " << this->NumberOfCollapses << "\n";
   os << indent << "MeanVertexCost: " << this->MeanVertexCost << "\n";
   os << indent << "NumberOfVirtualPairs: " << this->NumberOfVirtualPairs << "\n";

@@ -172,6 +172,17 @@ public:
 
   ///@{
   /**
+   * LINES: > 0 moves every line vertex, before decimating, onto the intersection of the two
+   * side planes of its crease fit from the faces up to this many mean edge lengths away
+   * (um::DecimateOptions::lineApexRadius), so that a crease the reconstruction rounded comes out
+   * sharp. Default 0 (line vertices keep their positions).
+   */
+  vtkSetClampMacro(LineApexRadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(LineApexRadius, double);
+  ///@}
+
+  ///@{
+  /**
    * LINES: weight of the constraint planes of the feature edges (through the edge,
    * perpendicular to each face at it), as BoundaryWeight for boundaries. Default 10.
    */
@@ -415,6 +426,8 @@ public:
    */
   vtkGetMacro(NumberOfFeatureEdges, vtkIdType);
   vtkGetMacro(NumberOfLineCorners, vtkIdType);
+  /// LINES with LineApexRadius > 0: line vertices moved onto their crease's apex.
+  vtkGetMacro(NumberOfLineVerticesMoved, vtkIdType);
   ///@}
 
 protected:
@@ -456,6 +469,7 @@ protected:
   double FeatureAngle = 30.0;
   int MinimumLineEdges = 5;
   bool LockLineEnds = false;
+  double LineApexRadius = 0;
   int FeatureEdgeMask = FEATURE_EDGES_BOTH_ENDS;
   double LineEdgeBudget = 0;
   double FeatureEdgeWeight = 10.0;
@@ -473,6 +487,7 @@ protected:
   vtkIdType TopologyFaceFloor = 0;
   vtkIdType NumberOfFeatureEdges = 0;
   vtkIdType NumberOfLineCorners = 0;
+  vtkIdType NumberOfLineVerticesMoved = 0;
 
 private:
   vtkFeaturePreservingDecimate(const vtkFeaturePreservingDecimate&) = delete;

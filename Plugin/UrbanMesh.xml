@@ -245,6 +245,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Lines: a line end never moves (on), or may slide into its neighbour on the line so that lines shorten from their ends (off, default: locked ends cost mean distance at small budgets). Junctions always stay.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="LineApexRadius" label="Line Apex Radius" command="SetLineApexRadius" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Lines: more than 0 moves every line vertex, before decimating, onto the intersection of the two side planes of its crease, fit from the faces up to this many mean edge lengths away, so that a crease the reconstruction rounded comes out sharp. 0 (default): line vertices keep their positions (on the Poisson scans measured the move costs crease recall and mean distance).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="FeatureEdgeWeight" label="Feature Edge Weight" command="SetFeatureEdgeWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Lines: weight of the constraint planes along the feature edges (through the edge, perpendicular to each face at it), as Boundary Weight for boundaries.</Documentation>

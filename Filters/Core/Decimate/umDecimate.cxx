@@ -58,7 +58,9 @@ void Decimator::buildOutput(DecimateResult& res) const
     {
       continue;
     }
-    const bool original = SrcA[v] == SrcB[v] && SrcT[v] == 0.f;
+    // An input vertex keeps its input coordinates exactly, unless lineApexRadius moved it.
+    const bool original = SrcA[v] == SrcB[v] && SrcT[v] == 0.f &&
+      (Opt.lineApexRadius <= 0 || V[v].p == In.points[SrcA[v]] - Center);
     out.points[i] = original ? In.points[SrcA[v]] : Vec3(V[v].p + Center);
     res.sourceA[i] = SrcA[v];
     res.sourceB[i] = SrcB[v];

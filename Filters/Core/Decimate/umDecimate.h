@@ -129,6 +129,18 @@ struct DecimateOptions
   /// false: it stops there (targetNotReached). Why: many feature edges at a small budget (every
   /// sharp edge of a Poisson mesh at 1%) lock more corners than the target has vertices.
   bool releaseBlockedLines = true;
+  /// FeaturePenalty::Lines: > 0: before decimating, every line vertex (not the corners) moves
+  /// to the closest point of the intersection of its crease's two side planes, fit (area
+  /// weighted) from the faces whose centroids lie between 0.4 and 1 times this radius from it,
+  /// in mean input edge lengths; a vertex stays where its side planes are less than 20 degrees
+  /// apart, the move would exceed the radius or flip a face. 0 (default): the line vertices keep
+  /// their input positions. Why: a Poisson reconstruction rounds a sharp edge over a band of a
+  /// few edges, and the rules keep a line vertex on its line, so the output crease stays as far
+  /// inside the rounding as the input's sharp edges (DecimateResult::lineVerticesMoved).
+  /// \bug On the Poisson scans measured (Testing/Benchmarks/results/2026-12-20_crease_s11.md)
+  /// most moves flip a face of the band and are refused, and the rest lower crease recall: the
+  /// recall samples lie inside the rounding, not at its apex. Hence off by default.
+  double lineApexRadius = 0;
 
   /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
   /// with one locked endpoint collapses onto it; a pair of two locked vertices never collapses.
@@ -241,6 +253,8 @@ struct DecimateResult
   std::size_t rejectedLine = 0;     ///< FeaturePenalty::Lines rules
   /// FeaturePenalty::Lines: feature edges found in the mesh, line vertices and corners.
   std::size_t lineEdges = 0, lineVertices = 0, lineCorners = 0;
+  /// Line vertices moved to their crease's apex (DecimateOptions::lineApexRadius).
+  std::size_t lineVerticesMoved = 0;
   /// FeaturePenalty::Lines: the line rules were dropped to reach the face target
   /// (DecimateOptions::releaseBlockedLines).
   bool linesReleased = false;

@@ -76,6 +76,10 @@ void Decimator::markFeatureLines()
     }
   }
   Res.lineEdges = degSum / 2;
+  if (Opt.lineApexRadius > 0)
+  {
+    moveLinesToApex();
+  }
   if (Opt.featureEdgeWeight <= 0)
   {
     return;

@@ -98,6 +98,10 @@ void Decimator::validateInput()
   {
     throw Error("decimate: featureEdgeWeight must be finite and >= 0");
   }
+  if (!(Opt.lineApexRadius >= 0) || !std::isfinite(Opt.lineApexRadius))
+  {
+    throw Error("decimate: lineApexRadius must be finite and >= 0");
+  }
   if (!(Opt.targetReduction >= 0 && Opt.targetReduction < 1))
   {
     throw Error("decimate: targetReduction must be in [0,1)");

@@ -403,6 +403,8 @@ private:
   // constraint planes; the cost of a face slot with the line rule applied; the feature edges
   // carried to the survivor of a collapse.
   void markFeatureLines();
+  void moveLinesToApex();
+  bool apexOf(std::int32_t v, double inner, double outer, Vec3& apex) const;
   float gateLine(std::int32_t f, std::int32_t slot, float c) const
   {
     if (!Lines)
