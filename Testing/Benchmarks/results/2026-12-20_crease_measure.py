@@ -230,11 +230,18 @@ def stl_lines(name, mesh, args):
     return lines, np.array(edges, dtype=np.int64).reshape(-1, 2)
 
 
+def spacing_of(pts, tris):
+    """Mean edge length (the measures' spacing)."""
+    e = all_edges(tris)
+    return float(np.linalg.norm(pts[e[:, 1]] - pts[e[:, 0]], axis=1).mean())
+
+
 def edge_lines(method, pts, tris, is_feature, target=0):
     """ltl-edges:MASK:ANGLE:MIN[:chain][:budgetB]: the input edges above ANGLE deg whose ends are IsFeature
     (MASK both), one end (one) or any (none), in pieces of >= MIN edges, as 2-point lines for
-    the decimator's FeatureLines input; chain: cut at junctions first (no edge at a vertex of
-    three or more of them); budgetB: only the sharpest of them, as many as keep at most
+    the decimator's FeatureLines input; planesA: only those whose side planes (1-2.5 spacings
+    across) are > A deg apart, ranked by that angle; chain: cut at junctions first (no edge at a
+    vertex of three or more of them); budgetB: only the sharpest of them, as many as keep at most
     B * (face target) edges in pieces of >= MIN."""
     from vtkmodules.util.numpy_support import numpy_to_vtkIdTypeArray
     from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
@@ -250,6 +257,13 @@ def edge_lines(method, pts, tris, is_feature, target=0):
     elif mask == "one":
         keep &= is_feature[e[:, 0]] | is_feature[e[:, 1]]
     e, ang = e[keep], ang[keep]
+    planes = [float(x[6:]) for x in spec[4:] if x.startswith("planes")]
+    if planes:
+        # planesA: only the edges whose side planes at 1-2.5 spacings are > A deg apart, the
+        # budget ranked by that angle instead of the edge's own dihedral
+        pa = side_plane_angles(pts, tris, e, spacing_of(pts, tris))
+        keep = pa > planes[0]
+        e, ang = e[keep], pa[keep]
     if share and target and "bypiece" in spec[4:]:
         # the largest pieces first, whole, while they fit in share * target edges
         size = pieces(len(pts), e)
@@ -313,6 +327,49 @@ def edge_lines(method, pts, tris, is_feature, target=0):
     return poly
 
 
+def side_plane_angles(pts, tris, edges, spacing, inner=1.0, outer=2.5):
+    """Per edge, the angle (degrees) between the two side planes of its crease: area-weighted
+    planes of the faces whose centroids lie inner..outer spacings from the edge's midpoint
+    across the crease (the direction of the cross product of its two face normals), split by
+    the side of its two faces' normals; 0 where a side has fewer than two faces."""
+    fn = np.cross(pts[tris[:, 1]] - pts[tris[:, 0]], pts[tris[:, 2]] - pts[tris[:, 0]])
+    area = np.linalg.norm(fn, axis=1)
+    n = fn / np.maximum(area[:, None], 1e-300)
+    cen = pts[tris].mean(axis=1)
+    faces_of = {}
+    wanted = set(map(tuple, edges))
+    for f, t in enumerate(tris):
+        for a, b in ((t[0], t[1]), (t[1], t[2]), (t[2], t[0])):
+            k = (min(a, b), max(a, b))
+            if k in wanted:
+                faces_of.setdefault(k, []).append(f)
+    tree = cKDTree(cen)
+    out = np.zeros(len(edges))
+    for i, (a, b) in enumerate(edges):
+        fs = faces_of.get((a, b), [])
+        if len(fs) != 2:
+            continue
+        n1, n2 = n[fs[0]], n[fs[1]]
+        along = np.cross(n1, n2)
+        if np.linalg.norm(along) == 0:
+            continue
+        along /= np.linalg.norm(along)
+        m = 0.5 * (pts[a] + pts[b])
+        ids = np.array(tree.query_ball_point(m, outer * spacing * 1.5))
+        d = cen[ids] - m
+        r = np.linalg.norm(d - np.outer(d @ along, along), axis=1)
+        ids = ids[(r >= inner * spacing) & (r <= outer * spacing)]
+        s = n[ids] @ (n1 - n2)
+        g = [ids[s > 0], ids[s < 0]]
+        if min(len(g[0]), len(g[1])) < 2:
+            continue
+        na, nb = [(n[x] * area[x, None]).sum(0) for x in g]
+        na /= np.linalg.norm(na)
+        nb /= np.linalg.norm(nb)
+        out[i] = np.degrees(np.arccos(np.clip(na @ nb, -1, 1)))
+    return out
+
+
 def parse_value(v):
     for cast in (int, float):
         try:
@@ -352,6 +409,8 @@ def decimate(method, mesh, lines, target, args):
     extra = " %.2f s" % (time.perf_counter() - t0)
     if method != "ltl":
         extra += " edges %d corners %d" % (d.GetNumberOfFeatureEdges(), d.GetNumberOfLineCorners())
+        if d.GetLineApexRadius() > 0:
+            extra += " moved %d" % d.GetNumberOfLineVerticesMoved()
     return d.GetOutput(), extra
 
 
@@ -368,10 +427,11 @@ def main():
     ap.add_argument("--work", default="/tmp/um_crease")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--classify", action="store_true")
+    ap.add_argument("--official", action="store_true",
+                    help="also print vtkHausdorffCompare's feature measures (Examples/Evaluation: "
+                    "crest samples, creases at the scale of a spacing)")
     ap.add_argument("--methods", nargs="+", default=["ltl-linesfree", "lt"])
     args = ap.parse_args()
-    import urbanmesh
-
     os.makedirs(args.work, exist_ok=True)
     for scan in args.scans:
         name, mesh, spacing, in_ply = load_input(scan, args)
@@ -393,6 +453,8 @@ def main():
             cl = Classifier(in_pts, in_tris, is_feature, spacing, stl_edges,
                             args.feature_angle, args.min_edges)
             print("  %d structure-tensor line edges" % len(stl_edges))
+        # one Comparer per scan: vtkHausdorffCompare keeps its analysis of the input's creases
+        comparer = evaluate.Comparer(mesh, is_feature, 0.5 * spacing, args.threads)
         for budget in args.budgets:
             target = int(round(budget * faces0))
             for method in args.methods:
@@ -410,14 +472,9 @@ def main():
                 else:
                     out, extra = decimate(method, mesh, lines, target, args)
                     label = method + args.label
-                m = evaluate.compare(mesh, is_feature, 0.5 * spacing, out, args.threads)
-                c = urbanmesh.vtkHausdorffCompare()
-                c.SetReferenceData(mesh)
-                c.SetComparedData(out)
-                c.SetDirectionToReferenceToCompared()
-                c.SetNumberOfThreads(args.threads)
-                c.Update()
-                dist = vtk_to_numpy(c.GetOutput(0).GetPointData().GetArray("Distance"))
+                m = comparer.measure(out)
+                dist = vtk_to_numpy(
+                    comparer.forward.GetOutput(0).GetPointData().GetArray("Distance"))
                 diag = m["diag"]
                 recall, nsamp = crease_recall(in_pts, in_tris, out, spacing)
                 print("%-8s %4.1f%% faces %7d  mean %.5f%%  feat-mean %.5f%%  crease %.3f (%d "
@@ -425,6 +482,12 @@ def main():
                                       100 * dist.mean() / diag,
                                       100 * dist[is_feature].mean() / diag, recall, nsamp,
                                       extra), flush=True)
+                if args.official:
+                    print("  official %-8s crest-recall %.3f (wide %.3f)  IsFeature-err %.4f s  "
+                          "crest-vertex-err %.4f s  normal-dev %.2f deg" % (
+                              label, m["crease_recall"], m["crease_recall_wide"],
+                              m["isfeature_err_mean"], m["crease_vertex_err_mean"],
+                              m["normal_dev_mean"]), flush=True)
                 if cl is not None:
                     print(cl.table(out, label), flush=True)
 
