@@ -186,42 +186,41 @@ void Decimator::moveLinesToApex()
       V[line[i]].p = apex[i];
     }
   }
-  // A face whose normal turned by 90 degrees or more, measured against the input positions of
-  // its moved corners.
-  for (std::size_t i = 0; i < line.size(); ++i)
+  // A face whose normal turned by 90 degrees or more against the input positions of its
+  // corners refuses the move of its moved corners. Passes until none is refused: moving one
+  // back can turn a face of a neighbour that passed, and each vertex moves back at most once.
+  auto inputPosition = [&](std::int32_t x)
   {
-    if (!found[i])
+    const auto it = std::lower_bound(line.begin(), line.end(), x);
+    return (it != line.end() && *it == x) ? old[it - line.begin()] : V[x].p;
+  };
+  for (bool refused = true; refused;)
+  {
+    refused = false;
+    for (std::size_t i = 0; i < line.size(); ++i)
     {
-      continue;
-    }
-    bool flips = false;
-    walkConst(line[i],
-      [&](std::int32_t, std::int32_t f, std::int32_t)
+      if (!found[i])
       {
-        const Face& fc = F[f];
-        Vec3 q[3];
-        for (int k = 0; k < 3; ++k)
+        continue;
+      }
+      bool flips = false;
+      walkConst(line[i],
+        [&](std::int32_t, std::int32_t f, std::int32_t)
         {
-          const std::int32_t x = fc.v[k];
-          const auto it = std::lower_bound(line.begin(), line.end(), x);
-          q[k] = (it != line.end() && *it == x) ? old[it - line.begin()] : V[x].p;
-        }
-        const Vec3 before = (q[1] - q[0]).cross(q[2] - q[0]);
-        if (!(faceCross(V, fc).dot(before) > 0))
-        {
-          flips = true;
-        }
-      });
-    if (flips)
-    {
-      V[line[i]].p = old[i];
-      found[i] = 0;
-    }
-    else
-    {
-      ++Res.lineVerticesMoved;
+          const Face& fc = F[f];
+          const Vec3 q0 = inputPosition(fc.v[0]);
+          const Vec3 before = (inputPosition(fc.v[1]) - q0).cross(inputPosition(fc.v[2]) - q0);
+          flips = flips || !(faceCross(V, fc).dot(before) > 0);
+        });
+      if (flips)
+      {
+        V[line[i]].p = old[i];
+        found[i] = 0;
+        refused = true;
+      }
     }
   }
+  Res.lineVerticesMoved = static_cast<std::size_t>(std::count(found.begin(), found.end(), 1));
 }
 } // namespace detail
 } // namespace um

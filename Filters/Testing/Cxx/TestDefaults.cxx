@@ -231,6 +231,7 @@ int Decimate()
                     : vtkFeaturePreservingDecimate::LINDSTROM_TURK_LAZY);
   c.Same("FeatureEdgeWeight", f->GetFeatureEdgeWeight(), o.featureEdgeWeight);
   c.Same("LockLineEnds", f->GetLockLineEnds(), o.lockLineEnds);
+  c.Same("LineApexRadius", f->GetLineApexRadius(), o.lineApexRadius);
   c.AdapterOnly("FeatureAngle", f->GetFeatureAngle(), 30.0,
     "the adapter derives feature edges from the mask when no FeatureLines input is given");
   c.AdapterOnly("MinimumLineEdges", f->GetMinimumLineEdges(), 5,
@@ -254,9 +255,10 @@ int Decimate()
   c.Result("MeanVertexCost");
   c.Result("NumberOfVirtualPairs");
   c.Result("NumberOfVirtualCollapses");
-  for (const char* result : { "NumberOfFeatureEdges", "NumberOfLineCorners", "TargetNotReached",
-         "NumberOfComponentsAtStop", "NumberOfClosedComponentsAtStop", "NumberOfHandlesAtStop",
-         "TopologyFaceFloor", "NumberOfDroppedComponents" })
+  for (const char* result :
+    { "NumberOfFeatureEdges", "NumberOfLineCorners", "NumberOfLineVerticesMoved",
+      "TargetNotReached", "NumberOfComponentsAtStop", "NumberOfClosedComponentsAtStop",
+      "NumberOfHandlesAtStop", "TopologyFaceFloor", "NumberOfDroppedComponents" })
   {
     c.Result(result);
   }

@@ -29,19 +29,7 @@ int side(double c)
   return -1;
 }
 
-// Distance of p to the nearest of the 12 sharp edges of the unit box.
-double sharpEdgeDistance(const Vec3& p)
-{
-  double best = 1e30;
-  for (int free = 0; free < 3; ++free)
-  {
-    const int a = (free + 1) % 3, b = (free + 2) % 3;
-    for (double ca : { 0.0, 1.0 })
-      for (double cb : { 0.0, 1.0 })
-        best = std::min(best, std::hypot(p[a] - ca, p[b] - cb));
-  }
-  return best;
-}
+const auto sharpEdgeDistance = umtest::unitCubeEdgeDistance;
 
 // The coordinate of p farthest from 0 and 1: its position along a box edge it is near.
 double alongEdge(const Vec3& p)

@@ -69,22 +69,7 @@ TEST(CreaseAngle, CrestSamplesLieOnTheCubeEdges)
   ASSERT_GT(crest.size(), 12u * 10u);
   // Crest samples lie on the cube edges or, on the diagonals that end there, within a quarter
   // spacing (the maximum test removes the rest of the band beside the crease).
-  auto edgeDistance = [](const um::Vec3& p)
-  {
-    double d = 1e9;
-    for (int a = 0; a < 3; ++a)
-    {
-      const int u = (a + 1) % 3, v = (a + 2) % 3;
-      for (double cu : { 0.0, 1.0 })
-      {
-        for (double cv : { 0.0, 1.0 })
-        {
-          d = std::min(d, std::hypot(p[u] - cu, p[v] - cv));
-        }
-      }
-    }
-    return d;
-  };
+  const auto edgeDistance = umtest::unitCubeEdgeDistance;
   std::size_t onEdge = 0;
   for (const um::Vec3& p : crest)
   {

@@ -145,4 +145,21 @@ inline std::vector<std::uint8_t> boxEdgeFlags(const TriangleMesh& m, double lo, 
   }
   return f;
 }
+/// Distance of p to the nearest of the 12 edges of the unit cube [0,1]^3.
+inline double unitCubeEdgeDistance(const Vec3& p)
+{
+  double d = 1e30;
+  for (int a = 0; a < 3; ++a)
+  {
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    for (double cu : { 0.0, 1.0 })
+    {
+      for (double cv : { 0.0, 1.0 })
+      {
+        d = std::min(d, std::hypot(p[u] - cu, p[v] - cv));
+      }
+    }
+  }
+  return d;
+}
 } // namespace umtest
