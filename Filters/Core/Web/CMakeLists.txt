@@ -39,9 +39,18 @@ else()
     "on the globe (--epsg is an error)")
 endif()
 
+# The district tileset (a quadtree of a grid of tile meshes): needs the decimator and the
+# Hausdorff core, so it is a library of its own (um_web stays light for the VTK module).
+add_library(um_web_district STATIC
+  umDistrictTileset.cxx umDistrictTilesRead.cxx umDistrictTileset.h)
+target_link_libraries(um_web_district PUBLIC um_web um_decimate PRIVATE um_hausdorff)
+
 um_add_gtest(um_web_tests
   SOURCES Testing/TestGlb.cxx Testing/TestTileset.cxx
   LIBS um_web um_synthetic nlohmann_json::nlohmann_json)
+um_add_gtest(um_web_district_tests
+  SOURCES Testing/TestDistrictTileset.cxx
+  LIBS um_web_district nlohmann_json::nlohmann_json)
 
 # Tool for the tests and the benchmark: writes the glb/tileset variants of a mesh (synthetic
 # building or a PLY) into a folder, and compares a folder's glbs against their source.

@@ -1,0 +1,110 @@
+// A district as a 3D Tiles 1.1 quadtree: the tiles of a grid (e.g. the tiled pipeline's per-tile
+// meshes) are the leaves; each parent is its up to 4 children welded along their shared seams and
+// decimated to a quarter of their faces; geometric errors are measured Hausdorff distances to the
+// leaves a node covers. VTK-free.
+#pragma once
+
+#include "umDecimate.h"
+#include "umGlb.h"
+#include "umTileset.h"
+#include "umTypes.h"
+
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace um
+{
+/// One tile of the grid: its cell (i, j) (x grows with i, y with j) and its mesh, in the scene's
+/// coordinates (double, any projected CRS, z up). Neighbouring tiles must share their seam
+/// vertices (same positions within DistrictOptions::weldTolerance), as the tiled pipeline's
+/// per-tile meshes do.
+struct DistrictLeaf
+{
+  int i = 0, j = 0;
+  TriangleMesh mesh;
+};
+
+/// Options of buildDistrictTileset().
+struct DistrictOptions
+{
+  /// A parent keeps this fraction of its children's faces (0.25: a quadtree's level halves the
+  /// resolution in both directions, so a tile's face count stays about the same at every level).
+  double parentKeep = 0.25;
+  /// The decimator's options (its defaults are vtkFeaturePreservingDecimate's); targetReduction
+  /// and lockedMask are set per parent: the vertices a parent shares with a neighbouring parent
+  /// are locked, so the seams between tiles of one level stay closed (REPLACE never opens a
+  /// crack between neighbours drawn at the same level).
+  DecimateOptions decimate;
+  /// Vertices of different children closer than this are welded into one (input units).
+  double weldTolerance = 1e-6;
+  /// glb settings (Draco, tolerance, speed); originMode is forced to Dropped and the origin is
+  /// `origin` for every tile.
+  GlbOptions glb;
+  /// Area-weighted vertex normals in every glb.
+  bool normals = false;
+  /// The scene's local origin (subtracted before the float32 positions); NaN in x: the centre of
+  /// the leaves' bounding box.
+  Vec3 origin = Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  /// > 0: the root transform puts the district on the globe (localFrameToEcef); else a
+  /// translation by the origin.
+  int epsg = 0;
+  /// Threads of the decimator and the distances (0: default).
+  int threads = 0;
+  std::function<void(const std::string&)> log;
+};
+
+/// One node of the quadtree as written.
+struct DistrictNode
+{
+  int level = 0;    ///< 0: a leaf; a node of level k covers up to 2^k x 2^k leaves
+  int i = 0, j = 0; ///< its cell at that level (leaf cell >> level)
+  std::size_t faces = 0, leavesCovered = 0;
+  double measuredError = 0;  ///< Hausdorff distance to the covered leaves (0 for a leaf)
+  double geometricError = 0; ///< written: max(measured, children's geometric errors)
+  std::string uri;           ///< content file, relative to the folder
+  std::size_t bytes = 0;     ///< of the glb
+};
+
+/// What buildDistrictTileset() wrote.
+struct DistrictResult
+{
+  Tile root;                       ///< the tree written to tileset.json
+  std::vector<DistrictNode> nodes; ///< leaves first, then level by level up to the root
+  Vec3 origin = Vec3::Zero();
+  int levels = 0;
+  std::size_t bytes = 0; ///< of all glbs
+};
+
+/// Builds the quadtree, writes dir/t<level>_<i>_<j>.glb for every node and dir/tileset.json.
+///
+/// Parent of level k+1 at (I, J): the nodes of level k at (2I..2I+1, 2J..2J+1) that exist,
+/// concatenated, vertices within weldTolerance welded, decimated to parentKeep of their faces with
+/// the vertices shared with another parent's children locked. Its measured error: the symmetric
+/// vertex-sampled Hausdorff distance (umHausdorff.h) between its mesh and the union of the leaves
+/// it covers; written monotone (at least each child's). Boxes: axis-aligned around the node's
+/// points and its children's boxes (a child is always inside its parent). Leaves have error 0.
+///
+/// @param leaves   the grid's tiles, each (i, j) at most once, i, j >= 0, each with triangles
+/// @param options  see DistrictOptions
+/// @param dir      an existing folder
+/// @return the tree and per-node figures
+/// @throws um::Error on no leaves, a repeated or negative cell, a leaf without faces, a
+///         decimator/glb/PROJ failure or a file that cannot be written (tileset.json is written
+///         last and atomically: a failed run leaves no tileset.json)
+/// \bug All leaves are held in memory (the errors are measured against them); a district of
+///      millions of faces needs about 100 bytes a leaf face.
+/// \bug No colours; the nodes' normals are recomputed per node (a leaf's normal at a seam only
+///      sees its own faces, so lighting can show a faint line along a seam).
+/// \bug Locked seam vertices keep a parent's border at its children's density until the level
+///      where both sides merge: a level's tiles have more faces along the borders than inside.
+DistrictResult buildDistrictTileset(
+  const std::vector<DistrictLeaf>& leaves, const DistrictOptions& options, const std::string& dir);
+
+/// The tile meshes tile_<i>_<j>.ply of `dir` (the tiled pipeline's per-tile meshes: binary
+/// little-endian PLY, float or double x, y, z, any other vertex properties, faces as lists of
+/// uchar/int counts and int/uint indices; polygons fanned into triangles).
+/// @throws um::Error when the folder holds no tile_<i>_<j>.ply or a file is not such a PLY.
+std::vector<DistrictLeaf> readDistrictTiles(const std::string& dir);
+} // namespace um
