@@ -7,6 +7,7 @@ add_library(urbanmesh_cli STATIC
   umCliCommands.h
   umCliDiagnostics.cxx
   umCliDiagnostics.h
+  umCliDistrict.cxx
   umCliExport.cxx
   umCliExport.h
   umCliExportLevels.cxx
@@ -46,6 +47,7 @@ target_link_libraries(urbanmesh_cli PUBLIC
   um_synthetic
   um_las
   um_web
+  um_web_district
   um_decimate
   um_hausdorff
   nlohmann_json::nlohmann_json
@@ -418,7 +420,50 @@ if(EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply")
       "-DCHECK=${PROJECT_SOURCE_DIR}/Testing/Benchmarks/check_tiled_mesh.py" -DPYTHON=/usr/bin/python3
       -P "${CMAKE_CURRENT_SOURCE_DIR}/Testing/umCliTiles.cmake"
     WORKING_DIRECTORY "${_cli_dir}")
-  set_tests_properties(cli.tiles.pipeline PROPERTIES LABELS cli TIMEOUT 300)
+  set_tests_properties(cli.tiles.pipeline PROPERTIES LABELS cli TIMEOUT 300
+    FIXTURES_SETUP cli_tiles_grid)
+  # The district tileset (issue 18, item 3) of those 2 x 2 per-tile meshes, and the same from the
+  # tiled pipeline itself; then the node checks and the browser check walking the tileset.
+  umcli_test(NAME export.district REQUIRES cli_tiles_grid SETUP cli_district
+    ARGS export --district tiles_out/scan_tiles district_out --draco --threads 2
+    FILES district_out/tileset.json district_out/t1_0_0.glb district_out/t0_0_0.glb
+      district_out/t0_1_1.glb
+    MATCH "district: 4 tiles, 2 levels" "1 +0,0 +4 " "\\(Draco\\)")
+  umcli_test(NAME pipeline.tiles.district SETUP cli_district_pipeline
+    ARGS pipeline "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply" --tile-size 24
+      --tile-margin 3 --depth 8 --keep 0.2 --trim 1 --threads 2 -o district_run/scan_decimated.ply
+      --tiles district_run/web --tiles-draco --tiles-epsg 28992 --tiles-normals on
+    FILES district_run/web/tileset.json district_run/web/t1_0_0.glb
+    MATCH "== 3D Tiles, district" "district: 4 tiles, 2 levels" "EPSG:28992, on the globe"
+      "\\(Draco\\), normals")
+  umcli_test(NAME error.export.district.lod REQUIRES cli_tiles_grid EXPECT error
+    ARGS export --district tiles_out/scan_tiles district_lod --lod 0.5
+    ABSENT district_lod/tileset.json MATCH "--lod does not apply to a district")
+  umcli_test(NAME error.export.district.folder EXPECT error
+    ARGS export --district no-such-tiles district_none
+    ABSENT district_none/tileset.json MATCH "'no-such-tiles' is not a folder")
+  umcli_test(NAME error.pipeline.tiles.district EXPECT error
+    ARGS pipeline "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply" --tile-size 24
+      -o district_bad/scan_decimated.ply --tiles district_bad/web --tiles-lod 0.5
+    ABSENT district_bad/web/tileset.json MATCH "--tiles-lod does not apply to a district")
+  if(UM_WEB_TESTING_DIR)
+    foreach(d district_out district_run/web)
+      string(REPLACE "/" "_" _n "${d}")
+      set(_fixture cli_district)
+      if(d STREQUAL "district_run/web")
+        set(_fixture cli_district_pipeline)
+      endif()
+      add_test(NAME cli.${_n}.node
+        COMMAND bash ${UM_WEB_TESTING_DIR}/run_web_checks.sh ${UM_WEB_NPM_PREFIX} ${_cli_dir}/${d})
+      set_tests_properties(cli.${_n}.node PROPERTIES LABELS "cli;interop" SKIP_RETURN_CODE 77
+        TIMEOUT 600 FIXTURES_REQUIRED ${_fixture} RESOURCE_LOCK npm_web)
+    endforeach()
+    add_test(NAME cli.export.district.browser
+      COMMAND bash ${UM_WEB_TESTING_DIR}/run_browser_check.sh ${UM_WEB_NPM_PREFIX}
+        ${_cli_dir}/district_out ${_cli_dir}/district_browser.png --tileset)
+    set_tests_properties(cli.export.district.browser PROPERTIES LABELS "cli;browser"
+      SKIP_RETURN_CODE 77 TIMEOUT 600 FIXTURES_REQUIRED cli_district RESOURCE_LOCK npm_web)
+  endif()
   # Tiles far smaller than the spacing: every tile has a handful of points; one error, no output.
   umcli_test(NAME tiles.tiny EXPECT error
     ARGS pipeline "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply" --tile-size 0.5

@@ -417,7 +417,17 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
       const um::GlbResult r = um::writeGlb(mesh, g, dir + "/" + names[i] + ".glb");
       glbBytes[i] = static_cast<long long>(r.bytes);
       um::Tile tile;
-      tile.box = um::boxAround(levels[i].points, origin);
+      // Around this level and every finer one: a child must lie inside its parent's box
+      // (decimation moves points, so a coarser level's own box can miss a finer one's).
+      std::vector<um::Vec3> corners;
+      for (std::size_t j = 0; j <= i; ++j)
+      {
+        const um::TileBox b = um::boxAround(levels[j].points, origin);
+        const um::Vec3 half = b.halfAxes.cwiseAbs().rowwise().sum();
+        corners.push_back(b.center - half);
+        corners.push_back(b.center + half);
+      }
+      tile.box = um::boxAround(corners);
       // A parent's error may not be below its child's (3D Tiles); measured errors almost always
       // grow with coarseness, the max() only guards the rare exception.
       tile.geometricError = errors[i];
@@ -518,15 +528,20 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
 
 int commandExport(int argc, char** argv, int first)
 {
-  Options o("export", "urbanmesh export IN OUTDIR [--lod F,F,...] [--draco] [--epsg N] [options]",
+  Options o("export",
+    "urbanmesh export IN OUTDIR [--lod F,F,...] [--district] [--draco] [--epsg N] [options]",
     "Levels of detail of a mesh for the web: one glTF binary (.glb) per level and a 3D Tiles 1.1\n"
     "tileset.json in which each coarser level is the parent of the finer one (REPLACE), each with\n"
     "its geometric error: the Hausdorff distance (vertices both ways) of the level to the input.\n"
     "Positions are float32 about the input's bounding-box centre, which the root transform holds\n"
     "(--epsg: on the globe, through PROJ). Normals (computed on each level) when the input has\n"
     "them, RGB colours when it has an RGB array. Files: OUTDIR/lod0.glb (coarsest) ... and\n"
-    "tileset.json.");
+    "tileset.json. With --district, IN is a folder of tile meshes (pipeline --tile-size) and\n"
+    "OUTDIR gets a quadtree: t<level>_<i>_<j>.glb (level 0: the tiles) and tileset.json.");
   addWebOptions(o, "", "0.1,0.03,0.01");
+  o.flag("district",
+    "IN is a folder of tile meshes tile_<i>_<j>.ply (pipeline --tile-size): write a quadtree "
+    "tileset, the tiles as leaves, parents merged from their children and decimated to 1/4");
   o.addCommon(false);
   if (handleCommon(o, argc, argv, first))
   {
@@ -539,9 +554,17 @@ int commandExport(int argc, char** argv, int first)
   }
   WebSettings s = readWebSettings(o, "");
   const std::string in = o.positional()[0];
+  std::vector<StageRecord> records;
+  if (o.isSet("district"))
+  {
+    checkDistrictOptions(o, "");
+    const std::string dir = prepareWebFolder(o.positional()[1]);
+    exportDistrict(in, s, dir, records, o.isSet("quiet"));
+    printStageTable(records.data(), static_cast<int>(records.size()));
+    return 0;
+  }
   const std::string dir = prepareWebFolder(o.positional()[1]);
 
-  std::vector<StageRecord> records;
   StageMeter readMeter("read");
   WebInput input;
   {

@@ -80,4 +80,15 @@ std::string prepareWebFolder(std::string dir);
 void exportWeb(const WebInput& input, const WebSettings& s, const std::string& dir,
   std::vector<StageRecord>& records, const um::TriangleMesh* reference = nullptr,
   const WebInput* colorSource = nullptr);
+
+/// UsageError when an option of export (after `prefix`) that has no meaning for a district
+/// (--lod, --ply, --verify) is given.
+void checkDistrictOptions(const Options& o, const std::string& prefix);
+
+/// The tile meshes tile_<i>_<j>.ply of `tileDir` (a tiled pipeline's per-tile meshes) as a
+/// district tileset in `dir` (um::buildDistrictTileset: the tiles are the leaves, parents welded
+/// and decimated to a quarter); prints a table of the nodes. Normals only with --normals on.
+/// @throws RunError on any failure (no tileset.json is left then)
+void exportDistrict(const std::string& tileDir, const WebSettings& s, const std::string& dir,
+  std::vector<StageRecord>& records, bool quiet);
 } // namespace umCli

@@ -95,7 +95,8 @@ int commandPipeline(int argc, char** argv, int first)
       "LAS input: keep only the points in this box (file coordinates)")
     .add("tiles", "DIR", "",
       "also export the decimated mesh as a 3D Tiles set (as urbanmesh export; the --tiles-* "
-      "options are export's)");
+      "options are export's); with --tile-size: the district tileset of the per-tile meshes "
+      "(as export --district)");
   addWebOptions(o, "tiles-", "1");
   addReconstructOptions(o);
   {

@@ -4,6 +4,8 @@
 // and the summary.
 #include "umCliTiles.h"
 
+#include "umCliCommands.h"
+#include "umCliExport.h"
 #include "umCliProgress.h"
 #include "umCliStages.h"
 
@@ -139,6 +141,17 @@ int runTiledPipeline(const Options& o)
   else
     t.keep = o.fraction("keep", 1e-6, 1.0);
 
+  // --tiles: the per-tile meshes become a district tileset; options checked before the run.
+  const bool district = o.given("tiles");
+  WebSettings web;
+  std::string webDir;
+  if (district)
+  {
+    checkDistrictOptions(o, "tiles-");
+    web = readWebSettings(o, "tiles-");
+    webDir = prepareWebFolder(o.str("tiles"));
+  }
+
   const fs::path scratch =
     fs::temp_directory_path() / ("urbanmesh-tiles-" + std::to_string(::getpid()));
   fs::create_directories(scratch, ec);
@@ -184,6 +197,14 @@ int runTiledPipeline(const Options& o)
   if (merged)
     std::cout << "  " << out << " (merged mesh)\n";
   std::cout << "  " << tileDir << "/tile_<i>_<j>.ply (per-tile meshes)\n";
+  if (district)
+  {
+    std::cout << "\n== 3D Tiles, district (" << webDir << ") ==\n";
+    std::vector<StageRecord> records;
+    exportDistrict(tileDir, web, webDir, records, quiet);
+    printStageTable(records.data(), static_cast<int>(records.size()));
+    std::cout << "  " << webDir << "/tileset.json (3D Tiles, district)\n";
+  }
   return 0;
 }
 } // namespace umCli

@@ -3,8 +3,8 @@
 //  - draco3dgltf (Google's decoder) on every Draco glb listed in manifest.json: same counts as
 //    the manifest, every decoded position within the tolerance of an expected one and back;
 //  - every tileset.json: the official 3d-tiles-validator when it is installed, else our own
-//    schema check (asset, errors not growing towards the leaves, boxes, REPLACE/ADD, transform,
-//    content files exist) plus: each content's POSITION bounds (node transform, y-up -> z-up)
+//    schema check (asset, errors not growing towards the leaves, boxes, children's boxes inside
+//    their parent's, REPLACE/ADD, transform, content files exist) plus: each content's POSITION bounds (node transform, y-up -> z-up)
 //    inside its tile's box.
 //   node check_web_files.mjs <node_modules> <folder>
 import fs from 'node:fs';
@@ -152,6 +152,16 @@ for (const name of tilesets) {
           const half = Math.abs(box[3 + 4 * k]) + 1e-3;
           if (Math.abs(c[k] - box[k]) > half * (1 + 1e-6)) { errors.push(`${where}: ${uri} reaches outside its box on axis ${k}`); return; }
         }
+      }
+    }
+    // Children inside their parent's box (axis-aligned boxes; a parent without a transform of
+    // its own shares its children's frame): what REPLACE refinement's culling relies on.
+    for (const [k, c] of (tile.children || []).entries()) {
+      const cb = (c.boundingVolume || {}).box;
+      if (!box || !cb || c.transform !== undefined) continue;
+      for (let a = 0; a < 3; a++) {
+        const ph = Math.abs(box[3 + 4 * a]) + 1e-6, ch = Math.abs(cb[3 + 4 * a]);
+        if (cb[a] - ch < box[a] - ph || cb[a] + ch > box[a] + ph) { errors.push(`${where}.children[${k}]: box outside its parent's on axis ${a}`); break; }
       }
     }
     (tile.children || []).forEach((c, k) => walk(c, tile.geometricError, `${where}.children[${k}]`, false));

@@ -2,7 +2,9 @@
 // from 127.0.0.1 (a port the system picks), opens the viewer in headless Chromium, waits for
 // its report, saves the screenshot and checks: every glb loaded, no console error, the image is
 // not blank (1% of the pixels differ from the background, at least 8 colours).
-//   node browser_check.mjs <node_modules> <folder> <chromium> <screenshot.png>
+// With `tileset` last, the page walks <folder>/tileset.json instead (every content loaded, the
+// leaves drawn in place) and reports the time to the root's first frame.
+//   node browser_check.mjs <node_modules> <folder> <chromium> <screenshot.png> [tileset]
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -10,7 +12,8 @@ import zlib from 'node:zlib';
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 
-const [modules, folder, chromium, screenshot] = process.argv.slice(2);
+const [modules, folder, chromium, screenshot, mode] = process.argv.slice(2);
+const page = mode === 'tileset' ? 'viewer.html?mode=tileset' : 'viewer.html';
 const here = path.dirname(fileURLToPath(import.meta.url));
 const glbs = fs.readdirSync(folder).filter((f) => f.endsWith('.glb')).sort();
 const types = { '.html': 'text/html', '.mjs': 'text/javascript', '.js': 'text/javascript', '.wasm': 'application/wasm',
@@ -53,7 +56,7 @@ const port = server.address().port;
 const profile = fs.mkdtempSync(path.join(path.dirname(path.resolve(screenshot)), 'chromium-profile-'));
 const browser = spawn(chromium, ['--headless=new', '--no-sandbox', '--no-first-run', '--disable-extensions',
   '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--window-size=800,600',
-  '--enable-logging=stderr', '--v=0', `--user-data-dir=${profile}`, `http://127.0.0.1:${port}/viewer.html`],
+  '--enable-logging=stderr', '--v=0', `--user-data-dir=${profile}`, `http://127.0.0.1:${port}/${page}`],
   { stdio: ['ignore', 'ignore', 'pipe'] });
 let browserLog = '';
 browser.stderr.on('data', (d) => { browserLog += d.toString(); });
@@ -78,6 +81,15 @@ if (!result) {
 }
 console.log(`served ${glbs.length} glb files on 127.0.0.1:${port}; WebGL: ${result.renderer || '?'}`);
 for (const l of result.loaded) console.log(`  loaded ${l.name}: ${l.triangles} triangles, size ${l.size.map((v) => v.toFixed(3)).join(' x ')}`);
+if (result.rootMs !== undefined) {
+  // A benchmark figure (issue 18's goal: the root in under 2 s from localhost), printed, not
+  // asserted: the time depends on the machine's load.
+  console.log(`tileset: root shown ${result.rootMs.toFixed(0)} ms after the page started ` +
+    `(tileset.json + root glb + Draco decoder + first frame); all ${result.loaded.length} tiles in ${result.allMs.toFixed(0)} ms`);
+  const st = result.steps || {};
+  console.log(`  (cumulative: WebGL renderer ${(st.renderer || 0).toFixed(0)} ms, tileset.json ${(st.json || 0).toFixed(0)} ms, ` +
+    `root glb decoded ${(st.glb || 0).toFixed(0)} ms, first frame ${result.rootMs.toFixed(0)} ms)`);
+}
 for (const e of result.errors) fail('page: ' + e);
 // Console errors Chromium logged that the page could not see (e.g. failed resource loads).
 for (const line of browserLog.split('\n')) if (/CONSOLE.*(Uncaught|Error)/.test(line)) fail('chromium: ' + line.trim());
