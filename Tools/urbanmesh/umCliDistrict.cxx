@@ -39,22 +39,32 @@ void exportDistrict(const std::string& tileDir, const WebSettings& s, const std:
   {
     throw RunError(e.what());
   }
-  std::size_t faces = 0;
+  // A tile whose core held no surface (a gap between buildings) has nothing to show: left out.
+  std::size_t faces = 0, empty = 0;
+  std::vector<um::DistrictLeaf> kept;
   for (um::DistrictLeaf& l : leaves)
   {
+    if (l.mesh.triangles.empty())
+    {
+      ++empty;
+      continue;
+    }
     faces += l.mesh.triangles.size();
     for (um::Vec3& p : l.mesh.points)
     {
       p += s.shift;
     }
-    if (l.mesh.triangles.empty())
-    {
-      throw RunError("tile_" + std::to_string(l.i) + "_" + std::to_string(l.j) +
-        ".ply has no faces: a district needs surface meshes");
-    }
+    kept.push_back(std::move(l));
+  }
+  leaves = std::move(kept);
+  if (leaves.empty())
+  {
+    throw RunError(
+      "no tile of " + inQuotes(tileDir) + " has faces: a district needs surface meshes");
   }
   records.push_back(readMeter.stop(std::to_string(leaves.size()) + " tiles, " +
-    thousands(static_cast<long long>(faces)) + " faces"));
+    thousands(static_cast<long long>(faces)) + " faces" +
+    (empty ? ", " + std::to_string(empty) + " without faces left out" : std::string())));
 
   StageMeter buildMeter("district");
   um::DistrictOptions d;
