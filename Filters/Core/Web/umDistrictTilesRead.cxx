@@ -1,6 +1,7 @@
 // readDistrictTiles(): the tiled pipeline's per-tile PLY files with their double coordinates
 // (vtkPLYReader turns them into float, which loses centimetres at UTM/RD magnitudes).
 #include "umDistrictTileset.h"
+#include "umPlyScalar.h"
 
 #include <algorithm>
 #include <cstring>
@@ -13,60 +14,6 @@ namespace um
 {
 namespace
 {
-int typeSize(const std::string& t)
-{
-  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
-    return 1;
-  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
-    return 2;
-  if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32")
-    return 4;
-  if (t == "double" || t == "float64")
-    return 8;
-  return 0;
-}
-
-double readValue(const char* p, const std::string& t)
-{
-  if (t == "float" || t == "float32")
-  {
-    float f;
-    std::memcpy(&f, p, 4);
-    return f;
-  }
-  if (t == "double" || t == "float64")
-  {
-    double d;
-    std::memcpy(&d, p, 8);
-    return d;
-  }
-  if (t == "uchar" || t == "uint8")
-    return static_cast<unsigned char>(*p);
-  if (t == "char" || t == "int8")
-    return static_cast<signed char>(*p);
-  if (t == "short" || t == "int16")
-  {
-    std::int16_t v;
-    std::memcpy(&v, p, 2);
-    return v;
-  }
-  if (t == "ushort" || t == "uint16")
-  {
-    std::uint16_t v;
-    std::memcpy(&v, p, 2);
-    return v;
-  }
-  if (t == "int" || t == "int32")
-  {
-    std::int32_t v;
-    std::memcpy(&v, p, 4);
-    return v;
-  }
-  std::uint32_t v;
-  std::memcpy(&v, p, 4);
-  return v;
-}
-
 struct Property
 {
   std::string name, type, countType; // countType: list properties only
@@ -118,7 +65,7 @@ TriangleMesh readMeshPly(const std::string& path)
       if (p.type == "list")
         s >> p.countType >> p.type;
       s >> p.name;
-      if (typeSize(p.type) == 0 || (!p.countType.empty() && typeSize(p.countType) == 0))
+      if (plyTypeSize(p.type) == 0 || (!p.countType.empty() && plyTypeSize(p.countType) == 0))
         throw bad("unknown property type");
       elements.back().properties.push_back(p);
     }
@@ -129,6 +76,8 @@ TriangleMesh readMeshPly(const std::string& path)
     throw bad("only binary little-endian PLY tiles are read (as the tiled pipeline writes)");
   TriangleMesh m;
   std::vector<char> buf(64);
+  const auto value = [&](const std::string& type)
+  { return plyValue(reinterpret_cast<const unsigned char*>(buf.data()), type); };
   for (const Element& e : elements)
   {
     const bool vertex = e.name == "vertex", face = e.name == "face";
@@ -146,7 +95,7 @@ TriangleMesh readMeshPly(const std::string& path)
       for (std::size_t k = 0; k < e.properties.size(); ++k)
       {
         const Property& p = e.properties[k];
-        const int size = typeSize(p.type);
+        const int size = plyTypeSize(p.type);
         if (p.countType.empty())
         {
           if (!f.read(buf.data(), size))
@@ -154,12 +103,12 @@ TriangleMesh readMeshPly(const std::string& path)
           if (vertex)
             for (int a = 0; a < 3; ++a)
               if (xyz[a] == static_cast<int>(k))
-                m.points[r][a] = readValue(buf.data(), p.type);
+                m.points[r][a] = value(p.type);
           continue;
         }
-        if (!f.read(buf.data(), typeSize(p.countType)))
+        if (!f.read(buf.data(), plyTypeSize(p.countType)))
           throw bad("truncated");
-        const double n = readValue(buf.data(), p.countType);
+        const double n = value(p.countType);
         if (n < 0 || n > 1e6)
           throw bad("bad list length");
         std::vector<std::int64_t> ids(static_cast<std::size_t>(n));
@@ -167,7 +116,7 @@ TriangleMesh readMeshPly(const std::string& path)
         {
           if (!f.read(buf.data(), size))
             throw bad("truncated");
-          id = static_cast<std::int64_t>(readValue(buf.data(), p.type));
+          id = static_cast<std::int64_t>(value(p.type));
         }
         if (face && (p.name == "vertex_indices" || p.name == "vertex_index"))
           for (std::size_t t = 2; t < ids.size(); ++t)

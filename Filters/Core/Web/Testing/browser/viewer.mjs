@@ -9,11 +9,8 @@ const report = async (body) => {
   await fetch('/__report', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) });
 };
 
-// Tileset mode (viewer.html?mode=tileset): tileset.json, then the root's content drawn once (the
-// time from the page's start to that first frame is reported as rootMs: what a viewer needs to
-// show the district at all), then every tile's content; the leaves are drawn in place.
-async function tilesetMode() {
-  const t0 = performance.now();
+// The renderer (800 x 600, kept for the screenshot), a lit scene and a glTF loader with Draco.
+function setup() {
   const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
   renderer.setSize(800, 600);
   document.body.appendChild(renderer.domElement);
@@ -27,6 +24,15 @@ async function tilesetMode() {
   draco.setDecoderPath('/three/examples/jsm/libs/draco/');
   const loader = new GLTFLoader();
   loader.setDRACOLoader(draco);
+  return { renderer, scene, loader };
+}
+
+// Tileset mode (viewer.html?mode=tileset): tileset.json, then the root's content drawn once (the
+// time from the page's start to that first frame is reported as rootMs: what a viewer needs to
+// show the district at all), then every tile's content; the leaves are drawn in place.
+async function tilesetMode() {
+  const t0 = performance.now();
+  const { renderer, scene, loader } = setup();
   const tRenderer = performance.now() - t0;
   const tileset = await (await fetch('/files/tileset.json')).json();
   const tJson = performance.now() - t0;
@@ -84,19 +90,7 @@ try {
     await tilesetMode();
   } else {
   const files = await (await fetch('/__list')).json();
-  const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
-  renderer.setSize(800, 600);
-  document.body.appendChild(renderer.domElement);
-  const scene = new THREE.Scene();
-  scene.background = new THREE.Color(0xdfe7f0);
-  scene.add(new THREE.HemisphereLight(0xffffff, 0x303030, 0.9));
-  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
-  sun.position.set(1, 2, 1.5);
-  scene.add(sun);
-  const draco = new DRACOLoader();
-  draco.setDecoderPath('/three/examples/jsm/libs/draco/');
-  const loader = new GLTFLoader();
-  loader.setDRACOLoader(draco);
+  const { renderer, scene, loader } = setup();
   const loaded = [];
   let x = 0;
   for (const name of files) {
