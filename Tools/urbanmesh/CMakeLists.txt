@@ -439,6 +439,12 @@ if(EXISTS "${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply")
   umcli_test(NAME error.export.district.lod REQUIRES cli_tiles_grid EXPECT error
     ARGS export --district tiles_out/scan_tiles district_lod --lod 0.5
     ABSENT district_lod/tileset.json MATCH "--lod does not apply to a district")
+  umcli_test(NAME export.district.free REQUIRES cli_tiles_grid
+    ARGS export --district tiles_out/scan_tiles district_free --free-seams --threads 2
+    FILES district_free/tileset.json district_free/t1_0_0.glb MATCH "0 seam vertices locked")
+  umcli_test(NAME error.export.free_seams REQUIRES cli_tiles_grid EXPECT error
+    ARGS export tiles_out/scan_tiles/tile_0_0.ply district_nofree --free-seams
+    ABSENT district_nofree/tileset.json MATCH "--free-seams applies to a district tileset only")
   umcli_test(NAME error.export.district.folder EXPECT error
     ARGS export --district no-such-tiles district_none
     ABSENT district_none/tileset.json MATCH "'no-such-tiles' is not a folder")

@@ -71,6 +71,7 @@ void exportDistrict(const std::string& tileDir, const WebSettings& s, const std:
   d.decimate = defaultExportDecimateOptions(s.threads);
   d.threads = s.threads;
   d.epsg = s.epsg;
+  d.lockSeams = !s.freeSeams;
   d.normals = s.normals == "on";
   d.glb.draco = s.draco;
   d.glb.positionTolerance = s.tolerance;

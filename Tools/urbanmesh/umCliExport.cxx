@@ -205,6 +205,9 @@ void addWebOptions(Options& o, const std::string& p, const std::string& lodDefau
     "added to the input's coordinates first (put a recentred scan back at its grid position)");
   o.add(p + "epsg", "N", "0",
     "projected CRS of the input (28992 RD New, 326xx UTM): put the tileset on the globe");
+  o.flag(p + "free-seams",
+    "district tileset: decimate parents without locking the seams they share with neighbours "
+    "(smaller errors, cracks between neighbouring tiles)");
   o.flag(p + "ply", "also write each level as binary PLY (lodK.ply), e.g. to compare sizes");
   o.flag(p + "verify",
     "read every glb back (own reader, Draco's decoder) and print its largest position error");
@@ -263,6 +266,7 @@ WebSettings readWebSettings(const Options& o, const std::string& p)
       throw RunError("--" + p + "epsg: " + e.what());
     }
   }
+  s.freeSeams = o.isSet(p + "free-seams");
   s.ply = o.isSet(p + "ply");
   s.verify = o.isSet(p + "verify");
   s.threads = o.integer("threads", 0, 1024);
@@ -562,6 +566,10 @@ int commandExport(int argc, char** argv, int first)
     exportDistrict(in, s, dir, records, o.isSet("quiet"));
     printStageTable(records.data(), static_cast<int>(records.size()));
     return 0;
+  }
+  if (o.isSet("free-seams"))
+  {
+    throw UsageError("--free-seams applies to a district tileset only (--district)");
   }
   const std::string dir = prepareWebFolder(o.positional()[1]);
 

@@ -60,6 +60,7 @@ struct WebSettings
   std::string normals = "auto";
   int normalBits = 10;
   bool colors = true;
+  bool freeSeams = false; ///< district only: do not lock the seams between parents
   int threads = 0;
 };
 

@@ -297,7 +297,7 @@ DistrictResult buildDistrictTileset(
       d.lockedMask.assign(merged.points.size(), 0);
       std::size_t locked = 0;
       for (std::size_t v = 0; v < merged.points.size(); ++v)
-        if (ownerParent[owner.find(merged.points[v])] != p)
+        if (options.lockSeams && ownerParent[owner.find(merged.points[v])] != p)
         {
           d.lockedMask[v] = 1;
           ++locked;

@@ -37,6 +37,10 @@ struct DistrictOptions
   /// are locked, so the seams between tiles of one level stay closed (REPLACE never opens a
   /// crack between neighbours drawn at the same level).
   DecimateOptions decimate;
+  /// Lock the seam vertices (above). false: parents are decimated freely; measured on a 2M-point
+  /// district, the errors of levels 1-2 drop (level 2 max 25.6 m -> 12.4 m) but neighbouring
+  /// tiles then meet with cracks along their common border.
+  bool lockSeams = true;
   /// Vertices of different children closer than this are welded into one (input units).
   double weldTolerance = 1e-6;
   /// glb settings (Draco, tolerance, speed); originMode is forced to Dropped and the origin is

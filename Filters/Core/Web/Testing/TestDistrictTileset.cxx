@@ -205,6 +205,25 @@ TEST(DistrictTileset, QuadtreeOfAGrid)
   fs::remove_all(dir);
 }
 
+TEST(DistrictTileset, FreeSeamsAreDecimatedOnBothSides)
+{
+  // Without the locks each level-1 parent simplifies its side of x = 5 on its own: fewer seam
+  // vertices than the leaves had, and the two sides no longer match.
+  const std::string dir = scratch("free");
+  um::DistrictOptions o;
+  o.lockSeams = false;
+  um::buildDistrictTileset(grid(3, 2), o, dir);
+  std::set<std::pair<long, long>> west, east;
+  for (const auto& [file, out] : { std::make_pair(std::string("/t1_0_0.glb"), &west),
+         std::make_pair(std::string("/t1_1_0.glb"), &east) })
+    for (const Vec3& p : um::glbread::readGlbFile(dir + file).points)
+      if (std::abs(p.x() - 5) < 1e-4)
+        out->insert({ std::lround(p.y() * 1e3), std::lround(p.z() * 1e3) });
+  EXPECT_LT(west.size(), static_cast<std::size_t>(2 * kCells + 1));
+  EXPECT_NE(west, east);
+  fs::remove_all(dir);
+}
+
 TEST(DistrictTileset, OneTileIsTheRoot)
 {
   const std::string dir = scratch("one");
