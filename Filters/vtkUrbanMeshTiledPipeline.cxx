@@ -1,12 +1,21 @@
 #include "vtkUrbanMeshTiledPipeline.h"
 
+#include "vtkCellArray.h"
 #include "vtkCommunicator.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 
+#include "umTileMeshIO.h"
 #include "umTileSeam.h"
 #include "umTiledPipelineStages.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -27,6 +36,8 @@ std::string str(const char* s)
   return s ? std::string(s) : std::string();
 }
 
+const char* const Aborted = "aborted";
+
 std::string runFile(const std::string& scratch, int k)
 {
   return scratch + "/tile_" + std::to_string(k) + ".run";
@@ -43,6 +54,7 @@ vtkUrbanMeshTiledPipeline::vtkUrbanMeshTiledPipeline()
   this->TrimDistance = o.trimDistance;
   this->Features = o.features;
   this->SetController(vtkMultiProcessController::GetGlobalController());
+  this->SetNumberOfInputPorts(0);
 }
 
 vtkUrbanMeshTiledPipeline::~vtkUrbanMeshTiledPipeline()
@@ -57,6 +69,78 @@ vtkUrbanMeshTiledPipeline::~vtkUrbanMeshTiledPipeline()
 vtkCxxSetObjectMacro(vtkUrbanMeshTiledPipeline, Controller, vtkMultiProcessController);
 
 int vtkUrbanMeshTiledPipeline::Execute()
+{
+  return this->ExecuteTo(str(this->OutputFileName));
+}
+
+int vtkUrbanMeshTiledPipeline::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // Every process must execute (Execute() is collective), not only the one asked for piece 0.
+  outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
+int vtkUrbanMeshTiledPipeline::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  const bool first = !this->Controller || this->Controller->GetLocalProcessId() == 0;
+  std::string merged = str(this->OutputFileName);
+  const bool temporary = merged.empty();
+  if (temporary)
+  {
+    // Only process 0 writes it; a name of its own so that two sources never share it.
+    fs::path parent = str(this->ScratchDirectory);
+    if (parent.empty())
+      parent = str(this->TileDirectory);
+    if (parent.empty())
+      parent = fs::temp_directory_path();
+    merged = (parent /
+      (".urbanmesh_merged_" + std::to_string(::getpid()) + "_" +
+        std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()) + ".ply"))
+               .string();
+  }
+  int ok = this->ExecuteTo(merged);
+  if (ok && first)
+  {
+    try
+    {
+      const um::TriangleMesh mesh = um::tiles::readPly(merged);
+      vtkNew<vtkPoints> points;
+      points->SetDataTypeToDouble(); // UTM-size coordinates keep their millimetres
+      points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
+      for (std::size_t i = 0; i < mesh.points.size(); ++i)
+        points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
+      vtkNew<vtkIdTypeArray> offsets, connectivity;
+      offsets->SetNumberOfValues(static_cast<vtkIdType>(mesh.triangles.size()) + 1);
+      connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(mesh.triangles.size()));
+      for (std::size_t i = 0; i <= mesh.triangles.size(); ++i)
+        offsets->SetValue(static_cast<vtkIdType>(i), 3 * static_cast<vtkIdType>(i));
+      for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+          connectivity->SetValue(3 * static_cast<vtkIdType>(i) + c, mesh.triangles[i][c]);
+      vtkNew<vtkCellArray> polys;
+      polys->SetData(offsets, connectivity);
+      output->SetPoints(points);
+      output->SetPolys(polys);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< "reading the merged mesh back: " << e.what());
+      ok = 0;
+    }
+  }
+  if (temporary && first)
+  {
+    std::error_code ec;
+    fs::remove(merged, ec);
+  }
+  this->UpdateProgress(1.0);
+  return ok;
+}
+
+int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
 {
   namespace t = um::tiles;
   vtkMultiProcessController* c = this->Controller;
@@ -76,7 +160,7 @@ int vtkUrbanMeshTiledPipeline::Execute()
   o.tiling.tileSize = this->TileSize;
   o.tiling.pointsPerTile = this->TilePoints;
   o.tiling.margin = this->TileMargin;
-  o.merged = str(this->OutputFileName);
+  o.merged = merged;
   o.tileDir = str(this->TileDirectory);
   o.poisson.depth = this->Depth;
   o.keep = this->Keep;
@@ -209,11 +293,18 @@ int vtkUrbanMeshTiledPipeline::Execute()
     try
     {
       const std::vector<int> owner = t::assignTiles(plan.split, parallel ? n : 1);
+      const auto mine = std::count(owner.begin(), owner.end(), rank);
+      int done = 0;
+      this->UpdateProgress(0.1);
       for (int k = 0; k < tiling.count(); ++k)
       {
         if (owner[k] != rank)
           continue;
+        // Between tiles only; the other processes see it at the next collective.
+        if (this->GetAbortExecute())
+          throw um::Error(Aborted);
         const t::TileRun run = t::runTile(plan, k, o);
+        this->UpdateProgress(0.1 + 0.8 * (++done) / static_cast<double>(mine));
         t::writeTileRun(runFile(scratch, k), run);
         if (run.status == t::TileRun::Run)
         {
@@ -234,7 +325,7 @@ int vtkUrbanMeshTiledPipeline::Execute()
   }
   if (anyFailed(!error.empty()))
   {
-    if (!error.empty())
+    if (!error.empty() && error != Aborted)
       vtkErrorMacro(<< "rank " << rank << ": " << error);
     cleanup();
     return 0;

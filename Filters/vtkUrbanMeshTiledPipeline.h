@@ -1,7 +1,8 @@
 /**
  * @class   vtkUrbanMeshTiledPipeline
  * @brief   The tiled, bounded-memory UrbanMesh pipeline over the processes of a
- *          vtkMultiProcessController (pvbatch under mpirun), file in, files out.
+ *          vtkMultiProcessController (pvbatch under mpirun), file in, files out; as a
+ *          source, its output is the merged mesh.
  *
  * Runs the core's tiled pipeline (Filters/Core/Tiles/umTiledPipelineStages.h) on a point file
  * (.ply, .xyz/.txt/.pts, .las): rank 0 splits the input into tiles; each tile runs on the rank
@@ -16,27 +17,35 @@
  * Call Execute() on every process (pvbatch --symmetric). With no controller, a dummy one or one
  * process, it runs everything in this process (GetParallelMode() says which).
  *
+ * As a pipeline source (the ParaView proxy "Tiled Pipeline", pvserver under mpirun: every rank
+ * executes it), RequestData() runs Execute() and reads the merged mesh back on process 0
+ * (double points, triangles); the other processes output an empty mesh. Without an
+ * OutputFileName the merged mesh goes to a temporary file in the scratch parent, which is
+ * removed once read. Progress is reported per tile; an abort is honoured between tiles (on
+ * every process at the next collective) and leaves no merged mesh.
+ *
  * Options and their defaults are those of the CLI's tiled mode (um::tiles::TiledPipelineOptions).
  *
  * \bug The scratch folder must be visible to every process under the same path (one machine or
  *      a shared file system): the split's tile files and the tile results go through it.
- * \bug No progress events and no abort: it is a file-to-file driver, not a pipeline stage.
+ * \bug The split and the seam pass (process 0) report no progress and cannot be aborted; the
+ *      merged mesh is read back whole on process 0 (no streaming of pieces to the ranks).
  */
 #ifndef vtkUrbanMeshTiledPipeline_h
 #define vtkUrbanMeshTiledPipeline_h
 
 #include "UrbanMeshFiltersModule.h" // for export macro
-#include "vtkObject.h"
+#include "vtkPolyDataAlgorithm.h"
 
 #include <string> // for the parallel mode
 
 class vtkMultiProcessController;
 
-class URBANMESHFILTERS_EXPORT vtkUrbanMeshTiledPipeline : public vtkObject
+class URBANMESHFILTERS_EXPORT vtkUrbanMeshTiledPipeline : public vtkPolyDataAlgorithm
 {
 public:
   static vtkUrbanMeshTiledPipeline* New();
-  vtkTypeMacro(vtkUrbanMeshTiledPipeline, vtkObject);
+  vtkTypeMacro(vtkUrbanMeshTiledPipeline, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -161,6 +170,11 @@ protected:
   vtkUrbanMeshTiledPipeline();
   ~vtkUrbanMeshTiledPipeline() override;
 
+  /// The pipeline source: Execute(), then the merged mesh as the output of process 0.
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Every process executes (CAN_HANDLE_PIECE_REQUEST), as Execute() needs.
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
   char* InputFileName = nullptr;
   char* OutputFileName = nullptr;
   char* TileDirectory = nullptr;
@@ -186,6 +200,9 @@ protected:
   std::string ParallelMode;
 
 private:
+  /// Execute() writing the merged mesh to `merged` ("" for none).
+  int ExecuteTo(const std::string& merged);
+
   vtkUrbanMeshTiledPipeline(const vtkUrbanMeshTiledPipeline&) = delete;
   void operator=(const vtkUrbanMeshTiledPipeline&) = delete;
 };

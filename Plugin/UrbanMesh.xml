@@ -476,6 +476,81 @@
         <ReaderFactory extensions="las laz" file_description="LAS LiDAR point cloud (UrbanMesh)"/>
       </Hints>
     </SourceProxy>
+    <!-- ===================================================== Tiled Pipeline (sources) -->
+    <SourceProxy name="UrbanMeshTiledPipeline" class="vtkUrbanMeshTiledPipeline" label="Tiled Pipeline">
+      <Documentation
+        short_help="Reconstructs, features and decimates a point file far larger than memory, tile by tile, with closed seams."
+        long_help="The tiled, bounded-memory UrbanMesh pipeline (Poisson, structure-tensor features, feature-preserving decimation per tile, then a seam pass) on a .ply, .xyz or .las file; its output is the merged mesh.">
+        Reads the point file in one streaming pass into square tiles (Tile Size, or Tile Points
+        per tile) with an overlap Tile Margin, reconstructs each tile plus its margin with
+        screened Poisson on one lattice shared by all tiles, crops it exactly at the tile core,
+        decimates it with its seam vertices locked, then welds and re-decimates the seams so
+        that the whole scene meets one face budget (Keep or Target Faces). Memory is set by
+        the tile, not by the scene. Under pvserver or pvbatch with MPI the tiles are spread
+        over the ranks (the result does not depend on their number). The output is the merged
+        mesh (double coordinates), also written to Output File Name when one is given, and the
+        per-tile meshes go to Tile Directory when one is given.
+      </Documentation>
+      <StringVectorProperty name="InputFileName" label="Input File Name" command="SetInputFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The point file: .ply (binary or ascii, with or without normals), .xyz/.txt/.pts text (x y z [nx ny nz]) or .las.</Documentation>
+        <Hints><FileChooser extensions="ply xyz txt pts las" file_description="Point clouds"/></Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="OutputFileName" label="Output File Name" command="SetOutputFileName" number_of_elements="1" default_values="" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>Where to write the merged mesh as well (binary PLY, double coordinates). Empty: only the output of this source (through a temporary file).</Documentation>
+        <Hints><AcceptAnyFile/><FileChooser extensions="ply" file_description="PLY mesh"/></Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="TileDirectory" label="Tile Directory" command="SetTileDirectory" number_of_elements="1" default_values="" animateable="0" panel_visibility="advanced">
+        <FileListDomain name="files"/>
+        <Documentation>Folder for one mesh per tile (tile_i_j.ply), created if needed. Empty: none.</Documentation>
+        <Hints><UseDirectoryName/><AcceptAnyFile/></Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="ScratchDirectory" label="Scratch Directory" command="SetScratchDirectory" number_of_elements="1" default_values="" animateable="0" panel_visibility="advanced">
+        <FileListDomain name="files"/>
+        <Documentation>Parent of the scratch folder of the split and the tile results (removed at the end); it must be seen by every rank. Empty: the folder of Output File Name, else Tile Directory, else the system's temporary folder.</Documentation>
+        <Hints><UseDirectoryName/><AcceptAnyFile/></Hints>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TileSize" label="Tile Size" command="SetTileSize" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Edge of the square tiles (input units, metres for LiDAR). 0: chosen from Tile Points. The finest Poisson cell is about (Tile Size + 2 Tile Margin) x 1.1 / 2^Depth: keep it near the point spacing.</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="TilePoints" label="Tile Points" command="SetTilePoints" number_of_elements="1" default_values="0">
+        <Documentation>When Tile Size is 0: tiles of about this many points (uniform density assumed).</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="TileMargin" label="Tile Margin" command="SetTileMargin" number_of_elements="1" default_values="-1">
+        <DoubleRangeDomain name="range" min="-1" max="10000"/>
+        <Documentation>Overlap reconstructed around each tile and cut away again (input units); -1: 10% of the tile. It must cover what Poisson needs to agree on both sides of a seam.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Depth" command="SetDepth" number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="1" max="12"/>
+        <Documentation>Poisson octree depth of one tile (its cube is the tile with its margins).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Keep" command="SetKeep" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.000001" max="1"/>
+        <Documentation>The global budget: the fraction of the cropped Poisson faces of the whole scene to keep.</Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="TargetFaces" label="Target Faces" command="SetTargetFaces" number_of_elements="1" default_values="-1">
+        <Documentation>The global budget as a face count; -1 uses Keep.</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="TrimDistance" label="Trim Distance" command="SetTrimDistance" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Remove the Poisson faces farther than this from every sample (input units) before the crop; 0 keeps them. About 1 m for airborne scans.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Features" command="SetFeatures" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Structure-tensor features protect the decimation.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Threads" command="SetThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Threads of each process; 0 uses every core. The result does not depend on it.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Verbose" command="SetVerbose" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>One line per stage and tile on the standard output of each rank.</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="UrbanMesh"/></Hints>
+    </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="writers">
     <WriterProxy name="UrbanMeshGLTFWriter" class="vtkUrbanMeshGLTFWriter" label="glTF binary (UrbanMesh)">

@@ -88,6 +88,14 @@ if(URBANMESH_PVPYTHON AND URBANMESH_HAVE_PYTHON)
       --plugin "${plugin}" --docs "${PROJECT_SOURCE_DIR}/Documentation")
   set_tests_properties(UrbanMeshPlugin-pvpython-Defaults PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/${URBANMESH_PYTHON_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+  # The Tiled Pipeline source with its XML defaults on a generated 2 x 2 district: the merged
+  # mesh as output, on budget, seams closed, the same as the file it writes.
+  add_test(NAME UrbanMeshPlugin-pvpython-TiledPipeline
+    COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginTiledPipeline.py"
+      --plugin "${plugin}" --benchmarks "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks"
+      --scans "${URBANMESH_SHARED_DIR}/data/city3d" --workdir "${out}/PluginTiledPipeline")
+  set_tests_properties(UrbanMeshPlugin-pvpython-TiledPipeline PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${URBANMESH_PYTHON_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
   # The decimator's XML defaults give the default mode (LT lazy + Lines + free line ends).
   add_test(NAME UrbanMeshPlugin-pvpython-DecimateDefault
     COMMAND "${URBANMESH_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginDecimateDefault.py"
@@ -115,6 +123,16 @@ if(URBANMESH_PARAVIEW AND URBANMESH_PVPYTHON)
       -DPLUGIN=${plugin} -DINPUT=${scan} -DSHOT=${shot}
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunParaViewGUI.cmake")
   set_tests_properties(UrbanMeshPlugin-ParaViewGUI PROPERTIES TIMEOUT 300)
+  # The Tiled Pipeline source opened from the GUI on a scan in 2 x 2 tiles, its merged mesh shown.
+  add_test(NAME UrbanMeshPlugin-ParaViewGUI-TiledPipeline
+    COMMAND "${CMAKE_COMMAND}"
+      -DPARAVIEW=${URBANMESH_PARAVIEW} -DPVPYTHON=${URBANMESH_PVPYTHON}
+      -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/Python/GuiTiledPipeline.py
+      -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckScreenshot.py
+      -DPLUGIN=${plugin} -DINPUT=${URBANMESH_SHARED_DIR}/data/city3d/ahn3_00303.ply
+      -DSHOT=${out}/UrbanMeshGUI-tiled.png
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunParaViewGUI.cmake")
+  set_tests_properties(UrbanMeshPlugin-ParaViewGUI-TiledPipeline PROPERTIES TIMEOUT 300)
   # File > Open of a .las and a .laz (issue 19): made from the scan at test time by the core's
   # um_las_interop_files (f3.las, f3.laz), opened through the reader factory, shown, checked.
   if(TARGET um_las_interop_files)

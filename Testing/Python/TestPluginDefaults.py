@@ -39,10 +39,17 @@ INTENDED = {
     # nullptr default (see vtkFeaturePreservingDecimate::RequestData). Compared as "no array".
     ("FeaturePreservingDecimate", "LockedArrayName"): "none-equivalent",
     ("FeaturePreservingLODChain", "LockedArrayName"): "none-equivalent",
+    # A string property has no null value in ParaView: "" is its empty default, and the tiled
+    # pipeline treats "" like its nullptr default (no file / folder). Compared as "none".
+    ("UrbanMeshTiledPipeline", "InputFileName"): "none-equivalent",
+    ("UrbanMeshTiledPipeline", "OutputFileName"): "none-equivalent",
+    ("UrbanMeshTiledPipeline", "TileDirectory"): "none-equivalent",
+    ("UrbanMeshTiledPipeline", "ScratchDirectory"): "none-equivalent",
 }
 # The page documenting a proxy, when it is not Documentation/<proxy>.md: the LOD chain is a
 # section of the decimator's page (it has every decimator property plus its own table).
-DOC_PAGE = {"FeaturePreservingLODChain": "FeaturePreservingDecimate"}
+DOC_PAGE = {"FeaturePreservingLODChain": "FeaturePreservingDecimate",
+            "UrbanMeshTiledPipeline": "TiledPipeline"}
 
 
 def same_number(a, b):
@@ -172,7 +179,8 @@ def check_proxy(pxy, what):
         if key == "FeatureMask":  # the table gives the array name only
             got = got[4:]
         if not equal(name, key, got, documented):
-            fail("%s %s.%s: proxy %r, Documentation/%s.md %r" % (what, name, key, got, name,
+            fail("%s %s.%s: proxy %r, Documentation/%s.md %r" % (what, name, key, got,
+                                                                  DOC_PAGE.get(name, name),
                                                                   docs[label]))
     return checked
 
@@ -197,6 +205,8 @@ for what, source in (("on IsFeature scalars:", features), ("on other scalars:", 
     count += check_proxy(FeaturePreservingDecimate(Input=source), what)
     count += check_proxy(FeaturePreservingLODChain(Input=source), what)
     count += check_proxy(HausdorffCompare(Reference=source, Compared=source), what)
+# The tiled pipeline is a source (file in): its defaults do not depend on an input.
+count += check_proxy(TiledPipeline(), "source:")
 print("%d property defaults compared" % count)
 if failures:
     print("%d failed" % len(failures))

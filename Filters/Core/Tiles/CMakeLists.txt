@@ -11,6 +11,7 @@ target_link_libraries(um_tiles PUBLIC um_common um_las)
 
 um_add_gtest(um_tiles_tests
   SOURCES Testing/TestTiling.cxx Testing/TestTileCrop.cxx Testing/TestTileSeam.cxx
+    Testing/TestTileMeshIO.cxx
     Testing/TestPoissonLattice.cxx
   LIBS um_tiles um_decimate um_poisson)
 

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <limits>
+#include <sstream>
 
 namespace um
 {
@@ -27,7 +28,7 @@ void writeAll(std::FILE* f, const void* data, std::size_t bytes, const std::stri
 void readAll(std::FILE* f, void* data, std::size_t bytes, const std::string& path)
 {
   if (bytes && std::fread(data, 1, bytes, f) != bytes)
-    throw Error("'" + path + "': truncated piece file");
+    throw Error("'" + path + "': truncated file");
 }
 
 void closeOrThrow(std::FILE* f, const std::string& path)
@@ -186,6 +187,75 @@ void writePly(const std::string& path, const TriangleMesh& mesh)
   for (const Tri& t : mesh.triangles)
     w.addFace(t[0], t[1], t[2]);
   w.finish();
+}
+TriangleMesh readPly(const std::string& path)
+{
+  std::FILE* f = openOrThrow(path, "rb");
+  TriangleMesh mesh;
+  try
+  {
+    auto line = [&]() -> std::string
+    {
+      std::string s;
+      int ch;
+      while ((ch = std::fgetc(f)) != EOF && ch != '\n')
+        s += static_cast<char>(ch);
+      if (ch == EOF)
+        throw Error("'" + path + "': truncated PLY header");
+      return s;
+    };
+    // The exact header PlyStreamWriter::finish() writes, comments aside.
+    const char* expected[] = { "ply", "format binary_little_endian 1.0", nullptr,
+      "property double x", "property double y", "property double z", nullptr,
+      "property list uchar int vertex_indices", "end_header" };
+    long long counts[2] = { -1, -1 };
+    int count = 0;
+    for (const char* want : expected)
+    {
+      std::string s = line();
+      while (s.rfind("comment", 0) == 0)
+        s = line();
+      if (want)
+      {
+        if (s != want)
+          throw Error("'" + path + "': not a PLY of the tiled pipeline (header line '" + s + "')");
+        continue;
+      }
+      std::istringstream in(s);
+      std::string element, name;
+      in >> element >> name >> counts[count];
+      if (element != "element" || name != (count == 0 ? "vertex" : "face") || !in ||
+        counts[count] < 0 || counts[count] > std::numeric_limits<std::int32_t>::max())
+        throw Error("'" + path + "': not a PLY of the tiled pipeline (header line '" + s + "')");
+      ++count;
+    }
+    mesh.points.resize(static_cast<std::size_t>(counts[0]));
+    std::vector<double> xyz(3 * static_cast<std::size_t>(counts[0]));
+    readAll(f, xyz.data(), xyz.size() * sizeof(double), path);
+    for (std::size_t i = 0; i < mesh.points.size(); ++i)
+      mesh.points[i] = Vec3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+    mesh.triangles.resize(static_cast<std::size_t>(counts[1]));
+    std::vector<unsigned char> rec(13 * static_cast<std::size_t>(counts[1]));
+    readAll(f, rec.data(), rec.size(), path);
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+    {
+      const unsigned char* r = &rec[13 * i];
+      Tri& t = mesh.triangles[i];
+      std::memcpy(t.data(), r + 1, 12);
+      if (r[0] != 3)
+        throw Error("'" + path + "': face " + std::to_string(i) + " is not a triangle");
+      for (std::int32_t v : t)
+        if (v < 0 || v >= counts[0])
+          throw Error("'" + path + "': face " + std::to_string(i) + " has an index out of range");
+    }
+  }
+  catch (...)
+  {
+    std::fclose(f);
+    throw;
+  }
+  std::fclose(f);
+  return mesh;
 }
 } // namespace tiles
 } // namespace um

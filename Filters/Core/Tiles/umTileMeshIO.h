@@ -57,5 +57,12 @@ private:
 
 /// Writes a whole mesh as binary PLY (doubles), atomically.
 void writePly(const std::string& path, const TriangleMesh& mesh);
+
+/// Reads a mesh in the layout PlyStreamWriter writes (binary little-endian,
+/// double x y z only, uchar-int triangle lists), so that a merged district keeps
+/// its double coordinates (vtkPLYReader makes float points).
+/// @throws um::Error on another layout, a non-triangle face, an index out of
+/// range or a truncated file
+TriangleMesh readPly(const std::string& path);
 } // namespace tiles
 } // namespace um
