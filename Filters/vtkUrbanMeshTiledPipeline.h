@@ -86,7 +86,8 @@ public:
   ///@}
 
   ///@{
-  /// Overlap reconstructed around each tile; < 0: 10% of the tile. Default -1.
+  /// Overlap reconstructed around each tile; < 0: 10% of the tile, at most 4 (input units;
+  /// um::tiles::defaultMargin()). Default -1.
   vtkSetClampMacro(TileMargin, double, -1.0, 1e7);
   vtkGetMacro(TileMargin, double);
   ///@}

@@ -520,7 +520,7 @@
       </IdTypeVectorProperty>
       <DoubleVectorProperty name="TileMargin" label="Tile Margin" command="SetTileMargin" number_of_elements="1" default_values="-1">
         <DoubleRangeDomain name="range" min="-1" max="10000"/>
-        <Documentation>Overlap reconstructed around each tile and cut away again (input units); -1: 10% of the tile. It must cover what Poisson needs to agree on both sides of a seam.</Documentation>
+        <Documentation>Overlap reconstructed around each tile and cut away again (input units); -1: 10% of the tile, at most 4. It must cover what Poisson needs to agree on both sides of a seam.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Depth" command="SetDepth" number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="1" max="12"/>

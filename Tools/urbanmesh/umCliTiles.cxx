@@ -28,7 +28,7 @@ void addTilesOptions(Options& o)
     .add("tile-points", "N", "", "tiled mode: tile size chosen for about N points per tile")
     .add("tile-margin", "M", "",
       "tiled mode: overlap reconstructed around each tile (default 10% of "
-      "the tile)")
+      "the tile, at most 4)")
     .add("tile-dir", "DIR", "",
       "tiled mode: folder of the per-tile meshes (default PREFIX_tiles "
       "next to OUT)")

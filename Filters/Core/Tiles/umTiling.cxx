@@ -8,6 +8,11 @@ namespace um
 {
 namespace tiles
 {
+double defaultMargin(double tileSize)
+{
+  return std::min(0.1 * tileSize, 4.0);
+}
+
 void Bounds2::add(double x, double y, double z)
 {
   minX = std::min(minX, x);
@@ -72,7 +77,7 @@ Tiling makeTiling(const Bounds2& b, std::int64_t pointCount, const TilingOptions
   }
   size = std::max(1.0 / 64, std::round(size * 64) / 64);
   t.size = size;
-  t.margin = o.margin < 0 ? 0.1 * size : o.margin;
+  t.margin = o.margin < 0 ? defaultMargin(size) : o.margin;
   if (t.margin >= size)
   {
     throw Error("tiling: the margin (" + std::to_string(t.margin) +

@@ -49,13 +49,21 @@ struct Tiling
   void tilesWithMargin(double x, double y, std::vector<int>& out) const;
 };
 
+/// The margin when none is given: 10% of the tile, at most 4 (input units,
+/// metres for LiDAR). The overlap Poisson needs to agree on both sides of a seam
+/// is set by the scene (metres of surface around the cut), not by the tile, and
+/// the margins are solved twice: 4 m keeps the seams of airborne scans closed
+/// (Testing/Benchmarks/results/2026-12-20_tiles.md, session 11) at 1.12x the
+/// area for 136 m tiles, where 10% costs 1.44x.
+double defaultMargin(double tileSize);
+
 /// Options of makeTiling(): give `tileSize` (> 0), or `pointsPerTile` (> 0) and
 /// the point count.
 struct TilingOptions
 {
   double tileSize = 0;            ///< metres; 0: from pointsPerTile
   std::int64_t pointsPerTile = 0; ///< target points per tile core (uniform density assumed)
-  double margin = -1;             ///< metres; < 0: 10% of the tile size
+  double margin = -1;             ///< metres; < 0: defaultMargin(tile size)
 };
 
 /// The tiling covering `bounds`.

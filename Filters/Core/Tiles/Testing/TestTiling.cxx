@@ -70,7 +70,10 @@ TEST(Tiling, SizeFromAPointBudget)
   EXPECT_EQ(t.size, 100.0);
   EXPECT_EQ(t.nx, 4);
   EXPECT_EQ(t.ny, 4);
-  EXPECT_EQ(t.margin, 10.0);
+  EXPECT_EQ(t.margin, 4.0); // the default: 10% of the tile, at most 4
+  o.tileSize = 30;
+  EXPECT_EQ(makeTiling(b, 16000000, o).margin, 3.0);
+  o.tileSize = 0;
   o.margin = 200;
   EXPECT_THROW(makeTiling(b, 16000000, o), um::Error);
   EXPECT_THROW(makeTiling(Bounds2(), 10, TilingOptions()), um::Error);
