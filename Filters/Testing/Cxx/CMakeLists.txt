@@ -9,7 +9,8 @@ vtk_add_test_cxx(UrbanMeshFiltersCxxTests tests
   TestLASReader.cxx
   TestDefaults.cxx)
 vtk_test_cxx_executable(UrbanMeshFiltersCxxTests tests DISABLE_FLOATING_POINT_EXCEPTIONS)
-target_link_libraries(UrbanMeshFiltersCxxTests PRIVATE um_synthetic um_las UrbanMeshCore)
+target_link_libraries(UrbanMeshFiltersCxxTests PRIVATE um_synthetic um_las UrbanMeshCore
+  um_tiled_pipeline)
 
 # Regression image tests against baselines committed in Testing/Data/Baseline. They are added by
 # hand (not vtk_add_test_cxx) so that a missing baseline fails instead of passing silently.

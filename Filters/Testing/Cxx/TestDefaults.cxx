@@ -1,14 +1,16 @@
-// One source for each default: every option of the four VTK filters must start at the default of
-// its core options struct (the plugin XML is compared with these same getters by
-// Testing/Python/TestPluginDefaults.py). A property with no core counterpart is listed with the
-// reason and its value is still checked, so the list cannot go stale silently; and every
+// One source for each default: every option of the VTK filters (and of the tiled pipeline) must
+// start at the default of its core options struct (the plugin XML is compared with these same
+// getters by Testing/Python/TestPluginDefaults.py). A property with no core counterpart is listed
+// with the reason and its value is still checked, so the list cannot go stale silently; and every
 // property the class prints in PrintSelf must be listed, so a new property cannot be forgotten.
 #include "vtkFeaturePreservingDecimate.h"
 #include "vtkHausdorffCompare.h"
 #include "vtkPoissonSurface.h"
 #include "vtkStructureTensorFeatures.h"
+#include "vtkUrbanMeshTiledPipeline.h"
 
 #include "vtkDataObject.h"
+#include "vtkMultiProcessController.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPolyDataAlgorithm.h"
@@ -21,6 +23,7 @@
 #include "umNormalEstimation.h"
 #include "umScreenedPoisson.h"
 #include "umStructureTensorFeatures.h"
+#include "umTiledPipeline.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -293,11 +296,40 @@ int Hausdorff()
   c.AllPrintedAreListed(f);
   return c.Failures;
 }
+
+int Tiled()
+{
+  vtkNew<vtkUrbanMeshTiledPipeline> f;
+  const um::tiles::TiledPipelineOptions o;
+  Checker c{ "vtkUrbanMeshTiledPipeline" };
+  c.Same("TileSize", f->GetTileSize(), o.tiling.tileSize);
+  c.Same("TilePoints", f->GetTilePoints(), o.tiling.pointsPerTile);
+  c.Same("TileMargin", f->GetTileMargin(), o.tiling.margin);
+  c.Same("Depth", f->GetDepth(), o.poisson.depth);
+  c.Same("Keep", f->GetKeep(), o.keep);
+  c.Same("TargetFaces", f->GetTargetFaces(), o.targetFaces);
+  c.Same("TrimDistance", f->GetTrimDistance(), o.trimDistance);
+  c.Same("Features", f->GetFeatures(), o.features);
+  c.Same("Threads", f->GetThreads(), o.poisson.threads);
+  const char* path = "a path: the core takes files as arguments (runTiledPipeline(input, ...))";
+  c.AdapterOnly("InputFileName", f->GetInputFileName() == nullptr, true, path);
+  c.AdapterOnly("OutputFileName", f->GetOutputFileName() == nullptr, true, path);
+  c.AdapterOnly("TileDirectory", f->GetTileDirectory() == nullptr, true, path);
+  c.AdapterOnly("ScratchDirectory", f->GetScratchDirectory() == nullptr, true, path);
+  c.AdapterOnly("Verbose", f->GetVerbose(), false, "the core logs through a callback, unset");
+  c.AdapterOnly("Controller",
+    f->GetController() == vtkMultiProcessController::GetGlobalController(), true,
+    "MPI is the adapter's: the core runs tiles one after another");
+  c.Result("ParallelMode");
+  c.Result("FinalFaces");
+  c.AllPrintedAreListed(f);
+  return c.Failures;
+}
 } // namespace
 
 int TestDefaults(int, char*[])
 {
-  const int failures = Poisson() + Features() + Decimate() + Hausdorff();
+  const int failures = Poisson() + Features() + Decimate() + Hausdorff() + Tiled();
   if (failures)
   {
     std::cerr << failures << " defaults disagree\n";
