@@ -41,18 +41,23 @@ INTENDED = {
     ("FeaturePreservingDecimate", "LockedArrayName"): "none-equivalent",
     ("FeaturePreservingLODChain", "LockedArrayName"): "none-equivalent",
     # An empty string property of the XML against the class's nullptr: both mean "not given"
-    # (every class; no colours; the file comes from the dialog).
+    # (every class; no colours; the file comes from the dialog; no folder).
     ("UrbanMeshLASReader", "Classes"): "none-equivalent",
     ("UrbanMeshLASReader", "FileName"): "none-equivalent",
     ("UrbanMeshGLTFWriter", "ColorArrayName"): "none-equivalent",
     ("UrbanMeshGLTFWriter", "FileName"): "none-equivalent",
+    ("UrbanMeshTiledPipeline", "InputFileName"): "none-equivalent",
+    ("UrbanMeshTiledPipeline", "OutputFileName"): "none-equivalent",
+    ("UrbanMeshTiledPipeline", "TileDirectory"): "none-equivalent",
+    ("UrbanMeshTiledPipeline", "ScratchDirectory"): "none-equivalent",
 }
 # The page documenting a proxy, when it is not Documentation/<proxy>.md: the LOD chain is a
 # section of the decimator's page (it has every decimator property plus its own table).
 # None: no parameter table to compare (LASReader.md pairs UseBounds and Bounds in one row;
 # WebExport.md documents the CLI's options).
 DOC_PAGE = {"FeaturePreservingLODChain": "FeaturePreservingDecimate",
-            "UrbanMeshLASReader": None, "UrbanMeshGLTFWriter": None}
+            "UrbanMeshLASReader": None, "UrbanMeshGLTFWriter": None,
+            "UrbanMeshTiledPipeline": "TiledPipeline"}
 
 
 def same_number(a, b):
@@ -185,7 +190,8 @@ def check_proxy(pxy, what):
         if key == "FeatureMask":  # the table gives the array name only
             got = got[4:]
         if not equal(name, key, got, documented):
-            fail("%s %s.%s: proxy %r, Documentation/%s.md %r" % (what, name, key, got, name,
+            fail("%s %s.%s: proxy %r, Documentation/%s.md %r" % (what, name, key, got,
+                                                                  DOC_PAGE.get(name, name),
                                                                   docs[label]))
     return checked
 
@@ -213,6 +219,8 @@ for what, source in (("on IsFeature scalars:", features), ("on other scalars:", 
 # The reader and the writer, by their XML names (paraview.simple names them by label).
 for group, xml_name in (("sources", "UrbanMeshLASReader"), ("writers", "UrbanMeshGLTFWriter")):
     count += check_proxy(sm._getPyProxy(sm.CreateProxy(group, xml_name)), group + ":")
+# The tiled pipeline is a source (file in): its defaults do not depend on an input.
+count += check_proxy(TiledPipeline(), "source:")
 print("%d property defaults compared" % count)
 if failures:
     print("%d failed" % len(failures))

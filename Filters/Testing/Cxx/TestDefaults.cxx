@@ -369,8 +369,7 @@ int TiledPipeline()
   {
     c.Result(result);
   }
-  vtkNew<vtkObject> base;
-  c.AllPrintedAreListed(f, base);
+  c.AllPrintedAreListed(f);
   return c.Failures;
 }
 
