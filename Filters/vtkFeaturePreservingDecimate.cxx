@@ -217,6 +217,7 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
   options.virtualPairDistance = this->VirtualPairDistance;
   options.areaWeighting = this->AreaWeighting;
   options.preventNonManifold = this->PreventNonManifold;
+  options.cutHandles = this->CutHandles;
   options.maxNormalDeviationDeg = this->MaximumNormalDeviation;
   options.minTriangleQuality = this->MinimumTriangleQuality;
   options.maxValence = this->MaximumValence;
@@ -294,6 +295,7 @@ int vtkFeaturePreservingDecimate::RequestData(
   this->NumberOfFeatureEdges = static_cast<vtkIdType>(result.lineEdges);
   this->NumberOfLineCorners = static_cast<vtkIdType>(result.lineCorners);
   this->TargetNotReached = result.targetNotReached;
+  this->NumberOfHandleCuts = static_cast<vtkIdType>(result.handleCuts);
   this->NumberOfComponentsAtStop = this->NumberOfClosedComponentsAtStop = 0;
   this->NumberOfHandlesAtStop = this->TopologyFaceFloor = 0;
   if (result.targetNotReached && this->MaximumError < 0)
@@ -311,8 +313,8 @@ int vtkFeaturePreservingDecimate::RequestData(
       << " closed, the smallest " << topo.smallestComponentFaces << " faces) and " << topo.genus
       << " handles, which PreserveTopology and PreventNonManifold keep; a surface "
       << "with that topology needs about " << topo.minimumFaces
-      << " faces or more. Turn PreventNonManifold off to let handles close, or remove small "
-      << "pieces from the input.");
+      << " faces or more. Turn CutHandles on (or PreventNonManifold off) to let handles open, or "
+      << "remove small pieces from the input (MinimumComponentFaces).");
   }
   return 1;
 }
@@ -376,6 +378,8 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BoundaryWeight: " << this->BoundaryWeight << "\n";
   os << indent << "LockBoundary: " << this->LockBoundary << "\n";
   os << indent << "PreserveTopology: " << this->PreserveTopology << "\n";
+  os << indent << "CutHandles: " << this->CutHandles << "\n";
+  os << indent << "NumberOfHandleCuts: " << this->NumberOfHandleCuts << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "MinimumLineEdges: " << this->MinimumLineEdges << "\n";

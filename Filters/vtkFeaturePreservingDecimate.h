@@ -296,6 +296,21 @@ public:
 
   ///@{
   /**
+   * With PreventNonManifold: when a collapse (a,b) is refused because a and b share a neighbour
+   * c with no face abc (a 3-edge loop around a handle or a neck), cut the surface along the
+   * loop and close both sides with a triangle, so the handle opens (the genus drops) or the
+   * neck splits into two closed pieces, and the output stays manifold. The output then has
+   * copies of the loop's points (same position and point data). Default off (the topology is
+   * kept). NumberOfHandleCuts says how many loops were cut.
+   */
+  vtkSetMacro(CutHandles, bool);
+  vtkGetMacro(CutHandles, bool);
+  vtkBooleanMacro(CutHandles, bool);
+  vtkGetMacro(NumberOfHandleCuts, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Refuse collapses that rotate a face normal by more than this many degrees (0: off).
    * Default 60.
    */
@@ -445,6 +460,8 @@ protected:
   double VirtualPairDistance = 0.0;
   double AreaWeighting = 0.5;
   bool PreventNonManifold = true;
+  bool CutHandles = false;
+  vtkIdType NumberOfHandleCuts = 0;
   double MaximumNormalDeviation = 60.0;
   double MinimumTriangleQuality = 0.05;
   int MaximumValence = 64;

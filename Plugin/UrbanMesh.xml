@@ -294,6 +294,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Refuse collapses that would make the mesh non-manifold (link condition).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CutHandles" label="Cut Handles" command="SetCutHandles" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>With Prevent Non Manifold: where a collapse is refused because its two ends share a neighbour with no face between the three (a loop of three edges around a handle or a neck of the surface), cut the surface along that loop and close both sides with a triangle, so the handle opens or the neck splits into two closed pieces and the collapse can go on. The output stays manifold; it gets copies of the loop's points. Off (default): handles and necks are kept, which at small budgets holds faces back (and may stop above the target).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="MaximumNormalDeviation" label="Maximum Normal Deviation" command="SetMaximumNormalDeviation" number_of_elements="1" default_values="60" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="180"/>
         <Documentation>Refuse collapses that rotate a face normal by more than this many degrees (no flipped faces). 0: off.</Documentation>

@@ -160,6 +160,8 @@ def run_um(mesh, target, setters, threads):
     out = vtkPolyData()
     out.ShallowCopy(d.GetOutput())
     extra = {}
+    if d.GetCutHandles():
+        extra["HandleCuts"] = d.GetNumberOfHandleCuts()
     if d.GetTargetNotReached():  # what the topology checks keep (the filter also warns)
         for g in ("NumberOfComponentsAtStop", "NumberOfClosedComponentsAtStop",
                   "NumberOfHandlesAtStop", "TopologyFaceFloor"):

@@ -128,7 +128,11 @@ void addDecimateOptions(Options& o, bool budget)
     .flag("no-boundary-constraints", "no boundary constraint planes")
     .flag("lock-boundary", "never move nor remove boundary vertices")
     .flag("no-preserve-topology", "allow holes to open or close")
-    .flag("allow-non-manifold", "skip the link condition");
+    .flag("allow-non-manifold", "skip the link condition")
+    .flag("cut-handles",
+      "where the link condition refuses a collapse around a handle or a neck (a loop of three "
+      "edges that is not a face), cut the surface along the loop and close both sides: the "
+      "output stays manifold, its handles open (default: kept)");
 }
 
 void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
@@ -162,6 +166,7 @@ void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
   f->SetLockBoundary(o.isSet("lock-boundary"));
   f->SetPreserveTopology(!o.isSet("no-preserve-topology"));
   f->SetPreventNonManifold(!o.isSet("allow-non-manifold"));
+  f->SetCutHandles(o.isSet("cut-handles"));
   f->SetNumberOfThreads(threads(o));
 }
 

@@ -1,6 +1,7 @@
 add_library(um_decimate STATIC
   umDecimate.cxx umDecimateSetup.cxx umDecimateBoundary.cxx umDecimateVirtual.cxx
   umDecimateInitialCosts.cxx umDecimateLegality.cxx umDecimateLines.cxx umDecimateLindstromTurk.cxx umDecimateCollapse.cxx umDecimateCompact.cxx
+  umDecimateHandleCut.cxx
   umDecimateChain.cxx umDecimateChain.h
   umDecimateTopology.cxx umDecimateTopology.h umDecimateFeatureEdges.cxx umDecimateFeatureEdges.h
   umDecimate.h umDecimator.h umDecimateRecords.h umDecimateQuadric.h umDecimateCost.h)
@@ -8,6 +9,7 @@ target_include_directories(um_decimate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_decimate PUBLIC um_common)
 
 um_add_gtest(um_decimate_tests SOURCES Testing/TestDecimate.cxx Testing/TestDecimateTopology.cxx
+  Testing/TestDecimateHandleCut.cxx
   LIBS um_decimate)
 um_add_gtest(um_decimate_lines_tests SOURCES Testing/TestDecimateLines.cxx LIBS um_decimate)
 um_add_gtest(um_decimate_lt_tests SOURCES Testing/TestDecimateLindstromTurk.cxx LIBS um_decimate)

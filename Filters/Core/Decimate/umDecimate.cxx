@@ -45,6 +45,14 @@ void Decimator::buildOutput(DecimateResult& res) const
         map[v] = n++;
       }
     }
+    // Copies made by a handle cut share their input point with another vertex: after them.
+    for (std::size_t v = 0; v < NV; ++v)
+    {
+      if (map[v] == 0 && inv[Orig[v]] != static_cast<std::int32_t>(v))
+      {
+        map[v] = n++;
+      }
+    }
   }
   TriangleMesh& out = res.mesh;
   out.points.resize(n);
@@ -286,6 +294,7 @@ void Decimator::parallelRound(std::size_t target, int P, bool shifted, double fr
     {
       Decimator lane(*this);
       lane.Res = DecimateResult{};
+      lane.Cuts = false;
       lane.LiveFaces = interior[c];
       // The vertices with part(v) == c: [vb, ve) in the shifted order, taken modulo NV.
       const std::size_t vb = (c * NV + P - 1) / P, ve = ((c + 1) * NV + P - 1) / P;

@@ -193,6 +193,21 @@ struct DecimateOptions
   /// and the Euler characteristic of every component (hence the genus): no hole is opened or
   /// closed. It does not prevent geometric self-intersections.
   bool preserveTopology = true;
+  /// true: when the link condition refuses a collapse (a,b) because a and b share a neighbour
+  /// c with no face abc (the 3-edge loop a-b-c runs around a handle or a neck of the surface)
+  /// and the loop does not separate its piece (a handle), the surface is cut along the loop
+  /// (its three vertices get copies on one side) and both sides are closed with a triangle:
+  /// the genus drops by one, every edge stays manifold, and the collapse is checked again.
+  /// A loop that separates (a neck) is not cut: each cut would leave a closed piece that keeps
+  /// 4 faces (a thin ring cut at every loop became 14 of them); such refusals are counted in
+  /// DecimateResult::necksKept. Why: on Poisson meshes of buildings the handles of the
+  /// reconstruction (dozens to hundreds) hold faces the small budgets need, and the target off
+  /// at 1%. The output then has the copies as extra points at the positions of others (sharing
+  /// their sources). At most input faces / 32 + 64 cuts a run; serial pass only (a pair refused
+  /// in the parallel phase is cut when the serial pass meets it). Needs preventNonManifold
+  /// (without it nothing is refused); ignored with virtual pairs. false (default): the
+  /// topology is kept.
+  bool cutHandles = false;
 
   /// Parallel phase: the vertices (in a Morton order) are cut into this many fixed ranges
   /// decimated independently with frozen borders (see decimate()). -1: automatic (1 below
@@ -239,6 +254,11 @@ struct DecimateResult
   std::size_t rejectedQuality = 0;  ///< minTriangleQuality
   std::size_t rejectedValence = 0;  ///< maxValence
   std::size_t rejectedLine = 0;     ///< FeaturePenalty::Lines rules
+  /// DecimateOptions::cutHandles: loops cut (each adds 3 points and 2 faces).
+  std::size_t handleCuts = 0;
+  /// DecimateOptions::cutHandles: refusals at a loop that separates its piece (a neck), which
+  /// is not cut (counted each time such a pair is refused).
+  std::size_t necksKept = 0;
   /// FeaturePenalty::Lines: feature edges found in the mesh, line vertices and corners.
   std::size_t lineEdges = 0, lineVertices = 0, lineCorners = 0;
   /// FeaturePenalty::Lines: the line rules were dropped to reach the face target

@@ -484,7 +484,17 @@ bool Decimator::collapseLoop(std::size_t target, bool report)
       }
       continue;
     }
-    const Reason r = check(u, w, p);
+    Reason r = check(u, w, p);
+    if (r == Link && Cuts)
+    {
+      // A handle or neck loop: cut it (a few times at most where several loops pass the
+      // edge); the placement is evaluated again on the new rings (LT reads the faces).
+      for (int cut = 0; cut < 4 && r == Link && cutHandle(u, w); ++cut)
+      {
+        evalPair(u, w, p, &raw);
+        r = check(u, w, p);
+      }
+    }
     if (r != Ok)
     {
       // Block the pair until the faces holding it are refreshed (a collapse next to it or the

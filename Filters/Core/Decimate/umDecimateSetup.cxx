@@ -267,6 +267,10 @@ void Decimator::buildTopology()
       NF += k;
     }
     radixSort(order, Opt.threads, 32);
+    if (Cuts)
+    {
+      F.reserve(NF + 2 * MaxCuts); // the caps of handle cuts: no reallocation mid-run
+    }
     F.resize(NF);
     // With the faces: their ancestor normals, and the mean face area of the quadric weights
     // (computeQuadrics()) from the same cross products, per-chunk sums added in chunk order
@@ -330,6 +334,17 @@ void Decimator::buildTopology()
   }
 
   LiveFaces = NF;
+  if (Cuts)
+  {
+    // The copies of handle cuts (3 a cut) are appended: no reallocation mid-run.
+    for (auto* a : { &SrcA, &SrcB })
+    {
+      a->reserve(NV + 3 * MaxCuts);
+    }
+    V.reserve(NV + 3 * MaxCuts);
+    SrcT.reserve(NV + 3 * MaxCuts);
+    HPos.reserve(NV + 3 * MaxCuts);
+  }
   V.resize(NV);
   SrcA.resize(NV);
   SrcB.resize(NV);

@@ -66,6 +66,10 @@ public:
     , Lines(opt.penalty == FeaturePenalty::Lines && !opt.featureEdges.empty())
     , LT(opt.cost == DecimateCost::LindstromTurk)
   {
+    Cuts = opt.cutHandles && opt.preventNonManifold && !Virtual;
+    // Each cut adds 3 vertices and 2 faces: a bound keeps a mesh of many tiny loops from
+    // growing without end.
+    MaxCuts = Cuts ? in.triangles.size() / 32 + 64 : 0;
   }
   Decimator(const Decimator&) = default;
   DecimateResult run();
@@ -469,6 +473,15 @@ private:
     std::uint32_t n0) const;
   bool qualityRule(double qNewMin) const;
   void collapse(std::int32_t u, std::int32_t w, const Vec3& p);
+  // DecimateOptions::cutHandles (umDecimateHandleCut.cxx): after check() refused (u,w) for a
+  // 3-edge loop that is not a face, cut along the loop and close both sides; true if it cut.
+  bool cutHandle(std::int32_t u, std::int32_t w);
+  bool loopSide(std::int32_t v, std::int32_t pr, std::int32_t su, std::vector<std::int32_t>& side);
+  std::int32_t duplicateVertex(std::int32_t v);
+  void splitCornerList(std::int32_t v, std::int32_t nv);
+  bool featureEdge(std::int32_t x, std::int32_t y);
+  void addCap(std::int32_t a, std::int32_t b, std::int32_t c);
+  bool loopSeparates(const std::int32_t loop[3]);
   void offer(std::int32_t x, float fk, std::int32_t u, std::int32_t w);
   void countReject(Reason r)
   {
@@ -531,6 +544,13 @@ private:
   const bool Lines;
   // DecimateCost::LindstromTurk: memoryless costs (evalPair), two-ring refresh (collapse).
   const bool LT;
+  // cutHandles with the link condition on, in the serial pass (a lane never cuts: it would add
+  // records to the shared arrays); at most MaxCuts cuts a run.
+  bool Cuts = false;
+  std::size_t MaxCuts = 0;
+  std::vector<std::array<std::int32_t, 3>> CutFan; // loopSide(): corner, next, previous vertex
+  std::vector<std::int32_t> CutSide[3];
+  std::vector<std::int32_t> CutQueue[2]; // loopSeparates(): left and right searches
   std::vector<std::int32_t> LtTouched;
   std::vector<std::pair<std::int32_t, float>> LtDone;
   // The feature edges in working vertex ids (buildTopology(); freed by markFeatureLines()).

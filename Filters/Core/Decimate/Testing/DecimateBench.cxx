@@ -1,6 +1,6 @@
 // um_decimate_bench [mesh.ply] [keepFraction ...] [--threads N] [--out prefix] [--move] [--quality
 // Q] [--normal DEG] [--boundary-weight W] [--partitions P] [--area-weighting A] [--cost
-// gh|lt|lt-lazy]
+// gh|lt|lt-lazy] [--cut-handles]
 //                   [--virtual-pairs D (also turns the link condition and topology check off)]
 //                   [--mask points.u8 (one byte per input point, non-zero: feature; the default
 //                    Additive penalty then applies, as with vtkStructureTensorFeatures' IsFeature)]
@@ -159,6 +159,8 @@ int main(int argc, char** argv)
       base.preventNonManifold = false;
       base.preserveTopology = false;
     }
+    else if (a == "--cut-handles")
+      base.cutHandles = true;
     else if (a == "--move")
       moveInput = true; // hand decimate() a copy by rvalue, as the VTK filter does
     else if (a == "--cost" && i + 1 < argc)
@@ -247,6 +249,9 @@ int main(int argc, char** argv)
                   "rejected link %zu topo %zu normal %zu quality %zu, meanVertexCost %.3g\n",
         st.nonManifold, st.boundary, umtest::orientationConflicts(r.mesh), r.rejectedLink,
         r.rejectedTopology, r.rejectedNormal, r.rejectedQuality, r.meanVertexCost);
+      if (opt.cutHandles)
+        std::printf(
+          "  handle cuts %zu%s\n", r.handleCuts, r.targetNotReached ? ", target not reached" : "");
       if (opt.virtualPairDistance > 0)
         std::printf(
           "  virtual pairs %zu, virtual contractions %zu\n", r.virtualPairs, r.virtualCollapses);
