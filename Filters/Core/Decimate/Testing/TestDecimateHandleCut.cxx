@@ -89,8 +89,6 @@ struct Outcome
 {
   um::DecimateResult r;
   um::SurfaceTopology topo;
-  umtest::EdgeStats edges;
-  std::size_t conflicts = 0;
 };
 
 Outcome run(const um::TriangleMesh& in, std::int64_t faces, bool cut, um::DecimateCost cost)
@@ -103,9 +101,20 @@ Outcome run(const um::TriangleMesh& in, std::int64_t faces, bool cut, um::Decima
   Outcome x;
   x.r = um::decimate(in, o);
   x.topo = um::surfaceTopology(x.r.mesh);
-  x.edges = umtest::edgeStats(x.r.mesh);
-  x.conflicts = umtest::orientationConflicts(x.r.mesh);
   return x;
+}
+
+// A closed, edge-manifold, consistently oriented surface of one piece with this genus (the
+// input and every output here).
+void expectClosedPiece(const um::TriangleMesh& m, std::size_t genus)
+{
+  const um::SurfaceTopology t = um::surfaceTopology(m);
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.genus, genus);
+  const umtest::EdgeStats e = umtest::edgeStats(m);
+  EXPECT_EQ(e.nonManifold, 0u);
+  EXPECT_EQ(e.boundary, 0u);
+  EXPECT_EQ(umtest::orientationConflicts(m), 0u);
 }
 
 class DecimateHandleCut : public ::testing::TestWithParam<um::DecimateCost>
@@ -116,9 +125,7 @@ class DecimateHandleCut : public ::testing::TestWithParam<um::DecimateCost>
 TEST_P(DecimateHandleCut, ThinRingOpensAndGoesLower)
 {
   const um::TriangleMesh ring = thinRing();
-  ASSERT_EQ(um::surfaceTopology(ring).genus, 1u);
-  ASSERT_EQ(umtest::edgeStats(ring).boundary, 0u);
-  ASSERT_EQ(umtest::orientationConflicts(ring), 0u);
+  expectClosedPiece(ring, 1);
   // 10 faces: below the 14 a torus needs at least (7 vertices). Neither run reaches it (the
   // opened ring is a thin curved sausage whose collapses the normal check and its necks
   // refuse), but only the cut one loses the handle and goes lower.
@@ -131,11 +138,7 @@ TEST_P(DecimateHandleCut, ThinRingOpensAndGoesLower)
   const Outcome cut = run(ring, 10, true, GetParam());
   EXPECT_EQ(cut.r.handleCuts, 1u);
   EXPECT_LT(cut.r.mesh.triangles.size(), kept.r.mesh.triangles.size());
-  EXPECT_EQ(cut.topo.genus, 0u);
-  EXPECT_EQ(cut.topo.components, 1u);
-  EXPECT_EQ(cut.edges.nonManifold, 0u);
-  EXPECT_EQ(cut.edges.boundary, 0u);
-  EXPECT_EQ(cut.conflicts, 0u);
+  expectClosedPiece(cut.r.mesh, 0);
   // Every output point is used and has a source (the copies share their loop vertex's).
   ASSERT_EQ(cut.r.sourceA.size(), cut.r.mesh.points.size());
   for (std::size_t i = 0; i < cut.r.mesh.points.size(); ++i)
@@ -148,20 +151,13 @@ TEST_P(DecimateHandleCut, ThinRingOpensAndGoesLower)
 TEST_P(DecimateHandleCut, HourglassNeckIsNotCut)
 {
   const um::TriangleMesh glass = hourglass();
-  ASSERT_EQ(um::surfaceTopology(glass).genus, 0u);
-  ASSERT_EQ(um::surfaceTopology(glass).components, 1u);
-  ASSERT_EQ(umtest::edgeStats(glass).boundary, 0u);
-  ASSERT_EQ(umtest::orientationConflicts(glass), 0u);
+  expectClosedPiece(glass, 0);
   // A loop around the neck separates the two balls: cutting it would leave closed pieces that
   // keep 4 faces each, so it is kept, and the output is one manifold piece at the target.
   const Outcome cut = run(glass, 200, true, GetParam());
   EXPECT_FALSE(cut.r.targetNotReached);
   EXPECT_EQ(cut.r.handleCuts, 0u);
-  EXPECT_EQ(cut.topo.components, 1u);
-  EXPECT_EQ(cut.topo.genus, 0u);
-  EXPECT_EQ(cut.edges.nonManifold, 0u);
-  EXPECT_EQ(cut.edges.boundary, 0u);
-  EXPECT_EQ(cut.conflicts, 0u);
+  expectClosedPiece(cut.r.mesh, 0);
 }
 
 TEST(DecimateHandleCutOff, OutputIdenticalWhenNothingIsCut)
