@@ -217,6 +217,7 @@ int Decimate()
   c.Same("VirtualPairDistance", f->GetVirtualPairDistance(), o.virtualPairDistance);
   c.Same("AreaWeighting", f->GetAreaWeighting(), o.areaWeighting);
   c.Same("PreventNonManifold", f->GetPreventNonManifold(), o.preventNonManifold);
+  c.Same("CutHandles", f->GetCutHandles(), o.cutHandles);
   c.Same("MaximumNormalDeviation", f->GetMaximumNormalDeviation(), o.maxNormalDeviationDeg);
   c.Same("MinimumTriangleQuality", f->GetMinimumTriangleQuality(), o.minTriangleQuality);
   c.Same("MaximumValence", f->GetMaximumValence(), o.maxValence);
@@ -256,7 +257,7 @@ int Decimate()
   c.Result("NumberOfVirtualCollapses");
   for (const char* result : { "NumberOfFeatureEdges", "NumberOfLineCorners", "TargetNotReached",
          "NumberOfComponentsAtStop", "NumberOfClosedComponentsAtStop", "NumberOfHandlesAtStop",
-         "TopologyFaceFloor", "NumberOfDroppedComponents" })
+         "TopologyFaceFloor", "NumberOfDroppedComponents", "NumberOfHandleCuts" })
   {
     c.Result(result);
   }
