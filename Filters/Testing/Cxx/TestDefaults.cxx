@@ -235,6 +235,7 @@ void DecimateProperties(Checker& c, vtkFeaturePreservingDecimate* f)
   c.Same("VirtualPairDistance", f->GetVirtualPairDistance(), o.virtualPairDistance);
   c.Same("AreaWeighting", f->GetAreaWeighting(), o.areaWeighting);
   c.Same("PreventNonManifold", f->GetPreventNonManifold(), o.preventNonManifold);
+  c.Same("CutHandles", f->GetCutHandles(), o.cutHandles);
   c.Same("MaximumNormalDeviation", f->GetMaximumNormalDeviation(), o.maxNormalDeviationDeg);
   c.Same("MinimumTriangleQuality", f->GetMinimumTriangleQuality(), o.minTriangleQuality);
   c.Same("MaximumValence", f->GetMaximumValence(), o.maxValence);
@@ -276,7 +277,8 @@ void DecimateProperties(Checker& c, vtkFeaturePreservingDecimate* f)
   for (const char* result :
     { "NumberOfFeatureEdges", "NumberOfLineCorners", "NumberOfLineVerticesMoved",
       "TargetNotReached", "NumberOfComponentsAtStop", "NumberOfClosedComponentsAtStop",
-      "NumberOfHandlesAtStop", "TopologyFaceFloor", "NumberOfDroppedComponents" })
+      "NumberOfHandlesAtStop", "TopologyFaceFloor", "NumberOfDroppedComponents",
+      "NumberOfHandleCuts" })
   {
     c.Result(result);
   }
