@@ -141,6 +141,59 @@ TileBox unionBox(const std::vector<Vec3>& points, const Vec3& origin,
   return box;
 }
 
+/// Mean edge length of an equilateral triangulation of the mesh's area with `faces` triangles.
+double meanEdgeAt(const TriangleMesh& m, std::int64_t faces)
+{
+  double area = 0;
+  for (const Tri& t : m.triangles)
+    area += 0.5 * (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).norm();
+  return std::sqrt(
+    4 * area / (std::sqrt(3.0) * static_cast<double>(std::max<std::int64_t>(faces, 1))));
+}
+
+/// Drops the faces of the connected pieces (faces joined through shared vertices) whose
+/// bounding-box diagonal is below `minDiagonal`; points stay (indices unchanged). Returns the
+/// number of faces dropped (none when every piece is small).
+std::size_t dropSmallPieces(TriangleMesh& m, double minDiagonal)
+{
+  std::vector<std::int32_t> parent(m.points.size());
+  for (std::size_t v = 0; v < parent.size(); ++v)
+    parent[v] = static_cast<std::int32_t>(v);
+  const auto root = [&](std::int32_t v)
+  {
+    while (parent[v] != v)
+      v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const Tri& t : m.triangles)
+  {
+    parent[root(t[0])] = root(t[1]);
+    parent[root(t[1])] = root(t[2]);
+  }
+  std::vector<Vec3> lo(m.points.size(), Vec3::Constant(1e300)),
+    hi(m.points.size(), Vec3::Constant(-1e300));
+  for (const Tri& t : m.triangles)
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t r = root(t[0]);
+      lo[r] = lo[r].cwiseMin(m.points[t[k]]);
+      hi[r] = hi[r].cwiseMax(m.points[t[k]]);
+    }
+  std::vector<Tri> kept;
+  kept.reserve(m.triangles.size());
+  for (const Tri& t : m.triangles)
+  {
+    const std::int32_t r = root(t[0]);
+    if ((hi[r] - lo[r]).norm() >= minDiagonal)
+      kept.push_back(t);
+  }
+  if (kept.empty())
+    return 0; // a node of small pieces only keeps them (it must show something)
+  const std::size_t dropped = m.triangles.size() - kept.size();
+  m.triangles = std::move(kept);
+  return dropped;
+}
+
 struct Node
 {
   int level = 0, i = 0, j = 0;
@@ -294,6 +347,9 @@ DistrictResult buildDistrictTileset(
       DecimateOptions d = options.decimate;
       d.threads = options.threads;
       d.targetFaces = static_cast<std::int64_t>(std::llround(options.parentKeep * childFaces));
+      std::size_t dropped = 0;
+      if (options.dropPieces > 0)
+        dropped = dropSmallPieces(merged, options.dropPieces * meanEdgeAt(merged, d.targetFaces));
       d.lockedMask.assign(merged.points.size(), 0);
       std::size_t locked = 0;
       for (std::size_t v = 0; v < merged.points.size(); ++v)
@@ -302,18 +358,42 @@ DistrictResult buildDistrictTileset(
           d.lockedMask[v] = 1;
           ++locked;
         }
-      n.mesh = decimate(merged, d).mesh;
-      ++p;
-
       // Error against the leaves it covers, both ways.
       std::vector<const TriangleMesh*> covered;
       for (std::size_t l : n.leaves)
         covered.push_back(&leaves[l].mesh);
       const TriangleMesh leafUnion = concatenate(covered);
       const TriangleBVH leafBVH(leafUnion, 4, options.threads);
-      const double toLeaves = oneSidedDistance(n.mesh, leafBVH, distance).stats.max;
-      const double fromLeaves = oneSidedDistance(leafUnion, n.mesh, distance).stats.max;
-      const double measured = std::max(toLeaves, fromLeaves);
+      const auto errorOf = [&](const TriangleMesh& m)
+      {
+        return std::max(oneSidedDistance(m, leafBVH, distance).stats.max,
+          oneSidedDistance(leafUnion, m, distance).stats.max);
+      };
+
+      DecimateResult decimated = decimate(merged, d);
+      double measured = errorOf(decimated.mesh);
+      const bool stalled = decimated.targetNotReached;
+      std::string relaxed;
+      if (stalled && options.relaxStalled)
+      {
+        // Kept only when it is not less accurate: with the seam locks, collapses onto a
+        // leaf-density seam can leave far larger errors than the stalled result.
+        d.preventNonManifold = false;
+        d.preserveTopology = false;
+        DecimateResult free = decimate(merged, d);
+        const double freeError = errorOf(free.mesh);
+        relaxed = "; stalled at " + std::to_string(decimated.mesh.triangles.size()) +
+          " faces, error " + std::to_string(measured) +
+          ", relaxed: " + std::to_string(free.mesh.triangles.size()) + " faces, error " +
+          std::to_string(freeError) + (freeError <= measured ? ", kept" : ", not kept");
+        if (freeError <= measured)
+        {
+          decimated = std::move(free);
+          measured = freeError;
+        }
+      }
+      n.mesh = std::move(decimated.mesh);
+      ++p;
       double error = measured;
       std::vector<const TileBox*> childBoxes;
       for (std::size_t c : g.second)
@@ -329,7 +409,15 @@ DistrictResult buildDistrictTileset(
       say("district: level " + std::to_string(level) + " (" + std::to_string(n.i) + ", " +
         std::to_string(n.j) + "): " + std::to_string(g.second.size()) + " children, " +
         std::to_string(childFaces) + " -> " + std::to_string(n.mesh.triangles.size()) + " faces (" +
-        std::to_string(locked) + " seam vertices locked), error " + std::to_string(measured));
+        std::to_string(locked) + " seam vertices locked, " + std::to_string(dropped) +
+        " faces of small pieces dropped" + relaxed +
+        (decimated.targetNotReached
+            ? "; target not reached, rejected: link " + std::to_string(decimated.rejectedLink) +
+              ", topology " + std::to_string(decimated.rejectedTopology) + ", normal " +
+              std::to_string(decimated.rejectedNormal) + ", quality " +
+              std::to_string(decimated.rejectedQuality)
+            : std::string()) +
+        "), error " + std::to_string(measured));
       nodes.push_back(std::move(n));
     }
     tree.push_back(std::move(nodes));

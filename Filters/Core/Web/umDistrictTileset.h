@@ -41,6 +41,25 @@ struct DistrictOptions
   /// district, the errors of levels 1-2 drop (level 2 max 25.6 m -> 12.4 m) but neighbouring
   /// tiles then meet with cracks along their common border.
   bool lockSeams = true;
+  /// true (default): when a parent's decimation stops above its face target (targetNotReached),
+  /// it is decimated again from the same children with the decimator's preventNonManifold and
+  /// preserveTopology off. Why: a coarse level's input is mostly narrow trimmed strips whose
+  /// every vertex is on a boundary and closed tetrahedra (trees, fragments); the link rule
+  /// (no two boundary vertices joined through an interior edge) and the topology rule refuse
+  /// every collapse left, and the collapses still taken on the way there move vertices far
+  /// (measured on a 2M-point district: the root kept 99.6% of its children's faces, 30 m
+  /// error). Relaxed, a parent may be non-manifold and lose small pieces (both seen by its
+  /// measured error); the seam locks still hold.
+  bool relaxStalled = true;
+  /// > 0: before a parent is decimated, the connected pieces of its welded children whose
+  /// bounding-box diagonal is below dropPieces times the parent's expected mean edge length
+  /// (an equilateral triangulation of the children's area with the parent's face target) are
+  /// left out (a coarse level omits what it cannot draw: trees, fragments). A node made only of
+  /// small pieces keeps them. 0 (default): nothing is dropped. Why off: on a 2M-point district
+  /// (2: pieces below 2.4-4 m at level 1) the root still keeps 99% of its children's faces
+  /// (the stall is not the small pieces') and a dropped piece far from any other surface
+  /// raises the error it leaves (level 1 max 2.06 m -> 88.7 m).
+  double dropPieces = 0;
   /// Vertices of different children closer than this are welded into one (input units).
   double weldTolerance = 1e-6;
   /// glb settings (Draco, tolerance, speed); originMode is forced to Dropped and the origin is

@@ -224,6 +224,43 @@ TEST(DistrictTileset, FreeSeamsAreDecimatedOnBothSides)
   fs::remove_all(dir);
 }
 
+TEST(DistrictTileset, DropPiecesLeavesSmallPiecesOutOfParents)
+{
+  // A 0.1 m closed tetrahedron floating 20 m above leaf (0, 0): the decimator keeps it (topology
+  // is preserved) unless dropPieces leaves it out of the parent; the leaf always keeps it.
+  std::vector<um::DistrictLeaf> leaves = grid(2, 1);
+  um::TriangleMesh& m = leaves[0].mesh;
+  const auto base = static_cast<std::int32_t>(m.points.size());
+  for (const Vec3& d : { Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0, 0.1, 0), Vec3(0, 0, 0.1) })
+    m.points.push_back(Vec3(kOffsetX + 5, kOffsetY + 5, 20) + d);
+  for (const um::Tri& t :
+    { um::Tri{ 0, 2, 1 }, um::Tri{ 0, 1, 3 }, um::Tri{ 1, 2, 3 }, um::Tri{ 0, 3, 2 } })
+    m.triangles.push_back({ base + t[0], base + t[1], base + t[2] });
+  const auto floating = [](const std::string& file)
+  {
+    std::size_t n = 0;
+    for (const Vec3& p : um::glbread::readGlbFile(file).points)
+      n += std::abs(p.z() - 20) < 1 ? 1 : 0;
+    return n;
+  };
+  for (const double drop : { 0.0, 2.0 })
+  {
+    const std::string dir = scratch("drop");
+    um::DistrictOptions o;
+    o.origin = Vec3(kOffsetX, kOffsetY, 0);
+    o.dropPieces = drop;
+    const um::DistrictResult r = um::buildDistrictTileset(leaves, o, dir);
+    EXPECT_EQ(floating(dir + "/t0_0_0.glb"), 4u);
+    EXPECT_EQ(floating(dir + "/t1_0_0.glb"), drop > 0 ? 0u : 4u) << "dropPieces " << drop;
+    // The error measured from the leaves sees the missing piece (about 14.5 m to the ground).
+    if (drop > 0)
+      EXPECT_GT(r.nodes.back().measuredError, 10.0);
+    else
+      EXPECT_LT(r.nodes.back().measuredError, 4.0);
+    fs::remove_all(dir);
+  }
+}
+
 TEST(DistrictTileset, OneTileIsTheRoot)
 {
   const std::string dir = scratch("one");
