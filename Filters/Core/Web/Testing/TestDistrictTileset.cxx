@@ -261,6 +261,43 @@ TEST(DistrictTileset, DropPiecesLeavesSmallPiecesOutOfParents)
   }
 }
 
+TEST(DistrictTileset, RelaxStalledReachesTheTargetWhereTopologyRefuses)
+{
+  // 400 closed 5 cm tetrahedra 0.5 m above each tile (leaves, fragments): with the topology rule
+  // each keeps its 4 faces, more than a quarter of the children's faces, so the parent stalls
+  // with its ground decimated as far as it goes; relaxed, the tetrahedra may vanish and the
+  // ground keeps the budget.
+  std::vector<um::DistrictLeaf> leaves = grid(2, 1);
+  for (um::DistrictLeaf& l : leaves)
+    for (int k = 0; k < 400; ++k)
+    {
+      const double x = l.i * kTile + 0.25 + 0.45 * (k % 20), y = 0.25 + 0.45 * (k / 20);
+      const Vec3 at(x + kOffsetX, y + kOffsetY, height(x, y) + 0.5);
+      const auto base = static_cast<std::int32_t>(l.mesh.points.size());
+      for (const Vec3& d : { Vec3(0, 0, 0), Vec3(0.05, 0, 0), Vec3(0, 0.05, 0), Vec3(0, 0, 0.05) })
+        l.mesh.points.push_back(at + d);
+      for (const um::Tri& t :
+        { um::Tri{ 0, 2, 1 }, um::Tri{ 0, 1, 3 }, um::Tri{ 1, 2, 3 }, um::Tri{ 0, 3, 2 } })
+        l.mesh.triangles.push_back({ base + t[0], base + t[1], base + t[2] });
+    }
+  std::size_t childFaces = 0;
+  for (const um::DistrictLeaf& l : leaves)
+    childFaces += l.mesh.triangles.size();
+  const auto target = static_cast<double>(childFaces) / 4;
+  std::map<bool, um::DistrictNode> parent;
+  for (const bool relax : { false, true })
+  {
+    const std::string dir = scratch("relax");
+    um::DistrictOptions o;
+    o.relaxStalled = relax;
+    parent[relax] = um::buildDistrictTileset(leaves, o, dir).nodes.back();
+    fs::remove_all(dir);
+  }
+  EXPECT_GT(static_cast<double>(parent[false].faces), 1.2 * target);
+  EXPECT_LT(static_cast<double>(parent[true].faces), 1.02 * target);
+  EXPECT_LE(parent[true].measuredError, parent[false].measuredError);
+}
+
 TEST(DistrictTileset, OneTileIsTheRoot)
 {
   const std::string dir = scratch("one");
