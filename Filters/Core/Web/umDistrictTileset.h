@@ -121,7 +121,9 @@ struct DistrictResult
 /// \bug No colours; the nodes' normals are recomputed per node (a leaf's normal at a seam only
 ///      sees its own faces, so lighting can show a faint line along a seam).
 /// \bug Locked seam vertices keep a parent's border at its children's density until the level
-///      where both sides merge: a level's tiles have more faces along the borders than inside.
+///      where both sides merge: a level's tiles have more faces along the borders than inside,
+///      and where they outnumber a parent's target (level 3 of a 2M-point district) the parent
+///      stalls with vertices placed far from its leaves (39 m there; 8 m with lockSeams false).
 DistrictResult buildDistrictTileset(
   const std::vector<DistrictLeaf>& leaves, const DistrictOptions& options, const std::string& dir);
 
