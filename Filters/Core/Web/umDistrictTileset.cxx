@@ -372,25 +372,66 @@ DistrictResult buildDistrictTileset(
 
       DecimateResult decimated = decimate(merged, d);
       double measured = errorOf(decimated.mesh);
-      const bool stalled = decimated.targetNotReached;
-      std::string relaxed;
-      if (stalled && options.relaxStalled)
+      std::string retried;
+      if (decimated.targetNotReached)
       {
-        // Kept only when it is not less accurate: with the seam locks, collapses onto a
-        // leaf-density seam can leave far larger errors than the stalled result.
-        d.preventNonManifold = false;
-        d.preserveTopology = false;
-        DecimateResult free = decimate(merged, d);
-        const double freeError = errorOf(free.mesh);
-        relaxed = "; stalled at " + std::to_string(decimated.mesh.triangles.size()) +
-          " faces, error " + std::to_string(measured) +
-          ", relaxed: " + std::to_string(free.mesh.triangles.size()) + " faces, error " +
-          std::to_string(freeError) + (freeError <= measured ? ", kept" : ", not kept");
-        if (freeError <= measured)
+        // A stalled run's last collapses are the ones the rules let through when nothing else
+        // is left, and they move vertices far: retries, then the fewest faces within the error
+        // budget (a quadtree level may double its children's error), else the most accurate.
+        double childError = 0;
+        for (std::size_t c : g.second)
+          childError = std::max(childError, below[c].tile.geometricError);
+        const double budget = options.stallErrorGrowth * childError;
+        struct Candidate
         {
-          decimated = std::move(free);
-          measured = freeError;
+          DecimateResult result;
+          double error;
+          const char* what;
+        };
+        std::vector<Candidate> candidates;
+        const std::size_t stalledFaces = decimated.mesh.triangles.size();
+        candidates.push_back({ std::move(decimated), measured, "stalled" });
+        const auto backedOff = static_cast<std::int64_t>(
+          std::llround(options.stallBackoff * static_cast<double>(stalledFaces)));
+        if (options.stallBackoff > 1 &&
+          backedOff < static_cast<std::int64_t>(merged.triangles.size()))
+        {
+          DecimateOptions b = d;
+          b.targetFaces = backedOff;
+          DecimateResult r = decimate(merged, b);
+          const double e = errorOf(r.mesh);
+          candidates.push_back({ std::move(r), e, "backed off" });
         }
+        if (options.relaxStalled)
+        {
+          DecimateOptions r = d;
+          r.preventNonManifold = false;
+          r.preserveTopology = false;
+          DecimateResult x = decimate(merged, r);
+          const double e = errorOf(x.mesh);
+          candidates.push_back({ std::move(x), e, "relaxed" });
+        }
+        std::size_t best = 0;
+        const auto faces = [&](std::size_t k)
+        { return candidates[k].result.mesh.triangles.size(); };
+        for (std::size_t k = 1; k < candidates.size(); ++k)
+        {
+          const bool inK = candidates[k].error <= budget, inBest = candidates[best].error <= budget;
+          if (inK && inBest ? faces(k) < faces(best)
+                            : inK ||
+                (!inBest &&
+                  (candidates[k].error < candidates[best].error ||
+                    (candidates[k].error == candidates[best].error && faces(k) < faces(best)))))
+            best = k;
+        }
+        retried = "; budget " + std::to_string(budget);
+        for (const Candidate& c : candidates)
+          retried += std::string("; ") + c.what + " " +
+            std::to_string(c.result.mesh.triangles.size()) + " faces, error " +
+            std::to_string(c.error);
+        retried += std::string(", ") + candidates[best].what + " kept";
+        decimated = std::move(candidates[best].result);
+        measured = candidates[best].error;
       }
       n.mesh = std::move(decimated.mesh);
       ++p;
@@ -410,7 +451,7 @@ DistrictResult buildDistrictTileset(
         std::to_string(n.j) + "): " + std::to_string(g.second.size()) + " children, " +
         std::to_string(childFaces) + " -> " + std::to_string(n.mesh.triangles.size()) + " faces (" +
         std::to_string(locked) + " seam vertices locked, " + std::to_string(dropped) +
-        " faces of small pieces dropped" + relaxed +
+        " faces of small pieces dropped" + retried +
         (decimated.targetNotReached
             ? "; target not reached, rejected: link " + std::to_string(decimated.rejectedLink) +
               ", topology " + std::to_string(decimated.rejectedTopology) + ", normal " +

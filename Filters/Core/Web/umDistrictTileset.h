@@ -41,16 +41,20 @@ struct DistrictOptions
   /// district, the errors of levels 1-2 drop (level 2 max 25.6 m -> 12.4 m) but neighbouring
   /// tiles then meet with cracks along their common border.
   bool lockSeams = true;
-  /// true (default): when a parent's decimation stops above its face target (targetNotReached),
-  /// it is decimated again from the same children with the decimator's preventNonManifold and
-  /// preserveTopology off. Why: a coarse level's input is mostly narrow trimmed strips whose
-  /// every vertex is on a boundary and closed tetrahedra (trees, fragments); the link rule
-  /// (no two boundary vertices joined through an interior edge) and the topology rule refuse
-  /// every collapse left, and the collapses still taken on the way there move vertices far
-  /// (measured on a 2M-point district: the root kept 99.6% of its children's faces, 30 m
-  /// error). Relaxed, a parent may be non-manifold and lose small pieces (both seen by its
-  /// measured error); the seam locks still hold.
+  /// When a parent's decimation stops above its face target (targetNotReached), it is also
+  /// decimated, from the same children, (a) with the rules as given to stallBackoff times the
+  /// face count it stalled at (> 1; <= 1: not tried) and (b) if relaxStalled, with the
+  /// decimator's preventNonManifold and preserveTopology off. Of the stalled result and these,
+  /// the parent keeps the one with the fewest faces whose measured error is at most
+  /// stallErrorGrowth times its children's largest geometric error, or, when none is, the most
+  /// accurate. Why: coarse levels are mostly narrow trimmed ribbons (all their vertices on a
+  /// boundary) and closed tetrahedra, on which the link and topology rules refuse every collapse
+  /// left, and the last collapses before such a stall move vertices far (2M-point district:
+  /// level-2 errors 25.6 m stalled, 2.4 m stopped 25% earlier). A relaxed parent may be
+  /// non-manifold and may have lost small pieces (its measured error sees both).
   bool relaxStalled = true;
+  double stallBackoff = 1.25;
+  double stallErrorGrowth = 2;
   /// > 0: before a parent is decimated, the connected pieces of its welded children whose
   /// bounding-box diagonal is below dropPieces times the parent's expected mean edge length
   /// (an equilateral triangulation of the children's area with the parent's face target) are

@@ -261,7 +261,7 @@ TEST(DistrictTileset, DropPiecesLeavesSmallPiecesOutOfParents)
   }
 }
 
-TEST(DistrictTileset, RelaxStalledReachesTheTargetWhereTopologyRefuses)
+TEST(DistrictTileset, StalledParentsAreRetried)
 {
   // 400 closed 5 cm tetrahedra 0.5 m above each tile (leaves, fragments): with the topology rule
   // each keeps its 4 faces, more than a quarter of the children's faces, so the parent stalls
@@ -284,18 +284,26 @@ TEST(DistrictTileset, RelaxStalledReachesTheTargetWhereTopologyRefuses)
   for (const um::DistrictLeaf& l : leaves)
     childFaces += l.mesh.triangles.size();
   const auto target = static_cast<double>(childFaces) / 4;
-  std::map<bool, um::DistrictNode> parent;
-  for (const bool relax : { false, true })
+  const auto parent = [&](bool relax, double backoff)
   {
     const std::string dir = scratch("relax");
     um::DistrictOptions o;
     o.relaxStalled = relax;
-    parent[relax] = um::buildDistrictTileset(leaves, o, dir).nodes.back();
+    o.stallBackoff = backoff;
+    const um::DistrictNode n = um::buildDistrictTileset(leaves, o, dir).nodes.back();
     fs::remove_all(dir);
-  }
-  EXPECT_GT(static_cast<double>(parent[false].faces), 1.2 * target);
-  EXPECT_LT(static_cast<double>(parent[true].faces), 1.02 * target);
-  EXPECT_LE(parent[true].measuredError, parent[false].measuredError);
+    return n;
+  };
+  const um::DistrictNode stalled = parent(false, 0), relaxed = parent(true, 0),
+                         backedOff = parent(false, 1.25), chosen = parent(true, 1.25);
+  EXPECT_GT(static_cast<double>(stalled.faces), 1.2 * target);
+  EXPECT_LT(static_cast<double>(relaxed.faces), 1.02 * target);
+  EXPECT_LE(relaxed.measuredError, stalled.measuredError);
+  EXPECT_NEAR(static_cast<double>(backedOff.faces), 1.25 * static_cast<double>(stalled.faces),
+    0.02 * static_cast<double>(stalled.faces));
+  EXPECT_LE(backedOff.measuredError, stalled.measuredError);
+  // Level 1: the leaves' error is 0, so no retry is within the budget: the most accurate wins.
+  EXPECT_DOUBLE_EQ(chosen.measuredError, std::min(relaxed.measuredError, backedOff.measuredError));
 }
 
 TEST(DistrictTileset, OneTileIsTheRoot)
