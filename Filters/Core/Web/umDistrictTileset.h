@@ -126,8 +126,8 @@ struct DistrictResult
 ///      sees its own faces, so lighting can show a faint line along a seam).
 /// \bug Locked seam vertices keep a parent's border at its children's density until the level
 ///      where both sides merge: a level's tiles have more faces along the borders than inside,
-///      and where they outnumber a parent's target (level 3 of a 2M-point district) the parent
-///      stalls with vertices placed far from its leaves (39 m there; 8 m with lockSeams false).
+///      and where they outnumber a parent's target the parent keeps more than parentKeep of its
+///      children's faces (2M-point district: 0.37 at level 2, 0.48 at level 3).
 DistrictResult buildDistrictTileset(
   const std::vector<DistrictLeaf>& leaves, const DistrictOptions& options, const std::string& dir);
 
