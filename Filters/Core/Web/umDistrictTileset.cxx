@@ -141,6 +141,59 @@ TileBox unionBox(const std::vector<Vec3>& points, const Vec3& origin,
   return box;
 }
 
+/// Mean edge length of an equilateral triangulation of the mesh's area with `faces` triangles.
+double meanEdgeAt(const TriangleMesh& m, std::int64_t faces)
+{
+  double area = 0;
+  for (const Tri& t : m.triangles)
+    area += 0.5 * (m.points[t[1]] - m.points[t[0]]).cross(m.points[t[2]] - m.points[t[0]]).norm();
+  return std::sqrt(
+    4 * area / (std::sqrt(3.0) * static_cast<double>(std::max<std::int64_t>(faces, 1))));
+}
+
+/// Drops the faces of the connected pieces (faces joined through shared vertices) whose
+/// bounding-box diagonal is below `minDiagonal`; points stay (indices unchanged). Returns the
+/// number of faces dropped (none when every piece is small).
+std::size_t dropSmallPieces(TriangleMesh& m, double minDiagonal)
+{
+  std::vector<std::int32_t> parent(m.points.size());
+  for (std::size_t v = 0; v < parent.size(); ++v)
+    parent[v] = static_cast<std::int32_t>(v);
+  const auto root = [&](std::int32_t v)
+  {
+    while (parent[v] != v)
+      v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (const Tri& t : m.triangles)
+  {
+    parent[root(t[0])] = root(t[1]);
+    parent[root(t[1])] = root(t[2]);
+  }
+  std::vector<Vec3> lo(m.points.size(), Vec3::Constant(1e300)),
+    hi(m.points.size(), Vec3::Constant(-1e300));
+  for (const Tri& t : m.triangles)
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t r = root(t[0]);
+      lo[r] = lo[r].cwiseMin(m.points[t[k]]);
+      hi[r] = hi[r].cwiseMax(m.points[t[k]]);
+    }
+  std::vector<Tri> kept;
+  kept.reserve(m.triangles.size());
+  for (const Tri& t : m.triangles)
+  {
+    const std::int32_t r = root(t[0]);
+    if ((hi[r] - lo[r]).norm() >= minDiagonal)
+      kept.push_back(t);
+  }
+  if (kept.empty())
+    return 0; // a node of small pieces only keeps them (it must show something)
+  const std::size_t dropped = m.triangles.size() - kept.size();
+  m.triangles = std::move(kept);
+  return dropped;
+}
+
 struct Node
 {
   int level = 0, i = 0, j = 0;
@@ -294,6 +347,9 @@ DistrictResult buildDistrictTileset(
       DecimateOptions d = options.decimate;
       d.threads = options.threads;
       d.targetFaces = static_cast<std::int64_t>(std::llround(options.parentKeep * childFaces));
+      std::size_t dropped = 0;
+      if (options.dropPieces > 0)
+        dropped = dropSmallPieces(merged, options.dropPieces * meanEdgeAt(merged, d.targetFaces));
       d.lockedMask.assign(merged.points.size(), 0);
       std::size_t locked = 0;
       for (std::size_t v = 0; v < merged.points.size(); ++v)
@@ -302,18 +358,83 @@ DistrictResult buildDistrictTileset(
           d.lockedMask[v] = 1;
           ++locked;
         }
-      n.mesh = decimate(merged, d).mesh;
-      ++p;
-
       // Error against the leaves it covers, both ways.
       std::vector<const TriangleMesh*> covered;
       for (std::size_t l : n.leaves)
         covered.push_back(&leaves[l].mesh);
       const TriangleMesh leafUnion = concatenate(covered);
       const TriangleBVH leafBVH(leafUnion, 4, options.threads);
-      const double toLeaves = oneSidedDistance(n.mesh, leafBVH, distance).stats.max;
-      const double fromLeaves = oneSidedDistance(leafUnion, n.mesh, distance).stats.max;
-      const double measured = std::max(toLeaves, fromLeaves);
+      const auto errorOf = [&](const TriangleMesh& m)
+      {
+        return std::max(oneSidedDistance(m, leafBVH, distance).stats.max,
+          oneSidedDistance(leafUnion, m, distance).stats.max);
+      };
+
+      DecimateResult decimated = decimate(merged, d);
+      double measured = errorOf(decimated.mesh);
+      std::string retried;
+      if (decimated.targetNotReached)
+      {
+        // A stalled run's last collapses are the ones the rules let through when nothing else
+        // is left, and they move vertices far: retries, then the fewest faces within the error
+        // budget (a quadtree level may double its children's error), else the most accurate.
+        double childError = 0;
+        for (std::size_t c : g.second)
+          childError = std::max(childError, below[c].tile.geometricError);
+        const double budget = options.stallErrorGrowth * childError;
+        struct Candidate
+        {
+          DecimateResult result;
+          double error;
+          const char* what;
+        };
+        std::vector<Candidate> candidates;
+        const std::size_t stalledFaces = decimated.mesh.triangles.size();
+        candidates.push_back({ std::move(decimated), measured, "stalled" });
+        const auto backedOff = static_cast<std::int64_t>(
+          std::llround(options.stallBackoff * static_cast<double>(stalledFaces)));
+        if (options.stallBackoff > 1 &&
+          backedOff < static_cast<std::int64_t>(merged.triangles.size()))
+        {
+          DecimateOptions b = d;
+          b.targetFaces = backedOff;
+          DecimateResult r = decimate(merged, b);
+          const double e = errorOf(r.mesh);
+          candidates.push_back({ std::move(r), e, "backed off" });
+        }
+        if (options.relaxStalled)
+        {
+          DecimateOptions r = d;
+          r.preventNonManifold = false;
+          r.preserveTopology = false;
+          DecimateResult x = decimate(merged, r);
+          const double e = errorOf(x.mesh);
+          candidates.push_back({ std::move(x), e, "relaxed" });
+        }
+        std::size_t best = 0;
+        const auto faces = [&](std::size_t k)
+        { return candidates[k].result.mesh.triangles.size(); };
+        for (std::size_t k = 1; k < candidates.size(); ++k)
+        {
+          const bool inK = candidates[k].error <= budget, inBest = candidates[best].error <= budget;
+          if (inK && inBest ? faces(k) < faces(best)
+                            : inK ||
+                (!inBest &&
+                  (candidates[k].error < candidates[best].error ||
+                    (candidates[k].error == candidates[best].error && faces(k) < faces(best)))))
+            best = k;
+        }
+        retried = "; budget " + std::to_string(budget);
+        for (const Candidate& c : candidates)
+          retried += std::string("; ") + c.what + " " +
+            std::to_string(c.result.mesh.triangles.size()) + " faces, error " +
+            std::to_string(c.error);
+        retried += std::string(", ") + candidates[best].what + " kept";
+        decimated = std::move(candidates[best].result);
+        measured = candidates[best].error;
+      }
+      n.mesh = std::move(decimated.mesh);
+      ++p;
       double error = measured;
       std::vector<const TileBox*> childBoxes;
       for (std::size_t c : g.second)
@@ -329,7 +450,15 @@ DistrictResult buildDistrictTileset(
       say("district: level " + std::to_string(level) + " (" + std::to_string(n.i) + ", " +
         std::to_string(n.j) + "): " + std::to_string(g.second.size()) + " children, " +
         std::to_string(childFaces) + " -> " + std::to_string(n.mesh.triangles.size()) + " faces (" +
-        std::to_string(locked) + " seam vertices locked), error " + std::to_string(measured));
+        std::to_string(locked) + " seam vertices locked, " + std::to_string(dropped) +
+        " faces of small pieces dropped" + retried +
+        (decimated.targetNotReached
+            ? "; target not reached, rejected: link " + std::to_string(decimated.rejectedLink) +
+              ", topology " + std::to_string(decimated.rejectedTopology) + ", normal " +
+              std::to_string(decimated.rejectedNormal) + ", quality " +
+              std::to_string(decimated.rejectedQuality)
+            : std::string()) +
+        "), error " + std::to_string(measured));
       nodes.push_back(std::move(n));
     }
     tree.push_back(std::move(nodes));

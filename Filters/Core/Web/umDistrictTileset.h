@@ -41,6 +41,29 @@ struct DistrictOptions
   /// district, the errors of levels 1-2 drop (level 2 max 25.6 m -> 12.4 m) but neighbouring
   /// tiles then meet with cracks along their common border.
   bool lockSeams = true;
+  /// When a parent's decimation stops above its face target (targetNotReached), it is also
+  /// decimated, from the same children, (a) with the rules as given to stallBackoff times the
+  /// face count it stalled at (> 1; <= 1: not tried) and (b) if relaxStalled, with the
+  /// decimator's preventNonManifold and preserveTopology off. Of the stalled result and these,
+  /// the parent keeps the one with the fewest faces whose measured error is at most
+  /// stallErrorGrowth times its children's largest geometric error, or, when none is, the most
+  /// accurate. Why: coarse levels are mostly narrow trimmed ribbons (all their vertices on a
+  /// boundary) and closed tetrahedra, on which the link and topology rules refuse every collapse
+  /// left, and the last collapses before such a stall move vertices far (2M-point district:
+  /// level-2 errors 25.6 m stalled, 2.4 m stopped 25% earlier). A relaxed parent may be
+  /// non-manifold and may have lost small pieces (its measured error sees both).
+  bool relaxStalled = true;
+  double stallBackoff = 1.25;
+  double stallErrorGrowth = 2;
+  /// > 0: before a parent is decimated, the connected pieces of its welded children whose
+  /// bounding-box diagonal is below dropPieces times the parent's expected mean edge length
+  /// (an equilateral triangulation of the children's area with the parent's face target) are
+  /// left out (a coarse level omits what it cannot draw: trees, fragments). A node made only of
+  /// small pieces keeps them. 0 (default): nothing is dropped. Why off: on a 2M-point district
+  /// (2: pieces below 2.4-4 m at level 1) the root still keeps 99% of its children's faces
+  /// (the stall is not the small pieces') and a dropped piece far from any other surface
+  /// raises the error it leaves (level 1 max 2.06 m -> 88.7 m).
+  double dropPieces = 0;
   /// Vertices of different children closer than this are welded into one (input units).
   double weldTolerance = 1e-6;
   /// glb settings (Draco, tolerance, speed); originMode is forced to Dropped and the origin is
@@ -102,7 +125,9 @@ struct DistrictResult
 /// \bug No colours; the nodes' normals are recomputed per node (a leaf's normal at a seam only
 ///      sees its own faces, so lighting can show a faint line along a seam).
 /// \bug Locked seam vertices keep a parent's border at its children's density until the level
-///      where both sides merge: a level's tiles have more faces along the borders than inside.
+///      where both sides merge: a level's tiles have more faces along the borders than inside,
+///      and where they outnumber a parent's target the parent keeps more than parentKeep of its
+///      children's faces (2M-point district: 0.37 at level 2, 0.48 at level 3).
 DistrictResult buildDistrictTileset(
   const std::vector<DistrictLeaf>& leaves, const DistrictOptions& options, const std::string& dir);
 

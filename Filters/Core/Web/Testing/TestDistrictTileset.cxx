@@ -224,6 +224,88 @@ TEST(DistrictTileset, FreeSeamsAreDecimatedOnBothSides)
   fs::remove_all(dir);
 }
 
+TEST(DistrictTileset, DropPiecesLeavesSmallPiecesOutOfParents)
+{
+  // A 0.1 m closed tetrahedron floating 20 m above leaf (0, 0): the decimator keeps it (topology
+  // is preserved) unless dropPieces leaves it out of the parent; the leaf always keeps it.
+  std::vector<um::DistrictLeaf> leaves = grid(2, 1);
+  um::TriangleMesh& m = leaves[0].mesh;
+  const auto base = static_cast<std::int32_t>(m.points.size());
+  for (const Vec3& d : { Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0, 0.1, 0), Vec3(0, 0, 0.1) })
+    m.points.push_back(Vec3(kOffsetX + 5, kOffsetY + 5, 20) + d);
+  for (const um::Tri& t :
+    { um::Tri{ 0, 2, 1 }, um::Tri{ 0, 1, 3 }, um::Tri{ 1, 2, 3 }, um::Tri{ 0, 3, 2 } })
+    m.triangles.push_back({ base + t[0], base + t[1], base + t[2] });
+  const auto floating = [](const std::string& file)
+  {
+    std::size_t n = 0;
+    for (const Vec3& p : um::glbread::readGlbFile(file).points)
+      n += std::abs(p.z() - 20) < 1 ? 1 : 0;
+    return n;
+  };
+  for (const double drop : { 0.0, 2.0 })
+  {
+    const std::string dir = scratch("drop");
+    um::DistrictOptions o;
+    o.origin = Vec3(kOffsetX, kOffsetY, 0);
+    o.dropPieces = drop;
+    const um::DistrictResult r = um::buildDistrictTileset(leaves, o, dir);
+    EXPECT_EQ(floating(dir + "/t0_0_0.glb"), 4u);
+    EXPECT_EQ(floating(dir + "/t1_0_0.glb"), drop > 0 ? 0u : 4u) << "dropPieces " << drop;
+    // The error measured from the leaves sees the missing piece (about 14.5 m to the ground).
+    if (drop > 0)
+      EXPECT_GT(r.nodes.back().measuredError, 10.0);
+    else
+      EXPECT_LT(r.nodes.back().measuredError, 4.0);
+    fs::remove_all(dir);
+  }
+}
+
+TEST(DistrictTileset, StalledParentsAreRetried)
+{
+  // 400 closed 5 cm tetrahedra 0.5 m above each tile (leaves, fragments): with the topology rule
+  // each keeps its 4 faces, more than a quarter of the children's faces, so the parent stalls
+  // with its ground decimated as far as it goes; relaxed, the tetrahedra may vanish and the
+  // ground keeps the budget.
+  std::vector<um::DistrictLeaf> leaves = grid(2, 1);
+  for (um::DistrictLeaf& l : leaves)
+    for (int k = 0; k < 400; ++k)
+    {
+      const double x = l.i * kTile + 0.25 + 0.45 * (k % 20), y = 0.25 + 0.45 * (k / 20);
+      const Vec3 at(x + kOffsetX, y + kOffsetY, height(x, y) + 0.5);
+      const auto base = static_cast<std::int32_t>(l.mesh.points.size());
+      for (const Vec3& d : { Vec3(0, 0, 0), Vec3(0.05, 0, 0), Vec3(0, 0.05, 0), Vec3(0, 0, 0.05) })
+        l.mesh.points.push_back(at + d);
+      for (const um::Tri& t :
+        { um::Tri{ 0, 2, 1 }, um::Tri{ 0, 1, 3 }, um::Tri{ 1, 2, 3 }, um::Tri{ 0, 3, 2 } })
+        l.mesh.triangles.push_back({ base + t[0], base + t[1], base + t[2] });
+    }
+  std::size_t childFaces = 0;
+  for (const um::DistrictLeaf& l : leaves)
+    childFaces += l.mesh.triangles.size();
+  const auto target = static_cast<double>(childFaces) / 4;
+  const auto parent = [&](bool relax, double backoff)
+  {
+    const std::string dir = scratch("relax");
+    um::DistrictOptions o;
+    o.relaxStalled = relax;
+    o.stallBackoff = backoff;
+    const um::DistrictNode n = um::buildDistrictTileset(leaves, o, dir).nodes.back();
+    fs::remove_all(dir);
+    return n;
+  };
+  const um::DistrictNode stalled = parent(false, 0), relaxed = parent(true, 0),
+                         backedOff = parent(false, 1.25), chosen = parent(true, 1.25);
+  EXPECT_GT(static_cast<double>(stalled.faces), 1.2 * target);
+  EXPECT_LT(static_cast<double>(relaxed.faces), 1.02 * target);
+  EXPECT_LE(relaxed.measuredError, stalled.measuredError);
+  EXPECT_NEAR(static_cast<double>(backedOff.faces), 1.25 * static_cast<double>(stalled.faces),
+    0.02 * static_cast<double>(stalled.faces));
+  EXPECT_LE(backedOff.measuredError, stalled.measuredError);
+  // Level 1: the leaves' error is 0, so no retry is within the budget: the most accurate wins.
+  EXPECT_DOUBLE_EQ(chosen.measuredError, std::min(relaxed.measuredError, backedOff.measuredError));
+}
+
 TEST(DistrictTileset, OneTileIsTheRoot)
 {
   const std::string dir = scratch("one");
