@@ -545,7 +545,9 @@ int commandExport(int argc, char** argv, int first)
   addWebOptions(o, "", "0.1,0.03,0.01");
   o.flag("district",
     "IN is a folder of tile meshes tile_<i>_<j>.ply (pipeline --tile-size): write a quadtree "
-    "tileset, the tiles as leaves, parents merged from their children and decimated to 1/4");
+    "tileset, the tiles as leaves, parents merged from their children and decimated to 1/4 "
+    "(where the decimator stalls, to fewer faces without its topology rules if that is not less "
+    "accurate: parents are for viewing)");
   o.addCommon(false);
   if (handleCommon(o, argc, argv, first))
   {
