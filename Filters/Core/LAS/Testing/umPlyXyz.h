@@ -3,6 +3,7 @@
 #pragma once
 
 #include "umLas.h"
+#include "umPlyScalar.h"
 
 #include <algorithm>
 #include <cstring>
@@ -49,12 +50,11 @@ inline std::vector<double> readPlyXyz(const std::string& path)
     else if (w == "property" && inVertex)
     {
       s >> type >> name;
-      const std::size_t size = (type == "double" || type == "float64") ? 8
-        : (type == "float" || type == "float32" || type == "int" || type == "uint" ||
-            type == "int32" || type == "uint32")
-        ? 4
-        : (type == "short" || type == "ushort" || type == "int16" || type == "uint16") ? 2
-                                                                                       : 1;
+      const int size = um::plyTypeSize(type);
+      if (size == 0)
+      {
+        throw std::runtime_error(path + ": unknown PLY property type '" + type + "'");
+      }
       const int axis = name == "x" ? 0 : name == "y" ? 1 : name == "z" ? 2 : -1;
       if (axis >= 0)
       {
