@@ -345,7 +345,11 @@ umcli_test(NAME export.draco REQUIRES cli_default SETUP cli_export
   ARGS export urbanmesh-output/building_reconstructed.ply export_out --lod 0.3,0.1 --draco
        --epsg 28992 --shift 85000,446000,0 --verify --ply --threads 2 --normals on
   FILES export_out/tileset.json export_out/lod0.glb export_out/lod1.glb export_out/lod1.ply
-  MATCH "lod0 +0.1 " "lod1 +0.3 " "decoded \\[m\\]" "EPSG:28992, on the globe" "\\(Draco\\), normals")
+  MATCH "lod0 +0.1 " "lod1 +0.3 " "decoded \\[m\\] +decoded xyz \\[m\\]" "EPSG:28992, on the globe"
+        "\\(Draco\\), normals")
+# The PLY of a level (--ply) holds what its glb holds, so that their sizes compare like for like.
+umcli_test(NAME export.ply.normals REQUIRES cli_export ARGS info export_out/lod1.ply
+  MATCH "normals: yes")
 umcli_test(NAME export.plain REQUIRES cli_default
   ARGS export urbanmesh-output/building_reconstructed.ply export_plain --lod 1,0.2
   FILES export_plain/tileset.json export_plain/lod0.glb export_plain/lod1.glb MATCH "no CRS")
@@ -364,9 +368,16 @@ file(WRITE "${_cli_dir}/rgb_tetra.ply" "ply\nformat ascii 1.0\nelement vertex 4\
 umcli_test(NAME export.colors SETUP cli_export_colors
   ARGS export rgb_tetra.ply export_colors --lod 1 --draco --verify
   FILES export_colors/tileset.json export_colors/lod0.glb MATCH "\\(Draco\\), normals, colours")
+umcli_test(NAME export.colors.ply
+  ARGS export rgb_tetra.ply export_colors_ply --lod 1 --ply FILES export_colors_ply/lod0.ply
+  SETUP cli_export_colors_ply)
+umcli_test(NAME export.colors.ply.arrays REQUIRES cli_export_colors_ply
+  ARGS info export_colors_ply/lod0.ply MATCH "point arrays: RGB\\(3\\) Normals\\(3\\)")
 umcli_test(NAME export.colors.off
-  ARGS export rgb_tetra.ply export_nocolors --lod 1 --normals off --no-colors
-  FILES export_nocolors/lod0.glb MATCH "and 1 glb files[^,]")
+  ARGS export rgb_tetra.ply export_nocolors --lod 1 --normals off --no-colors --ply
+  FILES export_nocolors/lod0.glb MATCH "and 1 glb files[^,]" SETUP cli_export_nocolors)
+umcli_test(NAME export.colors.off.ply REQUIRES cli_export_nocolors
+  ARGS info export_nocolors/lod0.ply MATCH "normals: no")
 umcli_test(NAME error.export.normals REQUIRES cli_default EXPECT error
   ARGS export urbanmesh-output/building_reconstructed.ply export_badnormals --normals maybe
   ABSENT export_badnormals/tileset.json MATCH "must be auto, on or off")

@@ -28,6 +28,7 @@
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
+#include <array>
 #include <memory>
 #include <cstdio>
 #include <iostream>
@@ -69,14 +70,18 @@ um::TriangleMesh toMesh(vtkPolyData* data)
   return m;
 }
 
-vtkSmartPointer<vtkPolyData> toPolyData(const um::TriangleMesh& m, int pointType)
+// `extras`: null, or the glb's normals and colours (each empty or one per point), written with
+// the points so that the PLY of a level holds what its glb holds (a like-for-like size).
+vtkSmartPointer<vtkPolyData> toPolyData(
+  const um::TriangleMesh& m, int pointType, const um::GlbMesh* extras = nullptr)
 {
   vtkNew<vtkPoints> points;
   points->SetDataType(pointType);
-  points->SetNumberOfPoints(static_cast<vtkIdType>(m.points.size()));
-  for (std::size_t i = 0; i < m.points.size(); ++i)
+  const vtkIdType n = static_cast<vtkIdType>(m.points.size());
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
   {
-    points->SetPoint(static_cast<vtkIdType>(i), m.points[i].data());
+    points->SetPoint(i, m.points[i].data());
   }
   vtkNew<vtkCellArray> polys;
   for (const um::Tri& t : m.triangles)
@@ -87,18 +92,56 @@ vtkSmartPointer<vtkPolyData> toPolyData(const um::TriangleMesh& m, int pointType
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->SetPoints(points);
   pd->SetPolys(polys);
+  if (extras && extras->normals.size() == m.points.size())
+  {
+    vtkNew<vtkFloatArray> normals;
+    normals->SetName("Normals");
+    normals->SetNumberOfComponents(3);
+    normals->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      normals->SetTypedTuple(i, extras->normals[i].data());
+    }
+    pd->GetPointData()->SetNormals(normals);
+  }
+  if (extras && extras->colors.size() == m.points.size())
+  {
+    vtkNew<vtkUnsignedCharArray> rgb;
+    rgb->SetName("RGB");
+    rgb->SetNumberOfComponents(3);
+    rgb->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      rgb->SetTypedTuple(i, extras->colors[i].data());
+    }
+    pd->GetPointData()->AddArray(rgb);
+  }
   return pd;
 }
 
-double maxNearest(const std::vector<um::Vec3>& from, const um::KdTree& to)
+// The largest distance from a point of `from` to its nearest point of `to` (of `toPoints`), and
+// the largest single-coordinate difference of those pairs: Draco bounds each coordinate by half
+// its step, the distance only by sqrt(3) times that, so both are reported.
+struct NearestError
+{
+  double distance = 0;
+  double coordinate = 0;
+};
+NearestError maxNearest(
+  const std::vector<um::Vec3>& from, const um::KdTree& to, const std::vector<um::Vec3>& toPoints)
 {
   std::vector<std::uint32_t> idx;
   std::vector<double> d2;
-  double worst = 0;
+  NearestError worst;
   for (const um::Vec3& p : from)
   {
     to.knn(p, 1, idx, d2);
-    worst = std::max(worst, d2.empty() ? INFINITY : std::sqrt(d2[0]));
+    if (d2.empty())
+    {
+      return { INFINITY, INFINITY };
+    }
+    worst.distance = std::max(worst.distance, std::sqrt(d2[0]));
+    worst.coordinate = std::max(worst.coordinate, (p - toPoints[idx[0]]).cwiseAbs().maxCoeff());
   }
   return worst;
 }
@@ -208,9 +251,12 @@ void addWebOptions(Options& o, const std::string& p, const std::string& lodDefau
   o.flag(p + "free-seams",
     "district tileset: decimate parents without locking the seams they share with neighbours "
     "(smaller errors, cracks between neighbouring tiles)");
-  o.flag(p + "ply", "also write each level as binary PLY (lodK.ply), e.g. to compare sizes");
+  o.flag(p + "ply",
+    "also write each level as binary PLY (lodK.ply, with the glb's normals and colours), "
+    "e.g. to compare sizes");
   o.flag(p + "verify",
-    "read every glb back (own reader, Draco's decoder) and print its largest position error");
+    "read every glb back (own reader, Draco's decoder) and print its largest position error, "
+    "as a distance and in a single coordinate");
 }
 
 WebSettings readWebSettings(const Options& o, const std::string& p)
@@ -387,7 +433,7 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
   const std::size_t n = levels.size();
   std::vector<std::string> names(n);
   std::vector<long long> glbBytes(n), plyBytes(n, -1);
-  std::vector<double> decodedError(n, -1);
+  std::vector<double> decodedError(n, -1), decodedAxisError(n, -1);
   um::Tile root;
   um::TilesetOptions t;
   t.generator = g.generator;
@@ -453,7 +499,7 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
       if (s.ply)
       {
         const std::string ply = dir + "/" + names[i] + ".ply";
-        writePolyData(toPolyData(unshifted[i], pointType), ply, false);
+        writePolyData(toPolyData(unshifted[i], pointType, &mesh), ply, false);
         plyBytes[i] = fileSize(ply);
       }
       if (s.verify)
@@ -479,7 +525,10 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
           }
         }
         const um::KdTree levelTree(usedPoints), backTree(world);
-        decodedError[i] = std::max(maxNearest(world, levelTree), maxNearest(usedPoints, backTree));
+        const NearestError a = maxNearest(world, levelTree, usedPoints);
+        const NearestError b = maxNearest(usedPoints, backTree, world);
+        decodedError[i] = std::max(a.distance, b.distance);
+        decodedAxisError[i] = std::max(a.coordinate, b.coordinate);
         if (back.indices.size() != 3 * levels[i].triangles.size())
         {
           throw RunError(names[i] + ".glb reads back with " +
@@ -503,7 +552,7 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
   }
   if (s.verify)
   {
-    std::printf(" %14s", "decoded [m]");
+    std::printf(" %14s %16s", "decoded [m]", "decoded xyz [m]");
   }
   std::printf("\n");
   for (std::size_t k = 0; k < n; ++k)
@@ -518,7 +567,7 @@ void exportWeb(const WebInput& in, const WebSettings& s, const std::string& dir,
     }
     if (s.verify)
     {
-      std::printf(" %14.3e", decodedError[i]);
+      std::printf(" %14.3e %16.3e", decodedError[i], decodedAxisError[i]);
     }
     std::printf("\n");
   }
