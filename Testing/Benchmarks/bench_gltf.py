@@ -108,6 +108,28 @@ def read_ply(path):
                 faces=data[end + nv * stride:])
 
 
+def topology(p):
+    """Pieces, boundary edges and Euler characteristic V - E + F of a PLY's triangles: each handle
+    and each boundary loop costs Edgebreaker extra symbols."""
+    faces = [struct.unpack_from("<iii", p["faces"], 13 * f + 1) for f in range(p["nf"])]
+    edges = {}
+    parent = list(range(p["nv"]))
+
+    def find(a):
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+    for t in faces:
+        for k in range(3):
+            a, b = sorted((t[k], t[(k + 1) % 3]))
+            edges[(a, b)] = edges.get((a, b), 0) + 1
+            parent[find(a)] = find(b)
+    used = {v for t in faces for v in t}
+    pieces = len({find(v) for v in used})
+    return pieces, sum(1 for c in edges.values() if c == 1), len(used) - len(edges) + len(faces)
+
+
 def write_zero_ply(src, dst):
     """The same faces with every position at 0: Draco then spends its bytes on the connectivity only."""
     p = read_ply(src)
@@ -175,8 +197,9 @@ for tolerance, speed, normals, label in settings:
 # 50,000 faces only: the export's error stage is quadratic on a mesh collapsed to one point.
 print("### Where the bytes go (defaults run, levels of at most 50,000 faces)\n")
 print("| level | glb | container | JSON | Draco | padding | Draco connectivity (positions 0) | Draco positions (rest) | attributes "
-      "| PLY | PLY header | PLY vertices | PLY faces | PLY vertex properties | PLY, double x y z at RD [bytes] | double PLY/glb |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "| PLY | PLY header | PLY vertices | PLY faces | PLY vertex properties | PLY, double x y z at RD [bytes] | double PLY/glb "
+      "| pieces | boundary edges | V - E + F |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for name in sorted(n[:-4] for n in os.listdir(defaults_out) if re.match(r"lod\d+\.glb$", n)):
     g = glb_parts(os.path.join(defaults_out, name + ".glb"))
     ply_path = os.path.join(defaults_out, name + ".ply")
@@ -191,11 +214,12 @@ for name in sorted(n[:-4] for n in os.listdir(defaults_out) if re.match(r"lod\d+
     double = os.path.join(args.work, "zero", name + "_rd_double.ply")
     write_double_ply(ply_path, double, (85000, 446000, 0))
     db = os.path.getsize(double)
-    print("| %s | %d | %d | %d (%.1f%%) | %d | %d | %d (%.1f%%) | %d (%.1f%%) | %s | %d | %d | %d | %d | %s | %d | %.2f |" % (
+    print("| %s | %d | %d | %d (%.1f%%) | %d | %d | %d (%.1f%%) | %d (%.1f%%) | %s | %d | %d | %d | %d | %s | %d | %.2f | %d | %d | %d |" % ((
         name, g["total"], g["container"], g["json"], 100.0 * g["json"] / g["total"], g["draco"], g["pad"],
         connectivity, 100.0 * connectivity / g["total"], g["draco"] - connectivity,
         100.0 * (g["draco"] - connectivity) / g["total"], " ".join(g["attributes"]), p["header"] + len(p["vertices"]) + len(p["faces"]),
-        p["header"], len(p["vertices"]), len(p["faces"]), " ".join("%s %s" % tn for tn in p["props"]), db, db / g["total"]))
+        p["header"], len(p["vertices"]), len(p["faces"]), " ".join("%s %s" % tn for tn in p["props"]), db, db / g["total"])
+        + topology(p)))
 print()
 
 # The position step against the size goal on the coarsest level (its PLY read back, --lod 1).
