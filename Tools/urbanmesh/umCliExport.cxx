@@ -70,6 +70,21 @@ um::TriangleMesh toMesh(vtkPolyData* data)
   return m;
 }
 
+// A 3-component point array named `name` holding `values` (one per point).
+template <typename ArrayT, typename T>
+vtkSmartPointer<ArrayT> pointArray(const char* name, const std::vector<std::array<T, 3>>& values)
+{
+  auto a = vtkSmartPointer<ArrayT>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    a->SetTypedTuple(static_cast<vtkIdType>(i), values[i].data());
+  }
+  return a;
+}
+
 // `extras`: null, or the glb's normals and colours (each empty or one per point), written with
 // the points so that the PLY of a level holds what its glb holds (a like-for-like size).
 vtkSmartPointer<vtkPolyData> toPolyData(
@@ -77,11 +92,10 @@ vtkSmartPointer<vtkPolyData> toPolyData(
 {
   vtkNew<vtkPoints> points;
   points->SetDataType(pointType);
-  const vtkIdType n = static_cast<vtkIdType>(m.points.size());
-  points->SetNumberOfPoints(n);
-  for (vtkIdType i = 0; i < n; ++i)
+  points->SetNumberOfPoints(static_cast<vtkIdType>(m.points.size()));
+  for (std::size_t i = 0; i < m.points.size(); ++i)
   {
-    points->SetPoint(i, m.points[i].data());
+    points->SetPoint(static_cast<vtkIdType>(i), m.points[i].data());
   }
   vtkNew<vtkCellArray> polys;
   for (const um::Tri& t : m.triangles)
@@ -94,27 +108,11 @@ vtkSmartPointer<vtkPolyData> toPolyData(
   pd->SetPolys(polys);
   if (extras && extras->normals.size() == m.points.size())
   {
-    vtkNew<vtkFloatArray> normals;
-    normals->SetName("Normals");
-    normals->SetNumberOfComponents(3);
-    normals->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      normals->SetTypedTuple(i, extras->normals[i].data());
-    }
-    pd->GetPointData()->SetNormals(normals);
+    pd->GetPointData()->SetNormals(pointArray<vtkFloatArray>("Normals", extras->normals));
   }
   if (extras && extras->colors.size() == m.points.size())
   {
-    vtkNew<vtkUnsignedCharArray> rgb;
-    rgb->SetName("RGB");
-    rgb->SetNumberOfComponents(3);
-    rgb->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      rgb->SetTypedTuple(i, extras->colors[i].data());
-    }
-    pd->GetPointData()->AddArray(rgb);
+    pd->GetPointData()->AddArray(pointArray<vtkUnsignedCharArray>("RGB", extras->colors));
   }
   return pd;
 }
