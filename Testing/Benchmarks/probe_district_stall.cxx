@@ -49,6 +49,13 @@ static void describe(const char* what,const TriangleMesh& m){
   std::vector<int> f=c.faces; std::sort(f.rbegin(),f.rend());
   printf("  %s: %ld nm edges, %zu faces, %d comps (%d closed, %ld faces), %d comps<=20 faces (%ld faces), %d comps diag<2m (%ld faces), %ld boundary edges; largest comps:",what,c.nonManifold,m.triangles.size(),c.n,closed,closedFaces,small,smallFaces,tiny,tinyFaces,bnd);
   for(int k=0;k<std::min<int>(5,f.size());++k) printf(" %d",f[k]); printf("\n"); }
+// How far the farthest vertex of m lies outside the axis-aligned box of ref (0: inside).
+static double outsideBox(const TriangleMesh& m,const TriangleMesh& ref){
+  Vec3 lo=Vec3::Constant(1e300),hi=Vec3::Constant(-1e300); for(auto&p:ref.points){lo=lo.cwiseMin(p);hi=hi.cwiseMax(p);}
+  double worst=0; for(auto&p:m.points){ Vec3 o=(lo-p).cwiseMax(p-hi).cwiseMax(Vec3::Zero()); worst=std::max(worst,o.norm()); } return worst; }
+static void dumpPly(const TriangleMesh& m,const std::string& path){
+  FILE*f=fopen(path.c_str(),"wb"); fprintf(f,"ply\nformat binary_little_endian 1.0\nelement vertex %zu\nproperty double x\nproperty double y\nproperty double z\nelement face %zu\nproperty list uchar int vertex_indices\nend_header\n",m.points.size(),m.triangles.size());
+  for(auto&p:m.points){double d[3]={p.x(),p.y(),p.z()}; fwrite(d,8,3,f);} for(auto&t:m.triangles){unsigned char n=3; fwrite(&n,1,1,f); int i[3]={t[0],t[1],t[2]}; fwrite(i,4,3,f);} fclose(f); }
 int main(int argc,char**argv){
   std::string dir=argv[1]; std::string mode=argc>2?argv[2]:"chain"; int verbose=argc>3?atoi(argv[3]):1; double dropK=argc>4?atof(argv[4]):0;
   auto leaves=readDistrictTiles(dir);
@@ -59,7 +66,7 @@ int main(int argc,char**argv){
   DistanceOptions dopt; dopt.threads=2;
   for(int L=1;L<levels;++L){
     std::map<std::pair<int,int>,std::vector<size_t>> groups; for(size_t c=0;c<below.size();++c) groups[{below[c].i>>1,below[c].j>>1}].push_back(c);
-    std::vector<N> nodes; double lmax=0; size_t lf=0, lc=0;
+    std::vector<N> nodes; double lmax=0, lout=0; size_t lf=0, lc=0;
     for(auto&g:groups){ N n{g.first.first,g.first.second,{},{}}; std::vector<const TriangleMesh*> parts, lp; size_t childFaces=0;
       for(size_t c:g.second){ parts.push_back(&below[c].mesh); childFaces+=below[c].mesh.triangles.size(); n.leaves.insert(n.leaves.end(),below[c].leaves.begin(),below[c].leaves.end()); }
       for(size_t l:n.leaves) lp.push_back(&leaves[l].mesh);
@@ -70,12 +77,13 @@ int main(int argc,char**argv){
         double e=std::sqrt(4*A/(std::sqrt(3.0)*d.targetFaces)); Comp c=components(merged); TriangleMesh kept; kept.points=merged.points; size_t dropped=0;
         for(auto&t:merged.triangles){ int k=c.compOfVert[t[0]]; if(c.diag[k]<dropK*e){++dropped; continue;} kept.triangles.push_back(t);} 
         printf("  drop: edge %.2f thr %.2f dropped %zu faces\n",e,dropK*e,dropped); merged=kept; }
-      auto r=decimate(merged,d); n.mesh=r.mesh;
+      if(const char* dump=getenv("DUMP")){ char want[64]; snprintf(want,sizeof want,"%d,%d,%d",L,n.i,n.j); if(want==std::string(dump)) dumpPly(merged,"dump_"+std::to_string(L)+"_"+std::to_string(n.i)+"_"+std::to_string(n.j)+".ply"); }
+      auto r=decimate(merged,d); n.mesh=r.mesh; const double outside=outsideBox(n.mesh,merged); lout=std::max(lout,outside);
       TriangleBVH bvh(leafUnion,4,2);
       auto to=oneSidedDistance(n.mesh,bvh,dopt); auto from=oneSidedDistance(leafUnion,n.mesh,dopt);
       double err=std::max(to.stats.max,from.stats.max); lmax=std::max(lmax,err); lf+=n.mesh.triangles.size(); lc+=childFaces;
-      printf("L%d (%d,%d) %zu leaves: %zu -> %zu (target %lld) notReached=%d link=%zu topo=%zu normal=%zu quality=%zu valence=%zu line=%zu released=%d refresh=%d | err to %.2f from %.2f\n",
-        L,n.i,n.j,n.leaves.size(),merged.triangles.size(),n.mesh.triangles.size(),(long long)d.targetFaces,r.targetNotReached,r.rejectedLink,r.rejectedTopology,r.rejectedNormal,r.rejectedQuality,r.rejectedValence,r.rejectedLine,r.linesReleased,r.refreshPasses,to.stats.max,from.stats.max);
+      printf("L%d (%d,%d) %zu leaves: %zu -> %zu (target %lld) notReached=%d link=%zu topo=%zu normal=%zu quality=%zu valence=%zu line=%zu released=%d refresh=%d | err to %.2f from %.2f | outside input box %.2f\n",
+        L,n.i,n.j,n.leaves.size(),merged.triangles.size(),n.mesh.triangles.size(),(long long)d.targetFaces,r.targetNotReached,r.rejectedLink,r.rejectedTopology,r.rejectedNormal,r.rejectedQuality,r.rejectedValence,r.rejectedLine,r.linesReleased,r.refreshPasses,to.stats.max,from.stats.max,outside);
       if(verbose>=2){ describe("in ",merged); describe("out",n.mesh);
         Comp co=components(n.mesh); Comp cl=components(leafUnion);
         // worst node vertices
@@ -87,6 +95,6 @@ int main(int argc,char**argv){
         printf("    node verts >1m %d >5m %d; leaf verts >1m %d >5m %d\n",c1,c5,f1,f5);
       }
       nodes.push_back(std::move(n)); }
-    printf("== level %d: faces %zu / %zu = %.3f, max err %.2f\n",L,lf,lc,double(lf)/lc,lmax); fflush(stdout);
+    printf("== level %d: faces %zu / %zu = %.3f, max err %.2f, max outside input box %.2f\n",L,lf,lc,double(lf)/lc,lmax,lout); fflush(stdout);
     below=std::move(nodes); }
 }

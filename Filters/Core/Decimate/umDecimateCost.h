@@ -156,6 +156,9 @@ struct LindstromTurkCost
     Vec3 sumN = Vec3::Zero();
     double sumL = 0;
     Vec3 E = Vec3::Zero(), M = Vec3::Zero(); // sum of e, sum of s x t over the boundary edges
+    // Box of the region's vertices; filled only where the faces are read one by one (a
+    // boundary pair, or the shape term), else empty.
+    Vec3 lo = Vec3::Constant(kInf), hi = Vec3::Constant(-kInf);
     bool boundary = false;
     Vec3 linkSum = Vec3::Zero(); // link vertices, once per face of the region they are in
     double linkSq = 0;
@@ -306,10 +309,26 @@ struct LindstromTurkCost
     return C.solve(p);
   }
 
+  // Whether p lies in the box of the region's vertices (filled for a boundary pair). A boundary
+  // pair's LT placement must. Why: on a piece whose vertices are all on a boundary (a thin
+  // trimmed ribbon, a strip of two faces) the boundary-preservation line |v x E - M| = min runs
+  // parallel to the chord E of the boundary chain through the pair; where that chain turns
+  // back E is short and the line far, and the placement lands off the piece (2M-point district,
+  // level 3: 29 m outside its input's box, within the 4 edge lengths). Confined, a boundary
+  // vertex never leaves the box of the vertices it replaces, hence never the input's. A margin
+  // of a quarter edge let long ribbon edges drift 8 m out; with none the Poisson scans'
+  // distances moved by less than 0.3% (Testing/Benchmarks/results/2026-12-20_gltf.md,
+  // session 12).
+  static bool inBox(const Region& R, const Vec3& p)
+  {
+    return (p.array() >= R.lo.array()).all() && (p.array() <= R.hi.array()).all();
+  }
+
   // Unpenalised cost and placement of the pair (va, vb) with region R, under the same lock,
   // line and snap rules as GarlandHeckbertCost::pairCost(), priced by costQuadric(). A free
-  // pair whose LT placement fails or lands more than 4 edge lengths from the midpoint takes
-  // the cheapest of the two ends and the midpoint.
+  // pair whose LT placement fails, lands more than 4 edge lengths from the midpoint or, for a
+  // boundary pair, outside its region's box (inBox()) takes the cheapest of the two ends and
+  // the midpoint.
   static double pairCost(
     const Vertex& va, const Vertex& vb, const Region& R, const DecimateOptions& opt, Vec3& p)
   {
@@ -325,7 +344,8 @@ struct LindstromTurkCost
       return cost;
     }
     const Vec3 mid = 0.5 * (va.p + vb.p);
-    if (placement(R, opt, l2, p) && (p - mid).squaredNorm() <= 16.0 * l2)
+    if (placement(R, opt, l2, p) && (p - mid).squaredNorm() <= 16.0 * l2 &&
+      (!R.boundary || inBox(R, p)))
     {
       return std::max(0.0, Q.eval(p));
     }

@@ -30,6 +30,8 @@ void Decimator::ltRegion(std::int32_t a, std::int32_t b, LindstromTurkCost::Regi
     R.vol.addPlane(n, -L, 1.0);
     R.sumN += n;
     R.sumL += L;
+    R.lo = R.lo.cwiseMin(p0).cwiseMin(p1).cwiseMin(p2);
+    R.hi = R.hi.cwiseMax(p0).cwiseMax(p1).cwiseMax(p2);
     for (int i = 0; i < 3; ++i)
     {
       const std::int32_t x = fc.v[i];

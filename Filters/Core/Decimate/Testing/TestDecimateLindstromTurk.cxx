@@ -1,11 +1,14 @@
 // DecimateCost::LindstromTurk on meshes made in code: a closed sphere (volume, manifoldness, no
-// flips, thread-count independence) and a flat open grid (boundary and volume constraints keep
-// its area and plane exactly). LT with FeaturePenalty::Lines is in TestDecimateLines.cxx.
+// flips, thread-count independence), a flat open grid (boundary and volume constraints keep
+// its area and plane exactly) and thin hairpin ribbons (every vertex on the boundary: the
+// placement stays inside the input's box). LT with FeaturePenalty::Lines is in
+// TestDecimateLines.cxx.
 #include "umDecimate.h"
 #include "umDecimateTestUtil.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -47,7 +50,65 @@ um::TriangleMesh bumpySphere()
     p *= 1.0 + 0.08 * std::sin(5 * p.x()) * std::cos(4 * p.y() + 1) * std::sin(3 * p.z() + 2);
   return m;
 }
+
+// A strip one triangle wide along a half-turn spiral that narrows, with a small wobble in z:
+// every vertex is on the boundary, and the boundary chain at a pair turns back on itself near
+// the ends, as the trimmed ribbons of a district's coarse levels do. `k` varies the length,
+// radius and width.
+um::TriangleMesh hairpinRibbon(int k)
+{
+  um::TriangleMesh m;
+  const int n = 30 + 3 * k;
+  const double turn = 1.0 + 0.05 * k, radius = 10.0 + k, width = 0.3 + 0.05 * k;
+  for (int i = 0; i <= n; ++i)
+  {
+    const double t = static_cast<double>(i) / n, a = M_PI * turn * t;
+    const Vec3 dir(std::cos(a), std::sin(a), 0);
+    const Vec3 c = radius * (1 - 0.4 * t) * dir + Vec3(0, 0, 0.5 * std::sin(7 * t + k));
+    m.points.push_back(c + 0.5 * width * dir);
+    m.points.push_back(c - 0.5 * width * dir);
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    const int a = 2 * i;
+    m.triangles.push_back({ a, a + 1, a + 2 });
+    m.triangles.push_back({ a + 1, a + 3, a + 2 });
+  }
+  return m;
+}
+
+// How far the farthest point of `out` lies outside the axis-aligned box of `in` (0: inside).
+double outsideBox(const um::TriangleMesh& out, const um::TriangleMesh& in)
+{
+  Vec3 lo = in.points[0], hi = in.points[0];
+  for (const auto& p : in.points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  double worst = 0;
+  for (const auto& p : out.points)
+    worst = std::max(worst, (lo - p).cwiseMax(p - hi).cwiseMax(Vec3::Zero()).norm());
+  return worst;
+}
 } // namespace
+
+TEST(DecimateLindstromTurk, HairpinRibbonsStayInsideTheirBox)
+{
+  // Decimated hard with the defaults (lazy LT): before boundary placements were confined to
+  // their region's box, ribbon 6 put a vertex 4.1 m outside its input's box (the ribbon is
+  // 0.6 m wide), ribbons 7-10 0.5-2.8 m, and none of the 12 stayed inside.
+  for (int k = 0; k < 12; ++k)
+  {
+    const um::TriangleMesh in = hairpinRibbon(k);
+    um::DecimateOptions opt;
+    opt.targetReduction = 0.95;
+    const um::DecimateResult r = um::decimate(in, opt);
+    EXPECT_LT(r.mesh.triangles.size(), in.triangles.size() / 4) << "ribbon " << k;
+    EXPECT_LE(outsideBox(r.mesh, in), 1e-9) << "ribbon " << k;
+    EXPECT_EQ(umtest::edgeStats(r.mesh).nonManifold, 0u) << "ribbon " << k;
+  }
+}
 
 TEST(DecimateLindstromTurk, SphereKeepsItsVolumeAtFivePercent)
 {
