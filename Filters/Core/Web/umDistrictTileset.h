@@ -49,9 +49,11 @@ struct DistrictOptions
   /// stallErrorGrowth times its children's largest geometric error, or, when none is, the most
   /// accurate. Why: coarse levels are mostly narrow trimmed ribbons (all their vertices on a
   /// boundary) and closed tetrahedra, on which the link and topology rules refuse every collapse
-  /// left, and the last collapses before such a stall move vertices far (2M-point district:
-  /// level-2 errors 25.6 m stalled, 2.4 m stopped 25% earlier). A relaxed parent may be
-  /// non-manifold and may have lost small pieces (its measured error sees both).
+  /// left, and the last collapses before such a stall leave the parent far from parts of its
+  /// leaves (2M-point district, since boundary placements stay in their region's box:
+  /// level-2 errors 11.1 m stalled, 3.2 m stopped 25% earlier; without the retries the root
+  /// keeps 74% of its children's faces at 14.1 m, with them 25% at 7.2 m). A relaxed parent
+  /// may be non-manifold and may have lost small pieces (its measured error sees both).
   bool relaxStalled = true;
   double stallBackoff = 1.25;
   double stallErrorGrowth = 2;
