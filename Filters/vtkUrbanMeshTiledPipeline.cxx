@@ -348,26 +348,27 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
       totals.interiorFaces = global[2];
       totals.tilesRun = static_cast<int>(global[3]);
       totals.tilesSkipped = static_cast<int>(global[4]);
-      t::SeamMesh seam;
-      std::vector<std::string> pieceFiles(tiling.count());
+      // The counts are checked here; the seam pass reads the results again, window by window.
+      std::vector<std::string> runFiles(tiling.count());
       long long fromFiles[3] = { 0, 0, 0 };
       for (int k = 0; k < tiling.count(); ++k)
       {
         const std::string path = runFile(scratch, k);
         const t::TileRun run = t::readTileRun(path);
-        std::remove(path.c_str());
         if (run.status != t::TileRun::Run)
+        {
+          std::remove(path.c_str());
           continue;
+        }
         fromFiles[0] += run.croppedFaces;
         fromFiles[1] += run.tileFaces;
         fromFiles[2] += run.interiorFaces;
-        pieceFiles[k] = run.pieceFile;
-        t::appendSeamPart(seam, k, run.seam);
+        runFiles[k] = path;
       }
       if (fromFiles[0] != global[0] || fromFiles[1] != global[1] || fromFiles[2] != global[2])
         throw um::Error("the tile results disagree with the reduced counts (internal error)");
       t::TiledPipelineReport report;
-      t::finishTiledPipeline(plan, seam, pieceFiles, totals, o, report);
+      t::finishTiledPipeline(plan, runFiles, totals, o, report);
       std::ostringstream s;
       s << "seams: " << report.zip.welded << " welded, " << report.zip.gapTriangles
         << " gap triangles, " << report.zip.seamBoundaryEdges << " seam boundary edges; faces "

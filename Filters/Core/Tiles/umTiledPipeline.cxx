@@ -27,21 +27,35 @@ double since(Clock::time_point t)
 
 } // namespace
 
-double peakResidentMiB()
+namespace
+{
+double statusMiB(const char* field)
 {
   std::ifstream f("/proc/self/status");
   std::string line;
+  const std::string name(field);
   while (std::getline(f, line))
   {
-    if (line.rfind("VmHWM:", 0) == 0)
+    if (line.rfind(name, 0) == 0)
     {
-      std::istringstream s(line.substr(6));
+      std::istringstream s(line.substr(name.size()));
       double kb = 0;
       s >> kb;
       return kb / 1024.0;
     }
   }
   return 0;
+}
+} // namespace
+
+double peakResidentMiB()
+{
+  return statusMiB("VmHWM:");
+}
+
+double residentMiB()
+{
+  return statusMiB("VmRSS:");
 }
 
 TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipelineOptions& o)
@@ -71,9 +85,10 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
   r.weldTolerance = plan.weldTolerance;
   r.latticeAligned = plan.latticeAligned;
 
-  SeamMesh seam;
+  // Each tile's result goes to disk (its seam part included): the seam pass reads them back
+  // window by window, so no band of the scene stays in memory.
   TileTotals totals;
-  std::vector<std::string> pieceFiles(t.count());
+  std::vector<std::string> runFiles(t.count());
   t0 = Clock::now();
   for (int k = 0; k < t.count(); ++k)
   {
@@ -103,14 +118,15 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
     totals.tileFaces += run.tileFaces;
     totals.interiorFaces += run.interiorFaces;
     ++totals.tilesRun;
-    pieceFiles[k] = run.pieceFile;
-    appendSeamPart(seam, k, run.seam);
+    runFiles[k] = o.scratchDir + "/tile_" + std::to_string(i) + "_" + std::to_string(j) + ".run";
+    writeTileRun(runFiles[k], run);
     log(describeTileRun(plan, k, run));
   }
   r.secondsTiles = since(t0);
+  r.peakTilesMiB = peakResidentMiB();
   if (totals.tilesSkipped >= 10)
     log(std::to_string(totals.tilesSkipped) + " tiles skipped in all (empty or too few points)");
-  finishTiledPipeline(plan, seam, pieceFiles, totals, o, r);
+  finishTiledPipeline(plan, runFiles, totals, o, r);
   return r;
 }
 } // namespace tiles

@@ -69,30 +69,32 @@ struct TiledPipelineReport
   int tilesRun = 0, tilesSkipped = 0;
   double cellSize = 0, bandWidth = 0, weldTolerance = 0;
   bool latticeAligned = false;
-  std::int64_t croppedFaces = 0;    ///< Poisson faces inside the cores (the budget's base)
-  std::int64_t targetFaces = 0;     ///< global target
-  std::int64_t tileFaces = 0;       ///< after the per-tile decimations
-  std::int64_t interiorFaces = 0;   ///< of those, outside the seam bands
-  std::int64_t bandFacesBefore = 0; ///< in the bands after the zip
-  std::int64_t bandFacesAfter = 0;  ///< after the seam pass
+  std::int64_t croppedFaces = 0;       ///< Poisson faces inside the cores (the budget's base)
+  std::int64_t targetFaces = 0;        ///< global target
+  std::int64_t tileFaces = 0;          ///< after the per-tile decimations
+  std::int64_t interiorFaces = 0;      ///< of those, outside the seam bands
+  int seamWindows = 0;                 ///< windows of the seam pass, (nx + 1) * (ny + 1)
+  std::int64_t largestWindowFaces = 0; ///< faces read by the largest window (its working set)
+  std::int64_t bandFacesBefore = 0;    ///< in the bands after the zip
+  std::int64_t bandFacesAfter = 0;     ///< after the seam pass
   std::int64_t finalFaces = 0, finalVertices = 0;
   ZipReport zip;
   double secondsSplit = 0, secondsTiles = 0, secondsSeams = 0, secondsWrite = 0;
   double secondsPoisson = 0, secondsFeatures = 0, secondsDecimate = 0;
   std::int64_t largestTilePoints = 0;
+  double peakTilesMiB = 0;    ///< peak resident memory (VmHWM) when the last tile was done
+  double seamResidentMiB = 0; ///< largest resident memory (VmRSS) seen at the end of a window
 };
 
-/// Runs the tiled pipeline on a point file. Memory: one tile's stages at a time
-/// plus the seam bands of the whole scene (see \bug); the scene itself is never
-/// held.
+/// Runs the tiled pipeline on a point file. Memory: one tile's stages at a time, then one
+/// seam window (four tiles' bands, finishTiledPipeline()) at a time; the scene is never held.
 ///
 /// @throws um::Error on bad input (nothing is written to `merged` then;
 /// per-tile meshes are
 ///         written atomically, one by one)
-/// \bug The seam bands of every tile are held together in memory for the seam
-/// pass (a share of
-///      about 4 * bandWidth / tileSize of the decimated faces); a streaming
-///      seam pass per shifted tile would bound that too.
+/// \bug The names of the vertices shared across windows and the per-tile seam faces are kept
+///      for the tiles whose windows are not all done, about one row of tiles (small: the
+///      window rims and one row's band faces), so that part grows with the scene's width.
 /// \bug A seam next to a skipped tile, or where one tile trimmed a surface its
 /// neighbour kept,
 ///      stays open (counted in ZipReport::seamBoundaryEdges).
@@ -100,5 +102,7 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
 
 /// Peak resident memory of this process (VmHWM), MiB; 0 where /proc is missing.
 double peakResidentMiB();
+/// Resident memory of this process now (VmRSS), MiB; 0 where /proc is missing.
+double residentMiB();
 } // namespace tiles
 } // namespace um

@@ -24,12 +24,7 @@ namespace um
 {
 namespace tiles
 {
-namespace
-{
-// The feature rule of one decimation: Lines gets the mesh's own crease lines (edges sharper than
-// 30 degrees between marked vertices, as vtkFeaturePreservingDecimate derives them), the other
-// penalties the mask itself.
-void setFeatures(
+void setDecimateFeatures(
   DecimateOptions& d, const TriangleMesh& mesh, const std::vector<std::uint8_t>& mask)
 {
   d.featureMask = mask;
@@ -40,6 +35,9 @@ void setFeatures(
     d.featureMask.clear();
   }
 }
+
+namespace
+{
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t)
@@ -278,7 +276,7 @@ TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& o)
     isFeature = computeStructureTensorFeatures(crop.mesh.points, o.featureOptions).isFeature;
   r.secondsFeatures = since(tp);
   tp = Clock::now();
-  setFeatures(d, crop.mesh, isFeature);
+  setDecimateFeatures(d, crop.mesh, isFeature);
   if (o.targetFaces < 0)
     d.targetFaces = static_cast<std::int64_t>(std::llround(o.keep * static_cast<double>(cropped)));
   else
@@ -509,183 +507,5 @@ SplitResult deserializeSplit(const std::string& bytes)
   return s;
 }
 
-void appendSeamPart(SeamMesh& seam, int k, const SeamPart& part)
-{
-  const auto base = static_cast<std::int32_t>(seam.mesh.points.size());
-  if (seam.partBegin.size() <= static_cast<std::size_t>(k))
-    seam.partBegin.resize(k + 1, -1);
-  seam.partBegin[k] = base;
-  seam.mesh.points.insert(seam.mesh.points.end(), part.mesh.points.begin(), part.mesh.points.end());
-  seam.tile.insert(seam.tile.end(), part.mesh.points.size(), k);
-  seam.locked.insert(seam.locked.end(), part.locked.begin(), part.locked.end());
-  seam.feature.insert(seam.feature.end(), part.feature.begin(), part.feature.end());
-  for (const Tri& tri : part.mesh.triangles)
-    seam.mesh.triangles.push_back({ tri[0] + base, tri[1] + base, tri[2] + base });
-  for (const Tri& tri : part.context)
-    seam.context.push_back({ tri[0] + base, tri[1] + base, tri[2] + base });
-}
-
-void finishTiledPipeline(const TiledPlan& plan, SeamMesh& seam,
-  const std::vector<std::string>& pieceFiles, const TileTotals& totals,
-  const TiledPipelineOptions& o, TiledPipelineReport& r)
-{
-  const Tiling& t = plan.split.tiling;
-  r.tilesRun = totals.tilesRun;
-  r.tilesSkipped = totals.tilesSkipped;
-  r.croppedFaces = totals.croppedFaces;
-  r.tileFaces = totals.tileFaces;
-  r.interiorFaces = totals.interiorFaces;
-  if (r.tilesRun == 0)
-    throw Error("tiled pipeline: no tile could be reconstructed (" +
-      std::to_string(plan.split.points) + " points; every tile has fewer than " +
-      std::to_string(o.minTilePoints) + " or no faces)");
-
-  // Seam pass: zip, then re-decimate the bands to the global budget.
-  auto t0 = Clock::now();
-  ZipOptions zo;
-  zo.weldTolerance = plan.weldTolerance;
-  std::vector<std::int32_t> zipIndex;
-  r.zip = zipSeams(seam.mesh, seam.tile, t, zo, { &seam.locked, &seam.feature }, &zipIndex);
-  r.bandFacesBefore = static_cast<std::int64_t>(seam.mesh.triangles.size());
-  r.targetFaces = o.targetFaces >= 0
-    ? o.targetFaces
-    : static_cast<std::int64_t>(std::llround(o.keep * static_cast<double>(r.croppedFaces)));
-  const auto contextFaces = static_cast<std::int64_t>(seam.context.size());
-  r.bandFacesBefore -= contextFaces;
-  const std::int64_t bandTarget =
-    std::max<std::int64_t>(0, r.targetFaces - r.interiorFaces) + contextFaces;
-  TriangleMesh seamOut;
-  std::vector<std::int32_t> seamToOut(seam.mesh.points.size(), -1);
-  if (bandTarget < r.bandFacesBefore + contextFaces && !seam.mesh.triangles.empty())
-  {
-    DecimateOptions d = o.decimate;
-    d.targetFaces = bandTarget;
-    d.lockedMask = seam.locked;
-    setFeatures(d, seam.mesh, o.features ? seam.feature : std::vector<std::uint8_t>());
-    DecimateResult dec = decimate(seam.mesh, d);
-    for (std::size_t v = 0; v < dec.mesh.points.size(); ++v)
-      if (dec.sourceA[v] == dec.sourceB[v] &&
-        dec.mesh.points[v] == seam.mesh.points[dec.sourceA[v]])
-        seamToOut[dec.sourceA[v]] = static_cast<std::int32_t>(v);
-    seamOut = std::move(dec.mesh);
-  }
-  else
-  {
-    seamOut = seam.mesh;
-    for (std::size_t v = 0; v < seamToOut.size(); ++v)
-      seamToOut[v] = static_cast<std::int32_t>(v);
-  }
-  for (std::size_t v = 0; v < seam.locked.size(); ++v)
-    if (seam.locked[v] && seamToOut[v] < 0)
-      throw Error("tiled pipeline: the seam pass lost a locked rim vertex "
-                  "(internal error)");
-  {
-    // Drop the context faces again (their vertices were locked, so they came through as they were).
-    std::set<std::array<std::int32_t, 3>> context;
-    for (const Tri& f : seam.context)
-    {
-      std::array<std::int32_t, 3> key{ seamToOut[zipIndex[f[0]]], seamToOut[zipIndex[f[1]]],
-        seamToOut[zipIndex[f[2]]] };
-      std::sort(key.begin(), key.end());
-      context.insert(key);
-    }
-    std::vector<Tri> kept;
-    kept.reserve(seamOut.triangles.size());
-    for (const Tri& f : seamOut.triangles)
-    {
-      std::array<std::int32_t, 3> key{ f[0], f[1], f[2] };
-      std::sort(key.begin(), key.end());
-      auto it = context.find(key);
-      if (it != context.end())
-        context.erase(it);
-      else
-        kept.push_back(f);
-    }
-    if (!context.empty())
-      throw Error("tiled pipeline: the seam pass changed a context face (internal error)");
-    seamOut.triangles.swap(kept);
-  }
-  r.bandFacesAfter = static_cast<std::int64_t>(seamOut.triangles.size());
-  r.secondsSeams = since(t0);
-  seam.mesh = TriangleMesh();
-
-  // Outputs: the merged mesh streamed (seam faces first, then each piece, rim
-  // vertices shared), and per tile its piece plus the seam faces whose centroid
-  // lies in its core.
-  t0 = Clock::now();
-  std::vector<std::vector<std::int32_t>> seamFacesOf(o.tileDir.empty() ? 0 : t.count());
-  if (!o.tileDir.empty())
-    for (std::size_t f = 0; f < seamOut.triangles.size(); ++f)
-    {
-      const Tri& tri = seamOut.triangles[f];
-      const Vec3 c = (seamOut.points[tri[0]] + seamOut.points[tri[1]] + seamOut.points[tri[2]]) / 3;
-      seamFacesOf[t.coreTile(c.x(), c.y())].push_back(static_cast<std::int32_t>(f));
-    }
-  std::unique_ptr<PlyStreamWriter> merged;
-  if (!o.merged.empty())
-  {
-    merged.reset(new PlyStreamWriter(o.merged));
-    for (const Vec3& p : seamOut.points)
-      merged->addVertex(p);
-    for (const Tri& tri : seamOut.triangles)
-      merged->addFace(tri[0], tri[1], tri[2]);
-  }
-  r.finalFaces = static_cast<std::int64_t>(seamOut.triangles.size());
-  r.finalVertices = static_cast<std::int64_t>(seamOut.points.size());
-  for (int k = 0; k < t.count(); ++k)
-  {
-    const int i = k % t.nx, j = k / t.nx;
-    Piece piece;
-    if (!pieceFiles[k].empty())
-    {
-      piece = readPiece(pieceFiles[k]);
-      std::remove(pieceFiles[k].c_str());
-    }
-    // Piece vertex -> seam output vertex (rim) or -1.
-    std::vector<std::int32_t> rim(piece.mesh.points.size(), -1);
-    for (std::size_t v = 0; v < rim.size(); ++v)
-      if (piece.tag[v] >= 0)
-        rim[v] = seamToOut[zipIndex[piece.tag[v] + seam.partBegin.at(k)]];
-    if (merged)
-    {
-      std::vector<std::int64_t> id(piece.mesh.points.size());
-      for (std::size_t v = 0; v < id.size(); ++v)
-        id[v] = rim[v] >= 0 ? rim[v] : merged->addVertex(piece.mesh.points[v]);
-      for (const Tri& tri : piece.mesh.triangles)
-        merged->addFace(id[tri[0]], id[tri[1]], id[tri[2]]);
-    }
-    r.finalFaces += static_cast<std::int64_t>(piece.mesh.triangles.size());
-    for (std::int32_t x : rim)
-      r.finalVertices += x < 0;
-    if (!o.tileDir.empty() && (!piece.mesh.triangles.empty() || !seamFacesOf[k].empty()))
-    {
-      TriangleMesh out = piece.mesh;
-      std::vector<std::int32_t> local(seamOut.points.size(), -1);
-      for (std::size_t v = 0; v < rim.size(); ++v)
-        if (rim[v] >= 0)
-          local[rim[v]] = static_cast<std::int32_t>(v);
-      for (std::int32_t f : seamFacesOf[k])
-      {
-        Tri tri = seamOut.triangles[f];
-        for (std::int32_t& v : tri)
-        {
-          if (local[v] < 0)
-          {
-            local[v] = static_cast<std::int32_t>(out.points.size());
-            out.points.push_back(seamOut.points[v]);
-          }
-          v = local[v];
-        }
-        out.triangles.push_back(tri);
-      }
-      writePly(o.tileDir + "/" + tileName(i, j) + ".ply", out);
-    }
-  }
-  if (merged)
-  {
-    merged->finish();
-  }
-  r.secondsWrite = since(t0);
-}
 } // namespace tiles
 } // namespace um

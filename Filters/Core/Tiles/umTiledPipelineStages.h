@@ -1,11 +1,11 @@
 // The tiled pipeline (umTiledPipeline.h) as separate stages, so that the tiles of one scene
 // can run in different processes: plan (split + sizes, once) -> runTile() per tile, in any
-// process and any order -> appendSeamPart() in tile order -> finishTiledPipeline() (seam pass
-// and outputs, once). runTiledPipeline() is these stages in one process; the MPI driver
-// (vtkUrbanMeshTiledPipeline) spreads the tiles over ranks (assignTiles()), moves each tile's seam
-// part through a file and reduces the face counts of the budget. Whatever process runs a tile,
-// its result is the same bytes, and the seam pass sees the parts in tile order: the output
-// does not depend on how tiles were spread. VTK-free C++17.
+// process and any order, its result written with writeTileRun() -> finishTiledPipeline() (seam
+// pass and outputs, once, reading the results back window by window). runTiledPipeline() is these
+// stages in one process; the MPI driver (vtkUrbanMeshTiledPipeline) spreads the tiles over ranks
+// (assignTiles()) and reduces the face counts of the budget. Whatever process runs a tile, its
+// result is the same bytes, and the seam pass reads them in a fixed window order: the output does
+// not depend on how tiles were spread. VTK-free C++17.
 #pragma once
 
 #include "umTiledPipeline.h"
@@ -89,21 +89,6 @@ TileRun readTileRun(const std::string& path);
 std::string serializeSplit(const SplitResult& split);
 SplitResult deserializeSplit(const std::string& bytes);
 
-/// The seam pass's input, collected over the tiles.
-struct SeamMesh
-{
-  TriangleMesh mesh;
-  std::vector<int> tile;
-  std::vector<std::uint8_t> locked, feature;
-  std::vector<Tri> context;            ///< ring faces, indices before the zip
-  std::vector<std::int32_t> partBegin; ///< per tile, its part's first vertex (piece tags are
-                                       ///< local to the part)
-};
-
-/// Appends tile k's seam part (call in increasing k: the zip is then the same whatever process
-/// ran which tile).
-void appendSeamPart(SeamMesh& seam, int k, const SeamPart& part);
-
 /// Sums over all tiles: the global budget's inputs.
 struct TileTotals
 {
@@ -111,13 +96,28 @@ struct TileTotals
   int tilesRun = 0, tilesSkipped = 0;
 };
 
-/// Seam pass (zip, band re-decimation to the global budget) and outputs (merged mesh, per-tile
-/// meshes); reads and removes the piece files. Fills the report's seam, budget and output
-/// figures.
-/// @param pieceFiles  per tile, its piece ("" for a skipped tile)
-/// @throws um::Error when no tile ran, or on an internal error or a write failure
-void finishTiledPipeline(const TiledPlan& plan, SeamMesh& seam,
-  const std::vector<std::string>& pieceFiles, const TileTotals& totals,
-  const TiledPipelineOptions& options, TiledPipelineReport& report);
+/// Seam pass and outputs, one window after another: a window is a tile shifted by half (the
+/// square around one tile corner, (nx + 1) x (ny + 1) of them, in rows), read from the tile results
+/// on disk (the four tiles around its corner, their faces within a quarter tile of it), zipped
+/// (zipSeams()), and its own faces (centroid inside it) decimated with every vertex it shares with
+/// another window or a piece locked, to its share of the global budget (the faces still owed,
+/// in proportion of its band faces before the zip among those not yet seen, so the last window
+/// closes the budget); then written to the merged mesh and dropped. A tile's piece and per-tile
+/// mesh are written after its last window. Memory: one window (four tiles' bands) at a time, plus
+/// the names of the shared vertices and the per-tile seam faces of the tiles whose windows are
+/// not all done (about one row of tiles).
+/// Reads and removes the tile results and piece files. Fills the report's seam, budget and
+/// output figures; its zip counts are sums over the windows, where each stretch of seam is
+/// zipped by the two windows that hold it (seamBoundaryEdges: of the written faces, once).
+/// @param runFiles  per tile, its writeTileRun() file ("" for a tile that did not run)
+/// @throws um::Error when no tile ran, or on an internal error or a read or write failure
+void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& runFiles,
+  const TileTotals& totals, const TiledPipelineOptions& options, TiledPipelineReport& report);
+
+/// The feature rule of one decimation: FeaturePenalty::Lines gets the mesh's own crease lines
+/// (edges sharper than 30 degrees between marked vertices, as vtkFeaturePreservingDecimate
+/// derives them), the other penalties the mask itself.
+void setDecimateFeatures(
+  DecimateOptions& d, const TriangleMesh& mesh, const std::vector<std::uint8_t>& mask);
 } // namespace tiles
 } // namespace um

@@ -130,6 +130,10 @@ int main(int argc, char** argv)
       r.zip.seamVertices, r.zip.welded, r.zip.loops, r.zip.gapTriangles, r.zip.openChains,
       r.zip.unfilledLoops, r.zip.duplicateFaces, r.zip.openSeamEdges, r.zip.trimmedFaces,
       r.zip.seamBoundaryEdges);
+    std::printf("seam pass: %d windows, largest %lld faces read; memory: peak %.1f MiB after the "
+                "tiles, resident at most %.1f MiB at the end of a window, peak %.1f MiB in all\n",
+      r.seamWindows, static_cast<long long>(r.largestWindowFaces), r.peakTilesMiB,
+      r.seamResidentMiB, um::tiles::peakResidentMiB());
     std::printf("time: split %.2f s, tiles %.2f s (poisson %.2f, features "
                 "%.2f, decimate %.2f), "
                 "seams %.2f s, write %.2f s, total %.2f s = %.3f s per million "

@@ -61,18 +61,13 @@ TEST(TiledPipelineStages, TilesInAnyOrderThroughFilesGiveTheSerialBytes)
     else
       ++totals.tilesSkipped;
   }
-  SeamMesh seam;
-  std::vector<std::string> pieces(count);
+  std::vector<std::string> runs(count);
   for (int k = 0; k < count; ++k)
-  {
-    const TileRun run = readTileRun(o.scratchDir + "/run_" + std::to_string(k));
-    if (run.status != TileRun::Run)
-      continue;
-    pieces[k] = run.pieceFile;
-    appendSeamPart(seam, k, run.seam);
-  }
+    runs[k] = o.scratchDir + "/run_" + std::to_string(k);
   TiledPipelineReport staged;
-  finishTiledPipeline(plan, seam, pieces, totals, o, staged);
+  finishTiledPipeline(plan, runs, totals, o, staged);
+  for (int k = 0; k < count; ++k)
+    EXPECT_FALSE(fs::exists(runs[k])) << "the seam pass leaves no tile result behind";
 
   EXPECT_EQ(staged.targetFaces, serial.targetFaces);
   EXPECT_EQ(staged.finalFaces, serial.finalFaces);

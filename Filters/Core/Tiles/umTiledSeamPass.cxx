@@ -1,0 +1,538 @@
+// The seam pass of the tiled pipeline, one window after another (finishTiledPipeline() of
+// umTiledPipelineStages.h). A window is a tile shifted by half: the square around one tile
+// corner, which holds the cross of the two seams through that corner. It is read from the tile
+// results on disk (the four tiles around the corner, their band faces within a quarter tile of
+// the window), zipped, and its own faces (centroid inside the window) decimated with every vertex
+// it shares with another window or a tile piece locked; then it is written out and dropped. The
+// zip of a window sees a quarter tile beyond its border, so near the border two windows zip the
+// same faces alike and the faces that straddle it are those of the neighbour, locked both sides.
+#include "umTiledPipelineStages.h"
+
+#include "umTileMeshIO.h"
+#include "umTileSeam.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <map>
+#include <memory>
+#include <set>
+#include <unordered_map>
+
+namespace um
+{
+namespace tiles
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t)
+{
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// A vertex of a tile result, named the same in every window that reads it: (tile, index in the
+// tile's seam part). Vertices made by a window's decimation are its own and get no key.
+using Key = std::uint64_t;
+const Key NoKey = std::numeric_limits<Key>::max();
+Key keyOf(int tile, std::int32_t v)
+{
+  return (static_cast<Key>(tile) << 32) | static_cast<std::uint32_t>(v);
+}
+int tileOfKey(Key k)
+{
+  return static_cast<int>(k >> 32);
+}
+
+using Sorted = std::array<Key, 3>;
+Sorted sortedKeys(const Tri& t, const std::vector<Key>& key)
+{
+  Sorted s{ key[t[0]], key[t[1]], key[t[2]] };
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+// The centroid summed in key order, so two windows that hold the same face put it in the same
+// window bit for bit.
+Vec3 centroid(const Tri& t, const std::vector<Vec3>& p, const std::vector<Key>& key)
+{
+  std::array<std::int32_t, 3> v{ t[0], t[1], t[2] };
+  std::sort(v.begin(), v.end(), [&](std::int32_t a, std::int32_t b) { return key[a] < key[b]; });
+  return (p[v[0]] + p[v[1]] + p[v[2]]) / 3.0;
+}
+
+struct Rect
+{
+  double x0, x1, y0, y1;
+  bool holds(const Vec3& c) const { return c.x() >= x0 && c.x() < x1 && c.y() >= y0 && c.y() < y1; }
+};
+
+bool onCommonSeamPlane(const Tiling& t, const Vec3& p, const Vec3& q)
+{
+  double px = 0, py = 0, qx = 0, qy = 0;
+  const int a = seamPlanes(t, p, &px, &py), b = seamPlanes(t, q, &qx, &qy);
+  return ((a & b & 1) && px == qx) || ((a & b & 2) && py == qy);
+}
+
+std::uint64_t edgeKey(std::int32_t a, std::int32_t b)
+{
+  if (a > b)
+    std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+}
+
+// Faces and vertices one tile's output mesh gets from the windows, until the tile is written.
+struct TileSeamFaces
+{
+  std::vector<Vec3> points;
+  std::vector<Key> key; // NoKey: a vertex of one window only (private)
+  std::vector<Tri> triangles;
+};
+
+// One window's result: its own faces after the decimation.
+struct WindowOut
+{
+  std::vector<Vec3> points;
+  std::vector<Key> key; // NoKey for vertices the decimation made
+  std::vector<Tri> triangles;
+  std::int64_t facesBefore = 0, facesBeforeZip = 0;
+  std::size_t seamBoundaryEdges = 0;
+  std::size_t loadedFaces = 0;
+  double residentMiB = 0;
+  ZipReport zip;
+};
+
+class SeamPass
+{
+public:
+  SeamPass(
+    const TiledPlan& plan, const std::vector<std::string>& runFiles, const TiledPipelineOptions& o)
+    : Plan(plan)
+    , T(plan.split.tiling)
+    , RunFiles(runFiles)
+    , O(o)
+    , PieceFile(plan.split.tiling.count())
+  {
+  }
+
+  // The window around corner (a, b), a in [0, nx], b in [0, ny]; want(own band faces before the
+  // zip) gives the faces it may keep.
+  WindowOut run(int a, int b, const std::function<std::int64_t(std::int64_t)>& want)
+  {
+    const double inf = std::numeric_limits<double>::infinity(), half = 0.5 * this->T.size;
+    const Rect own{ a == 0 ? -inf : this->T.planeX(a) - half,
+      a == this->T.nx ? inf : this->T.planeX(a) + half, b == 0 ? -inf : this->T.planeY(b) - half,
+      b == this->T.ny ? inf : this->T.planeY(b) + half };
+    const double reach = 0.25 * this->T.size;
+    const Rect load{ own.x0 - reach, own.x1 + reach, own.y0 - reach, own.y1 + reach };
+
+    // 1. The four tiles' band and ring faces within reach, in tile order (the zip's ties go by
+    // index, so two windows order the vertices of the tiles they share alike).
+    TriangleMesh mesh;
+    std::vector<int> tile;
+    std::vector<std::uint8_t> locked, feature;
+    std::vector<Key> key;
+    std::set<Sorted> ring; // the tiles' ring faces (belong to the pieces)
+    WindowOut w;
+    for (int j = b - 1; j <= b; ++j)
+      for (int i = a - 1; i <= a; ++i)
+      {
+        if (i < 0 || j < 0 || i >= this->T.nx || j >= this->T.ny)
+          continue;
+        const int k = this->T.index(i, j);
+        if (this->RunFiles[k].empty())
+          continue;
+        const TileRun r = readTileRun(this->RunFiles[k]);
+        if (r.status != TileRun::Run)
+          continue;
+        this->PieceFile[k] = r.pieceFile;
+        const SeamPart& part = r.seam;
+        std::vector<Key> partKey(part.mesh.points.size());
+        for (std::size_t v = 0; v < partKey.size(); ++v)
+          partKey[v] = keyOf(k, static_cast<std::int32_t>(v));
+        std::set<Sorted> context;
+        for (const Tri& f : part.context)
+          context.insert(sortedKeys(f, partKey));
+        std::vector<std::int32_t> local(part.mesh.points.size(), -1);
+        for (const Tri& f : part.mesh.triangles)
+        {
+          const Vec3 c = centroid(f, part.mesh.points, partKey);
+          if (!load.holds(c))
+            continue;
+          const Sorted s = sortedKeys(f, partKey);
+          if (context.count(s))
+            ring.insert(s);
+          else if (own.holds(c))
+            ++w.facesBeforeZip;
+          Tri g;
+          for (int q = 0; q < 3; ++q)
+          {
+            std::int32_t& l = local[f[q]];
+            if (l < 0)
+            {
+              l = static_cast<std::int32_t>(mesh.points.size());
+              mesh.points.push_back(part.mesh.points[f[q]]);
+              tile.push_back(k);
+              locked.push_back(part.locked[f[q]]);
+              feature.push_back(part.feature[f[q]]);
+              key.push_back(partKey[f[q]]);
+            }
+            g[q] = l;
+          }
+          mesh.triangles.push_back(g);
+        }
+      }
+    w.loadedFaces = mesh.triangles.size();
+    if (mesh.triangles.empty())
+      return w;
+
+    // 2. Zip. A welded vertex is named by the least key of its group.
+    ZipOptions zo;
+    zo.weldTolerance = this->Plan.weldTolerance;
+    std::vector<std::int32_t> newIndex;
+    const std::vector<Key> before = key;
+    w.zip = zipSeams(mesh, tile, this->T, zo, { &locked, &feature }, &newIndex);
+    key.assign(mesh.points.size(), NoKey);
+    for (std::size_t v = 0; v < newIndex.size(); ++v)
+      key[newIndex[v]] = std::min(key[newIndex[v]], before[v]);
+
+    // 3. Own faces (centroid in the window, not a ring face); the faces of others that share a
+    // vertex with them come along as locked context.
+    const std::size_t nv = mesh.points.size();
+    std::vector<char> isOwn(mesh.triangles.size(), 0);
+    std::vector<std::uint8_t> usedByOwn(nv, 0);
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+    {
+      const Tri& t = mesh.triangles[f];
+      isOwn[f] = own.holds(centroid(t, mesh.points, key)) && !ring.count(sortedKeys(t, key));
+      if (isOwn[f])
+        for (std::int32_t v : t)
+          usedByOwn[v] = 1;
+    }
+    TriangleMesh d;
+    std::vector<Key> dKey;
+    std::vector<std::uint8_t> dLocked, dFeature;
+    std::vector<std::int32_t> toD(nv, -1);
+    auto mapVertex = [&](std::int32_t v)
+    {
+      if (toD[v] < 0)
+      {
+        toD[v] = static_cast<std::int32_t>(d.points.size());
+        d.points.push_back(mesh.points[v]);
+        dKey.push_back(key[v]);
+        dLocked.push_back(locked[v]);
+        dFeature.push_back(feature[v]);
+      }
+      return toD[v];
+    };
+    std::set<Sorted> contextKeys;
+    std::int64_t own_ = 0;
+    for (int pass = 0; pass < 2; ++pass) // own faces first, then the context
+      for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
+      {
+        const Tri& t = mesh.triangles[f];
+        const bool touches = usedByOwn[t[0]] || usedByOwn[t[1]] || usedByOwn[t[2]];
+        if ((pass == 0) != static_cast<bool>(isOwn[f]) || !touches)
+          continue;
+        Tri g{ mapVertex(t[0]), mapVertex(t[1]), mapVertex(t[2]) };
+        if (pass == 1)
+        {
+          for (std::int32_t v : g)
+            dLocked[v] = 1;
+          contextKeys.insert(sortedKeys(g, dKey));
+        }
+        else
+          ++own_;
+        d.triangles.push_back(g);
+      }
+    w.facesBefore = own_;
+    const auto contextFaces = static_cast<std::int64_t>(d.triangles.size()) - own_;
+    for (std::size_t v = 0; v < d.points.size(); ++v)
+      if (dLocked[v] && dKey[v] == NoKey)
+        throw Error("tiled pipeline: a seam window lost a vertex name (internal error)");
+
+    // 4. Decimate the own faces to the window's share of the budget.
+    const std::int64_t target = want(w.facesBeforeZip);
+    TriangleMesh out;
+    std::vector<Key> outKey;
+    if (target >= 0 && target < own_)
+    {
+      DecimateOptions opt = this->O.decimate;
+      opt.targetFaces = target + contextFaces;
+      opt.lockedMask = dLocked;
+      setDecimateFeatures(opt, d, this->O.features ? dFeature : std::vector<std::uint8_t>());
+      DecimateResult dec = decimate(d, opt);
+      outKey.assign(dec.mesh.points.size(), NoKey);
+      std::vector<char> found(d.points.size(), 0);
+      for (std::size_t v = 0; v < dec.mesh.points.size(); ++v)
+        if (dec.sourceA[v] == dec.sourceB[v] && dec.mesh.points[v] == d.points[dec.sourceA[v]])
+        {
+          // Only locked vertices are named outside the window (an unlocked one is used by own
+          // faces alone).
+          if (dLocked[dec.sourceA[v]])
+            outKey[v] = dKey[dec.sourceA[v]];
+          found[dec.sourceA[v]] = 1;
+        }
+      for (std::size_t v = 0; v < d.points.size(); ++v)
+        if (dLocked[v] && !found[v])
+          throw Error("tiled pipeline: the seam pass lost a locked vertex (internal error)");
+      out = std::move(dec.mesh);
+    }
+    else
+    {
+      out = d;
+      outKey = dKey;
+      for (std::size_t v = 0; v < outKey.size(); ++v)
+        if (!dLocked[v])
+          outKey[v] = NoKey;
+    }
+
+    // 5. Drop the context again; count the seam boundary edges of the own faces.
+    std::unordered_map<std::uint64_t, int> uses;
+    for (const Tri& t : out.triangles)
+      for (int q = 0; q < 3; ++q)
+        ++uses[edgeKey(t[q], t[(q + 1) % 3])];
+    std::vector<std::int32_t> toW(out.points.size(), -1);
+    for (const Tri& t : out.triangles)
+    {
+      const Sorted s = sortedKeys(t, outKey);
+      if (s[2] != NoKey && contextKeys.erase(s))
+        continue;
+      Tri g;
+      for (int q = 0; q < 3; ++q)
+      {
+        if (uses[edgeKey(t[q], t[(q + 1) % 3])] == 1 &&
+          onCommonSeamPlane(this->T, out.points[t[q]], out.points[t[(q + 1) % 3]]))
+          ++w.seamBoundaryEdges;
+        std::int32_t& l = toW[t[q]];
+        if (l < 0)
+        {
+          l = static_cast<std::int32_t>(w.points.size());
+          w.points.push_back(out.points[t[q]]);
+          w.key.push_back(outKey[t[q]]);
+        }
+        g[q] = l;
+      }
+      w.triangles.push_back(g);
+    }
+    if (!contextKeys.empty())
+      throw Error("tiled pipeline: the seam pass changed a context face (internal error)");
+    w.residentMiB = residentMiB(); // the window's zip mesh and decimation input still held
+    return w;
+  }
+
+  const std::string& pieceFile(int k) const { return this->PieceFile[k]; }
+
+private:
+  const TiledPlan& Plan;
+  const Tiling& T;
+  const std::vector<std::string>& RunFiles;
+  const TiledPipelineOptions& O;
+  std::vector<std::string> PieceFile;
+};
+
+void addZip(ZipReport& sum, const ZipReport& z)
+{
+  sum.seamVertices += z.seamVertices;
+  sum.welded += z.welded;
+  sum.loops += z.loops;
+  sum.gapTriangles += z.gapTriangles;
+  sum.openChains += z.openChains;
+  sum.unfilledLoops += z.unfilledLoops;
+  sum.openSeamEdges += z.openSeamEdges;
+  sum.duplicateFaces += z.duplicateFaces;
+  sum.trimmedFaces += z.trimmedFaces;
+}
+} // namespace
+
+void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& runFiles,
+  const TileTotals& totals, const TiledPipelineOptions& o, TiledPipelineReport& r)
+{
+  const Tiling& t = plan.split.tiling;
+  r.tilesRun = totals.tilesRun;
+  r.tilesSkipped = totals.tilesSkipped;
+  r.croppedFaces = totals.croppedFaces;
+  r.tileFaces = totals.tileFaces;
+  r.interiorFaces = totals.interiorFaces;
+  if (r.tilesRun == 0)
+    throw Error("tiled pipeline: no tile could be reconstructed (" +
+      std::to_string(plan.split.points) + " points; every tile has fewer than " +
+      std::to_string(o.minTilePoints) + " or no faces)");
+  if (runFiles.size() != static_cast<std::size_t>(t.count()))
+    throw Error("tiled pipeline: one tile result per tile expected (internal error)");
+  r.targetFaces = o.targetFaces >= 0
+    ? o.targetFaces
+    : static_cast<std::int64_t>(std::llround(o.keep * static_cast<double>(r.croppedFaces)));
+
+  // The budget of the bands, shared over the windows in their order: each gets the faces still
+  // owed in proportion of its band faces (before the zip) among those not yet seen, so what one
+  // window's zip added or its decimation could not remove is made up by the next ones. A window
+  // is decimated whenever it holds more than its share (the zip adds faces even where the tiles
+  // already met the budget).
+  const std::int64_t bandBefore = r.tileFaces - r.interiorFaces;
+  const std::int64_t bandTarget = std::max<std::int64_t>(0, r.targetFaces - r.interiorFaces);
+  std::int64_t seenBeforeZip = 0, achieved = 0;
+
+  std::unique_ptr<PlyStreamWriter> merged;
+  if (!o.merged.empty())
+    merged.reset(new PlyStreamWriter(o.merged));
+  // Shared vertices (window borders, piece rims) -> merged index, dropped with their tile.
+  std::unordered_map<Key, std::int64_t> named;
+  std::vector<std::vector<Key>> namesOfTile(t.count());
+  std::int64_t vertices = 0;
+  auto indexOf = [&](Key k, const Vec3& p)
+  {
+    auto it = named.find(k);
+    if (it != named.end())
+      return it->second;
+    const std::int64_t id = merged ? merged->addVertex(p) : vertices;
+    ++vertices;
+    named.emplace(k, id);
+    namesOfTile[tileOfKey(k)].push_back(k);
+    return id;
+  };
+  auto addPrivate = [&](const Vec3& p)
+  {
+    const std::int64_t id = merged ? merged->addVertex(p) : vertices;
+    ++vertices;
+    return id;
+  };
+  std::vector<TileSeamFaces> tileSeams(o.tileDir.empty() ? 0 : t.count());
+
+  SeamPass pass(plan, runFiles, o);
+  r.bandFacesBefore = r.bandFacesAfter = 0;
+  r.finalFaces = 0;
+  r.zip = ZipReport();
+  r.seamWindows = 0;
+  r.largestWindowFaces = 0;
+  r.seamResidentMiB = 0;
+  r.secondsSeams = r.secondsWrite = 0;
+  auto want = [&](std::int64_t ownBeforeZip) -> std::int64_t
+  {
+    const std::int64_t owed = std::max<std::int64_t>(0, bandTarget - achieved);
+    const std::int64_t remaining = bandBefore - seenBeforeZip;
+    if (remaining <= ownBeforeZip)
+      return owed;
+    return std::llround(static_cast<double>(owed) * static_cast<double>(ownBeforeZip) /
+      static_cast<double>(remaining));
+  };
+  // Tile k is written (piece, per-tile mesh) after the last window that reads it, (i+1, j+1).
+  auto finishTile = [&](int k)
+  {
+    const int i = k % t.nx, j = k / t.nx;
+    Piece piece;
+    if (!pass.pieceFile(k).empty())
+    {
+      piece = readPiece(pass.pieceFile(k));
+      std::remove(pass.pieceFile(k).c_str());
+    }
+    if (!runFiles[k].empty())
+      std::remove(runFiles[k].c_str());
+    std::vector<std::int64_t> id(piece.mesh.points.size());
+    for (std::size_t v = 0; v < id.size(); ++v)
+      id[v] = piece.tag[v] >= 0 ? indexOf(keyOf(k, piece.tag[v]), piece.mesh.points[v])
+                                : addPrivate(piece.mesh.points[v]);
+    if (merged)
+      for (const Tri& f : piece.mesh.triangles)
+        merged->addFace(id[f[0]], id[f[1]], id[f[2]]);
+    r.finalFaces += static_cast<std::int64_t>(piece.mesh.triangles.size());
+    if (!o.tileDir.empty())
+    {
+      TileSeamFaces& s = tileSeams[k];
+      if (!piece.mesh.triangles.empty() || !s.triangles.empty())
+      {
+        TriangleMesh out = piece.mesh;
+        std::unordered_map<Key, std::int32_t> local;
+        for (std::size_t v = 0; v < piece.tag.size(); ++v)
+          if (piece.tag[v] >= 0)
+            local.emplace(keyOf(k, piece.tag[v]), static_cast<std::int32_t>(v));
+        std::vector<std::int32_t> at(s.points.size(), -1);
+        for (std::size_t v = 0; v < s.points.size(); ++v)
+        {
+          auto it = local.find(s.key[v]);
+          if (it != local.end())
+            at[v] = it->second;
+          else
+          {
+            at[v] = static_cast<std::int32_t>(out.points.size());
+            out.points.push_back(s.points[v]);
+            local.emplace(s.key[v], at[v]);
+          }
+        }
+        for (const Tri& f : s.triangles)
+          out.triangles.push_back({ at[f[0]], at[f[1]], at[f[2]] });
+        writePly(o.tileDir + "/tile_" + std::to_string(i) + "_" + std::to_string(j) + ".ply", out);
+      }
+      s = TileSeamFaces();
+    }
+    for (Key n : namesOfTile[k])
+      named.erase(n);
+    namesOfTile[k] = std::vector<Key>();
+  };
+
+  std::uint64_t window = 0;
+  for (int b = 0; b <= t.ny; ++b)
+    for (int a = 0; a <= t.nx; ++a, ++window)
+    {
+      auto t0 = Clock::now();
+      const WindowOut w = pass.run(a, b, want);
+      r.secondsSeams += since(t0);
+      t0 = Clock::now();
+      ++r.seamWindows;
+      r.largestWindowFaces =
+        std::max(r.largestWindowFaces, static_cast<std::int64_t>(w.loadedFaces));
+      r.seamResidentMiB = std::max(r.seamResidentMiB, w.residentMiB);
+      seenBeforeZip += w.facesBeforeZip;
+      achieved += static_cast<std::int64_t>(w.triangles.size());
+      r.bandFacesBefore += w.facesBefore;
+      r.bandFacesAfter += static_cast<std::int64_t>(w.triangles.size());
+      addZip(r.zip, w.zip);
+      r.zip.seamBoundaryEdges += w.seamBoundaryEdges;
+      std::vector<std::int64_t> id(w.points.size());
+      for (std::size_t v = 0; v < id.size(); ++v)
+        id[v] = w.key[v] != NoKey ? indexOf(w.key[v], w.points[v]) : addPrivate(w.points[v]);
+      if (merged)
+        for (const Tri& f : w.triangles)
+          merged->addFace(id[f[0]], id[f[1]], id[f[2]]);
+      r.finalFaces += static_cast<std::int64_t>(w.triangles.size());
+      if (!o.tileDir.empty())
+      {
+        // Per tile: the window's faces whose centroid lies in its core; the window's own
+        // vertices get names of their own there (high bit set), so its faces stay joined.
+        std::vector<std::array<std::int32_t, 2>> at(w.points.size(), { -1, -1 });
+        for (const Tri& f : w.triangles)
+        {
+          const Vec3 c = (w.points[f[0]] + w.points[f[1]] + w.points[f[2]]) / 3.0;
+          const int k = t.coreTile(c.x(), c.y());
+          TileSeamFaces& s = tileSeams[k];
+          Tri g;
+          for (int q = 0; q < 3; ++q)
+          {
+            auto& slot = at[f[q]];
+            if (slot[0] != k)
+            {
+              slot = { k, static_cast<std::int32_t>(s.points.size()) };
+              s.points.push_back(w.points[f[q]]);
+              s.key.push_back(w.key[f[q]] != NoKey
+                  ? w.key[f[q]]
+                  : (Key(1) << 63) | (window << 32) | static_cast<std::uint32_t>(f[q]));
+            }
+            g[q] = slot[1];
+          }
+          s.triangles.push_back(g);
+        }
+      }
+      if (a >= 1 && b >= 1)
+        finishTile(t.index(a - 1, b - 1));
+      r.secondsWrite += since(t0);
+    }
+  r.finalVertices = vertices;
+  if (merged)
+    merged->finish();
+}
+} // namespace tiles
+} // namespace um
