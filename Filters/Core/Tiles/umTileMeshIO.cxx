@@ -1,9 +1,12 @@
 #include "umTileMeshIO.h"
 
+#include "umPlyScalar.h"
+
 #include <cerrno>
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 namespace um
 {
@@ -188,10 +191,60 @@ void writePly(const std::string& path, const TriangleMesh& mesh)
     w.addFace(t[0], t[1], t[2]);
   w.finish();
 }
-TriangleMesh readPly(const std::string& path)
+namespace
+{
+struct PlyProperty
+{
+  std::string name, type, countType; // countType: list properties only
+};
+struct PlyElement
+{
+  std::string name;
+  long long count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+// The body of a binary file through a buffer of its own: a value at a time, but no stream call
+// per value.
+class ByteSource
+{
+public:
+  ByteSource(std::FILE* f, const std::string& path)
+    : F(f)
+    , Path(path)
+    , Buf(1 << 20)
+  {
+  }
+  const unsigned char* take(std::size_t n)
+  {
+    if (this->End - this->Pos < n)
+    {
+      std::memmove(this->Buf.data(), this->Buf.data() + this->Pos, this->End - this->Pos);
+      this->End -= this->Pos;
+      this->Pos = 0;
+      this->End +=
+        std::fread(this->Buf.data() + this->End, 1, this->Buf.size() - this->End, this->F);
+      if (this->End < n)
+        throw Error("'" + this->Path + "': truncated file");
+    }
+    const unsigned char* p = this->Buf.data() + this->Pos;
+    this->Pos += n;
+    return p;
+  }
+
+private:
+  std::FILE* F;
+  const std::string& Path;
+  std::vector<unsigned char> Buf;
+  std::size_t Pos = 0, End = 0;
+};
+} // namespace
+
+TriangleMesh readPly(const std::string& path, const PlyReadOptions& options)
 {
   std::FILE* f = openOrThrow(path, "rb");
   TriangleMesh mesh;
+  const auto bad = [&](const std::string& why) { return Error("'" + path + "': " + why); };
   try
   {
     auto line = [&]() -> std::string
@@ -201,53 +254,107 @@ TriangleMesh readPly(const std::string& path)
       while ((ch = std::fgetc(f)) != EOF && ch != '\n')
         s += static_cast<char>(ch);
       if (ch == EOF)
-        throw Error("'" + path + "': truncated PLY header");
+        throw bad("truncated PLY header");
+      if (!s.empty() && s.back() == '\r')
+        s.pop_back();
       return s;
     };
-    // The exact header PlyStreamWriter::finish() writes, comments aside.
-    const char* expected[] = { "ply", "format binary_little_endian 1.0", nullptr,
-      "property double x", "property double y", "property double z", nullptr,
-      "property list uchar int vertex_indices", "end_header" };
-    long long counts[2] = { -1, -1 };
-    int count = 0;
-    for (const char* want : expected)
+    if (line().rfind("ply", 0) != 0)
+      throw bad("not a PLY file");
+    std::vector<PlyElement> elements;
+    std::string format;
+    for (std::string s = line(); s != "end_header"; s = line())
     {
-      std::string s = line();
-      while (s.rfind("comment", 0) == 0)
-        s = line();
-      if (want)
-      {
-        if (s != want)
-          throw Error("'" + path + "': not a PLY of the tiled pipeline (header line '" + s + "')");
-        continue;
-      }
       std::istringstream in(s);
-      std::string element, name;
-      in >> element >> name >> counts[count];
-      if (element != "element" || name != (count == 0 ? "vertex" : "face") || !in ||
-        counts[count] < 0 || counts[count] > std::numeric_limits<std::int32_t>::max())
-        throw Error("'" + path + "': not a PLY of the tiled pipeline (header line '" + s + "')");
-      ++count;
+      std::string word;
+      in >> word;
+      if (word == "format")
+        in >> format;
+      else if (word == "element")
+      {
+        PlyElement e;
+        in >> e.name >> e.count;
+        if (!in || e.count < 0 || e.count > std::numeric_limits<std::int32_t>::max())
+          throw bad("bad element line '" + s + "'");
+        elements.push_back(e);
+      }
+      else if (word == "property")
+      {
+        if (elements.empty())
+          throw bad("property before any element");
+        PlyProperty p;
+        in >> p.type;
+        if (p.type == "list")
+          in >> p.countType >> p.type;
+        in >> p.name;
+        if (plyTypeSize(p.type) == 0 || (!p.countType.empty() && plyTypeSize(p.countType) == 0))
+          throw bad("unknown property type in '" + s + "'");
+        elements.back().properties.push_back(p);
+      }
     }
-    mesh.points.resize(static_cast<std::size_t>(counts[0]));
-    std::vector<double> xyz(3 * static_cast<std::size_t>(counts[0]));
-    readAll(f, xyz.data(), xyz.size() * sizeof(double), path);
-    for (std::size_t i = 0; i < mesh.points.size(); ++i)
-      mesh.points[i] = Vec3(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-    mesh.triangles.resize(static_cast<std::size_t>(counts[1]));
-    std::vector<unsigned char> rec(13 * static_cast<std::size_t>(counts[1]));
-    readAll(f, rec.data(), rec.size(), path);
-    for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+    if (format != "binary_little_endian")
+      throw bad("only binary little-endian PLY is read (as the tiled pipeline writes it)");
+    ByteSource body(f, path);
+    long long vertices = -1;
+    for (const PlyElement& e : elements)
     {
-      const unsigned char* r = &rec[13 * i];
-      Tri& t = mesh.triangles[i];
-      std::memcpy(t.data(), r + 1, 12);
-      if (r[0] != 3)
-        throw Error("'" + path + "': face " + std::to_string(i) + " is not a triangle");
-      for (std::int32_t v : t)
-        if (v < 0 || v >= counts[0])
-          throw Error("'" + path + "': face " + std::to_string(i) + " has an index out of range");
+      const bool vertex = e.name == "vertex", face = e.name == "face";
+      int xyz[3] = { -1, -1, -1 };
+      for (std::size_t k = 0; k < e.properties.size(); ++k)
+        for (int a = 0; a < 3; ++a)
+          if (e.properties[k].countType.empty() &&
+            e.properties[k].name == std::string(1, static_cast<char>('x' + a)))
+            xyz[a] = static_cast<int>(k);
+      if (vertex)
+      {
+        if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0)
+          throw bad("the vertices have no x, y, z");
+        mesh.points.resize(static_cast<std::size_t>(e.count));
+        vertices = e.count;
+      }
+      for (long long r = 0; r < e.count; ++r)
+        for (std::size_t k = 0; k < e.properties.size(); ++k)
+        {
+          const PlyProperty& p = e.properties[k];
+          const auto size = static_cast<std::size_t>(plyTypeSize(p.type));
+          if (p.countType.empty())
+          {
+            const unsigned char* v = body.take(size);
+            if (vertex)
+              for (int a = 0; a < 3; ++a)
+                if (xyz[a] == static_cast<int>(k))
+                  mesh.points[static_cast<std::size_t>(r)][a] = plyValue(v, p.type);
+            continue;
+          }
+          const double n = plyValue(body.take(plyTypeSize(p.countType)), p.countType);
+          if (!(n >= 0 && n <= 1e6))
+            throw bad("bad list length");
+          const auto count = static_cast<std::size_t>(n);
+          const bool corners = face && (p.name == "vertex_indices" || p.name == "vertex_index");
+          if (corners && count != 3 && !options.triangulate)
+            throw bad("face " + std::to_string(r) + " is not a triangle");
+          std::int64_t first = 0, previous = 0;
+          for (std::size_t c = 0; c < count; ++c)
+          {
+            const double id = plyValue(body.take(size), p.type);
+            if (!corners)
+              continue;
+            if (vertices < 0 || !(id >= 0 && id < static_cast<double>(vertices)))
+              throw bad("face " + std::to_string(r) + " has an index out of range");
+            const auto v = static_cast<std::int64_t>(id);
+            if (c == 0)
+              first = v;
+            else if (c >= 2)
+              mesh.triangles.push_back({ static_cast<std::int32_t>(first),
+                static_cast<std::int32_t>(previous), static_cast<std::int32_t>(v) });
+            previous = v;
+          }
+        }
     }
+    if (options.requireFinite)
+      for (const Vec3& p : mesh.points)
+        if (!p.allFinite())
+          throw bad("a vertex is not finite");
   }
   catch (...)
   {

@@ -58,11 +58,25 @@ private:
 /// Writes a whole mesh as binary PLY (doubles), atomically.
 void writePly(const std::string& path, const TriangleMesh& mesh);
 
-/// Reads a mesh in the layout PlyStreamWriter writes (binary little-endian,
-/// double x y z only, uchar-int triangle lists), so that a merged district keeps
-/// its double coordinates (vtkPLYReader makes float points).
-/// @throws um::Error on another layout, a non-triangle face, an index out of
-/// range or a truncated file
-TriangleMesh readPly(const std::string& path);
+/// Options of readPly().
+struct PlyReadOptions
+{
+  /// false: a face of more than three corners is an error (the tiled pipeline writes triangles
+  /// only); true: it is fanned from its first corner.
+  bool triangulate = false;
+  /// true: a vertex with a NaN or infinite coordinate is an error.
+  bool requireFinite = false;
+};
+
+/// Reads a binary little-endian PLY mesh keeping double coordinates (vtkPLYReader makes float
+/// points, which loses centimetres at UTM/RD magnitudes): the merged mesh and per-tile meshes
+/// of the tiled pipeline (PlyStreamWriter), and any other binary little-endian layout: vertex x,
+/// y, z of any PLY scalar type in any order with other properties, faces from a vertex_indices
+/// (or vertex_index) list of any types; other elements and properties are skipped.
+/// @throws um::Error on ascii or big-endian files, an unknown type, a vertex element without
+///         x y z, a non-triangle face (unless options.triangulate), an index out of range, a
+///         non-finite vertex (with options.requireFinite), more than 2^31 - 1 of an element, or a
+///         truncated file
+TriangleMesh readPly(const std::string& path, const PlyReadOptions& options = PlyReadOptions());
 } // namespace tiles
 } // namespace um

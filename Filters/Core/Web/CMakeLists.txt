@@ -43,7 +43,7 @@ endif()
 # Hausdorff core, so it is a library of its own (um_web stays light for the VTK module).
 add_library(um_web_district STATIC
   umDistrictTileset.cxx umDistrictTilesRead.cxx umDistrictTileset.h)
-target_link_libraries(um_web_district PUBLIC um_web um_decimate PRIVATE um_hausdorff)
+target_link_libraries(um_web_district PUBLIC um_web um_decimate PRIVATE um_hausdorff um_tiles)
 
 um_add_gtest(um_web_tests
   SOURCES Testing/TestGlb.cxx Testing/TestTileset.cxx

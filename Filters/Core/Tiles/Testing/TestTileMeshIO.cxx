@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -79,5 +80,45 @@ TEST(TileMeshIO, ReadPlyRejectsOtherLayoutsAndDamage)
   }
   EXPECT_THROW(readPly(path), Error);
   EXPECT_THROW(readPly(path + ".missing"), Error);
+  std::remove(path.c_str());
+}
+
+// The one double PLY reader also serves `urbanmesh export --district` (readDistrictTiles()):
+// another binary little-endian layout (float and extra vertex properties, a quad, other
+// elements) comes back with its coordinates; the quad is an error unless fanned.
+TEST(TileMeshIO, ReadPlyTakesOtherBinaryLayouts)
+{
+  const std::string path = scratchFile("other.ply");
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << "ply\r\nformat binary_little_endian 1.0\r\ncomment made by hand\r\nelement camera 1\r\n"
+      << "property uchar id\r\nelement vertex 4\r\nproperty uchar red\r\nproperty float z\r\n"
+      << "property double y\r\nproperty float x\r\nelement face 1\r\n"
+      << "property uchar flags\r\nproperty list ushort uint vertex_index\r\nend_header\r\n";
+    f.put(9);
+    for (int i = 0; i < 4; ++i)
+    {
+      const float z = 1.5f * i, x = static_cast<float>(i % 2);
+      const double y = 445000.125 + i / 2;
+      f.put(static_cast<char>(i));
+      f.write(reinterpret_cast<const char*>(&z), 4);
+      f.write(reinterpret_cast<const char*>(&y), 8);
+      f.write(reinterpret_cast<const char*>(&x), 4);
+    }
+    f.put(0);
+    const std::uint16_t n = 4;
+    const std::uint32_t quad[4] = { 0, 1, 3, 2 };
+    f.write(reinterpret_cast<const char*>(&n), 2);
+    f.write(reinterpret_cast<const char*>(quad), 16);
+  }
+  EXPECT_THROW(readPly(path), Error); // the quad
+  PlyReadOptions fan;
+  fan.triangulate = true;
+  const TriangleMesh m = readPly(path, fan);
+  ASSERT_EQ(m.points.size(), 4u);
+  EXPECT_EQ(m.points[3], Vec3(1, 445001.125, 4.5));
+  ASSERT_EQ(m.triangles.size(), 2u);
+  EXPECT_EQ(m.triangles[0], (Tri{ 0, 1, 3 }));
+  EXPECT_EQ(m.triangles[1], (Tri{ 0, 3, 2 }));
   std::remove(path.c_str());
 }
