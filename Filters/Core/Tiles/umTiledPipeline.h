@@ -48,6 +48,11 @@ struct TiledPipelineOptions
   /// sqrt(keep)), with the finest Poisson cell of a tile (tile + 2 margins) *
   /// scale / 2^depth.
   double bandWidth = -1;
+  /// Tiles read by a seam window on each side of its corner (finishTiledPipeline()): it zips
+  /// the seams of those 2 reach x 2 reach tiles and keeps its own faces, so two windows agree
+  /// on a gap loop across their border when the loop stays within reach - 1/2 tiles of it.
+  /// Memory of the seam pass grows with reach^2 (tiles' bands), never with the scene.
+  int seamWindowReach = 2;
   /// Weld tolerance of the zip; < 0: half a finest cell.
   double weldTolerance = -1;
   /// Put every tile's Poisson octree on one global lattice whose planes include the cut planes
@@ -87,7 +92,8 @@ struct TiledPipelineReport
 };
 
 /// Runs the tiled pipeline on a point file. Memory: one tile's stages at a time, then one
-/// seam window (four tiles' bands, finishTiledPipeline()) at a time; the scene is never held.
+/// seam window (the bands of 2 seamWindowReach x 2 seamWindowReach tiles, finishTiledPipeline())
+/// at a time; the scene is never held.
 ///
 /// @throws um::Error on bad input (nothing is written to `merged` then;
 /// per-tile meshes are

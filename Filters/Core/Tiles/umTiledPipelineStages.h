@@ -98,14 +98,14 @@ struct TileTotals
 
 /// Seam pass and outputs, one window after another: a window is a tile shifted by half (the
 /// square around one tile corner, (nx + 1) x (ny + 1) of them, in rows), read from the tile results
-/// on disk (the four tiles around its corner, their faces within a quarter tile of it), zipped
+/// on disk (the bands of the 2 seamWindowReach x 2 seamWindowReach tiles around its corner), zipped
 /// (zipSeams()), and its own faces (centroid inside it) decimated with every vertex it shares with
 /// another window or a piece locked, to its share of the global budget (the faces still owed,
 /// in proportion of its band faces before the zip among those not yet seen, so the last window
 /// closes the budget); then written to the merged mesh and dropped. A tile's piece and per-tile
-/// mesh are written after its last window. Memory: one window (four tiles' bands) at a time, plus
-/// the names of the shared vertices and the per-tile seam faces of the tiles whose windows are
-/// not all done (about one row of tiles).
+/// mesh are written after the last row of windows that reads it. Memory: one window (its tiles'
+/// bands) at a time, plus the names of the shared vertices and the per-tile seam faces of the
+/// tiles whose windows are not all done (about reach + 1 rows of tiles).
 /// Reads and removes the tile results and piece files. Fills the report's seam, budget and
 /// output figures; its zip counts are sums over the windows, where each stretch of seam is
 /// zipped by the two windows that hold it (seamBoundaryEdges: of the written faces, once).

@@ -1,11 +1,13 @@
 // The seam pass of the tiled pipeline, one window after another (finishTiledPipeline() of
 // umTiledPipelineStages.h). A window is a tile shifted by half: the square around one tile
 // corner, which holds the cross of the two seams through that corner. It is read from the tile
-// results on disk (the four tiles around the corner, their band faces within a quarter tile of
-// the window), zipped, and its own faces (centroid inside the window) decimated with every vertex
-// it shares with another window or a tile piece locked; then it is written out and dropped. The
-// zip of a window sees a quarter tile beyond its border, so near the border two windows zip the
-// same faces alike and the faces that straddle it are those of the neighbour, locked both sides.
+// results on disk (the bands of the 2 reach x 2 reach tiles around the corner,
+// TiledPipelineOptions::seamWindowReach), zipped, and its own faces (centroid inside the window)
+// decimated with every vertex it shares with another window or a tile piece locked; then it is
+// written out and dropped. The zip of a window sees reach - 1/2 tiles beyond its border, so two
+// windows zip the stretch of seam they share alike as long as no gap loop (between two welds,
+// metres long where the two solves disagree) crosses the border and runs out of the view: a
+// reach of 1 (the four tiles of the corner) was measured to leave cracks on 3.5 m tiles, 2 not.
 #include "umTiledPipelineStages.h"
 
 #include "umTileMeshIO.h"
@@ -124,25 +126,26 @@ public:
   WindowOut run(int a, int b, const std::function<std::int64_t(std::int64_t)>& want)
   {
     const double inf = std::numeric_limits<double>::infinity(), half = 0.5 * this->T.size;
-    const Rect own{ a == 0 ? -inf : this->T.planeX(a) - half,
-      a == this->T.nx ? inf : this->T.planeX(a) + half, b == 0 ? -inf : this->T.planeY(b) - half,
-      b == this->T.ny ? inf : this->T.planeY(b) + half };
-    const double reach = 0.25 * this->T.size;
-    const Rect load{ own.x0 - reach, own.x1 + reach, own.y0 - reach, own.y1 + reach };
+    const bool whole = this->O.seamWindowReach <= 0; // one window: the scene
+    const Rect own{ a == 0 || whole ? -inf : this->T.planeX(a) - half,
+      a == this->T.nx || whole ? inf : this->T.planeX(a) + half,
+      b == 0 || whole ? -inf : this->T.planeY(b) - half,
+      b == this->T.ny || whole ? inf : this->T.planeY(b) + half };
 
-    // 1. The four tiles' band and ring faces within reach, in tile order (the zip's ties go by
-    // index, so two windows order the vertices of the tiles they share alike).
+    // 1. The tiles' band and ring faces, whole, in tile order (the zip's ties go by index,
+    // so two windows order the vertices of the tiles they share alike).
     TriangleMesh mesh;
     std::vector<int> tile;
     std::vector<std::uint8_t> locked, feature;
     std::vector<Key> key;
     std::set<Sorted> ring; // the tiles' ring faces (belong to the pieces)
     WindowOut w;
-    for (int j = b - 1; j <= b; ++j)
-      for (int i = a - 1; i <= a; ++i)
+    const int reach = whole ? std::max(this->T.nx, this->T.ny) : this->O.seamWindowReach;
+    const int i0 = std::max(0, a - reach), i1 = std::min(this->T.nx, a + reach);
+    const int j0 = std::max(0, b - reach), j1 = std::min(this->T.ny, b + reach);
+    for (int j = j0; j < j1; ++j)
+      for (int i = i0; i < i1; ++i)
       {
-        if (i < 0 || j < 0 || i >= this->T.nx || j >= this->T.ny)
-          continue;
         const int k = this->T.index(i, j);
         if (this->RunFiles[k].empty())
           continue;
@@ -157,33 +160,29 @@ public:
         std::set<Sorted> context;
         for (const Tri& f : part.context)
           context.insert(sortedKeys(f, partKey));
+        // The part's vertices in its own order (the zip's ties then go as in one window).
         std::vector<std::int32_t> local(part.mesh.points.size(), -1);
         for (const Tri& f : part.mesh.triangles)
+          for (std::int32_t v : f)
+            local[v] = -2; // used
+        for (std::size_t v = 0; v < local.size(); ++v)
+          if (local[v] == -2)
+          {
+            local[v] = static_cast<std::int32_t>(mesh.points.size());
+            mesh.points.push_back(part.mesh.points[v]);
+            tile.push_back(k);
+            locked.push_back(part.locked[v]);
+            feature.push_back(part.feature[v]);
+            key.push_back(partKey[v]);
+          }
+        for (const Tri& f : part.mesh.triangles)
         {
-          const Vec3 c = centroid(f, part.mesh.points, partKey);
-          if (!load.holds(c))
-            continue;
           const Sorted s = sortedKeys(f, partKey);
           if (context.count(s))
             ring.insert(s);
-          else if (own.holds(c))
+          else if (own.holds(centroid(f, part.mesh.points, partKey)))
             ++w.facesBeforeZip;
-          Tri g;
-          for (int q = 0; q < 3; ++q)
-          {
-            std::int32_t& l = local[f[q]];
-            if (l < 0)
-            {
-              l = static_cast<std::int32_t>(mesh.points.size());
-              mesh.points.push_back(part.mesh.points[f[q]]);
-              tile.push_back(k);
-              locked.push_back(part.locked[f[q]]);
-              feature.push_back(part.feature[f[q]]);
-              key.push_back(partKey[f[q]]);
-            }
-            g[q] = l;
-          }
-          mesh.triangles.push_back(g);
+          mesh.triangles.push_back({ local[f[0]], local[f[1]], local[f[2]] });
         }
       }
     w.loadedFaces = mesh.triangles.size();
@@ -191,11 +190,19 @@ public:
       return w;
 
     // 2. Zip. A welded vertex is named by the least key of its group.
+    // The zip sees the seams between the tiles read only: their outer sides have no partner
+    // here, and their chains would join the gap loops at the far corners (and be filled or
+    // trimmed); there they are borders, as the scene's own.
+    Tiling view = this->T;
+    view.nx = i1 - i0;
+    view.ny = j1 - j0;
+    view.originX = this->T.planeX(i0);
+    view.originY = this->T.planeY(j0);
     ZipOptions zo;
     zo.weldTolerance = this->Plan.weldTolerance;
     std::vector<std::int32_t> newIndex;
     const std::vector<Key> before = key;
-    w.zip = zipSeams(mesh, tile, this->T, zo, { &locked, &feature }, &newIndex);
+    w.zip = zipSeams(mesh, tile, view, zo, { &locked, &feature }, &newIndex);
     key.assign(mesh.points.size(), NoKey);
     for (std::size_t v = 0; v < newIndex.size(); ++v)
       key[newIndex[v]] = std::min(key[newIndex[v]], before[v]);
@@ -420,7 +427,10 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
     return std::llround(static_cast<double>(owed) * static_cast<double>(ownBeforeZip) /
       static_cast<double>(remaining));
   };
-  // Tile k is written (piece, per-tile mesh) after the last window that reads it, (i+1, j+1).
+  // Tile k is written (piece, per-tile mesh) after the last row of windows that reads it.
+  const bool whole = o.seamWindowReach <= 0;
+  const int reach = whole ? t.ny : o.seamWindowReach;
+  const int windowsX = whole ? 0 : t.nx, windowsY = whole ? 0 : t.ny;
   auto finishTile = [&](int k)
   {
     const int i = k % t.nx, j = k / t.nx;
@@ -475,8 +485,8 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
   };
 
   std::uint64_t window = 0;
-  for (int b = 0; b <= t.ny; ++b)
-    for (int a = 0; a <= t.nx; ++a, ++window)
+  for (int b = 0; b <= windowsY; ++b)
+    for (int a = 0; a <= windowsX; ++a, ++window)
     {
       auto t0 = Clock::now();
       const WindowOut w = pass.run(a, b, want);
@@ -526,8 +536,15 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
           s.triangles.push_back(g);
         }
       }
-      if (a >= 1 && b >= 1)
-        finishTile(t.index(a - 1, b - 1));
+      r.secondsWrite += since(t0);
+      if (a < windowsX)
+        continue;
+      // The row of windows is done: the tiles no later window reads are written.
+      t0 = Clock::now();
+      for (int j = 0; j < t.ny; ++j)
+        if (whole || std::min(t.ny, j + reach) == b)
+          for (int i = 0; i < t.nx; ++i)
+            finishTile(t.index(i, j));
       r.secondsWrite += since(t0);
     }
   r.finalVertices = vertices;

@@ -68,6 +68,8 @@ int main(int argc, char** argv)
       const int n = std::stoi(next());
       o.poisson.threads = o.decimate.threads = o.featureOptions.threads = n;
     }
+    else if (k == "--seam-reach")
+      o.seamWindowReach = std::stoi(next());
     else if (k == "--no-align")
       o.alignLattice = false;
     else if (k == "--no-features")

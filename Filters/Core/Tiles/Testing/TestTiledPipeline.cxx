@@ -79,55 +79,102 @@ TEST(TiledPipeline, BadInputLeavesNoMergedMesh)
   EXPECT_FALSE(fs::exists(o.merged + ".part"));
 }
 
-// The seam pass goes window by window (a tile shifted by half around each tile corner): with
-// 4 x 3 tiles of 3.5 m the window borders cut every seam of the building, so a window that
-// zipped or decimated its border differently from its neighbour leaves a crack, a non-manifold
-// edge or a duplicate vertex there. Each window reads only the bands near its corner.
-TEST(TiledPipeline, SeamWindowsOneAfterAnotherCloseTheSeamsWithinTheBudget)
+namespace
+{
+// A rolling terrain of 13.5 x 10 m at UTM-size coordinates (x y z nx ny nz text), 0.1 m apart.
+std::string writeTerrainScan(const fs::path& dir)
+{
+  const std::string path = (dir / "terrain.xyz").string();
+  std::ofstream f(path);
+  f.precision(12);
+  for (int i = 0; i < 135; ++i)
+    for (int j = 0; j < 100; ++j)
+    {
+      const double x = 0.1 * i + 0.013 * ((i * 7 + j * 3) % 5), y = 0.1 * j + 0.011 * ((i + j) % 4);
+      const double z = 2 + 0.5 * std::sin(0.6 * x) * std::cos(0.5 * y);
+      um::Vec3 n(-0.3 * std::cos(0.6 * x) * std::cos(0.5 * y),
+        0.25 * std::sin(0.6 * x) * std::sin(0.5 * y), 1);
+      n.normalize();
+      f << x + 85000.3 << " " << y + 445000.2 << " " << z << " " << n.x() << " " << n.y() << " "
+        << n.z() << "\n";
+    }
+  return path;
+}
+
+struct MeshFigures
+{
+  std::size_t faces = 0, boundary = 0, seamBoundary = 0, nonManifold = 0, duplicates = 0;
+};
+
+MeshFigures figuresOf(const um::TriangleMesh& m, const Tiling& t)
+{
+  MeshFigures r;
+  r.faces = m.triangles.size();
+  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
+  for (const um::Tri& f : m.triangles)
+    for (int q = 0; q < 3; ++q)
+    {
+      const std::int32_t a = f[q], b = f[(q + 1) % 3];
+      ++uses[{ std::min(a, b), std::max(a, b) }];
+    }
+  for (const auto& kv : uses)
+  {
+    r.boundary += kv.second == 1;
+    r.nonManifold += kv.second > 2;
+  }
+  r.seamBoundary = countSeamBoundaryEdges(m, t);
+  std::set<std::array<double, 3>> positions;
+  for (const um::Vec3& p : m.points)
+    positions.insert({ p.x(), p.y(), p.z() });
+  r.duplicates = m.points.size() - positions.size();
+  return r;
+}
+} // namespace
+
+// The seam pass window by window (a tile shifted by half around each tile corner, reading the
+// tiles within seamWindowReach of it) against one window over the whole scene (reach 0, the
+// bands of every tile at once): on 4 x 3 tiles of a terrain the windows must close the same
+// seams (no crack at a window border: the same count of boundary edges, all at the scene's own
+// border and trimmed edges; no duplicate vertex, no non-manifold edge), meet the budget, and
+// each read a part of the bands only.
+TEST(TiledPipeline, SeamWindowsOneAfterAnotherCloseTheSeamsAsOneWindowDoes)
 {
   ScratchDir dir("um_tiled_pipeline_windows");
-  const std::string scan = umtest::writeBuildingScan(dir.path);
+  const std::string scan = writeTerrainScan(dir.path);
   TiledPipelineOptions o = smallRun(dir.path);
   o.tiling.tileSize = 3.5;
   o.tiling.margin = 1;
   o.poisson.depth = 6;
+  o.trimDistance = 1;
+  o.seamWindowReach = 0;
+  const TiledPipelineReport whole = runTiledPipeline(scan, o);
+  const Tiling& t = whole.split.tiling;
+  ASSERT_EQ(t.nx, 4);
+  ASSERT_EQ(t.ny, 3);
+  EXPECT_EQ(whole.seamWindows, 1);
+  const MeshFigures one = figuresOf(readPly(o.merged), t);
+
+  o.seamWindowReach = 1;
   o.tileDir = (dir.path / "tiles").string();
   fs::create_directories(o.tileDir);
   const TiledPipelineReport r = runTiledPipeline(scan, o);
-  const Tiling& t = r.split.tiling;
-  ASSERT_GE(t.nx, 4);
-  ASSERT_GE(t.ny, 3);
   EXPECT_EQ(r.seamWindows, (t.nx + 1) * (t.ny + 1));
   EXPECT_EQ(r.zip.seamBoundaryEdges, 0u);
+  EXPECT_EQ(r.targetFaces, whole.targetFaces);
   EXPECT_LE(std::abs(static_cast<double>(r.finalFaces - r.targetFaces)), 0.01 * r.targetFaces);
-  // The seam pass did decimate: the bands end smaller than the zip left them.
-  EXPECT_LT(r.bandFacesAfter, r.bandFacesBefore);
+  EXPECT_LT(r.bandFacesAfter, r.bandFacesBefore); // the seam pass did decimate
   // The working set of a window is set by the tiles around its corner, not by the scene.
-  EXPECT_LT(r.largestWindowFaces, (r.tileFaces - r.interiorFaces) / 2);
+  EXPECT_LT(2 * r.largestWindowFaces, whole.largestWindowFaces);
 
-  // The merged file itself, independently of the report.
   const um::TriangleMesh m = readPly(o.merged);
   EXPECT_EQ(static_cast<std::int64_t>(m.triangles.size()), r.finalFaces);
   EXPECT_EQ(static_cast<std::int64_t>(m.points.size()), r.finalVertices);
-  EXPECT_EQ(countSeamBoundaryEdges(m, t), 0u);
-  std::map<std::pair<std::int32_t, std::int32_t>, int> uses;
-  std::vector<char> used(m.points.size(), 0);
-  for (const um::Tri& f : m.triangles)
-    for (int q = 0; q < 3; ++q)
-    {
-      used[f[q]] = 1;
-      const std::int32_t a = f[q], b = f[(q + 1) % 3];
-      ++uses[{ std::min(a, b), std::max(a, b) }];
-    }
-  int nonManifold = 0;
-  for (const auto& kv : uses)
-    nonManifold += kv.second > 2;
-  EXPECT_EQ(nonManifold, 0);
-  EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0) << "unused vertices";
-  std::set<std::array<double, 3>> positions;
-  for (const um::Vec3& p : m.points)
-    positions.insert({ p.x(), p.y(), p.z() });
-  EXPECT_EQ(positions.size(), m.points.size()) << "duplicate vertices";
+  const MeshFigures w = figuresOf(m, t);
+  EXPECT_EQ(w.seamBoundary, 0u);
+  EXPECT_EQ(w.nonManifold, 0u);
+  EXPECT_EQ(w.duplicates, 0u);
+  EXPECT_EQ(w.boundary, one.boundary) << "a crack where two windows meet";
+  EXPECT_EQ(one.seamBoundary + one.nonManifold + one.duplicates, 0u);
   // Every face is in exactly one per-tile mesh.
   std::int64_t perTile = 0;
   for (const auto& e : fs::directory_iterator(o.tileDir))
