@@ -20,10 +20,6 @@ namespace tiles
 namespace
 {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t)
-{
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 } // namespace
 
@@ -70,7 +66,7 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
   TiledPipelineReport r;
   auto t0 = Clock::now();
   r.split = splitIntoTiles(input, o.scratchDir, o.tiling);
-  r.secondsSplit = since(t0);
+  r.secondsSplit = secondsSince(t0);
   const Tiling& t = r.split.tiling;
   {
     std::ostringstream s;
@@ -122,7 +118,7 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
     writeTileRun(runFiles[k], run);
     log(describeTileRun(plan, k, run));
   }
-  r.secondsTiles = since(t0);
+  r.secondsTiles = secondsSince(t0);
   r.peakTilesMiB = peakResidentMiB();
   if (totals.tilesSkipped >= 10)
     log(std::to_string(totals.tilesSkipped) + " tiles skipped in all (empty or too few points)");

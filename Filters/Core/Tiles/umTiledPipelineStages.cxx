@@ -40,10 +40,6 @@ namespace
 {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t)
-{
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 std::string tileName(int i, int j)
 {
@@ -248,12 +244,12 @@ TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& o)
   normals = {};
   CropResult crop = cropToRectangle(rec.mesh, 0, t.size, 0, t.size);
   rec = PoissonResult();
-  r.secondsPoisson = since(tp);
+  r.secondsPoisson = secondsSince(tp);
   const auto cropped = static_cast<std::int64_t>(crop.mesh.triangles.size());
   if (cropped == 0)
   {
     r.status = TileRun::SkippedNoFaces;
-    r.seconds = since(tt);
+    r.seconds = secondsSince(tt);
     return r;
   }
   r.croppedFaces = cropped;
@@ -274,7 +270,7 @@ TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& o)
   std::vector<std::uint8_t> isFeature;
   if (o.features && nv >= 10)
     isFeature = computeStructureTensorFeatures(crop.mesh.points, o.featureOptions).isFeature;
-  r.secondsFeatures = since(tp);
+  r.secondsFeatures = secondsSince(tp);
   tp = Clock::now();
   setDecimateFeatures(d, crop.mesh, isFeature);
   if (o.targetFaces < 0)
@@ -286,7 +282,7 @@ TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& o)
       static_cast<double>(split.pointsInCore[k]) / static_cast<double>(split.points)));
   }
   DecimateResult dec = decimate(crop.mesh, d);
-  r.secondsDecimate = since(tp);
+  r.secondsDecimate = secondsSince(tp);
   const std::size_t ov = dec.mesh.points.size();
   std::vector<std::uint8_t> feat(ov, 0);
   if (!isFeature.empty())
@@ -364,7 +360,7 @@ TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& o)
   r.pieceFile = o.scratchDir + "/" + tileName(i, j) + ".piece";
   writePiece(r.pieceFile, piece);
   r.status = TileRun::Run;
-  r.seconds = since(tt);
+  r.seconds = secondsSince(tt);
   return r;
 }
 

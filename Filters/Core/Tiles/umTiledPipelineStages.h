@@ -10,6 +10,7 @@
 
 #include "umTiledPipeline.h"
 
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -113,6 +114,12 @@ struct TileTotals
 /// @throws um::Error when no tile ran, or on an internal error or a read or write failure
 void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& runFiles,
   const TileTotals& totals, const TiledPipelineOptions& options, TiledPipelineReport& report);
+
+/// Seconds since t (the stages' timings).
+inline double secondsSince(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
 
 /// The feature rule of one decimation: FeaturePenalty::Lines gets the mesh's own crease lines
 /// (edges sharper than 30 degrees between marked vertices, as vtkFeaturePreservingDecimate

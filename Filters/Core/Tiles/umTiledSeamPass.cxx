@@ -32,10 +32,6 @@ namespace tiles
 namespace
 {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t)
-{
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // A vertex of a tile result, named the same in every window that reads it: (tile, index in the
 // tile's seam part). Vertices made by a window's decimation are its own and get no key.
@@ -490,7 +486,7 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
     {
       auto t0 = Clock::now();
       const WindowOut w = pass.run(a, b, want);
-      r.secondsSeams += since(t0);
+      r.secondsSeams += secondsSince(t0);
       t0 = Clock::now();
       ++r.seamWindows;
       r.largestWindowFaces =
@@ -536,7 +532,7 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
           s.triangles.push_back(g);
         }
       }
-      r.secondsWrite += since(t0);
+      r.secondsWrite += secondsSince(t0);
       if (a < windowsX)
         continue;
       // The row of windows is done: the tiles no later window reads are written.
@@ -545,7 +541,7 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
         if (whole || std::min(t.ny, j + reach) == b)
           for (int i = 0; i < t.nx; ++i)
             finishTile(t.index(i, j));
-      r.secondsWrite += since(t0);
+      r.secondsWrite += secondsSince(t0);
     }
   r.finalVertices = vertices;
   if (merged)
