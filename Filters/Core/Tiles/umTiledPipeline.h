@@ -99,8 +99,12 @@ struct TiledPipelineReport
 /// per-tile meshes are
 ///         written atomically, one by one)
 /// \bug The names of the vertices shared across windows and the per-tile seam faces are kept
-///      for the tiles whose windows are not all done, about one row of tiles (small: the
-///      window rims and one row's band faces), so that part grows with the scene's width.
+///      for the tiles whose windows are not all done, about seamWindowReach + 1 rows of tiles
+///      (small: the window rims and those rows' band faces), so that part grows with the
+///      scene's width.
+/// \bug A gap loop of the zip longer than the window reach is closed differently by two
+///      windows and leaves a crack at their border (measured on 3.5 m tiles of a coarse
+///      building, not on 60 m district tiles); seamWindowReach = 0 (one window) has none.
 /// \bug A seam next to a skipped tile, or where one tile trimmed a surface its
 /// neighbour kept,
 ///      stays open (counted in ZipReport::seamBoundaryEdges).
