@@ -229,6 +229,7 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
   options.featureEdgeWeight = this->FeatureEdgeWeight;
   options.lockLineEnds = this->LockLineEnds;
   options.lineApexRadius = this->LineApexRadius;
+  options.fitIterations = this->FitIterations;
   options.progress = vtkUrbanMeshConvert::Progress(this);
   this->NumberOfDroppedComponents = 0;
   if (this->MinimumComponentFaces > 1)
@@ -264,6 +265,7 @@ int vtkFeaturePreservingDecimate::RequestData(
   this->NumberOfFeatureEdges = 0;
   this->NumberOfLineCorners = 0;
   this->NumberOfLineVerticesMoved = 0;
+  this->NumberOfFitMoved = 0;
 
   um::TriangleMesh mesh;
   um::DecimateOptions options;
@@ -297,6 +299,7 @@ int vtkFeaturePreservingDecimate::RequestData(
   this->NumberOfFeatureEdges = static_cast<vtkIdType>(result.lineEdges);
   this->NumberOfLineCorners = static_cast<vtkIdType>(result.lineCorners);
   this->NumberOfLineVerticesMoved = static_cast<vtkIdType>(result.lineVerticesMoved);
+  this->NumberOfFitMoved = static_cast<vtkIdType>(result.fitMoved);
   this->TargetNotReached = result.targetNotReached;
   this->NumberOfHandleCuts = static_cast<vtkIdType>(result.handleCuts);
   this->NumberOfComponentsAtStop = this->NumberOfClosedComponentsAtStop = 0;
@@ -390,10 +393,12 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LineEdgeBudget: " << this->LineEdgeBudget << "\n";
   os << indent << "LockLineEnds: " << this->LockLineEnds << "\n";
   os << indent << "LineApexRadius: " << this->LineApexRadius << "\n";
+  os << indent << "FitIterations: " << this->FitIterations << "\n";
   os << indent << "FeatureEdgeWeight: " << this->FeatureEdgeWeight << "\n";
   os << indent << "NumberOfFeatureEdges: " << this->NumberOfFeatureEdges << "\n";
   os << indent << "NumberOfLineCorners: " << this->NumberOfLineCorners << "\n";
   os << indent << "NumberOfLineVerticesMoved: " << this->NumberOfLineVerticesMoved << "\n";
+  os << indent << "NumberOfFitMoved: " << this->NumberOfFitMoved << "\n";
   os << indent << "NumberOfCollapses: " << this->NumberOfCollapses << "\n";
   os << indent << "MeanVertexCost: " << this->MeanVertexCost << "\n";
   os << indent << "NumberOfVirtualPairs: " << this->NumberOfVirtualPairs << "\n";

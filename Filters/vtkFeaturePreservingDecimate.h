@@ -183,6 +183,17 @@ public:
 
   ///@{
   /**
+   * > 0: after the collapses, this many rounds of a fitting pass move the output points (the
+   * triangles stay) closer to the input's points: a least-squares point-to-plane step per point
+   * (um::DecimateOptions::fitIterations, umDecimateFit.h). Locked points and line corners do not
+   * move; a move that would flip or degenerate a face is refused. Default 0 (off).
+   */
+  vtkSetClampMacro(FitIterations, int, 0, 100);
+  vtkGetMacro(FitIterations, int);
+  ///@}
+
+  ///@{
+  /**
    * LINES: weight of the constraint planes of the feature edges (through the edge,
    * perpendicular to each face at it), as BoundaryWeight for boundaries. Default 10.
    */
@@ -443,6 +454,8 @@ public:
   vtkGetMacro(NumberOfLineCorners, vtkIdType);
   /// LINES with LineApexRadius > 0: line vertices moved onto their crease's apex.
   vtkGetMacro(NumberOfLineVerticesMoved, vtkIdType);
+  /// FitIterations > 0: output points moved by the last round of the fit.
+  vtkGetMacro(NumberOfFitMoved, vtkIdType);
   ///@}
 
 protected:
@@ -487,6 +500,7 @@ protected:
   int MinimumLineEdges = 5;
   bool LockLineEnds = false;
   double LineApexRadius = 0;
+  int FitIterations = 0;
   int FeatureEdgeMask = FEATURE_EDGES_BOTH_ENDS;
   double LineEdgeBudget = 0;
   double FeatureEdgeWeight = 10.0;
@@ -505,6 +519,7 @@ protected:
   vtkIdType NumberOfFeatureEdges = 0;
   vtkIdType NumberOfLineCorners = 0;
   vtkIdType NumberOfLineVerticesMoved = 0;
+  vtkIdType NumberOfFitMoved = 0;
 
 private:
   vtkFeaturePreservingDecimate(const vtkFeaturePreservingDecimate&) = delete;

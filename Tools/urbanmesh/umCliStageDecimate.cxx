@@ -129,6 +129,9 @@ void addDecimateOptions(Options& o, bool budget)
     .flag("lock-boundary", "never move nor remove boundary vertices")
     .flag("no-preserve-topology", "allow holes to open or close")
     .flag("allow-non-manifold", "skip the link condition")
+    .add("fit-iterations", "N", std::to_string(d->GetFitIterations()),
+      "rounds of a final fit that moves the output vertices (not the faces) closer to the "
+      "input's points; locked vertices and line corners stay (0: off)")
     .flag("cut-handles",
       "where the link condition refuses a collapse around a handle or a neck (a loop of three "
       "edges that is not a face), cut the surface along the loop and close both sides: the "
@@ -167,6 +170,7 @@ void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
   f->SetPreserveTopology(!o.isSet("no-preserve-topology"));
   f->SetPreventNonManifold(!o.isSet("allow-non-manifold"));
   f->SetCutHandles(o.isSet("cut-handles"));
+  f->SetFitIterations(o.integer("fit-iterations", 0, 100));
   f->SetNumberOfThreads(threads(o));
 }
 

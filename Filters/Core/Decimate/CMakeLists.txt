@@ -4,9 +4,11 @@ add_library(um_decimate STATIC
   umDecimateLindstromTurk.cxx umDecimateCollapse.cxx umDecimateCompact.cxx umDecimateHandleCut.cxx
   umDecimateChain.cxx umDecimateChain.h
   umDecimateTopology.cxx umDecimateTopology.h umDecimateFeatureEdges.cxx umDecimateFeatureEdges.h
+  umDecimateFit.cxx umDecimateFit.h
   umDecimate.h umDecimator.h umDecimateRecords.h umDecimateQuadric.h umDecimateCost.h)
 target_include_directories(um_decimate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(um_decimate PUBLIC um_common)
+# um_hausdorff (its triangle BVH) for the final fit; it depends on um_common only.
+target_link_libraries(um_decimate PUBLIC um_common um_hausdorff)
 
 um_add_gtest(um_decimate_tests SOURCES Testing/TestDecimate.cxx Testing/TestDecimateTopology.cxx
   Testing/TestDecimateHandleCut.cxx
@@ -14,6 +16,7 @@ um_add_gtest(um_decimate_tests SOURCES Testing/TestDecimate.cxx Testing/TestDeci
 um_add_gtest(um_decimate_lines_tests SOURCES Testing/TestDecimateLines.cxx
   Testing/TestDecimateLineApex.cxx LIBS um_decimate)
 um_add_gtest(um_decimate_lt_tests SOURCES Testing/TestDecimateLindstromTurk.cxx LIBS um_decimate)
+um_add_gtest(um_decimate_fit_tests SOURCES Testing/TestDecimateFit.cxx LIBS um_decimate)
 um_add_gtest(um_decimate_chain_tests SOURCES Testing/TestDecimateChain.cxx
   LIBS um_decimate um_synthetic)
 um_add_gtest(um_decimate_feature_edges_tests SOURCES Testing/TestDecimateFeatureEdges.cxx
@@ -34,7 +37,8 @@ if(TARGET um_hausdorff)
     URBANMESH_SHARED_DEFAULT="${URBANMESH_SHARED_DIR}")
 endif()
 # umtest::readPly (Testing/umDecimateTestUtil.h) is the shared bench/test PLY reader.
-foreach(target um_decimate_tests um_decimate_lines_tests um_decimate_lt_tests um_decimate_chain_tests
+foreach(target um_decimate_tests um_decimate_lines_tests um_decimate_lt_tests um_decimate_fit_tests
+    um_decimate_chain_tests
     um_decimate_feature_edges_tests
     um_decimate_bench um_decimate_chain_bench)
   if(TARGET ${target})

@@ -2,6 +2,7 @@
 // the run and the output. See umDecimate.h (the method) and umDecimator.h (the state machine).
 #include "umDecimator.h"
 
+#include "umDecimateFit.h"
 #include "umParallel.h"
 
 #include <algorithm>
@@ -88,6 +89,29 @@ void Decimator::buildOutput(DecimateResult& res) const
       continue;
     }
     out.triangles.push_back(t);
+  }
+  if (Opt.fitIterations > 0 && !FitSamples.empty())
+  {
+    // Locked vertices and line corners stay (bitwise); everything else may follow the input.
+    std::vector<std::uint8_t> fixed(out.points.size(), 0);
+    for (std::size_t v = 0; v < NV; ++v)
+    {
+      if (map[v] >= 0 && (V[v].flags & (kLocked | kCorner)))
+      {
+        fixed[map[v]] = 1;
+      }
+    }
+    FitOptions fo;
+    fo.iterations = Opt.fitIterations;
+    fo.threads = Opt.threads;
+    if (Opt.maxNormalDeviationDeg > 0)
+    {
+      fo.maxTurnDeg = Opt.maxNormalDeviationDeg;
+    }
+    fo.minQuality = Opt.minTriangleQuality;
+    const FitResult fr = fitToPoints(out, In.points, FitSamples, fixed, fo);
+    res.fitMoved = fr.moved;
+    res.fitRefused = fr.refused;
   }
 }
 

@@ -142,6 +142,20 @@ struct DecimateOptions
   /// recall samples lie inside the rounding, not at its apex. Hence off by default.
   double lineApexRadius = 0;
 
+  /// > 0: after the collapses, this many rounds of a fitting pass move the output vertices
+  /// (connectivity fixed) to lower the squared distance from the input's points to the output
+  /// surface (umDecimateFit.h, Hoppe et al. 1993's distance energy, point-to-plane Jacobi steps
+  /// with a pull to the current position and a step cap). Locked vertices (lockedMask,
+  /// lockBoundary, the tiled pipeline's seams) and line corners never move; a move that would
+  /// turn a face more than maxNormalDeviationDeg or lower its quality below
+  /// minTriangleQuality is refused; boundary vertices move like the others (the connectivity
+  /// does not change, so no crack opens inside the mesh, and locked neighbours stay where they
+  /// are). 0 (default): the vertices keep their collapse placements. Counters:
+  /// DecimateResult::fitMoved, fitRefused.
+  /// \bug The fit sees the input's points, not its faces; it may leave a vertex off its
+  /// feature line (line vertices move too).
+  int fitIterations = 0;
+
   /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
   /// with one locked endpoint collapses onto it; a pair of two locked vertices never collapses.
   std::vector<std::uint8_t> lockedMask;
@@ -275,6 +289,9 @@ struct DecimateResult
   std::size_t lineEdges = 0, lineVertices = 0, lineCorners = 0;
   /// Line vertices moved to their crease's apex (DecimateOptions::lineApexRadius).
   std::size_t lineVerticesMoved = 0;
+  /// DecimateOptions::fitIterations: vertices moved in the last round, and moves refused (a
+  /// face would flip or degenerate) over all rounds.
+  std::size_t fitMoved = 0, fitRefused = 0;
   /// FeaturePenalty::Lines: the line rules were dropped to reach the face target
   /// (DecimateOptions::releaseBlockedLines).
   bool linesReleased = false;

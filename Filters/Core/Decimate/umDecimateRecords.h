@@ -213,6 +213,9 @@ struct SharedData
     Vec3 s;
   };
   std::vector<LtFace> LF;
+  // DecimateOptions::fitIterations > 0 only (else empty): the referenced input points, in the
+  // working (Morton) order, the samples of the final fit (umDecimateFit.h).
+  std::vector<std::int32_t> FitSamples;
 };
 } // namespace detail
 } // namespace um

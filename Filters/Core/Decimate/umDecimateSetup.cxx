@@ -233,6 +233,10 @@ void Decimator::buildTopology()
       },
       Opt.threads, 8192);
     radixSortByKey(key, Orig, Opt.threads);
+    if (Opt.fitIterations > 0)
+    {
+      FitSamples.assign(Orig.begin(), Orig.begin() + nRef);
+    }
     parallelFor(
       nRef, [&](std::size_t i) { work[Orig[i]] = static_cast<std::int32_t>(i); }, Opt.threads,
       8192);

@@ -60,6 +60,7 @@ public:
     , VHead(sh.VHead)
     , FE(sh.FE)
     , LF(sh.LF)
+    , FitSamples(sh.FitSamples)
     , Virtual(opt.virtualPairDistance > 0)
     , PlainKeys(opt.featureMask.empty() || opt.penalty == FeaturePenalty::Lock ||
         opt.penalty == FeaturePenalty::Lines)
@@ -538,6 +539,7 @@ private:
   std::vector<std::int32_t>& VHead;
   std::vector<std::uint8_t>& FE;
   std::vector<SharedData::LtFace>& LF;
+  std::vector<std::int32_t>& FitSamples;
   // Virtual pairs on: serial only (no parallel phase), no link/topology checks (validated).
   const bool Virtual;
   // No vertex is penalised (no feature mask, or features locked): keyOf() is the cost.

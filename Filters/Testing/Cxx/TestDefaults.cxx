@@ -251,6 +251,7 @@ void DecimateProperties(Checker& c, vtkFeaturePreservingDecimate* f)
   c.Same("FeatureEdgeWeight", f->GetFeatureEdgeWeight(), o.featureEdgeWeight);
   c.Same("LockLineEnds", f->GetLockLineEnds(), o.lockLineEnds);
   c.Same("LineApexRadius", f->GetLineApexRadius(), o.lineApexRadius);
+  c.Same("FitIterations", f->GetFitIterations(), o.fitIterations);
   c.AdapterOnly("FeatureAngle", f->GetFeatureAngle(), 30.0,
     "the adapter derives feature edges from the mask when no FeatureLines input is given");
   c.AdapterOnly("MinimumLineEdges", f->GetMinimumLineEdges(), 5,
@@ -278,7 +279,7 @@ void DecimateProperties(Checker& c, vtkFeaturePreservingDecimate* f)
     { "NumberOfFeatureEdges", "NumberOfLineCorners", "NumberOfLineVerticesMoved",
       "TargetNotReached", "NumberOfComponentsAtStop", "NumberOfClosedComponentsAtStop",
       "NumberOfHandlesAtStop", "TopologyFaceFloor", "NumberOfDroppedComponents",
-      "NumberOfHandleCuts" })
+      "NumberOfHandleCuts", "NumberOfFitMoved" })
   {
     c.Result(result);
   }
