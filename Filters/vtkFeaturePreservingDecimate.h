@@ -186,7 +186,7 @@ public:
    * > 0: after the collapses, this many rounds of a fitting pass move the output points (the
    * triangles stay) closer to the input's points: a least-squares point-to-plane step per point
    * (um::DecimateOptions::fitIterations, umDecimateFit.h). Locked points and line corners do not
-   * move; a move that would flip or degenerate a face is refused. Default 0 (off).
+   * move; a move that would flip or degenerate a face is refused. Default 3; 0 turns it off.
    */
   vtkSetClampMacro(FitIterations, int, 0, 100);
   vtkGetMacro(FitIterations, int);
@@ -500,7 +500,7 @@ protected:
   int MinimumLineEdges = 5;
   bool LockLineEnds = false;
   double LineApexRadius = 0;
-  int FitIterations = 0;
+  int FitIterations = 3;
   int FeatureEdgeMask = FEATURE_EDGES_BOTH_ENDS;
   double LineEdgeBudget = 0;
   double FeatureEdgeWeight = 10.0;

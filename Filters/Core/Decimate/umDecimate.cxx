@@ -104,10 +104,10 @@ void Decimator::buildOutput(DecimateResult& res) const
     FitOptions fo;
     fo.iterations = Opt.fitIterations;
     fo.threads = Opt.threads;
-    if (Opt.maxNormalDeviationDeg > 0)
-    {
-      fo.maxTurnDeg = Opt.maxNormalDeviationDeg;
-    }
+    // A face may turn at most 30 degrees in the fit (less when the collapses' limit is lower):
+    // with 60 a jittered sphere folded faces past 90 degrees from the surface it samples.
+    fo.maxTurnDeg =
+      Opt.maxNormalDeviationDeg > 0 ? std::min(30.0, Opt.maxNormalDeviationDeg) : 30.0;
     fo.minQuality = Opt.minTriangleQuality;
     const FitResult fr = fitToPoints(out, In.points, FitSamples, fixed, fo);
     res.fitMoved = fr.moved;

@@ -150,10 +150,13 @@ struct DecimateOptions
   /// turn a face more than maxNormalDeviationDeg or lower its quality below
   /// minTriangleQuality is refused; boundary vertices move like the others (the connectivity
   /// does not change, so no crack opens inside the mesh, and locked neighbours stay where they
-  /// are). 0 (default): the vertices keep their collapse placements. Counters:
+  /// are). 0 (the core's default): the vertices keep their collapse placements, which the
+  /// core's callers (tiled pipeline, district tileset, the rule tests) expect; the VTK filter,
+  /// the plugin and the CLI default to 3, which lowered the mean distance at every budget and
+  /// scan measured (Documentation/FeaturePreservingDecimate.md, "Final fit"). Counters:
   /// DecimateResult::fitMoved, fitRefused.
-  /// \bug The fit sees the input's points, not its faces; it may leave a vertex off its
-  /// feature line (line vertices move too).
+  /// \bug The fit sees the input's points, not its faces; line vertices move too (off their
+  /// chord), and it rounds creases a little (up to about a point of crease recall).
   int fitIterations = 0;
 
   /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
@@ -259,7 +262,9 @@ struct DecimateResult
   TriangleMesh mesh;
   /// For carrying point data: output vertex i is the interpolation of input vertices
   /// sourceA[i] and sourceB[i] with weight sourceT[i] (0 -> A, 1 -> B). An output vertex that
-  /// kept an input position exactly has sourceA == sourceB and sourceT == 0. Otherwise A and B are
+  /// kept an input position exactly has sourceA == sourceB and sourceT == 0 (its position is
+  /// then the input's unless the final fit moved it, DecimateOptions::fitIterations; locked
+  /// vertices it never moves). Otherwise A and B are
   /// input vertices representing the two endpoints of the last collapse that moved it and T is
   /// the position of the new point projected onto the segment between them (clamped to [0,1]).
   std::vector<std::int32_t> sourceA, sourceB;

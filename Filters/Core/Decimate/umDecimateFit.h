@@ -25,7 +25,7 @@ struct FitOptions
   double stepCap = 0.25;
   /// A move is refused when a face at the vertex would turn more than this (degrees) from its
   /// normal before the fit, or lose its area.
-  double maxTurnDeg = 60;
+  double maxTurnDeg = 30;
   /// ... or when its quality 4 sqrt(3) area / (sum of squared edges) would fall below this and
   /// below its quality before the round (the decimator's minTriangleQuality rule).
   double minQuality = 0.05;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace
 {
@@ -146,4 +147,28 @@ TEST(DecimateFit, FitToPointsMovesTowardSamples)
     EXPECT_NEAR(m.points[v].x(), (v % 5) / 4.0, 0.01) << v;
   }
   EXPECT_THROW(um::fitToPoints(m, samples, {}, std::vector<std::uint8_t>(3), fo), um::Error);
+}
+
+// A jittered sphere: the fit follows noisy points, yet no face turns away from the surface it
+// samples (the turn limit of the fit), at two levels.
+TEST(DecimateFit, JitteredSphereDoesNotFold)
+{
+  um::TriangleMesh s = umtest::icosphere(5);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> noise(-0.003, 0.003);
+  for (auto& p : s.points)
+    p += Vec3(noise(rng), noise(rng), noise(rng));
+  for (const double keep : { 0.2, 0.05 })
+  {
+    um::DecimateOptions opt = options(3);
+    opt.targetReduction = 1 - keep;
+    opt.partitions = 1;
+    const um::DecimateResult r = um::decimate(s, opt);
+    ASSERT_GT(r.fitMoved, 0u);
+    for (const um::Tri& t : r.mesh.triangles)
+    {
+      const Vec3 c = (r.mesh.points[t[0]] + r.mesh.points[t[1]] + r.mesh.points[t[2]]) / 3.0;
+      EXPECT_GT(umtest::faceNormal(r.mesh, t).normalized().dot(c.normalized()), 0.0) << keep;
+    }
+  }
 }
