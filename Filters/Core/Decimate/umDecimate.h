@@ -142,6 +142,23 @@ struct DecimateOptions
   /// recall samples lie inside the rounding, not at its apex. Hence off by default.
   double lineApexRadius = 0;
 
+  /// > 0: after the collapses, this many rounds of a fitting pass move the output vertices
+  /// (connectivity fixed) to lower the squared distance from the input's points to the output
+  /// surface (umDecimateFit.h, Hoppe et al. 1993's distance energy, point-to-plane Jacobi steps
+  /// with a pull to the current position and a step cap). Locked vertices (lockedMask,
+  /// lockBoundary, the tiled pipeline's seams) and line corners never move; a move that would
+  /// turn a face more than maxNormalDeviationDeg or lower its quality below
+  /// minTriangleQuality is refused; boundary vertices move like the others (the connectivity
+  /// does not change, so no crack opens inside the mesh, and locked neighbours stay where they
+  /// are). 0 (the core's default): the vertices keep their collapse placements, which the
+  /// core's callers (tiled pipeline, district tileset, the rule tests) expect; the VTK filter,
+  /// the plugin and the CLI default to 3, which lowered the mean distance at every budget and
+  /// scan measured (Documentation/FeaturePreservingDecimate.md, "Final fit"). Counters:
+  /// DecimateResult::fitMoved, fitRefused.
+  /// \bug The fit sees the input's points, not its faces; line vertices move too (off their
+  /// chord), and it rounds creases a little (up to about a point of crease recall).
+  int fitIterations = 0;
+
   /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
   /// with one locked endpoint collapses onto it; a pair of two locked vertices never collapses.
   std::vector<std::uint8_t> lockedMask;
@@ -245,7 +262,9 @@ struct DecimateResult
   TriangleMesh mesh;
   /// For carrying point data: output vertex i is the interpolation of input vertices
   /// sourceA[i] and sourceB[i] with weight sourceT[i] (0 -> A, 1 -> B). An output vertex that
-  /// kept an input position exactly has sourceA == sourceB and sourceT == 0. Otherwise A and B are
+  /// kept an input position exactly has sourceA == sourceB and sourceT == 0 (its position is
+  /// then the input's unless the final fit moved it, DecimateOptions::fitIterations; locked
+  /// vertices it never moves). Otherwise A and B are
   /// input vertices representing the two endpoints of the last collapse that moved it and T is
   /// the position of the new point projected onto the segment between them (clamped to [0,1]).
   std::vector<std::int32_t> sourceA, sourceB;
@@ -275,6 +294,9 @@ struct DecimateResult
   std::size_t lineEdges = 0, lineVertices = 0, lineCorners = 0;
   /// Line vertices moved to their crease's apex (DecimateOptions::lineApexRadius).
   std::size_t lineVerticesMoved = 0;
+  /// DecimateOptions::fitIterations: vertices moved in the last round, and moves refused (a
+  /// face would flip or degenerate) over all rounds.
+  std::size_t fitMoved = 0, fitRefused = 0;
   /// FeaturePenalty::Lines: the line rules were dropped to reach the face target
   /// (DecimateOptions::releaseBlockedLines).
   bool linesReleased = false;
