@@ -185,7 +185,7 @@ public:
   /**
    * > 0: after the collapses, this many rounds of a fitting pass move the output points (the
    * triangles stay) closer to the input's points: a least-squares point-to-plane step per point
-   * (um::DecimateOptions::fitIterations, umDecimateFit.h). Locked points and line corners do not
+   * (um::DecimateOptions::fitIterations, umDecimateFit.h). Locked points and line vertices do not
    * move; a move that would flip or degenerate a face is refused. Default 3; 0 turns it off.
    */
   vtkSetClampMacro(FitIterations, int, 0, 100);

@@ -251,7 +251,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="FitIterations" label="Fit Iterations" command="SetFitIterations" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Rounds of a final fit: after the collapses the output points (not the faces) move closer to the input's points, each by a least-squares step toward the planes of the input points nearest its faces. Locked points and line corners stay; a move that would flip or degenerate a face is refused. Default 3 (lower mean distance at every budget measured); 0: off.</Documentation>
+        <Documentation>Rounds of a final fit: after the collapses the output points (not the faces) move closer to the input's points, each by a least-squares step toward the planes of the input points nearest its faces. Locked points and feature-line points stay; a move that would flip or degenerate a face is refused. Default 3 (lower mean distance at every budget measured); 0: off.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FeatureEdgeWeight" label="Feature Edge Weight" command="SetFeatureEdgeWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>

@@ -131,7 +131,7 @@ void addDecimateOptions(Options& o, bool budget)
     .flag("allow-non-manifold", "skip the link condition")
     .add("fit-iterations", "N", std::to_string(d->GetFitIterations()),
       "rounds of a final fit that moves the output vertices (not the faces) closer to the "
-      "input's points; locked vertices and line corners stay (0: off)")
+      "input's points; locked vertices and line vertices stay (0: off)")
     .flag("cut-handles",
       "where the link condition refuses a collapse around a handle or a neck (a loop of three "
       "edges that is not a face), cut the surface along the loop and close both sides: the "

@@ -92,11 +92,13 @@ void Decimator::buildOutput(DecimateResult& res) const
   }
   if (Opt.fitIterations > 0 && !FitSamples.empty())
   {
-    // Locked vertices and line corners stay (bitwise); everything else may follow the input.
+    // Locked vertices and line vertices stay (bitwise): the lines are constraints, so a crease
+    // vertex keeps the place on its line the collapses chose (letting them follow the input too
+    // gained 1.3% of mean and no crease recall on dales3d_00017 at 5%, results/2026-12-20_fit.md).
     std::vector<std::uint8_t> fixed(out.points.size(), 0);
     for (std::size_t v = 0; v < NV; ++v)
     {
-      if (map[v] >= 0 && (V[v].flags & (kLocked | kCorner)))
+      if (map[v] >= 0 && (V[v].flags & (kLocked | kOnLine)))
       {
         fixed[map[v]] = 1;
       }

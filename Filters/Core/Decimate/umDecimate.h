@@ -146,18 +146,18 @@ struct DecimateOptions
   /// (connectivity fixed) to lower the squared distance from the input's points to the output
   /// surface (umDecimateFit.h, Hoppe et al. 1993's distance energy, point-to-plane Jacobi steps
   /// with a pull to the current position and a step cap). Locked vertices (lockedMask,
-  /// lockBoundary, the tiled pipeline's seams) and line corners never move; a move that would
-  /// turn a face more than maxNormalDeviationDeg or lower its quality below
+  /// lockBoundary, the tiled pipeline's seams) and line vertices (the lines are constraints) never
+  /// move; a move that would turn a face more than maxNormalDeviationDeg or lower its quality below
   /// minTriangleQuality is refused; boundary vertices move like the others (the connectivity
   /// does not change, so no crack opens inside the mesh, and locked neighbours stay where they
-  /// are). 0 (the core's default): the vertices keep their collapse placements, which the
-  /// core's callers (tiled pipeline, district tileset, the rule tests) expect; the VTK filter,
-  /// the plugin and the CLI default to 3, which lowered the mean distance at every budget and
-  /// scan measured (Documentation/FeaturePreservingDecimate.md, "Final fit"). Counters:
+  /// are). Default 3 everywhere (core, VTK filter, plugin, CLI, tiled pipeline, district
+  /// tileset): it lowered the mean distance at every budget and scan measured
+  /// (Documentation/FeaturePreservingDecimate.md, "Final fit"). 0: the vertices keep their
+  /// collapse placements (the rule tests that check those placements set it). Counters:
   /// DecimateResult::fitMoved, fitRefused.
-  /// \bug The fit sees the input's points, not its faces; line vertices move too (off their
-  /// chord), and it rounds creases a little (up to about a point of crease recall).
-  int fitIterations = 0;
+  /// \bug The fit sees the input's points, not its faces; line vertices keep their collapse
+  /// placements (they could slide along their lines: not written), and it rounds creases a little.
+  int fitIterations = 3;
 
   /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
   /// with one locked endpoint collapses onto it; a pair of two locked vertices never collapses.

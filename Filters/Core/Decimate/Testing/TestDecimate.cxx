@@ -20,13 +20,22 @@ using um::DecimateResult;
 using um::TriangleMesh;
 using um::Vec3;
 
+// The collapses' own placements and rules, without the final fit (on by default; it moves
+// the output points after the collapses and has its own tests in TestDecimateFit.cxx).
+DecimateOptions ruleOptions()
+{
+  DecimateOptions opt;
+  opt.fitIterations = 0;
+  return opt;
+}
+
 // The defaults until 20 December 2026 (Garland-Heckbert cost, Additive penalty, line ends
 // locked): the tests that use it assert properties of that mode (exact corners and planes from
 // accumulated quadrics, the penalty on a feature mask, virtual pairs, which Lines refuses), so
 // they keep testing it now that the default is Lindstrom-Turk lazy with Lines.
 DecimateOptions ghAdditive()
 {
-  DecimateOptions opt;
+  DecimateOptions opt = ruleOptions();
   opt.cost = um::DecimateCost::GarlandHeckbert;
   opt.ltTwoRing = true;
   opt.penalty = um::FeaturePenalty::Additive;
@@ -269,7 +278,7 @@ TEST(Decimate, SphereStaysClosedManifold)
   for (const int partitions : { 1, 6 })
   {
     SCOPED_TRACE("partitions " + std::to_string(partitions));
-    DecimateOptions opt;
+    DecimateOptions opt = ruleOptions();
     opt.partitions = partitions;
     opt.targetReduction = 0.99;
     const DecimateResult r = um::decimate(s, opt);
@@ -302,7 +311,7 @@ TEST(Decimate, AllLockedGivesInputBack)
   for (const int partitions : { 1, 4 })
   {
     SCOPED_TRACE("partitions " + std::to_string(partitions));
-    DecimateOptions opt;
+    DecimateOptions opt = ruleOptions();
     opt.targetReduction = 0.9;
     opt.partitions = partitions;
     opt.lockedMask.assign(g.points.size(), 1);
@@ -337,7 +346,7 @@ TEST(Decimate, LockedVerticesNeverDisappear)
           const std::size_t apex = m->points.size() - 1;
           std::vector<std::uint8_t> mask(m->points.size(), 0);
           mask[apex] = 1;
-          DecimateOptions opt;
+          DecimateOptions opt = ruleOptions();
           opt.targetFaces = 0;
           opt.preventNonManifold = manifold;
           opt.preserveTopology = topology;
@@ -371,7 +380,7 @@ TEST(Decimate, CoincidentPointsKeepValenceBounded)
   for (const int limit : { 64, 16 })
   {
     SCOPED_TRACE("maxValence " + std::to_string(limit));
-    DecimateOptions opt;
+    DecimateOptions opt = ruleOptions();
     opt.targetReduction = 0.9;
     opt.maxValence = limit;
     const DecimateResult r = um::decimate(s, opt);
@@ -395,7 +404,7 @@ TEST(Decimate, ProgressStaysInRange)
     umtest::grid(36, 36, 1.0, 1.0, [](double x, double y) { return 0.01 * (x * x - y); });
   for (const int remove : { 12, 200 })
   {
-    DecimateOptions opt;
+    DecimateOptions opt = ruleOptions();
     opt.targetFaces = static_cast<long long>(g.triangles.size()) - remove;
     opt.partitions = 8;
     opt.threads = 1;
@@ -421,7 +430,7 @@ TEST(Decimate, LockedVerticesSurvive)
     30, 30, 1.0, 1.0, [&](double x, double y) { return 0.1 * std::sin(6 * x) * std::cos(5 * y); });
   for (auto& p : g.points)
     p.z() += noise(rng);
-  DecimateOptions opt;
+  DecimateOptions opt = ruleOptions();
   opt.targetReduction = 0.95;
   opt.lockedMask.assign(g.points.size(), 0);
   std::vector<std::int32_t> locked;
@@ -435,7 +444,7 @@ TEST(Decimate, LockedVerticesSurvive)
   expectSourcesConsistent(g, r);
   expectLockedKept(g, r, locked);
   // Feature vertices in Lock mode behave the same.
-  DecimateOptions lockF;
+  DecimateOptions lockF = ruleOptions();
   lockF.targetReduction = 0.95;
   lockF.featureMask = opt.lockedMask;
   lockF.penalty = um::FeaturePenalty::Lock;
@@ -600,7 +609,7 @@ TEST(Decimate, AdditivePenaltyTracksCurrentCost)
     {
       SCOPED_TRACE("reference " + std::to_string(int(ref)) + " scale " + std::to_string(cs.scale) +
         " partitions " + std::to_string(partitions));
-      DecimateOptions opt;
+      DecimateOptions opt = ruleOptions();
       opt.targetReduction = 0.9;
       opt.featureMask = mask;
       opt.penalty = um::FeaturePenalty::Additive;
@@ -687,7 +696,7 @@ TEST(Decimate, AreaWeighting)
   TriangleMesh m = umtest::grid(4, 4, 1, 1, [](double, double) { return 0.0; });
   for (double bad : { -0.1, 1.5, std::numeric_limits<double>::quiet_NaN() })
   {
-    DecimateOptions opt;
+    DecimateOptions opt = ruleOptions();
     opt.areaWeighting = bad;
     EXPECT_THROW(um::decimate(m, opt), um::Error);
   }
@@ -698,7 +707,7 @@ TEST(Decimate, TargetFaceCount)
   const TriangleMesh g = bumpyGrid(50, 5); // 5000 faces
   for (std::int64_t target : { 4000, 2501, 1000, 333, 50 })
   {
-    DecimateOptions opt;
+    DecimateOptions opt = ruleOptions();
     opt.targetFaces = target;
     const DecimateResult r = um::decimate(g, opt);
     EXPECT_LE(static_cast<std::int64_t>(r.mesh.triangles.size()), target);
@@ -707,7 +716,7 @@ TEST(Decimate, TargetFaceCount)
     EXPECT_EQ(umtest::edgeStats(r.mesh).nonManifold, 0u);
     EXPECT_EQ(euler(r.mesh), 1);
   }
-  DecimateOptions red;
+  DecimateOptions red = ruleOptions();
   red.targetReduction = 0.75;
   const DecimateResult r = um::decimate(g, red);
   EXPECT_LE(r.mesh.triangles.size(), 1250u);
@@ -717,7 +726,7 @@ TEST(Decimate, TargetFaceCount)
 TEST(Decimate, MaxErrorStopsEarly)
 {
   const TriangleMesh g = bumpyGrid(40, 9);
-  DecimateOptions opt;
+  DecimateOptions opt = ruleOptions();
   opt.targetFaces = 0;
   opt.maxError = 0;
   const DecimateResult r = um::decimate(g, opt);
@@ -760,7 +769,7 @@ TEST(Decimate, Deterministic)
 
 TEST(Decimate, BadInputThrows)
 {
-  DecimateOptions opt;
+  DecimateOptions opt = ruleOptions();
   EXPECT_THROW(um::decimate(TriangleMesh{}, opt), um::Error);
   TriangleMesh m = umtest::grid(2, 2, 1, 1, [](double, double) { return 0.0; });
   TriangleMesh nan = m;
@@ -770,7 +779,7 @@ TEST(Decimate, BadInputThrows)
   inf.points[1].x() = std::numeric_limits<double>::infinity();
   EXPECT_THROW(um::decimate(inf, opt), um::Error);
   {
-    DecimateOptions negative;
+    DecimateOptions negative = ruleOptions();
     negative.maxValence = -1;
     EXPECT_THROW(um::decimate(m, negative), um::Error);
   }
@@ -787,7 +796,7 @@ TEST(Decimate, BadInputThrows)
   big.triangles[70001][2] = static_cast<std::int32_t>(big.points.size()) + 3;
   for (const int threads : { 1, 2, 3 })
   {
-    DecimateOptions t;
+    DecimateOptions t = ruleOptions();
     t.threads = threads;
     try
     {
@@ -802,13 +811,13 @@ TEST(Decimate, BadInputThrows)
         << e.what();
     }
   }
-  DecimateOptions mask;
+  DecimateOptions mask = ruleOptions();
   mask.featureMask.assign(m.points.size() + 1, 1);
   EXPECT_THROW(um::decimate(m, mask), um::Error);
-  DecimateOptions lock;
+  DecimateOptions lock = ruleOptions();
   lock.lockedMask.assign(m.points.size() - 1, 1);
   EXPECT_THROW(um::decimate(m, lock), um::Error);
-  DecimateOptions red;
+  DecimateOptions red = ruleOptions();
   red.targetReduction = 1.0;
   EXPECT_THROW(um::decimate(m, red), um::Error);
   TriangleMesh noFaces = m;
@@ -827,7 +836,7 @@ TEST(Decimate, BadInputThrows)
   EXPECT_FALSE(rf.targetNotReached);
   EXPECT_LT(rf.mesh.triangles.size(), far.triangles.size() / 5);
   // Aborting through the progress callback.
-  DecimateOptions ab;
+  DecimateOptions ab = ruleOptions();
   ab.progress = [](double f) { return f < 0.05; };
   EXPECT_THROW(um::decimate(umtest::icosphere(3), ab), um::Aborted);
 }
@@ -835,7 +844,7 @@ TEST(Decimate, BadInputThrows)
 TEST(Decimate, ChecksCanBeSwitchedOff)
 {
   const TriangleMesh g = bumpyGrid(30, 2);
-  DecimateOptions opt;
+  DecimateOptions opt = ruleOptions();
   opt.targetReduction = 0.9;
   opt.maxNormalDeviationDeg = 0;
   opt.minTriangleQuality = 0;
@@ -850,7 +859,7 @@ TEST(Decimate, ChecksCanBeSwitchedOff)
 TEST(Decimate, LockBoundaryKeepsAllBoundaryPoints)
 {
   const TriangleMesh g = bumpyGrid(20, 4);
-  DecimateOptions opt;
+  DecimateOptions opt = ruleOptions();
   opt.targetReduction = 0.9;
   opt.lockBoundary = true;
   const DecimateResult r = um::decimate(g, opt);
@@ -871,7 +880,7 @@ TEST(Decimate, PointDataSourcesInterpolate)
   for (const int partitions : { 1, 4 })
   {
     SCOPED_TRACE("partitions " + std::to_string(partitions));
-    DecimateOptions opt;
+    DecimateOptions opt = ruleOptions();
     opt.targetReduction = 0.9;
     opt.partitions = partitions;
     const DecimateResult r = um::decimate(g, opt);
@@ -896,7 +905,7 @@ TEST(Decimate, DegenerateAndUnreferencedInput)
   g.triangles.push_back({ 3, 3, 4 });   // repeated index: ignored
   g.points.emplace_back(5.0, 5.0, 5.0); // unreferenced: dropped
   g.triangles.push_back({ 0, 1, 21 });  // duplicates an existing face's vertices
-  DecimateOptions opt;
+  DecimateOptions opt = ruleOptions();
   opt.targetFaces = static_cast<std::int64_t>(faces / 4);
   const DecimateResult r = um::decimate(g, opt);
   expectClean(r.mesh);
@@ -930,7 +939,7 @@ TEST(Decimate, ZeroAreaInputFacesDoNotSurvive)
     return n;
   };
   ASSERT_GE(zeroArea(g), 40u);
-  DecimateOptions opt;
+  DecimateOptions opt = ruleOptions();
   opt.targetReduction = 0.9;
   const DecimateResult r = um::decimate(g, opt);
   expectClean(r.mesh);
@@ -952,7 +961,7 @@ TEST(Decimate, NonManifoldInputDoesNotGetWorse)
   g.triangles.push_back({ b, a, n0 + 1 }); // edge a-b now has 3 faces
   const auto before = umtest::edgeStats(g);
   ASSERT_GE(before.nonManifold, 1u);
-  DecimateOptions opt;
+  DecimateOptions opt = ruleOptions();
   opt.targetReduction = 0.8;
   const DecimateResult r = um::decimate(g, opt);
   expectClean(r.mesh);

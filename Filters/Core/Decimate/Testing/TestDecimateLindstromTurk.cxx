@@ -35,6 +35,7 @@ double area(const um::TriangleMesh& m)
 um::DecimateOptions ltOptions(double keep)
 {
   um::DecimateOptions opt;
+  opt.fitIterations = 0; // LT's own placements (volume kept); the final fit is tested apart
   opt.cost = um::DecimateCost::LindstromTurk;
   opt.ltTwoRing = true; // exact LT (serial); the lazy default has its own test below
   opt.targetReduction = 1 - keep;
@@ -102,6 +103,7 @@ TEST(DecimateLindstromTurk, HairpinRibbonsStayInsideTheirBox)
   {
     const um::TriangleMesh in = hairpinRibbon(k);
     um::DecimateOptions opt;
+    opt.fitIterations = 0; // the collapses' placements; the fit moves points after them
     opt.targetReduction = 0.95;
     const um::DecimateResult r = um::decimate(in, opt);
     EXPECT_LT(r.mesh.triangles.size(), in.triangles.size() / 4) << "ribbon " << k;
