@@ -160,6 +160,7 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
   o.tiling.tileSize = this->TileSize;
   o.tiling.pointsPerTile = this->TilePoints;
   o.tiling.margin = this->TileMargin;
+  o.seamWindowReach = this->SeamWindowReach;
   o.merged = merged;
   o.tileDir = str(this->TileDirectory);
   o.poisson.depth = this->Depth;
@@ -374,6 +375,13 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
         << " gap triangles, " << report.zip.seamBoundaryEdges << " seam boundary edges; faces "
         << report.finalFaces << " (target " << report.targetFaces << ")";
       log(s.str());
+      if (report.zip.seamBoundaryEdges > 0 && o.seamWindowReach > 0)
+      {
+        vtkWarningMacro(<< report.zip.seamBoundaryEdges
+                        << " seam boundary edges are left open; tiles this small for the scene "
+                           "need a wider seam window (SeamWindowReach "
+                        << 2 * o.seamWindowReach << ", or 0 for all seams at once)");
+      }
       figures[0] = 1;
       figures[1] = report.finalFaces;
       figures[2] = report.finalVertices;
@@ -410,6 +418,7 @@ void vtkUrbanMeshTiledPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TileSize: " << this->TileSize << "\n";
   os << indent << "TilePoints: " << this->TilePoints << "\n";
   os << indent << "TileMargin: " << this->TileMargin << "\n";
+  os << indent << "SeamWindowReach: " << this->SeamWindowReach << "\n";
   os << indent << "Depth: " << this->Depth << "\n";
   os << indent << "Keep: " << this->Keep << "\n";
   os << indent << "TargetFaces: " << this->TargetFaces << "\n";

@@ -93,6 +93,16 @@ public:
   ///@}
 
   ///@{
+  /// The seam pass reads the 2R x 2R tiles around each tile corner at a time, so its memory is
+  /// set by the tiles, not the scene; 0: all seams at once (memory grows with the scene, but no
+  /// window can leave a seam open). Tiles very small for the scene (a few metres) may leave
+  /// seams open with the windows: the filter warns, then raise R or set 0. Default 2
+  /// (um::tiles::TiledPipelineOptions::seamWindowReach).
+  vtkSetClampMacro(SeamWindowReach, int, 0, 1000);
+  vtkGetMacro(SeamWindowReach, int);
+  ///@}
+
+  ///@{
   /// Poisson octree depth of a tile (its cube is the tile with margins). Default 8.
   vtkSetClampMacro(Depth, int, 1, 12);
   vtkGetMacro(Depth, int);
@@ -183,6 +193,7 @@ protected:
   double TileSize = 0;
   vtkIdType TilePoints = 0;
   double TileMargin = -1;
+  int SeamWindowReach = 2;
   int Depth;
   double Keep;
   vtkIdType TargetFaces;

@@ -534,6 +534,10 @@
         <DoubleRangeDomain name="range" min="-1" max="10000"/>
         <Documentation>Overlap reconstructed around each tile and cut away again (input units); -1: 10% of the tile, at most 4. It must cover what Poisson needs to agree on both sides of a seam.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SeamWindowReach" label="Seam Window Reach" command="SetSeamWindowReach" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>The seam pass reads the 2R x 2R tiles around each tile corner at a time, so its memory is set by the tiles, not the scene. 0: all seams at once (memory grows with the scene, but no window can leave a seam open). Very small tiles may leave seams open with the windows: the filter warns, then raise it or set 0.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Depth" command="SetDepth" number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="1" max="12"/>
         <Documentation>Poisson octree depth of one tile (its cube is the tile with its margins).</Documentation>

@@ -34,6 +34,9 @@ void addTilesOptions(Options& o)
     .add("tile-dir", "DIR", "",
       "tiled mode: folder of the per-tile meshes (default PREFIX_tiles "
       "next to OUT)")
+    .add("seam-reach", "R", std::to_string(um::tiles::TiledPipelineOptions().seamWindowReach),
+      "tiled mode: the seam pass reads the 2R x 2R tiles around each tile corner at a time; "
+      "0: all seams at once (memory grows with the scene, but no window can leave a seam open)")
     .flag("merged",
       "tiled mode: also write OUT, all tiles welded into one "
       "mesh (binary PLY, streamed)");
@@ -66,6 +69,7 @@ int runTiledPipeline(const Options& o)
     t.tiling.pointsPerTile = o.integer64("tile-points", 1000, 1LL << 40);
   if (o.given("tile-margin"))
     t.tiling.margin = o.number("tile-margin", 0.0, 1e7);
+  t.seamWindowReach = o.integer("seam-reach", 0, 1000);
 
   std::string out = o.str("output");
   if (!o.given("output"))
@@ -189,6 +193,10 @@ int runTiledPipeline(const Options& o)
               "%zu unmatched seam "
               "faces trimmed, %zu seam boundary edges left\n",
     r.zip.welded, r.zip.loops, r.zip.gapTriangles, r.zip.trimmedFaces, r.zip.seamBoundaryEdges);
+  if (r.zip.seamBoundaryEdges > 0 && t.seamWindowReach > 0)
+    std::printf("warning: %zu seam boundary edges are left open; tiles this small for the scene "
+                "need a wider seam window (--seam-reach %d, or 0 for all seams at once)\n",
+      r.zip.seamBoundaryEdges, 2 * t.seamWindowReach);
   std::printf("total %.2f s (%.3g s per million points), peak memory of the "
               "process %.0f MiB\n",
     secs, secs / std::max(1e-9, static_cast<double>(r.split.points) / 1e6),

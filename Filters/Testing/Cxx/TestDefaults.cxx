@@ -276,11 +276,10 @@ void DecimateProperties(Checker& c, vtkFeaturePreservingDecimate* f)
   c.Result("MeanVertexCost");
   c.Result("NumberOfVirtualPairs");
   c.Result("NumberOfVirtualCollapses");
-  for (const char* result :
-    { "NumberOfFeatureEdges", "NumberOfLineCorners", "NumberOfLineVerticesMoved",
-      "TargetNotReached", "NumberOfComponentsAtStop", "NumberOfClosedComponentsAtStop",
-      "NumberOfHandlesAtStop", "TopologyFaceFloor", "NumberOfDroppedComponents",
-      "NumberOfHandleCuts", "NumberOfFitMoved" })
+  for (const char* result : { "NumberOfFeatureEdges", "NumberOfLineCorners",
+         "NumberOfLineVerticesMoved", "TargetNotReached", "NumberOfComponentsAtStop",
+         "NumberOfClosedComponentsAtStop", "NumberOfHandlesAtStop", "TopologyFaceFloor",
+         "NumberOfDroppedComponents", "NumberOfHandleCuts", "NumberOfFitMoved" })
   {
     c.Result(result);
   }
@@ -352,6 +351,7 @@ int TiledPipeline()
   c.Same("TileSize", f->GetTileSize(), o.tiling.tileSize);
   c.Same("TilePoints", static_cast<std::int64_t>(f->GetTilePoints()), o.tiling.pointsPerTile);
   c.Same("TileMargin", f->GetTileMargin(), o.tiling.margin);
+  c.Same("SeamWindowReach", f->GetSeamWindowReach(), o.seamWindowReach);
   c.Same("Depth", f->GetDepth(), o.poisson.depth);
   c.Same("Keep", f->GetKeep(), o.keep);
   c.Same("TargetFaces", static_cast<std::int64_t>(f->GetTargetFaces()), o.targetFaces);
