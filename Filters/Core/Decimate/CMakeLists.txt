@@ -11,6 +11,7 @@ target_include_directories(um_decimate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_decimate PUBLIC um_common um_hausdorff)
 
 um_add_gtest(um_decimate_tests SOURCES Testing/TestDecimate.cxx Testing/TestDecimateTopology.cxx
+  Testing/TestDecimateLockedBorder.cxx
   Testing/TestDecimateHandleCut.cxx
   LIBS um_decimate)
 um_add_gtest(um_decimate_lines_tests SOURCES Testing/TestDecimateLines.cxx

@@ -25,7 +25,8 @@ Decimator::Reason Decimator::check(std::int32_t u, std::int32_t w, const Vec3& p
   SharedFaces = g.shared;
   Reason r = Ok;
   if ((r = checkValence()) != Ok || (r = checkLinkCondition()) != Ok ||
-    (r = checkTopology()) != Ok || (r = checkLocks(u, w)) != Ok || (r = checkLines(u, w)) != Ok ||
+    (r = checkTopology()) != Ok || (r = checkLocks(u, w)) != Ok ||
+    (r = checkLockedBorder(u, w)) != Ok || (r = checkLines(u, w)) != Ok ||
     (r = checkNewFaces(u, w, p)) != Ok)
   {
     return r;
@@ -82,6 +83,7 @@ void Decimator::gatherRings(std::int32_t u, std::int32_t w)
   RingSummary& g = Ring;
   g = RingSummary();
   const std::uint32_t s = newStamp(3); // s: N(u) only, s+1: both, s+2: N(w) only
+  g.stamp = s;
   for (const RingFace& r : RU)
   {
     const std::int32_t a = corner(3 * r.f + (r.k + 1) % 3);
@@ -239,6 +241,33 @@ Decimator::Reason Decimator::checkLocks(std::int32_t u, std::int32_t w)
     if (faces <= removed)
     {
       return Topology;
+    }
+  }
+  return Ok;
+}
+
+// A locked border is kept edge for edge: a collapse onto a locked vertex on the boundary never
+// joins it by a new edge to another locked vertex (lockedMask or lockBoundary; line corners are
+// not meant). Why: the border is welded to a copy of it decimated apart (the tiled pipeline's
+// seams); a chord between two of its vertices spanning others may be an edge of that copy,
+// which then gets a third face. Not a link rule of this mesh: it stays manifold either way.
+Decimator::Reason Decimator::checkLockedBorder(std::int32_t u, std::int32_t w) const
+{
+  const auto lockedByCaller = [&](std::int32_t x)
+  { return (V[x].flags & kLocked) && !(V[x].flags & kLineLock); };
+  const RingSummary& g = Ring;
+  const bool lu = lockedByCaller(u);
+  if (Virtual || lu == lockedByCaller(w) || !(g.uBoundary || g.wBoundary))
+  {
+    return Ok;
+  }
+  // The survivor is the locked one; its new neighbours are those of the other alone.
+  const std::uint32_t otherOnly = lu ? g.stamp + 2 : g.stamp;
+  for (const std::int32_t x : Nbrs)
+  {
+    if (V[x].mark == otherOnly && lockedByCaller(x))
+    {
+      return Link;
     }
   }
   return Ok;

@@ -470,6 +470,7 @@ private:
   Reason checkLinkCondition() const;
   Reason checkTopology();
   Reason checkLocks(std::int32_t u, std::int32_t w);
+  Reason checkLockedBorder(std::int32_t u, std::int32_t w) const;
   Reason checkLines(std::int32_t u, std::int32_t w);
   Reason checkNewFaces(std::int32_t u, std::int32_t w, const Vec3& p) const;
   bool normalRule(const Vec3& pc, const Vec3& pa, const Vec3& pb, const Vec3& nNew, double lNew2,
@@ -615,6 +616,7 @@ private:
     bool oppDistinct = true;
     bool lockedOpposite = false;
     bool uBoundary = false, wBoundary = false;
+    std::uint32_t stamp = 0; // the marks of gatherRings(): N(u) only, +1 both, +2 N(w) only
   };
   RingSummary Ring;
   // scratch of check() reused by collapse()
