@@ -161,6 +161,10 @@ struct DecimateOptions
 
   /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
   /// with one locked endpoint collapses onto it; a pair of two locked vertices never collapses.
+  /// A locked border keeps its edges: a collapse onto a locked boundary vertex that would join it
+  /// to another locked vertex (lockedMask or lockBoundary) by a new edge is refused (counted in
+  /// rejectedLink), so a border decimated apart from its copy on another mesh (the tiled
+  /// pipeline's seams) welds to it without a third face on an edge.
   std::vector<std::uint8_t> lockedMask;
 
   /// > 0: Garland-Heckbert virtual pairs: every pair of input vertices closer than this
@@ -211,7 +215,7 @@ struct DecimateOptions
   /// Documentation/FeaturePreservingDecimate.md, "Boundary weight").
   bool boundaryConstraints = true;
   double boundaryWeight = 1;
-  /// true: boundary vertices of the input are locked.
+  /// true: boundary vertices of the input are locked (and keep their edges, see lockedMask).
   bool lockBoundary = false;
   /// true: a mesh component never degenerates. Rejects a collapse (a,b) when the merged vertex
   /// would be left with no face (a component vanishes), when a and b are both interior and the
@@ -279,7 +283,7 @@ struct DecimateResult
   double additivePenalty = 0;
   /// Collapses rejected by the safety checks, by reason (a rejected pair is retried after its
   /// neighbourhood changes or in a refresh pass, so the same pair may count more than once).
-  std::size_t rejectedLink = 0;     ///< preventNonManifold
+  std::size_t rejectedLink = 0;     ///< preventNonManifold; a locked border kept (lockedMask)
   std::size_t rejectedTopology = 0; ///< preserveTopology, or a locked vertex would vanish
   std::size_t rejectedNormal = 0;   ///< maxNormalDeviationDeg
   std::size_t rejectedQuality = 0;  ///< minTriangleQuality
