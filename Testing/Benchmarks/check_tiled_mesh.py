@@ -5,7 +5,11 @@ duplicate vertices, face count. The seams are the interior planes of the tiling 
 command line (as printed by the pipeline: origin, size, nx, ny).
 
   check_tiled_mesh.py mesh.ply --origin X Y --size S --nx NX --ny NY [--tol T]
-                      [--expect-faces N --budget-tol 0.01] [--max-seam-boundary 0]
+                      [--expect-faces N --budget-tol 0.01] [--max-seam-boundary 0] [--list]
+
+--list prints every non-manifold edge: its endpoints, the faces sharing it, the tile whose core
+holds its midpoint, the seam window (the square around the nearest tile corner) it falls in and
+its distance to the nearest interior seam plane in x and y.
 
 Exit 1 when a --max-* or --expect-* condition fails (so tests can use it)."""
 import argparse
@@ -58,6 +62,25 @@ def read_ply(path):
         return pts, fa["i"].astype(np.int64)
 
 
+def list_non_manifold(a, pts, tri, key, edges, counts):
+    nf = len(tri)
+    for k, c in zip(edges, counts):
+        i0, i1 = int(k // (len(pts) + 1)), int(k % (len(pts) + 1))
+        faces = np.nonzero(key == k)[0] % nf
+        mid = 0.5 * (pts[i0] + pts[i1])
+        u = (mid[:2] - np.array(a.origin)) / a.size
+        tile = np.floor(u).astype(int)
+        window = np.rint(u).astype(int)
+        dx, dy = [(u[d] - np.rint(u[d])) * a.size for d in range(2)]
+        print(f"non-manifold edge {i0}-{i1}: {c} faces {sorted(faces.tolist())}; "
+              f"({pts[i0][0]:.4f} {pts[i0][1]:.4f} {pts[i0][2]:.4f}) - "
+              f"({pts[i1][0]:.4f} {pts[i1][1]:.4f} {pts[i1][2]:.4f}); "
+              f"tile ({tile[0]},{tile[1]}), window ({window[0]},{window[1]}), "
+              f"to the nearest seam plane dx {dx:+.4f} dy {dy:+.4f}")
+        for f in sorted(faces.tolist()):
+            print("    face %d: %s" % (f, " ".join("(%.4f %.4f %.4f)" % tuple(pts[v]) for v in tri[f])))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("mesh")
@@ -71,6 +94,7 @@ def main():
     ap.add_argument("--max-seam-boundary", type=int)
     ap.add_argument("--max-non-manifold", type=int)
     ap.add_argument("--max-duplicates", type=int)
+    ap.add_argument("--list", action="store_true", help="print each non-manifold edge")
     a = ap.parse_args()
     pts, tri = read_ply(a.mesh)
     e = np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]])
@@ -99,6 +123,8 @@ def main():
     print(f"vertices {len(pts)}, faces {len(tri)}, boundary edges {len(boundary)}, "
           f"seam boundary edges {seam_boundary}, non-manifold edges {nonmanifold}, "
           f"duplicate vertices {duplicates}, unused vertices {int(np.sum(~used))}")
+    if a.list:
+        list_non_manifold(a, pts, tri, key, uniq[counts > 2], counts[counts > 2])
     ok = True
     if a.expect_faces is not None:
         err = (len(tri) - a.expect_faces) / max(1, a.expect_faces)
