@@ -244,11 +244,13 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
         throw um::Error("cannot create the scratch folder '" + dir.string() + "'");
       scratch = fs::absolute(dir).string();
       o.scratchDir = scratch;
+      const double cpu0 = t::cpuSeconds();
       const t::SplitResult split = t::splitIntoTiles(input, scratch, o.tiling);
       std::ostringstream s;
       s << "split: " << split.points << " points into " << split.tiling.nx << " x "
         << split.tiling.ny << " tiles of " << split.tiling.size << " (margin "
-        << split.tiling.margin << ")";
+        << split.tiling.margin << "), " << t::cpuSeconds() - cpu0
+        << " cpu-s (the other processes wait)";
       log(s.str());
       plan = t::planTiles(split, o, log);
       splitBytes = t::serializeSplit(split);
@@ -289,6 +291,9 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
   // 2. Each tile on the rank assignTiles() gives it (by points, not timing); its result (seam part,
   // counts) to a file for rank 0.
   long long local[5] = { 0, 0, 0, 0, 0 }; // cropped, tile, interior faces; tiles run, skipped
+  // Per tile: 1 when it ran, then the faces of its seam part (the seam windows' cost).
+  std::vector<long long> tileFacts(2 * static_cast<std::size_t>(tiling.count()), 0);
+  const double cpuTiles = t::cpuSeconds();
   if (error.empty())
   {
     try
@@ -309,6 +314,8 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
         t::writeTileRun(runFile(scratch, k), run);
         if (run.status == t::TileRun::Run)
         {
+          tileFacts[k] = 1;
+          tileFacts[tiling.count() + k] = static_cast<long long>(run.seam.mesh.triangles.size());
           local[0] += run.croppedFaces;
           local[1] += run.tileFaces;
           local[2] += run.interiorFaces;
@@ -332,48 +339,80 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
     return 0;
   }
   this->TilesRunHere = static_cast<int>(local[3]);
+  {
+    std::ostringstream s;
+    s << "tiles: " << local[3] << " run here, " << t::cpuSeconds() - cpuTiles << " cpu-s";
+    log(s.str());
+  }
   // The global budget's counts, summed over the processes.
   long long global[5] = { local[0], local[1], local[2], local[3], local[4] };
+  std::vector<long long> allFacts(tileFacts);
   if (parallel)
+  {
     c->AllReduce(local, global, 5, vtkCommunicator::SUM_OP);
+    c->AllReduce(tileFacts.data(), allFacts.data(), static_cast<vtkIdType>(tileFacts.size()),
+      vtkCommunicator::SUM_OP);
+  }
+  std::vector<std::string> runFiles(tiling.count());
+  std::vector<std::int64_t> seamFaces(tiling.count());
+  for (int k = 0; k < tiling.count(); ++k)
+  {
+    if (allFacts[k])
+      runFiles[k] = runFile(scratch, k);
+    seamFaces[k] = allFacts[tiling.count() + k];
+  }
 
-  // 3. Rank 0: the seam parts in tile order, the seam pass, the outputs.
+  // 3. Every process prepares its share of the seam windows (read, zip; no budget needed) to a
+  // file; then rank 0 decimates them in window order and writes the outputs.
+  std::vector<int> windowOwner;
+  if (parallel)
+  {
+    const double cpu0 = t::cpuSeconds();
+    try
+    {
+      windowOwner = t::assignSeamWindows(plan, o, n, seamFaces);
+      t::prepareSeamWindows(plan, runFiles, o, windowOwner, rank);
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
+    }
+    std::ostringstream s;
+    s << "seam windows: " << std::count(windowOwner.begin(), windowOwner.end(), rank) << " of "
+      << windowOwner.size() << " prepared here, " << t::cpuSeconds() - cpu0 << " cpu-s";
+    log(s.str());
+    if (anyFailed(!error.empty()))
+    {
+      if (!error.empty())
+        vtkErrorMacro(<< "rank " << rank << ": " << error);
+      cleanup();
+      return 0;
+    }
+  }
   long long figures[5] = { 0, 0, 0, 0, 0 }; // ok, final faces, vertices, target, seam edges
   if (rank == 0)
   {
     try
     {
+      const double cpu0 = t::cpuSeconds();
       t::TileTotals totals;
       totals.croppedFaces = global[0];
       totals.tileFaces = global[1];
       totals.interiorFaces = global[2];
       totals.tilesRun = static_cast<int>(global[3]);
       totals.tilesSkipped = static_cast<int>(global[4]);
-      // The counts are checked here; the seam pass reads the results again, window by window.
-      std::vector<std::string> runFiles(tiling.count());
-      long long fromFiles[3] = { 0, 0, 0 };
       for (int k = 0; k < tiling.count(); ++k)
-      {
-        const std::string path = runFile(scratch, k);
-        const t::TileRun run = t::readTileRun(path);
-        if (run.status != t::TileRun::Run)
-        {
-          std::remove(path.c_str());
-          continue;
-        }
-        fromFiles[0] += run.croppedFaces;
-        fromFiles[1] += run.tileFaces;
-        fromFiles[2] += run.interiorFaces;
-        runFiles[k] = path;
-      }
-      if (fromFiles[0] != global[0] || fromFiles[1] != global[1] || fromFiles[2] != global[2])
-        throw um::Error("the tile results disagree with the reduced counts (internal error)");
+        if (runFiles[k].empty())
+          std::remove(runFile(scratch, k).c_str()); // a skipped tile's
       t::TiledPipelineReport report;
-      t::finishTiledPipeline(plan, runFiles, totals, o, report);
+      t::finishTiledPipeline(plan, runFiles, totals, o, report, windowOwner);
       std::ostringstream s;
       s << "seams: " << report.zip.welded << " welded, " << report.zip.gapTriangles
         << " gap triangles, " << report.zip.seamBoundaryEdges << " seam boundary edges; faces "
-        << report.finalFaces << " (target " << report.targetFaces << ")";
+        << report.finalFaces << " (target " << report.targetFaces << "); "
+        << (parallel ? "decimations and outputs " : "seam pass and outputs ")
+        << t::cpuSeconds() - cpu0 << " cpu-s (windows: read " << report.cpuSeamRead << ", zip "
+        << report.cpuSeamZip << ", decimation " << report.cpuSeamDecimate << " cpu-s)";
       log(s.str());
       if (report.zip.seamBoundaryEdges > 0 && o.seamWindowReach > 0)
       {

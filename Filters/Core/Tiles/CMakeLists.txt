@@ -17,7 +17,8 @@ um_add_gtest(um_tiles_tests
 
 # The pipeline driver (Poisson, features, decimation per tile, seam pass) and its executable.
 add_library(um_tiled_pipeline STATIC umTiledPipeline.cxx umTiledPipeline.h
-  umTiledPipelineStages.cxx umTiledPipelineStages.h umTiledSeamPass.cxx)
+  umTiledPipelineStages.cxx umTiledPipelineStages.h umTiledSeamPass.cxx
+  umTileBytes.cxx umTileBytes.h)
 target_include_directories(um_tiled_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(um_tiled_pipeline PUBLIC um_tiles um_poisson um_features um_decimate)
 add_executable(um_tiles_pipeline Bench/umTilesPipeline.cxx)

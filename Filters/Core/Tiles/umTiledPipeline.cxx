@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -54,6 +55,11 @@ double residentMiB()
   return statusMiB("VmRSS:");
 }
 
+double cpuSeconds()
+{
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
 TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipelineOptions& o)
 {
   // The stages of umTiledPipelineStages.h in one process, tile after tile.
@@ -65,8 +71,10 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
   checkTiledOptions(o);
   TiledPipelineReport r;
   auto t0 = Clock::now();
+  double c0 = cpuSeconds();
   r.split = splitIntoTiles(input, o.scratchDir, o.tiling);
   r.secondsSplit = secondsSince(t0);
+  r.cpuSplit = cpuSeconds() - c0;
   const Tiling& t = r.split.tiling;
   {
     std::ostringstream s;
@@ -86,6 +94,7 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
   TileTotals totals;
   std::vector<std::string> runFiles(t.count());
   t0 = Clock::now();
+  c0 = cpuSeconds();
   for (int k = 0; k < t.count(); ++k)
   {
     const int i = k % t.nx, j = k / t.nx;
@@ -119,10 +128,15 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
     log(describeTileRun(plan, k, run));
   }
   r.secondsTiles = secondsSince(t0);
+  r.cpuTiles = cpuSeconds() - c0;
   r.peakTilesMiB = peakResidentMiB();
   if (totals.tilesSkipped >= 10)
     log(std::to_string(totals.tilesSkipped) + " tiles skipped in all (empty or too few points)");
+  if (o.afterTiles)
+    o.afterTiles();
+  c0 = cpuSeconds();
   finishTiledPipeline(plan, runFiles, totals, o, r);
+  r.cpuSeams = cpuSeconds() - c0;
   return r;
 }
 } // namespace tiles

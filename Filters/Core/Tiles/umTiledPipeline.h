@@ -65,6 +65,9 @@ struct TiledPipelineOptions
   /// line).
   std::int64_t minTilePoints = 50;
   std::function<void(const std::string&)> log;
+  /// Called once after the last tile, before the seam pass, while the tile results are in
+  /// scratchDir (um_tiles_pipeline --save-tiles copies them there to time the seam pass alone).
+  std::function<void()> afterTiles;
 };
 
 /// Figures of one run.
@@ -86,6 +89,10 @@ struct TiledPipelineReport
   ZipReport zip;
   double secondsSplit = 0, secondsTiles = 0, secondsSeams = 0, secondsWrite = 0;
   double secondsPoisson = 0, secondsFeatures = 0, secondsDecimate = 0;
+  /// CPU seconds of this process (all its threads) in the split, the tiles and the seam pass,
+  /// and of the seam pass's parts: reading the tile results, zipping, decimating the windows.
+  double cpuSplit = 0, cpuTiles = 0, cpuSeams = 0;
+  double cpuSeamRead = 0, cpuSeamZip = 0, cpuSeamDecimate = 0;
   std::int64_t largestTilePoints = 0;
   double peakTilesMiB = 0;    ///< peak resident memory (VmHWM) when the last tile was done
   double seamResidentMiB = 0; ///< largest resident memory (VmRSS) seen at the end of a window
@@ -114,5 +121,7 @@ TiledPipelineReport runTiledPipeline(const std::string& input, const TiledPipeli
 double peakResidentMiB();
 /// Resident memory of this process now (VmRSS), MiB; 0 where /proc is missing.
 double residentMiB();
+/// CPU time (user + system) of this process so far, all threads, seconds.
+double cpuSeconds();
 } // namespace tiles
 } // namespace um

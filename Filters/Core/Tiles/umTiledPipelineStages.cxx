@@ -1,6 +1,7 @@
 #include "umTiledPipelineStages.h"
 
 #include "umDecimateFeatureEdges.h"
+#include "umTileBytes.h"
 #include "umTileCrop.h"
 #include "umTileMeshIO.h"
 #include "umTileSeam.h"
@@ -38,7 +39,6 @@ void setDecimateFeatures(
 
 namespace
 {
-
 using Clock = std::chrono::steady_clock;
 
 std::string tileName(int i, int j)
@@ -51,86 +51,6 @@ double defaultBand(double cell, const TiledPipelineOptions& o)
   return o.bandWidth > 0 ? o.bandWidth
                          : cell * std::max(4.0, 3.0 / std::sqrt(o.targetFaces >= 0 ? 0.1 : o.keep));
 }
-
-// Bytes in, bytes out: plain values and vectors of them, host byte order (the processes of one
-// run share a machine or an architecture).
-class ByteWriter
-{
-public:
-  template <class T>
-  void put(const T& v)
-  {
-    static_assert(std::is_trivially_copyable<T>::value, "plain values only");
-    this->Bytes.append(reinterpret_cast<const char*>(&v), sizeof(T));
-  }
-  template <class T>
-  void putVector(const std::vector<T>& v)
-  {
-    this->put<std::uint64_t>(v.size());
-    if (!v.empty())
-      this->Bytes.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-  }
-  void putString(const std::string& s)
-  {
-    this->put<std::uint64_t>(s.size());
-    this->Bytes += s;
-  }
-  std::string Bytes;
-};
-
-class ByteReader
-{
-public:
-  ByteReader(const std::string& bytes, std::string what)
-    : Bytes(bytes)
-    , What(std::move(what))
-  {
-  }
-  template <class T>
-  T get()
-  {
-    T v;
-    this->take(&v, sizeof(T));
-    return v;
-  }
-  template <class T>
-  std::vector<T> getVector()
-  {
-    const auto n = this->get<std::uint64_t>();
-    if (n > (this->Bytes.size() - this->Pos) / sizeof(T))
-      throw Error(this->What + ": truncated");
-    std::vector<T> v(n);
-    this->take(v.data(), n * sizeof(T));
-    return v;
-  }
-  std::string getString()
-  {
-    const auto n = this->get<std::uint64_t>();
-    if (n > this->Bytes.size() - this->Pos)
-      throw Error(this->What + ": truncated");
-    std::string s = this->Bytes.substr(this->Pos, n);
-    this->Pos += n;
-    return s;
-  }
-  void expectEnd() const
-  {
-    if (this->Pos != this->Bytes.size())
-      throw Error(this->What + ": trailing bytes");
-  }
-
-private:
-  void take(void* out, std::size_t n)
-  {
-    if (n > this->Bytes.size() - this->Pos)
-      throw Error(this->What + ": truncated");
-    if (n)
-      std::memcpy(out, this->Bytes.data() + this->Pos, n);
-    this->Pos += n;
-  }
-  const std::string& Bytes;
-  std::string What;
-  std::size_t Pos = 0;
-};
 
 const std::uint32_t TileRunMagic = 0x554d5452; // "UMTR"
 const std::uint32_t SplitMagic = 0x554d5350;   // "UMSP"
@@ -412,24 +332,12 @@ void writeTileRun(const std::string& path, const TileRun& r)
   w.putVector(r.seam.context);
   for (double s : { r.secondsPoisson, r.secondsFeatures, r.secondsDecimate, r.seconds })
     w.put(s);
-  const std::string part = path + ".part";
-  std::FILE* f = std::fopen(part.c_str(), "wb");
-  if (!f)
-    throw Error("'" + part + "': cannot open (" + std::strerror(errno) + ")");
-  const bool ok = std::fwrite(w.Bytes.data(), 1, w.Bytes.size(), f) == w.Bytes.size();
-  if (std::fclose(f) != 0 || !ok || std::rename(part.c_str(), path.c_str()) != 0)
-  {
-    std::remove(part.c_str());
-    throw Error("'" + path + "': write failed (" + std::strerror(errno) + ")");
-  }
+  writeBytes(path, w.Bytes);
 }
 
 TileRun readTileRun(const std::string& path)
 {
-  std::ifstream f(path, std::ios::binary);
-  if (!f)
-    throw Error("'" + path + "': cannot open the tile result");
-  const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::string bytes = readBytes(path, "the tile result");
   ByteReader in(bytes, "'" + path + "'");
   if (in.get<std::uint32_t>() != TileRunMagic)
     throw Error("'" + path + "': not a tile result");

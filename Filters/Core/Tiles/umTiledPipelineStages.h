@@ -112,8 +112,31 @@ struct TileTotals
 /// zipped by the two windows that hold it (seamBoundaryEdges: of the written faces, once).
 /// @param runFiles  per tile, its writeTileRun() file ("" for a tile that did not run)
 /// @throws um::Error when no tile ran, or on an internal error or a read or write failure
+/// @param windowOwner  empty: this process prepares every window itself; else the
+///                     assignSeamWindows() of a run whose processes have all finished
+///                     prepareSeamWindows(): the windows are read from their files (and removed)
 void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& runFiles,
-  const TileTotals& totals, const TiledPipelineOptions& options, TiledPipelineReport& report);
+  const TileTotals& totals, const TiledPipelineOptions& options, TiledPipelineReport& report,
+  const std::vector<int>& windowOwner = {});
+
+/// Which process prepares each seam window (read, zip, own faces and context: the seam pass
+/// without its decimations, which need the budget of the windows before and stay in
+/// finishTiledPipeline()), windows in row order ((nx + 1) x (ny + 1), or 1 for
+/// seamWindowReach <= 0): runs of consecutive windows, cut where the cost so far (the points of
+/// the tiles a window reads) passes a process's share, so each process reads each of its tiles
+/// once. Depends only on its arguments (never on timing); any assignment gives the same output.
+/// @param tileCost  per tile, the faces of its seam part (TileRun::seam); empty: its points
+/// @return per window, its process in [0, processes)
+std::vector<int> assignSeamWindows(const TiledPlan& plan, const TiledPipelineOptions& options,
+  int processes, const std::vector<std::int64_t>& tileCost = {});
+
+/// Prepares the windows that `owner` gives to `process`, in row order, each to
+/// scratchDir/window_<w>.prep (written atomically). Reads each tile result once while the rows
+/// of windows that read it are done (2 seamWindowReach rows of tile results at a time); leaves
+/// the tile results in place for the other processes and finishTiledPipeline().
+/// @throws um::Error on a read or write failure
+void prepareSeamWindows(const TiledPlan& plan, const std::vector<std::string>& runFiles,
+  const TiledPipelineOptions& options, const std::vector<int>& owner, int process);
 
 /// Seconds since t (the stages' timings).
 inline double secondsSince(std::chrono::steady_clock::time_point t)

@@ -10,6 +10,7 @@
 // reach of 1 (the four tiles of the corner) was measured to leave cracks on 3.5 m tiles, 2 not.
 #include "umTiledPipelineStages.h"
 
+#include "umTileBytes.h"
 #include "umTileMeshIO.h"
 #include "umTileSeam.h"
 
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <memory>
@@ -91,6 +93,84 @@ struct TileSeamFaces
   std::vector<Tri> triangles;
 };
 
+// One window before its decimation, which alone needs the budget (and so the windows before
+// it): its own faces, then the faces of others that share a vertex with them (locked context).
+// Any process can make it; the process that writes the outputs decimates it in window order.
+struct PreparedWindow
+{
+  TriangleMesh mesh;
+  std::vector<Key> key;
+  std::vector<std::uint8_t> locked, feature;
+  std::int64_t ownFaces = 0, facesBeforeZip = 0;
+  std::uint64_t loadedFaces = 0;
+  ZipReport zip;
+  double residentMiB = 0, cpuRead = 0, cpuZip = 0;
+  std::vector<std::pair<std::int32_t, std::string>> pieces; // tiles read: their piece files
+};
+
+const std::uint32_t PreparedMagic = 0x554d5057; // "UMPW"
+
+void writePrepared(const std::string& path, const PreparedWindow& p)
+{
+  ByteWriter w;
+  w.put(PreparedMagic);
+  w.putVector(p.mesh.points);
+  w.putVector(p.mesh.triangles);
+  w.putVector(p.key);
+  w.putVector(p.locked);
+  w.putVector(p.feature);
+  w.put(p.ownFaces);
+  w.put(p.facesBeforeZip);
+  w.put(p.loadedFaces);
+  w.put(p.zip);
+  for (double v : { p.residentMiB, p.cpuRead, p.cpuZip })
+    w.put(v);
+  w.put<std::uint64_t>(p.pieces.size());
+  for (const auto& piece : p.pieces)
+  {
+    w.put(piece.first);
+    w.putString(piece.second);
+  }
+  writeBytes(path, w.Bytes);
+}
+
+PreparedWindow readPrepared(const std::string& path)
+{
+  const std::string bytes = readBytes(path, "a prepared seam window");
+  ByteReader in(bytes, "'" + path + "'");
+  if (in.get<std::uint32_t>() != PreparedMagic)
+    throw Error("'" + path + "': not a prepared seam window");
+  PreparedWindow p;
+  p.mesh.points = in.getVector<Vec3>();
+  p.mesh.triangles = in.getVector<Tri>();
+  p.key = in.getVector<Key>();
+  p.locked = in.getVector<std::uint8_t>();
+  p.feature = in.getVector<std::uint8_t>();
+  p.ownFaces = in.get<std::int64_t>();
+  p.facesBeforeZip = in.get<std::int64_t>();
+  p.loadedFaces = in.get<std::uint64_t>();
+  p.zip = in.get<ZipReport>();
+  p.residentMiB = in.get<double>();
+  p.cpuRead = in.get<double>();
+  p.cpuZip = in.get<double>();
+  const auto pieces = in.get<std::uint64_t>();
+  for (std::uint64_t q = 0; q < pieces && q <= bytes.size(); ++q)
+  {
+    const auto k = in.get<std::int32_t>();
+    p.pieces.emplace_back(k, in.getString());
+  }
+  in.expectEnd();
+  const std::size_t nv = p.mesh.points.size();
+  if (p.key.size() != nv || p.locked.size() != nv || p.feature.size() != nv || p.ownFaces < 0 ||
+    static_cast<std::size_t>(p.ownFaces) > p.mesh.triangles.size())
+    throw Error("'" + path + "': inconsistent prepared seam window");
+  for (const Tri& t : p.mesh.triangles)
+    for (std::int32_t v : t)
+      if (v < 0 || static_cast<std::size_t>(v) >= nv)
+        throw Error("'" + path + "': face index out of range");
+  return p;
+}
+
 // One window's result: its own faces after the decimation.
 struct WindowOut
 {
@@ -101,8 +181,57 @@ struct WindowOut
   std::size_t seamBoundaryEdges = 0;
   std::size_t loadedFaces = 0;
   double residentMiB = 0;
+  double cpuRead = 0, cpuZip = 0, cpuDecimate = 0;
   ZipReport zip;
 };
+
+// A tile result as the windows use it, read once and kept while a later window reads it.
+struct CachedTile
+{
+  bool ran = false;
+  std::string pieceFile;
+  SeamPart part;
+  std::vector<std::int32_t> used;   // the part's vertices that a face uses, in order
+  std::vector<std::int32_t> rankOf; // per part vertex, its place in `used`
+  std::vector<char> ringFace;       // per face: one of the part's ring (context) faces
+  std::vector<Vec3> centroid;       // per face, centroid() with the part's keys
+};
+
+CachedTile loadTile(const std::string& file, int k)
+{
+  CachedTile c;
+  TileRun r = readTileRun(file);
+  if (r.status != TileRun::Run)
+    return c;
+  c.ran = true;
+  c.pieceFile = std::move(r.pieceFile);
+  c.part = std::move(r.seam);
+  const SeamPart& part = c.part;
+  std::vector<Key> partKey(part.mesh.points.size());
+  for (std::size_t v = 0; v < partKey.size(); ++v)
+    partKey[v] = keyOf(k, static_cast<std::int32_t>(v));
+  std::set<Sorted> context;
+  for (const Tri& f : part.context)
+    context.insert(sortedKeys(f, partKey));
+  c.rankOf.assign(part.mesh.points.size(), -1);
+  for (const Tri& f : part.mesh.triangles)
+    for (std::int32_t v : f)
+      c.rankOf[v] = -2; // used
+  for (std::size_t v = 0; v < c.rankOf.size(); ++v)
+    if (c.rankOf[v] == -2)
+    {
+      c.rankOf[v] = static_cast<std::int32_t>(c.used.size());
+      c.used.push_back(static_cast<std::int32_t>(v));
+    }
+  c.ringFace.reserve(part.mesh.triangles.size());
+  c.centroid.reserve(part.mesh.triangles.size());
+  for (const Tri& f : part.mesh.triangles)
+  {
+    c.ringFace.push_back(context.count(sortedKeys(f, partKey)) ? 1 : 0);
+    c.centroid.push_back(centroid(f, part.mesh.points, partKey));
+  }
+  return c;
+}
 
 class SeamPass
 {
@@ -113,13 +242,12 @@ public:
     , T(plan.split.tiling)
     , RunFiles(runFiles)
     , O(o)
-    , PieceFile(plan.split.tiling.count())
   {
   }
 
-  // The window around corner (a, b), a in [0, nx], b in [0, ny]; want(own band faces before the
-  // zip) gives the faces it may keep.
-  WindowOut run(int a, int b, const std::function<std::int64_t(std::int64_t)>& want)
+  // The window around corner (a, b), a in [0, nx], b in [0, ny], up to its decimation. Windows
+  // are prepared in row order: the tiles no later row reads are dropped from the cache.
+  PreparedWindow prepare(int a, int b)
   {
     const double inf = std::numeric_limits<double>::infinity(), half = 0.5 * this->T.size;
     const bool whole = this->O.seamWindowReach <= 0; // one window: the scene
@@ -130,60 +258,63 @@ public:
 
     // 1. The tiles' band and ring faces, whole, in tile order (the zip's ties go by index,
     // so two windows order the vertices of the tiles they share alike).
+    PreparedWindow w;
+    double c0 = cpuSeconds();
     TriangleMesh mesh;
     std::vector<int> tile;
     std::vector<std::uint8_t> locked, feature;
     std::vector<Key> key;
     std::set<Sorted> ring; // the tiles' ring faces (belong to the pieces)
-    WindowOut w;
     const int reach = whole ? std::max(this->T.nx, this->T.ny) : this->O.seamWindowReach;
     const int i0 = std::max(0, a - reach), i1 = std::min(this->T.nx, a + reach);
     const int j0 = std::max(0, b - reach), j1 = std::min(this->T.ny, b + reach);
+    for (auto it = this->Cache.begin(); it != this->Cache.end();)
+      it = it->first / this->T.nx < j0 ? this->Cache.erase(it) : std::next(it);
     for (int j = j0; j < j1; ++j)
       for (int i = i0; i < i1; ++i)
       {
         const int k = this->T.index(i, j);
         if (this->RunFiles[k].empty())
           continue;
-        const TileRun r = readTileRun(this->RunFiles[k]);
-        if (r.status != TileRun::Run)
+        auto found = this->Cache.find(k);
+        if (found == this->Cache.end())
+          found = this->Cache.emplace(k, loadTile(this->RunFiles[k], k)).first;
+        const CachedTile& c = found->second;
+        if (!c.ran)
           continue;
-        this->PieceFile[k] = r.pieceFile;
-        const SeamPart& part = r.seam;
-        std::vector<Key> partKey(part.mesh.points.size());
-        for (std::size_t v = 0; v < partKey.size(); ++v)
-          partKey[v] = keyOf(k, static_cast<std::int32_t>(v));
-        std::set<Sorted> context;
-        for (const Tri& f : part.context)
-          context.insert(sortedKeys(f, partKey));
+        w.pieces.emplace_back(k, c.pieceFile);
+        const SeamPart& part = c.part;
         // The part's vertices in its own order (the zip's ties then go as in one window).
-        std::vector<std::int32_t> local(part.mesh.points.size(), -1);
-        for (const Tri& f : part.mesh.triangles)
-          for (std::int32_t v : f)
-            local[v] = -2; // used
-        for (std::size_t v = 0; v < local.size(); ++v)
-          if (local[v] == -2)
-          {
-            local[v] = static_cast<std::int32_t>(mesh.points.size());
-            mesh.points.push_back(part.mesh.points[v]);
-            tile.push_back(k);
-            locked.push_back(part.locked[v]);
-            feature.push_back(part.feature[v]);
-            key.push_back(partKey[v]);
-          }
-        for (const Tri& f : part.mesh.triangles)
+        const auto base = static_cast<std::int32_t>(mesh.points.size());
+        for (std::int32_t v : c.used)
         {
-          const Sorted s = sortedKeys(f, partKey);
-          if (context.count(s))
+          mesh.points.push_back(part.mesh.points[v]);
+          tile.push_back(k);
+          locked.push_back(part.locked[v]);
+          feature.push_back(part.feature[v]);
+          key.push_back(keyOf(k, v));
+        }
+        for (std::size_t f = 0; f < part.mesh.triangles.size(); ++f)
+        {
+          const Tri& t = part.mesh.triangles[f];
+          if (c.ringFace[f])
+          {
+            Sorted s{ keyOf(k, t[0]), keyOf(k, t[1]), keyOf(k, t[2]) };
+            std::sort(s.begin(), s.end());
             ring.insert(s);
-          else if (own.holds(centroid(f, part.mesh.points, partKey)))
+          }
+          else if (own.holds(c.centroid[f]))
             ++w.facesBeforeZip;
-          mesh.triangles.push_back({ local[f[0]], local[f[1]], local[f[2]] });
+          mesh.triangles.push_back(
+            { base + c.rankOf[t[0]], base + c.rankOf[t[1]], base + c.rankOf[t[2]] });
         }
       }
+    // The other windows of this row and the next rows may read the tiles above this row.
     w.loadedFaces = mesh.triangles.size();
+    w.cpuRead = cpuSeconds() - c0;
     if (mesh.triangles.empty())
       return w;
+    c0 = cpuSeconds();
 
     // 2. Zip. A welded vertex is named by the least key of its group.
     // The zip sees the seams between the tiles read only: their outer sides have no partner
@@ -202,6 +333,7 @@ public:
     key.assign(mesh.points.size(), NoKey);
     for (std::size_t v = 0; v < newIndex.size(); ++v)
       key[newIndex[v]] = std::min(key[newIndex[v]], before[v]);
+    w.cpuZip = cpuSeconds() - c0;
 
     // 3. Own faces (centroid in the window, not a ring face); the faces of others that share a
     // vertex with them come along as locked context.
@@ -216,9 +348,9 @@ public:
         for (std::int32_t v : t)
           usedByOwn[v] = 1;
     }
-    TriangleMesh d;
-    std::vector<Key> dKey;
-    std::vector<std::uint8_t> dLocked, dFeature;
+    TriangleMesh& d = w.mesh;
+    std::vector<Key>& dKey = w.key;
+    std::vector<std::uint8_t>&dLocked = w.locked, &dFeature = w.feature;
     std::vector<std::int32_t> toD(nv, -1);
     auto mapVertex = [&](std::int32_t v)
     {
@@ -232,8 +364,6 @@ public:
       }
       return toD[v];
     };
-    std::set<Sorted> contextKeys;
-    std::int64_t own_ = 0;
     for (int pass = 0; pass < 2; ++pass) // own faces first, then the context
       for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
       {
@@ -243,20 +373,41 @@ public:
           continue;
         Tri g{ mapVertex(t[0]), mapVertex(t[1]), mapVertex(t[2]) };
         if (pass == 1)
-        {
           for (std::int32_t v : g)
             dLocked[v] = 1;
-          contextKeys.insert(sortedKeys(g, dKey));
-        }
         else
-          ++own_;
+          ++w.ownFaces;
         d.triangles.push_back(g);
       }
-    w.facesBefore = own_;
-    const auto contextFaces = static_cast<std::int64_t>(d.triangles.size()) - own_;
     for (std::size_t v = 0; v < d.points.size(); ++v)
       if (dLocked[v] && dKey[v] == NoKey)
         throw Error("tiled pipeline: a seam window lost a vertex name (internal error)");
+    w.residentMiB = residentMiB(); // the window's zip mesh and decimation input still held
+    return w;
+  }
+
+  // The prepared window decimated; want(own band faces before the zip) gives the faces it may
+  // keep.
+  WindowOut finish(const PreparedWindow& p, const std::function<std::int64_t(std::int64_t)>& want)
+  {
+    WindowOut w;
+    w.facesBeforeZip = p.facesBeforeZip;
+    w.loadedFaces = p.loadedFaces;
+    w.zip = p.zip;
+    w.cpuRead = p.cpuRead;
+    w.cpuZip = p.cpuZip;
+    w.residentMiB = p.residentMiB;
+    if (p.mesh.triangles.empty())
+      return w;
+    const TriangleMesh& d = p.mesh;
+    const std::vector<Key>& dKey = p.key;
+    const std::vector<std::uint8_t>& dLocked = p.locked;
+    const std::int64_t own_ = p.ownFaces;
+    w.facesBefore = own_;
+    const auto contextFaces = static_cast<std::int64_t>(d.triangles.size()) - own_;
+    std::set<Sorted> contextKeys;
+    for (std::size_t f = static_cast<std::size_t>(own_); f < d.triangles.size(); ++f)
+      contextKeys.insert(sortedKeys(d.triangles[f], dKey));
 
     // 4. Decimate the own faces to the window's share of the budget.
     const std::int64_t target = want(w.facesBeforeZip);
@@ -267,8 +418,10 @@ public:
       DecimateOptions opt = this->O.decimate;
       opt.targetFaces = target + contextFaces;
       opt.lockedMask = dLocked;
-      setDecimateFeatures(opt, d, this->O.features ? dFeature : std::vector<std::uint8_t>());
+      setDecimateFeatures(opt, d, this->O.features ? p.feature : std::vector<std::uint8_t>());
+      const double c0 = cpuSeconds();
       DecimateResult dec = decimate(d, opt);
+      w.cpuDecimate = cpuSeconds() - c0;
       outKey.assign(dec.mesh.points.size(), NoKey);
       std::vector<char> found(d.points.size(), 0);
       for (std::size_t v = 0; v < dec.mesh.points.size(); ++v)
@@ -324,18 +477,16 @@ public:
     }
     if (!contextKeys.empty())
       throw Error("tiled pipeline: the seam pass changed a context face (internal error)");
-    w.residentMiB = residentMiB(); // the window's zip mesh and decimation input still held
+    w.residentMiB = std::max(w.residentMiB, residentMiB());
     return w;
   }
-
-  const std::string& pieceFile(int k) const { return this->PieceFile[k]; }
 
 private:
   const TiledPlan& Plan;
   const Tiling& T;
   const std::vector<std::string>& RunFiles;
   const TiledPipelineOptions& O;
-  std::vector<std::string> PieceFile;
+  std::map<int, CachedTile> Cache; // the tiles read by this row of windows or the last
 };
 
 void addZip(ZipReport& sum, const ZipReport& z)
@@ -352,8 +503,65 @@ void addZip(ZipReport& sum, const ZipReport& z)
 }
 } // namespace
 
+std::string preparedWindowFile(const TiledPipelineOptions& o, int window)
+{
+  return o.scratchDir + "/window_" + std::to_string(window) + ".prep";
+}
+
+std::vector<int> assignSeamWindows(const TiledPlan& plan, const TiledPipelineOptions& o, int n,
+  const std::vector<std::int64_t>& tileCost)
+{
+  const Tiling& t = plan.split.tiling;
+  const bool whole = o.seamWindowReach <= 0;
+  const int reach = whole ? std::max(t.nx, t.ny) : o.seamWindowReach;
+  const int wx = whole ? 1 : t.nx + 1, wy = whole ? 1 : t.ny + 1;
+  // A window's zip costs about its tiles' band faces (or their points, which they grow with).
+  const std::vector<std::int64_t>& weight =
+    tileCost.size() == static_cast<std::size_t>(t.count()) ? tileCost : plan.split.pointsInTile;
+  std::vector<double> cost(static_cast<std::size_t>(wx) * wy, 0);
+  double total = 0;
+  for (int b = 0; b < wy; ++b)
+    for (int a = 0; a < wx; ++a)
+    {
+      double c = 1;
+      for (int j = std::max(0, b - reach); j < std::min(t.ny, b + reach); ++j)
+        for (int i = std::max(0, a - reach); i < std::min(t.nx, a + reach); ++i)
+          c += static_cast<double>(weight[t.index(i, j)]);
+      cost[static_cast<std::size_t>(b) * wx + a] = c;
+      total += c;
+    }
+  // Runs of windows in row order (a process then reads each of its tiles once), cut where the
+  // cost so far passes a process's share.
+  std::vector<int> owner(cost.size(), 0);
+  double before = 0;
+  for (std::size_t w = 0; w < cost.size(); ++w)
+  {
+    const double middle = before + 0.5 * cost[w];
+    owner[w] = std::min(n - 1, static_cast<int>(std::floor(middle / total * n)));
+    before += cost[w];
+  }
+  return owner;
+}
+
+void prepareSeamWindows(const TiledPlan& plan, const std::vector<std::string>& runFiles,
+  const TiledPipelineOptions& o, const std::vector<int>& owner, int process)
+{
+  const Tiling& t = plan.split.tiling;
+  const bool whole = o.seamWindowReach <= 0;
+  const int wx = whole ? 1 : t.nx + 1, wy = whole ? 1 : t.ny + 1;
+  if (owner.size() != static_cast<std::size_t>(wx) * wy ||
+    runFiles.size() != static_cast<std::size_t>(t.count()))
+    throw Error("tiled pipeline: one owner per seam window expected (internal error)");
+  SeamPass pass(plan, runFiles, o);
+  for (int b = 0, w = 0; b < wy; ++b)
+    for (int a = 0; a < wx; ++a, ++w)
+      if (owner[w] == process)
+        writePrepared(preparedWindowFile(o, w), pass.prepare(a, b));
+}
+
 void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& runFiles,
-  const TileTotals& totals, const TiledPipelineOptions& o, TiledPipelineReport& r)
+  const TileTotals& totals, const TiledPipelineOptions& o, TiledPipelineReport& r,
+  const std::vector<int>& windowOwner)
 {
   const Tiling& t = plan.split.tiling;
   r.tilesRun = totals.tilesRun;
@@ -407,6 +615,7 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
   std::vector<TileSeamFaces> tileSeams(o.tileDir.empty() ? 0 : t.count());
 
   SeamPass pass(plan, runFiles, o);
+  std::vector<std::string> pieceFile(t.count());
   r.bandFacesBefore = r.bandFacesAfter = 0;
   r.finalFaces = 0;
   r.zip = ZipReport();
@@ -414,6 +623,7 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
   r.largestWindowFaces = 0;
   r.seamResidentMiB = 0;
   r.secondsSeams = r.secondsWrite = 0;
+  r.cpuSeamRead = r.cpuSeamZip = r.cpuSeamDecimate = 0;
   auto want = [&](std::int64_t ownBeforeZip) -> std::int64_t
   {
     const std::int64_t owed = std::max<std::int64_t>(0, bandTarget - achieved);
@@ -431,10 +641,10 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
   {
     const int i = k % t.nx, j = k / t.nx;
     Piece piece;
-    if (!pass.pieceFile(k).empty())
+    if (!pieceFile[k].empty())
     {
-      piece = readPiece(pass.pieceFile(k));
-      std::remove(pass.pieceFile(k).c_str());
+      piece = readPiece(pieceFile[k]);
+      std::remove(pieceFile[k].c_str());
     }
     if (!runFiles[k].empty())
       std::remove(runFiles[k].c_str());
@@ -485,7 +695,19 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
     for (int a = 0; a <= windowsX; ++a, ++window)
     {
       auto t0 = Clock::now();
-      const WindowOut w = pass.run(a, b, want);
+      PreparedWindow p;
+      if (windowOwner.empty())
+        p = pass.prepare(a, b);
+      else
+      {
+        const std::string file = preparedWindowFile(o, static_cast<int>(window));
+        p = readPrepared(file);
+        std::remove(file.c_str());
+      }
+      for (const auto& piece : p.pieces)
+        pieceFile[piece.first] = piece.second;
+      const WindowOut w = pass.finish(p, want);
+      p = PreparedWindow();
       r.secondsSeams += secondsSince(t0);
       t0 = Clock::now();
       ++r.seamWindows;
@@ -497,6 +719,9 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
       r.bandFacesBefore += w.facesBefore;
       r.bandFacesAfter += static_cast<std::int64_t>(w.triangles.size());
       addZip(r.zip, w.zip);
+      r.cpuSeamRead += w.cpuRead;
+      r.cpuSeamZip += w.cpuZip;
+      r.cpuSeamDecimate += w.cpuDecimate;
       r.zip.seamBoundaryEdges += w.seamBoundaryEdges;
       std::vector<std::int64_t> id(w.points.size());
       for (std::size_t v = 0; v < id.size(); ++v)

@@ -6,7 +6,13 @@
 //     [--keep F | --faces N] [--trim D] [--samples-per-node X] [--threads N]
 //     [--no-features]
 //     [--tiles-dir DIR] [--merged OUT.ply] [--scratch DIR]
+//     [--save-tiles DIR | --seams-from DIR [--seam-processes N]]
+// --save-tiles copies the tile results (scratch folder after the last tile) to DIR;
+// --seams-from DIR (with the same --scratch and options as the run that saved them) splits
+// again, then runs the seam pass alone on those results: to time and compare the seam pass
+// (--seam-processes: as N processes would, their shares of windows one after another).
 #include "umTiledPipeline.h"
+#include "umTiledPipelineStages.h"
 
 #include <chrono>
 #include <cstdio>
@@ -18,6 +24,62 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
+
+namespace
+{
+// The seam pass alone on saved tile results (see --seams-from).
+um::tiles::TiledPipelineReport seamPassOnly(const std::string& input, const std::string& saved,
+  const um::tiles::TiledPipelineOptions& o, int processes)
+{
+  namespace t = um::tiles;
+  t::TiledPipelineReport r;
+  r.split = t::splitIntoTiles(input, o.scratchDir, o.tiling);
+  for (const std::string& f : r.split.files)
+    if (!f.empty())
+      fs::remove(f);
+  fs::copy(saved, o.scratchDir, fs::copy_options::overwrite_existing | fs::copy_options::recursive);
+  const t::TiledPlan plan = t::planTiles(r.split, o);
+  const t::Tiling& tiling = r.split.tiling;
+  std::vector<std::string> runFiles(tiling.count());
+  t::TileTotals totals;
+  for (int k = 0; k < tiling.count(); ++k)
+  {
+    const std::string path = o.scratchDir + "/tile_" + std::to_string(k % tiling.nx) + "_" +
+      std::to_string(k / tiling.nx) + ".run";
+    if (!fs::exists(path))
+      continue;
+    const t::TileRun run = t::readTileRun(path);
+    totals.croppedFaces += run.croppedFaces;
+    totals.tileFaces += run.tileFaces;
+    totals.interiorFaces += run.interiorFaces;
+    ++totals.tilesRun;
+    runFiles[k] = path;
+  }
+  totals.tilesSkipped = tiling.count() - totals.tilesRun;
+  const double c0 = t::cpuSeconds();
+  const auto t0 = std::chrono::steady_clock::now();
+  if (processes <= 1)
+    t::finishTiledPipeline(plan, runFiles, totals, o, r);
+  else
+  {
+    // The processes' shares one after another, then the decimations and outputs.
+    const std::vector<int> owner = t::assignSeamWindows(plan, o, processes);
+    for (int p = 0; p < processes; ++p)
+    {
+      const double c = t::cpuSeconds();
+      t::prepareSeamWindows(plan, runFiles, o, owner, p);
+      std::printf("seam windows of process %d of %d prepared: %.2f cpu-s\n", p, processes,
+        t::cpuSeconds() - c);
+    }
+    const double c = t::cpuSeconds();
+    t::finishTiledPipeline(plan, runFiles, totals, o, r, owner);
+    std::printf("decimations and outputs: %.2f cpu-s\n", t::cpuSeconds() - c);
+  }
+  r.cpuSeams = t::cpuSeconds() - c0;
+  r.secondsSeams = t::secondsSince(t0);
+  return r;
+}
+} // namespace
 
 int main(int argc, char** argv)
 {
@@ -32,7 +94,8 @@ int main(int argc, char** argv)
     return 2;
   }
   um::tiles::TiledPipelineOptions o;
-  std::string input, scratch;
+  std::string input, scratch, saveTiles, seamsFrom;
+  int seamProcesses = 1;
   for (int a = 1; a < argc; ++a)
   {
     const std::string k = argv[a];
@@ -80,6 +143,12 @@ int main(int argc, char** argv)
       o.merged = next();
     else if (k == "--scratch")
       scratch = next();
+    else if (k == "--save-tiles")
+      saveTiles = next();
+    else if (k == "--seams-from")
+      seamsFrom = next();
+    else if (k == "--seam-processes")
+      seamProcesses = std::stoi(next());
     else if (!k.empty() && k[0] != '-' && input.empty())
       input = k;
     else
@@ -98,11 +167,19 @@ int main(int argc, char** argv)
     fs::create_directories(o.tileDir);
   o.scratchDir = scratch;
   o.log = [](const std::string& s) { std::cout << s << std::endl; };
+  if (!saveTiles.empty())
+    o.afterTiles = [&]()
+    {
+      fs::remove_all(saveTiles);
+      fs::copy(scratch, saveTiles);
+    };
   const auto t0 = std::chrono::steady_clock::now();
   int rc = 0;
   try
   {
-    const um::tiles::TiledPipelineReport r = um::tiles::runTiledPipeline(input, o);
+    const um::tiles::TiledPipelineReport r = seamsFrom.empty()
+      ? um::tiles::runTiledPipeline(input, o)
+      : seamPassOnly(input, seamsFrom, o, seamProcesses);
     const double secs =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& t = r.split.tiling;
@@ -142,6 +219,9 @@ int main(int argc, char** argv)
                 "points\n",
       r.secondsSplit, r.secondsTiles, r.secondsPoisson, r.secondsFeatures, r.secondsDecimate,
       r.secondsSeams, r.secondsWrite, secs, secs / (static_cast<double>(r.split.points) / 1e6));
+    std::printf("cpu: split %.2f s, tiles %.2f s, seam pass %.2f s (reading the tile results %.2f, "
+                "zip %.2f, decimation %.2f)\n",
+      r.cpuSplit, r.cpuTiles, r.cpuSeams, r.cpuSeamRead, r.cpuSeamZip, r.cpuSeamDecimate);
   }
   catch (const std::exception& e)
   {

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -127,4 +128,71 @@ TEST(TiledPipelineStages, AssignTilesBalancesPointsAndDependsOnlyOnTheSplit)
   const std::vector<int> many = assignTiles(split, 8);
   for (int p : many)
     EXPECT_TRUE(p >= 0 && p < 8);
+}
+
+TEST(TiledPipelineStages, SeamWindowsPreparedByAnyProcessesGiveTheSameBytes)
+{
+  ScratchDir dir("um_tiled_seam_share");
+  const std::string scan = umtest::writeBuildingScan(dir.path);
+  const fs::path scratch = dir.path / "scratch", saved = dir.path / "saved";
+  fs::create_directories(scratch);
+  TiledPipelineOptions o = umtest::smallTiledRun(scratch, dir.path / "unused.ply");
+  o.seamWindowReach = 1; // windows that read different tiles, rows of tiles dropped between
+  const TiledPlan plan = planTiles(splitIntoTiles(scan, o.scratchDir, o.tiling), o);
+  const int count = plan.split.tiling.count();
+  ASSERT_EQ(count, 4);
+  TileTotals totals;
+  std::vector<std::string> runs(count);
+  for (int k = 0; k < count; ++k)
+  {
+    const TileRun run = runTile(plan, k, o);
+    runs[k] = o.scratchDir + "/run_" + std::to_string(k);
+    writeTileRun(runs[k], run);
+    ASSERT_EQ(run.status, TileRun::Run);
+    totals.croppedFaces += run.croppedFaces;
+    totals.tileFaces += run.tileFaces;
+    totals.interiorFaces += run.interiorFaces;
+    ++totals.tilesRun;
+  }
+  fs::copy(scratch, saved, fs::copy_options::recursive);
+
+  // The seam pass on a fresh copy of the tile results; owner empty: one process, no files.
+  auto seamPass =
+    [&](const std::vector<int>& owner, const std::vector<int>& order, const std::string& name)
+  {
+    fs::remove_all(scratch);
+    fs::copy(saved, scratch, fs::copy_options::recursive);
+    o.merged = (dir.path / name).string();
+    for (int p : order)
+      prepareSeamWindows(plan, runs, o, owner, p);
+    TiledPipelineReport r;
+    finishTiledPipeline(plan, runs, totals, o, r, owner);
+    for (const auto& e : fs::directory_iterator(scratch))
+      EXPECT_NE(e.path().extension(), ".prep") << "a prepared window was left behind";
+    EXPECT_EQ(r.seamWindows, 9);
+    return bytesOf(o.merged);
+  };
+  const std::string one = seamPass({}, {}, "one.ply");
+  ASSERT_FALSE(one.empty());
+
+  const std::vector<int> two = assignSeamWindows(plan, o, 2);
+  ASSERT_EQ(two.size(), 9u);
+  EXPECT_EQ(assignSeamWindows(plan, o, 1), std::vector<int>(9, 0));
+  EXPECT_TRUE(std::is_sorted(two.begin(), two.end())) << "runs of windows in row order";
+  EXPECT_EQ(two.front(), 0);
+  EXPECT_EQ(two.back(), 1);
+  EXPECT_TRUE(seamPass(two, { 1, 0 }, "two.ply") == one) << "2 processes differ from 1";
+
+  // Any spread gives the same bytes: every third window to each of three processes.
+  std::vector<int> three(9);
+  for (int w = 0; w < 9; ++w)
+    three[w] = w % 3;
+  EXPECT_TRUE(seamPass(three, { 2, 0, 1 }, "three.ply") == one) << "3 processes differ from 1";
+
+  // A prepared window missing (its process failed) is an error, not a silent hole.
+  fs::remove_all(scratch);
+  fs::copy(saved, scratch, fs::copy_options::recursive);
+  prepareSeamWindows(plan, runs, o, two, 0);
+  TiledPipelineReport r;
+  EXPECT_THROW(finishTiledPipeline(plan, runs, totals, o, r, two), um::Error);
 }
