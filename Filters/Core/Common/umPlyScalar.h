@@ -22,32 +22,71 @@ inline int plyTypeSize(const std::string& t)
   return 0;
 }
 
-/// The value at `p` of PLY type `t` (host byte order = little-endian files), as double.
-inline double plyValue(const unsigned char* p, const std::string& t)
+/// A PLY scalar type resolved once (a reader then decodes values without comparing names).
+enum class PlyScalar : std::uint8_t
 {
-  switch (plyTypeSize(t))
+  Unknown,
+  Int8,
+  UInt8,
+  Int16,
+  UInt16,
+  Int32,
+  UInt32,
+  Float32,
+  Float64
+};
+
+/// The type named `t` (both spellings); PlyScalar::Unknown for another name.
+inline PlyScalar plyScalarOf(const std::string& t)
+{
+  if (t == "char" || t == "int8")
+    return PlyScalar::Int8;
+  if (t == "uchar" || t == "uint8")
+    return PlyScalar::UInt8;
+  if (t == "short" || t == "int16")
+    return PlyScalar::Int16;
+  if (t == "ushort" || t == "uint16")
+    return PlyScalar::UInt16;
+  if (t == "int" || t == "int32")
+    return PlyScalar::Int32;
+  if (t == "uint" || t == "uint32")
+    return PlyScalar::UInt32;
+  if (t == "float" || t == "float32")
+    return PlyScalar::Float32;
+  if (t == "double" || t == "float64")
+    return PlyScalar::Float64;
+  return PlyScalar::Unknown;
+}
+
+/// The value at `p` of PLY type `t` (host byte order = little-endian files), as double; an
+/// unknown type reads as a double.
+inline double plyValue(const unsigned char* p, PlyScalar t)
+{
+  switch (t)
   {
-    case 1:
-      return (t == "char" || t == "int8")
-        ? static_cast<double>(*reinterpret_cast<const std::int8_t*>(p))
-        : static_cast<double>(*p);
-    case 2:
+    case PlyScalar::Int8:
+      return static_cast<double>(*reinterpret_cast<const std::int8_t*>(p));
+    case PlyScalar::UInt8:
+      return static_cast<double>(*p);
+    case PlyScalar::Int16:
+    case PlyScalar::UInt16:
     {
       std::uint16_t v;
       std::memcpy(&v, p, 2);
-      return (t == "short" || t == "int16") ? static_cast<double>(static_cast<std::int16_t>(v)) : v;
+      return t == PlyScalar::Int16 ? static_cast<double>(static_cast<std::int16_t>(v)) : v;
     }
-    case 4:
+    case PlyScalar::Float32:
     {
-      if (t == "float" || t == "float32")
-      {
-        float f;
-        std::memcpy(&f, p, 4);
-        return f;
-      }
+      float f;
+      std::memcpy(&f, p, 4);
+      return f;
+    }
+    case PlyScalar::Int32:
+    case PlyScalar::UInt32:
+    {
       std::uint32_t v;
       std::memcpy(&v, p, 4);
-      return (t == "int" || t == "int32") ? static_cast<double>(static_cast<std::int32_t>(v)) : v;
+      return t == PlyScalar::Int32 ? static_cast<double>(static_cast<std::int32_t>(v)) : v;
     }
     default:
     {
@@ -56,5 +95,11 @@ inline double plyValue(const unsigned char* p, const std::string& t)
       return d;
     }
   }
+}
+
+/// The value at `p` of PLY type `t` (host byte order = little-endian files), as double.
+inline double plyValue(const unsigned char* p, const std::string& t)
+{
+  return plyValue(p, plyScalarOf(t));
 }
 } // namespace um

@@ -202,6 +202,9 @@ PointFileInfo streamPly(const std::string& path, Emitter& out)
   info.declaredPoints = vertices;
   if (format == "binary_little_endian")
   {
+    std::vector<PlyScalar> scalar;
+    for (const auto& prop : props)
+      scalar.push_back(plyScalarOf(prop.first));
     const std::size_t per = 1 << 14;
     std::vector<unsigned char> buf(per * static_cast<std::size_t>(stride));
     std::int64_t left = vertices;
@@ -216,7 +219,7 @@ PointFileInfo streamPly(const std::string& path, Emitter& out)
       for (std::size_t i = 0; i < n; ++i)
       {
         const unsigned char* r = buf.data() + i * static_cast<std::size_t>(stride);
-        auto v = [&](int k) { return plyValue(r + offset[k], props[k].first); };
+        auto v = [&](int k) { return plyValue(r + offset[k], scalar[k]); };
         if (info.hasNormals)
           out.add(v(ix), v(iy), v(iz), v(inx), v(iny), v(inz));
         else
