@@ -29,21 +29,32 @@ struct EdgeUse
   std::int32_t from = 0, to = 0; // as in the first face that used it
 };
 
-std::unordered_map<std::uint64_t, EdgeUse> edgeUses(const TriangleMesh& m)
+// Every edge once, by key, with its uses (a sorted array: no node per edge, as a hash map had).
+std::vector<std::pair<std::uint64_t, EdgeUse>> edgeUses(const TriangleMesh& m)
 {
-  std::unordered_map<std::uint64_t, EdgeUse> e;
-  e.reserve(m.triangles.size() * 2);
-  for (const Tri& t : m.triangles)
-  {
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> half; // key, 3 * face + k
+  half.reserve(m.triangles.size() * 3);
+  for (std::size_t f = 0; f < m.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k)
+      half.emplace_back(edgeKey(m.triangles[f][k], m.triangles[f][(k + 1) % 3]),
+        static_cast<std::uint32_t>(3 * f + k));
+  std::sort(half.begin(), half.end());
+  std::vector<std::pair<std::uint64_t, EdgeUse>> e;
+  e.reserve(half.size() / 2 + 1);
+  for (std::size_t h = 0; h < half.size(); ++h)
+  {
+    if (h > 0 && half[h].first == half[h - 1].first)
     {
-      EdgeUse& u = e[edgeKey(t[k], t[(k + 1) % 3])];
-      if (u.count++ == 0)
-      {
-        u.from = t[k];
-        u.to = t[(k + 1) % 3];
-      }
+      ++e.back().second.count;
+      continue;
     }
+    const Tri& t = m.triangles[half[h].second / 3];
+    const int k = static_cast<int>(half[h].second % 3);
+    EdgeUse u;
+    u.count = 1;
+    u.from = t[k]; // as in the first face that used it
+    u.to = t[(k + 1) % 3];
+    e.emplace_back(half[h].first, u);
   }
   return e;
 }
@@ -411,20 +422,23 @@ ZipReport zipSeams(TriangleMesh& mesh, std::vector<int>& vertexTile, const Tilin
       // Two tiles may both have a face lying in the seam plane (a locked decimation can make
       // one from three seam vertices); welded, they coincide. Both go: the gap fill below then
       // closes what they covered once.
-      std::map<std::array<std::int32_t, 3>, int> count;
+      std::vector<std::array<std::int32_t, 3>> sorted;
+      sorted.reserve(tris.size());
       for (const Tri& t : tris)
       {
         std::array<std::int32_t, 3> key{ t[0], t[1], t[2] };
         std::sort(key.begin(), key.end());
-        ++count[key];
+        sorted.push_back(key);
       }
+      std::vector<std::array<std::int32_t, 3>> byKey = sorted;
+      std::sort(byKey.begin(), byKey.end());
       std::vector<Tri> unique;
       unique.reserve(tris.size());
-      for (const Tri& t : tris)
+      for (std::size_t f = 0; f < tris.size(); ++f)
       {
-        std::array<std::int32_t, 3> key{ t[0], t[1], t[2] };
-        std::sort(key.begin(), key.end());
-        if (count[key] == 1)
+        const Tri& t = tris[f];
+        const auto range = std::equal_range(byKey.begin(), byKey.end(), sorted[f]);
+        if (range.second - range.first == 1)
           unique.push_back(t);
         else
           ++report.duplicateFaces;
@@ -598,29 +612,37 @@ ZipReport zipSeams(TriangleMesh& mesh, std::vector<int>& vertexTile, const Tilin
     report.gapTriangles += added.size() - before;
   }
   mesh.triangles.insert(mesh.triangles.end(), added.begin(), added.end());
-  report.seamBoundaryEdges = countSeamBoundaryEdges(mesh, tiling);
-  report.openSeamEdges = report.seamBoundaryEdges;
-  for (int pass = 0; pass < 1000 && options.trimUnmatched && report.seamBoundaryEdges > 0; ++pass)
+  // The seam boundary edges (countSeamBoundaryEdges()), by key: counted, and trimmed at.
+  auto openSeamEdges = [&]()
   {
-    std::unordered_set<std::uint64_t> open;
+    std::vector<std::uint64_t> open;
     for (const auto& kv : edgeUses(mesh))
       if (kv.second.count == 1 &&
         commonPlane(
           planeOf(tiling, mesh.points[kv.second.from]), planeOf(tiling, mesh.points[kv.second.to])))
-        open.insert(kv.first);
+        open.push_back(kv.first);
+    return open;
+  };
+  std::vector<std::uint64_t> open = openSeamEdges();
+  report.seamBoundaryEdges = open.size();
+  report.openSeamEdges = report.seamBoundaryEdges;
+  for (int pass = 0; pass < 1000 && options.trimUnmatched && report.seamBoundaryEdges > 0; ++pass)
+  {
+    auto isOpen = [&](std::int32_t a, std::int32_t b)
+    { return std::binary_search(open.begin(), open.end(), edgeKey(a, b)); };
     std::vector<Tri> kept;
     kept.reserve(mesh.triangles.size());
     for (const Tri& t : mesh.triangles)
     {
-      const bool drop = open.count(edgeKey(t[0], t[1])) || open.count(edgeKey(t[1], t[2])) ||
-        open.count(edgeKey(t[2], t[0]));
+      const bool drop = isOpen(t[0], t[1]) || isOpen(t[1], t[2]) || isOpen(t[2], t[0]);
       if (drop)
         ++report.trimmedFaces;
       else
         kept.push_back(t);
     }
     mesh.triangles.swap(kept);
-    report.seamBoundaryEdges = countSeamBoundaryEdges(mesh, tiling);
+    open = openSeamEdges();
+    report.seamBoundaryEdges = open.size();
   }
   return report;
 }
