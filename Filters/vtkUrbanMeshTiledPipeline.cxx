@@ -362,39 +362,55 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
     seamFaces[k] = allFacts[tiling.count() + k];
   }
 
-  // 3. Every process prepares its share of the seam windows (read, zip; no budget needed) to a
-  // file; then rank 0 decimates them in window order and writes the outputs.
+  // 3. The seam windows: the other ranks prepare theirs (read, zip; no budget needed) to files
+  // while rank 0 prepares, decimates and writes its own (the first in window order); then rank
+  // 0 decimates the others' in window order and writes the outputs.
   std::vector<int> windowOwner;
-  if (parallel)
+  try
   {
-    const double cpu0 = t::cpuSeconds();
-    try
-    {
+    if (parallel)
       windowOwner = t::assignSeamWindows(plan, o, n, seamFaces);
-      t::prepareSeamWindows(plan, runFiles, o, windowOwner, rank);
-    }
-    catch (const std::exception& e)
+    if (rank != 0)
     {
-      error = e.what();
+      const double cpu0 = t::cpuSeconds();
+      t::prepareSeamWindows(plan, runFiles, o, windowOwner, rank);
+      std::ostringstream s;
+      s << "seam windows: " << std::count(windowOwner.begin(), windowOwner.end(), rank) << " of "
+        << windowOwner.size() << " prepared here, " << t::cpuSeconds() - cpu0 << " cpu-s";
+      log(s.str());
     }
-    std::ostringstream s;
-    s << "seam windows: " << std::count(windowOwner.begin(), windowOwner.end(), rank) << " of "
-      << windowOwner.size() << " prepared here, " << t::cpuSeconds() - cpu0 << " cpu-s";
-    log(s.str());
-    if (anyFailed(!error.empty()))
+  }
+  catch (const std::exception& e)
+  {
+    error = e.what();
+  }
+  // The collective that tells rank 0 the windows of the others are ready (or that one failed).
+  bool synced = false, othersFailed = false;
+  auto sync = [&](bool failedHere)
+  {
+    synced = true;
+    othersFailed = anyFailed(failedHere);
+  };
+  if (rank != 0)
+  {
+    sync(!error.empty());
+    if (othersFailed)
     {
       if (!error.empty())
         vtkErrorMacro(<< "rank " << rank << ": " << error);
-      cleanup();
-      return 0;
+      return 0; // rank 0 cleans up
     }
   }
   long long figures[5] = { 0, 0, 0, 0, 0 }; // ok, final faces, vertices, target, seam edges
   if (rank == 0)
   {
+    const std::string othersFailedMessage = "another process failed to prepare its seam windows";
     try
     {
+      if (!error.empty())
+        throw um::Error(error);
       const double cpu0 = t::cpuSeconds();
+      double cpuOwn = 0;
       t::TileTotals totals;
       totals.croppedFaces = global[0];
       totals.tileFaces = global[1];
@@ -405,14 +421,26 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
         if (runFiles[k].empty())
           std::remove(runFile(scratch, k).c_str()); // a skipped tile's
       t::TiledPipelineReport report;
-      t::finishTiledPipeline(plan, runFiles, totals, o, report, windowOwner);
+      t::finishTiledPipeline(plan, runFiles, totals, o, report, windowOwner,
+        [&]()
+        {
+          cpuOwn = t::cpuSeconds() - cpu0;
+          if (parallel)
+            sync(false);
+          if (othersFailed)
+            throw um::Error(othersFailedMessage);
+        });
       std::ostringstream s;
       s << "seams: " << report.zip.welded << " welded, " << report.zip.gapTriangles
         << " gap triangles, " << report.zip.seamBoundaryEdges << " seam boundary edges; faces "
-        << report.finalFaces << " (target " << report.targetFaces << "); "
-        << (parallel ? "decimations and outputs " : "seam pass and outputs ")
-        << t::cpuSeconds() - cpu0 << " cpu-s (windows: read " << report.cpuSeamRead << ", zip "
-        << report.cpuSeamZip << ", decimation " << report.cpuSeamDecimate << " cpu-s)";
+        << report.finalFaces << " (target " << report.targetFaces << "); seam pass here "
+        << t::cpuSeconds() - cpu0 << " cpu-s";
+      if (parallel)
+        s << " (" << std::count(windowOwner.begin(), windowOwner.end(), 0) << " of "
+          << windowOwner.size() << " windows prepared here; until the others' were needed "
+          << cpuOwn << ")";
+      s << "; all windows: read " << report.cpuSeamRead << ", zip " << report.cpuSeamZip
+        << ", decimation " << report.cpuSeamDecimate << " cpu-s";
       log(s.str());
       if (report.zip.seamBoundaryEdges > 0 && o.seamWindowReach > 0)
       {
@@ -430,9 +458,16 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
     catch (const std::exception& e)
     {
       error = e.what();
-      vtkErrorMacro(<< error);
+      if (error != othersFailedMessage)
+        vtkErrorMacro(<< error);
     }
+    // Every rank passes the collective once: here when rank 0 needed no window of another
+    // (or failed before).
+    if (parallel && !synced)
+      sync(!error.empty());
     cleanup();
+    if (othersFailed)
+      return 0; // the others returned without the figures
   }
   if (parallel)
     c->Broadcast(figures, 5, 0);

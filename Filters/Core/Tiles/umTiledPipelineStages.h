@@ -112,12 +112,16 @@ struct TileTotals
 /// zipped by the two windows that hold it (seamBoundaryEdges: of the written faces, once).
 /// @param runFiles  per tile, its writeTileRun() file ("" for a tile that did not run)
 /// @throws um::Error when no tile ran, or on an internal error or a read or write failure
-/// @param windowOwner  empty: this process prepares every window itself; else the
-///                     assignSeamWindows() of a run whose processes have all finished
-///                     prepareSeamWindows(): the windows are read from their files (and removed)
+/// @param windowOwner     empty: this process prepares every window itself; else the
+///                        assignSeamWindows() of the run: this process prepares the windows of
+///                        process 0 and reads the others' from their prepareSeamWindows() files
+///                        (removing them)
+/// @param othersPrepared  called once before the first window of another process is read; it
+///                        returns when every other process has prepared its windows (a barrier)
+///                        or throws
 void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& runFiles,
   const TileTotals& totals, const TiledPipelineOptions& options, TiledPipelineReport& report,
-  const std::vector<int>& windowOwner = {});
+  const std::vector<int>& windowOwner = {}, const std::function<void()>& othersPrepared = {});
 
 /// Which process prepares each seam window (read, zip, own faces and context: the seam pass
 /// without its decimations, which need the budget of the windows before and stay in
@@ -130,7 +134,8 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
 std::vector<int> assignSeamWindows(const TiledPlan& plan, const TiledPipelineOptions& options,
   int processes, const std::vector<std::int64_t>& tileCost = {});
 
-/// Prepares the windows that `owner` gives to `process`, in row order, each to
+/// Prepares the windows that `owner` gives to `process` (not 0: finishTiledPipeline() prepares
+/// those), in row order, each to
 /// scratchDir/window_<w>.prep (written atomically). Reads each tile result once while the rows
 /// of windows that read it are done (2 seamWindowReach rows of tile results at a time); leaves
 /// the tile results in place for the other processes and finishTiledPipeline().

@@ -531,13 +531,20 @@ std::vector<int> assignSeamWindows(const TiledPlan& plan, const TiledPipelineOpt
       total += c;
     }
   // Runs of windows in row order (a process then reads each of its tiles once), cut where the
-  // cost so far passes a process's share.
+  // cost so far passes a process's share. Process 0 also decimates and writes every window
+  // (about a tenth of the preparing, measured on the 1M and 3M districts): its share is a
+  // tenth smaller, and its run comes first, so it decimates its own while the others prepare.
   std::vector<int> owner(cost.size(), 0);
+  if (n <= 1)
+    return owner;
+  const double first = 0.9 / n;
   double before = 0;
   for (std::size_t w = 0; w < cost.size(); ++w)
   {
-    const double middle = before + 0.5 * cost[w];
-    owner[w] = std::min(n - 1, static_cast<int>(std::floor(middle / total * n)));
+    const double middle = (before + 0.5 * cost[w]) / total;
+    owner[w] = middle < first
+      ? 0
+      : std::min(n - 1, 1 + static_cast<int>(std::floor((middle - first) / (1 - first) * (n - 1))));
     before += cost[w];
   }
   return owner;
@@ -561,7 +568,7 @@ void prepareSeamWindows(const TiledPlan& plan, const std::vector<std::string>& r
 
 void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& runFiles,
   const TileTotals& totals, const TiledPipelineOptions& o, TiledPipelineReport& r,
-  const std::vector<int>& windowOwner)
+  const std::vector<int>& windowOwner, const std::function<void()>& othersPrepared)
 {
   const Tiling& t = plan.split.tiling;
   r.tilesRun = totals.tilesRun;
@@ -691,15 +698,21 @@ void finishTiledPipeline(const TiledPlan& plan, const std::vector<std::string>& 
   };
 
   std::uint64_t window = 0;
+  bool waited = false;
   for (int b = 0; b <= windowsY; ++b)
     for (int a = 0; a <= windowsX; ++a, ++window)
     {
       auto t0 = Clock::now();
       PreparedWindow p;
-      if (windowOwner.empty())
+      if (windowOwner.empty() || windowOwner.at(window) == 0)
         p = pass.prepare(a, b);
       else
       {
+        // Every window so far was this process's: no tile result it removed is read by
+        // another (a tile goes after the last row of windows that reads it).
+        if (!waited && othersPrepared)
+          othersPrepared();
+        waited = true;
         const std::string file = preparedWindowFile(o, static_cast<int>(window));
         p = readPrepared(file);
         std::remove(file.c_str());

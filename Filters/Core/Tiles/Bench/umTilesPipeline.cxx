@@ -42,6 +42,7 @@ um::tiles::TiledPipelineReport seamPassOnly(const std::string& input, const std:
   const t::Tiling& tiling = r.split.tiling;
   std::vector<std::string> runFiles(tiling.count());
   t::TileTotals totals;
+  std::vector<std::int64_t> seamFaces(tiling.count(), 0);
   for (int k = 0; k < tiling.count(); ++k)
   {
     const std::string path = o.scratchDir + "/tile_" + std::to_string(k % tiling.nx) + "_" +
@@ -49,6 +50,7 @@ um::tiles::TiledPipelineReport seamPassOnly(const std::string& input, const std:
     if (!fs::exists(path))
       continue;
     const t::TileRun run = t::readTileRun(path);
+    seamFaces[k] = static_cast<std::int64_t>(run.seam.mesh.triangles.size());
     totals.croppedFaces += run.croppedFaces;
     totals.tileFaces += run.tileFaces;
     totals.interiorFaces += run.interiorFaces;
@@ -62,18 +64,26 @@ um::tiles::TiledPipelineReport seamPassOnly(const std::string& input, const std:
     t::finishTiledPipeline(plan, runFiles, totals, o, r);
   else
   {
-    // The processes' shares one after another, then the decimations and outputs.
-    const std::vector<int> owner = t::assignSeamWindows(plan, o, processes);
-    for (int p = 0; p < processes; ++p)
+    // The shares of processes 1.. one after another, then process 0's (prepared, decimated
+    // and written, then the others' decimated and written).
+    const std::vector<int> owner = t::assignSeamWindows(plan, o, processes, seamFaces);
+    for (int p = 1; p < processes; ++p)
     {
       const double c = t::cpuSeconds();
       t::prepareSeamWindows(plan, runFiles, o, owner, p);
       std::printf("seam windows of process %d of %d prepared: %.2f cpu-s\n", p, processes,
         t::cpuSeconds() - c);
     }
-    const double c = t::cpuSeconds();
-    t::finishTiledPipeline(plan, runFiles, totals, o, r, owner);
-    std::printf("decimations and outputs: %.2f cpu-s\n", t::cpuSeconds() - c);
+    double c = t::cpuSeconds();
+    t::finishTiledPipeline(plan, runFiles, totals, o, r, owner,
+      [&]()
+      {
+        std::printf("process 0: its windows prepared, decimated and written: %.2f cpu-s\n",
+          t::cpuSeconds() - c);
+        c = t::cpuSeconds();
+      });
+    std::printf(
+      "process 0: the others' windows decimated and written: %.2f cpu-s\n", t::cpuSeconds() - c);
   }
   r.cpuSeams = t::cpuSeconds() - c0;
   r.secondsSeams = t::secondsSince(t0);

@@ -163,10 +163,16 @@ TEST(TiledPipelineStages, SeamWindowsPreparedByAnyProcessesGiveTheSameBytes)
     fs::remove_all(scratch);
     fs::copy(saved, scratch, fs::copy_options::recursive);
     o.merged = (dir.path / name).string();
-    for (int p : order)
-      prepareSeamWindows(plan, runs, o, owner, p);
+    int waits = 0;
     TiledPipelineReport r;
-    finishTiledPipeline(plan, runs, totals, o, r, owner);
+    finishTiledPipeline(plan, runs, totals, o, r, owner,
+      [&]()
+      {
+        ++waits;
+        for (int p : order) // the other processes, while process 0 did its first windows
+          prepareSeamWindows(plan, runs, o, owner, p);
+      });
+    EXPECT_EQ(waits, order.empty() ? 0 : 1);
     for (const auto& e : fs::directory_iterator(scratch))
       EXPECT_NE(e.path().extension(), ".prep") << "a prepared window was left behind";
     EXPECT_EQ(r.seamWindows, 9);
@@ -181,18 +187,17 @@ TEST(TiledPipelineStages, SeamWindowsPreparedByAnyProcessesGiveTheSameBytes)
   EXPECT_TRUE(std::is_sorted(two.begin(), two.end())) << "runs of windows in row order";
   EXPECT_EQ(two.front(), 0);
   EXPECT_EQ(two.back(), 1);
-  EXPECT_TRUE(seamPass(two, { 1, 0 }, "two.ply") == one) << "2 processes differ from 1";
+  EXPECT_TRUE(seamPass(two, { 1 }, "two.ply") == one) << "2 processes differ from 1";
 
   // Any spread gives the same bytes: every third window to each of three processes.
   std::vector<int> three(9);
   for (int w = 0; w < 9; ++w)
     three[w] = w % 3;
-  EXPECT_TRUE(seamPass(three, { 2, 0, 1 }, "three.ply") == one) << "3 processes differ from 1";
+  EXPECT_TRUE(seamPass(three, { 2, 1 }, "three.ply") == one) << "3 processes differ from 1";
 
   // A prepared window missing (its process failed) is an error, not a silent hole.
   fs::remove_all(scratch);
   fs::copy(saved, scratch, fs::copy_options::recursive);
-  prepareSeamWindows(plan, runs, o, two, 0);
   TiledPipelineReport r;
   EXPECT_THROW(finishTiledPipeline(plan, runs, totals, o, r, two), um::Error);
 }
