@@ -30,5 +30,12 @@ std::string readBytes(const std::string& path, const std::string& what)
     throw Error("'" + path + "': cannot open " + what);
   return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
 }
+
+ByteReader readByteFile(const std::string& path, std::uint32_t magic, const std::string& kind)
+{
+  ByteReader in(readBytes(path, kind), "'" + path + "'");
+  in.expectMagic(magic, kind);
+  return in;
+}
 } // namespace tiles
 } // namespace um

@@ -43,8 +43,8 @@ public:
 class ByteReader
 {
 public:
-  ByteReader(const std::string& bytes, std::string what)
-    : Bytes(bytes)
+  ByteReader(std::string bytes, std::string what)
+    : Bytes(std::move(bytes))
     , What(std::move(what))
   {
   }
@@ -74,6 +74,12 @@ public:
     this->Pos += n;
     return s;
   }
+  /// Reads the leading magic number; throws "<What>: not <kind>" when it differs.
+  void expectMagic(std::uint32_t magic, const std::string& kind)
+  {
+    if (this->get<std::uint32_t>() != magic)
+      throw Error(this->What + ": not " + kind);
+  }
   void expectEnd() const
   {
     if (this->Pos != this->Bytes.size())
@@ -89,10 +95,13 @@ private:
       std::memcpy(out, this->Bytes.data() + this->Pos, n);
     this->Pos += n;
   }
-  const std::string& Bytes;
+  std::string Bytes;
   std::string What;
   std::size_t Pos = 0;
 };
+
+/// The file at `path` to read, its magic number checked ("'<path>': not <kind>" otherwise).
+ByteReader readByteFile(const std::string& path, std::uint32_t magic, const std::string& kind);
 
 /// Writes `bytes` to `path` atomically (a .part file renamed). Throws um::Error on failure.
 void writeBytes(const std::string& path, const std::string& bytes);

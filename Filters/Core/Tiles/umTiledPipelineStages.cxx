@@ -337,10 +337,7 @@ void writeTileRun(const std::string& path, const TileRun& r)
 
 TileRun readTileRun(const std::string& path)
 {
-  const std::string bytes = readBytes(path, "the tile result");
-  ByteReader in(bytes, "'" + path + "'");
-  if (in.get<std::uint32_t>() != TileRunMagic)
-    throw Error("'" + path + "': not a tile result");
+  ByteReader in = readByteFile(path, TileRunMagic, "a tile result");
   TileRun r;
   r.status = in.get<std::int32_t>();
   r.croppedFaces = in.get<std::int64_t>();
@@ -390,8 +387,7 @@ std::string serializeSplit(const SplitResult& s)
 SplitResult deserializeSplit(const std::string& bytes)
 {
   ByteReader in(bytes, "split");
-  if (in.get<std::uint32_t>() != SplitMagic)
-    throw Error("split: not a serialized split");
+  in.expectMagic(SplitMagic, "a serialized split");
   SplitResult s;
   s.tiling = in.get<Tiling>();
   s.bounds = in.get<Bounds2>();

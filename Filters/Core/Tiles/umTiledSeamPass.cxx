@@ -136,10 +136,7 @@ void writePrepared(const std::string& path, const PreparedWindow& p)
 
 PreparedWindow readPrepared(const std::string& path)
 {
-  const std::string bytes = readBytes(path, "a prepared seam window");
-  ByteReader in(bytes, "'" + path + "'");
-  if (in.get<std::uint32_t>() != PreparedMagic)
-    throw Error("'" + path + "': not a prepared seam window");
+  ByteReader in = readByteFile(path, PreparedMagic, "a prepared seam window");
   PreparedWindow p;
   p.mesh.points = in.getVector<Vec3>();
   p.mesh.triangles = in.getVector<Tri>();
@@ -154,7 +151,7 @@ PreparedWindow readPrepared(const std::string& path)
   p.cpuRead = in.get<double>();
   p.cpuZip = in.get<double>();
   const auto pieces = in.get<std::uint64_t>();
-  for (std::uint64_t q = 0; q < pieces && q <= bytes.size(); ++q)
+  for (std::uint64_t q = 0; q < pieces; ++q) // a count past the end throws at its first get
   {
     const auto k = in.get<std::int32_t>();
     p.pieces.emplace_back(k, in.getString());
