@@ -105,8 +105,9 @@ struct TileTotals
 /// in proportion of its band faces before the zip among those not yet seen, so the last window
 /// closes the budget); then written to the merged mesh and dropped. A tile's piece and per-tile
 /// mesh are written after the last row of windows that reads it. Memory: one window (its tiles'
-/// bands) at a time, plus the names of the shared vertices and the per-tile seam faces of the
-/// tiles whose windows are not all done (about reach + 1 rows of tiles).
+/// bands) at a time, the tile results that the current row of windows reads (2 reach rows of
+/// tiles' bands, each read once), plus the names of the shared vertices and the per-tile seam
+/// faces of the tiles whose windows are not all done (about reach + 1 rows of tiles).
 /// Reads and removes the tile results and piece files. Fills the report's seam, budget and
 /// output figures; its zip counts are sums over the windows, where each stretch of seam is
 /// zipped by the two windows that hold it (seamBoundaryEdges: of the written faces, once).
