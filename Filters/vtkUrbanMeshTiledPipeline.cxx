@@ -244,11 +244,13 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
         throw um::Error("cannot create the scratch folder '" + dir.string() + "'");
       scratch = fs::absolute(dir).string();
       o.scratchDir = scratch;
+      const double cpu0 = t::cpuSeconds();
       const t::SplitResult split = t::splitIntoTiles(input, scratch, o.tiling);
       std::ostringstream s;
       s << "split: " << split.points << " points into " << split.tiling.nx << " x "
         << split.tiling.ny << " tiles of " << split.tiling.size << " (margin "
-        << split.tiling.margin << ")";
+        << split.tiling.margin << "), " << t::cpuSeconds() - cpu0
+        << " cpu-s (the other processes wait)";
       log(s.str());
       plan = t::planTiles(split, o, log);
       splitBytes = t::serializeSplit(split);
@@ -289,6 +291,9 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
   // 2. Each tile on the rank assignTiles() gives it (by points, not timing); its result (seam part,
   // counts) to a file for rank 0.
   long long local[5] = { 0, 0, 0, 0, 0 }; // cropped, tile, interior faces; tiles run, skipped
+  // Per tile: 1 when it ran, then the faces of its seam part (the seam windows' cost).
+  std::vector<long long> tileFacts(2 * static_cast<std::size_t>(tiling.count()), 0);
+  const double cpuTiles = t::cpuSeconds();
   if (error.empty())
   {
     try
@@ -309,6 +314,8 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
         t::writeTileRun(runFile(scratch, k), run);
         if (run.status == t::TileRun::Run)
         {
+          tileFacts[k] = 1;
+          tileFacts[tiling.count() + k] = static_cast<long long>(run.seam.mesh.triangles.size());
           local[0] += run.croppedFaces;
           local[1] += run.tileFaces;
           local[2] += run.interiorFaces;
@@ -332,48 +339,108 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
     return 0;
   }
   this->TilesRunHere = static_cast<int>(local[3]);
+  {
+    std::ostringstream s;
+    s << "tiles: " << local[3] << " run here, " << t::cpuSeconds() - cpuTiles << " cpu-s";
+    log(s.str());
+  }
   // The global budget's counts, summed over the processes.
   long long global[5] = { local[0], local[1], local[2], local[3], local[4] };
+  std::vector<long long> allFacts(tileFacts);
   if (parallel)
+  {
     c->AllReduce(local, global, 5, vtkCommunicator::SUM_OP);
+    c->AllReduce(tileFacts.data(), allFacts.data(), static_cast<vtkIdType>(tileFacts.size()),
+      vtkCommunicator::SUM_OP);
+  }
+  std::vector<std::string> runFiles(tiling.count());
+  std::vector<std::int64_t> seamFaces(tiling.count());
+  for (int k = 0; k < tiling.count(); ++k)
+  {
+    if (allFacts[k])
+      runFiles[k] = runFile(scratch, k);
+    seamFaces[k] = allFacts[tiling.count() + k];
+  }
 
-  // 3. Rank 0: the seam parts in tile order, the seam pass, the outputs.
+  // 3. The seam windows: the other ranks prepare theirs (read, zip; no budget needed) to files
+  // while rank 0 prepares, decimates and writes its own (the first in window order); then rank
+  // 0 decimates the others' in window order and writes the outputs.
+  std::vector<int> windowOwner;
+  try
+  {
+    if (parallel)
+      windowOwner = t::assignSeamWindows(plan, o, n, seamFaces);
+    if (rank != 0)
+    {
+      const double cpu0 = t::cpuSeconds();
+      t::prepareSeamWindows(plan, runFiles, o, windowOwner, rank);
+      std::ostringstream s;
+      s << "seam windows: " << std::count(windowOwner.begin(), windowOwner.end(), rank) << " of "
+        << windowOwner.size() << " prepared here, " << t::cpuSeconds() - cpu0 << " cpu-s";
+      log(s.str());
+    }
+  }
+  catch (const std::exception& e)
+  {
+    error = e.what();
+  }
+  // The collective that tells rank 0 the windows of the others are ready (or that one failed).
+  bool synced = false, othersFailed = false;
+  auto sync = [&](bool failedHere)
+  {
+    synced = true;
+    othersFailed = anyFailed(failedHere);
+  };
+  if (rank != 0)
+  {
+    sync(!error.empty());
+    if (othersFailed)
+    {
+      if (!error.empty())
+        vtkErrorMacro(<< "rank " << rank << ": " << error);
+      return 0; // rank 0 cleans up
+    }
+  }
   long long figures[5] = { 0, 0, 0, 0, 0 }; // ok, final faces, vertices, target, seam edges
   if (rank == 0)
   {
+    const std::string othersFailedMessage = "another process failed to prepare its seam windows";
     try
     {
+      if (!error.empty())
+        throw um::Error(error);
+      const double cpu0 = t::cpuSeconds();
+      double cpuOwn = 0;
       t::TileTotals totals;
       totals.croppedFaces = global[0];
       totals.tileFaces = global[1];
       totals.interiorFaces = global[2];
       totals.tilesRun = static_cast<int>(global[3]);
       totals.tilesSkipped = static_cast<int>(global[4]);
-      // The counts are checked here; the seam pass reads the results again, window by window.
-      std::vector<std::string> runFiles(tiling.count());
-      long long fromFiles[3] = { 0, 0, 0 };
       for (int k = 0; k < tiling.count(); ++k)
-      {
-        const std::string path = runFile(scratch, k);
-        const t::TileRun run = t::readTileRun(path);
-        if (run.status != t::TileRun::Run)
-        {
-          std::remove(path.c_str());
-          continue;
-        }
-        fromFiles[0] += run.croppedFaces;
-        fromFiles[1] += run.tileFaces;
-        fromFiles[2] += run.interiorFaces;
-        runFiles[k] = path;
-      }
-      if (fromFiles[0] != global[0] || fromFiles[1] != global[1] || fromFiles[2] != global[2])
-        throw um::Error("the tile results disagree with the reduced counts (internal error)");
+        if (runFiles[k].empty())
+          std::remove(runFile(scratch, k).c_str()); // a skipped tile's
       t::TiledPipelineReport report;
-      t::finishTiledPipeline(plan, runFiles, totals, o, report);
+      t::finishTiledPipeline(plan, runFiles, totals, o, report, windowOwner,
+        [&]()
+        {
+          cpuOwn = t::cpuSeconds() - cpu0;
+          if (parallel)
+            sync(false);
+          if (othersFailed)
+            throw um::Error(othersFailedMessage);
+        });
       std::ostringstream s;
       s << "seams: " << report.zip.welded << " welded, " << report.zip.gapTriangles
         << " gap triangles, " << report.zip.seamBoundaryEdges << " seam boundary edges; faces "
-        << report.finalFaces << " (target " << report.targetFaces << ")";
+        << report.finalFaces << " (target " << report.targetFaces << "); seam pass here "
+        << t::cpuSeconds() - cpu0 << " cpu-s";
+      if (parallel)
+        s << " (" << std::count(windowOwner.begin(), windowOwner.end(), 0) << " of "
+          << windowOwner.size() << " windows prepared here; until the others' were needed "
+          << cpuOwn << ")";
+      s << "; all windows: read " << report.cpuSeamRead << ", zip " << report.cpuSeamZip
+        << ", decimation " << report.cpuSeamDecimate << " cpu-s";
       log(s.str());
       if (report.zip.seamBoundaryEdges > 0 && o.seamWindowReach > 0)
       {
@@ -391,9 +458,16 @@ int vtkUrbanMeshTiledPipeline::ExecuteTo(const std::string& merged)
     catch (const std::exception& e)
     {
       error = e.what();
-      vtkErrorMacro(<< error);
+      if (error != othersFailedMessage)
+        vtkErrorMacro(<< error);
     }
+    // Every rank passes the collective once: here when rank 0 needed no window of another
+    // (or failed before).
+    if (parallel && !synced)
+      sync(!error.empty());
     cleanup();
+    if (othersFailed)
+      return 0; // the others returned without the figures
   }
   if (parallel)
     c->Broadcast(figures, 5, 0);
