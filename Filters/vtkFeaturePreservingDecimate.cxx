@@ -184,7 +184,6 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
           : this->FeatureEdgeMask == FEATURE_EDGES_ONE_END         ? um::FeatureEdgeMask::One
                                                                    : um::FeatureEdgeMask::Both;
         options.featureEdges = um::dihedralFeatureEdges(mesh, options.featureMask, fe);
-        options.featureMask.clear();
       }
     }
   }

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -236,6 +237,28 @@ void Decimator::buildTopology()
     if (Opt.fitIterations > 0)
     {
       FitSamples.assign(Orig.begin(), Orig.begin() + nRef);
+      const char* nw = std::getenv("UM_FIT_NORMALW");
+      if (nw && std::atof(nw) > 0)
+      {
+        // The input's vertex normals (area weighted), before the triangles may be released.
+        std::vector<Vec3> vn(In.points.size(), Vec3::Zero());
+        for (const Tri& t : In.triangles)
+        {
+          const Vec3 n =
+            (In.points[t[1]] - In.points[t[0]]).cross(In.points[t[2]] - In.points[t[0]]);
+          for (int k = 0; k < 3; ++k)
+          {
+            vn[t[k]] += n;
+          }
+        }
+        FitNormals.resize(nRef);
+        for (std::size_t s = 0; s < nRef; ++s)
+        {
+          const Vec3& n = vn[FitSamples[s]];
+          const double l = n.norm();
+          FitNormals[s] = l > 0 ? Vec3(n / l) : Vec3::Zero();
+        }
+      }
     }
     parallelFor(
       nRef, [&](std::size_t i) { work[Orig[i]] = static_cast<std::int32_t>(i); }, Opt.threads,

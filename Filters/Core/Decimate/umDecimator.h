@@ -61,6 +61,8 @@ public:
     , FE(sh.FE)
     , LF(sh.LF)
     , FitSamples(sh.FitSamples)
+    , FitLineSamples(sh.FitLineSamples)
+    , FitNormals(sh.FitNormals)
     , Virtual(opt.virtualPairDistance > 0)
     , PlainKeys(opt.featureMask.empty() || opt.penalty == FeaturePenalty::Lock ||
         opt.penalty == FeaturePenalty::Lines)
@@ -540,6 +542,8 @@ private:
   std::vector<std::uint8_t>& FE;
   std::vector<SharedData::LtFace>& LF;
   std::vector<std::int32_t>& FitSamples;
+  std::vector<Vec3>& FitLineSamples;
+  std::vector<Vec3>& FitNormals;
   // Virtual pairs on: serial only (no parallel phase), no link/topology checks (validated).
   const bool Virtual;
   // No vertex is penalised (no feature mask, or features locked): keyOf() is the cost.

@@ -172,3 +172,127 @@ TEST(DecimateFit, JitteredSphereDoesNotFold)
     }
   }
 }
+
+namespace
+{
+// The cube [-1,1]^3 on an n x n grid a face; a point on k of the cube's planes (k = 2: an
+// edge, 3: a corner).
+int planesAt(const Vec3& p)
+{
+  int k = 0;
+  for (int a = 0; a < 3; ++a)
+    k += std::abs(std::abs(p[a]) - 1) < 1e-12;
+  return k;
+}
+
+// Distance of p from the cube edge its undisplaced position q lies on.
+double offEdge(const Vec3& p, const Vec3& q)
+{
+  double s = 0;
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(std::abs(q[a]) - 1) < 1e-12)
+      s += (p[a] - q[a]) * (p[a] - q[a]);
+  return std::sqrt(s);
+}
+
+// A coarse cube whose edge (line) vertices are pushed off the edges, the samples of a fine one.
+struct DisplacedLines
+{
+  um::TriangleMesh fine = umtest::subdividedCube(24), coarse = umtest::subdividedCube(4);
+  std::vector<Vec3> truth = coarse.points;
+  um::FitExtras ex;
+  std::vector<std::uint8_t> fixed;
+  std::size_t lineVertices = 0;
+  DisplacedLines()
+  {
+    const std::size_t nv = coarse.points.size();
+    fixed.assign(nv, 0);
+    ex.onLine.assign(nv, 0);
+    for (std::size_t v = 0; v < nv; ++v)
+    {
+      const int k = planesAt(coarse.points[v]);
+      fixed[v] = k == 3; // corners
+      ex.onLine[v] = k == 2;
+      if (k != 2)
+        continue;
+      ++lineVertices;
+      // Inward across the edge by 0.03-0.06, along one of its two faces.
+      Vec3 d = Vec3::Zero();
+      int first = -1;
+      for (int a = 0; a < 3; ++a)
+        if (std::abs(std::abs(coarse.points[v][a]) - 1) < 1e-12 && first < 0)
+          first = a;
+      d[first] = -coarse.points[v][first] * (0.03 + 0.01 * (v % 4));
+      coarse.points[v] += d;
+    }
+    for (const um::Tri& t : coarse.triangles)
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::int32_t a = t[k], b = t[(k + 1) % 3];
+        // An edge of the cube: both ends on the same two planes.
+        int shared = 0;
+        for (int ax = 0; ax < 3; ++ax)
+          shared += std::abs(std::abs(truth[a][ax]) - 1) < 1e-12 &&
+            std::abs(truth[b][ax] - truth[a][ax]) < 1e-12;
+        if (shared == 2 && a < b)
+          ex.lineEdges.push_back({ a, b });
+      }
+    for (const Vec3& p : fine.points)
+      if (planesAt(p) >= 2)
+        ex.lineSamples.push_back(p);
+  }
+};
+} // namespace
+
+// Line vertices pushed off a box's creases come back onto them with the line fit (across the
+// line only: they keep their place along it), and stay where they are without it.
+TEST(DecimateFit, LineVerticesComeBackOntoTheCrease)
+{
+  DisplacedLines s;
+  ASSERT_EQ(s.lineVertices, 12u * 3u);
+  ASSERT_EQ(s.ex.lineEdges.size(), 12u * 4u);
+  um::FitOptions fo;
+  fo.iterations = 6;
+  um::TriangleMesh fitted = s.coarse;
+  const um::FitResult r = um::fitToPoints(fitted, s.fine.points, {}, s.fixed, fo, s.ex);
+  EXPECT_GT(r.moved, 0u);
+  double worstBefore = 0, worst = 0;
+  for (std::size_t v = 0; v < fitted.points.size(); ++v)
+  {
+    if (!s.ex.onLine[v])
+      continue;
+    worstBefore = std::max(worstBefore, offEdge(s.coarse.points[v], s.truth[v]));
+    worst = std::max(worst, offEdge(fitted.points[v], s.truth[v]));
+    // Along the edge: where it was.
+    for (int a = 0; a < 3; ++a)
+      if (std::abs(std::abs(s.truth[v][a]) - 1) > 1e-12)
+        EXPECT_NEAR(fitted.points[v][a], s.truth[v][a], 0.01) << v;
+  }
+  std::printf("line vertices off the crease: %.4f -> %.4f\n", worstBefore, worst);
+  EXPECT_GT(worstBefore, 0.05);
+  EXPECT_LT(worst, 0.005);
+  for (std::size_t v = 0; v < fitted.points.size(); ++v)
+    if (s.fixed[v])
+      EXPECT_EQ(fitted.points[v], s.coarse.points[v]) << v;
+
+  // Without the line fit (line vertices fixed, as with FitLines off) they stay bitwise.
+  um::TriangleMesh still = s.coarse;
+  std::vector<std::uint8_t> fixedLines = s.fixed;
+  for (std::size_t v = 0; v < fixedLines.size(); ++v)
+    fixedLines[v] |= s.ex.onLine[v];
+  um::fitToPoints(still, s.fine.points, {}, fixedLines, fo);
+  for (std::size_t v = 0; v < still.points.size(); ++v)
+    if (s.ex.onLine[v])
+      EXPECT_EQ(still.points[v], s.coarse.points[v]) << v;
+
+  // Bad extras are refused.
+  um::FitExtras bad = s.ex;
+  bad.onLine.resize(3);
+  EXPECT_THROW(um::fitToPoints(fitted, s.fine.points, {}, s.fixed, fo, bad), um::Error);
+  bad = s.ex;
+  bad.lineEdges.push_back({ 0, static_cast<std::int32_t>(fitted.points.size()) });
+  EXPECT_THROW(um::fitToPoints(fitted, s.fine.points, {}, s.fixed, fo, bad), um::Error);
+  bad = s.ex;
+  bad.sampleWeights.assign(5, 1.f);
+  EXPECT_THROW(um::fitToPoints(fitted, s.fine.points, {}, s.fixed, fo, bad), um::Error);
+}
