@@ -184,6 +184,10 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
           : this->FeatureEdgeMask == FEATURE_EDGES_ONE_END         ? um::FeatureEdgeMask::One
                                                                    : um::FeatureEdgeMask::Both;
         options.featureEdges = um::dihedralFeatureEdges(mesh, options.featureMask, fe);
+        if (this->FitIterations == 0 || this->FitFeatureWeight == 1.0)
+        {
+          options.featureMask.clear(); // read by the fit's feature weight only
+        }
       }
     }
   }
@@ -229,6 +233,8 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
   options.lockLineEnds = this->LockLineEnds;
   options.lineApexRadius = this->LineApexRadius;
   options.fitIterations = this->FitIterations;
+  options.fitFeatureWeight = this->FitFeatureWeight;
+  options.fitNormalWeight = this->FitNormalWeight;
   options.progress = vtkUrbanMeshConvert::Progress(this);
   this->NumberOfDroppedComponents = 0;
   if (this->MinimumComponentFaces > 1)
@@ -393,6 +399,8 @@ void vtkFeaturePreservingDecimate::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LockLineEnds: " << this->LockLineEnds << "\n";
   os << indent << "LineApexRadius: " << this->LineApexRadius << "\n";
   os << indent << "FitIterations: " << this->FitIterations << "\n";
+  os << indent << "FitFeatureWeight: " << this->FitFeatureWeight << "\n";
+  os << indent << "FitNormalWeight: " << this->FitNormalWeight << "\n";
   os << indent << "FeatureEdgeWeight: " << this->FeatureEdgeWeight << "\n";
   os << indent << "NumberOfFeatureEdges: " << this->NumberOfFeatureEdges << "\n";
   os << indent << "NumberOfLineCorners: " << this->NumberOfLineCorners << "\n";

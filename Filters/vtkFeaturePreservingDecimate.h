@@ -194,6 +194,27 @@ public:
 
   ///@{
   /**
+   * Weight in the final fit of an input point the feature mask marks, against 1 for the others
+   * (um::DecimateOptions::fitFeatureWeight): the output follows the feature vertices more
+   * closely, at some cost of mean distance. Default 4; 1 weights every point the same.
+   */
+  vtkSetClampMacro(FitFeatureWeight, double, 0.0, 100.0);
+  vtkGetMacro(FitFeatureWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * > 0: the final fit also turns each output face toward the mean normal of the input points
+   * nearest it, with this weight against their distance (um::DecimateOptions::fitNormalWeight):
+   * sharper creases (higher crease recall, lower normal deviation) for a higher mean distance.
+   * Default 0.05; 0 turns it off.
+   */
+  vtkSetClampMacro(FitNormalWeight, double, 0.0, 100.0);
+  vtkGetMacro(FitNormalWeight, double);
+  ///@}
+
+  ///@{
+  /**
    * LINES: weight of the constraint planes of the feature edges (through the edge,
    * perpendicular to each face at it), as BoundaryWeight for boundaries. Default 10.
    */
@@ -501,6 +522,8 @@ protected:
   bool LockLineEnds = false;
   double LineApexRadius = 0;
   int FitIterations = 3;
+  double FitFeatureWeight = 4.0;
+  double FitNormalWeight = 0.05;
   int FeatureEdgeMask = FEATURE_EDGES_BOTH_ENDS;
   double LineEdgeBudget = 0;
   double FeatureEdgeWeight = 10.0;

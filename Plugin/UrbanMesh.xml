@@ -253,6 +253,14 @@
         <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>Rounds of a final fit: after the collapses the output points (not the faces) move closer to the input's points, each by a least-squares step toward the planes of the input points nearest its faces. Locked points and feature-line points stay; a move that would flip or degenerate a face is refused. Default 3 (lower mean distance at every budget measured); 0: off.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="FitFeatureWeight" label="Fit Feature Weight" command="SetFitFeatureWeight" number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Weight in the final fit of an input point the Feature Mask marks, against 1 for the others: the output follows the feature vertices more closely (lower feature-vertex error) at a small cost of mean distance. Default 4; 1 weights every point the same.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FitNormalWeight" label="Fit Normal Weight" command="SetFitNormalWeight" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>More than 0: the final fit also turns each output face toward the mean normal of the input points nearest it, with this weight against their distance: sharper creases (higher crease recall, lower normal deviation) for a higher mean distance. Default 0.05 (on the scans measured: +1.4 to +1.7 points of crest recall at 5% for about 1% of mean); 0: off.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="FeatureEdgeWeight" label="Feature Edge Weight" command="SetFeatureEdgeWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Lines: weight of the constraint planes along the feature edges (through the edge, perpendicular to each face at it), as Boundary Weight for boundaries.</Documentation>

@@ -132,6 +132,12 @@ void addDecimateOptions(Options& o, bool budget)
     .add("fit-iterations", "N", std::to_string(d->GetFitIterations()),
       "rounds of a final fit that moves the output vertices (not the faces) closer to the "
       "input's points; locked vertices and line vertices stay (0: off)")
+    .add("fit-feature-weight", "X", fmt(d->GetFitFeatureWeight()),
+      "weight in the final fit of an input point the feature array marks, against 1 for the "
+      "others: the output follows the feature vertices more closely (1: all the same)")
+    .add("fit-normal-weight", "X", fmt(d->GetFitNormalWeight()),
+      "> 0: the final fit also turns each output face toward the mean normal of the input "
+      "points nearest it (sharper creases, higher mean distance; 0: off)")
     .flag("cut-handles",
       "where the link condition refuses a collapse around a handle or a neck (a loop of three "
       "edges that is not a face), cut the surface along the loop and close both sides: the "
@@ -171,6 +177,8 @@ void configureDecimate(vtkFeaturePreservingDecimate* f, const Options& o)
   f->SetPreventNonManifold(!o.isSet("allow-non-manifold"));
   f->SetCutHandles(o.isSet("cut-handles"));
   f->SetFitIterations(o.integer("fit-iterations", 0, 100));
+  f->SetFitFeatureWeight(o.number("fit-feature-weight", 0.0, 100.0));
+  f->SetFitNormalWeight(o.number("fit-normal-weight", 0.0, 100.0));
   f->SetNumberOfThreads(threads(o));
 }
 

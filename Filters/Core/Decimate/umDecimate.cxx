@@ -92,78 +92,29 @@ void Decimator::buildOutput(DecimateResult& res) const
   }
   if (Opt.fitIterations > 0 && !FitSamples.empty())
   {
-    // Locked vertices (line corners among them) stay bitwise; line vertices are fitted to the
-    // input's lines (umDecimateFit.h, FitExtras), or stay with fitLines off.
-    const char* envLines = std::getenv("UM_FIT_LINES");
-    const int lineMode = envLines ? std::atoi(envLines) : 1;
-    const char* envW = std::getenv("UM_FIT_FEATW");
-    const double featW = envW ? std::atof(envW) : 1.0;
+    // Locked vertices and line vertices stay (bitwise): the lines are constraints, so a crease
+    // vertex keeps the place on its line the collapses chose (letting them follow the surface
+    // samples gained 1-2.5% of LT's mean and no crease recall; a 1-D fit to the input's line
+    // points lost 0.2-1.3%: results/2026-12-20_fit_lines.md).
     std::vector<std::uint8_t> fixed(out.points.size(), 0);
-    FitExtras ex;
     for (std::size_t v = 0; v < NV; ++v)
     {
-      if (map[v] >= 0 && ((V[v].flags & kLocked) || ((V[v].flags & kOnLine) && lineMode == 0)))
+      if (map[v] >= 0 && (V[v].flags & (kLocked | kOnLine)))
       {
         fixed[map[v]] = 1;
       }
     }
-    if (Lines && (lineMode == 1 || lineMode == 3) && !FitLineSamples.empty())
-    {
-      ex.lineAndSurface = lineMode == 3;
-      if (const char* lw = std::getenv("UM_FIT_LINEW"))
-      {
-        ex.lineWeight = std::atof(lw);
-      }
-      if (const char* lr = std::getenv("UM_FIT_REACH"))
-      {
-        ex.lineReach = std::atof(lr);
-      }
-      ex.onLine.assign(out.points.size(), 0);
-      for (std::size_t v = 0; v < NV; ++v)
-      {
-        if (map[v] >= 0 && (V[v].flags & kOnLine))
-        {
-          ex.onLine[map[v]] = 1;
-        }
-      }
-      for (std::size_t f = 0; f < NF; ++f)
-      {
-        if (dead(f) || !FE[f])
-        {
-          continue;
-        }
-        for (int k = 0; k < 3; ++k)
-        {
-          if (FE[f] >> k & 1)
-          {
-            const std::int32_t a = map[corner(3 * f + k)], b = map[corner(3 * f + (k + 1) % 3)];
-            if (a != b)
-            {
-              ex.lineEdges.push_back({ std::min(a, b), std::max(a, b) });
-            }
-          }
-        }
-      }
-      std::sort(ex.lineEdges.begin(), ex.lineEdges.end());
-      ex.lineEdges.erase(std::unique(ex.lineEdges.begin(), ex.lineEdges.end()), ex.lineEdges.end());
-      ex.lineSamples = FitLineSamples;
-    }
-    if (const char* nw = std::getenv("UM_FIT_NORMALW"))
-    {
-      ex.normalWeight = std::atof(nw);
-    }
-    if (ex.normalWeight > 0)
-    {
-      ex.sampleNormals = FitNormals;
-    }
-    if (featW != 1.0 && !Opt.featureMask.empty())
+    FitExtras ex;
+    if (Opt.fitFeatureWeight != 1.0 && !Opt.featureMask.empty())
     {
       ex.sampleWeights.resize(FitSamples.size());
       for (std::size_t s = 0; s < FitSamples.size(); ++s)
       {
-        ex.sampleWeights[s] = Opt.featureMask[FitSamples[s]] ? float(featW) : 1.f;
+        ex.sampleWeights[s] =
+          Opt.featureMask[FitSamples[s]] ? static_cast<float>(Opt.fitFeatureWeight) : 1.f;
       }
     }
+    ex.sampleNormals = FitNormals;
     FitOptions fo;
     fo.iterations = Opt.fitIterations;
     fo.threads = Opt.threads;
@@ -172,6 +123,7 @@ void Decimator::buildOutput(DecimateResult& res) const
     fo.maxTurnDeg =
       Opt.maxNormalDeviationDeg > 0 ? std::min(30.0, Opt.maxNormalDeviationDeg) : 30.0;
     fo.minQuality = Opt.minTriangleQuality;
+    fo.normalWeight = Opt.fitNormalWeight;
     const FitResult fr = fitToPoints(out, In.points, FitSamples, fixed, fo, ex);
     res.fitMoved = fr.moved;
     res.fitRefused = fr.refused;

@@ -87,8 +87,9 @@ struct DecimateOptions
   std::vector<std::uint8_t> featureMask;
   /// How a pair with a feature endpoint is penalised. A pair (v1,v2) is penalised once (not
   /// twice) when v1 OR v2 is a feature vertex. After a collapse the merged vertex is a feature
-  /// vertex when either endpoint was one. Default Lines (featureMask is then not read; with no
-  /// featureEdges it is the plain cost, no penalty).
+  /// vertex when either endpoint was one. Default Lines (featureMask is then not read by the
+  /// collapses, only by the final fit's fitFeatureWeight; with no featureEdges it is the plain
+  /// cost, no penalty).
   FeaturePenalty penalty = FeaturePenalty::Lines;
   /// Additive: penalty = penaltyScale * reference cost (see penaltyReference; with
   /// PenaltyReference::Input and 1.0 this is thesis eq. 4.5 literally).
@@ -156,8 +157,28 @@ struct DecimateOptions
   /// collapse placements (the rule tests that check those placements set it). Counters:
   /// DecimateResult::fitMoved, fitRefused.
   /// \bug The fit sees the input's points, not its faces; line vertices keep their collapse
-  /// placements (they could slide along their lines: not written), and it rounds creases a little.
+  /// placements (a 1-D fit of them to the input's line points and letting them follow the surface
+  /// were measured: Testing/Benchmarks/results/2026-12-20_fit_lines.md), and it rounds creases a
+  /// little.
   int fitIterations = 3;
+
+  /// Weight (>= 0) in the final fit of an input point that featureMask marks, against 1 for the
+  /// others: the output surface follows the feature vertices more closely, at some cost of mean
+  /// distance elsewhere. Read in every penalty mode (with Lines, featureMask is read for this
+  /// only); 1, or no featureMask: every point counts the same. Default 4: on the scans measured
+  /// it lowered the feature-vertex error by 6-9% of LT's for 0.5-2% of LT's mean
+  /// (results/2026-12-20_fit_lines.md).
+  double fitFeatureWeight = 4.0;
+
+  /// > 0: the final fit also turns each output face toward the mean normal of the input points
+  /// nearest it (umDecimateFit.h, FitOptions::normalWeight), with this weight against their
+  /// distance term; input vertices whose faces turn more than 20 degrees from their normal (on a
+  /// crease) give no normal. It sharpens creases (higher crease recall, lower normal deviation) at
+  /// a cost of mean distance. Default 0.05: with fitFeatureWeight 4, on the scans measured, +0.3 to
+  /// +1.7 points of crest recall over LT and a normal deviation at or below LT's at 5% and 3%, for
+  /// 0.3-1.9% of LT's mean (results/2026-12-20_fit_lines.md; 0.1 and more cost more mean than
+  /// the 1.05x LT of issue 16 at 1%). 0: off (no input normals are kept).
+  double fitNormalWeight = 0.05;
 
   /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
   /// with one locked endpoint collapses onto it; a pair of two locked vertices never collapses.

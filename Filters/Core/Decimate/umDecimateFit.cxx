@@ -8,9 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <unordered_map>
 
 namespace um
 {
@@ -49,72 +46,6 @@ Eigen::Vector3d barycentric(const Vec3& q, const Vec3& a, const Vec3& b, const V
   }
   return { 1 - s, v, w };
 }
-
-// One line sample's answer of a round: its closest line edge, the parameter t of the closest
-// point on it (from the edge's first point) and the residual across the edge.
-struct LineHit
-{
-  std::int32_t edge = -1;
-  float t = 0;
-  float r[3] = { 0, 0, 0 };
-};
-
-// The line edges in a uniform grid of cell h (each edge in every cell its bounding box meets,
-// in edge order), so that every edge within h of a point is in one of the 27 cells around it.
-class SegmentGrid
-{
-public:
-  SegmentGrid(
-    const std::vector<Vec3>& P, const std::vector<std::array<std::int32_t, 2>>& E, double h)
-    : H(h)
-  {
-    for (std::size_t e = 0; e < E.size(); ++e)
-    {
-      const Vec3 &a = P[E[e][0]], &b = P[E[e][1]];
-      const auto lo = cell(a.cwiseMin(b)), hi = cell(a.cwiseMax(b));
-      for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
-        for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
-          for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
-          {
-            Cells[key(x, y, z)].push_back(static_cast<std::int32_t>(e));
-          }
-    }
-  }
-  // Calls f(edge) for the edges of the 27 cells around p (an edge may come more than once).
-  template <typename Fn>
-  void near(const Vec3& p, Fn&& f) const
-  {
-    const auto c = cell(p);
-    for (std::int64_t x = c[0] - 1; x <= c[0] + 1; ++x)
-      for (std::int64_t y = c[1] - 1; y <= c[1] + 1; ++y)
-        for (std::int64_t z = c[2] - 1; z <= c[2] + 1; ++z)
-        {
-          const auto it = Cells.find(key(x, y, z));
-          if (it != Cells.end())
-          {
-            for (const std::int32_t e : it->second)
-            {
-              f(e);
-            }
-          }
-        }
-  }
-
-private:
-  std::array<std::int64_t, 3> cell(const Vec3& p) const
-  {
-    return { static_cast<std::int64_t>(std::floor(p.x() / H)),
-      static_cast<std::int64_t>(std::floor(p.y() / H)),
-      static_cast<std::int64_t>(std::floor(p.z() / H)) };
-  }
-  static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z)
-  {
-    const auto m = [](std::int64_t v) { return static_cast<std::uint64_t>(v) & 0x1fffff; };
-    return m(x) | m(y) << 21 | m(z) << 42;
-  }
-  double H;
-  std::unordered_map<std::uint64_t, std::vector<std::int32_t>> Cells;
-};
 
 // Vertex -> items CSR (items in order) from the vertices each item touches.
 template <std::size_t K>
@@ -212,39 +143,17 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
     throw Error("fitToPoints: sampleWeights has " + std::to_string(ex.sampleWeights.size()) +
       " entries for " + std::to_string(ns) + " samples");
   }
-  if (!ex.onLine.empty() && ex.onLine.size() != nv)
+  if (!ex.sampleNormals.empty() && ex.sampleNormals.size() != ns)
   {
-    throw Error("fitToPoints: onLine has " + std::to_string(ex.onLine.size()) + " entries for " +
-      std::to_string(nv) + " points");
-  }
-  for (const auto& e : ex.lineEdges)
-  {
-    if (e[0] < 0 || e[1] < 0 || static_cast<std::size_t>(e[0]) >= nv ||
-      static_cast<std::size_t>(e[1]) >= nv)
-    {
-      throw Error("fitToPoints: line edge index out of range");
-    }
+    throw Error("fitToPoints: sampleNormals has " + std::to_string(ex.sampleNormals.size()) +
+      " entries for " + std::to_string(ns) + " samples");
   }
   if (opt.iterations <= 0 || nf == 0 || ns == 0)
   {
     return res;
   }
-  const auto onLine = [&](std::size_t v) { return !ex.onLine.empty() && ex.onLine[v]; };
-  const bool lines = !ex.onLine.empty() && !ex.lineEdges.empty() && !ex.lineSamples.empty();
-  const std::size_t nl = lines ? ex.lineSamples.size() : 0;
-  const bool normals = ex.normalWeight > 0 && ex.sampleNormals.size() == ns;
+  const bool normals = opt.normalWeight > 0 && !ex.sampleNormals.empty();
   std::vector<Vec3> target(normals ? nf : 0);
-  if (std::getenv("UM_FIT_DEBUG"))
-  {
-    std::fprintf(stderr, "fit: normals %d (weight %g, %zu of %zu), weights %zu\n", int(normals),
-      ex.normalWeight, ex.sampleNormals.size(), ns, ex.sampleWeights.size());
-  }
-  std::vector<std::int32_t> vlStart, vl, lsStart, ls;
-  std::vector<LineHit> lineHits(nl);
-  if (lines)
-  {
-    vertexCsr(nv, ex.lineEdges, vlStart, vl);
-  }
   const auto sample = [&](std::size_t s) -> const Vec3&
   { return sampleIds.empty() ? samples[s] : samples[sampleIds[s]]; };
   const int threads = opt.threads;
@@ -272,65 +181,6 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
 
   std::vector<SampleHit> hits(ns);
   std::vector<std::int32_t> sfStart, sf;
-  // The closest line edge of every line sample within the reach (in edge order on ties).
-  double reach = ex.lineReach;
-  const auto findLineHits = [&](bool first)
-  {
-    if (first && !(reach > 0))
-    {
-      double sum = 0;
-      for (const auto& e : ex.lineEdges)
-      {
-        sum += (mesh.points[e[1]] - mesh.points[e[0]]).norm();
-      }
-      reach = sum / double(ex.lineEdges.size());
-    }
-    if (!(reach > 0))
-    {
-      std::fill(lineHits.begin(), lineHits.end(), LineHit());
-      return;
-    }
-    const SegmentGrid grid(mesh.points, ex.lineEdges, reach);
-    parallelFor(
-      nl,
-      [&](std::size_t s)
-      {
-        const Vec3& p = ex.lineSamples[s];
-        double best = reach * reach, bestT = 0;
-        std::int32_t bestE = -1;
-        grid.near(p,
-          [&](std::int32_t e)
-          {
-            const Vec3 &a = mesh.points[ex.lineEdges[e][0]], &b = mesh.points[ex.lineEdges[e][1]];
-            const Vec3 ab = b - a;
-            const double l2 = ab.squaredNorm();
-            const double t = l2 > 0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-            const double d2 = (a + t * ab - p).squaredNorm();
-            if (d2 < best || (d2 == best && bestE >= 0 && e < bestE))
-            {
-              best = d2;
-              bestE = e;
-              bestT = t;
-            }
-          });
-        LineHit& h = lineHits[s];
-        h = LineHit();
-        if (bestE < 0)
-        {
-          return;
-        }
-        const Vec3 &a = mesh.points[ex.lineEdges[bestE][0]],
-                   &b = mesh.points[ex.lineEdges[bestE][1]];
-        const Vec3 r = p - (a + bestT * (b - a));
-        h.edge = bestE;
-        h.t = static_cast<float>(bestT);
-        for (int k = 0; k < 3; ++k)
-        {
-          h.r[k] = static_cast<float>(r[k]);
-        }
-      },
-      threads, 1024);
-  };
   std::vector<Vec3> d(nv), next(nv);
   std::vector<double> q0(nf);
   std::vector<std::uint8_t> bad(nf);
@@ -391,28 +241,6 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
     // Samples by face (counting sort, in sample order).
     itemCsr(
       nf, ns, [&](std::size_t i) { return hits[i].tri; }, sfStart, sf);
-    if (lines)
-    {
-      findLineHits(round == 0);
-      if (std::getenv("UM_FIT_DEBUG"))
-      {
-        std::size_t hit = 0;
-        double r2 = 0;
-        for (const LineHit& h : lineHits)
-        {
-          if (h.edge >= 0)
-          {
-            ++hit;
-            r2 += double(h.r[0]) * h.r[0] + double(h.r[1]) * h.r[1] + double(h.r[2]) * h.r[2];
-          }
-        }
-        std::fprintf(stderr,
-          "fit round %d: %zu line edges, %zu line samples, %zu within %g, rms %g\n", round,
-          ex.lineEdges.size(), nl, hit, reach, std::sqrt(r2 / std::max<std::size_t>(1, hit)));
-      }
-      itemCsr(
-        ex.lineEdges.size(), nl, [&](std::size_t i) { return lineHits[i].edge; }, lsStart, ls);
-    }
     if (normals)
     {
       parallelFor(
@@ -428,22 +256,6 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
           target[f] = l > 0 ? Vec3(n / l) : Vec3::Zero();
         },
         threads, 4096);
-      if (std::getenv("UM_FIT_DEBUG"))
-      {
-        std::size_t nz = 0;
-        double dev = 0;
-        for (std::size_t f = 0; f < nf; ++f)
-        {
-          nz += !target[f].isZero(0);
-          if (!target[f].isZero(0))
-          {
-            const Vec3 n = faceNormal(mesh.points, f).normalized();
-            dev += std::acos(std::clamp(n.dot(target[f]), -1.0, 1.0)) * 180 / M_PI;
-          }
-        }
-        std::fprintf(stderr, "round %d: %zu faces with a target, mean angle %g deg\n", round, nz,
-          dev / std::max<std::size_t>(1, nz));
-      }
     }
     // The Jacobi moves.
     parallelFor(
@@ -459,35 +271,6 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
         Vec3 g = Vec3::Zero();
         double W = 0, edge = 0;
         int edges = 0;
-        const bool line = onLine(v);
-        if (line && lines)
-        {
-          for (std::int32_t i = vlStart[v]; i < vlStart[v + 1]; ++i)
-          {
-            const std::int32_t e = vl[i];
-            const bool first = ex.lineEdges[e][0] == std::int32_t(v);
-            const Vec3 ab = mesh.points[ex.lineEdges[e][1]] - mesh.points[ex.lineEdges[e][0]];
-            const double l = ab.norm();
-            if (!(l > 0))
-            {
-              continue;
-            }
-            const Vec3 u = ab / l;
-            const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - u * u.transpose();
-            for (std::int32_t j = lsStart[e]; j < lsStart[e + 1]; ++j)
-            {
-              const LineHit& h = lineHits[ls[j]];
-              const double w = first ? 1.0 - h.t : h.t;
-              if (w <= 0)
-              {
-                continue;
-              }
-              A.noalias() += (ex.lineWeight * w) * P;
-              g.noalias() += (ex.lineWeight * w) * (P * Vec3(h.r[0], h.r[1], h.r[2]));
-              W += ex.lineWeight * w;
-            }
-          }
-        }
         for (std::int32_t i = vfStart[v]; i < vfStart[v + 1]; ++i)
         {
           const std::int32_t f = vf[i];
@@ -495,10 +278,6 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
           const int k = t[0] == std::int32_t(v) ? 0 : t[1] == std::int32_t(v) ? 1 : 2;
           edge += (mesh.points[t[(k + 1) % 3]] - mesh.points[v]).norm();
           ++edges;
-          if (line && !ex.lineAndSurface)
-          {
-            continue;
-          }
           double wf = 0;
           for (std::int32_t j = sfStart[f]; j < sfStart[f + 1]; ++j)
           {
@@ -521,8 +300,8 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
             const Vec3& mf = target[f];
             const Vec3 c =
               (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3.0 - mesh.points[v];
-            A.noalias() += (ex.normalWeight * wf) * (mf * mf.transpose());
-            g += (ex.normalWeight * wf * mf.dot(c)) * mf;
+            A.noalias() += (opt.normalWeight * wf) * (mf * mf.transpose());
+            g += (opt.normalWeight * wf * mf.dot(c)) * mf;
           }
         }
         if (W <= 0)

@@ -6,7 +6,6 @@
 
 #include "umTypes.h"
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -30,35 +29,23 @@ struct FitOptions
   /// ... or when its quality 4 sqrt(3) area / (sum of squared edges) would fall below this and
   /// below its quality before the round (the decimator's minTriangleQuality rule).
   double minQuality = 0.05;
+  /// > 0 (with FitExtras::sampleNormals): a face is also pulled toward the mean normal m of the
+  /// samples on it, each corner toward the plane with normal m through the face's centroid,
+  /// with this weight against the distance term of the same samples.
+  double normalWeight = 0;
   /// Worker threads (0: um::defaultThreadCount()); the result does not depend on them.
   int threads = 0;
 };
 
-/// Feature lines and sample weights of fitToPoints() (all optional).
+/// Per-sample data of fitToPoints() (all optional).
 struct FitExtras
 {
   /// Empty, or one weight (>= 0) per entry of sampleIds (per sample when sampleIds is empty):
   /// the sample's share of the data term (e.g. more for the input's feature vertices).
   std::vector<float> sampleWeights;
-  /// The mesh's line edges (point ids): the segments lineSamples are fitted to.
-  std::vector<std::array<std::int32_t, 2>> lineEdges;
-  /// Points on the input's feature lines (e.g. its line vertices and line-edge midpoints).
-  std::vector<Vec3> lineSamples;
-  /// Empty, or one entry per mesh point: non-zero makes a (free) vertex a line vertex, which
-  /// ignores the surface samples and moves to lower the distance from the line samples to the
-  /// line edges at it (a curve fit). A line vertex without line samples near it stays.
-  std::vector<std::uint8_t> onLine;
-  /// A line sample counts only within this distance of a line edge; 0: the mean line edge
-  /// length (a sample farther away belongs to a line the decimation dropped).
-  double lineReach = 0;
-  /// Weight of a line sample against a surface sample.
-  double lineWeight = 1;
-  /// Empty, or one unit normal per sample (as sampleWeights): with normalWeight > 0 a face is
-  /// also pulled toward the mean normal of the samples on it.
+  /// Empty, or one unit normal per sample (as sampleWeights; zero: none): the input's normal
+  /// there, read by FitOptions::normalWeight.
   std::vector<Vec3> sampleNormals;
-  double normalWeight = 0;
-  /// A line vertex also fits the surface samples on its faces.
-  bool lineAndSurface = false;
 };
 
 /// What fitToPoints() did.
@@ -109,16 +96,11 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
   const std::vector<std::int32_t>& sampleIds, const std::vector<std::uint8_t>& fixed,
   const FitOptions& options);
 
-/// The same with per-sample weights and feature lines (see FitExtras). A line sample p, its
-/// closest line edge (a, b) and the point q = (1 - t) a + t b there add, for the line vertex a,
-/// (1 - t) P to its matrix and (1 - t) P (p - q) to its right-hand side (b likewise with t),
-/// where P = I - e e^T projects out the edge's direction e: a line vertex moves across its
-/// line, never along it, so it keeps its share of the line. The step cap and the face checks
-/// are those of the surface vertices.
+/// The same with per-sample weights and normals (see FitExtras): a sample of weight w counts
+/// as w samples in the sums above.
 ///
 /// @param[in] extras  see FitExtras
-/// @throws um::Error also when sampleWeights, onLine have the wrong size or a line edge is out
-///         of range
+/// @throws um::Error also when sampleWeights or sampleNormals have the wrong size
 FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
   const std::vector<std::int32_t>& sampleIds, const std::vector<std::uint8_t>& fixed,
   const FitOptions& options, const FitExtras& extras);

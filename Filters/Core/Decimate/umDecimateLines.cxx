@@ -19,7 +19,6 @@ void Decimator::markFeatureLines()
   FE.assign(NF, 0);
   std::vector<std::int32_t> ends;
   ends.reserve(2 * LineEdges.size());
-  std::vector<std::array<std::int32_t, 2>> fitEdges;
   for (const auto& e : LineEdges)
   {
     const std::int32_t a = e[0], b = e[1];
@@ -40,10 +39,6 @@ void Decimator::markFeatureLines()
     {
       ends.push_back(a);
       ends.push_back(b);
-      if (Opt.fitIterations > 0)
-      {
-        fitEdges.push_back({ a, b });
-      }
     }
   }
   std::vector<std::array<std::int32_t, 2>>().swap(LineEdges);
@@ -84,20 +79,6 @@ void Decimator::markFeatureLines()
   if (Opt.lineApexRadius > 0)
   {
     moveLinesToApex();
-  }
-  if (Opt.fitIterations > 0)
-  {
-    const auto at = [&](std::int32_t v) -> Vec3
-    { return Opt.lineApexRadius > 0 ? Vec3(V[v].p + Center) : In.points[Orig[v]]; };
-    FitLineSamples.clear();
-    for (const auto& e : fitEdges)
-    {
-      FitLineSamples.push_back(0.5 * (at(e[0]) + at(e[1])));
-    }
-    for (const std::int32_t v : ends)
-    {
-      FitLineSamples.push_back(at(v));
-    }
   }
   if (Opt.featureEdgeWeight <= 0)
   {

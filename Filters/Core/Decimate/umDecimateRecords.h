@@ -216,11 +216,9 @@ struct SharedData
   // DecimateOptions::fitIterations > 0 only (else empty): the referenced input points, in the
   // working (Morton) order, the samples of the final fit (umDecimateFit.h).
   std::vector<std::int32_t> FitSamples;
+  // ... and with fitNormalWeight > 0 the input's (area-weighted) unit vertex normals there, zero
+  // on creases.
   std::vector<Vec3> FitNormals;
-  // FeaturePenalty::Lines with the fit only: points on the feature lines marked at the start
-  // (their vertices, after lineApexRadius, and their edges' midpoints), which the output's line
-  // vertices are fitted to.
-  std::vector<Vec3> FitLineSamples;
 };
 } // namespace detail
 } // namespace um

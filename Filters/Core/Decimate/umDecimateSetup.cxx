@@ -10,7 +10,6 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -237,10 +236,11 @@ void Decimator::buildTopology()
     if (Opt.fitIterations > 0)
     {
       FitSamples.assign(Orig.begin(), Orig.begin() + nRef);
-      const char* nw = std::getenv("UM_FIT_NORMALW");
-      if (nw && std::atof(nw) > 0)
+      if (Opt.fitNormalWeight > 0)
       {
-        // The input's vertex normals (area weighted), before the triangles may be released.
+        // The input's vertex normals (area weighted), before the triangles may be released; none
+        // at a vertex whose faces turn more than 20 degrees from it: on a crease the mean normal
+        // is neither side's, and it would round the crease (a cube's corners moved).
         std::vector<Vec3> vn(In.points.size(), Vec3::Zero());
         for (const Tri& t : In.triangles)
         {
@@ -251,12 +251,35 @@ void Decimator::buildTopology()
             vn[t[k]] += n;
           }
         }
+        for (Vec3& n : vn)
+        {
+          const double l = n.norm();
+          n = l > 0 ? Vec3(n / l) : Vec3::Zero();
+        }
+        const double cosCrease = std::cos(20.0 * M_PI / 180.0);
+        std::vector<std::uint8_t> crease(In.points.size(), 0);
+        for (const Tri& t : In.triangles)
+        {
+          const Vec3 n =
+            (In.points[t[1]] - In.points[t[0]]).cross(In.points[t[2]] - In.points[t[0]]);
+          const double l = n.norm();
+          if (!(l > 0))
+          {
+            continue;
+          }
+          for (int k = 0; k < 3; ++k)
+          {
+            if (n.dot(vn[t[k]]) < cosCrease * l)
+            {
+              crease[t[k]] = 1;
+            }
+          }
+        }
         FitNormals.resize(nRef);
         for (std::size_t s = 0; s < nRef; ++s)
         {
-          const Vec3& n = vn[FitSamples[s]];
-          const double l = n.norm();
-          FitNormals[s] = l > 0 ? Vec3(n / l) : Vec3::Zero();
+          const std::int32_t o = FitSamples[s];
+          FitNormals[s] = crease[o] ? Vec3::Zero() : vn[o];
         }
       }
     }

@@ -61,7 +61,6 @@ public:
     , FE(sh.FE)
     , LF(sh.LF)
     , FitSamples(sh.FitSamples)
-    , FitLineSamples(sh.FitLineSamples)
     , FitNormals(sh.FitNormals)
     , Virtual(opt.virtualPairDistance > 0)
     , PlainKeys(opt.featureMask.empty() || opt.penalty == FeaturePenalty::Lock ||
@@ -542,7 +541,6 @@ private:
   std::vector<std::uint8_t>& FE;
   std::vector<SharedData::LtFace>& LF;
   std::vector<std::int32_t>& FitSamples;
-  std::vector<Vec3>& FitLineSamples;
   std::vector<Vec3>& FitNormals;
   // Virtual pairs on: serial only (no parallel phase), no link/topology checks (validated).
   const bool Virtual;

@@ -252,6 +252,8 @@ void DecimateProperties(Checker& c, vtkFeaturePreservingDecimate* f)
   c.Same("LockLineEnds", f->GetLockLineEnds(), o.lockLineEnds);
   c.Same("LineApexRadius", f->GetLineApexRadius(), o.lineApexRadius);
   c.Same("FitIterations", f->GetFitIterations(), o.fitIterations);
+  c.Same("FitFeatureWeight", f->GetFitFeatureWeight(), o.fitFeatureWeight);
+  c.Same("FitNormalWeight", f->GetFitNormalWeight(), o.fitNormalWeight);
   c.AdapterOnly("FeatureAngle", f->GetFeatureAngle(), 30.0,
     "the adapter derives feature edges from the mask when no FeatureLines input is given");
   c.AdapterOnly("MinimumLineEdges", f->GetMinimumLineEdges(), 5,

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 namespace
 {
@@ -173,126 +174,195 @@ TEST(DecimateFit, JitteredSphereDoesNotFold)
   }
 }
 
+// Sample weights: marked samples 0.01 above a flat grid, the others 0.01 below, interleaved;
+// equal weights leave the grid in the middle, weight 4 lifts it to about (4 - 1) / 5 * 0.01.
+TEST(DecimateFit, WeightedSamplesPullHarder)
+{
+  std::vector<Vec3> samples;
+  for (int j = 0; j <= 40; ++j)
+    for (int i = 0; i <= 40; ++i)
+      samples.emplace_back(i / 40.0, j / 40.0, (i + j) % 2 ? 0.01 : -0.01);
+  um::FitExtras ex;
+  for (const Vec3& p : samples)
+    ex.sampleWeights.push_back(p.z() > 0 ? 4.f : 1.f);
+  um::FitOptions fo;
+  fo.iterations = 20;
+  um::TriangleMesh flat = umtest::grid(4, 4, 1.0, 1.0, [](double, double) { return 0.0; });
+  um::TriangleMesh same = flat, weighted = flat;
+  um::fitToPoints(same, samples, {}, {}, fo);
+  um::fitToPoints(weighted, samples, {}, {}, fo, ex);
+  for (std::size_t v = 0; v < flat.points.size(); ++v)
+  {
+    EXPECT_NEAR(same.points[v].z(), 0.0, 0.0015) << v;
+    EXPECT_NEAR(weighted.points[v].z(), 0.006, 0.0015) << v;
+  }
+  ex.sampleWeights.resize(7);
+  EXPECT_THROW(um::fitToPoints(weighted, samples, {}, {}, fo, ex), um::Error);
+}
+
+// The normal term: samples on the plane z = 0 of a flat grid whose normals lean toward +x turn
+// its faces toward +x (against the distance term, which keeps them flat); without normalWeight
+// nothing moves (the samples are on the surface).
+TEST(DecimateFit, NormalTermTurnsFacesTowardTheSampleNormals)
+{
+  std::vector<Vec3> samples;
+  for (int j = 0; j <= 40; ++j)
+    for (int i = 0; i <= 40; ++i)
+      samples.emplace_back(i / 40.0, j / 40.0, 0.0);
+  um::FitExtras ex;
+  ex.sampleNormals.assign(samples.size(), Vec3(0.2, 0, 1).normalized());
+  um::FitOptions fo;
+  fo.iterations = 10;
+  const um::TriangleMesh flat = umtest::grid(4, 4, 1.0, 1.0, [](double, double) { return 0.0; });
+  um::TriangleMesh off = flat;
+  um::fitToPoints(off, samples, {}, {}, fo, ex);
+  for (std::size_t v = 0; v < flat.points.size(); ++v)
+    EXPECT_LT((off.points[v] - flat.points[v]).norm(), 1e-12) << v;
+  // Mean x of the unit face normals after the fit with a normal weight.
+  const auto lean = [&](double w)
+  {
+    um::TriangleMesh on = flat;
+    fo.normalWeight = w;
+    const um::FitResult r = um::fitToPoints(on, samples, {}, {}, fo, ex);
+    EXPECT_GT(r.moved, 0u);
+    double x = 0;
+    for (const um::Tri& t : on.triangles)
+    {
+      const Vec3 n = umtest::faceNormal(on, t).normalized();
+      EXPECT_GT(n.z(), 0.9);
+      x += n.x();
+    }
+    return x / double(on.triangles.size());
+  };
+  const double l1 = lean(1), l4 = lean(4);
+  std::printf("mean x of the face normals: weight 1 %.4f, 4 %.4f (samples' %.4f)\n", l1, l4,
+    Vec3(0.2, 0, 1).normalized().x());
+  EXPECT_GT(l1, 0.02);
+  EXPECT_GT(l4, l1 + 0.01);
+  EXPECT_LT(l4, 0.2);
+  um::TriangleMesh on = flat;
+  ex.sampleNormals.resize(3);
+  EXPECT_THROW(um::fitToPoints(on, samples, {}, {}, fo, ex), um::Error);
+}
+
 namespace
 {
-// The cube [-1,1]^3 on an n x n grid a face; a point on k of the cube's planes (k = 2: an
-// edge, 3: a corner).
-int planesAt(const Vec3& p)
+// The cube [-1,1]^3, 24 x 24 quads a face, its 12 edges as feature lines, the faces roughened
+// along their normals (the edges stay exact), and IsFeature-like marks on the points near the
+// edges.
+struct FeatureCube
 {
-  int k = 0;
-  for (int a = 0; a < 3; ++a)
-    k += std::abs(std::abs(p[a]) - 1) < 1e-12;
-  return k;
-}
-
-// Distance of p from the cube edge its undisplaced position q lies on.
-double offEdge(const Vec3& p, const Vec3& q)
-{
-  double s = 0;
-  for (int a = 0; a < 3; ++a)
-    if (std::abs(std::abs(q[a]) - 1) < 1e-12)
-      s += (p[a] - q[a]) * (p[a] - q[a]);
-  return std::sqrt(s);
-}
-
-// A coarse cube whose edge (line) vertices are pushed off the edges, the samples of a fine one.
-struct DisplacedLines
-{
-  um::TriangleMesh fine = umtest::subdividedCube(24), coarse = umtest::subdividedCube(4);
-  std::vector<Vec3> truth = coarse.points;
-  um::FitExtras ex;
-  std::vector<std::uint8_t> fixed;
-  std::size_t lineVertices = 0;
-  DisplacedLines()
+  um::TriangleMesh mesh = umtest::subdividedCube(24);
+  std::vector<std::array<std::int32_t, 2>> edges;
+  std::vector<std::uint8_t> mask;
+  FeatureCube()
   {
-    const std::size_t nv = coarse.points.size();
-    fixed.assign(nv, 0);
-    ex.onLine.assign(nv, 0);
-    for (std::size_t v = 0; v < nv; ++v)
+    const auto planes = [](const Vec3& p)
     {
-      const int k = planesAt(coarse.points[v]);
-      fixed[v] = k == 3; // corners
-      ex.onLine[v] = k == 2;
-      if (k != 2)
-        continue;
-      ++lineVertices;
-      // Inward across the edge by 0.03-0.06, along one of its two faces.
-      Vec3 d = Vec3::Zero();
-      int first = -1;
+      int k = 0;
       for (int a = 0; a < 3; ++a)
-        if (std::abs(std::abs(coarse.points[v][a]) - 1) < 1e-12 && first < 0)
-          first = a;
-      d[first] = -coarse.points[v][first] * (0.03 + 0.01 * (v % 4));
-      coarse.points[v] += d;
-    }
-    for (const um::Tri& t : coarse.triangles)
-      for (int k = 0; k < 3; ++k)
+        k += std::abs(std::abs(p[a]) - 1) < 1e-12;
+      return k;
+    };
+    std::vector<int> k(mesh.points.size());
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+      k[v] = planes(mesh.points[v]);
+    for (const um::Tri& t : mesh.triangles)
+      for (int j = 0; j < 3; ++j)
       {
-        const std::int32_t a = t[k], b = t[(k + 1) % 3];
-        // An edge of the cube: both ends on the same two planes.
-        int shared = 0;
-        for (int ax = 0; ax < 3; ++ax)
-          shared += std::abs(std::abs(truth[a][ax]) - 1) < 1e-12 &&
-            std::abs(truth[b][ax] - truth[a][ax]) < 1e-12;
-        if (shared == 2 && a < b)
-          ex.lineEdges.push_back({ a, b });
+        const std::int32_t a = t[j], b = t[(j + 1) % 3];
+        if (a < b && k[a] >= 2 && k[b] >= 2 && planes(0.5 * (mesh.points[a] + mesh.points[b])) == 2)
+          edges.push_back({ a, b });
       }
-    for (const Vec3& p : fine.points)
-      if (planesAt(p) >= 2)
-        ex.lineSamples.push_back(p);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> noise(-0.01, 0.01);
+    mask.assign(mesh.points.size(), 0);
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    {
+      Vec3& p = mesh.points[v];
+      int near = 0;
+      for (int a = 0; a < 3; ++a)
+        near += std::abs(p[a]) > 1 - 0.2;
+      mask[v] = near >= 2;
+      if (k[v] != 1)
+        continue;
+      for (int a = 0; a < 3; ++a)
+        if (std::abs(std::abs(p[a]) - 1) < 1e-12)
+          p[a] += noise(rng);
+    }
+  }
+  um::DecimateOptions options(int fit) const
+  {
+    um::DecimateOptions opt;
+    opt.penalty = um::FeaturePenalty::Lines;
+    opt.featureEdges = edges;
+    opt.featureMask = mask;
+    opt.targetReduction = 0.95;
+    opt.fitIterations = fit;
+    return opt;
   }
 };
 } // namespace
 
-// Line vertices pushed off a box's creases come back onto them with the line fit (across the
-// line only: they keep their place along it), and stay where they are without it.
-TEST(DecimateFit, LineVerticesComeBackOntoTheCrease)
+// Line vertices are constraints: the fit moves the other vertices and leaves them bitwise
+// where the collapses put them (on their lines).
+TEST(DecimateFit, LineVerticesStayInTheFit)
 {
-  DisplacedLines s;
-  ASSERT_EQ(s.lineVertices, 12u * 3u);
-  ASSERT_EQ(s.ex.lineEdges.size(), 12u * 4u);
-  um::FitOptions fo;
-  fo.iterations = 6;
-  um::TriangleMesh fitted = s.coarse;
-  const um::FitResult r = um::fitToPoints(fitted, s.fine.points, {}, s.fixed, fo, s.ex);
-  EXPECT_GT(r.moved, 0u);
-  double worstBefore = 0, worst = 0;
-  for (std::size_t v = 0; v < fitted.points.size(); ++v)
+  const FeatureCube c;
+  ASSERT_EQ(c.edges.size(), 12u * 24u);
+  const um::DecimateResult plain = um::decimate(c.mesh, c.options(0));
+  const um::DecimateResult fit = um::decimate(c.mesh, c.options(3));
+  ASSERT_GT(plain.lineVertices, 0u);
+  ASSERT_GT(fit.fitMoved, 0u);
+  expectSameConnectivityNoFlip(plain, fit);
+  std::set<std::int32_t> onLine;
+  for (const auto& e : c.edges)
   {
-    if (!s.ex.onLine[v])
-      continue;
-    worstBefore = std::max(worstBefore, offEdge(s.coarse.points[v], s.truth[v]));
-    worst = std::max(worst, offEdge(fitted.points[v], s.truth[v]));
-    // Along the edge: where it was.
-    for (int a = 0; a < 3; ++a)
-      if (std::abs(std::abs(s.truth[v][a]) - 1) > 1e-12)
-        EXPECT_NEAR(fitted.points[v][a], s.truth[v][a], 0.01) << v;
+    onLine.insert(e[0]);
+    onLine.insert(e[1]);
   }
-  std::printf("line vertices off the crease: %.4f -> %.4f\n", worstBefore, worst);
-  EXPECT_GT(worstBefore, 0.05);
-  EXPECT_LT(worst, 0.005);
-  for (std::size_t v = 0; v < fitted.points.size(); ++v)
-    if (s.fixed[v])
-      EXPECT_EQ(fitted.points[v], s.coarse.points[v]) << v;
+  std::size_t lineOut = 0, movedOff = 0;
+  for (std::size_t i = 0; i < fit.mesh.points.size(); ++i)
+  {
+    if (onLine.count(plain.sourceA[i]) && onLine.count(plain.sourceB[i]))
+    {
+      ++lineOut;
+      EXPECT_EQ(fit.mesh.points[i], plain.mesh.points[i]) << i; // bitwise
+    }
+    else
+      movedOff += fit.mesh.points[i] != plain.mesh.points[i];
+  }
+  EXPECT_GT(lineOut, 8u);
+  EXPECT_GT(movedOff, 0u);
+}
 
-  // Without the line fit (line vertices fixed, as with FitLines off) they stay bitwise.
-  um::TriangleMesh still = s.coarse;
-  std::vector<std::uint8_t> fixedLines = s.fixed;
-  for (std::size_t v = 0; v < fixedLines.size(); ++v)
-    fixedLines[v] |= s.ex.onLine[v];
-  um::fitToPoints(still, s.fine.points, {}, fixedLines, fo);
-  for (std::size_t v = 0; v < still.points.size(); ++v)
-    if (s.ex.onLine[v])
-      EXPECT_EQ(still.points[v], s.coarse.points[v]) << v;
-
-  // Bad extras are refused.
-  um::FitExtras bad = s.ex;
-  bad.onLine.resize(3);
-  EXPECT_THROW(um::fitToPoints(fitted, s.fine.points, {}, s.fixed, fo, bad), um::Error);
-  bad = s.ex;
-  bad.lineEdges.push_back({ 0, static_cast<std::int32_t>(fitted.points.size()) });
-  EXPECT_THROW(um::fitToPoints(fitted, s.fine.points, {}, s.fixed, fo, bad), um::Error);
-  bad = s.ex;
-  bad.sampleWeights.assign(5, 1.f);
-  EXPECT_THROW(um::fitToPoints(fitted, s.fine.points, {}, s.fixed, fo, bad), um::Error);
+// fitFeatureWeight: the marked input points come closer to the output than with equal weights;
+// the result is bitwise the same for 1 and 2 threads, with the normal term too.
+TEST(DecimateFit, FeatureWeightAndNormalTermSameForAnyThreadCount)
+{
+  const FeatureCube c;
+  um::DecimateOptions a = c.options(3), b = c.options(3);
+  a.fitFeatureWeight = 1;
+  b.fitFeatureWeight = 4;
+  const um::DecimateResult ra = um::decimate(c.mesh, a), rb = um::decimate(c.mesh, b);
+  ASSERT_EQ(ra.mesh.triangles, rb.mesh.triangles);
+  um::TriangleMesh marked;
+  for (std::size_t v = 0; v < c.mesh.points.size(); ++v)
+    if (c.mask[v])
+      marked.points.push_back(c.mesh.points[v]);
+  const double da = meanDistance(marked, ra.mesh), db = meanDistance(marked, rb.mesh);
+  std::printf("marked points to the output: weight 1 %.6g, weight 4 %.6g\n", da, db);
+  EXPECT_LT(db, da);
+  for (const double normalWeight : { 0.0, 0.2 })
+  {
+    um::DecimateOptions o1 = b, o2 = b;
+    o1.fitNormalWeight = o2.fitNormalWeight = normalWeight;
+    o1.threads = 1;
+    o2.threads = 2;
+    const um::DecimateResult r1 = um::decimate(c.mesh, o1), r2 = um::decimate(c.mesh, o2);
+    ASSERT_EQ(r1.mesh.triangles, r2.mesh.triangles);
+    ASSERT_EQ(r1.mesh.points.size(), r2.mesh.points.size());
+    for (std::size_t i = 0; i < r1.mesh.points.size(); ++i)
+      ASSERT_EQ(r1.mesh.points[i], r2.mesh.points[i]) << normalWeight << " " << i; // bitwise
+  }
 }

@@ -87,6 +87,10 @@ um::DecimateOptions apexOptions(const RoundedBox& box, double radius, std::int64
   opt.featureEdges = box.lines;
   opt.lineApexRadius = radius;
   opt.targetFaces = faces;
+  // The apex's own moves: the fit's normal term turns the flat faces next to the rounded band a
+  // little toward the band's normals (up to 2e-5 at 0.2 from the edge), which "the flat sides do
+  // not move" would see.
+  opt.fitNormalWeight = 0;
   return opt;
 }
 
