@@ -259,7 +259,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="FitNormalWeight" label="Fit Normal Weight" command="SetFitNormalWeight" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
-        <Documentation>More than 0: the final fit also turns each output face toward the mean normal of the input points nearest it, with this weight against their distance: sharper creases (higher crease recall, lower normal deviation) for a higher mean distance. Default 0.05 (on the scans measured: +1.4 to +1.7 points of crest recall at 5% for about 1% of mean); 0: off.</Documentation>
+        <Documentation>More than 0: the final fit also turns each output face toward the mean normal of the input points nearest it, with this weight against their distance: sharper creases (higher crease recall, lower normal deviation) for a higher mean distance. Input vertices on a crease (faces turning more than 20 degrees) give no normal. Default 0.05 (on the scans measured: +0.2 to +0.7 points of crest recall and 0.02-0.05 degrees less normal deviation for up to 1.2% of mean); 0: off.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="FeatureEdgeWeight" label="Feature Edge Weight" command="SetFeatureEdgeWeight" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>

@@ -166,18 +166,18 @@ struct DecimateOptions
   /// others: the output surface follows the feature vertices more closely, at some cost of mean
   /// distance elsewhere. Read in every penalty mode (with Lines, featureMask is read for this
   /// only); 1, or no featureMask: every point counts the same. Default 4: on the scans measured
-  /// it lowered the feature-vertex error by 6-9% of LT's for 0.5-2% of LT's mean
-  /// (results/2026-12-20_fit_lines.md).
+  /// it lowered the feature-vertex error from 0.80-0.98x LT's to 0.72-0.92x for 0.7-2.1% of
+  /// LT's mean (results/2026-12-20_fit_lines.md).
   double fitFeatureWeight = 4.0;
 
   /// > 0: the final fit also turns each output face toward the mean normal of the input points
   /// nearest it (umDecimateFit.h, FitOptions::normalWeight), with this weight against their
   /// distance term; input vertices whose faces turn more than 20 degrees from their normal (on a
   /// crease) give no normal. It sharpens creases (higher crease recall, lower normal deviation) at
-  /// a cost of mean distance. Default 0.05: with fitFeatureWeight 4, on the scans measured, +0.3 to
-  /// +1.7 points of crest recall over LT and a normal deviation at or below LT's at 5% and 3%, for
-  /// 0.3-1.9% of LT's mean (results/2026-12-20_fit_lines.md; 0.1 and more cost more mean than
-  /// the 1.05x LT of issue 16 at 1%). 0: off (no input normals are kept).
+  /// a cost of mean distance. Default 0.05: against fitFeatureWeight 4 alone, on the scans
+  /// measured, +0.2 to +0.7 points of crest recall and 0.02-0.05 deg less normal deviation (at or
+  /// below LT's at 5% and 3%) for 0-1.2% of LT's mean (results/2026-12-20_fit_lines.md; 0.1
+  /// costs more mean than the 1.05x LT of issue 16 at 1%). 0: off (no input normals are kept).
   double fitNormalWeight = 0.05;
 
   /// Empty, or one entry per input point; non-zero = locked: never moves nor disappears. A pair
