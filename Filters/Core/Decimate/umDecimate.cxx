@@ -93,8 +93,9 @@ void Decimator::buildOutput(DecimateResult& res) const
   if (Opt.fitIterations > 0 && !FitSamples.empty())
   {
     // Locked vertices and line vertices stay (bitwise): the lines are constraints, so a crease
-    // vertex keeps the place on its line the collapses chose (letting them follow the input too
-    // gained 1.3% of mean and no crease recall on dales3d_00017 at 5%, results/2026-12-20_fit.md).
+    // vertex keeps the place on its line the collapses chose (letting them follow the surface
+    // samples gained 1-2.5% of LT's mean and no crease recall; a 1-D fit to the input's line
+    // points lost 0.2-1.3%: results/2026-12-20_fit_lines.md).
     std::vector<std::uint8_t> fixed(out.points.size(), 0);
     for (std::size_t v = 0; v < NV; ++v)
     {
@@ -103,6 +104,17 @@ void Decimator::buildOutput(DecimateResult& res) const
         fixed[map[v]] = 1;
       }
     }
+    FitExtras ex;
+    if (Opt.fitFeatureWeight != 1.0 && !Opt.featureMask.empty())
+    {
+      ex.sampleWeights.resize(FitSamples.size());
+      for (std::size_t s = 0; s < FitSamples.size(); ++s)
+      {
+        ex.sampleWeights[s] =
+          Opt.featureMask[FitSamples[s]] ? static_cast<float>(Opt.fitFeatureWeight) : 1.f;
+      }
+    }
+    ex.sampleNormals = FitNormals;
     FitOptions fo;
     fo.iterations = Opt.fitIterations;
     fo.threads = Opt.threads;
@@ -111,7 +123,8 @@ void Decimator::buildOutput(DecimateResult& res) const
     fo.maxTurnDeg =
       Opt.maxNormalDeviationDeg > 0 ? std::min(30.0, Opt.maxNormalDeviationDeg) : 30.0;
     fo.minQuality = Opt.minTriangleQuality;
-    const FitResult fr = fitToPoints(out, In.points, FitSamples, fixed, fo);
+    fo.normalWeight = Opt.fitNormalWeight;
+    const FitResult fr = fitToPoints(out, In.points, FitSamples, fixed, fo, ex);
     res.fitMoved = fr.moved;
     res.fitRefused = fr.refused;
   }

@@ -47,6 +47,64 @@ Eigen::Vector3d barycentric(const Vec3& q, const Vec3& a, const Vec3& b, const V
   return { 1 - s, v, w };
 }
 
+// Vertex -> items CSR (items in order) from the vertices each item touches.
+template <std::size_t K>
+void vertexCsr(std::size_t nv, const std::vector<std::array<std::int32_t, K>>& items,
+  std::vector<std::int32_t>& start, std::vector<std::int32_t>& list)
+{
+  start.assign(nv + 1, 0);
+  list.resize(K * items.size());
+  for (const auto& t : items)
+  {
+    for (std::size_t k = 0; k < K; ++k)
+    {
+      ++start[t[k] + 1];
+    }
+  }
+  for (std::size_t v = 0; v < nv; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < items.size(); ++i)
+  {
+    for (std::size_t k = 0; k < K; ++k)
+    {
+      list[fill[items[i][k]]++] = static_cast<std::int32_t>(i);
+    }
+  }
+}
+
+// Items -> the entries that chose them (CSR, entries in order); choice < 0: none.
+template <typename Choice>
+void itemCsr(std::size_t nItems, std::size_t n, Choice&& choice, std::vector<std::int32_t>& start,
+  std::vector<std::int32_t>& list)
+{
+  start.assign(nItems + 1, 0);
+  list.resize(n);
+  for (std::size_t s = 0; s < n; ++s)
+  {
+    const std::int32_t c = choice(s);
+    if (c >= 0)
+    {
+      ++start[c + 1];
+    }
+  }
+  for (std::size_t f = 0; f < nItems; ++f)
+  {
+    start[f + 1] += start[f];
+  }
+  std::vector<std::int32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t s = 0; s < n; ++s)
+  {
+    const std::int32_t c = choice(s);
+    if (c >= 0)
+    {
+      list[fill[c]++] = static_cast<std::int32_t>(s);
+    }
+  }
+}
+
 double quality(const Vec3& a, const Vec3& b, const Vec3& c)
 {
   const double l = (b - a).squaredNorm() + (c - b).squaredNorm() + (a - c).squaredNorm();
@@ -57,6 +115,13 @@ double quality(const Vec3& a, const Vec3& b, const Vec3& c)
 FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
   const std::vector<std::int32_t>& sampleIds, const std::vector<std::uint8_t>& fixed,
   const FitOptions& opt)
+{
+  return fitToPoints(mesh, samples, sampleIds, fixed, opt, FitExtras());
+}
+
+FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
+  const std::vector<std::int32_t>& sampleIds, const std::vector<std::uint8_t>& fixed,
+  const FitOptions& opt, const FitExtras& ex)
 {
   FitResult res;
   const std::size_t nv = mesh.points.size(), nf = mesh.triangles.size();
@@ -73,38 +138,30 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
       throw Error("fitToPoints: sample index out of range");
     }
   }
+  if (!ex.sampleWeights.empty() && ex.sampleWeights.size() != ns)
+  {
+    throw Error("fitToPoints: sampleWeights has " + std::to_string(ex.sampleWeights.size()) +
+      " entries for " + std::to_string(ns) + " samples");
+  }
+  if (!ex.sampleNormals.empty() && ex.sampleNormals.size() != ns)
+  {
+    throw Error("fitToPoints: sampleNormals has " + std::to_string(ex.sampleNormals.size()) +
+      " entries for " + std::to_string(ns) + " samples");
+  }
   if (opt.iterations <= 0 || nf == 0 || ns == 0)
   {
     return res;
   }
+  const bool normals = opt.normalWeight > 0 && !ex.sampleNormals.empty();
+  std::vector<Vec3> target(normals ? nf : 0);
   const auto sample = [&](std::size_t s) -> const Vec3&
   { return sampleIds.empty() ? samples[s] : samples[sampleIds[s]]; };
   const int threads = opt.threads;
   const double cosMax = std::cos(std::min(180.0, std::max(0.0, opt.maxTurnDeg)) * M_PI / 180.0);
 
   // Faces by vertex (CSR, in face order).
-  std::vector<std::int32_t> vfStart(nv + 1, 0), vf(3 * nf);
-  for (const Tri& t : mesh.triangles)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      ++vfStart[t[k] + 1];
-    }
-  }
-  for (std::size_t v = 0; v < nv; ++v)
-  {
-    vfStart[v + 1] += vfStart[v];
-  }
-  {
-    std::vector<std::int32_t> fill(vfStart.begin(), vfStart.end() - 1);
-    for (std::size_t f = 0; f < nf; ++f)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        vf[fill[mesh.triangles[f][k]]++] = static_cast<std::int32_t>(f);
-      }
-    }
-  }
+  std::vector<std::int32_t> vfStart, vf;
+  vertexCsr(nv, mesh.triangles, vfStart, vf);
   const auto faceNormal = [&](const std::vector<Vec3>& P, std::size_t f) -> Vec3
   {
     const Tri& t = mesh.triangles[f];
@@ -123,7 +180,7 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
     threads, 4096);
 
   std::vector<SampleHit> hits(ns);
-  std::vector<std::int32_t> sfStart(nf + 1), sf(ns);
+  std::vector<std::int32_t> sfStart, sf;
   std::vector<Vec3> d(nv), next(nv);
   std::vector<double> q0(nf);
   std::vector<std::uint8_t> bad(nf);
@@ -182,27 +239,23 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
     }
     res.meanSquaredLastRound = sum2 / double(ns);
     // Samples by face (counting sort, in sample order).
-    std::fill(sfStart.begin(), sfStart.end(), 0);
-    for (const SampleHit& x : hits)
+    itemCsr(
+      nf, ns, [&](std::size_t i) { return hits[i].tri; }, sfStart, sf);
+    if (normals)
     {
-      if (x.tri >= 0)
-      {
-        ++sfStart[x.tri + 1];
-      }
-    }
-    for (std::size_t f = 0; f < nf; ++f)
-    {
-      sfStart[f + 1] += sfStart[f];
-    }
-    {
-      std::vector<std::int32_t> fill(sfStart.begin(), sfStart.end() - 1);
-      for (std::size_t s = 0; s < ns; ++s)
-      {
-        if (hits[s].tri >= 0)
+      parallelFor(
+        nf,
+        [&](std::size_t f)
         {
-          sf[fill[hits[s].tri]++] = static_cast<std::int32_t>(s);
-        }
-      }
+          Vec3 n = Vec3::Zero();
+          for (std::int32_t j = sfStart[f]; j < sfStart[f + 1]; ++j)
+          {
+            n += ex.sampleNormals[sf[j]];
+          }
+          const double l = n.norm();
+          target[f] = l > 0 ? Vec3(n / l) : Vec3::Zero();
+        },
+        threads, 4096);
     }
     // The Jacobi moves.
     parallelFor(
@@ -225,10 +278,12 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
           const int k = t[0] == std::int32_t(v) ? 0 : t[1] == std::int32_t(v) ? 1 : 2;
           edge += (mesh.points[t[(k + 1) % 3]] - mesh.points[v]).norm();
           ++edges;
+          double wf = 0;
           for (std::int32_t j = sfStart[f]; j < sfStart[f + 1]; ++j)
           {
             const SampleHit& x = hits[sf[j]];
-            const double w = x.b[k];
+            const double w =
+              ex.sampleWeights.empty() ? x.b[k] : double(x.b[k]) * ex.sampleWeights[sf[j]];
             if (w <= 0)
             {
               continue;
@@ -237,6 +292,16 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
             A.noalias() += w * (u * u.transpose());
             g += (w * x.dist) * u;
             W += w;
+            wf += w;
+          }
+          if (normals && wf > 0 && !target[f].isZero(0))
+          {
+            // Toward the plane through the face's centroid with the samples' mean normal.
+            const Vec3& mf = target[f];
+            const Vec3 c =
+              (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]]) / 3.0 - mesh.points[v];
+            A.noalias() += (opt.normalWeight * wf) * (mf * mf.transpose());
+            g += (opt.normalWeight * wf * mf.dot(c)) * mf;
           }
         }
         if (W <= 0)

@@ -29,8 +29,23 @@ struct FitOptions
   /// ... or when its quality 4 sqrt(3) area / (sum of squared edges) would fall below this and
   /// below its quality before the round (the decimator's minTriangleQuality rule).
   double minQuality = 0.05;
+  /// > 0 (with FitExtras::sampleNormals): a face is also pulled toward the mean normal m of the
+  /// samples on it, each corner toward the plane with normal m through the face's centroid,
+  /// with this weight against the distance term of the same samples.
+  double normalWeight = 0;
   /// Worker threads (0: um::defaultThreadCount()); the result does not depend on them.
   int threads = 0;
+};
+
+/// Per-sample data of fitToPoints() (all optional).
+struct FitExtras
+{
+  /// Empty, or one weight (>= 0) per entry of sampleIds (per sample when sampleIds is empty):
+  /// the sample's share of the data term (e.g. more for the input's feature vertices).
+  std::vector<float> sampleWeights;
+  /// Empty, or one unit normal per sample (as sampleWeights; zero: none): the input's normal
+  /// there, read by FitOptions::normalWeight.
+  std::vector<Vec3> sampleNormals;
 };
 
 /// What fitToPoints() did.
@@ -80,4 +95,13 @@ struct FitResult
 FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
   const std::vector<std::int32_t>& sampleIds, const std::vector<std::uint8_t>& fixed,
   const FitOptions& options);
+
+/// The same with per-sample weights and normals (see FitExtras): a sample of weight w counts
+/// as w samples in the sums above.
+///
+/// @param[in] extras  see FitExtras
+/// @throws um::Error also when sampleWeights or sampleNormals have the wrong size
+FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
+  const std::vector<std::int32_t>& sampleIds, const std::vector<std::uint8_t>& fixed,
+  const FitOptions& options, const FitExtras& extras);
 } // namespace um

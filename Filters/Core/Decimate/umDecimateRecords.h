@@ -216,6 +216,9 @@ struct SharedData
   // DecimateOptions::fitIterations > 0 only (else empty): the referenced input points, in the
   // working (Morton) order, the samples of the final fit (umDecimateFit.h).
   std::vector<std::int32_t> FitSamples;
+  // ... and with fitNormalWeight > 0 the input's (area-weighted) unit vertex normals there, zero
+  // on creases.
+  std::vector<Vec3> FitNormals;
 };
 } // namespace detail
 } // namespace um
