@@ -4,7 +4,10 @@
 //   um_tiles_pipeline IN [--tile-size M | --tile-points N] [--tile-margin M]
 //   [--depth D]
 //     [--keep F | --faces N] [--trim D] [--samples-per-node X] [--threads N]
-//     [--no-features]
+//     [--no-features] [--scale S] [--full-depth D] [--cg-iterations N] [--cg-tolerance X]
+//     [--neumann] [--no-repair-normals] [--no-align] [--seam-reach R]
+//     (the Poisson and normal switches are PoissonOptions / TiledPipelineOptions fields, for
+//     the distance study of Testing/Benchmarks/results/2026-12-20_tiles_distance.md)
 //     [--tiles-dir DIR] [--merged OUT.ply] [--scratch DIR]
 #include "umTiledPipeline.h"
 
@@ -26,7 +29,8 @@ int main(int argc, char** argv)
     std::cerr << "usage: um_tiles_pipeline IN [--tile-size M | --tile-points "
                  "N] [--tile-margin M] "
                  "[--depth D] [--keep F | --faces N] [--trim D] "
-                 "[--samples-per-node X] [--scale S] "
+                 "[--samples-per-node X] [--scale S] [--full-depth D] "
+                 "[--cg-iterations N] [--cg-tolerance X] [--neumann] [--no-repair-normals] "
                  "[--threads N] [--no-features] [--tiles-dir DIR] [--merged "
                  "OUT.ply] [--scratch DIR]\n";
     return 2;
@@ -55,6 +59,12 @@ int main(int argc, char** argv)
       o.poisson.depth = std::stoi(next());
     else if (k == "--scale")
       o.poisson.scale = std::stod(next()); // the cube over tile + margins: sets the finest cell
+    else if (k == "--full-depth")
+      o.poisson.fullDepth = std::stoi(next());
+    else if (k == "--cg-iterations")
+      o.poisson.cgIterations = std::stoi(next());
+    else if (k == "--cg-tolerance")
+      o.poisson.cgTolerance = std::stod(next());
     else if (k == "--samples-per-node")
       o.poisson.samplesPerNode = std::stod(next());
     else if (k == "--keep")
@@ -72,6 +82,10 @@ int main(int argc, char** argv)
       o.seamWindowReach = std::stoi(next());
     else if (k == "--no-align")
       o.alignLattice = false;
+    else if (k == "--neumann")
+      o.poisson.neumannBoundary = true;
+    else if (k == "--no-repair-normals")
+      o.repairNormals = false;
     else if (k == "--no-features")
       o.features = false;
     else if (k == "--tiles-dir")
