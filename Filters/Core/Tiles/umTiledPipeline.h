@@ -1,6 +1,6 @@
 // The tiled, bounded-memory pipeline: split -> per tile (Poisson on core +
-// margin, exact crop at the core, features, decimation with the seam vertices
-// locked) -> seam pass (zip the seams, re-decimate a band around them to the
+// margin, exact crop at the core, features, decimation with the seam band's vertices
+// locked) -> seam pass (zip the seams, decimate the band around them once, to the
 // global budget) -> per-tile meshes and one merged mesh streamed to disk.
 // VTK-free; `urbanmesh pipeline --tile-size` and um_tiles_pipeline drive it.
 // How to run it and what it measured: Documentation/TiledPipeline.md.
@@ -48,6 +48,12 @@ struct TiledPipelineOptions
   /// sqrt(keep)), with the finest Poisson cell of a tile (tile + 2 margins) *
   /// scale / 2^depth.
   double bandWidth = -1;
+  /// Lock the band's vertices in the per-tile decimation, so the band is decimated once, in the
+  /// seam pass, with both sides of each seam present. false (the pipeline before session 13):
+  /// the tiles decimate the band too, around their locked seam vertices; the seams then stay
+  /// several times denser than the rest (17% of the output's vertices on a seam plane on
+  /// 40 m tiles at keep 0.1) and the interiors are decimated further to pay for them.
+  bool decimateBandOnce = true;
   /// Tiles read by a seam window on each side of its corner (finishTiledPipeline()): it zips
   /// the seams of those 2 reach x 2 reach tiles and keeps its own faces, so two windows agree
   /// on a gap loop across their border when the loop stays within reach - 1/2 tiles of it.

@@ -255,6 +255,12 @@ TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& o)
   r.croppedFaces = cropped;
   // Seam sides of this tile (the scene's outer border is no seam).
   const bool left = i > 0, right = i<t.nx - 1, bottom = j> 0, top = j < t.ny - 1;
+  const double inf = std::numeric_limits<double>::infinity();
+  auto seamDistance = [&](const Vec3& p)
+  {
+    return std::min({ left ? p.x() : inf, right ? t.size - p.x() : inf, bottom ? p.y() : inf,
+      top ? t.size - p.y() : inf });
+  };
   const std::size_t nv = crop.mesh.points.size();
   DecimateOptions d = o.decimate;
   d.lockedMask.assign(nv, 0);
@@ -262,10 +268,20 @@ TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& o)
   {
     const std::uint8_t b = crop.onPlane[v];
     d.lockedMask[v] = ((b & OnMinX) && left) || ((b & OnMaxX) && right) ||
-        ((b & OnMinY) && bottom) || ((b & OnMaxY) && top)
+        ((b & OnMinY) && bottom) || ((b & OnMaxY) && top) ||
+        (o.decimateBandOnce && seamDistance(crop.mesh.points[v]) < plan.bandWidth)
       ? 1
       : 0;
   }
+  // With the band locked, its faces stay whole here and the seam pass decimates them once, both
+  // sides present, to the band's share of the budget; the tile spends its share on the rest.
+  // (Decimated here as well, around locked seam vertices, the band came to the seam pass at
+  // about the tile's density plus dense seams, and the interior paid for them.) A face with two
+  // locked vertices stays too (their edge never collapses): one per edge of the band's rim.
+  std::int64_t wholeFaces = 0;
+  if (o.decimateBandOnce)
+    for (const Tri& tri : crop.mesh.triangles)
+      wholeFaces += d.lockedMask[tri[0]] + d.lockedMask[tri[1]] + d.lockedMask[tri[2]] >= 2;
   tp = Clock::now();
   std::vector<std::uint8_t> isFeature;
   if (o.features && nv >= 10)
@@ -273,14 +289,14 @@ TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& o)
   r.secondsFeatures = secondsSince(tp);
   tp = Clock::now();
   setDecimateFeatures(d, crop.mesh, isFeature);
-  if (o.targetFaces < 0)
-    d.targetFaces = static_cast<std::int64_t>(std::llround(o.keep * static_cast<double>(cropped)));
-  else
-  {
-    // An absolute target: share it by the points of the cores.
-    d.targetFaces = static_cast<std::int64_t>(std::llround(static_cast<double>(o.targetFaces) *
-      static_cast<double>(split.pointsInCore[k]) / static_cast<double>(split.points)));
-  }
+  // The fraction of the faces this tile keeps: the global one, or an absolute target shared by
+  // the points of the cores.
+  const double keepHere = o.targetFaces < 0
+    ? o.keep
+    : static_cast<double>(o.targetFaces) * static_cast<double>(split.pointsInCore[k]) /
+      static_cast<double>(split.points) / static_cast<double>(cropped);
+  d.targetFaces = wholeFaces +
+    static_cast<std::int64_t>(std::llround(keepHere * static_cast<double>(cropped - wholeFaces)));
   DecimateResult dec = decimate(crop.mesh, d);
   r.secondsDecimate = secondsSince(tp);
   const std::size_t ov = dec.mesh.points.size();
@@ -291,15 +307,9 @@ TileRun runTile(const TiledPlan& plan, int k, const TiledPipelineOptions& o)
   r.tileFaces = static_cast<std::int64_t>(dec.mesh.triangles.size());
 
   // Band: faces with a vertex closer than bandWidth to a seam side.
-  const double inf = std::numeric_limits<double>::infinity();
   std::vector<std::uint8_t> inBand(ov);
   for (std::size_t v = 0; v < ov; ++v)
-  {
-    const Vec3& p = dec.mesh.points[v];
-    const double dist = std::min({ left ? p.x() : inf, right ? t.size - p.x() : inf,
-      bottom ? p.y() : inf, top ? t.size - p.y() : inf });
-    inBand[v] = dist < plan.bandWidth;
-  }
+    inBand[v] = seamDistance(dec.mesh.points[v]) < plan.bandWidth;
   std::vector<std::uint8_t> usedByBand(ov, 0), usedByInterior(ov, 0);
   std::vector<char> faceInBand(dec.mesh.triangles.size());
   for (std::size_t f = 0; f < dec.mesh.triangles.size(); ++f)

@@ -4,8 +4,9 @@
 //   um_tiles_pipeline IN [--tile-size M | --tile-points N] [--tile-margin M]
 //   [--depth D]
 //     [--keep F | --faces N] [--trim D] [--samples-per-node X] [--threads N]
-//     [--no-features] [--scale S] [--full-depth D] [--cg-iterations N] [--cg-tolerance X]
-//     [--neumann] [--no-repair-normals] [--no-align] [--seam-reach R]
+//     [--no-features] [--scale S] [--point-weight W] [--full-depth D] [--cg-iterations N]
+//     [--cg-tolerance X]
+//     [--neumann] [--no-repair-normals] [--no-align] [--seam-reach R] [--band-twice]
 //     (the Poisson and normal switches are PoissonOptions / TiledPipelineOptions fields, for
 //     the distance study of Testing/Benchmarks/results/2026-12-20_tiles_distance.md)
 //     [--tiles-dir DIR] [--merged OUT.ply] [--scratch DIR]
@@ -26,13 +27,14 @@ int main(int argc, char** argv)
 {
   if (argc < 2)
   {
-    std::cerr << "usage: um_tiles_pipeline IN [--tile-size M | --tile-points "
-                 "N] [--tile-margin M] "
-                 "[--depth D] [--keep F | --faces N] [--trim D] "
-                 "[--samples-per-node X] [--scale S] [--full-depth D] "
-                 "[--cg-iterations N] [--cg-tolerance X] [--neumann] [--no-repair-normals] "
-                 "[--threads N] [--no-features] [--tiles-dir DIR] [--merged "
-                 "OUT.ply] [--scratch DIR]\n";
+    std::cerr
+      << "usage: um_tiles_pipeline IN [--tile-size M | --tile-points "
+         "N] [--tile-margin M] "
+         "[--depth D] [--keep F | --faces N] [--trim D] "
+         "[--samples-per-node X] [--scale S] [--point-weight W] [--full-depth D] "
+         "[--cg-iterations N] [--cg-tolerance X] [--neumann] [--no-repair-normals] [--band-twice] "
+         "[--threads N] [--no-features] [--tiles-dir DIR] [--merged "
+         "OUT.ply] [--scratch DIR]\n";
     return 2;
   }
   um::tiles::TiledPipelineOptions o;
@@ -59,6 +61,8 @@ int main(int argc, char** argv)
       o.poisson.depth = std::stoi(next());
     else if (k == "--scale")
       o.poisson.scale = std::stod(next()); // the cube over tile + margins: sets the finest cell
+    else if (k == "--point-weight")
+      o.poisson.pointWeight = std::stod(next());
     else if (k == "--full-depth")
       o.poisson.fullDepth = std::stoi(next());
     else if (k == "--cg-iterations")
@@ -82,6 +86,8 @@ int main(int argc, char** argv)
       o.seamWindowReach = std::stoi(next());
     else if (k == "--no-align")
       o.alignLattice = false;
+    else if (k == "--band-twice")
+      o.decimateBandOnce = false; // the tiles decimate the band too (before session 13)
     else if (k == "--neumann")
       o.poisson.neumannBoundary = true;
     else if (k == "--no-repair-normals")

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -135,8 +136,8 @@ MeshFigures figuresOf(const um::TriangleMesh& m, const Tiling& t)
 // tiles within seamWindowReach of it) against one window over the whole scene (reach 0, the
 // bands of every tile at once): on 4 x 3 tiles of a terrain the windows must close the same
 // seams (no crack at a window border: the same count of boundary edges, all at the scene's own
-// border and trimmed edges; no duplicate vertex, no non-manifold edge), meet the budget, and
-// each read a part of the bands only.
+// border and trimmed edges, locked; no duplicate vertex, no non-manifold edge), meet the budget,
+// and each read a part of the bands only.
 TEST(TiledPipeline, SeamWindowsOneAfterAnotherCloseTheSeamsAsOneWindowDoes)
 {
   ScratchDir dir("um_tiled_pipeline_windows");
@@ -147,6 +148,10 @@ TEST(TiledPipeline, SeamWindowsOneAfterAnotherCloseTheSeamsAsOneWindowDoes)
   o.poisson.depth = 6;
   o.trimDistance = 1;
   o.seamWindowReach = 0;
+  // The scene's and the trim's own borders stay as they are in both runs, so any boundary edge
+  // more in the windowed run is a crack (the two seam passes decimate the band differently, and
+  // with the band at full resolution they shortened those borders differently: 389 / 392 edges).
+  o.decimate.lockBoundary = true;
   const TiledPipelineReport whole = runTiledPipeline(scan, o);
   const Tiling& t = whole.split.tiling;
   ASSERT_EQ(t.nx, 4);
@@ -180,4 +185,51 @@ TEST(TiledPipeline, SeamWindowsOneAfterAnotherCloseTheSeamsAsOneWindowDoes)
   for (const auto& e : fs::directory_iterator(o.tileDir))
     perTile += static_cast<std::int64_t>(readPly(e.path().string()).triangles.size());
   EXPECT_EQ(perTile, r.finalFaces);
+}
+
+// The seams must not stay denser than the rest after the seam pass. On a terrain of even
+// density cut into 4 x 3 tiles and decimated to 10%, the output vertices within 0.3 m of an
+// interior seam plane are compared with those in a strip as wide beyond the band, and those
+// exactly on a seam plane are counted. With the band decimated in the tiles too, around their
+// locked seam vertices (decimateBandOnce = false, the pipeline before), 845 of 2,295 vertices
+// lay on a seam plane and the strip at the seams held 5.6 times the vertices of the other;
+// with the default 40 of 2,312 and 2.1 times (the zip's gap triangles stay at the seam).
+TEST(TiledPipeline, SeamsAreNotDenserThanTheRestAfterTheSeamPass)
+{
+  ScratchDir dir("um_tiled_pipeline_density");
+  const std::string scan = writeTerrainScan(dir.path);
+  TiledPipelineOptions o = smallRun(dir.path);
+  o.tiling.tileSize = 3.5;
+  o.tiling.margin = 1;
+  o.poisson.depth = 6;
+  o.trimDistance = 1;
+  o.keep = 0.1;
+  ASSERT_TRUE(o.decimateBandOnce);
+  const TiledPipelineReport r = runTiledPipeline(scan, o);
+  EXPECT_EQ(r.zip.seamBoundaryEdges, 0u);
+  EXPECT_LE(std::abs(static_cast<double>(r.finalFaces - r.targetFaces)), 0.01 * r.targetFaces);
+  const Tiling& t = r.split.tiling;
+  ASSERT_EQ(t.nx, 4);
+  ASSERT_EQ(t.ny, 3);
+  const um::TriangleMesh m = readPly(o.merged);
+  const MeshFigures f = figuresOf(m, t);
+  EXPECT_EQ(f.seamBoundary + f.nonManifold + f.duplicates, 0u);
+  const double w = 0.3, from = r.bandWidth + 0.05;
+  ASSERT_LT(from + w, 0.5 * t.size);
+  std::size_t onPlane = 0, nearSeam = 0, beyondBand = 0;
+  for (const um::Vec3& p : m.points)
+  {
+    double ds = std::numeric_limits<double>::infinity();
+    for (int i = 1; i < t.nx; ++i)
+      ds = std::min(ds, std::abs(p.x() - t.planeX(i)));
+    for (int j = 1; j < t.ny; ++j)
+      ds = std::min(ds, std::abs(p.y() - t.planeY(j)));
+    onPlane += ds == 0;
+    nearSeam += ds < w;
+    beyondBand += ds >= from && ds < from + w;
+  }
+  // Both strips run along every interior seam plane; their areas differ at the corners only.
+  EXPECT_LT(onPlane, m.points.size() / 20) << "the seam vertices stayed";
+  EXPECT_GT(beyondBand, 0u);
+  EXPECT_LT(nearSeam, 3 * beyondBand) << "the seams are denser than the rest";
 }
