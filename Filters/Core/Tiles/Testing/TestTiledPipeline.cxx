@@ -102,6 +102,17 @@ std::string writeTerrainScan(const fs::path& dir)
   return path;
 }
 
+// The terrain in 4 x 3 tiles of 3.5 m with 1 m margins, depth 6, trimmed at 1 m.
+TiledPipelineOptions terrainRun(const fs::path& dir)
+{
+  TiledPipelineOptions o = smallRun(dir);
+  o.tiling.tileSize = 3.5;
+  o.tiling.margin = 1;
+  o.poisson.depth = 6;
+  o.trimDistance = 1;
+  return o;
+}
+
 struct MeshFigures
 {
   std::size_t faces = 0, boundary = 0, seamBoundary = 0, nonManifold = 0, duplicates = 0;
@@ -142,11 +153,7 @@ TEST(TiledPipeline, SeamWindowsOneAfterAnotherCloseTheSeamsAsOneWindowDoes)
 {
   ScratchDir dir("um_tiled_pipeline_windows");
   const std::string scan = writeTerrainScan(dir.path);
-  TiledPipelineOptions o = smallRun(dir.path);
-  o.tiling.tileSize = 3.5;
-  o.tiling.margin = 1;
-  o.poisson.depth = 6;
-  o.trimDistance = 1;
+  TiledPipelineOptions o = terrainRun(dir.path);
   o.seamWindowReach = 0;
   // The scene's and the trim's own borders stay as they are in both runs, so any boundary edge
   // more in the windowed run is a crack (the two seam passes decimate the band differently, and
@@ -198,11 +205,7 @@ TEST(TiledPipeline, SeamsAreNotDenserThanTheRestAfterTheSeamPass)
 {
   ScratchDir dir("um_tiled_pipeline_density");
   const std::string scan = writeTerrainScan(dir.path);
-  TiledPipelineOptions o = smallRun(dir.path);
-  o.tiling.tileSize = 3.5;
-  o.tiling.margin = 1;
-  o.poisson.depth = 6;
-  o.trimDistance = 1;
+  TiledPipelineOptions o = terrainRun(dir.path);
   o.keep = 0.1;
   ASSERT_TRUE(o.decimateBandOnce);
   const TiledPipelineReport r = runTiledPipeline(scan, o);
