@@ -49,11 +49,14 @@ struct TiledPipelineOptions
   /// scale / 2^depth.
   double bandWidth = -1;
   /// Lock the band's vertices in the per-tile decimation, so the band is decimated once, in the
-  /// seam pass, with both sides of each seam present. false (the pipeline before session 13):
-  /// the tiles decimate the band too, around their locked seam vertices; the seams then stay
-  /// several times denser than the rest (17% of the output's vertices on a seam plane on
-  /// 40 m tiles at keep 0.1) and the interiors are decimated further to pay for them.
-  bool decimateBandOnce = true;
+  /// seam pass, with both sides of each seam present. false (default): the tiles decimate the
+  /// band too, around their locked seam vertices; the seams then stay several times denser than
+  /// the rest (17.7% of the output's vertices on a seam plane on 40 m tiles at keep 0.1; 2.3%
+  /// with true) and the interiors are decimated further to pay for them.
+  /// \bug true is not the default yet: on a 3M-point district (136 m tiles) the zip left 5 seam
+  ///      boundary edges (0 with false) and the run took 18.5% more CPU (the seam pass decimates
+  ///      the band from full resolution; windows read 4.6x the faces).
+  bool decimateBandOnce = false;
   /// Tiles read by a seam window on each side of its corner (finishTiledPipeline()): it zips
   /// the seams of those 2 reach x 2 reach tiles and keeps its own faces, so two windows agree
   /// on a gap loop across their border when the loop stays within reach - 1/2 tiles of it.

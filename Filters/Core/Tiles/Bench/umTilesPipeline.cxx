@@ -6,7 +6,7 @@
 //     [--keep F | --faces N] [--trim D] [--samples-per-node X] [--threads N]
 //     [--no-features] [--scale S] [--point-weight W] [--full-depth D] [--cg-iterations N]
 //     [--cg-tolerance X]
-//     [--neumann] [--no-repair-normals] [--no-align] [--seam-reach R] [--band-twice]
+//     [--neumann] [--no-repair-normals] [--no-align] [--seam-reach R] [--band-once]
 //     (the Poisson and normal switches are PoissonOptions / TiledPipelineOptions fields, for
 //     the distance study of Testing/Benchmarks/results/2026-12-20_tiles_distance.md)
 //     [--tiles-dir DIR] [--merged OUT.ply] [--scratch DIR]
@@ -32,7 +32,7 @@ int main(int argc, char** argv)
          "N] [--tile-margin M] "
          "[--depth D] [--keep F | --faces N] [--trim D] "
          "[--samples-per-node X] [--scale S] [--point-weight W] [--full-depth D] "
-         "[--cg-iterations N] [--cg-tolerance X] [--neumann] [--no-repair-normals] [--band-twice] "
+         "[--cg-iterations N] [--cg-tolerance X] [--neumann] [--no-repair-normals] [--band-once] "
          "[--threads N] [--no-features] [--tiles-dir DIR] [--merged "
          "OUT.ply] [--scratch DIR]\n";
     return 2;
@@ -86,8 +86,8 @@ int main(int argc, char** argv)
       o.seamWindowReach = std::stoi(next());
     else if (k == "--no-align")
       o.alignLattice = false;
-    else if (k == "--band-twice")
-      o.decimateBandOnce = false; // the tiles decimate the band too (before session 13)
+    else if (k == "--band-once")
+      o.decimateBandOnce = true; // the seam pass alone decimates the band
     else if (k == "--neumann")
       o.poisson.neumannBoundary = true;
     else if (k == "--no-repair-normals")

@@ -198,16 +198,16 @@ TEST(TiledPipeline, SeamWindowsOneAfterAnotherCloseTheSeamsAsOneWindowDoes)
 // density cut into 4 x 3 tiles and decimated to 10%, the output vertices within 0.3 m of an
 // interior seam plane are compared with those in a strip as wide beyond the band, and those
 // exactly on a seam plane are counted. With the band decimated in the tiles too, around their
-// locked seam vertices (decimateBandOnce = false, the pipeline before), 845 of 2,295 vertices
-// lay on a seam plane and the strip at the seams held 5.6 times the vertices of the other;
-// with the default 40 of 2,312 and 2.1 times (the zip's gap triangles stay at the seam).
+// locked seam vertices (decimateBandOnce = false, the default), 845 of 2,295 vertices lay on
+// a seam plane and the strip at the seams held 5.6 times the vertices of the other; with
+// decimateBandOnce 40 of 2,312 and 2.1 times (the zip's gap triangles stay at the seam).
 TEST(TiledPipeline, SeamsAreNotDenserThanTheRestAfterTheSeamPass)
 {
   ScratchDir dir("um_tiled_pipeline_density");
   const std::string scan = writeTerrainScan(dir.path);
   TiledPipelineOptions o = terrainRun(dir.path);
   o.keep = 0.1;
-  ASSERT_TRUE(o.decimateBandOnce);
+  o.decimateBandOnce = true;
   const TiledPipelineReport r = runTiledPipeline(scan, o);
   EXPECT_EQ(r.zip.seamBoundaryEdges, 0u);
   EXPECT_LE(std::abs(static_cast<double>(r.finalFaces - r.targetFaces)), 0.01 * r.targetFaces);
