@@ -4,7 +4,11 @@
 //   um_tiles_pipeline IN [--tile-size M | --tile-points N] [--tile-margin M]
 //   [--depth D]
 //     [--keep F | --faces N] [--trim D] [--samples-per-node X] [--threads N]
-//     [--no-features]
+//     [--no-features] [--scale S] [--point-weight W] [--full-depth D] [--cg-iterations N]
+//     [--cg-tolerance X]
+//     [--neumann] [--no-repair-normals] [--no-align] [--seam-reach R] [--band-once]
+//     (the Poisson and normal switches are PoissonOptions / TiledPipelineOptions fields, for
+//     the distance study of Testing/Benchmarks/results/2026-12-20_tiles_distance.md)
 //     [--tiles-dir DIR] [--merged OUT.ply] [--scratch DIR]
 //     [--save-tiles DIR | --seams-from DIR [--seam-processes N]]
 // --save-tiles copies the tile results (scratch folder after the last tile) to DIR;
@@ -95,12 +99,14 @@ int main(int argc, char** argv)
 {
   if (argc < 2)
   {
-    std::cerr << "usage: um_tiles_pipeline IN [--tile-size M | --tile-points "
-                 "N] [--tile-margin M] "
-                 "[--depth D] [--keep F | --faces N] [--trim D] "
-                 "[--samples-per-node X] [--scale S] "
-                 "[--threads N] [--no-features] [--tiles-dir DIR] [--merged "
-                 "OUT.ply] [--scratch DIR]\n";
+    std::cerr
+      << "usage: um_tiles_pipeline IN [--tile-size M | --tile-points "
+         "N] [--tile-margin M] "
+         "[--depth D] [--keep F | --faces N] [--trim D] "
+         "[--samples-per-node X] [--scale S] [--point-weight W] [--full-depth D] "
+         "[--cg-iterations N] [--cg-tolerance X] [--neumann] [--no-repair-normals] [--band-once] "
+         "[--threads N] [--no-features] [--tiles-dir DIR] [--merged "
+         "OUT.ply] [--scratch DIR]\n";
     return 2;
   }
   um::tiles::TiledPipelineOptions o;
@@ -128,6 +134,14 @@ int main(int argc, char** argv)
       o.poisson.depth = std::stoi(next());
     else if (k == "--scale")
       o.poisson.scale = std::stod(next()); // the cube over tile + margins: sets the finest cell
+    else if (k == "--point-weight")
+      o.poisson.pointWeight = std::stod(next());
+    else if (k == "--full-depth")
+      o.poisson.fullDepth = std::stoi(next());
+    else if (k == "--cg-iterations")
+      o.poisson.cgIterations = std::stoi(next());
+    else if (k == "--cg-tolerance")
+      o.poisson.cgTolerance = std::stod(next());
     else if (k == "--samples-per-node")
       o.poisson.samplesPerNode = std::stod(next());
     else if (k == "--keep")
@@ -145,6 +159,12 @@ int main(int argc, char** argv)
       o.seamWindowReach = std::stoi(next());
     else if (k == "--no-align")
       o.alignLattice = false;
+    else if (k == "--band-once")
+      o.decimateBandOnce = true; // the seam pass alone decimates the band
+    else if (k == "--neumann")
+      o.poisson.neumannBoundary = true;
+    else if (k == "--no-repair-normals")
+      o.repairNormals = false;
     else if (k == "--no-features")
       o.features = false;
     else if (k == "--tiles-dir")
