@@ -137,6 +137,15 @@ void Decimator::validateInput()
   {
     throw Error("decimate: the Lindstrom-Turk weights must be finite and >= 0");
   }
+  // The same range as the VTK property and the CLI: a caller of the core gets no unbounded run.
+  if (Opt.fitIterations < 0 || Opt.fitIterations > 100)
+  {
+    throw Error("decimate: fitIterations must be in [0,100]");
+  }
+  if (!weightOk(Opt.fitFeatureWeight) || !weightOk(Opt.fitNormalWeight))
+  {
+    throw Error("decimate: fitFeatureWeight and fitNormalWeight must be finite and >= 0");
+  }
 }
 
 void Decimator::buildTopology()

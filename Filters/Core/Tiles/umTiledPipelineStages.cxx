@@ -33,7 +33,11 @@ void setDecimateFeatures(
   {
     d.featureEdges = mask.empty() ? std::vector<std::array<std::int32_t, 2>>()
                                   : dihedralFeatureEdges(mesh, mask, FeatureEdgeOptions());
-    d.featureMask.clear();
+    // The LINES collapses do not read the mask; the final fit's feature weight does.
+    if (d.fitIterations == 0 || d.fitFeatureWeight == 1.0)
+    {
+      d.featureMask.clear();
+    }
   }
 }
 

@@ -783,6 +783,22 @@ TEST(Decimate, BadInputThrows)
     negative.maxValence = -1;
     EXPECT_THROW(um::decimate(m, negative), um::Error);
   }
+  for (const int rounds : { -1, 101 })
+  {
+    DecimateOptions fit = ruleOptions();
+    fit.fitIterations = rounds;
+    EXPECT_THROW(um::decimate(m, fit), um::Error) << rounds;
+  }
+  {
+    DecimateOptions fit = ruleOptions();
+    fit.fitIterations = 100;
+    EXPECT_NO_THROW(um::decimate(m, fit));
+    fit.fitFeatureWeight = -1;
+    EXPECT_THROW(um::decimate(m, fit), um::Error);
+    fit.fitFeatureWeight = 4;
+    fit.fitNormalWeight = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(um::decimate(m, fit), um::Error);
+  }
   TriangleMesh bad = m;
   bad.triangles[2][1] = static_cast<std::int32_t>(m.points.size());
   EXPECT_THROW(um::decimate(bad, opt), um::Error);
