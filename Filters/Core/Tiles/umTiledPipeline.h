@@ -1,7 +1,7 @@
 // The tiled, bounded-memory pipeline: split -> per tile (Poisson on core +
-// margin, exact crop at the core, features, decimation with the seam band's vertices
-// locked) -> seam pass (zip the seams, decimate the band around them once, to the
-// global budget) -> per-tile meshes and one merged mesh streamed to disk.
+// margin, exact crop at the core, features, decimation with the seam vertices
+// locked) -> seam pass (zip the seams, re-decimate a band around them to the
+// global budget; decimateBandOnce: the tiles leave the band whole) -> per-tile meshes and one merged mesh streamed to disk.
 // VTK-free; `urbanmesh pipeline --tile-size` and um_tiles_pipeline drive it.
 // How to run it and what it measured: Documentation/TiledPipeline.md.
 #pragma once
