@@ -183,11 +183,8 @@ int vtkFeaturePreservingDecimate::PrepareDecimation(vtkInformationVector** input
         fe.mask = this->FeatureEdgeMask == FEATURE_EDGES_ALL_SHARP ? um::FeatureEdgeMask::None
           : this->FeatureEdgeMask == FEATURE_EDGES_ONE_END         ? um::FeatureEdgeMask::One
                                                                    : um::FeatureEdgeMask::Both;
+        // The mask stays: the LINES collapses ignore it, the final fit's feature weight reads it.
         options.featureEdges = um::dihedralFeatureEdges(mesh, options.featureMask, fe);
-        if (this->FitIterations == 0 || this->FitFeatureWeight == 1.0)
-        {
-          options.featureMask.clear(); // read by the fit's feature weight only
-        }
       }
     }
   }

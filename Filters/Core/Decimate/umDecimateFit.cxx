@@ -1,6 +1,7 @@
 // The final fitting pass of a decimated mesh. See umDecimateFit.h.
 #include "umDecimateFit.h"
 
+#include "umMeshNormals.h"
 #include "umParallel.h"
 #include "umTriangleBVH.h"
 
@@ -162,11 +163,8 @@ FitResult fitToPoints(TriangleMesh& mesh, const std::vector<Vec3>& samples,
   // Faces by vertex (CSR, in face order).
   std::vector<std::int32_t> vfStart, vf;
   vertexCsr(nv, mesh.triangles, vfStart, vf);
-  const auto faceNormal = [&](const std::vector<Vec3>& P, std::size_t f) -> Vec3
-  {
-    const Tri& t = mesh.triangles[f];
-    return (P[t[1]] - P[t[0]]).cross(P[t[2]] - P[t[0]]);
-  };
+  const auto faceNormal = [&](const std::vector<Vec3>& P, std::size_t f)
+  { return areaNormal(P, mesh.triangles[f]); };
   // Unit normals before the fit (zero for a face of no area: no turn check).
   std::vector<Vec3> n0(nf);
   parallelFor(

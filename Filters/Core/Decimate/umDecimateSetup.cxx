@@ -2,6 +2,7 @@
 // boundary search is in umDecimateBoundary.cxx, virtual pairs in umDecimateVirtual.cxx, the
 // initial costs and the queue in umDecimateInitialCosts.cxx). See umDecimator.h.
 #include "umDecimator.h"
+#include "umMeshNormals.h"
 
 #include "umMorton.h"
 #include "umParallel.h"
@@ -250,27 +251,12 @@ void Decimator::buildTopology()
         // The input's vertex normals (area weighted), before the triangles may be released; none
         // at a vertex whose faces turn more than 20 degrees from it: on a crease the mean normal
         // is neither side's, and it would round the crease (a cube's corners moved).
-        std::vector<Vec3> vn(In.points.size(), Vec3::Zero());
-        for (const Tri& t : In.triangles)
-        {
-          const Vec3 n =
-            (In.points[t[1]] - In.points[t[0]]).cross(In.points[t[2]] - In.points[t[0]]);
-          for (int k = 0; k < 3; ++k)
-          {
-            vn[t[k]] += n;
-          }
-        }
-        for (Vec3& n : vn)
-        {
-          const double l = n.norm();
-          n = l > 0 ? Vec3(n / l) : Vec3::Zero();
-        }
+        const std::vector<Vec3> vn = areaWeightedVertexNormals(In);
         const double cosCrease = std::cos(20.0 * M_PI / 180.0);
         std::vector<std::uint8_t> crease(In.points.size(), 0);
         for (const Tri& t : In.triangles)
         {
-          const Vec3 n =
-            (In.points[t[1]] - In.points[t[0]]).cross(In.points[t[2]] - In.points[t[0]]);
+          const Vec3 n = areaNormal(In.points, t);
           const double l = n.norm();
           if (!(l > 0))
           {

@@ -33,11 +33,7 @@ void setDecimateFeatures(
   {
     d.featureEdges = mask.empty() ? std::vector<std::array<std::int32_t, 2>>()
                                   : dihedralFeatureEdges(mesh, mask, FeatureEdgeOptions());
-    // The LINES collapses do not read the mask; the final fit's feature weight does.
-    if (d.fitIterations == 0 || d.fitFeatureWeight == 1.0)
-    {
-      d.featureMask.clear();
-    }
+    // The mask stays: the LINES collapses ignore it, the final fit's feature weight reads it.
   }
 }
 

@@ -152,7 +152,8 @@ inline double secondsSince(std::chrono::steady_clock::time_point t)
 
 /// The feature rule of one decimation: FeaturePenalty::Lines gets the mesh's own crease lines
 /// (edges sharper than 30 degrees between marked vertices, as vtkFeaturePreservingDecimate
-/// derives them), the other penalties the mask itself.
+/// derives them) and keeps the mask for the final fit's feature weight; the other penalties
+/// get the mask itself.
 void setDecimateFeatures(
   DecimateOptions& d, const TriangleMesh& mesh, const std::vector<std::uint8_t>& mask);
 } // namespace tiles
